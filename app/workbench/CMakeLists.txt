@@ -1,0 +1,11 @@
+# The workbench shell: session, undo stack, main window assembling the docks.
+file(GLOB _a_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
+list(FILTER _a_srcs EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(gw_workbench_lib STATIC ${_a_srcs} ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
+set_target_properties(gw_workbench_lib PROPERTIES AUTORCC ON AUTOMOC ON)
+target_include_directories(gw_workbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gw_workbench_lib PUBLIC gw_widgets)
+target_precompile_headers(gw_workbench_lib PRIVATE <QtWidgets>)
+add_executable(grasp-workbench main.cpp)
+target_link_libraries(grasp-workbench PRIVATE gw_workbench_lib)
+target_compile_definitions(grasp-workbench PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

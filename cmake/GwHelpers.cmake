@@ -1,0 +1,44 @@
+# gw_core_module(NAME DEPS dep1 dep2 ...)
+# Builds every .cpp of the calling folder into the static library gw_<NAME>
+# (alias gw::<NAME>). The folder's headers are included as "<NAME>/file.hpp"
+# from the core/ root. Core modules must not depend on Qt.
+function(gw_core_module NAME)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  file(GLOB _hdrs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
+  set(_deps)
+  foreach(d ${ARG_DEPS})
+    list(APPEND _deps gw::${d})
+  endforeach()
+  if(NOT _srcs)
+    # A stage with headers only (or not written yet).
+    add_library(gw_${NAME} INTERFACE)
+    add_library(gw::${NAME} ALIAS gw_${NAME})
+    target_include_directories(gw_${NAME} INTERFACE ${PROJECT_SOURCE_DIR}/core)
+    target_link_libraries(gw_${NAME} INTERFACE ${_deps} ${OpenCV_LIBS} Eigen3::Eigen nlohmann_json::nlohmann_json)
+    return()
+  endif()
+  add_library(gw_${NAME} STATIC ${_srcs} ${_hdrs})
+  add_library(gw::${NAME} ALIAS gw_${NAME})
+  target_include_directories(gw_${NAME} PUBLIC ${PROJECT_SOURCE_DIR}/core)
+  target_link_libraries(gw_${NAME} PUBLIC ${_deps} ${OpenCV_LIBS} Eigen3::Eigen nlohmann_json::nlohmann_json)
+  target_compile_options(gw_${NAME} PRIVATE -Wall -Wextra -Wpedantic)
+  if(NOT NAME STREQUAL "common")
+    target_precompile_headers(gw_${NAME} REUSE_FROM gw_common)
+  endif()
+endfunction()
+
+# gw_test_folder(NAME LIBS lib1 ...): every .cpp in tests/NAME/ becomes part of
+# the GoogleTest executable gw_test_NAME, registered with CTest.
+function(gw_test_folder NAME)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${NAME}/*.cpp)
+  if(NOT _srcs)
+    return()
+  endif()
+  add_executable(gw_test_${NAME} ${_srcs})
+  target_link_libraries(gw_test_${NAME} PRIVATE ${ARG_LIBS} gw_test_support GTest::gtest GTest::gtest_main)
+  target_precompile_headers(gw_test_${NAME} REUSE_FROM gw_test_support)
+  gtest_discover_tests(gw_test_${NAME} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;GW_SHARED_DATA=${GW_SHARED_DATA};GW_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages the project needs (as root, or with sudo).
+# Does nothing when everything is already there.
+set -euo pipefail
+PKGS=(cmake ninja-build g++ ccache pkg-config
+      qt6-base-dev libqcustomplot-dev libgl-dev
+      libopencv-dev libeigen3-dev nlohmann-json3-dev
+      libgtest-dev libgmock-dev libbenchmark-dev
+      xvfb xauth)
+missing=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  echo "Installing: ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,19 @@
+# One folder per pipeline stage; each builds the static library gw::<stage>.
+# Order matters only for dependencies.
+add_subdirectory(common)
+add_subdirectory(architecture)
+add_subdirectory(perception)
+add_subdirectory(grasp)
+add_subdirectory(camera)
+add_subdirectory(simulation)
+add_subdirectory(sources)
+add_subdirectory(tracking)
+add_subdirectory(target)
+add_subdirectory(control)
+add_subdirectory(pipeline)
+
+# Everything the core offers, for the CLI and the GUI.
+add_library(gw_core INTERFACE)
+add_library(gw::core ALIAS gw_core)
+target_link_libraries(gw_core INTERFACE gw::pipeline gw::simulation gw::sources gw::tracking
+  gw::target gw::control gw::grasp gw::perception gw::camera gw::architecture gw::common)

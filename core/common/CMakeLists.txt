@@ -1,0 +1,4 @@
+gw_core_module(common)
+target_precompile_headers(gw_common PRIVATE
+  <vector> <string> <memory> <map> <optional> <variant> <functional> <algorithm> <cmath>
+  <opencv2/core.hpp> <opencv2/imgproc.hpp> <Eigen/Dense> <nlohmann/json.hpp>)
