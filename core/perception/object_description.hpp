@@ -2,10 +2,13 @@
 // The generic object description of thesis 4.2.4 and 4.5 (l. 931-935, 1178-1199).
 //
 // Image coordinates: u to the right, v DOWN, in pixels, origin at the centre of
-// the top-left pixel. "Clockwise" is meant as seen on the screen (v down):
-// an external contour is stored clockwise, a hole counter-clockwise, so the
-// object always lies on the right of the direction of travel... (see
-// contour_ops.hpp for the exact convention and signedArea()).
+// the top-left pixel. Orientation convention (thesis: "ordered clockwise"):
+// every contour, external or hole, is stored so that the OBJECT lies on the
+// RIGHT of the direction of travel as seen on the screen (v down). So the
+// external contour runs clockwise on screen and a hole runs counter-clockwise
+// on screen. With tangent t = p[i+1] - p[i], the outward normal (from the
+// object into free space, for external contours and holes alike) is
+// n = (t.y, -t.x) / |t|.
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
