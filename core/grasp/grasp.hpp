@@ -1,0 +1,187 @@
+#pragma once
+// Grasp description, evaluation and search results (thesis 5.2.5-5.2.7,
+// l. 1302-1502, fig. 5.2, tables 5.1-5.2).
+//
+// Frames and units: image pixels, u right, v DOWN (see
+// perception/object_description.hpp). Contours keep the object on the right of
+// travel; the outward unit normal at a point is n = (t.y, -t.x)/|t|.
+//
+// Stability criteria of a grasp (p1, p2) (l. 1369-1386, fig. 5.2):
+//  - gripper adaptation: alpha_i = curvature angle at p_i (180 = flat), must be
+//    >= alpha_deg (table 5.2: 160 deg). Curvature function: curvature.hpp.
+//  - force closure: beta_i = signed angle (deg, in (-180, 180]) from the ideal
+//    finger direction to the outward normal N_i, |beta_i| <= beta_deg (10 deg).
+//    The ideal outward normal is the direction from the other grasp point to
+//    p_i for a squeezing grasp (the finger pushes along -N_i towards the other
+//    point), and the direction from p_i to the other point for an expansion
+//    grasp. Positive beta = the normal is rotated from +u towards +v
+//    (clockwise on screen) relative to the ideal direction.
+//  - distance to centroid: gamma = distance (px) from the centroid to the
+//    (infinite) grasp line through p1 and p2, must be <= gamma_px (25 px).
+//  - gripper limits (feasibility): min_opening_px <= |p1 p2| <= max_opening_px.
+//
+// Type of an evaluated pair (evaluateGrasp): with outward normals,
+//   squeezing  <=> both normals point away from the other point
+//                  (n1.(p2-p1) < 0 and n2.(p1-p2) < 0): object between the fingers;
+//   expansion  <=> both normals point towards the other point (the space
+//                  between the points is empty: a hole or a concavity).
+// Mixed cases get the type with the smaller |beta1| + |beta2| (they fail beta).
+//
+// Global quality (l. 1470-1478; the thesis does not give its normalization):
+//   Q_alpha = mean_i (180 - alpha_i) / (180 - alpha_deg)
+//   Q_beta  = mean_i |beta_i| / beta_deg
+//   Q_gamma = gamma / gamma_px
+//   quality = w_alpha Q_alpha + w_beta Q_beta + w_gamma Q_gamma   (0 = best)
+// Each Q is <= 1 when its criterion holds. Weights default to 1 (equal weights,
+// as in the thesis); parameters quality_weight_alpha/beta/gamma.
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "common/parameters.hpp"
+#include "grasp/curvature.hpp"
+#include "perception/object_description.hpp"
+
+namespace gw {
+
+enum class GraspType { Squeezing, Expansion };
+/// "squeezing" / "expansion" (the JSON values).
+const char* name(GraspType t);
+
+enum class Criterion { Alpha1, Alpha2, Beta1, Beta2, Gamma, OpeningMin, OpeningMax };
+/// "alpha1", "alpha2", "beta1", "beta2", "gamma", "opening_min", "opening_max".
+const char* name(Criterion c);
+
+/// How grasp regions are limited (thesis l. 1418-1424, see grasp_search.hpp).
+enum class RegionAccumulation {
+  Bending,  ///< accumulate 180 - alpha_i (how much the region bends); default
+  Excess    ///< accumulate alpha_i - alpha (literal reading of l. 1421)
+};
+
+/// Parameters of grasp evaluation and search (group "grasp").
+struct GraspParams {
+  double alpha_deg = 160;       ///< curvature threshold (table 5.2)
+  double beta_deg = 10;         ///< angular threshold (table 5.2)
+  double gamma_px = 25;         ///< distance-to-centroid threshold (table 5.2)
+  double finger_width_px = 9;   ///< projected finger width = 2k (fig. 5.2)
+  CurvatureFunction curvature_function = CurvatureFunction::KTorsion;
+  RegionAccumulation region_accumulation = RegionAccumulation::Bending;
+  double region_bending_limit_deg = 90;  ///< Bending: close a region when sum(180 - alpha_i) reaches this
+  double region_excess_limit_deg = 600;  ///< Excess: close a region when sum(alpha_i - alpha) reaches this
+  double min_region_length_px = 5;       ///< shorter regions are dropped (finger positioning tolerance)
+  bool use_holes = true;                 ///< regions on internal contours too (l. 1426)
+  double refine_radius_px = 6;           ///< refinement neighbourhood around region centres (l. 1460)
+  bool exhaustive_refinement = false;    ///< check every point pair of each compatible region pair
+  double min_opening_px = 0;             ///< gripper: minimum finger distance
+  double max_opening_px = 10000;         ///< gripper: maximum finger distance
+  double quality_weight_alpha = 1, quality_weight_beta = 1, quality_weight_gamma = 1;
+
+  static std::vector<ParamSpec> specs();
+  static GraspParams fromParameters(const ParameterSet& p);
+};
+
+struct CriterionCheck {
+  Criterion criterion = Criterion::Alpha1;
+  double value = 0;      ///< the measure (deg or px; beta as |beta_i|)
+  double threshold = 0;  ///< the limit it is compared with
+  double excess = 0;     ///< how much it fails by (>= 0; 0 when ok)
+  bool failed = false;
+};
+
+struct GraspEvaluation {
+  double alpha1_deg = 180, alpha2_deg = 180;
+  double beta1_deg = 0, beta2_deg = 0;   ///< signed, see above
+  double gamma_px = 0;
+  double opening_px = 0;                 ///< |p1 p2|
+  GraspType type = GraspType::Squeezing;
+  std::vector<CriterionCheck> checks;    ///< one per Criterion, in enum order
+  int failed_count = 0;
+  double quality = 0;                    ///< 0 = best, see above
+  bool feasible = true;                  ///< opening within the gripper limits
+
+  bool stable() const { return failed_count == 0; }
+  /// Names of failed criteria, e.g. "gamma (+54.0 px), beta2 (+5.5 deg)".
+  std::string reasons() const;
+};
+
+/// Relative location of the grasp line w.r.t. the moments (table 5.1, l. 1351-1365).
+/// Lengths are divided by s = sqrt(area_px2) so that the description is
+/// invariant to translation, rotation AND scale (the thesis says "normalized
+/// with respect to the area"; its table 5.1 magnitudes suggest dividing by the
+/// area itself, which is not scale invariant, so we use sqrt(area)).
+/// X = intersection of the grasp line with the I_min axis (through the centroid,
+/// direction e_min = (cos theta_min, sin theta_min)); d = unit vector p1 -> p2.
+struct RelativeGraspCoords {
+  double dist_c = 0;            ///< (X - centroid) . e_min / s
+  double angle_w_imin_deg = 0;  ///< angle from e_min to d, deg in (-180, 180], +u towards +v
+  double dist_gp1 = 0;          ///< (p1 - X) . d / s (negative when X lies after p1)
+  double dist_gp2 = 0;          ///< (p2 - X) . d / s
+};
+
+/// Computes the relative coordinates. If the grasp line is parallel to the
+/// I_min axis (|sin| < 1e-12), X is taken as the foot of the perpendicular from the centroid.
+RelativeGraspCoords relativeCoords(const ShapeMoments& m, cv::Point2d p1, cv::Point2d p2);
+/// Inverse: the grasp points (px) of relative coordinates on an object with moments m
+/// (translation of a grasp via moments, thesis 5.3, l. 1539-1553).
+std::pair<cv::Point2d, cv::Point2d> graspLineFromRelative(const ShapeMoments& m, const RelativeGraspCoords& r);
+
+/// A grasp: two contact points in all descriptions plus its evaluation.
+struct Grasp {
+  LocationCoord p1_loc, p2_loc;
+  RrpCoord p1_rrp, p2_rrp;
+  cv::Point2d p1_px, p2_px;
+  cv::Point2d n1, n2;          ///< outward unit normals at p1, p2
+  GraspType type = GraspType::Squeezing;
+  GraspEvaluation eval;
+  RelativeGraspCoords relative;
+  int region1 = -1, region2 = -1;  ///< indices into GraspSearchResult::regions, -1 if n/a
+};
+
+/// Evaluates the pair (p1, p2) on `obj` (thesis 5.2.6): computes alpha_i and
+/// the normals on the points' contours with the params' curvature function and
+/// neighbourhood, beta_i, gamma (centroid from obj.moments), the type, the
+/// checks and the quality. Throws std::out_of_range for bad indices.
+GraspEvaluation evaluateGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2,
+                              const GraspParams& params);
+/// Same, from already computed measures (used by the search; evaluateGrasp calls it).
+GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2,
+                                 double alpha1_deg, double alpha2_deg, cv::Point2d centroid,
+                                 const GraspParams& params);
+/// Builds a complete Grasp (all descriptions + evaluation) for two contour points.
+Grasp makeGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2, const GraspParams& params);
+
+/// A grasp region: consecutive contour points with alpha_i >= alpha (l. 1418).
+struct GraspRegion {
+  int contour = 0;
+  int first = 0, last = 0, center = 0;  ///< indices into the contour's complete points; may wrap (last < first)
+  cv::Point2d normal;                   ///< mean outward unit normal
+  double accumulated_curvature = 0;     ///< the accumulated quantity (deg), see RegionAccumulation
+  int count = 0;                        ///< number of points in the region
+};
+
+struct CompatiblePair {
+  int region1 = 0, region2 = 0;  ///< indices into regions
+  GraspType type = GraspType::Squeezing;
+};
+
+enum class GraspSearchStatus { Ok, NoObject, ContourTooSmall, NoRegions, NoCompatiblePair, NoStableGrasp };
+/// "ok", "no_object", "contour_too_small", "no_regions", "no_compatible_pair", "no_stable_grasp".
+const char* name(GraspSearchStatus s);
+
+struct GraspSearchResult {
+  /// Curvature function (deg, 180 = flat) of each contour, index-aligned with
+  /// contours[c].points (what the GUI's curvature plot shows). Empty for a
+  /// contour skipped (holes when use_holes is false).
+  std::vector<std::vector<double>> curvature_deg;
+  std::vector<int> k_points;          ///< neighbourhood k used on each contour
+  std::vector<GraspRegion> regions;
+  std::vector<CompatiblePair> pairs;
+  std::vector<Grasp> grasps;          ///< ALL refined grasps, best first (stable first, then by quality)
+  int selected = -1;                  ///< index into grasps of the selected grasp, -1 if none is stable
+  GraspSearchStatus status = GraspSearchStatus::NoObject;
+  std::string message;                ///< human-readable explanation of the status
+
+  const Grasp* selectedGrasp() const { return selected >= 0 ? &grasps[static_cast<std::size_t>(selected)] : nullptr; }
+};
+
+}  // namespace gw

@@ -1,0 +1,55 @@
+#pragma once
+// Grasp search, algorithm 5.1 of the thesis (5.2.7, l. 1388-1484).
+//
+//  1. Grasp regions (l. 1406-1426): the curvature function alpha_i (deg, 180 =
+//     flat) is computed on every contour (external and, if use_holes, the
+//     holes). Consecutive points with alpha_i >= alpha_deg form a region. While
+//     points are added an accumulated quantity grows; when it reaches its limit
+//     the region is closed and the next point starts a new one:
+//       Bending (default): sum(180 - alpha_i) >= region_bending_limit_deg, so a
+//         straight side stays one region and a circle is cut into arcs (fig. 5.4);
+//       Excess (literal l. 1421): sum(alpha_i - alpha) >= region_excess_limit_deg.
+//     Regions shorter than min_region_length_px are dropped.
+//  2. Compatible pairs (l. 1436-1450), over all pairs of regions of all contours:
+//     (a) normals opposite within pi +- 2 beta: n_a . n_b <= -cos(2 beta);
+//     (b) confronted: with d = normalized(n_a - n_b) and e = d rotated by 90 deg,
+//         the projections of both regions on e overlap (each region projected
+//         along its normal meets the other);
+//     (c) type from the outward normals and the gap g = centre_b - centre_a:
+//         squeezing if n_a . g < 0 (normals point away from each other: the
+//         object lies between), expansion if n_a . g > 0 (the gap is free space).
+//     Pairs whose opening is out of [min_opening_px, max_opening_px] for every
+//     point pair are pruned with a bounding-distance test.
+//  3. Refinement (l. 1454-1460): the best point pair (fewest failed criteria,
+//     then lowest quality) within refine_radius_px of both region centres, or
+//     over the whole regions if exhaustive_refinement.
+//  4-5. Global evaluation, sort (stable grasps first, then fewer failures, then
+//     quality), select the best stable grasp (l. 1466-1484).
+#include "grasp/grasp.hpp"
+
+namespace gw {
+
+class GraspSearch {
+public:
+  explicit GraspSearch(GraspParams params = {}) : params_(params) {}
+  const GraspParams& params() const { return params_; }
+  void setParams(const GraspParams& p) { params_ = p; }
+
+  /// Runs algorithm 5.1 on `obj`. Never throws for degenerate input: the
+  /// result's status explains why no grasp was selected.
+  GraspSearchResult search(const ObjectDescription& obj) const;
+
+private:
+  GraspParams params_;
+};
+
+/// Convenience: GraspSearch(params).search(obj).
+GraspSearchResult searchGrasps(const ObjectDescription& obj, const GraspParams& params = {});
+
+/// Step 1 alone on one contour (used by the search and by tests):
+/// regions of `curvature_deg` (index-aligned with contour.points).
+std::vector<GraspRegion> extractRegions(const Contour& contour, int contour_index,
+                                        const std::vector<double>& curvature_deg,
+                                        const std::vector<cv::Point2d>& normals, const GraspParams& params);
+
+}  // namespace gw
