@@ -1,0 +1,96 @@
+#pragma once
+// Image binarization of the primary visual perception filter (thesis 4.2.1,
+// l. 898-906): the objects are segmented from the background by a threshold
+// at the border between the two modes of a bimodal gray-level histogram.
+//
+// Threshold semantics: a pixel with gray level g is "bright" when g > threshold
+// and "dark" when g <= threshold (as cv::THRESH_BINARY). The object is the
+// bright class (ObjectPolarity::BrightObject) or the dark class (DarkObject).
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+namespace gw {
+
+enum class ThresholdMethod {
+  Valley,  ///< histogram-valley (minimum) method, the default (see binarize())
+  Otsu,    ///< Otsu's maximum between-class variance
+  Manual,  ///< BinarizationParams::manual_threshold
+};
+
+enum class ObjectPolarity {
+  Auto,          ///< background = the class holding most of the image-border pixels
+  DarkObject,    ///< object pixels are g <= threshold (dark object on a bright background)
+  BrightObject,  ///< object pixels are g > threshold (bright object on a dark background)
+};
+
+/// "valley" / "otsu" / "manual"; "auto" / "dark_object" / "bright_object".
+std::string toString(ThresholdMethod m);
+std::string toString(ObjectPolarity p);
+/// Inverse of toString(); throws ParameterError for an unknown name.
+ThresholdMethod thresholdMethodFromString(const std::string& s);
+ObjectPolarity objectPolarityFromString(const std::string& s);
+
+struct BinarizationParams {
+  ThresholdMethod threshold_method = ThresholdMethod::Valley;
+  int manual_threshold = 128;  ///< gray level 0-255, used by ThresholdMethod::Manual
+  ObjectPolarity polarity = ObjectPolarity::Auto;
+  /// The smoothed histogram counts as bimodal when it has exactly two modes and
+  /// the valley between them is at most this fraction of the lower mode's height.
+  double bimodal_max_valley_ratio = 0.8;
+  /// Cap on the number of 3-tap smoothing passes of the valley method.
+  int max_smoothing_iterations = 10000;
+};
+
+struct BinarizationResult {
+  cv::Mat1b mask;            ///< 255 = object, 0 = background; same size as the image
+  int threshold = -1;        ///< gray level actually used (0-255), -1 if no image
+  std::string method;        ///< method actually used: "valley", "otsu", "manual", or
+                             ///< "otsu (valley fallback: not bimodal)"
+  bool bimodal = false;      ///< the histogram analysis found two clear modes
+  bool fallback = false;     ///< valley was asked for but Otsu was used (not bimodal)
+  std::vector<int> histogram;              ///< 256 bins of the gray image
+  std::vector<double> smoothed_histogram;  ///< 256 bins after the valley-method smoothing
+  int smoothing_iterations = 0;            ///< 3-tap mean passes applied
+  int mode_low = -1, mode_high = -1;       ///< gray levels of the two modes, -1 if none
+  ObjectPolarity polarity = ObjectPolarity::BrightObject;  ///< resolved (never Auto)
+  std::string message;       ///< human-readable note (e.g. why not bimodal)
+};
+
+/// Converts any image to 8-bit gray without copying when it already is one:
+/// 3/4 channels -> cv::COLOR_BGR(A)2GRAY; other depths are rescaled to 0-255
+/// (min-max). An empty image gives an empty Mat.
+cv::Mat1b toGray8(const cv::Mat& image);
+
+/// 256-bin histogram of an 8-bit gray image.
+std::vector<int> grayHistogram(const cv::Mat1b& gray);
+
+/// Result of the valley (minimum) analysis of a histogram.
+struct ValleyAnalysis {
+  bool bimodal = false;
+  int threshold = -1;   ///< gray level of the minimum between the two modes
+  int mode_low = -1, mode_high = -1;
+  int iterations = 0;
+  std::vector<double> smoothed;
+  std::string message;
+};
+
+/// Histogram-valley (minimum) method (Prewitt & Mendelsohn; Glasbey 1993):
+/// the histogram is smoothed by repeated 3-tap running means [1 1 1]/3
+/// (edge bins replicated) until it has at most two modes (maximal runs of
+/// equal bins higher than both neighbours); with exactly two modes at gray
+/// levels m1 < m2 the threshold is the gray level of the minimum of the
+/// smoothed histogram in (m1, m2) (middle of a flat minimum). Bimodal
+/// requires two modes and valley <= bimodal_max_valley_ratio * min(h(m1), h(m2)).
+ValleyAnalysis analyzeValley(const std::vector<int>& histogram, const BinarizationParams& params);
+
+/// Otsu's threshold t maximizing the between-class variance of {g <= t} and {g > t}.
+int otsuThreshold(const std::vector<int>& histogram);
+
+/// Binarizes `image` (any type; colour is converted to gray). Never throws on
+/// image content; an empty image gives an empty mask and threshold -1.
+/// A non-bimodal histogram is reported by bimodal = false (the valley method
+/// then falls back to Otsu, fallback = true, and says so in `method`/`message`).
+BinarizationResult binarize(const cv::Mat& image, const BinarizationParams& params = {});
+
+}  // namespace gw

@@ -1,0 +1,103 @@
+#include "perception/object_extraction.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "common/error.hpp"
+#include "perception/contour_ops.hpp"
+
+namespace gw {
+
+std::string toString(ObjectSelection s) {
+  switch (s) {
+    case ObjectSelection::Largest: return "largest";
+    case ObjectSelection::Smallest: return "smallest";
+    case ObjectSelection::Closest: return "closest";
+    case ObjectSelection::Farthest: return "farthest";
+  }
+  return "largest";
+}
+
+ObjectSelection objectSelectionFromString(const std::string& s) {
+  if (s == "largest") return ObjectSelection::Largest;
+  if (s == "smallest") return ObjectSelection::Smallest;
+  if (s == "closest") return ObjectSelection::Closest;
+  if (s == "farthest") return ObjectSelection::Farthest;
+  throw ParameterError("object_selection = '" + s + "' is not one of {largest, smallest, closest, farthest}");
+}
+
+namespace {
+
+/// Builds an oriented, smoothed, m-sampled Contour from a raw border.
+/// want_positive: external contours get a positive screen signed area.
+void buildContour(const std::vector<cv::Point>& raw, bool external, cv::Size size, const ExtractionParams& p,
+                  std::vector<cv::Point2d>& scratch, Contour& out) {
+  out.external = external;
+  out.touches_border = false;
+  const int w1 = size.width - 1, h1 = size.height - 1;
+  scratch.resize(raw.size());
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    const cv::Point& q = raw[i];
+    if (q.x <= 0 || q.y <= 0 || q.x >= w1 || q.y >= h1) out.touches_border = true;
+    scratch[i] = {static_cast<double>(q.x), static_cast<double>(q.y)};
+  }
+  const double a = signedAreaScreen(raw);
+  if ((external && a < 0) || (!external && a > 0)) std::reverse(scratch.begin() + 1, scratch.end());
+  smoothClosedContour(scratch, p.smoothing_sigma_px, out.points);
+  out.reference = mSampleIndices(out.points.size(), p.sampling_m);
+}
+
+}  // namespace
+
+std::vector<ObjectDescription> extractObjects(const cv::Mat1b& mask, const ExtractionParams& p) {
+  std::vector<ObjectDescription> objects;
+  if (mask.empty()) return objects;
+  std::vector<std::vector<cv::Point>> raw;
+  std::vector<cv::Vec4i> hierarchy;
+  cv::findContours(mask, raw, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+  std::vector<cv::Point2d> scratch;
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    if (hierarchy[i][3] >= 0) continue;  // a hole: handled with its parent
+    const auto& ext = raw[i];
+    // Cheap upper bound of the pixel area (Pick's theorem: pixels = A + B/2 + 1).
+    const double bound = std::abs(signedAreaScreen(ext)) + 0.5 * static_cast<double>(ext.size()) + 1.0;
+    if (bound < p.min_object_area_px2) continue;
+    ObjectDescription obj;
+    obj.contours.emplace_back();
+    buildContour(ext, true, mask.size(), p, scratch, obj.contours.back());
+    for (int h = hierarchy[i][2]; h >= 0; h = hierarchy[static_cast<std::size_t>(h)][0]) {
+      const auto& hole = raw[static_cast<std::size_t>(h)];
+      if (p.min_hole_area_px2 > 0 && std::abs(signedAreaScreen(hole)) < p.min_hole_area_px2) continue;
+      obj.contours.emplace_back();
+      buildContour(hole, false, mask.size(), p, scratch, obj.contours.back());
+    }
+    obj.moments = polygonMoments(obj.contours, p.moments_boundary_offset_px);
+    if (obj.moments.area_px2 < p.min_object_area_px2) continue;
+    obj.bounding_box = cv::boundingRect(ext);
+    objects.push_back(std::move(obj));
+  }
+  return objects;
+}
+
+int selectObject(const std::vector<ObjectDescription>& objects, ObjectSelection criterion, cv::Point2d ref) {
+  int best = -1;
+  double best_key = 0;
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const ShapeMoments& m = objects[i].moments;
+    double key = 0;
+    switch (criterion) {
+      case ObjectSelection::Largest: key = -m.area_px2; break;
+      case ObjectSelection::Smallest: key = m.area_px2; break;
+      case ObjectSelection::Closest: key = cv::norm(m.centroid_px - ref); break;
+      case ObjectSelection::Farthest: key = -cv::norm(m.centroid_px - ref); break;
+    }
+    if (best < 0 || key < best_key) {
+      best = static_cast<int>(i);
+      best_key = key;
+    }
+  }
+  return best;
+}
+
+}  // namespace gw

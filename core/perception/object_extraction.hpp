@@ -1,0 +1,47 @@
+#pragma once
+// Object extraction and object selection of the primary visual perception
+// filter (thesis 4.2.2-4.2.4, l. 908-935).
+//
+// Extraction: border following on the binary mask (cv::findContours,
+// RETR_CCOMP, CHAIN_APPROX_NONE) gives external contours and holes, two
+// levels; each hole is grouped with the external contour that encloses it
+// (an object inside a hole is again a separate object). Each contour is
+// oriented per object_description.hpp (external clockwise on screen, holes
+// counter-clockwise), smoothed by a Gaussian (smoothing_sigma_px) and
+// m-sampled (sampling_m -> Contour::reference). Moments (holes subtracted)
+// come from the polygons, see polygonMoments().
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "perception/object_description.hpp"
+
+namespace gw {
+
+struct ExtractionParams {
+  double smoothing_sigma_px = 1.0;    ///< Gaussian sigma along the contour, px (0 = off)
+  int sampling_m = 3;                 ///< keep one point in m as reference point (thesis: m = 3)
+  double min_object_area_px2 = 100.0; ///< objects with a smaller area (holes subtracted) are dropped
+  /// Holes whose polygon (through the centres of the surrounding object
+  /// pixels) encloses less than this are ignored (0 = keep every hole).
+  double min_hole_area_px2 = 0.0;
+  double moments_boundary_offset_px = 0.5;  ///< see polygonMoments()
+};
+
+enum class ObjectSelection { Largest, Smallest, Closest, Farthest };
+std::string toString(ObjectSelection s);                           ///< "largest", ...
+ObjectSelection objectSelectionFromString(const std::string& s);  ///< throws ParameterError
+
+/// Extracts all objects of a binary mask (non-zero = object). Objects are in
+/// the order of the external contours found by the border following (raster
+/// order of their first pixel). Never throws on mask content; an empty mask
+/// gives no object.
+std::vector<ObjectDescription> extractObjects(const cv::Mat1b& mask, const ExtractionParams& params = {});
+
+/// Index of the selected object, or -1 if `objects` is empty. Largest/Smallest
+/// compare moments.area_px2; Closest/Farthest compare the Euclidean distance of
+/// moments.centroid_px to `reference_px`. Ties: the first one.
+int selectObject(const std::vector<ObjectDescription>& objects, ObjectSelection criterion,
+                 cv::Point2d reference_px);
+
+}  // namespace gw

@@ -1,0 +1,76 @@
+#pragma once
+// The primary visual perception filter (thesis 4.2, fig. 4.1): image
+// binarization -> object extraction (contours with holes, Gaussian smoothing,
+// m-sampling) -> object selection. Input: a gray or colour image; output: all
+// objects found and the index of the selected one, with the reasons.
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "architecture/component.hpp"
+#include "common/parameters.hpp"
+#include "perception/binarization.hpp"
+#include "perception/object_description.hpp"
+#include "perception/object_extraction.hpp"
+
+namespace gw {
+
+/// Parameters of the whole filter; parameter group "perception".
+/// Names: threshold_method, manual_threshold, object_polarity,
+/// bimodal_max_valley_ratio, smoothing_sigma_px, sampling_m,
+/// min_object_area_px2, object_selection, reference_u_px, reference_v_px.
+struct PerceptionParams {
+  BinarizationParams binarization;
+  ExtractionParams extraction;
+  ObjectSelection selection = ObjectSelection::Largest;
+  /// Reference point of Closest/Farthest selection, px; a negative coordinate
+  /// means the image centre ((width-1)/2, (height-1)/2).
+  cv::Point2d reference_px{-1.0, -1.0};
+
+  static std::vector<ParamSpec> specs();
+  /// Reads the values of specs() from `p` (names absent from `p` keep their default).
+  static PerceptionParams fromParameters(const ParameterSet& p);
+  /// Writes these values into `p` (which must hold specs()).
+  void toParameters(ParameterSet& p) const;
+};
+
+enum class PerceptionStatus {
+  Ok,          ///< at least one object, `selected` >= 0
+  NoObject,    ///< binarization done but no object of at least min_object_area_px2
+  EmptyImage,  ///< the input image is empty (0 pixels)
+};
+std::string toString(PerceptionStatus s);  ///< "ok", "no_object", "empty_image"
+
+struct PerceptionResult {
+  BinarizationResult binarization;
+  std::vector<ObjectDescription> objects;  ///< all objects found, each with moments and bounding box
+  int selected = -1;                       ///< index into objects, -1 if none
+  PerceptionStatus status = PerceptionStatus::EmptyImage;
+  std::string message;                     ///< human-readable reason for the status
+  bool not_bimodal = false;                ///< warning: the histogram was not bimodal
+  cv::Size image_size;                     ///< of the input image
+  cv::Point2d reference_px;                ///< reference point actually used for selection
+
+  const ObjectDescription* selectedObject() const {
+    return selected >= 0 && selected < static_cast<int>(objects.size()) ? &objects[static_cast<std::size_t>(selected)]
+                                                                         : nullptr;
+  }
+};
+
+/// Runs binarization, extraction and selection on `image` (gray or colour,
+/// any depth; not copied when 8-bit gray). Never throws on image content.
+PerceptionResult perceive(const cv::Mat& image, const PerceptionParams& params = {});
+
+/// The filter component. Input port "image" (cv::Mat), optional input
+/// "reference_px" (cv::Point2d, overrides reference_u_px/reference_v_px, e.g.
+/// the previous centroid); output port "perception" (PerceptionResult).
+/// Parameters: PerceptionParams::specs().
+class PrimaryPerceptionFilter : public Filter {
+public:
+  explicit PrimaryPerceptionFilter(std::string name = "perception");
+  std::vector<PortSpec> inputs() const override;
+  std::vector<PortSpec> outputs() const override;
+  void process(Ports& ports) override;
+};
+
+}  // namespace gw
