@@ -1,0 +1,163 @@
+#include "grasp/curvature.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.hpp"
+
+namespace gw {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / CV_PI;
+
+inline int wrap(int i, int n) { return ((i % n) + n) % n; }
+
+/// Angle (deg, [0, 180]) between vectors a and b; 180 when one is null.
+inline double angleBetween(cv::Point2d a, cv::Point2d b) {
+  const double cr = a.x * b.y - a.y * b.x, dt = a.dot(b);
+  if ((cr == 0 && dt == 0)) return 180.0;
+  return std::atan2(std::abs(cr), dt) * kRadToDeg;
+}
+
+inline cv::Point2d unit(cv::Point2d v) {
+  const double l = std::hypot(v.x, v.y);
+  return l > 0 ? v * (1.0 / l) : cv::Point2d(0, 0);
+}
+
+/// Means of the k points before (pa) and after (pb) point i, O(k).
+void neighbourMeans(const std::vector<cv::Point2d>& p, int i, int k, cv::Point2d& pa, cv::Point2d& pb) {
+  const int n = static_cast<int>(p.size());
+  pa = pb = {0, 0};
+  for (int j = 1; j <= k; ++j) {
+    pa += p[static_cast<std::size_t>(wrap(i - j, n))];
+    pb += p[static_cast<std::size_t>(wrap(i + j, n))];
+  }
+  pa *= 1.0 / k;
+  pb *= 1.0 / k;
+}
+
+/// Prefix sums over the contour repeated three times, so that sums over
+/// windows [i-k, i+k] are O(1) for every i in [0, n).
+struct PrefixSums {
+  std::vector<cv::Point2d> s;  // s[j] = sum of q[0..j-1], q = p repeated 3 times
+  int n;
+  explicit PrefixSums(const std::vector<cv::Point2d>& p) : n(static_cast<int>(p.size())) {
+    s.resize(static_cast<std::size_t>(3 * n + 1));
+    for (int j = 0; j < 3 * n; ++j) s[static_cast<std::size_t>(j + 1)] = s[static_cast<std::size_t>(j)] + p[static_cast<std::size_t>(j % n)];
+  }
+  /// Sum of p[a..b] (inclusive), -n <= a <= b < 2n.
+  cv::Point2d sum(int a, int b) const { return s[static_cast<std::size_t>(b + n + 1)] - s[static_cast<std::size_t>(a + n)]; }
+};
+
+}  // namespace
+
+const char* name(CurvatureFunction f) {
+  switch (f) {
+    case CurvatureFunction::KTorsion: return "k_torsion";
+    case CurvatureFunction::KCosine: return "k_cosine";
+    case CurvatureFunction::KCurvature: return "k_curvature";
+  }
+  return "?";
+}
+
+CurvatureFunction curvatureFunctionFromName(const std::string& s) {
+  for (auto f : {CurvatureFunction::KTorsion, CurvatureFunction::KCosine, CurvatureFunction::KCurvature})
+    if (s == name(f)) return f;
+  throw ParameterError("curvature_function = '" + s + "' is not one of {k_torsion, k_cosine, k_curvature}");
+}
+
+double meanPointSpacing(const std::vector<cv::Point2d>& points) {
+  const std::size_t n = points.size();
+  if (n < 2) return 0;
+  double sum = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const cv::Point2d d = points[(i + 1) % n] - points[i];
+    sum += std::hypot(d.x, d.y);
+  }
+  return sum / static_cast<double>(n);
+}
+
+int kFromFingerWidth(double finger_width_px, double spacing_px, std::size_t n_points) {
+  int k = 1;
+  if (spacing_px > 0 && std::isfinite(finger_width_px))
+    k = static_cast<int>(std::lround(finger_width_px / (2.0 * spacing_px)));
+  const int kmax = std::max(1, (static_cast<int>(n_points) - 1) / 2);
+  return std::clamp(k, 1, kmax);
+}
+
+double curvatureAt(const std::vector<cv::Point2d>& p, int i, int k, CurvatureFunction f) {
+  const int n = static_cast<int>(p.size());
+  if (n < 3) return 180.0;
+  k = std::clamp(k, 1, std::max(1, (n - 1) / 2));
+  i = wrap(i, n);
+  const cv::Point2d& pi = p[static_cast<std::size_t>(i)];
+  switch (f) {
+    case CurvatureFunction::KTorsion: {
+      cv::Point2d pa, pb;
+      neighbourMeans(p, i, k, pa, pb);
+      return angleBetween(pa - pi, pb - pi);
+    }
+    case CurvatureFunction::KCosine:
+      return angleBetween(p[static_cast<std::size_t>(wrap(i - k, n))] - pi, p[static_cast<std::size_t>(wrap(i + k, n))] - pi);
+    case CurvatureFunction::KCurvature: {
+      cv::Point2d before(0, 0), after(0, 0);
+      for (int j = 0; j < k; ++j) {
+        after += unit(p[static_cast<std::size_t>(wrap(i + j + 1, n))] - p[static_cast<std::size_t>(wrap(i + j, n))]);
+        before += unit(p[static_cast<std::size_t>(wrap(i - j, n))] - p[static_cast<std::size_t>(wrap(i - j - 1, n))]);
+      }
+      // angle between -before and after == 180 - |turning|
+      return angleBetween(-before, after);
+    }
+  }
+  return 180.0;
+}
+
+std::vector<double> curvatureFunction(const std::vector<cv::Point2d>& p, int k, CurvatureFunction f) {
+  const int n = static_cast<int>(p.size());
+  std::vector<double> out(static_cast<std::size_t>(n), 180.0);
+  if (n < 3) return out;
+  k = std::clamp(k, 1, std::max(1, (n - 1) / 2));
+  if (f != CurvatureFunction::KTorsion) {
+    for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = curvatureAt(p, i, k, f);
+    return out;
+  }
+  const PrefixSums ps(p);
+  const double inv = 1.0 / k;
+  for (int i = 0; i < n; ++i) {
+    const cv::Point2d& pi = p[static_cast<std::size_t>(i)];
+    const cv::Point2d pa = ps.sum(i - k, i - 1) * inv, pb = ps.sum(i + 1, i + k) * inv;
+    out[static_cast<std::size_t>(i)] = angleBetween(pa - pi, pb - pi);
+  }
+  return out;
+}
+
+namespace {
+cv::Point2d normalFromChord(const std::vector<cv::Point2d>& p, int i, cv::Point2d t) {
+  const int n = static_cast<int>(p.size());
+  if (t.x == 0 && t.y == 0) t = p[static_cast<std::size_t>(wrap(i + 1, n))] - p[static_cast<std::size_t>(wrap(i - 1, n))];
+  if (t.x == 0 && t.y == 0) t = p[static_cast<std::size_t>(wrap(i + 1, n))] - p[static_cast<std::size_t>(i)];
+  return unit(cv::Point2d(t.y, -t.x));
+}
+}  // namespace
+
+cv::Point2d normalAt(const std::vector<cv::Point2d>& p, int i, int k) {
+  const int n = static_cast<int>(p.size());
+  if (n < 2) return {0, 0};
+  k = std::clamp(k, 1, std::max(1, (n - 1) / 2));
+  i = wrap(i, n);
+  cv::Point2d pa, pb;
+  neighbourMeans(p, i, k, pa, pb);
+  return normalFromChord(p, i, pb - pa);
+}
+
+std::vector<cv::Point2d> normals(const std::vector<cv::Point2d>& p, int k) {
+  const int n = static_cast<int>(p.size());
+  std::vector<cv::Point2d> out(static_cast<std::size_t>(n), cv::Point2d(0, 0));
+  if (n < 2) return out;
+  k = std::clamp(k, 1, std::max(1, (n - 1) / 2));
+  const PrefixSums ps(p);
+  for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = normalFromChord(p, i, (ps.sum(i + 1, i + k) - ps.sum(i - k, i - 1)) * (1.0 / k));
+  return out;
+}
+
+}  // namespace gw

@@ -1,0 +1,185 @@
+#include "grasp/grasp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "common/error.hpp"
+
+namespace gw {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / CV_PI;
+
+inline cv::Point2d unit(cv::Point2d v) {
+  const double l = std::hypot(v.x, v.y);
+  return l > 0 ? v * (1.0 / l) : cv::Point2d(0, 0);
+}
+inline double cross(cv::Point2d a, cv::Point2d b) { return a.x * b.y - a.y * b.x; }
+/// Signed angle (deg, (-180, 180]) from a to b, positive from +u towards +v.
+inline double signedAngleDeg(cv::Point2d a, cv::Point2d b) { return std::atan2(cross(a, b), a.dot(b)) * kRadToDeg; }
+
+CriterionCheck check(Criterion c, double value, double threshold, bool upper) {
+  CriterionCheck k;
+  k.criterion = c;
+  k.value = value;
+  k.threshold = threshold;
+  const double e = upper ? value - threshold : threshold - value;
+  k.failed = e > 0;
+  k.excess = k.failed ? e : 0.0;
+  return k;
+}
+
+}  // namespace
+
+const char* name(GraspType t) { return t == GraspType::Squeezing ? "squeezing" : "expansion"; }
+
+const char* name(Criterion c) {
+  switch (c) {
+    case Criterion::Alpha1: return "alpha1";
+    case Criterion::Alpha2: return "alpha2";
+    case Criterion::Beta1: return "beta1";
+    case Criterion::Beta2: return "beta2";
+    case Criterion::Gamma: return "gamma";
+    case Criterion::OpeningMin: return "opening_min";
+    case Criterion::OpeningMax: return "opening_max";
+  }
+  return "?";
+}
+
+const char* name(GraspSearchStatus s) {
+  switch (s) {
+    case GraspSearchStatus::Ok: return "ok";
+    case GraspSearchStatus::NoObject: return "no_object";
+    case GraspSearchStatus::ContourTooSmall: return "contour_too_small";
+    case GraspSearchStatus::NoRegions: return "no_regions";
+    case GraspSearchStatus::NoCompatiblePair: return "no_compatible_pair";
+    case GraspSearchStatus::NoStableGrasp: return "no_stable_grasp";
+  }
+  return "?";
+}
+
+std::string GraspEvaluation::reasons() const {
+  std::string out;
+  for (const auto& c : checks) {
+    if (!c.failed) continue;
+    const bool px = c.criterion == Criterion::Gamma || c.criterion == Criterion::OpeningMin ||
+                    c.criterion == Criterion::OpeningMax;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%s%s (%s%.1f %s)", out.empty() ? "" : ", ", name(c.criterion),
+                  c.criterion == Criterion::OpeningMin || c.criterion == Criterion::Alpha1 ||
+                          c.criterion == Criterion::Alpha2 ? "-" : "+",
+                  c.excess, px ? "px" : "deg");
+    out += buf;
+  }
+  return out;
+}
+
+GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, double alpha1_deg,
+                                 double alpha2_deg, cv::Point2d centroid, const GraspParams& prm) {
+  GraspEvaluation e;
+  e.alpha1_deg = alpha1_deg;
+  e.alpha2_deg = alpha2_deg;
+  const cv::Point2d d = p2 - p1;
+  e.opening_px = std::hypot(d.x, d.y);
+  const cv::Point2d u = unit(d);  // p1 -> p2
+  // Squeezing: ideal outward normal at p1 is -u, at p2 is +u; expansion the opposite.
+  const double bs1 = signedAngleDeg(-u, n1), bs2 = signedAngleDeg(u, n2);
+  const double be1 = signedAngleDeg(u, n1), be2 = signedAngleDeg(-u, n2);
+  if (std::abs(bs1) + std::abs(bs2) <= std::abs(be1) + std::abs(be2)) {
+    e.type = GraspType::Squeezing;
+    e.beta1_deg = bs1;
+    e.beta2_deg = bs2;
+  } else {
+    e.type = GraspType::Expansion;
+    e.beta1_deg = be1;
+    e.beta2_deg = be2;
+  }
+  // gamma: distance from the centroid to the infinite line p1 p2.
+  e.gamma_px = e.opening_px > 0 ? std::abs(cross(u, centroid - p1)) : std::hypot(centroid.x - p1.x, centroid.y - p1.y);
+
+  e.checks = {check(Criterion::Alpha1, alpha1_deg, prm.alpha_deg, false),
+              check(Criterion::Alpha2, alpha2_deg, prm.alpha_deg, false),
+              check(Criterion::Beta1, std::abs(e.beta1_deg), prm.beta_deg, true),
+              check(Criterion::Beta2, std::abs(e.beta2_deg), prm.beta_deg, true),
+              check(Criterion::Gamma, e.gamma_px, prm.gamma_px, true),
+              check(Criterion::OpeningMin, e.opening_px, prm.min_opening_px, false),
+              check(Criterion::OpeningMax, e.opening_px, prm.max_opening_px, true)};
+  e.failed_count = static_cast<int>(std::count_if(e.checks.begin(), e.checks.end(), [](const auto& c) { return c.failed; }));
+  e.feasible = !e.checks[5].failed && !e.checks[6].failed;
+
+  const double qa = ((180.0 - alpha1_deg) + (180.0 - alpha2_deg)) / (2.0 * std::max(1e-9, 180.0 - prm.alpha_deg));
+  const double qb = (std::abs(e.beta1_deg) + std::abs(e.beta2_deg)) / (2.0 * std::max(1e-9, prm.beta_deg));
+  const double qg = e.gamma_px / std::max(1e-9, prm.gamma_px);
+  e.quality = prm.quality_weight_alpha * qa + prm.quality_weight_beta * qb + prm.quality_weight_gamma * qg;
+  return e;
+}
+
+GraspEvaluation evaluateGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2, const GraspParams& prm) {
+  auto measure = [&](const LocationCoord& l, double& alpha, cv::Point2d& n) {
+    const Contour& c = obj.contours.at(static_cast<std::size_t>(l.contour));
+    if (l.point < 0 || static_cast<std::size_t>(l.point) >= c.points.size())
+      throw std::out_of_range("grasp point index out of range");
+    const int k = kFromFingerWidth(prm.finger_width_px, meanPointSpacing(c.points), c.points.size());
+    alpha = curvatureAt(c.points, l.point, k, prm.curvature_function);
+    n = normalAt(c.points, l.point, k);
+  };
+  double a1 = 180, a2 = 180;
+  cv::Point2d n1, n2;
+  measure(p1, a1, n1);
+  measure(p2, a2, n2);
+  return evaluateMeasures(obj.point(p1), obj.point(p2), n1, n2, a1, a2, obj.moments.centroid_px, prm);
+}
+
+Grasp makeGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2, const GraspParams& prm) {
+  Grasp g;
+  g.p1_loc = p1;
+  g.p2_loc = p2;
+  g.p1_rrp = obj.toRrp(p1);
+  g.p2_rrp = obj.toRrp(p2);
+  g.p1_px = obj.point(p1);
+  g.p2_px = obj.point(p2);
+  auto normal = [&](const LocationCoord& l) {
+    const Contour& c = obj.contours.at(static_cast<std::size_t>(l.contour));
+    return normalAt(c.points, l.point, kFromFingerWidth(prm.finger_width_px, meanPointSpacing(c.points), c.points.size()));
+  };
+  g.n1 = normal(p1);
+  g.n2 = normal(p2);
+  g.eval = evaluateGrasp(obj, p1, p2, prm);
+  g.type = g.eval.type;
+  g.relative = relativeCoords(obj.moments, g.p1_px, g.p2_px);
+  return g;
+}
+
+RelativeGraspCoords relativeCoords(const ShapeMoments& m, cv::Point2d p1, cv::Point2d p2) {
+  const double s = m.area_px2 > 0 ? std::sqrt(m.area_px2) : 1.0;
+  const cv::Point2d c = m.centroid_px, e(std::cos(m.theta_min_rad), std::sin(m.theta_min_rad));
+  cv::Point2d d = unit(p2 - p1);
+  if (d.x == 0 && d.y == 0) d = cv::Point2d(-e.y, e.x);  // coincident points: any direction, take I_max
+  const double den = cross(e, d);
+  double along;  // signed position of X on the I_min axis, px
+  if (std::abs(den) < 1e-12) {
+    const cv::Point2d foot = p1 + d * (c - p1).dot(d);
+    along = (foot - c).dot(e);
+  } else {
+    along = cross(p1 - c, d) / den;
+  }
+  const cv::Point2d x = c + e * along;
+  RelativeGraspCoords r;
+  r.dist_c = along / s;
+  r.angle_w_imin_deg = signedAngleDeg(e, d);
+  r.dist_gp1 = (p1 - x).dot(d) / s;
+  r.dist_gp2 = (p2 - x).dot(d) / s;
+  return r;
+}
+
+std::pair<cv::Point2d, cv::Point2d> graspLineFromRelative(const ShapeMoments& m, const RelativeGraspCoords& r) {
+  const double s = m.area_px2 > 0 ? std::sqrt(m.area_px2) : 1.0;
+  const cv::Point2d e(std::cos(m.theta_min_rad), std::sin(m.theta_min_rad));
+  const double a = r.angle_w_imin_deg / kRadToDeg;
+  const cv::Point2d d(e.x * std::cos(a) - e.y * std::sin(a), e.x * std::sin(a) + e.y * std::cos(a));
+  const cv::Point2d x = m.centroid_px + e * (r.dist_c * s);
+  return {x + d * (r.dist_gp1 * s), x + d * (r.dist_gp2 * s)};
+}
+
+}  // namespace gw

@@ -1,0 +1,270 @@
+#include "grasp/grasp_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace gw {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / CV_PI;
+constexpr int kMinContourPoints = 8;
+
+inline int wrap(int i, int n) { return ((i % n) + n) % n; }
+inline double cross(cv::Point2d a, cv::Point2d b) { return a.x * b.y - a.y * b.x; }
+inline cv::Point2d unit(cv::Point2d v) {
+  const double l = std::hypot(v.x, v.y);
+  return l > 0 ? v * (1.0 / l) : cv::Point2d(0, 0);
+}
+
+/// Per-contour data prepared once per search.
+struct ContourData {
+  const Contour* contour = nullptr;
+  int k = 1;
+  double spacing = 1;
+  std::vector<cv::Point2d> normal;
+};
+
+/// Geometry of a region kept for the pair tests.
+struct RegionGeom {
+  cv::Point2d center_px;
+  double radius_px = 0;  // max distance from center_px to a region point
+};
+
+/// Cheap score of a point pair: (failed criteria, quality), same formulas as evaluateMeasures.
+struct Score {
+  int failed = 1000;
+  double quality = 1e300;
+  bool better(const Score& o) const { return failed != o.failed ? failed < o.failed : quality < o.quality; }
+};
+
+Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, double a1, double a2,
+                cv::Point2d centroid, const GraspParams& prm) {
+  const cv::Point2d d = p2 - p1;
+  const double len = std::hypot(d.x, d.y);
+  Score s;
+  if (len <= 0) return s;
+  const cv::Point2d u = d * (1.0 / len);
+  double b1 = std::atan2(cross(-u, n1), -u.dot(n1)) * kRadToDeg;
+  double b2 = std::atan2(cross(u, n2), u.dot(n2)) * kRadToDeg;
+  const double e1 = std::atan2(cross(u, n1), u.dot(n1)) * kRadToDeg;
+  const double e2 = std::atan2(cross(-u, n2), -u.dot(n2)) * kRadToDeg;
+  if (std::abs(e1) + std::abs(e2) < std::abs(b1) + std::abs(b2)) b1 = e1, b2 = e2;
+  const double gamma = std::abs(cross(u, centroid - p1));
+  s.failed = (a1 < prm.alpha_deg) + (a2 < prm.alpha_deg) + (std::abs(b1) > prm.beta_deg) +
+             (std::abs(b2) > prm.beta_deg) + (gamma > prm.gamma_px) + (len < prm.min_opening_px) +
+             (len > prm.max_opening_px);
+  s.quality = prm.quality_weight_alpha * ((180.0 - a1) + (180.0 - a2)) / (2.0 * std::max(1e-9, 180.0 - prm.alpha_deg)) +
+              prm.quality_weight_beta * (std::abs(b1) + std::abs(b2)) / (2.0 * std::max(1e-9, prm.beta_deg)) +
+              prm.quality_weight_gamma * gamma / std::max(1e-9, prm.gamma_px);
+  return s;
+}
+
+/// Indices of the points of region r to try in the refinement.
+void candidates(const GraspRegion& r, int n, double spacing, const GraspParams& prm, std::vector<int>& out) {
+  out.clear();
+  int lo = 0, hi = r.count - 1;
+  if (!prm.exhaustive_refinement) {
+    const int c = (r.count - 1) / 2;  // offset of the centre in the region
+    const int rad = static_cast<int>(std::lround(prm.refine_radius_px / std::max(1e-9, spacing)));
+    lo = std::max(0, c - rad);
+    hi = std::min(r.count - 1, c + rad);
+  }
+  for (int o = lo; o <= hi; ++o) out.push_back(wrap(r.first + o, n));
+}
+
+}  // namespace
+
+std::vector<GraspRegion> extractRegions(const Contour& contour, int contour_index, const std::vector<double>& curv,
+                                        const std::vector<cv::Point2d>& nrm, const GraspParams& prm) {
+  std::vector<GraspRegion> out;
+  const int n = static_cast<int>(contour.points.size());
+  if (n < 3 || static_cast<int>(curv.size()) != n) return out;
+  const double spacing = std::max(1e-9, meanPointSpacing(contour.points));
+  const bool bending = prm.region_accumulation == RegionAccumulation::Bending;
+  const double limit = bending ? prm.region_bending_limit_deg : prm.region_excess_limit_deg;
+  // Start right after a non-flat point so that no region is cut by the index origin.
+  int start = 0;
+  for (int i = 0; i < n; ++i)
+    if (curv[static_cast<std::size_t>(i)] < prm.alpha_deg) {
+      start = i + 1;
+      break;
+    }
+  GraspRegion cur;
+  bool open = false;
+  auto close = [&] {
+    if (!open) return;
+    open = false;
+    if (cur.count * spacing < prm.min_region_length_px || cur.count < 1) return;
+    cv::Point2d ns(0, 0);
+    for (int o = 0; o < cur.count; ++o) ns += nrm[static_cast<std::size_t>(wrap(cur.first + o, n))];
+    cur.normal = unit(ns);
+    cur.center = wrap(cur.first + (cur.count - 1) / 2, n);
+    out.push_back(cur);
+  };
+  for (int s = 0; s < n; ++s) {
+    const int i = wrap(start + s, n);
+    const double a = curv[static_cast<std::size_t>(i)];
+    if (a < prm.alpha_deg) {
+      close();
+      continue;
+    }
+    if (!open) {
+      cur = GraspRegion{};
+      cur.contour = contour_index;
+      cur.first = i;
+      open = true;
+    }
+    cur.last = i;
+    ++cur.count;
+    cur.accumulated_curvature += bending ? 180.0 - a : a - prm.alpha_deg;
+    if (cur.accumulated_curvature >= limit) close();
+  }
+  close();
+  return out;
+}
+
+GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
+  const GraspParams& prm = params_;
+  GraspSearchResult res;
+  if (obj.empty()) {
+    res.status = GraspSearchStatus::NoObject;
+    res.message = "no object to search grasps on";
+    return res;
+  }
+  const std::size_t nc = obj.contours.size();
+  res.curvature_deg.resize(nc);
+  res.k_points.assign(nc, 0);
+  if (obj.external().points.size() < static_cast<std::size_t>(kMinContourPoints)) {
+    res.status = GraspSearchStatus::ContourTooSmall;
+    res.message = "external contour has " + std::to_string(obj.external().points.size()) + " points (needs " +
+                  std::to_string(kMinContourPoints) + ")";
+    return res;
+  }
+  // Step 1: curvature, normals and grasp regions on every contour.
+  std::vector<ContourData> cd(nc);
+  for (std::size_t c = 0; c < nc; ++c) {
+    const Contour& ct = obj.contours[c];
+    if ((c > 0 && !prm.use_holes) || ct.points.size() < static_cast<std::size_t>(kMinContourPoints)) continue;
+    ContourData& d = cd[c];
+    d.contour = &ct;
+    d.spacing = std::max(1e-9, meanPointSpacing(ct.points));
+    d.k = kFromFingerWidth(prm.finger_width_px, d.spacing, ct.points.size());
+    res.k_points[c] = d.k;
+    res.curvature_deg[c] = curvatureFunction(ct.points, d.k, prm.curvature_function);
+    d.normal = normals(ct.points, d.k);
+    auto regs = extractRegions(ct, static_cast<int>(c), res.curvature_deg[c], d.normal, prm);
+    res.regions.insert(res.regions.end(), regs.begin(), regs.end());
+  }
+  if (res.regions.empty()) {
+    res.status = GraspSearchStatus::NoRegions;
+    res.message = "no grasp region: no run of points with curvature angle >= " + std::to_string(prm.alpha_deg) + " deg";
+    return res;
+  }
+  // Region geometry for the pair tests.
+  const std::size_t nr = res.regions.size();
+  std::vector<RegionGeom> geom(nr);
+  for (std::size_t r = 0; r < nr; ++r) {
+    const GraspRegion& g = res.regions[r];
+    const auto& pts = obj.contours[static_cast<std::size_t>(g.contour)].points;
+    const int n = static_cast<int>(pts.size());
+    geom[r].center_px = pts[static_cast<std::size_t>(g.center)];
+    double rad2 = 0;
+    for (int o = 0; o < g.count; ++o) {
+      const cv::Point2d v = pts[static_cast<std::size_t>(wrap(g.first + o, n))] - geom[r].center_px;
+      rad2 = std::max(rad2, v.dot(v));
+    }
+    geom[r].radius_px = std::sqrt(rad2);
+  }
+  // Step 2: compatible pairs.
+  const double cos2b = std::cos(std::min(90.0, 2.0 * prm.beta_deg) / kRadToDeg);
+  for (std::size_t a = 0; a < nr; ++a) {
+    for (std::size_t b = a + 1; b < nr; ++b) {
+      const GraspRegion &ra = res.regions[a], &rb = res.regions[b];
+      if (ra.normal.dot(rb.normal) > -cos2b) continue;  // (a) not opposite within pi +- 2 beta
+      const cv::Point2d gap = geom[b].center_px - geom[a].center_px;
+      const double dist = std::hypot(gap.x, gap.y), reach = geom[a].radius_px + geom[b].radius_px;
+      if (dist - reach > prm.max_opening_px || dist + reach < prm.min_opening_px) continue;  // gripper limits
+      const double sa = ra.normal.dot(gap), sb = -rb.normal.dot(gap);
+      if (sa == 0 || (sa > 0) != (sb > 0)) continue;  // (c) normals disagree on the side of the gap
+      // (b) confronted: projections on the axis across the common direction overlap.
+      const cv::Point2d d = unit(ra.normal - rb.normal), e(-d.y, d.x);
+      auto interval = [&](const GraspRegion& r) {
+        const auto& pts = obj.contours[static_cast<std::size_t>(r.contour)].points;
+        const int n = static_cast<int>(pts.size());
+        double lo = 1e300, hi = -1e300;
+        for (int o = 0; o < r.count; ++o) {
+          const double v = e.dot(pts[static_cast<std::size_t>(wrap(r.first + o, n))]);
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
+        }
+        return std::pair{lo, hi};
+      };
+      const auto [la, ha] = interval(ra);
+      const auto [lb, hb] = interval(rb);
+      if (std::max(la, lb) > std::min(ha, hb)) continue;
+      res.pairs.push_back({static_cast<int>(a), static_cast<int>(b), sa < 0 ? GraspType::Squeezing : GraspType::Expansion});
+    }
+  }
+  if (res.pairs.empty()) {
+    res.status = GraspSearchStatus::NoCompatiblePair;
+    res.message = std::to_string(nr) + " grasp regions but no compatible pair";
+    return res;
+  }
+  // Step 3: refinement of each compatible pair; step 4: global evaluation.
+  const cv::Point2d centroid = obj.moments.centroid_px;
+  std::vector<int> ca, cb;
+  res.grasps.reserve(res.pairs.size());
+  for (const CompatiblePair& pr : res.pairs) {
+    const GraspRegion &ra = res.regions[static_cast<std::size_t>(pr.region1)], &rb = res.regions[static_cast<std::size_t>(pr.region2)];
+    const ContourData &da = cd[static_cast<std::size_t>(ra.contour)], &db = cd[static_cast<std::size_t>(rb.contour)];
+    const auto &pa = da.contour->points, &pb = db.contour->points;
+    const auto &ka = res.curvature_deg[static_cast<std::size_t>(ra.contour)], &kb = res.curvature_deg[static_cast<std::size_t>(rb.contour)];
+    candidates(ra, static_cast<int>(pa.size()), da.spacing, prm, ca);
+    candidates(rb, static_cast<int>(pb.size()), db.spacing, prm, cb);
+    Score best;
+    int bi = ra.center, bj = rb.center;
+    for (int i : ca)
+      for (int j : cb) {
+        const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
+        const Score s = scorePair(pa[ui], pb[uj], da.normal[ui], db.normal[uj], ka[ui], kb[uj], centroid, prm);
+        if (s.better(best)) best = s, bi = i, bj = j;
+      }
+    Grasp g;
+    g.p1_loc = {ra.contour, bi};
+    g.p2_loc = {rb.contour, bj};
+    g.p1_rrp = obj.toRrp(g.p1_loc);
+    g.p2_rrp = obj.toRrp(g.p2_loc);
+    g.p1_px = pa[static_cast<std::size_t>(bi)];
+    g.p2_px = pb[static_cast<std::size_t>(bj)];
+    g.n1 = da.normal[static_cast<std::size_t>(bi)];
+    g.n2 = db.normal[static_cast<std::size_t>(bj)];
+    g.eval = evaluateMeasures(g.p1_px, g.p2_px, g.n1, g.n2, ka[static_cast<std::size_t>(bi)], kb[static_cast<std::size_t>(bj)],
+                              centroid, prm);
+    g.type = g.eval.type;
+    g.relative = relativeCoords(obj.moments, g.p1_px, g.p2_px);
+    g.region1 = pr.region1;
+    g.region2 = pr.region2;
+    res.grasps.push_back(std::move(g));
+  }
+  // Step 5: sort (stable first, then fewer failures, then quality) and select.
+  std::stable_sort(res.grasps.begin(), res.grasps.end(), [](const Grasp& x, const Grasp& y) {
+    if (x.eval.failed_count != y.eval.failed_count) return x.eval.failed_count < y.eval.failed_count;
+    return x.eval.quality < y.eval.quality;
+  });
+  if (res.grasps.front().eval.stable()) {
+    res.selected = 0;
+    res.status = GraspSearchStatus::Ok;
+    res.message = std::to_string(res.grasps.size()) + " grasps, best quality " + std::to_string(res.grasps.front().eval.quality);
+  } else {
+    res.status = GraspSearchStatus::NoStableGrasp;
+    res.message = std::to_string(res.grasps.size()) + " grasps, none stable; best fails " + res.grasps.front().eval.reasons();
+  }
+  return res;
+}
+
+GraspSearchResult searchGrasps(const ObjectDescription& obj, const GraspParams& params) {
+  return GraspSearch(params).search(obj);
+}
+
+}  // namespace gw
