@@ -1,0 +1,204 @@
+#include "widgets/image_view.hpp"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QWheelEvent>
+#include <cmath>
+
+namespace gw::widgets {
+
+ImageView::ImageView(QWidget* parent) : QWidget(parent) {
+  setMouseTracking(true);
+  setMinimumSize(160, 120);
+  setFocusPolicy(Qt::ClickFocus);
+  for (const LayerInfo& l : standardLayers()) visible_[QString::fromLatin1(l.id)] = l.default_visible;
+  QPalette pal = palette();
+  pal.setColor(QPalette::Window, QColor(48, 48, 52));
+  setPalette(pal);
+  setAutoFillBackground(true);
+}
+
+void ImageView::setImage(const QImage& image) {
+  const bool size_changed = image.size() != image_.size();
+  image_ = image;
+  if (size_changed && fit_) fitToWindow();
+  update();
+}
+
+void ImageView::setLayers(std::vector<OverlayLayer> layers) {
+  layers_ = std::move(layers);
+  update();
+}
+
+void ImageView::setLayerVisible(const QString& id, bool visible) {
+  visible_[id] = visible;
+  update();
+}
+
+bool ImageView::layerVisible(const QString& id) const {
+  auto it = visible_.find(id);
+  return it == visible_.end() ? true : it->second;
+}
+
+void ImageView::setHighlight(std::optional<QPointF> p_px) {
+  highlight_ = p_px;
+  update();
+}
+
+void ImageView::setView(double zoom, QPointF offset) {
+  zoom_ = std::clamp(zoom, 0.02, 64.0);
+  offset_ = offset;
+  fit_ = false;
+  update();
+  emit viewChanged();
+}
+
+void ImageView::fitToWindow() {
+  fit_ = true;
+  if (image_.isNull() || width() <= 0 || height() <= 0) return;
+  zoom_ = std::min(width() / double(image_.width()), height() / double(image_.height()));
+  offset_ = QPointF((width() - image_.width() * zoom_) / 2, (height() - image_.height() * zoom_) / 2);
+  update();
+  emit viewChanged();
+}
+
+void ImageView::zoomBy(double factor, QPointF anchor) {
+  const QPointF img = toImage(anchor);
+  const double z = std::clamp(zoom_ * factor, 0.02, 64.0);
+  setView(z, anchor - img * z);
+}
+
+void ImageView::resizeEvent(QResizeEvent*) {
+  if (fit_) fitToWindow();
+}
+
+void ImageView::wheelEvent(QWheelEvent* e) {
+  const double steps = e->angleDelta().y() / 120.0;
+  zoomBy(std::pow(1.25, steps), e->position());
+  e->accept();
+}
+
+void ImageView::mousePressEvent(QMouseEvent* e) {
+  if (e->button() == Qt::LeftButton || e->button() == Qt::MiddleButton) {
+    dragging_ = true;
+    drag_start_ = press_pos_ = e->position();
+    offset_start_ = offset_;
+  }
+}
+
+void ImageView::mouseMoveEvent(QMouseEvent* e) {
+  if (dragging_ && (e->position() - press_pos_).manhattanLength() > 3) {
+    setView(zoom_, offset_start_ + (e->position() - drag_start_));
+    setCursor(Qt::ClosedHandCursor);
+  }
+  const QPointF p = toImage(e->position());
+  int value = -1;
+  const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
+  if (!image_.isNull() && x >= 0 && y >= 0 && x < image_.width() && y < image_.height())
+    value = qGray(image_.pixel(x, y));
+  emit pixelHovered(p, value);
+}
+
+void ImageView::mouseReleaseEvent(QMouseEvent* e) {
+  if (dragging_ && (e->position() - press_pos_).manhattanLength() <= 3 && e->button() == Qt::LeftButton)
+    emit clicked(toImage(e->position()));
+  dragging_ = false;
+  unsetCursor();
+}
+
+void ImageView::mouseDoubleClickEvent(QMouseEvent*) { fitToWindow(); }
+
+namespace {
+QPen cosmetic(const OverlayShape& s) {
+  QPen pen(s.color, s.width_px);
+  pen.setCosmetic(true);
+  if (s.dashed) pen.setStyle(Qt::DashLine);
+  return pen;
+}
+}  // namespace
+
+void ImageView::drawLayers(QPainter& p, double zoom) const {
+  for (const OverlayLayer& layer : layers_) {
+    if (!layerVisible(layer.id)) continue;
+    for (const OverlayShape& s : layer.shapes) {
+      switch (s.kind) {
+        case OverlayShape::Kind::Image:
+          if (!s.image.isNull()) p.drawImage(s.rect, s.image);
+          break;
+        case OverlayShape::Kind::Polyline:
+          p.setPen(cosmetic(s));
+          p.setBrush(Qt::NoBrush);
+          p.drawPolyline(s.points.constData(), static_cast<int>(s.points.size()));
+          break;
+        case OverlayShape::Kind::Polygon:
+          p.setPen(cosmetic(s));
+          p.setBrush(s.fill);
+          p.drawPolygon(s.points.constData(), static_cast<int>(s.points.size()));
+          break;
+        case OverlayShape::Kind::Segments:
+          p.setPen(cosmetic(s));
+          for (qsizetype i = 0; i + 1 < s.points.size(); i += 2) p.drawLine(s.points[i], s.points[i + 1]);
+          break;
+        case OverlayShape::Kind::Rect:
+          p.setPen(cosmetic(s));
+          p.setBrush(s.fill);
+          p.drawRect(s.rect);
+          break;
+        case OverlayShape::Kind::Points: {
+          p.setPen(cosmetic(s));
+          p.setBrush(s.fill == Qt::transparent ? QBrush(s.color) : QBrush(s.fill));
+          const double r = s.radius_px / zoom;
+          for (const QPointF& q : s.points) p.drawEllipse(q, r, r);
+          break;
+        }
+        case OverlayShape::Kind::Text:
+          if (!s.points.isEmpty()) {
+            p.save();
+            const QPointF at = p.transform().map(s.points.front());
+            p.resetTransform();
+            p.setPen(s.color);
+            p.drawText(at + QPointF(4, -4), s.text);
+            p.restore();
+          }
+          break;
+      }
+    }
+  }
+}
+
+void ImageView::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  if (image_.isNull()) {
+    p.setPen(QColor(200, 200, 200));
+    p.drawText(rect(), Qt::AlignCenter, tr("no image"));
+    return;
+  }
+  p.translate(offset_);
+  p.scale(zoom_, zoom_);
+  p.setRenderHint(QPainter::SmoothPixmapTransform, zoom_ < 1.0);
+  p.drawImage(QPointF(0, 0), image_);
+  p.setRenderHint(QPainter::Antialiasing, true);
+  drawLayers(p, zoom_);
+  if (highlight_) {
+    QPen pen(QColor(255, 0, 255), 2.5);
+    pen.setCosmetic(true);
+    p.setPen(pen);
+    p.setBrush(Qt::NoBrush);
+    const double r = 7.0 / zoom_;
+    p.drawEllipse(*highlight_, r, r);
+    p.drawLine(*highlight_ - QPointF(2 * r, 0), *highlight_ - QPointF(r, 0));
+    p.drawLine(*highlight_ + QPointF(2 * r, 0), *highlight_ + QPointF(r, 0));
+  }
+}
+
+QImage ImageView::renderComposite() const {
+  if (image_.isNull()) return {};
+  QImage out = image_.convertToFormat(QImage::Format_ARGB32);
+  QPainter p(&out);
+  p.setRenderHint(QPainter::Antialiasing, true);
+  drawLayers(p, 1.0);
+  return out;
+}
+
+}  // namespace gw::widgets
