@@ -1,0 +1,215 @@
+#include "control/control_law.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace gw {
+
+std::vector<ParamSpec> ControlParams::specs() {
+  const std::string g = "control";
+  return {
+      ParamSpec::real("lambda_per_s", 0.3, 0.0, 10.0, "1/s", "gain lambda of the proportional law (eq. 6.34)", g),
+      ParamSpec::choice("control_dof", "4", {"4", "6"}, "controlled d.o.f.: 4 = Vx,Vy,Vz,wz (eq. 6.5), 6 = all (6.6)", g),
+      ParamSpec::choice("interaction_matrix", "desired", {"desired", "current", "mean"},
+                        "where the interaction matrix is evaluated: at the targets (eq. 6.24), current, or mean", g),
+      ParamSpec::real("max_linear_mps", 0.05, 0.0, 2.0, "m/s", "saturation of the linear velocity norm", g),
+      ParamSpec::real("max_angular_radps", 0.5, 0.0, 10.0, "rad/s", "saturation of the angular velocity norm", g),
+      ParamSpec::real("convergence_threshold_px", 0.5, 0.0, 100.0, "px",
+                      "converged when every grasp point is closer than this to its target...", g),
+      ParamSpec::integer("convergence_frames", 5, 1, 1000, "frames", "...for this many consecutive frames", g),
+      ParamSpec::boolean("error_smoothing", true, "smooth the features over two frames (eq. 6.33)", g),
+      ParamSpec::real("min_depth_m", 0.02, 0.0, 100.0, "m", "a grasp-point depth below this is implausible (stop)", g),
+      ParamSpec::real("max_depth_m", 5.0, 0.0, 1000.0, "m", "a grasp-point depth above this is implausible (stop)", g),
+      ParamSpec::real("image_margin_px", 2.0, 0.0, 100.0, "px", "a grasp point closer than this to the border has left the image (stop)", g),
+      ParamSpec::real("rank_tolerance", 1e-6, 1e-12, 1e-1, "", "relative singular-value threshold of the pseudo-inverse", g),
+  };
+}
+
+ControlParams ControlParams::fromParameters(const ParameterSet& p) {
+  ControlParams c;
+  c.lambda_per_s = p.getDouble("lambda_per_s");
+  c.dof = p.getString("control_dof") == "6" ? 6 : 4;
+  const std::string& im = p.getString("interaction_matrix");
+  c.interaction = im == "current" ? InteractionAt::Current : im == "mean" ? InteractionAt::Mean : InteractionAt::Desired;
+  c.max_linear_mps = p.getDouble("max_linear_mps");
+  c.max_angular_radps = p.getDouble("max_angular_radps");
+  c.convergence_threshold_px = p.getDouble("convergence_threshold_px");
+  c.convergence_frames = static_cast<int>(p.getInt("convergence_frames"));
+  c.smoothing = p.getBool("error_smoothing");
+  c.min_depth_m = p.getDouble("min_depth_m");
+  c.max_depth_m = p.getDouble("max_depth_m");
+  c.image_margin_px = p.getDouble("image_margin_px");
+  c.rank_tolerance = p.getDouble("rank_tolerance");
+  return c;
+}
+
+const char* toString(ControlState s) {
+  switch (s) {
+    case ControlState::Moving: return "moving";
+    case ControlState::Converged: return "converged";
+    case ControlState::Stopped: return "stopped";
+  }
+  return "?";
+}
+
+const char* toString(StopReason r) {
+  switch (r) {
+    case StopReason::None: return "none";
+    case StopReason::NoGrasp: return "no grasp";
+    case StopReason::TrackingLost: return "tracking lost";
+    case StopReason::NoTarget: return "no target";
+    case StopReason::TargetInfeasible: return "target infeasible";
+    case StopReason::FeatureOutOfImage: return "feature out of image";
+    case StopReason::DepthImplausible: return "depth implausible";
+    case StopReason::NotFinite: return "not finite";
+    case StopReason::Singular: return "singular interaction matrix";
+  }
+  return "?";
+}
+
+void ControlLaw::reset() {
+  have_prev_ = false;
+  below_ = 0;
+}
+
+namespace {
+const char* kCam[2] = {"left", "right"};
+
+ControlOutput stop(ControlOutput o, StopReason r, std::string text) {
+  o.state = ControlState::Stopped;
+  o.reason = r;
+  o.reason_text = std::move(text);
+  o.velocity.setZero();
+  return o;
+}
+
+bool finite(const cv::Point2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+}  // namespace
+
+ControlOutput ControlLaw::compute(const ControlInput& in, const std::array<ControlCamera, 2>& cams) {
+  const ControlParams& P = params_;
+  ControlOutput o;
+  o.dof = P.dof;
+  if (in.new_grasp) reset();
+  if (!in.grasp_valid) {
+    reset();
+    return stop(o, in.tracking_note.empty() ? StopReason::NoGrasp : StopReason::TrackingLost,
+                in.tracking_note.empty() ? "no grasp is tracked in both images" : in.tracking_note);
+  }
+  if (!in.target_valid) {
+    reset();
+    return stop(o, StopReason::NoTarget, in.target_note.empty() ? "no target grasp computed" : in.target_note);
+  }
+  if (!in.target_feasible) {
+    reset();
+    return stop(o, StopReason::TargetInfeasible, "target infeasible: " + in.target_note);
+  }
+  // Features and finiteness.
+  std::array<std::array<PointFeature, 2>, 2> cur{}, des{};
+  for (int c = 0; c < 2; ++c)
+    for (int i = 0; i < 2; ++i) {
+      const cv::Point2d& p = in.current_px[c][i];
+      const cv::Point2d& q = in.target_px[c][i];
+      if (!finite(p) || !finite(q) || !std::isfinite(in.target_Z_m[c][i])) {
+        reset();
+        return stop(o, StopReason::NotFinite, std::string("non-finite grasp point or target in the ") + kCam[c] + " image");
+      }
+      const ControlCamera& K = cams[c];
+      const double m = P.image_margin_px;
+      if (p.x < m || p.y < m || p.x > K.width_px - 1 - m || p.y > K.height_px - 1 - m) {
+        reset();
+        std::ostringstream ss;
+        ss << "grasp point " << i + 1 << " at (" << p.x << ", " << p.y << ") px left the " << kCam[c] << " image";
+        return stop(o, StopReason::FeatureOutOfImage, ss.str());
+      }
+      const double Zt = in.target_Z_m[c][i];
+      const double Zc = in.current_Z_m[c][i];
+      auto implausible = [&](double Z) { return !(Z >= P.min_depth_m && Z <= P.max_depth_m); };
+      const bool need_current = P.interaction != InteractionAt::Desired;
+      if (implausible(Zt) || (std::isfinite(Zc) && implausible(Zc)) || (need_current && !std::isfinite(Zc))) {
+        reset();
+        std::ostringstream ss;
+        ss << kCam[c] << " grasp point " << i + 1 << ": depth target " << Zt << " m, current " << Zc
+           << " m outside [" << P.min_depth_m << ", " << P.max_depth_m << "] m";
+        return stop(o, StopReason::DepthImplausible, ss.str());
+      }
+      const cv::Point2d n = normalize(K, p), nd = normalize(K, q);
+      cur[c][i] = {n.x, n.y, std::isfinite(Zc) ? Zc : Zt};
+      des[c][i] = {nd.x, nd.y, Zt};
+      o.s.segment<2>(4 * c + 2 * i) << n.x, n.y;
+      o.s_star.segment<2>(4 * c + 2 * i) << nd.x, nd.y;
+      o.pixel_error_px = std::max(o.pixel_error_px, std::hypot(p.x - q.x, p.y - q.y));
+    }
+  // Smoothing (6.33).
+  o.s_bar = (P.smoothing && have_prev_) ? Vector8(0.5 * (o.s + s_prev_)) : o.s;
+  s_prev_ = o.s;
+  have_prev_ = true;
+  o.error_norm = (o.s - o.s_star).norm();
+  // Interaction matrix and law (6.28-6.35).
+  const Eigen::Matrix<double, 8, 6> L6 = stackedInteraction(cur, des, {cams[0].cMe, cams[1].cMe}, P.interaction);
+  Eigen::MatrixXd L;
+  if (P.dof == 6) {
+    L = L6;
+  } else {
+    L.resize(8, 4);
+    for (int k = 0; k < 4; ++k) L.col(k) = L6.col(kDof4Columns[k]);
+  }
+  int rank = 0;
+  Eigen::VectorXd null_dir;
+  const Eigen::MatrixXd Lp = truncatedPseudoInverse(L, P.rank_tolerance, &rank, &null_dir);
+  o.rank = rank;
+  o.rank_deficient = rank < L.cols();
+  if (P.dof == 6) {
+    o.unobservable_motion = null_dir;
+  } else {
+    for (int k = 0; k < 4; ++k) o.unobservable_motion(kDof4Columns[k]) = null_dir(k);
+  }
+  if (o.rank_deficient) {
+    std::ostringstream ss;
+    ss << P.dof << "-dof interaction matrix has rank " << rank;
+    if (P.dof == 6 && rank == 5)
+      ss << ": the rotation about the 3D line through the two grasp points is unobservable (left uncontrolled)";
+    else
+      ss << ": motion along the unobservable direction is left uncontrolled";
+    o.rank_note = ss.str();
+  }
+  if (rank < std::min<int>(L.cols(), 4)) {
+    reset();
+    return stop(o, StopReason::Singular, "interaction matrix rank " + std::to_string(rank) + " (grasp points coincide?)");
+  }
+  const Eigen::VectorXd e = Lp * (o.s_bar - o.s_star);  // task function (6.32)
+  const Eigen::VectorXd v = -P.lambda_per_s * e;        // (6.34) / (6.35)
+  Vector6 v6 = Vector6::Zero();
+  if (P.dof == 6)
+    v6 = v;
+  else
+    for (int k = 0; k < 4; ++k) v6(kDof4Columns[k]) = v(k);
+  if (!v6.allFinite()) {
+    reset();
+    return stop(o, StopReason::NotFinite, "the control law produced a non-finite velocity");
+  }
+  o.velocity_unsaturated = v6;
+  // Saturation: one common factor keeps the direction of the whole screw.
+  const double nl = v6.head<3>().norm(), na = v6.tail<3>().norm();
+  double k = 1.0;
+  if (nl > P.max_linear_mps) k = std::min(k, P.max_linear_mps / nl);
+  if (na > P.max_angular_radps) k = std::min(k, P.max_angular_radps / na);
+  o.saturated = k < 1.0;
+  o.velocity = k * v6;
+  // Convergence (K frames below the threshold).
+  below_ = o.pixel_error_px < P.convergence_threshold_px ? below_ + 1 : 0;
+  o.frames_below_threshold = below_;
+  if (below_ >= P.convergence_frames) {
+    o.state = ControlState::Converged;
+    o.reason = StopReason::None;
+    o.reason_text = "converged: grasp-point error below " + std::to_string(P.convergence_threshold_px) + " px for " +
+                    std::to_string(below_) + " frames";
+    o.velocity.setZero();
+    return o;
+  }
+  o.state = ControlState::Moving;
+  o.reason = StopReason::None;
+  return o;
+}
+
+}  // namespace gw

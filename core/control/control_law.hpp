@@ -1,0 +1,124 @@
+#pragma once
+// The control-law filter of thesis 6.5 (eq. 6.1-6.4 features, 6.23-6.31
+// interaction matrix, 6.32-6.35 proportional law) with the safety rules of
+// SPEC 8 ("the actuator never receives NaN or unbounded velocity; stop on lost
+// tracking").
+//
+// Convention: see control/interaction_matrix.hpp. The output screw is the
+// GRIPPER velocity expressed in the gripper frame e:
+//   s      = [x1l y1l x2l y2l x1r y1r x2r y2r], x = (u-u0)/fx, y = (v-v0)/fy   (6.2-6.4)
+//   s_bar  = (s(t) + s(t-1)) / 2        (6.33; s(t-1) = s(t) on the first frame of a grasp)
+//   v_e    = -lambda L^+ (s_bar - s*)   (6.32, 6.34, 6.35), L = standard-sign stacked matrix
+// 4 d.o.f.: v_e = (Vx, Vy, Vz, 0, 0, wz); 6 d.o.f.: all six. With two points the
+// 6-d.o.f. matrix has rank 5 (the rotation about the 3D line through the two grasp
+// points does not move them): the pseudo-inverse is rank-truncated and the output
+// reports rank 5 and the unobservable motion.
+// Saturation scales the linear (resp. angular) part as a whole so its norm is at most
+// max_linear_mps (max_angular_radps): the direction is kept.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "common/parameters.hpp"
+#include "control/interaction_matrix.hpp"
+
+namespace gw {
+
+using Vector8 = Eigen::Matrix<double, 8, 1>;
+
+struct ControlParams {
+  double lambda_per_s = 0.3;
+  int dof = 4;  ///< 4 (Vx,Vy,Vz,wz) or 6
+  InteractionAt interaction = InteractionAt::Desired;
+  double max_linear_mps = 0.05;
+  double max_angular_radps = 0.5;
+  double convergence_threshold_px = 0.5;  ///< max pixel distance of the 4 points to their targets
+  int convergence_frames = 5;             ///< K consecutive frames below the threshold
+  bool smoothing = true;                  ///< eq. 6.33 on/off
+  double min_depth_m = 0.02, max_depth_m = 5.0;
+  double image_margin_px = 2.0;  ///< a feature closer than this to the border has "left the image"
+  double rank_tolerance = 1e-6;  ///< relative singular-value threshold of the pseudo-inverse
+
+  static std::vector<ParamSpec> specs();
+  static ControlParams fromParameters(const ParameterSet& p);
+};
+
+/// One camera as the control law needs it: pinhole intrinsics (eq. 6.3-6.4, 4.9-4.10),
+/// image size (table 4.3) and the gripper pose in the camera frame cMe (4.1.2).
+struct ControlCamera {
+  double fx_px = 500, fy_px = 500, u0_px = 320, v0_px = 240;  ///< F_u/d_u, F_v/d_v, centre
+  int width_px = 640, height_px = 480;
+  Eigen::Isometry3d cMe = Eigen::Isometry3d::Identity();
+};
+
+/// What the control law reads each frame. Index order [camera 0=left,1=right][grasp point 0,1].
+struct ControlInput {
+  bool grasp_valid = false;  ///< a tracked grasp exists in BOTH images this frame
+  bool new_grasp = false;    ///< the grasp changed: forget s(t-1) and the convergence count
+  std::string tracking_note; ///< why the grasp is not valid (copied into the stop reason)
+  std::array<std::array<cv::Point2d, 2>, 2> current_px{};
+  std::array<std::array<double, 2>, 2> current_Z_m{};  ///< from stereo triangulation; NaN if unknown
+  bool target_valid = false;
+  bool target_feasible = false;
+  std::string target_note;  ///< infeasibility reason
+  std::array<std::array<cv::Point2d, 2>, 2> target_px{};
+  std::array<std::array<double, 2>, 2> target_Z_m{};
+};
+
+enum class ControlState { Moving, Converged, Stopped };
+enum class StopReason {
+  None, NoGrasp, TrackingLost, NoTarget, TargetInfeasible, FeatureOutOfImage, DepthImplausible,
+  NotFinite, Singular
+};
+const char* toString(ControlState s);
+const char* toString(StopReason r);
+
+struct ControlOutput {
+  ControlState state = ControlState::Stopped;
+  StopReason reason = StopReason::NoGrasp;
+  std::string reason_text;     ///< human readable, with the numbers
+  int dof = 4;
+  Vector8 s = Vector8::Zero();       ///< current features (normalized)
+  Vector8 s_bar = Vector8::Zero();   ///< smoothed (eq. 6.33)
+  Vector8 s_star = Vector8::Zero();  ///< targets
+  Vector6 velocity = Vector6::Zero();            ///< gripper screw sent to the robot (m/s, rad/s)
+  Vector6 velocity_unsaturated = Vector6::Zero();
+  bool saturated = false;
+  int rank = 0;              ///< rank of the stacked matrix used (4 or 6 columns)
+  bool rank_deficient = false;
+  Vector6 unobservable_motion = Vector6::Zero();  ///< least observable gripper motion (unit)
+  std::string rank_note;     ///< e.g. "6-dof matrix has rank 5: rotation about the grasp line is unobservable"
+  double error_norm = 0;     ///< ||s - s*|| (normalized units)
+  double pixel_error_px = 0; ///< max over the 4 image points of |p - p*|
+  int frames_below_threshold = 0;
+};
+
+/// Stateful control law (keeps s(t-1) and the convergence counter).
+class ControlLaw {
+public:
+  ControlLaw() = default;
+  explicit ControlLaw(ControlParams p) : params_(p) {}
+  void setParams(const ControlParams& p) { params_ = p; }
+  const ControlParams& params() const { return params_; }
+
+  /// Never throws for bad data and never returns a non-finite velocity.
+  ControlOutput compute(const ControlInput& in, const std::array<ControlCamera, 2>& cams);
+  void reset();
+
+private:
+  ControlParams params_;
+  bool have_prev_ = false;
+  Vector8 s_prev_ = Vector8::Zero();
+  int below_ = 0;
+};
+
+/// Normalized coordinates of a pixel (eq. 6.3-6.4).
+inline cv::Point2d normalize(const ControlCamera& c, const cv::Point2d& p_px) {
+  return {(p_px.x - c.u0_px) / c.fx_px, (p_px.y - c.v0_px) / c.fy_px};
+}
+
+}  // namespace gw

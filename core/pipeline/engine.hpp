@@ -1,0 +1,65 @@
+#pragma once
+// The Engine: runs the behavior of thesis fig. 3.6 on any FrameSource and, for a
+// simulated scene, closes the loop of fig. 3.5 (stereo head -> behavior -> robot).
+//
+//   step():      acquire the next frame, run perception on both images, grasp
+//                search/tracking on the left, external tracking on the right,
+//                the target generator and the control law; on a simulated scene
+//                the robot actuator then moves the gripper with the velocity screw
+//                for one frame period.
+//   reprocess(): re-run the CURRENT frame with the current parameters (tuning);
+//                the behavior state (tracking, smoothing) is restored to what it
+//                was before this frame first ran, and the robot does not move.
+//
+// Thread use: one Engine per thread; the GUI calls it from a worker thread and
+// keeps the returned shared_ptr<const FrameResult> (immutable) for its history.
+// Errors: bad files throw InputError; parameter problems ParameterError; the
+// outcome of each frame (no object, lost tracking, stopped control) is in the
+// FrameResult, never an exception.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "camera/camera_model.hpp"
+#include "common/parameters.hpp"
+#include "pipeline/frame_result.hpp"
+#include "sources/frame_source.hpp"
+
+namespace gw {
+
+class Engine {
+public:
+  Engine();  ///< all stage parameters registered, defaults
+  ~Engine();
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  /// One merged set; groups "perception", "grasp", "tracking", "target", "control".
+  ParameterSet& parameters();
+  const ParameterSet& parameters() const;
+
+  /// Any source: sim world, sequence, image, video, camera. Resets the behavior.
+  void setSource(std::unique_ptr<FrameSource> src);
+  /// A simulated world + robot from a scene file (closed loop). InputError on a bad file.
+  void openScene(const std::string& scene_json);
+  const FrameSource* source() const;
+
+  /// Calibration used by the target generator and the control law for non-simulated
+  /// stereo sources (a scene brings its own). Without one, only perception and
+  /// grasp search/tracking run.
+  void setCalibration(const StereoCalibration& calib);
+  const std::optional<StereoCalibration>& calibration() const;
+
+  std::shared_ptr<const FrameResult> step();       ///< nullptr when the source has no more frames
+  std::shared_ptr<const FrameResult> reprocess();  ///< nullptr when no frame was acquired yet
+  std::shared_ptr<const FrameResult> last() const; ///< last result (nullptr before the first step)
+
+  void reset();           ///< rewind the source, clear tracking state
+  bool finished() const;  ///< end of a finite source / converged / stopped for good
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gw

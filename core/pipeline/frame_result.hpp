@@ -1,0 +1,73 @@
+#pragma once
+// Everything a viewer needs about one processed frame (the recorders of the
+// grasp-execution task, thesis fig. 3.5 "data viewers"). Plain data: the GUI and
+// the CLI only read these fields. Produced by gw::Engine (pipeline/engine.hpp).
+//
+// Index conventions: [0] = left camera, [1] = right camera; grasp point 0 = p1,
+// 1 = p2. Pixels: u right, v down. Velocities: gripper frame e, m/s and rad/s.
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include "control/control_law.hpp"
+#include "grasp/grasp.hpp"
+#include "perception/perception.hpp"
+
+namespace gw {
+
+/// Wall-clock time of each stage for this frame, milliseconds (0 when the stage did not run).
+struct StageTimings {
+  double source_ms = 0;             ///< acquisition (rendering for the simulated head)
+  double perception_left_ms = 0;    ///< primary visual perception, left image
+  double perception_right_ms = 0;   ///< primary visual perception, right image
+  double tracking_ms = 0;           ///< grasp search + tracking, left image
+  double external_ms = 0;           ///< external grasp tracking (left -> right)
+  double target_ms = 0;             ///< target generator
+  double control_ms = 0;            ///< control law
+  double total_ms = 0;              ///< whole step() / reprocess() including the above
+};
+
+/// The grasp the behavior follows in one image (left: tracked; right: translated).
+struct ImageGrasp {
+  bool valid = false;
+  cv::Point2d p1_px, p2_px;
+  std::string status;  ///< tracking status text ("new grasp", "tracked", "lost: ...")
+};
+
+/// Ground truth of the simulated world (absent for real sources).
+struct RobotState {
+  bool available = false;
+  Eigen::Isometry3d wMe = Eigen::Isometry3d::Identity();  ///< gripper pose in the world
+  double position_error_m = 0;  ///< |t(wMe) - t(wMe*)| when the desired pose is known, else NaN
+  double yaw_error_deg = 0;     ///< yaw(wMe) - yaw(wMe*), deg
+  bool desired_known = false;
+};
+
+struct FrameResult {
+  int frame_index = 0;
+  double time_s = 0;
+  bool reprocessed = false;        ///< produced by reprocess() (no robot motion)
+  std::string source_description;
+
+  cv::Mat left_gray, right_gray;   ///< right empty for mono sources
+  PerceptionResult left_perception, right_perception;
+
+  /// Full ranked list when a search ran this frame (search_ran), else a copy of the last one.
+  GraspSearchResult left_search;
+  bool search_ran = false;
+
+  std::array<ImageGrasp, 2> grasp;  ///< [left tracked, right external]
+
+  // Target generator and control law (present when the source is stereo and calibrated).
+  bool control_ran = false;
+  ControlOutput control;           ///< features s, s*, velocity screw, error, state + reason, rank note
+  RobotState robot;
+
+  StageTimings timings;
+  std::vector<std::string> messages;  ///< warnings/errors of this frame, human readable
+};
+
+}  // namespace gw
