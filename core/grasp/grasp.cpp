@@ -76,7 +76,8 @@ std::string GraspEvaluation::reasons() const {
 }
 
 GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, double alpha1_deg,
-                                 double alpha2_deg, cv::Point2d centroid, const GraspParams& prm) {
+                                 double alpha2_deg, const ShapeMoments& moments, const GraspParams& prm) {
+  const cv::Point2d centroid = moments.centroid_px;
   GraspEvaluation e;
   e.alpha1_deg = alpha1_deg;
   e.alpha2_deg = alpha2_deg;
@@ -111,7 +112,9 @@ GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1,
   const double qa = ((180.0 - alpha1_deg) + (180.0 - alpha2_deg)) / (2.0 * std::max(1e-9, 180.0 - prm.alpha_deg));
   const double qb = (std::abs(e.beta1_deg) + std::abs(e.beta2_deg)) / (2.0 * std::max(1e-9, prm.beta_deg));
   const double qg = e.gamma_px / std::max(1e-9, prm.gamma_px);
-  e.quality = prm.quality_weight_alpha * qa + prm.quality_weight_beta * qb + prm.quality_weight_gamma * qg;
+  const double qo = e.opening_px / (moments.area_px2 > 0 ? std::sqrt(moments.area_px2) : 1.0);
+  e.quality = prm.quality_weight_alpha * qa + prm.quality_weight_beta * qb + prm.quality_weight_gamma * qg +
+              prm.quality_weight_opening * qo;
   return e;
 }
 
@@ -128,7 +131,7 @@ GraspEvaluation evaluateGrasp(const ObjectDescription& obj, LocationCoord p1, Lo
   cv::Point2d n1, n2;
   measure(p1, a1, n1);
   measure(p2, a2, n2);
-  return evaluateMeasures(obj.point(p1), obj.point(p2), n1, n2, a1, a2, obj.moments.centroid_px, prm);
+  return evaluateMeasures(obj.point(p1), obj.point(p2), n1, n2, a1, a2, obj.moments, prm);
 }
 
 Grasp makeGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2, const GraspParams& prm) {

@@ -31,9 +31,13 @@
 //   Q_alpha = mean_i (180 - alpha_i) / (180 - alpha_deg)
 //   Q_beta  = mean_i |beta_i| / beta_deg
 //   Q_gamma = gamma / gamma_px
-//   quality = w_alpha Q_alpha + w_beta Q_beta + w_gamma Q_gamma   (0 = best)
-// Each Q is <= 1 when its criterion holds. Weights default to 1 (equal weights,
-// as in the thesis); parameters quality_weight_alpha/beta/gamma.
+//   Q_open  = opening / sqrt(area)            (contact stability grows as the
+//             points get closer, l. 1249; breaks the tie between the two
+//             flat-sided grasps of a rectangle in favour of the short one)
+//   quality = w_alpha Q_alpha + w_beta Q_beta + w_gamma Q_gamma + w_open Q_open   (0 = best)
+// Q_alpha, Q_beta, Q_gamma are <= 1 when their criterion holds. w_alpha =
+// w_beta = w_gamma = 1 (equal weights, as in the thesis), w_open = 0.25;
+// parameters quality_weight_alpha/beta/gamma/opening.
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -71,10 +75,12 @@ struct GraspParams {
   double min_region_length_px = 5;       ///< shorter regions are dropped (finger positioning tolerance)
   bool use_holes = true;                 ///< regions on internal contours too (l. 1426)
   double refine_radius_px = 6;           ///< refinement neighbourhood around region centres (l. 1460)
+  bool refine_centroid_seed = true;      ///< also refine around where the ideal line through the centroid meets the regions
   bool exhaustive_refinement = false;    ///< check every point pair of each compatible region pair
   double min_opening_px = 0;             ///< gripper: minimum finger distance
   double max_opening_px = 10000;         ///< gripper: maximum finger distance
   double quality_weight_alpha = 1, quality_weight_beta = 1, quality_weight_gamma = 1;
+  double quality_weight_opening = 0.25;
 
   static std::vector<ParamSpec> specs();
   static GraspParams fromParameters(const ParameterSet& p);
@@ -145,7 +151,7 @@ GraspEvaluation evaluateGrasp(const ObjectDescription& obj, LocationCoord p1, Lo
                               const GraspParams& params);
 /// Same, from already computed measures (used by the search; evaluateGrasp calls it).
 GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2,
-                                 double alpha1_deg, double alpha2_deg, cv::Point2d centroid,
+                                 double alpha1_deg, double alpha2_deg, const ShapeMoments& moments,
                                  const GraspParams& params);
 /// Builds a complete Grasp (all descriptions + evaluation) for two contour points.
 Grasp makeGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2, const GraspParams& params);

@@ -21,12 +21,14 @@ std::vector<ParamSpec> GraspParams::specs() {
       ParamSpec::real("min_region_length_px", 5, 0, 10000, "px", "grasp regions shorter than this along the contour are dropped", g),
       ParamSpec::boolean("use_holes", true, "search grasp regions on internal contours (holes) too", g),
       ParamSpec::real("refine_radius_px", 6, 0, 10000, "px", "refinement neighbourhood around the region centres, along the contour", g),
+      ParamSpec::boolean("refine_centroid_seed", true, "also refine around where the ideal grasp line through the centroid meets the regions", g),
       ParamSpec::boolean("exhaustive_refinement", false, "refine over every point pair of each compatible region pair", g),
       ParamSpec::real("min_opening_px", 0, 0, 100000, "px", "gripper minimum distance between the fingers", g),
       ParamSpec::real("max_opening_px", 10000, 0, 100000, "px", "gripper maximum distance between the fingers", g),
       ParamSpec::real("quality_weight_alpha", 1, 0, 1000, "", "weight of the normalized curvature measure in the global quality", g),
       ParamSpec::real("quality_weight_beta", 1, 0, 1000, "", "weight of the normalized angular measure in the global quality", g),
       ParamSpec::real("quality_weight_gamma", 1, 0, 1000, "", "weight of the normalized centroid-distance measure in the global quality", g),
+      ParamSpec::real("quality_weight_opening", 0.25, 0, 1000, "", "weight of opening / sqrt(area) in the global quality (closer points grasp better)", g),
   };
 }
 
@@ -54,12 +56,14 @@ GraspParams GraspParams::fromParameters(const ParameterSet& p) {
   num("min_region_length_px", r.min_region_length_px);
   flag("use_holes", r.use_holes);
   num("refine_radius_px", r.refine_radius_px);
+  flag("refine_centroid_seed", r.refine_centroid_seed);
   flag("exhaustive_refinement", r.exhaustive_refinement);
   num("min_opening_px", r.min_opening_px);
   num("max_opening_px", r.max_opening_px);
   num("quality_weight_alpha", r.quality_weight_alpha);
   num("quality_weight_beta", r.quality_weight_beta);
   num("quality_weight_gamma", r.quality_weight_gamma);
+  num("quality_weight_opening", r.quality_weight_opening);
   if (r.min_opening_px > r.max_opening_px)
     throw ParameterError("min_opening_px = " + std::to_string(r.min_opening_px) + " exceeds max_opening_px = " +
                          std::to_string(r.max_opening_px));

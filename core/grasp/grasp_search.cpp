@@ -39,7 +39,7 @@ struct Score {
 };
 
 Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, double a1, double a2,
-                cv::Point2d centroid, const GraspParams& prm) {
+                cv::Point2d centroid, double inv_scale, const GraspParams& prm) {
   const cv::Point2d d = p2 - p1;
   const double len = std::hypot(d.x, d.y);
   Score s;
@@ -56,21 +56,35 @@ Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, 
              (len > prm.max_opening_px);
   s.quality = prm.quality_weight_alpha * ((180.0 - a1) + (180.0 - a2)) / (2.0 * std::max(1e-9, 180.0 - prm.alpha_deg)) +
               prm.quality_weight_beta * (std::abs(b1) + std::abs(b2)) / (2.0 * std::max(1e-9, prm.beta_deg)) +
-              prm.quality_weight_gamma * gamma / std::max(1e-9, prm.gamma_px);
+              prm.quality_weight_gamma * gamma / std::max(1e-9, prm.gamma_px) +
+              prm.quality_weight_opening * len * inv_scale;
   return s;
 }
 
-/// Indices of the points of region r to try in the refinement.
-void candidates(const GraspRegion& r, int n, double spacing, const GraspParams& prm, std::vector<int>& out) {
+/// Indices of the points of region r to try in the refinement: the whole
+/// region (exhaustive) or the points within the refinement radius of the
+/// region point at offset `mid` (0 <= mid < r.count).
+void candidates(const GraspRegion& r, int mid, int n, double spacing, const GraspParams& prm, std::vector<int>& out) {
   out.clear();
   int lo = 0, hi = r.count - 1;
   if (!prm.exhaustive_refinement) {
-    const int c = (r.count - 1) / 2;  // offset of the centre in the region
     const int rad = static_cast<int>(std::lround(prm.refine_radius_px / std::max(1e-9, spacing)));
-    lo = std::max(0, c - rad);
-    hi = std::min(r.count - 1, c + rad);
+    lo = std::max(0, mid - rad);
+    hi = std::min(r.count - 1, mid + rad);
   }
   for (int o = lo; o <= hi; ++o) out.push_back(wrap(r.first + o, n));
+}
+
+/// Offset in region r of the point whose projection on e is closest to `target`.
+int seedOffset(const GraspRegion& r, const std::vector<cv::Point2d>& pts, cv::Point2d e, double target) {
+  const int n = static_cast<int>(pts.size());
+  int best = (r.count - 1) / 2;
+  double bd = 1e300;
+  for (int o = 0; o < r.count; ++o) {
+    const double dd = std::abs(e.dot(pts[static_cast<std::size_t>(wrap(r.first + o, n))]) - target);
+    if (dd < bd) bd = dd, best = o;
+  }
+  return best;
 }
 
 }  // namespace
@@ -213,23 +227,36 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
   }
   // Step 3: refinement of each compatible pair; step 4: global evaluation.
   const cv::Point2d centroid = obj.moments.centroid_px;
-  std::vector<int> ca, cb;
+  const double inv_scale = obj.moments.area_px2 > 0 ? 1.0 / std::sqrt(obj.moments.area_px2) : 1.0;
+  std::vector<int> ca, cb;  // refinement candidates (reused buffers)
   res.grasps.reserve(res.pairs.size());
   for (const CompatiblePair& pr : res.pairs) {
     const GraspRegion &ra = res.regions[static_cast<std::size_t>(pr.region1)], &rb = res.regions[static_cast<std::size_t>(pr.region2)];
     const ContourData &da = cd[static_cast<std::size_t>(ra.contour)], &db = cd[static_cast<std::size_t>(rb.contour)];
     const auto &pa = da.contour->points, &pb = db.contour->points;
     const auto &ka = res.curvature_deg[static_cast<std::size_t>(ra.contour)], &kb = res.curvature_deg[static_cast<std::size_t>(rb.contour)];
-    candidates(ra, static_cast<int>(pa.size()), da.spacing, prm, ca);
-    candidates(rb, static_cast<int>(pb.size()), db.spacing, prm, cb);
     Score best;
     int bi = ra.center, bj = rb.center;
-    for (int i : ca)
-      for (int j : cb) {
-        const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
-        const Score s = scorePair(pa[ui], pb[uj], da.normal[ui], db.normal[uj], ka[ui], kb[uj], centroid, prm);
-        if (s.better(best)) best = s, bi = i, bj = j;
-      }
+    auto grid = [&](int mid_a, int mid_b) {
+      candidates(ra, mid_a, static_cast<int>(pa.size()), da.spacing, prm, ca);
+      candidates(rb, mid_b, static_cast<int>(pb.size()), db.spacing, prm, cb);
+      for (int i : ca)
+        for (int j : cb) {
+          const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
+          const Score sc = scorePair(pa[ui], pb[uj], da.normal[ui], db.normal[uj], ka[ui], kb[uj], centroid, inv_scale, prm);
+          if (sc.better(best)) best = sc, bi = i, bj = j;
+        }
+    };
+    // Neighbourhood of the region centres (l. 1460) ...
+    grid((ra.count - 1) / 2, (rb.count - 1) / 2);
+    if (!prm.exhaustive_refinement && prm.refine_centroid_seed) {
+      // ... and of the points where the ideal grasp line through the centroid
+      // (direction n_a - n_b) meets the regions.
+      const cv::Point2d d = unit(ra.normal - rb.normal), e(-d.y, d.x);
+      const double target = e.dot(centroid);
+      const int sa = seedOffset(ra, pa, e, target), sb = seedOffset(rb, pb, e, target);
+      if (sa != (ra.count - 1) / 2 || sb != (rb.count - 1) / 2) grid(sa, sb);
+    }
     Grasp g;
     g.p1_loc = {ra.contour, bi};
     g.p2_loc = {rb.contour, bj};
@@ -240,7 +267,7 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
     g.n1 = da.normal[static_cast<std::size_t>(bi)];
     g.n2 = db.normal[static_cast<std::size_t>(bj)];
     g.eval = evaluateMeasures(g.p1_px, g.p2_px, g.n1, g.n2, ka[static_cast<std::size_t>(bi)], kb[static_cast<std::size_t>(bj)],
-                              centroid, prm);
+                              obj.moments, prm);
     g.type = g.eval.type;
     g.relative = relativeCoords(obj.moments, g.p1_px, g.p2_px);
     g.region1 = pr.region1;

@@ -21,8 +21,11 @@
 //     Pairs whose opening is out of [min_opening_px, max_opening_px] for every
 //     point pair are pruned with a bounding-distance test.
 //  3. Refinement (l. 1454-1460): the best point pair (fewest failed criteria,
-//     then lowest quality) within refine_radius_px of both region centres, or
-//     over the whole regions if exhaustive_refinement.
+//     then lowest quality) within refine_radius_px of both region centres;
+//     with refine_centroid_seed (default) also within refine_radius_px of the
+//     two region points closest to the ideal grasp line through the centroid
+//     (direction n_a - n_b), so that long regions (an L shape's arm) still get
+//     their low-gamma grasp; or over the whole regions if exhaustive_refinement.
 //  4-5. Global evaluation, sort (stable grasps first, then fewer failures, then
 //     quality), select the best stable grasp (l. 1466-1484).
 #include "grasp/grasp.hpp"

@@ -1,0 +1,119 @@
+// Curvature functions (thesis eq. 5.2) on synthetic contours with known answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/error.hpp"
+#include "grasp/curvature.hpp"
+#include "grasp/grasp_search.hpp"
+#include "grasp/shape_objects.hpp"
+#include "support/test_support.hpp"
+
+namespace gw {
+namespace {
+
+const CurvatureFunction kAll[] = {CurvatureFunction::KTorsion, CurvatureFunction::KCosine, CurvatureFunction::KCurvature};
+
+TEST(Curvature, KFromFingerWidthAccountsForSpacing) {
+  EXPECT_EQ(kFromFingerWidth(9, 1.0, 1000), 5);   // 2k ~ 9 px at 1 px spacing
+  EXPECT_EQ(kFromFingerWidth(9, 0.5, 1000), 9);   // denser points, more of them
+  EXPECT_EQ(kFromFingerWidth(9, 3.0, 1000), 2);
+  EXPECT_EQ(kFromFingerWidth(1, 5.0, 1000), 1);   // at least 1
+  EXPECT_EQ(kFromFingerWidth(100, 1.0, 11), 5);   // at most (n-1)/2
+}
+
+TEST(Curvature, StraightSideIsFlatAndRightAngleCornerIs90) {
+  const auto pts = test::samplePolyline({{0, 0}, {100, 0}, {100, 60}, {0, 60}});
+  ASSERT_EQ(pts.size(), 320u);
+  for (auto f : kAll) {
+    SCOPED_TRACE(name(f));
+    const auto c = curvatureFunction(pts, 5, f);
+    EXPECT_NEAR(c[50], 180.0, 1e-9);    // middle of the top side
+    EXPECT_NEAR(c[100], 90.0, 1e-9);    // corner (100, 0)
+    EXPECT_NEAR(curvatureAt(pts, 100, 5, f), 90.0, 1e-9);
+    EXPECT_NEAR(curvatureAt(pts, 103, 5, f), c[103], 1e-9);
+    for (double v : c) {
+      EXPECT_GE(v, 0.0);
+      EXPECT_LE(v, 180.0 + 1e-9);
+    }
+  }
+}
+
+TEST(Curvature, KTorsionPrefixSumsMatchDirectFormula) {
+  const auto pts = test::samplePolyline(test::circlePolygon({50, 50}, 30, 17));
+  for (int k : {1, 3, 7}) {
+    const auto c = curvatureFunction(pts, k, CurvatureFunction::KTorsion);
+    for (int i = 0; i < static_cast<int>(pts.size()); i += 7) EXPECT_NEAR(c[static_cast<std::size_t>(i)], curvatureAt(pts, i, k, CurvatureFunction::KTorsion), 1e-9);
+  }
+}
+
+TEST(Curvature, CircleIsUniformAndBelowFlat) {
+  const auto pts = test::samplePolyline(test::circlePolygon({0, 0}, 50, 720));
+  const auto c = curvatureFunction(pts, 5, CurvatureFunction::KTorsion);
+  double lo = 1e9, hi = -1e9;
+  for (double v : c) lo = std::min(lo, v), hi = std::max(hi, v);
+  EXPECT_LT(hi - lo, 0.5);
+  // Mean of the points at arc s, 2s, ..., ks: the vector to it deviates from
+  // the tangent by ~ s (2k+1) / (6R); both sides: 180 - alpha ~ s (2k+1) / (3R) rad.
+  const double s = meanPointSpacing(pts);
+  EXPECT_NEAR(180.0 - lo, s * 11.0 / (3.0 * 50.0) * 180.0 / CV_PI, 0.05);
+}
+
+TEST(Curvature, OutwardNormalsOfClockwiseRectangle) {
+  const auto obj = test::makeObject({{0, 0}, {100, 0}, {100, 60}, {0, 60}});
+  const auto& pts = obj.external().points;
+  const auto n = normals(pts, 5);
+  EXPECT_NEAR(n[50].x, 0, 1e-9);   // top side (v = 0): outward is -v
+  EXPECT_NEAR(n[50].y, -1, 1e-9);
+  EXPECT_NEAR(n[130].x, 1, 1e-9);  // right side: +u
+  const auto na = normalAt(pts, 130, 5);
+  EXPECT_NEAR(na.x, 1, 1e-9);
+}
+
+TEST(Curvature, DegenerateContoursDoNotCrash) {
+  for (std::size_t n : {0u, 1u, 2u, 3u}) {
+    std::vector<cv::Point2d> pts(n, cv::Point2d(5, 5));
+    for (auto f : kAll) {
+      const auto c = curvatureFunction(pts, 5, f);
+      EXPECT_EQ(c.size(), n);
+      for (double v : c) EXPECT_TRUE(std::isfinite(v));
+    }
+    const auto nn = normals(pts, 5);
+    for (const auto& v : nn) EXPECT_TRUE(std::isfinite(v.x) && std::isfinite(v.y));
+  }
+  EXPECT_THROW(curvatureFunctionFromName("k_banana"), ParameterError);
+  EXPECT_EQ(curvatureFunctionFromName("k_cosine"), CurvatureFunction::KCosine);
+}
+
+TEST(GraspRegions, RectangleHasOneRegionPerSide) {
+  const auto obj = test::makeObject({{0, 0}, {100, 0}, {100, 60}, {0, 60}});
+  GraspParams prm;
+  const auto& pts = obj.external().points;
+  const auto c = curvatureFunction(pts, 5, prm.curvature_function);
+  const auto regs = extractRegions(obj.external(), 0, c, normals(pts, 5), prm);
+  ASSERT_EQ(regs.size(), 4u);
+  for (const auto& r : regs) {
+    EXPECT_NEAR(std::hypot(r.normal.x, r.normal.y), 1.0, 1e-9);
+    EXPECT_LT(r.accumulated_curvature, GraspParams{}.region_bending_limit_deg);  // only the corner ends bend
+    EXPECT_GT(r.count, 40);
+  }
+}
+
+TEST(GraspRegions, CircleIsCutIntoSmallRegionsByAccumulatedCurvature) {
+  // Fig. 5.4: the accumulated curvature splits a circle into several regions.
+  const auto obj = test::makeObject(test::circlePolygon({0, 0}, 60, 720));
+  const auto& pts = obj.external().points;
+  for (auto mode : {RegionAccumulation::Bending, RegionAccumulation::Excess}) {
+    GraspParams prm;
+    prm.region_accumulation = mode;
+    const auto c = curvatureFunction(pts, 5, prm.curvature_function);
+    const auto regs = extractRegions(obj.external(), 0, c, normals(pts, 5), prm);
+    EXPECT_GE(regs.size(), 4u);
+    int total = 0;
+    for (const auto& r : regs) total += r.count;
+    EXPECT_GE(total, static_cast<int>(pts.size()) - 5 * static_cast<int>(regs.size()));
+  }
+}
+
+}  // namespace
+}  // namespace gw
