@@ -1,0 +1,78 @@
+#include "engine_worker.hpp"
+
+#include <exception>
+
+#include "camera/calibration_io.hpp"
+
+namespace gw::app {
+
+EngineWorker::EngineWorker(std::unique_ptr<Engine> engine) : engine_(std::move(engine)) {}
+EngineWorker::~EngineWorker() = default;
+
+namespace {
+template <class F>
+bool guarded(EngineWorker* w, quint64 request, F&& f, void (EngineWorker::*fail)(const QString&, quint64)) {
+  try {
+    f();
+    return true;
+  } catch (const std::exception& e) {
+    emit(w->*fail)(QString::fromStdString(e.what()), request);
+  } catch (...) {
+    emit(w->*fail)(QStringLiteral("unknown error in the engine"), request);
+  }
+  return false;
+}
+}  // namespace
+
+void EngineWorker::open(const SourceSpec& spec, quint64 request) {
+  guarded(this, request, [&] {
+    openSourceSpec(*engine_, spec);
+    const FrameSource* src = engine_->source();
+    emit sourceOpened(spec, src ? QString::fromStdString(src->description()) : spec.describe(),
+                      src ? src->frameCount() : -1, src && src->isStereo(), request);
+  }, &EngineWorker::failed);
+  emit idle(request);
+}
+
+void EngineWorker::setParameters(const nlohmann::json& values, quint64 request) {
+  guarded(this, request, [&] { engine_->parameters().fromJson(values); }, &EngineWorker::failed);
+  emit idle(request);
+}
+
+void EngineWorker::setCalibration(const nlohmann::json& calibration, quint64 request) {
+  guarded(this, request, [&] { engine_->setCalibration(calibrationFromJson(calibration, "session")); },
+          &EngineWorker::failed);
+  emit idle(request);
+}
+
+void EngineWorker::runFrames(int count, quint64 request) {
+  cancel_ = false;
+  for (int i = 0; i < count && !cancel_; ++i) {
+    FramePtr r;
+    if (!guarded(this, request, [&] { r = engine_->step(); }, &EngineWorker::failed)) break;
+    if (!r) {
+      emit sourceFinished(request);
+      break;
+    }
+    emit frameReady(r, request);
+    if (engine_->finished()) {
+      emit sourceFinished(request);
+      break;
+    }
+  }
+  emit idle(request);
+}
+
+void EngineWorker::reprocess(quint64 request) {
+  FramePtr r;
+  if (guarded(this, request, [&] { r = engine_->reprocess(); }, &EngineWorker::failed) && r)
+    emit frameReady(r, request);
+  emit idle(request);
+}
+
+void EngineWorker::reset(quint64 request) {
+  guarded(this, request, [&] { engine_->reset(); }, &EngineWorker::failed);
+  emit idle(request);
+}
+
+}  // namespace gw::app

@@ -1,0 +1,58 @@
+#pragma once
+// Runs the gw::Engine in a worker thread: the Session posts requests (queued
+// slot calls) and receives results as signals, so processing never blocks
+// the GUI thread. Only this object (in its thread) touches the Engine.
+#include <QObject>
+#include <QString>
+#include <atomic>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "pipeline/engine.hpp"
+#include "source_spec.hpp"
+
+namespace gw::app {
+
+using FramePtr = std::shared_ptr<const FrameResult>;
+
+class EngineWorker : public QObject {
+  Q_OBJECT
+public:
+  explicit EngineWorker(std::unique_ptr<Engine> engine);
+  ~EngineWorker() override;
+  /// Set from any thread; checked between frames of runFrames().
+  void cancel() { cancel_ = true; }
+
+public slots:
+  /// Opens a source (resets the behavior); answers sourceOpened or failed.
+  void open(const gw::app::SourceSpec& spec, quint64 request);
+  /// Applies parameter values (object of name -> value); answers failed on a bad value.
+  void setParameters(const nlohmann::json& values, quint64 request);
+  /// Sets the calibration from its JSON form (camera/calibration_io.hpp).
+  void setCalibration(const nlohmann::json& calibration, quint64 request);
+  /// Processes up to `count` new frames, emitting each (cancellable); then idle().
+  void runFrames(int count, quint64 request);
+  /// Re-runs the current frame with the current parameters.
+  void reprocess(quint64 request);
+  /// Rewinds the source and clears the behavior state.
+  void reset(quint64 request);
+
+signals:
+  void sourceOpened(const gw::app::SourceSpec& spec, const QString& description, int frame_count, bool stereo,
+                    quint64 request);
+  void frameReady(const gw::app::FramePtr& frame, quint64 request);
+  void sourceFinished(quint64 request);
+  void failed(const QString& message, quint64 request);
+  /// Every request ends with exactly one idle() (after its results).
+  void idle(quint64 request);
+
+private:
+  std::unique_ptr<Engine> engine_;
+  std::atomic<bool> cancel_{false};
+};
+
+}  // namespace gw::app
+
+Q_DECLARE_METATYPE(gw::app::FramePtr)
+Q_DECLARE_METATYPE(gw::app::SourceSpec)
+Q_DECLARE_METATYPE(nlohmann::json)
