@@ -67,6 +67,16 @@ const char* toString(StopReason r) {
   return "?";
 }
 
+std::array<ControlCamera, 2> controlCameras(const StereoCalibration& calib) {
+  std::array<ControlCamera, 2> out;
+  for (int c = 0; c < 2; ++c) {
+    const CameraSide side = c == 0 ? CameraSide::Left : CameraSide::Right;
+    const CameraIntrinsics& K = calib.camera(side);
+    out[c] = ControlCamera{K.fx_px(), K.fy_px(), K.u0_px, K.v0_px, K.width_px, K.height_px, calib.mount(side).cMe()};
+  }
+  return out;
+}
+
 void ControlLaw::reset() {
   have_prev_ = false;
   below_ = 0;

@@ -23,6 +23,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "camera/camera_model.hpp"
 #include "common/parameters.hpp"
 #include "control/interaction_matrix.hpp"
 
@@ -115,6 +116,9 @@ private:
   Vector8 s_prev_ = Vector8::Zero();
   int below_ = 0;
 };
+
+/// The two control cameras of a stereo head (intrinsics + cMe of each mount).
+std::array<ControlCamera, 2> controlCameras(const StereoCalibration& calib);
 
 /// Normalized coordinates of a pixel (eq. 6.3-6.4).
 inline cv::Point2d normalize(const ControlCamera& c, const cv::Point2d& p_px) {
