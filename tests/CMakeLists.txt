@@ -6,6 +6,10 @@ set(GW_SHARED_DATA "${_gw_shared}" CACHE PATH "Evaluation data folder (may be ab
 add_library(gw_test_support STATIC support/test_support.cpp support/test_support.hpp)
 target_include_directories(gw_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gw_test_support PUBLIC gw::core GTest::gtest)
+# Fallbacks for the environment (ctest drops all but the first ENVIRONMENT entry).
+# Set on the one source file (not the target) so the shared precompiled header stays reusable.
+set_source_files_properties(support/test_support.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
+  COMPILE_DEFINITIONS "GW_SHARED_DATA_DEFAULT=\"${GW_SHARED_DATA}\";GW_SOURCE_DIR_DEFAULT=\"${PROJECT_SOURCE_DIR}\"")
 target_precompile_headers(gw_test_support PRIVATE
   <vector> <string> <memory> <cmath> <opencv2/core.hpp> <opencv2/imgproc.hpp> <Eigen/Dense>
   <nlohmann/json.hpp> <gtest/gtest.h>)
