@@ -10,6 +10,7 @@
 #include "architecture/component.hpp"
 #include "common/parameters.hpp"
 #include "perception/binarization.hpp"
+#include "perception/contour_ops.hpp"
 #include "perception/object_description.hpp"
 #include "perception/object_extraction.hpp"
 
