@@ -1,0 +1,256 @@
+#include "widgets/frame_overlays.hpp"
+
+#include <cmath>
+
+namespace gw::widgets {
+
+namespace {
+
+QPointF q(const cv::Point2d& p) { return {p.x, p.y}; }
+
+OverlayShape shape(OverlayShape::Kind k, QColor c, double w = 1.5) {
+  OverlayShape s;
+  s.kind = k;
+  s.color = c;
+  s.width_px = w;
+  return s;
+}
+
+const PerceptionResult& perceptionOf(const FrameResult& f, int side) {
+  return side == 0 ? f.left_perception : f.right_perception;
+}
+
+QImage maskImage(const cv::Mat1b& mask) {
+  QImage img(mask.cols, mask.rows, QImage::Format_ARGB32_Premultiplied);
+  const QRgb on = qPremultiply(qRgba(30, 144, 255, 110)), off = qRgba(0, 0, 0, 0);
+  for (int r = 0; r < mask.rows; ++r) {
+    const uchar* m = mask.ptr<uchar>(r);
+    auto* out = reinterpret_cast<QRgb*>(img.scanLine(r));
+    for (int c = 0; c < mask.cols; ++c) out[c] = m[c] ? on : off;
+  }
+  return img;
+}
+
+QVector<QPointF> contourPolyline(const Contour& c) {
+  QVector<QPointF> pts;
+  pts.reserve(static_cast<qsizetype>(c.points.size()) + 1);
+  for (const auto& p : c.points) pts.push_back(q(p));
+  if (!c.points.empty()) pts.push_back(q(c.points.front()));
+  return pts;
+}
+
+void addGrasp(OverlayLayer& layer, const Grasp& g, QColor c, double w) {
+  OverlayShape s = shape(OverlayShape::Kind::Segments, c, w);
+  s.points = {q(g.p1_px), q(g.p2_px)};
+  layer.shapes.push_back(std::move(s));
+}
+
+/// The selected grasp with its outward normals and the friction cones of the fingers.
+void addSelected(OverlayLayer& layer, const Grasp& g, double cone_deg) {
+  addGrasp(layer, g, QColor(255, 40, 40), 3.0);
+  const double len = std::max(12.0, cv::norm(g.p2_px - g.p1_px) * 0.18);
+  OverlayShape normals = shape(OverlayShape::Kind::Segments, QColor(255, 220, 0), 2.0);
+  OverlayShape cones = shape(OverlayShape::Kind::Segments, QColor(255, 140, 0), 1.2);
+  cones.dashed = true;
+  const double a = cone_deg * CV_PI / 180.0;
+  for (auto [p, n] : {std::pair{g.p1_px, g.n1}, std::pair{g.p2_px, g.n2}}) {
+    normals.points << q(p) << q(p + n * len);
+    // Friction cone around the outward normal, half angle = beta threshold.
+    for (double s : {-a, a}) {
+      const cv::Point2d d(n.x * std::cos(s) - n.y * std::sin(s), n.x * std::sin(s) + n.y * std::cos(s));
+      cones.points << q(p) << q(p + d * len * 1.2);
+    }
+  }
+  layer.shapes.push_back(std::move(normals));
+  layer.shapes.push_back(std::move(cones));
+  OverlayShape pts = shape(OverlayShape::Kind::Points, QColor(255, 40, 40), 1.0);
+  pts.points = {q(g.p1_px), q(g.p2_px)};
+  pts.radius_px = 4.5;
+  pts.fill = Qt::white;
+  layer.shapes.push_back(std::move(pts));
+  OverlayShape t1 = shape(OverlayShape::Kind::Text, Qt::white);
+  t1.points = {q(g.p1_px)};
+  t1.text = "p1";
+  OverlayShape t2 = t1;
+  t2.points = {q(g.p2_px)};
+  t2.text = QStringLiteral("p2  Q=%1").arg(g.eval.quality, 0, 'f', 2);
+  layer.shapes.push_back(std::move(t1));
+  layer.shapes.push_back(std::move(t2));
+}
+
+}  // namespace
+
+std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptions& opt) {
+  std::vector<OverlayLayer> out;
+  const PerceptionResult& per = perceptionOf(f, opt.side);
+  const ObjectDescription* obj = per.selectedObject();
+  auto layer = [&](const char* id) -> OverlayLayer* {
+    if (!opt.visible(QString::fromLatin1(id))) return nullptr;
+    out.push_back(OverlayLayer{QString::fromLatin1(id), QString(), {}});
+    return &out.back();
+  };
+
+  if (OverlayLayer* L = layer("mask"); L && !per.binarization.mask.empty()) {
+    OverlayShape s = shape(OverlayShape::Kind::Image, Qt::transparent);
+    s.image = maskImage(per.binarization.mask);
+    s.rect = QRectF(0, 0, per.binarization.mask.cols, per.binarization.mask.rows);
+    L->shapes.push_back(std::move(s));
+  }
+  for (bool external : {true, false}) {
+    OverlayLayer* L = layer(external ? "contours_external" : "contours_internal");
+    if (!L) continue;
+    for (std::size_t o = 0; o < per.objects.size(); ++o) {
+      const bool sel = static_cast<int>(o) == per.selected;
+      for (const Contour& c : per.objects[o].contours) {
+        if (c.external != external) continue;
+        OverlayShape s = shape(OverlayShape::Kind::Polyline,
+                               sel ? (external ? QColor(0, 230, 90) : QColor(255, 150, 0)) : QColor(150, 150, 150, 170),
+                               sel ? 2.0 : 1.0);
+        s.points = contourPolyline(c);
+        L->shapes.push_back(std::move(s));
+      }
+    }
+  }
+  if (OverlayLayer* L = layer("samples"); L && obj) {
+    OverlayShape s = shape(OverlayShape::Kind::Points, QColor(255, 255, 255), 0.5);
+    s.radius_px = 1.8;
+    for (const Contour& c : obj->contours)
+      for (int i : c.reference)
+        if (i >= 0 && i < static_cast<int>(c.points.size())) s.points << q(c.points[static_cast<std::size_t>(i)]);
+    L->shapes.push_back(std::move(s));
+  }
+  if (OverlayLayer* L = layer("centroid"); L && obj) {
+    const ShapeMoments& m = obj->moments;
+    const double area = std::max(1.0, m.area_px2);
+    const double lmax = std::max(m.inertia_min, m.inertia_max), lmin = std::min(m.inertia_min, m.inertia_max);
+    const double a = 2.0 * std::sqrt(std::max(0.0, lmax) / area), b = 2.0 * std::sqrt(std::max(0.0, lmin) / area);
+    const cv::Point2d e(std::cos(m.theta_min_rad), std::sin(m.theta_min_rad)), n(-e.y, e.x);
+    OverlayShape axes = shape(OverlayShape::Kind::Segments, QColor(0, 220, 255), 1.5);
+    axes.points << q(m.centroid_px - e * a) << q(m.centroid_px + e * a) << q(m.centroid_px - n * b)
+                << q(m.centroid_px + n * b);
+    axes.dashed = true;
+    L->shapes.push_back(std::move(axes));
+    OverlayShape c = shape(OverlayShape::Kind::Points, QColor(0, 220, 255), 1.0);
+    c.points = {q(m.centroid_px)};
+    c.radius_px = 4;
+    L->shapes.push_back(std::move(c));
+  }
+
+  const bool left = opt.side == 0;
+  const GraspSearchResult& gs = f.left_search;
+  if (left && obj) {
+    if (OverlayLayer* L = layer("regions")) {
+      for (const GraspRegion& r : gs.regions) {
+        if (r.contour < 0 || r.contour >= static_cast<int>(obj->contours.size())) continue;
+        const auto& pts = obj->contours[static_cast<std::size_t>(r.contour)].points;
+        const int n = static_cast<int>(pts.size());
+        if (n == 0) continue;
+        OverlayShape s = shape(OverlayShape::Kind::Polyline, QColor(255, 230, 0, 220), 4.0);
+        for (int i = r.first, k = 0; k <= n; i = (i + 1) % n, ++k) {
+          s.points << q(pts[static_cast<std::size_t>(std::clamp(i, 0, n - 1))]);
+          if (i == r.last) break;
+        }
+        L->shapes.push_back(std::move(s));
+      }
+    }
+    if (OverlayLayer* L = layer("pairs")) {
+      OverlayShape sq = shape(OverlayShape::Kind::Segments, QColor(200, 120, 255, 200), 1.0);
+      OverlayShape ex = sq;
+      ex.color = QColor(255, 120, 200, 200);
+      sq.dashed = ex.dashed = true;
+      for (const CompatiblePair& p : gs.pairs) {
+        if (p.region1 < 0 || p.region2 < 0 || p.region1 >= static_cast<int>(gs.regions.size()) ||
+            p.region2 >= static_cast<int>(gs.regions.size()))
+          continue;
+        const GraspRegion& a = gs.regions[static_cast<std::size_t>(p.region1)];
+        const GraspRegion& b = gs.regions[static_cast<std::size_t>(p.region2)];
+        const auto pa = contourPoint(f, 0, a.contour, a.center), pb = contourPoint(f, 0, b.contour, b.center);
+        if (!pa || !pb) continue;
+        (p.type == GraspType::Squeezing ? sq : ex).points << *pa << *pb;
+      }
+      L->shapes.push_back(std::move(sq));
+      L->shapes.push_back(std::move(ex));
+    }
+    if (OverlayLayer* L = layer("candidates")) {
+      for (std::size_t i = 0; i < gs.grasps.size() && i < 300; ++i) {
+        const Grasp& g = gs.grasps[i];
+        addGrasp(*L, g, g.eval.stable() ? QColor(120, 255, 120, 150) : QColor(255, 90, 90, 90), 1.0);
+      }
+    }
+    if (OverlayLayer* L = layer("selected")) {
+      const int idx = opt.selected_grasp >= 0 ? opt.selected_grasp : gs.selected;
+      if (idx >= 0 && idx < static_cast<int>(gs.grasps.size()))
+        addSelected(*L, gs.grasps[static_cast<std::size_t>(idx)], opt.cone_half_angle_deg);
+    }
+  }
+  if (OverlayLayer* L = layer("fingers")) {
+    const ImageGrasp& g = f.grasp[static_cast<std::size_t>(left ? 0 : 1)];
+    if (g.valid) {
+      const cv::Point2d d = g.p2_px - g.p1_px;
+      const double len = cv::norm(d);
+      if (len > 1e-9) {
+        const cv::Point2d u = d / len, n(-u.y, u.x);
+        const double hw = opt.finger_width_px / 2.0, depth = std::max(6.0, opt.finger_width_px);
+        // Each finger tip: a rectangle of the finger width, outside the grasp segment.
+        for (auto [p, dir] : {std::pair{g.p1_px, -u}, std::pair{g.p2_px, u}}) {
+          OverlayShape s = shape(OverlayShape::Kind::Polygon, QColor(255, 255, 255), 1.2);
+          s.fill = QColor(255, 255, 255, 70);
+          s.points << q(p + n * hw) << q(p + n * hw + dir * depth) << q(p - n * hw + dir * depth) << q(p - n * hw);
+          L->shapes.push_back(std::move(s));
+        }
+      }
+      if (!left) {
+        OverlayShape s = shape(OverlayShape::Kind::Segments, QColor(255, 40, 40), 2.5);
+        s.points = {q(g.p1_px), q(g.p2_px)};
+        L->shapes.push_back(std::move(s));
+      }
+    }
+  }
+  return out;
+}
+
+OverlayLayer trajectoryLayer(const std::vector<std::shared_ptr<const FrameResult>>& frames, int side) {
+  OverlayLayer L{QStringLiteral("trajectory"), QString(), {}};
+  OverlayShape p1 = shape(OverlayShape::Kind::Polyline, QColor(255, 80, 80), 1.5);
+  OverlayShape p2 = shape(OverlayShape::Kind::Polyline, QColor(80, 160, 255), 1.5);
+  for (const auto& f : frames) {
+    if (!f) continue;
+    const ImageGrasp& g = f->grasp[static_cast<std::size_t>(side)];
+    if (!g.valid) continue;
+    p1.points << q(g.p1_px);
+    p2.points << q(g.p2_px);
+  }
+  if (p1.points.size() >= 2) {
+    L.shapes.push_back(std::move(p1));
+    L.shapes.push_back(std::move(p2));
+  }
+  return L;
+}
+
+std::optional<QPointF> contourPoint(const FrameResult& f, int side, int contour, int index) {
+  const ObjectDescription* obj = perceptionOf(f, side).selectedObject();
+  if (!obj || contour < 0 || contour >= static_cast<int>(obj->contours.size())) return std::nullopt;
+  const auto& pts = obj->contours[static_cast<std::size_t>(contour)].points;
+  if (index < 0 || index >= static_cast<int>(pts.size())) return std::nullopt;
+  return q(pts[static_cast<std::size_t>(index)]);
+}
+
+std::pair<int, int> nearestContourPoint(const FrameResult& f, int side, QPointF p, double max_dist_px) {
+  const ObjectDescription* obj = perceptionOf(f, side).selectedObject();
+  std::pair<int, int> best{-1, -1};
+  if (!obj) return best;
+  double best_d2 = max_dist_px * max_dist_px;
+  for (std::size_t c = 0; c < obj->contours.size(); ++c) {
+    const auto& pts = obj->contours[c].points;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const double dx = pts[i].x - p.x(), dy = pts[i].y - p.y(), d2 = dx * dx + dy * dy;
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = {static_cast<int>(c), static_cast<int>(i)};
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace gw::widgets
