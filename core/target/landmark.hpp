@@ -1,0 +1,67 @@
+#pragma once
+// The landmark segment of thesis 6.4.1 (fig. 6.1, l. 1945-1976).
+//
+// The model stores what the target generator is given (l. 1976): the image
+// endpoints p_ln1, p_ln2 in each camera, plus the target depth and the image
+// border nearest to the fingers (which fixes the free-space side). The 3D
+// description in each camera frame c is recovered with that camera's parameters:
+//   P_ln_i^c = Z^c (x_i, y_i, 1),  (x, y) normalized coords of p_ln_i (eq. 6.3-6.4)
+//   P_lnc^c  = (P_ln1^c + P_ln2^c) / 2,   d_ln12 = |P_ln2^c - P_ln1^c|
+//   V_ln^c   = (P_ln2^c - P_ln1^c) / d_ln12
+//   V_lnn^c  = unit vector in the landmark plane (Z component 0), normal to V_ln^c,
+//              pointing AWAY from the finger border (towards the free-space subplane).
+// Endpoint order (decision): p_ln1 is the endpoint with the smaller u for a top or
+// bottom border, the smaller v for a left or right border, in both images.
+//
+// Stored as the "landmark" section of the calibration JSON (camera/calibration_io.hpp):
+//   "landmark": { "border": "bottom", "depth_m": [0.30, 0.30],
+//                 "left":  { "p1_px": [u, v], "p2_px": [u, v] },
+//                 "right": { "p1_px": [u, v], "p2_px": [u, v] } }
+#include <array>
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+#include <nlohmann/json_fwd.hpp>
+#include <opencv2/core.hpp>
+
+#include "camera/camera_model.hpp"
+
+namespace gw {
+
+enum class ImageBorder { Bottom, Top, Left, Right };
+const char* toString(ImageBorder b);  ///< "bottom", "top", "left", "right"
+/// Inverse of toString(); throws ParameterError naming the accepted values.
+ImageBorder imageBorderFromString(const std::string& s);
+
+struct LandmarkSegment {
+  ImageBorder border = ImageBorder::Bottom;           ///< image border nearest to the fingers
+  std::array<double, 2> depth_m{0.3, 0.3};            ///< target depth Z in [left, right] camera frame
+  std::array<std::array<cv::Point2d, 2>, 2> p_px{};   ///< [camera][endpoint] image endpoints
+};
+
+/// The 3D description of fig. 6.1 in one camera frame (metres).
+struct LandmarkFrame {
+  Eigen::Vector3d P1{0, 0, 0}, P2{0, 0, 0}, Pc{0, 0, 0};
+  double length_m = 0;                 ///< d_ln12
+  Eigen::Vector3d V_ln{1, 0, 0};       ///< direction P1 -> P2
+  Eigen::Vector3d V_lnn{0, -1, 0};     ///< normal towards free space
+};
+
+/// The 3D landmark in camera `side` (see the formulas above).
+LandmarkFrame landmarkFrame(const LandmarkSegment& lm, const StereoCalibration& calib, CameraSide side);
+
+/// Puts p1/p2 of each camera in the documented order.
+void orderEndpoints(LandmarkSegment& lm);
+
+nlohmann::json landmarkToJson(const LandmarkSegment& lm);
+/// InputError(path, "landmark.<field>: <problem>") on bad content.
+LandmarkSegment landmarkFromJson(const nlohmann::json& j, const std::string& path);
+
+/// Reads the "landmark" section of a calibration JSON file; nullopt if the file has none.
+std::optional<LandmarkSegment> loadLandmark(const std::string& calib_path);
+/// Writes calibration + landmark atomically to `calib_path` (JSON), replacing the file.
+void saveCalibrationWithLandmark(const StereoCalibration& calib, const LandmarkSegment& lm,
+                                 const std::string& calib_path);
+
+}  // namespace gw
