@@ -1,0 +1,159 @@
+#include "tracking/curvature_matching.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "tracking/contour_geometry.hpp"
+
+namespace gw {
+namespace {
+
+int wrap(int i, int n) { return ((i % n) + n) % n; }
+double wrapd(double s, double n) {
+  double w = std::fmod(s, n);
+  return w < 0 ? w + n : w;
+}
+
+/// Vertex of the parabola through (-1, a), (0, b), (1, c), clamped to [-0.5, 0.5].
+double parabolaOffset(double a, double b, double c) {
+  const double den = a - 2 * b + c;
+  if (std::abs(den) < 1e-12) return 0.0;
+  return std::clamp(0.5 * (a - c) / den, -0.5, 0.5);
+}
+
+/// Fractional index into the original list for fractional sample s.
+double sourceIndex(const ResampledContour& r, std::size_t m, double s) {
+  const int n = static_cast<int>(r.points.size());
+  s = wrapd(s, n);
+  const int k0 = static_cast<int>(std::floor(s)) % n, k1 = (k0 + 1) % n;
+  const double f = s - std::floor(s);
+  double a = r.source_index[static_cast<std::size_t>(k0)], b = r.source_index[static_cast<std::size_t>(k1)];
+  if (b < a) b += static_cast<double>(m);
+  return wrapd(a + f * (b - a), static_cast<double>(m));
+}
+
+}  // namespace
+
+CurvatureMatchResult matchCurvaturePeaks(const std::vector<cv::Point2d>& ref, const std::vector<cv::Point2d>& target,
+                                         const CurvatureMatchParams& p) {
+  CurvatureMatchResult res;
+  const int n = std::max(16, p.samples);
+  if (ref.size() < 8 || target.size() < 8) {
+    res.reason = TranslationFailure::EmptyContour;
+    res.message = "contours too short for curvature matching (< 8 points)";
+    return res;
+  }
+  const ResampledContour rr = resampleByArcLength(ref, n), rt = resampleByArcLength(target, n);
+  if (rr.points.size() != static_cast<std::size_t>(n) || rt.points.size() != static_cast<std::size_t>(n)) {
+    res.reason = TranslationFailure::EmptyContour;
+    res.message = "contour of zero length";
+    return res;
+  }
+  const auto& kr = res.ref_curvature = turningAngles(rr.points, p.support);
+  const auto& kt = res.target_curvature = turningAngles(rt.points, p.support);
+  auto at = [n](const std::vector<double>& v, int i) { return v[static_cast<std::size_t>(wrap(i, n))]; };
+
+  // Peaks of |kappa| on the reference, greedy non-maximum suppression.
+  std::vector<int> cand;
+  for (int k = 0; k < n; ++k) {
+    const double a = std::abs(kr[static_cast<std::size_t>(k)]);
+    if (a >= p.min_peak_rad && a >= std::abs(at(kr, k - 1)) && a > std::abs(at(kr, k + 1))) cand.push_back(k);
+  }
+  std::sort(cand.begin(), cand.end(), [&](int a, int b) { return std::abs(kr[static_cast<std::size_t>(a)]) > std::abs(kr[static_cast<std::size_t>(b)]); });
+  // Well separated: at least min_separation samples apart along the contour and
+  // no three selected points (nearly) collinear, so that H is well conditioned.
+  double diam2 = 0;
+  for (int i = 0; i < n; i += 4)
+    for (int j = i + 4; j < n; j += 4) {
+      const cv::Point2d e = rr.points[static_cast<std::size_t>(i)] - rr.points[static_cast<std::size_t>(j)];
+      diam2 = std::max(diam2, e.dot(e));
+    }
+  auto pt = [&](int k) { return rr.points[static_cast<std::size_t>(k)]; };
+  std::vector<int> peaks;
+  for (int k : cand) {
+    bool ok = true;
+    for (int q : peaks) {
+      const int dk = std::abs(k - q);
+      if (std::min(dk, n - dk) < p.min_separation) ok = false;
+    }
+    for (std::size_t a = 0; ok && a < peaks.size(); ++a)
+      for (std::size_t b = a + 1; ok && b < peaks.size(); ++b) {
+        const cv::Point2d u = pt(peaks[a]) - pt(k), v = pt(peaks[b]) - pt(k);
+        if (std::abs(u.x * v.y - u.y * v.x) < p.min_triangle_rel * diam2) ok = false;
+      }
+    if (ok) peaks.push_back(k);
+    if (static_cast<int>(peaks.size()) >= p.count) break;
+  }
+  if (peaks.size() < 4) {
+    std::ostringstream s;
+    s << "only " << peaks.size() << " curvature peaks with |kappa| >= " << p.min_peak_rad
+      << " rad at least " << p.min_separation << " samples apart (4 needed)";
+    res.reason = TranslationFailure::TooFewCorrespondences;
+    res.message = s.str();
+    return res;
+  }
+  std::sort(peaks.begin(), peaks.end());
+
+  // Global cyclic alignment of the curvature functions.
+  double best = std::numeric_limits<double>::infinity();
+  for (int d = 0; d < n; ++d) {
+    double c = 0;
+    for (int k = 0; k < n && c < best; ++k) {
+      const double e = kr[static_cast<std::size_t>(k)] - kt[static_cast<std::size_t>((k + d) % n)];
+      c += e * e;
+    }
+    if (c < best) {
+      best = c;
+      res.shift = d;
+    }
+  }
+
+  const int h = std::max(1, p.neighbourhood);
+  auto cost = [&](int k, int j) {
+    double c = 0;
+    for (int m = -h; m <= h; ++m) {
+      const double e = at(kr, k + m) - at(kt, j + m);
+      c += e * e;
+    }
+    return c;
+  };
+  for (int k : peaks) {
+    const double kf = k + parabolaOffset(std::abs(at(kr, k - 1)), std::abs(at(kr, k)), std::abs(at(kr, k + 1)));
+    int jbest = k + res.shift;
+    double cbest = std::numeric_limits<double>::infinity();
+    for (int j = k + res.shift - p.search; j <= k + res.shift + p.search; ++j) {
+      const double dev = static_cast<double>(j - k - res.shift) / std::max(1, p.search);
+      const double c = cost(k, j) + p.position_weight * dev * dev;
+      if (c < cbest) {
+        cbest = c;
+        jbest = j;
+      }
+    }
+    const double jf = jbest + parabolaOffset(cost(k, jbest - 1), cost(k, jbest), cost(k, jbest + 1)) + (kf - k);
+    PointCorrespondence pc;
+    pc.ref_index = sourceIndex(rr, ref.size(), kf);
+    pc.target_index = sourceIndex(rt, target.size(), jf);
+    pc.ref_px = pointAtFractionalIndex(ref, pc.ref_index);
+    pc.target_px = pointAtFractionalIndex(target, pc.target_index);
+    pc.cost = cbest;
+    res.matches.push_back(pc);
+  }
+  // Cyclic order: target positions, unrolled from the first, must increase.
+  const double m = static_cast<double>(target.size());
+  double prev = 0;
+  for (std::size_t i = 1; i < res.matches.size(); ++i) {
+    const double rel = wrapd(res.matches[i].target_index - res.matches[0].target_index, m);
+    if (rel <= prev) {
+      res.reason = TranslationFailure::InconsistentCorrespondences;
+      res.message = "curvature matches break the cyclic order of the contour";
+      return res;
+    }
+    prev = rel;
+  }
+  res.ok = true;
+  return res;
+}
+
+}  // namespace gw
