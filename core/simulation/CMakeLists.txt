@@ -1,1 +1,1 @@
-gw_core_module(simulation DEPS camera perception)
+gw_core_module(simulation DEPS camera architecture perception)

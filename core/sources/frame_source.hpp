@@ -8,7 +8,10 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <opencv2/core.hpp>
+
+#include "camera/camera_model.hpp"
 
 namespace gw {
 
@@ -23,6 +26,9 @@ struct StereoFrame {
   /// Problems with this frame (unreadable file, size mismatch...). A frame with
   /// errors and an empty `left` must be skipped by the behavior; the sequence goes on.
   std::vector<std::string> errors;
+  /// Ground-truth end-effector pose wMe at acquisition (simulated scenes, and
+  /// sequences rendered by `grasp-cli render` that carry a poses.csv).
+  std::optional<Eigen::Isometry3d> wMe_truth;
 
   bool usable() const { return !left.empty(); }
   bool stereo() const { return !right.empty(); }
@@ -44,6 +50,9 @@ public:
   virtual std::optional<StereoFrame> frame(int /*index*/) { return std::nullopt; }
   /// Restarts from frame 0.
   virtual void rewind() = 0;
+  /// Calibration data of the head (thesis 4.1, l. 771), when the source knows
+  /// it (simulated scenes, folders with a calibration file); std::nullopt otherwise.
+  virtual std::optional<StereoCalibration> calibration() const { return std::nullopt; }
 };
 
 }  // namespace gw

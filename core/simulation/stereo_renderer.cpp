@@ -1,0 +1,152 @@
+#include "simulation/stereo_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "simulation/polygon_raster.hpp"
+
+namespace gw {
+
+std::vector<ParamSpec> RenderSettings::specs() {
+  const RenderSettings d;
+  const std::string g = "simulation";
+  return {
+      ParamSpec::real("sim_background_gray", d.background_gray, 0, 255, "gray", "gray level of the empty plane", g),
+      ParamSpec::real("sim_gradient_u", d.gradient_u, -2, 2, "", "relative illumination change across the image width", g),
+      ParamSpec::real("sim_gradient_v", d.gradient_v, -2, 2, "", "relative illumination change across the image height", g),
+      ParamSpec::real("sim_vignetting", d.vignetting, 0, 1, "", "relative illumination loss at the image corners", g),
+      ParamSpec::real("sim_blur_sigma_px", d.blur_sigma_px, 0, 20, "px", "optical blur (Gaussian sigma)", g),
+      ParamSpec::real("sim_noise_sigma_gray", d.noise_sigma_gray, 0, 100, "gray", "sensor noise standard deviation", g),
+      ParamSpec::integer("sim_seed", static_cast<std::int64_t>(d.seed), 0, 2147483647, "", "seed of the sensor noise", g),
+      ParamSpec::boolean("sim_fingers_visible", d.fingers.visible, "draw the finger tips in the images", g),
+      ParamSpec::real("sim_finger_opening_m", d.fingers.opening_m, 0, 1, "m", "distance between the finger centres", g),
+      ParamSpec::real("sim_finger_width_m", d.fingers.width_m, 0.0001, 1, "m", "finger tip width (along X_e)", g),
+      ParamSpec::real("sim_finger_length_m", d.fingers.length_m, 0.0001, 1, "m", "finger tip length (along Y_e)", g),
+      ParamSpec::real("sim_finger_offset_y_m", d.fingers.offset_y_m, -1, 1, "m", "finger tip centre along Y_e", g),
+      ParamSpec::real("sim_finger_tip_z_m", d.fingers.tip_z_m, -1, 1, "m", "finger tip plane Z_e", g),
+      ParamSpec::real("sim_finger_gray", d.fingers.gray, 0, 255, "gray", "finger gray level", g),
+  };
+}
+
+RenderSettings RenderSettings::fromParameters(const ParameterSet& p) {
+  RenderSettings s;
+  s.background_gray = p.getDouble("sim_background_gray");
+  s.gradient_u = p.getDouble("sim_gradient_u");
+  s.gradient_v = p.getDouble("sim_gradient_v");
+  s.vignetting = p.getDouble("sim_vignetting");
+  s.blur_sigma_px = p.getDouble("sim_blur_sigma_px");
+  s.noise_sigma_gray = p.getDouble("sim_noise_sigma_gray");
+  s.seed = static_cast<std::uint64_t>(p.getInt("sim_seed"));
+  s.fingers.visible = p.getBool("sim_fingers_visible");
+  s.fingers.opening_m = p.getDouble("sim_finger_opening_m");
+  s.fingers.width_m = p.getDouble("sim_finger_width_m");
+  s.fingers.length_m = p.getDouble("sim_finger_length_m");
+  s.fingers.offset_y_m = p.getDouble("sim_finger_offset_y_m");
+  s.fingers.tip_z_m = p.getDouble("sim_finger_tip_z_m");
+  s.fingers.gray = p.getDouble("sim_finger_gray");
+  return s;
+}
+
+void RenderSettings::toParameters(ParameterSet& p) const {
+  p.set("sim_background_gray", background_gray);
+  p.set("sim_gradient_u", gradient_u);
+  p.set("sim_gradient_v", gradient_v);
+  p.set("sim_vignetting", vignetting);
+  p.set("sim_blur_sigma_px", blur_sigma_px);
+  p.set("sim_noise_sigma_gray", noise_sigma_gray);
+  p.set("sim_seed", static_cast<std::int64_t>(seed));
+  p.set("sim_fingers_visible", fingers.visible);
+  p.set("sim_finger_opening_m", fingers.opening_m);
+  p.set("sim_finger_width_m", fingers.width_m);
+  p.set("sim_finger_length_m", fingers.length_m);
+  p.set("sim_finger_offset_y_m", fingers.offset_y_m);
+  p.set("sim_finger_tip_z_m", fingers.tip_z_m);
+  p.set("sim_finger_gray", fingers.gray);
+}
+
+StereoRenderer::StereoRenderer(const StereoCalibration& calib, const RenderSettings& s)
+    : calib_(calib), settings_(s) {
+  for (CameraSide side : {CameraSide::Left, CameraSide::Right}) {
+    const CameraIntrinsics& cam = calib_.camera(side);
+    PerCamera& pc = cams_[side == CameraSide::Left ? 0 : 1];
+    const int W = cam.width_px, H = cam.height_px;
+    pc.gain.create(H, W);
+    const double cx = (W - 1) / 2.0, cy = (H - 1) / 2.0;
+    const double r2max = cx * cx + cy * cy + 1e-12;
+    for (int v = 0; v < H; ++v) {
+      float* g = pc.gain.ptr<float>(v);
+      for (int u = 0; u < W; ++u) {
+        const double r2 = ((u - cx) * (u - cx) + (v - cy) * (v - cy)) / r2max;
+        g[u] = static_cast<float>(std::max(0.0, 1.0 + s.gradient_u * (u - cam.u0_px) / W +
+                                                    s.gradient_v * (v - cam.v0_px) / H - s.vignetting * r2));
+      }
+    }
+    cv::Mat1f bg = pc.gain * static_cast<float>(s.background_gray);
+    bg.convertTo(pc.background, CV_8U);
+    if (s.fingers.visible) {
+      const FingerSettings& f = s.fingers;
+      const Eigen::Isometry3d cMe = calib_.mount(side).cMe();
+      for (double sx : {-1.0, 1.0}) {
+        const double xc = sx * f.opening_m / 2;
+        Ring2d ring;
+        bool ok = true;
+        for (auto [dx, dy] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
+          const Eigen::Vector3d P_e(xc + dx * f.width_m / 2, f.offset_y_m + dy * f.length_m / 2, f.tip_z_m);
+          auto p = project(cam, cMe * P_e);
+          if (!p) ok = false;
+          else ring.push_back(*p);
+        }
+        if (ok) pc.finger_rings.push_back({ring});
+      }
+    }
+    if (s.noise_sigma_gray > 0) {
+      cv::RNG rng(s.seed * 2654435761ULL + (side == CameraSide::Left ? 17 : 91));
+      cv::Mat1f n(H + kNoisePad, W + kNoisePad);
+      rng.fill(n, cv::RNG::NORMAL, 0.0, s.noise_sigma_gray);
+      cv::Mat1f pos = cv::max(n, 0.0f), neg = cv::max(-n, 0.0f);
+      pos.convertTo(pc.noise_pos, CV_8U);  // rounds, saturates
+      neg.convertTo(pc.noise_neg, CV_8U);
+    }
+  }
+}
+
+Eigen::Isometry3d StereoRenderer::cameraPose(CameraSide side, const Eigen::Isometry3d& wMe) const {
+  return wMe * calib_.mount(side).eMc();
+}
+
+cv::Mat1b StereoRenderer::render(CameraSide side, const std::vector<PlanarObject>& objects,
+                                 const Eigen::Isometry3d& wMe, std::uint64_t frame_index) const {
+  const PerCamera& pc = cams_[side == CameraSide::Left ? 0 : 1];
+  const CameraIntrinsics& cam = calib_.camera(side);
+  const Eigen::Isometry3d wMc = cameraPose(side, wMe);
+  const Eigen::Isometry3d cMw = wMc.inverse();
+  cv::Mat img = pc.background.clone();
+
+  // Painter's order: farthest object plane first.
+  std::vector<std::pair<double, const PlanarObject*>> order;
+  order.reserve(objects.size());
+  for (const auto& o : objects) order.emplace_back((cMw * o.wMo().translation()).z(), &o);
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  const cv::Size size = cam.imageSize();
+  for (const auto& [z, o] : order) {
+    auto rings = projectObject(*o, wMc, cam);
+    if (!rings) continue;  // (partly) behind the camera: not visible
+    compositeCoverage(img, rasterizeCoverage(*rings, size), o->gray, pc.gain);
+  }
+  for (const auto& fr : pc.finger_rings)
+    compositeCoverage(img, rasterizeCoverage(fr, size), settings_.fingers.gray, pc.gain);
+
+  if (settings_.blur_sigma_px > 0) cv::GaussianBlur(img, img, cv::Size(0, 0), settings_.blur_sigma_px);
+  if (!pc.noise_pos.empty()) {
+    cv::RNG rng(settings_.seed * 0x9E3779B97F4A7C15ULL + frame_index * 2 + (side == CameraSide::Left ? 0 : 1));
+    const int ox = rng.uniform(0, kNoisePad + 1), oy = rng.uniform(0, kNoisePad + 1);
+    const cv::Rect win(ox, oy, img.cols, img.rows);
+    cv::add(img, pc.noise_pos(win), img);
+    cv::subtract(img, pc.noise_neg(win), img);
+  }
+  return img;
+}
+
+}  // namespace gw
