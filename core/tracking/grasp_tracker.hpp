@@ -1,0 +1,116 @@
+#pragma once
+// Grasp tracking along a sequence of object descriptions, algorithm 5.2 of
+// the thesis (5.4, l. 1591-1680), and external grasp tracking between the
+// stereo images (l. 1692).
+//
+// Per object description:
+//   - nothing tracked yet: grasp search (alg. 5.1); a stable grasp starts the
+//     tracking window (status NewGrasp), else Lost;
+//   - otherwise the window's grasps are translated to the current object and
+//     evaluated from the window's END (most recent first) until one has at most
+//     grasp_tolerance failed criteria: the last entry -> Tracked, an earlier
+//     one -> FromWindow; the applied entry is moved to the end of the window
+//     (the thesis "copies" it; moving it keeps distinct grasps in the window);
+//   - none applies: a new search; a stable grasp is appended (NewGrasp);
+//   - the search fails too: the last grasp translated to the current object is
+//     kept although it fails the tolerance (Unstable); if it cannot even be
+//     translated (line missing the contour...) the status is Lost.
+// Translation reference: moments and homography-first translate from the
+// description on which the entry's grasp was found; homography-previous from
+// the last description the entry was applied to. When a translator offers
+// alternatives (moments with an ambiguous axis direction), every candidate is
+// evaluated and the one with fewest failures, then closest to the entry's last
+// points (continuity), is kept.
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "grasp/grasp.hpp"
+#include "grasp/grasp_search.hpp"
+#include "tracking/tracking_params.hpp"
+
+namespace gw {
+
+enum class TrackingStatus { NewGrasp, Tracked, FromWindow, Unstable, Lost };
+/// "new grasp", "tracked", "from window", "unstable", "lost".
+const char* name(TrackingStatus s);
+
+/// One grasp of the tracking window.
+struct WindowEntry {
+  int id = 0;                                         ///< unique per tracker, in order of creation
+  int origin_frame = 0, last_frame = 0;               ///< frame found / last applied
+  std::shared_ptr<const ObjectDescription> origin_obj;///< description the grasp was found on
+  GraspPoints origin_points;
+  std::shared_ptr<const ObjectDescription> last_obj;  ///< last description it was applied to
+  GraspPoints last_points;
+  int last_failed = 0;                                ///< failed criteria when last applied
+};
+
+/// What the viewers show of a window entry.
+struct WindowSummary {
+  int id = 0, origin_frame = 0, last_frame = 0, last_failed = 0;
+  cv::Point2d p1_px, p2_px;  ///< last applied position
+};
+
+struct TrackingResult {
+  int frame = 0;                       ///< count of update() calls from 0
+  TrackingStatus status = TrackingStatus::Lost;
+  bool has_grasp = false;              ///< grasp is valid (all statuses but Lost)
+  Grasp grasp;                         ///< on the current object: points, evaluation, relative coords
+  std::shared_ptr<const ObjectDescription> object;  ///< the current object (for external tracking)
+  int window_entry_id = -1;            ///< id of the entry used (-1 for none)
+  int window_position = -1;            ///< its position (0 = oldest) before the update, -1 for a new search
+  int attempts = 0;                    ///< window entries translated this frame
+  bool searched = false;               ///< a grasp search ran this frame
+  std::vector<WindowSummary> window;   ///< window after the update, oldest first
+  TranslationResult translation;       ///< of the applied (or last tried) grasp
+  std::string message;                 ///< human readable summary / reason
+};
+
+class GraspTracker {
+public:
+  explicit GraspTracker(TrackingParams tracking = {}, GraspParams grasp = {});
+  void setParams(const TrackingParams& tracking, const GraspParams& grasp);
+  const TrackingParams& trackingParams() const { return params_; }
+
+  /// One step of algorithm 5.2 on `obj` (empty: Lost, window kept). If a
+  /// search ran and `search_out` is given, the full search result is stored there.
+  TrackingResult update(const ObjectDescription& obj, GraspSearchResult* search_out = nullptr);
+  void reset();
+  const std::deque<WindowEntry>& window() const { return window_; }
+
+private:
+  struct Candidate {
+    bool ok = false;
+    Grasp grasp;
+    TranslatedGrasp points;
+    TranslationResult translation;
+  };
+  Candidate apply(const WindowEntry& e, const ObjectDescription& obj) const;
+  std::vector<WindowSummary> summary() const;
+
+  TrackingParams params_;
+  GraspParams grasp_params_;
+  std::unique_ptr<GraspTranslator> translator_;
+  std::deque<WindowEntry> window_;
+  int frame_ = -1;
+  int next_id_ = 0;
+};
+
+/// Result of translating the tracked (left) grasp to the other (right) image.
+struct ExternalTrackingResult {
+  TrackingStatus status = TrackingStatus::Lost;  ///< Tracked (within tolerance), Unstable, Lost
+  bool has_grasp = false;
+  Grasp grasp;                                   ///< on the right object, with its own evaluation
+  TranslationResult translation;
+  std::string message;
+};
+
+/// External grasp tracking: translation of the left grasp to the right object
+/// description (always from the current left description) and evaluation there.
+ExternalTrackingResult trackExternal(const TrackingResult& left, const ObjectDescription& right_obj,
+                                     const GraspTranslator& translator, const GraspParams& grasp_params,
+                                     int grasp_tolerance);
+
+}  // namespace gw

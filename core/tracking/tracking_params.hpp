@@ -1,0 +1,45 @@
+#pragma once
+// Parameters of grasp translation and tracking (group "tracking").
+// Names: translation_method, homography_reference, homography_points,
+// homography_ransac, homography_ransac_threshold_px, homography_refine_iterations,
+// homography_max_fit_error_rel, moments_skew_min, tracking_window, grasp_tolerance.
+#include <memory>
+#include <vector>
+
+#include "common/parameters.hpp"
+#include "tracking/homography_translator.hpp"
+#include "tracking/moments_translator.hpp"
+
+namespace gw {
+
+enum class TranslationMethod { Moments, Homography };
+enum class HomographyReference {
+  First,    ///< contour on which the grasp was found (thesis table 5.12; more accurate, l. 1690)
+  Previous  ///< contour of the previous frame (table 5.11)
+};
+const char* name(TranslationMethod m);   ///< "moments", "homography"
+const char* name(HomographyReference r); ///< "first", "previous"
+
+struct TrackingParams {
+  TranslationMethod method = TranslationMethod::Moments;
+  HomographyReference homography_reference = HomographyReference::First;
+  int homography_points = 4;                 ///< correspondences (4 = thesis)
+  bool homography_ransac = false;            ///< cv::findHomography RANSAC when points > 4
+  double homography_ransac_threshold_px = 3.0;
+  int homography_refine_iterations = 0;      ///< closest-point refinement of H (not in the thesis)
+  double homography_max_fit_error_rel = 0.05;///< reject H fitting worse than this * sqrt(area); 0 = off
+  double moments_skew_min = 0.05;            ///< below: 180 deg axis ambiguity, both directions tried
+  int tracking_window = 5;                   ///< grasps kept in the tracking window (alg. 5.2)
+  int grasp_tolerance = 1;                   ///< number of failed criteria still accepted (l. 1601)
+
+  static std::vector<ParamSpec> specs();
+  static TrackingParams fromParameters(const ParameterSet& p);
+
+  MomentsTranslatorParams momentsParams() const;
+  HomographyTranslatorParams homographyParams() const;
+};
+
+/// The translator selected by `p.method`.
+std::unique_ptr<GraspTranslator> makeTranslator(const TrackingParams& p);
+
+}  // namespace gw
