@@ -12,15 +12,27 @@ constexpr double kRadToDeg = 180.0 / CV_PI;
 
 inline int wrap(int i, int n) { return ((i % n) + n) % n; }
 
+inline double fastAngle(double c, double s) {
+  s = std::abs(s);
+  const double ac = std::abs(c);
+  if (s == 0 && ac == 0) return 0.0;
+  const bool swap = s > ac;
+  const double z = swap ? ac / s : s / ac, z2 = z * z;
+  double t = z * (0.99997726 + z2 * (-0.33262347 + z2 * (0.19354346 + z2 * (-0.11643287 + z2 * (0.05265332 - 0.01172120 * z2)))));
+  if (swap) t = CV_PI / 2 - t;
+  if (c < 0) t = CV_PI - t;
+  return t * kRadToDeg;
+}
+
 /// Angle (deg, [0, 180]) between vectors a and b; 180 when one is null.
 inline double angleBetween(cv::Point2d a, cv::Point2d b) {
   const double cr = a.x * b.y - a.y * b.x, dt = a.dot(b);
   if ((cr == 0 && dt == 0)) return 180.0;
-  return std::atan2(std::abs(cr), dt) * kRadToDeg;
+  return fastAngle(dt, cr);
 }
 
 inline cv::Point2d unit(cv::Point2d v) {
-  const double l = std::hypot(v.x, v.y);
+  const double l = std::sqrt(v.x * v.x + v.y * v.y);
   return l > 0 ? v * (1.0 / l) : cv::Point2d(0, 0);
 }
 
@@ -51,6 +63,8 @@ struct PrefixSums {
 
 }  // namespace
 
+double angleFromDotCross(double c, double s) { return fastAngle(c, s); }
+
 const char* name(CurvatureFunction f) {
   switch (f) {
     case CurvatureFunction::KTorsion: return "k_torsion";
@@ -71,8 +85,8 @@ double meanPointSpacing(const std::vector<cv::Point2d>& points) {
   if (n < 2) return 0;
   double sum = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const cv::Point2d d = points[(i + 1) % n] - points[i];
-    sum += std::hypot(d.x, d.y);
+    const cv::Point2d d = points[i + 1 == n ? 0 : i + 1] - points[i];
+    sum += std::sqrt(d.x * d.x + d.y * d.y);
   }
   return sum / static_cast<double>(n);
 }
@@ -131,6 +145,27 @@ std::vector<double> curvatureFunction(const std::vector<cv::Point2d>& p, int k, 
   return out;
 }
 
+std::vector<int> turnSigns(const std::vector<cv::Point2d>& p, int k) {
+  const int n = static_cast<int>(p.size());
+  std::vector<int> out(static_cast<std::size_t>(n), 0);
+  if (n < 3) return out;
+  k = std::clamp(k, 1, std::max(1, (n - 1) / 2));
+  const PrefixSums ps(p);
+  const double inv = 1.0 / k;
+  for (int i = 0; i < n; ++i) {
+    const cv::Point2d& pi = p[static_cast<std::size_t>(i)];
+    const cv::Point2d a = pi - ps.sum(i - k, i - 1) * inv, b = ps.sum(i + 1, i + k) * inv - pi;
+    const double c = a.x * b.y - a.y * b.x, eps = 1e-12 * (std::abs(a.x) + std::abs(a.y)) * (std::abs(b.x) + std::abs(b.y));
+    out[static_cast<std::size_t>(i)] = c > eps ? 1 : (c < -eps ? -1 : 0);
+  }
+  return out;
+}
+
+double bendingGain(CurvatureFunction f, int k) {
+  k = std::max(1, k);
+  return f == CurvatureFunction::KTorsion ? (2.0 * k + 1.0) / 3.0 : static_cast<double>(k);
+}
+
 namespace {
 cv::Point2d normalFromChord(const std::vector<cv::Point2d>& p, int i, cv::Point2d t) {
   const int n = static_cast<int>(p.size());
@@ -139,6 +174,36 @@ cv::Point2d normalFromChord(const std::vector<cv::Point2d>& p, int i, cv::Point2
   return unit(cv::Point2d(t.y, -t.x));
 }
 }  // namespace
+
+void contourGeometry(const std::vector<cv::Point2d>& p, int k, CurvatureFunction f, std::vector<double>* curv,
+                     std::vector<cv::Point2d>* nrm, std::vector<int>* sgn) {
+  const int n = static_cast<int>(p.size());
+  const auto un = static_cast<std::size_t>(n);
+  if (curv) curv->assign(un, 180.0);
+  if (nrm) nrm->assign(un, cv::Point2d(0, 0));
+  if (sgn) sgn->assign(un, 0);
+  if (n < 2) return;
+  k = std::clamp(k, 1, std::max(1, (n - 1) / 2));
+  if (curv && (f != CurvatureFunction::KTorsion || n < 3)) {
+    *curv = curvatureFunction(p, k, f);
+    curv = nullptr;
+  }
+  if (n < 3) sgn = nullptr;
+  const PrefixSums ps(p);
+  const double inv = 1.0 / k;
+  for (int i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const cv::Point2d& pi = p[ui];
+    const cv::Point2d pa = ps.sum(i - k, i - 1) * inv, pb = ps.sum(i + 1, i + k) * inv;
+    if (curv) (*curv)[ui] = angleBetween(pa - pi, pb - pi);
+    if (nrm) (*nrm)[ui] = normalFromChord(p, i, pb - pa);
+    if (sgn) {
+      const cv::Point2d a = pi - pa, b = pb - pi;
+      const double c = a.x * b.y - a.y * b.x, eps = 1e-12 * (std::abs(a.x) + std::abs(a.y)) * (std::abs(b.x) + std::abs(b.y));
+      (*sgn)[ui] = c > eps ? 1 : (c < -eps ? -1 : 0);
+    }
+  }
+}
 
 cv::Point2d normalAt(const std::vector<cv::Point2d>& p, int i, int k) {
   const int n = static_cast<int>(p.size());

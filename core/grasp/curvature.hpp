@@ -38,6 +38,28 @@ double curvatureAt(const std::vector<cv::Point2d>& points, int i, int k, Curvatu
 /// The whole function, index-aligned with `points`, O(n) for KTorsion (prefix sums), O(n k) otherwise.
 std::vector<double> curvatureFunction(const std::vector<cv::Point2d>& points, int k, CurvatureFunction f);
 
+/// Sign of the turn at each point, from the same neighbourhood means as
+/// k-torsion: +1 where the contour turns right on screen (convex under the
+/// orientation convention: cross(p_i - p_a, p_b - p_i) > 0), -1 where it turns
+/// left (concave), 0 when straight. O(n).
+std::vector<int> turnSigns(const std::vector<cv::Point2d>& points, int k);
+/// Ratio between the sum of (180 - alpha_i) over a run of points of an arc and
+/// the arc's real turning angle, for points `spacing` apart: (2k+1)/3 for
+/// k-torsion, k for k-cosine and k-curvature (small-angle approximation). Used
+/// to express a region's accumulated curvature as its turning angle.
+double bendingGain(CurvatureFunction f, int k);
+
+/// Everything the grasp search needs from one contour, in one O(n) pass
+/// sharing the prefix sums: curvature (as curvatureFunction), outward normals
+/// (as normals) and turn signs (as turnSigns). Null outputs are skipped.
+void contourGeometry(const std::vector<cv::Point2d>& points, int k, CurvatureFunction f, std::vector<double>* curvature_deg,
+                     std::vector<cv::Point2d>* normals_out, std::vector<int>* signs);
+
+/// |angle| in degrees between two vectors from their dot product c and cross
+/// product s (= atan2(|s|, c)), by a polynomial arctangent (|error| < 1e-3 deg).
+/// All curvature functions use it; 0 when both are 0.
+double angleFromDotCross(double c, double s);
+
 /// Outward unit normal at point i estimated over the same neighbourhood:
 /// t = p_b - p_a (means of the k points after / before), n = (t.y, -t.x)/|t|
 /// (object on the right of travel, see object_description.hpp). Falls back to

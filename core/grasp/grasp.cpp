@@ -104,7 +104,9 @@ GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1,
               check(Criterion::Beta1, std::abs(e.beta1_deg), prm.beta_deg, true),
               check(Criterion::Beta2, std::abs(e.beta2_deg), prm.beta_deg, true),
               check(Criterion::Gamma, e.gamma_px, prm.gamma_px, true),
-              check(Criterion::OpeningMin, e.opening_px, prm.min_opening_px, false),
+              check(Criterion::OpeningMin, e.opening_px,
+                    e.type == GraspType::Expansion ? std::max(prm.min_opening_px, prm.finger_width_px) : prm.min_opening_px,
+                    false),
               check(Criterion::OpeningMax, e.opening_px, prm.max_opening_px, true)};
   e.failed_count = static_cast<int>(std::count_if(e.checks.begin(), e.checks.end(), [](const auto& c) { return c.failed; }));
   e.feasible = !e.checks[5].failed && !e.checks[6].failed;

@@ -18,7 +18,9 @@
 //    (clockwise on screen) relative to the ideal direction.
 //  - distance to centroid: gamma = distance (px) from the centroid to the
 //    (infinite) grasp line through p1 and p2, must be <= gamma_px (25 px).
-//  - gripper limits (feasibility): min_opening_px <= |p1 p2| <= max_opening_px.
+//  - gripper limits (feasibility): min_opening_px <= |p1 p2| <= max_opening_px;
+//    an expansion grasp also needs |p1 p2| >= finger_width_px (both fingers
+//    must fit in the gap), so its OpeningMin threshold is max(min_opening, finger width).
 //
 // Type of an evaluated pair (evaluateGrasp): with outward normals,
 //   squeezing  <=> both normals point away from the other point
@@ -58,7 +60,7 @@ const char* name(Criterion c);
 
 /// How grasp regions are limited (thesis l. 1418-1424, see grasp_search.hpp).
 enum class RegionAccumulation {
-  Bending,  ///< accumulate 180 - alpha_i (how much the region bends); default
+  Bending,  ///< accumulate the signed turning of the region (sign(turn) (180 - alpha_i) / gain); default
   Excess    ///< accumulate alpha_i - alpha (literal reading of l. 1421)
 };
 
@@ -70,7 +72,7 @@ struct GraspParams {
   double finger_width_px = 9;   ///< projected finger width = 2k (fig. 5.2)
   CurvatureFunction curvature_function = CurvatureFunction::KTorsion;
   RegionAccumulation region_accumulation = RegionAccumulation::Bending;
-  double region_bending_limit_deg = 90;  ///< Bending: close a region when sum(180 - alpha_i) reaches this
+  double region_bending_limit_deg = 40;  ///< Bending: close a region when it has turned by this much
   double region_excess_limit_deg = 600;  ///< Excess: close a region when sum(alpha_i - alpha) reaches this
   double min_region_length_px = 5;       ///< shorter regions are dropped (finger positioning tolerance)
   bool use_holes = true;                 ///< regions on internal contours too (l. 1426)
@@ -161,7 +163,7 @@ struct GraspRegion {
   int contour = 0;
   int first = 0, last = 0, center = 0;  ///< indices into the contour's complete points; may wrap (last < first)
   cv::Point2d normal;                   ///< mean outward unit normal
-  double accumulated_curvature = 0;     ///< the accumulated quantity (deg), see RegionAccumulation
+  double accumulated_curvature = 0;     ///< |accumulated quantity| (deg), see RegionAccumulation
   int count = 0;                        ///< number of points in the region
 };
 

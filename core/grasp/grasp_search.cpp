@@ -23,6 +23,7 @@ struct ContourData {
   int k = 1;
   double spacing = 1;
   std::vector<cv::Point2d> normal;
+  std::vector<int> sign;
 };
 
 /// Geometry of a region kept for the pair tests.
@@ -38,24 +39,36 @@ struct Score {
   bool better(const Score& o) const { return failed != o.failed ? failed < o.failed : quality < o.quality; }
 };
 
+/// |angle| (deg) between unit vectors with dot product c and cross product s,
+/// polynomial atan (error < 1e-3 deg): the refinement grid's hot loop.
+inline double fastAngleDeg(double c, double s) {
+  s = std::abs(s);
+  const bool swap = s > std::abs(c);
+  const double z = swap ? std::abs(c) / s : s / std::max(std::abs(c), 1e-300), z2 = z * z;
+  double t = z * (0.99997726 + z2 * (-0.33262347 + z2 * (0.19354346 + z2 * (-0.11643287 + z2 * (0.05265332 - 0.01172120 * z2)))));
+  if (swap) t = CV_PI / 2 - t;
+  if (c < 0) t = CV_PI - t;
+  return t * kRadToDeg;
+}
+
+/// Cheap score of a point pair of known type: (failed criteria, quality),
+/// same formulas as evaluateMeasures (which gives the exact figures afterwards).
 Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, double a1, double a2,
-                cv::Point2d centroid, double inv_scale, const GraspParams& prm) {
+                cv::Point2d centroid, double inv_scale, bool squeezing, const GraspParams& prm) {
   const cv::Point2d d = p2 - p1;
-  const double len = std::hypot(d.x, d.y);
+  const double len = std::sqrt(d.x * d.x + d.y * d.y);
   Score s;
-  if (len <= 0) return s;
-  const cv::Point2d u = d * (1.0 / len);
-  double b1 = std::atan2(cross(-u, n1), -u.dot(n1)) * kRadToDeg;
-  double b2 = std::atan2(cross(u, n2), u.dot(n2)) * kRadToDeg;
-  const double e1 = std::atan2(cross(u, n1), u.dot(n1)) * kRadToDeg;
-  const double e2 = std::atan2(cross(-u, n2), -u.dot(n2)) * kRadToDeg;
-  if (std::abs(e1) + std::abs(e2) < std::abs(b1) + std::abs(b2)) b1 = e1, b2 = e2;
+  if (!(len > 0)) return s;
+  cv::Point2d u = d * (1.0 / len);  // ideal outward normal at p2 for squeezing, at p1 for expansion
+  if (squeezing) u = -u;            // now: ideal outward normal at p1
+  const double b1 = fastAngleDeg(u.dot(n1), cross(u, n1));
+  const double b2 = fastAngleDeg(-u.dot(n2), -cross(u, n2));
   const double gamma = std::abs(cross(u, centroid - p1));
-  s.failed = (a1 < prm.alpha_deg) + (a2 < prm.alpha_deg) + (std::abs(b1) > prm.beta_deg) +
-             (std::abs(b2) > prm.beta_deg) + (gamma > prm.gamma_px) + (len < prm.min_opening_px) +
-             (len > prm.max_opening_px);
+  const double min_open = squeezing ? prm.min_opening_px : std::max(prm.min_opening_px, prm.finger_width_px);
+  s.failed = (a1 < prm.alpha_deg) + (a2 < prm.alpha_deg) + (b1 > prm.beta_deg) + (b2 > prm.beta_deg) +
+             (gamma > prm.gamma_px) + (len < min_open) + (len > prm.max_opening_px);
   s.quality = prm.quality_weight_alpha * ((180.0 - a1) + (180.0 - a2)) / (2.0 * std::max(1e-9, 180.0 - prm.alpha_deg)) +
-              prm.quality_weight_beta * (std::abs(b1) + std::abs(b2)) / (2.0 * std::max(1e-9, prm.beta_deg)) +
+              prm.quality_weight_beta * (b1 + b2) / (2.0 * std::max(1e-9, prm.beta_deg)) +
               prm.quality_weight_gamma * gamma / std::max(1e-9, prm.gamma_px) +
               prm.quality_weight_opening * len * inv_scale;
   return s;
@@ -89,14 +102,17 @@ int seedOffset(const GraspRegion& r, const std::vector<cv::Point2d>& pts, cv::Po
 
 }  // namespace
 
-std::vector<GraspRegion> extractRegions(const Contour& contour, int contour_index, const std::vector<double>& curv,
-                                        const std::vector<cv::Point2d>& nrm, const GraspParams& prm) {
+static std::vector<GraspRegion> regionsFromCurvature(int contour_index, const std::vector<double>& curv,
+                                              const std::vector<cv::Point2d>& nrm, const std::vector<int>& sign,
+                                              double spacing, int k, const GraspParams& prm) {
   std::vector<GraspRegion> out;
-  const int n = static_cast<int>(contour.points.size());
-  if (n < 3 || static_cast<int>(curv.size()) != n) return out;
-  const double spacing = std::max(1e-9, meanPointSpacing(contour.points));
+  const int n = static_cast<int>(curv.size());
+  if (n < 3 || static_cast<int>(nrm.size()) != n) return out;
   const bool bending = prm.region_accumulation == RegionAccumulation::Bending;
+  if (bending && static_cast<int>(sign.size()) != n) return out;
   const double limit = bending ? prm.region_bending_limit_deg : prm.region_excess_limit_deg;
+  const double inv_gain = 1.0 / bendingGain(prm.curvature_function, k);
+  double acc = 0;
   // Start right after a non-flat point so that no region is cut by the index origin.
   int start = 0;
   for (int i = 0; i < n; ++i)
@@ -124,6 +140,7 @@ std::vector<GraspRegion> extractRegions(const Contour& contour, int contour_inde
       continue;
     }
     if (!open) {
+      acc = 0;
       cur = GraspRegion{};
       cur.contour = contour_index;
       cur.first = i;
@@ -131,11 +148,22 @@ std::vector<GraspRegion> extractRegions(const Contour& contour, int contour_inde
     }
     cur.last = i;
     ++cur.count;
-    cur.accumulated_curvature += bending ? 180.0 - a : a - prm.alpha_deg;
+    acc += bending ? sign[static_cast<std::size_t>(i)] * (180.0 - a) * inv_gain : a - prm.alpha_deg;
+    cur.accumulated_curvature = std::abs(acc);
     if (cur.accumulated_curvature >= limit) close();
   }
   close();
   return out;
+}
+
+std::vector<GraspRegion> extractRegions(const Contour& contour, int contour_index, const std::vector<double>& curv,
+                                        const std::vector<cv::Point2d>& nrm, const GraspParams& prm) {
+  const double spacing = std::max(1e-9, meanPointSpacing(contour.points));
+  const int k = kFromFingerWidth(prm.finger_width_px, spacing, contour.points.size());
+  std::vector<int> sign;
+  if (prm.region_accumulation == RegionAccumulation::Bending) sign = turnSigns(contour.points, k);
+  if (curv.size() != contour.points.size()) return {};
+  return regionsFromCurvature(contour_index, curv, nrm, sign, spacing, k, prm);
 }
 
 GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
@@ -165,9 +193,9 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
     d.spacing = std::max(1e-9, meanPointSpacing(ct.points));
     d.k = kFromFingerWidth(prm.finger_width_px, d.spacing, ct.points.size());
     res.k_points[c] = d.k;
-    res.curvature_deg[c] = curvatureFunction(ct.points, d.k, prm.curvature_function);
-    d.normal = normals(ct.points, d.k);
-    auto regs = extractRegions(ct, static_cast<int>(c), res.curvature_deg[c], d.normal, prm);
+    contourGeometry(ct.points, d.k, prm.curvature_function, &res.curvature_deg[c], &d.normal,
+                    prm.region_accumulation == RegionAccumulation::Bending ? &d.sign : nullptr);
+    auto regs = regionsFromCurvature(static_cast<int>(c), res.curvature_deg[c], d.normal, d.sign, d.spacing, d.k, prm);
     res.regions.insert(res.regions.end(), regs.begin(), regs.end());
   }
   if (res.regions.empty()) {
@@ -235,6 +263,7 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
     const ContourData &da = cd[static_cast<std::size_t>(ra.contour)], &db = cd[static_cast<std::size_t>(rb.contour)];
     const auto &pa = da.contour->points, &pb = db.contour->points;
     const auto &ka = res.curvature_deg[static_cast<std::size_t>(ra.contour)], &kb = res.curvature_deg[static_cast<std::size_t>(rb.contour)];
+    const bool squeezing = pr.type == GraspType::Squeezing;
     Score best;
     int bi = ra.center, bj = rb.center;
     auto grid = [&](int mid_a, int mid_b) {
@@ -243,7 +272,7 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
       for (int i : ca)
         for (int j : cb) {
           const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
-          const Score sc = scorePair(pa[ui], pb[uj], da.normal[ui], db.normal[uj], ka[ui], kb[uj], centroid, inv_scale, prm);
+          const Score sc = scorePair(pa[ui], pb[uj], da.normal[ui], db.normal[uj], ka[ui], kb[uj], centroid, inv_scale, squeezing, prm);
           if (sc.better(best)) best = sc, bi = i, bj = j;
         }
     };

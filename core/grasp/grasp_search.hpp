@@ -6,8 +6,11 @@
 //     holes). Consecutive points with alpha_i >= alpha_deg form a region. While
 //     points are added an accumulated quantity grows; when it reaches its limit
 //     the region is closed and the next point starts a new one:
-//       Bending (default): sum(180 - alpha_i) >= region_bending_limit_deg, so a
-//         straight side stays one region and a circle is cut into arcs (fig. 5.4);
+//       Bending (default): |sum_i s_i (180 - alpha_i)| / g >= region_bending_limit_deg,
+//         s_i = turnSigns() (+1 convex, -1 concave), g = bendingGain() (so the
+//         sum estimates the real turning angle of the region, deg). Signed, so
+//         that pixel noise on a straight side cancels out: a straight side
+//         stays one region while a circle is cut into arcs (fig. 5.4);
 //       Excess (literal l. 1421): sum(alpha_i - alpha) >= region_excess_limit_deg.
 //     Regions shorter than min_region_length_px are dropped.
 //  2. Compatible pairs (l. 1436-1450), over all pairs of regions of all contours:

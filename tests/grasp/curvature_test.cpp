@@ -117,3 +117,43 @@ TEST(GraspRegions, CircleIsCutIntoSmallRegionsByAccumulatedCurvature) {
 
 }  // namespace
 }  // namespace gw
+
+namespace gw {
+namespace {
+
+TEST(Curvature, PolynomialAngleMatchesAtan2) {
+  double worst = 0;
+  for (int i = 0; i <= 20000; ++i) {
+    const double t = -CV_PI + 2 * CV_PI * i / 20000.0;
+    for (double r : {1e-3, 1.0, 250.0}) {
+      const double c = r * std::cos(t), s = r * std::sin(t);
+      worst = std::max(worst, std::abs(angleFromDotCross(c, s) - std::atan2(std::abs(s), c) * 180.0 / CV_PI));
+    }
+  }
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_EQ(angleFromDotCross(-1, 0), 180.0);
+  EXPECT_EQ(angleFromDotCross(0, 1), 90.0);
+  EXPECT_EQ(angleFromDotCross(0, 0), 0.0);
+}
+
+TEST(Curvature, OnePassGeometryMatchesTheSeparateFunctions) {
+  const auto pts = test::samplePolyline(test::circlePolygon({50, 50}, 40, 11));
+  std::vector<double> c;
+  std::vector<cv::Point2d> n;
+  std::vector<int> s;
+  for (auto f : kAll) {
+    contourGeometry(pts, 4, f, &c, &n, &s);
+    const auto c2 = curvatureFunction(pts, 4, f);
+    const auto n2 = normals(pts, 4);
+    const auto s2 = turnSigns(pts, 4);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      EXPECT_NEAR(c[i], c2[i], 1e-9);
+      EXPECT_NEAR(n[i].x, n2[i].x, 1e-12);
+      EXPECT_EQ(s[i], s2[i]);
+      EXPECT_EQ(s[i], c[i] < 180.0 - 1e-6 ? 1 : 0) << i;  // a convex polygon turns right, or is straight
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gw

@@ -48,8 +48,8 @@ TEST(EvaluateGrasp, MatchesBruteForceOnAnEllipse) {
     if (i == j) continue;
     const auto e = evaluateGrasp(obj, {0, i}, {0, j}, prm);
     const cv::Point2d p1 = pts[static_cast<std::size_t>(i)], p2 = pts[static_cast<std::size_t>(j)];
-    EXPECT_NEAR(e.alpha1_deg, refKTorsion(pts, i, k), 1e-6);
-    EXPECT_NEAR(e.alpha2_deg, refKTorsion(pts, j, k), 1e-6);
+    EXPECT_NEAR(e.alpha1_deg, refKTorsion(pts, i, k), 1e-3);  // polynomial arctangent
+    EXPECT_NEAR(e.alpha2_deg, refKTorsion(pts, j, k), 1e-3);
     // gamma: point-line distance |(p2-p1) x (c-p1)| / |p2-p1|
     const double L = std::hypot(p2.x - p1.x, p2.y - p1.y);
     EXPECT_NEAR(e.gamma_px, std::abs((p2.x - p1.x) * (c.y - p1.y) - (p2.y - p1.y) * (c.x - p1.x)) / L, 1e-9);

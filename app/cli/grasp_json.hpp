@@ -1,0 +1,22 @@
+#pragma once
+// JSON form of perception and grasp-search results, as written by
+// `grasp-cli search --json` (keys listed in issue 2 section 5). Pixels: [u, v],
+// u right, v down; angles in degrees.
+#include <nlohmann/json.hpp>
+
+#include "grasp/grasp.hpp"
+#include "perception/perception.hpp"
+
+namespace gw::cli {
+
+nlohmann::json pointJson(cv::Point2d p);
+/// {"p1", "p2", "type", "alpha", "beta", "gamma", "opening", "quality",
+///  "failed_criteria" (count), "failed" [{criterion, value, threshold, excess}],
+///  "reasons", "location", "rrp", "relative", "regions"}.
+nlohmann::json graspJson(const Grasp& g);
+/// The whole `search` document: image, threshold, objects, selected_object,
+/// grasps, selected, status ("ok" | "no_object" | "no_grasp"), grasp_status
+/// (detailed), message, regions, pairs.
+nlohmann::json searchJson(const PerceptionResult& perception, const GraspSearchResult& search);
+
+}  // namespace gw::cli

@@ -1,0 +1,203 @@
+// grasp-cli search IMAGE [options]: primary visual perception + grasp search
+// (thesis 4.2 and 5.2) on one image; JSON result, overlay, timing.
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <opencv2/core/utils/logger.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "command.hpp"
+#include "common/error.hpp"
+#include "common/file_io.hpp"
+#include "grasp/grasp_drawing.hpp"
+#include "grasp/grasp_search.hpp"
+#include "grasp_json.hpp"
+#include "perception/perception.hpp"
+
+namespace gw::cli {
+namespace {
+
+/// Short option -> parameter name.
+const std::map<std::string, std::string>& aliases() {
+  static const std::map<std::string, std::string> a = {
+      {"alpha", "alpha_deg"},           {"beta", "beta_deg"},
+      {"gamma", "gamma_px"},            {"finger-width", "finger_width_px"},
+      {"min-opening", "min_opening_px"}, {"max-opening", "max_opening_px"},
+      {"curvature", "curvature_function"}, {"refine-radius", "refine_radius_px"},
+      {"method", "threshold_method"},   {"polarity", "object_polarity"},
+      {"sigma", "smoothing_sigma_px"},  {"m", "sampling_m"},
+      {"min-area", "min_object_area_px2"}, {"select", "object_selection"},
+  };
+  return a;
+}
+
+/// Converts the text of an option to the parameter's type and sets it.
+void setFromText(ParameterSet& set, const std::string& name, const std::string& text) {
+  if (!set.has(name)) throw UsageError("unknown parameter '" + name + "' (see grasp-cli search --help-params)");
+  const ParamSpec& s = set.spec(name);
+  auto bad = [&](const char* what) { return UsageError("parameter " + name + " expects " + what + ", got '" + text + "'"); };
+  switch (s.type) {
+    case ParamType::Bool:
+      if (text == "1" || text == "true" || text == "yes" || text == "on") set.set(name, true);
+      else if (text == "0" || text == "false" || text == "no" || text == "off") set.set(name, false);
+      else throw bad("true or false");
+      break;
+    case ParamType::Int: {
+      std::size_t pos = 0;
+      long long v = 0;
+      try {
+        v = std::stoll(text, &pos);
+      } catch (const std::exception&) {
+        throw bad("an integer");
+      }
+      if (pos != text.size()) throw bad("an integer");
+      set.set(name, static_cast<std::int64_t>(v));
+      break;
+    }
+    case ParamType::Double: {
+      std::size_t pos = 0;
+      double v = 0;
+      try {
+        v = std::stod(text, &pos);
+      } catch (const std::exception&) {
+        throw bad("a number");
+      }
+      if (pos != text.size()) throw bad("a number");
+      set.set(name, v);
+      break;
+    }
+    case ParamType::Choice:
+    case ParamType::String:
+      set.set(name, text);
+      break;
+  }
+}
+
+/// Reads an image; InputError naming the file for every way it can be unusable.
+cv::Mat readImage(const std::string& path) {
+  const std::string bytes = readTextFile(path);  // missing / folder / unreadable
+  if (bytes.empty()) throw InputError(path, "empty file");
+  cv::Mat img;
+  try {
+    img = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
+                       cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
+  } catch (const cv::Exception&) {
+    img.release();
+  }
+  if (img.empty()) throw InputError(path, "not a readable image (corrupt or unsupported format)");
+  return img;
+}
+
+void writeOverlay(const std::string& path, const cv::Mat& image, const PerceptionResult& per,
+                  const GraspSearchResult& search, bool all_grasps) {
+  cv::Mat canvas = toBgrCanvas(image);
+  if (const ObjectDescription* o = per.selectedObject()) {
+    GraspDrawOptions opt;
+    opt.all_grasps = all_grasps;
+    drawGraspSearch(canvas, *o, search, opt);
+  }
+  std::string ext = std::filesystem::path(path).extension().string();
+  if (ext.empty()) ext = ".png";
+  std::vector<uchar> buf;
+  bool ok = false;
+  try {
+    ok = cv::imencode(ext, canvas, buf);
+  } catch (const cv::Exception&) {
+    ok = false;
+  }
+  if (!ok) throw InputError(path, "cannot encode the overlay as '" + ext + "' (use .png)");
+  writeFileAtomic(path, std::string(buf.begin(), buf.end()));
+}
+
+int runSearch(const Args& args) {
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  ParameterSet set(PerceptionParams::specs());
+  set.add(GraspParams::specs());
+  if (std::find(args.begin(), args.end(), "--help-params") != args.end()) {
+    for (const auto& s : set.specs())
+      std::cout << "  --param " << s.name << "=<" << toString(s.default_value) << ">  " << s.rangeText() << "  ["
+                << s.group << "] " << s.description << "\n";
+    for (const auto& [a, n] : aliases()) std::cout << "  --" << a << " = --param " << n << "\n";
+    return 0;
+  }
+  std::vector<std::string> valued = {"params", "json", "overlay", "repeat", "param", "threshold"};
+  for (const auto& [a, n] : aliases()) valued.push_back(a);
+  for (const auto& s : set.specs()) valued.push_back(s.name);
+  const Options opt(args, {"exhaustive", "no-holes", "all-grasps"}, valued);
+  if (opt.positional().size() != 1)
+    throw UsageError(opt.positional().empty() ? "missing IMAGE" : "expected one IMAGE, got " + std::to_string(opt.positional().size()));
+  const std::string image_path = opt.positional()[0];
+
+  if (opt.has("params")) set.loadFile(opt.get("params"));
+  for (const auto& [key, val] : opt.pairs()) {
+    if (key == "params" || key == "json" || key == "overlay" || key == "repeat") continue;
+    if (key == "param") {
+      const auto eq = val.find('=');
+      if (eq == std::string::npos || eq == 0) throw UsageError("--param expects name=value, got '" + val + "'");
+      setFromText(set, val.substr(0, eq), val.substr(eq + 1));
+    } else if (key == "threshold") {
+      setFromText(set, "manual_threshold", val);
+      set.set("threshold_method", std::string("manual"));
+    } else if (auto it = aliases().find(key); it != aliases().end()) {
+      setFromText(set, it->second, val);
+    } else {
+      setFromText(set, key, val);
+    }
+  }
+  if (opt.has("exhaustive")) set.set("exhaustive_refinement", true);
+  if (opt.has("no-holes")) set.set("use_holes", false);
+  const long repeat = opt.getInt("repeat", 1);
+  if (repeat < 1 || repeat > 1000000) throw UsageError("--repeat expects an integer >= 1, got " + opt.get("repeat"));
+  const PerceptionParams pp = PerceptionParams::fromParameters(set);
+  const GraspParams gp = GraspParams::fromParameters(set);
+
+  const cv::Mat image = readImage(image_path);
+  PerceptionResult per;
+  GraspSearchResult search;
+  std::vector<double> times_us;
+  times_us.reserve(static_cast<std::size_t>(repeat));
+  for (long i = 0; i < repeat; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    per = perceive(image, pp);
+    const ObjectDescription* obj = per.selectedObject();
+    if (obj) {
+      search = GraspSearch(gp).search(*obj);
+    } else {
+      search = GraspSearchResult{};
+      search.status = GraspSearchStatus::NoObject;
+      search.message = per.message;
+    }
+    times_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::vector<double> sorted = times_us;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+  const double median_us = sorted[sorted.size() / 2];
+
+  nlohmann::json j = searchJson(per, search);
+  j["file"] = image_path;
+  j["parameters"] = set.toJson();
+  j["time_us"] = median_us;
+  if (opt.has("json")) writeOutput(opt.get("json"), j.dump(2) + "\n");
+  if (opt.has("overlay")) writeOverlay(opt.get("overlay"), image, per, search, opt.has("all-grasps"));
+  if (!opt.has("json")) {
+    std::cout << image_path << ": " << j["status"].get<std::string>() << " (" << j["grasp_status"].get<std::string>()
+              << "), " << per.objects.size() << " objects, " << search.grasps.size() << " grasps";
+    if (const Grasp* g = search.selectedGrasp())
+      std::cout << ", selected " << name(g->type) << " (" << g->p1_px.x << ", " << g->p1_px.y << ") - (" << g->p2_px.x
+                << ", " << g->p2_px.y << ") quality " << g->eval.quality;
+    std::cout << "\n";
+  }
+  if (opt.has("repeat")) std::cerr << "median_us: " << median_us << "\n";
+  return 0;
+}
+
+const Registration reg{"search",
+                       "IMAGE [--alpha 160 --beta 10 --gamma 25 --finger-width 9 ...] [--param NAME=VALUE]... "
+                       "[--params FILE.json] [--json FILE|-] [--overlay FILE.png [--all-grasps]] [--repeat N] "
+                       "[--exhaustive] [--no-holes] [--help-params]",
+                       "perception + grasp search (thesis 4.2, 5.2) on one image", &runSearch};
+
+}  // namespace
+}  // namespace gw::cli

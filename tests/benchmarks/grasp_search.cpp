@@ -1,0 +1,94 @@
+// Benchmark of issue 2 section 6: perception + grasp search from scratch on a
+// 640x480 image with a ~1000-point contour, against the floor of OpenCV's
+// threshold + findContours alone on the same image. The aim: within 3x.
+//
+//   ./gw_bench_grasp_search            (prints the median of 9 repetitions each)
+#include <benchmark/benchmark.h>
+
+#include <opencv2/imgproc.hpp>
+#include <random>
+
+#include "grasp/grasp_search.hpp"
+#include "perception/perception.hpp"
+
+namespace {
+
+/// 640x480 gray image: a dark tilted ellipse-like blob (perimeter ~1000 px)
+/// with a notch, on a bright background with mild noise (seeded).
+const cv::Mat1b& testImage() {
+  static const cv::Mat1b img = [] {
+    cv::Mat1b m(480, 640, static_cast<uchar>(200));
+    cv::ellipse(m, cv::Point(320, 240), cv::Size(200, 122), 20, 0, 360, cv::Scalar(40), cv::FILLED, cv::LINE_AA);
+    cv::circle(m, cv::Point(320 + 183, 240 + 67), 30, cv::Scalar(200), cv::FILLED, cv::LINE_AA);
+    cv::Mat1s noise(m.size());
+    cv::RNG rng(12345);
+    rng.fill(noise, cv::RNG::NORMAL, 0, 6);
+    cv::Mat1s s;
+    m.convertTo(s, CV_16S);
+    s += noise;
+    s.convertTo(m, CV_8U);
+    return m;
+  }();
+  return img;
+}
+
+void BM_ThresholdFindContours(benchmark::State& st) {
+  const cv::Mat1b& img = testImage();
+  cv::Mat1b bin;
+  std::vector<std::vector<cv::Point>> contours;
+  std::vector<cv::Vec4i> hierarchy;
+  for (auto _ : st) {
+    cv::threshold(img, bin, 120, 255, cv::THRESH_BINARY_INV);
+    cv::findContours(bin, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+    benchmark::DoNotOptimize(contours.data());
+  }
+  std::size_t most = 0;
+  for (const auto& c : contours) most = std::max(most, c.size());
+  st.counters["contour_points"] = static_cast<double>(most);
+}
+
+void BM_Perception(benchmark::State& st) {
+  const cv::Mat1b& img = testImage();
+  gw::PerceptionResult r;
+  for (auto _ : st) {
+    r = gw::perceive(img);
+    benchmark::DoNotOptimize(r.objects.data());
+  }
+  if (const auto* o = r.selectedObject()) st.counters["contour_points"] = static_cast<double>(o->external().size());
+}
+
+void BM_GraspSearch(benchmark::State& st) {
+  const gw::PerceptionResult per = gw::perceive(testImage());
+  const gw::ObjectDescription* obj = per.selectedObject();
+  if (!obj) {
+    st.SkipWithError("no object");
+    return;
+  }
+  gw::GraspSearchResult r;
+  for (auto _ : st) {
+    r = gw::searchGrasps(*obj);
+    benchmark::DoNotOptimize(r.grasps.data());
+  }
+  st.counters["regions"] = static_cast<double>(r.regions.size());
+  st.counters["pairs"] = static_cast<double>(r.pairs.size());
+  st.counters["selected"] = r.selected;
+}
+
+void BM_PerceptionAndSearch(benchmark::State& st) {
+  const cv::Mat1b& img = testImage();
+  gw::GraspSearchResult r;
+  for (auto _ : st) {
+    const gw::PerceptionResult per = gw::perceive(img);
+    if (const auto* o = per.selectedObject()) r = gw::searchGrasps(*o);
+    benchmark::DoNotOptimize(r.grasps.data());
+  }
+  st.counters["stable"] = r.selected >= 0;
+}
+
+}  // namespace
+
+BENCHMARK(BM_ThresholdFindContours)->Unit(benchmark::kMicrosecond)->Repetitions(9)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Perception)->Unit(benchmark::kMicrosecond)->Repetitions(9)->ReportAggregatesOnly(true);
+BENCHMARK(BM_GraspSearch)->Unit(benchmark::kMicrosecond)->Repetitions(9)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PerceptionAndSearch)->Unit(benchmark::kMicrosecond)->Repetitions(9)->ReportAggregatesOnly(true);
+BENCHMARK_MAIN();
