@@ -3,12 +3,12 @@
 get_filename_component(_gw_shared "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 set(GW_SHARED_DATA "${_gw_shared}" CACHE PATH "Evaluation data folder (may be absent)")
 
-add_library(gw_test_support STATIC support/test_support.cpp support/test_support.hpp)
+add_library(gw_test_support STATIC support/test_support.cpp support/test_support.hpp support/build_paths.cpp)
 target_include_directories(gw_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gw_test_support PUBLIC gw::core GTest::gtest)
 # Fallbacks for the environment (ctest drops all but the first ENVIRONMENT entry).
-# Set on the one source file (not the target) so the shared precompiled header stays reusable.
-set_source_files_properties(support/test_support.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
+# Set on one small source file (not the target) so the shared precompiled header stays reusable.
+set_source_files_properties(support/build_paths.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
   COMPILE_DEFINITIONS "GW_SHARED_DATA_DEFAULT=\"${GW_SHARED_DATA}\";GW_SOURCE_DIR_DEFAULT=\"${PROJECT_SOURCE_DIR}\"")
 target_precompile_headers(gw_test_support PRIVATE
   <vector> <string> <memory> <cmath> <opencv2/core.hpp> <opencv2/imgproc.hpp> <Eigen/Dense>

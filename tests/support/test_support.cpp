@@ -12,23 +12,21 @@ namespace gw::test {
 
 // ctest keeps only the first entry of the ENVIRONMENT list given to
 // gtest_discover_tests, so GW_SHARED_DATA / GW_SOURCE_DIR may be missing from
-// the environment: fall back to the values CMake compiled in.
+// the environment: fall back to the values CMake compiled in (build_paths.cpp).
+extern const char* const kSharedDataDefault;
+extern const char* const kSourceDirDefault;
+
 std::string sharedDataDir() {
   const char* env = std::getenv("GW_SHARED_DATA");
   std::string dir = env ? env : "";
-#ifdef GW_SHARED_DATA_DEFAULT
-  if (dir.empty()) dir = GW_SHARED_DATA_DEFAULT;
-#endif
+  if (dir.empty()) dir = kSharedDataDefault;
   if (dir.empty() || !std::filesystem::is_directory(dir)) return "";
   return dir;
 }
 
 std::string sourceDir() {
   const char* env = std::getenv("GW_SOURCE_DIR");
-#ifdef GW_SOURCE_DIR_DEFAULT
-  if (!env) return GW_SOURCE_DIR_DEFAULT;
-#endif
-  return env ? env : ".";
+  return env ? env : kSourceDirDefault;
 }
 
 std::string tempDir() {
