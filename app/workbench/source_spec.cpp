@@ -104,7 +104,7 @@ void openSourceSpec(Engine& engine, const SourceSpec& spec) {
         throw InputError(path, std::string("cannot decode: ") + e.what());
       }
       if (img.empty()) throw InputError(path, "not a readable image");
-      engine.setSource(std::make_unique<StillImageSource>(path, toGray8(img).clone()));
+      engine.setSource(std::make_unique<StillImageSource>(path, convertToGray8(img).clone()));
       return;
     }
     case SourceSpec::Kind::Folder:

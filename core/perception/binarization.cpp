@@ -40,49 +40,75 @@ ObjectPolarity objectPolarityFromString(const std::string& s) {
   throw ParameterError("object_polarity = '" + s + "' is not one of {auto, dark_object, bright_object}");
 }
 
-cv::Mat1b toGray8(const cv::Mat& image) {
-  if (image.empty()) return {};
+namespace {
+/// Releases `m` if its buffer is shared, so that writing into it cannot
+/// change data somebody else holds.
+void unshare(cv::Mat& m) {
+  if (m.u && m.u->refcount > 1) m.release();
+}
+}  // namespace
+
+void convertToGray8(const cv::Mat& image, cv::Mat1b& out) {
+  if (image.empty()) {
+    out.release();
+    return;
+  }
+  if (image.type() == CV_8UC1) {
+    out = image;  // no copy
+    return;
+  }
+  if (out.data == image.data) out.release();
+  unshare(out);
   cv::Mat src = image;
   if (src.depth() != CV_8U) {
-    // Rescale per channel-agnostic min-max to 0-255.
-    cv::Mat f;
-    src.convertTo(f, CV_32F);
+    // Min-max rescale (over all channels) to 0-255.
     double lo = 0, hi = 0;
-    cv::minMaxLoc(f.reshape(1), &lo, &hi);
-    cv::Mat u8;
+    cv::minMaxLoc(src.reshape(1), &lo, &hi);
     const double scale = hi > lo ? 255.0 / (hi - lo) : 0.0;
-    f.convertTo(u8, CV_8U, scale, -lo * scale);
+    cv::Mat u8;
+    src.convertTo(u8, CV_8U, scale, -lo * scale);
     src = u8;
   }
-  if (src.channels() == 1) return cv::Mat1b(src);
-  cv::Mat1b gray;
-  if (src.channels() == 3)
-    cv::cvtColor(src, gray, cv::COLOR_BGR2GRAY);
+  if (src.channels() == 1)
+    out = src;
+  else if (src.channels() == 3)
+    cv::cvtColor(src, out, cv::COLOR_BGR2GRAY);
   else if (src.channels() == 4)
-    cv::cvtColor(src, gray, cv::COLOR_BGRA2GRAY);
-  else if (src.channels() == 2) {
-    cv::Mat ch[2];
-    cv::split(src, ch);
-    gray = ch[0];
-  } else {
-    cv::extractChannel(src, gray, 0);
-  }
-  return gray;
+    cv::cvtColor(src, out, cv::COLOR_BGRA2GRAY);
+  else
+    cv::extractChannel(src, out, 0);
 }
 
-std::vector<int> grayHistogram(const cv::Mat1b& gray) {
+cv::Mat1b convertToGray8(const cv::Mat& image) {
+  cv::Mat1b out;
+  convertToGray8(image, out);
+  return out;
+}
+
+std::vector<int> grayHistogram(const cv::Mat1b& gray, int step) {
+  step = std::max(1, step);
   // Four interleaved sub-histograms avoid store-to-load stalls on runs of equal pixels.
   std::array<std::array<int, 256>, 4> h{};
-  for (int r = 0; r < gray.rows; ++r) {
+  for (int r = 0; r < gray.rows; r += step) {
     const uchar* p = gray.ptr<uchar>(r);
     int c = 0;
-    for (; c + 4 <= gray.cols; c += 4) {
-      ++h[0][p[c]];
-      ++h[1][p[c + 1]];
-      ++h[2][p[c + 2]];
-      ++h[3][p[c + 3]];
+    if (step == 1) {
+      for (; c + 4 <= gray.cols; c += 4) {
+        ++h[0][p[c]];
+        ++h[1][p[c + 1]];
+        ++h[2][p[c + 2]];
+        ++h[3][p[c + 3]];
+      }
+    } else {
+      const int s4 = 4 * step;
+      for (; c + 3 * step < gray.cols; c += s4) {
+        ++h[0][p[c]];
+        ++h[1][p[c + step]];
+        ++h[2][p[c + 2 * step]];
+        ++h[3][p[c + 3 * step]];
+      }
     }
-    for (; c < gray.cols; ++c) ++h[0][p[c]];
+    for (; c < gray.cols; c += step) ++h[0][p[c]];
   }
   std::vector<int> out(256);
   for (int i = 0; i < 256; ++i) out[static_cast<std::size_t>(i)] = h[0][i] + h[1][i] + h[2][i] + h[3][i];
@@ -96,24 +122,29 @@ struct Mode {
   int centre() const { return (lo + hi) / 2; }
 };
 
-/// Modes: maximal runs of equal values strictly higher than both neighbouring
-/// bins (a run touching an end of the histogram only needs the inner neighbour).
-/// Stops counting at `limit` + 1.
-int findModes(const std::vector<double>& h, std::array<Mode, 3>& modes) {
-  const int n = static_cast<int>(h.size());
+/// Modes: maximal runs of equal bins strictly higher than both neighbouring
+/// bins (a run touching an end of the histogram only needs its inner
+/// neighbour); a completely flat histogram has none. Computed from the signs
+/// of the differences: a mode is a '+' followed (zeros skipped) by a '-', a
+/// leading '-' or a trailing '+'. Stops counting after 3.
+int findModes(const float* h, int n, std::array<Mode, 3>& modes) {
   int count = 0;
-  int i = 0;
-  while (i < n) {
-    int j = i;
-    while (j + 1 < n && h[static_cast<std::size_t>(j + 1)] == h[static_cast<std::size_t>(i)]) ++j;
-    const double v = h[static_cast<std::size_t>(i)];
-    const bool left_ok = i == 0 || h[static_cast<std::size_t>(i - 1)] < v;
-    const bool right_ok = j == n - 1 || h[static_cast<std::size_t>(j + 1)] < v;
-    if (left_ok && right_ok && v > 0 && !(i == 0 && j == n - 1)) {
-      if (count < 3) modes[static_cast<std::size_t>(count)] = {i, j};
+  int last_sign = 0, last_pos = -1;  // last non-zero difference sign and its index
+  for (int i = 0; i + 1 < n; ++i) {
+    const float d = h[i + 1] - h[i];
+    if (d == 0) continue;
+    const int sgn = d > 0 ? 1 : -1;
+    if (sgn < 0 && last_sign >= 0) {
+      // Leading '-' (last_sign == 0): mode [0, i]; '+' then '-': mode [last_pos + 1, i].
+      if (count < 3) modes[static_cast<std::size_t>(count)] = {last_sign == 0 ? 0 : last_pos + 1, i};
       if (++count > 2) return count;
     }
-    i = j + 1;
+    last_sign = sgn;
+    last_pos = i;
+  }
+  if (last_sign > 0) {
+    if (count < 3) modes[static_cast<std::size_t>(count)] = {last_pos + 1, n - 1};
+    ++count;
   }
   return count;
 }
@@ -122,24 +153,76 @@ int findModes(const std::vector<double>& h, std::array<Mode, 3>& modes) {
 
 ValleyAnalysis analyzeValley(const std::vector<int>& histogram, const BinarizationParams& params) {
   ValleyAnalysis a;
-  const std::size_t n = histogram.size();
-  a.smoothed.assign(histogram.begin(), histogram.end());
+  const int n = static_cast<int>(histogram.size());
   if (n < 3) {
+    a.smoothed.assign(histogram.begin(), histogram.end());
     a.message = "histogram too short";
     return a;
   }
-  std::vector<double> tmp(n);
+  std::vector<float> cur(histogram.begin(), histogram.end()), tmp(static_cast<std::size_t>(n));
   std::array<Mode, 3> modes{};
-  int count = findModes(a.smoothed, modes);
-  while (count > 2 && a.iterations < params.max_smoothing_iterations) {
-    const auto& h = a.smoothed;
-    tmp[0] = (2 * h[0] + h[1]) / 3.0;  // edge bin replicated
-    for (std::size_t i = 1; i + 1 < n; ++i) tmp[i] = (h[i - 1] + h[i] + h[i + 1]) / 3.0;
-    tmp[n - 1] = (h[n - 2] + 2 * h[n - 1]) / 3.0;
-    a.smoothed.swap(tmp);
+  int count = findModes(cur.data(), n, modes);
+  constexpr float third = 1.0f / 3.0f;
+  auto singlePass = [&] {
+    const float* h = cur.data();
+    float* t = tmp.data();
+    t[0] = (2 * h[0] + h[1]) * third;  // edge bin replicated
+    for (int i = 1; i + 1 < n; ++i) t[i] = (h[i - 1] + h[i] + h[i + 1]) * third;
+    t[n - 1] = (h[n - 2] + 2 * h[n - 1]) * third;
+    cur.swap(tmp);
     ++a.iterations;
-    count = findModes(a.smoothed, modes);
+  };
+  // kBlock passes at once: the 3-tap mean with replicated edge bins applied
+  // kBlock times equals one convolution with [1 1 1]^(*kBlock) / 3^kBlock (the
+  // trinomial coefficients) of the histogram extended by mirror symmetry
+  // (h[-1-i] = h[i]). Modes are counted after each block; when a block reaches
+  // <= 2 modes it is redone pass by pass so that the first pass with <= 2 modes
+  // is found.
+  constexpr int kBlock = 8, kTaps = 2 * kBlock + 1;
+  std::array<float, kTaps> kern{};
+  {
+    std::array<double, kTaps> c{};
+    c[0] = 1;
+    for (int p = 0; p < kBlock; ++p)
+      for (int i = 2 * p + 2; i >= 0; --i) c[static_cast<std::size_t>(i)] = (c[static_cast<std::size_t>(i)] + (i >= 1 ? c[static_cast<std::size_t>(i - 1)] : 0) + (i >= 2 ? c[static_cast<std::size_t>(i - 2)] : 0)) / 3.0;
+    for (int i = 0; i < kTaps; ++i) kern[static_cast<std::size_t>(i)] = static_cast<float>(c[static_cast<std::size_t>(i)]);
   }
+  std::vector<float> padded(static_cast<std::size_t>(n + 2 * kBlock));
+  while (count > 2 && a.iterations + kBlock <= params.max_smoothing_iterations && n > 2 * kBlock) {
+    float* pd = padded.data();
+    std::copy(cur.begin(), cur.end(), pd + kBlock);
+    for (int i = 0; i < kBlock; ++i) {
+      pd[kBlock - 1 - i] = cur[static_cast<std::size_t>(i)];
+      pd[kBlock + n + i] = cur[static_cast<std::size_t>(n - 1 - i)];
+    }
+    float* __restrict t = tmp.data();
+    for (int i = 0; i < n; ++i) {
+      const float* __restrict q = pd + i;
+      float acc = kern[kBlock] * q[kBlock];
+      for (int j = 0; j < kBlock; ++j) acc += kern[static_cast<std::size_t>(j)] * (q[j] + q[kTaps - 1 - j]);
+      t[i] = acc;
+    }
+    std::array<Mode, 3> m2{};
+    const int c2 = findModes(t, n, m2);
+    if (c2 > 2) {
+      cur.swap(tmp);
+      a.iterations += kBlock;
+      count = c2;
+      modes = m2;
+      continue;
+    }
+    // Redo this block pass by pass from `cur`.
+    for (int k = 0; k < kBlock && count > 2; ++k) {
+      singlePass();
+      count = findModes(cur.data(), n, modes);
+    }
+    break;
+  }
+  while (count > 2 && a.iterations < params.max_smoothing_iterations) {
+    singlePass();
+    count = findModes(cur.data(), n, modes);
+  }
+  a.smoothed.assign(cur.begin(), cur.end());
   if (count != 2) {
     a.message = count > 2 ? "histogram still has more than two modes after " + std::to_string(a.iterations) +
                                 " smoothing passes"
@@ -228,17 +311,23 @@ ObjectPolarity borderPolarity(const cv::Mat1b& gray, int t, const std::vector<in
 
 }  // namespace
 
-BinarizationResult binarize(const cv::Mat& image, const BinarizationParams& params) {
-  BinarizationResult r;
+void binarizeInto(const cv::Mat& image, const BinarizationParams& params, BinarizationResult& r) {
   r.method = toString(params.threshold_method);
-  const cv::Mat1b gray = toGray8(image);
-  if (gray.empty()) {
+  r.threshold = -1;
+  r.bimodal = r.fallback = false;
+  r.smoothing_iterations = 0;
+  r.mode_low = r.mode_high = -1;
+  r.polarity = ObjectPolarity::BrightObject;
+  convertToGray8(image, r.gray);
+  if (r.gray.empty()) {
+    r.mask.release();
     r.histogram.assign(256, 0);
     r.smoothed_histogram.assign(256, 0.0);
     r.message = "empty image";
-    return r;
+    return;
   }
-  r.histogram = grayHistogram(gray);
+  const cv::Mat1b& gray = r.gray;
+  r.histogram = grayHistogram(gray, params.histogram_step_px);
   ValleyAnalysis va = analyzeValley(r.histogram, params);
   r.bimodal = va.bimodal;
   r.mode_low = va.mode_low;
@@ -261,8 +350,15 @@ BinarizationResult binarize(const cv::Mat& image, const BinarizationParams& para
   r.message = va.bimodal ? "bimodal histogram" : "histogram not bimodal: " + va.message;
   r.polarity = params.polarity == ObjectPolarity::Auto ? borderPolarity(gray, r.threshold, r.histogram)
                                                        : params.polarity;
+  if (r.mask.data == image.data) r.mask.release();
+  unshare(r.mask);
   cv::threshold(gray, r.mask, r.threshold, 255,
                 r.polarity == ObjectPolarity::BrightObject ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV);
+}
+
+BinarizationResult binarize(const cv::Mat& image, const BinarizationParams& params) {
+  BinarizationResult r;
+  binarizeInto(image, params, r);
   return r;
 }
 

@@ -40,16 +40,20 @@ struct BinarizationParams {
   double bimodal_max_valley_ratio = 0.8;
   /// Cap on the number of 3-tap smoothing passes of the valley method.
   int max_smoothing_iterations = 10000;
+  /// The histogram counts the pixels of a grid with this step in u and in v
+  /// (1 = every pixel; 2 = one pixel in 4, four times faster, same modes).
+  int histogram_step_px = 2;
 };
 
 struct BinarizationResult {
   cv::Mat1b mask;            ///< 255 = object, 0 = background; same size as the image
+  cv::Mat1b gray;            ///< the 8-bit gray image binarized (shares the input's data if it was 8-bit gray)
   int threshold = -1;        ///< gray level actually used (0-255), -1 if no image
   std::string method;        ///< method actually used: "valley", "otsu", "manual", or
                              ///< "otsu (valley fallback: not bimodal)"
   bool bimodal = false;      ///< the histogram analysis found two clear modes
   bool fallback = false;     ///< valley was asked for but Otsu was used (not bimodal)
-  std::vector<int> histogram;              ///< 256 bins of the gray image
+  std::vector<int> histogram;              ///< 256 bins of the gray image (pixels sampled every histogram_step_px)
   std::vector<double> smoothed_histogram;  ///< 256 bins after the valley-method smoothing
   int smoothing_iterations = 0;            ///< 3-tap mean passes applied
   int mode_low = -1, mode_high = -1;       ///< gray levels of the two modes, -1 if none
@@ -57,13 +61,17 @@ struct BinarizationResult {
   std::string message;       ///< human-readable note (e.g. why not bimodal)
 };
 
-/// Converts any image to 8-bit gray without copying when it already is one:
+/// Converts any image to 8-bit gray without copying when it already is one
+/// (named so as not to clash with sources/image_sources.hpp toGray8):
 /// 3/4 channels -> cv::COLOR_BGR(A)2GRAY; other depths are rescaled to 0-255
 /// (min-max). An empty image gives an empty Mat.
-cv::Mat1b toGray8(const cv::Mat& image);
+cv::Mat1b convertToGray8(const cv::Mat& image);
+/// Same, writing into `out` (its buffer is reused when it is not shared).
+void convertToGray8(const cv::Mat& image, cv::Mat1b& out);
 
-/// 256-bin histogram of an 8-bit gray image.
-std::vector<int> grayHistogram(const cv::Mat1b& gray);
+/// 256-bin histogram of an 8-bit gray image, counting the pixels (u, v) with
+/// u and v multiples of `step` (step 1 = every pixel).
+std::vector<int> grayHistogram(const cv::Mat1b& gray, int step = 1);
 
 /// Result of the valley (minimum) analysis of a histogram.
 struct ValleyAnalysis {
@@ -92,5 +100,8 @@ int otsuThreshold(const std::vector<int>& histogram);
 /// A non-bimodal histogram is reported by bimodal = false (the valley method
 /// then falls back to Otsu, fallback = true, and says so in `method`/`message`).
 BinarizationResult binarize(const cv::Mat& image, const BinarizationParams& params = {});
+/// Same, writing into `out` and reusing its buffers (mask, gray) when nothing
+/// else references them: repeated calls then allocate no image memory.
+void binarizeInto(const cv::Mat& image, const BinarizationParams& params, BinarizationResult& out);
 
 }  // namespace gw

@@ -21,8 +21,8 @@ double shoelace(const std::vector<P>& c) {
 }
 
 cv::Point2d unit(cv::Point2d p) {
-  const double l = std::hypot(p.x, p.y);
-  return l > 1e-12 ? p / l : cv::Point2d(0, 0);
+  const double l2 = p.x * p.x + p.y * p.y;
+  return l2 > 1e-24 ? p * (1.0 / std::sqrt(l2)) : cv::Point2d(0, 0);
 }
 }  // namespace
 
@@ -115,18 +115,16 @@ void offsetOutward(const std::vector<cv::Point2d>& in, double d, std::vector<cv:
     out = {{p.x - d, p.y - d}, {p.x + d, p.y - d}, {p.x + d, p.y + d}, {p.x - d, p.y + d}};
     return;
   }
-  // Unit tangent of each edge i -> i+1; zero-length edges take the previous direction.
-  std::vector<cv::Point2d> t(n);
-  cv::Point2d last(0, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    t[i] = unit(in[(i + 1) % n] - in[i]);
-    if (t[i] == cv::Point2d(0, 0)) t[i] = last;
-    else last = t[i];
+  // Unit tangent of edge i -> i+1; a zero-length edge takes the previous direction.
+  // The tangent of the last non-degenerate edge seeds the edge into vertex 0.
+  cv::Point2d tin(0, 0);
+  for (std::size_t k = n; k-- > 0;) {
+    tin = unit(in[(k + 1) % n] - in[k]);
+    if (tin != cv::Point2d(0, 0)) break;
   }
-  for (std::size_t i = 0; i < n && t[i] == cv::Point2d(0, 0); ++i) t[i] = last;
   for (std::size_t i = 0; i < n; ++i) {
-    const cv::Point2d& tin = t[(i + n - 1) % n];
-    const cv::Point2d& tout = t[i];
+    cv::Point2d tout = unit(in[i + 1 == n ? 0 : i + 1] - in[i]);
+    if (tout == cv::Point2d(0, 0)) tout = tin;
     const cv::Point2d nin(tin.y, -tin.x), nout(tout.y, -tout.x);
     const double dot = nin.dot(nout);
     const cv::Point2d& p = in[i];
@@ -138,6 +136,7 @@ void offsetOutward(const std::vector<cv::Point2d>& in, double d, std::vector<cv:
       const cv::Point2d s = nin + nout;  // |s|^2 = 2 + 2 dot >= 1
       out.push_back(p + s * (2.0 * d / s.dot(s)));
     }
+    tin = tout;
   }
 }
 

@@ -18,6 +18,8 @@ std::vector<ParamSpec> PerceptionParams::specs() {
                         "Object polarity: auto = background is the class dominating the image border", g),
       ParamSpec::real("bimodal_max_valley_ratio", d.binarization.bimodal_max_valley_ratio, 0.0, 1.0, "",
                       "Histogram is bimodal if valley <= this fraction of the lower mode", g),
+      ParamSpec::integer("histogram_step_px", d.binarization.histogram_step_px, 1, 16, "px",
+                         "Histogram counts one pixel every this many in u and v (1 = all)", g),
       ParamSpec::real("smoothing_sigma_px", d.extraction.smoothing_sigma_px, 0.0, 50.0, "px",
                       "Gaussian smoothing of each contour along its length (0 = off)", g),
       ParamSpec::integer("sampling_m", d.extraction.sampling_m, 1, 100, "",
@@ -41,6 +43,7 @@ PerceptionParams PerceptionParams::fromParameters(const ParameterSet& p) {
   if (p.has("manual_threshold")) r.binarization.manual_threshold = static_cast<int>(p.getInt("manual_threshold"));
   if (p.has("object_polarity")) r.binarization.polarity = objectPolarityFromString(p.getString("object_polarity"));
   if (p.has("bimodal_max_valley_ratio")) r.binarization.bimodal_max_valley_ratio = p.getDouble("bimodal_max_valley_ratio");
+  if (p.has("histogram_step_px")) r.binarization.histogram_step_px = static_cast<int>(p.getInt("histogram_step_px"));
   if (p.has("smoothing_sigma_px")) r.extraction.smoothing_sigma_px = p.getDouble("smoothing_sigma_px");
   if (p.has("sampling_m")) r.extraction.sampling_m = static_cast<int>(p.getInt("sampling_m"));
   if (p.has("min_object_area_px2")) r.extraction.min_object_area_px2 = p.getDouble("min_object_area_px2");
@@ -56,6 +59,7 @@ void PerceptionParams::toParameters(ParameterSet& p) const {
   p.set("manual_threshold", static_cast<std::int64_t>(binarization.manual_threshold));
   p.set("object_polarity", toString(binarization.polarity));
   p.set("bimodal_max_valley_ratio", binarization.bimodal_max_valley_ratio);
+  p.set("histogram_step_px", static_cast<std::int64_t>(binarization.histogram_step_px));
   p.set("smoothing_sigma_px", extraction.smoothing_sigma_px);
   p.set("sampling_m", static_cast<std::int64_t>(extraction.sampling_m));
   p.set("min_object_area_px2", extraction.min_object_area_px2);
@@ -76,12 +80,21 @@ std::string toString(PerceptionStatus s) {
 
 PerceptionResult perceive(const cv::Mat& image, const PerceptionParams& params) {
   PerceptionResult r;
+  perceiveInto(image, params, r);
+  return r;
+}
+
+void perceiveInto(const cv::Mat& image, const PerceptionParams& params, PerceptionResult& r) {
   r.image_size = image.empty() ? cv::Size() : image.size();
-  r.binarization = binarize(image, params.binarization);
+  r.objects.clear();
+  r.selected = -1;
+  r.not_bimodal = false;
+  r.reference_px = params.reference_px;
+  binarizeInto(image, params.binarization, r.binarization);
   if (image.empty() || r.binarization.mask.empty()) {
     r.status = PerceptionStatus::EmptyImage;
     r.message = "empty image";
-    return r;
+    return;
   }
   r.not_bimodal = !r.binarization.bimodal;
   r.objects = extractObjects(r.binarization.mask, params.extraction);
@@ -100,7 +113,6 @@ PerceptionResult perceive(const cv::Mat& image, const PerceptionParams& params) 
                 toString(params.selection) + ")";
   }
   if (r.not_bimodal) r.message += "; warning: " + r.binarization.message;
-  return r;
 }
 
 PrimaryPerceptionFilter::PrimaryPerceptionFilter(std::string name) : Filter(std::move(name)) {
@@ -126,7 +138,17 @@ void PrimaryPerceptionFilter::process(Ports& ports) {
   }
   if (ref) p.reference_px = *ref;
   auto image = ports.requireIn<cv::Mat>("image");
-  ports.out<PerceptionResult>("perception", perceive(*image, p));
+  // Reuse the buffers of the previous result when no consumer holds it any more.
+  const bool in_store =
+      last_ && ports.store().get<PerceptionResult>(ports.outputKey("perception")).get() == last_.get();
+  std::shared_ptr<PerceptionResult> out;
+  if (in_store && last_.use_count() == 2)  // held only by the store and by us
+    out = last_;
+  else
+    out = std::make_shared<PerceptionResult>();
+  perceiveInto(*image, p, *out);
+  last_ = out;
+  ports.out<PerceptionResult>("perception", std::shared_ptr<const PerceptionResult>(out));
 }
 
 }  // namespace gw

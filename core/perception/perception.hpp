@@ -18,8 +18,9 @@ namespace gw {
 
 /// Parameters of the whole filter; parameter group "perception".
 /// Names: threshold_method, manual_threshold, object_polarity,
-/// bimodal_max_valley_ratio, smoothing_sigma_px, sampling_m,
-/// min_object_area_px2, object_selection, reference_u_px, reference_v_px.
+/// bimodal_max_valley_ratio, histogram_step_px, smoothing_sigma_px, sampling_m,
+/// min_object_area_px2, min_hole_area_px2, object_selection, reference_u_px,
+/// reference_v_px.
 struct PerceptionParams {
   BinarizationParams binarization;
   ExtractionParams extraction;
@@ -61,6 +62,9 @@ struct PerceptionResult {
 /// Runs binarization, extraction and selection on `image` (gray or colour,
 /// any depth; not copied when 8-bit gray). Never throws on image content.
 PerceptionResult perceive(const cv::Mat& image, const PerceptionParams& params = {});
+/// Same, writing into `out` and reusing its image buffers (see binarizeInto()):
+/// use it in loops over frames. Every field of `out` is overwritten.
+void perceiveInto(const cv::Mat& image, const PerceptionParams& params, PerceptionResult& out);
 
 /// The filter component. Input port "image" (cv::Mat), optional input
 /// "reference_px" (cv::Point2d, overrides reference_u_px/reference_v_px, e.g.
@@ -72,6 +76,11 @@ public:
   std::vector<PortSpec> inputs() const override;
   std::vector<PortSpec> outputs() const override;
   void process(Ports& ports) override;
+  void reset() override { last_.reset(); }
+
+private:
+  /// The last result written; its buffers are reused when no consumer holds it.
+  std::shared_ptr<PerceptionResult> last_;
 };
 
 }  // namespace gw
