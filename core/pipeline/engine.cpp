@@ -1,9 +1,12 @@
 #include "pipeline/engine.hpp"
 
 #include <chrono>
+#include <cmath>
 
 #include "common/error.hpp"
-#include "grasp/grasp_search.hpp"
+#include "pipeline/behavior.hpp"
+#include "simulation/robot_actuator.hpp"
+#include "simulation/simulated_world.hpp"
 
 namespace gw {
 
@@ -12,30 +15,92 @@ using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
+
+bool sameLandmark(const std::optional<LandmarkSegment>& a, const std::optional<LandmarkSegment>& b) {
+  if (a.has_value() != b.has_value()) return false;
+  if (!a) return true;
+  if (a->border != b->border || a->depth_m != b->depth_m) return false;
+  for (int c = 0; c < 2; ++c)
+    for (int i = 0; i < 2; ++i)
+      if (a->p_px[c][i] != b->p_px[c][i]) return false;
+  return true;
+}
+
+/// The gripper pose at which the tracked grasp points (ground truth: the left-image
+/// grasp back-projected onto the object plane) coincide with the target points.
+/// 4-d.o.f. (x, y, z, yaw) solution; assumes no roll/pitch.
+std::optional<Eigen::Isometry3d> desiredPose(const Scene& scene, const StereoCalibration& calib,
+                                             const Eigen::Isometry3d& wMe, const TargetResult& t,
+                                             const ImageGrasp& left) {
+  const PlanarObject* obj = scene.target();
+  if (!obj || !left.valid || !t.valid()) return std::nullopt;
+  const Eigen::Isometry3d wMc = wMe * calib.left_mount.eMc();
+  Eigen::Vector3d W[2], Q[2];
+  const cv::Point2d px[2] = {left.p1_px, left.p2_px};
+  for (int i = 0; i < 2; ++i) {
+    const cv::Point2d x = calib.left.normalized(px[i]);
+    const Eigen::Vector3d d = wMc.linear() * Eigen::Vector3d(x.x, x.y, 1), o = wMc.translation();
+    if (std::abs(d.z()) < 1e-12) return std::nullopt;
+    W[i] = o + ((obj->depth_m - o.z()) / d.z()) * d;
+    Q[i] = calib.left_mount.eMc() * t.target_P_m[0][i];
+  }
+  const double yaw = std::atan2(W[1].y() - W[0].y(), W[1].x() - W[0].x()) -
+                     std::atan2(Q[1].y() - Q[0].y(), Q[1].x() - Q[0].x());
+  Eigen::Isometry3d wMe_star = Eigen::Isometry3d::Identity();
+  wMe_star.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  wMe_star.translation() = 0.5 * (W[0] + W[1]) - wMe_star.linear() * (0.5 * (Q[0] + Q[1]));
+  return wMe_star;
+}
 }  // namespace
 
 struct Engine::Impl {
   ParameterSet params;
   std::unique_ptr<FrameSource> source;
-  std::optional<StereoCalibration> calib;
+  SimulatedWorld* world = nullptr;  ///< = source when it is a simulated world
+  std::optional<StereoCalibration> calib_override;
+  std::optional<LandmarkSegment> landmark_loaded, landmark_active;
   std::optional<StereoFrame> frame;  ///< the current frame (for reprocess)
   double frame_source_ms = 0;
   std::shared_ptr<const FrameResult> last;
   bool ended = false;
+  std::optional<Eigen::Isometry3d> wMe_star;
 
-  // Behavior state; *_before is the state before the current frame ran (for reprocess).
-  struct State {
-    GraspSearchResult last_search;
-    ControlLaw control;
-  } state, state_before;
+  BehaviorState state, state_before;  ///< state_before: before the current frame ran
+  StageTimings timings;
+  std::unique_ptr<Task> task;
+  HeadFrameSensor* head = nullptr;
+  RecorderActuator* recorder = nullptr;
+
+  void buildTask() {
+    task = std::make_unique<Task>();
+    head = static_cast<HeadFrameSensor*>(&task->addSensor(std::make_unique<HeadFrameSensor>()));
+    task->setBehavior(makeBehavior(state, timings));
+    recorder = static_cast<RecorderActuator*>(&task->addActuator(std::make_unique<RecorderActuator>()));
+    task->connect("stereo_head.left", "behavior.left");
+    task->connect("stereo_head.right", "behavior.right");
+    task->connect("stereo_head.calibration", "behavior.calibration");
+    for (const char* p : {"left_perception", "right_perception", "left_grasp", "right_grasp", "search", "search_ran",
+                          "target", "control"})
+      task->connect(std::string("behavior.") + p, std::string("recorder.") + p);
+    if (world) {
+      task->addActuator(std::make_unique<RobotActuator>(world->robot()));
+      task->connect("behavior.velocity", "robot.velocity");
+    }
+    task->validate();
+  }
+
+  std::optional<StereoCalibration> calibration() const {
+    if (calib_override) return calib_override;
+    if (source) return source->calibration();
+    return std::nullopt;
+  }
 
   std::shared_ptr<const FrameResult> process(const StereoFrame& f, bool reprocessed);
 };
 
 Engine::Engine() : impl_(std::make_unique<Impl>()) {
-  impl_->params.add(PerceptionParams::specs());
-  impl_->params.add(GraspParams::specs());
-  impl_->params.add(ControlParams::specs());
+  impl_->params.add(behaviorParameterSpecs());
+  impl_->buildTask();
 }
 
 Engine::~Engine() = default;
@@ -44,21 +109,25 @@ ParameterSet& Engine::parameters() { return impl_->params; }
 const ParameterSet& Engine::parameters() const { return impl_->params; }
 
 void Engine::setSource(std::unique_ptr<FrameSource> src) {
+  impl_->world = dynamic_cast<SimulatedWorld*>(src.get());
   impl_->source = std::move(src);
+  if (impl_->world) impl_->world->setScriptEnabled(false);  // closed loop: the behavior drives the robot
+  impl_->buildTask();
   reset();
 }
 
-void Engine::openScene(const std::string& scene_json) {
-  throw InputError(scene_json, "simulated scenes are not available in this build yet");
-}
+void Engine::openScene(const std::string& scene_json) { setSource(SimulatedWorld::fromFile(scene_json)); }
 
 const FrameSource* Engine::source() const { return impl_->source.get(); }
 
 void Engine::setCalibration(const StereoCalibration& calib) {
   calib.validate();
-  impl_->calib = calib;
+  impl_->calib_override = calib;
 }
-const std::optional<StereoCalibration>& Engine::calibration() const { return impl_->calib; }
+const std::optional<StereoCalibration>& Engine::calibration() const { return impl_->calib_override; }
+
+void Engine::setLandmark(std::optional<LandmarkSegment> lm) { impl_->landmark_loaded = std::move(lm); }
+const std::optional<LandmarkSegment>& Engine::landmark() const { return impl_->landmark_loaded; }
 
 std::shared_ptr<const FrameResult> Engine::last() const { return impl_->last; }
 
@@ -68,8 +137,11 @@ void Engine::reset() {
   m.frame.reset();
   m.last.reset();
   m.ended = false;
-  m.state = Impl::State{};
-  m.state_before = Impl::State{};
+  m.wMe_star.reset();
+  m.state = BehaviorState{};
+  m.state_before = BehaviorState{};
+  m.landmark_active.reset();
+  if (m.task) m.task->reset();
 }
 
 bool Engine::finished() const { return impl_->ended; }
@@ -88,6 +160,7 @@ std::shared_ptr<const FrameResult> Engine::step() {
   m.state_before = m.state;
   auto r = m.process(*m.frame, false);
   m.last = r;
+  if (m.world && r->control_ran && r->control.state == ControlState::Converged) m.ended = true;
   return r;
 }
 
@@ -95,6 +168,7 @@ std::shared_ptr<const FrameResult> Engine::reprocess() {
   Impl& m = *impl_;
   if (!m.frame) return nullptr;
   m.state = m.state_before;
+  m.landmark_active.reset();  // re-applied to the restored target generator
   auto r = m.process(*m.frame, true);
   m.last = r;
   return r;
@@ -107,46 +181,74 @@ std::shared_ptr<const FrameResult> Engine::Impl::process(const StereoFrame& f, b
   r->time_s = f.time_s;
   r->reprocessed = reprocessed;
   r->source_description = source ? source->description() : std::string();
-  r->timings.source_ms = reprocessed ? 0.0 : frame_source_ms;
   for (const auto& e : f.errors) r->messages.push_back(e);
   if (!f.usable()) {
     r->messages.push_back("frame " + std::to_string(f.index) + " is not usable: skipped");
+    r->timings.source_ms = reprocessed ? 0.0 : frame_source_ms;
     r->timings.total_ms = msSince(t_total) + r->timings.source_ms;
     return r;
   }
   r->left_gray = f.left;
   r->right_gray = f.right;
 
-  const PerceptionParams pp = PerceptionParams::fromParameters(params);
-  auto t = Clock::now();
-  r->left_perception = perceive(f.left, pp);
-  r->timings.perception_left_ms = msSince(t);
-  if (f.stereo()) {
-    t = Clock::now();
-    r->right_perception = perceive(f.right, pp);
-    r->timings.perception_right_ms = msSince(t);
+  const std::optional<StereoCalibration> calib = calibration();
+  // Landmark: learned/loaded, else the default one of the target parameters.
+  std::optional<LandmarkSegment> lm = landmark_loaded;
+  if (!lm && calib) {
+    const TargetParams tp = TargetParams::fromParameters(params);
+    lm = landmarkFromEndEffector(*calib, tp.landmark_depth_m, tp.landmark_offset_y_m, tp.landmark_length_m);
   }
-  if (r->left_perception.status != PerceptionStatus::Ok) r->messages.push_back("left: " + r->left_perception.message);
-  if (f.stereo() && r->right_perception.status != PerceptionStatus::Ok)
-    r->messages.push_back("right: " + r->right_perception.message);
-
-  // Grasp search on the left image (tracking grows here).
-  t = Clock::now();
-  if (const ObjectDescription* obj = r->left_perception.selectedObject()) {
-    state.last_search = GraspSearch(GraspParams::fromParameters(params)).search(*obj);
-    r->search_ran = true;
+  if (!sameLandmark(lm, landmark_active)) {
+    state.target.setLandmark(lm);
+    landmark_active = lm;
   }
-  r->left_search = state.last_search;
-  r->timings.tracking_ms = msSince(t);
-  if (const Grasp* g = r->left_search.selectedGrasp()) {
-    r->grasp[0].valid = true;
-    r->grasp[0].p1_px = g->p1_px;
-    r->grasp[0].p2_px = g->p2_px;
-    r->grasp[0].status = "searched";
-  } else if (r->search_ran) {
-    r->messages.push_back("grasp search: " + r->left_search.message);
+  if (world) {  // 6-d.o.f. control needs a 6-d.o.f. robot
+    RobotLimits lim = world->robot().limits();
+    lim.four_dof = params.getString("control_dof") != "6";
+    world->robot().setLimits(lim);
   }
 
+  // Run the task (sensor -> behavior -> actuators) with the current parameters.
+  Filter& behavior = *task->behavior();
+  for (const auto& s : behavior.parameters().specs()) behavior.parameters().set(s.name, params.value(s.name));
+  timings = StageTimings{};
+  head->set(HeadOutput{f.left, f.stereo() ? f.right : cv::Mat(), f.stereo() ? calib : std::nullopt});
+  task->step();
+  recorder->fill(*r);
+  r->timings = timings;
+  r->timings.source_ms = reprocessed ? 0.0 : frame_source_ms;
+
+  for (int c = 0; c < 2; ++c) {
+    const PerceptionResult& p = c == 0 ? r->left_perception : r->right_perception;
+    if ((c == 0 || f.stereo()) && p.status != PerceptionStatus::Ok)
+      r->messages.push_back(std::string(c == 0 ? "left: " : "right: ") + p.message);
+  }
+  if (r->search_ran && !r->left_search.selectedGrasp()) r->messages.push_back("grasp search: " + r->left_search.message);
+  if (r->target_ran && r->target.computed_this_frame && !r->target.message.empty())
+    r->messages.push_back(std::string("target ") + toString(r->target.status) + ": " + r->target.message);
+  if (r->control_ran && r->control.state == ControlState::Stopped && f.stereo())
+    r->messages.push_back(std::string("control stopped (") + toString(r->control.reason) + "): " + r->control.reason_text);
+  if (r->control_ran && !r->control.rank_note.empty() && r->control.state != ControlState::Stopped)
+    r->messages.push_back(r->control.rank_note);
+
+  // Ground truth of the simulated world.
+  if (world && calib) {
+    r->robot.available = true;
+    r->robot.wMe = f.wMe_truth ? *f.wMe_truth : world->robot().pose();
+    if (r->target.computed_this_frame && r->target.valid())
+      wMe_star = desiredPose(world->scene(), *calib, r->robot.wMe, r->target, r->grasp[0]);
+    r->robot.desired_known = wMe_star.has_value();
+    r->robot.position_error_m = NAN;
+    r->robot.yaw_error_deg = NAN;
+    if (wMe_star) {
+      r->robot.wMe_star = *wMe_star;
+      r->robot.position_error_m = (r->robot.wMe.translation() - wMe_star->translation()).norm();
+      double dy = (yawOf(r->robot.wMe) - yawOf(*wMe_star)) * 180 / M_PI;
+      while (dy > 180) dy -= 360;
+      while (dy <= -180) dy += 360;
+      r->robot.yaw_error_deg = dy;
+    }
+  }
   r->timings.total_ms = msSince(t_total) + r->timings.source_ms;
   return r;
 }

@@ -24,6 +24,7 @@
 #include "common/parameters.hpp"
 #include "pipeline/frame_result.hpp"
 #include "sources/frame_source.hpp"
+#include "target/landmark.hpp"
 
 namespace gw {
 
@@ -49,6 +50,11 @@ public:
   /// grasp search/tracking run.
   void setCalibration(const StereoCalibration& calib);
   const std::optional<StereoCalibration>& calibration() const;
+
+  /// Landmark segment for the target generator (e.g. loadLandmark(calib file)); without
+  /// one, the default landmark of the "target" parameters (landmark_depth_m ...) is used.
+  void setLandmark(std::optional<LandmarkSegment> lm);
+  const std::optional<LandmarkSegment>& landmark() const;
 
   std::shared_ptr<const FrameResult> step();       ///< nullptr when the source has no more frames
   std::shared_ptr<const FrameResult> reprocess();  ///< nullptr when no frame was acquired yet

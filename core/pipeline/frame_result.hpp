@@ -15,6 +15,7 @@
 #include "control/control_law.hpp"
 #include "grasp/grasp.hpp"
 #include "perception/perception.hpp"
+#include "target/target_generator.hpp"
 
 namespace gw {
 
@@ -40,7 +41,8 @@ struct ImageGrasp {
 /// Ground truth of the simulated world (absent for real sources).
 struct RobotState {
   bool available = false;
-  Eigen::Isometry3d wMe = Eigen::Isometry3d::Identity();  ///< gripper pose in the world
+  Eigen::Isometry3d wMe = Eigen::Isometry3d::Identity();       ///< gripper pose in the world
+  Eigen::Isometry3d wMe_star = Eigen::Isometry3d::Identity();  ///< pose at which the grasp reaches its target
   double position_error_m = 0;  ///< |t(wMe) - t(wMe*)| when the desired pose is known, else NaN
   double yaw_error_deg = 0;     ///< yaw(wMe) - yaw(wMe*), deg
   bool desired_known = false;
@@ -62,6 +64,8 @@ struct FrameResult {
   std::array<ImageGrasp, 2> grasp;  ///< [left tracked, right external]
 
   // Target generator and control law (present when the source is stereo and calibrated).
+  bool target_ran = false;
+  TargetResult target;             ///< target grasp points and box per image, landmark, feasibility + reason
   bool control_ran = false;
   ControlOutput control;           ///< features s, s*, velocity screw, error, state + reason, rank note
   RobotState robot;

@@ -49,6 +49,25 @@ LandmarkFrame landmarkFrame(const LandmarkSegment& lm, const StereoCalibration& 
   return f;
 }
 
+LandmarkSegment landmarkFromEndEffector(const StereoCalibration& calib, double depth_m, double offset_y_m,
+                                        double length_m) {
+  LandmarkSegment lm;
+  lm.border = ImageBorder::Bottom;
+  const double z_e = depth_m - calib.left_mount.cMe().translation().z();
+  const Eigen::Vector3d E[2] = {{-length_m / 2, offset_y_m, z_e}, {length_m / 2, offset_y_m, z_e}};
+  for (int c = 0; c < 2; ++c) {
+    const CameraSide side = c == 0 ? CameraSide::Left : CameraSide::Right;
+    for (int i = 0; i < 2; ++i) {
+      const Eigen::Vector3d P = calib.mount(side).cMe() * E[i];
+      const auto p = project(calib.camera(side), P);
+      lm.p_px[c][i] = p ? *p : cv::Point2d(NAN, NAN);
+      lm.depth_m[c] = P.z();
+    }
+  }
+  orderEndpoints(lm);
+  return lm;
+}
+
 void orderEndpoints(LandmarkSegment& lm) {
   const bool horizontal = lm.border == ImageBorder::Bottom || lm.border == ImageBorder::Top;
   for (auto& cam : lm.p_px) {

@@ -51,6 +51,14 @@ struct LandmarkFrame {
 /// The 3D landmark in camera `side` (see the formulas above).
 LandmarkFrame landmarkFrame(const LandmarkSegment& lm, const StereoCalibration& calib, CameraSide side);
 
+/// A landmark defined in the end-effector frame (decision, used when no landmark was
+/// learned or loaded, e.g. for simulated scenes): the segment from (-length/2, offset_y, z)
+/// to (+length/2, offset_y, z) of the e frame, z chosen so that the LEFT camera sees it
+/// at depth depth_m, projected into both cameras (so the two images agree).
+/// Bottom border (offset_y > 0 lies towards the bottom of the images).
+LandmarkSegment landmarkFromEndEffector(const StereoCalibration& calib, double depth_m, double offset_y_m,
+                                        double length_m);
+
 /// Puts p1/p2 of each camera in the documented order.
 void orderEndpoints(LandmarkSegment& lm);
 

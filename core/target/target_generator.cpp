@@ -16,6 +16,12 @@ std::vector<ParamSpec> TargetParams::specs() {
                       "added to the landmark-grasp distance d_ln,g (eq. 6.7)", g),
       ParamSpec::boolean("recompute_target_every_frame", false,
                          "recompute the target every frame (thesis: only for a new grasp, l. 1943)", g),
+      ParamSpec::real("landmark_depth_m", 0.40, 0.01, 10.0, "m",
+                      "default landmark (when none is learned or loaded): target depth from the left camera", g),
+      ParamSpec::real("landmark_offset_y_m", 0.10, -2.0, 2.0, "m",
+                      "default landmark: offset along Y of the gripper frame (towards the finger border)", g),
+      ParamSpec::real("landmark_length_m", 0.09, 0.001, 2.0, "m",
+                      "default landmark: length = maximum finger opening", g),
   };
 }
 
@@ -24,6 +30,9 @@ TargetParams TargetParams::fromParameters(const ParameterSet& p) {
   t.observability_margin_px = p.getDouble("observability_margin_px");
   t.extra_clearance_m = p.getDouble("extra_clearance_m");
   t.recompute_every_frame = p.getBool("recompute_target_every_frame");
+  t.landmark_depth_m = p.getDouble("landmark_depth_m");
+  t.landmark_offset_y_m = p.getDouble("landmark_offset_y_m");
+  t.landmark_length_m = p.getDouble("landmark_length_m");
   return t;
 }
 

@@ -48,6 +48,10 @@ struct TargetParams {
   double observability_margin_px = 0;  ///< corners must be this far inside the image
   double extra_clearance_m = 0;        ///< added to d_ln,g (more room between landmark and object)
   bool recompute_every_frame = false;  ///< thesis: only for a new grasp (l. 1943)
+  // Default landmark (landmarkFromEndEffector) when none is learned or loaded.
+  double landmark_depth_m = 0.40;
+  double landmark_offset_y_m = 0.10;
+  double landmark_length_m = 0.09;
 
   static std::vector<ParamSpec> specs();
   static TargetParams fromParameters(const ParameterSet& p);

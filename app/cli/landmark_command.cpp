@@ -1,0 +1,78 @@
+// grasp-cli landmark: learn the landmark segment (thesis alg. 6.1) from a stereo
+// pair of images of the rectangular template and store it in the calibration file.
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "camera/calibration_io.hpp"
+#include "command.hpp"
+#include "common/error.hpp"
+#include "common/file_io.hpp"
+#include "target/landmark_learning.hpp"
+
+namespace gw::cli {
+namespace {
+
+cv::Mat readGray(const std::string& path) {
+  readTextFile(path);  // InputError for missing / unreadable files
+  cv::Mat m = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  if (m.empty()) throw InputError(path, "not a readable image");
+  return m;
+}
+
+int runLandmark(const Args& args) {
+  const Options opt(args, {}, {"border", "depth", "out", "calib"});
+  if (opt.positional().size() != 2) throw UsageError("expected LEFT and RIGHT image files");
+  ImageBorder border = ImageBorder::Bottom;
+  try {
+    border = imageBorderFromString(opt.get("border", "bottom"));
+  } catch (const ParameterError& e) {
+    throw UsageError(std::string("--border: ") + e.what());
+  }
+  std::optional<double> depth;
+  if (opt.has("depth")) {
+    depth = opt.getDouble("depth", 0);
+    if (!(*depth > 0)) throw UsageError("--depth must be > 0 (metres)");
+  }
+  // Calibration: --calib, else the --out file when it exists, else the default head.
+  StereoCalibration calib = StereoCalibration::symmetric(CameraIntrinsics{}, 0.12, 0.1);
+  std::string calib_from = "default head (640x480, f 800 px, baseline 0.12 m)";
+  if (opt.has("calib")) {
+    calib = loadCalibration(opt.get("calib"));
+    calib_from = opt.get("calib");
+  } else if (opt.has("out")) {
+    try {
+      calib = loadCalibration(opt.get("out"));
+      calib_from = opt.get("out");
+    } catch (const InputError&) {
+      // a new file: keep the default head
+    }
+  }
+  const cv::Mat left = readGray(opt.positional()[0]), right = readGray(opt.positional()[1]);
+  const LandmarkLearningResult r = learnLandmark(left, right, border, calib, depth);
+  if (!r.ok) {
+    std::cerr << "grasp-cli landmark: cannot learn the landmark: " << r.reason << "\n";
+    return 2;  // unusable input (the template images)
+  }
+  std::cout << "calibration: " << calib_from << "\n";
+  const char* cam[2] = {"left", "right"};
+  for (int c = 0; c < 2; ++c)
+    std::cout << cam[c] << ": corners " << r.images[c].corners.size() << ", landmark (" << r.landmark.p_px[c][0].x
+              << ", " << r.landmark.p_px[c][0].y << ") - (" << r.landmark.p_px[c][1].x << ", " << r.landmark.p_px[c][1].y
+              << ") px, " << r.images[c].side_distance_px << " px from the " << toString(border) << " border\n";
+  std::cout << "depth: " << r.landmark.depth_m[0] << " m (left), " << r.landmark.depth_m[1] << " m (right)"
+            << (depth ? " (given)" : " (triangulated)") << "; length " << r.length_m * 1000 << " mm\n";
+  if (opt.has("out")) {
+    saveCalibrationWithLandmark(calib, r.landmark, opt.get("out"));
+    std::cout << "written: " << opt.get("out") << "\n";
+  } else {
+    std::cout << nlohmann::json{{"landmark", landmarkToJson(r.landmark)}}.dump(2) << "\n";
+  }
+  return 0;
+}
+
+const Registration reg{"landmark", "LEFT RIGHT --border bottom|top|left|right [--depth M] [--calib CALIB] [--out CALIB]",
+                       "learn the landmark segment (alg. 6.1) from a stereo pair of the rectangular template", &runLandmark};
+
+}  // namespace
+}  // namespace gw::cli

@@ -1,0 +1,292 @@
+#include "pipeline/behavior.hpp"
+
+#include <chrono>
+
+namespace gw {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+using OptCalib = std::optional<StereoCalibration>;
+
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+class PerceptionStage : public Filter {
+public:
+  explicit PerceptionStage(StageTimings& t) : Filter("perception"), t_(t) { params_.add(PerceptionParams::specs()); }
+  std::vector<PortSpec> inputs() const override {
+    return {PortSpec::of<cv::Mat>("left", "left gray image"), PortSpec::of<cv::Mat>("right", "right gray image", true)};
+  }
+  std::vector<PortSpec> outputs() const override {
+    return {PortSpec::of<PerceptionResult>("left_perception", "objects of the left image"),
+            PortSpec::of<PerceptionResult>("right_perception", "objects of the right image")};
+  }
+  void process(Ports& p) override {
+    const PerceptionParams pp = PerceptionParams::fromParameters(params_);
+    auto t0 = Clock::now();
+    p.out<PerceptionResult>("left_perception", perceive(*p.requireIn<cv::Mat>("left"), pp));
+    t_.perception_left_ms = msSince(t0);
+    auto right = p.in<cv::Mat>("right");
+    t0 = Clock::now();
+    p.out<PerceptionResult>("right_perception", right && !right->empty() ? perceive(*right, pp) : PerceptionResult{});
+    t_.perception_right_ms = right && !right->empty() ? msSince(t0) : 0.0;
+  }
+
+private:
+  StageTimings& t_;
+};
+
+class TrackingStage : public Filter {
+public:
+  TrackingStage(BehaviorState& s, StageTimings& t) : Filter("tracking"), s_(s), t_(t) { params_.add(GraspParams::specs()); }
+  std::vector<PortSpec> inputs() const override {
+    return {PortSpec::of<PerceptionResult>("left_perception", "objects of the left image")};
+  }
+  std::vector<PortSpec> outputs() const override {
+    return {PortSpec::of<TrackedGrasp>("left_grasp", "grasp followed in the left image"),
+            PortSpec::of<GraspSearchResult>("search", "last grasp search (ranked list)"),
+            PortSpec::of<bool>("search_ran", "a search ran this frame")};
+  }
+  void process(Ports& p) override {
+    const auto t0 = Clock::now();
+    bool ran = false;
+    GraspSearchResult sr;
+    TrackedGrasp g = s_.follower.update(*p.requireIn<PerceptionResult>("left_perception"),
+                                        GraspParams::fromParameters(params_), &sr, &ran);
+    if (ran) s_.last_search = std::move(sr);
+    p.out<TrackedGrasp>("left_grasp", g);
+    p.out<GraspSearchResult>("search", s_.last_search);
+    p.out<bool>("search_ran", ran);
+    t_.tracking_ms = msSince(t0);
+  }
+
+private:
+  BehaviorState& s_;
+  StageTimings& t_;
+};
+
+class ExternalStage : public Filter {
+public:
+  ExternalStage(BehaviorState& s, StageTimings& t) : Filter("external"), s_(s), t_(t) {}
+  std::vector<PortSpec> inputs() const override {
+    return {PortSpec::of<PerceptionResult>("right_perception", "objects of the right image"),
+            PortSpec::of<TrackedGrasp>("left_grasp", "grasp of the left image")};
+  }
+  std::vector<PortSpec> outputs() const override {
+    return {PortSpec::of<TrackedGrasp>("right_grasp", "the left grasp applied to the right object")};
+  }
+  void process(Ports& p) override {
+    const auto t0 = Clock::now();
+    p.out<TrackedGrasp>("right_grasp", s_.follower.external(*p.requireIn<PerceptionResult>("right_perception"),
+                                                            *p.requireIn<TrackedGrasp>("left_grasp")));
+    t_.external_ms = msSince(t0);
+  }
+
+private:
+  BehaviorState& s_;
+  StageTimings& t_;
+};
+
+class TargetStage : public Filter {
+public:
+  TargetStage(BehaviorState& s, StageTimings& t) : Filter("target"), s_(s), t_(t) { params_.add(TargetParams::specs()); }
+  std::vector<PortSpec> inputs() const override {
+    return {PortSpec::of<TrackedGrasp>("left_grasp", ""), PortSpec::of<TrackedGrasp>("right_grasp", ""),
+            PortSpec::of<PerceptionResult>("left_perception", ""), PortSpec::of<PerceptionResult>("right_perception", ""),
+            PortSpec::of<OptCalib>("calibration", "stereo calibration", true)};
+  }
+  std::vector<PortSpec> outputs() const override { return {PortSpec::of<TargetResult>("target", "target grasp")}; }
+  void process(Ports& p) override {
+    const auto t0 = Clock::now();
+    s_.target.setParams(TargetParams::fromParameters(params_));
+    auto calib = p.in<OptCalib>("calibration");
+    const auto lg = p.requireIn<TrackedGrasp>("left_grasp"), rg = p.requireIn<TrackedGrasp>("right_grasp");
+    const auto lp = p.requireIn<PerceptionResult>("left_perception"), rp = p.requireIn<PerceptionResult>("right_perception");
+    TargetResult r;
+    if (!calib || !*calib) {
+      r.status = TargetStatus::NoLandmark;
+      r.message = "no stereo calibration: the target generator needs a calibrated stereo head";
+    } else {
+      TargetInput in;
+      in.grasp_valid = lg->valid && rg->valid;
+      in.new_grasp = lg->new_grasp;
+      in.grasp_px = {{{lg->p1_px, lg->p2_px}, {rg->p1_px, rg->p2_px}}};
+      in.objects = {lp->selectedObject(), rp->selectedObject()};
+      r = s_.target.update(in, **calib);
+    }
+    p.out<TargetResult>("target", r);
+    t_.target_ms = msSince(t0);
+  }
+
+private:
+  BehaviorState& s_;
+  StageTimings& t_;
+};
+
+class ControlStage : public Filter {
+public:
+  ControlStage(BehaviorState& s, StageTimings& t) : Filter("control"), s_(s), t_(t) { params_.add(ControlParams::specs()); }
+  std::vector<PortSpec> inputs() const override {
+    return {PortSpec::of<TrackedGrasp>("left_grasp", ""), PortSpec::of<TrackedGrasp>("right_grasp", ""),
+            PortSpec::of<TargetResult>("target", ""), PortSpec::of<OptCalib>("calibration", "", true)};
+  }
+  std::vector<PortSpec> outputs() const override {
+    return {PortSpec::of<ControlOutput>("control", "features, velocity screw, state and reason"),
+            PortSpec::of<VelocityScrew>("velocity", "gripper velocity screw (e frame)")};
+  }
+  void process(Ports& p) override {
+    const auto t0 = Clock::now();
+    s_.control.setParams(ControlParams::fromParameters(params_));
+    auto calib = p.in<OptCalib>("calibration");
+    const auto lg = p.requireIn<TrackedGrasp>("left_grasp"), rg = p.requireIn<TrackedGrasp>("right_grasp");
+    const auto tg = p.requireIn<TargetResult>("target");
+    ControlOutput o;
+    if (!calib || !*calib) {
+      o.reason = StopReason::NoTarget;
+      o.reason_text = "no stereo calibration";
+    } else {
+      ControlInput in;
+      in.grasp_valid = lg->valid && rg->valid;
+      in.new_grasp = lg->new_grasp;
+      if (!in.grasp_valid) in.tracking_note = lg->valid ? rg->status : lg->status;
+      if (lg->status.rfind("lost", 0) != 0 && rg->status.rfind("lost", 0) != 0 && !in.grasp_valid) in.tracking_note.clear();
+      in.current_px = {{{lg->p1_px, lg->p2_px}, {rg->p1_px, rg->p2_px}}};
+      for (int i = 0; i < 2 && in.grasp_valid; ++i) {
+        const StereoPoint sp = triangulate(**calib, in.current_px[0][i], in.current_px[1][i]);
+        const bool ok = sp.valid && sp.disparity > 0;
+        in.current_Z_m[0][i] = ok ? sp.P_l_m.z() : -1.0;  // -1: implausible (wrong stereo match)
+        in.current_Z_m[1][i] = ok ? sp.P_r_m.z() : -1.0;
+      }
+      in.target_valid = tg->valid();
+      in.target_feasible = tg->feasible();
+      in.target_note = tg->message;
+      in.target_px = tg->target_px;
+      for (int c = 0; c < 2; ++c)
+        for (int i = 0; i < 2; ++i) in.target_Z_m[c][i] = tg->target_P_m[c][i].z();
+      o = s_.control.compute(in, controlCameras(**calib));
+    }
+    p.out<ControlOutput>("control", o);
+    p.out<VelocityScrew>("velocity", toScrew(o.velocity));
+    t_.control_ms = msSince(t0);
+  }
+
+private:
+  BehaviorState& s_;
+  StageTimings& t_;
+};
+
+}  // namespace
+
+VelocityScrew toScrew(const Vector6& v) {
+  VelocityScrew s;
+  s.v_mps = v.head<3>();
+  s.w_radps = v.tail<3>();
+  return s;
+}
+
+std::vector<PortSpec> HeadFrameSensor::outputs() const {
+  return {PortSpec::of<cv::Mat>("left", "left gray image"), PortSpec::of<cv::Mat>("right", "right gray image"),
+          PortSpec::of<OptCalib>("calibration", "calibration of the head, if known")};
+}
+
+void HeadFrameSensor::process(Ports& p) {
+  p.out<cv::Mat>("left", current_.left);
+  p.out<cv::Mat>("right", current_.right);
+  p.out<OptCalib>("calibration", current_.calibration);
+}
+
+std::vector<PortSpec> RecorderActuator::inputs() const {
+  return {PortSpec::of<PerceptionResult>("left_perception", "", true),
+          PortSpec::of<PerceptionResult>("right_perception", "", true),
+          PortSpec::of<TrackedGrasp>("left_grasp", "", true),
+          PortSpec::of<TrackedGrasp>("right_grasp", "", true),
+          PortSpec::of<GraspSearchResult>("search", "", true),
+          PortSpec::of<bool>("search_ran", "", true),
+          PortSpec::of<TargetResult>("target", "", true),
+          PortSpec::of<ControlOutput>("control", "", true)};
+}
+
+void RecorderActuator::process(Ports& p) {
+  lp_ = p.in<PerceptionResult>("left_perception");
+  rp_ = p.in<PerceptionResult>("right_perception");
+  lg_ = p.in<TrackedGrasp>("left_grasp");
+  rg_ = p.in<TrackedGrasp>("right_grasp");
+  search_ = p.in<GraspSearchResult>("search");
+  search_ran_ = p.in<bool>("search_ran");
+  target_ = p.in<TargetResult>("target");
+  control_ = p.in<ControlOutput>("control");
+}
+
+void RecorderActuator::fill(FrameResult& r) const {
+  if (lp_) r.left_perception = *lp_;
+  if (rp_) r.right_perception = *rp_;
+  if (search_) r.left_search = *search_;
+  r.search_ran = search_ran_ && *search_ran_;
+  const std::shared_ptr<const TrackedGrasp> g[2] = {lg_, rg_};
+  for (int c = 0; c < 2; ++c)
+    if (g[c]) r.grasp[c] = ImageGrasp{g[c]->valid, g[c]->p1_px, g[c]->p2_px, g[c]->status};
+  if (target_) {
+    r.target = *target_;
+    r.target_ran = true;
+  }
+  if (control_) {
+    r.control = *control_;
+    r.control_ran = true;
+  }
+}
+
+std::unique_ptr<CompositeFilter> makeBehavior(BehaviorState& state, StageTimings& timings) {
+  auto b = std::make_unique<CompositeFilter>("behavior");
+  b->addInput(PortSpec::of<cv::Mat>("left", "left gray image"));
+  b->addInput(PortSpec::of<cv::Mat>("right", "right gray image", true));
+  b->addInput(PortSpec::of<OptCalib>("calibration", "stereo calibration", true));
+  b->add(std::make_unique<PerceptionStage>(timings));
+  b->add(std::make_unique<TrackingStage>(state, timings));
+  b->add(std::make_unique<ExternalStage>(state, timings));
+  b->add(std::make_unique<TargetStage>(state, timings));
+  b->add(std::make_unique<ControlStage>(state, timings));
+  b->addOutput(PortSpec::of<PerceptionResult>("left_perception", ""));
+  b->addOutput(PortSpec::of<PerceptionResult>("right_perception", ""));
+  b->addOutput(PortSpec::of<TrackedGrasp>("left_grasp", ""));
+  b->addOutput(PortSpec::of<TrackedGrasp>("right_grasp", ""));
+  b->addOutput(PortSpec::of<GraspSearchResult>("search", ""));
+  b->addOutput(PortSpec::of<bool>("search_ran", ""));
+  b->addOutput(PortSpec::of<TargetResult>("target", ""));
+  b->addOutput(PortSpec::of<ControlOutput>("control", ""));
+  b->addOutput(PortSpec::of<VelocityScrew>("velocity", ""));
+  b->connect("left", "perception.left");
+  b->connect("right", "perception.right");
+  b->connect("perception.left_perception", "tracking.left_perception");
+  b->connect("perception.right_perception", "external.right_perception");
+  b->connect("tracking.left_grasp", "external.left_grasp");
+  for (const char* in : {"left_grasp"}) {
+    b->connect(std::string("tracking.") + in, std::string("target.") + in);
+    b->connect(std::string("tracking.") + in, std::string("control.") + in);
+  }
+  b->connect("external.right_grasp", "target.right_grasp");
+  b->connect("external.right_grasp", "control.right_grasp");
+  b->connect("perception.left_perception", "target.left_perception");
+  b->connect("perception.right_perception", "target.right_perception");
+  b->connect("calibration", "target.calibration");
+  b->connect("calibration", "control.calibration");
+  b->connect("target.target", "control.target");
+  // External outputs (for the recorder and the robot).
+  b->connect("perception.left_perception", "left_perception");
+  b->connect("perception.right_perception", "right_perception");
+  b->connect("tracking.left_grasp", "left_grasp");
+  b->connect("external.right_grasp", "right_grasp");
+  b->connect("tracking.search", "search");
+  b->connect("tracking.search_ran", "search_ran");
+  b->connect("target.target", "target");
+  b->connect("control.control", "control");
+  b->connect("control.velocity", "velocity");
+  return b;
+}
+
+std::vector<ParamSpec> behaviorParameterSpecs() {
+  std::vector<ParamSpec> s;
+  for (const auto& v : {PerceptionParams::specs(), GraspParams::specs(), TargetParams::specs(), ControlParams::specs()})
+    s.insert(s.end(), v.begin(), v.end());
+  return s;
+}
+
+}  // namespace gw

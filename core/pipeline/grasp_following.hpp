@@ -1,0 +1,50 @@
+#pragma once
+// Grasp search + tracking on the left image and external tracking left -> right
+// (thesis 3.2, 5.3-5.4) as used by the closed loop. The grasp is described
+// relative to the second-order moments of the object (table 5.1, 5.3.2), which is
+// the description the thesis selects for the 4-d.o.f. servo (l. 1888):
+//  - first frame / after a loss: grasp search (algorithm 5.1); the selected grasp is
+//    a NEW grasp (the target generator recomputes its target);
+//  - next frames: the relative coordinates are applied to the new object's moments;
+//    of the two solutions of the 180-degree axis ambiguity the one closest to the
+//    previous grasp points is kept (continuity);
+//  - right image: the left grasp's relative coordinates applied to the right
+//    object's moments; of the two solutions the one whose p1->p2 direction agrees
+//    with the left image is kept.
+// The tracker is copyable (the Engine snapshots it for reprocess()).
+#include <optional>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "grasp/grasp.hpp"
+#include "grasp/grasp_search.hpp"
+#include "perception/perception.hpp"
+
+namespace gw {
+
+/// The grasp followed in one image this frame.
+struct TrackedGrasp {
+  bool valid = false;
+  bool new_grasp = false;  ///< selected by a search this frame
+  cv::Point2d p1_px, p2_px;
+  std::string status;      ///< "new grasp", "tracked", "lost: ..."
+};
+
+class GraspFollower {
+public:
+  /// Left image: search or track. `search_out` receives the search result when a search ran.
+  TrackedGrasp update(const PerceptionResult& left, const GraspParams& params, GraspSearchResult* search_out,
+                      bool* search_ran);
+  /// Right image: translate the current left grasp onto the right object.
+  TrackedGrasp external(const PerceptionResult& right, const TrackedGrasp& left) const;
+  void reset() { rel_.reset(); }
+  bool hasGrasp() const { return rel_.has_value(); }
+
+private:
+  std::optional<RelativeGraspCoords> rel_;
+  cv::Point2d prev1_, prev2_;
+  double max_jump_px_ = 60;  ///< a tracked point moving more than this between frames = lost
+};
+
+}  // namespace gw

@@ -1,0 +1,107 @@
+// The closed loop on rendered simulated scenes (fig. 3.5): convergence in 4 and 6
+// d.o.f. from several initial poses, with and without image noise.
+#include <gtest/gtest.h>
+
+#include "pipeline/engine.hpp"
+#include "simulation/simulated_world.hpp"
+#include "support/test_support.hpp"
+
+namespace gw {
+namespace {
+
+struct LoopCase {
+  std::string scene;
+  int dof;
+  double x_m, y_m, z_m, yaw_deg;
+  bool noise;
+};
+std::ostream& operator<<(std::ostream& os, const LoopCase& c) {
+  return os << c.scene << " " << c.dof << "dof start (" << c.x_m << ", " << c.y_m << ", " << c.z_m << " m, " << c.yaw_deg
+            << " deg) noise " << c.noise;
+}
+
+struct LoopOutcome {
+  std::shared_ptr<const FrameResult> last;
+  int frames = 0;
+};
+
+LoopOutcome run(const LoopCase& c, int max_frames) {
+  Scene scene = loadScene(test::sourceDir() + "/samples/scenes/" + c.scene + ".json");
+  scene.wMe0 = poseXyzYaw(c.x_m, c.y_m, c.z_m, c.yaw_deg * M_PI / 180);
+  if (!c.noise) {
+    scene.render.noise_sigma_gray = 0;
+    scene.render.blur_sigma_px = 0;
+  }
+  Engine e;
+  e.parameters().set("control_dof", std::to_string(c.dof));
+  e.parameters().set("lambda_per_s", 1.0);
+  e.parameters().set("convergence_threshold_px", c.noise ? 1.5 : 0.5);
+  e.setSource(std::make_unique<SimulatedWorld>(scene));
+  LoopOutcome o;
+  while (o.frames < max_frames && !e.finished()) {
+    auto r = e.step();
+    if (!r) break;
+    ++o.frames;
+    o.last = r;
+    EXPECT_TRUE(r->control.velocity.allFinite());
+  }
+  return o;
+}
+
+class ClosedLoop : public ::testing::TestWithParam<LoopCase> {};
+
+TEST_P(ClosedLoop, Converges) {
+  const LoopCase c = GetParam();
+  SCOPED_TRACE(::testing::Message() << c);
+  const LoopOutcome o = run(c, 700);
+  ASSERT_NE(o.last, nullptr);
+  const FrameResult& r = *o.last;
+  ASSERT_EQ(r.control.state, ControlState::Converged)
+      << toString(r.control.state) << " " << toString(r.control.reason) << ": " << r.control.reason_text << " after "
+      << o.frames << " frames, pixel error " << r.control.pixel_error_px;
+  EXPECT_LT(r.control.pixel_error_px, c.noise ? 1.5 : 1.0);
+  ASSERT_TRUE(r.robot.desired_known);
+  if (c.dof == 4) {
+    EXPECT_LT(r.robot.position_error_m, c.noise ? 0.005 : 0.003);
+    EXPECT_LT(std::abs(r.robot.yaw_error_deg), c.noise ? 2.0 : 1.0);
+  } else {  // 6 d.o.f.: the rotation about the grasp line is free, the pose is not unique
+    EXPECT_EQ(r.control.rank, 5);
+    EXPECT_LT(r.robot.position_error_m, 0.01);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, ClosedLoop,
+    ::testing::Values(LoopCase{"default", 4, 0, 0, 0, 0, false}, LoopCase{"default", 4, 0.03, -0.02, 0.02, 30, false},
+                      LoopCase{"default", 4, -0.02, 0.03, -0.03, -45, true}, LoopCase{"default", 6, 0.02, 0.01, 0, 20, false},
+                      LoopCase{"plate_with_hole", 4, 0.02, 0.02, 0.0, 60, false},
+                      LoopCase{"connector", 4, -0.03, 0.0, 0.02, -20, true},
+                      LoopCase{"connector", 6, 0.0, -0.02, 0.0, 10, true}));
+
+TEST(ClosedLoopSafety, StopsWithAReasonWhenTheObjectLeavesTheView) {
+  Scene scene = loadScene(test::sourceDir() + "/samples/scenes/default.json");
+  scene.wMe0 = poseXyzYaw(0.5, 0, 0, 0);  // looking far away from the object
+  Engine e;
+  e.setSource(std::make_unique<SimulatedWorld>(scene));
+  auto r = e.step();
+  ASSERT_NE(r, nullptr);
+  EXPECT_EQ(r->control.state, ControlState::Stopped);
+  EXPECT_TRUE(r->control.velocity.isZero());
+  EXPECT_FALSE(r->control.reason_text.empty());
+  EXPECT_FALSE(r->messages.empty());
+}
+
+TEST(ClosedLoopSafety, ReprocessDoesNotMoveTheRobot) {
+  Engine e;
+  e.openScene(test::sourceDir() + "/samples/scenes/default.json");
+  auto r1 = e.step();
+  ASSERT_NE(r1, nullptr);
+  auto r1b = e.reprocess();
+  EXPECT_TRUE(r1b->reprocessed);
+  EXPECT_TRUE(r1b->robot.wMe.isApprox(r1->robot.wMe));
+  EXPECT_TRUE(r1b->control.velocity.isApprox(r1->control.velocity, 1e-9));
+  EXPECT_EQ(r1b->search_ran, r1->search_ran);  // the state was restored: a search again
+}
+
+}  // namespace
+}  // namespace gw
