@@ -7,6 +7,9 @@
 #include <map>
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <cstdio>
+#include <fcntl.h>
+#include <unistd.h>
 
 #include "command.hpp"
 #include "common/error.hpp"
@@ -75,12 +78,40 @@ void setFromText(ParameterSet& set, const std::string& name, const std::string& 
   }
 }
 
+/// Sends stderr to /dev/null while alive: some decoders (libpng) print their
+/// own complaints, and the CLI promises a single line for a corrupt file.
+class StderrSilencer {
+public:
+  StderrSilencer() {
+    std::fflush(stderr);
+    saved_ = ::dup(2);
+    const int nul = ::open("/dev/null", O_WRONLY);
+    if (nul >= 0) {
+      ::dup2(nul, 2);
+      ::close(nul);
+    }
+  }
+  ~StderrSilencer() {
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      ::dup2(saved_, 2);
+      ::close(saved_);
+    }
+  }
+  StderrSilencer(const StderrSilencer&) = delete;
+  StderrSilencer& operator=(const StderrSilencer&) = delete;
+
+private:
+  int saved_ = -1;
+};
+
 /// Reads an image; InputError naming the file for every way it can be unusable.
 cv::Mat readImage(const std::string& path) {
   const std::string bytes = readTextFile(path);  // missing / folder / unreadable
   if (bytes.empty()) throw InputError(path, "empty file");
   cv::Mat img;
   try {
+    const StderrSilencer quiet;
     img = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
                        cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
   } catch (const cv::Exception&) {
