@@ -1,1 +1,1 @@
-gw_core_module(sources DEPS camera architecture)
+gw_core_module(sources DEPS camera architecture simulation)
