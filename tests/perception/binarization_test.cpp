@@ -206,3 +206,144 @@ TEST(Binarization, StringConversions) {
 
 }  // namespace
 }  // namespace gw
+
+namespace gw {
+namespace {
+
+/// Reference valley method: iterated 3-tap mean in double, modes counted every pass.
+struct RefValley {
+  int iterations = 0, threshold = -1, modes = 0;
+  std::vector<double> smoothed;
+};
+RefValley referenceValley(const std::vector<int>& hist, int max_it = 10000) {
+  const int n = static_cast<int>(hist.size());
+  std::vector<double> h(hist.begin(), hist.end()), t(h.size());
+  auto modeRuns = [&](std::vector<std::pair<int, int>>& runs) {
+    runs.clear();
+    int i = 0;
+    while (i < n) {
+      int j = i;
+      while (j + 1 < n && h[static_cast<std::size_t>(j + 1)] == h[static_cast<std::size_t>(i)]) ++j;
+      const double v = h[static_cast<std::size_t>(i)];
+      const bool l = i == 0 || h[static_cast<std::size_t>(i - 1)] < v;
+      const bool r = j == n - 1 || h[static_cast<std::size_t>(j + 1)] < v;
+      if (l && r && !(i == 0 && j == n - 1)) runs.emplace_back(i, j);
+      i = j + 1;
+    }
+  };
+  RefValley out;
+  std::vector<std::pair<int, int>> runs;
+  modeRuns(runs);
+  while (runs.size() > 2 && out.iterations < max_it) {
+    t[0] = (2 * h[0] + h[1]) / 3;
+    for (int i = 1; i + 1 < n; ++i)
+      t[static_cast<std::size_t>(i)] = (h[static_cast<std::size_t>(i - 1)] + h[static_cast<std::size_t>(i)] + h[static_cast<std::size_t>(i + 1)]) / 3;
+    t[static_cast<std::size_t>(n - 1)] = (h[static_cast<std::size_t>(n - 2)] + 2 * h[static_cast<std::size_t>(n - 1)]) / 3;
+    h.swap(t);
+    ++out.iterations;
+    modeRuns(runs);
+  }
+  out.modes = static_cast<int>(runs.size());
+  if (runs.size() == 2) {
+    int best = runs[0].second + 1;
+    for (int i = runs[0].second + 1; i < runs[1].first; ++i)
+      if (h[static_cast<std::size_t>(i)] < h[static_cast<std::size_t>(best)]) best = i;
+    out.threshold = best;
+  }
+  out.smoothed = h;
+  return out;
+}
+
+TEST(Valley, BlockedSmoothingMatchesTheIteratedThreeTapMean) {
+  // Differential test on noisy bimodal histograms of many shapes.
+  cv::RNG rng(2024);
+  for (int trial = 0; trial < 40; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const double m1 = rng.uniform(20.0, 110.0), m2 = rng.uniform(140.0, 235.0);
+    const double s1 = rng.uniform(3.0, 25.0), s2 = rng.uniform(3.0, 25.0);
+    const double w = rng.uniform(0.1, 0.9);
+    const int samples = rng.uniform(2000, 80000);
+    std::vector<int> hist(256, 0);
+    for (int i = 0; i < samples; ++i) {
+      const bool first = rng.uniform(0.0, 1.0) < w;
+      const int g = cvRound(first ? m1 + rng.gaussian(s1) : m2 + rng.gaussian(s2));
+      ++hist[static_cast<std::size_t>(std::clamp(g, 0, 255))];
+    }
+    BinarizationParams p;
+    const ValleyAnalysis a = analyzeValley(hist, p);
+    const RefValley ref = referenceValley(hist);
+    ASSERT_EQ(ref.modes, 2);
+    // float vs double rounding may shift the stopping pass very slightly; in a
+    // wide, almost empty valley the minimum is flat, so compare values there.
+    EXPECT_NEAR(a.iterations, ref.iterations, 2);
+    ASSERT_GE(a.threshold, 0);
+    const double peak = *std::max_element(ref.smoothed.begin(), ref.smoothed.end());
+    EXPECT_LE(ref.smoothed[static_cast<std::size_t>(a.threshold)],
+              ref.smoothed[static_cast<std::size_t>(ref.threshold)] + 1e-3 * peak);
+    EXPECT_GT(a.threshold, a.mode_low);
+    EXPECT_LT(a.threshold, a.mode_high);
+  }
+}
+
+TEST(Valley, ModesAtTheEndsAndFlatHistograms) {
+  std::vector<int> h(256, 0);
+  h[0] = 100;
+  h[255] = 50;
+  ValleyAnalysis a = analyzeValley(h, {});
+  EXPECT_TRUE(a.bimodal);
+  EXPECT_EQ(a.mode_low, 0);
+  EXPECT_EQ(a.mode_high, 255);
+  EXPECT_EQ(a.threshold, 127);
+  a = analyzeValley(std::vector<int>(256, 7), {});
+  EXPECT_FALSE(a.bimodal);
+  EXPECT_EQ(a.mode_low, -1);
+  a = analyzeValley(std::vector<int>(256, 0), {});
+  EXPECT_FALSE(a.bimodal);
+  BinarizationParams capped;
+  capped.max_smoothing_iterations = 0;
+  std::vector<int> spiky(256, 0);
+  for (int i = 0; i < 256; i += 2) spiky[static_cast<std::size_t>(i)] = 10;
+  a = analyzeValley(spiky, capped);
+  EXPECT_FALSE(a.bimodal);
+  EXPECT_EQ(a.iterations, 0);
+  EXPECT_NE(a.message.find("more than two modes"), std::string::npos);
+}
+
+TEST(Binarization, IntoReusesBuffersWithoutTouchingHeldResults) {
+  const cv::Mat1b a = discImage(200, 50, 5.0), b = discImage(50, 200, 5.0);
+  BinarizationResult r;
+  binarizeInto(a, {}, r);
+  const cv::Mat held = r.mask;  // somebody keeps the first mask
+  const uchar* first_data = r.mask.data;
+  binarizeInto(b, {}, r);
+  EXPECT_EQ(held.at<uchar>(120, 160), 255);
+  EXPECT_EQ(held.at<uchar>(0, 0), 0);
+  EXPECT_NE(r.mask.data, first_data);  // not written in place: it was shared
+  const uchar* second_data = r.mask.data;
+  binarizeInto(a, {}, r);
+  EXPECT_EQ(r.mask.data, second_data);  // reused: nobody else held it
+  EXPECT_EQ(cv::norm(r.mask, binarize(a).mask, cv::NORM_INF), 0.0);
+  // Colour input: the gray buffer is reused too.
+  cv::Mat3b col;
+  cv::cvtColor(a, col, cv::COLOR_GRAY2BGR);
+  binarizeInto(col, {}, r);
+  const uchar* gray_data = r.gray.data;
+  binarizeInto(col, {}, r);
+  EXPECT_EQ(r.gray.data, gray_data);
+  // Gray input is not copied.
+  binarizeInto(a, {}, r);
+  EXPECT_EQ(r.gray.data, a.data);
+}
+
+TEST(Binarization, HistogramStep) {
+  const cv::Mat1b img = discImage(170, 60, 20.0, {333, 77});
+  for (int step : {1, 2, 3, 5}) {
+    const auto h = grayHistogram(img, step);
+    long total = 0;
+    for (int v : h) total += v;
+    EXPECT_EQ(total, static_cast<long>((333 + step - 1) / step) * ((77 + step - 1) / step)) << step;
+  }
+}
+
+}  // namespace
+}  // namespace gw

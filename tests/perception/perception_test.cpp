@@ -234,3 +234,50 @@ TEST(SharedData, CorruptFileContentNeverCrashes) {
 
 }  // namespace
 }  // namespace gw
+
+namespace gw {
+namespace {
+
+TEST(Perceive, IntoMatchesPerceiveAndKeepsHeldResultsIntact) {
+  PerceptionResult r;
+  perceiveInto(scene(), {}, r);
+  const PerceptionResult held = r;  // copy shares the mask
+  cv::Mat1b other(480, 640, uchar(0));
+  cv::circle(other, {100, 100}, 30, cv::Scalar(255), cv::FILLED);
+  perceiveInto(other, {}, r);
+  EXPECT_EQ(r.objects.size(), 1u);
+  EXPECT_EQ(held.objects.size(), 3u);
+  EXPECT_EQ(held.binarization.mask(250, 330 + 40), 255);  // first scene's mask untouched
+  const PerceptionResult fresh = perceive(other);
+  EXPECT_EQ(fresh.objects.size(), r.objects.size());
+  EXPECT_DOUBLE_EQ(fresh.selectedObject()->moments.area_px2, r.selectedObject()->moments.area_px2);
+  perceiveInto(cv::Mat(), {}, r);
+  EXPECT_EQ(r.status, PerceptionStatus::EmptyImage);
+  EXPECT_TRUE(r.objects.empty());
+}
+
+TEST(PrimaryPerceptionFilter, ReusesItsResultOnlyWhenNobodyHoldsIt) {
+  PrimaryPerceptionFilter f;
+  DataStore store;
+  store.put<cv::Mat>("img", cv::Mat(scene()));
+  Ports ports(store, {{"image", "img"}}, {{"perception", "out"}});
+  f.process(ports);
+  auto first = store.require<PerceptionResult>("out");  // a consumer holds frame 1
+  cv::Mat1b other(480, 640, uchar(0));
+  cv::circle(other, {100, 100}, 30, cv::Scalar(255), cv::FILLED);
+  store.put<cv::Mat>("img", cv::Mat(other));
+  f.process(ports);
+  auto second = store.require<PerceptionResult>("out");
+  EXPECT_NE(first.get(), second.get());
+  EXPECT_EQ(first->objects.size(), 3u);
+  EXPECT_EQ(second->objects.size(), 1u);
+  const PerceptionResult* second_ptr = second.get();
+  first.reset();
+  second.reset();
+  f.process(ports);  // nobody holds frame 2 any more: reused in place
+  EXPECT_EQ(store.require<PerceptionResult>("out").get(), second_ptr);
+  EXPECT_EQ(store.require<PerceptionResult>("out")->objects.size(), 1u);
+}
+
+}  // namespace
+}  // namespace gw
