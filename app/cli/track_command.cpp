@@ -1,0 +1,151 @@
+// grasp-cli track (SEQUENCE_DIR | SCENE.json): perception + grasp tracking
+// (thesis 5.4, algorithm 5.2) along a sequence, with --stereo the external
+// grasp tracking to the right images. Prints per frame the grasp points, the
+// evaluation, the description coordinates and the tracking status (like the
+// thesis tables 5.9-5.13); --json writes one object per frame:
+//   {"frame", "status", "message", "searched", "window_entry",
+//    "left": graspJson (p1, p2, alpha, beta, gamma, failed_criteria, relative, ...),
+//    "right": same (with --stereo), "right_status"}
+#include <iomanip>
+#include <iostream>
+#include <opencv2/core/utils/logger.hpp>
+#include <sstream>
+
+#include "command.hpp"
+#include "common/error.hpp"
+#include "grasp_json.hpp"
+#include "perception/perception.hpp"
+#include "sources/open_source.hpp"
+#include "tracking/grasp_tracker.hpp"
+
+namespace gw::cli {
+namespace {
+
+void setFromText(ParameterSet& set, const std::string& name, const std::string& text) {
+  if (!set.has(name)) throw UsageError("unknown parameter '" + name + "'");
+  const ParamSpec& s = set.spec(name);
+  try {
+    switch (s.type) {
+      case ParamType::Bool: set.set(name, text == "1" || text == "true" || text == "on" || text == "yes"); break;
+      case ParamType::Int: set.set(name, static_cast<std::int64_t>(std::stoll(text))); break;
+      case ParamType::Double: set.set(name, std::stod(text)); break;
+      default: set.set(name, text); break;
+    }
+  } catch (const std::logic_error&) {
+    throw UsageError("parameter " + name + ": bad value '" + text + "'");
+  }
+}
+
+std::string graspLine(const Grasp& g) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(1) << "p1 (" << g.p1_px.x << ", " << g.p1_px.y << ") p2 (" << g.p2_px.x << ", "
+    << g.p2_px.y << ")  C1:" << g.p1_loc.contour << " P1:" << g.p1_loc.point << " C2:" << g.p2_loc.contour
+    << " P2:" << g.p2_loc.point << "  alpha " << g.eval.alpha1_deg << "/" << g.eval.alpha2_deg << " beta "
+    << g.eval.beta1_deg << "/" << g.eval.beta2_deg << " gamma " << g.eval.gamma_px << "  failed "
+    << g.eval.failed_count;
+  if (g.eval.failed_count) s << " [" << g.eval.reasons() << "]";
+  s << std::setprecision(6) << "  distC " << g.relative.dist_c << " angleWImin " << std::setprecision(2)
+    << g.relative.angle_w_imin_deg << " distGP1 " << std::setprecision(6) << g.relative.dist_gp1 << " distGP2 "
+    << g.relative.dist_gp2;
+  return s.str();
+}
+
+int runTrack(const Args& args) {
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  ParameterSet set(PerceptionParams::specs());
+  set.add(GraspParams::specs());
+  set.add(TrackingParams::specs());
+  const Options opt(args, {"stereo", "quiet"}, {"method", "json", "frames", "param", "params"});
+  if (opt.positional().size() != 1)
+    throw UsageError(opt.positional().empty() ? "missing SEQUENCE_DIR or SCENE.json"
+                                              : "expected one SEQUENCE_DIR or SCENE.json");
+  if (opt.has("params")) set.loadFile(opt.get("params"));
+  for (const auto& [key, val] : opt.pairs()) {
+    if (key != "param") continue;
+    const auto eq = val.find('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError("--param expects name=value, got '" + val + "'");
+    setFromText(set, val.substr(0, eq), val.substr(eq + 1));
+  }
+  const std::string method = opt.get("method", "moments");
+  if (method == "moments") {
+    set.set("translation_method", std::string("moments"));
+  } else if (method == "homography-first" || method == "homography-previous") {
+    set.set("translation_method", std::string("homography"));
+    set.set("homography_reference", std::string(method == "homography-first" ? "first" : "previous"));
+  } else {
+    throw UsageError("--method expects moments, homography-first or homography-previous, got '" + method + "'");
+  }
+  const long max_frames = opt.getInt("frames", -1);
+  if (opt.has("frames") && max_frames < 1) throw UsageError("--frames expects an integer >= 1");
+
+  auto source = openSource(opt.positional()[0]);
+  const bool stereo = opt.has("stereo");
+  if (stereo && !source->isStereo()) throw InputError(opt.positional()[0], "--stereo needs a stereo source (no right images)");
+  const long limit = max_frames > 0 ? max_frames : (source->frameCount() >= 0 ? source->frameCount() : 20);
+
+  const PerceptionParams pp = PerceptionParams::fromParameters(set);
+  const GraspParams gp = GraspParams::fromParameters(set);
+  const TrackingParams tp = TrackingParams::fromParameters(set);
+  GraspTracker tracker(tp, gp);
+  const auto external = makeTranslator(tp);
+  const bool quiet = opt.has("quiet") || (opt.has("json") && opt.get("json") == "-");
+
+  nlohmann::json frames = nlohmann::json::array();
+  std::map<std::string, int> counts;
+  for (long f = 0; f < limit; ++f) {
+    auto frame = source->next();
+    if (!frame) break;
+    nlohmann::json j;
+    j["frame"] = frame->index;
+    TrackingResult r;
+    if (!frame->usable()) {
+      r = tracker.update(ObjectDescription{});
+      r.message = "unusable frame: " + (frame->errors.empty() ? std::string("no image") : frame->errors.front());
+    } else {
+      const PerceptionResult per = perceive(frame->left, pp);
+      const ObjectDescription* obj = per.selectedObject();
+      r = tracker.update(obj ? *obj : ObjectDescription{});
+      if (!obj) r.message = "lost: " + per.message;
+    }
+    ++counts[name(r.status)];
+    j["status"] = name(r.status);
+    j["message"] = r.message;
+    j["searched"] = r.searched;
+    j["window_entry"] = r.window_entry_id;
+    j["left"] = r.has_grasp ? graspJson(r.grasp) : nlohmann::json(nullptr);
+    if (!quiet)
+      std::cout << "frame " << frame->index << ": " << name(r.status) << (r.searched ? " (searched)" : "") << "\n  left  "
+                << (r.has_grasp ? graspLine(r.grasp) : r.message) << "\n";
+    if (stereo) {
+      ExternalTrackingResult e;
+      if (frame->stereo()) {
+        const PerceptionResult per = perceive(frame->right, pp);
+        const ObjectDescription* obj = per.selectedObject();
+        e = trackExternal(r, obj ? *obj : ObjectDescription{}, *external, gp, tp.grasp_tolerance);
+      } else {
+        e.message = "lost: no right image";
+      }
+      j["right_status"] = name(e.status);
+      j["right"] = e.has_grasp ? graspJson(e.grasp) : nlohmann::json(nullptr);
+      j["right_message"] = e.message;
+      if (!quiet) std::cout << "  right " << (e.has_grasp ? graspLine(e.grasp) : e.message) << "  [" << name(e.status) << "]\n";
+    }
+    frames.push_back(j);
+  }
+  if (opt.has("json")) writeOutput(opt.get("json"), frames.dump(2) + "\n");
+  if (!quiet) {
+    std::cout << frames.size() << " frames:";
+    for (const auto& [k, v] : counts) std::cout << " " << k << " " << v << ";";
+    std::cout << "\n";
+  }
+  return 0;
+}
+
+const Registration reg{"track",
+                       "(SEQUENCE_DIR | SCENE.json) [--method moments|homography-first|homography-previous] "
+                       "[--stereo] [--json FILE|-] [--frames N] [--param NAME=VALUE]... [--params FILE.json] [--quiet]",
+                       "grasp tracking along a sequence (thesis 5.4, alg. 5.2), --stereo: external tracking to the right",
+                       &runTrack};
+
+}  // namespace
+}  // namespace gw::cli
