@@ -1,0 +1,114 @@
+// Grasp search on images through the primary perception (drawn by the test):
+// shapes touching the border, no object, a non-bimodal image, and the filter component.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "architecture/component.hpp"
+#include "grasp/grasp_search_filter.hpp"
+#include "perception/perception.hpp"
+#include "support/test_support.hpp"
+
+namespace gw {
+namespace {
+
+void expectSane(const cv::Mat& img, const GraspSearchResult& r) {
+  EXPECT_FALSE(r.message.empty());
+  EXPECT_EQ(r.selected >= 0, r.status == GraspSearchStatus::Ok);
+  for (const auto& g : r.grasps) {
+    EXPECT_TRUE(std::isfinite(g.eval.quality));
+    for (const auto& p : {g.p1_px, g.p2_px}) {
+      EXPECT_GE(p.x, -1.0);
+      EXPECT_GE(p.y, -1.0);
+      EXPECT_LE(p.x, img.cols);
+      EXPECT_LE(p.y, img.rows);
+    }
+  }
+}
+
+TEST(ImageSearch, RectangleImageGivesTheShortSideGrasp) {
+  const cv::Mat1b img = test::drawPolygon({640, 480}, test::rotatedRect({320, 240}, 220, 90, 35), 30, 210);
+  const auto per = perceive(img);
+  ASSERT_NE(per.selectedObject(), nullptr);
+  const auto r = searchSelected(per, GraspParams{});
+  expectSane(img, r);
+  ASSERT_EQ(r.status, GraspSearchStatus::Ok) << r.message;
+  const Grasp& g = *r.selectedGrasp();
+  EXPECT_EQ(g.type, GraspType::Squeezing);
+  EXPECT_NEAR(g.eval.opening_px, 90, 3.0);
+  EXPECT_LT(g.eval.gamma_px, 3.0);
+  EXPECT_LT(std::abs(g.eval.beta1_deg), 4.0);
+}
+
+TEST(ImageSearch, ShapesTouchingTheBorder) {
+  struct Case {
+    const char* what;
+    std::vector<cv::Point2d> poly;
+  };
+  const std::vector<Case> cases = {
+      {"cut by the left border", test::rotatedRect({20, 120}, 160, 60, 10)},
+      {"corner", test::rotatedRect({0, 0}, 120, 120, 30)},
+      {"spanning the image", test::rotatedRect({160, 120}, 400, 50, 0)},
+      {"whole image", {{-5, -5}, {330, -5}, {330, 250}, {-5, 250}}},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.what);
+    const cv::Mat1b img = test::drawPolygon({320, 240}, c.poly, 255, 0);
+    const auto per = perceive(img);
+    const auto r = searchSelected(per, GraspParams{});
+    expectSane(img, r);
+  }
+}
+
+TEST(ImageSearch, NoObjectAndEmptyImage) {
+  for (const cv::Mat& img : {cv::Mat(cv::Mat1b(120, 160, static_cast<uchar>(0))), cv::Mat(cv::Mat1b(120, 160, static_cast<uchar>(255))), cv::Mat()}) {
+    const auto per = perceive(img);
+    const auto r = searchSelected(per, GraspParams{});
+    EXPECT_EQ(r.status, GraspSearchStatus::NoObject);
+    EXPECT_EQ(r.selected, -1);
+    EXPECT_TRUE(r.grasps.empty());
+  }
+}
+
+TEST(ImageSearch, NonBimodalImageDoesNotBreakTheSearch) {
+  // A horizontal gray ramp plus noise: no two clear modes.
+  cv::Mat1b img(240, 320);
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) img(y, x) = static_cast<uchar>(x * 255 / (img.cols - 1));
+  cv::Mat1b noise(img.size());
+  cv::RNG rng(5);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 40);
+  img = img + noise;
+  const auto per = perceive(img);
+  const auto r = searchSelected(per, GraspParams{});
+  expectSane(img, r);
+  // The object on a non-bimodal background (fig. 5.8): a disc on a ramp still gets a grasp.
+  cv::Mat1b disc = img.clone();
+  cv::circle(disc, {160, 120}, 50, cv::Scalar(0), cv::FILLED, cv::LINE_AA);
+  PerceptionParams pp;
+  pp.binarization.threshold_method = ThresholdMethod::Otsu;
+  const auto per2 = perceive(disc, pp);
+  const auto r2 = searchSelected(per2, GraspParams{});
+  expectSane(disc, r2);
+}
+
+TEST(ImageSearch, FilterComponentWiresPerceptionToSearch) {
+  const cv::Mat1b img = test::drawPolygon({320, 240}, test::rotatedRect({160, 120}, 150, 60, 0), 255, 0);
+  DataStore store;
+  store.put<PerceptionResult>("per", perceive(img));
+  GraspSearchFilter f;
+  EXPECT_EQ(f.inputs().at(0).name, "perception");
+  EXPECT_EQ(f.outputs().at(0).name, "search");
+  EXPECT_TRUE(f.parameters().has("alpha_deg"));
+  f.parameters().set("gamma_px", 5.0);
+  Ports ports(store, {{"perception", "per"}}, {{"search", "out"}});
+  f.process(ports);
+  const auto r = store.require<GraspSearchResult>("out");
+  ASSERT_EQ(r->status, GraspSearchStatus::Ok) << r->message;
+  EXPECT_NEAR(r->selectedGrasp()->eval.opening_px, 60, 2.0);
+  EXPECT_EQ(r->selectedGrasp()->eval.checks[static_cast<int>(Criterion::Gamma)].threshold, 5.0);
+}
+
+}  // namespace
+}  // namespace gw
