@@ -189,12 +189,17 @@ void contourGeometry(const std::vector<cv::Point2d>& p, int k, CurvatureFunction
     curv = nullptr;
   }
   if (n < 3) sgn = nullptr;
-  const PrefixSums ps(p);
+  // Sliding sums of the k points before (sa) and after (sb) point i.
+  cv::Point2d sa(0, 0), sb(0, 0);
+  for (int j = 1; j <= k; ++j) {
+    sa += p[static_cast<std::size_t>(wrap(-j, n))];
+    sb += p[static_cast<std::size_t>(wrap(j, n))];
+  }
   const double inv = 1.0 / k;
   for (int i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     const cv::Point2d& pi = p[ui];
-    const cv::Point2d pa = ps.sum(i - k, i - 1) * inv, pb = ps.sum(i + 1, i + k) * inv;
+    const cv::Point2d pa = sa * inv, pb = sb * inv;
     if (curv) (*curv)[ui] = angleBetween(pa - pi, pb - pi);
     if (nrm) (*nrm)[ui] = normalFromChord(p, i, pb - pa);
     if (sgn) {
@@ -202,6 +207,12 @@ void contourGeometry(const std::vector<cv::Point2d>& p, int k, CurvatureFunction
       const double c = a.x * b.y - a.y * b.x, eps = 1e-12 * (std::abs(a.x) + std::abs(a.y)) * (std::abs(b.x) + std::abs(b.y));
       (*sgn)[ui] = c > eps ? 1 : (c < -eps ? -1 : 0);
     }
+    // advance to i + 1
+    const int out_a = i - k < 0 ? i - k + n : i - k;
+    const int in_b = i + 1 + k >= n ? i + 1 + k - n : i + 1 + k;
+    const int nx = i + 1 == n ? 0 : i + 1;
+    sa += pi - p[static_cast<std::size_t>(out_a)];
+    sb += p[static_cast<std::size_t>(in_b)] - p[static_cast<std::size_t>(nx)];
   }
 }
 
