@@ -149,6 +149,18 @@ int findModes(const float* h, int n, std::array<Mode, 3>& modes) {
   return count;
 }
 
+/// A lower bound of findModes() without branches: the number of strict
+/// '+' '-' adjacencies of the differences (each is a distinct mode).
+int strictModeLowerBound(const float* h, int n) {
+  int c = 0;
+  if (n == 256) {  // fixed trip count: vectorized
+    for (std::size_t i = 1; i < 255; ++i) c += (h[i] > h[i - 1]) & (h[i] > h[i + 1]);
+    return c;
+  }
+  for (int i = 1; i + 1 < n; ++i) c += (h[i] > h[i - 1]) & (h[i] > h[i + 1]);
+  return c;
+}
+
 }  // namespace
 
 ValleyAnalysis analyzeValley(const std::vector<int>& histogram, const BinarizationParams& params) {
@@ -167,10 +179,17 @@ ValleyAnalysis analyzeValley(const std::vector<int>& histogram, const Binarizati
     const float* h = cur.data();
     float* t = tmp.data();
     t[0] = (2 * h[0] + h[1]) * third;  // edge bin replicated
-    for (int i = 1; i + 1 < n; ++i) t[i] = (h[i - 1] + h[i] + h[i + 1]) * third;
+    if (n == 256) {  // fixed trip count: vectorized
+      for (std::size_t i = 1; i < 255; ++i) t[i] = (h[i - 1] + h[i] + h[i + 1]) * third;
+    } else {
+      for (int i = 1; i + 1 < n; ++i) t[i] = (h[i - 1] + h[i] + h[i + 1]) * third;
+    }
     t[n - 1] = (h[n - 2] + 2 * h[n - 1]) * third;
     cur.swap(tmp);
     ++a.iterations;
+  };
+  auto countModes = [&] {
+    return strictModeLowerBound(cur.data(), n) > 2 ? 3 : findModes(cur.data(), n, modes);
   };
   // kBlock passes at once: the 3-tap mean with replicated edge bins applied
   // kBlock times equals one convolution with [1 1 1]^(*kBlock) / 3^kBlock (the
@@ -178,7 +197,7 @@ ValleyAnalysis analyzeValley(const std::vector<int>& histogram, const Binarizati
   // (h[-1-i] = h[i]). Modes are counted after each block; when a block reaches
   // <= 2 modes it is redone pass by pass so that the first pass with <= 2 modes
   // is found.
-  constexpr int kBlock = 8, kTaps = 2 * kBlock + 1;
+  constexpr int kBlock = 16, kTaps = 2 * kBlock + 1;
   std::array<float, kTaps> kern{};
   {
     std::array<double, kTaps> c{};
@@ -187,20 +206,27 @@ ValleyAnalysis analyzeValley(const std::vector<int>& histogram, const Binarizati
       for (int i = 2 * p + 2; i >= 0; --i) c[static_cast<std::size_t>(i)] = (c[static_cast<std::size_t>(i)] + (i >= 1 ? c[static_cast<std::size_t>(i - 1)] : 0) + (i >= 2 ? c[static_cast<std::size_t>(i - 2)] : 0)) / 3.0;
     for (int i = 0; i < kTaps; ++i) kern[static_cast<std::size_t>(i)] = static_cast<float>(c[static_cast<std::size_t>(i)]);
   }
-  std::vector<float> padded(static_cast<std::size_t>(n + 2 * kBlock));
-  while (count > 2 && a.iterations + kBlock <= params.max_smoothing_iterations && n > 2 * kBlock) {
-    float* pd = padded.data();
-    std::copy(cur.begin(), cur.end(), pd + kBlock);
+  // Fixed sizes (256 bins) so that the compiler vectorizes the convolution.
+  alignas(32) std::array<float, 256 + 2 * kBlock> pd{};
+  alignas(32) std::array<float, 256> acc{};
+  while (count > 2 && a.iterations + kBlock <= params.max_smoothing_iterations && n == 256) {
+    std::copy(cur.begin(), cur.end(), pd.begin() + kBlock);
     for (int i = 0; i < kBlock; ++i) {
-      pd[kBlock - 1 - i] = cur[static_cast<std::size_t>(i)];
-      pd[kBlock + n + i] = cur[static_cast<std::size_t>(n - 1 - i)];
+      pd[static_cast<std::size_t>(kBlock - 1 - i)] = cur[static_cast<std::size_t>(i)];
+      pd[static_cast<std::size_t>(kBlock + 256 + i)] = cur[static_cast<std::size_t>(255 - i)];
     }
-    float* __restrict t = tmp.data();
-    for (int i = 0; i < n; ++i) {
-      const float* __restrict q = pd + i;
-      float acc = kern[kBlock] * q[kBlock];
-      for (int j = 0; j < kBlock; ++j) acc += kern[static_cast<std::size_t>(j)] * (q[j] + q[kTaps - 1 - j]);
-      t[i] = acc;
+    const float wc = kern[kBlock];
+    for (std::size_t i = 0; i < 256; ++i) acc[i] = wc * pd[i + kBlock];
+    for (std::size_t j = 0; j < static_cast<std::size_t>(kBlock); ++j) {
+      const float w = kern[j];
+      for (std::size_t i = 0; i < 256; ++i) acc[i] += w * (pd[i + j] + pd[i + kTaps - 1 - j]);
+    }
+    float* t = tmp.data();
+    std::copy(acc.begin(), acc.end(), t);
+    if (strictModeLowerBound(t, n) > 2) {  // certainly still > 2 modes
+      cur.swap(tmp);
+      a.iterations += kBlock;
+      continue;
     }
     std::array<Mode, 3> m2{};
     const int c2 = findModes(t, n, m2);
@@ -214,13 +240,13 @@ ValleyAnalysis analyzeValley(const std::vector<int>& histogram, const Binarizati
     // Redo this block pass by pass from `cur`.
     for (int k = 0; k < kBlock && count > 2; ++k) {
       singlePass();
-      count = findModes(cur.data(), n, modes);
+      count = countModes();
     }
     break;
   }
   while (count > 2 && a.iterations < params.max_smoothing_iterations) {
     singlePass();
-    count = findModes(cur.data(), n, modes);
+    count = countModes();
   }
   a.smoothed.assign(cur.begin(), cur.end());
   if (count != 2) {
