@@ -186,6 +186,37 @@ TEST(GraspSearch, AllCurvatureFunctionsFindTheRectangleGrasp) {
   }
 }
 
+TEST(GraspSearch, LiteralExcessAccumulationAlsoFindsTheRectangleGrasp) {
+  const auto obj = test::makeObject(test::rotatedRect({200, 200}, 160, 70, -20));
+  GraspParams prm;
+  prm.region_accumulation = RegionAccumulation::Excess;
+  const auto r = searchGrasps(obj, prm);
+  expectConsistent(obj, r);
+  ASSERT_EQ(r.status, GraspSearchStatus::Ok) << r.message;
+  EXPECT_NEAR(r.selectedGrasp()->eval.opening_px, 70, 1.0);
+  EXPECT_LT(r.selectedGrasp()->eval.gamma_px, 1.0);
+  // Straight sides are cut into several regions in this mode.
+  EXPECT_GT(r.regions.size(), 4u);
+}
+
+TEST(GraspSearch, RejectedGraspsKeepTheirReasons) {
+  // An off-centre hole moves the centroid off the symmetric point pairs.
+  const auto obj = test::makeObject(test::rotatedRect({100.37, 100.81}, 90, 40, 17),
+                                    {test::rotatedRect({121.3, 106.2}, 9.3, 7.1, 17)});
+  GraspParams prm;
+  prm.gamma_px = 1e-9;  // no line between sampled points passes that close to the centroid
+  const auto r = searchGrasps(obj, prm);
+  expectConsistent(obj, r);
+  EXPECT_EQ(r.status, GraspSearchStatus::NoStableGrasp);
+  EXPECT_EQ(r.selected, -1);
+  ASSERT_FALSE(r.grasps.empty());
+  EXPECT_NE(r.message.find("none stable"), std::string::npos);
+  for (const auto& g : r.grasps) {
+    EXPECT_GT(g.eval.failed_count, 0);
+    EXPECT_FALSE(g.eval.reasons().empty());
+  }
+}
+
 TEST(GraspSearch, DegenerateInputsGiveAClearStatus) {
   ObjectDescription empty;
   EXPECT_EQ(searchGrasps(empty).status, GraspSearchStatus::NoObject);
