@@ -9,7 +9,12 @@ std::vector<PortSpec> RobotActuator::inputs() const {
 }
 
 void RobotActuator::process(Ports& ports) {
-  const std::string& key = ports.inputKey("velocity");
+  std::string key;
+  try {
+    key = ports.inputKey("velocity");
+  } catch (const WiringError&) {
+    return;  // optional input not connected
+  }
   const std::uint64_t stamp = ports.store().stamp(key);
   if (stamp == 0 || stamp == last_stamp_) return;
   last_stamp_ = stamp;

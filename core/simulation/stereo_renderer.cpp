@@ -130,15 +130,45 @@ cv::Mat1b StereoRenderer::render(CameraSide side, const std::vector<PlanarObject
   for (const auto& o : objects) order.emplace_back((cMw * o.wMo().translation()).z(), &o);
   std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   const cv::Size size = cam.imageSize();
+  std::vector<cv::Rect> painted;  // painted regions
+  auto paint = [&](const std::vector<Ring2d>& rings, double gray) {
+    const Coverage cov = rasterizeCoverage(rings, size);
+    if (cov.empty()) return;
+    compositeCoverage(img, cov, gray, pc.gain);
+    painted.push_back(cov.roi);
+  };
   for (const auto& [z, o] : order) {
     auto rings = projectObject(*o, wMc, cam);
     if (!rings) continue;  // (partly) behind the camera: not visible
-    compositeCoverage(img, rasterizeCoverage(*rings, size), o->gray, pc.gain);
+    paint(*rings, o->gray);
   }
-  for (const auto& fr : pc.finger_rings)
-    compositeCoverage(img, rasterizeCoverage(fr, size), settings_.fingers.gray, pc.gain);
+  for (const auto& fr : pc.finger_rings) paint(fr, settings_.fingers.gray);
 
-  if (settings_.blur_sigma_px > 0) cv::GaussianBlur(img, img, cv::Size(0, 0), settings_.blur_sigma_px);
+  if (settings_.blur_sigma_px > 0 && !painted.empty()) {
+    // Blur only where something was painted (plus the kernel radius): a
+    // symmetric kernel leaves the smooth background unchanged (exactly for the
+    // linear gradient, to ~1e-3 gray for the vignetting), and it is 3-5x faster.
+    const int ksize = cvRound(settings_.blur_sigma_px * 3 * 2 + 1) | 1;  // OpenCV's choice for 8-bit images
+    const int r = ksize / 2 + 1;
+    const cv::Rect image_rect(0, 0, img.cols, img.rows);
+    std::vector<cv::Rect> zones;
+    for (const cv::Rect& p : painted) zones.push_back((p + cv::Size(2 * r, 2 * r) - cv::Point(r, r)) & image_rect);
+    // Merge overlapping zones so that no pixel is blurred twice.
+    for (bool merged = true; merged;) {
+      merged = false;
+      for (std::size_t i = 0; i < zones.size() && !merged; ++i)
+        for (std::size_t j = i + 1; j < zones.size() && !merged; ++j)
+          if ((zones[i] & zones[j]).area() > 0) {
+            zones[i] |= zones[j];
+            zones.erase(zones.begin() + static_cast<std::ptrdiff_t>(j));
+            merged = true;
+          }
+    }
+    for (const cv::Rect& z : zones) {
+      cv::Mat sub = img(z);
+      cv::GaussianBlur(sub, sub, cv::Size(ksize, ksize), settings_.blur_sigma_px);
+    }
+  }
   if (!pc.noise_pos.empty()) {
     cv::RNG rng(settings_.seed * 0x9E3779B97F4A7C15ULL + frame_index * 2 + (side == CameraSide::Left ? 0 : 1));
     const int ox = rng.uniform(0, kNoisePad + 1), oy = rng.uniform(0, kNoisePad + 1);

@@ -220,3 +220,29 @@ TEST(PlanarObject, SilhouetteKeepsHolesAndScale) {
 
 }  // namespace
 }  // namespace gw
+
+namespace gw {
+namespace {
+
+TEST(StereoRenderer, RegionBlurEqualsFullImageBlur) {
+  PlanarObject a = wrench(), b = PlanarObject::circle("far", 0.01);
+  a.depth_m = b.depth_m = 0.45;
+  b.x_m = -0.12;
+  b.y_m = 0.08;
+  const StereoCalibration calib = StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.1);
+  RenderSettings rs;
+  rs.gradient_u = 0.15;
+  rs.vignetting = 0.1;
+  const StereoRenderer sharp(calib, rs);
+  rs.blur_sigma_px = 1.2;
+  const StereoRenderer blurred(calib, rs);
+  for (CameraSide side : {CameraSide::Left, CameraSide::Right}) {
+    cv::Mat1b ref = sharp.render(side, {a, b}, Eigen::Isometry3d::Identity(), 0);
+    cv::GaussianBlur(ref, ref, cv::Size(0, 0), 1.2);
+    const cv::Mat1b got = blurred.render(side, {a, b}, Eigen::Isometry3d::Identity(), 0);
+    EXPECT_LE(cv::norm(ref, got, cv::NORM_INF), 1.0) << toString(side);
+  }
+}
+
+}  // namespace
+}  // namespace gw
