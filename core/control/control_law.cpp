@@ -14,7 +14,7 @@ std::vector<ParamSpec> ControlParams::specs() {
                         "where the interaction matrix is evaluated: at the targets (eq. 6.24), current, or mean", g),
       ParamSpec::real("max_linear_mps", 0.05, 0.0, 2.0, "m/s", "saturation of the linear velocity norm", g),
       ParamSpec::real("max_angular_radps", 0.5, 0.0, 10.0, "rad/s", "saturation of the angular velocity norm", g),
-      ParamSpec::real("convergence_threshold_px", 0.5, 0.0, 100.0, "px",
+      ParamSpec::real("convergence_threshold_px", 1.0, 0.0, 100.0, "px",
                       "converged when every grasp point is closer than this to its target...", g),
       ParamSpec::integer("convergence_frames", 5, 1, 1000, "frames", "...for this many consecutive frames", g),
       ParamSpec::boolean("error_smoothing", true, "smooth the features over two frames (eq. 6.33)", g),

@@ -37,7 +37,7 @@ struct ControlParams {
   InteractionAt interaction = InteractionAt::Desired;
   double max_linear_mps = 0.05;
   double max_angular_radps = 0.5;
-  double convergence_threshold_px = 0.5;  ///< max pixel distance of the 4 points to their targets
+  double convergence_threshold_px = 1.0;  ///< max pixel distance of the 4 points to their targets
   int convergence_frames = 5;             ///< K consecutive frames below the threshold
   bool smoothing = true;                  ///< eq. 6.33 on/off
   double min_depth_m = 0.02, max_depth_m = 5.0;

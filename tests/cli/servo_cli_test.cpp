@@ -1,0 +1,84 @@
+// grasp-cli landmark + servo end to end: learn the landmark from the rendered
+// template of samples/scenes/landmark.json, then servo the default scene with it.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "simulation/simulated_world.hpp"
+#include "support/test_support.hpp"
+#include "target/landmark.hpp"
+
+namespace {
+
+int runCli(const std::string& args, std::string* out = nullptr) {
+  const std::string log = gw::test::tempDir() + "/cli_out.txt";
+  const std::string cmd = std::string(GW_CLI_PATH) + " " + args + " > " + log + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  if (out) {
+    std::ifstream f(log);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    *out = ss.str();
+  }
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+TEST(ServoCli, LearnsTheLandmarkThenConvergesWithIt) {
+  const std::string dir = gw::test::tempDir();
+  gw::SimulatedWorld world(gw::loadScene(gw::test::sourceDir() + "/samples/scenes/landmark.json"));
+  const auto f = world.next();
+  ASSERT_TRUE(f && f->stereo());
+  cv::imwrite(dir + "/l.png", f->left);
+  cv::imwrite(dir + "/r.png", f->right);
+  std::string out;
+  ASSERT_EQ(runCli("landmark " + dir + "/l.png " + dir + "/r.png --border bottom --out " + dir + "/calib.json", &out), 0)
+      << out;
+  const auto lm = gw::loadLandmark(dir + "/calib.json");
+  ASSERT_TRUE(lm.has_value());
+  EXPECT_EQ(lm->border, gw::ImageBorder::Bottom);
+
+  const std::string scene = gw::test::sourceDir() + "/samples/scenes/default.json";
+  ASSERT_EQ(runCli("servo " + scene + " --calib " + dir + "/calib.json --lambda 1 --frames 600 --csv " + dir +
+                       "/servo.csv",
+                   &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("CONVERGED"), std::string::npos) << out;
+  EXPECT_NE(out.find("final pose error"), std::string::npos) << out;
+  std::ifstream csv(dir + "/servo.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("time_s,x1l,y1l", 0), 0u);
+  EXPECT_NE(header.find("vx_mps"), std::string::npos);
+  EXPECT_NE(header.find("tracking_left"), std::string::npos);
+  int rows = 0;
+  while (std::getline(csv, row)) ++rows;
+  EXPECT_GT(rows, 10);
+}
+
+TEST(ServoCli, SixDofReportsTheRank) {
+  std::string out;
+  const std::string scene = gw::test::sourceDir() + "/samples/scenes/default.json";
+  ASSERT_EQ(runCli("servo " + scene + " --dof 6 --lambda 1 --frames 400", &out), 0) << out;
+  EXPECT_NE(out.find("rank 5"), std::string::npos) << out;
+}
+
+TEST(ServoCli, BadInputExitsWith2) {
+  EXPECT_EQ(runCli("servo"), 2);
+  EXPECT_EQ(runCli("servo /nonexistent.json"), 2);
+  const std::string scene = gw::test::sourceDir() + "/samples/scenes/default.json";
+  EXPECT_EQ(runCli("servo " + scene + " --dof 5"), 2);
+  EXPECT_EQ(runCli("servo " + scene + " --param no_such=1"), 2);
+  const std::string dir = gw::test::tempDir();
+  cv::imwrite(dir + "/black.png", cv::Mat1b::zeros(480, 640));
+  std::string out;
+  EXPECT_EQ(runCli("landmark " + dir + "/black.png " + dir + "/black.png --border bottom", &out), 2);
+  EXPECT_NE(out.find("cannot learn the landmark"), std::string::npos) << out;
+  EXPECT_EQ(runCli("landmark " + dir + "/black.png " + dir + "/black.png --border diagonal"), 2);
+}
+
+}  // namespace
