@@ -6,8 +6,6 @@
 namespace gw {
 namespace {
 
-GraspPoints pointsOf(const Grasp& g) { return GraspPoints{g.p1_loc, g.p2_loc, g.p1_px, g.p2_px}; }
-
 /// Evaluates the primary and alternative translations; returns the index of the
 /// best (fewest failures, then smallest `distance`, then quality) or -1.
 template <class Dist>
@@ -40,6 +38,8 @@ int pickCandidate(const TranslationResult& tr, const ObjectDescription& obj, con
 }
 
 }  // namespace
+
+GraspPoints pointsOf(const Grasp& g) { return GraspPoints{g.p1_loc, g.p2_loc, g.p1_px, g.p2_px}; }
 
 const char* name(TrackingStatus s) {
   switch (s) {

@@ -98,6 +98,14 @@ private:
   int next_id_ = 0;
 };
 
+/// The contact points of a grasp, as the translators take them.
+GraspPoints pointsOf(const Grasp& g);
+/// Convenience: translation of a Grasp found on ref_obj (thesis 5.3 interface).
+inline TranslationResult translateGrasp(const GraspTranslator& t, const Grasp& ref_grasp,
+                                        const ObjectDescription& ref_obj, const ObjectDescription& target_obj) {
+  return t.translate(pointsOf(ref_grasp), ref_obj, target_obj);
+}
+
 /// Result of translating the tracked (left) grasp to the other (right) image.
 struct ExternalTrackingResult {
   TrackingStatus status = TrackingStatus::Lost;  ///< Tracked (within tolerance), Unstable, Lost

@@ -125,8 +125,8 @@ TranslationResult HomographyTranslator::translate(const GraspPoints& g, const Ob
   const double am = signedAreaScreen(mapped), at = signedAreaScreen(ct);
   if (am * at <= 0)
     return TranslationResult::failure(TranslationFailure::DegenerateHomography, "the homography mirrors the contour", d);
-  std::vector<double> dist;
-  for (const auto& p : mapped) dist.push_back(closestOnPolyline(ts.points, p, nullptr));
+  std::vector<double> dist;  // on every 4th mapped sample: the median needs no more
+  for (std::size_t i = 0; i < mapped.size(); i += 4) dist.push_back(closestOnPolyline(ts.points, mapped[i], nullptr));
   std::nth_element(dist.begin(), dist.begin() + static_cast<long>(dist.size() / 2), dist.end());
   d.fit_error_px = dist[dist.size() / 2];
   const double limit = params_.max_fit_error_rel * std::sqrt(std::abs(at));
