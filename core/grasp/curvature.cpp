@@ -10,7 +10,13 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / CV_PI;
 
-inline int wrap(int i, int n) { return ((i % n) + n) % n; }
+/// i mod n in [0, n); cheap for the usual -n <= i < 2n.
+inline int wrap(int i, int n) {
+  if (i >= n) i -= n;
+  else if (i < 0) i += n;
+  if (i >= n || i < 0) i = ((i % n) + n) % n;
+  return i;
+}
 
 inline double fastAngle(double c, double s) {
   s = std::abs(s);

@@ -10,7 +10,13 @@ namespace {
 constexpr double kRadToDeg = 180.0 / CV_PI;
 constexpr int kMinContourPoints = 8;
 
-inline int wrap(int i, int n) { return ((i % n) + n) % n; }
+/// i mod n in [0, n); cheap for the usual -n <= i < 2n.
+inline int wrap(int i, int n) {
+  if (i >= n) i -= n;
+  else if (i < 0) i += n;
+  if (i >= n || i < 0) i = ((i % n) + n) % n;
+  return i;
+}
 inline double cross(cv::Point2d a, cv::Point2d b) { return a.x * b.y - a.y * b.x; }
 inline cv::Point2d unit(cv::Point2d v) {
   const double l = std::hypot(v.x, v.y);
