@@ -68,6 +68,8 @@ struct TrackingResult {
   std::string message;                 ///< human readable summary / reason
 };
 
+/// Copyable (the Engine snapshots the behavior state for reprocess()): copies
+/// share the immutable descriptions of the window and the stateless translator.
 class GraspTracker {
 public:
   explicit GraspTracker(TrackingParams tracking = {}, GraspParams grasp = {});
@@ -92,7 +94,7 @@ private:
 
   TrackingParams params_;
   GraspParams grasp_params_;
-  std::unique_ptr<GraspTranslator> translator_;
+  std::shared_ptr<const GraspTranslator> translator_;  ///< stateless: shared by copies
   std::deque<WindowEntry> window_;
   int frame_ = -1;
   int next_id_ = 0;

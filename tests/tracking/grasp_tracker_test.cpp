@@ -160,3 +160,20 @@ TEST(TrackingFilters, RunInATask) {
 
 }  // namespace
 }  // namespace gw
+
+namespace gw {
+namespace {
+
+TEST(GraspTracker, CopiesAreIndependentSnapshots) {
+  GraspTracker a;
+  a.update(render(pose(300, 240, 0)));
+  GraspTracker b = a;  // snapshot
+  a.update(ObjectDescription{});
+  a.reset();
+  EXPECT_TRUE(a.window().empty());
+  ASSERT_EQ(b.window().size(), 1u);
+  EXPECT_EQ(b.update(render(pose(304, 242, 2))).status, TrackingStatus::Tracked);
+}
+
+}  // namespace
+}  // namespace gw
