@@ -209,8 +209,8 @@ nlohmann::json calibrationToJson(const StereoCalibration& c) {
 
 StereoCalibration calibrationFromJson(const nlohmann::json& j, const std::string& path, const std::string& field) {
   const JsonFields root(j, path, field);
-  root.rejectUnknown({"format", "version", "baseline_m", "setback_m", "left", "right",
-                     "landmark"});  // "landmark": the landmark segment section, read by target/landmark_io.hpp
+  // "landmark": the landmark segment section, read by target/landmark.hpp.
+  root.rejectUnknown({"format", "version", "description", "baseline_m", "setback_m", "left", "right", "landmark"});
   if (root.has("format") && root.text("format") != "gw-stereo-calibration")
     root.fail("format", "expected \"gw-stereo-calibration\" (got \"" + root.text("format") + "\")");
   if (root.has("version")) {

@@ -16,6 +16,8 @@
 //     },
 //     "right": { ... }
 //   }
+// Optional: "description" (text), "landmark" (the landmark segment, read by
+// target/landmark.hpp; ignored here), "setback_m" (see below).
 // A missing "mount" gets the symmetric one (optical centres at -+b/2 along X,
 // setback_m (default 0) behind the end-effector: StereoCalibration::symmetric).
 // "right" may be omitted: then the right camera equals the left one.

@@ -11,6 +11,8 @@
 
 #include <Eigen/Geometry>
 
+#include "common/parameters.hpp"
+
 namespace gw {
 
 /// A velocity screw in the end-effector frame: linear velocity (m/s) and angular velocity (rad/s).
@@ -34,6 +36,11 @@ struct RobotLimits {
   double max_angular_radps = 1.0;   ///< |w| limit
   double watchdog_timeout_s = 0.5;  ///< no new command for this long -> stop (<= 0: disabled)
   bool four_dof = true;             ///< ignore wx, wy (the thesis's 4 d.o.f., 6.3.3)
+
+  /// Parameters (group "simulation"): sim_max_linear_mps, sim_max_angular_deg_s,
+  /// sim_watchdog_timeout_s, sim_four_dof.
+  static std::vector<ParamSpec> specs();
+  static RobotLimits fromParameters(const ParameterSet& p);
 };
 
 enum class CommandStatus {

@@ -76,6 +76,15 @@ TEST(CalibrationFile, JsonWithCameraMatrixAndDefaults) {
   EXPECT_NEAR(c.rMl().translation().x(), -0.1, 1e-12);
 }
 
+TEST(CalibrationFile, LandmarkSectionIsLeftToTheTargetGenerator) {
+  const std::string path = test::tempDir() + "/lm.json";
+  nlohmann::json j = calibrationToJson(sample());
+  j["landmark"] = {{"border", "bottom"}};
+  j["description"] = "head of the lab robot";
+  writeText(path, j.dump());
+  expectSame(loadCalibration(path), sample());
+}
+
 TEST(CalibrationFile, OpenCvStyleYaml) {
   const std::string path = test::tempDir() + "/opencv.yml";
   writeText(path, R"(%YAML:1.0

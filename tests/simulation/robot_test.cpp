@@ -8,6 +8,7 @@
 #include "camera/camera_model.hpp"
 #include "simulation/robot.hpp"
 #include "simulation/robot_actuator.hpp"
+#include "simulation/stereo_renderer.hpp"
 
 namespace gw {
 namespace {
@@ -184,6 +185,24 @@ TEST(SimulatedRobot, NonFiniteCommandStopsAndSaysWhy) {
   EXPECT_NEAR(r.pose().translation().x(), 0.01, 1e-12);
   EXPECT_TRUE(r.pose().matrix().allFinite());
   EXPECT_EQ(r.state(), MotionState::Rejected);
+}
+
+TEST(RobotLimits, ParametersRoundTrip) {
+  ParameterSet p(RobotLimits::specs());
+  p.add(RenderSettings::specs());
+  p.set("sim_max_angular_deg_s", 90.0);
+  p.set("sim_four_dof", false);
+  const RobotLimits l = RobotLimits::fromParameters(p);
+  EXPECT_NEAR(l.max_angular_radps, CV_PI / 2, 1e-12);
+  EXPECT_FALSE(l.four_dof);
+  RenderSettings r;
+  r.noise_sigma_gray = 3.5;
+  r.fingers.visible = true;
+  r.toParameters(p);
+  const RenderSettings back = RenderSettings::fromParameters(p);
+  EXPECT_DOUBLE_EQ(back.noise_sigma_gray, 3.5);
+  EXPECT_TRUE(back.fingers.visible);
+  for (const auto& s : p.specs()) EXPECT_EQ(s.group, "simulation") << s.name;
 }
 
 TEST(RobotActuator, SendsFreshCommandsOnly) {
