@@ -17,7 +17,8 @@ CurvaturePlot::CurvaturePlot(QWidget* parent) : QWidget(parent) {
   contour_box_ = new QComboBox(this);
   contour_box_->setObjectName("contourBox");
   top->addWidget(contour_box_);
-  top->addStretch(1);
+  info_ = new QLabel(this);
+  top->addWidget(info_, 1);
   layout->addLayout(top);
   plot_ = new QCustomPlot(this);
   plot_->setNoAntialiasingOnDrag(true);
@@ -83,6 +84,7 @@ void CurvaturePlot::rebuild() {
   if (contour_ >= n_contours) contour_ = 0;
   contour_box_->setCurrentIndex(contour_);
   if (!gs || n_contours == 0) {
+    info_->setText(tr("no grasp search"));
     plot_->replot(QCustomPlot::rpQueuedReplot);
     return;
   }
@@ -127,12 +129,12 @@ void CurvaturePlot::rebuild() {
   thr->point1->setCoords(0, alpha_deg_);
   thr->point2->setCoords(1, alpha_deg_);
   thr->setPen(QPen(QColor(200, 0, 0), 1.2, Qt::DashLine));
-  auto* label = new QCPItemText(plot_);
-  label->position->setType(QCPItemPosition::ptAxisRectRatio);
-  label->position->setCoords(0.99, 0.03);
-  label->setPositionAlignment(Qt::AlignRight | Qt::AlignTop);
-  label->setText(tr("alpha threshold = %1 deg   regions shaded").arg(alpha_deg_, 0, 'f', 1));
-  label->setColor(QColor(160, 0, 0));
+  int regions = 0;
+  for (const GraspRegion& r : gs->regions) regions += r.contour == contour_;
+  info_->setText(tr("<span style='color:#c00000'>- - α = %1°</span> · %2 grasp regions (shaded) · "
+                    "<span style='color:#e02828'>| selected grasp points</span>")
+                     .arg(alpha_deg_, 0, 'f', 1)
+                     .arg(regions));
 
   // The selected grasp's contact points on this contour.
   const int sel = selected_ >= 0 ? selected_ : gs->selected;

@@ -13,6 +13,7 @@
 class QCustomPlot;
 class QCPItemTracer;
 class QComboBox;
+class QLabel;
 
 namespace gw::widgets {
 
@@ -36,6 +37,7 @@ private:
   void rebuild();
   QCustomPlot* plot_ = nullptr;
   QComboBox* contour_box_ = nullptr;
+  QLabel* info_ = nullptr;
   QCPItemTracer* tracer_ = nullptr;
   std::shared_ptr<const FrameResult> frame_;
   double alpha_deg_ = 160;

@@ -209,11 +209,13 @@ std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptio
   return out;
 }
 
-OverlayLayer trajectoryLayer(const std::vector<std::shared_ptr<const FrameResult>>& frames, int side) {
+OverlayLayer trajectoryLayer(const std::deque<std::shared_ptr<const FrameResult>>& frames, int current, int side) {
   OverlayLayer L{QStringLiteral("trajectory"), QString(), {}};
   OverlayShape p1 = shape(OverlayShape::Kind::Polyline, QColor(255, 80, 80), 1.5);
   OverlayShape p2 = shape(OverlayShape::Kind::Polyline, QColor(80, 160, 255), 1.5);
-  for (const auto& f : frames) {
+  const int n = std::min(current + 1, static_cast<int>(frames.size()));
+  for (int i = 0; i < n; ++i) {
+    const auto& f = frames[static_cast<std::size_t>(i)];
     if (!f) continue;
     const ImageGrasp& g = f->grasp[static_cast<std::size_t>(side)];
     if (!g.valid) continue;

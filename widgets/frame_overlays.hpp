@@ -4,6 +4,8 @@
 // side 0 = left image (perception + grasp search + tracked grasp),
 // side 1 = right image (perception + externally tracked grasp).
 #include <QPointF>
+#include <deque>
+#include <optional>
 #include <functional>
 #include <vector>
 
@@ -25,7 +27,8 @@ std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptio
 
 /// Trajectories of the grasp points over the given frames (fig. 6.10 style):
 /// p1 and p2 paths of `side`, and the target points when known.
-OverlayLayer trajectoryLayer(const std::vector<std::shared_ptr<const FrameResult>>& frames, int side);
+/// Frames [0, current] of `frames` are used.
+OverlayLayer trajectoryLayer(const std::deque<std::shared_ptr<const FrameResult>>& frames, int current, int side);
 
 /// The contour point (px) of the selected object at (contour, index), if it exists.
 std::optional<QPointF> contourPoint(const FrameResult& f, int side, int contour, int index);

@@ -3,6 +3,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <qcustomplot.h>
 
 #include "widgets/plot_export.hpp"
@@ -18,7 +19,8 @@ HistogramPlot::HistogramPlot(QWidget* parent) : QWidget(parent) {
   auto* log_box = new QCheckBox(tr("log scale"), this);
   top->addWidget(side_box_);
   top->addWidget(log_box);
-  top->addStretch(1);
+  info_ = new QLabel(this);
+  top->addWidget(info_, 1);
   layout->addLayout(top);
   plot_ = new QCustomPlot(this);
   plot_->xAxis->setLabel(tr("gray level"));
@@ -26,7 +28,7 @@ HistogramPlot::HistogramPlot(QWidget* parent) : QWidget(parent) {
   plot_->setMinimumHeight(120);
   plot_->legend->setVisible(true);
   plot_->legend->setFont(QFont(font().family(), 8));
-  plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignHCenter);
+  plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
   layout->addWidget(plot_, 1);
   addPlotExportMenu(plot_, "histogram");
   connect(side_box_, &QComboBox::activated, this, [this](int i) { setSide(i); });
@@ -61,6 +63,7 @@ void HistogramPlot::rebuild() {
   if (frame_) b = side_ == 0 ? &frame_->left_perception.binarization : &frame_->right_perception.binarization;
   plot_->yAxis->setScaleType(log_ ? QCPAxis::stLogarithmic : QCPAxis::stLinear);
   if (!b || b->histogram.size() != 256) {
+    info_->setText(tr("no image"));
     plot_->replot(QCustomPlot::rpQueuedReplot);
     return;
   }
@@ -97,17 +100,12 @@ void HistogramPlot::rebuild() {
   }
   if (b->mode_low >= 0) vline(b->mode_low, QColor(0, 150, 60), Qt::DashLine);
   if (b->mode_high >= 0) vline(b->mode_high, QColor(0, 150, 60), Qt::DashLine);
-  auto* text = new QCPItemText(plot_);
-  text->position->setType(QCPItemPosition::ptAxisRectRatio);
-  text->position->setCoords(0.99, 0.02);
-  text->setPositionAlignment(Qt::AlignRight | Qt::AlignTop);
-  text->setText(tr("threshold %1 (%2)%3\nmodes %4, %5")
+  info_->setText(tr("<span style='color:#dc0000'>| threshold %1</span> (%2)%3 · <span style='color:#009640'>modes %4, %5</span>")
                     .arg(b->threshold)
                     .arg(QString::fromStdString(b->method))
-                    .arg(b->bimodal ? QString() : tr(", NOT bimodal"))
+                    .arg(b->bimodal ? QString() : tr(", <b style='color:#c86400'>not bimodal</b>"))
                     .arg(b->mode_low)
                     .arg(b->mode_high));
-  text->setColor(b->bimodal ? QColor(120, 0, 0) : QColor(200, 90, 0));
   plot_->xAxis->setRange(-1, 256);
   plot_->yAxis->setRange(log_ ? 0.5 : 0, ymax * 1.08);
   plot_->replot(QCustomPlot::rpQueuedReplot);

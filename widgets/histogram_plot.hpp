@@ -10,6 +10,7 @@
 
 class QCustomPlot;
 class QComboBox;
+class QLabel;
 
 namespace gw::widgets {
 
@@ -29,6 +30,7 @@ private:
   void rebuild();
   QCustomPlot* plot_ = nullptr;
   QComboBox* side_box_ = nullptr;
+  QLabel* info_ = nullptr;
   std::shared_ptr<const FrameResult> frame_;
   int side_ = 0;
   bool log_ = false;

@@ -70,6 +70,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   body_layout_->addStretch(1);
   scroll->setWidget(body_);
   layout->addWidget(scroll, 1);
+  setMinimumWidth(300);
 }
 
 QWidget* ParameterPanel::makeEditor(const ParamSpec& s) {
