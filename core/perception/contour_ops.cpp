@@ -100,71 +100,106 @@ std::vector<int> mSampleIndices(std::size_t n, int m) {
   return idx;
 }
 
-void offsetOutward(const std::vector<cv::Point2d>& in, double d, std::vector<cv::Point2d>& out) {
-  out.clear();
+namespace {
+
+/// A polygon to integrate, optionally traversed backwards (index 0 kept, then
+/// n-1, n-2, ...) so that it follows the orientation convention.
+template <class P>
+struct PolyRef {
+  const std::vector<P>* pts;
+  bool reversed;
+  std::size_t size() const { return pts->size(); }
+  cv::Point2d at(std::size_t i) const {
+    const std::size_t n = pts->size();
+    const P& p = (*pts)[reversed && i != 0 ? n - i : i];
+    return {static_cast<double>(p.x), static_cast<double>(p.y)};
+  }
+};
+
+/// Unit vector from a to b; (0,0) for a zero-length edge. Integer 8-connected
+/// steps (the raw borders of findContours) use a table instead of sqrt.
+cv::Point2d unitEdge(const cv::Point2d& a, const cv::Point2d& b, bool integer_steps) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  if (integer_steps && std::abs(dx) <= 1 && std::abs(dy) <= 1) {
+    constexpr double r = 0.70710678118654752440;
+    static const cv::Point2d table[3][3] = {{{-r, -r}, {-1, 0}, {-r, r}}, {{0, -1}, {0, 0}, {0, 1}}, {{r, -r}, {1, 0}, {r, r}}};
+    return table[static_cast<int>(dx) + 1][static_cast<int>(dy) + 1];
+  }
+  return unit({dx, dy});
+}
+
+/// Calls emit(q) for each vertex of the polygon offset outward by d (see offsetOutward()).
+template <class Poly, class Emit>
+void forEachOffsetVertex(const Poly& in, double d, bool integer_steps, Emit&& emit) {
   const std::size_t n = in.size();
   if (n == 0) return;
   if (d == 0) {
-    out = in;
+    for (std::size_t i = 0; i < n; ++i) emit(in.at(i));
     return;
   }
-  out.reserve(n + 8);
   if (n == 1) {
     // A single pixel: its square.
-    const cv::Point2d p = in[0];
-    out = {{p.x - d, p.y - d}, {p.x + d, p.y - d}, {p.x + d, p.y + d}, {p.x - d, p.y + d}};
+    const cv::Point2d p = in.at(0);
+    emit({p.x - d, p.y - d});
+    emit({p.x + d, p.y - d});
+    emit({p.x + d, p.y + d});
+    emit({p.x - d, p.y + d});
     return;
   }
   // Unit tangent of edge i -> i+1; a zero-length edge takes the previous direction.
   // The tangent of the last non-degenerate edge seeds the edge into vertex 0.
   cv::Point2d tin(0, 0);
   for (std::size_t k = n; k-- > 0;) {
-    tin = unit(in[(k + 1) % n] - in[k]);
+    tin = unitEdge(in.at(k), in.at((k + 1) % n), integer_steps);
     if (tin != cv::Point2d(0, 0)) break;
   }
+  cv::Point2d p = in.at(0);
   for (std::size_t i = 0; i < n; ++i) {
-    cv::Point2d tout = unit(in[i + 1 == n ? 0 : i + 1] - in[i]);
+    const cv::Point2d next = in.at(i + 1 == n ? 0 : i + 1);
+    cv::Point2d tout = unitEdge(p, next, integer_steps);
     if (tout == cv::Point2d(0, 0)) tout = tin;
     const cv::Point2d nin(tin.y, -tin.x), nout(tout.y, -tout.x);
     const double dot = nin.dot(nout);
-    const cv::Point2d& p = in[i];
     if (dot < -0.5) {
       // Sharp turn (> 120 deg): square cap, two points.
-      out.push_back(p + d * (nin + tin));
-      out.push_back(p + d * (nout - tout));
+      emit(p + d * (nin + tin));
+      emit(p + d * (nout - tout));
     } else {
       const cv::Point2d s = nin + nout;  // |s|^2 = 2 + 2 dot >= 1
-      out.push_back(p + s * (2.0 * d / s.dot(s)));
+      emit(p + s * (2.0 * d / s.dot(s)));
     }
     tin = tout;
+    p = next;
   }
 }
 
+}  // namespace
+
+void offsetOutward(const std::vector<cv::Point2d>& in, double d, std::vector<cv::Point2d>& out) {
+  out.clear();
+  out.reserve(in.size() + 8);
+  forEachOffsetVertex(PolyRef<cv::Point2d>{&in, false}, d, false, [&](const cv::Point2d& q) { out.push_back(q); });
+}
+
 namespace {
-ShapeMoments momentsOf(const std::vector<const std::vector<cv::Point2d>*>& polygons, double offset) {
+template <class P>
+ShapeMoments momentsOf(const std::vector<PolyRef<P>>& polygons, double offset, bool integer_steps) {
   ShapeMoments m;
   double m00 = 0, m10 = 0, m01 = 0, m20 = 0, m11 = 0, m02 = 0;
   // Accumulate relative to a common origin for precision.
   cv::Point2d o(0, 0);
-  for (const auto* poly : polygons)
-    if (!poly->empty()) {
-      o = (*poly)[0];
+  for (const auto& poly : polygons)
+    if (poly.size() > 0) {
+      o = poly.at(0);
       break;
     }
-  std::vector<cv::Point2d> buf;
-  for (const auto* poly_ptr : polygons) {
-    const auto& poly = *poly_ptr;
-    const std::vector<cv::Point2d>* pp = &poly;
-    if (offset != 0) {
-      offsetOutward(poly, offset, buf);
-      pp = &buf;
-    }
-    const auto& c = *pp;
-    const std::size_t n = c.size();
-    if (n < 3) continue;
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t j = i + 1 == n ? 0 : i + 1;
-      const double x0 = c[i].x - o.x, y0 = c[i].y - o.y, x1 = c[j].x - o.x, y1 = c[j].y - o.y;
+  for (const auto& poly : polygons) {
+    // Green's theorem over the (offset) polygon, streamed: no buffer.
+    bool first = true;
+    cv::Point2d q0, prev;
+    int count = 0;
+    auto edge = [&](const cv::Point2d& a, const cv::Point2d& b) {
+      const double x0 = a.x, y0 = a.y, x1 = b.x, y1 = b.y;
       const double cr = x0 * y1 - x1 * y0;
       m00 += cr;
       m10 += (x0 + x1) * cr;
@@ -172,7 +207,19 @@ ShapeMoments momentsOf(const std::vector<const std::vector<cv::Point2d>*>& polyg
       m20 += (x0 * x0 + x0 * x1 + x1 * x1) * cr;
       m02 += (y0 * y0 + y0 * y1 + y1 * y1) * cr;
       m11 += (x0 * y1 + 2 * x0 * y0 + 2 * x1 * y1 + x1 * y0) * cr;
-    }
+    };
+    forEachOffsetVertex(poly, offset, integer_steps, [&](const cv::Point2d& q) {
+      const cv::Point2d r = q - o;
+      if (first) {
+        q0 = r;
+        first = false;
+      } else {
+        edge(prev, r);
+      }
+      prev = r;
+      ++count;
+    });
+    if (count > 1) edge(prev, q0);  // closing edge (with 2 vertices it cancels the first)
   }
   m00 /= 2;
   m10 /= 6;
@@ -202,17 +249,29 @@ ShapeMoments momentsOf(const std::vector<const std::vector<cv::Point2d>*>& polyg
 }  // namespace
 
 ShapeMoments polygonMoments(const std::vector<std::vector<cv::Point2d>>& polygons, double offset) {
-  std::vector<const std::vector<cv::Point2d>*> polys;
+  std::vector<PolyRef<cv::Point2d>> polys;
   polys.reserve(polygons.size());
-  for (const auto& p : polygons) polys.push_back(&p);
-  return momentsOf(polys, offset);
+  for (const auto& p : polygons) polys.push_back({&p, false});
+  return momentsOf(polys, offset, false);
 }
 
 ShapeMoments polygonMoments(const std::vector<Contour>& contours, double offset) {
-  std::vector<const std::vector<cv::Point2d>*> polys;
+  std::vector<PolyRef<cv::Point2d>> polys;
   polys.reserve(contours.size());
-  for (const auto& c : contours) polys.push_back(&c.points);
-  return momentsOf(polys, offset);
+  for (const auto& c : contours) polys.push_back({&c.points, false});
+  return momentsOf(polys, offset, false);
+}
+
+ShapeMoments pixelBorderMoments(const std::vector<const std::vector<cv::Point>*>& borders,
+                                const std::vector<bool>& external, double offset) {
+  std::vector<PolyRef<cv::Point>> polys;
+  polys.reserve(borders.size());
+  for (std::size_t i = 0; i < borders.size(); ++i) {
+    const double a = signedAreaScreen(*borders[i]);
+    const bool ext = i < external.size() ? external[i] : i == 0;
+    polys.push_back({borders[i], ext ? a < 0 : a > 0});
+  }
+  return momentsOf(polys, offset, true);
 }
 
 }  // namespace gw

@@ -58,6 +58,14 @@ std::vector<int> mSampleIndices(std::size_t n, int m);
 ShapeMoments polygonMoments(const std::vector<Contour>& contours, double boundary_offset_px = 0.5);
 ShapeMoments polygonMoments(const std::vector<std::vector<cv::Point2d>>& polygons, double boundary_offset_px = 0.5);
 
+/// Same moments for raw 8-connected pixel borders (cv::findContours with
+/// CHAIN_APPROX_NONE), in any orientation: each border is traversed so that it
+/// follows the convention (external[i]: external contour, else a hole).
+/// Exact for the pixel-edge outline with offset 0.5 (= cv::moments of the
+/// filled mask up to the 1/12 px^2 per pixel of mu20/mu02), and sqrt-free.
+ShapeMoments pixelBorderMoments(const std::vector<const std::vector<cv::Point>*>& borders,
+                                const std::vector<bool>& external, double boundary_offset_px = 0.5);
+
 /// Offsets a closed polygon outward (see polygonMoments) into `out`.
 void offsetOutward(const std::vector<cv::Point2d>& in, double offset_px, std::vector<cv::Point2d>& out);
 

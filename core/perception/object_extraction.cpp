@@ -30,9 +30,9 @@ ObjectSelection objectSelectionFromString(const std::string& s) {
 namespace {
 
 /// Builds an oriented, smoothed, m-sampled Contour from a raw border.
-/// want_positive: external contours get a positive screen signed area.
-void buildContour(const std::vector<cv::Point>& raw, bool external, cv::Size size, const ExtractionParams& p,
-                  std::vector<cv::Point2d>& scratch, Contour& out) {
+/// raw_area: signedAreaScreen(raw); external contours are made positive, holes negative.
+void buildContour(const std::vector<cv::Point>& raw, double raw_area, bool external, cv::Size size,
+                  const ExtractionParams& p, std::vector<cv::Point2d>& scratch, Contour& out) {
   out.external = external;
   out.touches_border = false;
   const int w1 = size.width - 1, h1 = size.height - 1;
@@ -42,8 +42,7 @@ void buildContour(const std::vector<cv::Point>& raw, bool external, cv::Size siz
     if (q.x <= 0 || q.y <= 0 || q.x >= w1 || q.y >= h1) out.touches_border = true;
     scratch[i] = {static_cast<double>(q.x), static_cast<double>(q.y)};
   }
-  const double a = signedAreaScreen(raw);
-  if ((external && a < 0) || (!external && a > 0)) std::reverse(scratch.begin() + 1, scratch.end());
+  if ((external && raw_area < 0) || (!external && raw_area > 0)) std::reverse(scratch.begin() + 1, scratch.end());
   smoothClosedContour(scratch, p.smoothing_sigma_px, out.points);
   out.reference = mSampleIndices(out.points.size(), p.sampling_m);
 }
@@ -61,18 +60,24 @@ std::vector<ObjectDescription> extractObjects(const cv::Mat1b& mask, const Extra
     if (hierarchy[i][3] >= 0) continue;  // a hole: handled with its parent
     const auto& ext = raw[i];
     // Cheap upper bound of the pixel area (Pick's theorem: pixels = A + B/2 + 1).
-    const double bound = std::abs(signedAreaScreen(ext)) + 0.5 * static_cast<double>(ext.size()) + 1.0;
+    const double ext_area = signedAreaScreen(ext);
+    const double bound = std::abs(ext_area) + 0.5 * static_cast<double>(ext.size()) + 1.0;
     if (bound < p.min_object_area_px2) continue;
     ObjectDescription obj;
     obj.contours.emplace_back();
-    buildContour(ext, true, mask.size(), p, scratch, obj.contours.back());
+    buildContour(ext, ext_area, true, mask.size(), p, scratch, obj.contours.back());
+    std::vector<const std::vector<cv::Point>*> borders{&ext};
     for (int h = hierarchy[i][2]; h >= 0; h = hierarchy[static_cast<std::size_t>(h)][0]) {
       const auto& hole = raw[static_cast<std::size_t>(h)];
-      if (p.min_hole_area_px2 > 0 && std::abs(signedAreaScreen(hole)) < p.min_hole_area_px2) continue;
+      const double hole_area = signedAreaScreen(hole);
+      if (p.min_hole_area_px2 > 0 && std::abs(hole_area) < p.min_hole_area_px2) continue;
       obj.contours.emplace_back();
-      buildContour(hole, false, mask.size(), p, scratch, obj.contours.back());
+      buildContour(hole, hole_area, false, mask.size(), p, scratch, obj.contours.back());
+      borders.push_back(&hole);
     }
-    obj.moments = polygonMoments(obj.contours, p.moments_boundary_offset_px);
+    std::vector<bool> external(borders.size(), false);
+    external[0] = true;
+    obj.moments = pixelBorderMoments(borders, external, p.moments_boundary_offset_px);
     if (obj.moments.area_px2 < p.min_object_area_px2) continue;
     obj.bounding_box = cv::boundingRect(ext);
     objects.push_back(std::move(obj));

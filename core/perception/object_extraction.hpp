@@ -9,7 +9,9 @@
 // oriented per object_description.hpp (external clockwise on screen, holes
 // counter-clockwise), smoothed by a Gaussian (smoothing_sigma_px) and
 // m-sampled (sampling_m -> Contour::reference). Moments (holes subtracted)
-// come from the polygons, see polygonMoments().
+// come from the raw pixel-border polygons by Green's theorem, see
+// pixelBorderMoments() (polygonMoments() of the smoothed contours agrees to
+// well under 1%).
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>

@@ -202,10 +202,16 @@ TEST(Extraction, MomentsMatchCvMomentsOfTheFilledMask) {
     EXPECT_LT(rel(sm.mu20, ref.mu20), 0.01);
     EXPECT_LT(rel(sm.mu02, ref.mu02), 0.01);
     EXPECT_NEAR(sm.mu11, ref.mu11, 0.01 * std::max(ref.mu20, ref.mu02));
-    // With the default smoothing the area stays within 1%.
+    // With the default smoothing: the description's moments (raw borders) are
+    // unchanged, and polygonMoments() of the smoothed contours stays within 1%.
     const auto smoothed = extractObjects(m);
     ASSERT_EQ(smoothed.size(), 1u);
-    EXPECT_LT(rel(smoothed[0].moments.area_px2, ref.m00), 0.01);
+    EXPECT_LT(rel(smoothed[0].moments.area_px2, ref.m00), 0.005);
+    const ShapeMoments ps = polygonMoments(smoothed[0].contours);
+    EXPECT_LT(rel(ps.area_px2, ref.m00), 0.01);
+    EXPECT_NEAR(ps.centroid_px.x, ref.m10 / ref.m00, 0.2);
+    EXPECT_NEAR(ps.centroid_px.y, ref.m01 / ref.m00, 0.2);
+    EXPECT_LT(rel(ps.mu20, ref.mu20), 0.02);
   }
 }
 
@@ -403,6 +409,19 @@ TEST(ContourOps, SmoothingPreservesAStraightLineAndACircleCentroid) {
   smoothClosedContour(tri, 5.0, s);
   ASSERT_EQ(s.size(), 3u);
   EXPECT_NEAR(s[0].x, 4.0 / 3, 0.2);
+}
+
+TEST(ContourOps, PixelBorderMomentsAnyOrientation) {
+  // A 3x2 block of pixels, border traced either way round: exact pixel moments.
+  const std::vector<cv::Point> cw = {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {0, 1}};
+  const std::vector<cv::Point> ccw(cw.rbegin(), cw.rend());
+  for (const auto* b : {&cw, &ccw}) {
+    const ShapeMoments m = pixelBorderMoments({b}, {true});
+    EXPECT_NEAR(m.area_px2, 6.0, 1e-9);
+    EXPECT_NEAR(m.centroid_px.x, 1.0, 1e-9);
+    EXPECT_NEAR(m.centroid_px.y, 0.5, 1e-9);
+    EXPECT_NEAR(m.mu20, 6 * (2.0 / 3 + 1.0 / 12), 1e-9);  // pixel centres var 2/3, plus 1/12 per unit square
+  }
 }
 
 TEST(ContourOps, MSampleIndices) {
