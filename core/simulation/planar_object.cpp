@@ -155,6 +155,7 @@ PlanarObject PlanarObject::fromSilhouette(std::string name, const cv::Mat& mask_
   for (int h = hierarchy[best][2]; h >= 0; h = hierarchy[h][0])
     if (contours[h].size() >= 3 && cv::contourArea(contours[h]) >= 4.0) o.holes_m.push_back(toRing(contours[h]));
   const cv::Point2d c = o.centroid_m();
+  o.texture_from_object = cv::Matx33d(1 / scale, 0, c.x / scale, 0, 1 / scale, c.y / scale, 0, 0, 1);
   for (auto& p : o.outline_m) p -= c;
   for (auto& r : o.holes_m)
     for (auto& p : r) p -= c;

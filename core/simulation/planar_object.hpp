@@ -35,6 +35,12 @@ struct PlanarObject {
   double yaw_rad = 0.0;          ///< rotation about Z_w
   double depth_m = 0.4;          ///< Z_w of the object plane
   double gray = 40.0;            ///< albedo as an 8-bit gray level (before illumination)
+  /// Optional albedo texture (8-bit gray, e.g. the photo a silhouette was segmented
+  /// from); empty = uniform `gray`. Sampled bilinearly through the perspective.
+  cv::Mat1b texture;
+  /// Maps object-frame metres (x, y, 1) to texture pixels (u, v, 1). fromSilhouette()
+  /// sets it to the silhouette image's pixel grid, so a photo of the same size fits.
+  cv::Matx33d texture_from_object = cv::Matx33d::eye();
 
   Eigen::Isometry3d wMo() const;
   /// Area of the outline minus the holes, m^2 (shoelace).

@@ -171,4 +171,22 @@ void compositeCoverage(cv::Mat& img, const Coverage& cov, double gray, const cv:
   }
 }
 
+void compositeCoverage(cv::Mat& img, const Coverage& cov, const cv::Mat& values, const cv::Mat& gain) {
+  if (cov.empty() || img.empty()) return;
+  CV_Assert(img.type() == CV_8UC1 && values.type() == CV_8UC1 && values.size() == cov.roi.size());
+  const cv::Rect r = cov.roi & cv::Rect(0, 0, img.cols, img.rows);
+  for (int y = r.y; y < r.y + r.height; ++y) {
+    unsigned char* p = img.ptr<unsigned char>(y);
+    const float* a = cov.alpha.ptr<float>(y - cov.roi.y) - cov.roi.x;
+    const unsigned char* t = values.ptr<unsigned char>(y - cov.roi.y) - cov.roi.x;
+    const float* k = gain.empty() ? nullptr : gain.ptr<float>(y);
+    for (int x = r.x; x < r.x + r.width; ++x) {
+      const float al = a[x];
+      if (al <= 0.0f) continue;
+      const float val = k ? t[x] * k[x] : static_cast<float>(t[x]);
+      p[x] = cv::saturate_cast<unsigned char>(p[x] + al * (val - p[x]));
+    }
+  }
+}
+
 }  // namespace gw

@@ -25,5 +25,7 @@ Coverage rasterizeCoverage(const std::vector<std::vector<cv::Point2d>>& rings, c
 /// img = img (1 - alpha) + value(u, v) alpha over the coverage, where value =
 /// gray * gain(u, v) (gain: CV_32F image of img's size, or empty for 1). img is CV_8UC1.
 void compositeCoverage(cv::Mat& img, const Coverage& cov, double gray, const cv::Mat& gain);
+/// Same with a per-pixel value: `values` is CV_8UC1 of cov.roi's size (a textured object).
+void compositeCoverage(cv::Mat& img, const Coverage& cov, const cv::Mat& values, const cv::Mat& gain);
 
 }  // namespace gw

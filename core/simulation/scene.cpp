@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "camera/calibration_io.hpp"
 #include "camera/json_fields.hpp"
 #include "common/error.hpp"
@@ -48,7 +50,7 @@ VelocityScrew screwFrom(const JsonFields& f) {
 
 PlanarObject objectFrom(const JsonFields& f, const std::string& scene_path) {
   f.rejectUnknown({"name", "role", "shape", "polygon_m", "holes_m", "width_m", "height_m", "radius_m", "file",
-                   "invert", "hole_circles", "x_m", "y_m", "yaw_deg", "depth_m", "gray"});
+                   "invert", "texture_file", "hole_circles", "x_m", "y_m", "yaw_deg", "depth_m", "gray"});
   const std::string name = f.text("name", "object");
   const std::string shape = f.text("shape", f.has("polygon_m") ? "polygon" : "");
   PlanarObject o;
@@ -72,10 +74,21 @@ PlanarObject objectFrom(const JsonFields& f, const std::string& scene_path) {
       f.fail("file", e.what());
     }
     o.name = name;
+    if (f.has("texture_file")) {
+      const std::string tex = resolve(scene_path, f.text("texture_file"));
+      cv::Mat t = cv::imread(tex, cv::IMREAD_GRAYSCALE);
+      if (t.empty()) f.fail("texture_file", tex + ": cannot read image");
+      cv::Mat mask = cv::imread(file, cv::IMREAD_GRAYSCALE);
+      if (t.size() != mask.size())
+        f.fail("texture_file", "must have the size of the silhouette image (" + std::to_string(mask.cols) + "x" +
+                                   std::to_string(mask.rows) + ")");
+      o.texture = t;
+    }
   } else {
     f.fail("shape", shape.empty() ? "missing (polygon, rectangle, circle or silhouette)"
                                   : "unknown shape \"" + shape + "\" (polygon, rectangle, circle or silhouette)");
   }
+  if (shape != "silhouette" && f.has("texture_file")) f.fail("texture_file", "only for \"shape\": \"silhouette\"");
   if (f.has("hole_circles")) {
     const auto& hc = f.array("hole_circles");
     for (std::size_t i = 0; i < hc.size(); ++i) {

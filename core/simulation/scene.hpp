@@ -22,7 +22,9 @@
 //        "shape": "polygon", "polygon_m": [[x, y], ...], "holes_m": [[[x, y], ...], ...],
 //        //   "shape": "rectangle", "width_m": w, "height_m": h
 //        //   "shape": "circle", "radius_m": r
-//        //   "shape": "silhouette", "file": "x.png" (relative), "width_m": w, "invert": false
+//        //   "shape": "silhouette", "file": "x.png" (relative), "width_m": w, "invert": false,
+//        //      optional "texture_file": "photo.png" (same size; the object's albedo, e.g. the
+//        //      photo the silhouette was segmented from; saveScene() writes the polygon only)
 //        "hole_circles": [{"x_m": 0, "y_m": 0, "radius_m": 0.01}],   // any shape
 //        "x_m": 0, "y_m": 0, "yaw_deg": 0, "depth_m": 0.45, "gray": 40}
 //     ],

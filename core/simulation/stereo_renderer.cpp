@@ -131,18 +131,31 @@ cv::Mat1b StereoRenderer::render(CameraSide side, const std::vector<PlanarObject
   std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   const cv::Size size = cam.imageSize();
   std::vector<cv::Rect> painted;  // painted regions
-  auto paint = [&](const std::vector<Ring2d>& rings, double gray) {
+  auto paint = [&](const std::vector<Ring2d>& rings, double gray, const PlanarObject* textured) {
     const Coverage cov = rasterizeCoverage(rings, size);
     if (cov.empty()) return;
-    compositeCoverage(img, cov, gray, pc.gain);
+    if (textured) {
+      // Texture pixels -> image pixels of the roi: shift * H(object -> image) * inv(texture_from_object).
+      const Eigen::Matrix3d Hio = objectToImageHomography(*textured, wMc, cam);
+      cv::Matx33d H;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) H(i, j) = Hio(i, j);
+      const cv::Matx33d shift(1, 0, -cov.roi.x, 0, 1, -cov.roi.y, 0, 0, 1);
+      const cv::Matx33d M = shift * H * textured->texture_from_object.inv();
+      cv::Mat values;
+      cv::warpPerspective(textured->texture, values, M, cov.roi.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+      compositeCoverage(img, cov, values, pc.gain);
+    } else {
+      compositeCoverage(img, cov, gray, pc.gain);
+    }
     painted.push_back(cov.roi);
   };
   for (const auto& [z, o] : order) {
     auto rings = projectObject(*o, wMc, cam);
     if (!rings) continue;  // (partly) behind the camera: not visible
-    paint(*rings, o->gray);
+    paint(*rings, o->gray, o->texture.empty() ? nullptr : o);
   }
-  for (const auto& fr : pc.finger_rings) paint(fr, settings_.fingers.gray);
+  for (const auto& fr : pc.finger_rings) paint(fr, settings_.fingers.gray, nullptr);
 
   if (settings_.blur_sigma_px > 0 && !painted.empty()) {
     // Blur only where something was painted (plus the kernel radius): a

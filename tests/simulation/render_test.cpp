@@ -246,3 +246,32 @@ TEST(StereoRenderer, RegionBlurEqualsFullImageBlur) {
 
 }  // namespace
 }  // namespace gw
+
+namespace gw {
+namespace {
+
+TEST(StereoRenderer, TexturedObjectShowsItsTexture) {
+  // A 200x100 px "photo": left half dark, right half light; the mask is the whole rectangle.
+  cv::Mat1b mask = cv::Mat1b::zeros(120, 220), photo(120, 220, static_cast<uchar>(0));
+  cv::rectangle(mask, cv::Rect(10, 10, 200, 100), 255, cv::FILLED);
+  photo(cv::Rect(10, 10, 100, 100)).setTo(50);
+  photo(cv::Rect(110, 10, 100, 100)).setTo(150);
+  PlanarObject o = PlanarObject::fromSilhouette("photo", mask, 0.1);
+  o.texture = photo;
+  o.depth_m = 0.4;
+  const StereoCalibration calib = StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.1);
+  RenderSettings rs;
+  rs.background_gray = 220;
+  const StereoRenderer r(calib, rs);
+  const Eigen::Isometry3d wMc = r.cameraPose(CameraSide::Left, Eigen::Isometry3d::Identity());
+  const cv::Mat1b img = r.render(CameraSide::Left, {o}, Eigen::Isometry3d::Identity(), 0);
+  // Object points a quarter of the width from each end (object frame metres).
+  for (auto [x_m, expected] : {std::pair{-0.025, 50}, std::pair{0.025, 150}}) {
+    auto p = project(calib.left, wMc.inverse() * o.wMo() * Eigen::Vector3d(x_m, 0, 0));
+    ASSERT_TRUE(p);
+    EXPECT_NEAR(img(cvRound(p->y), cvRound(p->x)), expected, 2) << x_m;
+  }
+}
+
+}  // namespace
+}  // namespace gw
