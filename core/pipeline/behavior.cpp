@@ -35,9 +35,22 @@ private:
   StageTimings& t_;
 };
 
+ParamSpec trackerChoice() {
+  return ParamSpec::choice("closed_loop_tracker", "grasp_tracker", {"grasp_tracker", "moments_follow"},
+                           "grasp tracking in the closed loop: algorithm 5.2 (window, tolerance) or the simple "
+                           "moments follower with continuity",
+                           "tracking");
+}
+
+bool useAlg52(const ParameterSet& p) { return p.getString("closed_loop_tracker") == "grasp_tracker"; }
+
 class TrackingStage : public Filter {
 public:
-  TrackingStage(BehaviorState& s, StageTimings& t) : Filter("tracking"), s_(s), t_(t) { params_.add(GraspParams::specs()); }
+  TrackingStage(BehaviorState& s, StageTimings& t) : Filter("tracking"), s_(s), t_(t) {
+    params_.add(GraspParams::specs());
+    params_.add(TrackingParams::specs());
+    params_.add({trackerChoice()});
+  }
   std::vector<PortSpec> inputs() const override {
     return {PortSpec::of<PerceptionResult>("left_perception", "objects of the left image")};
   }
@@ -50,8 +63,28 @@ public:
     const auto t0 = Clock::now();
     bool ran = false;
     GraspSearchResult sr;
-    TrackedGrasp g = s_.follower.update(*p.requireIn<PerceptionResult>("left_perception"),
-                                        GraspParams::fromParameters(params_), &sr, &ran);
+    const PerceptionResult& lp = *p.requireIn<PerceptionResult>("left_perception");
+    const GraspParams gp = GraspParams::fromParameters(params_);
+    s_.grasp_params = gp;
+    TrackedGrasp g;
+    if (useAlg52(params_)) {
+      const TrackingParams tp = TrackingParams::fromParameters(params_);
+      s_.tracker.setParams(tp, gp);
+      const ObjectDescription* obj = lp.selectedObject();
+      TrackingResult tr = s_.tracker.update(obj ? *obj : ObjectDescription{}, &sr);
+      ran = tr.searched;
+      g.valid = tr.has_grasp;
+      g.p1_px = tr.grasp.p1_px;
+      g.p2_px = tr.grasp.p2_px;
+      g.new_grasp = tr.has_grasp && (tr.status == TrackingStatus::NewGrasp || tr.window_entry_id != s_.last_entry_id);
+      g.status = std::string(gw::name(tr.status)) + (tr.has_grasp ? "" : ": " + tr.message);
+      if (!obj) g.status = "lost: no object in the left image (" + lp.message + ")";
+      s_.last_entry_id = tr.has_grasp ? tr.window_entry_id : -1;
+      s_.left_tracking = std::move(tr);
+    } else {
+      g = s_.follower.update(lp, gp, &sr, &ran);
+      s_.left_tracking.reset();
+    }
     if (ran) s_.last_search = std::move(sr);
     p.out<TrackedGrasp>("left_grasp", g);
     p.out<GraspSearchResult>("search", s_.last_search);
@@ -67,6 +100,7 @@ private:
 class ExternalStage : public Filter {
 public:
   ExternalStage(BehaviorState& s, StageTimings& t) : Filter("external"), s_(s), t_(t) {}
+  // Uses the grasp parameters of the tracking stage (BehaviorState::grasp_params).
   std::vector<PortSpec> inputs() const override {
     return {PortSpec::of<PerceptionResult>("right_perception", "objects of the right image"),
             PortSpec::of<TrackedGrasp>("left_grasp", "grasp of the left image")};
@@ -76,8 +110,29 @@ public:
   }
   void process(Ports& p) override {
     const auto t0 = Clock::now();
-    p.out<TrackedGrasp>("right_grasp", s_.follower.external(*p.requireIn<PerceptionResult>("right_perception"),
-                                                            *p.requireIn<TrackedGrasp>("left_grasp")));
+    const PerceptionResult& rp = *p.requireIn<PerceptionResult>("right_perception");
+    const TrackedGrasp& lg = *p.requireIn<TrackedGrasp>("left_grasp");
+    TrackedGrasp g;
+    if (s_.left_tracking) {
+      const ObjectDescription* obj = rp.selectedObject();
+      if (!lg.valid) {
+        g.status = "no grasp in the left image";
+      } else if (!obj) {
+        g.status = "lost: no object in the right image (" + rp.message + ")";
+      } else {
+        const TrackingParams& tp = s_.tracker.trackingParams();
+        const ExternalTrackingResult er = trackExternal(*s_.left_tracking, *obj, *makeTranslator(tp),
+                                                        s_.grasp_params, tp.grasp_tolerance);
+        g.valid = er.has_grasp;
+        g.new_grasp = lg.new_grasp;
+        g.p1_px = er.grasp.p1_px;
+        g.p2_px = er.grasp.p2_px;
+        g.status = std::string(gw::name(er.status)) + (er.has_grasp ? "" : ": " + er.message);
+      }
+    } else {
+      g = s_.follower.external(rp, lg);
+    }
+    p.out<TrackedGrasp>("right_grasp", g);
     t_.external_ms = msSince(t0);
   }
 
@@ -284,7 +339,8 @@ std::unique_ptr<CompositeFilter> makeBehavior(BehaviorState& state, StageTimings
 
 std::vector<ParamSpec> behaviorParameterSpecs() {
   std::vector<ParamSpec> s;
-  for (const auto& v : {PerceptionParams::specs(), GraspParams::specs(), TargetParams::specs(), ControlParams::specs()})
+  for (const auto& v : {PerceptionParams::specs(), GraspParams::specs(), TrackingParams::specs(),
+                        std::vector<ParamSpec>{trackerChoice()}, TargetParams::specs(), ControlParams::specs()})
     s.insert(s.end(), v.begin(), v.end());
   return s;
 }

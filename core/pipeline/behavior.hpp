@@ -21,10 +21,18 @@
 #include "pipeline/grasp_following.hpp"
 #include "simulation/robot.hpp"
 #include "target/target_generator.hpp"
+#include "tracking/grasp_tracker.hpp"
 
 namespace gw {
 
+/// Tracker used by the closed loop (parameter closed_loop_tracker, group "tracking"):
+///  "grasp_tracker"  thesis algorithm 5.2 (core/tracking: window, tolerance, external tracking);
+///  "moments_follow" the simpler continuity follower of grasp_following.hpp.
 struct BehaviorState {
+  GraspTracker tracker;
+  GraspParams grasp_params;                     ///< as set by the tracking stage this frame
+  std::optional<TrackingResult> left_tracking;  ///< of this frame (for external tracking)
+  int last_entry_id = -1;                       ///< window entry followed on the previous frame
   GraspFollower follower;
   GraspSearchResult last_search;
   TargetGenerator target;

@@ -138,8 +138,8 @@ void Engine::reset() {
   m.last.reset();
   m.ended = false;
   m.wMe_star.reset();
-  m.state = BehaviorState{};
-  m.state_before = BehaviorState{};
+  m.state = BehaviorState();
+  m.state_before = BehaviorState();
   m.landmark_active.reset();
   if (m.task) m.task->reset();
 }

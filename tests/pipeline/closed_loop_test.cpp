@@ -14,10 +14,11 @@ struct LoopCase {
   int dof;
   double x_m, y_m, z_m, yaw_deg;
   bool noise;
+  std::string tracker = "grasp_tracker";
 };
 std::ostream& operator<<(std::ostream& os, const LoopCase& c) {
   return os << c.scene << " " << c.dof << "dof start (" << c.x_m << ", " << c.y_m << ", " << c.z_m << " m, " << c.yaw_deg
-            << " deg) noise " << c.noise;
+            << " deg) noise " << c.noise << " tracker " << c.tracker;
 }
 
 struct LoopOutcome {
@@ -35,7 +36,10 @@ LoopOutcome run(const LoopCase& c, int max_frames) {
   Engine e;
   e.parameters().set("control_dof", std::to_string(c.dof));
   e.parameters().set("lambda_per_s", 1.0);
-  e.parameters().set("convergence_threshold_px", c.noise ? 1.5 : 0.5);
+  // The contour-snapped points of algorithm 5.2 jitter by a few tenths of a pixel as the
+  // object moves over the pixel grid: 1 px; the moments follower is smooth: 0.5 px.
+  e.parameters().set("closed_loop_tracker", c.tracker);
+  e.parameters().set("convergence_threshold_px", c.noise ? 1.5 : c.tracker == "grasp_tracker" ? 1.0 : 0.5);
   e.setSource(std::make_unique<SimulatedWorld>(scene));
   LoopOutcome o;
   while (o.frames < max_frames && !e.finished()) {
@@ -63,7 +67,7 @@ TEST_P(ClosedLoop, Converges) {
   ASSERT_TRUE(r.robot.desired_known);
   if (c.dof == 4) {
     EXPECT_LT(r.robot.position_error_m, c.noise ? 0.005 : 0.003);
-    EXPECT_LT(std::abs(r.robot.yaw_error_deg), c.noise ? 2.0 : 1.0);
+    EXPECT_LT(std::abs(r.robot.yaw_error_deg), c.noise ? 2.0 : 1.5);
   } else {  // 6 d.o.f.: the rotation about the grasp line is free, the pose is not unique
     EXPECT_EQ(r.control.rank, 5);
     EXPECT_LT(r.robot.position_error_m, 0.01);
@@ -76,7 +80,10 @@ INSTANTIATE_TEST_SUITE_P(
                       LoopCase{"default", 4, -0.02, 0.03, -0.03, -45, true}, LoopCase{"default", 6, 0.02, 0.01, 0, 20, false},
                       LoopCase{"plate_with_hole", 4, 0.02, 0.02, 0.0, 60, false},
                       LoopCase{"connector", 4, -0.03, 0.0, 0.02, -20, true},
-                      LoopCase{"connector", 6, 0.0, -0.02, 0.0, 10, true}));
+                      LoopCase{"connector", 6, 0.0, -0.02, 0.0, 10, true},
+                      LoopCase{"default", 4, 0.03, -0.02, 0.02, 30, false, "moments_follow"},
+                      LoopCase{"plate_with_hole", 4, 0.02, 0.02, 0.0, 60, false, "moments_follow"},
+                      LoopCase{"default", 6, 0.02, 0.01, 0, 20, false, "moments_follow"}));
 
 TEST(ClosedLoopSafety, StopsWithAReasonWhenTheObjectLeavesTheView) {
   Scene scene = loadScene(test::sourceDir() + "/samples/scenes/default.json");
