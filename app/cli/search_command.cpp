@@ -146,6 +146,11 @@ int runSearch(const Args& args) {
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   ParameterSet set(PerceptionParams::specs());
   set.add(GraspParams::specs());
+  if (std::find(args.begin(), args.end(), "--help") != args.end() || std::find(args.begin(), args.end(), "-h") != args.end()) {
+    std::cout << "usage: grasp-cli search " << registry().at("search").usage << "\n"
+              << "  every parameter is also --NAME VALUE or --param NAME=VALUE (list: --help-params)\n";
+    return 0;
+  }
   if (std::find(args.begin(), args.end(), "--help-params") != args.end()) {
     for (const auto& s : set.specs())
       std::cout << "  --param " << s.name << "=<" << toString(s.default_value) << ">  " << s.rangeText() << "  ["
