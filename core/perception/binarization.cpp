@@ -46,6 +46,35 @@ namespace {
 void unshare(cv::Mat& m) {
   if (m.u && m.u->refcount > 1) m.release();
 }
+
+/// An 8-bit buffer of `size` from a small per-thread pool: a pooled buffer is
+/// handed out again only when nobody but the pool references it any more.
+/// Fresh image-sized allocations are very slow in some environments (mmap and
+/// page faults on every call: ~1 ms per 300 KB buffer measured in the project's
+/// sandbox), so perceive() in a loop would otherwise pay them every frame.
+cv::Mat recycledBuffer(cv::Size size) {
+  constexpr std::size_t kPoolSize = 6;
+  thread_local std::vector<cv::Mat> pool;
+  for (const cv::Mat& m : pool)
+    if (m.u && m.u->refcount == 1 && m.size() == size) return m;
+  cv::Mat fresh(size, CV_8UC1);
+  if (pool.size() < kPoolSize) {
+    pool.push_back(fresh);
+  } else {
+    for (cv::Mat& m : pool)
+      if (m.u && m.u->refcount == 1) {  // idle, of another size: replace it
+        m = fresh;
+        break;
+      }
+  }
+  return fresh;
+}
+
+/// Makes `m` an unshared 8-bit buffer of `size` (reused, pooled or new).
+void prepare(cv::Mat1b& m, cv::Size size) {
+  unshare(m);
+  if (m.empty() || m.size() != size) m = recycledBuffer(size);
+}
 }  // namespace
 
 void convertToGray8(const cv::Mat& image, cv::Mat1b& out) {
@@ -58,7 +87,7 @@ void convertToGray8(const cv::Mat& image, cv::Mat1b& out) {
     return;
   }
   if (out.data == image.data) out.release();
-  unshare(out);
+  prepare(out, image.size());
   cv::Mat src = image;
   if (src.depth() != CV_8U) {
     // Min-max rescale (over all channels) to 0-255.
@@ -377,7 +406,7 @@ void binarizeInto(const cv::Mat& image, const BinarizationParams& params, Binari
   r.polarity = params.polarity == ObjectPolarity::Auto ? borderPolarity(gray, r.threshold, r.histogram)
                                                        : params.polarity;
   if (r.mask.data == image.data) r.mask.release();
-  unshare(r.mask);
+  prepare(r.mask, gray.size());
   cv::threshold(gray, r.mask, r.threshold, 255,
                 r.polarity == ObjectPolarity::BrightObject ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV);
 }

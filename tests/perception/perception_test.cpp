@@ -281,3 +281,29 @@ TEST(PrimaryPerceptionFilter, ReusesItsResultOnlyWhenNobodyHoldsIt) {
 
 }  // namespace
 }  // namespace gw
+
+namespace gw {
+namespace {
+
+TEST(Perceive, PooledBuffersNeverAliasLiveResults) {
+  cv::Mat1b other(480, 640, uchar(0));
+  cv::circle(other, {100, 100}, 30, cv::Scalar(255), cv::FILLED);
+  std::vector<PerceptionResult> live;
+  for (int i = 0; i < 10; ++i) live.push_back(perceive(i % 2 ? other : scene()));  // more than the pool holds
+  for (int i = 0; i < 10; ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_EQ(live[static_cast<std::size_t>(i)].objects.size(), i % 2 ? 1u : 3u);
+    EXPECT_EQ(live[static_cast<std::size_t>(i)].binarization.mask(100, 100), i % 2 ? 255 : 0);
+    for (int j = 0; j < i; ++j)
+      EXPECT_NE(live[static_cast<std::size_t>(i)].binarization.mask.data, live[static_cast<std::size_t>(j)].binarization.mask.data);
+  }
+  // Colour input: the gray buffers are distinct too.
+  cv::Mat3b col;
+  cv::cvtColor(scene(), col, cv::COLOR_GRAY2BGR);
+  const PerceptionResult c1 = perceive(col), c2 = perceive(col);
+  EXPECT_NE(c1.binarization.gray.data, c2.binarization.gray.data);
+  EXPECT_EQ(c1.objects.size(), 3u);
+}
+
+}  // namespace
+}  // namespace gw
