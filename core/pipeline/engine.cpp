@@ -64,6 +64,22 @@ struct Engine::Impl {
   std::shared_ptr<const FrameResult> last;
   bool ended = false;
   std::optional<Eigen::Isometry3d> wMe_star;
+  std::string render_applied;  ///< "simulation" parameter values last given to the world
+
+  std::string renderValues() const {
+    std::string v;
+    for (const auto& sp : params.specs())
+      if (sp.group == "simulation") v += sp.name + "=" + toString(params.value(sp.name)) + ";";
+    return v;
+  }
+  /// Gives changed "simulation" parameters to the simulated world (next frame renders with them).
+  void applyRender() {
+    if (!world) return;
+    const std::string v = renderValues();
+    if (v == render_applied) return;
+    world->setRenderSettings(RenderSettings::fromParameters(params));
+    render_applied = v;
+  }
 
   BehaviorState state, state_before;  ///< state_before: before the current frame ran
   StageTimings timings;
@@ -100,6 +116,7 @@ struct Engine::Impl {
 
 Engine::Engine() : impl_(std::make_unique<Impl>()) {
   impl_->params.add(behaviorParameterSpecs());
+  impl_->params.add(RenderSettings::specs());  // group "simulation": used when the source is a scene
   impl_->buildTask();
 }
 
@@ -111,7 +128,11 @@ const ParameterSet& Engine::parameters() const { return impl_->params; }
 void Engine::setSource(std::unique_ptr<FrameSource> src) {
   impl_->world = dynamic_cast<SimulatedWorld*>(src.get());
   impl_->source = std::move(src);
-  if (impl_->world) impl_->world->setScriptEnabled(false);  // closed loop: the behavior drives the robot
+  if (impl_->world) {
+    impl_->world->setScriptEnabled(false);  // closed loop: the behavior drives the robot
+    impl_->world->scene().render.toParameters(impl_->params);  // the panel shows the scene's settings
+    impl_->render_applied = impl_->renderValues();
+  }
   impl_->buildTask();
   reset();
 }
@@ -149,6 +170,7 @@ bool Engine::finished() const { return impl_->ended; }
 std::shared_ptr<const FrameResult> Engine::step() {
   Impl& m = *impl_;
   if (!m.source || m.ended) return nullptr;
+  m.applyRender();
   const auto t0 = Clock::now();
   std::optional<StereoFrame> f = m.source->next();
   m.frame_source_ms = msSince(t0);

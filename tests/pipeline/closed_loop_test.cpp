@@ -112,3 +112,19 @@ TEST(ClosedLoopSafety, ReprocessDoesNotMoveTheRobot) {
 
 }  // namespace
 }  // namespace gw
+
+namespace gw {
+namespace {
+TEST(ClosedLoopParameters, SimulationParametersShowTheSceneAndChangeTheRendering) {
+  Engine e;
+  e.openScene(test::sourceDir() + "/samples/scenes/default.json");
+  const Scene scene = loadScene(test::sourceDir() + "/samples/scenes/default.json");
+  EXPECT_DOUBLE_EQ(e.parameters().getDouble("sim_noise_sigma_gray"), scene.render.noise_sigma_gray);
+  auto r1 = e.step();
+  e.parameters().set("sim_background_gray", 120.0);
+  auto r2 = e.step();
+  ASSERT_TRUE(r1 && r2);
+  EXPECT_GT(cv::mean(r1->left_gray)[0] - cv::mean(r2->left_gray)[0], 30.0);
+}
+}  // namespace
+}  // namespace gw

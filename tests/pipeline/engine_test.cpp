@@ -36,7 +36,7 @@ cv::Mat rectImage(double cx) {
 
 TEST(Engine, RegistersAllStageParameters) {
   Engine e;
-  for (const char* g : {"perception", "grasp", "control"}) {
+  for (const char* g : {"perception", "grasp", "tracking", "target", "control", "simulation"}) {
     bool found = false;
     for (const auto& s : e.parameters().specs()) found |= s.group == g;
     EXPECT_TRUE(found) << g;
