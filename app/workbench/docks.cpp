@@ -1,0 +1,264 @@
+#include "docks.hpp"
+
+#include <QAction>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMenu>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "widgets/curvature_plot.hpp"
+#include "widgets/frame_overlays.hpp"
+#include "widgets/grasp_table.hpp"
+#include "widgets/histogram_plot.hpp"
+#include "widgets/image_convert.hpp"
+#include "widgets/image_panel.hpp"
+#include "widgets/log_view.hpp"
+#include "widgets/parameter_panel.hpp"
+#include "widgets/servo_plots.hpp"
+
+namespace gw::app {
+
+namespace {
+double paramOr(const ParameterSet& p, const char* name, double def) {
+  return p.has(name) ? p.getDouble(name) : def;
+}
+}  // namespace
+
+SessionDock::SessionDock(const QString& title, const QString& object_name, QWidget* parent) : QDockWidget(title, parent) {
+  setObjectName(object_name);
+  setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetFloatable);
+}
+
+// ------------------------------------------------------------------ image
+
+ImageDock::ImageDock(int side, QWidget* parent)
+    : SessionDock(side == 0 ? tr("Left image") : tr("Right image"), side == 0 ? "leftImage" : "rightImage", parent),
+      side_(side),
+      panel_(new widgets::ImagePanel(side == 0 ? tr("left") : tr("right"), this)) {
+  setWidget(panel_);
+  for (QAction* a : panel_->layersMenu()->actions()) connect(a, &QAction::toggled, this, [this] { refresh(); });
+}
+
+void ImageDock::setSession(Session* s) {
+  session_ = s;
+  connect(s, &Session::frameChanged, this, [this] { refresh(); });
+  connect(s, &Session::selectedGraspChanged, this, [this] { refresh(); });
+  connect(s, &Session::highlightChanged, this, [this] { updateHighlight(); });
+  connect(panel_->view(), &widgets::ImageView::clicked, this, [this](QPointF p) {
+    const FramePtr f = session_->currentFrame();
+    if (!f || side_ != 0) return;
+    const auto [c, i] = widgets::nearestContourPoint(*f, side_, p, 12.0 / std::max(0.1, panel_->view()->zoom()));
+    session_->setHighlightedPoint(c, i);
+  });
+  const QString key = side_ == 0 ? "left_image" : "right_image";
+  s->registerPanelState(key, [this] { return panel_->saveState(); }, [this](const nlohmann::json& j) { panel_->restoreState(j); });
+}
+
+void ImageDock::updateHighlight() {
+  const FramePtr f = session_->currentFrame();
+  if (!f || side_ != 0) return panel_->view()->setHighlight(std::nullopt);
+  panel_->view()->setHighlight(widgets::contourPoint(*f, side_, session_->highlightContour(), session_->highlightIndex()));
+}
+
+void ImageDock::refresh() {
+  const FramePtr f = session_ ? session_->currentFrame() : nullptr;
+  widgets::ImageView* view = panel_->view();
+  if (!f) {
+    view->setImage({});
+    view->setLayers({});
+    panel_->setCaption({});
+    return;
+  }
+  const cv::Mat& img = side_ == 0 ? f->left_gray : f->right_gray;
+  view->setImage(widgets::toQImage(img));
+  widgets::OverlayOptions opt;
+  opt.side = side_;
+  opt.selected_grasp = session_->selectedGraspIndex();
+  opt.finger_width_px = paramOr(session_->parameters(), "finger_width_px", 9);
+  opt.cone_half_angle_deg = paramOr(session_->parameters(), "beta_deg", 10);
+  opt.visible = [view](const QString& id) { return view->layerVisible(id); };
+  auto layers = widgets::buildOverlays(*f, opt);
+  if (view->layerVisible("trajectory")) layers.push_back(widgets::trajectoryLayer(session_->history(), session_->currentHistoryIndex(), side_));
+  view->setLayers(std::move(layers));
+  const PerceptionResult& p = side_ == 0 ? f->left_perception : f->right_perception;
+  if (img.empty()) {
+    panel_->setCaption(side_ == 1 ? tr("mono source: no right image") : tr("no image"));
+  } else {
+    QString cap = tr("threshold %1 (%2) · %3 object(s) · %4")
+                      .arg(p.binarization.threshold)
+                      .arg(QString::fromStdString(p.binarization.method))
+                      .arg(p.objects.size())
+                      .arg(QString::fromStdString(toString(p.status)));
+    const ImageGrasp& g = f->grasp[static_cast<std::size_t>(side_)];
+    if (!g.status.empty()) cap += tr(" · grasp: %1").arg(QString::fromStdString(g.status));
+    panel_->setCaption(cap);
+  }
+  updateHighlight();
+}
+
+// ------------------------------------------------------------------ plots
+
+CurvatureDock::CurvatureDock(QWidget* parent)
+    : SessionDock(tr("Curvature"), "curvature", parent), plot_(new widgets::CurvaturePlot(this)) {
+  setWidget(plot_);
+}
+
+void CurvatureDock::setSession(Session* s) {
+  session_ = s;
+  auto refresh = [this] {
+    plot_->setFrame(session_->currentFrame(), paramOr(session_->parameters(), "alpha_deg", 160),
+                    session_->selectedGraspIndex());
+  };
+  connect(s, &Session::frameChanged, this, refresh);
+  connect(s, &Session::selectedGraspChanged, this, refresh);
+  connect(s, &Session::highlightChanged, plot_, &widgets::CurvaturePlot::setHighlight);
+  connect(plot_, &widgets::CurvaturePlot::pointClicked, s, &Session::setHighlightedPoint);
+  s->registerPanelState("curvature", [this] { return plot_->saveState(); }, [this](const nlohmann::json& j) { plot_->restoreState(j); });
+}
+
+HistogramDock::HistogramDock(QWidget* parent)
+    : SessionDock(tr("Histogram"), "histogram", parent), plot_(new widgets::HistogramPlot(this)) {
+  setWidget(plot_);
+}
+
+void HistogramDock::setSession(Session* s) {
+  session_ = s;
+  connect(s, &Session::frameChanged, plot_, [this](const FramePtr& f) { plot_->setFrame(f); });
+  s->registerPanelState("histogram", [this] { return plot_->saveState(); }, [this](const nlohmann::json& j) { plot_->restoreState(j); });
+}
+
+GraspTableDock::GraspTableDock(QWidget* parent)
+    : SessionDock(tr("Grasp candidates"), "graspTable", parent), table_(new widgets::GraspTable(this)) {
+  setWidget(table_);
+}
+
+void GraspTableDock::setSession(Session* s) {
+  session_ = s;
+  connect(s, &Session::frameChanged, table_, [this](const FramePtr& f) { table_->setFrame(f, session_->selectedGraspIndex()); });
+  connect(s, &Session::selectedGraspChanged, table_, &widgets::GraspTable::setSelectedGrasp);
+  connect(table_, &widgets::GraspTable::graspSelected, s, &Session::setSelectedGraspIndex);
+}
+
+VelocityDock::VelocityDock(QWidget* parent)
+    : SessionDock(tr("Velocity screw and error"), "velocity", parent), plot_(new widgets::VelocityPlot(this)) {
+  setWidget(plot_);
+}
+
+void VelocityDock::setSession(Session* s) {
+  session_ = s;
+  connect(s, &Session::frameChanged, this, [this] {
+    if (isVisible()) plot_->setHistory(session_->history(), session_->currentHistoryIndex());
+  });
+}
+
+TrajectoryDock::TrajectoryDock(QWidget* parent)
+    : SessionDock(tr("Grasp-point trajectories"), "trajectories", parent), plot_(new widgets::TrajectoryPlot(this)) {
+  setWidget(plot_);
+}
+
+void TrajectoryDock::setSession(Session* s) {
+  session_ = s;
+  connect(s, &Session::frameChanged, this, [this] {
+    if (isVisible()) plot_->setHistory(session_->history(), session_->currentHistoryIndex());
+  });
+}
+
+// ------------------------------------------------------------------ tracking
+
+TrackingDock::TrackingDock(QWidget* parent) : SessionDock(tr("Tracking"), "tracking", parent) {
+  auto* w = new QWidget(this);
+  auto* layout = new QVBoxLayout(w);
+  layout->setContentsMargins(2, 2, 2, 2);
+  summary_ = new QLabel(w);
+  summary_->setWordWrap(true);
+  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  layout->addWidget(summary_);
+  table_ = new QTableWidget(0, 5, w);
+  table_->setHorizontalHeaderLabels({tr("frame"), tr("search"), tr("left grasp"), tr("right grasp"), tr("control")});
+  table_->verticalHeader()->hide();
+  table_->verticalHeader()->setDefaultSectionSize(18);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  layout->addWidget(table_, 1);
+  setWidget(w);
+  connect(table_, &QTableWidget::cellDoubleClicked, this, [this](int row, int) {
+    if (session_) session_->jumpToHistoryIndex(row);
+  });
+}
+
+void TrackingDock::setSession(Session* s) {
+  session_ = s;
+  connect(s, &Session::frameChanged, this, [this] {
+    if (isVisible()) refresh();
+  });
+  connect(this, &QDockWidget::visibilityChanged, this, [this](bool v) {
+    if (v) refresh();
+  });
+}
+
+void TrackingDock::refresh() {
+  const auto& h = session_->history();
+  const int n = static_cast<int>(h.size());
+  const int first_new = std::min(table_->rowCount(), n);
+  // Rows are history entries; rebuild only when the history was trimmed or replaced.
+  const bool rebuild = table_->rowCount() > n ||
+                       (first_new > 0 && table_->item(0, 0) && table_->item(0, 0)->text().toInt() != h.front()->frame_index);
+  if (rebuild) table_->setRowCount(0);
+  const int start = rebuild ? 0 : std::max(0, first_new - 1);  // the last row may have been reprocessed
+  table_->setRowCount(n);
+  for (int i = start; i < n; ++i) {
+    const FrameResult& f = *h[static_cast<std::size_t>(i)];
+    const QString cells[5] = {QString::number(f.frame_index), f.search_ran ? tr("ran") : tr("-"),
+                              QString::fromStdString(f.grasp[0].valid ? f.grasp[0].status : "none: " + f.grasp[0].status),
+                              QString::fromStdString(f.grasp[1].valid ? f.grasp[1].status : "none: " + f.grasp[1].status),
+                              f.control_ran ? QString::fromStdString(f.control.reason_text) : tr("-")};
+    for (int c = 0; c < 5; ++c) {
+      auto* item = table_->item(i, c);
+      if (!item) table_->setItem(i, c, item = new QTableWidgetItem);
+      item->setText(cells[c]);
+      item->setForeground(c >= 2 && c <= 3 && !f.grasp[static_cast<std::size_t>(c - 2)].valid ? QColor(190, 0, 0) : QColor(0, 0, 0));
+    }
+  }
+  const int cur = session_->currentHistoryIndex();
+  if (cur >= 0 && cur < n) {
+    table_->selectRow(cur);
+    table_->scrollToItem(table_->item(cur, 0));
+    const FrameResult& f = *h[static_cast<std::size_t>(cur)];
+    summary_->setText(tr("<b>frame %1</b> · left: %2 · right: %3%4")
+                          .arg(f.frame_index)
+                          .arg(QString::fromStdString(f.grasp[0].status.empty() ? "-" : f.grasp[0].status).toHtmlEscaped())
+                          .arg(QString::fromStdString(f.grasp[1].status.empty() ? "-" : f.grasp[1].status).toHtmlEscaped())
+                          .arg(f.search_ran ? tr(" · grasp search ran this frame") : QString()));
+  } else {
+    summary_->setText(tr("no frame"));
+  }
+}
+
+// ------------------------------------------------------------------ parameters / log
+
+ParameterDock::ParameterDock(QWidget* parent)
+    : SessionDock(tr("Parameters"), "parameters", parent), panel_(new widgets::ParameterPanel(this)) {
+  setWidget(panel_);
+}
+
+void ParameterDock::setSession(Session* s) {
+  session_ = s;
+  panel_->setParameters(s->parameters());
+  connect(s, &Session::parametersChanged, panel_, [this] { panel_->setValues(session_->parameters()); });
+  connect(panel_, &widgets::ParameterPanel::valueEdited, s, [s](const QString& n, const ParamValue& v) { s->editParameter(n, v); });
+  connect(panel_, &widgets::ParameterPanel::resetRequested, s, [s](const QString& n) { s->resetParameter(n); });
+  connect(panel_, &widgets::ParameterPanel::resetAllRequested, s, &Session::resetAllParameters);
+}
+
+LogDock::LogDock(QWidget* parent) : SessionDock(tr("Log"), "log", parent), view_(new widgets::LogView(this)) {
+  setWidget(view_);
+}
+
+void LogDock::setSession(Session* s) {
+  session_ = s;
+  connect(s, &Session::logMessage, view_, &widgets::LogView::append);
+}
+
+}  // namespace gw::app
