@@ -1,11 +1,14 @@
 // Time to render one 640x480 stereo pair of the simulated head (issue 3: aim
 // well under 2 ms, so the simulation never limits the loop).
 //   ./build/tests/benchmarks/gw_bench_render --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// (run from the source root, or set GW_SOURCE_DIR)
 // BM_RenderStereoPair/<scene>: both images of one frame (the default scene
 // settings: gradient, vignetting, blur 0.7 px, noise 2 gray levels).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <vector>
 #include <string>
 
 #include "simulation/scene.hpp"
@@ -14,13 +17,18 @@
 namespace {
 
 std::string scenePath(const char* name) {
-  const char* src = std::getenv("GW_SOURCE_DIR");
-  std::string root = src ? src : "";
-  if (root.empty()) {  // this file is <root>/tests/benchmarks/render.cpp
-    root = __FILE__;
-    root = root.substr(0, root.rfind("/tests/benchmarks/"));
-  }
-  return root + "/samples/scenes/" + name;
+  // GW_SOURCE_DIR, else this file's folder (<root>/tests/benchmarks/render.cpp; __FILE__
+  // may be relative to the build folder), else the current folder.
+  std::vector<std::string> roots;
+  if (const char* src = std::getenv("GW_SOURCE_DIR")) roots.push_back(src);
+  std::string f = __FILE__;
+  f = f.substr(0, f.rfind("/tests/benchmarks/"));
+  roots.push_back(f);
+  if (const char* exe = std::getenv("PWD")) roots.push_back(exe);
+  roots.push_back(".");
+  for (const auto& r : roots)
+    if (std::filesystem::exists(r + "/samples/scenes/" + name)) return r + "/samples/scenes/" + name;
+  return std::string("samples/scenes/") + name;  // loadScene reports the missing file
 }
 
 void renderPair(benchmark::State& state, gw::Scene scene) {
