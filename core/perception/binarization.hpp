@@ -90,6 +90,10 @@ struct ValleyAnalysis {
 /// levels m1 < m2 the threshold is the gray level of the minimum of the
 /// smoothed histogram in (m1, m2) (middle of a flat minimum). Bimodal
 /// requires two modes and valley <= bimodal_max_valley_ratio * min(h(m1), h(m2)).
+/// For speed the passes run in blocks of 16 (one exact 33-tap convolution);
+/// the block that reaches <= 2 modes is redone pass by pass, so the first such
+/// pass is found unless the mode count dips and rises again inside a block.
+/// `histogram` must have 256 bins for the fast path (any size works).
 ValleyAnalysis analyzeValley(const std::vector<int>& histogram, const BinarizationParams& params);
 
 /// Otsu's threshold t maximizing the between-class variance of {g <= t} and {g > t}.
@@ -101,7 +105,10 @@ int otsuThreshold(const std::vector<int>& histogram);
 /// then falls back to Otsu, fallback = true, and says so in `method`/`message`).
 BinarizationResult binarize(const cv::Mat& image, const BinarizationParams& params = {});
 /// Same, writing into `out` and reusing its buffers (mask, gray) when nothing
-/// else references them: repeated calls then allocate no image memory.
+/// else references them: repeated calls then allocate no image memory. (Both
+/// functions also take idle buffers from a small per-thread pool, so even
+/// binarize() in a loop rarely allocates; a buffer is never handed out while
+/// any result still references it.)
 void binarizeInto(const cv::Mat& image, const BinarizationParams& params, BinarizationResult& out);
 
 }  // namespace gw
