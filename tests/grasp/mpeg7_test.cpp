@@ -10,7 +10,7 @@
 #include <iostream>
 #include <opencv2/imgproc.hpp>
 
-#include "grasp/gif_reader.hpp"
+#include "support/gif_reader.hpp"
 #include "grasp/grasp_search.hpp"
 #include "perception/perception.hpp"
 #include "support/test_support.hpp"

@@ -11,7 +11,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
-#include "gif_reader.hpp"
+#include "support/gif_reader.hpp"
 #include "support/test_support.hpp"
 #include "tracking/homography_translator.hpp"
 #include "tracking/moments_translator.hpp"

@@ -1,4 +1,4 @@
-#include "grasp/gif_reader.hpp"
+#include "support/gif_reader.hpp"
 
 #include <cstdint>
 #include <fstream>
