@@ -19,6 +19,7 @@
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QTimer>
 #include <QToolButton>
 #include <fstream>
 
@@ -64,7 +65,7 @@ MainWindow::MainWindow(Session* session, QWidget* parent) : QMainWindow(parent),
   QSettings settings;
   if (settings.contains("layout/state")) {
     restoreGeometry(settings.value("layout/geometry").toByteArray());
-    restoreState(settings.value("layout/state").toByteArray());
+    restored_layout_ = restoreState(settings.value("layout/state").toByteArray());
   }
   updateTitle();
 }
@@ -464,6 +465,25 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   s.setValue("layout/geometry", saveGeometry());
   session_->pause();
   e->accept();
+}
+
+void MainWindow::showEvent(QShowEvent* e) {
+  QMainWindow::showEvent(e);
+  if (sized_ || restored_layout_) return;
+  sized_ = true;
+  // Dock sizes only apply once the window has its real size and layout.
+  QTimer::singleShot(0, this, [this] { applyDefaultSizes(); });
+}
+
+void MainWindow::applyDefaultSizes() {
+  const int w = width(), side = 330, img = (w - side) / 2;
+  resizeDocks({params_, left_}, {side, w - side}, Qt::Horizontal);
+  resizeDocks({left_, right_}, {img, img}, Qt::Horizontal);
+  resizeDocks({curvature_, grasps_}, {img, img}, Qt::Horizontal);
+  resizeDocks({left_, curvature_}, {height() * 55 / 100, height() * 35 / 100}, Qt::Vertical);
+  resizeDocks({right_, grasps_}, {height() * 55 / 100, height() * 35 / 100}, Qt::Vertical);
+  resizeDocks({curvature_, histogram_}, {img * 6 / 10, img * 4 / 10}, Qt::Horizontal);
+  default_state_ = saveState();
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* e) {

@@ -48,9 +48,11 @@ public:
   ParameterDock* parameterDock() const { return params_; }
   LogDock* logDock() const { return log_; }
   void resetLayout();
+  void applyDefaultSizes();
 
 protected:
   void closeEvent(QCloseEvent*) override;
+  void showEvent(QShowEvent*) override;
   void dragEnterEvent(QDragEnterEvent*) override;
   void dropEvent(QDropEvent*) override;
 
@@ -86,6 +88,8 @@ private:
   QMenu* recent_menu_ = nullptr;
   QByteArray default_state_;
   QString session_path_;
+  bool sized_ = false;
+  bool restored_layout_ = false;
 };
 
 }  // namespace gw::app
