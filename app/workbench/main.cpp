@@ -56,7 +56,8 @@ int runBenchmark(gw::app::MainWindow& w, gw::app::Session& s, int n) {
     std::fprintf(stderr, "benchmark: no frame\n");
     return 1;
   }
-  const auto& f = *s.currentFrame();
+  const gw::app::FramePtr first = s.currentFrame();
+  const auto& f = *first;
   std::vector<double> data_ms, painted_ms, engine_ms;
   for (int i = 0; i < n; ++i) {
     const double alpha = (i % 2 == 0) ? 150.0 : 160.0;
@@ -75,6 +76,7 @@ int runBenchmark(gw::app::MainWindow& w, gw::app::Session& s, int n) {
   std::printf("  engine reprocess (worker thread) median %.2f ms\n", median(engine_ms));
   std::printf("  edit -> all viewers' data updated median %.2f ms\n", median(data_ms));
   std::printf("  edit -> all viewers updated and repainted median %.2f ms\n", median(painted_ms));
+  std::fflush(stdout);
   return 0;
 }
 
