@@ -6,6 +6,7 @@
 #include "common/error.hpp"
 #include "perception/binarization.hpp"
 #include "pipeline/engine.hpp"
+#include "sources/open_source.hpp"
 
 namespace gw::app {
 
@@ -109,8 +110,11 @@ void openSourceSpec(Engine& engine, const SourceSpec& spec) {
     }
     case SourceSpec::Kind::Folder:
     case SourceSpec::Kind::Video:
+      engine.setSource(openSource(path));  // stereo/mono sequence folders, video files
+      return;
     case SourceSpec::Kind::Camera:
-      throw InputError(path, std::string(kindName(spec.kind)) + " sources are not available in this build yet");
+      engine.setSource(openSource("camera:" + path));
+      return;
   }
 }
 
