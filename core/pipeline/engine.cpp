@@ -1,7 +1,9 @@
 #include "pipeline/engine.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <deque>
 
 #include "common/error.hpp"
 #include "pipeline/behavior.hpp"
@@ -82,10 +84,22 @@ struct Engine::Impl {
   }
 
   BehaviorState state, state_before;  ///< state_before: before the current frame ran
+  std::optional<LandmarkSegment> landmark_before;  ///< landmark_active when state_before was taken
   StageTimings timings;
   std::unique_ptr<Task> task;
   HeadFrameSensor* head = nullptr;
   RecorderActuator* recorder = nullptr;
+  RobotActuator* robot = nullptr;
+
+  /// A frame kept for reprocessFrame(): its images and the state before it ran.
+  struct Kept {
+    StereoFrame frame;
+    BehaviorState before;
+    std::optional<Eigen::Isometry3d> wMe_star_before;
+    std::optional<LandmarkSegment> landmark_before;  ///< the landmark `before` was given
+  };
+  std::deque<Kept> kept;
+  int max_kept = 0;
 
   void buildTask() {
     task = std::make_unique<Task>();
@@ -98,8 +112,9 @@ struct Engine::Impl {
     for (const char* p : {"left_perception", "right_perception", "left_grasp", "right_grasp", "search", "search_ran",
                           "target", "control"})
       task->connect(std::string("behavior.") + p, std::string("recorder.") + p);
+    robot = nullptr;
     if (world) {
-      task->addActuator(std::make_unique<RobotActuator>(world->robot()));
+      robot = static_cast<RobotActuator*>(&task->addActuator(std::make_unique<RobotActuator>(world->robot())));
       task->connect("behavior.velocity", "robot.velocity");
     }
     task->validate();
@@ -162,7 +177,42 @@ void Engine::reset() {
   m.state = BehaviorState();
   m.state_before = BehaviorState();
   m.landmark_active.reset();
+  m.landmark_before.reset();
+  m.kept.clear();
   if (m.task) m.task->reset();
+}
+
+void Engine::setKeptFrames(int frames) {
+  impl_->max_kept = std::max(0, frames);
+  while (static_cast<int>(impl_->kept.size()) > impl_->max_kept) impl_->kept.pop_front();
+}
+
+std::shared_ptr<const FrameResult> Engine::reprocessFrame(int frame_index) {
+  Impl& m = *impl_;
+  if (m.frame && m.frame->index == frame_index) return reprocess();
+  const auto it = std::find_if(m.kept.begin(), m.kept.end(), [&](const Impl::Kept& k) { return k.frame.index == frame_index; });
+  if (it == m.kept.end()) return nullptr;
+  // Swap the past state in, run, and put the live state back whatever happens.
+  BehaviorState live = m.state;
+  const std::optional<LandmarkSegment> live_landmark = m.landmark_active;
+  const std::optional<Eigen::Isometry3d> live_star = m.wMe_star;
+  m.state = it->before;
+  m.wMe_star = it->wMe_star_before;
+  m.landmark_active = it->landmark_before;  // a changed landmark is re-applied by process()
+  if (m.robot) m.robot->setMuted(true);
+  struct Restore {
+    Impl& m;
+    BehaviorState& live;
+    const std::optional<LandmarkSegment>& lm;
+    const std::optional<Eigen::Isometry3d>& star;
+    ~Restore() {
+      m.state = std::move(live);
+      m.landmark_active = lm;
+      m.wMe_star = star;
+      if (m.robot) m.robot->setMuted(false);
+    }
+  } restore{m, live, live_landmark, live_star};
+  return m.process(it->frame, true);
 }
 
 bool Engine::finished() const { return impl_->ended; }
@@ -180,6 +230,11 @@ std::shared_ptr<const FrameResult> Engine::step() {
   }
   m.frame = std::move(f);
   m.state_before = m.state;
+  m.landmark_before = m.landmark_active;
+  if (m.max_kept > 0) {
+    m.kept.push_back(Impl::Kept{*m.frame, m.state_before, m.wMe_star, m.landmark_before});
+    while (static_cast<int>(m.kept.size()) > m.max_kept) m.kept.pop_front();
+  }
   auto r = m.process(*m.frame, false);
   m.last = r;
   if (m.world && r->control_ran && r->control.state == ControlState::Converged) m.ended = true;
@@ -190,7 +245,7 @@ std::shared_ptr<const FrameResult> Engine::reprocess() {
   Impl& m = *impl_;
   if (!m.frame) return nullptr;
   m.state = m.state_before;
-  m.landmark_active.reset();  // re-applied to the restored target generator
+  m.landmark_active = m.landmark_before;  // a changed landmark is re-applied by process()
   auto r = m.process(*m.frame, true);
   m.last = r;
   return r;
@@ -237,6 +292,7 @@ std::shared_ptr<const FrameResult> Engine::Impl::process(const StereoFrame& f, b
   head->set(HeadOutput{f.left, f.stereo() ? f.right : cv::Mat(), f.stereo() ? calib : std::nullopt});
   task->step();
   recorder->fill(*r);
+  r->left_tracking = state.left_tracking;
   r->timings = timings;
   r->timings.source_ms = reprocessed ? 0.0 : frame_source_ms;
 

@@ -60,6 +60,16 @@ public:
   std::shared_ptr<const FrameResult> reprocess();  ///< nullptr when no frame was acquired yet
   std::shared_ptr<const FrameResult> last() const; ///< last result (nullptr before the first step)
 
+  /// Keeps the images and the behavior state before each of the last `frames`
+  /// frames (0 = none, the default) so that reprocessFrame() can re-run them.
+  /// The images are shared with the FrameResults, so the extra memory is the state.
+  void setKeptFrames(int frames);
+  /// Re-runs an earlier frame with the current parameters, from the behavior state
+  /// it had then (what-if tuning while stepping back). The live state, the robot and
+  /// last() are left exactly as they were; the current frame gives reprocess().
+  /// nullptr when the frame is not kept (older than setKeptFrames() frames, or never run).
+  std::shared_ptr<const FrameResult> reprocessFrame(int frame_index);
+
   void reset();           ///< rewind the source, clear tracking state
   bool finished() const;  ///< end of a finite source / converged / stopped for good
 

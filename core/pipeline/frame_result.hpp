@@ -6,6 +6,7 @@
 // Index conventions: [0] = left camera, [1] = right camera; grasp point 0 = p1,
 // 1 = p2. Pixels: u right, v down. Velocities: gripper frame e, m/s and rad/s.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "grasp/grasp.hpp"
 #include "perception/perception.hpp"
 #include "target/target_generator.hpp"
+#include "tracking/grasp_tracker.hpp"
 
 namespace gw {
 
@@ -62,6 +64,10 @@ struct FrameResult {
   bool search_ran = false;
 
   std::array<ImageGrasp, 2> grasp;  ///< [left tracked, right external]
+  /// Algorithm 5.2 on the left image this frame: status, tracking window (oldest
+  /// first), the entry applied, the translation method and its diagnostics.
+  /// Absent with the "moments_follow" closed-loop tracker.
+  std::optional<TrackingResult> left_tracking;
 
   // Target generator and control law (present when the source is stereo and calibrated).
   bool target_ran = false;

@@ -18,6 +18,7 @@ void RobotActuator::process(Ports& ports) {
   const std::uint64_t stamp = ports.store().stamp(key);
   if (stamp == 0 || stamp == last_stamp_) return;
   last_stamp_ = stamp;
+  if (muted_) return;
   auto v = ports.in<VelocityScrew>("velocity");
   if (!v) return;
   last_ = robot_.command(*v);

@@ -20,6 +20,11 @@ public:
   void process(Ports& ports) override;
   void reset() override;
 
+  /// While muted the actuator consumes its input without commanding the robot
+  /// (the Engine re-running a past frame must not move the live robot).
+  void setMuted(bool muted) { muted_ = muted; }
+  bool muted() const { return muted_; }
+
   const CommandResult& lastResult() const { return last_; }
   int commandsSent() const { return sent_; }
 
@@ -28,6 +33,7 @@ private:
   CommandResult last_;
   std::uint64_t last_stamp_ = 0;
   int sent_ = 0;
+  bool muted_ = false;
 };
 
 }  // namespace gw
