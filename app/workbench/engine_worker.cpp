@@ -3,6 +3,7 @@
 #include <exception>
 
 #include "camera/calibration_io.hpp"
+#include "target/landmark.hpp"
 
 namespace gw::app {
 
@@ -28,8 +29,10 @@ void EngineWorker::open(const SourceSpec& spec, quint64 request) {
   guarded(this, request, [&] {
     openSourceSpec(*engine_, spec);
     const FrameSource* src = engine_->source();
+    nlohmann::json calib;
+    if (src && src->calibration()) calib = calibrationToJson(*src->calibration());
     emit sourceOpened(spec, src ? QString::fromStdString(src->description()) : spec.describe(),
-                      src ? src->frameCount() : -1, src && src->isStereo(), request);
+                      src ? src->frameCount() : -1, src && src->isStereo(), calib, request);
   }, &EngineWorker::failed);
   emit idle(request);
 }
@@ -67,6 +70,32 @@ void EngineWorker::reprocess(quint64 request) {
   FramePtr r;
   if (guarded(this, request, [&] { r = engine_->reprocess(); }, &EngineWorker::failed) && r)
     emit frameReady(r, request);
+  emit idle(request);
+}
+
+void EngineWorker::reprocessFrame(int frame_index, quint64 request) {
+  FramePtr r;
+  if (guarded(this, request, [&] { r = engine_->reprocessFrame(frame_index); }, &EngineWorker::failed)) {
+    if (r)
+      emit frameReady(r, request);
+    else
+      emit failed(QStringLiteral("frame %1 is no longer kept by the engine: it cannot be re-run (step to a newer frame)")
+                      .arg(frame_index),
+                  request);
+  }
+  emit idle(request);
+}
+
+void EngineWorker::setKeptFrames(int frames, quint64 request) {
+  engine_->setKeptFrames(frames);
+  emit idle(request);
+}
+
+void EngineWorker::setLandmark(const nlohmann::json& landmark, quint64 request) {
+  guarded(this, request, [&] {
+    engine_->setLandmark(landmark.is_null() ? std::nullopt
+                                            : std::optional<LandmarkSegment>(landmarkFromJson(landmark, "session")));
+  }, &EngineWorker::failed);
   emit idle(request);
 }
 

@@ -34,12 +34,19 @@ public slots:
   void runFrames(int count, quint64 request);
   /// Re-runs the current frame with the current parameters.
   void reprocess(quint64 request);
+  /// Re-runs an earlier kept frame (Engine::reprocessFrame); failed when it is no longer kept.
+  void reprocessFrame(int frame_index, quint64 request);
+  /// How many past frames the engine keeps for reprocessFrame().
+  void setKeptFrames(int frames, quint64 request);
+  /// Sets the landmark segment from its JSON form (target/landmark.hpp); null = the default one.
+  void setLandmark(const nlohmann::json& landmark, quint64 request);
   /// Rewinds the source and clears the behavior state.
   void reset(quint64 request);
 
 signals:
+  /// `calibration`: the source's own calibration (simulated head, rendered sequence), null if none.
   void sourceOpened(const gw::app::SourceSpec& spec, const QString& description, int frame_count, bool stereo,
-                    quint64 request);
+                    const nlohmann::json& calibration, quint64 request);
   void frameReady(const gw::app::FramePtr& frame, quint64 request);
   void sourceFinished(quint64 request);
   void failed(const QString& message, quint64 request);

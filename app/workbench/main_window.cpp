@@ -25,9 +25,13 @@
 
 #include "common/file_io.hpp"
 #include "docks.hpp"
+#include "landmark_wizard.hpp"
 #include "session_file.hpp"
 #include "widgets/grasp_table.hpp"
 #include "widgets/image_panel.hpp"
+
+// The resources live in a static library: reference them so the linker keeps them.
+static void initWorkbenchResources() { Q_INIT_RESOURCE(resources); }
 
 namespace gw::app {
 
@@ -35,7 +39,8 @@ using widgets::LogLevel;
 
 MainWindow::MainWindow(Session* session, QWidget* parent) : QMainWindow(parent), session_(session) {
   setWindowTitle("Grasp Workbench");
-  setWindowIcon(QIcon(":/gw/icons/app.svg"));
+  initWorkbenchResources();
+  setWindowIcon(QIcon(":/gw/icons/app.png"));
   setAcceptDrops(true);
   setDockNestingEnabled(true);
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowNestedDocks | QMainWindow::AllowTabbedDocks);
@@ -221,6 +226,13 @@ void MainWindow::buildActions() {
     const int n = QInputDialog::getInt(this, tr("Jump to frame"), tr("Frame:"), frame_box_->value(), 0, 1000000, 1, &ok);
     if (ok) session_->jumpToFrame(n);
   });
+  play->addAction(tr("Run &batch..."), QKeySequence(Qt::CTRL | Qt::Key_B), this, [this] {
+    bool ok = false;
+    const int n = QInputDialog::getInt(this, tr("Batch run"),
+                                       tr("Frames to process as fast as possible (0 = to the end of the source):"),
+                                       100, 0, 1000000, 10, &ok);
+    if (ok) session_->runBatch(n);
+  });
   QAction* loop = play->addAction(tr("&Loop"));
   loop->setCheckable(true);
   connect(loop, &QAction::toggled, session_, &Session::setLoop);
@@ -269,6 +281,16 @@ void MainWindow::buildActions() {
   bar->addAction(redo);
 
   // ---------------------------------------------------------------- Help
+  // ---------------------------------------------------------------- Tools
+  QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+  tools->addAction(tr("&Landmark calibration wizard..."), QKeySequence(Qt::CTRL | Qt::Key_L), this, [this] {
+    LandmarkWizard wizard(session_, this);
+    wizard.exec();
+  });
+  tools->addAction(tr("Use the &default landmark"), this, [this] {
+    session_->editLandmark(nlohmann::json(), tr("Default landmark"));
+  });
+
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About Grasp Workbench"), this, [this] {
     QMessageBox::about(this, tr("About Grasp Workbench"),
@@ -299,12 +321,15 @@ void MainWindow::buildStatusBar() {
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);
   connect(session_, &Session::progress, this, [this](int done, int total) {
-    progress_->setVisible(total > 0);
-    cancel_->setVisible(total > 0);
+    progress_->setVisible(total != 0);
+    cancel_->setVisible(total != 0);
     if (total > 0) {
       progress_->setRange(0, total);
       progress_->setValue(done);
       progress_->setFormat(tr("frame %v / %m"));
+    } else if (total < 0) {  // unknown length: a busy bar
+      progress_->setRange(0, 0);
+      progress_->setFormat(tr("%1 frames").arg(done));
     }
   });
 }
@@ -326,7 +351,8 @@ void MainWindow::onFrame(const FramePtr& f) {
                             .arg(f->frame_index)
                             .arg(total > 0 ? QStringLiteral(" / %1").arg(total) : QString())
                             .arg(session_->historySize())
-                            .arg(f->reprocessed ? tr(" · re-run") : QString()));
+                            .arg(f->reprocessed ? tr(" · re-run") : QString()) +
+                        (session_->currentFrameStale() ? tr(" · earlier parameters (F5 re-runs)") : QString()));
   const StageTimings& t = f->timings;
   timing_label_->setText(tr("source %1 · perception %2 + %3 · grasp %4 · control %5 · total %6 ms")
                              .arg(t.source_ms, 0, 'f', 1)

@@ -28,4 +28,13 @@ bool ParameterEditCommand::mergeWith(const QUndoCommand* other) {
   return true;
 }
 
+LandmarkEditCommand::LandmarkEditCommand(Session* session, nlohmann::json before, nlohmann::json after,
+                                         const QString& text)
+    : session_(session), before_(std::move(before)), after_(std::move(after)) {
+  setText(text);
+}
+
+void LandmarkEditCommand::undo() { session_->setLandmarkJson(before_); }
+void LandmarkEditCommand::redo() { session_->setLandmarkJson(after_); }
+
 }  // namespace gw::app

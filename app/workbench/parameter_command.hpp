@@ -25,4 +25,17 @@ private:
   qint64 time_ms_;  ///< creation time: only edits within 1 s merge
 };
 
+/// Undoable landmark change (learned in the wizard, loaded with a calibration):
+/// the landmark JSON before and after (null = the default landmark).
+class LandmarkEditCommand : public QUndoCommand {
+public:
+  LandmarkEditCommand(Session* session, nlohmann::json before, nlohmann::json after, const QString& text);
+  void undo() override;
+  void redo() override;
+
+private:
+  Session* session_;
+  nlohmann::json before_, after_;
+};
+
 }  // namespace gw::app

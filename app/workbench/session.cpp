@@ -3,11 +3,13 @@
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <nlohmann/json.hpp>
+#include <limits>
 #include <variant>
 
 #include "camera/calibration_io.hpp"
 #include "common/error.hpp"
 #include "parameter_command.hpp"
+#include "target/landmark.hpp"
 
 namespace gw::app {
 
@@ -41,7 +43,10 @@ Session::Session(QObject* parent) : QObject(parent) {
   connect(worker_, &EngineWorker::failed, this, [this](const QString& msg, quint64) { log(LogLevel::Error, msg); });
   connect(worker_, &EngineWorker::sourceFinished, this, [this](quint64) {
     source_ended_ = true;
-    jump_target_ = -1;
+    if (jump_target_ >= 0) {
+      jump_target_ = -1;
+      emit progress(0, 0);
+    }
     emit sourceEnded();
     if (playing_) {
       if (loop_) {
@@ -53,16 +58,15 @@ Session::Session(QObject* parent) : QObject(parent) {
     }
   });
   connect(worker_, &EngineWorker::sourceOpened, this,
-          [this](const SourceSpec& spec, const QString& description, int frames, bool stereo, quint64) {
+          [this](const SourceSpec& spec, const QString& description, int frames, bool stereo,
+                 const nlohmann::json& calibration, quint64) {
             source_ = spec;
+            source_calibration_ = calibration;
             source_description_ = description;
             source_frames_ = frames;
             source_stereo_ = stereo;
             source_ended_ = false;
-            history_.clear();
-            history_bytes_ = 0;
-            current_ = -1;
-            emit historyChanged();
+            clearHistory();
             emit sourceChanged();
             log(LogLevel::Info, tr("opened %1").arg(description));
             requestFrames(1);
@@ -72,6 +76,7 @@ Session::Session(QObject* parent) : QObject(parent) {
   timer_.setTimerType(Qt::PreciseTimer);
   connect(&timer_, &QTimer::timeout, this, &Session::onTick);
   setFps(fps_);
+  post([n = max_frames_](EngineWorker* w, quint64 id) { w->setKeptFrames(n, id); });
 }
 
 Session::~Session() {
@@ -95,6 +100,7 @@ void Session::applyParameterValues(const nlohmann::json& values) {
   ParameterSet copy = params_;
   copy.fromJson(values);  // throws ParameterError, nothing changed
   params_ = std::move(copy);
+  ++params_revision_;
   post([values](EngineWorker* w, quint64 id) { w->setParameters(values, id); });
   emit parametersChanged();
   edit_clock_.start();
@@ -172,16 +178,44 @@ void Session::openSource(const SourceSpec& spec) {
 
 void Session::loadCalibration(const QString& path) {
   try {
-    setCalibrationJson(calibrationToJson(gw::loadCalibration(path.toStdString())));
+    const StereoCalibration calib = gw::loadCalibration(path.toStdString());
+    const std::optional<LandmarkSegment> lm = loadLandmark(path.toStdString());  // validated before anything changes
+    setCalibrationJson(calibrationToJson(calib));
     log(LogLevel::Info, tr("calibration loaded from %1").arg(path));
+    if (lm) {
+      editLandmark(landmarkToJson(*lm), tr("Landmark from %1").arg(QFileInfo(path).fileName()));
+      log(LogLevel::Info, tr("landmark segment loaded from %1").arg(path));
+    }
   } catch (const std::exception& e) {
     log(LogLevel::Error, QString::fromStdString(e.what()));
   }
 }
 
+void Session::setLandmarkJson(const nlohmann::json& landmark) {
+  if (!landmark.is_null()) landmarkFromJson(landmark, "landmark");  // throws InputError, nothing changed
+  landmark_ = landmark;
+  ++params_revision_;
+  post([landmark](EngineWorker* w, quint64 id) { w->setLandmark(landmark, id); });
+  emit landmarkChanged();
+  reprocess();
+}
+
+bool Session::editLandmark(const nlohmann::json& landmark, const QString& text) {
+  try {
+    if (!landmark.is_null()) landmarkFromJson(landmark, "landmark");
+  } catch (const std::exception& e) {
+    log(LogLevel::Error, QString::fromStdString(e.what()));
+    return false;
+  }
+  if (landmark == landmark_) return true;
+  undo_.push(new LandmarkEditCommand(this, landmark_, landmark, text));
+  return true;
+}
+
 void Session::setCalibrationJson(const nlohmann::json& calib) {
   calibration_ = calib;
   if (calib.is_null()) return;
+  ++params_revision_;
   post([calib](EngineWorker* w, quint64 id) { w->setCalibration(calib, id); });
   reprocess();
 }
@@ -203,6 +237,24 @@ std::size_t Session::estimateBytes(const FrameResult& f) {
 void Session::setHistoryBudget(std::size_t bytes, int max_frames) {
   budget_bytes_ = bytes;
   max_frames_ = std::max(1, max_frames);
+  post([n = max_frames_](EngineWorker* w, quint64 id) { w->setKeptFrames(n, id); });
+}
+
+void Session::clearHistory() {
+  history_.clear();
+  history_revision_.clear();
+  history_bytes_ = 0;
+  current_ = -1;
+  emit historyChanged();
+}
+
+nlohmann::json Session::effectiveCalibrationJson() const {
+  return calibration_.is_null() ? source_calibration_ : calibration_;
+}
+
+bool Session::currentFrameStale() const {
+  return current_ >= 0 && current_ < static_cast<int>(history_revision_.size()) &&
+         history_revision_[static_cast<std::size_t>(current_)] != params_revision_;
 }
 
 void Session::setCurrent(int i) {
@@ -214,27 +266,41 @@ void Session::setCurrent(int i) {
 void Session::onFrame(const FramePtr& f, quint64) {
   if (!f) return;
   const std::size_t bytes = estimateBytes(*f);
-  if (f->reprocessed && !history_.empty() && history_.back()->frame_index == f->frame_index) {
-    history_bytes_ -= estimateBytes(*history_.back());
-    history_.back() = f;
+  // A re-run replaces the kept result of its frame (the latest or, after stepping back, an earlier one).
+  int shown = -1;
+  if (f->reprocessed)
+    for (int i = historySize() - 1; i >= 0; --i)
+      if (history_[static_cast<std::size_t>(i)]->frame_index == f->frame_index) {
+        shown = i;
+        break;
+      }
+  if (shown >= 0) {
+    history_bytes_ -= estimateBytes(*history_[static_cast<std::size_t>(shown)]);
+    history_[static_cast<std::size_t>(shown)] = f;
+    history_revision_[static_cast<std::size_t>(shown)] = params_revision_;
   } else {
     history_.push_back(f);
+    history_revision_.push_back(params_revision_);
+    shown = historySize() - 1;
   }
   history_bytes_ += bytes;
   while (history_.size() > 1 && (static_cast<int>(history_.size()) > max_frames_ || history_bytes_ > budget_bytes_)) {
     history_bytes_ -= estimateBytes(*history_.front());
     history_.pop_front();
+    history_revision_.pop_front();
+    --shown;
   }
+  shown = std::max(shown, 0);
   for (const std::string& m : f->messages)
     log(LogLevel::Warning, tr("frame %1: %2").arg(f->frame_index).arg(QString::fromStdString(m)));
   emit historyChanged();
-  setCurrent(historySize() - 1);
+  setCurrent(shown);
   if (f->reprocessed && edit_timing_ && !reprocess_dirty_) {
     last_edit_latency_ms_ = static_cast<double>(edit_clock_.nsecsElapsed()) / 1e6;
     edit_timing_ = false;
   }
-  if (jump_target_ >= 0) {
-    emit progress(f->frame_index, jump_target_);
+  if (jump_target_ >= 0 && !f->reprocessed) {
+    emit progress(f->frame_index - jump_first_, jump_unbounded_ ? -1 : jump_target_ - jump_first_);
     if (f->frame_index >= jump_target_) {
       jump_target_ = -1;
       emit progress(0, 0);
@@ -277,11 +343,15 @@ void Session::reprocess() {
     reprocess_dirty_ = true;
     return;
   }
-  if (current_ != historySize() - 1)
-    log(LogLevel::Info, tr("parameters apply to the latest frame %1 (the engine re-runs its current frame)")
-                            .arg(history_.back()->frame_index));
   reprocess_pending_ = true;
-  reprocess_request_ = post([](EngineWorker* w, quint64 id) { w->reprocess(id); });
+  const FramePtr shown = currentFrame();
+  if (shown && current_ != historySize() - 1) {
+    // Stepping back: re-run the frame on screen from the state it had then; the live loop is untouched.
+    const int index = shown->frame_index;
+    reprocess_request_ = post([index](EngineWorker* w, quint64 id) { w->reprocessFrame(index, id); });
+  } else {
+    reprocess_request_ = post([](EngineWorker* w, quint64 id) { w->reprocess(id); });
+  }
 }
 
 void Session::play() {
@@ -344,7 +414,9 @@ void Session::jumpToFrame(int frame_index) {
     return;
   }
   jump_target_ = frame_index;
-  emit progress(0, frame_index);
+  jump_unbounded_ = false;
+  jump_first_ = history_.empty() ? 0 : history_.back()->frame_index;
+  emit progress(0, frame_index - jump_first_);
   if (!frames_pending_) requestFrames(std::min(10, frame_index - (history_.empty() ? -1 : history_.back()->frame_index)));
 }
 
@@ -355,12 +427,29 @@ void Session::cancelWork() {
   emit progress(0, 0);
 }
 
+void Session::runBatch(int frames) {
+  pause();
+  if (source_ended_) {
+    log(LogLevel::Info, tr("end of the source: restart (Home) before a batch run"));
+    return;
+  }
+  const int last = history_.empty() ? -1 : history_.back()->frame_index;
+  jump_unbounded_ = frames <= 0 && source_frames_ <= 0;
+  jump_target_ = frames > 0 ? last + frames : (source_frames_ > 0 ? source_frames_ - 1 : std::numeric_limits<int>::max());
+  jump_first_ = std::max(0, last);
+  if (jump_target_ <= last) {
+    jump_target_ = -1;
+    return;
+  }
+  log(LogLevel::Info, jump_unbounded_ ? tr("batch run to the end of the source (Esc cancels)")
+                                      : tr("batch run of %1 frames (Esc cancels)").arg(jump_target_ - last));
+  emit progress(0, jump_unbounded_ ? -1 : jump_target_ - jump_first_);
+  if (!frames_pending_) requestFrames(std::min(10, jump_target_ - last));
+}
+
 void Session::restart() {
-  history_.clear();
-  history_bytes_ = 0;
-  current_ = -1;
+  clearHistory();
   source_ended_ = false;
-  emit historyChanged();
   post([](EngineWorker* w, quint64 id) { w->reset(id); });
   requestFrames(1);
 }

@@ -48,7 +48,16 @@ public:
   void loadCalibration(const QString& path);
   void setCalibrationJson(const nlohmann::json& calib);
   const nlohmann::json& calibrationJson() const { return calibration_; }
-  void setLandmarkJson(const nlohmann::json& landmark) { landmark_ = landmark; }
+  /// The calibration the engine uses: the loaded one, else the source's own (simulated
+  /// head, rendered sequence); null when neither exists.
+  nlohmann::json effectiveCalibrationJson() const;
+  /// Sets the landmark segment (JSON of target/landmark.hpp; null = the default
+  /// landmark of the "target" parameters) and re-runs the shown frame. No undo
+  /// (used by the undo command and session loading); throws InputError on bad content.
+  void setLandmarkJson(const nlohmann::json& landmark);
+  /// The user's landmark change (wizard, calibration file): one undoable edit.
+  /// A bad landmark is logged and refused (returns false).
+  bool editLandmark(const nlohmann::json& landmark, const QString& text);
   const nlohmann::json& landmarkJson() const { return landmark_; }
 
   // --- history and playback ---
@@ -56,6 +65,9 @@ public:
   int currentHistoryIndex() const { return current_; }
   int historySize() const { return static_cast<int>(history_.size()); }
   FramePtr historyAt(int i) const { return history_.at(static_cast<std::size_t>(i)); }
+  /// True when the shown frame was computed with parameters older than the current
+  /// ones (frames after a past frame that was re-run); F5 re-runs it.
+  bool currentFrameStale() const;
   const std::deque<FramePtr>& history() const { return history_; }
   std::size_t historyBytes() const { return history_bytes_; }
   void setHistoryBudget(std::size_t bytes, int max_frames);
@@ -95,6 +107,9 @@ public slots:
   void setSpeed(double factor);
   void setFps(double fps);
   void cancelWork();  ///< stops a long run (jump, batch)
+  /// Batch run: processes `frames` new frames as fast as the engine goes (<= 0: to
+  /// the end of the source or until the loop stops), with progress(); cancelWork() stops it.
+  void runBatch(int frames);
   void reprocess();
   void restart();     ///< rewinds the source and clears the history
   void setHighlightedPoint(int contour, int index);
@@ -111,8 +126,11 @@ signals:
   void highlightChanged(int contour, int index);
   void selectedGraspChanged(int index);
   void logMessage(gw::widgets::LogLevel level, const QString& message);
-  void progress(int done, int total);  ///< long runs (jump forward); total 0 = none
+  /// Long runs (jump forward, batch): frames done of total; total 0 = finished / none,
+  /// total -1 = unknown length (runs to the end of the source).
+  void progress(int done, int total);
   void sourceEnded();
+  void landmarkChanged();
 
 private:
   quint64 post(std::function<void(EngineWorker*, quint64)> call);
@@ -121,6 +139,7 @@ private:
   void onTick();
   void requestFrames(int n);
   void setCurrent(int i);
+  void clearHistory();
   static std::size_t estimateBytes(const FrameResult& f);
 
   QThread thread_;
@@ -132,9 +151,12 @@ private:
   int source_frames_ = -1;
   bool source_stereo_ = false;
   nlohmann::json calibration_;
+  nlohmann::json source_calibration_;
   nlohmann::json landmark_;
 
   std::deque<FramePtr> history_;
+  std::deque<int> history_revision_;  ///< params_revision_ each history entry was computed with
+  int params_revision_ = 0;
   std::size_t history_bytes_ = 0;
   std::size_t budget_bytes_ = 512u << 20;
   int max_frames_ = 500;
@@ -148,6 +170,8 @@ private:
   quint64 frames_request_ = 0;
   bool source_ended_ = false;
   int jump_target_ = -1;
+  int jump_first_ = 0;             ///< frame index the long run started from (progress)
+  bool jump_unbounded_ = false;    ///< batch to the end of the source
   bool playing_ = false, loop_ = false;
   double speed_ = 1.0, fps_ = 30.0;
   QTimer timer_;

@@ -5,9 +5,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "camera/calibration_io.hpp"
 #include "common/error.hpp"
 #include "common/file_io.hpp"
 #include "session.hpp"
+#include "target/landmark.hpp"
 
 namespace gw::app {
 
@@ -56,6 +58,8 @@ nlohmann::json readSessionFile(const Session& s, const QString& path) {
       ParameterSet copy = s.parameters();
       copy.fromJson(j["parameters"]);
     }
+    if (j.contains("calibration") && !j["calibration"].is_null()) calibrationFromJson(j["calibration"], p);
+    if (j.contains("landmark") && !j["landmark"].is_null()) landmarkFromJson(j["landmark"], p);
     if (j.contains("frame_index") && !j["frame_index"].is_number_integer())
       throw InputError(p, "\"frame_index\" must be an integer");
   } catch (const InputError& e) {

@@ -1,0 +1,187 @@
+// The Session driven offscreen: a parameter edit while viewing a past frame
+// re-runs THAT frame, batch runs report progress and can be cancelled, the
+// landmark is an undoable edit that reaches the engine, folders open as sources.
+#include <QSignalSpy>
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "main_window.hpp"
+#include "session.hpp"
+#include "support/test_support.hpp"
+
+using namespace gw;
+using namespace gw::app;
+
+namespace {
+
+QString sceneDefault() { return QString::fromStdString(test::sourceDir() + "/samples/scenes/default.json"); }
+
+struct Bench {
+  Session session;
+  MainWindow window{&session};
+  QStringList errors;
+  Bench() {
+    QObject::connect(&session, &Session::logMessage, [this](widgets::LogLevel l, const QString& m) {
+      if (l == widgets::LogLevel::Error) errors << m;
+    });
+    session.setHistoryBudget(256u << 20, 100);
+  }
+  void open(const QString& p) {
+    window.openPath(p);
+    ASSERT_TRUE(session.waitIdle(30000));
+  }
+  void steps(int n) {
+    for (int i = 0; i < n; ++i) {
+      session.stepForward();
+      ASSERT_TRUE(session.waitIdle());
+    }
+  }
+  int frameIndex() const { return session.currentFrame() ? session.currentFrame()->frame_index : -1; }
+};
+
+}  // namespace
+
+TEST(Session, ParameterChangeOnAPastFrameRerunsThatFrame) {
+  Bench b;
+  b.open(sceneDefault());
+  b.steps(5);
+  ASSERT_EQ(b.frameIndex(), 5);
+  const FramePtr latest = b.session.historyAt(5), f2 = b.session.historyAt(2);
+  ASSERT_TRUE(f2->control_ran);
+  b.session.stepBack();
+  b.session.stepBack();
+  b.session.stepBack();
+  ASSERT_EQ(b.frameIndex(), 2);
+
+  const double lambda = b.session.parameters().getDouble("lambda_per_s");
+  ASSERT_TRUE(b.session.editParameter("lambda_per_s", ParamValue(lambda * 2)));
+  ASSERT_TRUE(b.session.waitIdle());
+  ASSERT_TRUE(b.errors.isEmpty()) << b.errors.join("\n").toStdString();
+  const FramePtr rerun = b.session.currentFrame();
+  EXPECT_EQ(rerun->frame_index, 2);  // the frame on screen, not the latest
+  EXPECT_TRUE(rerun->reprocessed);
+  EXPECT_EQ(b.session.currentHistoryIndex(), 2);
+  EXPECT_EQ(b.session.historySize(), 6);
+  EXPECT_EQ(b.session.historyAt(5), latest);  // the live frame is untouched
+  for (int i = 0; i < 6; ++i)
+    EXPECT_NEAR(rerun->control.velocity_unsaturated[i], 2 * f2->control.velocity_unsaturated[i], 1e-9) << i;
+  EXPECT_FALSE(b.session.currentFrameStale());
+
+  b.session.stepForward();  // frame 3 was computed with the old gain
+  EXPECT_TRUE(b.session.currentFrameStale());
+  EXPECT_TRUE(b.window.statusText().contains("earlier parameters")) << b.window.statusText().toStdString();
+  b.session.reprocess();
+  ASSERT_TRUE(b.session.waitIdle());
+  EXPECT_EQ(b.frameIndex(), 3);
+  EXPECT_FALSE(b.session.currentFrameStale());
+
+  // Undo puts the old gain back; the live loop goes on from frame 5.
+  b.session.undoStack()->undo();
+  ASSERT_TRUE(b.session.waitIdle());
+  EXPECT_DOUBLE_EQ(b.session.parameters().getDouble("lambda_per_s"), lambda);
+  b.session.jumpToHistoryIndex(5);
+  b.session.stepForward();
+  ASSERT_TRUE(b.session.waitIdle());
+  EXPECT_EQ(b.frameIndex(), 6);
+}
+
+TEST(Session, BatchRunReportsProgressAndEnds) {
+  Bench b;
+  b.open(sceneDefault());
+  QSignalSpy spy(&b.session, &Session::progress);
+  b.session.runBatch(20);
+  ASSERT_TRUE(b.session.waitIdle(60000));
+  EXPECT_EQ(b.frameIndex(), 20);
+  ASSERT_GE(spy.count(), 3);
+  EXPECT_EQ(spy.first().at(1).toInt(), 20);   // total announced first
+  EXPECT_EQ(spy.last().at(1).toInt(), 0);     // then finished
+  bool saw_half = false;
+  for (const auto& args : spy) saw_half |= args.at(0).toInt() == 10 && args.at(1).toInt() == 20;
+  EXPECT_TRUE(saw_half);
+}
+
+TEST(Session, BatchRunToTheEndCanBeCancelled) {
+  Bench b;
+  b.open(sceneDefault());
+  QSignalSpy spy(&b.session, &Session::progress);
+  b.session.runBatch(0);  // the simulated loop has no end but convergence: unknown length
+  ASSERT_GE(spy.count(), 1);
+  EXPECT_EQ(spy.first().at(1).toInt(), -1);
+  // Let a few frames run, then cancel.
+  while (b.frameIndex() < 5) QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  b.session.cancelWork();
+  ASSERT_TRUE(b.session.waitIdle(30000));
+  const int stopped_at = b.frameIndex();
+  EXPECT_LT(stopped_at, 60);  // the default scene converges after ~500 frames at the default gain
+  EXPECT_EQ(spy.last().at(1).toInt(), 0);
+  QCoreApplication::processEvents();
+  EXPECT_EQ(b.frameIndex(), stopped_at);  // nothing more is processed
+}
+
+TEST(Session, LandmarkEditIsUndoableAndReachesTheEngine) {
+  Bench b;
+  b.open(sceneDefault());
+  b.steps(2);
+  const FramePtr before = b.session.currentFrame();
+  ASSERT_TRUE(before->target_ran && before->target.valid());
+  const auto default_px = before->target.landmark_px;
+
+  // A landmark 12 px lower in both images (same depth).
+  nlohmann::json lm;
+  lm["border"] = "bottom";
+  lm["depth_m"] = {0.4, 0.4};
+  const char* cam[2] = {"left", "right"};
+  for (int c = 0; c < 2; ++c)
+    lm[cam[c]] = {{"p1_px", {default_px[c][0].x, default_px[c][0].y + 12}},
+                  {"p2_px", {default_px[c][1].x, default_px[c][1].y + 12}}};
+  ASSERT_TRUE(b.session.editLandmark(lm, "test landmark"));
+  ASSERT_TRUE(b.session.waitIdle());
+  ASSERT_TRUE(b.errors.isEmpty()) << b.errors.join("\n").toStdString();
+  const FramePtr after = b.session.currentFrame();
+  ASSERT_TRUE(after->target_ran);
+  for (int c = 0; c < 2; ++c)
+    for (int i = 0; i < 2; ++i) EXPECT_NEAR(after->target.landmark_px[c][i].y, default_px[c][i].y + 12, 1e-9);
+  EXPECT_EQ(b.session.landmarkJson(), lm);
+
+  b.session.undoStack()->undo();
+  ASSERT_TRUE(b.session.waitIdle());
+  EXPECT_TRUE(b.session.landmarkJson().is_null());
+  for (int c = 0; c < 2; ++c)
+    for (int i = 0; i < 2; ++i) EXPECT_NEAR(b.session.currentFrame()->target.landmark_px[c][i].y, default_px[c][i].y, 1e-9);
+
+  nlohmann::json bad = lm;
+  bad.erase("right");
+  EXPECT_FALSE(b.session.editLandmark(bad, "bad"));
+  EXPECT_FALSE(b.errors.isEmpty());
+  EXPECT_TRUE(b.session.landmarkJson().is_null());  // kept
+}
+
+TEST(Session, OpensAStereoFolderAndSteps) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(test::tempDir()) / "stereo_seq";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "left");
+  fs::create_directories(dir / "right");
+  for (int i = 0; i < 3; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%03d.png", i);
+    cv::imwrite((dir / "left" / name).string(), test::drawPolygon({320, 240}, test::rotatedRect({160.0 + i, 120}, 140, 60, 20), 40, 210));
+    cv::imwrite((dir / "right" / name).string(), test::drawPolygon({320, 240}, test::rotatedRect({140.0 + i, 120}, 140, 60, 20), 40, 210));
+  }
+  Bench b;
+  b.open(QString::fromStdString(dir.string()));
+  ASSERT_TRUE(b.errors.isEmpty()) << b.errors.join("\n").toStdString();
+  EXPECT_EQ(b.session.source().kind, SourceSpec::Kind::Folder);
+  EXPECT_TRUE(b.session.sourceStereo());
+  EXPECT_EQ(b.session.sourceFrameCount(), 3);
+  ASSERT_NE(b.session.currentFrame(), nullptr);
+  EXPECT_FALSE(b.session.currentFrame()->right_gray.empty());
+  EXPECT_EQ(b.session.currentFrame()->right_perception.status, PerceptionStatus::Ok);
+  b.steps(2);
+  EXPECT_EQ(b.frameIndex(), 2);
+  b.session.stepForward();  // past the end: logged, nothing breaks
+  ASSERT_TRUE(b.session.waitIdle());
+  EXPECT_EQ(b.frameIndex(), 2);
+}
