@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "widgets/target_overlays.hpp"
+
 namespace gw::widgets {
 
 namespace {
@@ -20,7 +22,7 @@ const PerceptionResult& perceptionOf(const FrameResult& f, int side) {
   return side == 0 ? f.left_perception : f.right_perception;
 }
 
-QImage maskImage(const cv::Mat1b& mask) {
+QImage convertMask(const cv::Mat1b& mask) {
   QImage img(mask.cols, mask.rows, QImage::Format_ARGB32_Premultiplied);
   const QRgb on = qPremultiply(qRgba(30, 144, 255, 110)), off = qRgba(0, 0, 0, 0);
   for (int r = 0; r < mask.rows; ++r) {
@@ -29,6 +31,23 @@ QImage maskImage(const cv::Mat1b& mask) {
     for (int c = 0; c < mask.cols; ++c) out[c] = m[c] ? on : off;
   }
   return img;
+}
+
+/// The mask as a translucent image, cached: the frame results are immutable and the
+/// cache keeps a reference to each mask buffer, so the same buffer means the same
+/// mask (the perception's buffer pool reuses only unreferenced buffers). Re-drawing
+/// a kept frame (layer toggles, selection, stepping through the history) reuses it.
+QImage maskImage(const cv::Mat1b& mask) {
+  struct Entry {
+    cv::Mat mask;
+    QImage image;
+  };
+  thread_local std::deque<Entry> cache;  // one per image side and a little history
+  for (const Entry& e : cache)
+    if (e.mask.data == mask.data && e.mask.size() == mask.size() && e.mask.step == mask.step) return e.image;
+  cache.push_front({mask, convertMask(mask)});
+  if (cache.size() > 4) cache.pop_back();
+  return cache.front().image;
 }
 
 QVector<QPointF> contourPolyline(const Contour& c) {
@@ -177,6 +196,11 @@ std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptio
         addGrasp(*L, g, g.eval.stable() ? QColor(120, 255, 120, 150) : QColor(255, 90, 90, 90), 1.0);
       }
     }
+  }
+  if (OverlayLayer* L = layer("tracking_window")) addTrackingWindowShapes(*L, f, opt.side);
+  if (OverlayLayer* L = layer("landmark")) addLandmarkShapes(*L, f, opt.side);
+  if (OverlayLayer* L = layer("target_box")) addTargetBoxShapes(*L, f, opt.side);
+  if (left && obj) {
     if (OverlayLayer* L = layer("selected")) {
       const int idx = opt.selected_grasp >= 0 ? opt.selected_grasp : gs.selected;
       if (idx >= 0 && idx < static_cast<int>(gs.grasps.size()))
@@ -206,18 +230,32 @@ std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptio
       }
     }
   }
+  if (OverlayLayer* L = layer("target_grasp")) addTargetGraspShapes(*L, f, opt.side);
   return out;
 }
 
 OverlayLayer trajectoryLayer(const std::deque<std::shared_ptr<const FrameResult>>& frames, int current, int side) {
   OverlayLayer L{QStringLiteral("trajectory"), QString(), {}};
-  OverlayShape p1 = shape(OverlayShape::Kind::Polyline, QColor(255, 80, 80), 1.5);
-  OverlayShape p2 = shape(OverlayShape::Kind::Polyline, QColor(80, 160, 255), 1.5);
+  OverlayShape p1 = shape(OverlayShape::Kind::Polyline, graspPointColor(0), 1.5);
+  OverlayShape p2 = shape(OverlayShape::Kind::Polyline, graspPointColor(1), 1.5);
+  // Target points p1*, p2* of each computed target (they change only with a new grasp).
+  OverlayShape targets = shape(OverlayShape::Kind::Points, QColor(255, 255, 255, 200), 1.0);
+  targets.marker = OverlayShape::Marker::Square;
+  targets.hollow = true;
+  targets.radius_px = 3.0;
+  const std::size_t s = static_cast<std::size_t>(side);
   const int n = std::min(current + 1, static_cast<int>(frames.size()));
   for (int i = 0; i < n; ++i) {
     const auto& f = frames[static_cast<std::size_t>(i)];
     if (!f) continue;
-    const ImageGrasp& g = f->grasp[static_cast<std::size_t>(side)];
+    if (targetShown(*f)) {
+      const auto& t = f->target.target_px[s];
+      const bool finite = std::isfinite(t[0].x + t[0].y + t[1].x + t[1].y);
+      const qsizetype k = targets.points.size();
+      if (finite && (k < 2 || targets.points[k - 2] != q(t[0]) || targets.points[k - 1] != q(t[1])))
+        targets.points << q(t[0]) << q(t[1]);
+    }
+    const ImageGrasp& g = f->grasp[s];
     if (!g.valid) continue;
     p1.points << q(g.p1_px);
     p2.points << q(g.p2_px);
@@ -226,6 +264,7 @@ OverlayLayer trajectoryLayer(const std::deque<std::shared_ptr<const FrameResult>
     L.shapes.push_back(std::move(p1));
     L.shapes.push_back(std::move(p2));
   }
+  if (!targets.points.isEmpty()) L.shapes.push_back(std::move(targets));
   return L;
 }
 

@@ -75,6 +75,12 @@ void ImagePanel::restoreState(const nlohmann::json& j) {
       auto v = it->find(a->objectName().toStdString());
       if (v != it->end() && v->is_boolean()) a->setChecked(v->get<bool>());
     }
+    for (const LegacyLayerId& l : legacyLayerIds()) {
+      auto v = it->find(l.old_id);
+      if (v == it->end() || !v->is_boolean() || it->contains(l.id)) continue;
+      for (QAction* a : layers_menu_->actions())
+        if (a->objectName() == QLatin1String(l.id)) a->setChecked(v->get<bool>());
+    }
   }
   if (j.value("fit", true)) {
     view_->fitToWindow();

@@ -116,9 +116,36 @@ QPen cosmetic(const OverlayShape& s) {
   if (s.dashed) pen.setStyle(Qt::DashLine);
   return pen;
 }
+
+/// Text in screen pixels at the mapped anchor + offset, one line per '\n', on
+/// its background box, shifted to stay inside `bounds` (screen pixels).
+void drawText(QPainter& p, const OverlayShape& s, QRectF bounds) {
+  p.save();
+  const QPointF at = p.transform().map(s.points.front()) + s.text_offset_px;
+  p.resetTransform();
+  const QFontMetricsF fm(p.font());
+  const QStringList lines = s.text.split(QLatin1Char('\n'));
+  double w = 0;
+  for (const QString& l : lines) w = std::max(w, fm.horizontalAdvance(l));
+  QRectF box(at.x() - 2, at.y() - fm.ascent() - 1, w + 4, fm.height() * static_cast<double>(lines.size()) + 2);
+  if (!bounds.isEmpty()) {
+    if (box.right() > bounds.right()) box.moveRight(bounds.right());
+    if (box.left() < bounds.left()) box.moveLeft(bounds.left());
+    if (box.bottom() > bounds.bottom()) box.moveBottom(bounds.bottom());
+    if (box.top() < bounds.top()) box.moveTop(bounds.top());
+  }
+  if (s.fill.alpha() > 0) p.fillRect(box, s.fill);
+  p.setPen(s.color);
+  double y = box.top() + 1 + fm.ascent();
+  for (const QString& l : lines) {
+    p.drawText(QPointF(box.left() + 2, y), l);
+    y += fm.height();
+  }
+  p.restore();
+}
 }  // namespace
 
-void ImageView::drawLayers(QPainter& p, double zoom) const {
+void ImageView::drawLayers(QPainter& p, double zoom, QRectF bounds) const {
   for (const OverlayLayer& layer : layers_) {
     if (!layerVisible(layer.id)) continue;
     for (const OverlayShape& s : layer.shapes) {
@@ -147,20 +174,24 @@ void ImageView::drawLayers(QPainter& p, double zoom) const {
           break;
         case OverlayShape::Kind::Points: {
           p.setPen(cosmetic(s));
-          p.setBrush(s.fill == Qt::transparent ? QBrush(s.color) : QBrush(s.fill));
+          if (s.hollow) p.setBrush(Qt::NoBrush);
+          else p.setBrush(s.fill == Qt::transparent ? QBrush(s.color) : QBrush(s.fill));
           const double r = s.radius_px / zoom;
-          for (const QPointF& q : s.points) p.drawEllipse(q, r, r);
+          for (const QPointF& q : s.points) {
+            switch (s.marker) {
+              case OverlayShape::Marker::Circle: p.drawEllipse(q, r, r); break;
+              case OverlayShape::Marker::Square: p.drawRect(QRectF(q.x() - r, q.y() - r, 2 * r, 2 * r)); break;
+              case OverlayShape::Marker::Diamond: {
+                const QPointF d[4] = {q + QPointF(0, -r), q + QPointF(r, 0), q + QPointF(0, r), q + QPointF(-r, 0)};
+                p.drawPolygon(d, 4);
+                break;
+              }
+            }
+          }
           break;
         }
         case OverlayShape::Kind::Text:
-          if (!s.points.isEmpty()) {
-            p.save();
-            const QPointF at = p.transform().map(s.points.front());
-            p.resetTransform();
-            p.setPen(s.color);
-            p.drawText(at + QPointF(4, -4), s.text);
-            p.restore();
-          }
+          if (!s.points.isEmpty() && !s.text.isEmpty()) drawText(p, s, bounds);
           break;
       }
     }
@@ -179,7 +210,7 @@ void ImageView::paintEvent(QPaintEvent*) {
   p.setRenderHint(QPainter::SmoothPixmapTransform, zoom_ < 1.0);
   p.drawImage(QPointF(0, 0), image_);
   p.setRenderHint(QPainter::Antialiasing, true);
-  drawLayers(p, zoom_);
+  drawLayers(p, zoom_, QRectF(offset_, QSizeF(image_.size()) * zoom_).intersected(QRectF(rect())));
   if (highlight_) {
     QPen pen(QColor(255, 0, 255), 2.5);
     pen.setCosmetic(true);
@@ -197,7 +228,7 @@ QImage ImageView::renderComposite() const {
   QImage out = image_.convertToFormat(QImage::Format_ARGB32);
   QPainter p(&out);
   p.setRenderHint(QPainter::Antialiasing, true);
-  drawLayers(p, 1.0);
+  drawLayers(p, 1.0, QRectF(out.rect()));
   return out;
 }
 

@@ -53,7 +53,7 @@ protected:
   void mouseDoubleClickEvent(QMouseEvent*) override;
 
 private:
-  void drawLayers(QPainter& p, double zoom) const;
+  void drawLayers(QPainter& p, double zoom, QRectF text_bounds) const;
   QImage image_;
   std::vector<OverlayLayer> layers_;
   std::map<QString, bool> visible_;

@@ -13,13 +13,21 @@ const std::vector<LayerInfo>& standardLayers() {
       {"candidates", "All candidate grasps", false},
       {"selected", "Selected grasp (normals, friction cones)", true},
       {"centroid", "Centroid and inertia axes", true},
-      {"tracking", "Tracking window", true},
+      {"tracking_window", "Tracking window (alg. 5.2)", false},
       {"landmark", "Landmark segment", true},
-      {"target", "Target grasp points and bounding box", true},
+      {"target_box", "Target bounding box (and current box)", true},
       {"fingers", "Finger tips", true},
+      {"target_grasp", "Target grasp points p1*, p2*", true},
       {"trajectory", "Grasp-point trajectories", true},
   };
   return layers;
+}
+
+const std::vector<LegacyLayerId>& legacyLayerIds() {
+  // Session files of earlier builds: "target" and "tracking" were placeholders.
+  static const std::vector<LegacyLayerId> ids = {
+      {"target", "target_grasp"}, {"target", "target_box"}, {"tracking", "tracking_window"}};
+  return ids;
 }
 
 }  // namespace gw::widgets

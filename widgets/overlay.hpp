@@ -16,15 +16,19 @@ namespace gw::widgets {
 
 struct OverlayShape {
   enum class Kind { Polyline, Polygon, Points, Segments, Rect, Text, Image };
+  enum class Marker { Circle, Square, Diamond };  ///< Points marker
   Kind kind = Kind::Polyline;
+  Marker marker = Marker::Circle;
   QVector<QPointF> points;   ///< Polyline/Polygon vertices, Points, Segments as pairs, Text anchor
   QColor color = Qt::green;
-  QColor fill = Qt::transparent;  ///< Polygon / Rect / Points fill
+  QColor fill = Qt::transparent;  ///< Polygon / Rect / Points fill; Text: background box
+  bool hollow = false;       ///< Points: outline only (else filled with `fill`, or `color` when fill is transparent)
   double width_px = 1.5;     ///< screen pixels (cosmetic pen)
   double radius_px = 2.5;    ///< Points marker radius in screen pixels
   bool dashed = false;
   QRectF rect;               ///< Rect, Image target rectangle
-  QString text;              ///< Text
+  QString text;              ///< Text ('\n' separates lines); kept inside the view
+  QPointF text_offset_px{4, -4};  ///< Text: screen offset of the first baseline from the anchor
   QImage image;              ///< Image (e.g. the binarized mask with alpha), drawn into `rect`
 };
 
@@ -41,5 +45,13 @@ struct LayerInfo {
   bool default_visible;
 };
 const std::vector<LayerInfo>& standardLayers();
+
+/// Layer ids of older session files and the current ids they stand for
+/// (applied when a saved state has the old id but not the new one).
+struct LegacyLayerId {
+  const char* old_id;
+  const char* id;
+};
+const std::vector<LegacyLayerId>& legacyLayerIds();
 
 }  // namespace gw::widgets

@@ -102,6 +102,15 @@ TrajectoryPlot::TrajectoryPlot(QWidget* parent) : QWidget(parent) {
       g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, k == 0 ? QColor(220, 50, 50) : QColor(40, 100, 230), 7));
       g->removeFromLegend();
     }
+    for (int k = 0; k < 2; ++k) {  // targets p1*, p2* (one marker per computed target)
+      auto* c = new QCPCurve(p->xAxis, p->yAxis);  // a curve: u is not monotonic in time
+      const QColor col = k == 0 ? QColor(220, 50, 50) : QColor(40, 100, 230);
+      c->setLineStyle(QCPCurve::lsNone);
+      c->setPen(QPen(col, 2.0));
+      c->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssSquare, QPen(col, 2.0), Qt::NoBrush, 10));
+      c->setName(k == 0 ? "p1*" : "p2*");
+      target_curves_[s][k] = c;
+    }
     plots_[s] = p;
     layout->addWidget(p, 1);
   }
@@ -111,7 +120,7 @@ void TrajectoryPlot::setHistory(const FrameHistory& h, int current) {
   const int n = std::min(current + 1, static_cast<int>(h.size()));
   for (int s = 0; s < 2; ++s) {
     QCustomPlot* p = plots_[s];
-    QVector<double> u[2], v[2];
+    QVector<double> u[2], v[2], tu[2], tv[2];
     double w = 640, hgt = 480;
     for (int i = 0; i < n; ++i) {
       const FrameResult& f = *h[static_cast<std::size_t>(i)];
@@ -119,6 +128,17 @@ void TrajectoryPlot::setHistory(const FrameHistory& h, int current) {
       if (!img.empty()) {
         w = img.cols;
         hgt = img.rows;
+      }
+      if (f.target_ran && f.target.valid()) {
+        const auto& t = f.target.target_px[static_cast<std::size_t>(s)];
+        const bool finite = std::isfinite(t[0].x + t[0].y + t[1].x + t[1].y);
+        const bool same = !tu[0].isEmpty() && tu[0].back() == t[0].x && tv[0].back() == t[0].y &&
+                          tu[1].back() == t[1].x && tv[1].back() == t[1].y;
+        if (finite && !same)
+          for (int k = 0; k < 2; ++k) {
+            tu[k].push_back(t[static_cast<std::size_t>(k)].x);
+            tv[k].push_back(t[static_cast<std::size_t>(k)].y);
+          }
       }
       const ImageGrasp& g = f.grasp[static_cast<std::size_t>(s)];
       if (!g.valid) continue;
@@ -128,13 +148,14 @@ void TrajectoryPlot::setHistory(const FrameHistory& h, int current) {
       v[1].push_back(g.p2_px.y);
     }
     for (int k = 0; k < 2; ++k) {
-      static_cast<QCPCurve*>(p->plottable(k))->setData(u[k], v[k]);
+      static_cast<QCPCurve*>(p->plottable(k))->setData(u[k], v[k]);  // p1, p2 paths (plottables 0, 1)
       QVector<double> cu, cv_;
       if (!u[k].isEmpty()) {
         cu.push_back(u[k].back());
         cv_.push_back(v[k].back());
       }
       p->graph(k)->setData(cu, cv_);
+      target_curves_[s][k]->setData(tu[k], tv[k]);
     }
     p->xAxis->setRange(0, w);
     p->yAxis->setRange(0, hgt);

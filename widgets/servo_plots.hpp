@@ -3,7 +3,8 @@
 // running: the velocity screw sent to the gripper (linear m/s on the left
 // axis, angular rad/s on the right), the feature-error norm ||s - s*|| and the
 // max pixel error, and the grasp-point trajectories in each image with their
-// targets. Built from the session's history up to the current frame.
+// targets (square markers p1*, p2*, one per computed target). Built from the
+// session's history up to the current frame.
 #include <QWidget>
 #include <deque>
 #include <memory>
@@ -11,6 +12,7 @@
 #include "pipeline/frame_result.hpp"
 
 class QCustomPlot;
+class QCPCurve;
 
 namespace gw::widgets {
 
@@ -38,9 +40,13 @@ public:
   explicit TrajectoryPlot(QWidget* parent = nullptr);
   void setHistory(const FrameHistory& h, int current);
   QCustomPlot* plot(int side) const { return plots_[side]; }
+  /// Target markers of p1* (point 0) / p2* (point 1) in image `side`: one per
+  /// computed target, in history order (u = key, v = value, px).
+  QCPCurve* targetCurve(int side, int point) const { return target_curves_[side][point]; }
 
 private:
   QCustomPlot* plots_[2] = {nullptr, nullptr};
+  QCPCurve* target_curves_[2][2] = {{nullptr, nullptr}, {nullptr, nullptr}};
 };
 
 }  // namespace gw::widgets

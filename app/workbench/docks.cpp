@@ -4,7 +4,9 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QMenu>
+#include <QSplitter>
 #include <QTableWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include "widgets/curvature_plot.hpp"
@@ -16,6 +18,7 @@
 #include "widgets/log_view.hpp"
 #include "widgets/parameter_panel.hpp"
 #include "widgets/servo_plots.hpp"
+#include "widgets/tracking_view.hpp"
 
 namespace gw::app {
 
@@ -30,6 +33,15 @@ SessionDock::SessionDock(const QString& title, const QString& object_name, QWidg
   setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetFloatable);
 }
 
+void SessionDock::queueRefresh(std::function<void()> fn) {
+  if (refresh_queued_) return;
+  refresh_queued_ = true;
+  QTimer::singleShot(0, this, [this, fn = std::move(fn)] {
+    refresh_queued_ = false;
+    fn();
+  });
+}
+
 // ------------------------------------------------------------------ image
 
 ImageDock::ImageDock(int side, QWidget* parent)
@@ -38,6 +50,10 @@ ImageDock::ImageDock(int side, QWidget* parent)
       panel_(new widgets::ImagePanel(side == 0 ? tr("left") : tr("right"), this)) {
   setWidget(panel_);
   for (QAction* a : panel_->layersMenu()->actions()) connect(a, &QAction::toggled, this, [this] { refresh(); });
+  // A closed dock (or a background tab) is not rebuilt while playing; it catches up when shown.
+  connect(this, &QDockWidget::visibilityChanged, this, [this](bool v) {
+    if (v && stale_) refresh();
+  });
 }
 
 void ImageDock::setSession(Session* s) {
@@ -62,6 +78,9 @@ void ImageDock::updateHighlight() {
 }
 
 void ImageDock::refresh() {
+  // Hidden while the main window is shown: skip (a never-shown window, e.g. in tests, still updates).
+  stale_ = !isVisible() && window()->isVisible();
+  if (stale_) return;
   const FramePtr f = session_ ? session_->currentFrame() : nullptr;
   widgets::ImageView* view = panel_->view();
   if (!f) {
@@ -159,9 +178,14 @@ TrajectoryDock::TrajectoryDock(QWidget* parent)
 
 void TrajectoryDock::setSession(Session* s) {
   session_ = s;
-  connect(s, &Session::frameChanged, this, [this] {
-    if (isVisible()) plot_->setHistory(session_->history(), session_->currentHistoryIndex());
-  });
+  auto refresh = [this] {
+    queueRefresh([this] {
+      if (isVisible()) plot_->setHistory(session_->history(), session_->currentHistoryIndex());
+    });
+  };
+  connect(s, &Session::frameChanged, this, refresh);
+  connect(s, &Session::historyChanged, this, refresh);
+  connect(this, &QDockWidget::visibilityChanged, this, refresh);
 }
 
 // ------------------------------------------------------------------ tracking
@@ -174,14 +198,22 @@ TrackingDock::TrackingDock(QWidget* parent) : SessionDock(tr("Tracking"), "track
   summary_->setWordWrap(true);
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   layout->addWidget(summary_);
-  table_ = new QTableWidget(0, 5, w);
-  table_->setHorizontalHeaderLabels({tr("frame"), tr("search"), tr("left grasp"), tr("right grasp"), tr("control")});
+  auto* split = new QSplitter(Qt::Vertical, w);
+  view_ = new widgets::TrackingView(split);
+  table_ = new QTableWidget(0, 6, split);
+  table_->setHorizontalHeaderLabels(
+      {tr("frame"), tr("search"), tr("left grasp"), tr("window"), tr("right grasp"), tr("control")});
   table_->verticalHeader()->hide();
   table_->verticalHeader()->setDefaultSectionSize(18);
   table_->horizontalHeader()->setStretchLastSection(true);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  layout->addWidget(table_, 1);
+  table_->setToolTip(tr("Tracking status per kept frame; double click to show that frame"));
+  split->addWidget(view_);
+  split->addWidget(table_);
+  split->setStretchFactor(0, 2);
+  split->setStretchFactor(1, 3);
+  layout->addWidget(split, 1);
   setWidget(w);
   connect(table_, &QTableWidget::cellDoubleClicked, this, [this](int row, int) {
     if (session_) session_->jumpToHistoryIndex(row);
@@ -190,9 +222,13 @@ TrackingDock::TrackingDock(QWidget* parent) : SessionDock(tr("Tracking"), "track
 
 void TrackingDock::setSession(Session* s) {
   session_ = s;
-  connect(s, &Session::frameChanged, this, [this] {
-    if (isVisible()) refresh();
-  });
+  auto queue = [this] {
+    queueRefresh([this] {
+      if (isVisible()) refresh();
+    });
+  };
+  connect(s, &Session::frameChanged, this, queue);
+  connect(s, &Session::historyChanged, this, queue);
   connect(this, &QDockWidget::visibilityChanged, this, [this](bool v) {
     if (v) refresh();
   });
@@ -210,15 +246,24 @@ void TrackingDock::refresh() {
   table_->setRowCount(n);
   for (int i = start; i < n; ++i) {
     const FrameResult& f = *h[static_cast<std::size_t>(i)];
-    const QString cells[5] = {QString::number(f.frame_index), f.search_ran ? tr("ran") : tr("-"),
+    QString window = tr("-");
+    if (f.left_tracking) {
+      const TrackingResult& t = *f.left_tracking;
+      window = t.window_entry_id >= 0 ? tr("#%1 of %2").arg(t.window_entry_id).arg(t.window.size())
+                                      : tr("%1 entries").arg(t.window.size());
+      if (!t.translation.diagnostics.method.empty()) window += QStringLiteral(" · ") + QString::fromStdString(t.translation.diagnostics.method);
+    }
+    const QString cells[6] = {QString::number(f.frame_index), f.search_ran ? tr("ran") : tr("-"),
                               QString::fromStdString(f.grasp[0].valid ? f.grasp[0].status : "none: " + f.grasp[0].status),
+                              window,
                               QString::fromStdString(f.grasp[1].valid ? f.grasp[1].status : "none: " + f.grasp[1].status),
                               f.control_ran ? QString::fromStdString(f.control.reason_text) : tr("-")};
-    for (int c = 0; c < 5; ++c) {
+    for (int c = 0; c < 6; ++c) {
       auto* item = table_->item(i, c);
       if (!item) table_->setItem(i, c, item = new QTableWidgetItem);
       item->setText(cells[c]);
-      item->setForeground(c >= 2 && c <= 3 && !f.grasp[static_cast<std::size_t>(c - 2)].valid ? QColor(190, 0, 0) : QColor(0, 0, 0));
+      const int g = c == 2 ? 0 : c == 4 ? 1 : -1;
+      item->setForeground(g >= 0 && !f.grasp[static_cast<std::size_t>(g)].valid ? QColor(190, 0, 0) : QColor(0, 0, 0));
     }
   }
   const int cur = session_->currentHistoryIndex();
@@ -231,8 +276,10 @@ void TrackingDock::refresh() {
                           .arg(QString::fromStdString(f.grasp[0].status.empty() ? "-" : f.grasp[0].status).toHtmlEscaped())
                           .arg(QString::fromStdString(f.grasp[1].status.empty() ? "-" : f.grasp[1].status).toHtmlEscaped())
                           .arg(f.search_ran ? tr(" · grasp search ran this frame") : QString()));
+    view_->setFrame(&f);
   } else {
     summary_->setText(tr("no frame"));
+    view_->setFrame(nullptr);
   }
 }
 

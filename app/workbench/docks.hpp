@@ -3,6 +3,7 @@
 // gets setSession() and only listens to the Session (and calls its slots for
 // cross-highlighting and selection). No dock knows another.
 #include <QDockWidget>
+#include <functional>
 
 #include "session.hpp"
 
@@ -15,6 +16,7 @@ class VelocityPlot;
 class TrajectoryPlot;
 class ParameterPanel;
 class LogView;
+class TrackingView;
 }  // namespace gw::widgets
 
 class QTableWidget;
@@ -30,7 +32,13 @@ public:
   virtual void setSession(Session* s) = 0;
 
 protected:
+  /// Runs fn once on the next event-loop pass however often it is queued before
+  /// (historyChanged and frameChanged of one frame cost one refresh).
+  void queueRefresh(std::function<void()> fn);
   Session* session_ = nullptr;
+
+private:
+  bool refresh_queued_ = false;
 };
 
 class ImageDock : public SessionDock {
@@ -45,6 +53,7 @@ private:
   void updateHighlight();
   int side_;
   widgets::ImagePanel* panel_;
+  bool stale_ = false;  ///< a refresh was skipped while hidden
 };
 
 class CurvatureDock : public SessionDock {
@@ -102,17 +111,21 @@ private:
   widgets::TrajectoryPlot* plot_;
 };
 
-/// Tracking status per frame (the kept history), the current grasp in both
-/// images and how the right grasp was obtained (translation method).
+/// Tracking of the current frame (status, window entry applied, attempts, search,
+/// translation method and diagnostics, the tracking window table) above the
+/// tracking status per frame of the kept history (double click: go to that frame).
 class TrackingDock : public SessionDock {
   Q_OBJECT
 public:
   explicit TrackingDock(QWidget* parent);
   void setSession(Session* s) override;
+  widgets::TrackingView* view() const { return view_; }
+  QTableWidget* historyTable() const { return table_; }
+  void refresh();
 
 private:
-  void refresh();
   QLabel* summary_;
+  widgets::TrackingView* view_;
   QTableWidget* table_;
 };
 
