@@ -78,4 +78,15 @@ void writeOutput(const std::string& path, const std::string& text) {
   }
 }
 
+void setParameterText(ParameterSet& set, const std::string& name, const std::string& text, const std::string& hint) {
+  if (!set.has(name)) throw UsageError("unknown parameter '" + name + "'" + hint);
+  set.setFromText(name, text);
+}
+
+void setParamOption(ParameterSet& set, const std::string& pair, const std::string& hint) {
+  const auto eq = pair.find('=');
+  if (eq == std::string::npos || eq == 0) throw UsageError("--param expects name=value, got '" + pair + "'");
+  setParameterText(set, pair.substr(0, eq), pair.substr(eq + 1), hint);
+}
+
 }  // namespace gw::cli

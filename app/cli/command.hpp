@@ -1,4 +1,5 @@
 #pragma once
+#include "common/parameters.hpp"
 // Sub-command registry of grasp-cli. A command file defines
 //   static const gw::cli::Registration reg{"search", "IMAGE [options]", "one-line help", &runSearch};
 // runX returns the process exit status: 0 processed (whatever the outcome),
@@ -50,6 +51,12 @@ private:
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+/// Sets a parameter from command-line text (ParameterSet::setFromText). An unknown name
+/// is a UsageError (with `hint`, e.g. where to list the names); a bad value a ParameterError.
+void setParameterText(ParameterSet& set, const std::string& name, const std::string& text, const std::string& hint = "");
+/// "--param NAME=VALUE": splits the pair (UsageError when malformed) and sets it.
+void setParamOption(ParameterSet& set, const std::string& pair, const std::string& hint = "");
 
 /// Writes `text` to `path` atomically, or to stdout when path is "-".
 void writeOutput(const std::string& path, const std::string& text);

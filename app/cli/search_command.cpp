@@ -22,6 +22,8 @@
 namespace gw::cli {
 namespace {
 
+const char* const kParamsHint = " (see grasp-cli search --help-params)";
+
 /// Short option -> parameter name.
 const std::map<std::string, std::string>& aliases() {
   static const std::map<std::string, std::string> a = {
@@ -34,48 +36,6 @@ const std::map<std::string, std::string>& aliases() {
       {"min-area", "min_object_area_px2"}, {"select", "object_selection"},
   };
   return a;
-}
-
-/// Converts the text of an option to the parameter's type and sets it.
-void setFromText(ParameterSet& set, const std::string& name, const std::string& text) {
-  if (!set.has(name)) throw UsageError("unknown parameter '" + name + "' (see grasp-cli search --help-params)");
-  const ParamSpec& s = set.spec(name);
-  auto bad = [&](const char* what) { return UsageError("parameter " + name + " expects " + what + ", got '" + text + "'"); };
-  switch (s.type) {
-    case ParamType::Bool:
-      if (text == "1" || text == "true" || text == "yes" || text == "on") set.set(name, true);
-      else if (text == "0" || text == "false" || text == "no" || text == "off") set.set(name, false);
-      else throw bad("true or false");
-      break;
-    case ParamType::Int: {
-      std::size_t pos = 0;
-      long long v = 0;
-      try {
-        v = std::stoll(text, &pos);
-      } catch (const std::exception&) {
-        throw bad("an integer");
-      }
-      if (pos != text.size()) throw bad("an integer");
-      set.set(name, static_cast<std::int64_t>(v));
-      break;
-    }
-    case ParamType::Double: {
-      std::size_t pos = 0;
-      double v = 0;
-      try {
-        v = std::stod(text, &pos);
-      } catch (const std::exception&) {
-        throw bad("a number");
-      }
-      if (pos != text.size()) throw bad("a number");
-      set.set(name, v);
-      break;
-    }
-    case ParamType::Choice:
-    case ParamType::String:
-      set.set(name, text);
-      break;
-  }
 }
 
 /// Sends stderr to /dev/null while alive: some decoders (libpng) print their
@@ -170,16 +130,14 @@ int runSearch(const Args& args) {
   for (const auto& [key, val] : opt.pairs()) {
     if (key == "params" || key == "json" || key == "overlay" || key == "repeat") continue;
     if (key == "param") {
-      const auto eq = val.find('=');
-      if (eq == std::string::npos || eq == 0) throw UsageError("--param expects name=value, got '" + val + "'");
-      setFromText(set, val.substr(0, eq), val.substr(eq + 1));
+      setParamOption(set, val, kParamsHint);
     } else if (key == "threshold") {
-      setFromText(set, "manual_threshold", val);
+      setParameterText(set, "manual_threshold", val);
       set.set("threshold_method", std::string("manual"));
     } else if (auto it = aliases().find(key); it != aliases().end()) {
-      setFromText(set, it->second, val);
+      setParameterText(set, it->second, val);
     } else {
-      setFromText(set, key, val);
+      setParameterText(set, key, val, kParamsHint);
     }
   }
   if (opt.has("exhaustive")) set.set("exhaustive_refinement", true);

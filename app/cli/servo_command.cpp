@@ -13,37 +13,6 @@
 namespace gw::cli {
 namespace {
 
-void setFromText(ParameterSet& set, const std::string& name, const std::string& text) {
-  if (!set.has(name)) throw UsageError("unknown parameter '" + name + "'");
-  const ParamSpec& s = set.spec(name);
-  try {
-    std::size_t pos = 0;
-    switch (s.type) {
-      case ParamType::Bool:
-        if (text != "true" && text != "false" && text != "1" && text != "0") throw UsageError("");
-        set.set(name, text == "true" || text == "1");
-        return;
-      case ParamType::Int: {
-        const long long v = std::stoll(text, &pos);
-        if (pos != text.size()) throw UsageError("");
-        set.set(name, static_cast<std::int64_t>(v));
-        return;
-      }
-      case ParamType::Double: {
-        const double v = std::stod(text, &pos);
-        if (pos != text.size()) throw UsageError("");
-        set.set(name, v);
-        return;
-      }
-      default: set.set(name, text); return;
-    }
-  } catch (const ParameterError&) {
-    throw;
-  } catch (const std::exception&) {
-    throw UsageError("parameter " + name + " expects " + s.rangeText() + ", got '" + text + "'");
-  }
-}
-
 std::string fmt(double v, int prec = 6) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*g", prec, v);
@@ -78,11 +47,7 @@ int runServo(const Args& args) {
   ParameterSet& ps = engine.parameters();
   if (opt.has("params")) ps.loadFile(opt.get("params"));
   for (const auto& [key, val] : opt.pairs())
-    if (key == "param") {
-      const auto eq = val.find('=');
-      if (eq == std::string::npos) throw UsageError("--param expects NAME=VALUE");
-      setFromText(ps, val.substr(0, eq), val.substr(eq + 1));
-    }
+    if (key == "param") setParamOption(ps, val);
   if (opt.has("dof")) {
     const std::string d = opt.get("dof");
     if (d != "4" && d != "6") throw UsageError("--dof must be 4 or 6");

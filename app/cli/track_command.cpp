@@ -21,21 +21,6 @@
 namespace gw::cli {
 namespace {
 
-void setFromText(ParameterSet& set, const std::string& name, const std::string& text) {
-  if (!set.has(name)) throw UsageError("unknown parameter '" + name + "'");
-  const ParamSpec& s = set.spec(name);
-  try {
-    switch (s.type) {
-      case ParamType::Bool: set.set(name, text == "1" || text == "true" || text == "on" || text == "yes"); break;
-      case ParamType::Int: set.set(name, static_cast<std::int64_t>(std::stoll(text))); break;
-      case ParamType::Double: set.set(name, std::stod(text)); break;
-      default: set.set(name, text); break;
-    }
-  } catch (const std::logic_error&) {
-    throw UsageError("parameter " + name + ": bad value '" + text + "'");
-  }
-}
-
 std::string graspLine(const Grasp& g) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(1) << "p1 (" << g.p1_px.x << ", " << g.p1_px.y << ") p2 (" << g.p2_px.x << ", "
@@ -62,9 +47,7 @@ int runTrack(const Args& args) {
   if (opt.has("params")) set.loadFile(opt.get("params"));
   for (const auto& [key, val] : opt.pairs()) {
     if (key != "param") continue;
-    const auto eq = val.find('=');
-    if (eq == std::string::npos || eq == 0) throw UsageError("--param expects name=value, got '" + val + "'");
-    setFromText(set, val.substr(0, eq), val.substr(eq + 1));
+    setParamOption(set, val);
   }
   const std::string method = opt.get("method", "moments");
   if (method == "moments") {

@@ -179,6 +179,43 @@ void ParameterSet::set(const std::string& name, const ParamValue& value) {
   values_[name] = spec(name).coerce(value);
 }
 
+void ParameterSet::setFromText(const std::string& name, const std::string& text) {
+  const ParamSpec& s = spec(name);
+  auto bad = [&](const char* what) {
+    return ParameterError("parameter " + name + " expects " + what + ", got '" + text + "'");
+  };
+  switch (s.type) {
+    case ParamType::Bool:
+      if (text == "1" || text == "true" || text == "yes" || text == "on") return set(name, true);
+      if (text == "0" || text == "false" || text == "no" || text == "off") return set(name, false);
+      throw bad("true or false");
+    case ParamType::Int: {
+      std::size_t pos = 0;
+      long long v = 0;
+      try {
+        v = std::stoll(text, &pos);
+      } catch (const std::exception&) {
+        throw bad("an integer");
+      }
+      if (pos != text.size()) throw bad("an integer");
+      return set(name, static_cast<std::int64_t>(v));
+    }
+    case ParamType::Double: {
+      std::size_t pos = 0;
+      double v = 0;
+      try {
+        v = std::stod(text, &pos);
+      } catch (const std::exception&) {
+        throw bad("a number");
+      }
+      if (pos != text.size()) throw bad("a number");
+      if (!std::isfinite(v)) throw bad("a finite number");
+      return set(name, v);
+    }
+    default: return set(name, text);
+  }
+}
+
 const ParamValue& ParameterSet::value(const std::string& name) const {
   spec(name);
   return values_.at(name);

@@ -69,6 +69,11 @@ public:
 
   /// Validates and sets; throws ParameterError ("alpha_deg = 200 is out of range [90, 180] deg").
   void set(const std::string& name, const ParamValue& value);
+  /// Parses `text` as the parameter's type (bool: true/false/1/0/yes/no/on/off; int; number;
+  /// choice/string as is), validates and sets it. Used by every command-line tool
+  /// (--param name=value). Throws ParameterError naming the parameter, what it expects and
+  /// the text ("parameter alpha_deg expects a number, got 'abc'"); nothing changes on error.
+  void setFromText(const std::string& name, const std::string& text);
   const ParamValue& value(const std::string& name) const;
   void reset(const std::string& name);  ///< back to the default
   void resetAll();

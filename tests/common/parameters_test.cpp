@@ -46,6 +46,52 @@ TEST(Parameters, OutOfRangeNamesParameterAndRange) {
   EXPECT_DOUBLE_EQ(p.getDouble("alpha_deg"), 160);
 }
 
+struct TextCase {
+  const char* name;
+  const char* text;
+  bool ok;
+  const char* expect;  ///< the value as text when ok, else a part of the error message
+};
+
+class ParametersFromText : public ::testing::TestWithParam<TextCase> {};
+
+TEST_P(ParametersFromText, ParsesOrNamesTheProblem) {
+  const TextCase& c = GetParam();
+  SCOPED_TRACE(std::string(c.name) + "=" + c.text);
+  auto p = sample();
+  const ParamValue before = p.value(c.name);
+  if (c.ok) {
+    p.setFromText(c.name, c.text);
+    EXPECT_EQ(toString(p.value(c.name)), c.expect);
+  } else {
+    try {
+      p.setFromText(c.name, c.text);
+      FAIL() << "accepted";
+    } catch (const ParameterError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.expect), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.name), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(p.value(c.name), before);  // nothing changed
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Sweep, ParametersFromText,
+    ::testing::Values(TextCase{"alpha_deg", "150", true, "150"}, TextCase{"alpha_deg", "150.5", true, "150.5"},
+                      TextCase{"alpha_deg", "1.5e2", true, "150"}, TextCase{"alpha_deg", "abc", false, "a number"},
+                      TextCase{"alpha_deg", "150x", false, "a number"}, TextCase{"alpha_deg", "nan", false, "finite"},
+                      TextCase{"alpha_deg", "200", false, "[90, 180]"}, TextCase{"m", "7", true, "7"},
+                      TextCase{"m", "7.5", false, "an integer"}, TextCase{"m", "", false, "an integer"},
+                      TextCase{"m", "99", false, "m"}, TextCase{"method", "otsu", true, "otsu"},
+                      TextCase{"method", "bogus", false, "method"}, TextCase{"exhaustive", "on", true, "true"},
+                      TextCase{"exhaustive", "0", true, "false"}, TextCase{"exhaustive", "maybe", false, "true or false"}),
+    [](const ::testing::TestParamInfo<TextCase>& info) { return "case" + std::to_string(info.index); });
+
+TEST(Parameters, FromTextUnknownNameIsAnError) {
+  auto p = sample();
+  EXPECT_THROW(p.setFromText("no_such", "1"), ParameterError);
+}
+
 TEST(Parameters, JsonRoundTripAndAllOrNothing) {
   auto p = sample();
   p.set("m", std::int64_t{4});
