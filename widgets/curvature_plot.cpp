@@ -44,11 +44,31 @@ CurvaturePlot::CurvaturePlot(QWidget* parent) : QWidget(parent) {
 
 int CurvaturePlot::pointCount() const { return plot_->graphCount() ? plot_->graph(0)->dataCount() : 0; }
 
+namespace {
+/// What rebuild() shows of a search: curvature, regions, the selected grasp's points.
+bool samePlot(const GraspSearchResult& a, int sel_a, const GraspSearchResult& b, int sel_b) {
+  if (a.curvature_deg != b.curvature_deg || a.regions.size() != b.regions.size()) return false;
+  for (std::size_t i = 0; i < a.regions.size(); ++i) {
+    const GraspRegion &ra = a.regions[i], &rb = b.regions[i];
+    if (ra.contour != rb.contour || ra.first != rb.first || ra.last != rb.last) return false;
+  }
+  const int ia = sel_a >= 0 ? sel_a : a.selected, ib = sel_b >= 0 ? sel_b : b.selected;
+  const bool va = ia >= 0 && ia < static_cast<int>(a.grasps.size()), vb = ib >= 0 && ib < static_cast<int>(b.grasps.size());
+  if (va != vb) return false;
+  if (!va) return true;
+  const Grasp &ga = a.grasps[static_cast<std::size_t>(ia)], &gb = b.grasps[static_cast<std::size_t>(ib)];
+  return ga.p1_loc == gb.p1_loc && ga.p2_loc == gb.p2_loc;
+}
+}  // namespace
+
 void CurvaturePlot::setFrame(std::shared_ptr<const FrameResult> f, double alpha_deg, int selected_grasp) {
+  // While tracking, the search result is a copy of the last search: same plot, no replot.
+  const bool same = frame_ && f && alpha_deg == alpha_deg_ &&
+                    samePlot(frame_->left_search, selected_, f->left_search, selected_grasp);
   frame_ = std::move(f);
   alpha_deg_ = alpha_deg;
   selected_ = selected_grasp;
-  rebuild();
+  if (!same) rebuild();
 }
 
 void CurvaturePlot::setHighlight(int contour, int index) {

@@ -21,7 +21,11 @@ ImageView::ImageView(QWidget* parent) : QWidget(parent) {
 
 void ImageView::setImage(const QImage& image) {
   const bool size_changed = image.size() != image_.size();
-  image_ = image;
+  // Once per frame here instead of on every paint: the raster engine converts any
+  // other format (e.g. the camera's Grayscale8) before scaling it.
+  image_ = image.isNull() || image.format() == QImage::Format_RGB32 || image.format() == QImage::Format_ARGB32_Premultiplied
+               ? image
+               : image.convertToFormat(image.hasAlphaChannel() ? QImage::Format_ARGB32_Premultiplied : QImage::Format_RGB32);
   if (size_changed && fit_) fitToWindow();
   update();
 }

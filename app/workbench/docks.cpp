@@ -31,6 +31,8 @@ double paramOr(const ParameterSet& p, const char* name, double def) {
 SessionDock::SessionDock(const QString& title, const QString& object_name, QWidget* parent) : QDockWidget(title, parent) {
   setObjectName(object_name);
   setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetFloatable);
+  // isVisible() stays true for a tabified dock behind another tab; visibilityChanged tells.
+  connect(this, &QDockWidget::visibilityChanged, this, [this](bool v) { tab_shown_ = v; });
 }
 
 void SessionDock::queueRefresh(std::function<void()> fn) {
@@ -52,7 +54,7 @@ ImageDock::ImageDock(int side, QWidget* parent)
   for (QAction* a : panel_->layersMenu()->actions()) connect(a, &QAction::toggled, this, [this] { refresh(); });
   // A closed dock (or a background tab) is not rebuilt while playing; it catches up when shown.
   connect(this, &QDockWidget::visibilityChanged, this, [this](bool v) {
-    if (v && stale_) refresh();
+    if (v && stale_) queueRefresh([this] { refresh(); });
   });
 }
 
@@ -79,7 +81,7 @@ void ImageDock::updateHighlight() {
 
 void ImageDock::refresh() {
   // Hidden while the main window is shown: skip (a never-shown window, e.g. in tests, still updates).
-  stale_ = !isVisible() && window()->isVisible();
+  stale_ = !shownToUser() && window()->isVisible();
   if (stale_) return;
   const FramePtr f = session_ ? session_->currentFrame() : nullptr;
   widgets::ImageView* view = panel_->view();
@@ -167,7 +169,7 @@ VelocityDock::VelocityDock(QWidget* parent)
 void VelocityDock::setSession(Session* s) {
   session_ = s;
   connect(s, &Session::frameChanged, this, [this] {
-    if (isVisible()) plot_->setHistory(session_->history(), session_->currentHistoryIndex());
+    if (shownToUser()) plot_->setHistory(session_->history(), session_->currentHistoryIndex());
   });
 }
 
@@ -180,7 +182,7 @@ void TrajectoryDock::setSession(Session* s) {
   session_ = s;
   auto refresh = [this] {
     queueRefresh([this] {
-      if (isVisible()) plot_->setHistory(session_->history(), session_->currentHistoryIndex());
+      if (shownToUser()) plot_->setHistory(session_->history(), session_->currentHistoryIndex());
     });
   };
   connect(s, &Session::frameChanged, this, refresh);
@@ -224,13 +226,13 @@ void TrackingDock::setSession(Session* s) {
   session_ = s;
   auto queue = [this] {
     queueRefresh([this] {
-      if (isVisible()) refresh();
+      if (shownToUser()) refresh();
     });
   };
   connect(s, &Session::frameChanged, this, queue);
   connect(s, &Session::historyChanged, this, queue);
-  connect(this, &QDockWidget::visibilityChanged, this, [this](bool v) {
-    if (v) refresh();
+  connect(this, &QDockWidget::visibilityChanged, this, [queue](bool v) {
+    if (v) queue();
   });
 }
 

@@ -31,6 +31,9 @@ public:
   SessionDock(const QString& title, const QString& object_name, QWidget* parent);
   virtual void setSession(Session* s) = 0;
 
+  /// Visible and not behind another tab (QWidget::isVisible() is true for a background tab).
+  bool shownToUser() const { return isVisible() && tab_shown_; }
+
 protected:
   /// Runs fn once on the next event-loop pass however often it is queued before
   /// (historyChanged and frameChanged of one frame cost one refresh).
@@ -39,6 +42,7 @@ protected:
 
 private:
   bool refresh_queued_ = false;
+  bool tab_shown_ = true;  ///< last visibilityChanged()
 };
 
 class ImageDock : public SessionDock {
