@@ -148,7 +148,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"nosize.yml", "%YAML:1.0\n---\nbaseline_m: 0.1\n", "image_width"},
         BadFile{"nok.yml", "%YAML:1.0\n---\nimage_width: 4\nimage_height: 4\nbaseline_m: 0.1\n", "camera_matrix"},
         BadFile{"garbage.yml", "%YAML:1.0\n---\n: : [ {\n", "calibration file"},
-        BadFile{"calib.txt", "whatever", "unsupported calibration file extension"}));
+        BadFile{"calib.txt", "whatever", "unsupported calibration file extension"}),
+    [](const auto& info) { return test::testName(info.param.name); });
 
 TEST(CalibrationFile, MissingFile) {
   EXPECT_NE(errorOf("/nonexistent/calib.json").find("does not exist"), std::string::npos);

@@ -143,7 +143,8 @@ INSTANTIATE_TEST_SUITE_P(Sweep, ProjectionTriangulation,
                                            RoundTripCase{-0.1, 0.08, 0.6, 600, 600, 0},
                                            RoundTripCase{0.02, 0.02, 1.5, 1000, 950, 3},
                                            RoundTripCase{-0.2, -0.1, 0.9, 700, 720, -5},
-                                           RoundTripCase{0.0, 0.15, 3.0, 1200, 1180, 1.5}));
+                                           RoundTripCase{0.0, 0.15, 3.0, 1200, 1180, 1.5}),
+    [](const auto& info) { return "point" + std::to_string(info.index); });
 
 TEST(Triangulation, IdenticalCamerasReduceToEquation46) {
   const CameraIntrinsics c = CameraIntrinsics::ideal({640, 480}, 800);

@@ -80,7 +80,8 @@ INSTANTIATE_TEST_SUITE_P(AnglesAndSizes, RotatedRectangle,
                          ::testing::Values(RectCase{0, 120, 60}, RectCase{17, 120, 60}, RectCase{45, 120, 60},
                                            RectCase{90, 120, 60}, RectCase{133, 120, 60}, RectCase{-70, 120, 60},
                                            RectCase{0, 200, 40}, RectCase{30, 200, 40}, RectCase{60, 80, 50},
-                                           RectCase{-15, 50, 90}, RectCase{200, 300, 100}));
+                                           RectCase{-15, 50, 90}, RectCase{200, 300, 100}),
+    [](const auto& info) { return test::testName("angle" + std::to_string(static_cast<int>(info.param.angle_deg)) + "_" + std::to_string(static_cast<int>(info.param.w)) + "x" + std::to_string(static_cast<int>(info.param.h))); });
 
 TEST(GraspSearch, DiscGivesSqueezingGraspThroughTheCentre) {
   const auto obj = test::makeObject(test::circlePolygon({200, 150}, 60, 720));

@@ -83,7 +83,8 @@ INSTANTIATE_TEST_SUITE_P(
                       LoopCase{"connector", 6, 0.0, -0.02, 0.0, 10, true},
                       LoopCase{"default", 4, 0.03, -0.02, 0.02, 30, false, "moments_follow"},
                       LoopCase{"plate_with_hole", 4, 0.02, 0.02, 0.0, 60, false, "moments_follow"},
-                      LoopCase{"default", 6, 0.02, 0.01, 0, 20, false, "moments_follow"}));
+                      LoopCase{"default", 6, 0.02, 0.01, 0, 20, false, "moments_follow"}),
+    [](const auto& info) { return test::testName(info.param.scene + "_" + std::to_string(info.param.dof) + "dof_" + std::to_string(info.index)); });
 
 TEST(ClosedLoopSafety, StopsWithAReasonWhenTheObjectLeavesTheView) {
   Scene scene = loadScene(test::sourceDir() + "/samples/scenes/default.json");

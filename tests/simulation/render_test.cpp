@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "support/test_support.hpp"
 #include "common/error.hpp"
 #include "simulation/planar_object.hpp"
 #include "simulation/polygon_raster.hpp"
@@ -128,7 +129,8 @@ INSTANTIATE_TEST_SUITE_P(
                       SilhouetteCase{"wrench ee yaw", 0, 0.0, 0.0, 10, 0.5, -25, CameraSide::Right},
                       SilhouetteCase{"plate with hole", 1, 0.02, 0.01, -15, 0.42, 0, CameraSide::Left},
                       SilhouetteCase{"plate near", 1, 0.0, 0.0, 5, 0.25, 10, CameraSide::Right},
-                      SilhouetteCase{"circle far", 2, -0.05, 0.03, 0, 0.9, 0, CameraSide::Left}));
+                      SilhouetteCase{"circle far", 2, -0.05, 0.03, 0, 0.9, 0, CameraSide::Left}),
+    [](const auto& info) { return test::testName(info.param.name); });
 
 TEST(StereoRenderer, TiltedHeadStillMatchesProjection) {
   PlanarObject o = wrench();

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "support/test_support.hpp"
 #include "architecture/data_store.hpp"
 #include "camera/camera_model.hpp"
 #include "simulation/robot.hpp"
@@ -116,7 +117,8 @@ INSTANTIATE_TEST_SUITE_P(Cases, ConstantScrew,
                                            ScrewCase{"pure rotation about z", 0, 0, 0, 0.5, -1.0},
                                            ScrewCase{"screw motion", 0.04, 0.0, 0.01, 0.8, 0.0},
                                            ScrewCase{"general planar screw", -0.02, 0.03, -0.01, -1.3, 2.0},
-                                           ScrewCase{"tiny rotation", 0.05, 0.0, 0.0, 1e-9, 0.0}));
+                                           ScrewCase{"tiny rotation", 0.05, 0.0, 0.0, 1e-9, 0.0}),
+    [](const auto& info) { return test::testName(info.param.name); });
 
 TEST(SimulatedRobot, SaturationKeepsDirection) {
   RobotLimits l = unlimited();

@@ -120,7 +120,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"bad dof", R"({"robot": {"dof": 5}})", "robot.dof"},
         BadScene{"bad motion", R"({"motion": {"segments": [{"duration_s": 1, "v_mps": [1, 2]}]}})", "motion.segments[0].v_mps"},
         BadScene{"bad noise", R"({"render": {"noise_sigma_gray": -3}})", "render.noise_sigma_gray"},
-        BadScene{"texture on a circle", R"({"objects": [{"shape": "circle", "radius_m": 0.01, "texture_file": "x.png"}]})", "objects[0].texture_file: only for"}));
+        BadScene{"texture on a circle", R"({"objects": [{"shape": "circle", "radius_m": 0.01, "texture_file": "x.png"}]})", "objects[0].texture_file: only for"}),
+    [](const auto& info) { return test::testName(info.param.what); });
 
 TEST(SceneFile, SyntaxErrorAndMissingFile) {
   const std::string path = test::tempDir() + "/broken.json";

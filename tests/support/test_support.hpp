@@ -2,6 +2,7 @@
 // Helpers shared by the tests: synthetic shapes with known answers and access
 // to the optional evaluation data in ../shared/data.
 #include <opencv2/core.hpp>
+#include <cctype>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,14 @@ std::string tempDir();
 cv::Mat1b drawPolygon(cv::Size size, const std::vector<cv::Point2d>& polygon, int fg = 255, int bg = 0);
 /// Corners of a w x h rectangle centred at c rotated by angle_deg (counter-clockwise on screen).
 std::vector<cv::Point2d> rotatedRect(cv::Point2d c, double w, double h, double angle_deg);
+
+/// A TEST_P case name from free text: letters and digits kept, everything else '_'
+/// (so a failing sweep case reads "wrench_rotated", not "32-byte object <...>").
+inline std::string testName(const std::string& text) {
+  std::string out;
+  for (char c : text) out += (std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
+  return out.empty() ? std::string("case") : out;
+}
 
 }  // namespace gw::test
 

@@ -80,7 +80,8 @@ TEST_P(TrackerMethods, FollowsAMovingObject) {
 INSTANTIATE_TEST_SUITE_P(Methods, TrackerMethods,
                          ::testing::Values(std::pair{TranslationMethod::Moments, HomographyReference::First},
                                            std::pair{TranslationMethod::Homography, HomographyReference::First},
-                                           std::pair{TranslationMethod::Homography, HomographyReference::Previous}));
+                                           std::pair{TranslationMethod::Homography, HomographyReference::Previous}),
+    [](const auto& info) { return std::string(info.param.first == TranslationMethod::Moments ? "moments" : "homography") + (info.param.first == TranslationMethod::Moments ? "" : info.param.second == HomographyReference::First ? "_first" : "_previous"); });
 
 TEST(GraspTracker, NoObjectIsLostAndTheWindowSurvives) {
   GraspTracker tracker;

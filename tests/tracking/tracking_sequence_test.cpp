@@ -48,7 +48,8 @@ TEST_P(RenderedSequence, MostFramesAreTracked) {
 INSTANTIATE_TEST_SUITE_P(Methods, RenderedSequence,
                          ::testing::Values(std::pair{TranslationMethod::Moments, HomographyReference::First},
                                            std::pair{TranslationMethod::Homography, HomographyReference::First},
-                                           std::pair{TranslationMethod::Homography, HomographyReference::Previous}));
+                                           std::pair{TranslationMethod::Homography, HomographyReference::Previous}),
+    [](const auto& info) { return std::string(info.param.first == TranslationMethod::Moments ? "moments" : "homography") + (info.param.first == TranslationMethod::Moments ? "" : info.param.second == HomographyReference::First ? "_first" : "_previous"); });
 
 }  // namespace
 }  // namespace gw
