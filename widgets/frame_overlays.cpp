@@ -202,8 +202,13 @@ std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptio
   if (OverlayLayer* L = layer("target_box")) addTargetBoxShapes(*L, f, opt.side);
   if (left && obj) {
     if (OverlayLayer* L = layer("selected")) {
+      // Without a search this frame, left_search is the last search's copy (its grasp lies
+      // where the object was then): show the grasp the tracker applies to this frame's object.
+      const bool tracked = !f.search_ran && opt.selected_grasp < 0 && f.left_tracking && f.left_tracking->has_grasp;
       const int idx = opt.selected_grasp >= 0 ? opt.selected_grasp : gs.selected;
-      if (idx >= 0 && idx < static_cast<int>(gs.grasps.size()))
+      if (tracked)
+        addSelected(*L, f.left_tracking->grasp, opt.cone_half_angle_deg);
+      else if (idx >= 0 && idx < static_cast<int>(gs.grasps.size()))
         addSelected(*L, gs.grasps[static_cast<std::size_t>(idx)], opt.cone_half_angle_deg);
     }
   }

@@ -175,16 +175,22 @@ void addTargetBoxShapes(OverlayLayer& layer, const FrameResult& f, int side) {
     layer.shapes.push_back(std::move(poly));
   }
   if (!ok && all) {
-    // Reason next to the box: below its lowest corner (the view keeps the text inside the widget).
-    cv::Point2d at = box[0];
-    for (const auto& p : box) at = p.y > at.y ? p : at;
-    const cv::Size sz = imageSize(f, side);
-    at.x = std::clamp(at.x, 0.0, static_cast<double>(sz.width));
-    at.y = std::clamp(at.y, 0.0, static_cast<double>(sz.height));
+    // Reason beyond the box side far from the landmark (p_bb2* p_bb3*, eq. 6.14-6.15), where
+    // no other label is; the view keeps the text inside the image.
     QString text = QStringLiteral("target infeasible");
     if (!f.target.message.empty())
       text += QStringLiteral(":\n") + QString::fromStdString(f.target.message).replace(QStringLiteral("; "), QStringLiteral("\n"));
-    layer.shapes.push_back(label(at, text, kWarning, QPointF(4, 16)));
+    const QStringList lines = text.split(QLatin1Char('\n'));
+    qsizetype chars = 0;
+    for (const QString& l : lines) chars = std::max(chars, l.size());
+    const cv::Point2d far = 0.5 * (box[1] + box[2]), near = 0.5 * (box[0] + box[3]);
+    const cv::Point2d dir = unit(far - near);
+    const cv::Size sz = imageSize(f, side);
+    const cv::Point2d at(std::clamp(far.x, 0.0, static_cast<double>(sz.width)), std::clamp(far.y, 0.0, static_cast<double>(sz.height)));
+    const double h = 15.0 * static_cast<double>(lines.size());
+    const QPointF off(dir.x < -0.7 ? -10.0 - 7.0 * static_cast<double>(chars) : dir.x > 0.7 ? 10.0 : -3.5 * static_cast<double>(chars),
+                      dir.y < -0.7 ? -h : dir.y > 0.7 ? 18.0 : 4.0);
+    layer.shapes.push_back(label(at, text, kWarning, off));
   }
 }
 
@@ -201,12 +207,12 @@ void addTrackingWindowShapes(OverlayLayer& layer, const FrameResult& f, int side
     layer.shapes.push_back(std::move(s));
     const QString text = applied ? QStringLiteral("#%1 applied, %2 failed").arg(w.id).arg(w.last_failed)
                                  : QStringLiteral("#%1 (f%2), %3 failed").arg(w.id).arg(w.last_frame).arg(w.last_failed);
-    // Beyond the p1 end of the entry (p1 / p2 labels of the selected grasp sit up-right
-    // of the points), stacked when entries lie close together.
+    // Left of the p1 end of the entry (the p1 / p2 labels of the selected grasp sit
+    // up-right of the points), stacked when entries lie close together.
     const cv::Point2d out = unit(w.p1_px - w.p2_px);
-    QPointF off = outward(out, static_cast<int>(text.size()));
+    QPointF off = outward(cv::Point2d(-1, out.y), static_cast<int>(text.size()));
     off.ry() += (out.y >= 0 ? 15.0 : -15.0) * static_cast<double>(labels.size());
-    labels.push_back(label(w.p1_px + out * 10.0, text, c, off));
+    labels.push_back(label(w.p1_px, text, c, off));
   }
   for (auto& l : labels) layer.shapes.push_back(std::move(l));
 }

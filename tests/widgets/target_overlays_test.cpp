@@ -367,3 +367,35 @@ TEST(TrajectoryLayer, ShowsTheTargetPoints) {
     expectPoint(markers->points[markers->points.size() - 1], f.target.target_px[static_cast<std::size_t>(side)][1], "p2*");
   }
 }
+
+TEST(FrameOverlays, SelectedGraspIsTheTrackedOneWhenNoSearchRan) {
+  const FrameResult* searched = nullptr;
+  const FrameResult* tracked = nullptr;
+  for (const auto& f : defaultSceneFrames()) {
+    if (f->search_ran && !searched) searched = f.get();
+    if (!f->search_ran && f->left_tracking && f->left_tracking->has_grasp) tracked = f.get();
+  }
+  ASSERT_TRUE(searched && tracked);
+  auto firstSegment = [](const FrameResult& f, int selected) {
+    widgets::OverlayOptions opt;
+    opt.selected_grasp = selected;
+    const auto layers = widgets::buildOverlays(f, opt);
+    const OverlayLayer* L = find(layers, "selected");
+    EXPECT_TRUE(L && !L->shapes.empty());
+    return L && !L->shapes.empty() ? L->shapes.front().points : QVector<QPointF>{};
+  };
+  const Grasp& s = searched->left_search.grasps.at(static_cast<std::size_t>(searched->left_search.selected));
+  auto seg = firstSegment(*searched, -1);
+  ASSERT_EQ(seg.size(), 2);
+  expectPoint(seg[0], s.p1_px, "searched p1");
+  expectPoint(seg[1], s.p2_px, "searched p2");
+  // Tracking frame: the tracker's grasp on this frame's object, not the old search's.
+  seg = firstSegment(*tracked, -1);
+  ASSERT_EQ(seg.size(), 2);
+  expectPoint(seg[0], tracked->left_tracking->grasp.p1_px, "tracked p1");
+  expectPoint(seg[1], tracked->left_tracking->grasp.p2_px, "tracked p2");
+  // A grasp the user picked in the table is shown as it is.
+  seg = firstSegment(*tracked, 0);
+  ASSERT_EQ(seg.size(), 2);
+  expectPoint(seg[0], tracked->left_search.grasps.at(0).p1_px, "picked p1");
+}
