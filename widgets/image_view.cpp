@@ -121,6 +121,25 @@ QPen cosmetic(const OverlayShape& s) {
   return pen;
 }
 
+/// The vertices of a long polyline that lie at least min_px (screen) from the previous
+/// kept one, plus the last: the stroke of a contour of ~1000 one-pixel steps costs far
+/// more than the picture gains at fit-to-window zoom (the shape moves < min_px / 2).
+const QVector<QPointF>& decimated(const QVector<QPointF>& pts, const QTransform& t, double min_px, QVector<QPointF>& buf) {
+  if (pts.size() < 64 || min_px <= 0) return pts;
+  const double sx = std::hypot(t.m11(), t.m12()), sy = std::hypot(t.m21(), t.m22());
+  const double d2 = min_px * min_px;
+  buf.clear();
+  buf.reserve(pts.size());
+  buf.push_back(pts.front());
+  QPointF last = pts.front();
+  for (qsizetype i = 1; i + 1 < pts.size(); ++i) {
+    const double dx = (pts[i].x() - last.x()) * sx, dy = (pts[i].y() - last.y()) * sy;
+    if (dx * dx + dy * dy >= d2) buf.push_back(last = pts[i]);
+  }
+  buf.push_back(pts.back());
+  return buf;
+}
+
 /// Text in screen pixels at the mapped anchor + offset, one line per '\n', on
 /// its background box, shifted to stay inside `bounds` (screen pixels).
 void drawText(QPainter& p, const OverlayShape& s, QRectF bounds) {
@@ -149,7 +168,8 @@ void drawText(QPainter& p, const OverlayShape& s, QRectF bounds) {
 }
 }  // namespace
 
-void ImageView::drawLayers(QPainter& p, double zoom, QRectF bounds) const {
+void ImageView::drawLayers(QPainter& p, double zoom, QRectF bounds, double min_step_px) const {
+  QVector<QPointF> buf;
   for (const OverlayLayer& layer : layers_) {
     if (!layerVisible(layer.id)) continue;
     for (const OverlayShape& s : layer.shapes) {
@@ -157,16 +177,20 @@ void ImageView::drawLayers(QPainter& p, double zoom, QRectF bounds) const {
         case OverlayShape::Kind::Image:
           if (!s.image.isNull()) p.drawImage(s.rect, s.image);
           break;
-        case OverlayShape::Kind::Polyline:
+        case OverlayShape::Kind::Polyline: {
           p.setPen(cosmetic(s));
           p.setBrush(Qt::NoBrush);
-          p.drawPolyline(s.points.constData(), static_cast<int>(s.points.size()));
+          const QVector<QPointF>& pts = decimated(s.points, p.transform(), min_step_px, buf);
+          p.drawPolyline(pts.constData(), static_cast<int>(pts.size()));
           break;
-        case OverlayShape::Kind::Polygon:
+        }
+        case OverlayShape::Kind::Polygon: {
           p.setPen(cosmetic(s));
           p.setBrush(s.fill);
-          p.drawPolygon(s.points.constData(), static_cast<int>(s.points.size()));
+          const QVector<QPointF>& pts = decimated(s.points, p.transform(), min_step_px, buf);
+          p.drawPolygon(pts.constData(), static_cast<int>(pts.size()));
           break;
+        }
         case OverlayShape::Kind::Segments:
           p.setPen(cosmetic(s));
           for (qsizetype i = 0; i + 1 < s.points.size(); i += 2) p.drawLine(s.points[i], s.points[i + 1]);
@@ -214,7 +238,7 @@ void ImageView::paintEvent(QPaintEvent*) {
   p.setRenderHint(QPainter::SmoothPixmapTransform, zoom_ < 1.0);
   p.drawImage(QPointF(0, 0), image_);
   p.setRenderHint(QPainter::Antialiasing, true);
-  drawLayers(p, zoom_, QRectF(offset_, QSizeF(image_.size()) * zoom_).intersected(QRectF(rect())));
+  drawLayers(p, zoom_, QRectF(offset_, QSizeF(image_.size()) * zoom_).intersected(QRectF(rect())), 1.5);
   if (highlight_) {
     QPen pen(QColor(255, 0, 255), 2.5);
     pen.setCosmetic(true);
@@ -232,7 +256,7 @@ QImage ImageView::renderComposite() const {
   QImage out = image_.convertToFormat(QImage::Format_ARGB32);
   QPainter p(&out);
   p.setRenderHint(QPainter::Antialiasing, true);
-  drawLayers(p, 1.0, QRectF(out.rect()));
+  drawLayers(p, 1.0, QRectF(out.rect()), 0.0);  // exports keep every vertex
   return out;
 }
 

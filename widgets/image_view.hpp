@@ -53,7 +53,9 @@ protected:
   void mouseDoubleClickEvent(QMouseEvent*) override;
 
 private:
-  void drawLayers(QPainter& p, double zoom, QRectF text_bounds) const;
+  /// text_bounds: screen rect texts are kept in; polylines of 64+ vertices drop vertices
+  /// closer than min_step_px (screen) to the previous one (0: keep all).
+  void drawLayers(QPainter& p, double zoom, QRectF text_bounds, double min_step_px) const;
   QImage image_;
   std::vector<OverlayLayer> layers_;
   std::map<QString, bool> visible_;
