@@ -113,6 +113,8 @@ void ImageDock::refresh() {
                       .arg(QString::fromStdString(toString(p.status)));
     const ImageGrasp& g = f->grasp[static_cast<std::size_t>(side_)];
     if (!g.status.empty()) cap += tr(" · grasp: %1").arg(QString::fromStdString(g.status));
+    if (f->target_ran && f->target.status != TargetStatus::NoGrasp)
+      cap += tr(" · target: %1").arg(QString::fromLatin1(toString(f->target.status)));
     panel_->setCaption(cap);
   }
   updateHighlight();
