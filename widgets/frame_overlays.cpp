@@ -97,6 +97,15 @@ void addSelected(OverlayLayer& layer, const Grasp& g, double cone_deg) {
   layer.shapes.push_back(std::move(t2));
 }
 
+bool searchMatchesContours(const FrameResult& f, const ObjectDescription& obj) {
+  if (f.search_ran) return true;
+  const auto& curv = f.left_search.curvature_deg;
+  if (curv.size() != obj.contours.size()) return false;
+  for (std::size_t c = 0; c < curv.size(); ++c)
+    if (!curv[c].empty() && curv[c].size() != obj.contours[c].points.size()) return false;
+  return true;
+}
+
 }  // namespace
 
 std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptions& opt) {
@@ -157,7 +166,10 @@ std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptio
 
   const bool left = opt.side == 0;
   const GraspSearchResult& gs = f.left_search;
-  if (left && obj) {
+  // Regions, pairs and candidates index the contour the search ran on. Without a search
+  // this frame left_search is the last search's copy: drawn only while the contour is
+  // still the one it indexes (a still scene), not on a moved object.
+  if (left && obj && searchMatchesContours(f, *obj)) {
     if (OverlayLayer* L = layer("regions")) {
       for (const GraspRegion& r : gs.regions) {
         if (r.contour < 0 || r.contour >= static_cast<int>(obj->contours.size())) continue;

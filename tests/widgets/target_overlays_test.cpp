@@ -399,3 +399,31 @@ TEST(FrameOverlays, SelectedGraspIsTheTrackedOneWhenNoSearchRan) {
   ASSERT_EQ(seg.size(), 2);
   expectPoint(seg[0], tracked->left_search.grasps.at(0).p1_px, "picked p1");
 }
+
+TEST(FrameOverlays, SearchLayersOnlyOnTheContourTheSearchIndexes) {
+  FrameResult f;
+  ObjectDescription obj;
+  Contour c;
+  for (int i = 0; i < 40; ++i) c.points.push_back({10.0 + i, 20.0 + (i % 2)});
+  obj.contours.push_back(c);
+  f.left_perception.objects.push_back(obj);
+  f.left_perception.selected = 0;
+  f.left_search.curvature_deg = {std::vector<double>(40, 170.0)};
+  GraspRegion r;
+  r.first = 3;
+  r.last = 8;
+  f.left_search.regions = {r};
+  auto regions = [](const FrameResult& fr) {
+    widgets::OverlayOptions opt;
+    opt.visible = [](const QString& id) { return id == "regions"; };
+    const auto layers = widgets::buildOverlays(fr, opt);
+    const OverlayLayer* L = find(layers, "regions");
+    return L ? static_cast<int>(L->shapes.size()) : -1;
+  };
+  f.search_ran = true;
+  EXPECT_EQ(regions(f), 1);
+  f.search_ran = false;  // a copy of the search, same contour (still scene)
+  EXPECT_EQ(regions(f), 1);
+  f.left_perception.objects[0].contours[0].points.pop_back();  // the object moved: another contour
+  EXPECT_EQ(regions(f), -1);
+}
