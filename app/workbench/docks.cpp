@@ -173,6 +173,12 @@ void VelocityDock::setSession(Session* s) {
   connect(s, &Session::frameChanged, this, [this] {
     if (shownToUser()) plot_->setHistory(session_->history(), session_->currentHistoryIndex());
   });
+  // Not refreshed behind another tab: catch up when its tab is selected.
+  connect(this, &QDockWidget::visibilityChanged, this, [this](bool v) {
+    if (v) queueRefresh([this] {
+        if (shownToUser()) plot_->setHistory(session_->history(), session_->currentHistoryIndex());
+      });
+  });
 }
 
 TrajectoryDock::TrajectoryDock(QWidget* parent)
