@@ -3,6 +3,10 @@
 // separate from computing: this only reads the plain result structs).
 // side 0 = left image (perception + grasp search + tracked grasp),
 // side 1 = right image (perception + externally tracked grasp).
+// Target, landmark and tracking-window layers: widgets/target_overlays.hpp.
+// "selected": the search's selected (or the user's) grasp on a search frame, the
+// tracker's grasp on a tracking frame; "regions", "pairs", "candidates" only while the
+// contour is the one the (possibly earlier) search indexes.
 #include <QPointF>
 #include <deque>
 #include <optional>
@@ -26,7 +30,8 @@ struct OverlayOptions {
 std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptions& opt);
 
 /// Trajectories of the grasp points over the given frames (fig. 6.10 style):
-/// p1 and p2 paths of `side`, and the target points when known.
+/// p1 and p2 paths of `side` (Polyline shapes), and one pair of square hollow Points
+/// p1*, p2* per computed target (consecutive equal targets once) when known.
 /// Frames [0, current] of `frames` are used.
 OverlayLayer trajectoryLayer(const std::deque<std::shared_ptr<const FrameResult>>& frames, int current, int side);
 
