@@ -22,6 +22,7 @@
 
 #include <QAction>
 #include <QDockWidget>
+#include <qcustomplot.h>
 #include <QMenu>
 #include <QSettings>
 
@@ -46,6 +47,12 @@ double cpuSeconds(const std::string& stat_path) {
   return (std::stod(f[11]) + std::stod(f[12])) / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
+QString dockTitle(QWidget* w) {
+  for (; w; w = w->parentWidget())
+    if (auto* d = qobject_cast<QDockWidget*>(w)) return d->windowTitle();
+  return QStringLiteral("?");
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return -1;
   std::sort(v.begin(), v.end());
@@ -61,7 +68,7 @@ int runBenchmark(gw::app::MainWindow& w, gw::app::Session& s, int n) {
   const gw::app::FramePtr first = s.currentFrame();
   const auto& f = *first;
   std::vector<double> data_ms, painted_ms, engine_ms, idle_ms, events_ms, repaint_ms;
-  std::map<QString, std::vector<double>> dock_ms;  // synchronous repaint of each visible dock
+  std::map<QString, std::vector<double>> dock_ms, replot_ms;  // dock repaint, QCustomPlot replot  // synchronous repaint of each visible dock
   for (int i = 0; i < n; ++i) {
     const double alpha = (i % 2 == 0) ? 150.0 : 160.0;
     QElapsedTimer t;
@@ -79,6 +86,9 @@ int runBenchmark(gw::app::MainWindow& w, gw::app::Session& s, int n) {
     events_ms.push_back(t_events - t_idle);
     repaint_ms.push_back(painted_ms.back() - t_events);
     if (auto cur = s.currentFrame()) engine_ms.push_back(cur->timings.total_ms);
+    for (QCustomPlot* plot : w.findChildren<QCustomPlot*>())
+      if (plot->isVisible() && !plot->visibleRegion().isEmpty())
+        replot_ms[dockTitle(plot)].push_back(plot->replotTime(false));
     for (QDockWidget* d : w.findChildren<QDockWidget*>()) {
       if (!d->isVisible() || d->visibleRegion().isEmpty()) continue;
       QElapsedTimer td;
@@ -94,6 +104,8 @@ int runBenchmark(gw::app::MainWindow& w, gw::app::Session& s, int n) {
   std::printf("  edit -> all viewers updated and repainted median %.2f ms\n", median(painted_ms));
   std::printf("    of which: engine idle %.2f ms, pending events (plot replots) %.2f ms, window repaint %.2f ms\n",
               median(idle_ms), median(events_ms), median(repaint_ms));
+  for (const auto& [name, v] : replot_ms)
+    std::printf("    replot of plot %-18s median %.2f ms\n", name.toLocal8Bit().constData(), median(v));
   for (const auto& [title, v] : dock_ms)
     std::printf("    repaint of %-22s median %.2f ms\n", title.toLocal8Bit().constData(), median(v));
   std::fflush(stdout);
