@@ -4,6 +4,7 @@
 #include <QFileInfo>
 #include <nlohmann/json.hpp>
 #include <limits>
+#include <utility>
 #include <variant>
 
 #include "camera/calibration_io.hpp"
@@ -318,7 +319,10 @@ void Session::onIdle(quint64 request) {
   }
   if (request == frames_request_) {
     frames_pending_ = false;
-    if (jump_target_ >= 0 && !source_ended_ && !history_.empty())
+    const bool tick_waiting = std::exchange(tick_waiting_, false);
+    if (tick_waiting && playing_ && jump_target_ < 0 && !source_ended_)
+      requestFrames(1);
+    else if (jump_target_ >= 0 && !source_ended_ && !history_.empty())
       requestFrames(std::min(10, jump_target_ - history_.back()->frame_index));
     else if (jump_target_ >= 0) {
       jump_target_ = -1;
@@ -381,7 +385,9 @@ void Session::onTick() {
   if (current_ < historySize() - 1) {
     setCurrent(current_ + 1);  // replaying kept frames
   } else if (!frames_pending_ && !source_ended_) {
-    requestFrames(1);  // a frame still in work is not queued twice: the GUI drops ticks, never piles up
+    requestFrames(1);
+  } else if (frames_pending_) {
+    tick_waiting_ = true;  // never queued twice: the next frame is asked for as soon as this one is done
   }
 }
 

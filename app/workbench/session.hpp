@@ -167,6 +167,7 @@ private:
   bool reprocess_pending_ = false, reprocess_dirty_ = false;
   quint64 reprocess_request_ = 0;
   bool frames_pending_ = false;
+  bool tick_waiting_ = false;  ///< a playback tick came while a frame was in work
   quint64 frames_request_ = 0;
   bool source_ended_ = false;
   int jump_target_ = -1;
