@@ -49,3 +49,6 @@ if(TARGET gw_test_cli)
   add_dependencies(gw_test_cli grasp-cli)
   target_compile_definitions(gw_test_cli PRIVATE GW_CLI_PATH="$<TARGET_FILE:grasp-cli>")
 endif()
+
+# Every C++ file follows .clang-format.
+add_test(NAME Style.ClangFormat COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/scripts/check-format.sh)

@@ -1,10 +1,10 @@
 #include "widgets/curvature_plot.hpp"
 
-#include <limits>
+#include <qcustomplot.h>
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <qcustomplot.h>
+#include <limits>
 
 #include "widgets/plot_export.hpp"
 
@@ -54,7 +54,8 @@ bool samePlot(const GraspSearchResult& a, int sel_a, const GraspSearchResult& b,
     if (ra.contour != rb.contour || ra.first != rb.first || ra.last != rb.last) return false;
   }
   const int ia = sel_a >= 0 ? sel_a : a.selected, ib = sel_b >= 0 ? sel_b : b.selected;
-  const bool va = ia >= 0 && ia < static_cast<int>(a.grasps.size()), vb = ib >= 0 && ib < static_cast<int>(b.grasps.size());
+  const bool va = ia >= 0 && ia < static_cast<int>(a.grasps.size()),
+             vb = ib >= 0 && ib < static_cast<int>(b.grasps.size());
   if (va != vb) return false;
   if (!va) return true;
   const Grasp &ga = a.grasps[static_cast<std::size_t>(ia)], &gb = b.grasps[static_cast<std::size_t>(ib)];
@@ -98,7 +99,9 @@ void CurvaturePlot::rebuild() {
     contour_box_->clear();
     const ObjectDescription* obj = frame_ ? frame_->left_perception.selectedObject() : nullptr;
     for (int c = 0; c < n_contours; ++c) {
-      const bool ext = obj && c < static_cast<int>(obj->contours.size()) ? obj->contours[static_cast<std::size_t>(c)].external : c == 0;
+      const bool ext = obj && c < static_cast<int>(obj->contours.size())
+                           ? obj->contours[static_cast<std::size_t>(c)].external
+                           : c == 0;
       contour_box_->addItem(ext ? tr("%1 (external)").arg(c) : tr("%1 (hole)").arg(c));
     }
   }
@@ -133,7 +136,8 @@ void CurvaturePlot::rebuild() {
   };
   for (const GraspRegion& r : gs->regions) {
     if (r.contour != contour_) continue;
-    if (r.last >= r.first) shade(r.first, r.last);
+    if (r.last >= r.first)
+      shade(r.first, r.last);
     else {
       shade(r.first, n - 1);
       shade(0, r.last);
@@ -189,7 +193,8 @@ void CurvaturePlot::rebuild() {
 
 nlohmann::json CurvaturePlot::saveState() const { return {{"contour", contour_}}; }
 void CurvaturePlot::restoreState(const nlohmann::json& j) {
-  if (j.is_object() && j.contains("contour") && j["contour"].is_number_integer()) contour_ = j["contour"].get<int>();
+  if (j.is_object() && j.contains("contour") && j["contour"].is_number_integer())
+    contour_ = j["contour"].get<int>();
   rebuild();
 }
 

@@ -19,7 +19,7 @@ namespace gw::widgets {
 
 class CurvaturePlot : public QWidget {
   Q_OBJECT
-public:
+ public:
   explicit CurvaturePlot(QWidget* parent = nullptr);
   /// Shows the left search of `f`; alpha_deg = threshold line; selected = grasp index (-1 = the search's).
   void setFrame(std::shared_ptr<const FrameResult> f, double alpha_deg, int selected_grasp);
@@ -30,10 +30,10 @@ public:
   nlohmann::json saveState() const;
   void restoreState(const nlohmann::json& j);
 
-signals:
+ signals:
   void pointClicked(int contour, int index);
 
-private:
+ private:
   void rebuild();
   QCustomPlot* plot_ = nullptr;
   QComboBox* contour_box_ = nullptr;

@@ -131,9 +131,10 @@ std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptio
       const bool sel = static_cast<int>(o) == per.selected;
       for (const Contour& c : per.objects[o].contours) {
         if (c.external != external) continue;
-        OverlayShape s = shape(OverlayShape::Kind::Polyline,
-                               sel ? (external ? QColor(0, 230, 90) : QColor(255, 150, 0)) : QColor(150, 150, 150, 170),
-                               sel ? 2.0 : 1.0);
+        OverlayShape s =
+            shape(OverlayShape::Kind::Polyline,
+                  sel ? (external ? QColor(0, 230, 90) : QColor(255, 150, 0)) : QColor(150, 150, 150, 170),
+                  sel ? 2.0 : 1.0);
         s.points = contourPolyline(c);
         L->shapes.push_back(std::move(s));
       }
@@ -144,14 +145,16 @@ std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptio
     s.radius_px = 1.8;
     for (const Contour& c : obj->contours)
       for (int i : c.reference)
-        if (i >= 0 && i < static_cast<int>(c.points.size())) s.points << q(c.points[static_cast<std::size_t>(i)]);
+        if (i >= 0 && i < static_cast<int>(c.points.size()))
+          s.points << q(c.points[static_cast<std::size_t>(i)]);
     L->shapes.push_back(std::move(s));
   }
   if (OverlayLayer* L = layer("centroid"); L && obj) {
     const ShapeMoments& m = obj->moments;
     const double area = std::max(1.0, m.area_px2);
     const double lmax = std::max(m.inertia_min, m.inertia_max), lmin = std::min(m.inertia_min, m.inertia_max);
-    const double a = 2.0 * std::sqrt(std::max(0.0, lmax) / area), b = 2.0 * std::sqrt(std::max(0.0, lmin) / area);
+    const double a = 2.0 * std::sqrt(std::max(0.0, lmax) / area),
+                 b = 2.0 * std::sqrt(std::max(0.0, lmin) / area);
     const cv::Point2d e(std::cos(m.theta_min_rad), std::sin(m.theta_min_rad)), n(-e.y, e.x);
     OverlayShape axes = shape(OverlayShape::Kind::Segments, QColor(0, 220, 255), 1.5);
     axes.points << q(m.centroid_px - e * a) << q(m.centroid_px + e * a) << q(m.centroid_px - n * b)
@@ -216,7 +219,8 @@ std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptio
     if (OverlayLayer* L = layer("selected")) {
       // Without a search this frame, left_search is the last search's copy (its grasp lies
       // where the object was then): show the grasp the tracker applies to this frame's object.
-      const bool tracked = !f.search_ran && opt.selected_grasp < 0 && f.left_tracking && f.left_tracking->has_grasp;
+      const bool tracked =
+          !f.search_ran && opt.selected_grasp < 0 && f.left_tracking && f.left_tracking->has_grasp;
       const int idx = opt.selected_grasp >= 0 ? opt.selected_grasp : gs.selected;
       if (tracked)
         addSelected(*L, f.left_tracking->grasp, opt.cone_half_angle_deg);
@@ -236,7 +240,8 @@ std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptio
         for (auto [p, dir] : {std::pair{g.p1_px, -u}, std::pair{g.p2_px, u}}) {
           OverlayShape s = shape(OverlayShape::Kind::Polygon, QColor(255, 255, 255), 1.2);
           s.fill = QColor(255, 255, 255, 70);
-          s.points << q(p + n * hw) << q(p + n * hw + dir * depth) << q(p - n * hw + dir * depth) << q(p - n * hw);
+          s.points << q(p + n * hw) << q(p + n * hw + dir * depth) << q(p - n * hw + dir * depth)
+                   << q(p - n * hw);
           L->shapes.push_back(std::move(s));
         }
       }
@@ -251,7 +256,8 @@ std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptio
   return out;
 }
 
-OverlayLayer trajectoryLayer(const std::deque<std::shared_ptr<const FrameResult>>& frames, int current, int side) {
+OverlayLayer trajectoryLayer(const std::deque<std::shared_ptr<const FrameResult>>& frames, int current,
+                             int side) {
   OverlayLayer L{QStringLiteral("trajectory"), QString(), {}};
   OverlayShape p1 = shape(OverlayShape::Kind::Polyline, graspPointColor(0), 1.5);
   OverlayShape p2 = shape(OverlayShape::Kind::Polyline, graspPointColor(1), 1.5);

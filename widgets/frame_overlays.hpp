@@ -9,8 +9,8 @@
 // contour is the one the (possibly earlier) search indexes.
 #include <QPointF>
 #include <deque>
-#include <optional>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "pipeline/frame_result.hpp"
@@ -33,7 +33,8 @@ std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptio
 /// p1 and p2 paths of `side` (Polyline shapes), and one pair of square hollow Points
 /// p1*, p2* per computed target (consecutive equal targets once) when known.
 /// Frames [0, current] of `frames` are used.
-OverlayLayer trajectoryLayer(const std::deque<std::shared_ptr<const FrameResult>>& frames, int current, int side);
+OverlayLayer trajectoryLayer(const std::deque<std::shared_ptr<const FrameResult>>& frames, int current,
+                             int side);
 
 /// The contour point (px) of the selected object at (contour, index), if it exists.
 std::optional<QPointF> contourPoint(const FrameResult& f, int side, int contour, int index);

@@ -9,18 +9,21 @@
 namespace gw::widgets {
 
 class GraspTableModel : public QAbstractTableModel {
-public:
+ public:
   enum Col { Rank, Type, A1, A2, B1, B2, G, Open, Quality, Failed, NCols };
   std::shared_ptr<const FrameResult> frame;
   int selected = -1;
 
   const std::vector<Grasp>* grasps() const { return frame ? &frame->left_search.grasps : nullptr; }
-  int rowCount(const QModelIndex& = {}) const override { return grasps() ? static_cast<int>(grasps()->size()) : 0; }
+  int rowCount(const QModelIndex& = {}) const override {
+    return grasps() ? static_cast<int>(grasps()->size()) : 0;
+  }
   int columnCount(const QModelIndex& = {}) const override { return NCols; }
 
   QVariant headerData(int s, Qt::Orientation o, int role) const override {
     if (o != Qt::Horizontal || role != Qt::DisplayRole) return {};
-    static const char* h[] = {"#", "type", "α1 (°)", "α2 (°)", "β1 (°)", "β2 (°)", "γ (px)", "opening (px)", "quality", "failing criteria"};
+    static const char* h[] = {"#",      "type",   "α1 (°)",       "α2 (°)",  "β1 (°)",
+                              "β2 (°)", "γ (px)", "opening (px)", "quality", "failing criteria"};
     return QString::fromUtf8(h[s]);
   }
 
@@ -36,19 +39,30 @@ public:
     const int c = idx.column();
     if (role == Qt::DisplayRole) {
       switch (c) {
-        case Rank: return idx.row() == selected ? QStringLiteral("%1 ★").arg(idx.row()) : QString::number(idx.row());
-        case Type: return QString::fromLatin1(name(g.type));
-        case A1: return QString::number(e.alpha1_deg, 'f', 1);
-        case A2: return QString::number(e.alpha2_deg, 'f', 1);
-        case B1: return QString::number(e.beta1_deg, 'f', 1);
-        case B2: return QString::number(e.beta2_deg, 'f', 1);
-        case G: return QString::number(e.gamma_px, 'f', 1);
-        case Open: return QString::number(e.opening_px, 'f', 1);
-        case Quality: return QString::number(e.quality, 'f', 3);
-        case Failed: return e.failed_count ? QString::fromStdString(e.reasons()) : QStringLiteral("stable");
+        case Rank:
+          return idx.row() == selected ? QStringLiteral("%1 ★").arg(idx.row()) : QString::number(idx.row());
+        case Type:
+          return QString::fromLatin1(name(g.type));
+        case A1:
+          return QString::number(e.alpha1_deg, 'f', 1);
+        case A2:
+          return QString::number(e.alpha2_deg, 'f', 1);
+        case B1:
+          return QString::number(e.beta1_deg, 'f', 1);
+        case B2:
+          return QString::number(e.beta2_deg, 'f', 1);
+        case G:
+          return QString::number(e.gamma_px, 'f', 1);
+        case Open:
+          return QString::number(e.opening_px, 'f', 1);
+        case Quality:
+          return QString::number(e.quality, 'f', 3);
+        case Failed:
+          return e.failed_count ? QString::fromStdString(e.reasons()) : QStringLiteral("stable");
       }
     }
-    if (role == Qt::TextAlignmentRole && c >= A1 && c <= Quality) return int(Qt::AlignRight | Qt::AlignVCenter);
+    if (role == Qt::TextAlignmentRole && c >= A1 && c <= Quality)
+      return int(Qt::AlignRight | Qt::AlignVCenter);
     const bool bad = (c == A1 && failed(e, Criterion::Alpha1)) || (c == A2 && failed(e, Criterion::Alpha2)) ||
                      (c == B1 && failed(e, Criterion::Beta1)) || (c == B2 && failed(e, Criterion::Beta2)) ||
                      (c == G && failed(e, Criterion::Gamma)) ||
@@ -106,13 +120,15 @@ void GraspTable::setFrame(std::shared_ptr<const FrameResult> f, int selected_gra
   if (gs) {
     int stable = 0;
     for (const Grasp& g : gs->grasps) stable += g.eval.stable();
-    status_->setText(tr("%1 grasps, %2 stable, %3 regions, %4 compatible pairs — %5")
-                         .arg(gs->grasps.size())
-                         .arg(stable)
-                         .arg(gs->regions.size())
-                         .arg(gs->pairs.size())
-                         .arg(QString::fromLatin1(name(gs->status)) +
-                              (gs->message.empty() ? QString() : QStringLiteral(": ") + QString::fromStdString(gs->message))));
+    status_->setText(
+        tr("%1 grasps, %2 stable, %3 regions, %4 compatible pairs — %5")
+            .arg(gs->grasps.size())
+            .arg(stable)
+            .arg(gs->regions.size())
+            .arg(gs->pairs.size())
+            .arg(QString::fromLatin1(name(gs->status)) +
+                 (gs->message.empty() ? QString()
+                                      : QStringLiteral(": ") + QString::fromStdString(gs->message))));
   } else {
     status_->setText(tr("no grasp search"));
   }
@@ -130,7 +146,9 @@ void GraspTable::setSelectedGrasp(int index) {
 int GraspTable::rowCount() const { return model_->rowCount(); }
 
 QString GraspTable::toCsv() const {
-  QString out = "rank,type,alpha1_deg,alpha2_deg,beta1_deg,beta2_deg,gamma_px,opening_px,quality,failed,p1_u,p1_v,p2_u,p2_v\n";
+  QString out =
+      "rank,type,alpha1_deg,alpha2_deg,beta1_deg,beta2_deg,gamma_px,opening_px,quality,failed,p1_u,p1_v,p2_u,"
+      "p2_v\n";
   if (!model_->grasps()) return out;
   int i = 0;
   for (const Grasp& g : *model_->grasps()) {

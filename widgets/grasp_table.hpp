@@ -17,7 +17,7 @@ class GraspTableModel;
 
 class GraspTable : public QWidget {
   Q_OBJECT
-public:
+ public:
   explicit GraspTable(QWidget* parent = nullptr);
   void setFrame(std::shared_ptr<const FrameResult> f, int selected_grasp);
   void setSelectedGrasp(int index);  ///< without emitting graspSelected
@@ -26,10 +26,10 @@ public:
   /// CSV of the shown grasps (header line + one line per grasp).
   QString toCsv() const;
 
-signals:
+ signals:
   void graspSelected(int index);
 
-private:
+ private:
   QTableView* view_ = nullptr;
   QLabel* status_ = nullptr;
   GraspTableModel* model_ = nullptr;

@@ -1,10 +1,10 @@
 #include "widgets/histogram_plot.hpp"
 
+#include <qcustomplot.h>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <qcustomplot.h>
 
 #include "widgets/plot_export.hpp"
 
@@ -82,7 +82,8 @@ void HistogramPlot::rebuild() {
   bars->setName(tr("histogram"));
   if (b->smoothed_histogram.size() == 256) {
     ys.resize(256);
-    for (int i = 0; i < 256; ++i) ys[i] = std::max(log_ ? 0.5 : 0.0, b->smoothed_histogram[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < 256; ++i)
+      ys[i] = std::max(log_ ? 0.5 : 0.0, b->smoothed_histogram[static_cast<std::size_t>(i)]);
     QCPGraph* g = plot_->addGraph();
     g->setData(x, ys, true);
     g->setPen(QPen(QColor(20, 120, 220), 1.5));
@@ -100,12 +101,13 @@ void HistogramPlot::rebuild() {
   }
   if (b->mode_low >= 0) vline(b->mode_low, QColor(0, 150, 60), Qt::DashLine);
   if (b->mode_high >= 0) vline(b->mode_high, QColor(0, 150, 60), Qt::DashLine);
-  info_->setText(tr("<span style='color:#dc0000'>| threshold %1</span> (%2)%3 · <span style='color:#009640'>modes %4, %5</span>")
-                    .arg(b->threshold)
-                    .arg(QString::fromStdString(b->method))
-                    .arg(b->bimodal ? QString() : tr(", <b style='color:#c86400'>not bimodal</b>"))
-                    .arg(b->mode_low)
-                    .arg(b->mode_high));
+  info_->setText(tr("<span style='color:#dc0000'>| threshold %1</span> (%2)%3 · <span "
+                    "style='color:#009640'>modes %4, %5</span>")
+                     .arg(b->threshold)
+                     .arg(QString::fromStdString(b->method))
+                     .arg(b->bimodal ? QString() : tr(", <b style='color:#c86400'>not bimodal</b>"))
+                     .arg(b->mode_low)
+                     .arg(b->mode_high));
   plot_->xAxis->setRange(-1, 256);
   plot_->yAxis->setRange(log_ ? 0.5 : 0, ymax * 1.08);
   plot_->replot(QCustomPlot::rpQueuedReplot);

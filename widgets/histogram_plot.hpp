@@ -16,7 +16,7 @@ namespace gw::widgets {
 
 class HistogramPlot : public QWidget {
   Q_OBJECT
-public:
+ public:
   explicit HistogramPlot(QWidget* parent = nullptr);
   void setFrame(std::shared_ptr<const FrameResult> f);
   int side() const { return side_; }
@@ -26,7 +26,7 @@ public:
   nlohmann::json saveState() const { return {{"side", side_}, {"log", log_}}; }
   void restoreState(const nlohmann::json& j);
 
-private:
+ private:
   void rebuild();
   QCustomPlot* plot_ = nullptr;
   QComboBox* side_box_ = nullptr;

@@ -51,8 +51,11 @@ ImagePanel::ImagePanel(const QString& title, QWidget* parent) : QWidget(parent),
   readout_->setText(" ");
   layout->addWidget(readout_);
   connect(view_, &ImageView::pixelHovered, this, [this](QPointF p, int v) {
-    if (v < 0) readout_->setText(" ");
-    else readout_->setText(tr("%1  u %2  v %3  gray %4").arg(title_).arg(p.x(), 0, 'f', 1).arg(p.y(), 0, 'f', 1).arg(v));
+    if (v < 0)
+      readout_->setText(" ");
+    else
+      readout_->setText(
+          tr("%1  u %2  v %3  gray %4").arg(title_).arg(p.x(), 0, 'f', 1).arg(p.y(), 0, 'f', 1).arg(v));
   });
 }
 
@@ -84,7 +87,8 @@ void ImagePanel::restoreState(const nlohmann::json& j) {
   }
   if (j.value("fit", true)) {
     view_->fitToWindow();
-  } else if (j.contains("zoom") && j.contains("offset") && j["offset"].is_array() && j["offset"].size() == 2) {
+  } else if (j.contains("zoom") && j.contains("offset") && j["offset"].is_array() &&
+             j["offset"].size() == 2) {
     view_->setView(j.value("zoom", 1.0), QPointF(j["offset"][0].get<double>(), j["offset"][1].get<double>()));
   }
 }

@@ -14,7 +14,7 @@ namespace gw::widgets {
 
 class ImagePanel : public QWidget {
   Q_OBJECT
-public:
+ public:
   explicit ImagePanel(const QString& title, QWidget* parent = nullptr);
   ImageView* view() const { return view_; }
   void setCaption(const QString& text);
@@ -25,10 +25,10 @@ public:
   void restoreState(const nlohmann::json& j);
   bool exportPng(const QString& path) const;  ///< the image with visible overlays
 
-signals:
+ signals:
   void exportRequested();
 
-private:
+ private:
   ImageView* view_ = nullptr;
   QLabel* readout_ = nullptr;
   QLabel* caption_ = nullptr;

@@ -23,9 +23,11 @@ void ImageView::setImage(const QImage& image) {
   const bool size_changed = image.size() != image_.size();
   // Once per frame here instead of on every paint: the raster engine converts any
   // other format (e.g. the camera's Grayscale8) before scaling it.
-  image_ = image.isNull() || image.format() == QImage::Format_RGB32 || image.format() == QImage::Format_ARGB32_Premultiplied
+  image_ = image.isNull() || image.format() == QImage::Format_RGB32 ||
+                   image.format() == QImage::Format_ARGB32_Premultiplied
                ? image
-               : image.convertToFormat(image.hasAlphaChannel() ? QImage::Format_ARGB32_Premultiplied : QImage::Format_RGB32);
+               : image.convertToFormat(image.hasAlphaChannel() ? QImage::Format_ARGB32_Premultiplied
+                                                               : QImage::Format_RGB32);
   if (size_changed && fit_) fitToWindow();
   update();
 }
@@ -124,7 +126,8 @@ QPen cosmetic(const OverlayShape& s) {
 /// The vertices of a long polyline that lie at least min_px (screen) from the previous
 /// kept one, plus the last: the stroke of a contour of ~1000 one-pixel steps costs far
 /// more than the picture gains at fit-to-window zoom (the shape moves < min_px / 2).
-const QVector<QPointF>& decimated(const QVector<QPointF>& pts, const QTransform& t, double min_px, QVector<QPointF>& buf) {
+const QVector<QPointF>& decimated(const QVector<QPointF>& pts, const QTransform& t, double min_px,
+                                  QVector<QPointF>& buf) {
   if (pts.size() < 64 || min_px <= 0) return pts;
   const double sx = std::hypot(t.m11(), t.m12()), sy = std::hypot(t.m21(), t.m22());
   const double d2 = min_px * min_px;
@@ -150,7 +153,8 @@ void drawText(QPainter& p, const OverlayShape& s, QRectF bounds) {
   const QStringList lines = s.text.split(QLatin1Char('\n'));
   double w = 0;
   for (const QString& l : lines) w = std::max(w, fm.horizontalAdvance(l));
-  QRectF box(at.x() - 2, at.y() - fm.ascent() - 1, w + 4, fm.height() * static_cast<double>(lines.size()) + 2);
+  QRectF box(at.x() - 2, at.y() - fm.ascent() - 1, w + 4,
+             fm.height() * static_cast<double>(lines.size()) + 2);
   if (!bounds.isEmpty()) {
     if (box.right() > bounds.right()) box.moveRight(bounds.right());
     if (box.left() < bounds.left()) box.moveLeft(bounds.left());
@@ -202,15 +206,22 @@ void ImageView::drawLayers(QPainter& p, double zoom, QRectF bounds, double min_s
           break;
         case OverlayShape::Kind::Points: {
           p.setPen(cosmetic(s));
-          if (s.hollow) p.setBrush(Qt::NoBrush);
-          else p.setBrush(s.fill == Qt::transparent ? QBrush(s.color) : QBrush(s.fill));
+          if (s.hollow)
+            p.setBrush(Qt::NoBrush);
+          else
+            p.setBrush(s.fill == Qt::transparent ? QBrush(s.color) : QBrush(s.fill));
           const double r = s.radius_px / zoom;
           for (const QPointF& q : s.points) {
             switch (s.marker) {
-              case OverlayShape::Marker::Circle: p.drawEllipse(q, r, r); break;
-              case OverlayShape::Marker::Square: p.drawRect(QRectF(q.x() - r, q.y() - r, 2 * r, 2 * r)); break;
+              case OverlayShape::Marker::Circle:
+                p.drawEllipse(q, r, r);
+                break;
+              case OverlayShape::Marker::Square:
+                p.drawRect(QRectF(q.x() - r, q.y() - r, 2 * r, 2 * r));
+                break;
               case OverlayShape::Marker::Diamond: {
-                const QPointF d[4] = {q + QPointF(0, -r), q + QPointF(r, 0), q + QPointF(0, r), q + QPointF(-r, 0)};
+                const QPointF d[4] = {q + QPointF(0, -r), q + QPointF(r, 0), q + QPointF(0, r),
+                                      q + QPointF(-r, 0)};
                 p.drawPolygon(d, 4);
                 break;
               }

@@ -14,7 +14,7 @@ namespace gw::widgets {
 
 class ImageView : public QWidget {
   Q_OBJECT
-public:
+ public:
   explicit ImageView(QWidget* parent = nullptr);
 
   void setImage(const QImage& image);  ///< keeps zoom/pan when the size is unchanged
@@ -38,12 +38,12 @@ public:
   /// The image with the visible layers drawn at image resolution (export to PNG).
   QImage renderComposite() const;
 
-signals:
+ signals:
   void pixelHovered(QPointF p_px, int value);  ///< value -1 outside the image
   void clicked(QPointF p_px);
   void viewChanged();
 
-protected:
+ protected:
   void paintEvent(QPaintEvent*) override;
   void resizeEvent(QResizeEvent*) override;
   void wheelEvent(QWheelEvent*) override;
@@ -52,7 +52,7 @@ protected:
   void mouseReleaseEvent(QMouseEvent*) override;
   void mouseDoubleClickEvent(QMouseEvent*) override;
 
-private:
+ private:
   /// text_bounds: screen rect texts are kept in; polylines of 64+ vertices drop vertices
   /// closer than min_step_px (screen) to the previous one (0: keep all).
   void drawLayers(QPainter& p, double zoom, QRectF text_bounds, double min_step_px) const;

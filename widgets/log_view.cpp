@@ -37,10 +37,11 @@ LogView::LogView(QWidget* parent) : QWidget(parent) {
 QString LogView::format(const Entry& e) const {
   static const char* names[] = {"info ", "WARN ", "ERROR"};
   static const char* colors[] = {"#404040", "#b06000", "#c00000"};
-  QString line = QStringLiteral("%1 %2 %3").arg(e.time, QLatin1String(names[static_cast<int>(e.level)]),
-                                              e.message.toHtmlEscaped());
+  QString line = QStringLiteral("%1 %2 %3")
+                     .arg(e.time, QLatin1String(names[static_cast<int>(e.level)]), e.message.toHtmlEscaped());
   if (e.repeats > 1) line += QStringLiteral("  (x%1)").arg(e.repeats);
-  return QStringLiteral("<span style=\"color:%1\">%2</span>").arg(QLatin1String(colors[static_cast<int>(e.level)]), line);
+  return QStringLiteral("<span style=\"color:%1\">%2</span>")
+      .arg(QLatin1String(colors[static_cast<int>(e.level)]), line);
 }
 
 void LogView::append(LogLevel level, const QString& message) {

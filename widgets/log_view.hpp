@@ -14,17 +14,17 @@ enum class LogLevel { Info = 0, Warning = 1, Error = 2 };
 
 class LogView : public QWidget {
   Q_OBJECT
-public:
+ public:
   explicit LogView(QWidget* parent = nullptr);
   /// Number of lines currently held (folded repeats count once).
   int lineCount() const;
   QString text() const;
 
-public slots:
+ public slots:
   void append(gw::widgets::LogLevel level, const QString& message);
   void clear();
 
-private:
+ private:
   void rebuild();
   struct Entry {
     QString time;

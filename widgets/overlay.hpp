@@ -19,17 +19,18 @@ struct OverlayShape {
   enum class Marker { Circle, Square, Diamond };  ///< Points marker
   Kind kind = Kind::Polyline;
   Marker marker = Marker::Circle;
-  QVector<QPointF> points;   ///< Polyline/Polygon vertices, Points, Segments as pairs, Text anchor
+  QVector<QPointF> points;  ///< Polyline/Polygon vertices, Points, Segments as pairs, Text anchor
   QColor color = Qt::green;
   QColor fill = Qt::transparent;  ///< Polygon / Rect / Points fill; Text: background box
-  bool hollow = false;       ///< Points: outline only (else filled with `fill`, or `color` when fill is transparent)
-  double width_px = 1.5;     ///< screen pixels (cosmetic pen)
-  double radius_px = 2.5;    ///< Points marker radius in screen pixels
+  bool hollow =
+      false;  ///< Points: outline only (else filled with `fill`, or `color` when fill is transparent)
+  double width_px = 1.5;   ///< screen pixels (cosmetic pen)
+  double radius_px = 2.5;  ///< Points marker radius in screen pixels
   bool dashed = false;
-  QRectF rect;               ///< Rect, Image target rectangle
-  QString text;              ///< Text ('\n' separates lines); kept inside the view
+  QRectF rect;                    ///< Rect, Image target rectangle
+  QString text;                   ///< Text ('\n' separates lines); kept inside the view
   QPointF text_offset_px{4, -4};  ///< Text: screen offset of the first baseline from the anchor
-  QImage image;              ///< Image (e.g. the binarized mask with alpha), drawn into `rect`
+  QImage image;                   ///< Image (e.g. the binarized mask with alpha), drawn into `rect`
 };
 
 struct OverlayLayer {

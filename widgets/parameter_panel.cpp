@@ -21,11 +21,14 @@ namespace gw::widgets {
 namespace {
 
 QString tooltipOf(const ParamSpec& s) {
-  QString tip = QStringLiteral("<b>%1</b><br>%2").arg(QString::fromStdString(s.name).toHtmlEscaped(),
-                                                      QString::fromStdString(s.description).toHtmlEscaped());
+  QString tip = QStringLiteral("<b>%1</b><br>%2")
+                    .arg(QString::fromStdString(s.name).toHtmlEscaped(),
+                         QString::fromStdString(s.description).toHtmlEscaped());
   const std::string range = s.rangeText();
-  if (!range.empty()) tip += QStringLiteral("<br>range: %1").arg(QString::fromStdString(range).toHtmlEscaped());
-  tip += QStringLiteral("<br>default: %1").arg(QString::fromStdString(toString(s.default_value)).toHtmlEscaped());
+  if (!range.empty())
+    tip += QStringLiteral("<br>range: %1").arg(QString::fromStdString(range).toHtmlEscaped());
+  tip += QStringLiteral("<br>default: %1")
+             .arg(QString::fromStdString(toString(s.default_value)).toHtmlEscaped());
   return tip;
 }
 
@@ -82,7 +85,8 @@ QWidget* ParameterPanel::makeEditor(const ParamSpec& s) {
       configureDouble(box, s);
       if (!s.unit.empty()) box->setSuffix(QStringLiteral(" ") + QString::fromStdString(s.unit));
       box->setKeyboardTracking(false);
-      connect(box, &QDoubleSpinBox::valueChanged, this, [this, name](double v) { emit valueEdited(name, ParamValue(v)); });
+      connect(box, &QDoubleSpinBox::valueChanged, this,
+              [this, name](double v) { emit valueEdited(name, ParamValue(v)); });
       w = box;
       break;
     }
@@ -101,14 +105,16 @@ QWidget* ParameterPanel::makeEditor(const ParamSpec& s) {
     case ParamType::Choice: {
       auto* box = new QComboBox;
       for (const auto& c : s.choices) box->addItem(QString::fromStdString(c));
-      connect(box, &QComboBox::activated, this,
-              [this, name, box](int) { emit valueEdited(name, ParamValue(box->currentText().toStdString())); });
+      connect(box, &QComboBox::activated, this, [this, name, box](int) {
+        emit valueEdited(name, ParamValue(box->currentText().toStdString()));
+      });
       w = box;
       break;
     }
     case ParamType::Bool: {
       auto* box = new QCheckBox;
-      connect(box, &QCheckBox::toggled, this, [this, name](bool v) { emit valueEdited(name, ParamValue(v)); });
+      connect(box, &QCheckBox::toggled, this,
+              [this, name](bool v) { emit valueEdited(name, ParamValue(v)); });
       w = box;
       break;
     }
@@ -152,8 +158,9 @@ void ParameterPanel::setParameters(const ParameterSet& params) {
     auto* reset = new QToolButton;
     reset->setText(QStringLiteral("\u21BA"));
     reset->setAutoRaise(true);
-    reset->setToolTip(tr("Reset %1 to its default (%2)")
-                          .arg(QString::fromStdString(s.name), QString::fromStdString(toString(s.default_value))));
+    reset->setToolTip(
+        tr("Reset %1 to its default (%2)")
+            .arg(QString::fromStdString(s.name), QString::fromStdString(toString(s.default_value))));
     const QString qname = QString::fromStdString(s.name);
     connect(reset, &QToolButton::clicked, this, [this, qname]() { emit resetRequested(qname); });
     row.reset = reset;
@@ -170,8 +177,10 @@ void ParameterPanel::setParameters(const ParameterSet& params) {
 void ParameterPanel::showValue(Row& row, const ParamValue& v, bool is_default) {
   QSignalBlocker block(row.editor);
   if (auto* d = qobject_cast<QDoubleSpinBox*>(row.editor)) {
-    if (auto* x = std::get_if<double>(&v)) d->setValue(*x);
-    else if (auto* i = std::get_if<std::int64_t>(&v)) d->setValue(static_cast<double>(*i));
+    if (auto* x = std::get_if<double>(&v))
+      d->setValue(*x);
+    else if (auto* i = std::get_if<std::int64_t>(&v))
+      d->setValue(static_cast<double>(*i));
   } else if (auto* sp = qobject_cast<QSpinBox*>(row.editor)) {
     if (auto* i = std::get_if<std::int64_t>(&v)) sp->setValue(static_cast<int>(*i));
   } else if (auto* c = qobject_cast<QComboBox*>(row.editor)) {

@@ -22,7 +22,7 @@ namespace gw::widgets {
 
 class ParameterPanel : public QWidget {
   Q_OBJECT
-public:
+ public:
   explicit ParameterPanel(QWidget* parent = nullptr);
 
   /// Rebuilds every editor from `params` (specs + current values).
@@ -36,12 +36,12 @@ public:
   /// Shows only the parameters whose name/description contains `text`.
   void setFilter(const QString& text);
 
-signals:
+ signals:
   void valueEdited(const QString& name, const gw::ParamValue& value);
   void resetRequested(const QString& name);
   void resetAllRequested();
 
-private:
+ private:
   struct Row {
     ParamSpec spec;
     QWidget* editor = nullptr;

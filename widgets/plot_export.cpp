@@ -1,8 +1,8 @@
 #include "widgets/plot_export.hpp"
 
+#include <qcustomplot.h>
 #include <QFileDialog>
 #include <QMenu>
-#include <qcustomplot.h>
 
 namespace gw::widgets {
 
@@ -16,11 +16,13 @@ void addPlotExportMenu(QCustomPlot* plot, const QString& base_name) {
   QObject::connect(plot, &QWidget::customContextMenuRequested, plot, [plot, base_name](const QPoint& pos) {
     QMenu menu(plot);
     menu.addAction(QObject::tr("Export PNG..."), plot, [plot, base_name]() {
-      const QString p = QFileDialog::getSaveFileName(plot, QObject::tr("Export plot"), base_name + ".png", "PNG (*.png)");
+      const QString p =
+          QFileDialog::getSaveFileName(plot, QObject::tr("Export plot"), base_name + ".png", "PNG (*.png)");
       if (!p.isEmpty()) exportPlot(plot, p);
     });
     menu.addAction(QObject::tr("Export PDF..."), plot, [plot, base_name]() {
-      const QString p = QFileDialog::getSaveFileName(plot, QObject::tr("Export plot"), base_name + ".pdf", "PDF (*.pdf)");
+      const QString p =
+          QFileDialog::getSaveFileName(plot, QObject::tr("Export plot"), base_name + ".pdf", "PDF (*.pdf)");
       if (!p.isEmpty()) exportPlot(plot, p);
     });
     menu.addAction(QObject::tr("Reset view"), plot, [plot]() {

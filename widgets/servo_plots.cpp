@@ -1,8 +1,8 @@
 #include "widgets/servo_plots.hpp"
 
+#include <qcustomplot.h>
 #include <QHBoxLayout>
 #include <QVBoxLayout>
-#include <qcustomplot.h>
 
 #include "widgets/plot_export.hpp"
 
@@ -19,7 +19,7 @@ QCustomPlot* makePlot(QWidget* parent, const QString& name) {
   addPlotExportMenu(p, name);
   return p;
 }
-const QColor kColors[6] = {QColor(220, 40, 40), QColor(30, 150, 30), QColor(30, 80, 220),
+const QColor kColors[6] = {QColor(220, 40, 40), QColor(30, 150, 30),  QColor(30, 80, 220),
                            QColor(230, 140, 0), QColor(150, 40, 180), QColor(0, 160, 170)};
 }  // namespace
 
@@ -99,10 +99,11 @@ TrajectoryPlot::TrajectoryPlot(QWidget* parent) : QWidget(parent) {
     for (int k = 0; k < 2; ++k) {  // current positions
       QCPGraph* g = p->addGraph();
       g->setLineStyle(QCPGraph::lsNone);
-      g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, k == 0 ? QColor(220, 50, 50) : QColor(40, 100, 230), 7));
+      g->setScatterStyle(
+          QCPScatterStyle(QCPScatterStyle::ssDisc, k == 0 ? QColor(220, 50, 50) : QColor(40, 100, 230), 7));
       g->removeFromLegend();
     }
-    for (int k = 0; k < 2; ++k) {  // targets p1*, p2* (one marker per computed target)
+    for (int k = 0; k < 2; ++k) {                  // targets p1*, p2* (one marker per computed target)
       auto* c = new QCPCurve(p->xAxis, p->yAxis);  // a curve: u is not monotonic in time
       const QColor col = k == 0 ? QColor(220, 50, 50) : QColor(40, 100, 230);
       c->setLineStyle(QCPCurve::lsNone);

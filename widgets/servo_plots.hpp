@@ -20,7 +20,7 @@ using FrameHistory = std::deque<std::shared_ptr<const FrameResult>>;
 
 class VelocityPlot : public QWidget {
   Q_OBJECT
-public:
+ public:
   explicit VelocityPlot(QWidget* parent = nullptr);
   /// Frames [0, current] of the history are plotted.
   void setHistory(const FrameHistory& h, int current);
@@ -28,7 +28,7 @@ public:
   QCustomPlot* errorPlot() const { return err_; }
   int sampleCount() const { return samples_; }
 
-private:
+ private:
   QCustomPlot* vel_ = nullptr;
   QCustomPlot* err_ = nullptr;
   int samples_ = 0;
@@ -36,7 +36,7 @@ private:
 
 class TrajectoryPlot : public QWidget {
   Q_OBJECT
-public:
+ public:
   explicit TrajectoryPlot(QWidget* parent = nullptr);
   void setHistory(const FrameHistory& h, int current);
   QCustomPlot* plot(int side) const { return plots_[side]; }
@@ -44,7 +44,7 @@ public:
   /// computed target, in history order (u = key, v = value, px).
   QCPCurve* targetCurve(int side, int point) const { return target_curves_[side][point]; }
 
-private:
+ private:
   QCustomPlot* plots_[2] = {nullptr, nullptr};
   QCPCurve* target_curves_[2][2] = {{nullptr, nullptr}, {nullptr, nullptr}};
 };

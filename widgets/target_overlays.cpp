@@ -37,7 +37,9 @@ cv::Point2d unit(const cv::Point2d& d) {
   return n > 1e-12 ? d / n : cv::Point2d(1, 0);
 }
 
-cv::Point2d rotate(const cv::Point2d& p, double c, double s) { return {c * p.x - s * p.y, s * p.x + c * p.y}; }
+cv::Point2d rotate(const cv::Point2d& p, double c, double s) {
+  return {c * p.x - s * p.y, s * p.x + c * p.y};
+}
 
 /// The current object's box aligned with the grasp line, as the target generator
 /// defines it (alg. 6.3): the grasp-line inclination alpha is the circular mean over
@@ -46,7 +48,8 @@ cv::Point2d rotate(const cv::Point2d& p, double c, double s) { return {c * p.x -
 /// (its kept box belongs to the frame the target was computed on). Empty if unknown.
 std::vector<cv::Point2d> currentBox(const FrameResult& f, int side) {
   const std::size_t c = static_cast<std::size_t>(side);
-  if (f.target.computed_this_frame) return {f.target.current_box_px[c].begin(), f.target.current_box_px[c].end()};
+  if (f.target.computed_this_frame)
+    return {f.target.current_box_px[c].begin(), f.target.current_box_px[c].end()};
   const PerceptionResult& per = side == 0 ? f.left_perception : f.right_perception;
   const ObjectDescription* obj = per.selectedObject();
   if (!obj || obj->contours.empty() || obj->external().points.empty() || !f.grasp[c].valid) return {};
@@ -62,7 +65,8 @@ std::vector<cv::Point2d> currentBox(const FrameResult& f, int side) {
     const cv::Point2d r = rotate(p, co, -si);
     u0 = std::min(u0, r.x), u1 = std::max(u1, r.x), v0 = std::min(v0, r.y), v1 = std::max(v1, r.y);
   }
-  return {rotate({u0, v0}, co, si), rotate({u1, v0}, co, si), rotate({u1, v1}, co, si), rotate({u0, v1}, co, si)};
+  return {rotate({u0, v0}, co, si), rotate({u1, v0}, co, si), rotate({u1, v1}, co, si),
+          rotate({u0, v1}, co, si)};
 }
 
 cv::Size imageSize(const FrameResult& f, int side) {
@@ -82,7 +86,9 @@ QColor graspPointColor(int point) { return point == 0 ? QColor(255, 80, 80) : QC
 bool targetShown(const FrameResult& f) { return f.target_ran && f.target.valid(); }
 
 void addLandmarkShapes(OverlayLayer& layer, const FrameResult& f, int side) {
-  if (!f.target_ran || f.target.status == TargetStatus::NoLandmark) return;
+  if (!f.target_ran || f.target.status == TargetStatus::NoLandmark ||
+      f.target.status == TargetStatus::NoCalibration)
+    return;
   const auto& lm = f.target.landmark_px[static_cast<std::size_t>(side)];
   if (!finite(lm[0]) || !finite(lm[1])) return;
   const cv::Point2d d = lm[1] - lm[0];
@@ -148,8 +154,8 @@ void addTargetGraspShapes(OverlayLayer& layer, const FrameResult& f, int side) {
     layer.shapes.push_back(std::move(inner));
     // Label outside the target segment (the current point's label is up-right of it).
     const cv::Point2d out = unit(ti - 0.5 * (t[0] + t[1]));
-    layer.shapes.push_back(label(ti, i == 0 ? QStringLiteral("p1*") : QStringLiteral("p2*"), graspPointColor(i).lighter(130),
-                                 outward(out, 3)));
+    layer.shapes.push_back(label(ti, i == 0 ? QStringLiteral("p1*") : QStringLiteral("p2*"),
+                                 graspPointColor(i).lighter(130), outward(out, 3)));
   }
 }
 
@@ -179,17 +185,23 @@ void addTargetBoxShapes(OverlayLayer& layer, const FrameResult& f, int side) {
     // no other label is; the view keeps the text inside the image.
     QString text = QStringLiteral("target infeasible");
     if (!f.target.message.empty())
-      text += QStringLiteral(":\n") + QString::fromStdString(f.target.message).replace(QStringLiteral("; "), QStringLiteral("\n"));
+      text += QStringLiteral(":\n") +
+              QString::fromStdString(f.target.message).replace(QStringLiteral("; "), QStringLiteral("\n"));
     const QStringList lines = text.split(QLatin1Char('\n'));
     qsizetype chars = 0;
     for (const QString& l : lines) chars = std::max(chars, l.size());
     const cv::Point2d far = 0.5 * (box[1] + box[2]), near = 0.5 * (box[0] + box[3]);
     const cv::Point2d dir = unit(far - near);
     const cv::Size sz = imageSize(f, side);
-    const cv::Point2d at(std::clamp(far.x, 0.0, static_cast<double>(sz.width)), std::clamp(far.y, 0.0, static_cast<double>(sz.height)));
+    const cv::Point2d at(std::clamp(far.x, 0.0, static_cast<double>(sz.width)),
+                         std::clamp(far.y, 0.0, static_cast<double>(sz.height)));
     const double h = 15.0 * static_cast<double>(lines.size());
-    const QPointF off(dir.x < -0.7 ? -10.0 - 7.0 * static_cast<double>(chars) : dir.x > 0.7 ? 10.0 : -3.5 * static_cast<double>(chars),
-                      dir.y < -0.7 ? -h : dir.y > 0.7 ? 18.0 : 4.0);
+    const QPointF off(dir.x < -0.7  ? -10.0 - 7.0 * static_cast<double>(chars)
+                      : dir.x > 0.7 ? 10.0
+                                    : -3.5 * static_cast<double>(chars),
+                      dir.y < -0.7  ? -h
+                      : dir.y > 0.7 ? 18.0
+                                    : 4.0);
     layer.shapes.push_back(label(at, text, kWarning, off));
   }
 }
@@ -205,8 +217,9 @@ void addTrackingWindowShapes(OverlayLayer& layer, const FrameResult& f, int side
     s.points = {q(w.p1_px), q(w.p2_px)};
     s.dashed = !applied;
     layer.shapes.push_back(std::move(s));
-    const QString text = applied ? QStringLiteral("#%1 applied, %2 failed").arg(w.id).arg(w.last_failed)
-                                 : QStringLiteral("#%1 (f%2), %3 failed").arg(w.id).arg(w.last_frame).arg(w.last_failed);
+    const QString text =
+        applied ? QStringLiteral("#%1 applied, %2 failed").arg(w.id).arg(w.last_failed)
+                : QStringLiteral("#%1 (f%2), %3 failed").arg(w.id).arg(w.last_frame).arg(w.last_failed);
     // Left of the p1 end of the entry (the p1 / p2 labels of the selected grasp sit
     // up-right of the points), stacked when entries lie close together.
     const cv::Point2d out = unit(w.p1_px - w.p2_px);

@@ -8,7 +8,9 @@
 namespace gw::widgets {
 
 namespace {
-QString px(const cv::Point2d& p) { return QStringLiteral("(%1, %2)").arg(p.x, 0, 'f', 1).arg(p.y, 0, 'f', 1); }
+QString px(const cv::Point2d& p) {
+  return QStringLiteral("(%1, %2)").arg(p.x, 0, 'f', 1).arg(p.y, 0, 'f', 1);
+}
 }  // namespace
 
 QString translationSummary(const TranslationDiagnostics& d) {
@@ -40,8 +42,8 @@ TrackingView::TrackingView(QWidget* parent) : QWidget(parent) {
   details_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   layout->addWidget(details_);
   window_ = new QTableWidget(0, 7, this);
-  window_->setHorizontalHeaderLabels(
-      {tr("id"), tr("found at frame"), tr("last applied"), tr("failed criteria"), tr("p1 (px)"), tr("p2 (px)"), tr("applied")});
+  window_->setHorizontalHeaderLabels({tr("id"), tr("found at frame"), tr("last applied"),
+                                      tr("failed criteria"), tr("p1 (px)"), tr("p2 (px)"), tr("applied")});
   window_->verticalHeader()->hide();
   window_->verticalHeader()->setDefaultSectionSize(18);
   window_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -58,13 +60,15 @@ QString TrackingView::details() const { return details_->text(); }
 void TrackingView::setFrame(const FrameResult* f) {
   if (!f || !f->left_tracking) {
     window_->setRowCount(0);
-    details_->setText(f ? tr("no tracking window (the closed-loop tracker is not algorithm 5.2)") : tr("no frame"));
+    details_->setText(f ? tr("no tracking window (the closed-loop tracker is not algorithm 5.2)")
+                        : tr("no frame"));
     return;
   }
   const TrackingResult& t = *f->left_tracking;
   QStringList lines;
-  QString entry = t.window_entry_id >= 0 ? tr("entry #%1 (window position %2)").arg(t.window_entry_id).arg(t.window_position)
-                                         : tr("no window entry applied");
+  QString entry = t.window_entry_id >= 0
+                      ? tr("entry #%1 (window position %2)").arg(t.window_entry_id).arg(t.window_position)
+                      : tr("no window entry applied");
   lines << tr("<b>%1</b> · %2 · %3 attempt(s) · %4")
                .arg(QString::fromLatin1(name(t.status)), entry)
                .arg(t.attempts)
@@ -73,7 +77,8 @@ void TrackingView::setFrame(const FrameResult* f) {
   if (!tr_text.isEmpty()) {
     QString s = tr("translation %1").arg(tr_text.toHtmlEscaped());
     if (!t.translation.ok && !t.translation.message.empty())
-      s += QStringLiteral(" · <span style='color:#b00000'>%1</span>").arg(QString::fromStdString(t.translation.message).toHtmlEscaped());
+      s += QStringLiteral(" · <span style='color:#b00000'>%1</span>")
+               .arg(QString::fromStdString(t.translation.message).toHtmlEscaped());
     lines << s;
   }
   if (!t.message.empty()) lines << QString::fromStdString(t.message).toHtmlEscaped();
@@ -83,8 +88,12 @@ void TrackingView::setFrame(const FrameResult* f) {
   for (int r = 0; r < static_cast<int>(t.window.size()); ++r) {
     const WindowSummary& w = t.window[static_cast<std::size_t>(r)];
     const bool applied = w.id == t.window_entry_id;
-    const QString cells[7] = {QString::number(w.id),         QString::number(w.origin_frame), QString::number(w.last_frame),
-                              QString::number(w.last_failed), px(w.p1_px),                    px(w.p2_px),
+    const QString cells[7] = {QString::number(w.id),
+                              QString::number(w.origin_frame),
+                              QString::number(w.last_frame),
+                              QString::number(w.last_failed),
+                              px(w.p1_px),
+                              px(w.p2_px),
                               applied ? tr("applied") : QString()};
     for (int c = 0; c < 7; ++c) {
       auto* item = window_->item(r, c);

@@ -17,7 +17,7 @@ namespace gw::widgets {
 
 class TrackingView : public QWidget {
   Q_OBJECT
-public:
+ public:
   explicit TrackingView(QWidget* parent = nullptr);
   /// nullptr clears the view.
   void setFrame(const FrameResult* f);
@@ -25,7 +25,7 @@ public:
   /// The details line(s) shown above the table (rich text).
   QString details() const;
 
-private:
+ private:
   QLabel* details_ = nullptr;
   QTableWidget* window_ = nullptr;
 };

@@ -12,8 +12,11 @@ std::map<std::string, Command>& registry() {
   return r;
 }
 
-Options::Options(const Args& args, const std::vector<std::string>& flags, const std::vector<std::string>& valued) {
-  auto in = [](const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); };
+Options::Options(const Args& args, const std::vector<std::string>& flags,
+                 const std::vector<std::string>& valued) {
+  auto in = [](const std::vector<std::string>& v, const std::string& s) {
+    return std::find(v.begin(), v.end(), s) != v.end();
+  };
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a.size() > 2 && a.rfind("--", 0) == 0) {
@@ -78,7 +81,8 @@ void writeOutput(const std::string& path, const std::string& text) {
   }
 }
 
-void setParameterText(ParameterSet& set, const std::string& name, const std::string& text, const std::string& hint) {
+void setParameterText(ParameterSet& set, const std::string& name, const std::string& text,
+                      const std::string& hint) {
   if (!set.has(name)) throw UsageError("unknown parameter '" + name + "'" + hint);
   set.setFromText(name, text);
 }

@@ -30,7 +30,7 @@ struct Registration {
 /// Small option parser: "--key value" / "--flag" / positionals. Unknown options
 /// are an error naming the option.
 class Options {
-public:
+ public:
   /// `flags` are options without a value, `valued` options take one.
   Options(const Args& args, const std::vector<std::string>& flags, const std::vector<std::string>& valued);
   const std::vector<std::string>& positional() const { return positional_; }
@@ -41,7 +41,7 @@ public:
   /// Every "--key value" pair in order of appearance (for parameter overrides).
   const std::vector<std::pair<std::string, std::string>>& pairs() const { return pairs_; }
 
-private:
+ private:
   std::vector<std::string> positional_;
   std::map<std::string, std::string> values_;
   std::vector<std::pair<std::string, std::string>> pairs_;
@@ -54,7 +54,8 @@ struct UsageError : std::runtime_error {
 
 /// Sets a parameter from command-line text (ParameterSet::setFromText). An unknown name
 /// is a UsageError (with `hint`, e.g. where to list the names); a bad value a ParameterError.
-void setParameterText(ParameterSet& set, const std::string& name, const std::string& text, const std::string& hint = "");
+void setParameterText(ParameterSet& set, const std::string& name, const std::string& text,
+                      const std::string& hint = "");
 /// "--param NAME=VALUE": splits the pair (UsageError when malformed) and sets it.
 void setParamOption(ParameterSet& set, const std::string& pair, const std::string& hint = "");
 

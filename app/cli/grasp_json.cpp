@@ -17,7 +17,9 @@ nlohmann::json graspJson(const Grasp& g) {
   json failed = json::array();
   for (const auto& c : g.eval.checks)
     if (c.failed)
-      failed.push_back({{"criterion", name(c.criterion)}, {"value", num(c.value)}, {"threshold", num(c.threshold)},
+      failed.push_back({{"criterion", name(c.criterion)},
+                        {"value", num(c.value)},
+                        {"threshold", num(c.threshold)},
                         {"excess", num(c.excess)}});
   return {
       {"p1", pointJson(g.p1_px)},
@@ -32,12 +34,17 @@ nlohmann::json graspJson(const Grasp& g) {
       {"failed", failed},
       {"reasons", g.eval.reasons()},
       {"normals", json::array({pointJson(g.n1), pointJson(g.n2)})},
-      {"location", {{"p1", {{"contour", g.p1_loc.contour}, {"point", g.p1_loc.point}}},
-                    {"p2", {{"contour", g.p2_loc.contour}, {"point", g.p2_loc.point}}}}},
-      {"rrp", {{"p1", {{"contour", g.p1_rrp.contour}, {"ref", g.p1_rrp.ref}, {"interp", g.p1_rrp.interp}}},
-               {"p2", {{"contour", g.p2_rrp.contour}, {"ref", g.p2_rrp.ref}, {"interp", g.p2_rrp.interp}}}}},
-      {"relative", {{"dist_c", num(g.relative.dist_c)}, {"angle_w_imin_deg", num(g.relative.angle_w_imin_deg)},
-                    {"dist_gp1", num(g.relative.dist_gp1)}, {"dist_gp2", num(g.relative.dist_gp2)}}},
+      {"location",
+       {{"p1", {{"contour", g.p1_loc.contour}, {"point", g.p1_loc.point}}},
+        {"p2", {{"contour", g.p2_loc.contour}, {"point", g.p2_loc.point}}}}},
+      {"rrp",
+       {{"p1", {{"contour", g.p1_rrp.contour}, {"ref", g.p1_rrp.ref}, {"interp", g.p1_rrp.interp}}},
+        {"p2", {{"contour", g.p2_rrp.contour}, {"ref", g.p2_rrp.ref}, {"interp", g.p2_rrp.interp}}}}},
+      {"relative",
+       {{"dist_c", num(g.relative.dist_c)},
+        {"angle_w_imin_deg", num(g.relative.angle_w_imin_deg)},
+        {"dist_gp1", num(g.relative.dist_gp1)},
+        {"dist_gp2", num(g.relative.dist_gp2)}}},
       {"regions", json::array({g.region1, g.region2})},
   };
 }
@@ -46,7 +53,8 @@ nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& 
   using nlohmann::json;
   json j;
   j["image"] = {{"width", per.image_size.width}, {"height", per.image_size.height}};
-  j["threshold"] = {{"value", per.binarization.threshold}, {"method", per.binarization.method},
+  j["threshold"] = {{"value", per.binarization.threshold},
+                    {"method", per.binarization.method},
                     {"bimodal", per.binarization.bimodal}};
   j["objects"] = per.objects.size();
   if (const ObjectDescription* o = per.selectedObject()) {
@@ -54,7 +62,9 @@ nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& 
     for (const auto& c : o->contours) {
       json sampled = json::array();
       for (int r : c.reference) sampled.push_back(pointJson(c.points[static_cast<std::size_t>(r)]));
-      contours.push_back({{"external", c.external}, {"points", c.points.size()}, {"touches_border", c.touches_border},
+      contours.push_back({{"external", c.external},
+                          {"points", c.points.size()},
+                          {"touches_border", c.touches_border},
                           {"sampled", sampled}});
     }
     j["selected_object"] = {
@@ -62,7 +72,8 @@ nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& 
         {"area", num(o->moments.area_px2)},
         {"centroid", pointJson(o->moments.centroid_px)},
         {"theta_min_deg", num(o->moments.theta_min_rad * 180.0 / CV_PI)},
-        {"bounding_box", {o->bounding_box.x, o->bounding_box.y, o->bounding_box.width, o->bounding_box.height}},
+        {"bounding_box",
+         {o->bounding_box.x, o->bounding_box.y, o->bounding_box.width, o->bounding_box.height}},
         {"contours", contours},
     };
   } else {
@@ -70,20 +81,27 @@ nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& 
   }
   json regions = json::array();
   for (const auto& r : s.regions)
-    regions.push_back({{"contour", r.contour}, {"first", r.first}, {"last", r.last}, {"center", r.center},
-                       {"points", r.count}, {"normal", pointJson(r.normal)},
+    regions.push_back({{"contour", r.contour},
+                       {"first", r.first},
+                       {"last", r.last},
+                       {"center", r.center},
+                       {"points", r.count},
+                       {"normal", pointJson(r.normal)},
                        {"accumulated_curvature_deg", num(r.accumulated_curvature)}});
   j["regions"] = regions;
   json pairs = json::array();
-  for (const auto& p : s.pairs) pairs.push_back({{"regions", {p.region1, p.region2}}, {"type", name(p.type)}});
+  for (const auto& p : s.pairs)
+    pairs.push_back({{"regions", {p.region1, p.region2}}, {"type", name(p.type)}});
   j["pairs"] = pairs;
   json grasps = json::array();
   for (const auto& g : s.grasps) grasps.push_back(graspJson(g));
   j["grasps"] = grasps;
   j["selected"] = s.selected >= 0 ? json(s.selected) : json(nullptr);
   std::string status = "ok";
-  if (!per.selectedObject() || s.status == GraspSearchStatus::NoObject) status = "no_object";
-  else if (s.status != GraspSearchStatus::Ok) status = "no_grasp";
+  if (!per.selectedObject() || s.status == GraspSearchStatus::NoObject)
+    status = "no_object";
+  else if (s.status != GraspSearchStatus::Ok)
+    status = "no_grasp";
   j["status"] = status;
   j["perception_status"] = toString(per.status);
   j["grasp_status"] = name(s.status);

@@ -57,9 +57,10 @@ int runLandmark(const Args& args) {
   std::cout << "calibration: " << calib_from << "\n";
   const char* cam[2] = {"left", "right"};
   for (int c = 0; c < 2; ++c)
-    std::cout << cam[c] << ": corners " << r.images[c].corners.size() << ", landmark (" << r.landmark.p_px[c][0].x
-              << ", " << r.landmark.p_px[c][0].y << ") - (" << r.landmark.p_px[c][1].x << ", " << r.landmark.p_px[c][1].y
-              << ") px, " << r.images[c].side_distance_px << " px from the " << toString(border) << " border\n";
+    std::cout << cam[c] << ": corners " << r.images[c].corners.size() << ", landmark ("
+              << r.landmark.p_px[c][0].x << ", " << r.landmark.p_px[c][0].y << ") - ("
+              << r.landmark.p_px[c][1].x << ", " << r.landmark.p_px[c][1].y << ") px, "
+              << r.images[c].side_distance_px << " px from the " << toString(border) << " border\n";
   std::cout << "depth: " << r.landmark.depth_m[0] << " m (left), " << r.landmark.depth_m[1] << " m (right)"
             << (depth ? " (given)" : " (triangulated)") << "; length " << r.length_m * 1000 << " mm\n";
   if (opt.has("out")) {
@@ -71,8 +72,9 @@ int runLandmark(const Args& args) {
   return 0;
 }
 
-const Registration reg{"landmark", "LEFT RIGHT --border bottom|top|left|right [--depth M] [--calib CALIB] [--out CALIB]",
-                       "learn the landmark segment (alg. 6.1) from a stereo pair of the rectangular template", &runLandmark};
+const Registration reg{
+    "landmark", "LEFT RIGHT --border bottom|top|left|right [--depth M] [--calib CALIB] [--out CALIB]",
+    "learn the landmark segment (alg. 6.1) from a stereo pair of the rectangular template", &runLandmark};
 
 }  // namespace
 }  // namespace gw::cli

@@ -9,7 +9,8 @@ int main(int argc, char** argv) {
   using namespace gw::cli;
   auto usage = [] {
     std::cerr << "usage: grasp-cli COMMAND [options]\n\ncommands:\n";
-    for (const auto& [name, c] : registry()) std::cerr << "  " << name << " " << c.usage << "\n      " << c.help << "\n";
+    for (const auto& [name, c] : registry())
+      std::cerr << "  " << name << " " << c.usage << "\n      " << c.help << "\n";
   };
   if (argc < 2) {
     usage();
@@ -29,7 +30,8 @@ int main(int argc, char** argv) {
   try {
     return it->second.run(args);
   } catch (const UsageError& e) {
-    std::cerr << "grasp-cli " << cmd << ": " << e.what() << "\nusage: grasp-cli " << cmd << " " << it->second.usage << "\n";
+    std::cerr << "grasp-cli " << cmd << ": " << e.what() << "\nusage: grasp-cli " << cmd << " "
+              << it->second.usage << "\n";
     return 2;
   } catch (const gw::Error& e) {
     std::cerr << "grasp-cli " << cmd << ": " << e.what() << "\n";

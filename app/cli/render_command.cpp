@@ -84,14 +84,18 @@ int runRender(const Args& args) {
   saveCalibration(scene.calibration, (fs::path(out) / "calibration.json").string());
   saveScene(scene, (fs::path(out) / "scene.json").string());
   if (!o.has("quiet"))
-    std::cout << "rendered " << poses.size() << " stereo frames of " << (spec == "builtin" ? scene.name : spec)
-              << " to " << out << " (left/, right/, poses.csv, calibration.json, scene.json)\n";
+    std::cout << "rendered " << poses.size() << " stereo frames of "
+              << (spec == "builtin" ? scene.name : spec) << " to " << out
+              << " (left/, right/, poses.csv, calibration.json, scene.json)\n";
   return 0;
 }
 
-const Registration reg{"render", "SCENE.json|builtin --out DIR [--frames N] [--seed S] [--noise SIGMA] [--blur PX] [--dt S] [--no-script] [--quiet]",
-                       "render a simulated stereo sequence (left/, right/, poses.csv) that the sequence source reads back",
-                       &runRender};
+const Registration reg{
+    "render",
+    "SCENE.json|builtin --out DIR [--frames N] [--seed S] [--noise SIGMA] [--blur PX] [--dt S] [--no-script] "
+    "[--quiet]",
+    "render a simulated stereo sequence (left/, right/, poses.csv) that the sequence source reads back",
+    &runRender};
 
 }  // namespace
 }  // namespace gw::cli

@@ -1,15 +1,15 @@
 // grasp-cli search IMAGE [options]: primary visual perception + grasp search
 // (thesis 4.2 and 5.2) on one image; JSON result, overlay, timing.
+#include <fcntl.h>
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <cstdio>
-#include <fcntl.h>
-#include <unistd.h>
 
 #include "command.hpp"
 #include "common/error.hpp"
@@ -27,13 +27,20 @@ const char* const kParamsHint = " (see grasp-cli search --help-params)";
 /// Short option -> parameter name.
 const std::map<std::string, std::string>& aliases() {
   static const std::map<std::string, std::string> a = {
-      {"alpha", "alpha_deg"},           {"beta", "beta_deg"},
-      {"gamma", "gamma_px"},            {"finger-width", "finger_width_px"},
-      {"min-opening", "min_opening_px"}, {"max-opening", "max_opening_px"},
-      {"curvature", "curvature_function"}, {"refine-radius", "refine_radius_px"},
-      {"method", "threshold_method"},   {"polarity", "object_polarity"},
-      {"sigma", "smoothing_sigma_px"},  {"m", "sampling_m"},
-      {"min-area", "min_object_area_px2"}, {"select", "object_selection"},
+      {"alpha", "alpha_deg"},
+      {"beta", "beta_deg"},
+      {"gamma", "gamma_px"},
+      {"finger-width", "finger_width_px"},
+      {"min-opening", "min_opening_px"},
+      {"max-opening", "max_opening_px"},
+      {"curvature", "curvature_function"},
+      {"refine-radius", "refine_radius_px"},
+      {"method", "threshold_method"},
+      {"polarity", "object_polarity"},
+      {"sigma", "smoothing_sigma_px"},
+      {"m", "sampling_m"},
+      {"min-area", "min_object_area_px2"},
+      {"select", "object_selection"},
   };
   return a;
 }
@@ -41,7 +48,7 @@ const std::map<std::string, std::string>& aliases() {
 /// Sends stderr to /dev/null while alive: some decoders (libpng) print their
 /// own complaints, and the CLI promises a single line for a corrupt file.
 class StderrSilencer {
-public:
+ public:
   StderrSilencer() {
     std::fflush(stderr);
     saved_ = ::dup(2);
@@ -61,7 +68,7 @@ public:
   StderrSilencer(const StderrSilencer&) = delete;
   StderrSilencer& operator=(const StderrSilencer&) = delete;
 
-private:
+ private:
   int saved_ = -1;
 };
 
@@ -106,15 +113,16 @@ int runSearch(const Args& args) {
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   ParameterSet set(PerceptionParams::specs());
   set.add(GraspParams::specs());
-  if (std::find(args.begin(), args.end(), "--help") != args.end() || std::find(args.begin(), args.end(), "-h") != args.end()) {
+  if (std::find(args.begin(), args.end(), "--help") != args.end() ||
+      std::find(args.begin(), args.end(), "-h") != args.end()) {
     std::cout << "usage: grasp-cli search " << registry().at("search").usage << "\n"
               << "  every parameter is also --NAME VALUE or --param NAME=VALUE (list: --help-params)\n";
     return 0;
   }
   if (std::find(args.begin(), args.end(), "--help-params") != args.end()) {
     for (const auto& s : set.specs())
-      std::cout << "  --param " << s.name << "=<" << toString(s.default_value) << ">  " << s.rangeText() << "  ["
-                << s.group << "] " << s.description << "\n";
+      std::cout << "  --param " << s.name << "=<" << toString(s.default_value) << ">  " << s.rangeText()
+                << "  [" << s.group << "] " << s.description << "\n";
     for (const auto& [a, n] : aliases()) std::cout << "  --" << a << " = --param " << n << "\n";
     return 0;
   }
@@ -123,7 +131,9 @@ int runSearch(const Args& args) {
   for (const auto& s : set.specs()) valued.push_back(s.name);
   const Options opt(args, {"exhaustive", "no-holes", "all-grasps"}, valued);
   if (opt.positional().size() != 1)
-    throw UsageError(opt.positional().empty() ? "missing IMAGE" : "expected one IMAGE, got " + std::to_string(opt.positional().size()));
+    throw UsageError(opt.positional().empty()
+                         ? "missing IMAGE"
+                         : "expected one IMAGE, got " + std::to_string(opt.positional().size()));
   const std::string image_path = opt.positional()[0];
 
   if (opt.has("params")) set.loadFile(opt.get("params"));
@@ -143,7 +153,8 @@ int runSearch(const Args& args) {
   if (opt.has("exhaustive")) set.set("exhaustive_refinement", true);
   if (opt.has("no-holes")) set.set("use_holes", false);
   const long repeat = opt.getInt("repeat", 1);
-  if (repeat < 1 || repeat > 1000000) throw UsageError("--repeat expects an integer >= 1, got " + opt.get("repeat"));
+  if (repeat < 1 || repeat > 1000000)
+    throw UsageError("--repeat expects an integer >= 1, got " + opt.get("repeat"));
   const PerceptionParams pp = PerceptionParams::fromParameters(set);
   const GraspParams gp = GraspParams::fromParameters(set);
 
@@ -163,7 +174,8 @@ int runSearch(const Args& args) {
       search.status = GraspSearchStatus::NoObject;
       search.message = per.message;
     }
-    times_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    times_us.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
   }
   std::vector<double> sorted = times_us;
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
@@ -176,22 +188,24 @@ int runSearch(const Args& args) {
   if (opt.has("json")) writeOutput(opt.get("json"), j.dump(2) + "\n");
   if (opt.has("overlay")) writeOverlay(opt.get("overlay"), image, per, search, opt.has("all-grasps"));
   if (!opt.has("json")) {
-    std::cout << image_path << ": " << j["status"].get<std::string>() << " (" << j["grasp_status"].get<std::string>()
-              << "), " << per.objects.size() << " objects, " << search.grasps.size() << " grasps";
+    std::cout << image_path << ": " << j["status"].get<std::string>() << " ("
+              << j["grasp_status"].get<std::string>() << "), " << per.objects.size() << " objects, "
+              << search.grasps.size() << " grasps";
     if (const Grasp* g = search.selectedGrasp())
-      std::cout << ", selected " << name(g->type) << " (" << g->p1_px.x << ", " << g->p1_px.y << ") - (" << g->p2_px.x
-                << ", " << g->p2_px.y << ") quality " << g->eval.quality;
+      std::cout << ", selected " << name(g->type) << " (" << g->p1_px.x << ", " << g->p1_px.y << ") - ("
+                << g->p2_px.x << ", " << g->p2_px.y << ") quality " << g->eval.quality;
     std::cout << "\n";
   }
   if (opt.has("repeat")) std::cerr << "median_us: " << median_us << "\n";
   return 0;
 }
 
-const Registration reg{"search",
-                       "IMAGE [--alpha 160 --beta 10 --gamma 25 --finger-width 9 ...] [--param NAME=VALUE]... "
-                       "[--params FILE.json] [--json FILE|-] [--overlay FILE.png [--all-grasps]] [--repeat N] "
-                       "[--exhaustive] [--no-holes] [--help-params]",
-                       "perception + grasp search (thesis 4.2, 5.2) on one image", &runSearch};
+const Registration reg{
+    "search",
+    "IMAGE [--alpha 160 --beta 10 --gamma 25 --finger-width 9 ...] [--param NAME=VALUE]... "
+    "[--params FILE.json] [--json FILE|-] [--overlay FILE.png [--all-grasps]] [--repeat N] "
+    "[--exhaustive] [--no-holes] [--help-params]",
+    "perception + grasp search (thesis 4.2, 5.2) on one image", &runSearch};
 
 }  // namespace
 }  // namespace gw::cli

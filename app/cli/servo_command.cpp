@@ -31,8 +31,9 @@ std::string csvQuote(const std::string& s) {
 }
 
 int runServo(const Args& args) {
-  const Options opt(args, {}, {"dof", "lambda", "frames", "csv", "interaction", "calib", "params", "param", "start",
-                               "max-stopped"});
+  const Options opt(
+      args, {},
+      {"dof", "lambda", "frames", "csv", "interaction", "calib", "params", "param", "start", "max-stopped"});
   if (opt.positional().size() != 1) throw UsageError("expected one scene file");
   const std::string scene_path = opt.positional()[0];
   Scene scene = loadScene(scene_path);
@@ -101,12 +102,12 @@ int runServo(const Args& args) {
   if (c.state == ControlState::Converged)
     std::cout << "result: CONVERGED after " << n << " frames (" << fmt(r->time_s, 4) << " s simulated)\n";
   else if (c.state == ControlState::Stopped)
-    std::cout << "result: NOT converged: stopped after " << n << " frames (" << toString(c.reason) << "): "
-              << c.reason_text << "\n";
+    std::cout << "result: NOT converged: stopped after " << n << " frames (" << toString(c.reason)
+              << "): " << c.reason_text << "\n";
   else
     std::cout << "result: NOT converged within " << n << " frames (still moving)\n";
-  std::cout << "final pixel error: " << fmt(c.pixel_error_px, 4) << " px (max over the 4 image points), feature error "
-            << fmt(c.error_norm, 4) << "\n";
+  std::cout << "final pixel error: " << fmt(c.pixel_error_px, 4)
+            << " px (max over the 4 image points), feature error " << fmt(c.error_norm, 4) << "\n";
   if (r->robot.desired_known)
     std::cout << "final pose error: " << fmt(r->robot.position_error_m * 1000, 4) << " mm, yaw "
               << fmt(r->robot.yaw_error_deg, 4) << " deg (ground truth)\n";
@@ -118,11 +119,11 @@ int runServo(const Args& args) {
   return 0;
 }
 
-const Registration reg{"servo",
-                       "SCENE.json [--dof 4|6] [--lambda 0.3] [--frames N] [--csv FILE] [--interaction desired|current|mean]"
-                       " [--start x,y,z,yaw_deg] [--calib CALIB_WITH_LANDMARK] [--params FILE] [--param NAME=VALUE]",
-                       "closed-loop visual servoing on a simulated scene; prints a summary, CSV one row per frame",
-                       &runServo};
+const Registration reg{
+    "servo",
+    "SCENE.json [--dof 4|6] [--lambda 0.3] [--frames N] [--csv FILE] [--interaction desired|current|mean]"
+    " [--start x,y,z,yaw_deg] [--calib CALIB_WITH_LANDMARK] [--params FILE] [--param NAME=VALUE]",
+    "closed-loop visual servoing on a simulated scene; prints a summary, CSV one row per frame", &runServo};
 
 }  // namespace
 }  // namespace gw::cli

@@ -23,15 +23,15 @@ namespace {
 
 std::string graspLine(const Grasp& g) {
   std::ostringstream s;
-  s << std::fixed << std::setprecision(1) << "p1 (" << g.p1_px.x << ", " << g.p1_px.y << ") p2 (" << g.p2_px.x << ", "
-    << g.p2_px.y << ")  C1:" << g.p1_loc.contour << " P1:" << g.p1_loc.point << " C2:" << g.p2_loc.contour
-    << " P2:" << g.p2_loc.point << "  alpha " << g.eval.alpha1_deg << "/" << g.eval.alpha2_deg << " beta "
-    << g.eval.beta1_deg << "/" << g.eval.beta2_deg << " gamma " << g.eval.gamma_px << "  failed "
-    << g.eval.failed_count;
+  s << std::fixed << std::setprecision(1) << "p1 (" << g.p1_px.x << ", " << g.p1_px.y << ") p2 (" << g.p2_px.x
+    << ", " << g.p2_px.y << ")  C1:" << g.p1_loc.contour << " P1:" << g.p1_loc.point
+    << " C2:" << g.p2_loc.contour << " P2:" << g.p2_loc.point << "  alpha " << g.eval.alpha1_deg << "/"
+    << g.eval.alpha2_deg << " beta " << g.eval.beta1_deg << "/" << g.eval.beta2_deg << " gamma "
+    << g.eval.gamma_px << "  failed " << g.eval.failed_count;
   if (g.eval.failed_count) s << " [" << g.eval.reasons() << "]";
   s << std::setprecision(6) << "  distC " << g.relative.dist_c << " angleWImin " << std::setprecision(2)
-    << g.relative.angle_w_imin_deg << " distGP1 " << std::setprecision(6) << g.relative.dist_gp1 << " distGP2 "
-    << g.relative.dist_gp2;
+    << g.relative.angle_w_imin_deg << " distGP1 " << std::setprecision(6) << g.relative.dist_gp1
+    << " distGP2 " << g.relative.dist_gp2;
   return s.str();
 }
 
@@ -56,14 +56,16 @@ int runTrack(const Args& args) {
     set.set("translation_method", std::string("homography"));
     set.set("homography_reference", std::string(method == "homography-first" ? "first" : "previous"));
   } else {
-    throw UsageError("--method expects moments, homography-first or homography-previous, got '" + method + "'");
+    throw UsageError("--method expects moments, homography-first or homography-previous, got '" + method +
+                     "'");
   }
   const long max_frames = opt.getInt("frames", -1);
   if (opt.has("frames") && max_frames < 1) throw UsageError("--frames expects an integer >= 1");
 
   auto source = openSource(opt.positional()[0]);
   const bool stereo = opt.has("stereo");
-  if (stereo && !source->isStereo()) throw InputError(opt.positional()[0], "--stereo needs a stereo source (no right images)");
+  if (stereo && !source->isStereo())
+    throw InputError(opt.positional()[0], "--stereo needs a stereo source (no right images)");
   const long limit = max_frames > 0 ? max_frames : (source->frameCount() >= 0 ? source->frameCount() : 20);
 
   const PerceptionParams pp = PerceptionParams::fromParameters(set);
@@ -83,7 +85,8 @@ int runTrack(const Args& args) {
     TrackingResult r;
     if (!frame->usable()) {
       r = tracker.update(ObjectDescription{});
-      r.message = "unusable frame: " + (frame->errors.empty() ? std::string("no image") : frame->errors.front());
+      r.message =
+          "unusable frame: " + (frame->errors.empty() ? std::string("no image") : frame->errors.front());
     } else {
       const PerceptionResult per = perceive(frame->left, pp);
       const ObjectDescription* obj = per.selectedObject();
@@ -97,8 +100,8 @@ int runTrack(const Args& args) {
     j["window_entry"] = r.window_entry_id;
     j["left"] = r.has_grasp ? graspJson(r.grasp) : nlohmann::json(nullptr);
     if (!quiet)
-      std::cout << "frame " << frame->index << ": " << name(r.status) << (r.searched ? " (searched)" : "") << "\n  left  "
-                << (r.has_grasp ? graspLine(r.grasp) : r.message) << "\n";
+      std::cout << "frame " << frame->index << ": " << name(r.status) << (r.searched ? " (searched)" : "")
+                << "\n  left  " << (r.has_grasp ? graspLine(r.grasp) : r.message) << "\n";
     if (stereo) {
       ExternalTrackingResult e;
       if (frame->stereo()) {
@@ -111,7 +114,9 @@ int runTrack(const Args& args) {
       j["right_status"] = name(e.status);
       j["right"] = e.has_grasp ? graspJson(e.grasp) : nlohmann::json(nullptr);
       j["right_message"] = e.message;
-      if (!quiet) std::cout << "  right " << (e.has_grasp ? graspLine(e.grasp) : e.message) << "  [" << name(e.status) << "]\n";
+      if (!quiet)
+        std::cout << "  right " << (e.has_grasp ? graspLine(e.grasp) : e.message) << "  [" << name(e.status)
+                  << "]\n";
     }
     frames.push_back(j);
   }
@@ -124,11 +129,12 @@ int runTrack(const Args& args) {
   return 0;
 }
 
-const Registration reg{"track",
-                       "(SEQUENCE_DIR | SCENE.json) [--method moments|homography-first|homography-previous] "
-                       "[--stereo] [--json FILE|-] [--frames N] [--param NAME=VALUE]... [--params FILE.json] [--quiet]",
-                       "grasp tracking along a sequence (thesis 5.4, alg. 5.2), --stereo: external tracking to the right",
-                       &runTrack};
+const Registration reg{
+    "track",
+    "(SEQUENCE_DIR | SCENE.json) [--method moments|homography-first|homography-previous] "
+    "[--stereo] [--json FILE|-] [--frames N] [--param NAME=VALUE]... [--params FILE.json] [--quiet]",
+    "grasp tracking along a sequence (thesis 5.4, alg. 5.2), --stereo: external tracking to the right",
+    &runTrack};
 
 }  // namespace
 }  // namespace gw::cli

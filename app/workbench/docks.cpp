@@ -28,9 +28,11 @@ double paramOr(const ParameterSet& p, const char* name, double def) {
 }
 }  // namespace
 
-SessionDock::SessionDock(const QString& title, const QString& object_name, QWidget* parent) : QDockWidget(title, parent) {
+SessionDock::SessionDock(const QString& title, const QString& object_name, QWidget* parent)
+    : QDockWidget(title, parent) {
   setObjectName(object_name);
-  setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetFloatable);
+  setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetClosable |
+              QDockWidget::DockWidgetFloatable);
   // isVisible() stays true for a tabified dock behind another tab; visibilityChanged tells.
   connect(this, &QDockWidget::visibilityChanged, this, [this](bool v) { tab_shown_ = v; });
 }
@@ -47,11 +49,13 @@ void SessionDock::queueRefresh(std::function<void()> fn) {
 // ------------------------------------------------------------------ image
 
 ImageDock::ImageDock(int side, QWidget* parent)
-    : SessionDock(side == 0 ? tr("Left image") : tr("Right image"), side == 0 ? "leftImage" : "rightImage", parent),
+    : SessionDock(side == 0 ? tr("Left image") : tr("Right image"), side == 0 ? "leftImage" : "rightImage",
+                  parent),
       side_(side),
       panel_(new widgets::ImagePanel(side == 0 ? tr("left") : tr("right"), this)) {
   setWidget(panel_);
-  for (QAction* a : panel_->layersMenu()->actions()) connect(a, &QAction::toggled, this, [this] { refresh(); });
+  for (QAction* a : panel_->layersMenu()->actions())
+    connect(a, &QAction::toggled, this, [this] { refresh(); });
   // A closed dock (or a background tab) is not rebuilt while playing; it catches up when shown.
   connect(this, &QDockWidget::visibilityChanged, this, [this](bool v) {
     if (v && stale_) queueRefresh([this] { refresh(); });
@@ -66,17 +70,21 @@ void ImageDock::setSession(Session* s) {
   connect(panel_->view(), &widgets::ImageView::clicked, this, [this](QPointF p) {
     const FramePtr f = session_->currentFrame();
     if (!f || side_ != 0) return;
-    const auto [c, i] = widgets::nearestContourPoint(*f, side_, p, 12.0 / std::max(0.1, panel_->view()->zoom()));
+    const auto [c, i] =
+        widgets::nearestContourPoint(*f, side_, p, 12.0 / std::max(0.1, panel_->view()->zoom()));
     session_->setHighlightedPoint(c, i);
   });
   const QString key = side_ == 0 ? "left_image" : "right_image";
-  s->registerPanelState(key, [this] { return panel_->saveState(); }, [this](const nlohmann::json& j) { panel_->restoreState(j); });
+  s->registerPanelState(
+      key, [this] { return panel_->saveState(); },
+      [this](const nlohmann::json& j) { panel_->restoreState(j); });
 }
 
 void ImageDock::updateHighlight() {
   const FramePtr f = session_->currentFrame();
   if (!f || side_ != 0) return panel_->view()->setHighlight(std::nullopt);
-  panel_->view()->setHighlight(widgets::contourPoint(*f, side_, session_->highlightContour(), session_->highlightIndex()));
+  panel_->view()->setHighlight(
+      widgets::contourPoint(*f, side_, session_->highlightContour(), session_->highlightIndex()));
 }
 
 void ImageDock::refresh() {
@@ -100,7 +108,8 @@ void ImageDock::refresh() {
   opt.cone_half_angle_deg = paramOr(session_->parameters(), "beta_deg", 10);
   opt.visible = [view](const QString& id) { return view->layerVisible(id); };
   auto layers = widgets::buildOverlays(*f, opt);
-  if (view->layerVisible("trajectory")) layers.push_back(widgets::trajectoryLayer(session_->history(), session_->currentHistoryIndex(), side_));
+  if (view->layerVisible("trajectory"))
+    layers.push_back(widgets::trajectoryLayer(session_->history(), session_->currentHistoryIndex(), side_));
   view->setLayers(std::move(layers));
   const PerceptionResult& p = side_ == 0 ? f->left_perception : f->right_perception;
   if (img.empty()) {
@@ -137,7 +146,9 @@ void CurvatureDock::setSession(Session* s) {
   connect(s, &Session::selectedGraspChanged, this, refresh);
   connect(s, &Session::highlightChanged, plot_, &widgets::CurvaturePlot::setHighlight);
   connect(plot_, &widgets::CurvaturePlot::pointClicked, s, &Session::setHighlightedPoint);
-  s->registerPanelState("curvature", [this] { return plot_->saveState(); }, [this](const nlohmann::json& j) { plot_->restoreState(j); });
+  s->registerPanelState(
+      "curvature", [this] { return plot_->saveState(); },
+      [this](const nlohmann::json& j) { plot_->restoreState(j); });
 }
 
 HistogramDock::HistogramDock(QWidget* parent)
@@ -148,7 +159,9 @@ HistogramDock::HistogramDock(QWidget* parent)
 void HistogramDock::setSession(Session* s) {
   session_ = s;
   connect(s, &Session::frameChanged, plot_, [this](const FramePtr& f) { plot_->setFrame(f); });
-  s->registerPanelState("histogram", [this] { return plot_->saveState(); }, [this](const nlohmann::json& j) { plot_->restoreState(j); });
+  s->registerPanelState(
+      "histogram", [this] { return plot_->saveState(); },
+      [this](const nlohmann::json& j) { plot_->restoreState(j); });
 }
 
 GraspTableDock::GraspTableDock(QWidget* parent)
@@ -158,13 +171,15 @@ GraspTableDock::GraspTableDock(QWidget* parent)
 
 void GraspTableDock::setSession(Session* s) {
   session_ = s;
-  connect(s, &Session::frameChanged, table_, [this](const FramePtr& f) { table_->setFrame(f, session_->selectedGraspIndex()); });
+  connect(s, &Session::frameChanged, table_,
+          [this](const FramePtr& f) { table_->setFrame(f, session_->selectedGraspIndex()); });
   connect(s, &Session::selectedGraspChanged, table_, &widgets::GraspTable::setSelectedGrasp);
   connect(table_, &widgets::GraspTable::graspSelected, s, &Session::setSelectedGraspIndex);
 }
 
 VelocityDock::VelocityDock(QWidget* parent)
-    : SessionDock(tr("Velocity screw and error"), "velocity", parent), plot_(new widgets::VelocityPlot(this)) {
+    : SessionDock(tr("Velocity screw and error"), "velocity", parent),
+      plot_(new widgets::VelocityPlot(this)) {
   setWidget(plot_);
 }
 
@@ -175,14 +190,16 @@ void VelocityDock::setSession(Session* s) {
   });
   // Not refreshed behind another tab: catch up when its tab is selected.
   connect(this, &QDockWidget::visibilityChanged, this, [this](bool v) {
-    if (v) queueRefresh([this] {
+    if (v)
+      queueRefresh([this] {
         if (shownToUser()) plot_->setHistory(session_->history(), session_->currentHistoryIndex());
       });
   });
 }
 
 TrajectoryDock::TrajectoryDock(QWidget* parent)
-    : SessionDock(tr("Grasp-point trajectories"), "trajectories", parent), plot_(new widgets::TrajectoryPlot(this)) {
+    : SessionDock(tr("Grasp-point trajectories"), "trajectories", parent),
+      plot_(new widgets::TrajectoryPlot(this)) {
   setWidget(plot_);
 }
 
@@ -249,8 +266,9 @@ void TrackingDock::refresh() {
   const int n = static_cast<int>(h.size());
   const int first_new = std::min(table_->rowCount(), n);
   // Rows are history entries; rebuild only when the history was trimmed or replaced.
-  const bool rebuild = table_->rowCount() > n ||
-                       (first_new > 0 && table_->item(0, 0) && table_->item(0, 0)->text().toInt() != h.front()->frame_index);
+  const bool rebuild =
+      table_->rowCount() > n ||
+      (first_new > 0 && table_->item(0, 0) && table_->item(0, 0)->text().toInt() != h.front()->frame_index);
   if (rebuild) table_->setRowCount(0);
   const int start = rebuild ? 0 : std::max(0, first_new - 1);  // the last row may have been reprocessed
   table_->setRowCount(n);
@@ -261,19 +279,23 @@ void TrackingDock::refresh() {
       const TrackingResult& t = *f.left_tracking;
       window = t.window_entry_id >= 0 ? tr("#%1 of %2").arg(t.window_entry_id).arg(t.window.size())
                                       : tr("%1 entries").arg(t.window.size());
-      if (!t.translation.diagnostics.method.empty()) window += QStringLiteral(" · ") + QString::fromStdString(t.translation.diagnostics.method);
+      if (!t.translation.diagnostics.method.empty())
+        window += QStringLiteral(" · ") + QString::fromStdString(t.translation.diagnostics.method);
     }
-    const QString cells[6] = {QString::number(f.frame_index), f.search_ran ? tr("ran") : tr("-"),
-                              QString::fromStdString(f.grasp[0].valid ? f.grasp[0].status : "none: " + f.grasp[0].status),
-                              window,
-                              QString::fromStdString(f.grasp[1].valid ? f.grasp[1].status : "none: " + f.grasp[1].status),
-                              f.control_ran ? QString::fromStdString(f.control.reason_text) : tr("-")};
+    const QString cells[6] = {
+        QString::number(f.frame_index),
+        f.search_ran ? tr("ran") : tr("-"),
+        QString::fromStdString(f.grasp[0].valid ? f.grasp[0].status : "none: " + f.grasp[0].status),
+        window,
+        QString::fromStdString(f.grasp[1].valid ? f.grasp[1].status : "none: " + f.grasp[1].status),
+        f.control_ran ? QString::fromStdString(f.control.reason_text) : tr("-")};
     for (int c = 0; c < 6; ++c) {
       auto* item = table_->item(i, c);
       if (!item) table_->setItem(i, c, item = new QTableWidgetItem);
       item->setText(cells[c]);
       const int g = c == 2 ? 0 : c == 4 ? 1 : -1;
-      item->setForeground(g >= 0 && !f.grasp[static_cast<std::size_t>(g)].valid ? QColor(190, 0, 0) : QColor(0, 0, 0));
+      item->setForeground(g >= 0 && !f.grasp[static_cast<std::size_t>(g)].valid ? QColor(190, 0, 0)
+                                                                                : QColor(0, 0, 0));
     }
   }
   const int cur = session_->currentHistoryIndex();
@@ -281,11 +303,12 @@ void TrackingDock::refresh() {
     table_->selectRow(cur);
     table_->scrollToItem(table_->item(cur, 0));
     const FrameResult& f = *h[static_cast<std::size_t>(cur)];
-    summary_->setText(tr("<b>frame %1</b> · left: %2 · right: %3%4")
-                          .arg(f.frame_index)
-                          .arg(QString::fromStdString(f.grasp[0].status.empty() ? "-" : f.grasp[0].status).toHtmlEscaped())
-                          .arg(QString::fromStdString(f.grasp[1].status.empty() ? "-" : f.grasp[1].status).toHtmlEscaped())
-                          .arg(f.search_ran ? tr(" · grasp search ran this frame") : QString()));
+    summary_->setText(
+        tr("<b>frame %1</b> · left: %2 · right: %3%4")
+            .arg(f.frame_index)
+            .arg(QString::fromStdString(f.grasp[0].status.empty() ? "-" : f.grasp[0].status).toHtmlEscaped())
+            .arg(QString::fromStdString(f.grasp[1].status.empty() ? "-" : f.grasp[1].status).toHtmlEscaped())
+            .arg(f.search_ran ? tr(" · grasp search ran this frame") : QString()));
     view_->setFrame(&f);
   } else {
     summary_->setText(tr("no frame"));
@@ -304,8 +327,10 @@ void ParameterDock::setSession(Session* s) {
   session_ = s;
   panel_->setParameters(s->parameters());
   connect(s, &Session::parametersChanged, panel_, [this] { panel_->setValues(session_->parameters()); });
-  connect(panel_, &widgets::ParameterPanel::valueEdited, s, [s](const QString& n, const ParamValue& v) { s->editParameter(n, v); });
-  connect(panel_, &widgets::ParameterPanel::resetRequested, s, [s](const QString& n) { s->resetParameter(n); });
+  connect(panel_, &widgets::ParameterPanel::valueEdited, s,
+          [s](const QString& n, const ParamValue& v) { s->editParameter(n, v); });
+  connect(panel_, &widgets::ParameterPanel::resetRequested, s,
+          [s](const QString& n) { s->resetParameter(n); });
   connect(panel_, &widgets::ParameterPanel::resetAllRequested, s, &Session::resetAllParameters);
 }
 

@@ -27,33 +27,33 @@ namespace gw::app {
 /// Base: a dock with an object name (saved layouts) and a session.
 class SessionDock : public QDockWidget {
   Q_OBJECT
-public:
+ public:
   SessionDock(const QString& title, const QString& object_name, QWidget* parent);
   virtual void setSession(Session* s) = 0;
 
   /// Visible and not behind another tab (QWidget::isVisible() is true for a background tab).
   bool shownToUser() const { return isVisible() && tab_shown_; }
 
-protected:
+ protected:
   /// Runs fn once on the next event-loop pass however often it is queued before
   /// (historyChanged and frameChanged of one frame cost one refresh).
   void queueRefresh(std::function<void()> fn);
   Session* session_ = nullptr;
 
-private:
+ private:
   bool refresh_queued_ = false;
   bool tab_shown_ = true;  ///< last visibilityChanged()
 };
 
 class ImageDock : public SessionDock {
   Q_OBJECT
-public:
+ public:
   ImageDock(int side, QWidget* parent);
   void setSession(Session* s) override;
   widgets::ImagePanel* panel() const { return panel_; }
   void refresh();
 
-private:
+ private:
   void updateHighlight();
   int side_;
   widgets::ImagePanel* panel_;
@@ -62,56 +62,56 @@ private:
 
 class CurvatureDock : public SessionDock {
   Q_OBJECT
-public:
+ public:
   explicit CurvatureDock(QWidget* parent);
   void setSession(Session* s) override;
   widgets::CurvaturePlot* plot() const { return plot_; }
 
-private:
+ private:
   widgets::CurvaturePlot* plot_;
 };
 
 class HistogramDock : public SessionDock {
   Q_OBJECT
-public:
+ public:
   explicit HistogramDock(QWidget* parent);
   void setSession(Session* s) override;
   widgets::HistogramPlot* plot() const { return plot_; }
 
-private:
+ private:
   widgets::HistogramPlot* plot_;
 };
 
 class GraspTableDock : public SessionDock {
   Q_OBJECT
-public:
+ public:
   explicit GraspTableDock(QWidget* parent);
   void setSession(Session* s) override;
   widgets::GraspTable* table() const { return table_; }
 
-private:
+ private:
   widgets::GraspTable* table_;
 };
 
 class VelocityDock : public SessionDock {
   Q_OBJECT
-public:
+ public:
   explicit VelocityDock(QWidget* parent);
   void setSession(Session* s) override;
   widgets::VelocityPlot* plot() const { return plot_; }
 
-private:
+ private:
   widgets::VelocityPlot* plot_;
 };
 
 class TrajectoryDock : public SessionDock {
   Q_OBJECT
-public:
+ public:
   explicit TrajectoryDock(QWidget* parent);
   void setSession(Session* s) override;
   widgets::TrajectoryPlot* plot() const { return plot_; }
 
-private:
+ private:
   widgets::TrajectoryPlot* plot_;
 };
 
@@ -120,14 +120,14 @@ private:
 /// tracking status per frame of the kept history (double click: go to that frame).
 class TrackingDock : public SessionDock {
   Q_OBJECT
-public:
+ public:
   explicit TrackingDock(QWidget* parent);
   void setSession(Session* s) override;
   widgets::TrackingView* view() const { return view_; }
   QTableWidget* historyTable() const { return table_; }
   void refresh();
 
-private:
+ private:
   QLabel* summary_;
   widgets::TrackingView* view_;
   QTableWidget* table_;
@@ -135,23 +135,23 @@ private:
 
 class ParameterDock : public SessionDock {
   Q_OBJECT
-public:
+ public:
   explicit ParameterDock(QWidget* parent);
   void setSession(Session* s) override;
   widgets::ParameterPanel* panel() const { return panel_; }
 
-private:
+ private:
   widgets::ParameterPanel* panel_;
 };
 
 class LogDock : public SessionDock {
   Q_OBJECT
-public:
+ public:
   explicit LogDock(QWidget* parent);
   void setSession(Session* s) override;
   widgets::LogView* view() const { return view_; }
 
-private:
+ private:
   widgets::LogView* view_;
 };
 

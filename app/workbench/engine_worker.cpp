@@ -26,25 +26,30 @@ bool guarded(EngineWorker* w, quint64 request, F&& f, void (EngineWorker::*fail)
 }  // namespace
 
 void EngineWorker::open(const SourceSpec& spec, quint64 request) {
-  guarded(this, request, [&] {
-    openSourceSpec(*engine_, spec);
-    const FrameSource* src = engine_->source();
-    nlohmann::json calib;
-    if (src && src->calibration()) calib = calibrationToJson(*src->calibration());
-    emit sourceOpened(spec, src ? QString::fromStdString(src->description()) : spec.describe(),
-                      src ? src->frameCount() : -1, src && src->isStereo(), calib, request);
-  }, &EngineWorker::failed);
+  guarded(
+      this, request,
+      [&] {
+        openSourceSpec(*engine_, spec);
+        const FrameSource* src = engine_->source();
+        nlohmann::json calib;
+        if (src && src->calibration()) calib = calibrationToJson(*src->calibration());
+        emit sourceOpened(spec, src ? QString::fromStdString(src->description()) : spec.describe(),
+                          src ? src->frameCount() : -1, src && src->isStereo(), calib, request);
+      },
+      &EngineWorker::failed);
   emit idle(request);
 }
 
 void EngineWorker::setParameters(const nlohmann::json& values, quint64 request) {
-  guarded(this, request, [&] { engine_->parameters().fromJson(values); }, &EngineWorker::failed);
+  guarded(
+      this, request, [&] { engine_->parameters().fromJson(values); }, &EngineWorker::failed);
   emit idle(request);
 }
 
 void EngineWorker::setCalibration(const nlohmann::json& calibration, quint64 request) {
-  guarded(this, request, [&] { engine_->setCalibration(calibrationFromJson(calibration, "session")); },
-          &EngineWorker::failed);
+  guarded(
+      this, request, [&] { engine_->setCalibration(calibrationFromJson(calibration, "session")); },
+      &EngineWorker::failed);
   emit idle(request);
 }
 
@@ -52,7 +57,9 @@ void EngineWorker::runFrames(int count, quint64 request) {
   cancel_ = false;
   for (int i = 0; i < count && !cancel_; ++i) {
     FramePtr r;
-    if (!guarded(this, request, [&] { r = engine_->step(); }, &EngineWorker::failed)) break;
+    if (!guarded(
+            this, request, [&] { r = engine_->step(); }, &EngineWorker::failed))
+      break;
     if (!r) {
       emit sourceFinished(request);
       break;
@@ -68,18 +75,22 @@ void EngineWorker::runFrames(int count, quint64 request) {
 
 void EngineWorker::reprocess(quint64 request) {
   FramePtr r;
-  if (guarded(this, request, [&] { r = engine_->reprocess(); }, &EngineWorker::failed) && r)
+  if (guarded(
+          this, request, [&] { r = engine_->reprocess(); }, &EngineWorker::failed) &&
+      r)
     emit frameReady(r, request);
   emit idle(request);
 }
 
 void EngineWorker::reprocessFrame(int frame_index, quint64 request) {
   FramePtr r;
-  if (guarded(this, request, [&] { r = engine_->reprocessFrame(frame_index); }, &EngineWorker::failed)) {
+  if (guarded(
+          this, request, [&] { r = engine_->reprocessFrame(frame_index); }, &EngineWorker::failed)) {
     if (r)
       emit frameReady(r, request);
     else
-      emit failed(QStringLiteral("frame %1 is no longer kept by the engine: it cannot be re-run (step to a newer frame)")
+      emit failed(QStringLiteral(
+                      "frame %1 is no longer kept by the engine: it cannot be re-run (step to a newer frame)")
                       .arg(frame_index),
                   request);
   }
@@ -92,15 +103,20 @@ void EngineWorker::setKeptFrames(int frames, quint64 request) {
 }
 
 void EngineWorker::setLandmark(const nlohmann::json& landmark, quint64 request) {
-  guarded(this, request, [&] {
-    engine_->setLandmark(landmark.is_null() ? std::nullopt
-                                            : std::optional<LandmarkSegment>(landmarkFromJson(landmark, "session")));
-  }, &EngineWorker::failed);
+  guarded(
+      this, request,
+      [&] {
+        engine_->setLandmark(landmark.is_null()
+                                 ? std::nullopt
+                                 : std::optional<LandmarkSegment>(landmarkFromJson(landmark, "session")));
+      },
+      &EngineWorker::failed);
   emit idle(request);
 }
 
 void EngineWorker::reset(quint64 request) {
-  guarded(this, request, [&] { engine_->reset(); }, &EngineWorker::failed);
+  guarded(
+      this, request, [&] { engine_->reset(); }, &EngineWorker::failed);
   emit idle(request);
 }
 

@@ -17,13 +17,13 @@ using FramePtr = std::shared_ptr<const FrameResult>;
 
 class EngineWorker : public QObject {
   Q_OBJECT
-public:
+ public:
   explicit EngineWorker(std::unique_ptr<Engine> engine);
   ~EngineWorker() override;
   /// Set from any thread; checked between frames of runFrames().
   void cancel() { cancel_ = true; }
 
-public slots:
+ public slots:
   /// Opens a source (resets the behavior); answers sourceOpened or failed.
   void open(const gw::app::SourceSpec& spec, quint64 request);
   /// Applies parameter values (object of name -> value); answers failed on a bad value.
@@ -43,7 +43,7 @@ public slots:
   /// Rewinds the source and clears the behavior state.
   void reset(quint64 request);
 
-signals:
+ signals:
   /// `calibration`: the source's own calibration (simulated head, rendered sequence), null if none.
   void sourceOpened(const gw::app::SourceSpec& spec, const QString& description, int frame_count, bool stereo,
                     const nlohmann::json& calibration, quint64 request);
@@ -53,7 +53,7 @@ signals:
   /// Every request ends with exactly one idle() (after its results).
   void idle(quint64 request);
 
-private:
+ private:
   std::unique_ptr<Engine> engine_;
   std::atomic<bool> cancel_{false};
 };

@@ -27,11 +27,12 @@ enum Page { kImages, kResult, kApply };
 
 /// A page whose Next/Finish button is enabled by a predicate.
 class CheckedPage : public QWizardPage {
-public:
-  CheckedPage(QWidget* parent, std::function<bool()> complete) : QWizardPage(parent), complete_(std::move(complete)) {}
+ public:
+  CheckedPage(QWidget* parent, std::function<bool()> complete)
+      : QWizardPage(parent), complete_(std::move(complete)) {}
   bool isComplete() const override { return complete_() && QWizardPage::isComplete(); }
 
-private:
+ private:
   std::function<bool()> complete_;
 };
 
@@ -100,8 +101,9 @@ LandmarkWizard::LandmarkWizard(Session* session, QWidget* parent) : QWizard(pare
 QWizardPage* LandmarkWizard::buildImagesPage() {
   auto* page = new QWizardPage(this);
   page->setTitle(tr("Images of the rectangular template"));
-  page->setSubTitle(tr("Place the template at the target depth so that its side nearest to the finger border is "
-                       "about the maximum finger opening (thesis 6.4.5, algorithm 6.1)."));
+  page->setSubTitle(
+      tr("Place the template at the target depth so that its side nearest to the finger border is "
+         "about the maximum finger opening (thesis 6.4.5, algorithm 6.1)."));
   auto* form = new QFormLayout(page);
   from_frame_ = new QRadioButton(tr("The stereo frame on screen"), page);
   from_files_ = new QRadioButton(tr("Two image files (left, right)"), page);
@@ -117,8 +119,9 @@ QWizardPage* LandmarkWizard::buildImagesPage() {
     edit->setObjectName(label);
     auto* browse = new QPushButton(tr("Browse..."), page);
     connect(browse, &QPushButton::clicked, this, [this, edit] {
-      const QString p = QFileDialog::getOpenFileName(this, tr("Template image"), edit->text(),
-                                                     tr("Images (*.png *.jpg *.jpeg *.bmp *.pgm *.tif *.tiff)"));
+      const QString p =
+          QFileDialog::getOpenFileName(this, tr("Template image"), edit->text(),
+                                       tr("Images (*.png *.jpg *.jpeg *.bmp *.pgm *.tif *.tiff)"));
       if (!p.isEmpty()) {
         edit->setText(p);
         from_files_->setChecked(true);
@@ -133,7 +136,8 @@ QWizardPage* LandmarkWizard::buildImagesPage() {
   border_ = new QComboBox(page);
   for (ImageBorder b : {ImageBorder::Bottom, ImageBorder::Top, ImageBorder::Left, ImageBorder::Right})
     border_->addItem(QString::fromLatin1(toString(b)), static_cast<int>(b));
-  border_->setToolTip(tr("The image border nearest to the fingers: the landmark is the template side closest to it"));
+  border_->setToolTip(
+      tr("The image border nearest to the fingers: the landmark is the template side closest to it"));
   form->addRow(tr("Finger border:"), border_);
   auto* depth_row = new QHBoxLayout;
   depth_known_ = new QCheckBox(tr("known"), page);
@@ -156,7 +160,8 @@ QWizardPage* LandmarkWizard::buildImagesPage() {
 QWizardPage* LandmarkWizard::buildResultPage() {
   auto* page = new CheckedPage(this, [this] { return result_ && result_->ok; });
   page->setTitle(tr("Learned landmark segment"));
-  page->setSubTitle(tr("Green: template contour, yellow: corners, magenta: the landmark segment p_ln1 p_ln2."));
+  page->setSubTitle(
+      tr("Green: template contour, yellow: corners, magenta: the landmark segment p_ln1 p_ln2."));
   auto* v = new QVBoxLayout(page);
   auto* row = new QHBoxLayout;
   for (auto& view : views_) {
@@ -176,8 +181,9 @@ QWizardPage* LandmarkWizard::buildResultPage() {
 QWizardPage* LandmarkWizard::buildApplyPage() {
   auto* page = new QWizardPage(this);
   page->setTitle(tr("Apply"));
-  page->setSubTitle(tr("Finish makes the learned landmark the one the target generator uses (Edit > Undo takes it "
-                       "back); it is saved with the session."));
+  page->setSubTitle(
+      tr("Finish makes the learned landmark the one the target generator uses (Edit > Undo takes it "
+         "back); it is saved with the session."));
   auto* form = new QFormLayout(page);
   save_ = new QCheckBox(tr("Also write the calibration with this landmark to a file"), page);
   form->addRow(save_);
@@ -189,7 +195,8 @@ QWizardPage* LandmarkWizard::buildApplyPage() {
   connect(save_, &QCheckBox::toggled, save_path_, &QWidget::setEnabled);
   connect(save_, &QCheckBox::toggled, browse, &QWidget::setEnabled);
   connect(browse, &QPushButton::clicked, this, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, tr("Calibration file"), save_path_->text(), tr("JSON (*.json)"));
+    const QString p =
+        QFileDialog::getSaveFileName(this, tr("Calibration file"), save_path_->text(), tr("JSON (*.json)"));
     if (!p.isEmpty()) save_path_->setText(p);
   });
   row->addWidget(save_path_);
@@ -206,7 +213,9 @@ void LandmarkWizard::setImageFiles(const QString& left, const QString& right) {
 
 void LandmarkWizard::useCurrentFrame() { from_frame_->setChecked(true); }
 
-void LandmarkWizard::setBorder(ImageBorder border) { border_->setCurrentIndex(border_->findData(static_cast<int>(border))); }
+void LandmarkWizard::setBorder(ImageBorder border) {
+  border_->setCurrentIndex(border_->findData(static_cast<int>(border)));
+}
 
 void LandmarkWizard::setKnownDepth(std::optional<double> depth_m) {
   depth_known_->setChecked(depth_m.has_value());
@@ -236,7 +245,10 @@ bool LandmarkWizard::loadImages(cv::Mat& left, cv::Mat& right) {
   if (right.empty()) return false;
   if (left.size() != right.size()) {
     error_ = tr("the left and right images differ in size (%1x%2 and %3x%4)")
-                 .arg(left.cols).arg(left.rows).arg(right.cols).arg(right.rows);
+                 .arg(left.cols)
+                 .arg(left.rows)
+                 .arg(right.cols)
+                 .arg(right.rows);
     return false;
   }
   return true;
@@ -245,7 +257,8 @@ bool LandmarkWizard::loadImages(cv::Mat& left, cv::Mat& right) {
 StereoCalibration LandmarkWizard::calibration(QString* from) const {
   const nlohmann::json j = session_->effectiveCalibrationJson();
   if (!j.is_null()) {
-    *from = session_->calibrationJson().is_null() ? tr("the source's stereo head") : tr("the loaded calibration");
+    *from =
+        session_->calibrationJson().is_null() ? tr("the source's stereo head") : tr("the loaded calibration");
     return calibrationFromJson(j, "session");
   }
   *from = tr("the default head (640x480, f 800 px, baseline 0.12 m): load a calibration for a real head");
@@ -273,8 +286,9 @@ void LandmarkWizard::showResult() {
   const cv::Mat imgs[2] = {left_, right_};
   for (int c = 0; c < 2; ++c) {
     views_[static_cast<std::size_t>(c)]->setImage(widgets::toQImage(imgs[c]));
-    views_[static_cast<std::size_t>(c)]->setLayers(result_ ? resultLayers(result_->images[static_cast<std::size_t>(c)])
-                                                           : std::vector<widgets::OverlayLayer>{});
+    views_[static_cast<std::size_t>(c)]->setLayers(
+        result_ ? resultLayers(result_->images[static_cast<std::size_t>(c)])
+                : std::vector<widgets::OverlayLayer>{});
     views_[static_cast<std::size_t>(c)]->setLayerVisible("landmark_learning", true);
   }
   if (!result_ || !result_->ok) {
@@ -287,13 +301,18 @@ void LandmarkWizard::showResult() {
   for (int c = 0; c < 2; ++c) {
     const auto& im = result_->images[static_cast<std::size_t>(c)];
     text += tr("%1: %2 corners, p_ln1 (%3, %4) px, p_ln2 (%5, %6) px, %7 px from the %8 border<br>")
-                .arg(cam[c]).arg(im.corners.size())
-                .arg(lm.p_px[c][0].x, 0, 'f', 1).arg(lm.p_px[c][0].y, 0, 'f', 1)
-                .arg(lm.p_px[c][1].x, 0, 'f', 1).arg(lm.p_px[c][1].y, 0, 'f', 1)
-                .arg(im.side_distance_px, 0, 'f', 1).arg(QString::fromLatin1(toString(lm.border)));
+                .arg(cam[c])
+                .arg(im.corners.size())
+                .arg(lm.p_px[c][0].x, 0, 'f', 1)
+                .arg(lm.p_px[c][0].y, 0, 'f', 1)
+                .arg(lm.p_px[c][1].x, 0, 'f', 1)
+                .arg(lm.p_px[c][1].y, 0, 'f', 1)
+                .arg(im.side_distance_px, 0, 'f', 1)
+                .arg(QString::fromLatin1(toString(lm.border)));
   }
   text += tr("Depth Z: %1 m (left), %2 m (right) %3; landmark length d_ln12 = %4 mm.")
-              .arg(lm.depth_m[0], 0, 'f', 4).arg(lm.depth_m[1], 0, 'f', 4)
+              .arg(lm.depth_m[0], 0, 'f', 4)
+              .arg(lm.depth_m[1], 0, 'f', 4)
               .arg(depth_known_->isChecked() ? tr("(given)") : tr("(triangulated)"))
               .arg(result_->length_m * 1000, 0, 'f', 1);
   summary_->setText(text);

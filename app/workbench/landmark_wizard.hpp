@@ -36,7 +36,7 @@ class Session;
 
 class LandmarkWizard : public QWizard {
   Q_OBJECT
-public:
+ public:
   LandmarkWizard(Session* session, QWidget* parent = nullptr);
 
   // --- for tests and scripting: the same as the page controls ---
@@ -52,11 +52,11 @@ public:
   /// Applies the learned landmark (undoable) and writes the file if asked; false on error.
   bool apply();
 
-protected:
+ protected:
   void initializePage(int id) override;
   bool validateCurrentPage() override;
 
-private:
+ private:
   QWizardPage* buildImagesPage();
   QWizardPage* buildResultPage();
   QWizardPage* buildApplyPage();

@@ -7,6 +7,7 @@
 //   --benchmark-param-change N  N parameter edits; prints the edit -> all viewers updated latency
 //   --report-cpu                at quit, print the CPU time of the GUI thread and of the process
 //   --no-settings               ignore the saved layout (reproducible screenshots)
+#include <unistd.h>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -15,21 +16,20 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
-#include <unistd.h>
 #include <map>
+#include <sstream>
 #include <vector>
 
+#include <qcustomplot.h>
 #include <QAction>
 #include <QDockWidget>
-#include <qcustomplot.h>
 #include <QMenu>
 #include <QSettings>
 
 #include "docks.hpp"
 #include "main_window.hpp"
-#include "widgets/image_panel.hpp"
 #include "session.hpp"
+#include "widgets/image_panel.hpp"
 
 namespace {
 
@@ -68,7 +68,8 @@ int runBenchmark(gw::app::MainWindow& w, gw::app::Session& s, int n) {
   const gw::app::FramePtr first = s.currentFrame();
   const auto& f = *first;
   std::vector<double> data_ms, painted_ms, engine_ms, idle_ms, events_ms, repaint_ms;
-  std::map<QString, std::vector<double>> dock_ms, replot_ms;  // dock repaint, QCustomPlot replot  // synchronous repaint of each visible dock
+  std::map<QString, std::vector<double>> dock_ms,
+      replot_ms;  // dock repaint, QCustomPlot replot  // synchronous repaint of each visible dock
   for (int i = 0; i < n; ++i) {
     const double alpha = (i % 2 == 0) ? 150.0 : 160.0;
     QElapsedTimer t;
@@ -80,7 +81,7 @@ int runBenchmark(gw::app::MainWindow& w, gw::app::Session& s, int n) {
     const double t_idle = static_cast<double>(t.nsecsElapsed()) / 1e6;
     QCoreApplication::processEvents();  // queued plot replots
     const double t_events = static_cast<double>(t.nsecsElapsed()) / 1e6;
-    w.repaint();                       // synchronous paint of every visible dock
+    w.repaint();  // synchronous paint of every visible dock
     painted_ms.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
     idle_ms.push_back(t_idle);
     events_ms.push_back(t_events - t_idle);
@@ -102,8 +103,9 @@ int runBenchmark(gw::app::MainWindow& w, gw::app::Session& s, int n) {
   std::printf("  engine reprocess (worker thread) median %.2f ms\n", median(engine_ms));
   std::printf("  edit -> all viewers' data updated median %.2f ms\n", median(data_ms));
   std::printf("  edit -> all viewers updated and repainted median %.2f ms\n", median(painted_ms));
-  std::printf("    of which: engine idle %.2f ms, pending events (plot replots) %.2f ms, window repaint %.2f ms\n",
-              median(idle_ms), median(events_ms), median(repaint_ms));
+  std::printf(
+      "    of which: engine idle %.2f ms, pending events (plot replots) %.2f ms, window repaint %.2f ms\n",
+      median(idle_ms), median(events_ms), median(repaint_ms));
   for (const auto& [name, v] : replot_ms)
     std::printf("    replot of plot %-18s median %.2f ms\n", name.toLocal8Bit().constData(), median(v));
   for (const auto& [title, v] : dock_ms)
@@ -124,7 +126,8 @@ int main(int argc, char** argv) {
   cli.setApplicationDescription("Grasp Workbench: visual determination, tracking and execution of 2D grasps");
   cli.addHelpOption();
   cli.addVersionOption();
-  cli.addPositionalArgument("source", "image, sequence folder, video, scene (.json), session (.gwsession) or camera:N");
+  cli.addPositionalArgument("source",
+                            "image, sequence folder, video, scene (.json), session (.gwsession) or camera:N");
   QCommandLineOption play_opt("play", "start playing");
   QCommandLineOption fps_opt("fps", "playback rate", "N", "30");
   QCommandLineOption shot_opt("screenshot", "grab the window to FILE before quitting", "FILE");
@@ -132,12 +135,14 @@ int main(int argc, char** argv) {
   QCommandLineOption bench_opt("benchmark-param-change", "measure N parameter edits", "N");
   QCommandLineOption cpu_opt("report-cpu", "print CPU use at quit");
   QCommandLineOption nosettings_opt("no-settings", "ignore the saved layout and recent files");
-  QCommandLineOption layer_opt("layers", "comma-separated overlay layers to show in addition (e.g. mask,candidates)", "IDS");
+  QCommandLineOption layer_opt(
+      "layers", "comma-separated overlay layers to show in addition (e.g. mask,candidates)", "IDS");
   cli.addOptions({play_opt, fps_opt, shot_opt, quit_opt, bench_opt, cpu_opt, nosettings_opt, layer_opt});
   cli.process(app);
   if (cli.isSet(nosettings_opt) || cli.isSet(shot_opt) || cli.isSet(bench_opt)) {
     QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QDir::temp().filePath("gw-workbench-settings-" + QString::number(getpid())));
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope,
+                       QDir::temp().filePath("gw-workbench-settings-" + QString::number(getpid())));
   }
 
   gw::app::Session session;
@@ -146,8 +151,10 @@ int main(int argc, char** argv) {
   w.show();
 
   const QStringList args = cli.positionalArguments();
-  if (args.isEmpty()) w.openPath(QString(GW_SAMPLES_DIR) + "/scenes/default.json");
-  else w.openPath(args.front());
+  if (args.isEmpty())
+    w.openPath(QString(GW_SAMPLES_DIR) + "/scenes/default.json");
+  else
+    w.openPath(args.front());
   if (cli.isSet(layer_opt)) {
     for (const QString& id : cli.value(layer_opt).split(',', Qt::SkipEmptyParts))
       for (int side = 0; side < 2; ++side)
@@ -156,10 +163,11 @@ int main(int argc, char** argv) {
   }
 
   if (cli.isSet(bench_opt)) return runBenchmark(w, session, std::max(1, cli.value(bench_opt).toInt()));
-  if (cli.isSet(play_opt)) QTimer::singleShot(0, &session, [&] {
-    session.waitIdle(30000);
-    session.play();
-  });
+  if (cli.isSet(play_opt))
+    QTimer::singleShot(0, &session, [&] {
+      session.waitIdle(30000);
+      session.play();
+    });
 
   QElapsedTimer wall;
   wall.start();
@@ -172,16 +180,18 @@ int main(int argc, char** argv) {
       session.waitIdle(5000);
       if (cli.isSet(shot_opt)) {
         QCoreApplication::processEvents();
-        if (!w.grab().save(cli.value(shot_opt))) std::fprintf(stderr, "cannot write %s\n", qPrintable(cli.value(shot_opt)));
+        if (!w.grab().save(cli.value(shot_opt)))
+          std::fprintf(stderr, "cannot write %s\n", qPrintable(cli.value(shot_opt)));
       }
       if (cli.isSet(cpu_opt)) {
         const double secs = static_cast<double>(wall.elapsed()) / 1000.0;
         const double gui = cpuSeconds("/proc/self/task/" + std::to_string(getpid()) + "/stat") - cpu0_gui;
         const double proc = cpuSeconds("/proc/self/stat") - cpu0_proc;
-        std::printf("cpu over %.1f s wall, %d frames kept (last frame %d): GUI thread %.2f s = %.1f%% of one core; "
-                    "whole process (GUI + engine) %.2f s = %.1f%%\n",
-                    secs, session.historySize(), session.currentFrame() ? session.currentFrame()->frame_index : -1, gui,
-                    100 * gui / secs, proc, 100 * proc / secs);
+        std::printf(
+            "cpu over %.1f s wall, %d frames kept (last frame %d): GUI thread %.2f s = %.1f%% of one core; "
+            "whole process (GUI + engine) %.2f s = %.1f%%\n",
+            secs, session.historySize(), session.currentFrame() ? session.currentFrame()->frame_index : -1,
+            gui, 100 * gui / secs, proc, 100 * proc / secs);
       }
       QApplication::quit();
     });

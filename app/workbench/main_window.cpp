@@ -18,8 +18,8 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
-#include <QToolBar>
 #include <QTimer>
+#include <QToolBar>
 #include <QToolButton>
 #include <fstream>
 
@@ -63,7 +63,8 @@ MainWindow::MainWindow(Session* session, QWidget* parent) : QMainWindow(parent),
       [this](const nlohmann::json& j) {
         if (!j.is_object()) return;
         if (j.contains("geometry") && j["geometry"].is_string())
-          restoreGeometry(QByteArray::fromBase64(QByteArray::fromStdString(j["geometry"].get<std::string>())));
+          restoreGeometry(
+              QByteArray::fromBase64(QByteArray::fromStdString(j["geometry"].get<std::string>())));
         if (j.contains("state") && j["state"].is_string())
           restoreState(QByteArray::fromBase64(QByteArray::fromStdString(j["state"].get<std::string>())));
       });
@@ -88,8 +89,8 @@ void MainWindow::buildDocks() {
   tracking_ = new TrackingDock(this);
   params_ = new ParameterDock(this);
   log_ = new LogDock(this);
-  for (SessionDock* d : std::initializer_list<SessionDock*>{left_, right_, curvature_, histogram_, grasps_, velocity_,
-                                                            trajectory_, tracking_, params_, log_})
+  for (SessionDock* d : std::initializer_list<SessionDock*>{left_, right_, curvature_, histogram_, grasps_,
+                                                            velocity_, trajectory_, tracking_, params_, log_})
     d->setSession(session_);
 
   // Default layout: parameters on the left; the two images on top; plots and
@@ -119,17 +120,20 @@ void MainWindow::buildActions() {
   // ---------------------------------------------------------------- File
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&Open image, video or scene..."), QKeySequence::Open, this, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, tr("Open"), QString(),
-                                                   tr("Images, videos, scenes, sessions (*.png *.jpg *.jpeg *.bmp *.pgm *.ppm *.tif *.tiff "
-                                                      "*.avi *.mp4 *.mkv *.mov *.json *.gwsession);;All files (*)"));
+    const QString p = QFileDialog::getOpenFileName(
+        this, tr("Open"), QString(),
+        tr("Images, videos, scenes, sessions (*.png *.jpg *.jpeg *.bmp *.pgm *.ppm *.tif *.tiff "
+           "*.avi *.mp4 *.mkv *.mov *.json *.gwsession);;All files (*)"));
     if (!p.isEmpty()) openPath(p);
   });
   file->addAction(tr("Open sequence &folder..."), this, [this] {
-    const QString p = QFileDialog::getExistingDirectory(this, tr("Open a stereo or mono image sequence folder"));
+    const QString p =
+        QFileDialog::getExistingDirectory(this, tr("Open a stereo or mono image sequence folder"));
     if (!p.isEmpty()) openPath(p);
   });
   file->addAction(tr("Open simulated &scene..."), this, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, tr("Open scene"), QString(GW_SAMPLES_DIR) + "/scenes", tr("Scenes (*.json)"));
+    const QString p = QFileDialog::getOpenFileName(
+        this, tr("Open scene"), QString(GW_SAMPLES_DIR) + "/scenes", tr("Scenes (*.json)"));
     if (!p.isEmpty()) openPath(p);
   });
   file->addAction(tr("Open &camera..."), this, [this] {
@@ -141,38 +145,49 @@ void MainWindow::buildActions() {
   updateRecentMenu();
   file->addSeparator();
   file->addAction(tr("Open sessio&n..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), this, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, tr("Open session"), QString(), tr("Sessions (*.gwsession *.json)"));
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open session"), QString(),
+                                                   tr("Sessions (*.gwsession *.json)"));
     if (!p.isEmpty()) loadSession(p);
   });
   file->addAction(tr("&Save session"), QKeySequence::Save, this, [this] {
     QString p = session_path_;
-    if (p.isEmpty()) p = QFileDialog::getSaveFileName(this, tr("Save session"), "session.gwsession", tr("Sessions (*.gwsession)"));
+    if (p.isEmpty())
+      p = QFileDialog::getSaveFileName(this, tr("Save session"), "session.gwsession",
+                                       tr("Sessions (*.gwsession)"));
     if (!p.isEmpty()) saveSession(p);
   });
   file->addAction(tr("Save session &as..."), QKeySequence::SaveAs, this, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, tr("Save session"), "session.gwsession", tr("Sessions (*.gwsession)"));
+    const QString p = QFileDialog::getSaveFileName(this, tr("Save session"), "session.gwsession",
+                                                   tr("Sessions (*.gwsession)"));
     if (!p.isEmpty()) saveSession(p);
   });
   file->addSeparator();
   file->addAction(tr("&Load parameters..."), this, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, tr("Load parameters"), QString(GW_SAMPLES_DIR), tr("Parameters (*.json)"));
+    const QString p = QFileDialog::getOpenFileName(this, tr("Load parameters"), QString(GW_SAMPLES_DIR),
+                                                   tr("Parameters (*.json)"));
     if (!p.isEmpty()) session_->loadParameterFile(p);
   });
   file->addAction(tr("Save &parameters..."), this, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, tr("Save parameters"), "parameters.json", tr("Parameters (*.json)"));
+    const QString p = QFileDialog::getSaveFileName(this, tr("Save parameters"), "parameters.json",
+                                                   tr("Parameters (*.json)"));
     if (!p.isEmpty()) session_->saveParameterFile(p);
   });
   file->addAction(tr("Load &calibration..."), this, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, tr("Load stereo calibration"), QString(), tr("Calibration (*.json)"));
+    const QString p = QFileDialog::getOpenFileName(this, tr("Load stereo calibration"), QString(),
+                                                   tr("Calibration (*.json)"));
     if (!p.isEmpty()) session_->loadCalibration(p);
   });
   file->addSeparator();
   QMenu* exp = file->addMenu(tr("&Export"));
   for (int side = 0; side < 2; ++side)
-    exp->addAction(side == 0 ? tr("Left image with overlays (PNG)...") : tr("Right image with overlays (PNG)..."), this, [this, side] {
-      const QString p = QFileDialog::getSaveFileName(this, tr("Export image"), side == 0 ? "left.png" : "right.png", "PNG (*.png)");
-      if (!p.isEmpty() && !imageDock(side)->panel()->exportPng(p)) session_->log(LogLevel::Error, tr("cannot write %1").arg(p));
-    });
+    exp->addAction(
+        side == 0 ? tr("Left image with overlays (PNG)...") : tr("Right image with overlays (PNG)..."), this,
+        [this, side] {
+          const QString p = QFileDialog::getSaveFileName(this, tr("Export image"),
+                                                         side == 0 ? "left.png" : "right.png", "PNG (*.png)");
+          if (!p.isEmpty() && !imageDock(side)->panel()->exportPng(p))
+            session_->log(LogLevel::Error, tr("cannot write %1").arg(p));
+        });
   exp->addAction(tr("Per-frame results (CSV)..."), this, [this] {
     const QString p = QFileDialog::getSaveFileName(this, tr("Export frames"), "frames.csv", "CSV (*.csv)");
     if (!p.isEmpty()) exportFramesCsv(p);
@@ -219,24 +234,27 @@ void MainWindow::buildActions() {
     play_action_->setText(on ? tr("Pause") : tr("Run"));
   });
   QAction* back = play->addAction(tr("Step &back"), QKeySequence(Qt::Key_Left), session_, &Session::stepBack);
-  QAction* fwd = play->addAction(tr("Step &forward"), QKeySequence(Qt::Key_Right), session_, &Session::stepForward);
+  QAction* fwd =
+      play->addAction(tr("Step &forward"), QKeySequence(Qt::Key_Right), session_, &Session::stepForward);
   QAction* restart = play->addAction(tr("Re&start"), QKeySequence(Qt::Key_Home), session_, &Session::restart);
   play->addAction(tr("&Jump to frame..."), QKeySequence(Qt::CTRL | Qt::Key_G), this, [this] {
     bool ok = false;
-    const int n = QInputDialog::getInt(this, tr("Jump to frame"), tr("Frame:"), frame_box_->value(), 0, 1000000, 1, &ok);
+    const int n = QInputDialog::getInt(this, tr("Jump to frame"), tr("Frame:"), frame_box_->value(), 0,
+                                       1000000, 1, &ok);
     if (ok) session_->jumpToFrame(n);
   });
   play->addAction(tr("Run &batch..."), QKeySequence(Qt::CTRL | Qt::Key_B), this, [this] {
     bool ok = false;
-    const int n = QInputDialog::getInt(this, tr("Batch run"),
-                                       tr("Frames to process as fast as possible (0 = to the end of the source):"),
-                                       100, 0, 1000000, 10, &ok);
+    const int n = QInputDialog::getInt(
+        this, tr("Batch run"), tr("Frames to process as fast as possible (0 = to the end of the source):"),
+        100, 0, 1000000, 10, &ok);
     if (ok) session_->runBatch(n);
   });
   QAction* loop = play->addAction(tr("&Loop"));
   loop->setCheckable(true);
   connect(loop, &QAction::toggled, session_, &Session::setLoop);
-  QAction* cancel = play->addAction(tr("&Cancel long work"), QKeySequence(Qt::Key_Escape), session_, &Session::cancelWork);
+  QAction* cancel =
+      play->addAction(tr("&Cancel long work"), QKeySequence(Qt::Key_Escape), session_, &Session::cancelWork);
   Q_UNUSED(cancel);
   bar->addAction(restart);
   bar->addAction(back);
@@ -268,7 +286,8 @@ void MainWindow::buildActions() {
   auto* speed = new QComboBox(bar);
   for (double s : {0.25, 0.5, 1.0, 2.0, 4.0}) speed->addItem(QStringLiteral("%1x").arg(s), s);
   speed->setCurrentIndex(2);
-  connect(speed, &QComboBox::activated, session_, [this, speed](int i) { session_->setSpeed(speed->itemData(i).toDouble()); });
+  connect(speed, &QComboBox::activated, session_,
+          [this, speed](int i) { session_->setSpeed(speed->itemData(i).toDouble()); });
   bar->addWidget(speed);
   bar->addWidget(new QLabel(tr(" fps "), bar));
   auto* fps = new QSpinBox(bar);
@@ -287,19 +306,19 @@ void MainWindow::buildActions() {
     LandmarkWizard wizard(session_, this);
     wizard.exec();
   });
-  tools->addAction(tr("Use the &default landmark"), this, [this] {
-    session_->editLandmark(nlohmann::json(), tr("Default landmark"));
-  });
+  tools->addAction(tr("Use the &default landmark"), this,
+                   [this] { session_->editLandmark(nlohmann::json(), tr("Default landmark")); });
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About Grasp Workbench"), this, [this] {
-    QMessageBox::about(this, tr("About Grasp Workbench"),
-                       tr("<h3>Grasp Workbench %1</h3>"
-                          "<p>Vision-guided grasping of planar objects with a two-finger gripper and an "
-                          "eye-in-hand stereo head, after R. Recatal&aacute; (2003), <i>Visual determination, tracking "
-                          "and execution of 2D grasps using a behavior-inspired approach</i>.</p>"
-                          "<p>Qt %2 &middot; QCustomPlot &middot; OpenCV &middot; Eigen</p>")
-                           .arg(QApplication::applicationVersion(), QString::fromLatin1(qVersion())));
+    QMessageBox::about(
+        this, tr("About Grasp Workbench"),
+        tr("<h3>Grasp Workbench %1</h3>"
+           "<p>Vision-guided grasping of planar objects with a two-finger gripper and an "
+           "eye-in-hand stereo head, after R. Recatal&aacute; (2003), <i>Visual determination, tracking "
+           "and execution of 2D grasps using a behavior-inspired approach</i>.</p>"
+           "<p>Qt %2 &middot; QCustomPlot &middot; OpenCV &middot; Eigen</p>")
+            .arg(QApplication::applicationVersion(), QString::fromLatin1(qVersion())));
   });
   help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
 }
@@ -347,12 +366,13 @@ void MainWindow::onFrame(const FramePtr& f) {
     frame_slider_->setValue(session_->currentHistoryIndex());
   }
   const int total = session_->sourceFrameCount();
-  frame_label_->setText(tr("frame %1%2 · %3 kept%4")
-                            .arg(f->frame_index)
-                            .arg(total > 0 ? QStringLiteral(" / %1").arg(total) : QString())
-                            .arg(session_->historySize())
-                            .arg(f->reprocessed ? tr(" · re-run") : QString()) +
-                        (session_->currentFrameStale() ? tr(" · earlier parameters (F5 re-runs)") : QString()));
+  frame_label_->setText(
+      tr("frame %1%2 · %3 kept%4")
+          .arg(f->frame_index)
+          .arg(total > 0 ? QStringLiteral(" / %1").arg(total) : QString())
+          .arg(session_->historySize())
+          .arg(f->reprocessed ? tr(" · re-run") : QString()) +
+      (session_->currentFrameStale() ? tr(" · earlier parameters (F5 re-runs)") : QString()));
   const StageTimings& t = f->timings;
   timing_label_->setText(tr("source %1 · perception %2 + %3 · grasp %4 · control %5 · total %6 ms")
                              .arg(t.source_ms, 0, 'f', 1)
@@ -374,7 +394,8 @@ QString MainWindow::statusText() const {
 
 void MainWindow::updateTitle() {
   const QString src = session_->sourceDescription();
-  setWindowTitle(src.isEmpty() ? QStringLiteral("Grasp Workbench") : QStringLiteral("%1 — Grasp Workbench").arg(src));
+  setWindowTitle(src.isEmpty() ? QStringLiteral("Grasp Workbench")
+                               : QStringLiteral("%1 — Grasp Workbench").arg(src));
 }
 
 void MainWindow::resetLayout() {
@@ -426,7 +447,8 @@ bool MainWindow::loadSession(const QString& path) {
   try {
     j = readSessionFile(*session_, path);
   } catch (const std::exception& e) {
-    session_->log(LogLevel::Error, tr("session refused, current state kept: %1").arg(QString::fromStdString(e.what())));
+    session_->log(LogLevel::Error,
+                  tr("session refused, current state kept: %1").arg(QString::fromStdString(e.what())));
     return false;
   }
   applySession(*session_, j);
@@ -438,8 +460,10 @@ bool MainWindow::loadSession(const QString& path) {
 
 bool MainWindow::exportFramesCsv(const QString& path) {
   std::string out =
-      "frame,time_s,reprocessed,threshold_left,objects_left,status_left,threshold_right,objects_right,grasps,stable,"
-      "selected_quality,left_grasp_valid,p1_u,p1_v,p2_u,p2_v,right_grasp_valid,control_ran,error_norm,pixel_error_px,"
+      "frame,time_s,reprocessed,threshold_left,objects_left,status_left,threshold_right,objects_right,grasps,"
+      "stable,"
+      "selected_quality,left_grasp_valid,p1_u,p1_v,p2_u,p2_v,right_grasp_valid,control_ran,error_norm,pixel_"
+      "error_px,"
       "vx,vy,vz,wx,wy,wz,total_ms\n";
   for (const FramePtr& f : session_->history()) {
     int stable = 0;
@@ -447,13 +471,16 @@ bool MainWindow::exportFramesCsv(const QString& path) {
     const Grasp* sel = f->left_search.selectedGrasp();
     const auto& v = f->control.velocity;
     char line[1024];
-    std::snprintf(line, sizeof line, "%d,%.4f,%d,%d,%zu,%s,%d,%zu,%zu,%d,%s,%d,%.2f,%.2f,%.2f,%.2f,%d,%d,%.6g,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.3f\n",
-                  f->frame_index, f->time_s, f->reprocessed ? 1 : 0, f->left_perception.binarization.threshold,
-                  f->left_perception.objects.size(), toString(f->left_perception.status).c_str(),
-                  f->right_perception.binarization.threshold, f->right_perception.objects.size(),
-                  f->left_search.grasps.size(), stable, sel ? std::to_string(sel->eval.quality).c_str() : "",
-                  f->grasp[0].valid ? 1 : 0, f->grasp[0].p1_px.x, f->grasp[0].p1_px.y, f->grasp[0].p2_px.x,
-                  f->grasp[0].p2_px.y, f->grasp[1].valid ? 1 : 0, f->control_ran ? 1 : 0, f->control.error_norm,
+    std::snprintf(line, sizeof line,
+                  "%d,%.4f,%d,%d,%zu,%s,%d,%zu,%zu,%d,%s,%d,%.2f,%.2f,%.2f,%.2f,%d,%d,%.6g,%.3f,%.6g,%.6g,%."
+                  "6g,%.6g,%.6g,%.6g,%.3f\n",
+                  f->frame_index, f->time_s, f->reprocessed ? 1 : 0,
+                  f->left_perception.binarization.threshold, f->left_perception.objects.size(),
+                  toString(f->left_perception.status).c_str(), f->right_perception.binarization.threshold,
+                  f->right_perception.objects.size(), f->left_search.grasps.size(), stable,
+                  sel ? std::to_string(sel->eval.quality).c_str() : "", f->grasp[0].valid ? 1 : 0,
+                  f->grasp[0].p1_px.x, f->grasp[0].p1_px.y, f->grasp[0].p2_px.x, f->grasp[0].p2_px.y,
+                  f->grasp[1].valid ? 1 : 0, f->control_ran ? 1 : 0, f->control.error_norm,
                   f->control.pixel_error_px, v[0], v[1], v[2], v[3], v[4], v[5], f->timings.total_ms);
     out += line;
   }

@@ -28,7 +28,7 @@ class LogDock;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
-public:
+ public:
   explicit MainWindow(Session* session, QWidget* parent = nullptr);
   ~MainWindow() override;
 
@@ -50,13 +50,13 @@ public:
   void resetLayout();
   void applyDefaultSizes();
 
-protected:
+ protected:
   void closeEvent(QCloseEvent*) override;
   void showEvent(QShowEvent*) override;
   void dragEnterEvent(QDragEnterEvent*) override;
   void dropEvent(QDropEvent*) override;
 
-private:
+ private:
   void buildDocks();
   void buildActions();
   void buildStatusBar();

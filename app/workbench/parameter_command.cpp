@@ -8,7 +8,10 @@ namespace gw::app {
 
 ParameterEditCommand::ParameterEditCommand(Session* session, nlohmann::json before, nlohmann::json after,
                                            const QString& text, bool mergeable)
-    : session_(session), before_(std::move(before)), after_(std::move(after)), mergeable_(mergeable),
+    : session_(session),
+      before_(std::move(before)),
+      after_(std::move(after)),
+      mergeable_(mergeable),
       time_ms_(QDateTime::currentMSecsSinceEpoch()) {
   setText(text);
 }
@@ -20,7 +23,8 @@ bool ParameterEditCommand::mergeWith(const QUndoCommand* other) {
   auto* o = dynamic_cast<const ParameterEditCommand*>(other);
   if (!o || !o->mergeable_ || !mergeable_) return false;
   // Same single key only.
-  if (after_.size() != 1 || o->after_.size() != 1 || after_.begin().key() != o->after_.begin().key()) return false;
+  if (after_.size() != 1 || o->after_.size() != 1 || after_.begin().key() != o->after_.begin().key())
+    return false;
   if (o->time_ms_ - time_ms_ > 1000) return false;
   after_ = o->after_;
   time_ms_ = o->time_ms_;

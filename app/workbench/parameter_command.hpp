@@ -10,7 +10,7 @@ namespace gw::app {
 class Session;
 
 class ParameterEditCommand : public QUndoCommand {
-public:
+ public:
   ParameterEditCommand(Session* session, nlohmann::json before, nlohmann::json after, const QString& text,
                        bool mergeable);
   void undo() override;
@@ -18,7 +18,7 @@ public:
   int id() const override { return mergeable_ ? 1 : -1; }
   bool mergeWith(const QUndoCommand* other) override;
 
-private:
+ private:
   Session* session_;
   nlohmann::json before_, after_;
   bool mergeable_;
@@ -28,12 +28,12 @@ private:
 /// Undoable landmark change (learned in the wizard, loaded with a calibration):
 /// the landmark JSON before and after (null = the default landmark).
 class LandmarkEditCommand : public QUndoCommand {
-public:
+ public:
   LandmarkEditCommand(Session* session, nlohmann::json before, nlohmann::json after, const QString& text);
   void undo() override;
   void redo() override;
 
-private:
+ private:
   Session* session_;
   nlohmann::json before_, after_;
 };

@@ -2,8 +2,8 @@
 
 #include <QCoreApplication>
 #include <QFileInfo>
-#include <nlohmann/json.hpp>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <utility>
 #include <variant>
 
@@ -24,7 +24,8 @@ std::size_t matBytes(const cv::Mat& m) { return m.empty() ? 0 : m.total() * m.el
 std::size_t perceptionBytes(const PerceptionResult& p) {
   std::size_t n = matBytes(p.binarization.mask) + p.binarization.histogram.size() * 12;
   for (const auto& o : p.objects)
-    for (const auto& c : o.contours) n += c.points.size() * sizeof(cv::Point2d) + c.reference.size() * sizeof(int);
+    for (const auto& c : o.contours)
+      n += c.points.size() * sizeof(cv::Point2d) + c.reference.size() * sizeof(int);
   return n;
 }
 }  // namespace
@@ -41,7 +42,8 @@ Session::Session(QObject* parent) : QObject(parent) {
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
   connect(worker_, &EngineWorker::frameReady, this, &Session::onFrame);
   connect(worker_, &EngineWorker::idle, this, &Session::onIdle);
-  connect(worker_, &EngineWorker::failed, this, [this](const QString& msg, quint64) { log(LogLevel::Error, msg); });
+  connect(worker_, &EngineWorker::failed, this,
+          [this](const QString& msg, quint64) { log(LogLevel::Error, msg); });
   connect(worker_, &EngineWorker::sourceFinished, this, [this](quint64) {
     source_ended_ = true;
     if (jump_target_ >= 0) {
@@ -89,7 +91,8 @@ Session::~Session() {
 quint64 Session::post(std::function<void(EngineWorker*, quint64)> call) {
   const quint64 id = next_request_++;
   if (pending_++ == 0) emit busyChanged(true);
-  QMetaObject::invokeMethod(worker_, [w = worker_, call = std::move(call), id]() { call(w, id); }, Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      worker_, [w = worker_, call = std::move(call), id]() { call(w, id); }, Qt::QueuedConnection);
   return id;
 }
 
@@ -180,7 +183,8 @@ void Session::openSource(const SourceSpec& spec) {
 void Session::loadCalibration(const QString& path) {
   try {
     const StereoCalibration calib = gw::loadCalibration(path.toStdString());
-    const std::optional<LandmarkSegment> lm = loadLandmark(path.toStdString());  // validated before anything changes
+    const std::optional<LandmarkSegment> lm =
+        loadLandmark(path.toStdString());  // validated before anything changes
     setCalibrationJson(calibrationToJson(calib));
     log(LogLevel::Info, tr("calibration loaded from %1").arg(path));
     if (lm) {
@@ -285,7 +289,8 @@ void Session::onFrame(const FramePtr& f, quint64) {
     shown = historySize() - 1;
   }
   history_bytes_ += bytes;
-  while (history_.size() > 1 && (static_cast<int>(history_.size()) > max_frames_ || history_bytes_ > budget_bytes_)) {
+  while (history_.size() > 1 &&
+         (static_cast<int>(history_.size()) > max_frames_ || history_bytes_ > budget_bytes_)) {
     history_bytes_ -= estimateBytes(*history_.front());
     history_.pop_front();
     history_revision_.pop_front();
@@ -393,15 +398,20 @@ void Session::onTick() {
 
 void Session::stepForward() {
   pause();
-  if (current_ < historySize() - 1) setCurrent(current_ + 1);
-  else if (source_ended_) log(LogLevel::Info, tr("end of the source"));
-  else if (!frames_pending_) requestFrames(1);
+  if (current_ < historySize() - 1)
+    setCurrent(current_ + 1);
+  else if (source_ended_)
+    log(LogLevel::Info, tr("end of the source"));
+  else if (!frames_pending_)
+    requestFrames(1);
 }
 
 void Session::stepBack() {
   pause();
-  if (current_ > 0) setCurrent(current_ - 1);
-  else log(LogLevel::Info, tr("this is the oldest frame kept in the history"));
+  if (current_ > 0)
+    setCurrent(current_ - 1);
+  else
+    log(LogLevel::Info, tr("this is the oldest frame kept in the history"));
 }
 
 void Session::jumpToHistoryIndex(int i) {
@@ -423,7 +433,8 @@ void Session::jumpToFrame(int frame_index) {
   jump_unbounded_ = false;
   jump_first_ = history_.empty() ? 0 : history_.back()->frame_index;
   emit progress(0, frame_index - jump_first_);
-  if (!frames_pending_) requestFrames(std::min(10, frame_index - (history_.empty() ? -1 : history_.back()->frame_index)));
+  if (!frames_pending_)
+    requestFrames(std::min(10, frame_index - (history_.empty() ? -1 : history_.back()->frame_index)));
 }
 
 void Session::cancelWork() {
@@ -441,7 +452,8 @@ void Session::runBatch(int frames) {
   }
   const int last = history_.empty() ? -1 : history_.back()->frame_index;
   jump_unbounded_ = frames <= 0 && source_frames_ <= 0;
-  jump_target_ = frames > 0 ? last + frames : (source_frames_ > 0 ? source_frames_ - 1 : std::numeric_limits<int>::max());
+  jump_target_ = frames > 0 ? last + frames
+                            : (source_frames_ > 0 ? source_frames_ - 1 : std::numeric_limits<int>::max());
   jump_first_ = std::max(0, last);
   if (jump_target_ <= last) {
     jump_target_ = -1;
@@ -473,7 +485,8 @@ void Session::setFps(double fps) {
 bool Session::waitIdle(int timeout_ms) {
   QElapsedTimer t;
   t.start();
-  while (busy() && t.elapsed() < timeout_ms) QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 20);
+  while (busy() && t.elapsed() < timeout_ms)
+    QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 20);
   QCoreApplication::processEvents();
   return !busy();
 }

@@ -21,7 +21,7 @@ namespace gw::app {
 
 class Session : public QObject {
   Q_OBJECT
-public:
+ public:
   explicit Session(QObject* parent = nullptr);
   ~Session() override;
 
@@ -95,7 +95,7 @@ public:
   /// Latency of the last parameter edit: edit -> all viewers updated (ms), -1 if none yet.
   double lastEditLatencyMs() const { return last_edit_latency_ms_; }
 
-public slots:
+ public slots:
   void play();
   void pause();
   void togglePlay();
@@ -111,12 +111,12 @@ public slots:
   /// the end of the source or until the loop stops), with progress(); cancelWork() stops it.
   void runBatch(int frames);
   void reprocess();
-  void restart();     ///< rewinds the source and clears the history
+  void restart();  ///< rewinds the source and clears the history
   void setHighlightedPoint(int contour, int index);
   void setSelectedGraspIndex(int index);
   void log(gw::widgets::LogLevel level, const QString& message);
 
-signals:
+ signals:
   void frameChanged(const gw::app::FramePtr& frame);
   void historyChanged();
   void parametersChanged();
@@ -132,7 +132,7 @@ signals:
   void sourceEnded();
   void landmarkChanged();
 
-private:
+ private:
   quint64 post(std::function<void(EngineWorker*, quint64)> call);
   void onFrame(const FramePtr& f, quint64 request);
   void onIdle(quint64 request);
@@ -171,8 +171,8 @@ private:
   quint64 frames_request_ = 0;
   bool source_ended_ = false;
   int jump_target_ = -1;
-  int jump_first_ = 0;             ///< frame index the long run started from (progress)
-  bool jump_unbounded_ = false;    ///< batch to the end of the source
+  int jump_first_ = 0;           ///< frame index the long run started from (progress)
+  bool jump_unbounded_ = false;  ///< batch to the end of the source
   bool playing_ = false, loop_ = false;
   double speed_ = 1.0, fps_ = 30.0;
   QTimer timer_;

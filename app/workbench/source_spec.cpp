@@ -15,7 +15,7 @@ namespace {
 /// A single still image shown as an endless mono sequence of the same frame
 /// (so parameter tuning and playback behave as for any source).
 class StillImageSource : public FrameSource {
-public:
+ public:
   StillImageSource(std::string path, cv::Mat gray) : path_(std::move(path)), gray_(std::move(gray)) {}
   std::string description() const override { return "image " + path_; }
   bool isStereo() const override { return false; }
@@ -35,7 +35,7 @@ public:
   }
   void rewind() override { index_ = 0; }
 
-private:
+ private:
   std::string path_;
   cv::Mat gray_;
   int index_ = 0;
@@ -45,19 +45,27 @@ private:
 
 const char* kindName(SourceSpec::Kind k) {
   switch (k) {
-    case SourceSpec::Kind::None: return "none";
-    case SourceSpec::Kind::Scene: return "scene";
-    case SourceSpec::Kind::Image: return "image";
-    case SourceSpec::Kind::Folder: return "folder";
-    case SourceSpec::Kind::Video: return "video";
-    case SourceSpec::Kind::Camera: return "camera";
+    case SourceSpec::Kind::None:
+      return "none";
+    case SourceSpec::Kind::Scene:
+      return "scene";
+    case SourceSpec::Kind::Image:
+      return "image";
+    case SourceSpec::Kind::Folder:
+      return "folder";
+    case SourceSpec::Kind::Video:
+      return "video";
+    case SourceSpec::Kind::Camera:
+      return "camera";
   }
   return "none";
 }
 
 QString SourceSpec::describe() const {
   if (kind == Kind::None) return QStringLiteral("no source");
-  return QStringLiteral("%1 %2").arg(QLatin1String(kindName(kind)), QFileInfo(path).fileName().isEmpty() ? path : QFileInfo(path).fileName());
+  return QStringLiteral("%1 %2").arg(QLatin1String(kindName(kind)), QFileInfo(path).fileName().isEmpty()
+                                                                        ? path
+                                                                        : QFileInfo(path).fileName());
 }
 
 nlohmann::json SourceSpec::toJson() const { return {{"kind", kindName(kind)}, {"path", path.toStdString()}}; }
@@ -84,18 +92,25 @@ SourceSpec SourceSpec::guess(const QString& path) {
   }
   const QFileInfo fi(path);
   const QString ext = fi.suffix().toLower();
-  if (fi.isDir()) s.kind = Kind::Folder;
-  else if (ext == "json") s.kind = Kind::Scene;
-  else if (QStringList{"avi", "mp4", "mkv", "mov", "mpg", "mpeg", "webm"}.contains(ext)) s.kind = Kind::Video;
-  else s.kind = Kind::Image;
+  if (fi.isDir())
+    s.kind = Kind::Folder;
+  else if (ext == "json")
+    s.kind = Kind::Scene;
+  else if (QStringList{"avi", "mp4", "mkv", "mov", "mpg", "mpeg", "webm"}.contains(ext))
+    s.kind = Kind::Video;
+  else
+    s.kind = Kind::Image;
   return s;
 }
 
 void openSourceSpec(Engine& engine, const SourceSpec& spec) {
   const std::string path = spec.path.toStdString();
   switch (spec.kind) {
-    case SourceSpec::Kind::None: throw InputError("", "no source given");
-    case SourceSpec::Kind::Scene: engine.openScene(path); return;
+    case SourceSpec::Kind::None:
+      throw InputError("", "no source given");
+    case SourceSpec::Kind::Scene:
+      engine.openScene(path);
+      return;
     case SourceSpec::Kind::Image: {
       if (!QFileInfo(spec.path).isFile()) throw InputError(path, "no such file");
       cv::Mat img;

@@ -20,7 +20,8 @@ struct SourceSpec {
   bool empty() const { return kind == Kind::None; }
   QString describe() const;  ///< "scene default.json", "image pic1.png", ...
   nlohmann::json toJson() const;
-  static SourceSpec fromJson(const nlohmann::json& j);  ///< ParameterError-free: throws InputError("session", ...)
+  static SourceSpec fromJson(
+      const nlohmann::json& j);  ///< ParameterError-free: throws InputError("session", ...)
   /// Guesses the kind of a path from the file system: folder, scene (.json), video
   /// (.avi .mp4 .mkv .mov .mpg), image (everything else), camera ("camera:N").
   static SourceSpec guess(const QString& path);

@@ -6,7 +6,7 @@ PKGS=(cmake ninja-build g++ ccache pkg-config
       qt6-base-dev libqcustomplot-dev libgl-dev
       libopencv-dev libeigen3-dev nlohmann-json3-dev
       libgtest-dev libgmock-dev libbenchmark-dev
-      xvfb xauth)
+      xvfb xauth clang-format)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

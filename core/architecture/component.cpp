@@ -38,13 +38,16 @@ bool hasPort(const std::vector<PortSpec>& ports, const std::string& name) {
 
 Filter& CompositeFilter::add(std::unique_ptr<Filter> child) {
   for (const auto& c : children_)
-    if (c->name() == child->name()) throw WiringError("composite '" + name() + "' has two children named '" + child->name() + "'");
+    if (c->name() == child->name())
+      throw WiringError("composite '" + name() + "' has two children named '" + child->name() + "'");
   params_.merge(child->parameters());
   children_.push_back(std::move(child));
   return *children_.back();
 }
 
-void CompositeFilter::connect(const std::string& from, const std::string& to) { links_.emplace_back(from, to); }
+void CompositeFilter::connect(const std::string& from, const std::string& to) {
+  links_.emplace_back(from, to);
+}
 
 void CompositeFilter::pushParameters() {
   for (auto& c : children_)
@@ -56,7 +59,8 @@ void CompositeFilter::process(Ports& ports) {
   // Key of each child's output.
   std::map<std::string, std::string> out_key;  // "child.port" -> key
   for (auto& c : children_)
-    for (const auto& o : c->outputs()) out_key[c->name() + "." + o.name] = name() + "/" + c->name() + "/" + o.name;
+    for (const auto& o : c->outputs())
+      out_key[c->name() + "." + o.name] = name() + "/" + c->name() + "/" + o.name;
   for (const auto& [from, to] : links_) {
     auto [tc, tp] = splitRef(to);
     if (tc.empty() && out_key.count(from)) out_key[from] = ports.outputKey(tp);

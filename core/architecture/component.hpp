@@ -36,7 +36,7 @@ struct PortSpec {
 
 /// The binding of a component's ports to keys of a DataStore.
 class Ports {
-public:
+ public:
   Ports(DataStore& store, std::map<std::string, std::string> input_keys,
         std::map<std::string, std::string> output_keys)
       : store_(store), in_(std::move(input_keys)), out_(std::move(output_keys)) {}
@@ -61,13 +61,13 @@ public:
   const std::string& outputKey(const std::string& port) const;
   DataStore& store() { return store_; }
 
-private:
+ private:
   DataStore& store_;
   std::map<std::string, std::string> in_, out_;
 };
 
 class Component {
-public:
+ public:
   explicit Component(std::string name) : name_(std::move(name)) {}
   virtual ~Component() = default;
   Component(const Component&) = delete;
@@ -86,28 +86,28 @@ public:
   /// Forget internal state (tracking windows, previous frames...).
   virtual void reset() {}
 
-protected:
+ protected:
   ParameterSet params_;
 
-private:
+ private:
   std::string name_;
 };
 
 class Sensor : public Component {
-public:
+ public:
   using Component::Component;
   ComponentKind kind() const final { return ComponentKind::Sensor; }
   std::vector<PortSpec> inputs() const final { return {}; }
 };
 
 class Filter : public Component {
-public:
+ public:
   using Component::Component;
   ComponentKind kind() const override { return ComponentKind::Filter; }
 };
 
 class Actuator : public Component {
-public:
+ public:
   using Component::Component;
   ComponentKind kind() const final { return ComponentKind::Actuator; }
   std::vector<PortSpec> outputs() const final { return {}; }
@@ -118,7 +118,7 @@ public:
 /// Internal data lives in the parent store under "<composite>/<child>/<port>"
 /// unless connected to another child's port or to an external port.
 class CompositeFilter : public Filter {
-public:
+ public:
   using Filter::Filter;
 
   /// Declares an external port of the composite.
@@ -141,7 +141,7 @@ public:
   /// Copies the composite's parameter values down to the children (called by process()).
   void pushParameters();
 
-private:
+ private:
   std::vector<PortSpec> inputs_, outputs_;
   std::vector<std::unique_ptr<Filter>> children_;
   std::vector<std::pair<std::string, std::string>> links_;
@@ -150,7 +150,7 @@ private:
 /// A task: sensors, one behavior and actuators connected through a DataStore
 /// (thesis fig. 3.2, 3.5). Connections are fixed when the task is built.
 class Task {
-public:
+ public:
   Sensor& addSensor(std::unique_ptr<Sensor> s);
   void setBehavior(std::unique_ptr<Filter> behavior);
   Actuator& addActuator(std::unique_ptr<Actuator> a);
@@ -168,7 +168,7 @@ public:
   const std::vector<std::unique_ptr<Sensor>>& sensors() const { return sensors_; }
   const std::vector<std::unique_ptr<Actuator>>& actuators() const { return actuators_; }
 
-private:
+ private:
   Component* find(const std::string& name) const;
   Ports portsOf(Component& c);
 

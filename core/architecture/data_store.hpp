@@ -15,7 +15,7 @@
 namespace gw {
 
 class DataStore {
-public:
+ public:
   template <class T>
   void put(const std::string& key, std::shared_ptr<const T> value) {
     slots_[key] = Slot{std::type_index(typeid(T)), std::move(value), ++stamp_};
@@ -32,7 +32,8 @@ public:
     auto it = slots_.find(key);
     if (it == slots_.end()) return nullptr;
     if (it->second.type != std::type_index(typeid(T)))
-      throw WiringError("data '" + key + "' has type " + it->second.type.name() + ", not " + typeid(T).name());
+      throw WiringError("data '" + key + "' has type " + it->second.type.name() + ", not " +
+                        typeid(T).name());
     return std::static_pointer_cast<const T>(it->second.value);
   }
   /// Like get() but throws WiringError if absent.
@@ -53,7 +54,7 @@ public:
   }
   std::vector<std::string> keys() const;
 
-private:
+ private:
   struct Slot {
     std::type_index type = std::type_index(typeid(void));
     std::shared_ptr<const void> value;

@@ -33,8 +33,14 @@ void validateFor(const StereoCalibration& c, const std::string& path, const std:
 }
 
 nlohmann::json intrinsicsToJson(const CameraIntrinsics& c) {
-  return {{"u0_px", c.u0_px}, {"v0_px", c.v0_px}, {"f_m", c.f_m},   {"ku", c.ku},
-          {"kv", c.kv},       {"du_m", c.du_m},   {"dv_m", c.dv_m}, {"width_px", c.width_px},
+  return {{"u0_px", c.u0_px},
+          {"v0_px", c.v0_px},
+          {"f_m", c.f_m},
+          {"ku", c.ku},
+          {"kv", c.kv},
+          {"du_m", c.du_m},
+          {"dv_m", c.dv_m},
+          {"width_px", c.width_px},
           {"height_px", c.height_px}};
 }
 
@@ -62,7 +68,8 @@ CameraIntrinsics intrinsicsFromCamera(const JsonFields& cam) {
   }
   if (!cam.has("camera_matrix")) cam.fail("intrinsics", "missing (give \"intrinsics\" or \"camera_matrix\")");
   const auto& km = cam.raw("camera_matrix");
-  if (!km.is_array() || km.size() != 3) cam.fail("camera_matrix", "must be a 3x3 array [[fx,0,u0],[0,fy,v0],[0,0,1]]");
+  if (!km.is_array() || km.size() != 3)
+    cam.fail("camera_matrix", "must be a 3x3 array [[fx,0,u0],[0,fy,v0],[0,0,1]]");
   cv::Matx33d K;
   for (int r = 0; r < 3; ++r) {
     if (!km[r].is_array() || km[r].size() != 3) cam.fail("camera_matrix", "must be a 3x3 array");
@@ -126,7 +133,8 @@ CalibrationFile readFileStorage(const std::string& path) {
     std::string nl, nr;
     cv::Mat kl = readMat(fs, {"left_camera_matrix", "M1", "camera_matrix"}, &nl);
     cv::Mat kr = readMat(fs, {"right_camera_matrix", "M2", "camera_matrix"}, &nr);
-    if (kl.empty()) throw InputError(path, "camera_matrix (or left_camera_matrix / M1): missing required field");
+    if (kl.empty())
+      throw InputError(path, "camera_matrix (or left_camera_matrix / M1): missing required field");
     if (kr.empty()) throw InputError(path, "right_camera_matrix (or M2): missing required field");
     auto intr = [&](const cv::Mat& k, const std::string& n) {
       try {
@@ -145,7 +153,8 @@ CalibrationFile readFileStorage(const std::string& path) {
       if (T.empty()) throw InputError(path, "baseline_m (or T): missing required field");
       if (T.total() != 3) throw InputError(path, "T: must be a 3x1 translation");
       c.baseline_m = cv::norm(T);
-      out.warnings.push_back("baseline_m taken as |T| = " + std::to_string(c.baseline_m) + " (T assumed in metres)");
+      out.warnings.push_back("baseline_m taken as |T| = " + std::to_string(c.baseline_m) +
+                             " (T assumed in metres)");
     }
     if (!(c.baseline_m > 0) || !std::isfinite(c.baseline_m))
       throw InputError(path, "baseline_m: must be a finite number > 0");
@@ -177,8 +186,9 @@ CalibrationFile readFileStorage(const std::string& path) {
 void writeFileStorage(const StereoCalibration& c, const std::string& path) {
   const std::string ext = lowerExtension(path);
   try {
-    cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY |
-                                   (ext == ".xml" ? cv::FileStorage::FORMAT_XML : cv::FileStorage::FORMAT_YAML));
+    cv::FileStorage fs(".yml",
+                       cv::FileStorage::WRITE | cv::FileStorage::MEMORY |
+                           (ext == ".xml" ? cv::FileStorage::FORMAT_XML : cv::FileStorage::FORMAT_YAML));
     fs << "format_version" << kCalibrationFormatVersion;
     fs << "image_width" << c.left.width_px << "image_height" << c.left.height_px;
     fs << "pixel_size_m" << c.left.du_m;
@@ -207,10 +217,12 @@ nlohmann::json calibrationToJson(const StereoCalibration& c) {
   return j;
 }
 
-StereoCalibration calibrationFromJson(const nlohmann::json& j, const std::string& path, const std::string& field) {
+StereoCalibration calibrationFromJson(const nlohmann::json& j, const std::string& path,
+                                      const std::string& field) {
   const JsonFields root(j, path, field);
   // "landmark": the landmark segment section, read by target/landmark.hpp.
-  root.rejectUnknown({"format", "version", "description", "baseline_m", "setback_m", "left", "right", "landmark"});
+  root.rejectUnknown(
+      {"format", "version", "description", "baseline_m", "setback_m", "left", "right", "landmark"});
   if (root.has("format") && root.text("format") != "gw-stereo-calibration")
     root.fail("format", "expected \"gw-stereo-calibration\" (got \"" + root.text("format") + "\")");
   if (root.has("version")) {
@@ -244,7 +256,8 @@ CalibrationFile readCalibrationFile(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(path, "calibration file does not exist");
   if (isFileStorageExt(ext)) return readFileStorage(path);
   if (ext != ".json")
-    throw InputError(path, "unsupported calibration file extension \"" + ext + "\" (use .json, .yml, .yaml or .xml)");
+    throw InputError(
+        path, "unsupported calibration file extension \"" + ext + "\" (use .json, .yml, .yaml or .xml)");
   CalibrationFile out;
   out.calibration = calibrationFromJson(readJsonFile(path), path);
   return out;
@@ -256,7 +269,8 @@ void saveCalibration(const StereoCalibration& calib, const std::string& path) {
   const std::string ext = lowerExtension(path);
   if (isFileStorageExt(ext)) return writeFileStorage(calib, path);
   if (ext != ".json")
-    throw InputError(path, "unsupported calibration file extension \"" + ext + "\" (use .json, .yml, .yaml or .xml)");
+    throw InputError(
+        path, "unsupported calibration file extension \"" + ext + "\" (use .json, .yml, .yaml or .xml)");
   writeFileAtomic(path, calibrationToJson(calib).dump(2) + "\n");
 }
 

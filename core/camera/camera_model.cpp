@@ -80,7 +80,8 @@ void CameraIntrinsics::validate(const std::string& where) const {
   requirePositive(dv_m, where, "dv_m");
   if (width_px <= 0 || height_px <= 0 || width_px > 100000 || height_px > 100000) {
     std::ostringstream os;
-    os << where << ": width_px x height_px must be in [1, 100000] (got " << width_px << " x " << height_px << ")";
+    os << where << ": width_px x height_px must be in [1, 100000] (got " << width_px << " x " << height_px
+       << ")";
     throw ParameterError(os.str());
   }
 }
@@ -117,7 +118,8 @@ CameraMount CameraMount::fromCMe(const Eigen::Isometry3d& T) {
   const Eigen::Matrix3d R = T.linear();
   const double off = std::abs(R(0, 2)) + std::abs(R(1, 2)) + std::abs(R(2, 0)) + std::abs(R(2, 1));
   if (off > 1e-6 || std::abs(R(2, 2) - 1.0) > 1e-6)
-    throw ParameterError("camera mount: the rotation between camera and end-effector must be about Z only (eq. 4.19)");
+    throw ParameterError(
+        "camera mount: the rotation between camera and end-effector must be about Z only (eq. 4.19)");
   CameraMount m;
   m.tx_m = T.translation().x();
   m.ty_m = T.translation().y();
@@ -167,8 +169,8 @@ StereoPoint triangulate(const StereoCalibration& calib, const cv::Point2d& p_l, 
       std::abs(sp.disparity) < 1e-12 || !(calib.baseline_m > 0))
     return sp;
   const double Z = calib.baseline_m / std::abs(sp.disparity);  // eq. 4.6
-  sp.P_l_m = Eigen::Vector3d(Z * xl.x, Z * xl.y, Z);             // eq. 4.7-4.8, c = l
-  sp.P_r_m = Eigen::Vector3d(Z * xr.x, Z * xr.y, Z);             // eq. 4.7-4.8, c = r
+  sp.P_l_m = Eigen::Vector3d(Z * xl.x, Z * xl.y, Z);           // eq. 4.7-4.8, c = l
+  sp.P_r_m = Eigen::Vector3d(Z * xr.x, Z * xr.y, Z);           // eq. 4.7-4.8, c = r
   sp.valid = true;
   return sp;
 }

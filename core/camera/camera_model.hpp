@@ -46,8 +46,8 @@ struct CameraIntrinsics {
 
   double fx_px() const { return f_m * ku / du_m; }  ///< F_u / d_u (eq. 4.14), pixels
   double fy_px() const { return f_m * kv / dv_m; }  ///< F_v / d_v (eq. 4.15), pixels
-  double Fu_m() const { return f_m * ku; }           ///< F_u (eq. 4.9, see above), metres
-  double Fv_m() const { return f_m * kv; }           ///< F_v (eq. 4.10), metres
+  double Fu_m() const { return f_m * ku; }          ///< F_u (eq. 4.9, see above), metres
+  double Fv_m() const { return f_m * kv; }          ///< F_v (eq. 4.10), metres
   cv::Size imageSize() const { return {width_px, height_px}; }
 
   /// OpenCV camera matrix [fx 0 u0; 0 fy v0; 0 0 1].
@@ -130,11 +130,11 @@ struct StereoCalibration {
 
 /// Result of a stereo triangulation (eq. 4.6-4.8).
 struct StereoPoint {
-  bool valid = false;          ///< false when the disparity is (near) zero or a value is not finite
+  bool valid = false;              ///< false when the disparity is (near) zero or a value is not finite
   Eigen::Vector3d P_l_m{0, 0, 0};  ///< the point in the left camera frame
   Eigen::Vector3d P_r_m{0, 0, 0};  ///< the same point in the right camera frame
-  double disparity = 0.0;      ///< x^l - x^r in normalized units (> 0 for points in front)
-  double disparity_px = 0.0;   ///< (u^l - u0^l) - (u^r - u0^r), pixels (the denominator of eq. 4.6)
+  double disparity = 0.0;          ///< x^l - x^r in normalized units (> 0 for points in front)
+  double disparity_px = 0.0;       ///< (u^l - u0^l) - (u^r - u0^r), pixels (the denominator of eq. 4.6)
 };
 
 /// Triangulation with each camera's own intrinsics (SPEC decision, l. 862):

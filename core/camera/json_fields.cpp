@@ -62,7 +62,8 @@ int JsonFields::integer(const std::string& key, int min, int max) const {
   if (!v.is_number_integer()) fail(key, "must be an integer (got " + v.dump() + ")");
   const long long i = v.get<long long>();
   if (i < min || i > max)
-    fail(key, "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "] (got " + std::to_string(i) + ")");
+    fail(key, "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "] (got " +
+                  std::to_string(i) + ")");
   return static_cast<int>(i);
 }
 
@@ -90,7 +91,8 @@ std::string JsonFields::text(const std::string& key, const std::string& def) con
 std::vector<double> JsonFields::numbers(const std::string& key, std::size_t n) const {
   const auto& v = raw(key);
   if (!v.is_array()) fail(key, "must be an array of numbers");
-  if (n > 0 && v.size() != n) fail(key, "must have " + std::to_string(n) + " elements (got " + std::to_string(v.size()) + ")");
+  if (n > 0 && v.size() != n)
+    fail(key, "must have " + std::to_string(n) + " elements (got " + std::to_string(v.size()) + ")");
   if (v.empty()) fail(key, "must not be empty");
   std::vector<double> out;
   out.reserve(v.size());

@@ -11,7 +11,7 @@
 namespace gw {
 
 class JsonFields {
-public:
+ public:
   /// `j` must be an object (InputError otherwise). `field` is the path of `j`
   /// inside the file ("" for the root).
   JsonFields(const nlohmann::json& j, std::string path, std::string field = "");
@@ -45,7 +45,7 @@ public:
   const std::string& path() const { return path_; }
   const std::string& field() const { return field_; }
 
-private:
+ private:
   const nlohmann::json& j_;
   std::string path_, field_;
 };

@@ -11,31 +11,31 @@ namespace gw {
 
 /// Base of every error the core throws on purpose.
 class Error : public std::runtime_error {
-public:
+ public:
   using std::runtime_error::runtime_error;
 };
 
 /// A file is missing, unreadable, malformed or of an unsupported version.
 /// The message starts with the file path.
 class InputError : public Error {
-public:
+ public:
   InputError(const std::string& path, const std::string& problem)
       : Error(path + ": " + problem), path_(path) {}
   const std::string& path() const { return path_; }
 
-private:
+ private:
   std::string path_;
 };
 
 /// A parameter value is unknown, of the wrong type or out of its range.
 class ParameterError : public Error {
-public:
+ public:
   using Error::Error;
 };
 
 /// The components of a task are wired inconsistently (missing port, wrong type).
 class WiringError : public Error {
-public:
+ public:
   using Error::Error;
 };
 

@@ -86,8 +86,10 @@ std::string toString(const ParamValue& v) {
 
 std::string ParamSpec::rangeText() const {
   switch (type) {
-    case ParamType::Bool: return "{true, false}";
-    case ParamType::String: return "text";
+    case ParamType::Bool:
+      return "{true, false}";
+    case ParamType::String:
+      return "text";
     case ParamType::Choice: {
       std::string s = "{";
       for (std::size_t i = 0; i < choices.size(); ++i) s += (i ? ", " : "") + choices[i];
@@ -212,7 +214,8 @@ void ParameterSet::setFromText(const std::string& name, const std::string& text)
       if (!std::isfinite(v)) throw bad("a finite number");
       return set(name, v);
     }
-    default: return set(name, text);
+    default:
+      return set(name, text);
   }
 }
 
@@ -221,7 +224,9 @@ const ParamValue& ParameterSet::value(const std::string& name) const {
   return values_.at(name);
 }
 
-void ParameterSet::reset(const std::string& name) { values_[name] = spec(name).coerce(spec(name).default_value); }
+void ParameterSet::reset(const std::string& name) {
+  values_[name] = spec(name).coerce(spec(name).default_value);
+}
 
 void ParameterSet::resetAll() {
   for (const auto& s : specs_) values_[s.name] = s.coerce(s.default_value);
@@ -287,9 +292,7 @@ void ParameterSet::fromJson(const nlohmann::json& j) {
   for (auto& [k, v] : staged) values_[k] = std::move(v);
 }
 
-void ParameterSet::saveFile(const std::string& path) const {
-  writeFileAtomic(path, toJson().dump(2) + "\n");
-}
+void ParameterSet::saveFile(const std::string& path) const { writeFileAtomic(path, toJson().dump(2) + "\n"); }
 
 void ParameterSet::loadFile(const std::string& path) {
   const nlohmann::json j = readJsonFile(path);

@@ -23,15 +23,15 @@ enum class ParamType { Bool, Int, Double, Choice, String };
 using ParamValue = std::variant<bool, std::int64_t, double, std::string>;
 
 struct ParamSpec {
-  std::string name;         ///< unique key, snake_case with a unit suffix (e.g. "alpha_deg")
+  std::string name;  ///< unique key, snake_case with a unit suffix (e.g. "alpha_deg")
   ParamType type = ParamType::Double;
   ParamValue default_value;
-  double min = 0.0;         ///< inclusive range for Int and Double
+  double min = 0.0;  ///< inclusive range for Int and Double
   double max = 0.0;
   std::vector<std::string> choices;  ///< allowed values for Choice
-  std::string unit;         ///< "deg", "px", "m", "" ...
-  std::string description;  ///< one line, shown as tooltip
-  std::string group;        ///< component / panel section, e.g. "perception"
+  std::string unit;                  ///< "deg", "px", "m", "" ...
+  std::string description;           ///< one line, shown as tooltip
+  std::string group;                 ///< component / panel section, e.g. "perception"
 
   static ParamSpec boolean(std::string name, bool def, std::string description, std::string group = {});
   static ParamSpec integer(std::string name, std::int64_t def, std::int64_t min, std::int64_t max,
@@ -55,7 +55,7 @@ std::string toString(const ParamValue& v);
 
 /// An ordered set of parameter specs with their current values.
 class ParameterSet {
-public:
+ public:
   ParameterSet() = default;
   explicit ParameterSet(std::vector<ParamSpec> specs);
 
@@ -81,7 +81,7 @@ public:
 
   bool getBool(const std::string& name) const;
   std::int64_t getInt(const std::string& name) const;
-  double getDouble(const std::string& name) const;  ///< also reads Int parameters
+  double getDouble(const std::string& name) const;              ///< also reads Int parameters
   const std::string& getString(const std::string& name) const;  ///< Choice or String
 
   /// {"alpha_deg": 160, ...}; every parameter is written.
@@ -93,7 +93,7 @@ public:
   void saveFile(const std::string& path) const;  ///< atomic (temporary file + rename)
   void loadFile(const std::string& path);        ///< InputError / ParameterError naming the file
 
-private:
+ private:
   std::vector<ParamSpec> specs_;
   std::map<std::string, ParamValue> values_;
   std::map<std::string, std::size_t> index_;

@@ -8,20 +8,29 @@ namespace gw {
 std::vector<ParamSpec> ControlParams::specs() {
   const std::string g = "control";
   return {
-      ParamSpec::real("lambda_per_s", 0.3, 0.0, 10.0, "1/s", "gain lambda of the proportional law (eq. 6.34)", g),
-      ParamSpec::choice("control_dof", "4", {"4", "6"}, "controlled d.o.f.: 4 = Vx,Vy,Vz,wz (eq. 6.5), 6 = all (6.6)", g),
-      ParamSpec::choice("interaction_matrix", "desired", {"desired", "current", "mean"},
-                        "where the interaction matrix is evaluated: at the targets (eq. 6.24), current, or mean", g),
+      ParamSpec::real("lambda_per_s", 0.3, 0.0, 10.0, "1/s", "gain lambda of the proportional law (eq. 6.34)",
+                      g),
+      ParamSpec::choice("control_dof", "4", {"4", "6"},
+                        "controlled d.o.f.: 4 = Vx,Vy,Vz,wz (eq. 6.5), 6 = all (6.6)", g),
+      ParamSpec::choice(
+          "interaction_matrix", "desired", {"desired", "current", "mean"},
+          "where the interaction matrix is evaluated: at the targets (eq. 6.24), current, or mean", g),
       ParamSpec::real("max_linear_mps", 0.05, 0.0, 2.0, "m/s", "saturation of the linear velocity norm", g),
-      ParamSpec::real("max_angular_radps", 0.5, 0.0, 10.0, "rad/s", "saturation of the angular velocity norm", g),
+      ParamSpec::real("max_angular_radps", 0.5, 0.0, 10.0, "rad/s", "saturation of the angular velocity norm",
+                      g),
       ParamSpec::real("convergence_threshold_px", 1.0, 0.0, 100.0, "px",
                       "converged when every grasp point is closer than this to its target...", g),
-      ParamSpec::integer("convergence_frames", 5, 1, 1000, "frames", "...for this many consecutive frames", g),
+      ParamSpec::integer("convergence_frames", 5, 1, 1000, "frames", "...for this many consecutive frames",
+                         g),
       ParamSpec::boolean("error_smoothing", true, "smooth the features over two frames (eq. 6.33)", g),
-      ParamSpec::real("min_depth_m", 0.02, 0.0, 100.0, "m", "a grasp-point depth below this is implausible (stop)", g),
-      ParamSpec::real("max_depth_m", 5.0, 0.0, 1000.0, "m", "a grasp-point depth above this is implausible (stop)", g),
-      ParamSpec::real("image_margin_px", 2.0, 0.0, 100.0, "px", "a grasp point closer than this to the border has left the image (stop)", g),
-      ParamSpec::real("rank_tolerance", 1e-6, 1e-12, 1e-1, "", "relative singular-value threshold of the pseudo-inverse", g),
+      ParamSpec::real("min_depth_m", 0.02, 0.0, 100.0, "m",
+                      "a grasp-point depth below this is implausible (stop)", g),
+      ParamSpec::real("max_depth_m", 5.0, 0.0, 1000.0, "m",
+                      "a grasp-point depth above this is implausible (stop)", g),
+      ParamSpec::real("image_margin_px", 2.0, 0.0, 100.0, "px",
+                      "a grasp point closer than this to the border has left the image (stop)", g),
+      ParamSpec::real("rank_tolerance", 1e-6, 1e-12, 1e-1, "",
+                      "relative singular-value threshold of the pseudo-inverse", g),
   };
 }
 
@@ -30,7 +39,9 @@ ControlParams ControlParams::fromParameters(const ParameterSet& p) {
   c.lambda_per_s = p.getDouble("lambda_per_s");
   c.dof = p.getString("control_dof") == "6" ? 6 : 4;
   const std::string& im = p.getString("interaction_matrix");
-  c.interaction = im == "current" ? InteractionAt::Current : im == "mean" ? InteractionAt::Mean : InteractionAt::Desired;
+  c.interaction = im == "current" ? InteractionAt::Current
+                  : im == "mean"  ? InteractionAt::Mean
+                                  : InteractionAt::Desired;
   c.max_linear_mps = p.getDouble("max_linear_mps");
   c.max_angular_radps = p.getDouble("max_angular_radps");
   c.convergence_threshold_px = p.getDouble("convergence_threshold_px");
@@ -45,24 +56,36 @@ ControlParams ControlParams::fromParameters(const ParameterSet& p) {
 
 const char* toString(ControlState s) {
   switch (s) {
-    case ControlState::Moving: return "moving";
-    case ControlState::Converged: return "converged";
-    case ControlState::Stopped: return "stopped";
+    case ControlState::Moving:
+      return "moving";
+    case ControlState::Converged:
+      return "converged";
+    case ControlState::Stopped:
+      return "stopped";
   }
   return "?";
 }
 
 const char* toString(StopReason r) {
   switch (r) {
-    case StopReason::None: return "none";
-    case StopReason::NoGrasp: return "no grasp";
-    case StopReason::TrackingLost: return "tracking lost";
-    case StopReason::NoTarget: return "no target";
-    case StopReason::TargetInfeasible: return "target infeasible";
-    case StopReason::FeatureOutOfImage: return "feature out of image";
-    case StopReason::DepthImplausible: return "depth implausible";
-    case StopReason::NotFinite: return "not finite";
-    case StopReason::Singular: return "singular interaction matrix";
+    case StopReason::None:
+      return "none";
+    case StopReason::NoGrasp:
+      return "no grasp";
+    case StopReason::TrackingLost:
+      return "tracking lost";
+    case StopReason::NoTarget:
+      return "no target";
+    case StopReason::TargetInfeasible:
+      return "target infeasible";
+    case StopReason::FeatureOutOfImage:
+      return "feature out of image";
+    case StopReason::DepthImplausible:
+      return "depth implausible";
+    case StopReason::NotFinite:
+      return "not finite";
+    case StopReason::Singular:
+      return "singular interaction matrix";
   }
   return "?";
 }
@@ -72,7 +95,8 @@ std::array<ControlCamera, 2> controlCameras(const StereoCalibration& calib) {
   for (int c = 0; c < 2; ++c) {
     const CameraSide side = c == 0 ? CameraSide::Left : CameraSide::Right;
     const CameraIntrinsics& K = calib.camera(side);
-    out[c] = ControlCamera{K.fx_px(), K.fy_px(), K.u0_px, K.v0_px, K.width_px, K.height_px, calib.mount(side).cMe()};
+    out[c] = ControlCamera{
+        K.fx_px(), K.fy_px(), K.u0_px, K.v0_px, K.width_px, K.height_px, calib.mount(side).cMe()};
   }
   return out;
 }
@@ -108,7 +132,8 @@ ControlOutput ControlLaw::compute(const ControlInput& in, const std::array<Contr
   }
   if (!in.target_valid) {
     reset();
-    return stop(o, StopReason::NoTarget, in.target_note.empty() ? "no target grasp computed" : in.target_note);
+    return stop(o, StopReason::NoTarget,
+                in.target_note.empty() ? "no target grasp computed" : in.target_note);
   }
   if (!in.target_feasible) {
     reset();
@@ -122,14 +147,16 @@ ControlOutput ControlLaw::compute(const ControlInput& in, const std::array<Contr
       const cv::Point2d& q = in.target_px[c][i];
       if (!finite(p) || !finite(q) || !std::isfinite(in.target_Z_m[c][i])) {
         reset();
-        return stop(o, StopReason::NotFinite, std::string("non-finite grasp point or target in the ") + kCam[c] + " image");
+        return stop(o, StopReason::NotFinite,
+                    std::string("non-finite grasp point or target in the ") + kCam[c] + " image");
       }
       const ControlCamera& K = cams[c];
       const double m = P.image_margin_px;
       if (p.x < m || p.y < m || p.x > K.width_px - 1 - m || p.y > K.height_px - 1 - m) {
         reset();
         std::ostringstream ss;
-        ss << "grasp point " << i + 1 << " at (" << p.x << ", " << p.y << ") px left the " << kCam[c] << " image";
+        ss << "grasp point " << i + 1 << " at (" << p.x << ", " << p.y << ") px left the " << kCam[c]
+           << " image";
         return stop(o, StopReason::FeatureOutOfImage, ss.str());
       }
       const double Zt = in.target_Z_m[c][i];
@@ -156,7 +183,8 @@ ControlOutput ControlLaw::compute(const ControlInput& in, const std::array<Contr
   have_prev_ = true;
   o.error_norm = (o.s - o.s_star).norm();
   // Interaction matrix and law (6.28-6.35).
-  const Eigen::Matrix<double, 8, 6> L6 = stackedInteraction(cur, des, {cams[0].cMe, cams[1].cMe}, P.interaction);
+  const Eigen::Matrix<double, 8, 6> L6 =
+      stackedInteraction(cur, des, {cams[0].cMe, cams[1].cMe}, P.interaction);
   Eigen::MatrixXd L;
   if (P.dof == 6) {
     L = L6;
@@ -178,14 +206,16 @@ ControlOutput ControlLaw::compute(const ControlInput& in, const std::array<Contr
     std::ostringstream ss;
     ss << P.dof << "-dof interaction matrix has rank " << rank;
     if (P.dof == 6 && rank == 5)
-      ss << ": the rotation about the 3D line through the two grasp points is unobservable (left uncontrolled)";
+      ss << ": the rotation about the 3D line through the two grasp points is unobservable (left "
+            "uncontrolled)";
     else
       ss << ": motion along the unobservable direction is left uncontrolled";
     o.rank_note = ss.str();
   }
   if (rank < std::min<int>(L.cols(), 4)) {
     reset();
-    return stop(o, StopReason::Singular, "interaction matrix rank " + std::to_string(rank) + " (grasp points coincide?)");
+    return stop(o, StopReason::Singular,
+                "interaction matrix rank " + std::to_string(rank) + " (grasp points coincide?)");
   }
   const Eigen::VectorXd e = Lp * (o.s_bar - o.s_star);  // task function (6.32)
   const Eigen::VectorXd v = -P.lambda_per_s * e;        // (6.34) / (6.35)
@@ -212,8 +242,8 @@ ControlOutput ControlLaw::compute(const ControlInput& in, const std::array<Contr
   if (below_ >= P.convergence_frames) {
     o.state = ControlState::Converged;
     o.reason = StopReason::None;
-    o.reason_text = "converged: grasp-point error below " + std::to_string(P.convergence_threshold_px) + " px for " +
-                    std::to_string(below_) + " frames";
+    o.reason_text = "converged: grasp-point error below " + std::to_string(P.convergence_threshold_px) +
+                    " px for " + std::to_string(below_) + " frames";
     o.velocity.setZero();
     return o;
   }

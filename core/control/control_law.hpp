@@ -58,9 +58,9 @@ struct ControlCamera {
 
 /// What the control law reads each frame. Index order [camera 0=left,1=right][grasp point 0,1].
 struct ControlInput {
-  bool grasp_valid = false;  ///< a tracked grasp exists in BOTH images this frame
-  bool new_grasp = false;    ///< the grasp changed: forget s(t-1) and the convergence count
-  std::string tracking_note; ///< why the grasp is not valid (copied into the stop reason)
+  bool grasp_valid = false;   ///< a tracked grasp exists in BOTH images this frame
+  bool new_grasp = false;     ///< the grasp changed: forget s(t-1) and the convergence count
+  std::string tracking_note;  ///< why the grasp is not valid (copied into the stop reason)
   std::array<std::array<cv::Point2d, 2>, 2> current_px{};
   std::array<std::array<double, 2>, 2> current_Z_m{};  ///< from stereo triangulation; NaN if unknown
   bool target_valid = false;
@@ -72,8 +72,15 @@ struct ControlInput {
 
 enum class ControlState { Moving, Converged, Stopped };
 enum class StopReason {
-  None, NoGrasp, TrackingLost, NoTarget, TargetInfeasible, FeatureOutOfImage, DepthImplausible,
-  NotFinite, Singular
+  None,
+  NoGrasp,
+  TrackingLost,
+  NoTarget,
+  TargetInfeasible,
+  FeatureOutOfImage,
+  DepthImplausible,
+  NotFinite,
+  Singular
 };
 const char* toString(ControlState s);
 const char* toString(StopReason r);
@@ -81,26 +88,26 @@ const char* toString(StopReason r);
 struct ControlOutput {
   ControlState state = ControlState::Stopped;
   StopReason reason = StopReason::NoGrasp;
-  std::string reason_text;     ///< human readable, with the numbers
+  std::string reason_text;  ///< human readable, with the numbers
   int dof = 4;
-  Vector8 s = Vector8::Zero();       ///< current features (normalized)
-  Vector8 s_bar = Vector8::Zero();   ///< smoothed (eq. 6.33)
-  Vector8 s_star = Vector8::Zero();  ///< targets
-  Vector6 velocity = Vector6::Zero();            ///< gripper screw sent to the robot (m/s, rad/s)
+  Vector8 s = Vector8::Zero();         ///< current features (normalized)
+  Vector8 s_bar = Vector8::Zero();     ///< smoothed (eq. 6.33)
+  Vector8 s_star = Vector8::Zero();    ///< targets
+  Vector6 velocity = Vector6::Zero();  ///< gripper screw sent to the robot (m/s, rad/s)
   Vector6 velocity_unsaturated = Vector6::Zero();
   bool saturated = false;
-  int rank = 0;              ///< rank of the stacked matrix used (4 or 6 columns)
+  int rank = 0;  ///< rank of the stacked matrix used (4 or 6 columns)
   bool rank_deficient = false;
   Vector6 unobservable_motion = Vector6::Zero();  ///< least observable gripper motion (unit)
-  std::string rank_note;     ///< e.g. "6-dof matrix has rank 5: rotation about the grasp line is unobservable"
-  double error_norm = 0;     ///< ||s - s*|| (normalized units)
-  double pixel_error_px = 0; ///< max over the 4 image points of |p - p*|
+  std::string rank_note;  ///< e.g. "6-dof matrix has rank 5: rotation about the grasp line is unobservable"
+  double error_norm = 0;  ///< ||s - s*|| (normalized units)
+  double pixel_error_px = 0;  ///< max over the 4 image points of |p - p*|
   int frames_below_threshold = 0;
 };
 
 /// Stateful control law (keeps s(t-1) and the convergence counter).
 class ControlLaw {
-public:
+ public:
   ControlLaw() = default;
   explicit ControlLaw(ControlParams p) : params_(p) {}
   void setParams(const ControlParams& p) { params_ = p; }
@@ -110,7 +117,7 @@ public:
   ControlOutput compute(const ControlInput& in, const std::array<ControlCamera, 2>& cams);
   void reset();
 
-private:
+ private:
   ControlParams params_;
   bool have_prev_ = false;
   Vector8 s_prev_ = Vector8::Zero();

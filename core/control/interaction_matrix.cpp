@@ -34,7 +34,8 @@ Matrix66 twistTransform(const Eigen::Isometry3d& cMe) {
 
 Eigen::Matrix<double, 8, 6> stackedInteraction(const std::array<std::array<PointFeature, 2>, 2>& current,
                                                const std::array<std::array<PointFeature, 2>, 2>& desired,
-                                               const std::array<Eigen::Isometry3d, 2>& cMe, InteractionAt at) {
+                                               const std::array<Eigen::Isometry3d, 2>& cMe,
+                                               InteractionAt at) {
   Eigen::Matrix<double, 8, 6> L;
   for (int c = 0; c < 2; ++c) {
     const Matrix66 V = twistTransform(cMe[c]);
@@ -43,8 +44,12 @@ Eigen::Matrix<double, 8, 6> stackedInteraction(const std::array<std::array<Point
       const PointFeature& d = desired[c][i];
       Matrix26 Lp;
       switch (at) {
-        case InteractionAt::Desired: Lp = pointInteraction(d.x, d.y, d.Z_m); break;
-        case InteractionAt::Current: Lp = pointInteraction(s.x, s.y, s.Z_m); break;
+        case InteractionAt::Desired:
+          Lp = pointInteraction(d.x, d.y, d.Z_m);
+          break;
+        case InteractionAt::Current:
+          Lp = pointInteraction(s.x, s.y, s.Z_m);
+          break;
         case InteractionAt::Mean:
           Lp = 0.5 * (pointInteraction(s.x, s.y, s.Z_m) + pointInteraction(d.x, d.y, d.Z_m));
           break;

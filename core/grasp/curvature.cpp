@@ -12,8 +12,10 @@ constexpr double kRadToDeg = 180.0 / CV_PI;
 
 /// i mod n in [0, n); cheap for the usual -n <= i < 2n.
 inline int wrap(int i, int n) {
-  if (i >= n) i -= n;
-  else if (i < 0) i += n;
+  if (i >= n)
+    i -= n;
+  else if (i < 0)
+    i += n;
   if (i >= n || i < 0) i = ((i % n) + n) % n;
   return i;
 }
@@ -24,7 +26,9 @@ inline double fastAngle(double c, double s) {
   if (s == 0 && ac == 0) return 0.0;
   const bool swap = s > ac;
   const double z = swap ? ac / s : s / ac, z2 = z * z;
-  double t = z * (0.99997726 + z2 * (-0.33262347 + z2 * (0.19354346 + z2 * (-0.11643287 + z2 * (0.05265332 - 0.01172120 * z2)))));
+  double t =
+      z * (0.99997726 +
+           z2 * (-0.33262347 + z2 * (0.19354346 + z2 * (-0.11643287 + z2 * (0.05265332 - 0.01172120 * z2)))));
   if (swap) t = CV_PI / 2 - t;
   if (c < 0) t = CV_PI - t;
   return t * kRadToDeg;
@@ -61,10 +65,14 @@ struct PrefixSums {
   int n;
   explicit PrefixSums(const std::vector<cv::Point2d>& p) : n(static_cast<int>(p.size())) {
     s.resize(static_cast<std::size_t>(3 * n + 1));
-    for (int j = 0; j < 3 * n; ++j) s[static_cast<std::size_t>(j + 1)] = s[static_cast<std::size_t>(j)] + p[static_cast<std::size_t>(j % n)];
+    for (int j = 0; j < 3 * n; ++j)
+      s[static_cast<std::size_t>(j + 1)] =
+          s[static_cast<std::size_t>(j)] + p[static_cast<std::size_t>(j % n)];
   }
   /// Sum of p[a..b] (inclusive), -n <= a <= b < 2n.
-  cv::Point2d sum(int a, int b) const { return s[static_cast<std::size_t>(b + n + 1)] - s[static_cast<std::size_t>(a + n)]; }
+  cv::Point2d sum(int a, int b) const {
+    return s[static_cast<std::size_t>(b + n + 1)] - s[static_cast<std::size_t>(a + n)];
+  }
 };
 
 }  // namespace
@@ -73,9 +81,12 @@ double angleFromDotCross(double c, double s) { return fastAngle(c, s); }
 
 const char* name(CurvatureFunction f) {
   switch (f) {
-    case CurvatureFunction::KTorsion: return "k_torsion";
-    case CurvatureFunction::KCosine: return "k_cosine";
-    case CurvatureFunction::KCurvature: return "k_curvature";
+    case CurvatureFunction::KTorsion:
+      return "k_torsion";
+    case CurvatureFunction::KCosine:
+      return "k_cosine";
+    case CurvatureFunction::KCurvature:
+      return "k_curvature";
   }
   return "?";
 }
@@ -118,12 +129,15 @@ double curvatureAt(const std::vector<cv::Point2d>& p, int i, int k, CurvatureFun
       return angleBetween(pa - pi, pb - pi);
     }
     case CurvatureFunction::KCosine:
-      return angleBetween(p[static_cast<std::size_t>(wrap(i - k, n))] - pi, p[static_cast<std::size_t>(wrap(i + k, n))] - pi);
+      return angleBetween(p[static_cast<std::size_t>(wrap(i - k, n))] - pi,
+                          p[static_cast<std::size_t>(wrap(i + k, n))] - pi);
     case CurvatureFunction::KCurvature: {
       cv::Point2d before(0, 0), after(0, 0);
       for (int j = 0; j < k; ++j) {
-        after += unit(p[static_cast<std::size_t>(wrap(i + j + 1, n))] - p[static_cast<std::size_t>(wrap(i + j, n))]);
-        before += unit(p[static_cast<std::size_t>(wrap(i - j, n))] - p[static_cast<std::size_t>(wrap(i - j - 1, n))]);
+        after += unit(p[static_cast<std::size_t>(wrap(i + j + 1, n))] -
+                      p[static_cast<std::size_t>(wrap(i + j, n))]);
+        before += unit(p[static_cast<std::size_t>(wrap(i - j, n))] -
+                       p[static_cast<std::size_t>(wrap(i - j - 1, n))]);
       }
       // angle between -before and after == 180 - |turning|
       return angleBetween(-before, after);
@@ -161,7 +175,8 @@ std::vector<int> turnSigns(const std::vector<cv::Point2d>& p, int k) {
   for (int i = 0; i < n; ++i) {
     const cv::Point2d& pi = p[static_cast<std::size_t>(i)];
     const cv::Point2d a = pi - ps.sum(i - k, i - 1) * inv, b = ps.sum(i + 1, i + k) * inv - pi;
-    const double c = a.x * b.y - a.y * b.x, eps = 1e-12 * (std::abs(a.x) + std::abs(a.y)) * (std::abs(b.x) + std::abs(b.y));
+    const double c = a.x * b.y - a.y * b.x,
+                 eps = 1e-12 * (std::abs(a.x) + std::abs(a.y)) * (std::abs(b.x) + std::abs(b.y));
     out[static_cast<std::size_t>(i)] = c > eps ? 1 : (c < -eps ? -1 : 0);
   }
   return out;
@@ -175,7 +190,8 @@ double bendingGain(CurvatureFunction f, int k) {
 namespace {
 cv::Point2d normalFromChord(const std::vector<cv::Point2d>& p, int i, cv::Point2d t) {
   const int n = static_cast<int>(p.size());
-  if (t.x == 0 && t.y == 0) t = p[static_cast<std::size_t>(wrap(i + 1, n))] - p[static_cast<std::size_t>(wrap(i - 1, n))];
+  if (t.x == 0 && t.y == 0)
+    t = p[static_cast<std::size_t>(wrap(i + 1, n))] - p[static_cast<std::size_t>(wrap(i - 1, n))];
   if (t.x == 0 && t.y == 0) t = p[static_cast<std::size_t>(wrap(i + 1, n))] - p[static_cast<std::size_t>(i)];
   return unit(cv::Point2d(t.y, -t.x));
 }
@@ -210,7 +226,8 @@ void contourGeometry(const std::vector<cv::Point2d>& p, int k, CurvatureFunction
     if (nrm) (*nrm)[ui] = normalFromChord(p, i, pb - pa);
     if (sgn) {
       const cv::Point2d a = pi - pa, b = pb - pi;
-      const double c = a.x * b.y - a.y * b.x, eps = 1e-12 * (std::abs(a.x) + std::abs(a.y)) * (std::abs(b.x) + std::abs(b.y));
+      const double c = a.x * b.y - a.y * b.x,
+                   eps = 1e-12 * (std::abs(a.x) + std::abs(a.y)) * (std::abs(b.x) + std::abs(b.y));
       (*sgn)[ui] = c > eps ? 1 : (c < -eps ? -1 : 0);
     }
     // advance to i + 1
@@ -238,7 +255,9 @@ std::vector<cv::Point2d> normals(const std::vector<cv::Point2d>& p, int k) {
   if (n < 2) return out;
   k = std::clamp(k, 1, std::max(1, (n - 1) / 2));
   const PrefixSums ps(p);
-  for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = normalFromChord(p, i, (ps.sum(i + 1, i + k) - ps.sum(i - k, i - 1)) * (1.0 / k));
+  for (int i = 0; i < n; ++i)
+    out[static_cast<std::size_t>(i)] =
+        normalFromChord(p, i, (ps.sum(i + 1, i + k) - ps.sum(i - k, i - 1)) * (1.0 / k));
   return out;
 }
 

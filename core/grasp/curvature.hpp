@@ -17,9 +17,11 @@
 namespace gw {
 
 enum class CurvatureFunction {
-  KTorsion,   ///< eq. 5.2: angle between p_i->p_a and p_i->p_b, p_a / p_b = mean of the k points before / after
+  KTorsion,   ///< eq. 5.2: angle between p_i->p_a and p_i->p_b, p_a / p_b = mean of the k points before /
+              ///< after
   KCosine,    ///< angle between p_i->p_{i-k} and p_i->p_{i+k} (acos of the k-cosine of Rosenfeld-Johnston)
-  KCurvature  ///< 180 - |mean direction of the k segments after p_i - mean direction of the k segments before|
+  KCurvature  ///< 180 - |mean direction of the k segments after p_i - mean direction of the k segments
+              ///< before|
 };
 
 /// "k_torsion", "k_cosine", "k_curvature" (the values of parameter curvature_function).
@@ -52,8 +54,9 @@ double bendingGain(CurvatureFunction f, int k);
 /// Everything the grasp search needs from one contour, in one O(n) pass
 /// sharing the prefix sums: curvature (as curvatureFunction), outward normals
 /// (as normals) and turn signs (as turnSigns). Null outputs are skipped.
-void contourGeometry(const std::vector<cv::Point2d>& points, int k, CurvatureFunction f, std::vector<double>* curvature_deg,
-                     std::vector<cv::Point2d>* normals_out, std::vector<int>* signs);
+void contourGeometry(const std::vector<cv::Point2d>& points, int k, CurvatureFunction f,
+                     std::vector<double>* curvature_deg, std::vector<cv::Point2d>* normals_out,
+                     std::vector<int>* signs);
 
 /// |angle| in degrees between two vectors from their dot product c and cross
 /// product s (= atan2(|s|, c)), by a polynomial arctangent (|error| < 1e-3 deg).

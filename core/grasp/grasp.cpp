@@ -17,7 +17,9 @@ inline cv::Point2d unit(cv::Point2d v) {
 }
 inline double cross(cv::Point2d a, cv::Point2d b) { return a.x * b.y - a.y * b.x; }
 /// Signed angle (deg, (-180, 180]) from a to b, positive from +u towards +v.
-inline double signedAngleDeg(cv::Point2d a, cv::Point2d b) { return std::atan2(cross(a, b), a.dot(b)) * kRadToDeg; }
+inline double signedAngleDeg(cv::Point2d a, cv::Point2d b) {
+  return std::atan2(cross(a, b), a.dot(b)) * kRadToDeg;
+}
 
 CriterionCheck check(Criterion c, double value, double threshold, bool upper) {
   CriterionCheck k;
@@ -36,25 +38,38 @@ const char* name(GraspType t) { return t == GraspType::Squeezing ? "squeezing" :
 
 const char* name(Criterion c) {
   switch (c) {
-    case Criterion::Alpha1: return "alpha1";
-    case Criterion::Alpha2: return "alpha2";
-    case Criterion::Beta1: return "beta1";
-    case Criterion::Beta2: return "beta2";
-    case Criterion::Gamma: return "gamma";
-    case Criterion::OpeningMin: return "opening_min";
-    case Criterion::OpeningMax: return "opening_max";
+    case Criterion::Alpha1:
+      return "alpha1";
+    case Criterion::Alpha2:
+      return "alpha2";
+    case Criterion::Beta1:
+      return "beta1";
+    case Criterion::Beta2:
+      return "beta2";
+    case Criterion::Gamma:
+      return "gamma";
+    case Criterion::OpeningMin:
+      return "opening_min";
+    case Criterion::OpeningMax:
+      return "opening_max";
   }
   return "?";
 }
 
 const char* name(GraspSearchStatus s) {
   switch (s) {
-    case GraspSearchStatus::Ok: return "ok";
-    case GraspSearchStatus::NoObject: return "no_object";
-    case GraspSearchStatus::ContourTooSmall: return "contour_too_small";
-    case GraspSearchStatus::NoRegions: return "no_regions";
-    case GraspSearchStatus::NoCompatiblePair: return "no_compatible_pair";
-    case GraspSearchStatus::NoStableGrasp: return "no_stable_grasp";
+    case GraspSearchStatus::Ok:
+      return "ok";
+    case GraspSearchStatus::NoObject:
+      return "no_object";
+    case GraspSearchStatus::ContourTooSmall:
+      return "contour_too_small";
+    case GraspSearchStatus::NoRegions:
+      return "no_regions";
+    case GraspSearchStatus::NoCompatiblePair:
+      return "no_compatible_pair";
+    case GraspSearchStatus::NoStableGrasp:
+      return "no_stable_grasp";
   }
   return "?";
 }
@@ -68,15 +83,18 @@ std::string GraspEvaluation::reasons() const {
     char buf[96];
     std::snprintf(buf, sizeof buf, "%s%s (%s%.1f %s)", out.empty() ? "" : ", ", name(c.criterion),
                   c.criterion == Criterion::OpeningMin || c.criterion == Criterion::Alpha1 ||
-                          c.criterion == Criterion::Alpha2 ? "-" : "+",
+                          c.criterion == Criterion::Alpha2
+                      ? "-"
+                      : "+",
                   c.excess, px ? "px" : "deg");
     out += buf;
   }
   return out;
 }
 
-GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, double alpha1_deg,
-                                 double alpha2_deg, const ShapeMoments& moments, const GraspParams& prm) {
+GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2,
+                                 double alpha1_deg, double alpha2_deg, const ShapeMoments& moments,
+                                 const GraspParams& prm) {
   const cv::Point2d centroid = moments.centroid_px;
   GraspEvaluation e;
   e.alpha1_deg = alpha1_deg;
@@ -97,7 +115,8 @@ GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1,
     e.beta2_deg = be2;
   }
   // gamma: distance from the centroid to the infinite line p1 p2.
-  e.gamma_px = e.opening_px > 0 ? std::abs(cross(u, centroid - p1)) : std::hypot(centroid.x - p1.x, centroid.y - p1.y);
+  e.gamma_px =
+      e.opening_px > 0 ? std::abs(cross(u, centroid - p1)) : std::hypot(centroid.x - p1.x, centroid.y - p1.y);
 
   e.checks = {check(Criterion::Alpha1, alpha1_deg, prm.alpha_deg, false),
               check(Criterion::Alpha2, alpha2_deg, prm.alpha_deg, false),
@@ -105,13 +124,16 @@ GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1,
               check(Criterion::Beta2, std::abs(e.beta2_deg), prm.beta_deg, true),
               check(Criterion::Gamma, e.gamma_px, prm.gamma_px, true),
               check(Criterion::OpeningMin, e.opening_px,
-                    e.type == GraspType::Expansion ? std::max(prm.min_opening_px, prm.finger_width_px) : prm.min_opening_px,
+                    e.type == GraspType::Expansion ? std::max(prm.min_opening_px, prm.finger_width_px)
+                                                   : prm.min_opening_px,
                     false),
               check(Criterion::OpeningMax, e.opening_px, prm.max_opening_px, true)};
-  e.failed_count = static_cast<int>(std::count_if(e.checks.begin(), e.checks.end(), [](const auto& c) { return c.failed; }));
+  e.failed_count = static_cast<int>(
+      std::count_if(e.checks.begin(), e.checks.end(), [](const auto& c) { return c.failed; }));
   e.feasible = !e.checks[5].failed && !e.checks[6].failed;
 
-  const double qa = ((180.0 - alpha1_deg) + (180.0 - alpha2_deg)) / (2.0 * std::max(1e-9, 180.0 - prm.alpha_deg));
+  const double qa =
+      ((180.0 - alpha1_deg) + (180.0 - alpha2_deg)) / (2.0 * std::max(1e-9, 180.0 - prm.alpha_deg));
   const double qb = (std::abs(e.beta1_deg) + std::abs(e.beta2_deg)) / (2.0 * std::max(1e-9, prm.beta_deg));
   const double qg = e.gamma_px / std::max(1e-9, prm.gamma_px);
   const double qo = e.opening_px / (moments.area_px2 > 0 ? std::sqrt(moments.area_px2) : 1.0);
@@ -120,7 +142,8 @@ GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1,
   return e;
 }
 
-GraspEvaluation evaluateGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2, const GraspParams& prm) {
+GraspEvaluation evaluateGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2,
+                              const GraspParams& prm) {
   auto measure = [&](const LocationCoord& l, double& alpha, cv::Point2d& n) {
     const Contour& c = obj.contours.at(static_cast<std::size_t>(l.contour));
     if (l.point < 0 || static_cast<std::size_t>(l.point) >= c.points.size())
@@ -146,7 +169,8 @@ Grasp makeGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2
   g.p2_px = obj.point(p2);
   auto normal = [&](const LocationCoord& l) {
     const Contour& c = obj.contours.at(static_cast<std::size_t>(l.contour));
-    return normalAt(c.points, l.point, kFromFingerWidth(prm.finger_width_px, meanPointSpacing(c.points), c.points.size()));
+    return normalAt(c.points, l.point,
+                    kFromFingerWidth(prm.finger_width_px, meanPointSpacing(c.points), c.points.size()));
   };
   g.n1 = normal(p1);
   g.n2 = normal(p2);
@@ -178,7 +202,8 @@ RelativeGraspCoords relativeCoords(const ShapeMoments& m, cv::Point2d p1, cv::Po
   return r;
 }
 
-std::pair<cv::Point2d, cv::Point2d> graspLineFromRelative(const ShapeMoments& m, const RelativeGraspCoords& r) {
+std::pair<cv::Point2d, cv::Point2d> graspLineFromRelative(const ShapeMoments& m,
+                                                          const RelativeGraspCoords& r) {
   const double s = m.area_px2 > 0 ? std::sqrt(m.area_px2) : 1.0;
   const cv::Point2d e(std::cos(m.theta_min_rad), std::sin(m.theta_min_rad));
   const double a = r.angle_w_imin_deg / kRadToDeg;

@@ -66,10 +66,10 @@ enum class RegionAccumulation {
 
 /// Parameters of grasp evaluation and search (group "grasp").
 struct GraspParams {
-  double alpha_deg = 160;       ///< curvature threshold (table 5.2)
-  double beta_deg = 10;         ///< angular threshold (table 5.2)
-  double gamma_px = 25;         ///< distance-to-centroid threshold (table 5.2)
-  double finger_width_px = 9;   ///< projected finger width = 2k (fig. 5.2)
+  double alpha_deg = 160;      ///< curvature threshold (table 5.2)
+  double beta_deg = 10;        ///< angular threshold (table 5.2)
+  double gamma_px = 25;        ///< distance-to-centroid threshold (table 5.2)
+  double finger_width_px = 9;  ///< projected finger width = 2k (fig. 5.2)
   CurvatureFunction curvature_function = CurvatureFunction::KTorsion;
   RegionAccumulation region_accumulation = RegionAccumulation::Bending;
   double region_bending_limit_deg = 40;  ///< Bending: close a region when it has turned by this much
@@ -77,10 +77,11 @@ struct GraspParams {
   double min_region_length_px = 5;       ///< shorter regions are dropped (finger positioning tolerance)
   bool use_holes = true;                 ///< regions on internal contours too (l. 1426)
   double refine_radius_px = 6;           ///< refinement neighbourhood around region centres (l. 1460)
-  bool refine_centroid_seed = true;      ///< also refine around where the ideal line through the centroid meets the regions
-  bool exhaustive_refinement = false;    ///< check every point pair of each compatible region pair
-  double min_opening_px = 0;             ///< gripper: minimum finger distance
-  double max_opening_px = 10000;         ///< gripper: maximum finger distance
+  bool refine_centroid_seed =
+      true;  ///< also refine around where the ideal line through the centroid meets the regions
+  bool exhaustive_refinement = false;  ///< check every point pair of each compatible region pair
+  double min_opening_px = 0;           ///< gripper: minimum finger distance
+  double max_opening_px = 10000;       ///< gripper: maximum finger distance
   double quality_weight_alpha = 1, quality_weight_beta = 1, quality_weight_gamma = 1;
   double quality_weight_opening = 0.25;
 
@@ -98,14 +99,14 @@ struct CriterionCheck {
 
 struct GraspEvaluation {
   double alpha1_deg = 180, alpha2_deg = 180;
-  double beta1_deg = 0, beta2_deg = 0;   ///< signed, see above
+  double beta1_deg = 0, beta2_deg = 0;  ///< signed, see above
   double gamma_px = 0;
-  double opening_px = 0;                 ///< |p1 p2|
+  double opening_px = 0;  ///< |p1 p2|
   GraspType type = GraspType::Squeezing;
-  std::vector<CriterionCheck> checks;    ///< one per Criterion, in enum order
+  std::vector<CriterionCheck> checks;  ///< one per Criterion, in enum order
   int failed_count = 0;
-  double quality = 0;                    ///< 0 = best, see above
-  bool feasible = true;                  ///< opening within the gripper limits
+  double quality = 0;    ///< 0 = best, see above
+  bool feasible = true;  ///< opening within the gripper limits
 
   bool stable() const { return failed_count == 0; }
   /// Names of failed criteria, e.g. "gamma (+54.0 px), beta2 (+5.5 deg)".
@@ -131,14 +132,15 @@ struct RelativeGraspCoords {
 RelativeGraspCoords relativeCoords(const ShapeMoments& m, cv::Point2d p1, cv::Point2d p2);
 /// Inverse: the grasp points (px) of relative coordinates on an object with moments m
 /// (translation of a grasp via moments, thesis 5.3, l. 1539-1553).
-std::pair<cv::Point2d, cv::Point2d> graspLineFromRelative(const ShapeMoments& m, const RelativeGraspCoords& r);
+std::pair<cv::Point2d, cv::Point2d> graspLineFromRelative(const ShapeMoments& m,
+                                                          const RelativeGraspCoords& r);
 
 /// A grasp: two contact points in all descriptions plus its evaluation.
 struct Grasp {
   LocationCoord p1_loc, p2_loc;
   RrpCoord p1_rrp, p2_rrp;
   cv::Point2d p1_px, p2_px;
-  cv::Point2d n1, n2;          ///< outward unit normals at p1, p2
+  cv::Point2d n1, n2;  ///< outward unit normals at p1, p2
   GraspType type = GraspType::Squeezing;
   GraspEvaluation eval;
   RelativeGraspCoords relative;
@@ -161,10 +163,11 @@ Grasp makeGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2
 /// A grasp region: consecutive contour points with alpha_i >= alpha (l. 1418).
 struct GraspRegion {
   int contour = 0;
-  int first = 0, last = 0, center = 0;  ///< indices into the contour's complete points; may wrap (last < first)
-  cv::Point2d normal;                   ///< mean outward unit normal
-  double accumulated_curvature = 0;     ///< |accumulated quantity| (deg), see RegionAccumulation
-  int count = 0;                        ///< number of points in the region
+  int first = 0, last = 0,
+      center = 0;                    ///< indices into the contour's complete points; may wrap (last < first)
+  cv::Point2d normal;                ///< mean outward unit normal
+  double accumulated_curvature = 0;  ///< |accumulated quantity| (deg), see RegionAccumulation
+  int count = 0;                     ///< number of points in the region
 };
 
 struct CompatiblePair {
@@ -181,15 +184,17 @@ struct GraspSearchResult {
   /// contours[c].points (what the GUI's curvature plot shows). Empty for a
   /// contour skipped (holes when use_holes is false).
   std::vector<std::vector<double>> curvature_deg;
-  std::vector<int> k_points;          ///< neighbourhood k used on each contour
+  std::vector<int> k_points;  ///< neighbourhood k used on each contour
   std::vector<GraspRegion> regions;
   std::vector<CompatiblePair> pairs;
-  std::vector<Grasp> grasps;          ///< ALL refined grasps, best first (stable first, then by quality)
-  int selected = -1;                  ///< index into grasps of the selected grasp, -1 if none is stable
+  std::vector<Grasp> grasps;  ///< ALL refined grasps, best first (stable first, then by quality)
+  int selected = -1;          ///< index into grasps of the selected grasp, -1 if none is stable
   GraspSearchStatus status = GraspSearchStatus::NoObject;
-  std::string message;                ///< human-readable explanation of the status
+  std::string message;  ///< human-readable explanation of the status
 
-  const Grasp* selectedGrasp() const { return selected >= 0 ? &grasps[static_cast<std::size_t>(selected)] : nullptr; }
+  const Grasp* selectedGrasp() const {
+    return selected >= 0 ? &grasps[static_cast<std::size_t>(selected)] : nullptr;
+  }
 };
 
 }  // namespace gw

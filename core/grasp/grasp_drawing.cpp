@@ -9,7 +9,9 @@ namespace {
 
 constexpr int kShift = 4;  // sub-pixel drawing
 inline cv::Point fx(cv::Point2d p) { return {cvRound(p.x * (1 << kShift)), cvRound(p.y * (1 << kShift))}; }
-inline bool finite(cv::Point2d p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::abs(p.x) < 1e6 && std::abs(p.y) < 1e6; }
+inline bool finite(cv::Point2d p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::abs(p.x) < 1e6 && std::abs(p.y) < 1e6;
+}
 
 void arrow(cv::Mat& img, cv::Point2d from, cv::Point2d to, const cv::Scalar& c, int t) {
   if (!finite(from) || !finite(to)) return;
@@ -27,9 +29,12 @@ cv::Mat toBgrCanvas(const cv::Mat& image) {
     m8 = image;
   }
   cv::Mat out;
-  if (m8.channels() == 1) cv::cvtColor(m8, out, cv::COLOR_GRAY2BGR);
-  else if (m8.channels() == 4) cv::cvtColor(m8, out, cv::COLOR_BGRA2BGR);
-  else if (m8.channels() == 3) out = m8.clone();
+  if (m8.channels() == 1)
+    cv::cvtColor(m8, out, cv::COLOR_GRAY2BGR);
+  else if (m8.channels() == 4)
+    cv::cvtColor(m8, out, cv::COLOR_BGRA2BGR);
+  else if (m8.channels() == 3)
+    out = m8.clone();
   else {
     std::vector<cv::Mat> ch;
     cv::split(m8, ch);
@@ -54,7 +59,8 @@ void drawGrasp(cv::Mat& bgr, const Grasp& g, const cv::Scalar& color, int thickn
   }
 }
 
-void drawGraspSearch(cv::Mat& bgr, const ObjectDescription& obj, const GraspSearchResult& r, const GraspDrawOptions& opt) {
+void drawGraspSearch(cv::Mat& bgr, const ObjectDescription& obj, const GraspSearchResult& r,
+                     const GraspDrawOptions& opt) {
   if (bgr.empty()) return;
   if (opt.contours) {
     for (const auto& c : obj.contours) {
@@ -78,16 +84,19 @@ void drawGraspSearch(cv::Mat& bgr, const ObjectDescription& obj, const GraspSear
         if (finite(p)) seg.push_back(fx(p));
       }
       if (seg.size() >= 2)
-        cv::polylines(bgr, std::vector<std::vector<cv::Point>>{seg}, false, cv::Scalar(0, 140, 255), 3, cv::LINE_AA, kShift);
+        cv::polylines(bgr, std::vector<std::vector<cv::Point>>{seg}, false, cv::Scalar(0, 140, 255), 3,
+                      cv::LINE_AA, kShift);
       const auto& c = pts[static_cast<std::size_t>(((reg.center % n) + n) % n)];
-      if (finite(c)) cv::line(bgr, fx(c), fx(c + reg.normal * 8.0), cv::Scalar(0, 140, 255), 1, cv::LINE_AA, kShift);
+      if (finite(c))
+        cv::line(bgr, fx(c), fx(c + reg.normal * 8.0), cv::Scalar(0, 140, 255), 1, cv::LINE_AA, kShift);
     }
   }
   if (opt.all_grasps) {
     const int n = std::min<int>(opt.max_grasps, static_cast<int>(r.grasps.size()));
     for (int i = n - 1; i >= 0; --i) {
       const Grasp& g = r.grasps[static_cast<std::size_t>(i)];
-      drawGrasp(bgr, g, g.eval.stable() ? cv::Scalar(160, 160, 160) : cv::Scalar(0, 0, 120), 1, opt.arrow_length_px * 0.6);
+      drawGrasp(bgr, g, g.eval.stable() ? cv::Scalar(160, 160, 160) : cv::Scalar(0, 0, 120), 1,
+                opt.arrow_length_px * 0.6);
     }
   }
   if (opt.selected) {

@@ -13,19 +13,20 @@
 namespace gw {
 
 struct GraspDrawOptions {
-  bool contours = true;        ///< external contour green, holes cyan
-  bool regions = true;         ///< grasp regions thick orange, with their normals
-  bool all_grasps = false;     ///< every ranked grasp, thin (stable grey, unstable dark red)
-  int max_grasps = 20;         ///< cap for all_grasps
-  bool selected = true;        ///< the selected grasp, red arrows
-  double arrow_length_px = 18; ///< length of the finger arrows
+  bool contours = true;         ///< external contour green, holes cyan
+  bool regions = true;          ///< grasp regions thick orange, with their normals
+  bool all_grasps = false;      ///< every ranked grasp, thin (stable grey, unstable dark red)
+  int max_grasps = 20;          ///< cap for all_grasps
+  bool selected = true;         ///< the selected grasp, red arrows
+  double arrow_length_px = 18;  ///< length of the finger arrows
 };
 
 /// Returns a BGR copy of `image` (gray or colour, any depth) for drawing on.
 cv::Mat toBgrCanvas(const cv::Mat& image);
 
 /// Draws one grasp: the grasp segment and the two finger arrows of its type.
-void drawGrasp(cv::Mat& bgr, const Grasp& g, const cv::Scalar& color, int thickness = 2, double arrow_length_px = 18);
+void drawGrasp(cv::Mat& bgr, const Grasp& g, const cv::Scalar& color, int thickness = 2,
+               double arrow_length_px = 18);
 
 /// Draws contours, regions and grasps of a search on `obj` into `bgr` (CV_8UC3).
 void drawGraspSearch(cv::Mat& bgr, const ObjectDescription& obj, const GraspSearchResult& r,

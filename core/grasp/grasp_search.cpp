@@ -12,8 +12,10 @@ constexpr int kMinContourPoints = 8;
 
 /// i mod n in [0, n); cheap for the usual -n <= i < 2n.
 inline int wrap(int i, int n) {
-  if (i >= n) i -= n;
-  else if (i < 0) i += n;
+  if (i >= n)
+    i -= n;
+  else if (i < 0)
+    i += n;
   if (i >= n || i < 0) i = ((i % n) + n) % n;
   return i;
 }
@@ -51,7 +53,9 @@ inline double fastAngleDeg(double c, double s) {
   s = std::abs(s);
   const bool swap = s > std::abs(c);
   const double z = swap ? std::abs(c) / s : s / std::max(std::abs(c), 1e-300), z2 = z * z;
-  double t = z * (0.99997726 + z2 * (-0.33262347 + z2 * (0.19354346 + z2 * (-0.11643287 + z2 * (0.05265332 - 0.01172120 * z2)))));
+  double t =
+      z * (0.99997726 +
+           z2 * (-0.33262347 + z2 * (0.19354346 + z2 * (-0.11643287 + z2 * (0.05265332 - 0.01172120 * z2)))));
   if (swap) t = CV_PI / 2 - t;
   if (c < 0) t = CV_PI - t;
   return t * kRadToDeg;
@@ -73,7 +77,8 @@ Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, 
   const double min_open = squeezing ? prm.min_opening_px : std::max(prm.min_opening_px, prm.finger_width_px);
   s.failed = (a1 < prm.alpha_deg) + (a2 < prm.alpha_deg) + (b1 > prm.beta_deg) + (b2 > prm.beta_deg) +
              (gamma > prm.gamma_px) + (len < min_open) + (len > prm.max_opening_px);
-  s.quality = prm.quality_weight_alpha * ((180.0 - a1) + (180.0 - a2)) / (2.0 * std::max(1e-9, 180.0 - prm.alpha_deg)) +
+  s.quality = prm.quality_weight_alpha * ((180.0 - a1) + (180.0 - a2)) /
+                  (2.0 * std::max(1e-9, 180.0 - prm.alpha_deg)) +
               prm.quality_weight_beta * (b1 + b2) / (2.0 * std::max(1e-9, prm.beta_deg)) +
               prm.quality_weight_gamma * gamma / std::max(1e-9, prm.gamma_px) +
               prm.quality_weight_opening * len * inv_scale;
@@ -83,7 +88,8 @@ Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, 
 /// Indices of the points of region r to try in the refinement: the whole
 /// region (exhaustive) or the points within the refinement radius of the
 /// region point at offset `mid` (0 <= mid < r.count).
-void candidates(const GraspRegion& r, int mid, int n, double spacing, const GraspParams& prm, std::vector<int>& out) {
+void candidates(const GraspRegion& r, int mid, int n, double spacing, const GraspParams& prm,
+                std::vector<int>& out) {
   out.clear();
   int lo = 0, hi = r.count - 1;
   if (!prm.exhaustive_refinement) {
@@ -109,8 +115,9 @@ int seedOffset(const GraspRegion& r, const std::vector<cv::Point2d>& pts, cv::Po
 }  // namespace
 
 static std::vector<GraspRegion> regionsFromCurvature(int contour_index, const std::vector<double>& curv,
-                                              const std::vector<cv::Point2d>& nrm, const std::vector<int>& sign,
-                                              double spacing, int k, const GraspParams& prm) {
+                                                     const std::vector<cv::Point2d>& nrm,
+                                                     const std::vector<int>& sign, double spacing, int k,
+                                                     const GraspParams& prm) {
   std::vector<GraspRegion> out;
   const int n = static_cast<int>(curv.size());
   if (n < 3 || static_cast<int>(nrm.size()) != n) return out;
@@ -162,8 +169,9 @@ static std::vector<GraspRegion> regionsFromCurvature(int contour_index, const st
   return out;
 }
 
-std::vector<GraspRegion> extractRegions(const Contour& contour, int contour_index, const std::vector<double>& curv,
-                                        const std::vector<cv::Point2d>& nrm, const GraspParams& prm) {
+std::vector<GraspRegion> extractRegions(const Contour& contour, int contour_index,
+                                        const std::vector<double>& curv, const std::vector<cv::Point2d>& nrm,
+                                        const GraspParams& prm) {
   const double spacing = std::max(1e-9, meanPointSpacing(contour.points));
   const int k = kFromFingerWidth(prm.finger_width_px, spacing, contour.points.size());
   std::vector<int> sign;
@@ -201,12 +209,14 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
     res.k_points[c] = d.k;
     contourGeometry(ct.points, d.k, prm.curvature_function, &res.curvature_deg[c], &d.normal,
                     prm.region_accumulation == RegionAccumulation::Bending ? &d.sign : nullptr);
-    auto regs = regionsFromCurvature(static_cast<int>(c), res.curvature_deg[c], d.normal, d.sign, d.spacing, d.k, prm);
+    auto regs = regionsFromCurvature(static_cast<int>(c), res.curvature_deg[c], d.normal, d.sign, d.spacing,
+                                     d.k, prm);
     res.regions.insert(res.regions.end(), regs.begin(), regs.end());
   }
   if (res.regions.empty()) {
     res.status = GraspSearchStatus::NoRegions;
-    res.message = "no grasp region: no run of points with curvature angle >= " + std::to_string(prm.alpha_deg) + " deg";
+    res.message =
+        "no grasp region: no run of points with curvature angle >= " + std::to_string(prm.alpha_deg) + " deg";
     return res;
   }
   // Region geometry for the pair tests.
@@ -251,7 +261,8 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
       const auto [la, ha] = interval(ra);
       const auto [lb, hb] = interval(rb);
       if (std::max(la, lb) > std::min(ha, hb)) continue;
-      res.pairs.push_back({static_cast<int>(a), static_cast<int>(b), sa < 0 ? GraspType::Squeezing : GraspType::Expansion});
+      res.pairs.push_back(
+          {static_cast<int>(a), static_cast<int>(b), sa < 0 ? GraspType::Squeezing : GraspType::Expansion});
     }
   }
   if (res.pairs.empty()) {
@@ -265,10 +276,13 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
   std::vector<int> ca, cb;  // refinement candidates (reused buffers)
   res.grasps.reserve(res.pairs.size());
   for (const CompatiblePair& pr : res.pairs) {
-    const GraspRegion &ra = res.regions[static_cast<std::size_t>(pr.region1)], &rb = res.regions[static_cast<std::size_t>(pr.region2)];
-    const ContourData &da = cd[static_cast<std::size_t>(ra.contour)], &db = cd[static_cast<std::size_t>(rb.contour)];
+    const GraspRegion &ra = res.regions[static_cast<std::size_t>(pr.region1)],
+                      &rb = res.regions[static_cast<std::size_t>(pr.region2)];
+    const ContourData &da = cd[static_cast<std::size_t>(ra.contour)],
+                      &db = cd[static_cast<std::size_t>(rb.contour)];
     const auto &pa = da.contour->points, &pb = db.contour->points;
-    const auto &ka = res.curvature_deg[static_cast<std::size_t>(ra.contour)], &kb = res.curvature_deg[static_cast<std::size_t>(rb.contour)];
+    const auto &ka = res.curvature_deg[static_cast<std::size_t>(ra.contour)],
+               &kb = res.curvature_deg[static_cast<std::size_t>(rb.contour)];
     const bool squeezing = pr.type == GraspType::Squeezing;
     Score best;
     int bi = ra.center, bj = rb.center;
@@ -278,7 +292,8 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
       for (int i : ca)
         for (int j : cb) {
           const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
-          const Score sc = scorePair(pa[ui], pb[uj], da.normal[ui], db.normal[uj], ka[ui], kb[uj], centroid, inv_scale, squeezing, prm);
+          const Score sc = scorePair(pa[ui], pb[uj], da.normal[ui], db.normal[uj], ka[ui], kb[uj], centroid,
+                                     inv_scale, squeezing, prm);
           if (sc.better(best)) best = sc, bi = i, bj = j;
         }
     };
@@ -301,8 +316,8 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
     g.p2_px = pb[static_cast<std::size_t>(bj)];
     g.n1 = da.normal[static_cast<std::size_t>(bi)];
     g.n2 = db.normal[static_cast<std::size_t>(bj)];
-    g.eval = evaluateMeasures(g.p1_px, g.p2_px, g.n1, g.n2, ka[static_cast<std::size_t>(bi)], kb[static_cast<std::size_t>(bj)],
-                              obj.moments, prm);
+    g.eval = evaluateMeasures(g.p1_px, g.p2_px, g.n1, g.n2, ka[static_cast<std::size_t>(bi)],
+                              kb[static_cast<std::size_t>(bj)], obj.moments, prm);
     g.type = g.eval.type;
     g.relative = relativeCoords(obj.moments, g.p1_px, g.p2_px);
     g.region1 = pr.region1;
@@ -317,10 +332,12 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
   if (res.grasps.front().eval.stable()) {
     res.selected = 0;
     res.status = GraspSearchStatus::Ok;
-    res.message = std::to_string(res.grasps.size()) + " grasps, best quality " + std::to_string(res.grasps.front().eval.quality);
+    res.message = std::to_string(res.grasps.size()) + " grasps, best quality " +
+                  std::to_string(res.grasps.front().eval.quality);
   } else {
     res.status = GraspSearchStatus::NoStableGrasp;
-    res.message = std::to_string(res.grasps.size()) + " grasps, none stable; best fails " + res.grasps.front().eval.reasons();
+    res.message = std::to_string(res.grasps.size()) + " grasps, none stable; best fails " +
+                  res.grasps.front().eval.reasons();
   }
   return res;
 }

@@ -36,7 +36,7 @@
 namespace gw {
 
 class GraspSearch {
-public:
+ public:
   explicit GraspSearch(GraspParams params = {}) : params_(params) {}
   const GraspParams& params() const { return params_; }
   void setParams(const GraspParams& p) { params_ = p; }
@@ -45,7 +45,7 @@ public:
   /// result's status explains why no grasp was selected.
   GraspSearchResult search(const ObjectDescription& obj) const;
 
-private:
+ private:
   GraspParams params_;
 };
 

@@ -11,7 +11,8 @@ std::vector<PortSpec> GraspSearchFilter::inputs() const {
 }
 
 std::vector<PortSpec> GraspSearchFilter::outputs() const {
-  return {PortSpec::of<GraspSearchResult>("search", "grasp regions, compatible pairs, ranked grasps, selection")};
+  return {
+      PortSpec::of<GraspSearchResult>("search", "grasp regions, compatible pairs, ranked grasps, selection")};
 }
 
 void GraspSearchFilter::process(Ports& ports) {
@@ -24,7 +25,8 @@ GraspSearchResult searchSelected(const PerceptionResult& perception, const Grasp
   if (!obj) {
     GraspSearchResult r;
     r.status = GraspSearchStatus::NoObject;
-    r.message = "no object selected by perception" + (perception.message.empty() ? "" : ": " + perception.message);
+    r.message =
+        "no object selected by perception" + (perception.message.empty() ? "" : ": " + perception.message);
     return r;
   }
   return GraspSearch(params).search(*obj);

@@ -10,7 +10,7 @@
 namespace gw {
 
 class GraspSearchFilter : public Filter {
-public:
+ public:
   explicit GraspSearchFilter(std::string name = "grasp_search");
   std::vector<PortSpec> inputs() const override;
   std::vector<PortSpec> outputs() const override;

@@ -10,18 +10,24 @@ namespace gw {
 
 std::string toString(ThresholdMethod m) {
   switch (m) {
-    case ThresholdMethod::Valley: return "valley";
-    case ThresholdMethod::Otsu: return "otsu";
-    case ThresholdMethod::Manual: return "manual";
+    case ThresholdMethod::Valley:
+      return "valley";
+    case ThresholdMethod::Otsu:
+      return "otsu";
+    case ThresholdMethod::Manual:
+      return "manual";
   }
   return "valley";
 }
 
 std::string toString(ObjectPolarity p) {
   switch (p) {
-    case ObjectPolarity::Auto: return "auto";
-    case ObjectPolarity::DarkObject: return "dark_object";
-    case ObjectPolarity::BrightObject: return "bright_object";
+    case ObjectPolarity::Auto:
+      return "auto";
+    case ObjectPolarity::DarkObject:
+      return "dark_object";
+    case ObjectPolarity::BrightObject:
+      return "bright_object";
   }
   return "auto";
 }
@@ -208,7 +214,7 @@ ValleyAnalysis analyzeValley(const std::vector<int>& histogram, const Binarizati
     const float* h = cur.data();
     float* t = tmp.data();
     t[0] = (2 * h[0] + h[1]) * third;  // edge bin replicated
-    if (n == 256) {  // fixed trip count: vectorized
+    if (n == 256) {                    // fixed trip count: vectorized
       for (std::size_t i = 1; i < 255; ++i) t[i] = (h[i - 1] + h[i] + h[i + 1]) * third;
     } else {
       for (int i = 1; i + 1 < n; ++i) t[i] = (h[i - 1] + h[i] + h[i + 1]) * third;
@@ -232,8 +238,13 @@ ValleyAnalysis analyzeValley(const std::vector<int>& histogram, const Binarizati
     std::array<double, kTaps> c{};
     c[0] = 1;
     for (int p = 0; p < kBlock; ++p)
-      for (int i = 2 * p + 2; i >= 0; --i) c[static_cast<std::size_t>(i)] = (c[static_cast<std::size_t>(i)] + (i >= 1 ? c[static_cast<std::size_t>(i - 1)] : 0) + (i >= 2 ? c[static_cast<std::size_t>(i - 2)] : 0)) / 3.0;
-    for (int i = 0; i < kTaps; ++i) kern[static_cast<std::size_t>(i)] = static_cast<float>(c[static_cast<std::size_t>(i)]);
+      for (int i = 2 * p + 2; i >= 0; --i)
+        c[static_cast<std::size_t>(i)] =
+            (c[static_cast<std::size_t>(i)] + (i >= 1 ? c[static_cast<std::size_t>(i - 1)] : 0) +
+             (i >= 2 ? c[static_cast<std::size_t>(i - 2)] : 0)) /
+            3.0;
+    for (int i = 0; i < kTaps; ++i)
+      kern[static_cast<std::size_t>(i)] = static_cast<float>(c[static_cast<std::size_t>(i)]);
   }
   // Fixed sizes (256 bins) so that the compiler vectorizes the convolution.
   alignas(32) std::array<float, 256 + 2 * kBlock> pd{};
@@ -292,8 +303,10 @@ ValleyAnalysis analyzeValley(const std::vector<int>& histogram, const Binarizati
   int best_lo = modes[0].hi + 1, best_hi = best_lo;
   for (int i = modes[0].hi + 1; i < modes[1].lo; ++i) {
     const double v = h[static_cast<std::size_t>(i)];
-    if (v < h[static_cast<std::size_t>(best_lo)]) best_lo = best_hi = i;
-    else if (v == h[static_cast<std::size_t>(best_lo)] && best_hi == i - 1) best_hi = i;
+    if (v < h[static_cast<std::size_t>(best_lo)])
+      best_lo = best_hi = i;
+    else if (v == h[static_cast<std::size_t>(best_lo)] && best_hi == i - 1)
+      best_hi = i;
   }
   a.threshold = (best_lo + best_hi) / 2;
   const double valley = h[static_cast<std::size_t>(a.threshold)];
@@ -399,8 +412,12 @@ void binarizeInto(const cv::Mat& image, const BinarizationParams& params, Binari
         r.method = "otsu (valley fallback: not bimodal)";
       }
       break;
-    case ThresholdMethod::Otsu: r.threshold = otsuThreshold(r.histogram); break;
-    case ThresholdMethod::Manual: r.threshold = std::clamp(params.manual_threshold, 0, 255); break;
+    case ThresholdMethod::Otsu:
+      r.threshold = otsuThreshold(r.histogram);
+      break;
+    case ThresholdMethod::Manual:
+      r.threshold = std::clamp(params.manual_threshold, 0, 255);
+      break;
   }
   r.message = va.bimodal ? "bimodal histogram" : "histogram not bimodal: " + va.message;
   r.polarity = params.polarity == ObjectPolarity::Auto ? borderPolarity(gray, r.threshold, r.histogram)

@@ -46,19 +46,19 @@ struct BinarizationParams {
 };
 
 struct BinarizationResult {
-  cv::Mat1b mask;            ///< 255 = object, 0 = background; same size as the image
-  cv::Mat1b gray;            ///< the 8-bit gray image binarized (shares the input's data if it was 8-bit gray)
-  int threshold = -1;        ///< gray level actually used (0-255), -1 if no image
-  std::string method;        ///< method actually used: "valley", "otsu", "manual", or
-                             ///< "otsu (valley fallback: not bimodal)"
-  bool bimodal = false;      ///< the histogram analysis found two clear modes
-  bool fallback = false;     ///< valley was asked for but Otsu was used (not bimodal)
-  std::vector<int> histogram;              ///< 256 bins of the gray image (pixels sampled every histogram_step_px)
-  std::vector<double> smoothed_histogram;  ///< 256 bins after the valley-method smoothing
-  int smoothing_iterations = 0;            ///< 3-tap mean passes applied
-  int mode_low = -1, mode_high = -1;       ///< gray levels of the two modes, -1 if none
+  cv::Mat1b mask;         ///< 255 = object, 0 = background; same size as the image
+  cv::Mat1b gray;         ///< the 8-bit gray image binarized (shares the input's data if it was 8-bit gray)
+  int threshold = -1;     ///< gray level actually used (0-255), -1 if no image
+  std::string method;     ///< method actually used: "valley", "otsu", "manual", or
+                          ///< "otsu (valley fallback: not bimodal)"
+  bool bimodal = false;   ///< the histogram analysis found two clear modes
+  bool fallback = false;  ///< valley was asked for but Otsu was used (not bimodal)
+  std::vector<int> histogram;  ///< 256 bins of the gray image (pixels sampled every histogram_step_px)
+  std::vector<double> smoothed_histogram;                  ///< 256 bins after the valley-method smoothing
+  int smoothing_iterations = 0;                            ///< 3-tap mean passes applied
+  int mode_low = -1, mode_high = -1;                       ///< gray levels of the two modes, -1 if none
   ObjectPolarity polarity = ObjectPolarity::BrightObject;  ///< resolved (never Auto)
-  std::string message;       ///< human-readable note (e.g. why not bimodal)
+  std::string message;                                     ///< human-readable note (e.g. why not bimodal)
 };
 
 /// Converts any image to 8-bit gray without copying when it already is one
@@ -76,7 +76,7 @@ std::vector<int> grayHistogram(const cv::Mat1b& gray, int step = 1);
 /// Result of the valley (minimum) analysis of a histogram.
 struct ValleyAnalysis {
   bool bimodal = false;
-  int threshold = -1;   ///< gray level of the minimum between the two modes
+  int threshold = -1;  ///< gray level of the minimum between the two modes
   int mode_low = -1, mode_high = -1;
   int iterations = 0;
   std::vector<double> smoothed;

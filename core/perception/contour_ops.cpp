@@ -52,7 +52,8 @@ void smoothClosedContour(const std::vector<cv::Point2d>& in, double sigma_px, st
   const int radius = static_cast<int>(std::ceil(3.0 * sigma_px));
   std::vector<double> k(static_cast<std::size_t>(2 * radius + 1));
   double ks = 0;
-  for (int j = -radius; j <= radius; ++j) ks += k[static_cast<std::size_t>(j + radius)] = std::exp(-0.5 * j * j / (sigma_px * sigma_px));
+  for (int j = -radius; j <= radius; ++j)
+    ks += k[static_cast<std::size_t>(j + radius)] = std::exp(-0.5 * j * j / (sigma_px * sigma_px));
   for (double& w : k) w /= ks;
   out.resize(n);
   const auto nn = static_cast<std::ptrdiff_t>(n);
@@ -69,8 +70,10 @@ void smoothClosedContour(const std::vector<cv::Point2d>& in, double sigma_px, st
       } else {
         for (int j = -radius; j <= radius; ++j) {
           std::ptrdiff_t q = i + j;
-          if (q < 0) q += nn;
-          else if (q >= nn) q -= nn;
+          if (q < 0)
+            q += nn;
+          else if (q >= nn)
+            q -= nn;
           const double w = k[static_cast<std::size_t>(j + radius)];
           su += w * in[static_cast<std::size_t>(q)].x;
           sv += w * in[static_cast<std::size_t>(q)].y;
@@ -122,7 +125,8 @@ cv::Point2d unitEdge(const cv::Point2d& a, const cv::Point2d& b, bool integer_st
   const double dx = b.x - a.x, dy = b.y - a.y;
   if (integer_steps && std::abs(dx) <= 1 && std::abs(dy) <= 1) {
     constexpr double r = 0.70710678118654752440;
-    static const cv::Point2d table[3][3] = {{{-r, -r}, {-1, 0}, {-r, r}}, {{0, -1}, {0, 0}, {0, 1}}, {{r, -r}, {1, 0}, {r, r}}};
+    static const cv::Point2d table[3][3] = {
+        {{-r, -r}, {-1, 0}, {-r, r}}, {{0, -1}, {0, 0}, {0, 1}}, {{r, -r}, {1, 0}, {r, r}}};
     return table[static_cast<int>(dx) + 1][static_cast<int>(dy) + 1];
   }
   return unit({dx, dy});
@@ -178,7 +182,8 @@ void forEachOffsetVertex(const Poly& in, double d, bool integer_steps, Emit&& em
 void offsetOutward(const std::vector<cv::Point2d>& in, double d, std::vector<cv::Point2d>& out) {
   out.clear();
   out.reserve(in.size() + 8);
-  forEachOffsetVertex(PolyRef<cv::Point2d>{&in, false}, d, false, [&](const cv::Point2d& q) { out.push_back(q); });
+  forEachOffsetVertex(PolyRef<cv::Point2d>{&in, false}, d, false,
+                      [&](const cv::Point2d& q) { out.push_back(q); });
 }
 
 namespace {

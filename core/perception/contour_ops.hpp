@@ -56,7 +56,8 @@ std::vector<int> mSampleIndices(std::size_t n, int m);
 /// filled pixel mask (cv::moments of the mask) instead of underestimating the
 /// area by about half the perimeter. Contours of 1 or 2 points are handled.
 ShapeMoments polygonMoments(const std::vector<Contour>& contours, double boundary_offset_px = 0.5);
-ShapeMoments polygonMoments(const std::vector<std::vector<cv::Point2d>>& polygons, double boundary_offset_px = 0.5);
+ShapeMoments polygonMoments(const std::vector<std::vector<cv::Point2d>>& polygons,
+                            double boundary_offset_px = 0.5);
 
 /// Same moments for raw 8-connected pixel borders (cv::findContours with
 /// CHAIN_APPROX_NONE), in any orientation: each border is traversed so that it

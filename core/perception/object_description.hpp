@@ -20,10 +20,10 @@ namespace gw {
 /// contour points; `reference` holds the indices into `points` of the
 /// m-sampled points (the "reference points" of the RRP coordinates).
 struct Contour {
-  std::vector<cv::Point2d> points;     ///< complete list, px, ordered (see above)
-  std::vector<int> reference;          ///< indices into points of the m-sampled points, increasing
-  bool external = true;                ///< false for a hole
-  bool touches_border = false;         ///< some raw contour pixel lies on the image border
+  std::vector<cv::Point2d> points;  ///< complete list, px, ordered (see above)
+  std::vector<int> reference;       ///< indices into points of the m-sampled points, increasing
+  bool external = true;             ///< false for a hole
+  bool touches_border = false;      ///< some raw contour pixel lies on the image border
 
   std::size_t size() const { return points.size(); }
 };
@@ -45,8 +45,8 @@ struct RrpCoord {
 
 /// Moments of the silhouette up to order 2, holes subtracted (thesis 5.2.5, l. 1345).
 struct ShapeMoments {
-  double area_px2 = 0;              ///< m00
-  cv::Point2d centroid_px;          ///< (m10/m00, m01/m00)
+  double area_px2 = 0;                  ///< m00
+  cv::Point2d centroid_px;              ///< (m10/m00, m01/m00)
   double mu20 = 0, mu11 = 0, mu02 = 0;  ///< central moments, px^4
   /// Angle of the minimum-inertia axis (major axis of the best-fit ellipse),
   /// measured from +u towards +v, radians in (-pi/2, pi/2].

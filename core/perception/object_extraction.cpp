@@ -11,10 +11,14 @@ namespace gw {
 
 std::string toString(ObjectSelection s) {
   switch (s) {
-    case ObjectSelection::Largest: return "largest";
-    case ObjectSelection::Smallest: return "smallest";
-    case ObjectSelection::Closest: return "closest";
-    case ObjectSelection::Farthest: return "farthest";
+    case ObjectSelection::Largest:
+      return "largest";
+    case ObjectSelection::Smallest:
+      return "smallest";
+    case ObjectSelection::Closest:
+      return "closest";
+    case ObjectSelection::Farthest:
+      return "farthest";
   }
   return "largest";
 }
@@ -42,7 +46,8 @@ void buildContour(const std::vector<cv::Point>& raw, double raw_area, bool exter
     if (q.x <= 0 || q.y <= 0 || q.x >= w1 || q.y >= h1) out.touches_border = true;
     scratch[i] = {static_cast<double>(q.x), static_cast<double>(q.y)};
   }
-  if ((external && raw_area < 0) || (!external && raw_area > 0)) std::reverse(scratch.begin() + 1, scratch.end());
+  if ((external && raw_area < 0) || (!external && raw_area > 0))
+    std::reverse(scratch.begin() + 1, scratch.end());
   smoothClosedContour(scratch, p.smoothing_sigma_px, out.points);
   out.reference = mSampleIndices(out.points.size(), p.sampling_m);
 }
@@ -92,10 +97,18 @@ int selectObject(const std::vector<ObjectDescription>& objects, ObjectSelection 
     const ShapeMoments& m = objects[i].moments;
     double key = 0;
     switch (criterion) {
-      case ObjectSelection::Largest: key = -m.area_px2; break;
-      case ObjectSelection::Smallest: key = m.area_px2; break;
-      case ObjectSelection::Closest: key = cv::norm(m.centroid_px - ref); break;
-      case ObjectSelection::Farthest: key = -cv::norm(m.centroid_px - ref); break;
+      case ObjectSelection::Largest:
+        key = -m.area_px2;
+        break;
+      case ObjectSelection::Smallest:
+        key = m.area_px2;
+        break;
+      case ObjectSelection::Closest:
+        key = cv::norm(m.centroid_px - ref);
+        break;
+      case ObjectSelection::Farthest:
+        key = -cv::norm(m.centroid_px - ref);
+        break;
     }
     if (best < 0 || key < best_key) {
       best = static_cast<int>(i);

@@ -21,9 +21,9 @@
 namespace gw {
 
 struct ExtractionParams {
-  double smoothing_sigma_px = 1.0;    ///< Gaussian sigma along the contour, px (0 = off)
-  int sampling_m = 3;                 ///< keep one point in m as reference point (thesis: m = 3)
-  double min_object_area_px2 = 100.0; ///< objects with a smaller area (holes subtracted) are dropped
+  double smoothing_sigma_px = 1.0;     ///< Gaussian sigma along the contour, px (0 = off)
+  int sampling_m = 3;                  ///< keep one point in m as reference point (thesis: m = 3)
+  double min_object_area_px2 = 100.0;  ///< objects with a smaller area (holes subtracted) are dropped
   /// Holes whose polygon (through the centres of the surrounding object
   /// pixels) encloses less than this are ignored (0 = keep every hole).
   double min_hole_area_px2 = 0.0;
@@ -31,7 +31,7 @@ struct ExtractionParams {
 };
 
 enum class ObjectSelection { Largest, Smallest, Closest, Farthest };
-std::string toString(ObjectSelection s);                           ///< "largest", ...
+std::string toString(ObjectSelection s);                          ///< "largest", ...
 ObjectSelection objectSelectionFromString(const std::string& s);  ///< throws ParameterError
 
 /// Extracts all objects of a binary mask (non-zero = object). Objects are in

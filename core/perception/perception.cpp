@@ -39,11 +39,16 @@ std::vector<ParamSpec> PerceptionParams::specs() {
 
 PerceptionParams PerceptionParams::fromParameters(const ParameterSet& p) {
   PerceptionParams r;
-  if (p.has("threshold_method")) r.binarization.threshold_method = thresholdMethodFromString(p.getString("threshold_method"));
-  if (p.has("manual_threshold")) r.binarization.manual_threshold = static_cast<int>(p.getInt("manual_threshold"));
-  if (p.has("object_polarity")) r.binarization.polarity = objectPolarityFromString(p.getString("object_polarity"));
-  if (p.has("bimodal_max_valley_ratio")) r.binarization.bimodal_max_valley_ratio = p.getDouble("bimodal_max_valley_ratio");
-  if (p.has("histogram_step_px")) r.binarization.histogram_step_px = static_cast<int>(p.getInt("histogram_step_px"));
+  if (p.has("threshold_method"))
+    r.binarization.threshold_method = thresholdMethodFromString(p.getString("threshold_method"));
+  if (p.has("manual_threshold"))
+    r.binarization.manual_threshold = static_cast<int>(p.getInt("manual_threshold"));
+  if (p.has("object_polarity"))
+    r.binarization.polarity = objectPolarityFromString(p.getString("object_polarity"));
+  if (p.has("bimodal_max_valley_ratio"))
+    r.binarization.bimodal_max_valley_ratio = p.getDouble("bimodal_max_valley_ratio");
+  if (p.has("histogram_step_px"))
+    r.binarization.histogram_step_px = static_cast<int>(p.getInt("histogram_step_px"));
   if (p.has("smoothing_sigma_px")) r.extraction.smoothing_sigma_px = p.getDouble("smoothing_sigma_px");
   if (p.has("sampling_m")) r.extraction.sampling_m = static_cast<int>(p.getInt("sampling_m"));
   if (p.has("min_object_area_px2")) r.extraction.min_object_area_px2 = p.getDouble("min_object_area_px2");
@@ -71,9 +76,12 @@ void PerceptionParams::toParameters(ParameterSet& p) const {
 
 std::string toString(PerceptionStatus s) {
   switch (s) {
-    case PerceptionStatus::Ok: return "ok";
-    case PerceptionStatus::NoObject: return "no_object";
-    case PerceptionStatus::EmptyImage: return "empty_image";
+    case PerceptionStatus::Ok:
+      return "ok";
+    case PerceptionStatus::NoObject:
+      return "no_object";
+    case PerceptionStatus::EmptyImage:
+      return "empty_image";
   }
   return "ok";
 }
@@ -104,13 +112,13 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
   r.selected = selectObject(r.objects, params.selection, r.reference_px);
   if (r.selected < 0) {
     r.status = PerceptionStatus::NoObject;
-    r.message = "no object of at least " + std::to_string(params.extraction.min_object_area_px2).substr(0, 8) +
-                " px2 (threshold " + std::to_string(r.binarization.threshold) + ", " +
-                toString(r.binarization.polarity) + ")";
+    r.message = "no object of at least " +
+                std::to_string(params.extraction.min_object_area_px2).substr(0, 8) + " px2 (threshold " +
+                std::to_string(r.binarization.threshold) + ", " + toString(r.binarization.polarity) + ")";
   } else {
     r.status = PerceptionStatus::Ok;
-    r.message = std::to_string(r.objects.size()) + " object(s), selected #" + std::to_string(r.selected) + " (" +
-                toString(params.selection) + ")";
+    r.message = std::to_string(r.objects.size()) + " object(s), selected #" + std::to_string(r.selected) +
+                " (" + toString(params.selection) + ")";
   }
   if (r.not_bimodal) r.message += "; warning: " + r.binarization.message;
 }
@@ -120,8 +128,9 @@ PrimaryPerceptionFilter::PrimaryPerceptionFilter(std::string name) : Filter(std:
 }
 
 std::vector<PortSpec> PrimaryPerceptionFilter::inputs() const {
-  return {PortSpec::of<cv::Mat>("image", "gray or colour image"),
-          PortSpec::of<cv::Point2d>("reference_px", "reference point for closest/farthest selection, px", true)};
+  return {
+      PortSpec::of<cv::Mat>("image", "gray or colour image"),
+      PortSpec::of<cv::Point2d>("reference_px", "reference point for closest/farthest selection, px", true)};
 }
 
 std::vector<PortSpec> PrimaryPerceptionFilter::outputs() const {

@@ -48,14 +48,15 @@ struct PerceptionResult {
   std::vector<ObjectDescription> objects;  ///< all objects found, each with moments and bounding box
   int selected = -1;                       ///< index into objects, -1 if none
   PerceptionStatus status = PerceptionStatus::EmptyImage;
-  std::string message;                     ///< human-readable reason for the status
-  bool not_bimodal = false;                ///< warning: the histogram was not bimodal
-  cv::Size image_size;                     ///< of the input image
-  cv::Point2d reference_px;                ///< reference point actually used for selection
+  std::string message;       ///< human-readable reason for the status
+  bool not_bimodal = false;  ///< warning: the histogram was not bimodal
+  cv::Size image_size;       ///< of the input image
+  cv::Point2d reference_px;  ///< reference point actually used for selection
 
   const ObjectDescription* selectedObject() const {
-    return selected >= 0 && selected < static_cast<int>(objects.size()) ? &objects[static_cast<std::size_t>(selected)]
-                                                                         : nullptr;
+    return selected >= 0 && selected < static_cast<int>(objects.size())
+               ? &objects[static_cast<std::size_t>(selected)]
+               : nullptr;
   }
 };
 
@@ -71,14 +72,14 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
 /// the previous centroid); output port "perception" (PerceptionResult).
 /// Parameters: PerceptionParams::specs().
 class PrimaryPerceptionFilter : public Filter {
-public:
+ public:
   explicit PrimaryPerceptionFilter(std::string name = "perception");
   std::vector<PortSpec> inputs() const override;
   std::vector<PortSpec> outputs() const override;
   void process(Ports& ports) override;
   void reset() override { last_.reset(); }
 
-private:
+ private:
   /// The last result written; its buffers are reused when no consumer holds it.
   std::shared_ptr<PerceptionResult> last_;
 };

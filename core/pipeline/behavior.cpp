@@ -8,13 +8,18 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using OptCalib = std::optional<StereoCalibration>;
 
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
 
 class PerceptionStage : public Filter {
-public:
-  explicit PerceptionStage(StageTimings& t) : Filter("perception"), t_(t) { params_.add(PerceptionParams::specs()); }
+ public:
+  explicit PerceptionStage(StageTimings& t) : Filter("perception"), t_(t) {
+    params_.add(PerceptionParams::specs());
+  }
   std::vector<PortSpec> inputs() const override {
-    return {PortSpec::of<cv::Mat>("left", "left gray image"), PortSpec::of<cv::Mat>("right", "right gray image", true)};
+    return {PortSpec::of<cv::Mat>("left", "left gray image"),
+            PortSpec::of<cv::Mat>("right", "right gray image", true)};
   }
   std::vector<PortSpec> outputs() const override {
     return {PortSpec::of<PerceptionResult>("left_perception", "objects of the left image"),
@@ -27,25 +32,27 @@ public:
     t_.perception_left_ms = msSince(t0);
     auto right = p.in<cv::Mat>("right");
     t0 = Clock::now();
-    p.out<PerceptionResult>("right_perception", right && !right->empty() ? perceive(*right, pp) : PerceptionResult{});
+    p.out<PerceptionResult>("right_perception",
+                            right && !right->empty() ? perceive(*right, pp) : PerceptionResult{});
     t_.perception_right_ms = right && !right->empty() ? msSince(t0) : 0.0;
   }
 
-private:
+ private:
   StageTimings& t_;
 };
 
 ParamSpec trackerChoice() {
-  return ParamSpec::choice("closed_loop_tracker", "grasp_tracker", {"grasp_tracker", "moments_follow"},
-                           "grasp tracking in the closed loop: algorithm 5.2 (window, tolerance) or the simple "
-                           "moments follower with continuity",
-                           "tracking");
+  return ParamSpec::choice(
+      "closed_loop_tracker", "grasp_tracker", {"grasp_tracker", "moments_follow"},
+      "grasp tracking in the closed loop: algorithm 5.2 (window, tolerance) or the simple "
+      "moments follower with continuity",
+      "tracking");
 }
 
 bool useAlg52(const ParameterSet& p) { return p.getString("closed_loop_tracker") == "grasp_tracker"; }
 
 class TrackingStage : public Filter {
-public:
+ public:
   TrackingStage(BehaviorState& s, StageTimings& t) : Filter("tracking"), s_(s), t_(t) {
     params_.add(GraspParams::specs());
     params_.add(TrackingParams::specs());
@@ -76,7 +83,8 @@ public:
       g.valid = tr.has_grasp;
       g.p1_px = tr.grasp.p1_px;
       g.p2_px = tr.grasp.p2_px;
-      g.new_grasp = tr.has_grasp && (tr.status == TrackingStatus::NewGrasp || tr.window_entry_id != s_.last_entry_id);
+      g.new_grasp =
+          tr.has_grasp && (tr.status == TrackingStatus::NewGrasp || tr.window_entry_id != s_.last_entry_id);
       g.status = std::string(gw::name(tr.status)) + (tr.has_grasp ? "" : ": " + tr.message);
       if (!obj) g.status = "lost: no object in the left image (" + lp.message + ")";
       s_.last_entry_id = tr.has_grasp ? tr.window_entry_id : -1;
@@ -92,13 +100,13 @@ public:
     t_.tracking_ms = msSince(t0);
   }
 
-private:
+ private:
   BehaviorState& s_;
   StageTimings& t_;
 };
 
 class ExternalStage : public Filter {
-public:
+ public:
   ExternalStage(BehaviorState& s, StageTimings& t) : Filter("external"), s_(s), t_(t) {}
   // Uses the grasp parameters of the tracking stage (BehaviorState::grasp_params).
   std::vector<PortSpec> inputs() const override {
@@ -121,8 +129,8 @@ public:
         g.status = "lost: no object in the right image (" + rp.message + ")";
       } else {
         const TrackingParams& tp = s_.tracker.trackingParams();
-        const ExternalTrackingResult er = trackExternal(*s_.left_tracking, *obj, *makeTranslator(tp),
-                                                        s_.grasp_params, tp.grasp_tolerance);
+        const ExternalTrackingResult er =
+            trackExternal(*s_.left_tracking, *obj, *makeTranslator(tp), s_.grasp_params, tp.grasp_tolerance);
         g.valid = er.has_grasp;
         g.new_grasp = lg.new_grasp;
         g.p1_px = er.grasp.p1_px;
@@ -136,29 +144,35 @@ public:
     t_.external_ms = msSince(t0);
   }
 
-private:
+ private:
   BehaviorState& s_;
   StageTimings& t_;
 };
 
 class TargetStage : public Filter {
-public:
-  TargetStage(BehaviorState& s, StageTimings& t) : Filter("target"), s_(s), t_(t) { params_.add(TargetParams::specs()); }
+ public:
+  TargetStage(BehaviorState& s, StageTimings& t) : Filter("target"), s_(s), t_(t) {
+    params_.add(TargetParams::specs());
+  }
   std::vector<PortSpec> inputs() const override {
     return {PortSpec::of<TrackedGrasp>("left_grasp", ""), PortSpec::of<TrackedGrasp>("right_grasp", ""),
-            PortSpec::of<PerceptionResult>("left_perception", ""), PortSpec::of<PerceptionResult>("right_perception", ""),
+            PortSpec::of<PerceptionResult>("left_perception", ""),
+            PortSpec::of<PerceptionResult>("right_perception", ""),
             PortSpec::of<OptCalib>("calibration", "stereo calibration", true)};
   }
-  std::vector<PortSpec> outputs() const override { return {PortSpec::of<TargetResult>("target", "target grasp")}; }
+  std::vector<PortSpec> outputs() const override {
+    return {PortSpec::of<TargetResult>("target", "target grasp")};
+  }
   void process(Ports& p) override {
     const auto t0 = Clock::now();
     s_.target.setParams(TargetParams::fromParameters(params_));
     auto calib = p.in<OptCalib>("calibration");
     const auto lg = p.requireIn<TrackedGrasp>("left_grasp"), rg = p.requireIn<TrackedGrasp>("right_grasp");
-    const auto lp = p.requireIn<PerceptionResult>("left_perception"), rp = p.requireIn<PerceptionResult>("right_perception");
+    const auto lp = p.requireIn<PerceptionResult>("left_perception"),
+               rp = p.requireIn<PerceptionResult>("right_perception");
     TargetResult r;
     if (!calib || !*calib) {
-      r.status = TargetStatus::NoLandmark;
+      r.status = TargetStatus::NoCalibration;
       r.message = "no stereo calibration: the target generator needs a calibrated stereo head";
     } else {
       TargetInput in;
@@ -172,14 +186,16 @@ public:
     t_.target_ms = msSince(t0);
   }
 
-private:
+ private:
   BehaviorState& s_;
   StageTimings& t_;
 };
 
 class ControlStage : public Filter {
-public:
-  ControlStage(BehaviorState& s, StageTimings& t) : Filter("control"), s_(s), t_(t) { params_.add(ControlParams::specs()); }
+ public:
+  ControlStage(BehaviorState& s, StageTimings& t) : Filter("control"), s_(s), t_(t) {
+    params_.add(ControlParams::specs());
+  }
   std::vector<PortSpec> inputs() const override {
     return {PortSpec::of<TrackedGrasp>("left_grasp", ""), PortSpec::of<TrackedGrasp>("right_grasp", ""),
             PortSpec::of<TargetResult>("target", ""), PortSpec::of<OptCalib>("calibration", "", true)};
@@ -203,7 +219,8 @@ public:
       in.grasp_valid = lg->valid && rg->valid;
       in.new_grasp = lg->new_grasp;
       if (!in.grasp_valid) in.tracking_note = lg->valid ? rg->status : lg->status;
-      if (lg->status.rfind("lost", 0) != 0 && rg->status.rfind("lost", 0) != 0 && !in.grasp_valid) in.tracking_note.clear();
+      if (lg->status.rfind("lost", 0) != 0 && rg->status.rfind("lost", 0) != 0 && !in.grasp_valid)
+        in.tracking_note.clear();
       in.current_px = {{{lg->p1_px, lg->p2_px}, {rg->p1_px, rg->p2_px}}};
       for (int i = 0; i < 2 && in.grasp_valid; ++i) {
         const StereoPoint sp = triangulate(**calib, in.current_px[0][i], in.current_px[1][i]);
@@ -224,7 +241,7 @@ public:
     t_.control_ms = msSince(t0);
   }
 
-private:
+ private:
   BehaviorState& s_;
   StageTimings& t_;
 };
@@ -239,7 +256,8 @@ VelocityScrew toScrew(const Vector6& v) {
 }
 
 std::vector<PortSpec> HeadFrameSensor::outputs() const {
-  return {PortSpec::of<cv::Mat>("left", "left gray image"), PortSpec::of<cv::Mat>("right", "right gray image"),
+  return {PortSpec::of<cv::Mat>("left", "left gray image"),
+          PortSpec::of<cv::Mat>("right", "right gray image"),
           PortSpec::of<OptCalib>("calibration", "calibration of the head, if known")};
 }
 
@@ -339,8 +357,9 @@ std::unique_ptr<CompositeFilter> makeBehavior(BehaviorState& state, StageTimings
 
 std::vector<ParamSpec> behaviorParameterSpecs() {
   std::vector<ParamSpec> s;
-  for (const auto& v : {PerceptionParams::specs(), GraspParams::specs(), TrackingParams::specs(),
-                        std::vector<ParamSpec>{trackerChoice()}, TargetParams::specs(), ControlParams::specs()})
+  for (const auto& v :
+       {PerceptionParams::specs(), GraspParams::specs(), TrackingParams::specs(),
+        std::vector<ParamSpec>{trackerChoice()}, TargetParams::specs(), ControlParams::specs()})
     s.insert(s.end(), v.begin(), v.end());
   return s;
 }

@@ -47,26 +47,26 @@ struct HeadOutput {
 
 /// The stereo-head virtual sensor: emits the frame set by the Engine.
 class HeadFrameSensor : public Sensor {
-public:
+ public:
   HeadFrameSensor() : Sensor("stereo_head") {}
   std::vector<PortSpec> outputs() const override;
   void process(Ports& ports) override;
   void set(HeadOutput h) { current_ = std::move(h); }
 
-private:
+ private:
   HeadOutput current_;
 };
 
 /// The recorder actuator: keeps the latest value of every intermediate result.
 class RecorderActuator : public Actuator {
-public:
+ public:
   RecorderActuator() : Actuator("recorder") {}
   std::vector<PortSpec> inputs() const override;
   void process(Ports& ports) override;
   /// Copies the recorded data into `r` (perceptions, grasps, target, control).
   void fill(FrameResult& r) const;
 
-private:
+ private:
   std::shared_ptr<const PerceptionResult> lp_, rp_;
   std::shared_ptr<const TrackedGrasp> lg_, rg_;
   std::shared_ptr<const GraspSearchResult> search_;

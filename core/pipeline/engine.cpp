@@ -1,7 +1,7 @@
 #include "pipeline/engine.hpp"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <deque>
 
@@ -83,7 +83,7 @@ struct Engine::Impl {
     render_applied = v;
   }
 
-  BehaviorState state, state_before;  ///< state_before: before the current frame ran
+  BehaviorState state, state_before;               ///< state_before: before the current frame ran
   std::optional<LandmarkSegment> landmark_before;  ///< landmark_active when state_before was taken
   StageTimings timings;
   std::unique_ptr<Task> task;
@@ -109,12 +109,13 @@ struct Engine::Impl {
     task->connect("stereo_head.left", "behavior.left");
     task->connect("stereo_head.right", "behavior.right");
     task->connect("stereo_head.calibration", "behavior.calibration");
-    for (const char* p : {"left_perception", "right_perception", "left_grasp", "right_grasp", "search", "search_ran",
-                          "target", "control"})
+    for (const char* p : {"left_perception", "right_perception", "left_grasp", "right_grasp", "search",
+                          "search_ran", "target", "control"})
       task->connect(std::string("behavior.") + p, std::string("recorder.") + p);
     robot = nullptr;
     if (world) {
-      robot = static_cast<RobotActuator*>(&task->addActuator(std::make_unique<RobotActuator>(world->robot())));
+      robot =
+          static_cast<RobotActuator*>(&task->addActuator(std::make_unique<RobotActuator>(world->robot())));
       task->connect("behavior.velocity", "robot.velocity");
     }
     task->validate();
@@ -144,7 +145,7 @@ void Engine::setSource(std::unique_ptr<FrameSource> src) {
   impl_->world = dynamic_cast<SimulatedWorld*>(src.get());
   impl_->source = std::move(src);
   if (impl_->world) {
-    impl_->world->setScriptEnabled(false);  // closed loop: the behavior drives the robot
+    impl_->world->setScriptEnabled(false);                     // closed loop: the behavior drives the robot
     impl_->world->scene().render.toParameters(impl_->params);  // the panel shows the scene's settings
     impl_->render_applied = impl_->renderValues();
   }
@@ -190,7 +191,8 @@ void Engine::setKeptFrames(int frames) {
 std::shared_ptr<const FrameResult> Engine::reprocessFrame(int frame_index) {
   Impl& m = *impl_;
   if (m.frame && m.frame->index == frame_index) return reprocess();
-  const auto it = std::find_if(m.kept.begin(), m.kept.end(), [&](const Impl::Kept& k) { return k.frame.index == frame_index; });
+  const auto it = std::find_if(m.kept.begin(), m.kept.end(),
+                               [&](const Impl::Kept& k) { return k.frame.index == frame_index; });
   if (it == m.kept.end()) return nullptr;
   // Swap the past state in, run, and put the live state back whatever happens.
   BehaviorState live = m.state;
@@ -301,11 +303,13 @@ std::shared_ptr<const FrameResult> Engine::Impl::process(const StereoFrame& f, b
     if ((c == 0 || f.stereo()) && p.status != PerceptionStatus::Ok)
       r->messages.push_back(std::string(c == 0 ? "left: " : "right: ") + p.message);
   }
-  if (r->search_ran && !r->left_search.selectedGrasp()) r->messages.push_back("grasp search: " + r->left_search.message);
+  if (r->search_ran && !r->left_search.selectedGrasp())
+    r->messages.push_back("grasp search: " + r->left_search.message);
   if (r->target_ran && r->target.computed_this_frame && !r->target.message.empty())
     r->messages.push_back(std::string("target ") + toString(r->target.status) + ": " + r->target.message);
   if (r->control_ran && r->control.state == ControlState::Stopped && f.stereo())
-    r->messages.push_back(std::string("control stopped (") + toString(r->control.reason) + "): " + r->control.reason_text);
+    r->messages.push_back(std::string("control stopped (") + toString(r->control.reason) +
+                          "): " + r->control.reason_text);
   if (r->control_ran && !r->control.rank_note.empty() && r->control.state != ControlState::Stopped)
     r->messages.push_back(r->control.rank_note);
 

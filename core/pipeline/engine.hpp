@@ -29,7 +29,7 @@
 namespace gw {
 
 class Engine {
-public:
+ public:
   Engine();  ///< all stage parameters registered, defaults
   ~Engine();
   Engine(const Engine&) = delete;
@@ -56,9 +56,9 @@ public:
   void setLandmark(std::optional<LandmarkSegment> lm);
   const std::optional<LandmarkSegment>& landmark() const;
 
-  std::shared_ptr<const FrameResult> step();       ///< nullptr when the source has no more frames
-  std::shared_ptr<const FrameResult> reprocess();  ///< nullptr when no frame was acquired yet
-  std::shared_ptr<const FrameResult> last() const; ///< last result (nullptr before the first step)
+  std::shared_ptr<const FrameResult> step();        ///< nullptr when the source has no more frames
+  std::shared_ptr<const FrameResult> reprocess();   ///< nullptr when no frame was acquired yet
+  std::shared_ptr<const FrameResult> last() const;  ///< last result (nullptr before the first step)
 
   /// Keeps the images and the behavior state before each of the last `frames`
   /// frames (0 = none, the default) so that reprocessFrame() can re-run them.
@@ -73,7 +73,7 @@ public:
   void reset();           ///< rewind the source, clear tracking state
   bool finished() const;  ///< end of a finite source / converged / stopped for good
 
-private:
+ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -23,14 +23,14 @@ namespace gw {
 
 /// Wall-clock time of each stage for this frame, milliseconds (0 when the stage did not run).
 struct StageTimings {
-  double source_ms = 0;             ///< acquisition (rendering for the simulated head)
-  double perception_left_ms = 0;    ///< primary visual perception, left image
-  double perception_right_ms = 0;   ///< primary visual perception, right image
-  double tracking_ms = 0;           ///< grasp search + tracking, left image
-  double external_ms = 0;           ///< external grasp tracking (left -> right)
-  double target_ms = 0;             ///< target generator
-  double control_ms = 0;            ///< control law
-  double total_ms = 0;              ///< whole step() / reprocess() including the above
+  double source_ms = 0;            ///< acquisition (rendering for the simulated head)
+  double perception_left_ms = 0;   ///< primary visual perception, left image
+  double perception_right_ms = 0;  ///< primary visual perception, right image
+  double tracking_ms = 0;          ///< grasp search + tracking, left image
+  double external_ms = 0;          ///< external grasp tracking (left -> right)
+  double target_ms = 0;            ///< target generator
+  double control_ms = 0;           ///< control law
+  double total_ms = 0;             ///< whole step() / reprocess() including the above
 };
 
 /// The grasp the behavior follows in one image (left: tracked; right: translated).
@@ -53,10 +53,10 @@ struct RobotState {
 struct FrameResult {
   int frame_index = 0;
   double time_s = 0;
-  bool reprocessed = false;        ///< produced by reprocess() (no robot motion)
+  bool reprocessed = false;  ///< produced by reprocess() (no robot motion)
   std::string source_description;
 
-  cv::Mat left_gray, right_gray;   ///< right empty for mono sources
+  cv::Mat left_gray, right_gray;  ///< right empty for mono sources
   PerceptionResult left_perception, right_perception;
 
   /// Full ranked list when a search ran this frame (search_ran), else a copy of the last one.
@@ -71,9 +71,9 @@ struct FrameResult {
 
   // Target generator and control law (present when the source is stereo and calibrated).
   bool target_ran = false;
-  TargetResult target;             ///< target grasp points and box per image, landmark, feasibility + reason
+  TargetResult target;  ///< target grasp points and box per image, landmark, feasibility + reason
   bool control_ran = false;
-  ControlOutput control;           ///< features s, s*, velocity screw, error, state + reason, rank note
+  ControlOutput control;  ///< features s, s*, velocity screw, error, state + reason, rank note
   RobotState robot;
 
   StageTimings timings;

@@ -28,11 +28,11 @@ struct TrackedGrasp {
   bool valid = false;
   bool new_grasp = false;  ///< selected by a search this frame
   cv::Point2d p1_px, p2_px;
-  std::string status;      ///< "new grasp", "tracked", "lost: ..."
+  std::string status;  ///< "new grasp", "tracked", "lost: ..."
 };
 
 class GraspFollower {
-public:
+ public:
   /// Left image: search or track. `search_out` receives the search result when a search ran.
   TrackedGrasp update(const PerceptionResult& left, const GraspParams& params, GraspSearchResult* search_out,
                       bool* search_ran);
@@ -41,7 +41,7 @@ public:
   void reset() { rel_.reset(); }
   bool hasGrasp() const { return rel_.has_value(); }
 
-private:
+ private:
   std::optional<RelativeGraspCoords> rel_;
   cv::Point2d prev1_, prev2_;
   double max_jump_px_ = 60;  ///< a tracked point moving more than this between frames = lost

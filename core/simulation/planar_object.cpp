@@ -12,9 +12,12 @@ namespace gw {
 
 const char* toString(ObjectRole r) {
   switch (r) {
-    case ObjectRole::Object: return "object";
-    case ObjectRole::Distractor: return "distractor";
-    case ObjectRole::Landmark: return "landmark";
+    case ObjectRole::Object:
+      return "object";
+    case ObjectRole::Distractor:
+      return "distractor";
+    case ObjectRole::Landmark:
+      return "landmark";
   }
   return "?";
 }
@@ -109,7 +112,8 @@ PlanarObject PlanarObject::circle(std::string name, double r, int segments) {
   return polygon(std::move(name), std::move(ring));
 }
 
-PlanarObject PlanarObject::fromSilhouette(std::string name, const cv::Mat& mask_in, double width_m, bool invert) {
+PlanarObject PlanarObject::fromSilhouette(std::string name, const cv::Mat& mask_in, double width_m,
+                                          bool invert) {
   if (mask_in.empty()) throw ParameterError(name + ": empty silhouette image");
   if (!(width_m > 0) || !std::isfinite(width_m)) throw ParameterError(name + ": width_m must be > 0");
   cv::Mat gray;
@@ -146,14 +150,16 @@ PlanarObject PlanarObject::fromSilhouette(std::string name, const cv::Mat& mask_
     Ring2d r;
     r.reserve(simple.size());
     // Upsampled pixel (X, Y) with the 1-px pad is centred at original ((X - 1 + 0.5) / 2 - 0.5).
-    for (const auto& p : simple) r.emplace_back(((p.x - 0.5) / 2.0 - 0.5) * scale, ((p.y - 0.5) / 2.0 - 0.5) * scale);
+    for (const auto& p : simple)
+      r.emplace_back(((p.x - 0.5) / 2.0 - 0.5) * scale, ((p.y - 0.5) / 2.0 - 0.5) * scale);
     return r;
   };
   PlanarObject o;
   o.name = std::move(name);
   o.outline_m = toRing(contours[best]);
   for (int h = hierarchy[best][2]; h >= 0; h = hierarchy[h][0])
-    if (contours[h].size() >= 3 && cv::contourArea(contours[h]) >= 4.0) o.holes_m.push_back(toRing(contours[h]));
+    if (contours[h].size() >= 3 && cv::contourArea(contours[h]) >= 4.0)
+      o.holes_m.push_back(toRing(contours[h]));
   const cv::Point2d c = o.centroid_m();
   o.texture_from_object = cv::Matx33d(1 / scale, 0, c.x / scale, 0, 1 / scale, c.y / scale, 0, 0, 1);
   for (auto& p : o.outline_m) p -= c;

@@ -28,13 +28,13 @@ const char* toString(ObjectRole r);
 struct PlanarObject {
   std::string name = "object";
   ObjectRole role = ObjectRole::Object;
-  Ring2d outline_m;              ///< external contour in the object frame, metres
-  std::vector<Ring2d> holes_m;   ///< internal contours (holes), metres
-  double x_m = 0.0;              ///< placement of the object frame in the world
+  Ring2d outline_m;             ///< external contour in the object frame, metres
+  std::vector<Ring2d> holes_m;  ///< internal contours (holes), metres
+  double x_m = 0.0;             ///< placement of the object frame in the world
   double y_m = 0.0;
-  double yaw_rad = 0.0;          ///< rotation about Z_w
-  double depth_m = 0.4;          ///< Z_w of the object plane
-  double gray = 40.0;            ///< albedo as an 8-bit gray level (before illumination)
+  double yaw_rad = 0.0;  ///< rotation about Z_w
+  double depth_m = 0.4;  ///< Z_w of the object plane
+  double gray = 40.0;    ///< albedo as an 8-bit gray level (before illumination)
   /// Optional albedo texture (8-bit gray, e.g. the photo a silhouette was segmented
   /// from); empty = uniform `gray`. Sampled bilinearly through the perspective.
   cv::Mat1b texture;
@@ -47,7 +47,8 @@ struct PlanarObject {
   double area_m2() const;
   /// Area centroid in the object frame (holes subtracted), metres.
   cv::Point2d centroid_m() const;
-  /// Throws ParameterError naming `where` for < 3 vertices, zero area, non-finite values, gray outside [0, 255].
+  /// Throws ParameterError naming `where` for < 3 vertices, zero area, non-finite values, gray outside [0,
+  /// 255].
   void validate(const std::string& where) const;
 
   /// From polygons given in metres (object frame).
@@ -62,7 +63,8 @@ struct PlanarObject {
   /// at the area centroid, x along image columns, y along image rows. Traced at
   /// 2x, so the polygon lies 0.25 silhouette px inside the pixel edges; simplified
   /// with a tolerance of 0.5 silhouette px. ParameterError if there is no object pixel.
-  static PlanarObject fromSilhouette(std::string name, const cv::Mat& mask, double width_m, bool invert = false);
+  static PlanarObject fromSilhouette(std::string name, const cv::Mat& mask, double width_m,
+                                     bool invert = false);
   /// Reads the image (any format cv::imread knows; thresholded at 128) then fromSilhouette.
   /// InputError naming the file if unreadable or empty.
   static PlanarObject fromSilhouetteFile(const std::string& path, double width_m, bool invert = false);

@@ -12,7 +12,7 @@ namespace {
 // it and the cell's right border; a prefix sum along the row gives the winding
 // coverage. Coordinates are local: cell k of a row spans [k, k+1), row j spans [j, j+1).
 class Accumulator {
-public:
+ public:
   Accumulator(int w, int h) : w_(w), h_(h), a_(static_cast<std::size_t>(h) * (w + 2), 0.0f) {}
 
   void line(double x0, double y0, double x1, double y1, double sign) {
@@ -45,7 +45,7 @@ public:
     }
   }
 
-private:
+ private:
   void draw(double px0, double py0, double px1, double py1, double sign) {
     if (std::abs(py0 - py1) <= 1e-12) return;
     double dir = sign;

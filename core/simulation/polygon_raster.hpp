@@ -12,8 +12,8 @@
 namespace gw {
 
 struct Coverage {
-  cv::Rect roi;      ///< pixels of the image the polygon may touch (clipped to the image)
-  cv::Mat1f alpha;   ///< roi.size(), fraction of each pixel inside the polygon, [0, 1]
+  cv::Rect roi;     ///< pixels of the image the polygon may touch (clipped to the image)
+  cv::Mat1f alpha;  ///< roi.size(), fraction of each pixel inside the polygon, [0, 1]
   bool empty() const { return roi.area() == 0; }
 };
 

@@ -48,7 +48,8 @@ std::vector<ParamSpec> RobotLimits::specs() {
   const RobotLimits d;
   const std::string g = "simulation";
   return {
-      ParamSpec::real("sim_max_linear_mps", d.max_linear_mps, 0, 10, "m/s", "robot linear velocity limit |v| (0 = none)", g),
+      ParamSpec::real("sim_max_linear_mps", d.max_linear_mps, 0, 10, "m/s",
+                      "robot linear velocity limit |v| (0 = none)", g),
       ParamSpec::real("sim_max_angular_deg_s", d.max_angular_radps * 180 / M_PI, 0, 3600, "deg/s",
                       "robot angular velocity limit |w| (0 = none)", g),
       ParamSpec::real("sim_watchdog_timeout_s", d.watchdog_timeout_s, 0, 60, "s",
@@ -68,25 +69,34 @@ RobotLimits RobotLimits::fromParameters(const ParameterSet& p) {
 
 const char* toString(CommandStatus s) {
   switch (s) {
-    case CommandStatus::Accepted: return "accepted";
-    case CommandStatus::Saturated: return "saturated";
-    case CommandStatus::Reduced: return "reduced";
-    case CommandStatus::RejectedNonFinite: return "rejected (non-finite)";
+    case CommandStatus::Accepted:
+      return "accepted";
+    case CommandStatus::Saturated:
+      return "saturated";
+    case CommandStatus::Reduced:
+      return "reduced";
+    case CommandStatus::RejectedNonFinite:
+      return "rejected (non-finite)";
   }
   return "?";
 }
 
 const char* toString(MotionState s) {
   switch (s) {
-    case MotionState::Moving: return "moving";
-    case MotionState::Stopped: return "stopped";
-    case MotionState::WatchdogStopped: return "stopped by watchdog";
-    case MotionState::Rejected: return "stopped (command rejected)";
+    case MotionState::Moving:
+      return "moving";
+    case MotionState::Stopped:
+      return "stopped";
+    case MotionState::WatchdogStopped:
+      return "stopped by watchdog";
+    case MotionState::Rejected:
+      return "stopped (command rejected)";
   }
   return "?";
 }
 
-SimulatedRobot::SimulatedRobot(const Eigen::Isometry3d& wMe0, RobotLimits limits) : wMe_(wMe0), limits_(limits) {}
+SimulatedRobot::SimulatedRobot(const Eigen::Isometry3d& wMe0, RobotLimits limits)
+    : wMe_(wMe0), limits_(limits) {}
 
 CommandResult SimulatedRobot::command(const VelocityScrew& eV) {
   CommandResult r;

@@ -56,8 +56,8 @@ struct CommandResult {
   CommandStatus status = CommandStatus::Accepted;
   VelocityScrew requested;
   VelocityScrew applied;
-  double scale = 1.0;   ///< saturation factor applied to the whole screw (1 = none)
-  std::string reason;   ///< e.g. "|v| = 0.5 m/s > max_linear_mps 0.2: scaled by 0.4"
+  double scale = 1.0;  ///< saturation factor applied to the whole screw (1 = none)
+  std::string reason;  ///< e.g. "|v| = 0.5 m/s > max_linear_mps 0.2: scaled by 0.4"
 };
 
 /// Why the robot is (not) moving.
@@ -67,7 +67,7 @@ const char* toString(MotionState s);
 /// Interface of a velocity-controlled robot (the "robot" actuator of fig. 3.5).
 /// A real robot driver implements the same interface.
 class VelocityRobot {
-public:
+ public:
   virtual ~VelocityRobot() = default;
   /// Sets the velocity to hold until the next command (or the watchdog).
   virtual CommandResult command(const VelocityScrew& eV) = 0;
@@ -80,8 +80,9 @@ public:
 
 /// Integrates the commanded screw exactly (se3Exp); time advances only by step().
 class SimulatedRobot : public VelocityRobot {
-public:
-  explicit SimulatedRobot(const Eigen::Isometry3d& wMe0 = Eigen::Isometry3d::Identity(), RobotLimits limits = {});
+ public:
+  explicit SimulatedRobot(const Eigen::Isometry3d& wMe0 = Eigen::Isometry3d::Identity(),
+                          RobotLimits limits = {});
 
   CommandResult command(const VelocityScrew& eV) override;
   void stop() override;
@@ -101,7 +102,7 @@ public:
   const RobotLimits& limits() const { return limits_; }
   void setLimits(const RobotLimits& l) { limits_ = l; }
 
-private:
+ private:
   Eigen::Isometry3d wMe_;
   RobotLimits limits_;
   VelocityScrew current_;

@@ -2,10 +2,12 @@
 
 namespace gw {
 
-RobotActuator::RobotActuator(VelocityRobot& robot, std::string name) : Actuator(std::move(name)), robot_(robot) {}
+RobotActuator::RobotActuator(VelocityRobot& robot, std::string name)
+    : Actuator(std::move(name)), robot_(robot) {}
 
 std::vector<PortSpec> RobotActuator::inputs() const {
-  return {PortSpec::of<VelocityScrew>("velocity", "velocity screw in the end-effector frame (m/s, rad/s)", true)};
+  return {
+      PortSpec::of<VelocityScrew>("velocity", "velocity screw in the end-effector frame (m/s, rad/s)", true)};
 }
 
 void RobotActuator::process(Ports& ports) {

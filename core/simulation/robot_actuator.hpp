@@ -9,7 +9,7 @@
 namespace gw {
 
 class RobotActuator : public Actuator {
-public:
+ public:
   /// `robot` must outlive the actuator.
   explicit RobotActuator(VelocityRobot& robot, std::string name = "robot");
 
@@ -28,7 +28,7 @@ public:
   const CommandResult& lastResult() const { return last_; }
   int commandsSent() const { return sent_; }
 
-private:
+ private:
   VelocityRobot& robot_;
   CommandResult last_;
   std::uint64_t last_stamp_ = 0;

@@ -59,7 +59,8 @@ PlanarObject objectFrom(const JsonFields& f, const std::string& scene_path) {
     std::vector<Ring2d> holes;
     if (f.has("holes_m")) {
       const auto& hs = f.array("holes_m");
-      for (std::size_t i = 0; i < hs.size(); ++i) holes.push_back(ringFrom(f, "holes_m[" + std::to_string(i) + "]", hs[i]));
+      for (std::size_t i = 0; i < hs.size(); ++i)
+        holes.push_back(ringFrom(f, "holes_m[" + std::to_string(i) + "]", hs[i]));
     }
     o = PlanarObject::polygon(name, std::move(outline), std::move(holes));
   } else if (shape == "rectangle") {
@@ -80,15 +81,17 @@ PlanarObject objectFrom(const JsonFields& f, const std::string& scene_path) {
       if (t.empty()) f.fail("texture_file", tex + ": cannot read image");
       cv::Mat mask = cv::imread(file, cv::IMREAD_GRAYSCALE);
       if (t.size() != mask.size())
-        f.fail("texture_file", "must have the size of the silhouette image (" + std::to_string(mask.cols) + "x" +
-                                   std::to_string(mask.rows) + ")");
+        f.fail("texture_file", "must have the size of the silhouette image (" + std::to_string(mask.cols) +
+                                   "x" + std::to_string(mask.rows) + ")");
       o.texture = t;
     }
   } else {
-    f.fail("shape", shape.empty() ? "missing (polygon, rectangle, circle or silhouette)"
-                                  : "unknown shape \"" + shape + "\" (polygon, rectangle, circle or silhouette)");
+    f.fail("shape", shape.empty()
+                        ? "missing (polygon, rectangle, circle or silhouette)"
+                        : "unknown shape \"" + shape + "\" (polygon, rectangle, circle or silhouette)");
   }
-  if (shape != "silhouette" && f.has("texture_file")) f.fail("texture_file", "only for \"shape\": \"silhouette\"");
+  if (shape != "silhouette" && f.has("texture_file"))
+    f.fail("texture_file", "only for \"shape\": \"silhouette\"");
   if (f.has("hole_circles")) {
     const auto& hc = f.array("hole_circles");
     for (std::size_t i = 0; i < hc.size(); ++i) {
@@ -101,9 +104,12 @@ PlanarObject objectFrom(const JsonFields& f, const std::string& scene_path) {
     }
   }
   const std::string role = f.text("role", "object");
-  if (role == "object") o.role = ObjectRole::Object;
-  else if (role == "distractor") o.role = ObjectRole::Distractor;
-  else f.fail("role", "must be \"object\" or \"distractor\" (got \"" + role + "\")");
+  if (role == "object")
+    o.role = ObjectRole::Object;
+  else if (role == "distractor")
+    o.role = ObjectRole::Distractor;
+  else
+    f.fail("role", "must be \"object\" or \"distractor\" (got \"" + role + "\")");
   o.x_m = f.number("x_m", 0.0);
   o.y_m = f.number("y_m", 0.0);
   o.yaw_rad = f.number("yaw_deg", 0.0) * kDeg;
@@ -118,8 +124,8 @@ PlanarObject objectFrom(const JsonFields& f, const std::string& scene_path) {
 }
 
 RenderSettings renderFrom(const JsonFields& f) {
-  f.rejectUnknown({"background_gray", "gradient_u", "gradient_v", "vignetting", "blur_sigma_px", "noise_sigma_gray",
-                   "fingers"});
+  f.rejectUnknown({"background_gray", "gradient_u", "gradient_v", "vignetting", "blur_sigma_px",
+                   "noise_sigma_gray", "fingers"});
   RenderSettings r;
   r.background_gray = f.numberIn("background_gray", r.background_gray, 0, 255);
   r.gradient_u = f.numberIn("gradient_u", r.gradient_u, -2, 2);
@@ -182,8 +188,9 @@ const PlanarObject* Scene::landmark() const {
 
 Scene sceneFromJson(const nlohmann::json& j, const std::string& path) {
   const JsonFields root(j, path);
-  root.rejectUnknown({"format", "version", "name", "description", "cameras", "calibration_file", "frame_interval_s",
-                      "seed", "initial_pose", "robot", "render", "objects", "landmark", "motion"});
+  root.rejectUnknown({"format", "version", "name", "description", "cameras", "calibration_file",
+                      "frame_interval_s", "seed", "initial_pose", "robot", "render", "objects", "landmark",
+                      "motion"});
   if (root.text("format", "gw-scene") != "gw-scene")
     root.fail("format", "expected \"gw-scene\" (got \"" + root.text("format") + "\")");
   const int version = root.integer("version", 1, 0, 1000000);
@@ -223,7 +230,8 @@ Scene sceneFromJson(const nlohmann::json& j, const std::string& path) {
     const JsonFields r = root.object("robot");
     r.rejectUnknown({"max_linear_mps", "max_angular_deg_s", "watchdog_timeout_s", "dof"});
     s.robot.max_linear_mps = r.numberIn("max_linear_mps", s.robot.max_linear_mps, 0, 100);
-    s.robot.max_angular_radps = r.numberIn("max_angular_deg_s", s.robot.max_angular_radps / kDeg, 0, 100000) * kDeg;
+    s.robot.max_angular_radps =
+        r.numberIn("max_angular_deg_s", s.robot.max_angular_radps / kDeg, 0, 100000) * kDeg;
     s.robot.watchdog_timeout_s = r.numberIn("watchdog_timeout_s", s.robot.watchdog_timeout_s, 0, 3600);
     const int dof = r.integer("dof", 4, 4, 6);
     if (dof != 4 && dof != 6) r.fail("dof", "must be 4 or 6");
@@ -234,13 +242,16 @@ Scene sceneFromJson(const nlohmann::json& j, const std::string& path) {
   if (!root.has("objects") && !root.has("landmark")) root.fail("objects", "missing required field");
   if (root.has("objects")) {
     const auto& objs = root.array("objects");
-    if (objs.empty() && !root.has("landmark")) root.fail("objects", "must contain at least one object (or give a landmark)");
-    for (std::size_t i = 0; i < objs.size(); ++i) s.objects.push_back(objectFrom(root.element("objects", i), path));
+    if (objs.empty() && !root.has("landmark"))
+      root.fail("objects", "must contain at least one object (or give a landmark)");
+    for (std::size_t i = 0; i < objs.size(); ++i)
+      s.objects.push_back(objectFrom(root.element("objects", i), path));
   }
   if (root.has("landmark")) {
     const JsonFields l = root.object("landmark");
     l.rejectUnknown({"width_m", "height_m", "x_m", "y_m", "yaw_deg", "depth_m", "gray"});
-    PlanarObject o = PlanarObject::rectangle("landmark", l.numberIn("width_m", 1e-6, 100), l.numberIn("height_m", 1e-6, 100));
+    PlanarObject o = PlanarObject::rectangle("landmark", l.numberIn("width_m", 1e-6, 100),
+                                             l.numberIn("height_m", 1e-6, 100));
     o.role = ObjectRole::Landmark;
     o.x_m = l.number("x_m", 0);
     o.y_m = l.number("y_m", 0);
@@ -290,31 +301,49 @@ nlohmann::json sceneToJson(const Scene& s) {
   const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
   j["initial_pose"] = {{"x_m", s.wMe0.translation().x()}, {"y_m", s.wMe0.translation().y()},
                        {"z_m", s.wMe0.translation().z()}, {"yaw_deg", std::atan2(R(1, 0), R(0, 0)) / kDeg},
-                       {"pitch_deg", pitch / kDeg},      {"roll_deg", std::atan2(R(2, 1), R(2, 2)) / kDeg}};
+                       {"pitch_deg", pitch / kDeg},       {"roll_deg", std::atan2(R(2, 1), R(2, 2)) / kDeg}};
   j["robot"] = {{"max_linear_mps", s.robot.max_linear_mps},
                 {"max_angular_deg_s", s.robot.max_angular_radps / kDeg},
                 {"watchdog_timeout_s", s.robot.watchdog_timeout_s},
                 {"dof", s.robot.four_dof ? 4 : 6}};
   const RenderSettings& r = s.render;
-  j["render"] = {{"background_gray", r.background_gray}, {"gradient_u", r.gradient_u}, {"gradient_v", r.gradient_v},
-                 {"vignetting", r.vignetting}, {"blur_sigma_px", r.blur_sigma_px},
+  j["render"] = {{"background_gray", r.background_gray},
+                 {"gradient_u", r.gradient_u},
+                 {"gradient_v", r.gradient_v},
+                 {"vignetting", r.vignetting},
+                 {"blur_sigma_px", r.blur_sigma_px},
                  {"noise_sigma_gray", r.noise_sigma_gray},
-                 {"fingers", {{"visible", r.fingers.visible}, {"opening_m", r.fingers.opening_m},
-                              {"width_m", r.fingers.width_m}, {"length_m", r.fingers.length_m},
-                              {"offset_y_m", r.fingers.offset_y_m}, {"tip_z_m", r.fingers.tip_z_m},
-                              {"gray", r.fingers.gray}}}};
+                 {"fingers",
+                  {{"visible", r.fingers.visible},
+                   {"opening_m", r.fingers.opening_m},
+                   {"width_m", r.fingers.width_m},
+                   {"length_m", r.fingers.length_m},
+                   {"offset_y_m", r.fingers.offset_y_m},
+                   {"tip_z_m", r.fingers.tip_z_m},
+                   {"gray", r.fingers.gray}}}};
   j["objects"] = nlohmann::json::array();
   for (const auto& o : s.objects) {
     if (o.role == ObjectRole::Landmark) {
       const double w = o.outline_m.size() == 4 ? std::abs(o.outline_m[1].x - o.outline_m[0].x) : 0.05;
       const double h = o.outline_m.size() == 4 ? std::abs(o.outline_m[2].y - o.outline_m[1].y) : 0.02;
-      j["landmark"] = {{"width_m", w}, {"height_m", h}, {"x_m", o.x_m}, {"y_m", o.y_m},
-                       {"yaw_deg", o.yaw_rad / kDeg}, {"depth_m", o.depth_m}, {"gray", o.gray}};
+      j["landmark"] = {{"width_m", w},
+                       {"height_m", h},
+                       {"x_m", o.x_m},
+                       {"y_m", o.y_m},
+                       {"yaw_deg", o.yaw_rad / kDeg},
+                       {"depth_m", o.depth_m},
+                       {"gray", o.gray}};
       continue;
     }
-    nlohmann::json jo = {{"name", o.name}, {"role", toString(o.role)}, {"shape", "polygon"},
-                         {"polygon_m", ringJson(o.outline_m)}, {"x_m", o.x_m}, {"y_m", o.y_m},
-                         {"yaw_deg", o.yaw_rad / kDeg}, {"depth_m", o.depth_m}, {"gray", o.gray}};
+    nlohmann::json jo = {{"name", o.name},
+                         {"role", toString(o.role)},
+                         {"shape", "polygon"},
+                         {"polygon_m", ringJson(o.outline_m)},
+                         {"x_m", o.x_m},
+                         {"y_m", o.y_m},
+                         {"yaw_deg", o.yaw_rad / kDeg},
+                         {"depth_m", o.depth_m},
+                         {"gray", o.gray}};
     if (!o.holes_m.empty()) {
       jo["holes_m"] = nlohmann::json::array();
       for (const auto& h : o.holes_m) jo["holes_m"].push_back(ringJson(h));
@@ -334,7 +363,9 @@ nlohmann::json sceneToJson(const Scene& s) {
   return j;
 }
 
-void saveScene(const Scene& scene, const std::string& path) { writeFileAtomic(path, sceneToJson(scene).dump(2) + "\n"); }
+void saveScene(const Scene& scene, const std::string& path) {
+  writeFileAtomic(path, sceneToJson(scene).dump(2) + "\n");
+}
 
 Scene builtinScene() {
   Scene s;
@@ -342,10 +373,21 @@ Scene builtinScene() {
   s.description = "built-in scene: a wrench-like flat tool 0.45 m in front of the cameras";
   s.calibration = StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800.0), 0.12, 0.10);
   // Open-end wrench: a handle with a head at each end (metres, object frame).
-  s.objects.push_back(PlanarObject::polygon(
-      "wrench", {{-0.075, -0.008}, {0.045, -0.008}, {0.052, -0.018}, {0.068, -0.020}, {0.080, -0.008},
-                 {0.066, -0.006}, {0.066, 0.006}, {0.080, 0.008}, {0.068, 0.020}, {0.052, 0.018},
-                 {0.045, 0.008}, {-0.075, 0.008}, {-0.085, 0.014}, {-0.095, 0.0}, {-0.085, -0.014}}));
+  s.objects.push_back(PlanarObject::polygon("wrench", {{-0.075, -0.008},
+                                                       {0.045, -0.008},
+                                                       {0.052, -0.018},
+                                                       {0.068, -0.020},
+                                                       {0.080, -0.008},
+                                                       {0.066, -0.006},
+                                                       {0.066, 0.006},
+                                                       {0.080, 0.008},
+                                                       {0.068, 0.020},
+                                                       {0.052, 0.018},
+                                                       {0.045, 0.008},
+                                                       {-0.075, 0.008},
+                                                       {-0.085, 0.014},
+                                                       {-0.095, 0.0},
+                                                       {-0.085, -0.014}}));
   s.objects.back().depth_m = 0.45;
   s.render.background_gray = 200;
   s.render.noise_sigma_gray = 2.0;

@@ -77,7 +77,8 @@ void SimulatedWorld::rewind() {
 
 std::optional<std::vector<Ring2d>> SimulatedWorld::projectedObject(CameraSide side, std::size_t i) const {
   if (i >= scene_.objects.size()) return std::nullopt;
-  return projectObject(scene_.objects[i], renderer_->cameraPose(side, robot_.pose()), scene_.calibration.camera(side));
+  return projectObject(scene_.objects[i], renderer_->cameraPose(side, robot_.pose()),
+                       scene_.calibration.camera(side));
 }
 
 }  // namespace gw

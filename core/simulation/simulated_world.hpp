@@ -21,7 +21,7 @@
 namespace gw {
 
 class SimulatedWorld : public FrameSource {
-public:
+ public:
   explicit SimulatedWorld(Scene scene);
   /// loadScene(path) then the world. InputError naming the file and field.
   static std::unique_ptr<SimulatedWorld> fromFile(const std::string& path);
@@ -55,7 +55,7 @@ public:
   std::optional<std::vector<Ring2d>> projectedObject(CameraSide side, std::size_t i) const;
   int nextIndex() const { return index_; }
 
-private:
+ private:
   Scene scene_;
   std::unique_ptr<StereoRenderer> renderer_;
   SimulatedRobot robot_;

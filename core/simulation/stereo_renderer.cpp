@@ -13,18 +13,28 @@ std::vector<ParamSpec> RenderSettings::specs() {
   const RenderSettings d;
   const std::string g = "simulation";
   return {
-      ParamSpec::real("sim_background_gray", d.background_gray, 0, 255, "gray", "gray level of the empty plane", g),
-      ParamSpec::real("sim_gradient_u", d.gradient_u, -2, 2, "", "relative illumination change across the image width", g),
-      ParamSpec::real("sim_gradient_v", d.gradient_v, -2, 2, "", "relative illumination change across the image height", g),
-      ParamSpec::real("sim_vignetting", d.vignetting, 0, 1, "", "relative illumination loss at the image corners", g),
+      ParamSpec::real("sim_background_gray", d.background_gray, 0, 255, "gray",
+                      "gray level of the empty plane", g),
+      ParamSpec::real("sim_gradient_u", d.gradient_u, -2, 2, "",
+                      "relative illumination change across the image width", g),
+      ParamSpec::real("sim_gradient_v", d.gradient_v, -2, 2, "",
+                      "relative illumination change across the image height", g),
+      ParamSpec::real("sim_vignetting", d.vignetting, 0, 1, "",
+                      "relative illumination loss at the image corners", g),
       ParamSpec::real("sim_blur_sigma_px", d.blur_sigma_px, 0, 20, "px", "optical blur (Gaussian sigma)", g),
-      ParamSpec::real("sim_noise_sigma_gray", d.noise_sigma_gray, 0, 100, "gray", "sensor noise standard deviation", g),
-      ParamSpec::integer("sim_seed", static_cast<std::int64_t>(d.seed), 0, 2147483647, "", "seed of the sensor noise", g),
+      ParamSpec::real("sim_noise_sigma_gray", d.noise_sigma_gray, 0, 100, "gray",
+                      "sensor noise standard deviation", g),
+      ParamSpec::integer("sim_seed", static_cast<std::int64_t>(d.seed), 0, 2147483647, "",
+                         "seed of the sensor noise", g),
       ParamSpec::boolean("sim_fingers_visible", d.fingers.visible, "draw the finger tips in the images", g),
-      ParamSpec::real("sim_finger_opening_m", d.fingers.opening_m, 0, 1, "m", "distance between the finger centres", g),
-      ParamSpec::real("sim_finger_width_m", d.fingers.width_m, 0.0001, 1, "m", "finger tip width (along X_e)", g),
-      ParamSpec::real("sim_finger_length_m", d.fingers.length_m, 0.0001, 1, "m", "finger tip length (along Y_e)", g),
-      ParamSpec::real("sim_finger_offset_y_m", d.fingers.offset_y_m, -1, 1, "m", "finger tip centre along Y_e", g),
+      ParamSpec::real("sim_finger_opening_m", d.fingers.opening_m, 0, 1, "m",
+                      "distance between the finger centres", g),
+      ParamSpec::real("sim_finger_width_m", d.fingers.width_m, 0.0001, 1, "m", "finger tip width (along X_e)",
+                      g),
+      ParamSpec::real("sim_finger_length_m", d.fingers.length_m, 0.0001, 1, "m",
+                      "finger tip length (along Y_e)", g),
+      ParamSpec::real("sim_finger_offset_y_m", d.fingers.offset_y_m, -1, 1, "m",
+                      "finger tip centre along Y_e", g),
       ParamSpec::real("sim_finger_tip_z_m", d.fingers.tip_z_m, -1, 1, "m", "finger tip plane Z_e", g),
       ParamSpec::real("sim_finger_gray", d.fingers.gray, 0, 255, "gray", "finger gray level", g),
   };
@@ -95,8 +105,10 @@ StereoRenderer::StereoRenderer(const StereoCalibration& calib, const RenderSetti
         for (auto [dx, dy] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
           const Eigen::Vector3d P_e(xc + dx * f.width_m / 2, f.offset_y_m + dy * f.length_m / 2, f.tip_z_m);
           auto p = project(cam, cMe * P_e);
-          if (!p) ok = false;
-          else ring.push_back(*p);
+          if (!p)
+            ok = false;
+          else
+            ring.push_back(*p);
         }
         if (ok) pc.finger_rings.push_back({ring});
       }
@@ -128,7 +140,8 @@ cv::Mat1b StereoRenderer::render(CameraSide side, const std::vector<PlanarObject
   std::vector<std::pair<double, const PlanarObject*>> order;
   order.reserve(objects.size());
   for (const auto& o : objects) order.emplace_back((cMw * o.wMo().translation()).z(), &o);
-  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
   const cv::Size size = cam.imageSize();
   std::vector<cv::Rect> painted;  // painted regions
   auto paint = [&](const std::vector<Ring2d>& rings, double gray, const PlanarObject* textured) {
@@ -143,7 +156,8 @@ cv::Mat1b StereoRenderer::render(CameraSide side, const std::vector<PlanarObject
       const cv::Matx33d shift(1, 0, -cov.roi.x, 0, 1, -cov.roi.y, 0, 0, 1);
       const cv::Matx33d M = shift * H * textured->texture_from_object.inv();
       cv::Mat values;
-      cv::warpPerspective(textured->texture, values, M, cov.roi.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+      cv::warpPerspective(textured->texture, values, M, cov.roi.size(), cv::INTER_LINEAR,
+                          cv::BORDER_REPLICATE);
       compositeCoverage(img, cov, values, pc.gain);
     } else {
       compositeCoverage(img, cov, gray, pc.gain);
@@ -165,7 +179,8 @@ cv::Mat1b StereoRenderer::render(CameraSide side, const std::vector<PlanarObject
     const int r = ksize / 2 + 1;
     const cv::Rect image_rect(0, 0, img.cols, img.rows);
     std::vector<cv::Rect> zones;
-    for (const cv::Rect& p : painted) zones.push_back((p + cv::Size(2 * r, 2 * r) - cv::Point(r, r)) & image_rect);
+    for (const cv::Rect& p : painted)
+      zones.push_back((p + cv::Size(2 * r, 2 * r) - cv::Point(r, r)) & image_rect);
     // Merge overlapping zones so that no pixel is blurred twice.
     for (bool merged = true; merged;) {
       merged = false;
@@ -183,7 +198,8 @@ cv::Mat1b StereoRenderer::render(CameraSide side, const std::vector<PlanarObject
     }
   }
   if (!pc.noise_pos.empty()) {
-    cv::RNG rng(settings_.seed * 0x9E3779B97F4A7C15ULL + frame_index * 2 + (side == CameraSide::Left ? 0 : 1));
+    cv::RNG rng(settings_.seed * 0x9E3779B97F4A7C15ULL + frame_index * 2 +
+                (side == CameraSide::Left ? 0 : 1));
     const int ox = rng.uniform(0, kNoisePad + 1), oy = rng.uniform(0, kNoisePad + 1);
     const cv::Rect win(ox, oy, img.cols, img.rows);
     cv::add(img, pc.noise_pos(win), img);

@@ -59,7 +59,7 @@ struct RenderSettings {
 };
 
 class StereoRenderer {
-public:
+ public:
   StereoRenderer(const StereoCalibration& calib, const RenderSettings& settings);
 
   /// The image of camera `side` when the end-effector is at wMe. `frame_index`
@@ -73,10 +73,10 @@ public:
   const StereoCalibration& calibration() const { return calib_; }
   const RenderSettings& settings() const { return settings_; }
 
-private:
+ private:
   struct PerCamera {
-    cv::Mat1f gain;         ///< illumination gain map
-    cv::Mat1b background;   ///< background_gray * gain
+    cv::Mat1f gain;        ///< illumination gain map
+    cv::Mat1b background;  ///< background_gray * gain
     std::vector<std::vector<Ring2d>> finger_rings;
     cv::Mat1b noise_pos, noise_neg;  ///< positive / negative parts of the noise field (padded)
   };

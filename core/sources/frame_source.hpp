@@ -35,7 +35,7 @@ struct StereoFrame {
 };
 
 class FrameSource {
-public:
+ public:
   virtual ~FrameSource() = default;
   /// Human-readable description ("simulated scene samples/scenes/wrench.json").
   virtual std::string description() const = 0;

@@ -28,10 +28,14 @@ std::string lowerExt(const std::string& path) {
 cv::Mat asGray8(const cv::Mat& img) {
   if (img.empty()) return {};
   cv::Mat g = img;
-  if (g.channels() == 3) cv::cvtColor(g, g, cv::COLOR_BGR2GRAY);
-  else if (g.channels() == 4) cv::cvtColor(g, g, cv::COLOR_BGRA2GRAY);
-  if (g.depth() == CV_16U) g.convertTo(g, CV_8U, 1.0 / 256);
-  else if (g.depth() != CV_8U) g.convertTo(g, CV_8U);
+  if (g.channels() == 3)
+    cv::cvtColor(g, g, cv::COLOR_BGR2GRAY);
+  else if (g.channels() == 4)
+    cv::cvtColor(g, g, cv::COLOR_BGRA2GRAY);
+  if (g.depth() == CV_16U)
+    g.convertTo(g, CV_8U, 1.0 / 256);
+  else if (g.depth() != CV_8U)
+    g.convertTo(g, CV_8U);
   return g;
 }
 
@@ -67,7 +71,9 @@ cv::Mat readGray(const std::string& path, const char* which, std::vector<std::st
     errors.push_back(std::string("cannot read ") + which + " image " + path + ": " + e.err);
     return {};
   }
-  if (img.empty()) errors.push_back(std::string("cannot read ") + which + " image " + path + " (missing, unreadable or not an image)");
+  if (img.empty())
+    errors.push_back(std::string("cannot read ") + which + " image " + path +
+                     " (missing, unreadable or not an image)");
   return img;
 }
 
@@ -101,12 +107,14 @@ void loadSideFiles(const std::string& folder, std::size_t frames, double dt,
 }  // namespace
 
 bool isImageFile(const std::string& path) {
-  static const std::set<std::string> ext{".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".pgm", ".ppm", ".pnm", ".webp"};
+  static const std::set<std::string> ext{".png",  ".jpg", ".jpeg", ".bmp", ".tif",
+                                         ".tiff", ".pgm", ".ppm",  ".pnm", ".webp"};
   return ext.count(lowerExt(path)) > 0;
 }
 
 bool isVideoFile(const std::string& path) {
-  static const std::set<std::string> ext{".avi", ".mp4", ".mkv", ".mov", ".mpg", ".mpeg", ".webm", ".m4v", ".wmv"};
+  static const std::set<std::string> ext{".avi",  ".mp4",  ".mkv", ".mov", ".mpg",
+                                         ".mpeg", ".webm", ".m4v", ".wmv"};
   return ext.count(lowerExt(path)) > 0;
 }
 
@@ -124,7 +132,8 @@ std::vector<std::string> listImageFiles(const std::string& folder) {
 
 SequenceSideFiles findSideFiles(const std::string& folder) {
   SequenceSideFiles s;
-  if (fs::is_regular_file(fs::path(folder) / "poses.csv")) s.poses_csv = (fs::path(folder) / "poses.csv").string();
+  if (fs::is_regular_file(fs::path(folder) / "poses.csv"))
+    s.poses_csv = (fs::path(folder) / "poses.csv").string();
   for (const char* n : {"calibration.json", "calibration.yml", "calibration.yaml", "calibration.xml"})
     if (fs::is_regular_file(fs::path(folder) / n)) {
       s.calibration = (fs::path(folder) / n).string();
@@ -138,12 +147,14 @@ SequenceSideFiles findSideFiles(const std::string& folder) {
 StereoSequenceSource::StereoSequenceSource(const std::string& folder, double dt) : folder_(folder) {
   if (!fs::is_directory(folder)) throw InputError(folder, "not a folder");
   const fs::path lp = fs::path(folder) / "left", rp = fs::path(folder) / "right";
-  if (!fs::is_directory(lp)) throw InputError(folder, "no left/ subfolder (a stereo sequence needs left/ and right/)");
+  if (!fs::is_directory(lp))
+    throw InputError(folder, "no left/ subfolder (a stereo sequence needs left/ and right/)");
   const auto lf = listImageFiles(lp.string());
   const auto rf = fs::is_directory(rp) ? listImageFiles(rp.string()) : std::vector<std::string>{};
   if (lf.empty()) throw InputError(lp.string(), "no image files");
   if (rf.empty()) warnings_.push_back("no right images: every frame will report a missing right image");
-  std::map<std::string, std::string, bool (*)(const std::string&, const std::string&)> lmap(naturalLess), rmap(naturalLess);
+  std::map<std::string, std::string, bool (*)(const std::string&, const std::string&)> lmap(naturalLess),
+      rmap(naturalLess);
   for (const auto& f : lf) lmap[fs::path(f).stem().string()] = f;
   for (const auto& f : rf) rmap[fs::path(f).stem().string()] = f;
   bool any_match = false;
@@ -152,7 +163,8 @@ StereoSequenceSource::StereoSequenceSource(const std::string& folder, double dt)
     std::set<std::string, bool (*)(const std::string&, const std::string&)> stems(naturalLess);
     for (const auto& [s, f] : lmap) stems.insert(s);
     for (const auto& [s, f] : rmap) stems.insert(s);
-    for (const auto& s : stems) pairs_.push_back({lmap.count(s) ? lmap[s] : "", rmap.count(s) ? rmap[s] : ""});
+    for (const auto& s : stems)
+      pairs_.push_back({lmap.count(s) ? lmap[s] : "", rmap.count(s) ? rmap[s] : ""});
   } else {
     warnings_.push_back("left and right file names differ: pairing by position");
     for (std::size_t i = 0; i < std::max(lf.size(), rf.size()); ++i)
@@ -181,8 +193,8 @@ std::optional<StereoFrame> StereoSequenceSource::frame(int index) {
     f.right = readGray(p.right, "right", f.errors);
   }
   if (!f.left.empty() && !f.right.empty() && f.left.size() != f.right.size()) {
-    f.errors.push_back("left " + std::to_string(f.left.cols) + "x" + std::to_string(f.left.rows) + " and right " +
-                       std::to_string(f.right.cols) + "x" + std::to_string(f.right.rows) +
+    f.errors.push_back("left " + std::to_string(f.left.cols) + "x" + std::to_string(f.left.rows) +
+                       " and right " + std::to_string(f.right.cols) + "x" + std::to_string(f.right.rows) +
                        " image sizes differ (right image dropped)");
     f.right.release();
   }
@@ -304,7 +316,8 @@ void VideoFileSource::rewind() {
 // ---------------------------------------------------------------- cameras
 
 CameraSource::CameraSource(std::vector<int> devices) : devices_(std::move(devices)) {
-  if (devices_.empty() || devices_.size() > 2) throw InputError("camera", "give one (mono) or two (stereo) device indices");
+  if (devices_.empty() || devices_.size() > 2)
+    throw InputError("camera", "give one (mono) or two (stereo) device indices");
   for (int d : devices_) {
     auto cap = std::make_unique<cv::VideoCapture>();
     bool ok = false;
@@ -313,7 +326,8 @@ CameraSource::CameraSource(std::vector<int> devices) : devices_(std::move(device
     } catch (const cv::Exception&) {
       ok = false;
     }
-    if (!ok || !cap->isOpened()) throw InputError("camera:" + std::to_string(d), "cannot open camera device " + std::to_string(d));
+    if (!ok || !cap->isOpened())
+      throw InputError("camera:" + std::to_string(d), "cannot open camera device " + std::to_string(d));
     caps_.push_back(std::move(cap));
   }
 }
@@ -327,7 +341,8 @@ std::string CameraSource::description() const {
 std::optional<StereoFrame> CameraSource::next() {
   StereoFrame f;
   f.index = index_++;
-  const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  const double now =
+      std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   if (start_s_ < 0) start_s_ = now;
   f.time_s = now - start_s_;
   bool grabbed[2] = {false, false};

@@ -40,7 +40,7 @@ SequenceSideFiles findSideFiles(const std::string& folder);
 /// if no stem matches at all, by position in file-name order. A stem present
 /// on one side only is a frame with an error ("right image missing").
 class StereoSequenceSource : public FrameSource {
-public:
+ public:
   /// InputError if the folder or its left/ subfolder is missing or holds no image.
   /// `frame_interval_s` sets time_s when there is no poses.csv.
   explicit StereoSequenceSource(const std::string& folder, double frame_interval_s = 0.04);
@@ -56,7 +56,7 @@ public:
   /// Problems found when opening (e.g. a bad calibration file, ignored).
   const std::vector<std::string>& warnings() const { return warnings_; }
 
-private:
+ private:
   struct Pair {
     std::string left, right;  ///< full paths, "" when missing
   };
@@ -71,7 +71,7 @@ private:
 
 /// A mono sequence: the images of one folder in file-name order.
 class MonoSequenceSource : public FrameSource {
-public:
+ public:
   explicit MonoSequenceSource(const std::string& folder, double frame_interval_s = 0.04);
   std::string description() const override { return "image sequence " + folder_; }
   bool isStereo() const override { return false; }
@@ -82,7 +82,7 @@ public:
   void rewind() override { index_ = 0; }
   std::optional<StereoCalibration> calibration() const override { return calibration_; }
 
-private:
+ private:
   std::string folder_;
   std::vector<std::string> files_;
   std::vector<std::optional<Eigen::Isometry3d>> poses_;
@@ -93,7 +93,7 @@ private:
 
 /// One still image as a one-frame mono source. InputError if unreadable.
 class SingleImageSource : public FrameSource {
-public:
+ public:
   explicit SingleImageSource(const std::string& path);
   std::string description() const override { return "image " + path_; }
   bool isStereo() const override { return false; }
@@ -103,7 +103,7 @@ public:
   std::optional<StereoFrame> frame(int index) override;
   void rewind() override { index_ = 0; }
 
-private:
+ private:
   std::string path_;
   cv::Mat gray_;
   int index_ = 0;
@@ -111,7 +111,7 @@ private:
 
 /// A video file through cv::VideoCapture (mono). InputError if it cannot be opened.
 class VideoFileSource : public FrameSource {
-public:
+ public:
   explicit VideoFileSource(const std::string& path);
   std::string description() const override { return "video " + path_; }
   bool isStereo() const override { return false; }
@@ -121,7 +121,7 @@ public:
   std::optional<StereoFrame> frame(int index) override;
   void rewind() override;
 
-private:
+ private:
   std::string path_;
   cv::VideoCapture cap_;
   int count_ = -1;
@@ -133,7 +133,7 @@ private:
 /// back to back, then retrieved, to be as simultaneous as the driver allows).
 /// InputError if a device cannot be opened. A failed grab is a frame with an error.
 class CameraSource : public FrameSource {
-public:
+ public:
   explicit CameraSource(std::vector<int> devices);
   std::string description() const override;
   bool isStereo() const override { return caps_.size() == 2; }
@@ -141,7 +141,7 @@ public:
   std::optional<StereoFrame> next() override;
   void rewind() override { index_ = 0; }
 
-private:
+ private:
   std::vector<int> devices_;
   std::vector<std::unique_ptr<cv::VideoCapture>> caps_;
   int index_ = 0;

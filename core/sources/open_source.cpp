@@ -15,12 +15,18 @@ namespace gw {
 
 const char* toString(SourceKind k) {
   switch (k) {
-    case SourceKind::Scene: return "scene";
-    case SourceKind::StereoFolder: return "stereo folder";
-    case SourceKind::MonoFolder: return "mono folder";
-    case SourceKind::Video: return "video";
-    case SourceKind::Image: return "image";
-    case SourceKind::Camera: return "camera";
+    case SourceKind::Scene:
+      return "scene";
+    case SourceKind::StereoFolder:
+      return "stereo folder";
+    case SourceKind::MonoFolder:
+      return "mono folder";
+    case SourceKind::Video:
+      return "video";
+    case SourceKind::Image:
+      return "image";
+    case SourceKind::Camera:
+      return "camera";
   }
   return "?";
 }
@@ -41,7 +47,8 @@ std::vector<int> cameraDevices(const std::string& spec) {
       throw InputError(spec, "camera devices must be non-negative integers: \"camera:0\" or \"camera:0,1\"");
     }
   }
-  if (out.empty() || out.size() > 2) throw InputError(spec, "give one or two camera devices: \"camera:0\" or \"camera:0,1\"");
+  if (out.empty() || out.size() > 2)
+    throw InputError(spec, "give one or two camera devices: \"camera:0\" or \"camera:0,1\"");
   return out;
 }
 
@@ -61,27 +68,36 @@ SourceKind classifySource(const std::string& spec) {
     if (fs::is_directory(fs::path(spec) / "left")) return SourceKind::StereoFolder;
     return SourceKind::MonoFolder;
   }
-  if (!fs::exists(spec)) throw InputError(spec, "does not exist (expected a scene .json, a folder, a video, an image or camera:N)");
+  if (!fs::exists(spec))
+    throw InputError(spec,
+                     "does not exist (expected a scene .json, a folder, a video, an image or camera:N)");
   if (isJson(spec)) return SourceKind::Scene;
   if (isVideoFile(spec)) return SourceKind::Video;
   if (isImageFile(spec)) return SourceKind::Image;
-  throw InputError(spec, "unknown source type (expected a scene .json, a folder, a video, an image or camera:N)");
+  throw InputError(spec,
+                   "unknown source type (expected a scene .json, a folder, a video, an image or camera:N)");
 }
 
 std::unique_ptr<FrameSource> openSource(const std::string& spec) {
   switch (classifySource(spec)) {
-    case SourceKind::Camera: return std::make_unique<CameraSource>(cameraDevices(spec));
+    case SourceKind::Camera:
+      return std::make_unique<CameraSource>(cameraDevices(spec));
     case SourceKind::Scene: {
       if (spec == "builtin") return std::make_unique<SimulatedWorld>(builtinScene());
       const nlohmann::json j = readJsonFile(spec);
       if (j.is_object() && j.contains("format") && j["format"] != "gw-scene")
-        throw InputError(spec, "format: this JSON file is a " + j["format"].dump() + ", not a scene (\"gw-scene\")");
+        throw InputError(
+            spec, "format: this JSON file is a " + j["format"].dump() + ", not a scene (\"gw-scene\")");
       return std::make_unique<SimulatedWorld>(sceneFromJson(j, spec));
     }
-    case SourceKind::StereoFolder: return std::make_unique<StereoSequenceSource>(spec);
-    case SourceKind::MonoFolder: return std::make_unique<MonoSequenceSource>(spec);
-    case SourceKind::Video: return std::make_unique<VideoFileSource>(spec);
-    case SourceKind::Image: return std::make_unique<SingleImageSource>(spec);
+    case SourceKind::StereoFolder:
+      return std::make_unique<StereoSequenceSource>(spec);
+    case SourceKind::MonoFolder:
+      return std::make_unique<MonoSequenceSource>(spec);
+    case SourceKind::Video:
+      return std::make_unique<VideoFileSource>(spec);
+    case SourceKind::Image:
+      return std::make_unique<SingleImageSource>(spec);
   }
   throw InputError(spec, "unknown source");
 }

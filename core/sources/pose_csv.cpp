@@ -16,8 +16,8 @@ std::string poseCsvLine(const PoseRecord& r) {
   const Eigen::Vector3d t = r.wMe.translation();
   const double yaw = std::atan2(r.wMe.linear()(1, 0), r.wMe.linear()(0, 0)) * 180.0 / M_PI;
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.10g", r.frame, r.time_s, t.x(),
-                t.y(), t.z(), q.w(), q.x(), q.y(), q.z(), yaw);
+  std::snprintf(buf, sizeof buf, "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.10g", r.frame,
+                r.time_s, t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z(), yaw);
   return buf;
 }
 
@@ -53,12 +53,14 @@ std::vector<PoseRecord> readPoseCsv(const std::string& path) {
         throw InputError(path, "line " + std::to_string(lineno) + ": \"" + cell + "\" is not a number");
       }
     }
-    if (v.size() < 9) throw InputError(path, "line " + std::to_string(lineno) + ": expected at least 9 columns");
+    if (v.size() < 9)
+      throw InputError(path, "line " + std::to_string(lineno) + ": expected at least 9 columns");
     for (double x : v)
       if (!std::isfinite(x)) throw InputError(path, "line " + std::to_string(lineno) + ": non-finite value");
     PoseRecord r;
     r.frame = static_cast<int>(v[0]);
-    if (r.frame < 0 || r.frame != v[0]) throw InputError(path, "line " + std::to_string(lineno) + ": bad frame index");
+    if (r.frame < 0 || r.frame != v[0])
+      throw InputError(path, "line " + std::to_string(lineno) + ": bad frame index");
     r.time_s = v[1];
     Eigen::Quaterniond q(v[5], v[6], v[7], v[8]);
     if (q.norm() < 1e-9) throw InputError(path, "line " + std::to_string(lineno) + ": zero quaternion");

@@ -2,11 +2,13 @@
 
 namespace gw {
 
-StereoHeadSensor::StereoHeadSensor(FrameSource& source, std::string name) : Sensor(std::move(name)), source_(source) {}
+StereoHeadSensor::StereoHeadSensor(FrameSource& source, std::string name)
+    : Sensor(std::move(name)), source_(source) {}
 
 std::vector<PortSpec> StereoHeadSensor::outputs() const {
   return {PortSpec::of<StereoFrame>("frame", "left/right 8-bit gray images of one acquisition"),
-          PortSpec::of<StereoCalibration>("calibration", "stereo-head calibration (when the source knows it)", true)};
+          PortSpec::of<StereoCalibration>("calibration", "stereo-head calibration (when the source knows it)",
+                                          true)};
 }
 
 void StereoHeadSensor::process(Ports& ports) {

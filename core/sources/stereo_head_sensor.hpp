@@ -10,7 +10,7 @@
 namespace gw {
 
 class StereoHeadSensor : public Sensor {
-public:
+ public:
   /// `source` must outlive the sensor.
   explicit StereoHeadSensor(FrameSource& source, std::string name = "stereo_head");
 
@@ -22,7 +22,7 @@ public:
   void reset() override;
   bool finished() const { return finished_; }
 
-private:
+ private:
   FrameSource& source_;
   bool finished_ = false;
 };

@@ -11,10 +11,14 @@ namespace gw {
 
 const char* toString(ImageBorder b) {
   switch (b) {
-    case ImageBorder::Bottom: return "bottom";
-    case ImageBorder::Top: return "top";
-    case ImageBorder::Left: return "left";
-    case ImageBorder::Right: return "right";
+    case ImageBorder::Bottom:
+      return "bottom";
+    case ImageBorder::Top:
+      return "top";
+    case ImageBorder::Left:
+      return "left";
+    case ImageBorder::Right:
+      return "right";
   }
   return "?";
 }
@@ -40,10 +44,18 @@ LandmarkFrame landmarkFrame(const LandmarkSegment& lm, const StereoCalibration& 
   if (n.norm() > 0) n.normalize();
   Eigen::Vector3d away(0, 0, 0);  // image direction away from the finger border (v down = +Y)
   switch (lm.border) {
-    case ImageBorder::Bottom: away = {0, -1, 0}; break;
-    case ImageBorder::Top: away = {0, 1, 0}; break;
-    case ImageBorder::Left: away = {1, 0, 0}; break;
-    case ImageBorder::Right: away = {-1, 0, 0}; break;
+    case ImageBorder::Bottom:
+      away = {0, -1, 0};
+      break;
+    case ImageBorder::Top:
+      away = {0, 1, 0};
+      break;
+    case ImageBorder::Left:
+      away = {1, 0, 0};
+      break;
+    case ImageBorder::Right:
+      away = {-1, 0, 0};
+      break;
   }
   f.V_lnn = n.dot(away) >= 0 ? n : Eigen::Vector3d(-n);
   return f;

@@ -35,17 +35,17 @@ const char* toString(ImageBorder b);  ///< "bottom", "top", "left", "right"
 ImageBorder imageBorderFromString(const std::string& s);
 
 struct LandmarkSegment {
-  ImageBorder border = ImageBorder::Bottom;           ///< image border nearest to the fingers
-  std::array<double, 2> depth_m{0.3, 0.3};            ///< target depth Z in [left, right] camera frame
-  std::array<std::array<cv::Point2d, 2>, 2> p_px{};   ///< [camera][endpoint] image endpoints
+  ImageBorder border = ImageBorder::Bottom;          ///< image border nearest to the fingers
+  std::array<double, 2> depth_m{0.3, 0.3};           ///< target depth Z in [left, right] camera frame
+  std::array<std::array<cv::Point2d, 2>, 2> p_px{};  ///< [camera][endpoint] image endpoints
 };
 
 /// The 3D description of fig. 6.1 in one camera frame (metres).
 struct LandmarkFrame {
   Eigen::Vector3d P1{0, 0, 0}, P2{0, 0, 0}, Pc{0, 0, 0};
-  double length_m = 0;                 ///< d_ln12
-  Eigen::Vector3d V_ln{1, 0, 0};       ///< direction P1 -> P2
-  Eigen::Vector3d V_lnn{0, -1, 0};     ///< normal towards free space
+  double length_m = 0;              ///< d_ln12
+  Eigen::Vector3d V_ln{1, 0, 0};    ///< direction P1 -> P2
+  Eigen::Vector3d V_lnn{0, -1, 0};  ///< normal towards free space
 };
 
 /// The 3D landmark in camera `side` (see the formulas above).

@@ -12,10 +12,14 @@ namespace gw {
 namespace {
 double borderDistance(const cv::Point2d& p, ImageBorder b, cv::Size sz) {
   switch (b) {
-    case ImageBorder::Bottom: return (sz.height - 1) - p.y;
-    case ImageBorder::Top: return p.y;
-    case ImageBorder::Left: return p.x;
-    case ImageBorder::Right: return (sz.width - 1) - p.x;
+    case ImageBorder::Bottom:
+      return (sz.height - 1) - p.y;
+    case ImageBorder::Top:
+      return p.y;
+    case ImageBorder::Left:
+      return p.x;
+    case ImageBorder::Right:
+      return (sz.width - 1) - p.x;
   }
   return 0;
 }
@@ -27,7 +31,8 @@ LandmarkImageResult fail(LandmarkImageResult r, std::string why) {
 }
 }  // namespace
 
-LandmarkImageResult learnLandmarkImage(const cv::Mat& image, ImageBorder border, const LandmarkLearningParams& params) {
+LandmarkImageResult learnLandmarkImage(const cv::Mat& image, ImageBorder border,
+                                       const LandmarkLearningParams& params) {
   LandmarkImageResult r;
   const PerceptionResult pr = perceive(image, params.perception);
   const ObjectDescription* obj = pr.selectedObject();
@@ -69,8 +74,8 @@ LandmarkImageResult learnLandmarkImage(const cv::Mat& image, ImageBorder border,
     const double ang = std::acos(std::clamp(a.dot(b) / (cv::norm(a) * cv::norm(b)), -1.0, 1.0)) * 180 / M_PI;
     if (std::abs(ang - 90) > params.max_corner_deviation_deg) {
       std::ostringstream ss;
-      ss << "not a rectangle: corner " << i + 1 << " at (" << r.corners[i].x << ", " << r.corners[i].y << ") has "
-         << ang << " deg (90 +- " << params.max_corner_deviation_deg << " expected)";
+      ss << "not a rectangle: corner " << i + 1 << " at (" << r.corners[i].x << ", " << r.corners[i].y
+         << ") has " << ang << " deg (90 +- " << params.max_corner_deviation_deg << " expected)";
       return fail(r, ss.str());
     }
   }
@@ -82,8 +87,8 @@ LandmarkImageResult learnLandmarkImage(const cv::Mat& image, ImageBorder border,
   std::sort(idx.begin(), idx.end(), [&](int a, int b) { return dist[a] < dist[b]; });
   if (dist[idx[1]] - dist[idx[0]] < params.ambiguity_px) {
     std::ostringstream ss;
-    ss << "two sides are about equally close to the " << toString(border) << " border (" << dist[idx[0]] << " and "
-       << dist[idx[1]] << " px): turn the template so one side faces the border";
+    ss << "two sides are about equally close to the " << toString(border) << " border (" << dist[idx[0]]
+       << " and " << dist[idx[1]] << " px): turn the template so one side faces the border";
     return fail(r, ss.str());
   }
   r.side = idx[0];

@@ -27,21 +27,21 @@ namespace gw {
 
 struct LandmarkLearningParams {
   PerceptionParams perception;
-  double corner_max_deg = 135;          ///< a corner's curvature angle must be below this
-  double max_corner_deviation_deg = 20; ///< |interior angle - 90| allowed at each corner
-  double ambiguity_px = 5;              ///< the closest side must beat the next one by this much
+  double corner_max_deg = 135;           ///< a corner's curvature angle must be below this
+  double max_corner_deviation_deg = 20;  ///< |interior angle - 90| allowed at each corner
+  double ambiguity_px = 5;               ///< the closest side must beat the next one by this much
 };
 
 /// Result for one image.
 struct LandmarkImageResult {
   bool ok = false;
-  std::string reason;                    ///< why not, with numbers
-  std::vector<cv::Point2d> contour;      ///< the template contour (px)
-  std::vector<cv::Point2d> corners;      ///< corners found (in contour order)
-  std::vector<double> corner_angles_deg; ///< curvature angle at each corner
-  int side = -1;                         ///< index i of the selected side (corners i, i+1)
-  std::array<cv::Point2d, 2> endpoints{};///< ordered as in landmark.hpp
-  double side_distance_px = 0;           ///< midpoint distance to the border line
+  std::string reason;                      ///< why not, with numbers
+  std::vector<cv::Point2d> contour;        ///< the template contour (px)
+  std::vector<cv::Point2d> corners;        ///< corners found (in contour order)
+  std::vector<double> corner_angles_deg;   ///< curvature angle at each corner
+  int side = -1;                           ///< index i of the selected side (corners i, i+1)
+  std::array<cv::Point2d, 2> endpoints{};  ///< ordered as in landmark.hpp
+  double side_distance_px = 0;             ///< midpoint distance to the border line
 };
 
 LandmarkImageResult learnLandmarkImage(const cv::Mat& image, ImageBorder border,

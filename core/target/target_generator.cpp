@@ -17,7 +17,8 @@ std::vector<ParamSpec> TargetParams::specs() {
       ParamSpec::boolean("recompute_target_every_frame", false,
                          "recompute the target every frame (thesis: only for a new grasp, l. 1943)", g),
       ParamSpec::real("landmark_depth_m", 0.40, 0.01, 10.0, "m",
-                      "default landmark (when none is learned or loaded): target depth from the left camera", g),
+                      "default landmark (when none is learned or loaded): target depth from the left camera",
+                      g),
       ParamSpec::real("landmark_offset_y_m", 0.10, -2.0, 2.0, "m",
                       "default landmark: offset along Y of the gripper frame (towards the finger border)", g),
       ParamSpec::real("landmark_length_m", 0.09, 0.001, 2.0, "m",
@@ -38,12 +39,20 @@ TargetParams TargetParams::fromParameters(const ParameterSet& p) {
 
 const char* toString(TargetStatus s) {
   switch (s) {
-    case TargetStatus::Ok: return "ok";
-    case TargetStatus::NoGrasp: return "no grasp";
-    case TargetStatus::NoLandmark: return "no landmark";
-    case TargetStatus::NoObject: return "no object";
-    case TargetStatus::TriangulationFailed: return "triangulation failed";
-    case TargetStatus::Infeasible: return "infeasible";
+    case TargetStatus::Ok:
+      return "ok";
+    case TargetStatus::NoGrasp:
+      return "no grasp";
+    case TargetStatus::NoCalibration:
+      return "no stereo calibration";
+    case TargetStatus::NoLandmark:
+      return "no landmark";
+    case TargetStatus::NoObject:
+      return "no object";
+    case TargetStatus::TriangulationFailed:
+      return "triangulation failed";
+    case TargetStatus::Infeasible:
+      return "infeasible";
   }
   return "?";
 }
@@ -52,7 +61,9 @@ namespace {
 const char* kCam[2] = {"left", "right"};
 constexpr CameraSide kSide[2] = {CameraSide::Left, CameraSide::Right};
 
-cv::Point2d rotate(const cv::Point2d& p, double c, double s) { return {c * p.x - s * p.y, s * p.x + c * p.y}; }
+cv::Point2d rotate(const cv::Point2d& p, double c, double s) {
+  return {c * p.x - s * p.y, s * p.x + c * p.y};
+}
 
 /// Corners of the box of `obj` aligned with angle a (rad): rotate by -a, min/max, rotate back.
 /// Order in the rotated frame: (min,min), (max,min), (max,max), (min,max).
@@ -87,7 +98,8 @@ TargetResult computeTarget(const TargetInput& in, const StereoCalibration& calib
   if (!in.grasp_valid) return fail(r, TargetStatus::NoGrasp, "no grasp in both images");
   for (int c = 0; c < 2; ++c)
     if (!in.objects[c] || in.objects[c]->empty())
-      return fail(r, TargetStatus::NoObject, std::string("no object description in the ") + kCam[c] + " image");
+      return fail(r, TargetStatus::NoObject,
+                  std::string("no object description in the ") + kCam[c] + " image");
   // Alg. 6.3: 3D grasp points.
   std::array<Eigen::Vector3d, 2> Pg;
   for (int i = 0; i < 2; ++i) {
@@ -102,7 +114,8 @@ TargetResult computeTarget(const TargetInput& in, const StereoCalibration& calib
     r.current_P_m[1][i] = sp.P_r_m;
   }
   r.d_g12_m = (Pg[1] - Pg[0]).norm();
-  if (!(r.d_g12_m > 0)) return fail(r, TargetStatus::TriangulationFailed, "the two grasp points coincide in 3D");
+  if (!(r.d_g12_m > 0))
+    return fail(r, TargetStatus::TriangulationFailed, "the two grasp points coincide in 3D");
   const Eigen::Vector3d g = (Pg[1] - Pg[0]) / r.d_g12_m;
   const Eigen::Vector3d Pgc = 0.5 * (Pg[0] + Pg[1]);
   // Mean inclination of the grasp line (circular mean of both images).
@@ -121,8 +134,9 @@ TargetResult computeTarget(const TargetInput& in, const StereoCalibration& calib
   for (int k = 0; k < 4; ++k) {
     const StereoPoint sp = triangulate(calib, r.current_box_px[0][k], r.current_box_px[1][k]);
     if (!sp.valid || !(sp.disparity > 0))
-      return fail(r, TargetStatus::TriangulationFailed, "bounding-box corner " + std::to_string(k + 1) +
-                                                            ": disparity " + std::to_string(sp.disparity_px) + " px");
+      return fail(r, TargetStatus::TriangulationFailed,
+                  "bounding-box corner " + std::to_string(k + 1) + ": disparity " +
+                      std::to_string(sp.disparity_px) + " px");
     B[k] = sp.P_l_m;
   }
   // Base segment: the side parallel to the grasp line closest to it (left image, rotated frame).
@@ -156,27 +170,28 @@ TargetResult computeTarget(const TargetInput& in, const StereoCalibration& calib
   for (int c = 0; c < 2; ++c) {
     const LandmarkFrame L = landmarkFrame(lm, calib, kSide[c]);
     const CameraIntrinsics& K = calib.camera(kSide[c]);
-    const Eigen::Vector3d Pgc_t = L.Pc + dlng * L.V_lnn;                       // (6.7)
-    r.target_P_m[c][0] = Pgc_t + r.side * 0.5 * r.d_g12_m * L.V_ln;             // (6.8)
-    r.target_P_m[c][1] = Pgc_t - r.side * 0.5 * r.d_g12_m * L.V_ln;             // (6.9)
+    const Eigen::Vector3d Pgc_t = L.Pc + dlng * L.V_lnn;             // (6.7)
+    r.target_P_m[c][0] = Pgc_t + r.side * 0.5 * r.d_g12_m * L.V_ln;  // (6.8)
+    r.target_P_m[c][1] = Pgc_t - r.side * 0.5 * r.d_g12_m * L.V_ln;  // (6.9)
     std::array<Eigen::Vector3d, 4> Pbb;
-    Pbb[0] = L.Pc + r.side * r.w_bb1_m * L.V_ln;                                // (6.12)
-    Pbb[3] = L.Pc - r.side * r.w_bb2_m * L.V_ln;                                // (6.13)
-    Pbb[1] = Pbb[0] + r.h_bb_m * L.V_lnn;                                       // (6.14)
-    Pbb[2] = Pbb[3] + r.h_bb_m * L.V_lnn;                                       // (6.15)
+    Pbb[0] = L.Pc + r.side * r.w_bb1_m * L.V_ln;  // (6.12)
+    Pbb[3] = L.Pc - r.side * r.w_bb2_m * L.V_ln;  // (6.13)
+    Pbb[1] = Pbb[0] + r.h_bb_m * L.V_lnn;         // (6.14)
+    Pbb[2] = Pbb[3] + r.h_bb_m * L.V_lnn;         // (6.15)
     for (int i = 0; i < 2; ++i) {
-      auto p = project(K, r.target_P_m[c][i]);                                  // (6.10-6.11)
+      auto p = project(K, r.target_P_m[c][i]);  // (6.10-6.11)
       r.target_px[c][i] = p ? *p : cv::Point2d(NAN, NAN);
       if (!p || !insideImage(K, *p, params.observability_margin_px))
-        not_observable.push_back(std::string("target grasp point ") + std::to_string(i + 1) + " outside the " + kCam[c] + " image");
+        not_observable.push_back(std::string("target grasp point ") + std::to_string(i + 1) +
+                                 " outside the " + kCam[c] + " image");
     }
     for (int k = 0; k < 4; ++k) {
-      auto p = project(K, Pbb[k]);                                              // (6.16-6.17)
+      auto p = project(K, Pbb[k]);  // (6.16-6.17)
       r.target_box_px[c][k] = p ? *p : cv::Point2d(NAN, NAN);
       if (!p || !insideImage(K, *p, params.observability_margin_px)) {
         std::ostringstream ss;
-        ss << "target box corner " << k + 1 << " at (" << r.target_box_px[c][k].x << ", " << r.target_box_px[c][k].y
-           << ") px outside the " << kCam[c] << " image";
+        ss << "target box corner " << k + 1 << " at (" << r.target_box_px[c][k].x << ", "
+           << r.target_box_px[c][k].y << ") px outside the " << kCam[c] << " image";
         not_observable.push_back(ss.str());
       }
     }
@@ -186,7 +201,8 @@ TargetResult computeTarget(const TargetInput& in, const StereoCalibration& calib
   r.observability_test_ok = not_observable.empty();
   std::ostringstream why;
   if (!r.size_test_ok)
-    why << "grasp-size test: grasp " << r.d_g12_m * 1000 << " mm longer than the landmark " << r.d_ln12_m * 1000 << " mm";
+    why << "grasp-size test: grasp " << r.d_g12_m * 1000 << " mm longer than the landmark "
+        << r.d_ln12_m * 1000 << " mm";
   if (!r.observability_test_ok) {
     if (!r.size_test_ok) why << "; ";
     why << "observability test: " << not_observable.front();
@@ -201,7 +217,9 @@ TargetResult TargetGenerator::update(const TargetInput& in, const StereoCalibrat
   if (!landmark_) {
     TargetResult r;
     r.status = TargetStatus::NoLandmark;
-    r.message = "no landmark segment: learn one (grasp-cli landmark) or load a calibration file with a landmark section";
+    r.message =
+        "no landmark segment: learn one (grasp-cli landmark) or load a calibration file with a landmark "
+        "section";
     return r;
   }
   if (!in.grasp_valid) {

@@ -57,7 +57,8 @@ struct TargetParams {
   static TargetParams fromParameters(const ParameterSet& p);
 };
 
-enum class TargetStatus { Ok, NoGrasp, NoLandmark, NoObject, TriangulationFailed, Infeasible };
+/// NoCalibration: mono source or uncalibrated stereo head (the target generator needs both cameras).
+enum class TargetStatus { Ok, NoGrasp, NoCalibration, NoLandmark, NoObject, TriangulationFailed, Infeasible };
 const char* toString(TargetStatus s);
 
 struct TargetInput {
@@ -69,7 +70,7 @@ struct TargetInput {
 
 struct TargetResult {
   TargetStatus status = TargetStatus::NoGrasp;
-  std::string message;             ///< reason when not Ok, with numbers
+  std::string message;  ///< reason when not Ok, with numbers
   bool computed_this_frame = false;
   bool valid() const { return status == TargetStatus::Ok || status == TargetStatus::Infeasible; }
   bool feasible() const { return status == TargetStatus::Ok; }
@@ -80,12 +81,12 @@ struct TargetResult {
   int side = 1;
   double alpha_deg = 0;  ///< mean inclination of the grasp line
 
-  std::array<std::array<cv::Point2d, 2>, 2> target_px{};       ///< p_g1*, p_g2* per camera
-  std::array<std::array<Eigen::Vector3d, 2>, 2> target_P_m{};  ///< P_g1*, P_g2* per camera frame
-  std::array<std::array<cv::Point2d, 4>, 2> target_box_px{};   ///< p_bb1..4* per camera
-  std::array<std::array<cv::Point2d, 4>, 2> current_box_px{};  ///< rotated box of the current object
-  std::array<std::array<cv::Point2d, 2>, 2> landmark_px{};     ///< p_ln1, p_ln2 per camera
-  std::array<std::array<Eigen::Vector3d, 2>, 2> current_P_m{}; ///< triangulated grasp points per camera
+  std::array<std::array<cv::Point2d, 2>, 2> target_px{};        ///< p_g1*, p_g2* per camera
+  std::array<std::array<Eigen::Vector3d, 2>, 2> target_P_m{};   ///< P_g1*, P_g2* per camera frame
+  std::array<std::array<cv::Point2d, 4>, 2> target_box_px{};    ///< p_bb1..4* per camera
+  std::array<std::array<cv::Point2d, 4>, 2> current_box_px{};   ///< rotated box of the current object
+  std::array<std::array<cv::Point2d, 2>, 2> landmark_px{};      ///< p_ln1, p_ln2 per camera
+  std::array<std::array<Eigen::Vector3d, 2>, 2> current_P_m{};  ///< triangulated grasp points per camera
 };
 
 /// Algorithms 6.2-6.4 for one grasp, stateless.
@@ -94,14 +95,17 @@ TargetResult computeTarget(const TargetInput& in, const StereoCalibration& calib
 
 /// The filter's state: keeps the last target until a new grasp is selected.
 class TargetGenerator {
-public:
+ public:
   void setParams(const TargetParams& p) { params_ = p; }
-  void setLandmark(std::optional<LandmarkSegment> lm) { landmark_ = std::move(lm); last_.reset(); }
+  void setLandmark(std::optional<LandmarkSegment> lm) {
+    landmark_ = std::move(lm);
+    last_.reset();
+  }
   const std::optional<LandmarkSegment>& landmark() const { return landmark_; }
   TargetResult update(const TargetInput& in, const StereoCalibration& calib);
   void reset() { last_.reset(); }
 
-private:
+ private:
   TargetParams params_;
   std::optional<LandmarkSegment> landmark_;
   std::optional<TargetResult> last_;

@@ -114,7 +114,8 @@ cv::Point2d pointAtFractionalIndex(const std::vector<cv::Point2d>& c, double s) 
   if (w < 0) w += m;
   const int i = static_cast<int>(std::floor(w)) % m;
   const double f = w - std::floor(w);
-  return c[static_cast<std::size_t>(i)] + f * (c[static_cast<std::size_t>((i + 1) % m)] - c[static_cast<std::size_t>(i)]);
+  return c[static_cast<std::size_t>(i)] +
+         f * (c[static_cast<std::size_t>((i + 1) % m)] - c[static_cast<std::size_t>(i)]);
 }
 
 std::vector<double> turningAngles(const std::vector<cv::Point2d>& q, int w) {

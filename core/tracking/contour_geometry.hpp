@@ -24,9 +24,9 @@ double axisSkewness(const ObjectDescription& obj, cv::Point2d centroid, cv::Poin
 
 /// An intersection of a line with a contour segment.
 struct ContourHit {
-  LocationCoord loc;        ///< nearest vertex of the complete point list
-  cv::Point2d point_px;     ///< exact intersection on the polyline
-  double t = 0;             ///< line parameter: point = a + t (b - a)
+  LocationCoord loc;     ///< nearest vertex of the complete point list
+  cv::Point2d point_px;  ///< exact intersection on the polyline
+  double t = 0;          ///< line parameter: point = a + t (b - a)
 };
 
 /// All intersections of the infinite line through a and b (a != b) with every
@@ -39,7 +39,8 @@ std::vector<ContourHit> lineContourIntersections(const ObjectDescription& obj, c
 /// or nullopt when the line meets the contours fewer than twice
 /// (thesis l. 1588: "at least, there should be two intersections").
 std::optional<std::pair<ContourHit, ContourHit>> nearestHitPair(const ObjectDescription& obj, cv::Point2d a,
-                                                                cv::Point2d b, double min_separation_px = 1.0);
+                                                                cv::Point2d b,
+                                                                double min_separation_px = 1.0);
 
 /// A closed contour resampled at n points equally spaced in arc length,
 /// starting at points[0]. `source_index[k]` is the fractional index into the

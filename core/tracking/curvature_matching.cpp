@@ -36,7 +36,8 @@ double sourceIndex(const ResampledContour& r, std::size_t m, double s) {
 
 }  // namespace
 
-CurvatureMatchResult matchCurvaturePeaks(const std::vector<cv::Point2d>& ref, const std::vector<cv::Point2d>& target,
+CurvatureMatchResult matchCurvaturePeaks(const std::vector<cv::Point2d>& ref,
+                                         const std::vector<cv::Point2d>& target,
                                          const CurvatureMatchParams& p) {
   CurvatureMatchResult res;
   const int n = std::max(16, p.samples);
@@ -61,7 +62,9 @@ CurvatureMatchResult matchCurvaturePeaks(const std::vector<cv::Point2d>& ref, co
     const double a = std::abs(kr[static_cast<std::size_t>(k)]);
     if (a >= p.min_peak_rad && a >= std::abs(at(kr, k - 1)) && a > std::abs(at(kr, k + 1))) cand.push_back(k);
   }
-  std::sort(cand.begin(), cand.end(), [&](int a, int b) { return std::abs(kr[static_cast<std::size_t>(a)]) > std::abs(kr[static_cast<std::size_t>(b)]); });
+  std::sort(cand.begin(), cand.end(), [&](int a, int b) {
+    return std::abs(kr[static_cast<std::size_t>(a)]) > std::abs(kr[static_cast<std::size_t>(b)]);
+  });
   // Well separated: at least min_separation samples apart along the contour and
   // no three selected points (nearly) collinear, so that H is well conditioned.
   double diam2 = 0;
@@ -88,8 +91,8 @@ CurvatureMatchResult matchCurvaturePeaks(const std::vector<cv::Point2d>& ref, co
   }
   if (peaks.size() < 4) {
     std::ostringstream s;
-    s << "only " << peaks.size() << " curvature peaks with |kappa| >= " << p.min_peak_rad
-      << " rad at least " << p.min_separation << " samples apart (4 needed)";
+    s << "only " << peaks.size() << " curvature peaks with |kappa| >= " << p.min_peak_rad << " rad at least "
+      << p.min_separation << " samples apart (4 needed)";
     res.reason = TranslationFailure::TooFewCorrespondences;
     res.message = s.str();
     return res;
@@ -120,7 +123,8 @@ CurvatureMatchResult matchCurvaturePeaks(const std::vector<cv::Point2d>& ref, co
     return c;
   };
   for (int k : peaks) {
-    const double kf = k + parabolaOffset(std::abs(at(kr, k - 1)), std::abs(at(kr, k)), std::abs(at(kr, k + 1)));
+    const double kf =
+        k + parabolaOffset(std::abs(at(kr, k - 1)), std::abs(at(kr, k)), std::abs(at(kr, k + 1)));
     int jbest = k + res.shift;
     double cbest = std::numeric_limits<double>::infinity();
     for (int j = k + res.shift - p.search; j <= k + res.shift + p.search; ++j) {
@@ -131,7 +135,8 @@ CurvatureMatchResult matchCurvaturePeaks(const std::vector<cv::Point2d>& ref, co
         jbest = j;
       }
     }
-    const double jf = jbest + parabolaOffset(cost(k, jbest - 1), cost(k, jbest), cost(k, jbest + 1)) + (kf - k);
+    const double jf =
+        jbest + parabolaOffset(cost(k, jbest - 1), cost(k, jbest), cost(k, jbest + 1)) + (kf - k);
     PointCorrespondence pc;
     pc.ref_index = sourceIndex(rr, ref.size(), kf);
     pc.target_index = sourceIndex(rt, target.size(), jf);

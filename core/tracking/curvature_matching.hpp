@@ -24,13 +24,13 @@
 namespace gw {
 
 struct CurvatureMatchParams {
-  int samples = 256;          ///< n, resampling of each contour
-  int support = 4;            ///< samples each side for the turning angle
-  int neighbourhood = 20;     ///< h, half-width of the compared neighbourhood, samples
-  int search = 32;            ///< half-range of the local search around the aligned position, samples
-  int min_separation = 16;    ///< minimum distance between selected peaks, samples
-  double min_peak_rad = 0.15; ///< |kappa| a peak must exceed
-  int count = 4;              ///< number of peaks to select and match
+  int samples = 256;               ///< n, resampling of each contour
+  int support = 4;                 ///< samples each side for the turning angle
+  int neighbourhood = 20;          ///< h, half-width of the compared neighbourhood, samples
+  int search = 32;                 ///< half-range of the local search around the aligned position, samples
+  int min_separation = 16;         ///< minimum distance between selected peaks, samples
+  double min_peak_rad = 0.15;      ///< |kappa| a peak must exceed
+  int count = 4;                   ///< number of peaks to select and match
   double min_triangle_rel = 0.02;  ///< selected triples must span |cross| >= this * diameter^2
   double position_weight = 0.3;    ///< rad^2 added per (deviation / search)^2 from the aligned position
 };
@@ -39,14 +39,15 @@ struct CurvatureMatchResult {
   bool ok = false;
   TranslationFailure reason = TranslationFailure::None;
   std::string message;
-  std::vector<PointCorrespondence> matches;  ///< in the cyclic order of the reference contour
-  int shift = 0;                             ///< global cyclic shift, samples
+  std::vector<PointCorrespondence> matches;             ///< in the cyclic order of the reference contour
+  int shift = 0;                                        ///< global cyclic shift, samples
   std::vector<double> ref_curvature, target_curvature;  ///< the two curvature functions (for viewers)
 };
 
 /// Matches curvature peaks of contour `ref` on contour `target` (complete point
 /// lists, both following the orientation convention).
-CurvatureMatchResult matchCurvaturePeaks(const std::vector<cv::Point2d>& ref, const std::vector<cv::Point2d>& target,
+CurvatureMatchResult matchCurvaturePeaks(const std::vector<cv::Point2d>& ref,
+                                         const std::vector<cv::Point2d>& target,
                                          const CurvatureMatchParams& p);
 
 }  // namespace gw

@@ -9,8 +9,8 @@ namespace {
 /// Evaluates the primary and alternative translations; returns the index of the
 /// best (fewest failures, then smallest `distance`, then quality) or -1.
 template <class Dist>
-int pickCandidate(const TranslationResult& tr, const ObjectDescription& obj, const GraspParams& gp, Dist distance,
-                  std::vector<Grasp>& grasps, std::vector<TranslatedGrasp>& all) {
+int pickCandidate(const TranslationResult& tr, const ObjectDescription& obj, const GraspParams& gp,
+                  Dist distance, std::vector<Grasp>& grasps, std::vector<TranslatedGrasp>& all) {
   all.clear();
   grasps.clear();
   all.push_back(tr.grasp);
@@ -29,7 +29,8 @@ int pickCandidate(const TranslationResult& tr, const ObjectDescription& obj, con
     }
     const Grasp& b = grasps[static_cast<std::size_t>(best)];
     if (g.eval.failed_count < b.eval.failed_count ||
-        (g.eval.failed_count == b.eval.failed_count && (d < best_d - 1e-9 || (std::abs(d - best_d) <= 1e-9 && g.eval.quality < b.eval.quality)))) {
+        (g.eval.failed_count == b.eval.failed_count &&
+         (d < best_d - 1e-9 || (std::abs(d - best_d) <= 1e-9 && g.eval.quality < b.eval.quality)))) {
       best = static_cast<int>(i);
       best_d = d;
     }
@@ -43,11 +44,16 @@ GraspPoints pointsOf(const Grasp& g) { return GraspPoints{g.p1_loc, g.p2_loc, g.
 
 const char* name(TrackingStatus s) {
   switch (s) {
-    case TrackingStatus::NewGrasp: return "new grasp";
-    case TrackingStatus::Tracked: return "tracked";
-    case TrackingStatus::FromWindow: return "from window";
-    case TrackingStatus::Unstable: return "unstable";
-    case TrackingStatus::Lost: return "lost";
+    case TrackingStatus::NewGrasp:
+      return "new grasp";
+    case TrackingStatus::Tracked:
+      return "tracked";
+    case TrackingStatus::FromWindow:
+      return "from window";
+    case TrackingStatus::Unstable:
+      return "unstable";
+    case TrackingStatus::Lost:
+      return "lost";
   }
   return "?";
 }
@@ -80,7 +86,8 @@ GraspTracker::Candidate GraspTracker::apply(const WindowEntry& e, const ObjectDe
   const int best = pickCandidate(
       c.translation, obj, grasp_params_,
       [&](const TranslatedGrasp& t) {
-        return cv::norm(t.points.p1_px - e.last_points.p1_px) + cv::norm(t.points.p2_px - e.last_points.p2_px);
+        return cv::norm(t.points.p1_px - e.last_points.p1_px) +
+               cv::norm(t.points.p2_px - e.last_points.p2_px);
       },
       grasps, all);
   if (best < 0) {
@@ -99,7 +106,8 @@ GraspTracker::Candidate GraspTracker::apply(const WindowEntry& e, const ObjectDe
 std::vector<WindowSummary> GraspTracker::summary() const {
   std::vector<WindowSummary> s;
   for (const auto& e : window_)
-    s.push_back({e.id, e.origin_frame, e.last_frame, e.last_failed, e.last_points.p1_px, e.last_points.p2_px});
+    s.push_back(
+        {e.id, e.origin_frame, e.last_frame, e.last_failed, e.last_points.p1_px, e.last_points.p2_px});
   return s;
 }
 
@@ -174,7 +182,8 @@ TrackingResult GraspTracker::update(const ObjectDescription& obj, GraspSearchRes
     r.status = TrackingStatus::Lost;
     r.translation = last.translation;
     r.message = n == 0 ? "lost: no stable grasp: " + search.message
-                       : "lost: last grasp not translatable (" + last.translation.message + "); search: " + search.message;
+                       : "lost: last grasp not translatable (" + last.translation.message +
+                             "); search: " + search.message;
   }
   if (search_out) *search_out = std::move(search);
   r.window = summary();
@@ -200,8 +209,8 @@ ExternalTrackingResult trackExternal(const TrackingResult& left, const ObjectDes
   }
   std::vector<Grasp> grasps;
   std::vector<TranslatedGrasp> all;
-  const int best = pickCandidate(r.translation, right_obj, grasp_params, [](const TranslatedGrasp&) { return 0.0; },
-                                 grasps, all);
+  const int best = pickCandidate(
+      r.translation, right_obj, grasp_params, [](const TranslatedGrasp&) { return 0.0; }, grasps, all);
   if (best < 0) {
     r.message = "lost: translated grasp points coincide on the right contour";
     return r;
@@ -209,7 +218,8 @@ ExternalTrackingResult trackExternal(const TrackingResult& left, const ObjectDes
   r.has_grasp = true;
   r.grasp = grasps[static_cast<std::size_t>(best)];
   r.translation.grasp = all[static_cast<std::size_t>(best)];
-  r.status = r.grasp.eval.failed_count <= grasp_tolerance ? TrackingStatus::Tracked : TrackingStatus::Unstable;
+  r.status =
+      r.grasp.eval.failed_count <= grasp_tolerance ? TrackingStatus::Tracked : TrackingStatus::Unstable;
   r.message = std::string(name(r.status)) +
               (r.grasp.eval.failed_count ? " (" + r.grasp.eval.reasons() + ")" : std::string());
   return r;

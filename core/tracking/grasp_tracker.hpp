@@ -38,13 +38,13 @@ const char* name(TrackingStatus s);
 
 /// One grasp of the tracking window.
 struct WindowEntry {
-  int id = 0;                                         ///< unique per tracker, in order of creation
-  int origin_frame = 0, last_frame = 0;               ///< frame found / last applied
-  std::shared_ptr<const ObjectDescription> origin_obj;///< description the grasp was found on
+  int id = 0;                                           ///< unique per tracker, in order of creation
+  int origin_frame = 0, last_frame = 0;                 ///< frame found / last applied
+  std::shared_ptr<const ObjectDescription> origin_obj;  ///< description the grasp was found on
   GraspPoints origin_points;
   std::shared_ptr<const ObjectDescription> last_obj;  ///< last description it was applied to
   GraspPoints last_points;
-  int last_failed = 0;                                ///< failed criteria when last applied
+  int last_failed = 0;  ///< failed criteria when last applied
 };
 
 /// What the viewers show of a window entry.
@@ -54,24 +54,24 @@ struct WindowSummary {
 };
 
 struct TrackingResult {
-  int frame = 0;                       ///< count of update() calls from 0
+  int frame = 0;  ///< count of update() calls from 0
   TrackingStatus status = TrackingStatus::Lost;
-  bool has_grasp = false;              ///< grasp is valid (all statuses but Lost)
-  Grasp grasp;                         ///< on the current object: points, evaluation, relative coords
+  bool has_grasp = false;  ///< grasp is valid (all statuses but Lost)
+  Grasp grasp;             ///< on the current object: points, evaluation, relative coords
   std::shared_ptr<const ObjectDescription> object;  ///< the current object (for external tracking)
-  int window_entry_id = -1;            ///< id of the entry used (-1 for none)
-  int window_position = -1;            ///< its position (0 = oldest) before the update, -1 for a new search
-  int attempts = 0;                    ///< window entries translated this frame
-  bool searched = false;               ///< a grasp search ran this frame
-  std::vector<WindowSummary> window;   ///< window after the update, oldest first
-  TranslationResult translation;       ///< of the applied (or last tried) grasp
-  std::string message;                 ///< human readable summary / reason
+  int window_entry_id = -1;                         ///< id of the entry used (-1 for none)
+  int window_position = -1;           ///< its position (0 = oldest) before the update, -1 for a new search
+  int attempts = 0;                   ///< window entries translated this frame
+  bool searched = false;              ///< a grasp search ran this frame
+  std::vector<WindowSummary> window;  ///< window after the update, oldest first
+  TranslationResult translation;      ///< of the applied (or last tried) grasp
+  std::string message;                ///< human readable summary / reason
 };
 
 /// Copyable (the Engine snapshots the behavior state for reprocess()): copies
 /// share the immutable descriptions of the window and the stateless translator.
 class GraspTracker {
-public:
+ public:
   explicit GraspTracker(TrackingParams tracking = {}, GraspParams grasp = {});
   void setParams(const TrackingParams& tracking, const GraspParams& grasp);
   const TrackingParams& trackingParams() const { return params_; }
@@ -82,7 +82,7 @@ public:
   void reset();
   const std::deque<WindowEntry>& window() const { return window_; }
 
-private:
+ private:
   struct Candidate {
     bool ok = false;
     Grasp grasp;
@@ -104,7 +104,8 @@ private:
 GraspPoints pointsOf(const Grasp& g);
 /// Convenience: translation of a Grasp found on ref_obj (thesis 5.3 interface).
 inline TranslationResult translateGrasp(const GraspTranslator& t, const Grasp& ref_grasp,
-                                        const ObjectDescription& ref_obj, const ObjectDescription& target_obj) {
+                                        const ObjectDescription& ref_obj,
+                                        const ObjectDescription& target_obj) {
   return t.translate(pointsOf(ref_grasp), ref_obj, target_obj);
 }
 
@@ -112,7 +113,7 @@ inline TranslationResult translateGrasp(const GraspTranslator& t, const Grasp& r
 struct ExternalTrackingResult {
   TrackingStatus status = TrackingStatus::Lost;  ///< Tracked (within tolerance), Unstable, Lost
   bool has_grasp = false;
-  Grasp grasp;                                   ///< on the right object, with its own evaluation
+  Grasp grasp;  ///< on the right object, with its own evaluation
   TranslationResult translation;
   std::string message;
 };

@@ -62,9 +62,11 @@ TranslationResult HomographyTranslator::translate(const GraspPoints& g, const Ob
   TranslationDiagnostics d;
   d.method = name();
   if (ref.empty() || ref.external().size() < 3)
-    return TranslationResult::failure(TranslationFailure::EmptyContour, "reference description has no contour", d);
+    return TranslationResult::failure(TranslationFailure::EmptyContour,
+                                      "reference description has no contour", d);
   if (tgt.empty() || tgt.external().size() < 3)
-    return TranslationResult::failure(TranslationFailure::EmptyContour, "target description has no contour", d);
+    return TranslationResult::failure(TranslationFailure::EmptyContour, "target description has no contour",
+                                      d);
   const auto& cr = ref.external().points;
   const auto& ct = tgt.external().points;
 
@@ -86,11 +88,13 @@ TranslationResult HomographyTranslator::translate(const GraspPoints& g, const Ob
   const bool robust = params_.ransac && src.size() > 4;
   cv::Mat hm = cv::findHomography(src, dst, robust ? cv::RANSAC : 0, params_.ransac_threshold_px, mask);
   if (hm.empty() || hm.rows != 3 || hm.cols != 3)
-    return TranslationResult::failure(TranslationFailure::DegenerateHomography, "no homography from the correspondences", d);
+    return TranslationResult::failure(TranslationFailure::DegenerateHomography,
+                                      "no homography from the correspondences", d);
   cv::Matx33d h(hm);
   d.inliers = mask.empty() ? static_cast<int>(src.size()) : cv::countNonZero(mask);
   if (d.inliers < 4)
-    return TranslationResult::failure(TranslationFailure::TooFewCorrespondences, "fewer than 4 RANSAC inliers", d);
+    return TranslationResult::failure(TranslationFailure::TooFewCorrespondences,
+                                      "fewer than 4 RANSAC inliers", d);
 
   const ResampledContour rs = resampleByArcLength(cr, std::max(64, mp.samples));
   const ResampledContour ts = resampleByArcLength(ct, std::max(64, mp.samples));
@@ -115,7 +119,8 @@ TranslationResult HomographyTranslator::translate(const GraspPoints& g, const Ob
     wmin = std::min(wmin, w);
     wmax = std::max(wmax, w);
   }
-  if (wmin * wmax <= 0 || std::min(std::abs(wmin), std::abs(wmax)) < 1e-6 * std::max(std::abs(wmin), std::abs(wmax)))
+  if (wmin * wmax <= 0 ||
+      std::min(std::abs(wmin), std::abs(wmax)) < 1e-6 * std::max(std::abs(wmin), std::abs(wmax)))
     return TranslationResult::failure(TranslationFailure::DegenerateHomography,
                                       "the homography maps the reference contour across the horizon line", d);
   d.has_homography = true;
@@ -124,9 +129,11 @@ TranslationResult HomographyTranslator::translate(const GraspPoints& g, const Ob
   for (const auto& p : rs.points) mapped.push_back(applyHomography(h, p));
   const double am = signedAreaScreen(mapped), at = signedAreaScreen(ct);
   if (am * at <= 0)
-    return TranslationResult::failure(TranslationFailure::DegenerateHomography, "the homography mirrors the contour", d);
+    return TranslationResult::failure(TranslationFailure::DegenerateHomography,
+                                      "the homography mirrors the contour", d);
   std::vector<double> dist;  // on every 4th mapped sample: the median needs no more
-  for (std::size_t i = 0; i < mapped.size(); i += 4) dist.push_back(closestOnPolyline(ts.points, mapped[i], nullptr));
+  for (std::size_t i = 0; i < mapped.size(); i += 4)
+    dist.push_back(closestOnPolyline(ts.points, mapped[i], nullptr));
   std::nth_element(dist.begin(), dist.begin() + static_cast<long>(dist.size() / 2), dist.end());
   d.fit_error_px = dist[dist.size() / 2];
   const double limit = params_.max_fit_error_rel * std::sqrt(std::abs(at));
@@ -144,8 +151,8 @@ TranslationResult HomographyTranslator::translate(const GraspPoints& g, const Ob
     return TranslationResult::failure(TranslationFailure::GraspLineMissesContour, msg, d);
   r.ok = true;
   std::ostringstream s;
-  s << "homography from " << src.size() << " correspondences (" << d.inliers << " inliers), fit " << d.fit_error_px
-    << " px";
+  s << "homography from " << src.size() << " correspondences (" << d.inliers << " inliers), fit "
+    << d.fit_error_px << " px";
   r.message = s.str();
   return r;
 }

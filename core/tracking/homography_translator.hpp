@@ -25,21 +25,21 @@
 namespace gw {
 
 struct HomographyTranslatorParams {
-  CurvatureMatchParams matching;   ///< matching.count = number of correspondences (>= 4)
-  bool ransac = false;             ///< robust estimation with more than 4 correspondences
+  CurvatureMatchParams matching;  ///< matching.count = number of correspondences (>= 4)
+  bool ransac = false;            ///< robust estimation with more than 4 correspondences
   double ransac_threshold_px = 3.0;
-  int refine_iterations = 0;       ///< closest-point refinement passes (0 = thesis method)
-  double max_fit_error_rel = 0.05; ///< fit error limit relative to sqrt(target area); 0 = off
+  int refine_iterations = 0;        ///< closest-point refinement passes (0 = thesis method)
+  double max_fit_error_rel = 0.05;  ///< fit error limit relative to sqrt(target area); 0 = off
 };
 
 class HomographyTranslator final : public GraspTranslator {
-public:
+ public:
   explicit HomographyTranslator(HomographyTranslatorParams p = {}) : params_(p) {}
   std::string name() const override { return "homography"; }
   TranslationResult translate(const GraspPoints& ref_grasp, const ObjectDescription& ref_obj,
                               const ObjectDescription& target_obj) const override;
 
-private:
+ private:
   HomographyTranslatorParams params_;
 };
 

@@ -55,8 +55,12 @@ TranslationResult MomentsTranslator::translate(const GraspPoints& g, const Objec
                                                const ObjectDescription& tgt) const {
   TranslationDiagnostics d;
   d.method = name();
-  if (!usable(ref)) return TranslationResult::failure(TranslationFailure::EmptyContour, "reference description has no contour", d);
-  if (!usable(tgt)) return TranslationResult::failure(TranslationFailure::EmptyContour, "target description has no contour", d);
+  if (!usable(ref))
+    return TranslationResult::failure(TranslationFailure::EmptyContour,
+                                      "reference description has no contour", d);
+  if (!usable(tgt))
+    return TranslationResult::failure(TranslationFailure::EmptyContour, "target description has no contour",
+                                      d);
   const ShapeMoments mr = descriptionMoments(ref), mt = descriptionMoments(tgt);
   if (mr.area_px2 <= 0 || mt.area_px2 <= 0)
     return TranslationResult::failure(TranslationFailure::EmptyContour, "a description has zero area", d);
@@ -70,7 +74,8 @@ TranslationResult MomentsTranslator::translate(const GraspPoints& g, const Objec
   Frame fr = frameOf(mr), ft = frameOf(mt);
   // Cue for the axis direction: the third-order moment along the axis (major
   // or minor) where the reference is more skewed; the same cue on the target.
-  const int cue = std::abs(axisSkewness(ref, fr.c, fr.e)) >= std::abs(axisSkewness(ref, fr.c, fr.perp())) ? 0 : 1;
+  const int cue =
+      std::abs(axisSkewness(ref, fr.c, fr.e)) >= std::abs(axisSkewness(ref, fr.c, fr.perp())) ? 0 : 1;
   orientFrame(ref, fr, cue);
   orientFrame(tgt, ft, cue);
   d.ref_skew = fr.skew;
@@ -88,7 +93,8 @@ TranslationResult MomentsTranslator::translate(const GraspPoints& g, const Objec
     return ft.c + ft.scale * (l.x * e + l.y * perp);
   };
   cv::Point2d e_primary = ft.e;  // skew sign; the flipped direction is the alternative
-  d.rotation_deg = std::atan2(fr.e.x * e_primary.y - fr.e.y * e_primary.x, fr.e.dot(e_primary)) * 180.0 / CV_PI;
+  d.rotation_deg =
+      std::atan2(fr.e.x * e_primary.y - fr.e.y * e_primary.x, fr.e.dot(e_primary)) * 180.0 / CV_PI;
 
   TranslationResult r;
   r.diagnostics = d;

@@ -28,18 +28,18 @@
 namespace gw {
 
 struct MomentsTranslatorParams {
-  double skew_min = 0.05;       ///< |normalized third-order moment| below which the axis sign is ambiguous
-  double anisotropy_min = 1e-3; ///< (I_max - I_min)/(I_max + I_min) below which the axes are undefined
+  double skew_min = 0.05;        ///< |normalized third-order moment| below which the axis sign is ambiguous
+  double anisotropy_min = 1e-3;  ///< (I_max - I_min)/(I_max + I_min) below which the axes are undefined
 };
 
 class MomentsTranslator final : public GraspTranslator {
-public:
+ public:
   explicit MomentsTranslator(MomentsTranslatorParams p = {}) : params_(p) {}
   std::string name() const override { return "moments"; }
   TranslationResult translate(const GraspPoints& ref_grasp, const ObjectDescription& ref_obj,
                               const ObjectDescription& target_obj) const override;
 
-private:
+ private:
   MomentsTranslatorParams params_;
 };
 

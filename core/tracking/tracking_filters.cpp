@@ -22,7 +22,8 @@ void GraspTrackingFilter::process(Ports& ports) {
   const ObjectDescription* obj = perception->selectedObject();
   GraspSearchResult search;
   TrackingResult r = tracker_.update(obj ? *obj : ObjectDescription{}, &search);
-  if (!obj) r.message = "lost: " + (perception->message.empty() ? std::string("no object") : perception->message);
+  if (!obj)
+    r.message = "lost: " + (perception->message.empty() ? std::string("no object") : perception->message);
   if (r.searched) ports.out<GraspSearchResult>("search", std::move(search));
   ports.out<TrackingResult>("tracking", std::move(r));
 }
@@ -51,8 +52,9 @@ void ExternalGraspTrackingFilter::process(Ports& ports) {
                                                                                : TranslationMethod::Moments;
   const auto translator = makeTranslator(tp);
   const ObjectDescription* obj = right->selectedObject();
-  ExternalTrackingResult r = trackExternal(*left, obj ? *obj : ObjectDescription{}, *translator, grasp_params_,
-                                           static_cast<int>(params_.getInt("external_grasp_tolerance")));
+  ExternalTrackingResult r =
+      trackExternal(*left, obj ? *obj : ObjectDescription{}, *translator, grasp_params_,
+                    static_cast<int>(params_.getInt("external_grasp_tolerance")));
   ports.out<ExternalTrackingResult>("external", std::move(r));
 }
 

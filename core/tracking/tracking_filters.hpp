@@ -21,7 +21,7 @@
 namespace gw {
 
 class GraspTrackingFilter : public Filter {
-public:
+ public:
   explicit GraspTrackingFilter(std::string name = "grasp_tracking");
   std::vector<PortSpec> inputs() const override;
   std::vector<PortSpec> outputs() const override;
@@ -29,19 +29,19 @@ public:
   void reset() override { tracker_.reset(); }
   const GraspTracker& tracker() const { return tracker_; }
 
-private:
+ private:
   GraspTracker tracker_;
 };
 
 class ExternalGraspTrackingFilter : public Filter {
-public:
+ public:
   explicit ExternalGraspTrackingFilter(std::string name = "external_grasp_tracking");
   std::vector<PortSpec> inputs() const override;
   std::vector<PortSpec> outputs() const override;
   void process(Ports& ports) override;
   void setGraspParams(const GraspParams& p) { grasp_params_ = p; }
 
-private:
+ private:
   GraspParams grasp_params_;
 };
 

@@ -17,20 +17,20 @@ enum class HomographyReference {
   First,    ///< contour on which the grasp was found (thesis table 5.12; more accurate, l. 1690)
   Previous  ///< contour of the previous frame (table 5.11)
 };
-const char* name(TranslationMethod m);   ///< "moments", "homography"
-const char* name(HomographyReference r); ///< "first", "previous"
+const char* name(TranslationMethod m);    ///< "moments", "homography"
+const char* name(HomographyReference r);  ///< "first", "previous"
 
 struct TrackingParams {
   TranslationMethod method = TranslationMethod::Moments;
   HomographyReference homography_reference = HomographyReference::First;
-  int homography_points = 4;                 ///< correspondences (4 = thesis)
-  bool homography_ransac = false;            ///< cv::findHomography RANSAC when points > 4
+  int homography_points = 4;       ///< correspondences (4 = thesis)
+  bool homography_ransac = false;  ///< cv::findHomography RANSAC when points > 4
   double homography_ransac_threshold_px = 3.0;
-  int homography_refine_iterations = 0;      ///< closest-point refinement of H (not in the thesis)
-  double homography_max_fit_error_rel = 0.05;///< reject H fitting worse than this * sqrt(area); 0 = off
-  double moments_skew_min = 0.05;            ///< below: 180 deg axis ambiguity, both directions tried
-  int tracking_window = 5;                   ///< grasps kept in the tracking window (alg. 5.2)
-  int grasp_tolerance = 1;                   ///< number of failed criteria still accepted (l. 1601)
+  int homography_refine_iterations = 0;        ///< closest-point refinement of H (not in the thesis)
+  double homography_max_fit_error_rel = 0.05;  ///< reject H fitting worse than this * sqrt(area); 0 = off
+  double moments_skew_min = 0.05;              ///< below: 180 deg axis ambiguity, both directions tried
+  int tracking_window = 5;                     ///< grasps kept in the tracking window (alg. 5.2)
+  int grasp_tolerance = 1;                     ///< number of failed criteria still accepted (l. 1601)
 
   static std::vector<ParamSpec> specs();
   static TrackingParams fromParameters(const ParameterSet& p);

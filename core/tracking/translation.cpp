@@ -8,14 +8,22 @@ namespace gw {
 
 const char* name(TranslationFailure f) {
   switch (f) {
-    case TranslationFailure::None: return "none";
-    case TranslationFailure::EmptyContour: return "empty contour";
-    case TranslationFailure::InvalidGrasp: return "invalid grasp";
-    case TranslationFailure::IsotropicShape: return "isotropic shape";
-    case TranslationFailure::TooFewCorrespondences: return "too few correspondences";
-    case TranslationFailure::InconsistentCorrespondences: return "inconsistent correspondences";
-    case TranslationFailure::DegenerateHomography: return "degenerate homography";
-    case TranslationFailure::GraspLineMissesContour: return "grasp line misses contour";
+    case TranslationFailure::None:
+      return "none";
+    case TranslationFailure::EmptyContour:
+      return "empty contour";
+    case TranslationFailure::InvalidGrasp:
+      return "invalid grasp";
+    case TranslationFailure::IsotropicShape:
+      return "isotropic shape";
+    case TranslationFailure::TooFewCorrespondences:
+      return "too few correspondences";
+    case TranslationFailure::InconsistentCorrespondences:
+      return "inconsistent correspondences";
+    case TranslationFailure::DegenerateHomography:
+      return "degenerate homography";
+    case TranslationFailure::GraspLineMissesContour:
+      return "grasp line misses contour";
   }
   return "?";
 }
@@ -29,7 +37,8 @@ GraspPoints GraspPoints::at(const ObjectDescription& obj, LocationCoord p1, Loca
   return g;
 }
 
-TranslationResult TranslationResult::failure(TranslationFailure f, std::string message, TranslationDiagnostics d) {
+TranslationResult TranslationResult::failure(TranslationFailure f, std::string message,
+                                             TranslationDiagnostics d) {
   TranslationResult r;
   r.ok = false;
   r.reason = f;

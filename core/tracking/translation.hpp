@@ -20,13 +20,13 @@ namespace gw {
 
 enum class TranslationFailure {
   None,
-  EmptyContour,                ///< reference or target description has no usable contour
-  InvalidGrasp,                ///< grasp location coordinates outside the reference description
-  IsotropicShape,              ///< moments: I_min ~ I_max, the inertia axes are undefined
-  TooFewCorrespondences,       ///< homography: fewer than 4 distinct curvature peaks / matches
-  InconsistentCorrespondences, ///< homography: matches break the cyclic order of the contour
-  DegenerateHomography,        ///< collinear points, singular / mirroring / horizon-crossing H
-  GraspLineMissesContour,      ///< the translated grasp line meets the target contours < 2 times
+  EmptyContour,                 ///< reference or target description has no usable contour
+  InvalidGrasp,                 ///< grasp location coordinates outside the reference description
+  IsotropicShape,               ///< moments: I_min ~ I_max, the inertia axes are undefined
+  TooFewCorrespondences,        ///< homography: fewer than 4 distinct curvature peaks / matches
+  InconsistentCorrespondences,  ///< homography: matches break the cyclic order of the contour
+  DegenerateHomography,         ///< collinear points, singular / mirroring / horizon-crossing H
+  GraspLineMissesContour,       ///< the translated grasp line meets the target contours < 2 times
 };
 const char* name(TranslationFailure f);
 
@@ -41,9 +41,9 @@ struct GraspPoints {
 /// A translated grasp: the points on the target contours (p'_g1, p'_g2 of
 /// thesis l. 1588) and the raw translated points before snapping (p'_1, p'_2).
 struct TranslatedGrasp {
-  GraspPoints points;                 ///< loc = nearest vertex; px = exact line/contour intersection
+  GraspPoints points;  ///< loc = nearest vertex; px = exact line/contour intersection
   cv::Point2d projected_p1_px, projected_p2_px;  ///< p'_1, p'_2: transform of the reference points
-  double snap1_px = 0, snap2_px = 0;  ///< |p'_g - p'| per point
+  double snap1_px = 0, snap2_px = 0;             ///< |p'_g - p'| per point
 };
 
 struct PointCorrespondence {
@@ -53,25 +53,25 @@ struct PointCorrespondence {
 };
 
 struct TranslationDiagnostics {
-  std::string method;                            ///< "moments", "homography", ...
+  std::string method;  ///< "moments", "homography", ...
   // moments
-  double rotation_deg = 0;                       ///< rotation of the I_min axis, ref -> target
-  double scale = 1;                              ///< sqrt(area_target / area_ref)
-  double ref_skew = 0, target_skew = 0;          ///< axisSkewness along the chosen axis directions
-  bool axis_ambiguous = false;                   ///< skew too small: both axis directions offered
+  double rotation_deg = 0;               ///< rotation of the I_min axis, ref -> target
+  double scale = 1;                      ///< sqrt(area_target / area_ref)
+  double ref_skew = 0, target_skew = 0;  ///< axisSkewness along the chosen axis directions
+  bool axis_ambiguous = false;           ///< skew too small: both axis directions offered
   // homography
   std::vector<PointCorrespondence> correspondences;
   bool has_homography = false;
-  cv::Matx33d homography = cv::Matx33d::eye();   ///< target ~ H * ref (homogeneous px)
-  int inliers = 0;                               ///< RANSAC inliers (all points without RANSAC)
-  double fit_error_px = 0;                       ///< median distance of H(ref contour) to the target contour
+  cv::Matx33d homography = cv::Matx33d::eye();  ///< target ~ H * ref (homogeneous px)
+  int inliers = 0;                              ///< RANSAC inliers (all points without RANSAC)
+  double fit_error_px = 0;                      ///< median distance of H(ref contour) to the target contour
 };
 
 struct TranslationResult {
   bool ok = false;
   TranslationFailure reason = TranslationFailure::None;
-  std::string message;                  ///< human readable, names the failure and its figures
-  TranslatedGrasp grasp;                ///< valid when ok
+  std::string message;    ///< human readable, names the failure and its figures
+  TranslatedGrasp grasp;  ///< valid when ok
   /// Other plausible translations (moments: the flipped axis when the 180 deg
   /// ambiguity cannot be resolved). The tracker evaluates them and keeps the best.
   std::vector<TranslatedGrasp> alternatives;
@@ -81,7 +81,7 @@ struct TranslationResult {
 };
 
 class GraspTranslator {
-public:
+ public:
   virtual ~GraspTranslator() = default;
   /// "moments", "homography", "bspline" ...
   virtual std::string name() const = 0;

@@ -2,10 +2,10 @@
 // samples/scenes/landmark.json it learns exactly what algorithm 6.1 gives
 // (differential test against learnLandmark), applies it as one undoable edit,
 // writes the calibration file atomically, and refuses bad images with a reason.
+#include <gtest/gtest.h>
 #include <QFile>
 #include <QFileInfo>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 

@@ -1,9 +1,9 @@
 // The Session driven offscreen: a parameter edit while viewing a past frame
 // re-runs THAT frame, batch runs report progress and can be cancelled, the
 // landmark is an undoable edit that reaches the engine, folders open as sources.
+#include <gtest/gtest.h>
 #include <QSignalSpy>
 #include <filesystem>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -95,8 +95,8 @@ TEST(Session, BatchRunReportsProgressAndEnds) {
   ASSERT_TRUE(b.session.waitIdle(60000));
   EXPECT_EQ(b.frameIndex(), 20);
   ASSERT_GE(spy.count(), 3);
-  EXPECT_EQ(spy.first().at(1).toInt(), 20);   // total announced first
-  EXPECT_EQ(spy.last().at(1).toInt(), 0);     // then finished
+  EXPECT_EQ(spy.first().at(1).toInt(), 20);  // total announced first
+  EXPECT_EQ(spy.last().at(1).toInt(), 0);    // then finished
   bool saw_half = false;
   for (const auto& args : spy) saw_half |= args.at(0).toInt() == 10 && args.at(1).toInt() == 20;
   EXPECT_TRUE(saw_half);
@@ -149,7 +149,8 @@ TEST(Session, LandmarkEditIsUndoableAndReachesTheEngine) {
   ASSERT_TRUE(b.session.waitIdle());
   EXPECT_TRUE(b.session.landmarkJson().is_null());
   for (int c = 0; c < 2; ++c)
-    for (int i = 0; i < 2; ++i) EXPECT_NEAR(b.session.currentFrame()->target.landmark_px[c][i].y, default_px[c][i].y, 1e-9);
+    for (int i = 0; i < 2; ++i)
+      EXPECT_NEAR(b.session.currentFrame()->target.landmark_px[c][i].y, default_px[c][i].y, 1e-9);
 
   nlohmann::json bad = lm;
   bad.erase("right");
@@ -167,8 +168,10 @@ TEST(Session, OpensAStereoFolderAndSteps) {
   for (int i = 0; i < 3; ++i) {
     char name[32];
     std::snprintf(name, sizeof name, "%03d.png", i);
-    cv::imwrite((dir / "left" / name).string(), test::drawPolygon({320, 240}, test::rotatedRect({160.0 + i, 120}, 140, 60, 20), 40, 210));
-    cv::imwrite((dir / "right" / name).string(), test::drawPolygon({320, 240}, test::rotatedRect({140.0 + i, 120}, 140, 60, 20), 40, 210));
+    cv::imwrite((dir / "left" / name).string(),
+                test::drawPolygon({320, 240}, test::rotatedRect({160.0 + i, 120}, 140, 60, 20), 40, 210));
+    cv::imwrite((dir / "right" / name).string(),
+                test::drawPolygon({320, 240}, test::rotatedRect({140.0 + i, 120}, 140, 60, 20), 40, 210));
   }
   Bench b;
   b.open(QString::fromStdString(dir.string()));

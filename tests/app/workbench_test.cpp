@@ -1,9 +1,9 @@
 // The workbench driven like a user would, offscreen: default scene, parameter
 // edits (with undo/redo), stepping back, sessions (round trip, corrupt, newer).
+#include <gtest/gtest.h>
 #include <QFile>
 #include <QMenu>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
 #include "docks.hpp"
@@ -63,7 +63,8 @@ TEST(Workbench, OpensOnTheDefaultSceneAndShowsEveryViewer) {
   EXPECT_FALSE(w.window.imageDock(0)->panel()->view()->layers().empty());
   EXPECT_EQ(w.window.histogramDock()->plot()->shownThreshold(), f->left_perception.binarization.threshold);
   if (!f->left_search.curvature_deg.empty())
-    EXPECT_EQ(w.window.curvatureDock()->plot()->pointCount(), static_cast<int>(f->left_search.curvature_deg[0].size()));
+    EXPECT_EQ(w.window.curvatureDock()->plot()->pointCount(),
+              static_cast<int>(f->left_search.curvature_deg[0].size()));
   EXPECT_EQ(w.window.graspTableDock()->table()->rowCount(), static_cast<int>(f->left_search.grasps.size()));
   EXPECT_TRUE(w.window.statusText().contains("frame 0"));
 }
@@ -165,10 +166,14 @@ TEST(Workbench, CorruptOrNewerSessionIsRefusedAndStateKept) {
   ASSERT_TRUE(w.session.waitIdle());
   const SourceSpec src = w.session.source();
   const std::string dir = test::tempDir();
-  std::ofstream(dir + "/corrupt.gwsession") << "{\"format\": \"grasp-workbench-session\", \"version\": 1, \"param";
-  std::ofstream(dir + "/newer.gwsession") << nlohmann::json{{"format", "grasp-workbench-session"}, {"version", 99}}.dump();
-  std::ofstream(dir + "/badparam.gwsession")
-      << nlohmann::json{{"format", "grasp-workbench-session"}, {"version", 1}, {"parameters", {{"alpha_deg", 999}}}}.dump();
+  std::ofstream(dir + "/corrupt.gwsession")
+      << "{\"format\": \"grasp-workbench-session\", \"version\": 1, \"param";
+  std::ofstream(dir + "/newer.gwsession")
+      << nlohmann::json{{"format", "grasp-workbench-session"}, {"version", 99}}.dump();
+  std::ofstream(dir + "/badparam.gwsession") << nlohmann::json{
+      {"format", "grasp-workbench-session"},
+      {"version", 1},
+      {"parameters", {{"alpha_deg", 999}}}}.dump();
   for (const char* name : {"corrupt.gwsession", "newer.gwsession", "badparam.gwsession"}) {
     SCOPED_TRACE(name);
     const int errors_before = static_cast<int>(w.errors.size());

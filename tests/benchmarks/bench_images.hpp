@@ -10,7 +10,8 @@ namespace gw::bench {
 inline const cv::Mat1b& testImage() {
   static const cv::Mat1b img = [] {
     cv::Mat1b m(480, 640, static_cast<uchar>(200));
-    cv::ellipse(m, cv::Point(320, 240), cv::Size(200, 122), 20, 0, 360, cv::Scalar(40), cv::FILLED, cv::LINE_AA);
+    cv::ellipse(m, cv::Point(320, 240), cv::Size(200, 122), 20, 0, 360, cv::Scalar(40), cv::FILLED,
+                cv::LINE_AA);
     cv::circle(m, cv::Point(320 + 183, 240 + 67), 30, cv::Scalar(200), cv::FILLED, cv::LINE_AA);
     cv::Mat1s noise(m.size());
     cv::RNG rng(12345);

@@ -23,7 +23,8 @@ std::string scenePath() {
 }
 
 void BM_ControlLaw(benchmark::State& state) {
-  const StereoCalibration calib = StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.05);
+  const StereoCalibration calib =
+      StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.05);
   const auto cams = controlCameras(calib);
   ControlParams p;
   p.dof = static_cast<int>(state.range(0));

@@ -39,7 +39,8 @@ void BM_Perception(benchmark::State& st) {
     r = gw::perceive(img);
     benchmark::DoNotOptimize(r.objects.data());
   }
-  if (const auto* o = r.selectedObject()) st.counters["contour_points"] = static_cast<double>(o->external().size());
+  if (const auto* o = r.selectedObject())
+    st.counters["contour_points"] = static_cast<double>(o->external().size());
 }
 
 void BM_GraspSearch(benchmark::State& st) {
@@ -72,7 +73,10 @@ void BM_PerceptionAndSearch(benchmark::State& st) {
 
 }  // namespace
 
-BENCHMARK(BM_ThresholdFindContours)->Unit(benchmark::kMicrosecond)->Repetitions(9)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ThresholdFindContours)
+    ->Unit(benchmark::kMicrosecond)
+    ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
 BENCHMARK(BM_Perception)->Unit(benchmark::kMicrosecond)->Repetitions(9)->ReportAggregatesOnly(true);
 BENCHMARK(BM_GraspSearch)->Unit(benchmark::kMicrosecond)->Repetitions(9)->ReportAggregatesOnly(true);
 BENCHMARK(BM_PerceptionAndSearch)->Unit(benchmark::kMicrosecond)->Repetitions(9)->ReportAggregatesOnly(true);

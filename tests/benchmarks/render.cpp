@@ -1,6 +1,7 @@
 // Time to render one 640x480 stereo pair of the simulated head (issue 3: aim
 // well under 2 ms, so the simulation never limits the loop).
-//   ./build/tests/benchmarks/gw_bench_render --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   ./build/tests/benchmarks/gw_bench_render --benchmark_repetitions=5
+//   --benchmark_report_aggregates_only=true
 // (run from the source root, or set GW_SOURCE_DIR)
 // BM_RenderStereoPair/<scene>: both images of one frame (the default scene
 // settings: gradient, vignetting, blur 0.7 px, noise 2 gray levels).
@@ -8,8 +9,8 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "simulation/scene.hpp"
 #include "simulation/simulated_world.hpp"
@@ -43,11 +44,16 @@ void renderPair(benchmark::State& state, gw::Scene scene) {
     benchmark::DoNotOptimize(r.data);
     ++k;
   }
-  state.counters["pairs_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["pairs_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void BM_RenderStereoPair_Default(benchmark::State& s) { renderPair(s, gw::loadScene(scenePath("default.json"))); }
-void BM_RenderStereoPair_Silhouette(benchmark::State& s) { renderPair(s, gw::loadScene(scenePath("silhouette.json"))); }
+void BM_RenderStereoPair_Default(benchmark::State& s) {
+  renderPair(s, gw::loadScene(scenePath("default.json")));
+}
+void BM_RenderStereoPair_Silhouette(benchmark::State& s) {
+  renderPair(s, gw::loadScene(scenePath("silhouette.json")));
+}
 void BM_RenderStereoPair_NoNoiseNoBlur(benchmark::State& s) {
   gw::Scene sc = gw::loadScene(scenePath("default.json"));
   sc.render.noise_sigma_gray = 0;

@@ -13,7 +13,8 @@ namespace {
 
 StereoCalibration sample() {
   StereoCalibration s = StereoCalibration::symmetric(
-      CameraIntrinsics::fromCameraMatrix(cv::Matx33d(810, 0, 322, 0, 805, 238, 0, 0, 1), {640, 480}), 0.11, 0.09);
+      CameraIntrinsics::fromCameraMatrix(cv::Matx33d(810, 0, 322, 0, 805, 238, 0, 0, 1), {640, 480}), 0.11,
+      0.09);
   s.right = CameraIntrinsics::fromCameraMatrix(cv::Matx33d(790, 0, 318, 0, 800, 242, 0, 0, 1), {640, 480});
   s.right_mount.alpha_rad = 0.01;
   return s;
@@ -33,9 +34,7 @@ void expectSame(const StereoCalibration& a, const StereoCalibration& b) {
   EXPECT_NEAR(a.baseline_m, b.baseline_m, 1e-12);
 }
 
-void writeText(const std::string& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
+void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 std::string errorOf(const std::string& path) {
   try {
@@ -137,16 +136,29 @@ INSTANTIATE_TEST_SUITE_P(
     Files, MalformedCalibration,
     ::testing::Values(
         BadFile{"syntax.json", "{ \"baseline_m\": ", "parse"},
-        BadFile{"nobaseline.json", R"({"left": {"camera_matrix": [[1,0,0],[0,1,0],[0,0,1]], "width_px": 4, "height_px": 4}})", "baseline_m: missing"},
+        BadFile{"nobaseline.json",
+                R"({"left": {"camera_matrix": [[1,0,0],[0,1,0],[0,0,1]], "width_px": 4, "height_px": 4}})",
+                "baseline_m: missing"},
         BadFile{"negbaseline.json", R"({"baseline_m": -1, "left": {}})", "baseline_m: must be in"},
-        BadFile{"version.json", R"({"version": 7, "baseline_m": 0.1, "left": {}})", "version: unsupported version 7"},
+        BadFile{"version.json", R"({"version": 7, "baseline_m": 0.1, "left": {}})",
+                "version: unsupported version 7"},
         BadFile{"typo.json", R"({"baselin_m": 0.1})", "baselin_m: unknown field"},
         BadFile{"nointr.json", R"({"baseline_m": 0.1, "left": {}})", "left.intrinsics: missing"},
-        BadFile{"badf.json", R"({"baseline_m": 0.1, "left": {"intrinsics": {"u0_px": 1, "v0_px": 1, "f_m": 0, "du_m": 1e-5, "dv_m": 1e-5, "width_px": 4, "height_px": 4}}})", "left.intrinsics.f_m: must be in"},
-        BadFile{"badk.json", R"({"baseline_m": 0.1, "left": {"camera_matrix": [[1,0],[0,1]], "width_px": 4, "height_px": 4}})", "left.camera_matrix"},
-        BadFile{"skew.json", R"({"baseline_m": 0.1, "left": {"camera_matrix": [[500,2,0],[0,500,0],[0,0,1]], "width_px": 4, "height_px": 4}})", "skew"},
+        BadFile{
+            "badf.json",
+            R"({"baseline_m": 0.1, "left": {"intrinsics": {"u0_px": 1, "v0_px": 1, "f_m": 0, "du_m": 1e-5, "dv_m": 1e-5, "width_px": 4, "height_px": 4}}})",
+            "left.intrinsics.f_m: must be in"},
+        BadFile{
+            "badk.json",
+            R"({"baseline_m": 0.1, "left": {"camera_matrix": [[1,0],[0,1]], "width_px": 4, "height_px": 4}})",
+            "left.camera_matrix"},
+        BadFile{
+            "skew.json",
+            R"({"baseline_m": 0.1, "left": {"camera_matrix": [[500,2,0],[0,500,0],[0,0,1]], "width_px": 4, "height_px": 4}})",
+            "skew"},
         BadFile{"nosize.yml", "%YAML:1.0\n---\nbaseline_m: 0.1\n", "image_width"},
-        BadFile{"nok.yml", "%YAML:1.0\n---\nimage_width: 4\nimage_height: 4\nbaseline_m: 0.1\n", "camera_matrix"},
+        BadFile{"nok.yml", "%YAML:1.0\n---\nimage_width: 4\nimage_height: 4\nbaseline_m: 0.1\n",
+                "camera_matrix"},
         BadFile{"garbage.yml", "%YAML:1.0\n---\n: : [ {\n", "calibration file"},
         BadFile{"calib.txt", "whatever", "unsupported calibration file extension"}),
     [](const auto& info) { return test::testName(info.param.name); });

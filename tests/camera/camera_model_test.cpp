@@ -41,9 +41,12 @@ TEST(CameraIntrinsics, CameraMatrixRoundTrip) {
 }
 
 TEST(CameraIntrinsics, BadCameraMatricesAreRefused) {
-  EXPECT_THROW(CameraIntrinsics::fromCameraMatrix(cv::Matx33d(-1, 0, 1, 0, 1, 1, 0, 0, 1), {10, 10}), ParameterError);
-  EXPECT_THROW(CameraIntrinsics::fromCameraMatrix(cv::Matx33d(500, 3, 1, 0, 500, 1, 0, 0, 1), {10, 10}), ParameterError);
-  EXPECT_THROW(CameraIntrinsics::fromCameraMatrix(cv::Matx33d(500, 0, 1, 0, 500, 1, 0, 0, 2), {10, 10}), ParameterError);
+  EXPECT_THROW(CameraIntrinsics::fromCameraMatrix(cv::Matx33d(-1, 0, 1, 0, 1, 1, 0, 0, 1), {10, 10}),
+               ParameterError);
+  EXPECT_THROW(CameraIntrinsics::fromCameraMatrix(cv::Matx33d(500, 3, 1, 0, 500, 1, 0, 0, 1), {10, 10}),
+               ParameterError);
+  EXPECT_THROW(CameraIntrinsics::fromCameraMatrix(cv::Matx33d(500, 0, 1, 0, 500, 1, 0, 0, 2), {10, 10}),
+               ParameterError);
   CameraIntrinsics c;
   c.f_m = std::nan("");
   EXPECT_THROW(c.validate("left"), ParameterError);
@@ -55,7 +58,8 @@ TEST(CameraIntrinsics, BadCameraMatricesAreRefused) {
 }
 
 TEST(CameraIntrinsics, NormalizedCoordinatesInvert) {
-  const CameraIntrinsics c = CameraIntrinsics::fromCameraMatrix(cv::Matx33d(700, 0, 300, 0, 650, 200, 0, 0, 1), {640, 480});
+  const CameraIntrinsics c =
+      CameraIntrinsics::fromCameraMatrix(cv::Matx33d(700, 0, 300, 0, 650, 200, 0, 0, 1), {640, 480});
   const cv::Point2d p(123.25, 456.5);
   const cv::Point2d x = c.normalized(p);
   EXPECT_NEAR(x.x, (123.25 - 300) / 700, 1e-12);
@@ -102,9 +106,9 @@ TEST(StereoCalibration, SymmetricHeadMatchesEquation45) {
 }
 
 struct RoundTripCase {
-  double X, Y, Z;        // point in the end-effector frame, metres
-  double fl, fr;         // focal lengths of left/right camera, pixels
-  double dv0;            // principal point offset of the right camera, pixels
+  double X, Y, Z;  // point in the end-effector frame, metres
+  double fl, fr;   // focal lengths of left/right camera, pixels
+  double dv0;      // principal point offset of the right camera, pixels
 };
 
 class ProjectionTriangulation : public ::testing::TestWithParam<RoundTripCase> {};
@@ -144,7 +148,7 @@ INSTANTIATE_TEST_SUITE_P(Sweep, ProjectionTriangulation,
                                            RoundTripCase{0.02, 0.02, 1.5, 1000, 950, 3},
                                            RoundTripCase{-0.2, -0.1, 0.9, 700, 720, -5},
                                            RoundTripCase{0.0, 0.15, 3.0, 1200, 1180, 1.5}),
-    [](const auto& info) { return "point" + std::to_string(info.index); });
+                         [](const auto& info) { return "point" + std::to_string(info.index); });
 
 TEST(Triangulation, IdenticalCamerasReduceToEquation46) {
   const CameraIntrinsics c = CameraIntrinsics::ideal({640, 480}, 800);

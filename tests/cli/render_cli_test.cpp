@@ -54,7 +54,7 @@ TEST(RenderCli, RoundTripThroughTheSequenceSource) {
 TEST(RenderCli, BadInputExitsWithTwo) {
   const std::string out = gw::test::tempDir() + "/x";
   EXPECT_EQ(runCli("render /nonexistent/scene.json --out " + out), 2);
-  EXPECT_EQ(runCli("render builtin"), 2);                              // no --out
+  EXPECT_EQ(runCli("render builtin"), 2);                               // no --out
   EXPECT_EQ(runCli("render builtin --out " + out + " --frames 0"), 2);  // bad count
   EXPECT_EQ(runCli("render builtin --out " + out + " --bogus 1"), 2);
   EXPECT_EQ(runCli("render builtin --out " + out + " --frames 2 --noise 0"), 0);

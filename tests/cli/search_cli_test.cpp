@@ -2,6 +2,7 @@
 // test and checks the JSON keys of issue 2 section 5, exit codes and messages.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -9,7 +10,6 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
-#include <sys/wait.h>
 
 #include "grasp/grasp.hpp"
 #include "perception/perception.hpp"
@@ -55,11 +55,12 @@ int lines(const std::string& s) {
 }
 
 class SearchCli : public ::testing::Test {
-protected:
+ protected:
   void SetUp() override {
     dir_ = gw::test::tempDir();
     rect_ = dir_ + "/rect.png";
-    cv::imwrite(rect_, gw::test::drawPolygon({320, 240}, gw::test::rotatedRect({160, 120}, 150, 60, 25), 220, 30));
+    cv::imwrite(rect_,
+                gw::test::drawPolygon({320, 240}, gw::test::rotatedRect({160, 120}, 150, 60, 25), 220, 30));
   }
   std::string dir_, rect_;
 };
@@ -81,7 +82,8 @@ TEST_F(SearchCli, JsonHasTheDocumentedKeys) {
   EXPECT_GT(so["contours"][0]["points"].get<int>(), 300);
   ASSERT_GE(j["grasps"].size(), 1u);
   const auto& g = j["grasps"][0];
-  for (const char* k : {"p1", "p2", "type", "alpha", "beta", "gamma", "quality", "failed_criteria", "location", "rrp", "relative"})
+  for (const char* k : {"p1", "p2", "type", "alpha", "beta", "gamma", "quality", "failed_criteria",
+                        "location", "rrp", "relative"})
     EXPECT_TRUE(g.contains(k)) << k;
   EXPECT_EQ(g["type"], "squeezing");
   EXPECT_EQ(g["alpha"].size(), 2u);
@@ -89,7 +91,8 @@ TEST_F(SearchCli, JsonHasTheDocumentedKeys) {
   EXPECT_LT(g["gamma"].get<double>(), 2.0);
   EXPECT_NEAR(g["opening"].get<double>(), 60, 2.5);
   EXPECT_EQ(g["failed_criteria"], 0);
-  for (const char* k : {"dist_c", "angle_w_imin_deg", "dist_gp1", "dist_gp2"}) EXPECT_TRUE(g["relative"].contains(k)) << k;
+  for (const char* k : {"dist_c", "angle_w_imin_deg", "dist_gp1", "dist_gp2"})
+    EXPECT_TRUE(g["relative"].contains(k)) << k;
   EXPECT_TRUE(g["rrp"]["p1"].contains("interp"));
   EXPECT_TRUE(g["location"]["p2"].contains("point"));
   EXPECT_EQ(j["selected"], 0);
@@ -108,7 +111,8 @@ TEST_F(SearchCli, JsonToStdoutAndStatusWithoutObject) {
 }
 
 TEST_F(SearchCli, UnusableInputExitsWith2AndOneLineNamingTheFile) {
-  const std::string empty = dir_ + "/empty.png", junk = dir_ + "/junk.png", cut = dir_ + "/cut.png", missing = dir_ + "/nope.png";
+  const std::string empty = dir_ + "/empty.png", junk = dir_ + "/junk.png", cut = dir_ + "/cut.png",
+                    missing = dir_ + "/nope.png";
   std::ofstream(empty).close();
   std::ofstream(junk) << "this is not an image at all";
   const std::string bytes = slurp(rect_);
@@ -123,15 +127,16 @@ TEST_F(SearchCli, UnusableInputExitsWith2AndOneLineNamingTheFile) {
 }
 
 TEST_F(SearchCli, BadOptionsExitWith2) {
-  for (const auto& args : std::vector<std::vector<std::string>>{{"search", rect_, "--bogus", "1"},
-                                                                 {"search", rect_, "--alpha", "abc"},
-                                                                 {"search", rect_, "--alpha", "500"},
-                                                                 {"search", rect_, "--param", "no_such_param=1"},
-                                                                 {"search", rect_, "--param", "alpha_deg"},
-                                                                 {"search", rect_, "--curvature", "k_banana"},
-                                                                 {"search", rect_, "--repeat", "0"},
-                                                                 {"search"},
-                                                                 {"search", rect_, rect_}}) {
+  for (const auto& args :
+       std::vector<std::vector<std::string>>{{"search", rect_, "--bogus", "1"},
+                                             {"search", rect_, "--alpha", "abc"},
+                                             {"search", rect_, "--alpha", "500"},
+                                             {"search", rect_, "--param", "no_such_param=1"},
+                                             {"search", rect_, "--param", "alpha_deg"},
+                                             {"search", rect_, "--curvature", "k_banana"},
+                                             {"search", rect_, "--repeat", "0"},
+                                             {"search"},
+                                             {"search", rect_, rect_}}) {
     const auto r = cli(dir_, args);
     EXPECT_EQ(r.code, 2) << args.back();
     EXPECT_FALSE(r.err.empty());

@@ -16,7 +16,8 @@ namespace {
 
 int runCli(const std::string& args, std::string* out = nullptr) {
   const std::string log = gw::test::tempDir() + "/cli_out.txt";
-  const std::string cmd = std::string(GW_CLI_PATH) + " " + args + " > " + log + " 2>&1";
+  std::string cmd = GW_CLI_PATH;  // appended piecewise: GCC 12 warns falsely on the chained operator+
+  cmd.append(" ").append(args).append(" > ").append(log).append(" 2>&1");
   const int rc = std::system(cmd.c_str());
   if (out) {
     std::ifstream f(log);
@@ -35,7 +36,10 @@ TEST(ServoCli, LearnsTheLandmarkThenConvergesWithIt) {
   cv::imwrite(dir + "/l.png", f->left);
   cv::imwrite(dir + "/r.png", f->right);
   std::string out;
-  ASSERT_EQ(runCli("landmark " + dir + "/l.png " + dir + "/r.png --border bottom --out " + dir + "/calib.json", &out), 0)
+  ASSERT_EQ(
+      runCli("landmark " + dir + "/l.png " + dir + "/r.png --border bottom --out " + dir + "/calib.json",
+             &out),
+      0)
       << out;
   const auto lm = gw::loadLandmark(dir + "/calib.json");
   ASSERT_TRUE(lm.has_value());

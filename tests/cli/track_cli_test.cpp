@@ -31,7 +31,8 @@ TEST(TrackCli, StereoJsonHasOneObjectPerFrame) {
       ASSERT_TRUE(f["left"].is_object());
       for (const char* k : {"p1", "p2", "alpha", "beta", "gamma", "failed_criteria", "relative"})
         EXPECT_TRUE(f["left"].contains(k)) << k;
-      if (!f["right"].is_object()) {  // a translation can fail (e.g. too few curvature peaks): reported, not faked
+      if (!f["right"]
+               .is_object()) {  // a translation can fail (e.g. too few curvature peaks): reported, not faked
         EXPECT_EQ(f["right_status"], "lost");
         EXPECT_FALSE(f["right_message"].get<std::string>().empty());
       }

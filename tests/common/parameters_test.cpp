@@ -12,10 +12,11 @@ namespace gw {
 namespace {
 
 ParameterSet sample() {
-  return ParameterSet({ParamSpec::real("alpha_deg", 160, 90, 180, "deg", "curvature threshold"),
-                       ParamSpec::integer("m", 3, 1, 20, "", "m-sampling"),
-                       ParamSpec::choice("method", "valley", {"valley", "otsu", "manual"}, "threshold method"),
-                       ParamSpec::boolean("exhaustive", false, "exhaustive refinement")});
+  return ParameterSet(
+      {ParamSpec::real("alpha_deg", 160, 90, 180, "deg", "curvature threshold"),
+       ParamSpec::integer("m", 3, 1, 20, "", "m-sampling"),
+       ParamSpec::choice("method", "valley", {"valley", "otsu", "manual"}, "threshold method"),
+       ParamSpec::boolean("exhaustive", false, "exhaustive refinement")});
 }
 
 TEST(Parameters, DefaultsAndTypedAccess) {
@@ -77,14 +78,15 @@ TEST_P(ParametersFromText, ParsesOrNamesTheProblem) {
 
 INSTANTIATE_TEST_SUITE_P(
     Sweep, ParametersFromText,
-    ::testing::Values(TextCase{"alpha_deg", "150", true, "150"}, TextCase{"alpha_deg", "150.5", true, "150.5"},
-                      TextCase{"alpha_deg", "1.5e2", true, "150"}, TextCase{"alpha_deg", "abc", false, "a number"},
-                      TextCase{"alpha_deg", "150x", false, "a number"}, TextCase{"alpha_deg", "nan", false, "finite"},
-                      TextCase{"alpha_deg", "200", false, "[90, 180]"}, TextCase{"m", "7", true, "7"},
-                      TextCase{"m", "7.5", false, "an integer"}, TextCase{"m", "", false, "an integer"},
-                      TextCase{"m", "99", false, "m"}, TextCase{"method", "otsu", true, "otsu"},
-                      TextCase{"method", "bogus", false, "method"}, TextCase{"exhaustive", "on", true, "true"},
-                      TextCase{"exhaustive", "0", true, "false"}, TextCase{"exhaustive", "maybe", false, "true or false"}),
+    ::testing::Values(
+        TextCase{"alpha_deg", "150", true, "150"}, TextCase{"alpha_deg", "150.5", true, "150.5"},
+        TextCase{"alpha_deg", "1.5e2", true, "150"}, TextCase{"alpha_deg", "abc", false, "a number"},
+        TextCase{"alpha_deg", "150x", false, "a number"}, TextCase{"alpha_deg", "nan", false, "finite"},
+        TextCase{"alpha_deg", "200", false, "[90, 180]"}, TextCase{"m", "7", true, "7"},
+        TextCase{"m", "7.5", false, "an integer"}, TextCase{"m", "", false, "an integer"},
+        TextCase{"m", "99", false, "m"}, TextCase{"method", "otsu", true, "otsu"},
+        TextCase{"method", "bogus", false, "method"}, TextCase{"exhaustive", "on", true, "true"},
+        TextCase{"exhaustive", "0", true, "false"}, TextCase{"exhaustive", "maybe", false, "true or false"}),
     [](const ::testing::TestParamInfo<TextCase>& info) { return "case" + std::to_string(info.index); });
 
 TEST(Parameters, FromTextUnknownNameIsAnError) {

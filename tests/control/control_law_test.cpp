@@ -16,8 +16,8 @@ std::ostream& operator<<(std::ostream& os, const Start& s) {
   return os << "(" << s.dx_m << ", " << s.dy_m << ", " << s.dz_m << " m, " << s.yaw_deg << " deg)";
 }
 
-const Start kStarts[] = {{0.03, 0.0, 0.0, 0}, {-0.04, 0.03, 0.02, 10}, {0.03, -0.04, -0.03, -30},
-                         {0.02, 0.04, 0.05, 45},  {-0.03, -0.02, 0.03, 60}, {0.01, 0.01, -0.05, -60}};
+const Start kStarts[] = {{0.03, 0.0, 0.0, 0},    {-0.04, 0.03, 0.02, 10},  {0.03, -0.04, -0.03, -30},
+                         {0.02, 0.04, 0.05, 45}, {-0.03, -0.02, 0.03, 60}, {0.01, 0.01, -0.05, -60}};
 
 struct LoopRun {
   bool converged = false;
@@ -61,8 +61,7 @@ TEST_P(GeometryConvergence, ReachesTheTargetBelowOnePixel) {
                            << " frames, error " << r.last.pixel_error_px << " px";
   EXPECT_LT(r.last.pixel_error_px, 1.0);
   // The grasp points reach their desired place in the gripper frame (1 mm).
-  for (const auto& P : w.P_w)
-    EXPECT_LT((w.wMe.inverse() * P - w.wMe_star.inverse() * P).norm(), 1e-3);
+  for (const auto& P : w.P_w) EXPECT_LT((w.wMe.inverse() * P - w.wMe_star.inverse() * P).norm(), 1e-3);
   if (dof == 4) {  // 4 d.o.f.: the pose is determined by the two stereo points
     EXPECT_LT(w.positionError_m(), 1e-3);
     EXPECT_LT(w.rotationError_deg(), 0.2);

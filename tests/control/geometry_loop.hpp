@@ -14,8 +14,10 @@
 namespace gw::test {
 
 struct GeometryLoop {
-  StereoCalibration calib = StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.05);
-  std::array<Eigen::Vector3d, 2> P_w{Eigen::Vector3d(-0.03, 0.01, 0.30), Eigen::Vector3d(0.035, -0.005, 0.30)};
+  StereoCalibration calib =
+      StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.05);
+  std::array<Eigen::Vector3d, 2> P_w{Eigen::Vector3d(-0.03, 0.01, 0.30),
+                                     Eigen::Vector3d(0.035, -0.005, 0.30)};
   Eigen::Isometry3d wMe = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d wMe_star = Eigen::Isometry3d::Identity();
   double dt_s = 0.04;

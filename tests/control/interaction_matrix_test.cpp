@@ -72,7 +72,7 @@ TEST(TwistTransform, MatchesFiniteDifferencesOfTheCameraPose) {
   const Eigen::AngleAxisd aa(c0Mc1.linear());
   vc.tail<3>() = aa.axis() * aa.angle() / dt;
   EXPECT_TRUE((twistTransform(cMe) * ve).isApprox(vc, 1e-4)) << (twistTransform(cMe) * ve).transpose() << "\n"
-                                                            << vc.transpose();
+                                                             << vc.transpose();
 }
 
 TEST(TwistTransform, FourDofBlockIsEq627) {
@@ -131,7 +131,8 @@ TEST(PseudoInverse, EqualsTheNormalEquationsFormWhenFullRank) {  // eq. 6.21, n 
 
 TEST(ViSP, DifferentialAgainstVpServo) {
 #if __has_include(<visp3/vs/vpServo.h>)
-  GTEST_SKIP() << "ViSP headers found but the test is not linked against ViSP (the finite-difference tests cover the maths)";
+  GTEST_SKIP() << "ViSP headers found but the test is not linked against ViSP (the finite-difference tests "
+                  "cover the maths)";
 #else
   GTEST_SKIP() << "libvisp-dev is not installed; the maths are checked against finite differences instead";
 #endif

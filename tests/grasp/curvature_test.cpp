@@ -12,14 +12,15 @@
 namespace gw {
 namespace {
 
-const CurvatureFunction kAll[] = {CurvatureFunction::KTorsion, CurvatureFunction::KCosine, CurvatureFunction::KCurvature};
+const CurvatureFunction kAll[] = {CurvatureFunction::KTorsion, CurvatureFunction::KCosine,
+                                  CurvatureFunction::KCurvature};
 
 TEST(Curvature, KFromFingerWidthAccountsForSpacing) {
-  EXPECT_EQ(kFromFingerWidth(9, 1.0, 1000), 5);   // 2k ~ 9 px at 1 px spacing
-  EXPECT_EQ(kFromFingerWidth(9, 0.5, 1000), 9);   // denser points, more of them
+  EXPECT_EQ(kFromFingerWidth(9, 1.0, 1000), 5);  // 2k ~ 9 px at 1 px spacing
+  EXPECT_EQ(kFromFingerWidth(9, 0.5, 1000), 9);  // denser points, more of them
   EXPECT_EQ(kFromFingerWidth(9, 3.0, 1000), 2);
-  EXPECT_EQ(kFromFingerWidth(1, 5.0, 1000), 1);   // at least 1
-  EXPECT_EQ(kFromFingerWidth(100, 1.0, 11), 5);   // at most (n-1)/2
+  EXPECT_EQ(kFromFingerWidth(1, 5.0, 1000), 1);  // at least 1
+  EXPECT_EQ(kFromFingerWidth(100, 1.0, 11), 5);  // at most (n-1)/2
 }
 
 TEST(Curvature, StraightSideIsFlatAndRightAngleCornerIs90) {
@@ -28,8 +29,8 @@ TEST(Curvature, StraightSideIsFlatAndRightAngleCornerIs90) {
   for (auto f : kAll) {
     SCOPED_TRACE(name(f));
     const auto c = curvatureFunction(pts, 5, f);
-    EXPECT_NEAR(c[50], 180.0, 1e-9);    // middle of the top side
-    EXPECT_NEAR(c[100], 90.0, 1e-9);    // corner (100, 0)
+    EXPECT_NEAR(c[50], 180.0, 1e-9);  // middle of the top side
+    EXPECT_NEAR(c[100], 90.0, 1e-9);  // corner (100, 0)
     EXPECT_NEAR(curvatureAt(pts, 100, 5, f), 90.0, 1e-9);
     EXPECT_NEAR(curvatureAt(pts, 103, 5, f), c[103], 1e-9);
     for (double v : c) {
@@ -43,7 +44,8 @@ TEST(Curvature, KTorsionPrefixSumsMatchDirectFormula) {
   const auto pts = test::samplePolyline(test::circlePolygon({50, 50}, 30, 17));
   for (int k : {1, 3, 7}) {
     const auto c = curvatureFunction(pts, k, CurvatureFunction::KTorsion);
-    for (int i = 0; i < static_cast<int>(pts.size()); i += 7) EXPECT_NEAR(c[static_cast<std::size_t>(i)], curvatureAt(pts, i, k, CurvatureFunction::KTorsion), 1e-9);
+    for (int i = 0; i < static_cast<int>(pts.size()); i += 7)
+      EXPECT_NEAR(c[static_cast<std::size_t>(i)], curvatureAt(pts, i, k, CurvatureFunction::KTorsion), 1e-9);
   }
 }
 
@@ -63,7 +65,7 @@ TEST(Curvature, OutwardNormalsOfClockwiseRectangle) {
   const auto obj = test::makeObject({{0, 0}, {100, 0}, {100, 60}, {0, 60}});
   const auto& pts = obj.external().points;
   const auto n = normals(pts, 5);
-  EXPECT_NEAR(n[50].x, 0, 1e-9);   // top side (v = 0): outward is -v
+  EXPECT_NEAR(n[50].x, 0, 1e-9);  // top side (v = 0): outward is -v
   EXPECT_NEAR(n[50].y, -1, 1e-9);
   EXPECT_NEAR(n[130].x, 1, 1e-9);  // right side: +u
   const auto na = normalAt(pts, 130, 5);

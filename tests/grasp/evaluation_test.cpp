@@ -102,13 +102,18 @@ TEST(EvaluateGrasp, AntipodalPairOnARectangleAndReasons) {
 }
 
 TEST(EvaluateGrasp, ExpansionInsideAHole) {
-  const auto obj = test::makeObject(test::rotatedRect({100, 100}, 160, 160, 0), {test::rotatedRect({100, 100}, 80, 40, 0)});
+  const auto obj = test::makeObject(test::rotatedRect({100, 100}, 160, 160, 0),
+                                    {test::rotatedRect({100, 100}, 80, 40, 0)});
   const auto& hole = obj.contours[1].points;
   // Find the hole points at (100, 80) and (100, 120).
   int top = -1, bottom = -1;
   for (int i = 0; i < static_cast<int>(hole.size()); ++i) {
-    if (std::hypot(hole[static_cast<std::size_t>(i)].x - 100, hole[static_cast<std::size_t>(i)].y - 80) < 1e-9) top = i;
-    if (std::hypot(hole[static_cast<std::size_t>(i)].x - 100, hole[static_cast<std::size_t>(i)].y - 120) < 1e-9) bottom = i;
+    if (std::hypot(hole[static_cast<std::size_t>(i)].x - 100, hole[static_cast<std::size_t>(i)].y - 80) <
+        1e-9)
+      top = i;
+    if (std::hypot(hole[static_cast<std::size_t>(i)].x - 100, hole[static_cast<std::size_t>(i)].y - 120) <
+        1e-9)
+      bottom = i;
   }
   ASSERT_GE(top, 0);
   ASSERT_GE(bottom, 0);
@@ -141,7 +146,9 @@ TEST(RelativeCoords, RoundTripAndInvariance) {
     const cv::Point2d t(40 * U(rng), 40 * U(rng));
     auto T = [&](cv::Point2d p) {
       const cv::Point2d d = p - m.centroid_px;
-      return m.centroid_px + t + cv::Point2d(s * (std::cos(a) * d.x - std::sin(a) * d.y), s * (std::sin(a) * d.x + std::cos(a) * d.y));
+      return m.centroid_px + t +
+             cv::Point2d(s * (std::cos(a) * d.x - std::sin(a) * d.y),
+                         s * (std::sin(a) * d.x + std::cos(a) * d.y));
     };
     ShapeMoments m2 = m;
     m2.area_px2 = m.area_px2 * s * s;

@@ -62,7 +62,8 @@ TEST(ImageSearch, ShapesTouchingTheBorder) {
 }
 
 TEST(ImageSearch, NoObjectAndEmptyImage) {
-  for (const cv::Mat& img : {cv::Mat(cv::Mat1b(120, 160, static_cast<uchar>(0))), cv::Mat(cv::Mat1b(120, 160, static_cast<uchar>(255))), cv::Mat()}) {
+  for (const cv::Mat& img : {cv::Mat(cv::Mat1b(120, 160, static_cast<uchar>(0))),
+                             cv::Mat(cv::Mat1b(120, 160, static_cast<uchar>(255))), cv::Mat()}) {
     const auto per = perceive(img);
     const auto r = searchSelected(per, GraspParams{});
     EXPECT_EQ(r.status, GraspSearchStatus::NoObject);

@@ -10,9 +10,9 @@
 #include <iostream>
 #include <opencv2/imgproc.hpp>
 
-#include "support/gif_reader.hpp"
 #include "grasp/grasp_search.hpp"
 #include "perception/perception.hpp"
+#include "support/gif_reader.hpp"
 #include "support/test_support.hpp"
 
 namespace gw {

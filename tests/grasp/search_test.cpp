@@ -72,16 +72,23 @@ TEST_P(RotatedRectangle, BestGraspSqueezesTheShortSideThroughTheCentroid) {
   EXPECT_NEAR(std::abs(std::abs(g.relative.angle_w_imin_deg) - 90.0), 0.0, 1.5);
   // The long-side grasp is also found (it is stable too), ranked below.
   bool long_found = false;
-  for (const auto& o : r.grasps) long_found |= o.eval.stable() && std::abs(o.eval.opening_px - std::max(w, h)) < 1.5;
+  for (const auto& o : r.grasps)
+    long_found |= o.eval.stable() && std::abs(o.eval.opening_px - std::max(w, h)) < 1.5;
   EXPECT_TRUE(long_found);
 }
 
 INSTANTIATE_TEST_SUITE_P(AnglesAndSizes, RotatedRectangle,
                          ::testing::Values(RectCase{0, 120, 60}, RectCase{17, 120, 60}, RectCase{45, 120, 60},
-                                           RectCase{90, 120, 60}, RectCase{133, 120, 60}, RectCase{-70, 120, 60},
-                                           RectCase{0, 200, 40}, RectCase{30, 200, 40}, RectCase{60, 80, 50},
-                                           RectCase{-15, 50, 90}, RectCase{200, 300, 100}),
-    [](const auto& info) { return test::testName("angle" + std::to_string(static_cast<int>(info.param.angle_deg)) + "_" + std::to_string(static_cast<int>(info.param.w)) + "x" + std::to_string(static_cast<int>(info.param.h))); });
+                                           RectCase{90, 120, 60}, RectCase{133, 120, 60},
+                                           RectCase{-70, 120, 60}, RectCase{0, 200, 40},
+                                           RectCase{30, 200, 40}, RectCase{60, 80, 50}, RectCase{-15, 50, 90},
+                                           RectCase{200, 300, 100}),
+                         [](const auto& info) {
+                           return test::testName("angle" +
+                                                 std::to_string(static_cast<int>(info.param.angle_deg)) +
+                                                 "_" + std::to_string(static_cast<int>(info.param.w)) + "x" +
+                                                 std::to_string(static_cast<int>(info.param.h)));
+                         });
 
 TEST(GraspSearch, DiscGivesSqueezingGraspThroughTheCentre) {
   const auto obj = test::makeObject(test::circlePolygon({200, 150}, 60, 720));
@@ -224,7 +231,8 @@ TEST(GraspSearch, DegenerateInputsGiveAClearStatus) {
   for (std::size_t n : {0u, 1u, 2u, 5u}) {
     ObjectDescription o;
     o.contours.resize(1);
-    for (std::size_t i = 0; i < n; ++i) o.contours[0].points.emplace_back(10.0 + static_cast<double>(i), 10.0);
+    for (std::size_t i = 0; i < n; ++i)
+      o.contours[0].points.emplace_back(10.0 + static_cast<double>(i), 10.0);
     const auto r = searchGrasps(o);
     EXPECT_EQ(r.status, GraspSearchStatus::ContourTooSmall) << n;
     EXPECT_FALSE(r.message.empty());

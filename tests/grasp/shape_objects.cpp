@@ -30,8 +30,8 @@ std::vector<cv::Point2d> circlePolygon(cv::Point2d c, double r, int n) {
   return out;
 }
 
-ObjectDescription makeObject(const std::vector<cv::Point2d>& outer, const std::vector<std::vector<cv::Point2d>>& holes,
-                             double spacing, int m) {
+ObjectDescription makeObject(const std::vector<cv::Point2d>& outer,
+                             const std::vector<std::vector<cv::Point2d>>& holes, double spacing, int m) {
   ObjectDescription obj;
   auto add = [&](std::vector<cv::Point2d> poly, bool external) {
     if (poly.size() >= 3 && (signedAreaScreen(poly) > 0) != external) std::reverse(poly.begin(), poly.end());

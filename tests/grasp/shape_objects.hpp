@@ -15,7 +15,8 @@ std::vector<cv::Point2d> samplePolyline(const std::vector<cv::Point2d>& poly, do
 std::vector<cv::Point2d> circlePolygon(cv::Point2d c, double r, int n = 360);
 /// Object with external contour `outer` and holes `holes` (orientations fixed
 /// as needed), sampled every spacing_px, reference every m points, moments exact.
-ObjectDescription makeObject(const std::vector<cv::Point2d>& outer, const std::vector<std::vector<cv::Point2d>>& holes = {},
-                             double spacing_px = 1.0, int m = 3);
+ObjectDescription makeObject(const std::vector<cv::Point2d>& outer,
+                             const std::vector<std::vector<cv::Point2d>>& holes = {}, double spacing_px = 1.0,
+                             int m = 3);
 
 }  // namespace gw::test

@@ -237,8 +237,11 @@ RefValley referenceValley(const std::vector<int>& hist, int max_it = 10000) {
   while (runs.size() > 2 && out.iterations < max_it) {
     t[0] = (2 * h[0] + h[1]) / 3;
     for (int i = 1; i + 1 < n; ++i)
-      t[static_cast<std::size_t>(i)] = (h[static_cast<std::size_t>(i - 1)] + h[static_cast<std::size_t>(i)] + h[static_cast<std::size_t>(i + 1)]) / 3;
-    t[static_cast<std::size_t>(n - 1)] = (h[static_cast<std::size_t>(n - 2)] + 2 * h[static_cast<std::size_t>(n - 1)]) / 3;
+      t[static_cast<std::size_t>(i)] = (h[static_cast<std::size_t>(i - 1)] + h[static_cast<std::size_t>(i)] +
+                                        h[static_cast<std::size_t>(i + 1)]) /
+                                       3;
+    t[static_cast<std::size_t>(n - 1)] =
+        (h[static_cast<std::size_t>(n - 2)] + 2 * h[static_cast<std::size_t>(n - 1)]) / 3;
     h.swap(t);
     ++out.iterations;
     modeRuns(runs);

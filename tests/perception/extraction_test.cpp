@@ -47,8 +47,10 @@ void checkObjectInvariants(const ObjectDescription& o, const cv::Mat1b& mask) {
     EXPECT_EQ(c.external, k == 0);
     if (c.size() < 8) continue;
     const double a = signedAreaScreen(c.points);
-    if (c.external) EXPECT_GT(a, 0.0);
-    else EXPECT_LT(a, 0.0);
+    if (c.external)
+      EXPECT_GT(a, 0.0);
+    else
+      EXPECT_LT(a, 0.0);
     EXPECT_GT(normalsPointOut(c, mask), 0.9);
   }
 }
@@ -100,7 +102,8 @@ TEST_P(RotatedRectangle, MinimumInertiaAxisFollowsTheLongSide) {
   EXPECT_LT(objs[0].moments.inertia_min, objs[0].moments.inertia_max);
 }
 
-INSTANTIATE_TEST_SUITE_P(Angles, RotatedRectangle, ::testing::Values(0.0, 17.0, 30.0, 45.0, 60.0, 89.0, 120.0, 160.0));
+INSTANTIATE_TEST_SUITE_P(Angles, RotatedRectangle,
+                         ::testing::Values(0.0, 17.0, 30.0, 45.0, 60.0, 89.0, 120.0, 160.0));
 
 TEST(Extraction, DiscAreaAndCentroid) {
   const cv::Mat1b m = discMask({300, 250}, 80);
@@ -150,7 +153,8 @@ TEST(Extraction, ObjectInsideAHoleIsASeparateObject) {
 
 TEST(Extraction, LShapeAreaAndCentroid) {
   // L = 200x60 bar + 60x140 leg: union of [100,300)x[300,360) and [100,160)x[160,300).
-  const std::vector<cv::Point2d> poly = {{100, 160}, {160, 160}, {160, 300}, {300, 300}, {300, 360}, {100, 360}};
+  const std::vector<cv::Point2d> poly = {{100, 160}, {160, 160}, {160, 300},
+                                         {300, 300}, {300, 360}, {100, 360}};
   cv::Mat1b m(kSize, uchar(0));
   m(cv::Rect(100, 300, 200, 60)).setTo(255);
   m(cv::Rect(100, 160, 60, 140)).setTo(255);
@@ -283,9 +287,9 @@ TEST(Extraction, SmoothingReducesContourNoise) {
 
 TEST(Extraction, TouchesBorder) {
   cv::Mat1b m(kSize, uchar(0));
-  m(cv::Rect(0, 100, 80, 60)).setTo(255);      // touches the left border
-  m(cv::Rect(300, 200, 80, 60)).setTo(255);    // free
-  m(cv::Rect(560, 420, 80, 60)).setTo(255);    // touches right and bottom
+  m(cv::Rect(0, 100, 80, 60)).setTo(255);    // touches the left border
+  m(cv::Rect(300, 200, 80, 60)).setTo(255);  // free
+  m(cv::Rect(560, 420, 80, 60)).setTo(255);  // touches right and bottom
   const auto objs = extractObjects(m);
   ASSERT_EQ(objs.size(), 3u);
   int touching = 0;
@@ -311,10 +315,10 @@ TEST(Extraction, FullImageObject) {
 
 TEST(Extraction, TinyObjectsBelowMinimumAreaAreDropped) {
   cv::Mat1b m(kSize, uchar(0));
-  m(cv::Rect(10, 10, 3, 3)).setTo(255);        // 9 px
-  m(cv::Rect(50, 50, 1, 1)).setTo(255);        // 1 px
-  m(cv::Rect(80, 80, 5, 1)).setTo(255);        // a 5-px line
-  m(cv::Rect(200, 200, 30, 30)).setTo(255);    // 900 px
+  m(cv::Rect(10, 10, 3, 3)).setTo(255);      // 9 px
+  m(cv::Rect(50, 50, 1, 1)).setTo(255);      // 1 px
+  m(cv::Rect(80, 80, 5, 1)).setTo(255);      // a 5-px line
+  m(cv::Rect(200, 200, 30, 30)).setTo(255);  // 900 px
   ExtractionParams p;
   p.min_object_area_px2 = 100;
   auto objs = extractObjects(m, p);
@@ -327,8 +331,8 @@ TEST(Extraction, TinyObjectsBelowMinimumAreaAreDropped) {
   std::vector<double> areas;
   for (const auto& o : objs) areas.push_back(o.moments.area_px2);
   std::sort(areas.begin(), areas.end());
-  EXPECT_NEAR(areas[0], 1.0, 1e-9);   // single pixel: its square
-  EXPECT_NEAR(areas[1], 5.0, 1e-9);   // line: square caps
+  EXPECT_NEAR(areas[0], 1.0, 1e-9);  // single pixel: its square
+  EXPECT_NEAR(areas[1], 5.0, 1e-9);  // line: square caps
   EXPECT_NEAR(areas[2], 9.0, 1e-9);
   EXPECT_NEAR(areas[3], 900.0, 1e-6);
 }
@@ -341,8 +345,8 @@ TEST(Extraction, EmptyAndBlackMasksGiveNoObject) {
 TEST(Extraction, MinimumHoleArea) {
   cv::Mat1b m(kSize, uchar(0));
   m(cv::Rect(100, 100, 200, 200)).setTo(255);
-  m(cv::Rect(150, 150, 2, 2)).setTo(0);      // tiny hole
-  m(cv::Rect(200, 200, 50, 50)).setTo(0);    // real hole
+  m(cv::Rect(150, 150, 2, 2)).setTo(0);    // tiny hole
+  m(cv::Rect(200, 200, 50, 50)).setTo(0);  // real hole
   ExtractionParams p;
   EXPECT_EQ(extractObjects(m, p).at(0).contours.size(), 3u);
   p.min_hole_area_px2 = 20;
@@ -369,7 +373,8 @@ TEST(Selection, LargestSmallestClosestFarthest) {
 }
 
 TEST(Selection, StringConversions) {
-  for (auto s : {ObjectSelection::Largest, ObjectSelection::Smallest, ObjectSelection::Closest, ObjectSelection::Farthest})
+  for (auto s : {ObjectSelection::Largest, ObjectSelection::Smallest, ObjectSelection::Closest,
+                 ObjectSelection::Farthest})
     EXPECT_EQ(objectSelectionFromString(toString(s)), s);
   EXPECT_ANY_THROW(objectSelectionFromString("biggest"));
 }
@@ -395,7 +400,8 @@ TEST(ContourOps, SignedAreaAndNormalsOfAScreenClockwiseSquare) {
 
 TEST(ContourOps, SmoothingPreservesAStraightLineAndACircleCentroid) {
   std::vector<cv::Point2d> c;
-  for (int i = 0; i < 200; ++i) c.emplace_back(100 + 50 * std::cos(2 * CV_PI * i / 200), 80 + 50 * std::sin(2 * CV_PI * i / 200));
+  for (int i = 0; i < 200; ++i)
+    c.emplace_back(100 + 50 * std::cos(2 * CV_PI * i / 200), 80 + 50 * std::sin(2 * CV_PI * i / 200));
   std::vector<cv::Point2d> s;
   smoothClosedContour(c, 3.0, s);
   ASSERT_EQ(s.size(), c.size());

@@ -111,8 +111,9 @@ TEST(PerceptionParams, SpecsAreUniqueGroupedAndRoundTrip) {
     EXPECT_EQ(s.group, "perception");
     EXPECT_FALSE(s.description.empty());
   }
-  for (const char* n : {"threshold_method", "manual_threshold", "object_polarity", "smoothing_sigma_px", "sampling_m",
-                        "min_object_area_px2", "object_selection", "reference_u_px", "reference_v_px"})
+  for (const char* n :
+       {"threshold_method", "manual_threshold", "object_polarity", "smoothing_sigma_px", "sampling_m",
+        "min_object_area_px2", "object_selection", "reference_u_px", "reference_v_px"})
     EXPECT_TRUE(names.count(n)) << n;
   ParameterSet ps(specs);
   const PerceptionParams d = PerceptionParams::fromParameters(ps);
@@ -164,7 +165,8 @@ TEST(PrimaryPerceptionFilter, ReadsTheImageAndWritesTheResult) {
   // Parameters through the parameter interface, and the optional reference input.
   f.parameters().set("object_selection", std::string("closest"));
   store.put<cv::Point2d>("track/centroid", cv::Point2d(150, 120));
-  Ports ports2(store, {{"image", "cam/image"}, {"reference_px", "track/centroid"}}, {{"perception", "out/perception"}});
+  Ports ports2(store, {{"image", "cam/image"}, {"reference_px", "track/centroid"}},
+               {{"perception", "out/perception"}});
   f.process(ports2);
   r = store.require<PerceptionResult>("out/perception");
   EXPECT_NEAR(r->selectedObject()->moments.centroid_px.x, 150, 0.5);
@@ -213,7 +215,8 @@ TEST(SharedData, RealImages) {
   GW_REQUIRE_SHARED_DATA();
   const std::string dir = test::sharedDataDir() + "/images";
   int n = 0;
-  for (const char* name : {"horse.png", "pca_test1.jpg", "coins.png", "smarties.png", "blox.jpg", "detect_blob.png", "pic1.png"}) {
+  for (const char* name : {"horse.png", "pca_test1.jpg", "coins.png", "smarties.png", "blox.jpg",
+                           "detect_blob.png", "pic1.png"}) {
     const std::string path = dir + "/" + name;
     if (!std::filesystem::exists(path)) continue;
     checkRealImage(path);
@@ -295,7 +298,8 @@ TEST(Perceive, PooledBuffersNeverAliasLiveResults) {
     EXPECT_EQ(live[static_cast<std::size_t>(i)].objects.size(), i % 2 ? 1u : 3u);
     EXPECT_EQ(live[static_cast<std::size_t>(i)].binarization.mask(100, 100), i % 2 ? 255 : 0);
     for (int j = 0; j < i; ++j)
-      EXPECT_NE(live[static_cast<std::size_t>(i)].binarization.mask.data, live[static_cast<std::size_t>(j)].binarization.mask.data);
+      EXPECT_NE(live[static_cast<std::size_t>(i)].binarization.mask.data,
+                live[static_cast<std::size_t>(j)].binarization.mask.data);
   }
   // Colour input: the gray buffers are distinct too.
   cv::Mat3b col;

@@ -17,8 +17,8 @@ struct LoopCase {
   std::string tracker = "grasp_tracker";
 };
 std::ostream& operator<<(std::ostream& os, const LoopCase& c) {
-  return os << c.scene << " " << c.dof << "dof start (" << c.x_m << ", " << c.y_m << ", " << c.z_m << " m, " << c.yaw_deg
-            << " deg) noise " << c.noise << " tracker " << c.tracker;
+  return os << c.scene << " " << c.dof << "dof start (" << c.x_m << ", " << c.y_m << ", " << c.z_m << " m, "
+            << c.yaw_deg << " deg) noise " << c.noise << " tracker " << c.tracker;
 }
 
 struct LoopOutcome {
@@ -61,8 +61,8 @@ TEST_P(ClosedLoop, Converges) {
   ASSERT_NE(o.last, nullptr);
   const FrameResult& r = *o.last;
   ASSERT_EQ(r.control.state, ControlState::Converged)
-      << toString(r.control.state) << " " << toString(r.control.reason) << ": " << r.control.reason_text << " after "
-      << o.frames << " frames, pixel error " << r.control.pixel_error_px;
+      << toString(r.control.state) << " " << toString(r.control.reason) << ": " << r.control.reason_text
+      << " after " << o.frames << " frames, pixel error " << r.control.pixel_error_px;
   EXPECT_LT(r.control.pixel_error_px, c.noise ? 1.5 : 1.0);
   ASSERT_TRUE(r.robot.desired_known);
   if (c.dof == 4) {
@@ -76,15 +76,20 @@ TEST_P(ClosedLoop, Converges) {
 
 INSTANTIATE_TEST_SUITE_P(
     Scenes, ClosedLoop,
-    ::testing::Values(LoopCase{"default", 4, 0, 0, 0, 0, false}, LoopCase{"default", 4, 0.03, -0.02, 0.02, 30, false},
-                      LoopCase{"default", 4, -0.02, 0.03, -0.03, -45, true}, LoopCase{"default", 6, 0.02, 0.01, 0, 20, false},
+    ::testing::Values(LoopCase{"default", 4, 0, 0, 0, 0, false},
+                      LoopCase{"default", 4, 0.03, -0.02, 0.02, 30, false},
+                      LoopCase{"default", 4, -0.02, 0.03, -0.03, -45, true},
+                      LoopCase{"default", 6, 0.02, 0.01, 0, 20, false},
                       LoopCase{"plate_with_hole", 4, 0.02, 0.02, 0.0, 60, false},
                       LoopCase{"connector", 4, -0.03, 0.0, 0.02, -20, true},
                       LoopCase{"connector", 6, 0.0, -0.02, 0.0, 10, true},
                       LoopCase{"default", 4, 0.03, -0.02, 0.02, 30, false, "moments_follow"},
                       LoopCase{"plate_with_hole", 4, 0.02, 0.02, 0.0, 60, false, "moments_follow"},
                       LoopCase{"default", 6, 0.02, 0.01, 0, 20, false, "moments_follow"}),
-    [](const auto& info) { return test::testName(info.param.scene + "_" + std::to_string(info.param.dof) + "dof_" + std::to_string(info.index)); });
+    [](const auto& info) {
+      return test::testName(info.param.scene + "_" + std::to_string(info.param.dof) + "dof_" +
+                            std::to_string(info.index));
+    });
 
 TEST(ClosedLoopSafety, StopsWithAReasonWhenTheObjectLeavesTheView) {
   Scene scene = loadScene(test::sourceDir() + "/samples/scenes/default.json");

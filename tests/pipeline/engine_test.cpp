@@ -8,7 +8,7 @@ namespace {
 
 /// A finite in-memory stereo source.
 class VectorSource : public FrameSource {
-public:
+ public:
   explicit VectorSource(std::vector<std::pair<cv::Mat, cv::Mat>> frames) : frames_(std::move(frames)) {}
   std::string description() const override { return "vector"; }
   bool isStereo() const override { return !frames_.empty() && !frames_[0].second.empty(); }
@@ -25,7 +25,7 @@ public:
   }
   void rewind() override { i_ = 0; }
 
-private:
+ private:
   std::vector<std::pair<cv::Mat, cv::Mat>> frames_;
   std::size_t i_ = 0;
 };
@@ -75,7 +75,8 @@ TEST(Engine, RunsPerceptionOnBothImagesAndSearchOnTheLeft) {
 
 TEST(Engine, ReprocessUsesChangedParameters) {
   Engine e;
-  e.setSource(std::make_unique<VectorSource>(std::vector<std::pair<cv::Mat, cv::Mat>>{{rectImage(150), cv::Mat()}}));
+  e.setSource(
+      std::make_unique<VectorSource>(std::vector<std::pair<cv::Mat, cv::Mat>>{{rectImage(150), cv::Mat()}}));
   auto r = e.step();
   ASSERT_NE(r, nullptr);
   EXPECT_EQ(r->left_perception.status, PerceptionStatus::Ok);

@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "support/test_support.hpp"
 #include "common/error.hpp"
 #include "simulation/planar_object.hpp"
 #include "simulation/polygon_raster.hpp"
 #include "simulation/stereo_renderer.hpp"
+#include "support/test_support.hpp"
 
 namespace gw {
 namespace {
@@ -36,7 +36,8 @@ TEST(Rasterizer, SlantedEdgesAreExact) {
 }
 
 TEST(Rasterizer, HolesAreEvenOdd) {
-  const std::vector<Ring2d> rings{{{0, 0}, {30, 0}, {30, 30}, {0, 30}}, {{10, 10}, {20, 10}, {20, 20}, {10, 20}}};
+  const std::vector<Ring2d> rings{{{0, 0}, {30, 0}, {30, 30}, {0, 30}},
+                                  {{10, 10}, {20, 10}, {20, 20}, {10, 20}}};
   const Coverage c = rasterizeCoverage(rings, {64, 64});
   EXPECT_NEAR(cv::sum(c.alpha)[0], 900.0 - 100.0, 1e-3);
   EXPECT_NEAR(c.alpha(15 - c.roi.y, 15 - c.roi.x), 0.0, 1e-6);
@@ -51,10 +52,21 @@ TEST(Rasterizer, ClipsToTheImage) {
 }
 
 PlanarObject wrench() {
-  PlanarObject o = PlanarObject::polygon(
-      "wrench", {{-0.075, -0.008}, {0.045, -0.008}, {0.052, -0.018}, {0.068, -0.020}, {0.080, -0.008},
-                 {0.066, -0.006}, {0.066, 0.006}, {0.080, 0.008}, {0.068, 0.020}, {0.052, 0.018},
-                 {0.045, 0.008}, {-0.075, 0.008}, {-0.085, 0.014}, {-0.095, 0.0}, {-0.085, -0.014}});
+  PlanarObject o = PlanarObject::polygon("wrench", {{-0.075, -0.008},
+                                                    {0.045, -0.008},
+                                                    {0.052, -0.018},
+                                                    {0.068, -0.020},
+                                                    {0.080, -0.008},
+                                                    {0.066, -0.006},
+                                                    {0.066, 0.006},
+                                                    {0.080, 0.008},
+                                                    {0.068, 0.020},
+                                                    {0.052, 0.018},
+                                                    {0.045, 0.008},
+                                                    {-0.075, 0.008},
+                                                    {-0.085, 0.014},
+                                                    {-0.095, 0.0},
+                                                    {-0.085, -0.014}});
   return o;
 }
 
@@ -85,7 +97,8 @@ TEST_P(SilhouetteVsAnalytic, AreaAndCentroidWithinAPixel) {
   o.yaw_rad = k.yaw_deg * CV_PI / 180;
   o.depth_m = k.depth_m;
   o.gray = 40;
-  const StereoCalibration calib = StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.1);
+  const StereoCalibration calib =
+      StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.1);
   RenderSettings rs;  // no noise, blur or gradient
   rs.background_gray = 200;
   const StereoRenderer renderer(calib, rs);
@@ -115,7 +128,8 @@ TEST_P(SilhouetteVsAnalytic, AreaAndCentroidWithinAPixel) {
   EXPECT_NEAR(area, analytic.area, 0.005 * perimeter);
   EXPECT_NEAR(mx / area, analytic.centroid.x, 0.02);
   EXPECT_NEAR(my / area, analytic.centroid.y, 0.02);
-  // Thresholded silhouette: boundary within a pixel => area within 0.5 px x perimeter, centroid within 0.5 px.
+  // Thresholded silhouette: boundary within a pixel => area within 0.5 px x perimeter, centroid within 0.5
+  // px.
   EXPECT_NEAR(thresholded, analytic.area, 0.5 * perimeter);
   EXPECT_NEAR(tx / thresholded, analytic.centroid.x, 0.5);
   EXPECT_NEAR(ty / thresholded, analytic.centroid.y, 0.5);
@@ -135,7 +149,8 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(StereoRenderer, TiltedHeadStillMatchesProjection) {
   PlanarObject o = wrench();
   o.depth_m = 0.45;
-  const StereoCalibration calib = StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.1);
+  const StereoCalibration calib =
+      StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.1);
   RenderSettings rs;
   const StereoRenderer renderer(calib, rs);
   Eigen::Isometry3d wMe = Eigen::Isometry3d::Identity();
@@ -146,7 +161,8 @@ TEST(StereoRenderer, TiltedHeadStillMatchesProjection) {
   const double analytic = polygonMoments(*rings).area;
   double area = 0;
   for (int v = 0; v < img.rows; ++v)
-    for (int u = 0; u < img.cols; ++u) area += (rs.background_gray - img(v, u)) / (rs.background_gray - o.gray);
+    for (int u = 0; u < img.cols; ++u)
+      area += (rs.background_gray - img(v, u)) / (rs.background_gray - o.gray);
   EXPECT_NEAR(area, analytic, 0.01 * analytic);
 }
 
@@ -167,7 +183,8 @@ TEST(StereoRenderer, HomographyAgreesWithPointProjection) {
 }
 
 TEST(StereoRenderer, NoiseIsSeededAndHasTheRequestedSigma) {
-  const StereoCalibration calib = StereoCalibration::symmetric(CameraIntrinsics::ideal({320, 240}, 400), 0.1, 0.1);
+  const StereoCalibration calib =
+      StereoCalibration::symmetric(CameraIntrinsics::ideal({320, 240}, 400), 0.1, 0.1);
   RenderSettings rs;
   rs.background_gray = 128;
   rs.noise_sigma_gray = 4.0;
@@ -188,7 +205,8 @@ TEST(StereoRenderer, NoiseIsSeededAndHasTheRequestedSigma) {
 }
 
 TEST(StereoRenderer, GradientAndFingers) {
-  const StereoCalibration calib = StereoCalibration::symmetric(CameraIntrinsics::ideal({320, 240}, 400), 0.1, 0.1);
+  const StereoCalibration calib =
+      StereoCalibration::symmetric(CameraIntrinsics::ideal({320, 240}, 400), 0.1, 0.1);
   RenderSettings rs;
   rs.background_gray = 150;
   rs.gradient_u = 0.2;
@@ -231,7 +249,8 @@ TEST(StereoRenderer, RegionBlurEqualsFullImageBlur) {
   a.depth_m = b.depth_m = 0.45;
   b.x_m = -0.12;
   b.y_m = 0.08;
-  const StereoCalibration calib = StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.1);
+  const StereoCalibration calib =
+      StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.1);
   RenderSettings rs;
   rs.gradient_u = 0.15;
   rs.vignetting = 0.1;
@@ -261,7 +280,8 @@ TEST(StereoRenderer, TexturedObjectShowsItsTexture) {
   PlanarObject o = PlanarObject::fromSilhouette("photo", mask, 0.1);
   o.texture = photo;
   o.depth_m = 0.4;
-  const StereoCalibration calib = StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.1);
+  const StereoCalibration calib =
+      StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.1);
   RenderSettings rs;
   rs.background_gray = 220;
   const StereoRenderer r(calib, rs);

@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include "support/test_support.hpp"
 #include "architecture/data_store.hpp"
 #include "camera/camera_model.hpp"
 #include "simulation/robot.hpp"
 #include "simulation/robot_actuator.hpp"
 #include "simulation/stereo_renderer.hpp"
+#include "support/test_support.hpp"
 
 namespace gw {
 namespace {
@@ -47,8 +47,9 @@ TEST(Se3Exp, BothBranchesMatchTheClosedForm) {
     Eigen::Matrix3d U;
     const Eigen::Vector3d u = a.w_radps * dt;
     U << 0, -u.z(), u.y(), u.z(), 0, -u.x(), -u.y(), u.x(), 0;
-    const Eigen::Vector3d t = (Eigen::Matrix3d::Identity() + static_cast<double>(B) * U +
-                               static_cast<double>(C) * U * U) * a.v_mps * dt;
+    const Eigen::Vector3d t =
+        (Eigen::Matrix3d::Identity() + static_cast<double>(B) * U + static_cast<double>(C) * U * U) *
+        a.v_mps * dt;
     EXPECT_LT((E.translation() - t).norm(), 1e-12 * std::max(1.0, dt));
   }
   const Eigen::Isometry3d tiny = se3Exp(VelocityScrew::fourDof(1, 0, 0, 1e-12), 1.0);
@@ -118,7 +119,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, ConstantScrew,
                                            ScrewCase{"screw motion", 0.04, 0.0, 0.01, 0.8, 0.0},
                                            ScrewCase{"general planar screw", -0.02, 0.03, -0.01, -1.3, 2.0},
                                            ScrewCase{"tiny rotation", 0.05, 0.0, 0.0, 1e-9, 0.0}),
-    [](const auto& info) { return test::testName(info.param.name); });
+                         [](const auto& info) { return test::testName(info.param.name); });
 
 TEST(SimulatedRobot, SaturationKeepsDirection) {
   RobotLimits l = unlimited();

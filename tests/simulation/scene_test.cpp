@@ -27,7 +27,8 @@ std::vector<std::string> sampleScenes() {
 TEST(SampleScenes, ThereAreAtLeastThreeAndADefault) {
   const auto files = sampleScenes();
   EXPECT_GE(files.size(), 3u);
-  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(test::sourceDir()) / "samples/scenes/default.json"));
+  EXPECT_TRUE(
+      std::filesystem::exists(std::filesystem::path(test::sourceDir()) / "samples/scenes/default.json"));
 }
 
 TEST(SampleScenes, EveryFileLoadsAndShowsItsObjects) {
@@ -109,18 +110,27 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"version", R"({"version": 2})", "version: unsupported version 2"},
         BadScene{"typo", R"({"objets": []})", "objets: unknown field"},
         BadScene{"no cameras", R"({"cameras": null})", "cameras: missing"},
-        BadScene{"bad focal", R"({"cameras": {"left": {"intrinsics": {"f_m": -1}}}})", "cameras.left.intrinsics.f_m"},
+        BadScene{"bad focal", R"({"cameras": {"left": {"intrinsics": {"f_m": -1}}}})",
+                 "cameras.left.intrinsics.f_m"},
         BadScene{"no objects", R"({"objects": []})", "objects: must contain"},
-        BadScene{"bad depth", R"({"objects": [{"shape": "circle", "radius_m": 0.01, "depth_m": -1}]})", "objects[0].depth_m"},
+        BadScene{"bad depth", R"({"objects": [{"shape": "circle", "radius_m": 0.01, "depth_m": -1}]})",
+                 "objects[0].depth_m"},
         BadScene{"bad shape", R"({"objects": [{"shape": "blob"}]})", "objects[0].shape: unknown shape"},
         BadScene{"short polygon", R"({"objects": [{"polygon_m": [[0,0],[1,0]]}]})", "objects[0].polygon_m"},
-        BadScene{"bad gray", R"({"objects": [{"shape": "circle", "radius_m": 0.01, "gray": 300}]})", "objects[0].gray"},
-        BadScene{"missing silhouette", R"({"objects": [{"shape": "silhouette", "file": "nope.png", "width_m": 0.1}]})", "objects[0].file"},
-        BadScene{"bad role", R"({"objects": [{"shape": "circle", "radius_m": 0.01, "role": "boss"}]})", "objects[0].role"},
+        BadScene{"bad gray", R"({"objects": [{"shape": "circle", "radius_m": 0.01, "gray": 300}]})",
+                 "objects[0].gray"},
+        BadScene{"missing silhouette",
+                 R"({"objects": [{"shape": "silhouette", "file": "nope.png", "width_m": 0.1}]})",
+                 "objects[0].file"},
+        BadScene{"bad role", R"({"objects": [{"shape": "circle", "radius_m": 0.01, "role": "boss"}]})",
+                 "objects[0].role"},
         BadScene{"bad dof", R"({"robot": {"dof": 5}})", "robot.dof"},
-        BadScene{"bad motion", R"({"motion": {"segments": [{"duration_s": 1, "v_mps": [1, 2]}]}})", "motion.segments[0].v_mps"},
+        BadScene{"bad motion", R"({"motion": {"segments": [{"duration_s": 1, "v_mps": [1, 2]}]}})",
+                 "motion.segments[0].v_mps"},
         BadScene{"bad noise", R"({"render": {"noise_sigma_gray": -3}})", "render.noise_sigma_gray"},
-        BadScene{"texture on a circle", R"({"objects": [{"shape": "circle", "radius_m": 0.01, "texture_file": "x.png"}]})", "objects[0].texture_file: only for"}),
+        BadScene{"texture on a circle",
+                 R"({"objects": [{"shape": "circle", "radius_m": 0.01, "texture_file": "x.png"}]})",
+                 "objects[0].texture_file: only for"}),
     [](const auto& info) { return test::testName(info.param.what); });
 
 TEST(SceneFile, SyntaxErrorAndMissingFile) {
@@ -164,7 +174,8 @@ TEST(SimulatedWorld, ScriptedMotionHonoursSegmentBoundaries) {
   s.robot.four_dof = true;
   s.robot.max_linear_mps = 1;
   s.frame_interval_s = 0.3;
-  s.motion.segments = {{0.5, VelocityScrew::fourDof(0.1, 0, 0, 0)}, {0.5, VelocityScrew::fourDof(0, 0.1, 0, 0)}};
+  s.motion.segments = {{0.5, VelocityScrew::fourDof(0.1, 0, 0, 0)},
+                       {0.5, VelocityScrew::fourDof(0, 0.1, 0, 0)}};
   SimulatedWorld w(s);
   for (int i = 0; i < 5; ++i) w.next();  // t = 1.2: 0.5 s along x, 0.5 s along y, then stopped
   const Eigen::Vector3d t = w.robot().pose().translation();

@@ -44,7 +44,8 @@ std::string makeStereoFolder(int n) {
 
 TEST(ImageFiles, NaturalOrderAndFiltering) {
   const std::string dir = test::tempDir();
-  for (const char* n : {"f10.png", "f2.png", "f1.PNG", "notes.txt", "f3.jpg"}) std::ofstream(dir + "/" + n) << "x";
+  for (const char* n : {"f10.png", "f2.png", "f1.PNG", "notes.txt", "f3.jpg"})
+    std::ofstream(dir + "/" + n) << "x";
   const auto files = listImageFiles(dir);
   ASSERT_EQ(files.size(), 4u);
   EXPECT_EQ(fs::path(files[0]).filename(), "f1.PNG");
@@ -78,8 +79,8 @@ TEST(StereoSequence, ReadsBackFramesInOrder) {
 
 TEST(StereoSequence, BrokenFramesAreReportedAndTheSequenceGoesOn) {
   const std::string dir = makeStereoFolder(5);
-  fs::remove(dir + "/right/000001.png");                      // missing right
-  std::ofstream(dir + "/left/000002.png") << "not a png";     // unreadable left
+  fs::remove(dir + "/right/000001.png");                         // missing right
+  std::ofstream(dir + "/left/000002.png") << "not a png";        // unreadable left
   cv::imwrite(dir + "/right/000003.png", pattern(3, {32, 24}));  // size mismatch
   StereoSequenceSource src(dir);
   ASSERT_EQ(src.frameCount(), 5);
@@ -138,7 +139,8 @@ TEST(StereoSequence, SideFilesGivePosesAndCalibration) {
   std::vector<PoseRecord> poses;
   for (int k = 0; k < 3; ++k) poses.push_back({k, 0.1 * k, poseXyzYaw(0.01 * k, 0, 0, 0.1 * k)});
   writePoseCsv(dir + "/poses.csv", poses);
-  saveCalibration(StereoCalibration::symmetric(CameraIntrinsics::ideal({64, 48}, 80), 0.1, 0.05), dir + "/calibration.json");
+  saveCalibration(StereoCalibration::symmetric(CameraIntrinsics::ideal({64, 48}, 80), 0.1, 0.05),
+                  dir + "/calibration.json");
   StereoSequenceSource src(dir);
   ASSERT_TRUE(src.calibration());
   EXPECT_NEAR(src.calibration()->left.fx_px(), 80, 1e-9);

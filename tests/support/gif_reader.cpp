@@ -24,8 +24,10 @@ struct Reader {
     return lo | (u8() << 8);
   }
   void skip(std::size_t n) {
-    if (pos + n > b.size()) ok = false, pos = b.size();
-    else pos += n;
+    if (pos + n > b.size())
+      ok = false, pos = b.size();
+    else
+      pos += n;
   }
 };
 
@@ -33,7 +35,8 @@ struct Reader {
 
 cv::Mat1b readGifGray(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                        std::istreambuf_iterator<char>());
   Reader r{bytes};
   if (bytes.size() < 13 || bytes[0] != 'G' || bytes[1] != 'I' || bytes[2] != 'F') return {};
   r.skip(6);
@@ -67,7 +70,8 @@ cv::Mat1b readGifGray(const std::string& path) {
       // LZW decoding, codes LSB first.
       const int clear = 1 << min_code, eoi = clear + 1;
       std::vector<int> prefix(4096, -1), suffix(4096, 0), length(4096, 0);
-      for (int i = 0; i < clear; ++i) suffix[static_cast<std::size_t>(i)] = i, length[static_cast<std::size_t>(i)] = 1;
+      for (int i = 0; i < clear; ++i)
+        suffix[static_cast<std::size_t>(i)] = i, length[static_cast<std::size_t>(i)] = 1;
       int size = min_code + 1, next = eoi + 1, prev = -1;
       std::vector<std::uint8_t> idx;
       idx.reserve(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
@@ -105,7 +109,8 @@ cv::Mat1b readGifGray(const std::string& path) {
           return {};
         }
         stack.clear();
-        for (int c = emit; c >= 0; c = prefix[static_cast<std::size_t>(c)]) stack.push_back(static_cast<std::uint8_t>(suffix[static_cast<std::size_t>(c)]));
+        for (int c = emit; c >= 0; c = prefix[static_cast<std::size_t>(c)])
+          stack.push_back(static_cast<std::uint8_t>(suffix[static_cast<std::size_t>(c)]));
         idx.insert(idx.end(), stack.rbegin(), stack.rend());
         prev = code;
       }
@@ -113,17 +118,20 @@ cv::Mat1b readGifGray(const std::string& path) {
       std::vector<int> rows;
       if (interlaced) {
         for (int start : {0, 4, 2, 1})
-          for (int y = start; y < h; y += (start == 0 ? 8 : start == 4 ? 8 : start == 2 ? 4 : 2)) rows.push_back(y);
+          for (int y = start; y < h; y += (start == 0 ? 8 : start == 4 ? 8 : start == 2 ? 4 : 2))
+            rows.push_back(y);
       } else {
         for (int y = 0; y < h; ++y) rows.push_back(y);
       }
       const std::size_t ncol = palette.size() / 3;
-      for (std::size_t i = 0; i < idx.size() && i < static_cast<std::size_t>(w) * static_cast<std::size_t>(h); ++i) {
+      for (std::size_t i = 0; i < idx.size() && i < static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+           ++i) {
         const int x = left + static_cast<int>(i % static_cast<std::size_t>(w));
         const int y = top + rows[i / static_cast<std::size_t>(w)];
         if (x < 0 || y < 0 || x >= W || y >= H) continue;
         const std::size_t c = idx[i] < ncol ? idx[i] : 0;
-        out(y, x) = cv::saturate_cast<uchar>(0.299 * palette[3 * c] + 0.587 * palette[3 * c + 1] + 0.114 * palette[3 * c + 2]);
+        out(y, x) = cv::saturate_cast<uchar>(0.299 * palette[3 * c] + 0.587 * palette[3 * c + 1] +
+                                             0.114 * palette[3 * c + 2]);
       }
       return out;
     } else {

@@ -1,11 +1,11 @@
 #include "support/test_support.hpp"
 
-#include <atomic>
+#include <gtest/gtest.h>
 #include <unistd.h>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
 namespace gw::test {

@@ -1,8 +1,8 @@
 #pragma once
 // Helpers shared by the tests: synthetic shapes with known answers and access
 // to the optional evaluation data in ../shared/data.
-#include <opencv2/core.hpp>
 #include <cctype>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
@@ -31,7 +31,7 @@ inline std::string testName(const std::string& text) {
 }  // namespace gw::test
 
 /// Skips the current test when the shared evaluation data is absent.
-#define GW_REQUIRE_SHARED_DATA()                                      \
-  do {                                                                \
+#define GW_REQUIRE_SHARED_DATA()                                                         \
+  do {                                                                                   \
     if (::gw::test::sharedDataDir().empty()) GTEST_SKIP() << "../shared/data is absent"; \
   } while (0)

@@ -7,7 +7,9 @@
 namespace gw {
 namespace {
 
-StereoCalibration calib() { return StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.0); }
+StereoCalibration calib() {
+  return StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.0);
+}
 
 /// Left/right images of a planar polygon (left-frame 3D corners).
 std::pair<cv::Mat, cv::Mat> render(const StereoCalibration& c, const std::vector<Eigen::Vector3d>& P) {
@@ -59,10 +61,11 @@ TEST(LandmarkLearning, BadTemplatesGiveAReason) {
   for (int i = 0; i < 64; ++i)
     circle.emplace_back(0.05 * std::cos(i * M_PI / 32), 0.05 * std::sin(i * M_PI / 32), 0.4);
   expectReason(circle, "corners");
-  expectReason({{-0.05, 0.03, 0.4}, {0.05, 0.03, 0.4}, {0.0, -0.05, 0.4}}, "corners");             // triangle
-  expectReason(rect(0.0, 0.0, 0.06, 0.06, 45, 0.4), "equally close");                                 // diamond
-  expectReason({{-0.06, -0.03, 0.4}, {0.06, -0.03, 0.4}, {0.02, 0.03, 0.4}, {-0.02, 0.03, 0.4}}, "rectangle");  // trapezium
-  expectReason(rect(0.0, 0.13, 0.08, 0.06, 0, 0.4), "border");                                           // cut off
+  expectReason({{-0.05, 0.03, 0.4}, {0.05, 0.03, 0.4}, {0.0, -0.05, 0.4}}, "corners");  // triangle
+  expectReason(rect(0.0, 0.0, 0.06, 0.06, 45, 0.4), "equally close");                   // diamond
+  expectReason({{-0.06, -0.03, 0.4}, {0.06, -0.03, 0.4}, {0.02, 0.03, 0.4}, {-0.02, 0.03, 0.4}},
+               "rectangle");                                    // trapezium
+  expectReason(rect(0.0, 0.13, 0.08, 0.06, 0, 0.4), "border");  // cut off
   const LandmarkLearningResult empty = learnLandmark(cv::Mat1b::zeros(480, 640), cv::Mat1b::zeros(480, 640),
                                                      ImageBorder::Bottom, c, std::nullopt);
   EXPECT_FALSE(empty.ok);

@@ -11,7 +11,9 @@
 namespace gw {
 namespace {
 
-StereoCalibration calib() { return StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.0); }
+StereoCalibration calib() {
+  return StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.0);
+}
 
 cv::Point2d proj(const StereoCalibration& c, int cam, const Eigen::Vector3d& P_l) {
   const Eigen::Vector3d P = cam == 0 ? P_l : Eigen::Vector3d(P_l - Eigen::Vector3d(c.baseline_m, 0, 0));
@@ -28,11 +30,13 @@ LandmarkSegment landmarkOf(const StereoCalibration& c, const Eigen::Vector3d& A,
 }
 
 /// Object description of a 3D rectangle (left frame, plane Z = const) seen by camera `cam`.
-ObjectDescription rectObject(const StereoCalibration& c, int cam, const Eigen::Vector3d& C, double w, double h) {
+ObjectDescription rectObject(const StereoCalibration& c, int cam, const Eigen::Vector3d& C, double w,
+                             double h) {
   ObjectDescription o;
   Contour ct;
-  const Eigen::Vector3d corner[4] = {C + Eigen::Vector3d(-w / 2, -h / 2, 0), C + Eigen::Vector3d(w / 2, -h / 2, 0),
-                                     C + Eigen::Vector3d(w / 2, h / 2, 0), C + Eigen::Vector3d(-w / 2, h / 2, 0)};
+  const Eigen::Vector3d corner[4] = {
+      C + Eigen::Vector3d(-w / 2, -h / 2, 0), C + Eigen::Vector3d(w / 2, -h / 2, 0),
+      C + Eigen::Vector3d(w / 2, h / 2, 0), C + Eigen::Vector3d(-w / 2, h / 2, 0)};
   for (int k = 0; k < 4; ++k)
     for (int t = 0; t < 50; ++t)
       ct.points.push_back(proj(c, cam, corner[k] + (corner[(k + 1) % 4] - corner[k]) * (t / 50.0)));
@@ -172,7 +176,8 @@ TEST(TargetGenerator, RecomputedOnlyForANewGrasp) {
   in.grasp_valid = true;
   ObjectDescription obj[2];
   for (int cam = 0; cam < 2; ++cam) {
-    in.grasp_px[cam] = {proj(c, cam, C + Eigen::Vector3d(0, -0.015, 0)), proj(c, cam, C + Eigen::Vector3d(0, 0.015, 0))};
+    in.grasp_px[cam] = {proj(c, cam, C + Eigen::Vector3d(0, -0.015, 0)),
+                        proj(c, cam, C + Eigen::Vector3d(0, 0.015, 0))};
     obj[cam] = rectObject(c, cam, C + Eigen::Vector3d(0.005, 0, 0), 0.06, 0.03);
     in.objects[cam] = &obj[cam];
   }

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "tracking/contour_geometry.hpp"
 #include "support/test_support.hpp"
+#include "tracking/contour_geometry.hpp"
 #include "tracking_fixtures.hpp"
 
 namespace gw {
@@ -21,7 +21,8 @@ TEST(ContourGeometry, RectangleMomentsAreKnown) {
 }
 
 TEST(ContourGeometry, HolesAreSubtracted) {
-  const auto d = test::describePolygon({{0, 0}, {100, 0}, {100, 100}, {0, 100}}, {{{60, 40}, {80, 40}, {80, 60}, {60, 60}}});
+  const auto d = test::describePolygon({{0, 0}, {100, 0}, {100, 100}, {0, 100}},
+                                       {{{60, 40}, {80, 40}, {80, 60}, {60, 60}}});
   EXPECT_NEAR(d.moments.area_px2, 10000 - 400, 1e-6);
   EXPECT_NEAR(d.moments.centroid_px.x, (10000 * 50 - 400 * 70) / 9600.0, 1e-9);
   EXPECT_NEAR(d.moments.centroid_px.y, 50, 1e-9);
@@ -49,7 +50,7 @@ TEST(ContourGeometry, LineMeetsSquareTwiceAndNearestPairIsKept) {
   EXPECT_NEAR(pair->first.point_px.x, 100, 1e-9);
   EXPECT_NEAR(pair->second.point_px.x, 0, 1e-9);
   EXPECT_EQ(d.point(pair->first.loc), cv::Point2d(100, 50));
-  EXPECT_FALSE(nearestHitPair(d, {-10, 150}, {110, 150}));   // misses
+  EXPECT_FALSE(nearestHitPair(d, {-10, 150}, {110, 150}));                   // misses
   const auto through = lineContourIntersections(d, {-10, -10}, {110, 110});  // through two vertices
   EXPECT_EQ(through.size(), 2u);
 }

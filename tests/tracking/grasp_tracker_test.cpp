@@ -30,11 +30,21 @@ struct Counts {
   int new_grasp = 0, tracked = 0, from_window = 0, unstable = 0, lost = 0;
   void add(TrackingStatus s) {
     switch (s) {
-      case TrackingStatus::NewGrasp: ++new_grasp; break;
-      case TrackingStatus::Tracked: ++tracked; break;
-      case TrackingStatus::FromWindow: ++from_window; break;
-      case TrackingStatus::Unstable: ++unstable; break;
-      case TrackingStatus::Lost: ++lost; break;
+      case TrackingStatus::NewGrasp:
+        ++new_grasp;
+        break;
+      case TrackingStatus::Tracked:
+        ++tracked;
+        break;
+      case TrackingStatus::FromWindow:
+        ++from_window;
+        break;
+      case TrackingStatus::Unstable:
+        ++unstable;
+        break;
+      case TrackingStatus::Lost:
+        ++lost;
+        break;
     }
   }
 };
@@ -71,17 +81,24 @@ TEST_P(TrackerMethods, FollowsAMovingObject) {
     if (r.status != TrackingStatus::Tracked) std::cout << "  frame " << f << ": " << r.message << "\n";
     EXPECT_LE(r.window.size(), 2u);
   }
-  std::cout << name(tp.method) << "/" << name(tp.homography_reference) << ": tracked " << n.tracked << ", new "
-            << n.new_grasp << ", unstable " << n.unstable << ", median error " << test::median(err) << " px\n";
+  std::cout << name(tp.method) << "/" << name(tp.homography_reference) << ": tracked " << n.tracked
+            << ", new " << n.new_grasp << ", unstable " << n.unstable << ", median error "
+            << test::median(err) << " px\n";
   EXPECT_GE(n.tracked, 9);
   EXPECT_LT(test::median(err), 3.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, TrackerMethods,
-                         ::testing::Values(std::pair{TranslationMethod::Moments, HomographyReference::First},
-                                           std::pair{TranslationMethod::Homography, HomographyReference::First},
-                                           std::pair{TranslationMethod::Homography, HomographyReference::Previous}),
-    [](const auto& info) { return std::string(info.param.first == TranslationMethod::Moments ? "moments" : "homography") + (info.param.first == TranslationMethod::Moments ? "" : info.param.second == HomographyReference::First ? "_first" : "_previous"); });
+INSTANTIATE_TEST_SUITE_P(
+    Methods, TrackerMethods,
+    ::testing::Values(std::pair{TranslationMethod::Moments, HomographyReference::First},
+                      std::pair{TranslationMethod::Homography, HomographyReference::First},
+                      std::pair{TranslationMethod::Homography, HomographyReference::Previous}),
+    [](const auto& info) {
+      return std::string(info.param.first == TranslationMethod::Moments ? "moments" : "homography") +
+             (info.param.first == TranslationMethod::Moments    ? ""
+              : info.param.second == HomographyReference::First ? "_first"
+                                                                : "_previous");
+    });
 
 TEST(GraspTracker, NoObjectIsLostAndTheWindowSurvives) {
   GraspTracker tracker;
@@ -154,7 +171,8 @@ TEST(TrackingFilters, RunInATask) {
   EXPECT_EQ(store.stamp("search"), stamp);  // no search on a tracked frame
 
   ExternalGraspTrackingFilter ext;
-  Ports eports(store, {{"tracking", "tracking"}, {"perception", "left/perception"}}, {{"external", "external"}});
+  Ports eports(store, {{"tracking", "tracking"}, {"perception", "left/perception"}},
+               {{"external", "external"}});
   ext.process(eports);
   EXPECT_EQ(store.get<ExternalTrackingResult>("external")->status, TrackingStatus::Tracked);
 }

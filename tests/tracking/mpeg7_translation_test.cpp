@@ -60,7 +60,8 @@ cv::Mat1b normalizedMask(const cv::Mat1b& img, int extent, cv::Size canvas) {
   const double s = static_cast<double>(extent) / std::max(bb.width, bb.height);
   cv::resize(crop, scaled, cv::Size(), s, s, cv::INTER_AREA);
   cv::Mat1b out(canvas, 0);
-  const cv::Rect dst((canvas.width - scaled.cols) / 2, (canvas.height - scaled.rows) / 2, scaled.cols, scaled.rows);
+  const cv::Rect dst((canvas.width - scaled.cols) / 2, (canvas.height - scaled.rows) / 2, scaled.cols,
+                     scaled.rows);
   cv::Mat1b(scaled > 127).copyTo(out(dst));
   return out;
 }
@@ -84,7 +85,8 @@ TEST(Mpeg7Translation, KnownTransformErrors) {
   const int per_file = full ? 3 : 2;
 
   Stats moments{"mpeg7 moments / similarity"}, homog{"mpeg7 homography(4) / perspective"},
-      homog_sim{"mpeg7 homography(4) / similarity"}, robust{"mpeg7 homography(12, RANSAC, 2 refinements) / perspective"};
+      homog_sim{"mpeg7 homography(4) / similarity"},
+      robust{"mpeg7 homography(12, RANSAC, 2 refinements) / perspective"};
   HomographyTranslatorParams rp;
   rp.matching.count = 12;
   rp.ransac = true;

@@ -49,7 +49,8 @@ std::vector<cv::Point2d> smoothCyclic(const std::vector<cv::Point2d>& c, double 
   std::vector<cv::Point2d> o(c.size());
   for (int i = 0; i < n; ++i) {
     cv::Point2d s(0, 0);
-    for (int k = -r; k <= r; ++k) s += w[static_cast<std::size_t>(k + r)] * c[static_cast<std::size_t>(((i + k) % n + n) % n)];
+    for (int k = -r; k <= r; ++k)
+      s += w[static_cast<std::size_t>(k + r)] * c[static_cast<std::size_t>(((i + k) % n + n) % n)];
     o[static_cast<std::size_t>(i)] = s / sw;
   }
   return o;
@@ -100,7 +101,8 @@ ObjectDescription describeMask(const cv::Mat1b& mask, double sigma_px) {
   };
   d.contours.push_back(conv(cs[static_cast<std::size_t>(best)], true));
   for (int ch = hier[static_cast<std::size_t>(best)][2]; ch >= 0; ch = hier[static_cast<std::size_t>(ch)][0])
-    if (cs[static_cast<std::size_t>(ch)].size() >= 8) d.contours.push_back(conv(cs[static_cast<std::size_t>(ch)], false));
+    if (cs[static_cast<std::size_t>(ch)].size() >= 8)
+      d.contours.push_back(conv(cs[static_cast<std::size_t>(ch)], false));
   return finish(d, 0.5);
 }
 
@@ -143,9 +145,15 @@ std::vector<cv::Point2d> apply(const cv::Matx33d& h, const std::vector<cv::Point
 cv::Matx33d randomSimilarity(std::mt19937& rng, cv::Point2d centre, double s_lo, double s_hi) {
   std::uniform_real_distribution<double> ang(-CV_PI, CV_PI), sc(s_lo, s_hi), off(-20, 20);
   const double a = ang(rng), s = sc(rng);
-  return {s * std::cos(a), -s * std::sin(a), centre.x + off(rng),
-          s * std::sin(a), s * std::cos(a),  centre.y + off(rng),
-          0, 0, 1};
+  return {s * std::cos(a),
+          -s * std::sin(a),
+          centre.x + off(rng),
+          s * std::sin(a),
+          s * std::cos(a),
+          centre.y + off(rng),
+          0,
+          0,
+          1};
 }
 
 cv::Matx33d randomPerspective(std::mt19937& rng, cv::Point2d centre, double tilt_deg, double f_px) {

@@ -12,7 +12,8 @@ namespace gw::test {
 /// Description of a polygon (external, any orientation) with optional holes,
 /// edges densified to about `spacing_px`, moments from the polygon (exact).
 ObjectDescription describePolygon(const std::vector<cv::Point2d>& outline,
-                                  const std::vector<std::vector<cv::Point2d>>& holes = {}, double spacing_px = 1.0);
+                                  const std::vector<std::vector<cv::Point2d>>& holes = {},
+                                  double spacing_px = 1.0);
 /// Description of the largest white blob of a mask: pixel contour (cv::findContours),
 /// cyclic Gaussian smoothing of sigma_px (0 = none), moments of the smoothed polygon.
 ObjectDescription describeMask(const cv::Mat1b& mask, double sigma_px = 1.0);

@@ -11,7 +11,8 @@
 namespace gw {
 namespace {
 
-class RenderedSequence : public ::testing::TestWithParam<std::pair<TranslationMethod, HomographyReference>> {};
+class RenderedSequence : public ::testing::TestWithParam<std::pair<TranslationMethod, HomographyReference>> {
+};
 
 TEST_P(RenderedSequence, MostFramesAreTracked) {
   auto source = openSource(test::sourceDir() + "/samples/scenes/wrench_moving.json");
@@ -37,19 +38,26 @@ TEST_P(RenderedSequence, MostFramesAreTracked) {
     }
   }
   std::cout << name(tp.method) << "/" << name(tp.homography_reference) << " over " << frames
-            << " frames: new grasp " << n[TrackingStatus::NewGrasp] << ", tracked " << n[TrackingStatus::Tracked]
-            << ", from window " << n[TrackingStatus::FromWindow] << ", unstable " << n[TrackingStatus::Unstable]
-            << ", lost " << n[TrackingStatus::Lost] << "; right image tracked " << right_tracked << "\n";
+            << " frames: new grasp " << n[TrackingStatus::NewGrasp] << ", tracked "
+            << n[TrackingStatus::Tracked] << ", from window " << n[TrackingStatus::FromWindow]
+            << ", unstable " << n[TrackingStatus::Unstable] << ", lost " << n[TrackingStatus::Lost]
+            << "; right image tracked " << right_tracked << "\n";
   EXPECT_EQ(n[TrackingStatus::Lost], 0);
   EXPECT_GE(n[TrackingStatus::Tracked] + n[TrackingStatus::FromWindow], 20);
   EXPECT_GE(right_tracked, 20);
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, RenderedSequence,
-                         ::testing::Values(std::pair{TranslationMethod::Moments, HomographyReference::First},
-                                           std::pair{TranslationMethod::Homography, HomographyReference::First},
-                                           std::pair{TranslationMethod::Homography, HomographyReference::Previous}),
-    [](const auto& info) { return std::string(info.param.first == TranslationMethod::Moments ? "moments" : "homography") + (info.param.first == TranslationMethod::Moments ? "" : info.param.second == HomographyReference::First ? "_first" : "_previous"); });
+INSTANTIATE_TEST_SUITE_P(
+    Methods, RenderedSequence,
+    ::testing::Values(std::pair{TranslationMethod::Moments, HomographyReference::First},
+                      std::pair{TranslationMethod::Homography, HomographyReference::First},
+                      std::pair{TranslationMethod::Homography, HomographyReference::Previous}),
+    [](const auto& info) {
+      return std::string(info.param.first == TranslationMethod::Moments ? "moments" : "homography") +
+             (info.param.first == TranslationMethod::Moments    ? ""
+              : info.param.second == HomographyReference::First ? "_first"
+                                                                : "_previous");
+    });
 
 }  // namespace
 }  // namespace gw

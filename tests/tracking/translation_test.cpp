@@ -134,7 +134,8 @@ TEST(MomentsTranslator, SymmetricShapeOffersBothAxisDirections) {
 
 TEST(HomographyTranslator, CircleHasTooFewCorrespondences) {
   std::vector<cv::Point2d> c;
-  for (int i = 0; i < 400; ++i) c.emplace_back(100 * std::cos(i * CV_PI / 200), 100 * std::sin(i * CV_PI / 200));
+  for (int i = 0; i < 400; ++i)
+    c.emplace_back(100 * std::cos(i * CV_PI / 200), 100 * std::sin(i * CV_PI / 200));
   const auto d = test::describePolygon(c);
   const auto r = HomographyTranslator().translate(test::graspAcross(d, 0), d, d);
   EXPECT_FALSE(r.ok);

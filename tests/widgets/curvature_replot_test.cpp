@@ -25,7 +25,7 @@ TEST(CurvaturePlot, SameSearchNoRebuildChangedSearchRebuilt) {
   widgets::CurvaturePlot plot;
   plot.setFrame(searchFrame(50, 120), 160, -1);
   ASSERT_EQ(plot.pointCount(), 50);
-  plot.plot()->graph(0)->setName("kept");  // a rebuild would create a new graph
+  plot.plot()->graph(0)->setName("kept");        // a rebuild would create a new graph
   plot.setFrame(searchFrame(50, 120), 160, -1);  // a copy of the same search
   EXPECT_EQ(plot.plot()->graph(0)->name(), "kept");
   plot.setFrame(searchFrame(50, 110), 160, -1);  // new curvature
@@ -33,7 +33,8 @@ TEST(CurvaturePlot, SameSearchNoRebuildChangedSearchRebuilt) {
   plot.setFrame(searchFrame(50, 110), 150, -1);  // new alpha threshold
   bool line_at_150 = false;
   for (int i = 0; i < plot.plot()->itemCount(); ++i)
-    if (auto* l = qobject_cast<QCPItemStraightLine*>(plot.plot()->item(i))) line_at_150 |= l->point1->coords().y() == 150;
+    if (auto* l = qobject_cast<QCPItemStraightLine*>(plot.plot()->item(i)))
+      line_at_150 |= l->point1->coords().y() == 150;
   EXPECT_TRUE(line_at_150);
   plot.setFrame(searchFrame(60, 110), 150, -1);
   EXPECT_EQ(plot.pointCount(), 60);

@@ -1,10 +1,10 @@
+#include <gtest/gtest.h>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
-#include <gtest/gtest.h>
 
 #include "widgets/parameter_panel.hpp"
 
@@ -14,7 +14,8 @@ namespace {
 ParameterSet sampleSet() {
   return ParameterSet({ParamSpec::real("alpha_deg", 160, 90, 180, "deg", "curvature threshold", "grasp"),
                        ParamSpec::integer("sampling_m", 3, 1, 100, "", "m-sampling step", "perception"),
-                       ParamSpec::choice("threshold_method", "valley", {"valley", "otsu", "manual"}, "binarization", "perception"),
+                       ParamSpec::choice("threshold_method", "valley", {"valley", "otsu", "manual"},
+                                         "binarization", "perception"),
                        ParamSpec::boolean("use_holes", true, "regions on holes", "grasp")});
 }
 }  // namespace

@@ -90,7 +90,8 @@ TEST(TargetOverlays, LandmarkSegmentAndFreeSpaceArrowBothSides) {
     const auto& t = f.target.target_px[static_cast<std::size_t>(side)];
     EXPECT_GT(a.dot(0.5 * (t[0] + t[1]) - c), 0.0);
     bool labelled = false;
-    for (const OverlayShape& s : L->shapes) labelled |= s.kind == OverlayShape::Kind::Text && s.text == "landmark";
+    for (const OverlayShape& s : L->shapes)
+      labelled |= s.kind == OverlayShape::Kind::Text && s.text == "landmark";
     EXPECT_TRUE(labelled);
   }
 }
@@ -146,8 +147,12 @@ TEST(TargetOverlays, TargetBoxAndCurrentBoxBothSides) {
     ASSERT_EQ(box.points.size(), 4);
     ASSERT_EQ(cur.points.size(), 4);
     for (int k = 0; k < 4; ++k) {
-      expectPoint(box.points[k], f.target.target_box_px[static_cast<std::size_t>(side)][static_cast<std::size_t>(k)], "p_bb*");
-      expectPoint(cur.points[k], f.target.current_box_px[static_cast<std::size_t>(side)][static_cast<std::size_t>(k)], "box");
+      expectPoint(box.points[k],
+                  f.target.target_box_px[static_cast<std::size_t>(side)][static_cast<std::size_t>(k)],
+                  "p_bb*");
+      expectPoint(cur.points[k],
+                  f.target.current_box_px[static_cast<std::size_t>(side)][static_cast<std::size_t>(k)],
+                  "box");
     }
   }
 }
@@ -165,7 +170,8 @@ TEST(TargetOverlays, CurrentBoxOfLaterFramesIsTheGeneratorsConstructionOnThatFra
     ASSERT_TRUE(cur.dashed);
     ASSERT_EQ(cur.points.size(), 4);
     for (int k = 0; k < 4; ++k) {
-      const cv::Point2d& e = f.target.current_box_px[static_cast<std::size_t>(side)][static_cast<std::size_t>(k)];
+      const cv::Point2d& e =
+          f.target.current_box_px[static_cast<std::size_t>(side)][static_cast<std::size_t>(k)];
       EXPECT_NEAR(cur.points[k].x(), e.x, 1e-6);
       EXPECT_NEAR(cur.points[k].y(), e.y, 1e-6);
     }
@@ -192,7 +198,8 @@ TEST(TargetOverlays, InfeasibleTargetIsDrawnInTheWarningColourWithItsReason) {
   FrameResult f = frameWithTarget();
   const auto feasible = build(f, 0);
   f.target.status = TargetStatus::Infeasible;
-  f.target.message = "grasp-size test: grasp 120 mm longer than the landmark 90 mm; observability test: corner 2";
+  f.target.message =
+      "grasp-size test: grasp 120 mm longer than the landmark 90 mm; observability test: corner 2";
   const auto layers = build(f, 0);
   const OverlayLayer* L = find(layers, "target_box");
   const OverlayLayer* ok = find(feasible, "target_box");
@@ -263,8 +270,10 @@ TEST(TargetOverlays, TrackingWindowOneSegmentPerEntryAppliedEmphasised) {
   }
   ASSERT_EQ(segs.size(), 3u);
   for (int i = 0; i < 3; ++i) {
-    expectPoint(segs[static_cast<std::size_t>(i)]->points[0], t.window[static_cast<std::size_t>(i)].p1_px, "p1");
-    expectPoint(segs[static_cast<std::size_t>(i)]->points[1], t.window[static_cast<std::size_t>(i)].p2_px, "p2");
+    expectPoint(segs[static_cast<std::size_t>(i)]->points[0], t.window[static_cast<std::size_t>(i)].p1_px,
+                "p1");
+    expectPoint(segs[static_cast<std::size_t>(i)]->points[1], t.window[static_cast<std::size_t>(i)].p2_px,
+                "p2");
   }
   EXPECT_GT(segs[2]->width_px, segs[0]->width_px);
   EXPECT_GT(segs[2]->width_px, segs[1]->width_px);
@@ -281,7 +290,8 @@ TEST(TargetOverlays, RealTrackingWindowOfTheEngine) {
   ASSERT_FALSE(f.left_tracking->window.empty());
   const auto layers = build(f, 0);
   int segs = 0;
-  for (const OverlayShape& s : find(layers, "tracking_window")->shapes) segs += s.kind == OverlayShape::Kind::Segments;
+  for (const OverlayShape& s : find(layers, "tracking_window")->shapes)
+    segs += s.kind == OverlayShape::Kind::Segments;
   EXPECT_EQ(segs, static_cast<int>(f.left_tracking->window.size()));
 }
 
@@ -338,8 +348,10 @@ TEST(TrajectoryPlot, TargetMarkersOfEachImage) {
       ASSERT_GE(g->dataCount(), 1);
       // The last marker is the current target (it changes only with a new target).
       const auto last = g->data()->at(g->dataCount() - 1);
-      EXPECT_NEAR(last->key, f.target.target_px[static_cast<std::size_t>(side)][static_cast<std::size_t>(k)].x, 1e-9);
-      EXPECT_NEAR(last->value, f.target.target_px[static_cast<std::size_t>(side)][static_cast<std::size_t>(k)].y, 1e-9);
+      EXPECT_NEAR(last->key,
+                  f.target.target_px[static_cast<std::size_t>(side)][static_cast<std::size_t>(k)].x, 1e-9);
+      EXPECT_NEAR(last->value,
+                  f.target.target_px[static_cast<std::size_t>(side)][static_cast<std::size_t>(k)].y, 1e-9);
     }
   }
   // Same target on every frame -> one marker per point, not one per frame.
@@ -363,8 +375,10 @@ TEST(TrajectoryLayer, ShowsTheTargetPoints) {
       if (s.kind == OverlayShape::Kind::Points && s.marker == OverlayShape::Marker::Square) markers = &s;
     ASSERT_NE(markers, nullptr) << side;
     ASSERT_GE(markers->points.size(), 2);
-    expectPoint(markers->points[markers->points.size() - 2], f.target.target_px[static_cast<std::size_t>(side)][0], "p1*");
-    expectPoint(markers->points[markers->points.size() - 1], f.target.target_px[static_cast<std::size_t>(side)][1], "p2*");
+    expectPoint(markers->points[markers->points.size() - 2],
+                f.target.target_px[static_cast<std::size_t>(side)][0], "p1*");
+    expectPoint(markers->points[markers->points.size() - 1],
+                f.target.target_px[static_cast<std::size_t>(side)][1], "p2*");
   }
 }
 

@@ -1,6 +1,6 @@
 // The tracking panel's view of one frame: window table rows and the translation diagnostics.
-#include <QTableWidget>
 #include <gtest/gtest.h>
+#include <QTableWidget>
 
 #include "widgets/tracking_view.hpp"
 
@@ -76,6 +76,7 @@ TEST(TrackingView, MomentsDiagnostics) {
   d.rotation_deg = -12.345;
   d.scale = 1.0123;
   d.axis_ambiguous = true;
-  EXPECT_EQ(widgets::translationSummary(d), "moments: rotation -12.3 deg, scale 1.012, axis direction ambiguous (both tried)");
+  EXPECT_EQ(widgets::translationSummary(d),
+            "moments: rotation -12.3 deg, scale 1.012, axis direction ambiguous (both tried)");
   EXPECT_TRUE(widgets::translationSummary(TranslationDiagnostics{}).isEmpty());
 }

@@ -1,6 +1,6 @@
+#include <gtest/gtest.h>
 #include <QSignalSpy>
 #include <QTableView>
-#include <gtest/gtest.h>
 
 #include "widgets/frame_overlays.hpp"
 #include "widgets/grasp_table.hpp"
