@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "main_window.hpp"
 #include "session.hpp"
@@ -187,4 +188,54 @@ TEST(Session, OpensAStereoFolderAndSteps) {
   b.session.stepForward();  // past the end: logged, nothing breaks
   ASSERT_TRUE(b.session.waitIdle());
   EXPECT_EQ(b.frameIndex(), 2);
+}
+
+TEST(Session, SessionFileBringsBackLandmarkFrameAndLayout) {
+  const QString path = QString::fromStdString(test::tempDir() + "/landmark.gwsession");
+  nlohmann::json lm;
+  {
+    Bench b;
+    b.open(sceneDefault());
+    b.steps(4);
+    const auto px = b.session.currentFrame()->target.landmark_px;
+    lm["border"] = "bottom";
+    lm["depth_m"] = {0.4, 0.4};
+    const char* cam[2] = {"left", "right"};
+    for (int c = 0; c < 2; ++c)
+      lm[cam[c]] = {{"p1_px", {px[c][0].x - 5, px[c][0].y + 8}}, {"p2_px", {px[c][1].x + 5, px[c][1].y + 8}}};
+    ASSERT_TRUE(b.session.editLandmark(lm, "test"));
+    ASSERT_TRUE(b.session.waitIdle());
+    ASSERT_TRUE(b.window.saveSession(path));
+  }
+  Bench b2;
+  b2.open(sceneDefault());
+  ASSERT_TRUE(b2.window.loadSession(path));
+  ASSERT_TRUE(b2.session.waitIdle(30000));
+  ASSERT_TRUE(b2.errors.isEmpty()) << b2.errors.join("\n").toStdString();
+  EXPECT_EQ(b2.session.landmarkJson(), lm);
+  EXPECT_EQ(b2.frameIndex(), 4);
+  const FramePtr f = b2.session.currentFrame();
+  ASSERT_TRUE(f->target_ran);
+  EXPECT_NEAR(f->target.landmark_px[0][0].y, lm["left"]["p1_px"][1].get<double>(),
+              1e-9);  // the engine uses it
+}
+
+TEST(Session, OpensAVideoFile) {
+  const std::string path = test::tempDir() + "/rect.avi";
+  {
+    cv::VideoWriter w(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, {320, 240}, false);
+    ASSERT_TRUE(w.isOpened());
+    for (int i = 0; i < 5; ++i)
+      w.write(test::drawPolygon({320, 240}, test::rotatedRect({150.0 + 2 * i, 120}, 140, 60, 20), 40, 210));
+  }
+  Bench b;
+  b.open(QString::fromStdString(path));
+  ASSERT_TRUE(b.errors.isEmpty()) << b.errors.join("\n").toStdString();
+  EXPECT_EQ(b.session.source().kind, SourceSpec::Kind::Video);
+  ASSERT_NE(b.session.currentFrame(), nullptr);
+  EXPECT_EQ(b.session.currentFrame()->left_perception.status, PerceptionStatus::Ok);
+  EXPECT_TRUE(b.session.currentFrame()->right_gray.empty());  // mono
+  b.steps(2);
+  EXPECT_EQ(b.frameIndex(), 2);
+  EXPECT_TRUE(b.session.currentFrame()->grasp[0].valid);
 }
