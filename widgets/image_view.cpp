@@ -237,11 +237,17 @@ void ImageView::drawLayers(QPainter& p, double zoom, QRectF bounds, double min_s
   }
 }
 
+void ImageView::setPlaceholderText(const QString& text) {
+  if (text == placeholder_) return;
+  placeholder_ = text;
+  if (image_.isNull()) update();
+}
+
 void ImageView::paintEvent(QPaintEvent*) {
   QPainter p(this);
   if (image_.isNull()) {
     p.setPen(QColor(200, 200, 200));
-    p.drawText(rect(), Qt::AlignCenter, tr("no image"));
+    p.drawText(rect(), Qt::AlignCenter, placeholder_.isEmpty() ? tr("no image") : placeholder_);
     return;
   }
   p.translate(offset_);

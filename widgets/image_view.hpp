@@ -19,6 +19,8 @@ class ImageView : public QWidget {
 
   void setImage(const QImage& image);  ///< keeps zoom/pan when the size is unchanged
   const QImage& image() const { return image_; }
+  /// Text shown while there is no image ("no image" by default).
+  void setPlaceholderText(const QString& text);
   void setLayers(std::vector<OverlayLayer> layers);
   const std::vector<OverlayLayer>& layers() const { return layers_; }
   void setLayerVisible(const QString& id, bool visible);
@@ -57,6 +59,7 @@ class ImageView : public QWidget {
   /// closer than min_step_px (screen) to the previous one (0: keep all).
   void drawLayers(QPainter& p, double zoom, QRectF text_bounds, double min_step_px) const;
   QImage image_;
+  QString placeholder_;
   std::vector<OverlayLayer> layers_;
   std::map<QString, bool> visible_;
   std::optional<QPointF> highlight_;

@@ -114,6 +114,7 @@ void ImageDock::refresh() {
   const PerceptionResult& p = side_ == 0 ? f->left_perception : f->right_perception;
   if (img.empty()) {
     panel_->setCaption(side_ == 1 ? tr("mono source: no right image") : tr("no image"));
+    view->setPlaceholderText(side_ == 1 ? tr("mono source: no right image") : tr("no image"));
   } else {
     QString cap = tr("threshold %1 (%2) · %3 object(s) · %4")
                       .arg(p.binarization.threshold)
