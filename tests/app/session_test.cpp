@@ -11,41 +11,15 @@
 #include "main_window.hpp"
 #include "session.hpp"
 #include "support/test_support.hpp"
+#include "workbench_fixture.hpp"
 
 using namespace gw;
 using namespace gw::app;
-
-namespace {
-
-QString sceneDefault() { return QString::fromStdString(test::sourceDir() + "/samples/scenes/default.json"); }
-
-struct Bench {
-  Session session;
-  MainWindow window{&session};
-  QStringList errors;
-  Bench() {
-    QObject::connect(&session, &Session::logMessage, [this](widgets::LogLevel l, const QString& m) {
-      if (l == widgets::LogLevel::Error) errors << m;
-    });
-    session.setHistoryBudget(256u << 20, 100);
-  }
-  void open(const QString& p) {
-    window.openPath(p);
-    ASSERT_TRUE(session.waitIdle(30000));
-  }
-  void steps(int n) {
-    for (int i = 0; i < n; ++i) {
-      session.stepForward();
-      ASSERT_TRUE(session.waitIdle());
-    }
-  }
-  int frameIndex() const { return session.currentFrame() ? session.currentFrame()->frame_index : -1; }
-};
-
-}  // namespace
+using gw::test::sceneDefault;
+using gw::test::Workbench;
 
 TEST(Session, ParameterChangeOnAPastFrameRerunsThatFrame) {
-  Bench b;
+  Workbench b;
   b.open(sceneDefault());
   b.steps(5);
   ASSERT_EQ(b.frameIndex(), 5);
@@ -89,7 +63,7 @@ TEST(Session, ParameterChangeOnAPastFrameRerunsThatFrame) {
 }
 
 TEST(Session, BatchRunReportsProgressAndEnds) {
-  Bench b;
+  Workbench b;
   b.open(sceneDefault());
   QSignalSpy spy(&b.session, &Session::progress);
   b.session.runBatch(20);
@@ -104,7 +78,7 @@ TEST(Session, BatchRunReportsProgressAndEnds) {
 }
 
 TEST(Session, BatchRunToTheEndCanBeCancelled) {
-  Bench b;
+  Workbench b;
   b.open(sceneDefault());
   QSignalSpy spy(&b.session, &Session::progress);
   b.session.runBatch(0);  // the simulated loop has no end but convergence: unknown length
@@ -122,7 +96,7 @@ TEST(Session, BatchRunToTheEndCanBeCancelled) {
 }
 
 TEST(Session, LandmarkEditIsUndoableAndReachesTheEngine) {
-  Bench b;
+  Workbench b;
   b.open(sceneDefault());
   b.steps(2);
   const FramePtr before = b.session.currentFrame();
@@ -174,7 +148,7 @@ TEST(Session, OpensAStereoFolderAndSteps) {
     cv::imwrite((dir / "right" / name).string(),
                 test::drawPolygon({320, 240}, test::rotatedRect({140.0 + i, 120}, 140, 60, 20), 40, 210));
   }
-  Bench b;
+  Workbench b;
   b.open(QString::fromStdString(dir.string()));
   ASSERT_TRUE(b.errors.isEmpty()) << b.errors.join("\n").toStdString();
   EXPECT_EQ(b.session.source().kind, SourceSpec::Kind::Folder);
@@ -194,7 +168,7 @@ TEST(Session, SessionFileBringsBackLandmarkFrameAndLayout) {
   const QString path = QString::fromStdString(test::tempDir() + "/landmark.gwsession");
   nlohmann::json lm;
   {
-    Bench b;
+    Workbench b;
     b.open(sceneDefault());
     b.steps(4);
     const auto px = b.session.currentFrame()->target.landmark_px;
@@ -207,7 +181,7 @@ TEST(Session, SessionFileBringsBackLandmarkFrameAndLayout) {
     ASSERT_TRUE(b.session.waitIdle());
     ASSERT_TRUE(b.window.saveSession(path));
   }
-  Bench b2;
+  Workbench b2;
   b2.open(sceneDefault());
   ASSERT_TRUE(b2.window.loadSession(path));
   ASSERT_TRUE(b2.session.waitIdle(30000));
@@ -228,7 +202,7 @@ TEST(Session, OpensAVideoFile) {
     for (int i = 0; i < 5; ++i)
       w.write(test::drawPolygon({320, 240}, test::rotatedRect({150.0 + 2 * i, 120}, 140, 60, 20), 40, 210));
   }
-  Bench b;
+  Workbench b;
   b.open(QString::fromStdString(path));
   ASSERT_TRUE(b.errors.isEmpty()) << b.errors.join("\n").toStdString();
   EXPECT_EQ(b.session.source().kind, SourceSpec::Kind::Video);

@@ -16,13 +16,14 @@
 #include "widgets/histogram_plot.hpp"
 #include "widgets/image_panel.hpp"
 #include "widgets/log_view.hpp"
+#include "workbench_fixture.hpp"
 
 using namespace gw;
 using namespace gw::app;
+using gw::test::sceneDefault;
+using gw::test::Workbench;
 
 namespace {
-
-QString sceneDefault() { return QString::fromStdString(test::sourceDir() + "/samples/scenes/default.json"); }
 
 /// A dark rotated rectangle on a bright background, written as PNG.
 QString rectangleImage() {
@@ -31,23 +32,6 @@ QString rectangleImage() {
   cv::imwrite(path, img);
   return QString::fromStdString(path);
 }
-
-struct Workbench {
-  Session session;
-  MainWindow window{&session};
-  QStringList errors;
-  Workbench() {
-    QObject::connect(&session, &Session::logMessage, [this](widgets::LogLevel l, const QString& m) {
-      if (l == widgets::LogLevel::Error) errors << m;
-    });
-    session.setHistoryBudget(256u << 20, 100);
-  }
-  void open(const QString& p) {
-    window.openPath(p);
-    ASSERT_TRUE(session.waitIdle(30000));
-  }
-  int frameIndex() const { return session.currentFrame() ? session.currentFrame()->frame_index : -1; }
-};
 
 }  // namespace
 

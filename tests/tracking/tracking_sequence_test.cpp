@@ -7,6 +7,7 @@
 #include "sources/open_source.hpp"
 #include "support/test_support.hpp"
 #include "tracking/grasp_tracker.hpp"
+#include "tracking/method_case_name.hpp"
 
 namespace gw {
 namespace {
@@ -52,12 +53,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(std::pair{TranslationMethod::Moments, HomographyReference::First},
                       std::pair{TranslationMethod::Homography, HomographyReference::First},
                       std::pair{TranslationMethod::Homography, HomographyReference::Previous}),
-    [](const auto& info) {
-      return std::string(info.param.first == TranslationMethod::Moments ? "moments" : "homography") +
-             (info.param.first == TranslationMethod::Moments    ? ""
-              : info.param.second == HomographyReference::First ? "_first"
-                                                                : "_previous");
-    });
+    test::methodCaseName);
 
 }  // namespace
 }  // namespace gw

@@ -1,0 +1,40 @@
+#pragma once
+// The workbench as the GUI tests drive it: a Session, its MainWindow and the
+// errors it logged, with helpers that wait for the engine's worker thread.
+#include <gtest/gtest.h>
+#include <QStringList>
+
+#include "main_window.hpp"
+#include "session.hpp"
+#include "support/test_support.hpp"
+
+namespace gw::test {
+
+inline QString sceneDefault() { return QString::fromStdString(sourceDir() + "/samples/scenes/default.json"); }
+
+struct Workbench {
+  app::Session session;
+  app::MainWindow window{&session};
+  QStringList errors;  ///< every message logged at error level
+  Workbench() {
+    QObject::connect(&session, &app::Session::logMessage, [this](widgets::LogLevel l, const QString& m) {
+      if (l == widgets::LogLevel::Error) errors << m;
+    });
+    session.setHistoryBudget(256u << 20, 100);
+  }
+  /// Opens a path as the user would (File > Open, drag and drop) and waits for the first frame.
+  void open(const QString& p) {
+    window.openPath(p);
+    ASSERT_TRUE(session.waitIdle(30000));
+  }
+  /// Steps forward n frames, waiting for each.
+  void steps(int n) {
+    for (int i = 0; i < n; ++i) {
+      session.stepForward();
+      ASSERT_TRUE(session.waitIdle());
+    }
+  }
+  int frameIndex() const { return session.currentFrame() ? session.currentFrame()->frame_index : -1; }
+};
+
+}  // namespace gw::test
