@@ -52,3 +52,4 @@ endif()
 
 # Every C++ file follows .clang-format.
 add_test(NAME Style.ClangFormat COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/scripts/check-format.sh)
+set_tests_properties(Style.ClangFormat PROPERTIES SKIP_RETURN_CODE 77)

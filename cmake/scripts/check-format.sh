@@ -5,8 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 CF=$(command -v clang-format || command -v clang-format-14 || true)
 if [ -z "$CF" ]; then
-  echo "check-format: clang-format is not installed (cmake/scripts/setup-deps.sh installs it)" >&2
-  exit 1
+  echo "check-format: clang-format is not installed (cmake/scripts/setup-deps.sh installs it): skipped" >&2
+  exit 77  # CTest reports the check as skipped (SKIP_RETURN_CODE), not passed
 fi
 mapfile -t files < <(find app core widgets tests -name '*.cpp' -o -name '*.hpp' | sort)
 if [ "${1:-}" = "--fix" ]; then
