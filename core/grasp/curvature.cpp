@@ -3,22 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/cyclic_index.hpp"
 #include "common/error.hpp"
 
 namespace gw {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / CV_PI;
-
-/// i mod n in [0, n); cheap for the usual -n <= i < 2n.
-inline int wrap(int i, int n) {
-  if (i >= n)
-    i -= n;
-  else if (i < 0)
-    i += n;
-  if (i >= n || i < 0) i = ((i % n) + n) % n;
-  return i;
-}
 
 inline double fastAngle(double c, double s) {
   s = std::abs(s);
@@ -51,8 +42,8 @@ void neighbourMeans(const std::vector<cv::Point2d>& p, int i, int k, cv::Point2d
   const int n = static_cast<int>(p.size());
   pa = pb = {0, 0};
   for (int j = 1; j <= k; ++j) {
-    pa += p[static_cast<std::size_t>(wrap(i - j, n))];
-    pb += p[static_cast<std::size_t>(wrap(i + j, n))];
+    pa += p[static_cast<std::size_t>(wrapIndex(i - j, n))];
+    pb += p[static_cast<std::size_t>(wrapIndex(i + j, n))];
   }
   pa *= 1.0 / k;
   pb *= 1.0 / k;
@@ -120,7 +111,7 @@ double curvatureAt(const std::vector<cv::Point2d>& p, int i, int k, CurvatureFun
   const int n = static_cast<int>(p.size());
   if (n < 3) return 180.0;
   k = std::clamp(k, 1, std::max(1, (n - 1) / 2));
-  i = wrap(i, n);
+  i = wrapIndex(i, n);
   const cv::Point2d& pi = p[static_cast<std::size_t>(i)];
   switch (f) {
     case CurvatureFunction::KTorsion: {
@@ -129,15 +120,15 @@ double curvatureAt(const std::vector<cv::Point2d>& p, int i, int k, CurvatureFun
       return angleBetween(pa - pi, pb - pi);
     }
     case CurvatureFunction::KCosine:
-      return angleBetween(p[static_cast<std::size_t>(wrap(i - k, n))] - pi,
-                          p[static_cast<std::size_t>(wrap(i + k, n))] - pi);
+      return angleBetween(p[static_cast<std::size_t>(wrapIndex(i - k, n))] - pi,
+                          p[static_cast<std::size_t>(wrapIndex(i + k, n))] - pi);
     case CurvatureFunction::KCurvature: {
       cv::Point2d before(0, 0), after(0, 0);
       for (int j = 0; j < k; ++j) {
-        after += unit(p[static_cast<std::size_t>(wrap(i + j + 1, n))] -
-                      p[static_cast<std::size_t>(wrap(i + j, n))]);
-        before += unit(p[static_cast<std::size_t>(wrap(i - j, n))] -
-                       p[static_cast<std::size_t>(wrap(i - j - 1, n))]);
+        after += unit(p[static_cast<std::size_t>(wrapIndex(i + j + 1, n))] -
+                      p[static_cast<std::size_t>(wrapIndex(i + j, n))]);
+        before += unit(p[static_cast<std::size_t>(wrapIndex(i - j, n))] -
+                       p[static_cast<std::size_t>(wrapIndex(i - j - 1, n))]);
       }
       // angle between -before and after == 180 - |turning|
       return angleBetween(-before, after);
@@ -191,8 +182,9 @@ namespace {
 cv::Point2d normalFromChord(const std::vector<cv::Point2d>& p, int i, cv::Point2d t) {
   const int n = static_cast<int>(p.size());
   if (t.x == 0 && t.y == 0)
-    t = p[static_cast<std::size_t>(wrap(i + 1, n))] - p[static_cast<std::size_t>(wrap(i - 1, n))];
-  if (t.x == 0 && t.y == 0) t = p[static_cast<std::size_t>(wrap(i + 1, n))] - p[static_cast<std::size_t>(i)];
+    t = p[static_cast<std::size_t>(wrapIndex(i + 1, n))] - p[static_cast<std::size_t>(wrapIndex(i - 1, n))];
+  if (t.x == 0 && t.y == 0)
+    t = p[static_cast<std::size_t>(wrapIndex(i + 1, n))] - p[static_cast<std::size_t>(i)];
   return unit(cv::Point2d(t.y, -t.x));
 }
 }  // namespace
@@ -214,8 +206,8 @@ void contourGeometry(const std::vector<cv::Point2d>& p, int k, CurvatureFunction
   // Sliding sums of the k points before (sa) and after (sb) point i.
   cv::Point2d sa(0, 0), sb(0, 0);
   for (int j = 1; j <= k; ++j) {
-    sa += p[static_cast<std::size_t>(wrap(-j, n))];
-    sb += p[static_cast<std::size_t>(wrap(j, n))];
+    sa += p[static_cast<std::size_t>(wrapIndex(-j, n))];
+    sb += p[static_cast<std::size_t>(wrapIndex(j, n))];
   }
   const double inv = 1.0 / k;
   for (int i = 0; i < n; ++i) {
@@ -243,7 +235,7 @@ cv::Point2d normalAt(const std::vector<cv::Point2d>& p, int i, int k) {
   const int n = static_cast<int>(p.size());
   if (n < 2) return {0, 0};
   k = std::clamp(k, 1, std::max(1, (n - 1) / 2));
-  i = wrap(i, n);
+  i = wrapIndex(i, n);
   cv::Point2d pa, pb;
   neighbourMeans(p, i, k, pa, pb);
   return normalFromChord(p, i, pb - pa);

@@ -4,21 +4,14 @@
 #include <cmath>
 #include <numeric>
 
+#include "common/cyclic_index.hpp"
+
 namespace gw {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / CV_PI;
 constexpr int kMinContourPoints = 8;
 
-/// i mod n in [0, n); cheap for the usual -n <= i < 2n.
-inline int wrap(int i, int n) {
-  if (i >= n)
-    i -= n;
-  else if (i < 0)
-    i += n;
-  if (i >= n || i < 0) i = ((i % n) + n) % n;
-  return i;
-}
 inline double cross(cv::Point2d a, cv::Point2d b) { return a.x * b.y - a.y * b.x; }
 inline cv::Point2d unit(cv::Point2d v) {
   const double l = std::hypot(v.x, v.y);
@@ -97,7 +90,7 @@ void candidates(const GraspRegion& r, int mid, int n, double spacing, const Gras
     lo = std::max(0, mid - rad);
     hi = std::min(r.count - 1, mid + rad);
   }
-  for (int o = lo; o <= hi; ++o) out.push_back(wrap(r.first + o, n));
+  for (int o = lo; o <= hi; ++o) out.push_back(wrapIndex(r.first + o, n));
 }
 
 /// Offset in region r of the point whose projection on e is closest to `target`.
@@ -106,7 +99,7 @@ int seedOffset(const GraspRegion& r, const std::vector<cv::Point2d>& pts, cv::Po
   int best = (r.count - 1) / 2;
   double bd = 1e300;
   for (int o = 0; o < r.count; ++o) {
-    const double dd = std::abs(e.dot(pts[static_cast<std::size_t>(wrap(r.first + o, n))]) - target);
+    const double dd = std::abs(e.dot(pts[static_cast<std::size_t>(wrapIndex(r.first + o, n))]) - target);
     if (dd < bd) bd = dd, best = o;
   }
   return best;
@@ -140,13 +133,13 @@ static std::vector<GraspRegion> regionsFromCurvature(int contour_index, const st
     open = false;
     if (cur.count * spacing < prm.min_region_length_px || cur.count < 1) return;
     cv::Point2d ns(0, 0);
-    for (int o = 0; o < cur.count; ++o) ns += nrm[static_cast<std::size_t>(wrap(cur.first + o, n))];
+    for (int o = 0; o < cur.count; ++o) ns += nrm[static_cast<std::size_t>(wrapIndex(cur.first + o, n))];
     cur.normal = unit(ns);
-    cur.center = wrap(cur.first + (cur.count - 1) / 2, n);
+    cur.center = wrapIndex(cur.first + (cur.count - 1) / 2, n);
     out.push_back(cur);
   };
   for (int s = 0; s < n; ++s) {
-    const int i = wrap(start + s, n);
+    const int i = wrapIndex(start + s, n);
     const double a = curv[static_cast<std::size_t>(i)];
     if (a < prm.alpha_deg) {
       close();
@@ -229,7 +222,7 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
     geom[r].center_px = pts[static_cast<std::size_t>(g.center)];
     double rad2 = 0;
     for (int o = 0; o < g.count; ++o) {
-      const cv::Point2d v = pts[static_cast<std::size_t>(wrap(g.first + o, n))] - geom[r].center_px;
+      const cv::Point2d v = pts[static_cast<std::size_t>(wrapIndex(g.first + o, n))] - geom[r].center_px;
       rad2 = std::max(rad2, v.dot(v));
     }
     geom[r].radius_px = std::sqrt(rad2);
@@ -252,7 +245,7 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
         const int n = static_cast<int>(pts.size());
         double lo = 1e300, hi = -1e300;
         for (int o = 0; o < r.count; ++o) {
-          const double v = e.dot(pts[static_cast<std::size_t>(wrap(r.first + o, n))]);
+          const double v = e.dot(pts[static_cast<std::size_t>(wrapIndex(r.first + o, n))]);
           lo = std::min(lo, v);
           hi = std::max(hi, v);
         }

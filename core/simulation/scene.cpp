@@ -367,27 +367,19 @@ void saveScene(const Scene& scene, const std::string& path) {
   writeFileAtomic(path, sceneToJson(scene).dump(2) + "\n");
 }
 
+Ring2d builtinWrenchOutline() {
+  // Open-end wrench: a handle with a head at each end (metres, object frame).
+  return {{-0.075, -0.008}, {0.045, -0.008}, {0.052, -0.018}, {0.068, -0.020}, {0.080, -0.008},
+          {0.066, -0.006},  {0.066, 0.006},  {0.080, 0.008},  {0.068, 0.020},  {0.052, 0.018},
+          {0.045, 0.008},   {-0.075, 0.008}, {-0.085, 0.014}, {-0.095, 0.0},   {-0.085, -0.014}};
+}
+
 Scene builtinScene() {
   Scene s;
   s.name = "builtin-wrench";
   s.description = "built-in scene: a wrench-like flat tool 0.45 m in front of the cameras";
   s.calibration = StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800.0), 0.12, 0.10);
-  // Open-end wrench: a handle with a head at each end (metres, object frame).
-  s.objects.push_back(PlanarObject::polygon("wrench", {{-0.075, -0.008},
-                                                       {0.045, -0.008},
-                                                       {0.052, -0.018},
-                                                       {0.068, -0.020},
-                                                       {0.080, -0.008},
-                                                       {0.066, -0.006},
-                                                       {0.066, 0.006},
-                                                       {0.080, 0.008},
-                                                       {0.068, 0.020},
-                                                       {0.052, 0.018},
-                                                       {0.045, 0.008},
-                                                       {-0.075, 0.008},
-                                                       {-0.085, 0.014},
-                                                       {-0.095, 0.0},
-                                                       {-0.085, -0.014}}));
+  s.objects.push_back(PlanarObject::polygon("wrench", builtinWrenchOutline()));
   s.objects.back().depth_m = 0.45;
   s.render.background_gray = 200;
   s.render.noise_sigma_gray = 2.0;

@@ -93,6 +93,8 @@ nlohmann::json sceneToJson(const Scene& scene);
 void saveScene(const Scene& scene, const std::string& path);
 
 /// A built-in scene (a wrench-like tool, 640x480 head) for when no file is given.
+/// The outline of the built-in scene's open-end wrench, 0.175 m long (object frame, metres).
+Ring2d builtinWrenchOutline();
 Scene builtinScene();
 
 }  // namespace gw

@@ -5,12 +5,12 @@
 #include <limits>
 #include <sstream>
 
+#include "common/cyclic_index.hpp"
 #include "tracking/contour_geometry.hpp"
 
 namespace gw {
 namespace {
 
-int wrap(int i, int n) { return ((i % n) + n) % n; }
 double wrapd(double s, double n) {
   double w = std::fmod(s, n);
   return w < 0 ? w + n : w;
@@ -54,7 +54,7 @@ CurvatureMatchResult matchCurvaturePeaks(const std::vector<cv::Point2d>& ref,
   }
   const auto& kr = res.ref_curvature = turningAngles(rr.points, p.support);
   const auto& kt = res.target_curvature = turningAngles(rt.points, p.support);
-  auto at = [n](const std::vector<double>& v, int i) { return v[static_cast<std::size_t>(wrap(i, n))]; };
+  auto at = [n](const std::vector<double>& v, int i) { return v[static_cast<std::size_t>(wrapIndex(i, n))]; };
 
   // Peaks of |kappa| on the reference, greedy non-maximum suppression.
   std::vector<int> cand;

@@ -2,6 +2,7 @@
 // re-runs THAT frame, batch runs report progress and can be cancelled, the
 // landmark is an undoable edit that reaches the engine, folders open as sources.
 #include <gtest/gtest.h>
+#include <QElapsedTimer>
 #include <QSignalSpy>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -85,7 +86,11 @@ TEST(Session, BatchRunToTheEndCanBeCancelled) {
   ASSERT_GE(spy.count(), 1);
   EXPECT_EQ(spy.first().at(1).toInt(), -1);
   // Let a few frames run, then cancel.
-  while (b.frameIndex() < 5) QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  QElapsedTimer waited;
+  waited.start();
+  while (b.frameIndex() < 5 && waited.elapsed() < 30000)
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  ASSERT_GE(b.frameIndex(), 5) << "the batch run did not start";
   b.session.cancelWork();
   ASSERT_TRUE(b.session.waitIdle(30000));
   const int stopped_at = b.frameIndex();

@@ -7,6 +7,7 @@
 #include "common/error.hpp"
 #include "simulation/planar_object.hpp"
 #include "simulation/polygon_raster.hpp"
+#include "simulation/scene.hpp"
 #include "simulation/stereo_renderer.hpp"
 #include "support/test_support.hpp"
 
@@ -51,24 +52,7 @@ TEST(Rasterizer, ClipsToTheImage) {
   EXPECT_TRUE(rasterizeCoverage({{{100, 100}, {110, 100}, {110, 110}}}, {20, 20}).empty());
 }
 
-PlanarObject wrench() {
-  PlanarObject o = PlanarObject::polygon("wrench", {{-0.075, -0.008},
-                                                    {0.045, -0.008},
-                                                    {0.052, -0.018},
-                                                    {0.068, -0.020},
-                                                    {0.080, -0.008},
-                                                    {0.066, -0.006},
-                                                    {0.066, 0.006},
-                                                    {0.080, 0.008},
-                                                    {0.068, 0.020},
-                                                    {0.052, 0.018},
-                                                    {0.045, 0.008},
-                                                    {-0.075, 0.008},
-                                                    {-0.085, 0.014},
-                                                    {-0.095, 0.0},
-                                                    {-0.085, -0.014}});
-  return o;
-}
+PlanarObject wrench() { return PlanarObject::polygon("wrench", builtinWrenchOutline()); }
 
 PlanarObject plateWithHole() {
   PlanarObject o = PlanarObject::rectangle("plate", 0.09, 0.06);
