@@ -1,10 +1,10 @@
 # One folder per pipeline stage; each builds the static library gw::<stage>.
 # Order matters only for dependencies.
 add_subdirectory(common)
+add_subdirectory(camera)
 add_subdirectory(architecture)
 add_subdirectory(perception)
 add_subdirectory(grasp)
-add_subdirectory(camera)
 add_subdirectory(simulation)
 add_subdirectory(sources)
 add_subdirectory(tracking)

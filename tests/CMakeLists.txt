@@ -53,3 +53,11 @@ endif()
 # Every C++ file follows .clang-format.
 add_test(NAME Style.ClangFormat COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/scripts/check-format.sh)
 set_tests_properties(Style.ClangFormat PROPERTIES SKIP_RETURN_CODE 77)
+
+# Each core module includes only the headers of the modules it declares (transitively)
+# in core/*/CMakeLists.txt; the second test proves the check catches a violation.
+add_test(NAME Structure.CoreIncludes COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/scripts/check-includes.sh)
+add_test(NAME Structure.CoreIncludesCatchesViolation
+  COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/scripts/check-includes.sh ${CMAKE_CURRENT_SOURCE_DIR}/support/include_check)
+set_tests_properties(Structure.CoreIncludesCatchesViolation PROPERTIES
+  PASS_REGULAR_EXPRESSION "alpha/a.hpp includes beta/b.hpp but module 'alpha' does not depend on 'beta'")

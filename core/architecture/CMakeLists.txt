@@ -1,1 +1,1 @@
-gw_core_module(architecture DEPS common)
+gw_core_module(architecture DEPS common camera)

@@ -52,10 +52,11 @@ void CompositeFilter::connect(const std::string& from, const std::string& to) {
 void CompositeFilter::pushParameters() {
   for (auto& c : children_)
     for (const auto& s : c->parameters().specs()) c->parameters().set(s.name, params_.value(s.name));
+  pushed_revision_ = params_.revision();
 }
 
 void CompositeFilter::process(Ports& ports) {
-  pushParameters();
+  if (pushed_revision_ != params_.revision()) pushParameters();
   // Key of each child's output.
   std::map<std::string, std::string> out_key;  // "child.port" -> key
   for (auto& c : children_)

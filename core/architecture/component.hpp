@@ -138,13 +138,15 @@ class CompositeFilter : public Filter {
   void reset() override;
 
   const std::vector<std::unique_ptr<Filter>>& children() const { return children_; }
-  /// Copies the composite's parameter values down to the children (called by process()).
+  /// Copies the composite's parameter values down to the children (called by process()
+  /// when the composite's parameters changed since the last copy).
   void pushParameters();
 
  private:
   std::vector<PortSpec> inputs_, outputs_;
   std::vector<std::unique_ptr<Filter>> children_;
   std::vector<std::pair<std::string, std::string>> links_;
+  std::uint64_t pushed_revision_ = 0;  ///< revision of params_ last pushed (0: never)
 };
 
 /// A task: sensors, one behavior and actuators connected through a DataStore

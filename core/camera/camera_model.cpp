@@ -7,8 +7,6 @@
 
 namespace gw {
 
-const char* toString(CameraSide side) { return side == CameraSide::Left ? "left" : "right"; }
-
 namespace {
 
 void requirePositive(double v, const std::string& where, const char* field) {

@@ -18,10 +18,15 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
+#include "common/enum_table.hpp"
+
 namespace gw {
 
 enum class CameraSide { Left, Right };
-const char* toString(CameraSide side);
+inline constexpr auto kCameraSideTable =
+    makeEnumTable<CameraSide>("camera side", {{CameraSide::Left, "left"}, {CameraSide::Right, "right"}});
+constexpr const auto& enumTable(CameraSide) { return kCameraSideTable; }
+inline const char* toString(CameraSide side) { return enumName(side); }
 
 /// Intrinsic parameters of one camera: Tsai's model without radial distortion
 /// (table 4.1), plus the image parameters of table 4.3.

@@ -1,5 +1,6 @@
 #include "common/parameters.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -154,6 +155,11 @@ ParamValue ParamSpec::coerce(const ParamValue& v) const {
 
 ParameterSet::ParameterSet(std::vector<ParamSpec> specs) { add(specs); }
 
+void ParameterSet::touch() {
+  static std::atomic<std::uint64_t> counter{0};
+  revision_ = ++counter;
+}
+
 void ParameterSet::add(const std::vector<ParamSpec>& specs) {
   for (const auto& s : specs) {
     if (index_.count(s.name)) throw ParameterError("parameter '" + s.name + "' is declared twice");
@@ -162,11 +168,13 @@ void ParameterSet::add(const std::vector<ParamSpec>& specs) {
     specs_.push_back(s);
     values_[s.name] = s.coerce(s.default_value);
   }
+  touch();
 }
 
 void ParameterSet::merge(const ParameterSet& other) {
   add(other.specs());
   for (const auto& s : other.specs()) values_[s.name] = other.value(s.name);
+  touch();
 }
 
 bool ParameterSet::has(const std::string& name) const { return index_.count(name) > 0; }
@@ -178,7 +186,11 @@ const ParamSpec& ParameterSet::spec(const std::string& name) const {
 }
 
 void ParameterSet::set(const std::string& name, const ParamValue& value) {
-  values_[name] = spec(name).coerce(value);
+  ParamValue v = spec(name).coerce(value);
+  ParamValue& slot = values_[name];
+  if (slot == v) return;
+  slot = std::move(v);
+  touch();
 }
 
 void ParameterSet::setFromText(const std::string& name, const std::string& text) {
@@ -224,12 +236,11 @@ const ParamValue& ParameterSet::value(const std::string& name) const {
   return values_.at(name);
 }
 
-void ParameterSet::reset(const std::string& name) {
-  values_[name] = spec(name).coerce(spec(name).default_value);
-}
+void ParameterSet::reset(const std::string& name) { set(name, spec(name).default_value); }
 
 void ParameterSet::resetAll() {
   for (const auto& s : specs_) values_[s.name] = s.coerce(s.default_value);
+  touch();
 }
 
 bool ParameterSet::isDefault(const std::string& name) const {
@@ -290,6 +301,7 @@ void ParameterSet::fromJson(const nlohmann::json& j) {
     staged[s.name] = s.coerce(v);
   }
   for (auto& [k, v] : staged) values_[k] = std::move(v);
+  touch();
 }
 
 void ParameterSet::saveFile(const std::string& path) const { writeFileAtomic(path, toJson().dump(2) + "\n"); }

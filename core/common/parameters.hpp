@@ -53,6 +53,10 @@ struct ParamSpec {
 
 std::string toString(const ParamValue& v);
 
+/// The field table of a parameter struct S (common/param_table.hpp).
+template <class S>
+class ParamTable;
+
 /// An ordered set of parameter specs with their current values.
 class ParameterSet {
  public:
@@ -90,6 +94,11 @@ class ParameterSet {
   /// Keys absent from `j` keep their current value. All-or-nothing: on error no value changes.
   void fromJson(const nlohmann::json& j);
 
+  /// Changes whenever a spec is added or a value changes (set() of the current value does not
+  /// change it); never repeats, not even across sets (a copy keeps its source's revision).
+  /// Components rebuild their typed parameter structs only when it changed.
+  std::uint64_t revision() const { return revision_; }
+
   void saveFile(const std::string& path) const;  ///< atomic (temporary file + rename)
   void loadFile(const std::string& path);        ///< InputError / ParameterError naming the file
 
@@ -97,6 +106,8 @@ class ParameterSet {
   std::vector<ParamSpec> specs_;
   std::map<std::string, ParamValue> values_;
   std::map<std::string, std::size_t> index_;
+  std::uint64_t revision_ = 0;
+  void touch();
 };
 
 }  // namespace gw

@@ -1,1 +1,1 @@
-gw_core_module(control DEPS camera target)
+gw_core_module(control DEPS camera)

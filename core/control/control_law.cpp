@@ -1,94 +1,53 @@
 #include "control/control_law.hpp"
 
+#include "common/param_table.hpp"
+
 #include <cmath>
 #include <sstream>
 
 namespace gw {
 
-std::vector<ParamSpec> ControlParams::specs() {
-  const std::string g = "control";
-  return {
-      ParamSpec::real("lambda_per_s", 0.3, 0.0, 10.0, "1/s", "gain lambda of the proportional law (eq. 6.34)",
-                      g),
-      ParamSpec::choice("control_dof", "4", {"4", "6"},
-                        "controlled d.o.f.: 4 = Vx,Vy,Vz,wz (eq. 6.5), 6 = all (6.6)", g),
-      ParamSpec::choice(
-          "interaction_matrix", "desired", {"desired", "current", "mean"},
-          "where the interaction matrix is evaluated: at the targets (eq. 6.24), current, or mean", g),
-      ParamSpec::real("max_linear_mps", 0.05, 0.0, 2.0, "m/s", "saturation of the linear velocity norm", g),
-      ParamSpec::real("max_angular_radps", 0.5, 0.0, 10.0, "rad/s", "saturation of the angular velocity norm",
-                      g),
-      ParamSpec::real("convergence_threshold_px", 1.0, 0.0, 100.0, "px",
-                      "converged when every grasp point is closer than this to its target...", g),
-      ParamSpec::integer("convergence_frames", 5, 1, 1000, "frames", "...for this many consecutive frames",
-                         g),
-      ParamSpec::boolean("error_smoothing", true, "smooth the features over two frames (eq. 6.33)", g),
-      ParamSpec::real("min_depth_m", 0.02, 0.0, 100.0, "m",
-                      "a grasp-point depth below this is implausible (stop)", g),
-      ParamSpec::real("max_depth_m", 5.0, 0.0, 1000.0, "m",
-                      "a grasp-point depth above this is implausible (stop)", g),
-      ParamSpec::real("image_margin_px", 2.0, 0.0, 100.0, "px",
-                      "a grasp point closer than this to the border has left the image (stop)", g),
-      ParamSpec::real("rank_tolerance", 1e-6, 1e-12, 1e-1, "",
-                      "relative singular-value threshold of the pseudo-inverse", g),
-  };
+namespace {
+/// Parameter control_dof: "4" or "6".
+inline constexpr auto kDofTable = makeEnumTable<int>("control_dof", {{4, "4"}, {6, "6"}});
+}  // namespace
+
+const ParamTable<ControlParams>& ControlParams::table() {
+  using F = ParamFields<ControlParams>;
+  using P = ControlParams;
+  static const ParamTable<ControlParams> t(
+      "control",
+      {
+          F::real("lambda_per_s", &P::lambda_per_s, 0.0, 10.0, "1/s",
+                  "gain lambda of the proportional law (eq. 6.34)"),
+          F::choice("control_dof", &P::dof, kDofTable,
+                    "controlled d.o.f.: 4 = Vx,Vy,Vz,wz (eq. 6.5), 6 = all (6.6)"),
+          F::choice("interaction_matrix", &P::interaction, kInteractionAtTable,
+                    "where the interaction matrix is evaluated: at the targets (eq. 6.24), current, or mean"),
+          F::real("max_linear_mps", &P::max_linear_mps, 0.0, 2.0, "m/s",
+                  "saturation of the linear velocity norm"),
+          F::real("max_angular_radps", &P::max_angular_radps, 0.0, 10.0, "rad/s",
+                  "saturation of the angular velocity norm"),
+          F::real("convergence_threshold_px", &P::convergence_threshold_px, 0.0, 100.0, "px",
+                  "converged when every grasp point is closer than this to its target..."),
+          F::integer("convergence_frames", &P::convergence_frames, 1, 1000, "frames",
+                     "...for this many consecutive frames"),
+          F::boolean("error_smoothing", &P::smoothing, "smooth the features over two frames (eq. 6.33)"),
+          F::real("min_depth_m", &P::min_depth_m, 0.0, 100.0, "m",
+                  "a grasp-point depth below this is implausible (stop)"),
+          F::real("max_depth_m", &P::max_depth_m, 0.0, 1000.0, "m",
+                  "a grasp-point depth above this is implausible (stop)"),
+          F::real("image_margin_px", &P::image_margin_px, 0.0, 100.0, "px",
+                  "a grasp point closer than this to the border has left the image (stop)"),
+          F::real("rank_tolerance", &P::rank_tolerance, 1e-12, 1e-1, "",
+                  "relative singular-value threshold of the pseudo-inverse"),
+      });
+  return t;
 }
 
-ControlParams ControlParams::fromParameters(const ParameterSet& p) {
-  ControlParams c;
-  c.lambda_per_s = p.getDouble("lambda_per_s");
-  c.dof = p.getString("control_dof") == "6" ? 6 : 4;
-  const std::string& im = p.getString("interaction_matrix");
-  c.interaction = im == "current" ? InteractionAt::Current
-                  : im == "mean"  ? InteractionAt::Mean
-                                  : InteractionAt::Desired;
-  c.max_linear_mps = p.getDouble("max_linear_mps");
-  c.max_angular_radps = p.getDouble("max_angular_radps");
-  c.convergence_threshold_px = p.getDouble("convergence_threshold_px");
-  c.convergence_frames = static_cast<int>(p.getInt("convergence_frames"));
-  c.smoothing = p.getBool("error_smoothing");
-  c.min_depth_m = p.getDouble("min_depth_m");
-  c.max_depth_m = p.getDouble("max_depth_m");
-  c.image_margin_px = p.getDouble("image_margin_px");
-  c.rank_tolerance = p.getDouble("rank_tolerance");
-  return c;
-}
-
-const char* toString(ControlState s) {
-  switch (s) {
-    case ControlState::Moving:
-      return "moving";
-    case ControlState::Converged:
-      return "converged";
-    case ControlState::Stopped:
-      return "stopped";
-  }
-  return "?";
-}
-
-const char* toString(StopReason r) {
-  switch (r) {
-    case StopReason::None:
-      return "none";
-    case StopReason::NoGrasp:
-      return "no grasp";
-    case StopReason::TrackingLost:
-      return "tracking lost";
-    case StopReason::NoTarget:
-      return "no target";
-    case StopReason::TargetInfeasible:
-      return "target infeasible";
-    case StopReason::FeatureOutOfImage:
-      return "feature out of image";
-    case StopReason::DepthImplausible:
-      return "depth implausible";
-    case StopReason::NotFinite:
-      return "not finite";
-    case StopReason::Singular:
-      return "singular interaction matrix";
-  }
-  return "?";
-}
+std::vector<ParamSpec> ControlParams::specs() { return table().specs(); }
+ControlParams ControlParams::fromParameters(const ParameterSet& p) { return table().fromParameters(p); }
+void ControlParams::toParameters(ParameterSet& p) const { table().toParameters(*this, p); }
 
 std::array<ControlCamera, 2> controlCameras(const StereoCalibration& calib) {
   std::array<ControlCamera, 2> out;

@@ -24,6 +24,7 @@
 #include <opencv2/core.hpp>
 
 #include "camera/camera_model.hpp"
+#include "common/enum_table.hpp"
 #include "common/parameters.hpp"
 #include "control/interaction_matrix.hpp"
 
@@ -44,8 +45,11 @@ struct ControlParams {
   double image_margin_px = 2.0;  ///< a feature closer than this to the border has "left the image"
   double rank_tolerance = 1e-6;  ///< relative singular-value threshold of the pseudo-inverse
 
+  /// The field table (common/param_table.hpp) behind specs(), fromParameters() and toParameters().
+  static const ParamTable<ControlParams>& table();
   static std::vector<ParamSpec> specs();
-  static ControlParams fromParameters(const ParameterSet& p);
+  static ControlParams fromParameters(const ParameterSet& p);  ///< names absent from `p` keep their default
+  void toParameters(ParameterSet& p) const;                    ///< `p` must hold specs()
 };
 
 /// One camera as the control law needs it: pinhole intrinsics (eq. 6.3-6.4, 4.9-4.10),
@@ -82,8 +86,24 @@ enum class StopReason {
   NotFinite,
   Singular
 };
-const char* toString(ControlState s);
-const char* toString(StopReason r);
+inline constexpr auto kControlStateTable =
+    makeEnumTable<ControlState>("control state", {{ControlState::Moving, "moving"},
+                                                  {ControlState::Converged, "converged"},
+                                                  {ControlState::Stopped, "stopped"}});
+constexpr const auto& enumTable(ControlState) { return kControlStateTable; }
+inline const char* toString(ControlState s) { return enumName(s); }
+inline constexpr auto kStopReasonTable =
+    makeEnumTable<StopReason>("stop reason", {{StopReason::None, "none"},
+                                              {StopReason::NoGrasp, "no grasp"},
+                                              {StopReason::TrackingLost, "tracking lost"},
+                                              {StopReason::NoTarget, "no target"},
+                                              {StopReason::TargetInfeasible, "target infeasible"},
+                                              {StopReason::FeatureOutOfImage, "feature out of image"},
+                                              {StopReason::DepthImplausible, "depth implausible"},
+                                              {StopReason::NotFinite, "not finite"},
+                                              {StopReason::Singular, "singular interaction matrix"}});
+constexpr const auto& enumTable(StopReason) { return kStopReasonTable; }
+inline const char* toString(StopReason r) { return enumName(r); }
 
 struct ControlOutput {
   ControlState state = ControlState::Stopped;

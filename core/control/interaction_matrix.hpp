@@ -27,6 +27,8 @@
 #include <Eigen/Geometry>
 #include <array>
 
+#include "common/enum_table.hpp"
+
 namespace gw {
 
 using Matrix26 = Eigen::Matrix<double, 2, 6>;
@@ -48,6 +50,11 @@ Matrix66 twistTransform(const Eigen::Isometry3d& cMe);
 /// Which point the interaction matrix is evaluated at (thesis 6.5.2: "target values",
 /// eq. 6.24; the current and mean variants are the usual alternatives).
 enum class InteractionAt { Desired, Current, Mean };
+inline constexpr auto kInteractionAtTable =
+    makeEnumTable<InteractionAt>("interaction_matrix", {{InteractionAt::Desired, "desired"},
+                                                        {InteractionAt::Current, "current"},
+                                                        {InteractionAt::Mean, "mean"}});
+constexpr const auto& enumTable(InteractionAt) { return kInteractionAtTable; }
 
 /// One grasp point as seen by one camera: normalized coords and depth.
 struct PointFeature {

@@ -5,11 +5,10 @@
 
 #include "common/cyclic_index.hpp"
 #include "common/error.hpp"
+#include "common/geometry.hpp"
 
 namespace gw {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / CV_PI;
 
 inline double fastAngle(double c, double s) {
   s = std::abs(s);
@@ -30,11 +29,6 @@ inline double angleBetween(cv::Point2d a, cv::Point2d b) {
   const double cr = a.x * b.y - a.y * b.x, dt = a.dot(b);
   if ((cr == 0 && dt == 0)) return 180.0;
   return fastAngle(dt, cr);
-}
-
-inline cv::Point2d unit(cv::Point2d v) {
-  const double l = std::sqrt(v.x * v.x + v.y * v.y);
-  return l > 0 ? v * (1.0 / l) : cv::Point2d(0, 0);
 }
 
 /// Means of the k points before (pa) and after (pb) point i, O(k).
@@ -69,24 +63,6 @@ struct PrefixSums {
 }  // namespace
 
 double angleFromDotCross(double c, double s) { return fastAngle(c, s); }
-
-const char* name(CurvatureFunction f) {
-  switch (f) {
-    case CurvatureFunction::KTorsion:
-      return "k_torsion";
-    case CurvatureFunction::KCosine:
-      return "k_cosine";
-    case CurvatureFunction::KCurvature:
-      return "k_curvature";
-  }
-  return "?";
-}
-
-CurvatureFunction curvatureFunctionFromName(const std::string& s) {
-  for (auto f : {CurvatureFunction::KTorsion, CurvatureFunction::KCosine, CurvatureFunction::KCurvature})
-    if (s == name(f)) return f;
-  throw ParameterError("curvature_function = '" + s + "' is not one of {k_torsion, k_cosine, k_curvature}");
-}
 
 double meanPointSpacing(const std::vector<cv::Point2d>& points) {
   const std::size_t n = points.size();

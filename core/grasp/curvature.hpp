@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_table.hpp"
+
 namespace gw {
 
 enum class CurvatureFunction {
@@ -25,9 +27,16 @@ enum class CurvatureFunction {
 };
 
 /// "k_torsion", "k_cosine", "k_curvature" (the values of parameter curvature_function).
-const char* name(CurvatureFunction f);
+inline constexpr auto kCurvatureFunctionTable =
+    makeEnumTable<CurvatureFunction>("curvature_function", {{CurvatureFunction::KTorsion, "k_torsion"},
+                                                            {CurvatureFunction::KCosine, "k_cosine"},
+                                                            {CurvatureFunction::KCurvature, "k_curvature"}});
+constexpr const auto& enumTable(CurvatureFunction) { return kCurvatureFunctionTable; }
+inline const char* name(CurvatureFunction f) { return enumName(f); }
 /// Inverse of name(); throws ParameterError for an unknown name.
-CurvatureFunction curvatureFunctionFromName(const std::string& s);
+inline CurvatureFunction curvatureFunctionFromName(const std::string& s) {
+  return parseEnum<CurvatureFunction>(s);
+}
 
 /// Mean distance between consecutive points of the closed contour (px); 0 if fewer than 2 points.
 double meanPointSpacing(const std::vector<cv::Point2d>& points);

@@ -5,21 +5,10 @@
 #include <cstdio>
 
 #include "common/error.hpp"
+#include "common/geometry.hpp"
 
 namespace gw {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / CV_PI;
-
-inline cv::Point2d unit(cv::Point2d v) {
-  const double l = std::hypot(v.x, v.y);
-  return l > 0 ? v * (1.0 / l) : cv::Point2d(0, 0);
-}
-inline double cross(cv::Point2d a, cv::Point2d b) { return a.x * b.y - a.y * b.x; }
-/// Signed angle (deg, (-180, 180]) from a to b, positive from +u towards +v.
-inline double signedAngleDeg(cv::Point2d a, cv::Point2d b) {
-  return std::atan2(cross(a, b), a.dot(b)) * kRadToDeg;
-}
 
 CriterionCheck check(Criterion c, double value, double threshold, bool upper) {
   CriterionCheck k;
@@ -33,46 +22,6 @@ CriterionCheck check(Criterion c, double value, double threshold, bool upper) {
 }
 
 }  // namespace
-
-const char* name(GraspType t) { return t == GraspType::Squeezing ? "squeezing" : "expansion"; }
-
-const char* name(Criterion c) {
-  switch (c) {
-    case Criterion::Alpha1:
-      return "alpha1";
-    case Criterion::Alpha2:
-      return "alpha2";
-    case Criterion::Beta1:
-      return "beta1";
-    case Criterion::Beta2:
-      return "beta2";
-    case Criterion::Gamma:
-      return "gamma";
-    case Criterion::OpeningMin:
-      return "opening_min";
-    case Criterion::OpeningMax:
-      return "opening_max";
-  }
-  return "?";
-}
-
-const char* name(GraspSearchStatus s) {
-  switch (s) {
-    case GraspSearchStatus::Ok:
-      return "ok";
-    case GraspSearchStatus::NoObject:
-      return "no_object";
-    case GraspSearchStatus::ContourTooSmall:
-      return "contour_too_small";
-    case GraspSearchStatus::NoRegions:
-      return "no_regions";
-    case GraspSearchStatus::NoCompatiblePair:
-      return "no_compatible_pair";
-    case GraspSearchStatus::NoStableGrasp:
-      return "no_stable_grasp";
-  }
-  return "?";
-}
 
 std::string GraspEvaluation::reasons() const {
   std::string out;

@@ -44,6 +44,7 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_table.hpp"
 #include "common/parameters.hpp"
 #include "grasp/curvature.hpp"
 #include "perception/object_description.hpp"
@@ -52,17 +53,33 @@ namespace gw {
 
 enum class GraspType { Squeezing, Expansion };
 /// "squeezing" / "expansion" (the JSON values).
-const char* name(GraspType t);
+inline constexpr auto kGraspTypeTable = makeEnumTable<GraspType>(
+    "grasp type", {{GraspType::Squeezing, "squeezing"}, {GraspType::Expansion, "expansion"}});
+constexpr const auto& enumTable(GraspType) { return kGraspTypeTable; }
+inline const char* name(GraspType t) { return enumName(t); }
 
 enum class Criterion { Alpha1, Alpha2, Beta1, Beta2, Gamma, OpeningMin, OpeningMax };
 /// "alpha1", "alpha2", "beta1", "beta2", "gamma", "opening_min", "opening_max".
-const char* name(Criterion c);
+inline constexpr auto kCriterionTable =
+    makeEnumTable<Criterion>("criterion", {{Criterion::Alpha1, "alpha1"},
+                                           {Criterion::Alpha2, "alpha2"},
+                                           {Criterion::Beta1, "beta1"},
+                                           {Criterion::Beta2, "beta2"},
+                                           {Criterion::Gamma, "gamma"},
+                                           {Criterion::OpeningMin, "opening_min"},
+                                           {Criterion::OpeningMax, "opening_max"}});
+constexpr const auto& enumTable(Criterion) { return kCriterionTable; }
+inline const char* name(Criterion c) { return enumName(c); }
 
 /// How grasp regions are limited (thesis l. 1418-1424, see grasp_search.hpp).
 enum class RegionAccumulation {
   Bending,  ///< accumulate the signed turning of the region (sign(turn) (180 - alpha_i) / gain); default
   Excess    ///< accumulate alpha_i - alpha (literal reading of l. 1421)
 };
+inline constexpr auto kRegionAccumulationTable = makeEnumTable<RegionAccumulation>(
+    "region_accumulation",
+    {{RegionAccumulation::Bending, "bending"}, {RegionAccumulation::Excess, "excess"}});
+constexpr const auto& enumTable(RegionAccumulation) { return kRegionAccumulationTable; }
 
 /// Parameters of grasp evaluation and search (group "grasp").
 struct GraspParams {
@@ -85,8 +102,12 @@ struct GraspParams {
   double quality_weight_alpha = 1, quality_weight_beta = 1, quality_weight_gamma = 1;
   double quality_weight_opening = 0.25;
 
+  /// The field table (common/param_table.hpp) behind specs(), fromParameters() and toParameters().
+  static const ParamTable<GraspParams>& table();
   static std::vector<ParamSpec> specs();
+  /// Names absent from `p` keep their default; min_opening_px > max_opening_px is a ParameterError.
   static GraspParams fromParameters(const ParameterSet& p);
+  void toParameters(ParameterSet& p) const;  ///< `p` must hold specs()
 };
 
 struct CriterionCheck {
@@ -177,7 +198,15 @@ struct CompatiblePair {
 
 enum class GraspSearchStatus { Ok, NoObject, ContourTooSmall, NoRegions, NoCompatiblePair, NoStableGrasp };
 /// "ok", "no_object", "contour_too_small", "no_regions", "no_compatible_pair", "no_stable_grasp".
-const char* name(GraspSearchStatus s);
+inline constexpr auto kGraspSearchStatusTable = makeEnumTable<GraspSearchStatus>(
+    "grasp search status", {{GraspSearchStatus::Ok, "ok"},
+                            {GraspSearchStatus::NoObject, "no_object"},
+                            {GraspSearchStatus::ContourTooSmall, "contour_too_small"},
+                            {GraspSearchStatus::NoRegions, "no_regions"},
+                            {GraspSearchStatus::NoCompatiblePair, "no_compatible_pair"},
+                            {GraspSearchStatus::NoStableGrasp, "no_stable_grasp"}});
+constexpr const auto& enumTable(GraspSearchStatus) { return kGraspSearchStatusTable; }
+inline const char* name(GraspSearchStatus s) { return enumName(s); }
 
 struct GraspSearchResult {
   /// Curvature function (deg, 180 = flat) of each contour, index-aligned with

@@ -5,18 +5,12 @@
 #include <numeric>
 
 #include "common/cyclic_index.hpp"
+#include "common/geometry.hpp"
 
 namespace gw {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / CV_PI;
 constexpr int kMinContourPoints = 8;
-
-inline double cross(cv::Point2d a, cv::Point2d b) { return a.x * b.y - a.y * b.x; }
-inline cv::Point2d unit(cv::Point2d v) {
-  const double l = std::hypot(v.x, v.y);
-  return l > 0 ? v * (1.0 / l) : cv::Point2d(0, 0);
-}
 
 /// Per-contour data prepared once per search.
 struct ContourData {
@@ -173,6 +167,165 @@ std::vector<GraspRegion> extractRegions(const Contour& contour, int contour_inde
   return regionsFromCurvature(contour_index, curv, nrm, sign, spacing, k, prm);
 }
 
+namespace {
+
+/// Step 1: curvature, normals and grasp regions on every contour (into res).
+std::vector<ContourData> findRegions(const ObjectDescription& obj, const GraspParams& prm,
+                                     GraspSearchResult& res) {
+  const std::size_t nc = obj.contours.size();
+  std::vector<ContourData> cd(nc);
+  for (std::size_t c = 0; c < nc; ++c) {
+    const Contour& ct = obj.contours[c];
+    if ((c > 0 && !prm.use_holes) || ct.points.size() < static_cast<std::size_t>(kMinContourPoints)) continue;
+    ContourData& d = cd[c];
+    d.contour = &ct;
+    d.spacing = std::max(1e-9, meanPointSpacing(ct.points));
+    d.k = kFromFingerWidth(prm.finger_width_px, d.spacing, ct.points.size());
+    res.k_points[c] = d.k;
+    contourGeometry(ct.points, d.k, prm.curvature_function, &res.curvature_deg[c], &d.normal,
+                    prm.region_accumulation == RegionAccumulation::Bending ? &d.sign : nullptr);
+    auto regs = regionsFromCurvature(static_cast<int>(c), res.curvature_deg[c], d.normal, d.sign, d.spacing,
+                                     d.k, prm);
+    res.regions.insert(res.regions.end(), regs.begin(), regs.end());
+  }
+  return cd;
+}
+
+/// Centre and radius of each region, for the pair tests.
+std::vector<RegionGeom> regionGeometry(const ObjectDescription& obj,
+                                       const std::vector<GraspRegion>& regions) {
+  std::vector<RegionGeom> geom(regions.size());
+  for (std::size_t r = 0; r < regions.size(); ++r) {
+    const GraspRegion& g = regions[r];
+    const auto& pts = obj.contours[static_cast<std::size_t>(g.contour)].points;
+    const int n = static_cast<int>(pts.size());
+    geom[r].center_px = pts[static_cast<std::size_t>(g.center)];
+    double rad2 = 0;
+    for (int o = 0; o < g.count; ++o) {
+      const cv::Point2d v = pts[static_cast<std::size_t>(wrapIndex(g.first + o, n))] - geom[r].center_px;
+      rad2 = std::max(rad2, v.dot(v));
+    }
+    geom[r].radius_px = std::sqrt(rad2);
+  }
+  return geom;
+}
+
+/// [min, max] of e . p over the points p of region r.
+std::pair<double, double> projection(const ObjectDescription& obj, const GraspRegion& r, cv::Point2d e) {
+  const auto& pts = obj.contours[static_cast<std::size_t>(r.contour)].points;
+  const int n = static_cast<int>(pts.size());
+  double lo = 1e300, hi = -1e300;
+  for (int o = 0; o < r.count; ++o) {
+    const double v = e.dot(pts[static_cast<std::size_t>(wrapIndex(r.first + o, n))]);
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  return {lo, hi};
+}
+
+/// Step 2: compatible pairs of regions.
+std::vector<CompatiblePair> compatiblePairs(const ObjectDescription& obj,
+                                            const std::vector<GraspRegion>& regions, const GraspParams& prm) {
+  const std::vector<RegionGeom> geom = regionGeometry(obj, regions);
+  const std::size_t nr = regions.size();
+  const double cos2b = std::cos(std::min(90.0, 2.0 * prm.beta_deg) / kRadToDeg);
+  std::vector<CompatiblePair> pairs;
+  for (std::size_t a = 0; a < nr; ++a) {
+    for (std::size_t b = a + 1; b < nr; ++b) {
+      const GraspRegion &ra = regions[a], &rb = regions[b];
+      if (ra.normal.dot(rb.normal) > -cos2b) continue;  // (a) not opposite within pi +- 2 beta
+      const cv::Point2d gap = geom[b].center_px - geom[a].center_px;
+      const double dist = std::hypot(gap.x, gap.y), reach = geom[a].radius_px + geom[b].radius_px;
+      if (dist - reach > prm.max_opening_px || dist + reach < prm.min_opening_px) continue;  // gripper limits
+      const double sa = ra.normal.dot(gap), sb = -rb.normal.dot(gap);
+      if (sa == 0 || (sa > 0) != (sb > 0)) continue;  // (c) normals disagree on the side of the gap
+      // (b) confronted: projections on the axis across the common direction overlap.
+      const cv::Point2d d = unit(ra.normal - rb.normal), e(-d.y, d.x);
+      const auto [la, ha] = projection(obj, ra, e);
+      const auto [lb, hb] = projection(obj, rb, e);
+      if (std::max(la, lb) > std::min(ha, hb)) continue;
+      pairs.push_back(
+          {static_cast<int>(a), static_cast<int>(b), sa < 0 ? GraspType::Squeezing : GraspType::Expansion});
+    }
+  }
+  return pairs;
+}
+
+/// Steps 3-4: the refined, evaluated grasp of one compatible pair. `ca`, `cb` are reused buffers.
+Grasp refinePair(const ObjectDescription& obj, const CompatiblePair& pr, const GraspSearchResult& res,
+                 const std::vector<ContourData>& cd, const GraspParams& prm, std::vector<int>& ca,
+                 std::vector<int>& cb) {
+  const cv::Point2d centroid = obj.moments.centroid_px;
+  const double inv_scale = obj.moments.area_px2 > 0 ? 1.0 / std::sqrt(obj.moments.area_px2) : 1.0;
+  const GraspRegion &ra = res.regions[static_cast<std::size_t>(pr.region1)],
+                    &rb = res.regions[static_cast<std::size_t>(pr.region2)];
+  const ContourData &da = cd[static_cast<std::size_t>(ra.contour)],
+                    &db = cd[static_cast<std::size_t>(rb.contour)];
+  const auto &pa = da.contour->points, &pb = db.contour->points;
+  const auto &ka = res.curvature_deg[static_cast<std::size_t>(ra.contour)],
+             &kb = res.curvature_deg[static_cast<std::size_t>(rb.contour)];
+  const bool squeezing = pr.type == GraspType::Squeezing;
+  Score best;
+  int bi = ra.center, bj = rb.center;
+  auto grid = [&](int mid_a, int mid_b) {
+    candidates(ra, mid_a, static_cast<int>(pa.size()), da.spacing, prm, ca);
+    candidates(rb, mid_b, static_cast<int>(pb.size()), db.spacing, prm, cb);
+    for (int i : ca)
+      for (int j : cb) {
+        const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
+        const Score sc = scorePair(pa[ui], pb[uj], da.normal[ui], db.normal[uj], ka[ui], kb[uj], centroid,
+                                   inv_scale, squeezing, prm);
+        if (sc.better(best)) best = sc, bi = i, bj = j;
+      }
+  };
+  // Neighbourhood of the region centres (l. 1460) ...
+  grid((ra.count - 1) / 2, (rb.count - 1) / 2);
+  if (!prm.exhaustive_refinement && prm.refine_centroid_seed) {
+    // ... and of the points where the ideal grasp line through the centroid
+    // (direction n_a - n_b) meets the regions.
+    const cv::Point2d d = unit(ra.normal - rb.normal), e(-d.y, d.x);
+    const double target = e.dot(centroid);
+    const int sa = seedOffset(ra, pa, e, target), sb = seedOffset(rb, pb, e, target);
+    if (sa != (ra.count - 1) / 2 || sb != (rb.count - 1) / 2) grid(sa, sb);
+  }
+  Grasp g;
+  g.p1_loc = {ra.contour, bi};
+  g.p2_loc = {rb.contour, bj};
+  g.p1_rrp = obj.toRrp(g.p1_loc);
+  g.p2_rrp = obj.toRrp(g.p2_loc);
+  g.p1_px = pa[static_cast<std::size_t>(bi)];
+  g.p2_px = pb[static_cast<std::size_t>(bj)];
+  g.n1 = da.normal[static_cast<std::size_t>(bi)];
+  g.n2 = db.normal[static_cast<std::size_t>(bj)];
+  g.eval = evaluateMeasures(g.p1_px, g.p2_px, g.n1, g.n2, ka[static_cast<std::size_t>(bi)],
+                            kb[static_cast<std::size_t>(bj)], obj.moments, prm);
+  g.type = g.eval.type;
+  g.relative = relativeCoords(obj.moments, g.p1_px, g.p2_px);
+  g.region1 = pr.region1;
+  g.region2 = pr.region2;
+  return g;
+}
+
+/// Step 5: sort (stable first, then fewer failures, then quality) and select.
+void sortAndSelect(GraspSearchResult& res) {
+  std::stable_sort(res.grasps.begin(), res.grasps.end(), [](const Grasp& x, const Grasp& y) {
+    if (x.eval.failed_count != y.eval.failed_count) return x.eval.failed_count < y.eval.failed_count;
+    return x.eval.quality < y.eval.quality;
+  });
+  if (res.grasps.front().eval.stable()) {
+    res.selected = 0;
+    res.status = GraspSearchStatus::Ok;
+    res.message = std::to_string(res.grasps.size()) + " grasps, best quality " +
+                  std::to_string(res.grasps.front().eval.quality);
+  } else {
+    res.status = GraspSearchStatus::NoStableGrasp;
+    res.message = std::to_string(res.grasps.size()) + " grasps, none stable; best fails " +
+                  res.grasps.front().eval.reasons();
+  }
+}
+
+}  // namespace
+
 GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
   const GraspParams& prm = params_;
   GraspSearchResult res;
@@ -190,148 +343,23 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
                   std::to_string(kMinContourPoints) + ")";
     return res;
   }
-  // Step 1: curvature, normals and grasp regions on every contour.
-  std::vector<ContourData> cd(nc);
-  for (std::size_t c = 0; c < nc; ++c) {
-    const Contour& ct = obj.contours[c];
-    if ((c > 0 && !prm.use_holes) || ct.points.size() < static_cast<std::size_t>(kMinContourPoints)) continue;
-    ContourData& d = cd[c];
-    d.contour = &ct;
-    d.spacing = std::max(1e-9, meanPointSpacing(ct.points));
-    d.k = kFromFingerWidth(prm.finger_width_px, d.spacing, ct.points.size());
-    res.k_points[c] = d.k;
-    contourGeometry(ct.points, d.k, prm.curvature_function, &res.curvature_deg[c], &d.normal,
-                    prm.region_accumulation == RegionAccumulation::Bending ? &d.sign : nullptr);
-    auto regs = regionsFromCurvature(static_cast<int>(c), res.curvature_deg[c], d.normal, d.sign, d.spacing,
-                                     d.k, prm);
-    res.regions.insert(res.regions.end(), regs.begin(), regs.end());
-  }
+  const std::vector<ContourData> cd = findRegions(obj, prm, res);
   if (res.regions.empty()) {
     res.status = GraspSearchStatus::NoRegions;
     res.message =
         "no grasp region: no run of points with curvature angle >= " + std::to_string(prm.alpha_deg) + " deg";
     return res;
   }
-  // Region geometry for the pair tests.
-  const std::size_t nr = res.regions.size();
-  std::vector<RegionGeom> geom(nr);
-  for (std::size_t r = 0; r < nr; ++r) {
-    const GraspRegion& g = res.regions[r];
-    const auto& pts = obj.contours[static_cast<std::size_t>(g.contour)].points;
-    const int n = static_cast<int>(pts.size());
-    geom[r].center_px = pts[static_cast<std::size_t>(g.center)];
-    double rad2 = 0;
-    for (int o = 0; o < g.count; ++o) {
-      const cv::Point2d v = pts[static_cast<std::size_t>(wrapIndex(g.first + o, n))] - geom[r].center_px;
-      rad2 = std::max(rad2, v.dot(v));
-    }
-    geom[r].radius_px = std::sqrt(rad2);
-  }
-  // Step 2: compatible pairs.
-  const double cos2b = std::cos(std::min(90.0, 2.0 * prm.beta_deg) / kRadToDeg);
-  for (std::size_t a = 0; a < nr; ++a) {
-    for (std::size_t b = a + 1; b < nr; ++b) {
-      const GraspRegion &ra = res.regions[a], &rb = res.regions[b];
-      if (ra.normal.dot(rb.normal) > -cos2b) continue;  // (a) not opposite within pi +- 2 beta
-      const cv::Point2d gap = geom[b].center_px - geom[a].center_px;
-      const double dist = std::hypot(gap.x, gap.y), reach = geom[a].radius_px + geom[b].radius_px;
-      if (dist - reach > prm.max_opening_px || dist + reach < prm.min_opening_px) continue;  // gripper limits
-      const double sa = ra.normal.dot(gap), sb = -rb.normal.dot(gap);
-      if (sa == 0 || (sa > 0) != (sb > 0)) continue;  // (c) normals disagree on the side of the gap
-      // (b) confronted: projections on the axis across the common direction overlap.
-      const cv::Point2d d = unit(ra.normal - rb.normal), e(-d.y, d.x);
-      auto interval = [&](const GraspRegion& r) {
-        const auto& pts = obj.contours[static_cast<std::size_t>(r.contour)].points;
-        const int n = static_cast<int>(pts.size());
-        double lo = 1e300, hi = -1e300;
-        for (int o = 0; o < r.count; ++o) {
-          const double v = e.dot(pts[static_cast<std::size_t>(wrapIndex(r.first + o, n))]);
-          lo = std::min(lo, v);
-          hi = std::max(hi, v);
-        }
-        return std::pair{lo, hi};
-      };
-      const auto [la, ha] = interval(ra);
-      const auto [lb, hb] = interval(rb);
-      if (std::max(la, lb) > std::min(ha, hb)) continue;
-      res.pairs.push_back(
-          {static_cast<int>(a), static_cast<int>(b), sa < 0 ? GraspType::Squeezing : GraspType::Expansion});
-    }
-  }
+  res.pairs = compatiblePairs(obj, res.regions, prm);
   if (res.pairs.empty()) {
     res.status = GraspSearchStatus::NoCompatiblePair;
-    res.message = std::to_string(nr) + " grasp regions but no compatible pair";
+    res.message = std::to_string(res.regions.size()) + " grasp regions but no compatible pair";
     return res;
   }
-  // Step 3: refinement of each compatible pair; step 4: global evaluation.
-  const cv::Point2d centroid = obj.moments.centroid_px;
-  const double inv_scale = obj.moments.area_px2 > 0 ? 1.0 / std::sqrt(obj.moments.area_px2) : 1.0;
   std::vector<int> ca, cb;  // refinement candidates (reused buffers)
   res.grasps.reserve(res.pairs.size());
-  for (const CompatiblePair& pr : res.pairs) {
-    const GraspRegion &ra = res.regions[static_cast<std::size_t>(pr.region1)],
-                      &rb = res.regions[static_cast<std::size_t>(pr.region2)];
-    const ContourData &da = cd[static_cast<std::size_t>(ra.contour)],
-                      &db = cd[static_cast<std::size_t>(rb.contour)];
-    const auto &pa = da.contour->points, &pb = db.contour->points;
-    const auto &ka = res.curvature_deg[static_cast<std::size_t>(ra.contour)],
-               &kb = res.curvature_deg[static_cast<std::size_t>(rb.contour)];
-    const bool squeezing = pr.type == GraspType::Squeezing;
-    Score best;
-    int bi = ra.center, bj = rb.center;
-    auto grid = [&](int mid_a, int mid_b) {
-      candidates(ra, mid_a, static_cast<int>(pa.size()), da.spacing, prm, ca);
-      candidates(rb, mid_b, static_cast<int>(pb.size()), db.spacing, prm, cb);
-      for (int i : ca)
-        for (int j : cb) {
-          const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
-          const Score sc = scorePair(pa[ui], pb[uj], da.normal[ui], db.normal[uj], ka[ui], kb[uj], centroid,
-                                     inv_scale, squeezing, prm);
-          if (sc.better(best)) best = sc, bi = i, bj = j;
-        }
-    };
-    // Neighbourhood of the region centres (l. 1460) ...
-    grid((ra.count - 1) / 2, (rb.count - 1) / 2);
-    if (!prm.exhaustive_refinement && prm.refine_centroid_seed) {
-      // ... and of the points where the ideal grasp line through the centroid
-      // (direction n_a - n_b) meets the regions.
-      const cv::Point2d d = unit(ra.normal - rb.normal), e(-d.y, d.x);
-      const double target = e.dot(centroid);
-      const int sa = seedOffset(ra, pa, e, target), sb = seedOffset(rb, pb, e, target);
-      if (sa != (ra.count - 1) / 2 || sb != (rb.count - 1) / 2) grid(sa, sb);
-    }
-    Grasp g;
-    g.p1_loc = {ra.contour, bi};
-    g.p2_loc = {rb.contour, bj};
-    g.p1_rrp = obj.toRrp(g.p1_loc);
-    g.p2_rrp = obj.toRrp(g.p2_loc);
-    g.p1_px = pa[static_cast<std::size_t>(bi)];
-    g.p2_px = pb[static_cast<std::size_t>(bj)];
-    g.n1 = da.normal[static_cast<std::size_t>(bi)];
-    g.n2 = db.normal[static_cast<std::size_t>(bj)];
-    g.eval = evaluateMeasures(g.p1_px, g.p2_px, g.n1, g.n2, ka[static_cast<std::size_t>(bi)],
-                              kb[static_cast<std::size_t>(bj)], obj.moments, prm);
-    g.type = g.eval.type;
-    g.relative = relativeCoords(obj.moments, g.p1_px, g.p2_px);
-    g.region1 = pr.region1;
-    g.region2 = pr.region2;
-    res.grasps.push_back(std::move(g));
-  }
-  // Step 5: sort (stable first, then fewer failures, then quality) and select.
-  std::stable_sort(res.grasps.begin(), res.grasps.end(), [](const Grasp& x, const Grasp& y) {
-    if (x.eval.failed_count != y.eval.failed_count) return x.eval.failed_count < y.eval.failed_count;
-    return x.eval.quality < y.eval.quality;
-  });
-  if (res.grasps.front().eval.stable()) {
-    res.selected = 0;
-    res.status = GraspSearchStatus::Ok;
-    res.message = std::to_string(res.grasps.size()) + " grasps, best quality " +
-                  std::to_string(res.grasps.front().eval.quality);
-  } else {
-    res.status = GraspSearchStatus::NoStableGrasp;
-    res.message = std::to_string(res.grasps.size()) + " grasps, none stable; best fails " +
-                  res.grasps.front().eval.reasons();
-  }
+  for (const CompatiblePair& pr : res.pairs) res.grasps.push_back(refinePair(obj, pr, res, cd, prm, ca, cb));
+  sortAndSelect(res);
   return res;
 }
 

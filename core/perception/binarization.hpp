@@ -10,6 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "perception/histogram_analysis.hpp"
+
+#include "common/enum_table.hpp"
+
 namespace gw {
 
 enum class ThresholdMethod {
@@ -25,11 +29,23 @@ enum class ObjectPolarity {
 };
 
 /// "valley" / "otsu" / "manual"; "auto" / "dark_object" / "bright_object".
-std::string toString(ThresholdMethod m);
-std::string toString(ObjectPolarity p);
+inline constexpr auto kThresholdMethodTable =
+    makeEnumTable<ThresholdMethod>("threshold_method", {{ThresholdMethod::Valley, "valley"},
+                                                        {ThresholdMethod::Otsu, "otsu"},
+                                                        {ThresholdMethod::Manual, "manual"}});
+constexpr const auto& enumTable(ThresholdMethod) { return kThresholdMethodTable; }
+inline constexpr auto kObjectPolarityTable =
+    makeEnumTable<ObjectPolarity>("object_polarity", {{ObjectPolarity::Auto, "auto"},
+                                                      {ObjectPolarity::DarkObject, "dark_object"},
+                                                      {ObjectPolarity::BrightObject, "bright_object"}});
+constexpr const auto& enumTable(ObjectPolarity) { return kObjectPolarityTable; }
+inline std::string toString(ThresholdMethod m) { return enumName(m); }
+inline std::string toString(ObjectPolarity p) { return enumName(p); }
 /// Inverse of toString(); throws ParameterError for an unknown name.
-ThresholdMethod thresholdMethodFromString(const std::string& s);
-ObjectPolarity objectPolarityFromString(const std::string& s);
+inline ThresholdMethod thresholdMethodFromString(const std::string& s) {
+  return parseEnum<ThresholdMethod>(s);
+}
+inline ObjectPolarity objectPolarityFromString(const std::string& s) { return parseEnum<ObjectPolarity>(s); }
 
 struct BinarizationParams {
   ThresholdMethod threshold_method = ThresholdMethod::Valley;
@@ -72,32 +88,6 @@ void convertToGray8(const cv::Mat& image, cv::Mat1b& out);
 /// 256-bin histogram of an 8-bit gray image, counting the pixels (u, v) with
 /// u and v multiples of `step` (step 1 = every pixel).
 std::vector<int> grayHistogram(const cv::Mat1b& gray, int step = 1);
-
-/// Result of the valley (minimum) analysis of a histogram.
-struct ValleyAnalysis {
-  bool bimodal = false;
-  int threshold = -1;  ///< gray level of the minimum between the two modes
-  int mode_low = -1, mode_high = -1;
-  int iterations = 0;
-  std::vector<double> smoothed;
-  std::string message;
-};
-
-/// Histogram-valley (minimum) method (Prewitt & Mendelsohn; Glasbey 1993):
-/// the histogram is smoothed by repeated 3-tap running means [1 1 1]/3
-/// (edge bins replicated) until it has at most two modes (maximal runs of
-/// equal bins higher than both neighbours); with exactly two modes at gray
-/// levels m1 < m2 the threshold is the gray level of the minimum of the
-/// smoothed histogram in (m1, m2) (middle of a flat minimum). Bimodal
-/// requires two modes and valley <= bimodal_max_valley_ratio * min(h(m1), h(m2)).
-/// For speed the passes run in blocks of 16 (one exact 33-tap convolution);
-/// the block that reaches <= 2 modes is redone pass by pass, so the first such
-/// pass is found unless the mode count dips and rises again inside a block.
-/// `histogram` must have 256 bins for the fast path (any size works).
-ValleyAnalysis analyzeValley(const std::vector<int>& histogram, const BinarizationParams& params);
-
-/// Otsu's threshold t maximizing the between-class variance of {g <= t} and {g > t}.
-int otsuThreshold(const std::vector<int>& histogram);
 
 /// Binarizes `image` (any type; colour is converted to gray). Never throws on
 /// image content; an empty image gives an empty mask and threshold -1.

@@ -9,28 +9,6 @@
 
 namespace gw {
 
-std::string toString(ObjectSelection s) {
-  switch (s) {
-    case ObjectSelection::Largest:
-      return "largest";
-    case ObjectSelection::Smallest:
-      return "smallest";
-    case ObjectSelection::Closest:
-      return "closest";
-    case ObjectSelection::Farthest:
-      return "farthest";
-  }
-  return "largest";
-}
-
-ObjectSelection objectSelectionFromString(const std::string& s) {
-  if (s == "largest") return ObjectSelection::Largest;
-  if (s == "smallest") return ObjectSelection::Smallest;
-  if (s == "closest") return ObjectSelection::Closest;
-  if (s == "farthest") return ObjectSelection::Farthest;
-  throw ParameterError("object_selection = '" + s + "' is not one of {largest, smallest, closest, farthest}");
-}
-
 namespace {
 
 /// Builds an oriented, smoothed, m-sampled Contour from a raw border.

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_table.hpp"
 #include "perception/object_description.hpp"
 
 namespace gw {
@@ -31,8 +32,17 @@ struct ExtractionParams {
 };
 
 enum class ObjectSelection { Largest, Smallest, Closest, Farthest };
-std::string toString(ObjectSelection s);                          ///< "largest", ...
-ObjectSelection objectSelectionFromString(const std::string& s);  ///< throws ParameterError
+inline constexpr auto kObjectSelectionTable =
+    makeEnumTable<ObjectSelection>("object_selection", {{ObjectSelection::Largest, "largest"},
+                                                        {ObjectSelection::Smallest, "smallest"},
+                                                        {ObjectSelection::Closest, "closest"},
+                                                        {ObjectSelection::Farthest, "farthest"}});
+constexpr const auto& enumTable(ObjectSelection) { return kObjectSelectionTable; }
+inline std::string toString(ObjectSelection s) { return enumName(s); }  ///< "largest", ...
+/// Inverse of toString(); throws ParameterError naming the choices.
+inline ObjectSelection objectSelectionFromString(const std::string& s) {
+  return parseEnum<ObjectSelection>(s);
+}
 
 /// Extracts all objects of a binary mask (non-zero = object). Objects are in
 /// the order of the external contours found by the border following (raster

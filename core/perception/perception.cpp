@@ -3,88 +3,67 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "common/param_table.hpp"
 
 namespace gw {
 
-std::vector<ParamSpec> PerceptionParams::specs() {
-  const std::string g = "perception";
-  const PerceptionParams d;
-  return {
-      ParamSpec::choice("threshold_method", "valley", {"valley", "otsu", "manual"},
-                        "Binarization threshold: histogram valley (minimum) method, Otsu, or manual", g),
-      ParamSpec::integer("manual_threshold", d.binarization.manual_threshold, 0, 255, "gray",
-                         "Gray level of the manual threshold (object/background border)", g),
-      ParamSpec::choice("object_polarity", "auto", {"auto", "dark_object", "bright_object"},
-                        "Object polarity: auto = background is the class dominating the image border", g),
-      ParamSpec::real("bimodal_max_valley_ratio", d.binarization.bimodal_max_valley_ratio, 0.0, 1.0, "",
-                      "Histogram is bimodal if valley <= this fraction of the lower mode", g),
-      ParamSpec::integer("histogram_step_px", d.binarization.histogram_step_px, 1, 16, "px",
-                         "Histogram counts one pixel every this many in u and v (1 = all)", g),
-      ParamSpec::real("smoothing_sigma_px", d.extraction.smoothing_sigma_px, 0.0, 50.0, "px",
-                      "Gaussian smoothing of each contour along its length (0 = off)", g),
-      ParamSpec::integer("sampling_m", d.extraction.sampling_m, 1, 100, "",
-                         "m-sampling: keep one contour point in m as reference point", g),
-      ParamSpec::real("min_object_area_px2", d.extraction.min_object_area_px2, 0.0, 1e9, "px2",
-                      "Objects with a smaller area (holes subtracted) are ignored", g),
-      ParamSpec::real("min_hole_area_px2", d.extraction.min_hole_area_px2, 0.0, 1e9, "px2",
-                      "Holes with a smaller area are ignored (0 = keep all)", g),
-      ParamSpec::choice("object_selection", "largest", {"largest", "smallest", "closest", "farthest"},
-                        "Object selection: by area, or by centroid distance to the reference point", g),
-      ParamSpec::real("reference_u_px", -1.0, -1.0, 1e6, "px",
-                      "Reference point u for closest/farthest selection (negative = image centre)", g),
-      ParamSpec::real("reference_v_px", -1.0, -1.0, 1e6, "px",
-                      "Reference point v for closest/farthest selection (negative = image centre)", g),
+const ParamTable<PerceptionParams>& PerceptionParams::table() {
+  using F = ParamFields<PerceptionParams>;
+  // The reference point is written back as -1 (image centre) when negative.
+  auto reference = [](const char* name, double cv::Point2d::*axis, const char* description) {
+    auto f = F::real(
+        name, [axis](auto& s) -> auto& { return s.reference_px.*axis; }, -1.0, 1e6, "px", description);
+    f.get = [axis](const PerceptionParams& s) -> ParamValue {
+      return s.reference_px.*axis < 0 ? -1.0 : s.reference_px.*axis;
+    };
+    return f;
   };
+  static const ParamTable<PerceptionParams> t(
+      "perception",
+      {
+          F::choice(
+              "threshold_method", [](auto& s) -> auto& { return s.binarization.threshold_method; },
+              kThresholdMethodTable,
+              "Binarization threshold: histogram valley (minimum) method, Otsu, or manual"),
+          F::integer(
+              "manual_threshold", [](auto& s) -> auto& { return s.binarization.manual_threshold; }, 0, 255,
+              "gray", "Gray level of the manual threshold (object/background border)"),
+          F::choice(
+              "object_polarity", [](auto& s) -> auto& { return s.binarization.polarity; },
+              kObjectPolarityTable,
+              "Object polarity: auto = background is the class dominating the image border"),
+          F::real(
+              "bimodal_max_valley_ratio",
+              [](auto& s) -> auto& { return s.binarization.bimodal_max_valley_ratio; }, 0.0, 1.0, "",
+              "Histogram is bimodal if valley <= this fraction of the lower mode"),
+          F::integer(
+              "histogram_step_px", [](auto& s) -> auto& { return s.binarization.histogram_step_px; }, 1, 16,
+              "px", "Histogram counts one pixel every this many in u and v (1 = all)"),
+          F::real(
+              "smoothing_sigma_px", [](auto& s) -> auto& { return s.extraction.smoothing_sigma_px; }, 0.0,
+              50.0, "px", "Gaussian smoothing of each contour along its length (0 = off)"),
+          F::integer(
+              "sampling_m", [](auto& s) -> auto& { return s.extraction.sampling_m; }, 1, 100, "",
+              "m-sampling: keep one contour point in m as reference point"),
+          F::real(
+              "min_object_area_px2", [](auto& s) -> auto& { return s.extraction.min_object_area_px2; }, 0.0,
+              1e9, "px2", "Objects with a smaller area (holes subtracted) are ignored"),
+          F::real(
+              "min_hole_area_px2", [](auto& s) -> auto& { return s.extraction.min_hole_area_px2; }, 0.0, 1e9,
+              "px2", "Holes with a smaller area are ignored (0 = keep all)"),
+          F::choice("object_selection", &PerceptionParams::selection, kObjectSelectionTable,
+                    "Object selection: by area, or by centroid distance to the reference point"),
+          reference("reference_u_px", &cv::Point2d::x,
+                    "Reference point u for closest/farthest selection (negative = image centre)"),
+          reference("reference_v_px", &cv::Point2d::y,
+                    "Reference point v for closest/farthest selection (negative = image centre)"),
+      });
+  return t;
 }
 
-PerceptionParams PerceptionParams::fromParameters(const ParameterSet& p) {
-  PerceptionParams r;
-  if (p.has("threshold_method"))
-    r.binarization.threshold_method = thresholdMethodFromString(p.getString("threshold_method"));
-  if (p.has("manual_threshold"))
-    r.binarization.manual_threshold = static_cast<int>(p.getInt("manual_threshold"));
-  if (p.has("object_polarity"))
-    r.binarization.polarity = objectPolarityFromString(p.getString("object_polarity"));
-  if (p.has("bimodal_max_valley_ratio"))
-    r.binarization.bimodal_max_valley_ratio = p.getDouble("bimodal_max_valley_ratio");
-  if (p.has("histogram_step_px"))
-    r.binarization.histogram_step_px = static_cast<int>(p.getInt("histogram_step_px"));
-  if (p.has("smoothing_sigma_px")) r.extraction.smoothing_sigma_px = p.getDouble("smoothing_sigma_px");
-  if (p.has("sampling_m")) r.extraction.sampling_m = static_cast<int>(p.getInt("sampling_m"));
-  if (p.has("min_object_area_px2")) r.extraction.min_object_area_px2 = p.getDouble("min_object_area_px2");
-  if (p.has("min_hole_area_px2")) r.extraction.min_hole_area_px2 = p.getDouble("min_hole_area_px2");
-  if (p.has("object_selection")) r.selection = objectSelectionFromString(p.getString("object_selection"));
-  if (p.has("reference_u_px")) r.reference_px.x = p.getDouble("reference_u_px");
-  if (p.has("reference_v_px")) r.reference_px.y = p.getDouble("reference_v_px");
-  return r;
-}
-
-void PerceptionParams::toParameters(ParameterSet& p) const {
-  p.set("threshold_method", toString(binarization.threshold_method));
-  p.set("manual_threshold", static_cast<std::int64_t>(binarization.manual_threshold));
-  p.set("object_polarity", toString(binarization.polarity));
-  p.set("bimodal_max_valley_ratio", binarization.bimodal_max_valley_ratio);
-  p.set("histogram_step_px", static_cast<std::int64_t>(binarization.histogram_step_px));
-  p.set("smoothing_sigma_px", extraction.smoothing_sigma_px);
-  p.set("sampling_m", static_cast<std::int64_t>(extraction.sampling_m));
-  p.set("min_object_area_px2", extraction.min_object_area_px2);
-  p.set("min_hole_area_px2", extraction.min_hole_area_px2);
-  p.set("object_selection", toString(selection));
-  p.set("reference_u_px", reference_px.x < 0 ? -1.0 : reference_px.x);
-  p.set("reference_v_px", reference_px.y < 0 ? -1.0 : reference_px.y);
-}
-
-std::string toString(PerceptionStatus s) {
-  switch (s) {
-    case PerceptionStatus::Ok:
-      return "ok";
-    case PerceptionStatus::NoObject:
-      return "no_object";
-    case PerceptionStatus::EmptyImage:
-      return "empty_image";
-  }
-  return "ok";
-}
+std::vector<ParamSpec> PerceptionParams::specs() { return table().specs(); }
+PerceptionParams PerceptionParams::fromParameters(const ParameterSet& p) { return table().fromParameters(p); }
+void PerceptionParams::toParameters(ParameterSet& p) const { table().toParameters(*this, p); }
 
 PerceptionResult perceive(const cv::Mat& image, const PerceptionParams& params) {
   PerceptionResult r;

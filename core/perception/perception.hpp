@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "architecture/component.hpp"
+#include "common/enum_table.hpp"
 #include "common/parameters.hpp"
 #include "perception/binarization.hpp"
 #include "perception/contour_ops.hpp"
@@ -29,6 +30,8 @@ struct PerceptionParams {
   /// means the image centre ((width-1)/2, (height-1)/2).
   cv::Point2d reference_px{-1.0, -1.0};
 
+  /// The field table (common/param_table.hpp) behind specs(), fromParameters() and toParameters().
+  static const ParamTable<PerceptionParams>& table();
   static std::vector<ParamSpec> specs();
   /// Reads the values of specs() from `p` (names absent from `p` keep their default).
   static PerceptionParams fromParameters(const ParameterSet& p);
@@ -41,7 +44,12 @@ enum class PerceptionStatus {
   NoObject,    ///< binarization done but no object of at least min_object_area_px2
   EmptyImage,  ///< the input image is empty (0 pixels)
 };
-std::string toString(PerceptionStatus s);  ///< "ok", "no_object", "empty_image"
+inline constexpr auto kPerceptionStatusTable =
+    makeEnumTable<PerceptionStatus>("perception status", {{PerceptionStatus::Ok, "ok"},
+                                                          {PerceptionStatus::NoObject, "no_object"},
+                                                          {PerceptionStatus::EmptyImage, "empty_image"}});
+constexpr const auto& enumTable(PerceptionStatus) { return kPerceptionStatusTable; }
+inline std::string toString(PerceptionStatus s) { return enumName(s); }  ///< "ok", "no_object", "empty_image"
 
 struct PerceptionResult {
   BinarizationResult binarization;

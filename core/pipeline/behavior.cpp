@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "common/param_table.hpp"
+
 namespace gw {
 
 namespace {
@@ -26,7 +28,7 @@ class PerceptionStage : public Filter {
             PortSpec::of<PerceptionResult>("right_perception", "objects of the right image")};
   }
   void process(Ports& p) override {
-    const PerceptionParams pp = PerceptionParams::fromParameters(params_);
+    const PerceptionParams& pp = params_cache_.get(params_);
     auto t0 = Clock::now();
     p.out<PerceptionResult>("left_perception", perceive(*p.requireIn<cv::Mat>("left"), pp));
     t_.perception_left_ms = msSince(t0);
@@ -39,24 +41,15 @@ class PerceptionStage : public Filter {
 
  private:
   StageTimings& t_;
+  ParamCache<PerceptionParams> params_cache_;
 };
-
-ParamSpec trackerChoice() {
-  return ParamSpec::choice(
-      "closed_loop_tracker", "grasp_tracker", {"grasp_tracker", "moments_follow"},
-      "grasp tracking in the closed loop: algorithm 5.2 (window, tolerance) or the simple "
-      "moments follower with continuity",
-      "tracking");
-}
-
-bool useAlg52(const ParameterSet& p) { return p.getString("closed_loop_tracker") == "grasp_tracker"; }
 
 class TrackingStage : public Filter {
  public:
   TrackingStage(BehaviorState& s, StageTimings& t) : Filter("tracking"), s_(s), t_(t) {
     params_.add(GraspParams::specs());
     params_.add(TrackingParams::specs());
-    params_.add({trackerChoice()});
+    params_.add(BehaviorParams::specs());
   }
   std::vector<PortSpec> inputs() const override {
     return {PortSpec::of<PerceptionResult>("left_perception", "objects of the left image")};
@@ -71,11 +64,11 @@ class TrackingStage : public Filter {
     bool ran = false;
     GraspSearchResult sr;
     const PerceptionResult& lp = *p.requireIn<PerceptionResult>("left_perception");
-    const GraspParams gp = GraspParams::fromParameters(params_);
+    const GraspParams& gp = grasp_.get(params_);
     s_.grasp_params = gp;
     TrackedGrasp g;
-    if (useAlg52(params_)) {
-      const TrackingParams tp = TrackingParams::fromParameters(params_);
+    if (behavior_.get(params_).tracker == ClosedLoopTracker::GraspTracker) {
+      const TrackingParams& tp = tracking_.get(params_);
       s_.tracker.setParams(tp, gp);
       const ObjectDescription* obj = lp.selectedObject();
       TrackingResult tr = s_.tracker.update(obj ? *obj : ObjectDescription{}, &sr);
@@ -85,8 +78,12 @@ class TrackingStage : public Filter {
       g.p2_px = tr.grasp.p2_px;
       g.new_grasp =
           tr.has_grasp && (tr.status == TrackingStatus::NewGrasp || tr.window_entry_id != s_.last_entry_id);
+      g.state = followStatus(tr.status);
       g.status = std::string(gw::name(tr.status)) + (tr.has_grasp ? "" : ": " + tr.message);
-      if (!obj) g.status = "lost: no object in the left image (" + lp.message + ")";
+      if (!obj) {
+        g.state = FollowStatus::Lost;
+        g.status = "lost: no object in the left image (" + lp.message + ")";
+      }
       s_.last_entry_id = tr.has_grasp ? tr.window_entry_id : -1;
       s_.left_tracking = std::move(tr);
     } else {
@@ -103,6 +100,9 @@ class TrackingStage : public Filter {
  private:
   BehaviorState& s_;
   StageTimings& t_;
+  ParamCache<GraspParams> grasp_;
+  ParamCache<TrackingParams> tracking_;
+  ParamCache<BehaviorParams> behavior_;
 };
 
 class ExternalStage : public Filter {
@@ -126,6 +126,7 @@ class ExternalStage : public Filter {
       if (!lg.valid) {
         g.status = "no grasp in the left image";
       } else if (!obj) {
+        g.state = FollowStatus::Lost;
         g.status = "lost: no object in the right image (" + rp.message + ")";
       } else {
         const TrackingParams& tp = s_.tracker.trackingParams();
@@ -135,6 +136,7 @@ class ExternalStage : public Filter {
         g.new_grasp = lg.new_grasp;
         g.p1_px = er.grasp.p1_px;
         g.p2_px = er.grasp.p2_px;
+        g.state = followStatus(er.status);
         g.status = std::string(gw::name(er.status)) + (er.has_grasp ? "" : ": " + er.message);
       }
     } else {
@@ -165,7 +167,7 @@ class TargetStage : public Filter {
   }
   void process(Ports& p) override {
     const auto t0 = Clock::now();
-    s_.target.setParams(TargetParams::fromParameters(params_));
+    s_.target.setParams(params_cache_.get(params_));
     auto calib = p.in<OptCalib>("calibration");
     const auto lg = p.requireIn<TrackedGrasp>("left_grasp"), rg = p.requireIn<TrackedGrasp>("right_grasp");
     const auto lp = p.requireIn<PerceptionResult>("left_perception"),
@@ -189,6 +191,7 @@ class TargetStage : public Filter {
  private:
   BehaviorState& s_;
   StageTimings& t_;
+  ParamCache<TargetParams> params_cache_;
 };
 
 class ControlStage : public Filter {
@@ -206,7 +209,7 @@ class ControlStage : public Filter {
   }
   void process(Ports& p) override {
     const auto t0 = Clock::now();
-    s_.control.setParams(ControlParams::fromParameters(params_));
+    s_.control.setParams(params_cache_.get(params_));
     auto calib = p.in<OptCalib>("calibration");
     const auto lg = p.requireIn<TrackedGrasp>("left_grasp"), rg = p.requireIn<TrackedGrasp>("right_grasp");
     const auto tg = p.requireIn<TargetResult>("target");
@@ -219,7 +222,7 @@ class ControlStage : public Filter {
       in.grasp_valid = lg->valid && rg->valid;
       in.new_grasp = lg->new_grasp;
       if (!in.grasp_valid) in.tracking_note = lg->valid ? rg->status : lg->status;
-      if (lg->status.rfind("lost", 0) != 0 && rg->status.rfind("lost", 0) != 0 && !in.grasp_valid)
+      if (lg->state != FollowStatus::Lost && rg->state != FollowStatus::Lost && !in.grasp_valid)
         in.tracking_note.clear();
       in.current_px = {{{lg->p1_px, lg->p2_px}, {rg->p1_px, rg->p2_px}}};
       for (int i = 0; i < 2 && in.grasp_valid; ++i) {
@@ -244,9 +247,23 @@ class ControlStage : public Filter {
  private:
   BehaviorState& s_;
   StageTimings& t_;
+  ParamCache<ControlParams> params_cache_;
 };
 
 }  // namespace
+
+const ParamTable<BehaviorParams>& BehaviorParams::table() {
+  using F = ParamFields<BehaviorParams>;
+  static const ParamTable<BehaviorParams> t(
+      "tracking",
+      {F::choice("closed_loop_tracker", &BehaviorParams::tracker, kClosedLoopTrackerTable,
+                 "grasp tracking in the closed loop: algorithm 5.2 (window, tolerance) or the simple "
+                 "moments follower with continuity")});
+  return t;
+}
+
+std::vector<ParamSpec> BehaviorParams::specs() { return table().specs(); }
+BehaviorParams BehaviorParams::fromParameters(const ParameterSet& p) { return table().fromParameters(p); }
 
 VelocityScrew toScrew(const Vector6& v) {
   VelocityScrew s;
@@ -357,9 +374,8 @@ std::unique_ptr<CompositeFilter> makeBehavior(BehaviorState& state, StageTimings
 
 std::vector<ParamSpec> behaviorParameterSpecs() {
   std::vector<ParamSpec> s;
-  for (const auto& v :
-       {PerceptionParams::specs(), GraspParams::specs(), TrackingParams::specs(),
-        std::vector<ParamSpec>{trackerChoice()}, TargetParams::specs(), ControlParams::specs()})
+  for (const auto& v : {PerceptionParams::specs(), GraspParams::specs(), TrackingParams::specs(),
+                        BehaviorParams::specs(), TargetParams::specs(), ControlParams::specs()})
     s.insert(s.end(), v.begin(), v.end());
   return s;
 }

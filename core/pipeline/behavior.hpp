@@ -28,6 +28,22 @@ namespace gw {
 /// Tracker used by the closed loop (parameter closed_loop_tracker, group "tracking"):
 ///  "grasp_tracker"  thesis algorithm 5.2 (core/tracking: window, tolerance, external tracking);
 ///  "moments_follow" the simpler continuity follower of grasp_following.hpp.
+enum class ClosedLoopTracker { GraspTracker, MomentsFollow };
+inline constexpr auto kClosedLoopTrackerTable = makeEnumTable<ClosedLoopTracker>(
+    "closed_loop_tracker", {{ClosedLoopTracker::GraspTracker, "grasp_tracker"},
+                            {ClosedLoopTracker::MomentsFollow, "moments_follow"}});
+constexpr const auto& enumTable(ClosedLoopTracker) { return kClosedLoopTrackerTable; }
+
+/// Parameters of the behavior itself (beside those of its stages).
+struct BehaviorParams {
+  ClosedLoopTracker tracker = ClosedLoopTracker::GraspTracker;
+
+  static const ParamTable<BehaviorParams>& table();
+  static std::vector<ParamSpec> specs();
+  static BehaviorParams fromParameters(const ParameterSet& p);
+};
+
+/// The state the behavior's stages keep between frames.
 struct BehaviorState {
   GraspTracker tracker;
   GraspParams grasp_params;                     ///< as set by the tracking stage this frame

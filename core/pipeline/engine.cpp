@@ -1,5 +1,7 @@
 #include "pipeline/engine.hpp"
 
+#include "common/param_table.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -66,7 +68,11 @@ struct Engine::Impl {
   std::shared_ptr<const FrameResult> last;
   bool ended = false;
   std::optional<Eigen::Isometry3d> wMe_star;
-  std::string render_applied;  ///< "simulation" parameter values last given to the world
+  std::string render_applied;         ///< "simulation" parameter values last given to the world
+  std::uint64_t render_checked = 0;   ///< params.revision() when render_applied was last compared
+  std::uint64_t behavior_pushed = 0;  ///< params.revision() last copied into the behavior (0: none)
+  ParamCache<TargetParams> target_params;
+  ParamCache<ControlParams> control_params;
 
   std::string renderValues() const {
     std::string v;
@@ -76,7 +82,8 @@ struct Engine::Impl {
   }
   /// Gives changed "simulation" parameters to the simulated world (next frame renders with them).
   void applyRender() {
-    if (!world) return;
+    if (!world || params.revision() == render_checked) return;
+    render_checked = params.revision();
     const std::string v = renderValues();
     if (v == render_applied) return;
     world->setRenderSettings(RenderSettings::fromParameters(params));
@@ -119,6 +126,7 @@ struct Engine::Impl {
       task->connect("behavior.velocity", "robot.velocity");
     }
     task->validate();
+    behavior_pushed = 0;
   }
 
   std::optional<StereoCalibration> calibration() const {
@@ -253,6 +261,26 @@ std::shared_ptr<const FrameResult> Engine::reprocess() {
   return r;
 }
 
+namespace {
+/// The stages' problems of this frame, as lines of FrameResult::messages.
+void addStageMessages(FrameResult& r, bool stereo) {
+  for (int c = 0; c < 2; ++c) {
+    const PerceptionResult& p = c == 0 ? r.left_perception : r.right_perception;
+    if ((c == 0 || stereo) && p.status != PerceptionStatus::Ok)
+      r.messages.push_back(std::string(c == 0 ? "left: " : "right: ") + p.message);
+  }
+  if (r.search_ran && !r.left_search.selectedGrasp())
+    r.messages.push_back("grasp search: " + r.left_search.message);
+  if (r.target_ran && r.target.computed_this_frame && !r.target.message.empty())
+    r.messages.push_back(std::string("target ") + toString(r.target.status) + ": " + r.target.message);
+  if (r.control_ran && r.control.state == ControlState::Stopped && stereo)
+    r.messages.push_back(std::string("control stopped (") + toString(r.control.reason) +
+                         "): " + r.control.reason_text);
+  if (r.control_ran && !r.control.rank_note.empty() && r.control.state != ControlState::Stopped)
+    r.messages.push_back(r.control.rank_note);
+}
+}  // namespace
+
 std::shared_ptr<const FrameResult> Engine::Impl::process(const StereoFrame& f, bool reprocessed) {
   const auto t_total = Clock::now();
   auto r = std::make_shared<FrameResult>();
@@ -274,7 +302,7 @@ std::shared_ptr<const FrameResult> Engine::Impl::process(const StereoFrame& f, b
   // Landmark: learned/loaded, else the default one of the target parameters.
   std::optional<LandmarkSegment> lm = landmark_loaded;
   if (!lm && calib) {
-    const TargetParams tp = TargetParams::fromParameters(params);
+    const TargetParams& tp = target_params.get(params);
     lm = landmarkFromEndEffector(*calib, tp.landmark_depth_m, tp.landmark_offset_y_m, tp.landmark_length_m);
   }
   if (!sameLandmark(lm, landmark_active)) {
@@ -283,13 +311,17 @@ std::shared_ptr<const FrameResult> Engine::Impl::process(const StereoFrame& f, b
   }
   if (world) {  // 6-d.o.f. control needs a 6-d.o.f. robot
     RobotLimits lim = world->robot().limits();
-    lim.four_dof = params.getString("control_dof") != "6";
+    lim.four_dof = control_params.get(params).dof != 6;
     world->robot().setLimits(lim);
   }
 
   // Run the task (sensor -> behavior -> actuators) with the current parameters.
   Filter& behavior = *task->behavior();
-  for (const auto& s : behavior.parameters().specs()) behavior.parameters().set(s.name, params.value(s.name));
+  if (behavior_pushed != params.revision()) {  // once per edit, not every frame
+    for (const auto& s : behavior.parameters().specs())
+      behavior.parameters().set(s.name, params.value(s.name));
+    behavior_pushed = params.revision();
+  }
   timings = StageTimings{};
   head->set(HeadOutput{f.left, f.stereo() ? f.right : cv::Mat(), f.stereo() ? calib : std::nullopt});
   task->step();
@@ -298,20 +330,7 @@ std::shared_ptr<const FrameResult> Engine::Impl::process(const StereoFrame& f, b
   r->timings = timings;
   r->timings.source_ms = reprocessed ? 0.0 : frame_source_ms;
 
-  for (int c = 0; c < 2; ++c) {
-    const PerceptionResult& p = c == 0 ? r->left_perception : r->right_perception;
-    if ((c == 0 || f.stereo()) && p.status != PerceptionStatus::Ok)
-      r->messages.push_back(std::string(c == 0 ? "left: " : "right: ") + p.message);
-  }
-  if (r->search_ran && !r->left_search.selectedGrasp())
-    r->messages.push_back("grasp search: " + r->left_search.message);
-  if (r->target_ran && r->target.computed_this_frame && !r->target.message.empty())
-    r->messages.push_back(std::string("target ") + toString(r->target.status) + ": " + r->target.message);
-  if (r->control_ran && r->control.state == ControlState::Stopped && f.stereo())
-    r->messages.push_back(std::string("control stopped (") + toString(r->control.reason) +
-                          "): " + r->control.reason_text);
-  if (r->control_ran && !r->control.rank_note.empty() && r->control.state != ControlState::Stopped)
-    r->messages.push_back(r->control.rank_note);
+  addStageMessages(*r, f.stereo());
 
   // Ground truth of the simulated world.
   if (world && calib) {

@@ -20,10 +20,10 @@
 #include <optional>
 #include <string>
 
+#include "architecture/frame_source.hpp"
 #include "camera/camera_model.hpp"
 #include "common/parameters.hpp"
 #include "pipeline/frame_result.hpp"
-#include "sources/frame_source.hpp"
 #include "target/landmark.hpp"
 
 namespace gw {

@@ -17,6 +17,22 @@ std::pair<std::pair<cv::Point2d, cv::Point2d>, std::pair<cv::Point2d, cv::Point2
 bool finitePt(const cv::Point2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 }  // namespace
 
+FollowStatus followStatus(TrackingStatus s) {
+  switch (s) {
+    case TrackingStatus::NewGrasp:
+      return FollowStatus::NewGrasp;
+    case TrackingStatus::Tracked:
+      return FollowStatus::Tracked;
+    case TrackingStatus::FromWindow:
+      return FollowStatus::FromWindow;
+    case TrackingStatus::Unstable:
+      return FollowStatus::Unstable;
+    case TrackingStatus::Lost:
+      return FollowStatus::Lost;
+  }
+  return FollowStatus::Lost;
+}
+
 TrackedGrasp GraspFollower::update(const PerceptionResult& left, const GraspParams& params,
                                    GraspSearchResult* search_out, bool* search_ran) {
   TrackedGrasp t;
@@ -24,6 +40,7 @@ TrackedGrasp GraspFollower::update(const PerceptionResult& left, const GraspPara
   const ObjectDescription* obj = left.selectedObject();
   if (!obj) {
     rel_.reset();
+    t.state = FollowStatus::Lost;
     t.status = "lost: no object in the left image (" + left.message + ")";
     return t;
   }
@@ -37,6 +54,7 @@ TrackedGrasp GraspFollower::update(const PerceptionResult& left, const GraspPara
       t.valid = true;
       t.p1_px = prev1_ = best.first;
       t.p2_px = prev2_ = best.second;
+      t.state = FollowStatus::Tracked;
       t.status = "tracked";
       return t;
     }
@@ -49,8 +67,10 @@ TrackedGrasp GraspFollower::update(const PerceptionResult& left, const GraspPara
     t.valid = t.new_grasp = true;
     t.p1_px = prev1_ = g->p1_px;
     t.p2_px = prev2_ = g->p2_px;
+    t.state = FollowStatus::NewGrasp;
     t.status = "new grasp";
   } else {
+    t.state = FollowStatus::Lost;
     t.status = "lost: no stable grasp (" + search_out->message + ")";
   }
   return t;
@@ -59,11 +79,13 @@ TrackedGrasp GraspFollower::update(const PerceptionResult& left, const GraspPara
 TrackedGrasp GraspFollower::external(const PerceptionResult& right, const TrackedGrasp& left) const {
   TrackedGrasp t;
   if (!left.valid || !rel_) {
+    t.state = FollowStatus::NoGrasp;
     t.status = "no grasp in the left image";
     return t;
   }
   const ObjectDescription* obj = right.selectedObject();
   if (!obj) {
+    t.state = FollowStatus::Lost;
     t.status = "lost: no object in the right image (" + right.message + ")";
     return t;
   }
@@ -71,6 +93,7 @@ TrackedGrasp GraspFollower::external(const PerceptionResult& right, const Tracke
   const cv::Point2d dl = left.p2_px - left.p1_px;
   const auto& best = (a.second - a.first).dot(dl) >= (b.second - b.first).dot(dl) ? a : b;
   if (!finitePt(best.first) || !finitePt(best.second)) {
+    t.state = FollowStatus::Lost;
     t.status = "lost: translation to the right image failed";
     return t;
   }
@@ -78,6 +101,7 @@ TrackedGrasp GraspFollower::external(const PerceptionResult& right, const Tracke
   t.new_grasp = left.new_grasp;
   t.p1_px = best.first;
   t.p2_px = best.second;
+  t.state = FollowStatus::Translated;
   t.status = "translated";
   return t;
 }

@@ -20,15 +20,32 @@
 #include "grasp/grasp.hpp"
 #include "grasp/grasp_search.hpp"
 #include "perception/perception.hpp"
+#include "tracking/grasp_tracker.hpp"
 
 namespace gw {
+
+/// What happened to the grasp followed in one image this frame. Lost stops the robot
+/// with StopReason::TrackingLost; NoGrasp (nothing to follow yet) stops it with NoGrasp.
+enum class FollowStatus { NoGrasp, NewGrasp, Tracked, FromWindow, Unstable, Translated, Lost };
+inline constexpr auto kFollowStatusTable =
+    makeEnumTable<FollowStatus>("follow status", {{FollowStatus::NoGrasp, "no grasp"},
+                                                  {FollowStatus::NewGrasp, "new grasp"},
+                                                  {FollowStatus::Tracked, "tracked"},
+                                                  {FollowStatus::FromWindow, "from window"},
+                                                  {FollowStatus::Unstable, "unstable"},
+                                                  {FollowStatus::Translated, "translated"},
+                                                  {FollowStatus::Lost, "lost"}});
+constexpr const auto& enumTable(FollowStatus) { return kFollowStatusTable; }
+/// The FollowStatus of a tracker status (algorithm 5.2).
+FollowStatus followStatus(TrackingStatus s);
 
 /// The grasp followed in one image this frame.
 struct TrackedGrasp {
   bool valid = false;
   bool new_grasp = false;  ///< selected by a search this frame
   cv::Point2d p1_px, p2_px;
-  std::string status;  ///< "new grasp", "tracked", "lost: ..."
+  FollowStatus state = FollowStatus::NoGrasp;
+  std::string status;  ///< the state with its reason, shown to the user: "new grasp", "tracked", "lost: ..."
 };
 
 class GraspFollower {

@@ -10,18 +10,6 @@
 
 namespace gw {
 
-const char* toString(ObjectRole r) {
-  switch (r) {
-    case ObjectRole::Object:
-      return "object";
-    case ObjectRole::Distractor:
-      return "distractor";
-    case ObjectRole::Landmark:
-      return "landmark";
-  }
-  return "?";
-}
-
 double signedArea(const Ring2d& r) {
   double a = 0;
   for (std::size_t i = 0, n = r.size(); i < n; ++i) {

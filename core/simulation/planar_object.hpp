@@ -17,13 +17,19 @@
 #include <opencv2/core.hpp>
 
 #include "camera/camera_model.hpp"
+#include "common/enum_table.hpp"
 
 namespace gw {
 
 using Ring2d = std::vector<cv::Point2d>;  ///< closed polygon, last vertex != first, any orientation
 
 enum class ObjectRole { Object, Distractor, Landmark };
-const char* toString(ObjectRole r);
+inline constexpr auto kObjectRoleTable =
+    makeEnumTable<ObjectRole>("role", {{ObjectRole::Object, "object"},
+                                       {ObjectRole::Distractor, "distractor"},
+                                       {ObjectRole::Landmark, "landmark"}});
+constexpr const auto& enumTable(ObjectRole) { return kObjectRoleTable; }
+inline const char* toString(ObjectRole r) { return enumName(r); }
 
 struct PlanarObject {
   std::string name = "object";

@@ -1,5 +1,7 @@
 #include "simulation/robot.hpp"
 
+#include "common/param_table.hpp"
+
 #include <cmath>
 #include <sstream>
 
@@ -44,56 +46,25 @@ Eigen::Isometry3d se3Exp(const VelocityScrew& xi, double dt) {
   return T;
 }
 
-std::vector<ParamSpec> RobotLimits::specs() {
-  const RobotLimits d;
-  const std::string g = "simulation";
-  return {
-      ParamSpec::real("sim_max_linear_mps", d.max_linear_mps, 0, 10, "m/s",
-                      "robot linear velocity limit |v| (0 = none)", g),
-      ParamSpec::real("sim_max_angular_deg_s", d.max_angular_radps * 180 / M_PI, 0, 3600, "deg/s",
-                      "robot angular velocity limit |w| (0 = none)", g),
-      ParamSpec::real("sim_watchdog_timeout_s", d.watchdog_timeout_s, 0, 60, "s",
-                      "stop the robot when no command arrives for this long (0 = off)", g),
-      ParamSpec::boolean("sim_four_dof", d.four_dof, "4 d.o.f. (Vx, Vy, Vz, wz): drop wx, wy", g),
-  };
+const ParamTable<RobotLimits>& RobotLimits::table() {
+  using F = ParamFields<RobotLimits>;
+  using L = RobotLimits;
+  static const ParamTable<RobotLimits> t(
+      "simulation", {
+                        F::real("sim_max_linear_mps", &L::max_linear_mps, 0, 10, "m/s",
+                                "robot linear velocity limit |v| (0 = none)"),
+                        F::real("sim_max_angular_deg_s", &L::max_angular_radps, 0, 3600, "deg/s",
+                                "robot angular velocity limit |w| (0 = none)", 180 / M_PI),
+                        F::real("sim_watchdog_timeout_s", &L::watchdog_timeout_s, 0, 60, "s",
+                                "stop the robot when no command arrives for this long (0 = off)"),
+                        F::boolean("sim_four_dof", &L::four_dof, "4 d.o.f. (Vx, Vy, Vz, wz): drop wx, wy"),
+                    });
+  return t;
 }
 
-RobotLimits RobotLimits::fromParameters(const ParameterSet& p) {
-  RobotLimits l;
-  l.max_linear_mps = p.getDouble("sim_max_linear_mps");
-  l.max_angular_radps = p.getDouble("sim_max_angular_deg_s") * M_PI / 180;
-  l.watchdog_timeout_s = p.getDouble("sim_watchdog_timeout_s");
-  l.four_dof = p.getBool("sim_four_dof");
-  return l;
-}
-
-const char* toString(CommandStatus s) {
-  switch (s) {
-    case CommandStatus::Accepted:
-      return "accepted";
-    case CommandStatus::Saturated:
-      return "saturated";
-    case CommandStatus::Reduced:
-      return "reduced";
-    case CommandStatus::RejectedNonFinite:
-      return "rejected (non-finite)";
-  }
-  return "?";
-}
-
-const char* toString(MotionState s) {
-  switch (s) {
-    case MotionState::Moving:
-      return "moving";
-    case MotionState::Stopped:
-      return "stopped";
-    case MotionState::WatchdogStopped:
-      return "stopped by watchdog";
-    case MotionState::Rejected:
-      return "stopped (command rejected)";
-  }
-  return "?";
-}
+std::vector<ParamSpec> RobotLimits::specs() { return table().specs(); }
+RobotLimits RobotLimits::fromParameters(const ParameterSet& p) { return table().fromParameters(p); }
+void RobotLimits::toParameters(ParameterSet& p) const { table().toParameters(*this, p); }
 
 SimulatedRobot::SimulatedRobot(const Eigen::Isometry3d& wMe0, RobotLimits limits)
     : wMe_(wMe0), limits_(limits) {}

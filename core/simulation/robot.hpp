@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include "common/enum_table.hpp"
 #include "common/parameters.hpp"
 
 namespace gw {
@@ -39,8 +40,11 @@ struct RobotLimits {
 
   /// Parameters (group "simulation"): sim_max_linear_mps, sim_max_angular_deg_s,
   /// sim_watchdog_timeout_s, sim_four_dof.
+  /// The field table (common/param_table.hpp) behind specs(), fromParameters() and toParameters().
+  static const ParamTable<RobotLimits>& table();
   static std::vector<ParamSpec> specs();
-  static RobotLimits fromParameters(const ParameterSet& p);
+  static RobotLimits fromParameters(const ParameterSet& p);  ///< names absent from `p` keep their default
+  void toParameters(ParameterSet& p) const;                  ///< `p` must hold specs()
 };
 
 enum class CommandStatus {
@@ -49,7 +53,13 @@ enum class CommandStatus {
   Reduced,           ///< wx/wy dropped in 4-d.o.f. mode (possibly also saturated)
   RejectedNonFinite  ///< NaN/Inf component: the robot stops (zero velocity)
 };
-const char* toString(CommandStatus s);
+inline constexpr auto kCommandStatusTable = makeEnumTable<CommandStatus>(
+    "command status", {{CommandStatus::Accepted, "accepted"},
+                       {CommandStatus::Saturated, "saturated"},
+                       {CommandStatus::Reduced, "reduced"},
+                       {CommandStatus::RejectedNonFinite, "rejected (non-finite)"}});
+constexpr const auto& enumTable(CommandStatus) { return kCommandStatusTable; }
+inline const char* toString(CommandStatus s) { return enumName(s); }
 
 /// What the robot did with a command. Keeps the reason (team rule: results keep their reasons).
 struct CommandResult {
@@ -62,7 +72,13 @@ struct CommandResult {
 
 /// Why the robot is (not) moving.
 enum class MotionState { Moving, Stopped, WatchdogStopped, Rejected };
-const char* toString(MotionState s);
+inline constexpr auto kMotionStateTable =
+    makeEnumTable<MotionState>("motion state", {{MotionState::Moving, "moving"},
+                                                {MotionState::Stopped, "stopped"},
+                                                {MotionState::WatchdogStopped, "stopped by watchdog"},
+                                                {MotionState::Rejected, "stopped (command rejected)"}});
+constexpr const auto& enumTable(MotionState) { return kMotionStateTable; }
+inline const char* toString(MotionState s) { return enumName(s); }
 
 /// Interface of a velocity-controlled robot (the "robot" actuator of fig. 3.5).
 /// A real robot driver implements the same interface.

@@ -10,12 +10,11 @@
 #include "camera/json_fields.hpp"
 #include "common/error.hpp"
 #include "common/file_io.hpp"
+#include "common/geometry.hpp"
 
 namespace gw {
 
 namespace {
-
-constexpr double kDeg = CV_PI / 180.0;
 
 std::string resolve(const std::string& scene_path, const std::string& rel) {
   std::filesystem::path p(rel);
@@ -43,7 +42,7 @@ VelocityScrew screwFrom(const JsonFields& f) {
   }
   if (f.has("w_deg_s")) {
     auto w = f.numbers("w_deg_s", 3);
-    s.w_radps = Eigen::Vector3d(w[0], w[1], w[2]) * kDeg;
+    s.w_radps = Eigen::Vector3d(w[0], w[1], w[2]) * kDegToRad;
   }
   return s;
 }
@@ -112,7 +111,7 @@ PlanarObject objectFrom(const JsonFields& f, const std::string& scene_path) {
     f.fail("role", "must be \"object\" or \"distractor\" (got \"" + role + "\")");
   o.x_m = f.number("x_m", 0.0);
   o.y_m = f.number("y_m", 0.0);
-  o.yaw_rad = f.number("yaw_deg", 0.0) * kDeg;
+  o.yaw_rad = f.number("yaw_deg", 0.0) * kDegToRad;
   o.depth_m = f.numberIn("depth_m", 0.4, 1e-3, 1000);
   o.gray = f.numberIn("gray", 40.0, 0, 255);
   try {
@@ -146,6 +145,60 @@ RenderSettings renderFrom(const JsonFields& f) {
     s.gray = g.numberIn("gray", s.gray, 0, 255);
   }
   return r;
+}
+
+Eigen::Isometry3d poseFrom(const JsonFields& p) {
+  p.rejectUnknown({"x_m", "y_m", "z_m", "yaw_deg", "roll_deg", "pitch_deg"});
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = (Eigen::AngleAxisd(p.number("yaw_deg", 0) * kDegToRad, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(p.number("pitch_deg", 0) * kDegToRad, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(p.number("roll_deg", 0) * kDegToRad, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  T.translation() = Eigen::Vector3d(p.number("x_m", 0), p.number("y_m", 0), p.number("z_m", 0));
+  return T;
+}
+
+/// Overrides the fields of `robot` that `r` gives.
+void robotFrom(const JsonFields& r, RobotLimits& robot) {
+  r.rejectUnknown({"max_linear_mps", "max_angular_deg_s", "watchdog_timeout_s", "dof"});
+  robot.max_linear_mps = r.numberIn("max_linear_mps", robot.max_linear_mps, 0, 100);
+  robot.max_angular_radps =
+      r.numberIn("max_angular_deg_s", robot.max_angular_radps / kDegToRad, 0, 100000) * kDegToRad;
+  robot.watchdog_timeout_s = r.numberIn("watchdog_timeout_s", robot.watchdog_timeout_s, 0, 3600);
+  const int dof = r.integer("dof", 4, 4, 6);
+  if (dof != 4 && dof != 6) r.fail("dof", "must be 4 or 6");
+  robot.four_dof = dof == 4;
+}
+
+PlanarObject landmarkFrom(const JsonFields& l) {
+  l.rejectUnknown({"width_m", "height_m", "x_m", "y_m", "yaw_deg", "depth_m", "gray"});
+  PlanarObject o = PlanarObject::rectangle("landmark", l.numberIn("width_m", 1e-6, 100),
+                                           l.numberIn("height_m", 1e-6, 100));
+  o.role = ObjectRole::Landmark;
+  o.x_m = l.number("x_m", 0);
+  o.y_m = l.number("y_m", 0);
+  o.yaw_rad = l.number("yaw_deg", 0) * kDegToRad;
+  o.depth_m = l.numberIn("depth_m", 0.4, 1e-3, 1000);
+  o.gray = l.numberIn("gray", 30, 0, 255);
+  return o;
+}
+
+MotionScript motionFrom(const JsonFields& m) {
+  MotionScript motion;
+  if (m.has("segments")) {
+    m.rejectUnknown({"repeat", "segments"});
+    motion.repeat = m.flag("repeat", false);
+    const auto& segs = m.array("segments");
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+      const JsonFields g = m.element("segments", i);
+      g.rejectUnknown({"duration_s", "v_mps", "w_deg_s"});
+      motion.segments.push_back({g.numberIn("duration_s", 1e-6, 1e6), screwFrom(g)});
+    }
+  } else {
+    m.rejectUnknown({"v_mps", "w_deg_s"});
+    motion.segments.push_back({1e9, screwFrom(m)});
+  }
+  return motion;
 }
 
 nlohmann::json ringJson(const Ring2d& r) {
@@ -215,28 +268,8 @@ Scene sceneFromJson(const nlohmann::json& j, const std::string& path) {
     root.fail("cameras", "missing required field (or give \"calibration_file\")");
   }
   s.frame_interval_s = root.numberIn("frame_interval_s", 0.04, 1e-4, 10);
-  if (root.has("initial_pose")) {
-    const JsonFields p = root.object("initial_pose");
-    p.rejectUnknown({"x_m", "y_m", "z_m", "yaw_deg", "roll_deg", "pitch_deg"});
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = (Eigen::AngleAxisd(p.number("yaw_deg", 0) * kDeg, Eigen::Vector3d::UnitZ()) *
-                  Eigen::AngleAxisd(p.number("pitch_deg", 0) * kDeg, Eigen::Vector3d::UnitY()) *
-                  Eigen::AngleAxisd(p.number("roll_deg", 0) * kDeg, Eigen::Vector3d::UnitX()))
-                     .toRotationMatrix();
-    T.translation() = Eigen::Vector3d(p.number("x_m", 0), p.number("y_m", 0), p.number("z_m", 0));
-    s.wMe0 = T;
-  }
-  if (root.has("robot")) {
-    const JsonFields r = root.object("robot");
-    r.rejectUnknown({"max_linear_mps", "max_angular_deg_s", "watchdog_timeout_s", "dof"});
-    s.robot.max_linear_mps = r.numberIn("max_linear_mps", s.robot.max_linear_mps, 0, 100);
-    s.robot.max_angular_radps =
-        r.numberIn("max_angular_deg_s", s.robot.max_angular_radps / kDeg, 0, 100000) * kDeg;
-    s.robot.watchdog_timeout_s = r.numberIn("watchdog_timeout_s", s.robot.watchdog_timeout_s, 0, 3600);
-    const int dof = r.integer("dof", 4, 4, 6);
-    if (dof != 4 && dof != 6) r.fail("dof", "must be 4 or 6");
-    s.robot.four_dof = dof == 4;
-  }
+  if (root.has("initial_pose")) s.wMe0 = poseFrom(root.object("initial_pose"));
+  if (root.has("robot")) robotFrom(root.object("robot"), s.robot);
   if (root.has("render")) s.render = renderFrom(root.object("render"));
   s.render.seed = static_cast<std::uint64_t>(root.integer("seed", 1, 0, 2147483647));
   if (!root.has("objects") && !root.has("landmark")) root.fail("objects", "missing required field");
@@ -247,35 +280,8 @@ Scene sceneFromJson(const nlohmann::json& j, const std::string& path) {
     for (std::size_t i = 0; i < objs.size(); ++i)
       s.objects.push_back(objectFrom(root.element("objects", i), path));
   }
-  if (root.has("landmark")) {
-    const JsonFields l = root.object("landmark");
-    l.rejectUnknown({"width_m", "height_m", "x_m", "y_m", "yaw_deg", "depth_m", "gray"});
-    PlanarObject o = PlanarObject::rectangle("landmark", l.numberIn("width_m", 1e-6, 100),
-                                             l.numberIn("height_m", 1e-6, 100));
-    o.role = ObjectRole::Landmark;
-    o.x_m = l.number("x_m", 0);
-    o.y_m = l.number("y_m", 0);
-    o.yaw_rad = l.number("yaw_deg", 0) * kDeg;
-    o.depth_m = l.numberIn("depth_m", 0.4, 1e-3, 1000);
-    o.gray = l.numberIn("gray", 30, 0, 255);
-    s.objects.push_back(o);
-  }
-  if (root.has("motion")) {
-    const JsonFields m = root.object("motion");
-    if (m.has("segments")) {
-      m.rejectUnknown({"repeat", "segments"});
-      s.motion.repeat = m.flag("repeat", false);
-      const auto& segs = m.array("segments");
-      for (std::size_t i = 0; i < segs.size(); ++i) {
-        const JsonFields g = m.element("segments", i);
-        g.rejectUnknown({"duration_s", "v_mps", "w_deg_s"});
-        s.motion.segments.push_back({g.numberIn("duration_s", 1e-6, 1e6), screwFrom(g)});
-      }
-    } else {
-      m.rejectUnknown({"v_mps", "w_deg_s"});
-      s.motion.segments.push_back({1e9, screwFrom(m)});
-    }
-  }
+  if (root.has("landmark")) s.objects.push_back(landmarkFrom(root.object("landmark")));
+  if (root.has("motion")) s.motion = motionFrom(root.object("motion"));
   try {
     s.calibration.validate("cameras");
   } catch (const ParameterError& e) {
@@ -299,11 +305,12 @@ nlohmann::json sceneToJson(const Scene& s) {
   const Eigen::Matrix3d R = s.wMe0.linear();
   // RPY of eq. 4.2: R = Rz(yaw) Ry(pitch) Rx(roll).
   const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  j["initial_pose"] = {{"x_m", s.wMe0.translation().x()}, {"y_m", s.wMe0.translation().y()},
-                       {"z_m", s.wMe0.translation().z()}, {"yaw_deg", std::atan2(R(1, 0), R(0, 0)) / kDeg},
-                       {"pitch_deg", pitch / kDeg},       {"roll_deg", std::atan2(R(2, 1), R(2, 2)) / kDeg}};
+  j["initial_pose"] = {
+      {"x_m", s.wMe0.translation().x()}, {"y_m", s.wMe0.translation().y()},
+      {"z_m", s.wMe0.translation().z()}, {"yaw_deg", std::atan2(R(1, 0), R(0, 0)) / kDegToRad},
+      {"pitch_deg", pitch / kDegToRad},  {"roll_deg", std::atan2(R(2, 1), R(2, 2)) / kDegToRad}};
   j["robot"] = {{"max_linear_mps", s.robot.max_linear_mps},
-                {"max_angular_deg_s", s.robot.max_angular_radps / kDeg},
+                {"max_angular_deg_s", s.robot.max_angular_radps / kDegToRad},
                 {"watchdog_timeout_s", s.robot.watchdog_timeout_s},
                 {"dof", s.robot.four_dof ? 4 : 6}};
   const RenderSettings& r = s.render;
@@ -330,7 +337,7 @@ nlohmann::json sceneToJson(const Scene& s) {
                        {"height_m", h},
                        {"x_m", o.x_m},
                        {"y_m", o.y_m},
-                       {"yaw_deg", o.yaw_rad / kDeg},
+                       {"yaw_deg", o.yaw_rad / kDegToRad},
                        {"depth_m", o.depth_m},
                        {"gray", o.gray}};
       continue;
@@ -341,7 +348,7 @@ nlohmann::json sceneToJson(const Scene& s) {
                          {"polygon_m", ringJson(o.outline_m)},
                          {"x_m", o.x_m},
                          {"y_m", o.y_m},
-                         {"yaw_deg", o.yaw_rad / kDeg},
+                         {"yaw_deg", o.yaw_rad / kDegToRad},
                          {"depth_m", o.depth_m},
                          {"gray", o.gray}};
     if (!o.holes_m.empty()) {
@@ -353,7 +360,7 @@ nlohmann::json sceneToJson(const Scene& s) {
   if (!s.motion.empty()) {
     nlohmann::json segs = nlohmann::json::array();
     for (const auto& g : s.motion.segments) {
-      const Eigen::Vector3d w = g.screw.w_radps / kDeg;
+      const Eigen::Vector3d w = g.screw.w_radps / kDegToRad;
       segs.push_back({{"duration_s", g.duration_s},
                       {"v_mps", {g.screw.v_mps.x(), g.screw.v_mps.y(), g.screw.v_mps.z()}},
                       {"w_deg_s", {w.x(), w.y(), w.z()}}});

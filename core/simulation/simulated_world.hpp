@@ -13,10 +13,10 @@
 #include <memory>
 #include <string>
 
+#include "architecture/frame_source.hpp"
 #include "simulation/robot.hpp"
 #include "simulation/scene.hpp"
 #include "simulation/stereo_renderer.hpp"
-#include "sources/frame_source.hpp"
 
 namespace gw {
 

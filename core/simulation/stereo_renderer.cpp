@@ -1,5 +1,7 @@
 #include "simulation/stereo_renderer.hpp"
 
+#include "common/param_table.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -9,72 +11,45 @@
 
 namespace gw {
 
-std::vector<ParamSpec> RenderSettings::specs() {
-  const RenderSettings d;
-  const std::string g = "simulation";
-  return {
-      ParamSpec::real("sim_background_gray", d.background_gray, 0, 255, "gray",
-                      "gray level of the empty plane", g),
-      ParamSpec::real("sim_gradient_u", d.gradient_u, -2, 2, "",
-                      "relative illumination change across the image width", g),
-      ParamSpec::real("sim_gradient_v", d.gradient_v, -2, 2, "",
-                      "relative illumination change across the image height", g),
-      ParamSpec::real("sim_vignetting", d.vignetting, 0, 1, "",
-                      "relative illumination loss at the image corners", g),
-      ParamSpec::real("sim_blur_sigma_px", d.blur_sigma_px, 0, 20, "px", "optical blur (Gaussian sigma)", g),
-      ParamSpec::real("sim_noise_sigma_gray", d.noise_sigma_gray, 0, 100, "gray",
-                      "sensor noise standard deviation", g),
-      ParamSpec::integer("sim_seed", static_cast<std::int64_t>(d.seed), 0, 2147483647, "",
-                         "seed of the sensor noise", g),
-      ParamSpec::boolean("sim_fingers_visible", d.fingers.visible, "draw the finger tips in the images", g),
-      ParamSpec::real("sim_finger_opening_m", d.fingers.opening_m, 0, 1, "m",
-                      "distance between the finger centres", g),
-      ParamSpec::real("sim_finger_width_m", d.fingers.width_m, 0.0001, 1, "m", "finger tip width (along X_e)",
-                      g),
-      ParamSpec::real("sim_finger_length_m", d.fingers.length_m, 0.0001, 1, "m",
-                      "finger tip length (along Y_e)", g),
-      ParamSpec::real("sim_finger_offset_y_m", d.fingers.offset_y_m, -1, 1, "m",
-                      "finger tip centre along Y_e", g),
-      ParamSpec::real("sim_finger_tip_z_m", d.fingers.tip_z_m, -1, 1, "m", "finger tip plane Z_e", g),
-      ParamSpec::real("sim_finger_gray", d.fingers.gray, 0, 255, "gray", "finger gray level", g),
+const ParamTable<RenderSettings>& RenderSettings::table() {
+  using F = ParamFields<RenderSettings>;
+  using R = RenderSettings;
+  using FS = FingerSettings;
+  auto finger = [](auto member) {
+    return [member](auto& s) -> auto& { return s.fingers.*member; };
   };
+  static const ParamTable<RenderSettings> t(
+      "simulation",
+      {
+          F::real("sim_background_gray", &R::background_gray, 0, 255, "gray",
+                  "gray level of the empty plane"),
+          F::real("sim_gradient_u", &R::gradient_u, -2, 2, "",
+                  "relative illumination change across the image width"),
+          F::real("sim_gradient_v", &R::gradient_v, -2, 2, "",
+                  "relative illumination change across the image height"),
+          F::real("sim_vignetting", &R::vignetting, 0, 1, "",
+                  "relative illumination loss at the image corners"),
+          F::real("sim_blur_sigma_px", &R::blur_sigma_px, 0, 20, "px", "optical blur (Gaussian sigma)"),
+          F::real("sim_noise_sigma_gray", &R::noise_sigma_gray, 0, 100, "gray",
+                  "sensor noise standard deviation"),
+          F::integer("sim_seed", &R::seed, 0, 2147483647, "", "seed of the sensor noise"),
+          F::boolean("sim_fingers_visible", finger(&FS::visible), "draw the finger tips in the images"),
+          F::real("sim_finger_opening_m", finger(&FS::opening_m), 0, 1, "m",
+                  "distance between the finger centres"),
+          F::real("sim_finger_width_m", finger(&FS::width_m), 0.0001, 1, "m", "finger tip width (along X_e)"),
+          F::real("sim_finger_length_m", finger(&FS::length_m), 0.0001, 1, "m",
+                  "finger tip length (along Y_e)"),
+          F::real("sim_finger_offset_y_m", finger(&FS::offset_y_m), -1, 1, "m",
+                  "finger tip centre along Y_e"),
+          F::real("sim_finger_tip_z_m", finger(&FS::tip_z_m), -1, 1, "m", "finger tip plane Z_e"),
+          F::real("sim_finger_gray", finger(&FS::gray), 0, 255, "gray", "finger gray level"),
+      });
+  return t;
 }
 
-RenderSettings RenderSettings::fromParameters(const ParameterSet& p) {
-  RenderSettings s;
-  s.background_gray = p.getDouble("sim_background_gray");
-  s.gradient_u = p.getDouble("sim_gradient_u");
-  s.gradient_v = p.getDouble("sim_gradient_v");
-  s.vignetting = p.getDouble("sim_vignetting");
-  s.blur_sigma_px = p.getDouble("sim_blur_sigma_px");
-  s.noise_sigma_gray = p.getDouble("sim_noise_sigma_gray");
-  s.seed = static_cast<std::uint64_t>(p.getInt("sim_seed"));
-  s.fingers.visible = p.getBool("sim_fingers_visible");
-  s.fingers.opening_m = p.getDouble("sim_finger_opening_m");
-  s.fingers.width_m = p.getDouble("sim_finger_width_m");
-  s.fingers.length_m = p.getDouble("sim_finger_length_m");
-  s.fingers.offset_y_m = p.getDouble("sim_finger_offset_y_m");
-  s.fingers.tip_z_m = p.getDouble("sim_finger_tip_z_m");
-  s.fingers.gray = p.getDouble("sim_finger_gray");
-  return s;
-}
-
-void RenderSettings::toParameters(ParameterSet& p) const {
-  p.set("sim_background_gray", background_gray);
-  p.set("sim_gradient_u", gradient_u);
-  p.set("sim_gradient_v", gradient_v);
-  p.set("sim_vignetting", vignetting);
-  p.set("sim_blur_sigma_px", blur_sigma_px);
-  p.set("sim_noise_sigma_gray", noise_sigma_gray);
-  p.set("sim_seed", static_cast<std::int64_t>(seed));
-  p.set("sim_fingers_visible", fingers.visible);
-  p.set("sim_finger_opening_m", fingers.opening_m);
-  p.set("sim_finger_width_m", fingers.width_m);
-  p.set("sim_finger_length_m", fingers.length_m);
-  p.set("sim_finger_offset_y_m", fingers.offset_y_m);
-  p.set("sim_finger_tip_z_m", fingers.tip_z_m);
-  p.set("sim_finger_gray", fingers.gray);
-}
+std::vector<ParamSpec> RenderSettings::specs() { return table().specs(); }
+RenderSettings RenderSettings::fromParameters(const ParameterSet& p) { return table().fromParameters(p); }
+void RenderSettings::toParameters(ParameterSet& p) const { table().toParameters(*this, p); }
 
 StereoRenderer::StereoRenderer(const StereoCalibration& calib, const RenderSettings& s)
     : calib_(calib), settings_(s) {

@@ -52,8 +52,10 @@ struct RenderSettings {
   /// sim_seed, sim_fingers_visible, sim_finger_opening_m,
   /// sim_finger_width_m, sim_finger_length_m, sim_finger_offset_y_m,
   /// sim_finger_tip_z_m, sim_finger_gray.
+  /// The field table (common/param_table.hpp) behind specs(), fromParameters() and toParameters().
+  static const ParamTable<RenderSettings>& table();
   static std::vector<ParamSpec> specs();
-  static RenderSettings fromParameters(const ParameterSet& p);
+  static RenderSettings fromParameters(const ParameterSet& p);  ///< names absent from `p` keep their default
   /// Writes these values into `p` (which must contain specs()).
   void toParameters(ParameterSet& p) const;
 };

@@ -14,7 +14,7 @@
 
 #include <opencv2/videoio.hpp>
 
-#include "sources/frame_source.hpp"
+#include "architecture/frame_source.hpp"
 
 namespace gw {
 

@@ -13,24 +13,6 @@ namespace fs = std::filesystem;
 
 namespace gw {
 
-const char* toString(SourceKind k) {
-  switch (k) {
-    case SourceKind::Scene:
-      return "scene";
-    case SourceKind::StereoFolder:
-      return "stereo folder";
-    case SourceKind::MonoFolder:
-      return "mono folder";
-    case SourceKind::Video:
-      return "video";
-    case SourceKind::Image:
-      return "image";
-    case SourceKind::Camera:
-      return "camera";
-  }
-  return "?";
-}
-
 namespace {
 
 std::vector<int> cameraDevices(const std::string& spec) {

@@ -13,12 +13,21 @@
 #include <memory>
 #include <string>
 
-#include "sources/frame_source.hpp"
+#include "architecture/frame_source.hpp"
+#include "common/enum_table.hpp"
 
 namespace gw {
 
 enum class SourceKind { Scene, StereoFolder, MonoFolder, Video, Image, Camera };
-const char* toString(SourceKind k);
+inline constexpr auto kSourceKindTable =
+    makeEnumTable<SourceKind>("source kind", {{SourceKind::Scene, "scene"},
+                                              {SourceKind::StereoFolder, "stereo folder"},
+                                              {SourceKind::MonoFolder, "mono folder"},
+                                              {SourceKind::Video, "video"},
+                                              {SourceKind::Image, "image"},
+                                              {SourceKind::Camera, "camera"}});
+constexpr const auto& enumTable(SourceKind) { return kSourceKindTable; }
+inline const char* toString(SourceKind k) { return enumName(k); }
 
 /// What a spec designates, without opening it (InputError if unrecognizable).
 SourceKind classifySource(const std::string& spec);

@@ -6,6 +6,7 @@
 
 #include "common/error.hpp"
 #include "common/file_io.hpp"
+#include "common/geometry.hpp"
 
 namespace gw {
 
@@ -14,7 +15,7 @@ std::string poseCsvHeader() { return "frame,time_s,x_m,y_m,z_m,qw,qx,qy,qz,yaw_d
 std::string poseCsvLine(const PoseRecord& r) {
   const Eigen::Quaterniond q(r.wMe.linear());
   const Eigen::Vector3d t = r.wMe.translation();
-  const double yaw = std::atan2(r.wMe.linear()(1, 0), r.wMe.linear()(0, 0)) * 180.0 / M_PI;
+  const double yaw = std::atan2(r.wMe.linear()(1, 0), r.wMe.linear()(0, 0)) * kRadToDeg;
   char buf[512];
   std::snprintf(buf, sizeof buf, "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.10g", r.frame,
                 r.time_s, t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z(), yaw);

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "architecture/component.hpp"
-#include "sources/frame_source.hpp"
+#include "architecture/frame_source.hpp"
 
 namespace gw {
 

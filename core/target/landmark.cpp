@@ -9,26 +9,6 @@
 
 namespace gw {
 
-const char* toString(ImageBorder b) {
-  switch (b) {
-    case ImageBorder::Bottom:
-      return "bottom";
-    case ImageBorder::Top:
-      return "top";
-    case ImageBorder::Left:
-      return "left";
-    case ImageBorder::Right:
-      return "right";
-  }
-  return "?";
-}
-
-ImageBorder imageBorderFromString(const std::string& s) {
-  for (ImageBorder b : {ImageBorder::Bottom, ImageBorder::Top, ImageBorder::Left, ImageBorder::Right})
-    if (s == toString(b)) return b;
-  throw ParameterError("border '" + s + "' is not one of {bottom, top, left, right}");
-}
-
 LandmarkFrame landmarkFrame(const LandmarkSegment& lm, const StereoCalibration& calib, CameraSide side) {
   const int c = side == CameraSide::Left ? 0 : 1;
   const CameraIntrinsics& K = calib.camera(side);

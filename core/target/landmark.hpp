@@ -26,13 +26,20 @@
 #include <opencv2/core.hpp>
 
 #include "camera/camera_model.hpp"
+#include "common/enum_table.hpp"
 
 namespace gw {
 
 enum class ImageBorder { Bottom, Top, Left, Right };
-const char* toString(ImageBorder b);  ///< "bottom", "top", "left", "right"
+inline constexpr auto kImageBorderTable =
+    makeEnumTable<ImageBorder>("border", {{ImageBorder::Bottom, "bottom"},
+                                          {ImageBorder::Top, "top"},
+                                          {ImageBorder::Left, "left"},
+                                          {ImageBorder::Right, "right"}});
+constexpr const auto& enumTable(ImageBorder) { return kImageBorderTable; }
+inline const char* toString(ImageBorder b) { return enumName(b); }
 /// Inverse of toString(); throws ParameterError naming the accepted values.
-ImageBorder imageBorderFromString(const std::string& s);
+inline ImageBorder imageBorderFromString(const std::string& s) { return parseEnum<ImageBorder>(s); }
 
 struct LandmarkSegment {
   ImageBorder border = ImageBorder::Bottom;          ///< image border nearest to the fingers

@@ -1,5 +1,8 @@
 #include "target/target_generator.hpp"
 
+#include "common/geometry.hpp"
+#include "common/param_table.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,55 +10,31 @@
 
 namespace gw {
 
-std::vector<ParamSpec> TargetParams::specs() {
-  const std::string g = "target";
-  return {
-      ParamSpec::real("observability_margin_px", 0.0, 0.0, 200.0, "px",
-                      "the target bounding box must lie this far inside both images (observability test)", g),
-      ParamSpec::real("extra_clearance_m", 0.0, -0.5, 0.5, "m",
-                      "added to the landmark-grasp distance d_ln,g (eq. 6.7)", g),
-      ParamSpec::boolean("recompute_target_every_frame", false,
-                         "recompute the target every frame (thesis: only for a new grasp, l. 1943)", g),
-      ParamSpec::real("landmark_depth_m", 0.40, 0.01, 10.0, "m",
-                      "default landmark (when none is learned or loaded): target depth from the left camera",
-                      g),
-      ParamSpec::real("landmark_offset_y_m", 0.10, -2.0, 2.0, "m",
-                      "default landmark: offset along Y of the gripper frame (towards the finger border)", g),
-      ParamSpec::real("landmark_length_m", 0.09, 0.001, 2.0, "m",
-                      "default landmark: length = maximum finger opening", g),
-  };
-}
-
-TargetParams TargetParams::fromParameters(const ParameterSet& p) {
-  TargetParams t;
-  t.observability_margin_px = p.getDouble("observability_margin_px");
-  t.extra_clearance_m = p.getDouble("extra_clearance_m");
-  t.recompute_every_frame = p.getBool("recompute_target_every_frame");
-  t.landmark_depth_m = p.getDouble("landmark_depth_m");
-  t.landmark_offset_y_m = p.getDouble("landmark_offset_y_m");
-  t.landmark_length_m = p.getDouble("landmark_length_m");
+const ParamTable<TargetParams>& TargetParams::table() {
+  using F = ParamFields<TargetParams>;
+  using P = TargetParams;
+  static const ParamTable<TargetParams> t(
+      "target",
+      {
+          F::real("observability_margin_px", &P::observability_margin_px, 0.0, 200.0, "px",
+                  "the target bounding box must lie this far inside both images (observability test)"),
+          F::real("extra_clearance_m", &P::extra_clearance_m, -0.5, 0.5, "m",
+                  "added to the landmark-grasp distance d_ln,g (eq. 6.7)"),
+          F::boolean("recompute_target_every_frame", &P::recompute_every_frame,
+                     "recompute the target every frame (thesis: only for a new grasp, l. 1943)"),
+          F::real("landmark_depth_m", &P::landmark_depth_m, 0.01, 10.0, "m",
+                  "default landmark (when none is learned or loaded): target depth from the left camera"),
+          F::real("landmark_offset_y_m", &P::landmark_offset_y_m, -2.0, 2.0, "m",
+                  "default landmark: offset along Y of the gripper frame (towards the finger border)"),
+          F::real("landmark_length_m", &P::landmark_length_m, 0.001, 2.0, "m",
+                  "default landmark: length = maximum finger opening"),
+      });
   return t;
 }
 
-const char* toString(TargetStatus s) {
-  switch (s) {
-    case TargetStatus::Ok:
-      return "ok";
-    case TargetStatus::NoGrasp:
-      return "no grasp";
-    case TargetStatus::NoCalibration:
-      return "no stereo calibration";
-    case TargetStatus::NoLandmark:
-      return "no landmark";
-    case TargetStatus::NoObject:
-      return "no object";
-    case TargetStatus::TriangulationFailed:
-      return "triangulation failed";
-    case TargetStatus::Infeasible:
-      return "infeasible";
-  }
-  return "?";
-}
+std::vector<ParamSpec> TargetParams::specs() { return table().specs(); }
+TargetParams TargetParams::fromParameters(const ParameterSet& p) { return table().fromParameters(p); }
+void TargetParams::toParameters(ParameterSet& p) const { table().toParameters(*this, p); }
 
 namespace {
 const char* kCam[2] = {"left", "right"};
@@ -126,7 +105,7 @@ TargetResult computeTarget(const TargetInput& in, const StereoCalibration& calib
     sx += std::cos(a), sy += std::sin(a);
   }
   const double alpha = std::atan2(sy, sx);
-  r.alpha_deg = alpha * 180.0 / M_PI;
+  r.alpha_deg = alpha * kRadToDeg;
   // Aligned boxes, corners triangulated as correspondences.
   double vmin[2], vmax[2];
   for (int c = 0; c < 2; ++c) r.current_box_px[c] = alignedBox(*in.objects[c], alpha, &vmin[c], &vmax[c]);

@@ -38,6 +38,7 @@
 #include <opencv2/core.hpp>
 
 #include "camera/camera_model.hpp"
+#include "common/enum_table.hpp"
 #include "common/parameters.hpp"
 #include "perception/object_description.hpp"
 #include "target/landmark.hpp"
@@ -53,13 +54,25 @@ struct TargetParams {
   double landmark_offset_y_m = 0.10;
   double landmark_length_m = 0.09;
 
+  /// The field table (common/param_table.hpp) behind specs(), fromParameters() and toParameters().
+  static const ParamTable<TargetParams>& table();
   static std::vector<ParamSpec> specs();
-  static TargetParams fromParameters(const ParameterSet& p);
+  static TargetParams fromParameters(const ParameterSet& p);  ///< names absent from `p` keep their default
+  void toParameters(ParameterSet& p) const;                   ///< `p` must hold specs()
 };
 
 /// NoCalibration: mono source or uncalibrated stereo head (the target generator needs both cameras).
 enum class TargetStatus { Ok, NoGrasp, NoCalibration, NoLandmark, NoObject, TriangulationFailed, Infeasible };
-const char* toString(TargetStatus s);
+inline constexpr auto kTargetStatusTable =
+    makeEnumTable<TargetStatus>("target status", {{TargetStatus::Ok, "ok"},
+                                                  {TargetStatus::NoGrasp, "no grasp"},
+                                                  {TargetStatus::NoCalibration, "no stereo calibration"},
+                                                  {TargetStatus::NoLandmark, "no landmark"},
+                                                  {TargetStatus::NoObject, "no object"},
+                                                  {TargetStatus::TriangulationFailed, "triangulation failed"},
+                                                  {TargetStatus::Infeasible, "infeasible"}});
+constexpr const auto& enumTable(TargetStatus) { return kTargetStatusTable; }
+inline const char* toString(TargetStatus s) { return enumName(s); }
 
 struct TargetInput {
   bool grasp_valid = false;  ///< grasp points known in both images

@@ -4,12 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "common/geometry.hpp"
+
 namespace gw {
-namespace {
-
-double cross(cv::Point2d a, cv::Point2d b) { return a.x * b.y - a.y * b.x; }
-
-}  // namespace
 
 double axisSkewness(const ObjectDescription& obj, cv::Point2d centroid, cv::Point2d axis) {
   const cv::Point2d perp(-axis.y, axis.x);

@@ -42,22 +42,6 @@ int pickCandidate(const TranslationResult& tr, const ObjectDescription& obj, con
 
 GraspPoints pointsOf(const Grasp& g) { return GraspPoints{g.p1_loc, g.p2_loc, g.p1_px, g.p2_px}; }
 
-const char* name(TrackingStatus s) {
-  switch (s) {
-    case TrackingStatus::NewGrasp:
-      return "new grasp";
-    case TrackingStatus::Tracked:
-      return "tracked";
-    case TrackingStatus::FromWindow:
-      return "from window";
-    case TrackingStatus::Unstable:
-      return "unstable";
-    case TrackingStatus::Lost:
-      return "lost";
-  }
-  return "?";
-}
-
 GraspTracker::GraspTracker(TrackingParams tracking, GraspParams grasp) { setParams(tracking, grasp); }
 
 void GraspTracker::setParams(const TrackingParams& tracking, const GraspParams& grasp) {

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_table.hpp"
 #include "grasp/grasp.hpp"
 #include "grasp/grasp_search.hpp"
 #include "tracking/tracking_params.hpp"
@@ -34,7 +35,14 @@ namespace gw {
 
 enum class TrackingStatus { NewGrasp, Tracked, FromWindow, Unstable, Lost };
 /// "new grasp", "tracked", "from window", "unstable", "lost".
-const char* name(TrackingStatus s);
+inline constexpr auto kTrackingStatusTable =
+    makeEnumTable<TrackingStatus>("tracking status", {{TrackingStatus::NewGrasp, "new grasp"},
+                                                      {TrackingStatus::Tracked, "tracked"},
+                                                      {TrackingStatus::FromWindow, "from window"},
+                                                      {TrackingStatus::Unstable, "unstable"},
+                                                      {TrackingStatus::Lost, "lost"}});
+constexpr const auto& enumTable(TrackingStatus) { return kTrackingStatusTable; }
+inline const char* name(TrackingStatus s) { return enumName(s); }
 
 /// One grasp of the tracking window.
 struct WindowEntry {

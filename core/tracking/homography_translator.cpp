@@ -6,13 +6,12 @@
 #include <opencv2/calib3d.hpp>
 #include <sstream>
 
+#include "common/geometry.hpp"
 #include "perception/contour_ops.hpp"
 #include "tracking/contour_geometry.hpp"
 
 namespace gw {
 namespace {
-
-double cross(cv::Point2d a, cv::Point2d b) { return a.x * b.y - a.y * b.x; }
 
 /// True if some three of the points are (nearly) collinear relative to their spread.
 bool hasCollinearTriple(const std::vector<cv::Point2d>& p) {
@@ -57,6 +56,52 @@ cv::Point2d applyHomography(const cv::Matx33d& h, cv::Point2d p) {
   return {q[0] / q[2], q[1] / q[2]};
 }
 
+namespace {
+
+/// Closest-point refinement: `iterations` times, H is refitted to the pairs (p, closest
+/// point of the target polyline to H p) over the reference samples.
+cv::Matx33d refineHomography(cv::Matx33d h, const std::vector<cv::Point2d>& ref,
+                             const std::vector<cv::Point2d>& target, int iterations) {
+  for (int it = 0; it < iterations; ++it) {
+    std::vector<cv::Point2d> a, b;
+    for (const auto& p : ref) {
+      cv::Point2d c;
+      closestOnPolyline(target, applyHomography(h, p), &c);
+      a.push_back(p);
+      b.push_back(c);
+    }
+    cv::Mat hr = cv::findHomography(a, b, 0);
+    if (hr.empty()) break;
+    h = cv::Matx33d(hr);
+  }
+  return h;
+}
+
+/// True when the projective weight w = h_3 . (x, y, 1) changes sign (or nearly vanishes)
+/// over the contour: H maps it across the horizon line.
+bool crossesHorizon(const cv::Matx33d& h, const std::vector<cv::Point2d>& contour) {
+  const cv::Vec3d row(h(2, 0), h(2, 1), h(2, 2));
+  double wmin = std::numeric_limits<double>::infinity(), wmax = -wmin;
+  for (const auto& p : contour) {
+    const double w = row.dot(cv::Vec3d(p.x, p.y, 1.0));
+    wmin = std::min(wmin, w);
+    wmax = std::max(wmax, w);
+  }
+  return wmin * wmax <= 0 ||
+         std::min(std::abs(wmin), std::abs(wmax)) < 1e-6 * std::max(std::abs(wmin), std::abs(wmax));
+}
+
+/// Median distance (px) from every 4th mapped sample to the target polyline (the median needs no more).
+double medianDistance(const std::vector<cv::Point2d>& mapped, const std::vector<cv::Point2d>& target) {
+  std::vector<double> dist;
+  for (std::size_t i = 0; i < mapped.size(); i += 4)
+    dist.push_back(closestOnPolyline(target, mapped[i], nullptr));
+  std::nth_element(dist.begin(), dist.begin() + static_cast<long>(dist.size() / 2), dist.end());
+  return dist[dist.size() / 2];
+}
+
+}  // namespace
+
 TranslationResult HomographyTranslator::translate(const GraspPoints& g, const ObjectDescription& ref,
                                                   const ObjectDescription& tgt) const {
   TranslationDiagnostics d;
@@ -98,29 +143,9 @@ TranslationResult HomographyTranslator::translate(const GraspPoints& g, const Ob
 
   const ResampledContour rs = resampleByArcLength(cr, std::max(64, mp.samples));
   const ResampledContour ts = resampleByArcLength(ct, std::max(64, mp.samples));
-  for (int it = 0; it < params_.refine_iterations; ++it) {
-    std::vector<cv::Point2d> a, b;
-    for (const auto& p : rs.points) {
-      cv::Point2d c;
-      closestOnPolyline(ts.points, applyHomography(h, p), &c);
-      a.push_back(p);
-      b.push_back(c);
-    }
-    cv::Mat hr = cv::findHomography(a, b, 0);
-    if (hr.empty()) break;
-    h = cv::Matx33d(hr);
-  }
-
+  h = refineHomography(h, rs.points, ts.points, params_.refine_iterations);
   // Validity of H over the whole reference contour.
-  const cv::Vec3d row(h(2, 0), h(2, 1), h(2, 2));
-  double wmin = std::numeric_limits<double>::infinity(), wmax = -wmin;
-  for (const auto& p : cr) {
-    const double w = row.dot(cv::Vec3d(p.x, p.y, 1.0));
-    wmin = std::min(wmin, w);
-    wmax = std::max(wmax, w);
-  }
-  if (wmin * wmax <= 0 ||
-      std::min(std::abs(wmin), std::abs(wmax)) < 1e-6 * std::max(std::abs(wmin), std::abs(wmax)))
+  if (crossesHorizon(h, cr))
     return TranslationResult::failure(TranslationFailure::DegenerateHomography,
                                       "the homography maps the reference contour across the horizon line", d);
   d.has_homography = true;
@@ -131,11 +156,7 @@ TranslationResult HomographyTranslator::translate(const GraspPoints& g, const Ob
   if (am * at <= 0)
     return TranslationResult::failure(TranslationFailure::DegenerateHomography,
                                       "the homography mirrors the contour", d);
-  std::vector<double> dist;  // on every 4th mapped sample: the median needs no more
-  for (std::size_t i = 0; i < mapped.size(); i += 4)
-    dist.push_back(closestOnPolyline(ts.points, mapped[i], nullptr));
-  std::nth_element(dist.begin(), dist.begin() + static_cast<long>(dist.size() / 2), dist.end());
-  d.fit_error_px = dist[dist.size() / 2];
+  d.fit_error_px = medianDistance(mapped, ts.points);
   const double limit = params_.max_fit_error_rel * std::sqrt(std::abs(at));
   if (params_.max_fit_error_rel > 0 && d.fit_error_px > limit) {
     std::ostringstream s;

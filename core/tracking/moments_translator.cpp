@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/geometry.hpp"
 #include "perception/contour_ops.hpp"
 #include "tracking/contour_geometry.hpp"
 
@@ -93,8 +94,7 @@ TranslationResult MomentsTranslator::translate(const GraspPoints& g, const Objec
     return ft.c + ft.scale * (l.x * e + l.y * perp);
   };
   cv::Point2d e_primary = ft.e;  // skew sign; the flipped direction is the alternative
-  d.rotation_deg =
-      std::atan2(fr.e.x * e_primary.y - fr.e.y * e_primary.x, fr.e.dot(e_primary)) * 180.0 / CV_PI;
+  d.rotation_deg = std::atan2(fr.e.x * e_primary.y - fr.e.y * e_primary.x, fr.e.dot(e_primary)) * kRadToDeg;
 
   TranslationResult r;
   r.diagnostics = d;

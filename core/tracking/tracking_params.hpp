@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "common/enum_table.hpp"
 #include "common/parameters.hpp"
 #include "tracking/homography_translator.hpp"
 #include "tracking/moments_translator.hpp"
@@ -17,8 +18,16 @@ enum class HomographyReference {
   First,    ///< contour on which the grasp was found (thesis table 5.12; more accurate, l. 1690)
   Previous  ///< contour of the previous frame (table 5.11)
 };
-const char* name(TranslationMethod m);    ///< "moments", "homography"
-const char* name(HomographyReference r);  ///< "first", "previous"
+inline constexpr auto kTranslationMethodTable = makeEnumTable<TranslationMethod>(
+    "translation_method",
+    {{TranslationMethod::Moments, "moments"}, {TranslationMethod::Homography, "homography"}});
+constexpr const auto& enumTable(TranslationMethod) { return kTranslationMethodTable; }
+inline constexpr auto kHomographyReferenceTable = makeEnumTable<HomographyReference>(
+    "homography_reference",
+    {{HomographyReference::First, "first"}, {HomographyReference::Previous, "previous"}});
+constexpr const auto& enumTable(HomographyReference) { return kHomographyReferenceTable; }
+inline const char* name(TranslationMethod m) { return enumName(m); }    ///< "moments", "homography"
+inline const char* name(HomographyReference r) { return enumName(r); }  ///< "first", "previous"
 
 struct TrackingParams {
   TranslationMethod method = TranslationMethod::Moments;
@@ -32,8 +41,11 @@ struct TrackingParams {
   int tracking_window = 5;                     ///< grasps kept in the tracking window (alg. 5.2)
   int grasp_tolerance = 1;                     ///< number of failed criteria still accepted (l. 1601)
 
+  /// The field table (common/param_table.hpp) behind specs(), fromParameters() and toParameters().
+  static const ParamTable<TrackingParams>& table();
   static std::vector<ParamSpec> specs();
-  static TrackingParams fromParameters(const ParameterSet& p);
+  static TrackingParams fromParameters(const ParameterSet& p);  ///< names absent from `p` keep their default
+  void toParameters(ParameterSet& p) const;                     ///< `p` must hold specs()
 
   MomentsTranslatorParams momentsParams() const;
   HomographyTranslatorParams homographyParams() const;

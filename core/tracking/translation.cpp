@@ -6,28 +6,6 @@
 
 namespace gw {
 
-const char* name(TranslationFailure f) {
-  switch (f) {
-    case TranslationFailure::None:
-      return "none";
-    case TranslationFailure::EmptyContour:
-      return "empty contour";
-    case TranslationFailure::InvalidGrasp:
-      return "invalid grasp";
-    case TranslationFailure::IsotropicShape:
-      return "isotropic shape";
-    case TranslationFailure::TooFewCorrespondences:
-      return "too few correspondences";
-    case TranslationFailure::InconsistentCorrespondences:
-      return "inconsistent correspondences";
-    case TranslationFailure::DegenerateHomography:
-      return "degenerate homography";
-    case TranslationFailure::GraspLineMissesContour:
-      return "grasp line misses contour";
-  }
-  return "?";
-}
-
 GraspPoints GraspPoints::at(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2) {
   GraspPoints g;
   g.p1 = p1;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_table.hpp"
 #include "perception/object_description.hpp"
 
 namespace gw {
@@ -28,7 +29,17 @@ enum class TranslationFailure {
   DegenerateHomography,         ///< collinear points, singular / mirroring / horizon-crossing H
   GraspLineMissesContour,       ///< the translated grasp line meets the target contours < 2 times
 };
-const char* name(TranslationFailure f);
+inline constexpr auto kTranslationFailureTable = makeEnumTable<TranslationFailure>(
+    "translation failure", {{TranslationFailure::None, "none"},
+                            {TranslationFailure::EmptyContour, "empty contour"},
+                            {TranslationFailure::InvalidGrasp, "invalid grasp"},
+                            {TranslationFailure::IsotropicShape, "isotropic shape"},
+                            {TranslationFailure::TooFewCorrespondences, "too few correspondences"},
+                            {TranslationFailure::InconsistentCorrespondences, "inconsistent correspondences"},
+                            {TranslationFailure::DegenerateHomography, "degenerate homography"},
+                            {TranslationFailure::GraspLineMissesContour, "grasp line misses contour"}});
+constexpr const auto& enumTable(TranslationFailure) { return kTranslationFailureTable; }
+inline const char* name(TranslationFailure f) { return enumName(f); }
 
 /// Two grasp points, by location coordinates and in pixels.
 struct GraspPoints {

@@ -1,0 +1,3 @@
+#pragma once
+// Fixture of Structure.CoreIncludesCatchesViolation: alpha does not depend on beta.
+#include "beta/b.hpp"

@@ -1,0 +1,3 @@
+#pragma once
+// Fixture of Structure.CoreIncludesCatchesViolation: beta may include alpha.
+#include "alpha/a.hpp"
