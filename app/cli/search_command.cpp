@@ -17,12 +17,11 @@
 #include "grasp/grasp_drawing.hpp"
 #include "grasp/grasp_search.hpp"
 #include "grasp_json.hpp"
+#include "options.hpp"
 #include "perception/perception.hpp"
 
 namespace gw::cli {
 namespace {
-
-const char* const kParamsHint = " (see grasp-cli search --help-params)";
 
 /// Short option -> parameter name.
 const std::map<std::string, std::string>& aliases() {
@@ -43,6 +42,20 @@ const std::map<std::string, std::string>& aliases() {
       {"select", "object_selection"},
   };
   return a;
+}
+
+struct SearchOptions {
+  std::vector<std::string> images;
+  std::string json, overlay;
+  long repeat = 1;
+  bool repeat_given = false, exhaustive = false, no_holes = false, all_grasps = false;
+  std::unique_ptr<ParameterOptions> params;
+};
+
+ParameterSet searchParameters() {
+  ParameterSet set(PerceptionParams::specs());
+  set.add(GraspParams::specs());
+  return set;
 }
 
 /// Sends stderr to /dev/null while alive: some decoders (libpng) print their
@@ -109,52 +122,21 @@ void writeOverlay(const std::string& path, const cv::Mat& image, const Perceptio
   writeFileAtomic(path, std::string(buf.begin(), buf.end()));
 }
 
-int runSearch(const Args& args) {
+int runSearch(const SearchOptions& opt) {
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
-  ParameterSet set(PerceptionParams::specs());
-  set.add(GraspParams::specs());
-  if (std::find(args.begin(), args.end(), "--help") != args.end() ||
-      std::find(args.begin(), args.end(), "-h") != args.end()) {
-    std::cout << "usage: grasp-cli search " << registry().at("search").usage << "\n"
-              << "  every parameter is also --NAME VALUE or --param NAME=VALUE (list: --help-params)\n";
+  if (opt.params->listRequested()) {
+    opt.params->print(std::cout);
     return 0;
   }
-  if (std::find(args.begin(), args.end(), "--help-params") != args.end()) {
-    for (const auto& s : set.specs())
-      std::cout << "  --param " << s.name << "=<" << toString(s.default_value) << ">  " << s.rangeText()
-                << "  [" << s.group << "] " << s.description << "\n";
-    for (const auto& [a, n] : aliases()) std::cout << "  --" << a << " = --param " << n << "\n";
-    return 0;
-  }
-  std::vector<std::string> valued = {"params", "json", "overlay", "repeat", "param", "threshold"};
-  for (const auto& [a, n] : aliases()) valued.push_back(a);
-  for (const auto& s : set.specs()) valued.push_back(s.name);
-  const Options opt(args, {"exhaustive", "no-holes", "all-grasps"}, valued);
-  if (opt.positional().size() != 1)
-    throw UsageError(opt.positional().empty()
-                         ? "missing IMAGE"
-                         : "expected one IMAGE, got " + std::to_string(opt.positional().size()));
-  const std::string image_path = opt.positional()[0];
-
-  if (opt.has("params")) set.loadFile(opt.get("params"));
-  for (const auto& [key, val] : opt.pairs()) {
-    if (key == "params" || key == "json" || key == "overlay" || key == "repeat") continue;
-    if (key == "param") {
-      setParamOption(set, val, kParamsHint);
-    } else if (key == "threshold") {
-      setParameterText(set, "manual_threshold", val);
-      set.set("threshold_method", std::string("manual"));
-    } else if (auto it = aliases().find(key); it != aliases().end()) {
-      setParameterText(set, it->second, val);
-    } else {
-      setParameterText(set, key, val, kParamsHint);
-    }
-  }
-  if (opt.has("exhaustive")) set.set("exhaustive_refinement", true);
-  if (opt.has("no-holes")) set.set("use_holes", false);
-  const long repeat = opt.getInt("repeat", 1);
-  if (repeat < 1 || repeat > 1000000)
-    throw UsageError("--repeat expects an integer >= 1, got " + opt.get("repeat"));
+  requirePositionals(opt.images, 1, "missing IMAGE", "one IMAGE");
+  const std::string image_path = opt.images[0];
+  ParameterSet set = searchParameters();
+  opt.params->apply(set);
+  if (opt.exhaustive) set.set("exhaustive_refinement", true);
+  if (opt.no_holes) set.set("use_holes", false);
+  if (opt.repeat < 1 || opt.repeat > 1000000)
+    throw UsageError("--repeat expects an integer >= 1, got " + std::to_string(opt.repeat));
+  const long repeat = opt.repeat;
   const PerceptionParams pp = PerceptionParams::fromParameters(set);
   const GraspParams gp = GraspParams::fromParameters(set);
 
@@ -185,9 +167,9 @@ int runSearch(const Args& args) {
   j["file"] = image_path;
   j["parameters"] = set.toJson();
   j["time_us"] = median_us;
-  if (opt.has("json")) writeOutput(opt.get("json"), j.dump(2) + "\n");
-  if (opt.has("overlay")) writeOverlay(opt.get("overlay"), image, per, search, opt.has("all-grasps"));
-  if (!opt.has("json")) {
+  if (!opt.json.empty()) writeOutput(opt.json, j.dump(2) + "\n");
+  if (!opt.overlay.empty()) writeOverlay(opt.overlay, image, per, search, opt.all_grasps);
+  if (opt.json.empty()) {
     std::cout << image_path << ": " << j["status"].get<std::string>() << " ("
               << j["grasp_status"].get<std::string>() << "), " << per.objects.size() << " objects, "
               << search.grasps.size() << " grasps";
@@ -196,16 +178,33 @@ int runSearch(const Args& args) {
                 << g->p2_px.x << ", " << g->p2_px.y << ") quality " << g->eval.quality;
     std::cout << "\n";
   }
-  if (opt.has("repeat")) std::cerr << "median_us: " << median_us << "\n";
+  if (opt.repeat_given) std::cerr << "median_us: " << median_us << "\n";
   return 0;
 }
 
-const Registration reg{
-    "search",
-    "IMAGE [--alpha 160 --beta 10 --gamma 25 --finger-width 9 ...] [--param NAME=VALUE]... "
-    "[--params FILE.json] [--json FILE|-] [--overlay FILE.png [--all-grasps]] [--repeat N] "
-    "[--exhaustive] [--no-holes] [--help-params]",
-    "perception + grasp search (thesis 4.2, 5.2) on one image", &runSearch};
+Runner defineSearch(CLI::App& app) {
+  auto o = std::make_shared<SearchOptions>();
+  app.add_option("IMAGE", o->images, "the image (PNG, JPEG, PGM, ...)");
+  app.add_option("--json", o->json, "write the result as JSON to FILE (- for stdout)")->type_name("FILE|-");
+  app.add_option("--overlay", o->overlay, "draw the contours and the selected grasp on the image, write PNG")
+      ->type_name("FILE.png");
+  app.add_flag("--all-grasps", o->all_grasps, "with --overlay: draw every candidate, not only the selected");
+  CLI::Option* rep = app.add_option("--repeat", o->repeat, "run N times, print the median time (median_us)")
+                         ->type_name("N")
+                         ->check(integerText());
+  app.add_flag("--exhaustive", o->exhaustive, "same as --param exhaustive_refinement=true");
+  app.add_flag("--no-holes", o->no_holes, "same as --param use_holes=false");
+  o->params = std::make_unique<ParameterOptions>(app, searchParameters().specs());
+  for (const auto& [a, n] : aliases()) o->params->alias(a, n);
+  o->params->alias("threshold", "manual_threshold",
+                   [](ParameterSet& set) { set.set("threshold_method", std::string("manual")); });
+  return [o, rep] {
+    o->repeat_given = rep->count() > 0;
+    return runSearch(*o);
+  };
+}
+
+const Registration reg{"search", "perception + grasp search (thesis 4.2, 5.2) on one image", &defineSearch};
 
 }  // namespace
 }  // namespace gw::cli

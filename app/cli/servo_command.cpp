@@ -6,7 +6,9 @@
 
 #include "command.hpp"
 #include "common/error.hpp"
+#include "options.hpp"
 #include "pipeline/engine.hpp"
+#include "pipeline/frame_csv.hpp"
 #include "simulation/simulated_world.hpp"
 #include "target/landmark.hpp"
 
@@ -19,78 +21,77 @@ std::string fmt(double v, int prec = 6) {
   return buf;
 }
 
-const char* kHeader =
-    "time_s,x1l,y1l,x2l,y2l,x1r,y1r,x2r,y2r,x1l_star,y1l_star,x2l_star,y2l_star,x1r_star,y1r_star,x2r_star,"
-    "y2r_star,vx_mps,vy_mps,vz_mps,wx_radps,wy_radps,wz_radps,error_norm,pixel_error_px,control_state,"
-    "stop_reason,tracking_left,tracking_right,position_error_m,yaw_error_deg\n";
+struct ServoOptions {
+  std::vector<std::string> scenes;
+  std::string dof, interaction, csv, calib, start;
+  double lambda_per_s = 0.3;
+  long frames = 1500, max_stopped = 50;
+  CLI::Option* lambda_opt = nullptr;
+  std::unique_ptr<Engine> engine = std::make_unique<Engine>();
+  std::unique_ptr<ParameterOptions> params;
+};
 
-std::string csvQuote(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
+/// "x_m,y_m,z_m,yaw_deg" -> the start pose; UsageError when malformed.
+Eigen::Isometry3d parseStart(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t pos = 0;
+    double x = 0;
+    try {
+      x = std::stod(item, &pos);
+    } catch (const std::exception&) {
+      pos = std::string::npos;
+    }
+    if (pos != item.size()) throw UsageError("--start expects x_m,y_m,z_m,yaw_deg");
+    v.push_back(x);
+  }
+  if (v.size() != 4 || text.back() == ',') throw UsageError("--start expects x_m,y_m,z_m,yaw_deg");
+  return poseXyzYaw(v[0], v[1], v[2], v[3] * M_PI / 180);
 }
 
-int runServo(const Args& args) {
-  const Options opt(
-      args, {},
-      {"dof", "lambda", "frames", "csv", "interaction", "calib", "params", "param", "start", "max-stopped"});
-  if (opt.positional().size() != 1) throw UsageError("expected one scene file");
-  const std::string scene_path = opt.positional()[0];
+int runServo(ServoOptions& opt) {
+  if (opt.params->listRequested()) {
+    opt.params->print(std::cout);
+    return 0;
+  }
+  if (opt.scenes.size() != 1) throw UsageError("expected one scene file");
+  const std::string scene_path = opt.scenes[0];
   Scene scene = loadScene(scene_path);
-  if (opt.has("start")) {  // x_m,y_m,z_m,yaw_deg
-    double x = 0, y = 0, z = 0, yaw = 0;
-    char extra = 0;
-    if (std::sscanf(opt.get("start").c_str(), "%lf,%lf,%lf,%lf%c", &x, &y, &z, &yaw, &extra) != 4)
-      throw UsageError("--start expects x_m,y_m,z_m,yaw_deg");
-    scene.wMe0 = poseXyzYaw(x, y, z, yaw * M_PI / 180);
-  }
-  Engine engine;
+  if (!opt.start.empty()) scene.wMe0 = parseStart(opt.start);
+  Engine& engine = *opt.engine;
   ParameterSet& ps = engine.parameters();
-  if (opt.has("params")) ps.loadFile(opt.get("params"));
-  for (const auto& [key, val] : opt.pairs())
-    if (key == "param") setParamOption(ps, val);
-  if (opt.has("dof")) {
-    const std::string d = opt.get("dof");
-    if (d != "4" && d != "6") throw UsageError("--dof must be 4 or 6");
-    ps.set("control_dof", d);
+  opt.params->apply(ps);
+  if (!opt.dof.empty()) {
+    if (opt.dof != "4" && opt.dof != "6") throw UsageError("--dof must be 4 or 6");
+    ps.set("control_dof", opt.dof);
   }
-  if (opt.has("lambda")) ps.set("lambda_per_s", opt.getDouble("lambda", 0.3));
-  if (opt.has("interaction")) ps.set("interaction_matrix", opt.get("interaction"));
-  const long frames = opt.getInt("frames", 1500);
-  const long max_stopped = opt.getInt("max-stopped", 50);
+  if (opt.lambda_opt->count()) ps.set("lambda_per_s", opt.lambda_per_s);
+  if (!opt.interaction.empty()) ps.set("interaction_matrix", opt.interaction);
+  const long frames = opt.frames;
+  const long max_stopped = opt.max_stopped;
   if (frames <= 0) throw UsageError("--frames must be > 0");
-  if (opt.has("calib")) {
-    auto lm = loadLandmark(opt.get("calib"));
-    if (!lm) throw InputError(opt.get("calib"), "has no \"landmark\" section (run grasp-cli landmark first)");
+  if (!opt.calib.empty()) {
+    auto lm = loadLandmark(opt.calib);
+    if (!lm) throw InputError(opt.calib, "has no \"landmark\" section (run grasp-cli landmark first)");
     engine.setLandmark(lm);
   }
   engine.setSource(std::make_unique<SimulatedWorld>(scene));
 
-  std::string csv = kHeader;
-  std::shared_ptr<const FrameResult> r, last_moving;
+  FrameCsv csv;
+  std::shared_ptr<const FrameResult> r;
   long n = 0, stopped_run = 0, searches = 0;
   while (n < frames && !engine.finished()) {
     r = engine.step();
     if (!r) break;
     ++n;
     searches += r->search_ran ? 1 : 0;
-    const ControlOutput& c = r->control;
-    stopped_run = c.state == ControlState::Stopped ? stopped_run + 1 : 0;
-    if (opt.has("csv")) {
-      std::ostringstream row;
-      row << fmt(r->time_s);
-      for (int k = 0; k < 8; ++k) row << "," << fmt(c.s(k), 9);
-      for (int k = 0; k < 8; ++k) row << "," << fmt(c.s_star(k), 9);
-      for (int k = 0; k < 6; ++k) row << "," << fmt(c.velocity(k), 9);
-      row << "," << fmt(c.error_norm) << "," << fmt(c.pixel_error_px) << "," << toString(c.state) << ","
-          << csvQuote(c.state == ControlState::Stopped ? std::string(toString(c.reason)) : "") << ","
-          << csvQuote(r->grasp[0].status) << "," << csvQuote(r->grasp[1].status) << ","
-          << fmt(r->robot.position_error_m) << "," << fmt(r->robot.yaw_error_deg) << "\n";
-      csv += row.str();
-    }
+    stopped_run = r->control.state == ControlState::Stopped ? stopped_run + 1 : 0;
+    if (!opt.csv.empty()) csv.add(*r);
     if (stopped_run >= max_stopped) break;
   }
-  if (opt.has("csv")) writeOutput(opt.get("csv"), csv);
+  if (!opt.csv.empty()) writeOutput(opt.csv, csv.text());
   if (!r) {
     std::cout << "servo: no frame was produced\n";
     return 0;
@@ -119,11 +120,35 @@ int runServo(const Args& args) {
   return 0;
 }
 
+Runner defineServo(CLI::App& app) {
+  auto o = std::make_shared<ServoOptions>();
+  app.add_option("SCENE", o->scenes, "the simulated scene (SCENE.json)");
+  app.add_option("--dof", o->dof, "controlled degrees of freedom (same as --control_dof)")->type_name("4|6");
+  o->lambda_opt = app.add_option("--lambda", o->lambda_per_s, "control gain, 1/s (same as --lambda_per_s)")
+                      ->type_name("PER_S")
+                      ->check(numberText());
+  app.add_option("--interaction", o->interaction, "interaction matrix (same as --interaction_matrix)")
+      ->type_name("desired|current|mean");
+  app.add_option("--frames", o->frames, "at most N frames (default 1500)")
+      ->type_name("N")
+      ->check(integerText());
+  app.add_option("--max-stopped", o->max_stopped, "end after N frames stopped in a row (default 50)")
+      ->type_name("N")
+      ->check(integerText());
+  app.add_option("--csv", o->csv,
+                 "write one row per frame (core/pipeline/frame_csv.hpp) to FILE (- for stdout)")
+      ->type_name("FILE|-");
+  app.add_option("--start", o->start, "start pose of the gripper instead of the scene's")
+      ->type_name("x_m,y_m,z_m,yaw_deg");
+  app.add_option("--calib", o->calib, "calibration file whose landmark the target generator uses")
+      ->type_name("CALIB_WITH_LANDMARK");
+  o->params = std::make_unique<ParameterOptions>(app, o->engine->parameters().specs());
+  return [o] { return runServo(*o); };
+}
+
 const Registration reg{
-    "servo",
-    "SCENE.json [--dof 4|6] [--lambda 0.3] [--frames N] [--csv FILE] [--interaction desired|current|mean]"
-    " [--start x,y,z,yaw_deg] [--calib CALIB_WITH_LANDMARK] [--params FILE] [--param NAME=VALUE]",
-    "closed-loop visual servoing on a simulated scene; prints a summary, CSV one row per frame", &runServo};
+    "servo", "closed-loop visual servoing on a simulated scene; prints a summary, CSV one row per frame",
+    &defineServo};
 
 }  // namespace
 }  // namespace gw::cli

@@ -14,6 +14,7 @@
 #include "command.hpp"
 #include "common/error.hpp"
 #include "grasp_json.hpp"
+#include "options.hpp"
 #include "perception/perception.hpp"
 #include "sources/open_source.hpp"
 #include "tracking/grasp_tracker.hpp"
@@ -35,21 +36,23 @@ std::string graspLine(const Grasp& g) {
   return s.str();
 }
 
-int runTrack(const Args& args) {
-  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+struct TrackOptions {
+  std::vector<std::string> inputs;
+  std::string method = "moments", json;
+  long frames = -1;
+  bool frames_given = false, stereo = false, quiet = false;
+  std::unique_ptr<ParameterOptions> params;
+};
+
+ParameterSet trackParameters() {
   ParameterSet set(PerceptionParams::specs());
   set.add(GraspParams::specs());
   set.add(TrackingParams::specs());
-  const Options opt(args, {"stereo", "quiet"}, {"method", "json", "frames", "param", "params"});
-  if (opt.positional().size() != 1)
-    throw UsageError(opt.positional().empty() ? "missing SEQUENCE_DIR or SCENE.json"
-                                              : "expected one SEQUENCE_DIR or SCENE.json");
-  if (opt.has("params")) set.loadFile(opt.get("params"));
-  for (const auto& [key, val] : opt.pairs()) {
-    if (key != "param") continue;
-    setParamOption(set, val);
-  }
-  const std::string method = opt.get("method", "moments");
+  return set;
+}
+
+/// --method: the translation method (and homography reference) of the tracker.
+void applyMethod(ParameterSet& set, const std::string& method) {
   if (method == "moments") {
     set.set("translation_method", std::string("moments"));
   } else if (method == "homography-first" || method == "homography-previous") {
@@ -59,13 +62,25 @@ int runTrack(const Args& args) {
     throw UsageError("--method expects moments, homography-first or homography-previous, got '" + method +
                      "'");
   }
-  const long max_frames = opt.getInt("frames", -1);
-  if (opt.has("frames") && max_frames < 1) throw UsageError("--frames expects an integer >= 1");
+}
 
-  auto source = openSource(opt.positional()[0]);
-  const bool stereo = opt.has("stereo");
+int runTrack(const TrackOptions& opt) {
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  if (opt.params->listRequested()) {
+    opt.params->print(std::cout);
+    return 0;
+  }
+  requirePositionals(opt.inputs, 1, "missing SEQUENCE_DIR or SCENE.json", "one SEQUENCE_DIR or SCENE.json");
+  ParameterSet set = trackParameters();
+  opt.params->apply(set);
+  applyMethod(set, opt.method);
+  const long max_frames = opt.frames;
+  if (opt.frames_given && max_frames < 1) throw UsageError("--frames expects an integer >= 1");
+
+  auto source = openSource(opt.inputs[0]);
+  const bool stereo = opt.stereo;
   if (stereo && !source->isStereo())
-    throw InputError(opt.positional()[0], "--stereo needs a stereo source (no right images)");
+    throw InputError(opt.inputs[0], "--stereo needs a stereo source (no right images)");
   const long limit = max_frames > 0 ? max_frames : (source->frameCount() >= 0 ? source->frameCount() : 20);
 
   const PerceptionParams pp = PerceptionParams::fromParameters(set);
@@ -73,7 +88,7 @@ int runTrack(const Args& args) {
   const TrackingParams tp = TrackingParams::fromParameters(set);
   GraspTracker tracker(tp, gp);
   const auto external = makeTranslator(tp);
-  const bool quiet = opt.has("quiet") || (opt.has("json") && opt.get("json") == "-");
+  const bool quiet = opt.quiet || opt.json == "-";
 
   nlohmann::json frames = nlohmann::json::array();
   std::map<std::string, int> counts;
@@ -120,7 +135,7 @@ int runTrack(const Args& args) {
     }
     frames.push_back(j);
   }
-  if (opt.has("json")) writeOutput(opt.get("json"), frames.dump(2) + "\n");
+  if (!opt.json.empty()) writeOutput(opt.json, frames.dump(2) + "\n");
   if (!quiet) {
     std::cout << frames.size() << " frames:";
     for (const auto& [k, v] : counts) std::cout << " " << k << " " << v << ";";
@@ -129,12 +144,30 @@ int runTrack(const Args& args) {
   return 0;
 }
 
+Runner defineTrack(CLI::App& app) {
+  auto o = std::make_shared<TrackOptions>();
+  app.add_option("INPUT", o->inputs, "a sequence folder (left/, right/) or a simulated scene (SCENE.json)");
+  app.add_option("--method", o->method, "translation of the grasp between frames and to the right image")
+      ->type_name("moments|homography-first|homography-previous");
+  app.add_flag("--stereo", o->stereo, "also track the grasp to the right images (external tracking)");
+  app.add_option("--json", o->json, "write one JSON object per frame to FILE (- for stdout)")
+      ->type_name("FILE|-");
+  CLI::Option* frames =
+      app.add_option("--frames", o->frames, "frames to process (default: the whole sequence, 20 for a scene)")
+          ->type_name("N")
+          ->check(integerText());
+  app.add_flag("--quiet", o->quiet, "no per-frame text");
+  o->params = std::make_unique<ParameterOptions>(app, trackParameters().specs());
+  return [o, frames] {
+    o->frames_given = frames->count() > 0;
+    return runTrack(*o);
+  };
+}
+
 const Registration reg{
     "track",
-    "(SEQUENCE_DIR | SCENE.json) [--method moments|homography-first|homography-previous] "
-    "[--stereo] [--json FILE|-] [--frames N] [--param NAME=VALUE]... [--params FILE.json] [--quiet]",
     "grasp tracking along a sequence (thesis 5.4, alg. 5.2), --stereo: external tracking to the right",
-    &runTrack};
+    &defineTrack};
 
 }  // namespace
 }  // namespace gw::cli
