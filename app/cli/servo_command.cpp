@@ -117,6 +117,7 @@ int runServo(ServoOptions& opt) {
   std::cout << "grasp searches: " << searches << ", target: " << toString(r->target.status)
             << (r->target.message.empty() ? "" : " (" + r->target.message + ")") << "\n";
   if (!c.rank_note.empty()) std::cout << "note: " << c.rank_note << "\n";
+  if (!c.dof_warning.empty()) std::cout << "WARNING: " << c.dof_warning << "\n";
   return 0;
 }
 

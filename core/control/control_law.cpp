@@ -77,17 +77,55 @@ ControlOutput stop(ControlOutput o, StopReason r, std::string text) {
 }
 
 bool finite(const cv::Point2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+/// Full observability (thesis 6.3.1, l. 1872-1888): the whole tracked object inside
+/// both images, `margin_px` from the border. Empty when it is, else the reason.
+std::string objectObservability(const std::array<ObjectView, 2>& obj,
+                                const std::array<ControlCamera, 2>& cams, double margin_px) {
+  for (int c = 0; c < 2; ++c) {
+    const ObjectView& v = obj[c];
+    if (!v.known) continue;
+    const cv::Rect2d& b = v.box_px;
+    const double m = margin_px;
+    const bool outside = !(b.x >= m && b.y >= m && b.x + b.width - 1 <= cams[c].width_px - 1 - m &&
+                           b.y + b.height - 1 <= cams[c].height_px - 1 - m);
+    if (!v.touches_border && !outside) continue;
+    std::ostringstream ss;
+    ss << "the tracked object " << (v.touches_border ? "touches the border of" : "leaves") << " the "
+       << kCam[c] << " image (box u " << b.x << ".." << b.x + b.width - 1 << ", v " << b.y << ".."
+       << b.y + b.height - 1 << " px, margin " << m
+       << " px): full observability of the object is required (thesis 6.3.1)";
+    return ss.str();
+  }
+  return {};
+}
+
+/// The d.o.f. restriction of thesis 6.3.1 (l. 1858-1870): empty when `dof` is allowed.
+std::string dofRestriction(int dof, const ControlInput& in) {
+  if (dof <= in.translation_dof) return {};
+  std::ostringstream ss;
+  ss << dof << "-d.o.f. control on a " << in.translation_dof << "-d.o.f. grasp translation ("
+     << in.translation_name
+     << "): the tracked grasp points are only valid for image-plane translation, rotation and scale; "
+        "roll and pitch of the head are not (thesis 6.3.1). Use 4 d.o.f. or the homography translation";
+  return ss.str();
+}
 }  // namespace
 
 ControlOutput ControlLaw::compute(const ControlInput& in, const std::array<ControlCamera, 2>& cams) {
   const ControlParams& P = params_;
   ControlOutput o;
   o.dof = P.dof;
+  o.dof_warning = dofRestriction(P.dof, in);
   if (in.new_grasp) reset();
   if (!in.grasp_valid) {
     reset();
     return stop(o, in.tracking_note.empty() ? StopReason::NoGrasp : StopReason::TrackingLost,
                 in.tracking_note.empty() ? "no grasp is tracked in both images" : in.tracking_note);
+  }
+  if (std::string why = objectObservability(in.object, cams, P.image_margin_px); !why.empty()) {
+    reset();
+    return stop(o, StopReason::ObjectOutOfImage, std::move(why));
   }
   if (!in.target_valid) {
     reset();

@@ -42,7 +42,8 @@ struct ControlParams {
   int convergence_frames = 5;             ///< K consecutive frames below the threshold
   bool smoothing = true;                  ///< eq. 6.33 on/off
   double min_depth_m = 0.02, max_depth_m = 5.0;
-  double image_margin_px = 2.0;  ///< a feature closer than this to the border has "left the image"
+  double image_margin_px =
+      2.0;  ///< a feature or the object closer than this to the border has "left the image"
   double rank_tolerance = 1e-6;  ///< relative singular-value threshold of the pseudo-inverse
 
   /// The field table (common/param_table.hpp) behind specs(), fromParameters() and toParameters().
@@ -60,6 +61,14 @@ struct ControlCamera {
   Eigen::Isometry3d cMe = Eigen::Isometry3d::Identity();
 };
 
+/// The tracked object as one camera sees it, for the full-observability restriction
+/// (thesis 6.3.1, l. 1872-1888: the whole object must stay in the field of view).
+struct ObjectView {
+  bool known = false;           ///< false: no description given (the restriction is not checked)
+  bool touches_border = false;  ///< a raw contour pixel lies on the image border (perception)
+  cv::Rect2d box_px;            ///< bounding box of the external contour, px
+};
+
 /// What the control law reads each frame. Index order [camera 0=left,1=right][grasp point 0,1].
 struct ControlInput {
   bool grasp_valid = false;   ///< a tracked grasp exists in BOTH images this frame
@@ -72,6 +81,12 @@ struct ControlInput {
   std::string target_note;  ///< infeasibility reason
   std::array<std::array<cv::Point2d, 2>, 2> target_px{};
   std::array<std::array<double, 2>, 2> target_Z_m{};
+  std::array<ObjectView, 2> object{};  ///< the tracked object per camera (full observability)
+  /// D.o.f. of the camera motion the grasp translation is invariant to (thesis 6.3.1,
+  /// l. 1858-1870): 4 for second-order moments (image-plane translation, rotation,
+  /// scale), 6 for a homography. Control on more d.o.f. than this is warned about.
+  int translation_dof = 4;
+  std::string translation_name = "moments";  ///< named in the warning
 };
 
 enum class ControlState { Moving, Converged, Stopped };
@@ -82,6 +97,7 @@ enum class StopReason {
   NoTarget,
   TargetInfeasible,
   FeatureOutOfImage,
+  ObjectOutOfImage,
   DepthImplausible,
   NotFinite,
   Singular
@@ -99,6 +115,7 @@ inline constexpr auto kStopReasonTable =
                                               {StopReason::NoTarget, "no target"},
                                               {StopReason::TargetInfeasible, "target infeasible"},
                                               {StopReason::FeatureOutOfImage, "feature out of image"},
+                                              {StopReason::ObjectOutOfImage, "object out of image"},
                                               {StopReason::DepthImplausible, "depth implausible"},
                                               {StopReason::NotFinite, "not finite"},
                                               {StopReason::Singular, "singular interaction matrix"}});
@@ -120,7 +137,10 @@ struct ControlOutput {
   bool rank_deficient = false;
   Vector6 unobservable_motion = Vector6::Zero();  ///< least observable gripper motion (unit)
   std::string rank_note;  ///< e.g. "6-dof matrix has rank 5: rotation about the grasp line is unobservable"
-  double error_norm = 0;  ///< ||s - s*|| (normalized units)
+  /// Non-empty when dof > ControlInput::translation_dof: the grasp translation does not
+  /// stay valid under the extra rotations (thesis 6.3.1); set whatever the state.
+  std::string dof_warning;
+  double error_norm = 0;      ///< ||s - s*|| (normalized units)
   double pixel_error_px = 0;  ///< max over the 4 image points of |p - p*|
   int frames_below_threshold = 0;
 };

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "common/param_table.hpp"
+#include "target/stereo_pairing.hpp"
 
 namespace gw {
 
@@ -111,7 +112,8 @@ class ExternalStage : public Filter {
   // Uses the grasp parameters of the tracking stage (BehaviorState::grasp_params).
   std::vector<PortSpec> inputs() const override {
     return {PortSpec::of<PerceptionResult>("right_perception", "objects of the right image"),
-            PortSpec::of<TrackedGrasp>("left_grasp", "grasp of the left image")};
+            PortSpec::of<TrackedGrasp>("left_grasp", "grasp of the left image"),
+            PortSpec::of<OptCalib>("calibration", "pairs p1/p2 with the left image (epipolar rows)", true)};
   }
   std::vector<PortSpec> outputs() const override {
     return {PortSpec::of<TrackedGrasp>("right_grasp", "the left grasp applied to the right object")};
@@ -141,6 +143,11 @@ class ExternalStage : public Filter {
       }
     } else {
       g = s_.follower.external(rp, lg);
+    }
+    const auto calib = p.in<OptCalib>("calibration");
+    if (g.valid && calib && *calib && rightGraspSwapped(**calib, {lg.p1_px, lg.p2_px}, {g.p1_px, g.p2_px})) {
+      std::swap(g.p1_px, g.p2_px);  // 180-deg symmetric shape: keep p1, p2 the stereo pairs
+      g.status += " (p1/p2 swapped to pair with the left image)";
     }
     p.out<TrackedGrasp>("right_grasp", g);
     t_.external_ms = msSince(t0);
@@ -194,14 +201,33 @@ class TargetStage : public Filter {
   ParamCache<TargetParams> params_cache_;
 };
 
+/// What the restrictions of thesis 6.3.1 need: the tracked object of each image and the
+/// d.o.f. the grasp translation in use is invariant to (moments 4, homography 6).
+void fillRestrictions(ControlInput& in, const PerceptionResult& lp, const PerceptionResult& rp,
+                      const std::optional<TrackingResult>& alg52, const TrackingParams& tp) {
+  const PerceptionResult* per[2] = {&lp, &rp};
+  for (int c = 0; c < 2; ++c) {
+    const ObjectDescription* obj = per[c]->selectedObject();
+    if (!obj || obj->empty()) continue;
+    in.object[c] = ObjectView{true, obj->external().touches_border, cv::Rect2d(obj->bounding_box)};
+  }
+  const bool homography = alg52 && tp.method == TranslationMethod::Homography;
+  in.translation_dof = homography ? 6 : 4;
+  in.translation_name = alg52 ? name(tp.method) : "moments follower";
+}
+
 class ControlStage : public Filter {
  public:
   ControlStage(BehaviorState& s, StageTimings& t) : Filter("control"), s_(s), t_(t) {
     params_.add(ControlParams::specs());
   }
   std::vector<PortSpec> inputs() const override {
-    return {PortSpec::of<TrackedGrasp>("left_grasp", ""), PortSpec::of<TrackedGrasp>("right_grasp", ""),
-            PortSpec::of<TargetResult>("target", ""), PortSpec::of<OptCalib>("calibration", "", true)};
+    return {PortSpec::of<TrackedGrasp>("left_grasp", ""),
+            PortSpec::of<TrackedGrasp>("right_grasp", ""),
+            PortSpec::of<TargetResult>("target", ""),
+            PortSpec::of<OptCalib>("calibration", "", true),
+            PortSpec::of<PerceptionResult>("left_perception", "tracked object (full observability)"),
+            PortSpec::of<PerceptionResult>("right_perception", "tracked object (full observability)")};
   }
   std::vector<PortSpec> outputs() const override {
     return {PortSpec::of<ControlOutput>("control", "features, velocity screw, state and reason"),
@@ -237,6 +263,9 @@ class ControlStage : public Filter {
       in.target_px = tg->target_px;
       for (int c = 0; c < 2; ++c)
         for (int i = 0; i < 2; ++i) in.target_Z_m[c][i] = tg->target_P_m[c][i].z();
+      fillRestrictions(in, *p.requireIn<PerceptionResult>("left_perception"),
+                       *p.requireIn<PerceptionResult>("right_perception"), s_.left_tracking,
+                       s_.tracker.trackingParams());
       o = s_.control.compute(in, controlCameras(**calib));
     }
     p.out<ControlOutput>("control", o);
@@ -356,7 +385,10 @@ std::unique_ptr<CompositeFilter> makeBehavior(BehaviorState& state, StageTimings
   b->connect("external.right_grasp", "control.right_grasp");
   b->connect("perception.left_perception", "target.left_perception");
   b->connect("perception.right_perception", "target.right_perception");
+  b->connect("perception.left_perception", "control.left_perception");
+  b->connect("perception.right_perception", "control.right_perception");
   b->connect("calibration", "target.calibration");
+  b->connect("calibration", "external.calibration");
   b->connect("calibration", "control.calibration");
   b->connect("target.target", "control.target");
   // External outputs (for the recorder and the robot).

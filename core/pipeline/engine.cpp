@@ -278,6 +278,8 @@ void addStageMessages(FrameResult& r, bool stereo) {
                          "): " + r.control.reason_text);
   if (r.control_ran && !r.control.rank_note.empty() && r.control.state != ControlState::Stopped)
     r.messages.push_back(r.control.rank_note);
+  if (r.control_ran && !r.control.dof_warning.empty() && (r.target.computed_this_frame || r.frame_index == 0))
+    r.messages.push_back("warning: " + r.control.dof_warning);  // once per target, not every frame
 }
 }  // namespace
 

@@ -25,6 +25,13 @@
 // image is unreachable by the 4-d.o.f. robot): with D = unit vector from the grasp
 // centre to the base, g = unit P_g1 -> P_g2 and z the optical axis,
 //   side = sign(((g x D) . z)) * sign(((V_ln x V_lnn) . z)).
+// Gripper symmetry (decision, issue 10): a parallel-jaw gripper is symmetric, so which
+// finger goes to which target is free. Besides the thesis's base (the box side closer to
+// the grasp line) the generator builds the target on the farther side (d_ln,g = distance
+// to that side, side flipped: the object turned by 180 deg, p1 and p2 swap targets) and
+// keeps the one needing the smaller rotation of the grasp line in the left image
+// (a feasible one first; ties within 1 deg keep the thesis's base). Without this, a
+// target 180 deg away is a saddle of point-feature IBVS the loop never leaves.
 // Feasibility (6.4.4): grasp-size test d_g12 <= d_ln12; observability test: the four
 // target-box corners (and the target grasp points) inside both images, with margin.
 // Recomputation (l. 1943): only when the grasp is new or no target exists yet
@@ -92,7 +99,11 @@ struct TargetResult {
   // Model parameters (metres, deg) measured on the current grasp.
   double d_g12_m = 0, d_ln12_m = 0, d_lng_m = 0, w_bb1_m = 0, w_bb2_m = 0, h_bb_m = 0;
   int side = 1;
-  double alpha_deg = 0;  ///< mean inclination of the grasp line
+  double alpha_deg = 0;     ///< mean inclination of the grasp line
+  bool far_base = false;    ///< built on the box side farther from the grasp line (gripper symmetry)
+  double rotation_deg = 0;  ///< rotation of p1->p2 onto p1*->p2* in the left image, (-180, 180]
+  double alternative_rotation_deg = 0;  ///< the same for the other base (not chosen)
+  bool alternative_feasible = false;    ///< whether the other base passed the feasibility tests
 
   std::array<std::array<cv::Point2d, 2>, 2> target_px{};        ///< p_g1*, p_g2* per camera
   std::array<std::array<Eigen::Vector3d, 2>, 2> target_P_m{};   ///< P_g1*, P_g2* per camera frame

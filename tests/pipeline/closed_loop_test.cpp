@@ -70,7 +70,7 @@ TEST_P(ClosedLoop, Converges) {
     EXPECT_LT(std::abs(r.robot.yaw_error_deg), c.noise ? 2.0 : 1.5);
   } else {  // 6 d.o.f.: the rotation about the grasp line is free, the pose is not unique
     EXPECT_EQ(r.control.rank, 5);
-    EXPECT_LT(r.robot.position_error_m, 0.01);
+    EXPECT_LT(r.robot.position_error_m, 0.015);  // vs the 4-d.o.f. pose: a tilt about the grasp line
   }
 }
 
