@@ -45,6 +45,17 @@ class PerceptionStage : public Filter {
   ParamCache<PerceptionParams> params_cache_;
 };
 
+/// A tracked grasp keeps the p1/p2 order of the previous frame (see BehaviorState).
+void keepPointOrder(TrackedGrasp& g, std::optional<std::array<cv::Point2d, 2>>& previous) {
+  if (g.valid && !g.new_grasp && previous) {
+    const auto& q = *previous;
+    const double kept = cv::norm(g.p1_px - q[0]) + cv::norm(g.p2_px - q[1]);
+    const double swapped = cv::norm(g.p1_px - q[1]) + cv::norm(g.p2_px - q[0]);
+    if (swapped < kept) std::swap(g.p1_px, g.p2_px);
+  }
+  previous = g.valid ? std::optional<std::array<cv::Point2d, 2>>({g.p1_px, g.p2_px}) : std::nullopt;
+}
+
 class TrackingStage : public Filter {
  public:
   TrackingStage(BehaviorState& s, StageTimings& t) : Filter("tracking"), s_(s), t_(t) {
@@ -92,6 +103,7 @@ class TrackingStage : public Filter {
       s_.left_tracking.reset();
     }
     if (ran) s_.last_search = std::move(sr);
+    keepPointOrder(g, s_.previous_left_px);
     p.out<TrackedGrasp>("left_grasp", g);
     p.out<GraspSearchResult>("search", s_.last_search);
     p.out<bool>("search_ran", ran);

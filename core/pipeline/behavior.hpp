@@ -49,6 +49,10 @@ struct BehaviorState {
   GraspParams grasp_params;                     ///< as set by the tracking stage this frame
   std::optional<TrackingResult> left_tracking;  ///< of this frame (for external tracking)
   int last_entry_id = -1;                       ///< window entry followed on the previous frame
+  /// Left grasp points of the previous frame: a tracked (not new) grasp keeps its p1/p2
+  /// order (a 180-deg symmetric shape can come back swapped; the target would then be
+  /// half a turn away).
+  std::optional<std::array<cv::Point2d, 2>> previous_left_px;
   GraspFollower follower;
   GraspSearchResult last_search;
   TargetGenerator target;

@@ -58,7 +58,7 @@ struct TargetParams {
   bool recompute_every_frame = false;  ///< thesis: only for a new grasp (l. 1943)
   // Default landmark (landmarkFromEndEffector) when none is learned or loaded.
   double landmark_depth_m = 0.40;
-  double landmark_offset_y_m = 0.10;
+  double landmark_offset_y_m = 0.08;  ///< 0.08 (not 0.10): room below the object for the path (issue 10)
   double landmark_length_m = 0.09;
 
   /// The field table (common/param_table.hpp) behind specs(), fromParameters() and toParameters().

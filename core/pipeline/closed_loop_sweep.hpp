@@ -1,0 +1,69 @@
+#pragma once
+// Property sweep over the closed loop (issue 10 §1): seeded random scenes (shape kind,
+// object pose, image noise, start pose, gain lambda, 4 or 6 d.o.f.) run headless
+// through the Engine. A run ends
+//   Converged        the control law reports convergence,
+//   Stopped          the control stopped (zero velocity + reason) for kStopFrames frames,
+//   BudgetExhausted  still moving after its frame budget,
+//   Violation        a property failed: exception, non-finite or over-limit velocity at
+//                    the actuator, a stop without a reason or with a non-zero velocity.
+// Everything random derives from the case seed (std::mt19937_64), so a case is
+// reproducible from its seed alone: sweepCase(seed).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "simulation/scene.hpp"
+
+namespace gw {
+
+/// The scene kinds: the shipped scenes with an object (by file stem) plus "random_polygon"
+/// (a random star-shaped polygon, 5-12 vertices, radius 2.5-5 cm, in the default scene).
+const std::vector<std::string>& sweepKinds();
+
+struct SweepCase {
+  std::uint64_t seed = 0;
+  std::string kind = "default";
+  int dof = 4;
+  double lambda_per_s = 1.0;
+  double start_x_m = 0, start_y_m = 0, start_z_m = 0, start_yaw_deg = 0;  ///< gripper start (wMe0)
+  double object_dx_m = 0, object_dy_m = 0, object_dyaw_deg = 0, object_ddepth_m = 0;
+  double noise_sigma_gray = 2, blur_sigma_px = 0.7;
+  int frame_budget = 600;
+};
+
+/// The case of `seed`: kind uniform over sweepKinds(), dof 4 or 6, lambda in [0.6, 1.5] 1/s,
+/// start x, y in +-5 cm, z in +-3 cm, yaw in +-150 deg; object offset +-1 cm, yaw +-30 deg,
+/// depth +-3 cm; noise 0-3 gray, blur 0-1 px; budget = 200 + 300 / lambda frames.
+SweepCase sweepCase(std::uint64_t seed);
+
+/// The scene of a case (`scenes_dir` holds samples/scenes). InputError for a missing file.
+Scene sweepScene(const SweepCase& c, const std::string& scenes_dir);
+
+enum class SweepOutcome { Converged, Stopped, BudgetExhausted, Violation };
+const char* toString(SweepOutcome o);
+
+struct SweepRun {
+  SweepCase c;
+  SweepOutcome outcome = SweepOutcome::Violation;
+  int frames = 0;
+  std::string reason;  ///< stop reason, or what was violated
+  double final_pixel_error_px = 0;
+  /// The first frame already failed a restriction of thesis 6.3.1 (object not fully in view,
+  /// target infeasible): the start is outside the loop's domain (l. 1882), not a loop failure.
+  bool start_outside_restrictions = false;
+};
+
+inline constexpr int kStopFrames = 10;  ///< consecutive stopped frames that end a run
+
+/// Runs one case; never throws (an exception is a Violation with its message).
+SweepRun runSweepCase(const SweepCase& c, const std::string& scenes_dir);
+
+/// Runs sweepCase(first_seed + i), i < n, on `jobs` threads; results in seed order.
+std::vector<SweepRun> runSweep(std::uint64_t first_seed, int n, int jobs, const std::string& scenes_dir);
+
+/// Per kind and d.o.f.: runs, converged %, stopped, budget, violations, and the converged %
+/// of the starts inside the restrictions (text table).
+std::string sweepSummary(const std::vector<SweepRun>& runs);
+
+}  // namespace gw

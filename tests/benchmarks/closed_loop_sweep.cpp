@@ -1,0 +1,51 @@
+// The closed-loop property sweep of issue 10 (pipeline/closed_loop_sweep.hpp) over many
+// seeded random scenes; prints the outcome per scene kind and d.o.f., and every run
+// that did not converge. Not a Google Benchmark: a plain seeded program.
+//   gw_bench_closed_loop_sweep [--runs 10000] [--seed 1] [--jobs 2] [--scenes samples/scenes]
+// Exit status 1 when any run violated a property (see closed_loop_sweep.hpp).
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include "pipeline/closed_loop_sweep.hpp"
+
+int main(int argc, char** argv) {
+  long runs = 10000, seed = 1, jobs = 2;
+  const char* src = std::getenv("GW_SOURCE_DIR");
+  std::string scenes = std::string(src ? src : ".") + "/samples/scenes";
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i];
+    if (k == "--runs")
+      runs = std::atol(argv[i + 1]);
+    else if (k == "--seed")
+      seed = std::atol(argv[i + 1]);
+    else if (k == "--jobs")
+      jobs = std::atol(argv[i + 1]);
+    else if (k == "--scenes")
+      scenes = argv[i + 1];
+    else {
+      std::cerr << "unknown option " << k << "\n";
+      return 2;
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto res =
+      gw::runSweep(static_cast<std::uint64_t>(seed), static_cast<int>(runs), static_cast<int>(jobs), scenes);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  int violations = 0;
+  long frames = 0;
+  for (const gw::SweepRun& r : res) {
+    frames += r.frames;
+    violations += r.outcome == gw::SweepOutcome::Violation;
+    if (r.outcome != gw::SweepOutcome::Converged)
+      std::cout << "seed " << r.c.seed << " " << r.c.kind << " " << r.c.dof << "dof lambda "
+                << r.c.lambda_per_s << " start (" << r.c.start_x_m << ", " << r.c.start_y_m << ", "
+                << r.c.start_z_m << " m, " << r.c.start_yaw_deg << " deg): " << gw::toString(r.outcome)
+                << " after " << r.frames << " frames: " << r.reason << "\n";
+  }
+  std::cout << gw::sweepSummary(res) << runs << " runs, " << frames << " frames, " << s << " s wall, jobs "
+            << jobs << ", first seed " << seed << "\n";
+  return violations > 0 ? 1 : 0;
+}
