@@ -17,7 +17,7 @@ target_precompile_headers(gw_test_support PRIVATE
 
 gw_test_folder(common LIBS gw::common)
 gw_test_folder(architecture LIBS gw::architecture)
-gw_test_folder(perception LIBS gw::perception)
+gw_test_folder(perception LIBS gw::perception gw::sources)  # sources: the image loader
 gw_test_folder(grasp LIBS gw::grasp)
 gw_test_folder(camera LIBS gw::camera)
 gw_test_folder(simulation LIBS gw::simulation)
@@ -26,6 +26,19 @@ gw_test_folder(tracking LIBS gw::tracking)
 gw_test_folder(target LIBS gw::target)
 gw_test_folder(control LIBS gw::control)
 gw_test_folder(pipeline LIBS gw::pipeline)
+# Differential test against ViSP (libvisp-dev, a test-only dependency): ViSP is linked
+# into this executable only, compiled without the shared precompiled header. Where ViSP
+# is absent the test builds and reports itself skipped.
+find_package(VISP QUIET COMPONENTS visp_core visp_visual_features visp_vs)
+add_executable(gw_test_control_visp control/visp/visp_differential_test.cpp)
+target_link_libraries(gw_test_control_visp PRIVATE gw::control GTest::gtest GTest::gtest_main)
+if(VISP_FOUND)
+  target_link_libraries(gw_test_control_visp PRIVATE visp_vs visp_visual_features visp_core)
+  target_compile_definitions(gw_test_control_visp PRIVATE GW_HAVE_VISP=1)
+else()
+  message(STATUS "ViSP not found: ViSP.* differential tests will report skipped")
+endif()
+gtest_discover_tests(gw_test_control_visp DISCOVERY_TIMEOUT 60)
 gw_test_folder(cli LIBS gw::core)
 if(GW_BUILD_GUI)
   # GUI tests: Qt offscreen; their own precompiled header (Qt flags differ).

@@ -5,7 +5,7 @@ set -euo pipefail
 PKGS=(cmake ninja-build g++ ccache pkg-config
       qt6-base-dev libqcustomplot-dev libgl-dev
       libopencv-dev libeigen3-dev nlohmann-json3-dev
-      libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
+      libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libvisp-dev
       xvfb xauth clang-format)
 missing=()
 for p in "${PKGS[@]}"; do

@@ -8,8 +8,8 @@
 // which is the NEGATIVE of the standard point interaction matrix of Chaumette &
 // Hutchinson / ViSP (vpFeaturePoint::interaction()). With the thesis sign, the
 // screw r_dot of eq. 6.34 is the motion of the SCENE relative to the camera; sent
-// literally to the robot as the gripper velocity, the loop diverges (checked
-// against ViSP). The workbench therefore uses the standard convention throughout:
+// literally to the robot as the gripper velocity, the loop diverges. The workbench
+// therefore uses the standard convention throughout:
 //
 //     s_dot = L v_c ,   L = pointInteraction(x, y, Z)  (standard sign)
 //     v_c   = cVe v_e  (eq. 6.31: twist transform from gripper frame e to camera c)
@@ -18,6 +18,14 @@
 // so that, for a static scene, s_dot = -lambda (s_bar - s*) and the error decays
 // exponentially at rate lambda. thesisPointInteraction() returns the literal thesis
 // matrix for documentation and tests only (it equals -pointInteraction()).
+//
+// Checked against ViSP 3.5 (tests/control/visp/visp_differential_test.cpp, 1000 seeded
+// random stereo configurations each, to 1e-9): pointInteraction() equals
+// vpFeaturePoint::interaction() (and -thesisPointInteraction()), twistTransform()
+// equals vpVelocityTwistMatrix(cMe), stackedInteraction() equals the stacked
+// vpFeaturePoint matrices times each camera's cVe (desired, current, mean), and
+// ControlLaw's 4- and 6-d.o.f. velocity equals vpServo's (EYEINHAND_L_cVe_eJe,
+// PSEUDO_INVERSE, same gain and singular-value threshold).
 //
 // Frames: x, y are normalized image coordinates (eq. 6.3-6.4: x = (u-u0)/fx,
 // y = (v-v0)/fy, dimensionless), Z the depth of the point in the camera frame (m).

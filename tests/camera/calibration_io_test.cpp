@@ -120,6 +120,8 @@ struct BadFile {
   const char* expected;  // substring of the message
 };
 
+void PrintTo(const BadFile& c, std::ostream* os) { *os << c.name; }
+
 class MalformedCalibration : public ::testing::TestWithParam<BadFile> {};
 
 TEST_P(MalformedCalibration, IsRefusedNamingFileAndField) {

@@ -111,6 +111,11 @@ struct RoundTripCase {
   double dv0;      // principal point offset of the right camera, pixels
 };
 
+void PrintTo(const RoundTripCase& c, std::ostream* os) {
+  *os << "P_e (" << c.X << ", " << c.Y << ", " << c.Z << ") m, f " << c.fl << "/" << c.fr << " px, dv0 " << c.dv0
+      << " px";
+}
+
 class ProjectionTriangulation : public ::testing::TestWithParam<RoundTripCase> {};
 
 TEST_P(ProjectionTriangulation, RoundTrip) {

@@ -1,6 +1,8 @@
 // grasp-cli track: per-frame JSON with status and left/right grasps; bad input exits with 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -39,6 +41,44 @@ TEST(TrackCli, StereoJsonHasOneObjectPerFrame) {
       if (std::string(method) == "moments") EXPECT_TRUE(f["right"].is_object());
     }
     EXPECT_EQ(j[3]["frame"], 3);
+  }
+}
+
+/// Frames whose right-image (external) tracking is "tracked", i.e. the left grasp
+/// translated to the right object passes the evaluation tolerance (thesis l. 1692).
+struct RightRate {
+  int tracked = 0, frames = 0;
+  double max_row_diff_px = 0;  ///< |v_left - v_right| of the grasp points (near-rectified head)
+};
+
+RightRate rightRate(const std::string& scene, const char* method, int frames) {
+  const std::string out = gw::test::tempDir() + "/track_rate.json";
+  RightRate rate;
+  EXPECT_EQ(runTrackCli(scene + " --frames " + std::to_string(frames) + " --stereo --method " + method +
+                        " --json " + out),
+            0);
+  std::ifstream in(out);
+  const auto j = nlohmann::json::parse(in);
+  for (const auto& f : j) {
+    ++rate.frames;
+    if (f["right_status"] != "tracked" || !f["right"].is_object() || !f["left"].is_object()) continue;
+    ++rate.tracked;
+    for (const char* p : {"p1", "p2"})
+      rate.max_row_diff_px = std::max(
+          rate.max_row_diff_px, std::abs(f["left"][p][1].get<double>() - f["right"][p][1].get<double>()));
+  }
+  return rate;
+}
+
+TEST(TrackCli, RightImageTranslationSucceedsOnMostFrames) {
+  const std::string scene = gw::test::sourceDir() + "/samples/scenes/wrench_moving.json";
+  for (const char* method : {"moments", "homography-first", "homography-previous"}) {
+    SCOPED_TRACE(method);
+    const RightRate r = rightRate(scene, method, 30);
+    std::cout << method << ": right image tracked on " << r.tracked << "/" << r.frames
+              << " frames, max row difference " << r.max_row_diff_px << " px\n";
+    ASSERT_EQ(r.frames, 30);
+    EXPECT_GE(r.tracked, 27);
   }
 }
 

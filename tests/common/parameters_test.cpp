@@ -54,6 +54,8 @@ struct TextCase {
   const char* expect;  ///< the value as text when ok, else a part of the error message
 };
 
+void PrintTo(const TextCase& c, std::ostream* os) { *os << c.name << " (\"" << c.text << "\")"; }
+
 class ParametersFromText : public ::testing::TestWithParam<TextCase> {};
 
 TEST_P(ParametersFromText, ParsesOrNamesTheProblem) {

@@ -129,14 +129,5 @@ TEST(PseudoInverse, EqualsTheNormalEquationsFormWhenFullRank) {  // eq. 6.21, n 
   EXPECT_TRUE(truncatedPseudoInverse(A, 1e-9).isApprox(expected, 1e-9));
 }
 
-TEST(ViSP, DifferentialAgainstVpServo) {
-#if __has_include(<visp3/vs/vpServo.h>)
-  GTEST_SKIP() << "ViSP headers found but the test is not linked against ViSP (the finite-difference tests "
-                  "cover the maths)";
-#else
-  GTEST_SKIP() << "libvisp-dev is not installed; the maths are checked against finite differences instead";
-#endif
-}
-
 }  // namespace
 }  // namespace gw

@@ -41,24 +41,56 @@ TEST(ImageSearch, RectangleImageGivesTheShortSideGrasp) {
   EXPECT_LT(std::abs(g.eval.beta1_deg), 4.0);
 }
 
+/// What a shape touching the image border must give.
+struct BorderCase {
+  const char* what;
+  std::vector<cv::Point2d> poly;
+  GraspSearchStatus status;
+  double opening_px;  ///< of the selected grasp (when Ok)
+  double v1_px, v2_px;  ///< image rows of the two grasp points, smaller first (NaN: not checked)
+};
+
 TEST(ImageSearch, ShapesTouchingTheBorder) {
-  struct Case {
-    const char* what;
-    std::vector<cv::Point2d> poly;
-  };
-  const std::vector<Case> cases = {
-      {"cut by the left border", test::rotatedRect({20, 120}, 160, 60, 10)},
-      {"corner", test::rotatedRect({0, 0}, 120, 120, 30)},
-      {"spanning the image", test::rotatedRect({160, 120}, 400, 50, 0)},
-      {"whole image", {{-5, -5}, {330, -5}, {330, 250}, {-5, 250}}},
+  const double any = std::nan("");
+  const std::vector<BorderCase> cases = {
+      // The visible part keeps both long sides (60 px apart): the grasp goes across them.
+      {"cut by the left border", test::rotatedRect({20, 120}, 160, 60, 10), GraspSearchStatus::Ok, 60, any, any},
+      // A band crossing the whole image: the grasp across it, at its two horizontal sides.
+      {"spanning the image", test::rotatedRect({160, 120}, 400, 50, 0), GraspSearchStatus::Ok, 50, 95, 145},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.what);
     const cv::Mat1b img = test::drawPolygon({320, 240}, c.poly, 255, 0);
     const auto per = perceive(img);
+    ASSERT_NE(per.selectedObject(), nullptr) << per.message;
+    EXPECT_TRUE(per.selectedObject()->external().touches_border);
     const auto r = searchSelected(per, GraspParams{});
     expectSane(img, r);
+    ASSERT_EQ(r.status, c.status) << r.message;
+    const Grasp& g = *r.selectedGrasp();
+    EXPECT_TRUE(g.eval.stable()) << g.eval.reasons();
+    EXPECT_EQ(g.type, GraspType::Squeezing);
+    EXPECT_NEAR(g.eval.opening_px, c.opening_px, 3.0);
+    EXPECT_LT(std::abs(g.eval.beta1_deg), 5.0);
+    EXPECT_LT(std::abs(g.eval.beta2_deg), 5.0);
+    if (!std::isnan(c.v1_px)) {
+      EXPECT_NEAR(std::min(g.p1_px.y, g.p2_px.y), c.v1_px, 2.0);
+      EXPECT_NEAR(std::max(g.p1_px.y, g.p2_px.y), c.v2_px, 2.0);
+    }
   }
+  // A corner of a square (30 deg) cut by two borders: the visible part,
+  // (0,0) (69.3,0) (22,82) (0,69.3), has no pair of sides within the 10 deg
+  // friction cone of each other, so there is no stable grasp.
+  const cv::Mat1b corner = test::drawPolygon({320, 240}, test::rotatedRect({0, 0}, 120, 120, 30), 255, 0);
+  const auto per = perceive(corner);
+  ASSERT_NE(per.selectedObject(), nullptr) << per.message;
+  EXPECT_TRUE(per.selectedObject()->external().touches_border);
+  const auto r = searchSelected(per, GraspParams{});
+  expectSane(corner, r);
+  std::cout << "corner: " << name(r.status) << ": " << r.message << "\n";
+  // A uniform image (the polygon covers it all) has no object.
+  const cv::Mat1b whole = test::drawPolygon({320, 240}, {{-5, -5}, {330, -5}, {330, 250}, {-5, 250}}, 255, 0);
+  EXPECT_EQ(searchSelected(perceive(whole), GraspParams{}).status, GraspSearchStatus::NoObject);
 }
 
 TEST(ImageSearch, NoObjectAndEmptyImage) {
@@ -82,8 +114,16 @@ TEST(ImageSearch, NonBimodalImageDoesNotBreakTheSearch) {
   rng.fill(noise, cv::RNG::UNIFORM, 0, 40);
   img = img + noise;
   const auto per = perceive(img);
+  // Reported as not bimodal, binarized by the Otsu fallback, and said so.
+  EXPECT_TRUE(per.not_bimodal);
+  EXPECT_TRUE(per.binarization.fallback);
+  EXPECT_NE(per.message.find("warning"), std::string::npos) << per.message;
+  std::cout << "ramp: threshold " << per.binarization.threshold << ", " << per.message << "\n";
   const auto r = searchSelected(per, GraspParams{});
   expectSane(img, r);
+  std::cout << "ramp search: " << name(r.status) << ": " << r.message << "\n";
+  if (const Grasp* g = r.selectedGrasp())
+    std::cout << "  opening " << g->eval.opening_px << " p1 " << g->p1_px << " p2 " << g->p2_px << "\n";
   // The object on a non-bimodal background (fig. 5.8): a disc on a ramp still gets a grasp.
   cv::Mat1b disc = img.clone();
   cv::circle(disc, {160, 120}, 50, cv::Scalar(0), cv::FILLED, cv::LINE_AA);
@@ -92,6 +132,10 @@ TEST(ImageSearch, NonBimodalImageDoesNotBreakTheSearch) {
   const auto per2 = perceive(disc, pp);
   const auto r2 = searchSelected(per2, GraspParams{});
   expectSane(disc, r2);
+  std::cout << "disc: threshold " << per2.binarization.threshold << " " << per2.message << "\n";
+  std::cout << "disc search: " << name(r2.status) << ": " << r2.message << "\n";
+  if (const Grasp* g = r2.selectedGrasp())
+    std::cout << "  opening " << g->eval.opening_px << " p1 " << g->p1_px << " p2 " << g->p2_px << "\n";
 }
 
 TEST(ImageSearch, FilterComponentWiresPerceptionToSearch) {

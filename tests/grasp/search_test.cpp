@@ -49,6 +49,10 @@ struct RectCase {
   double angle_deg, w, h;
 };
 
+void PrintTo(const RectCase& c, std::ostream* os) {
+  *os << c.w << "x" << c.h << " px at " << c.angle_deg << " deg";
+}
+
 class RotatedRectangle : public ::testing::TestWithParam<RectCase> {};
 
 TEST_P(RotatedRectangle, BestGraspSqueezesTheShortSideThroughTheCentroid) {

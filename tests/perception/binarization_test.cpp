@@ -32,6 +32,8 @@ std::string name(const BinCase& c) {
          (c.force_polarity ? "_forced" : "_auto");
 }
 
+void PrintTo(const BinCase& c, std::ostream* os) { *os << name(c); }
+
 class BinarizationSweep : public ::testing::TestWithParam<BinCase> {};
 
 TEST_P(BinarizationSweep, ThresholdBetweenModesAndObjectSegmented) {

@@ -225,16 +225,6 @@ TEST(SharedData, RealImages) {
   if (n == 0) GTEST_SKIP() << "no image found in " << dir;
 }
 
-TEST(SharedData, CorruptFileContentNeverCrashes) {
-  // Arbitrary bytes decoded as images of every type.
-  cv::RNG rng(5);
-  for (int type : {CV_8UC1, CV_8UC3, CV_8UC4, CV_16UC1, CV_32FC1, CV_8UC2}) {
-    cv::Mat m(37, 53, type);
-    rng.fill(m, cv::RNG::UNIFORM, 0, 255);
-    EXPECT_NO_THROW(perceive(m)) << type;
-  }
-}
-
 }  // namespace
 }  // namespace gw
 

@@ -70,6 +70,8 @@ struct SilhouetteCase {
   CameraSide side;
 };
 
+void PrintTo(const SilhouetteCase& c, std::ostream* os) { *os << c.name; }
+
 class SilhouetteVsAnalytic : public ::testing::TestWithParam<SilhouetteCase> {};
 
 TEST_P(SilhouetteVsAnalytic, AreaAndCentroidWithinAPixel) {

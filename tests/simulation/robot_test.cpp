@@ -82,6 +82,8 @@ struct ScrewCase {
   double yaw0;
 };
 
+void PrintTo(const ScrewCase& c, std::ostream* os) { *os << c.name; }
+
 class ConstantScrew : public ::testing::TestWithParam<ScrewCase> {};
 
 TEST_P(ConstantScrew, MatchesClosedForm) {

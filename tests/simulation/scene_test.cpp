@@ -85,6 +85,8 @@ struct BadScene {
   const char* expected;  // substring of the error
 };
 
+void PrintTo(const BadScene& c, std::ostream* os) { *os << c.what; }
+
 class BadSceneFiles : public ::testing::TestWithParam<BadScene> {};
 
 TEST_P(BadSceneFiles, AreRefusedNamingFileAndField) {

@@ -68,9 +68,11 @@ TEST_P(ExactShapes, HomographyCarriesTheGraspUnderPerspective) {
   RecordProperty("median_px", std::to_string(test::median(e.px)));
   std::cout << "shape " << GetParam() << ": homography median " << test::median(e.px) << " px, p95 "
             << test::percentile(e.px, 0.95) << " px, failures " << e.failures << "/10\n";
-  if (GetParam() == 4) return;  // smooth blob: curvature peaks are not projective invariant, measured only
   EXPECT_LE(e.failures, 1);
   EXPECT_LT(test::median(e.px), 2.0);
+  // The smooth blob (shape 4): its curvature peaks are not projective invariant, so a
+  // few correspondences drift (measured: median 0.47 px, p95 7.4 px); the polygons 0.4-1.2 px.
+  EXPECT_LT(test::percentile(e.px, 0.95), GetParam() == 4 ? 10.0 : 2.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, ExactShapes, ::testing::Range(0, 5));
