@@ -29,10 +29,16 @@ gw_test_folder(pipeline LIBS gw::pipeline)
 # Differential test against ViSP (libvisp-dev, a test-only dependency): ViSP is linked
 # into this executable only, compiled without the shared precompiled header. Where ViSP
 # is absent the test builds and reports itself skipped.
-find_package(VISP QUIET COMPONENTS visp_core visp_visual_features visp_vs)
+# Found inside a function: VISPConfig.cmake sets CMAKE_CXX_STANDARD (17) in its caller's
+# scope, which must not leak into the other targets (C++20).
+function(gw_find_visp)
+  find_package(VISP QUIET COMPONENTS visp_core visp_visual_features visp_vs)
+  set(GW_VISP_FOUND ${VISP_FOUND} PARENT_SCOPE)
+endfunction()
+gw_find_visp()
 add_executable(gw_test_control_visp control/visp/visp_differential_test.cpp)
 target_link_libraries(gw_test_control_visp PRIVATE gw::control GTest::gtest GTest::gtest_main)
-if(VISP_FOUND)
+if(GW_VISP_FOUND)
   target_link_libraries(gw_test_control_visp PRIVATE visp_vs visp_visual_features visp_core)
   target_compile_definitions(gw_test_control_visp PRIVATE GW_HAVE_VISP=1)
 else()

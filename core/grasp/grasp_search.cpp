@@ -184,8 +184,12 @@ std::vector<ContourData> findRegions(const ObjectDescription& obj, const GraspPa
     res.k_points[c] = d.k;
     contourGeometry(ct.points, d.k, prm.curvature_function, &res.curvature_deg[c], &d.normal,
                     prm.region_accumulation == RegionAccumulation::Bending ? &d.sign : nullptr);
-    auto regs = regionsFromCurvature(static_cast<int>(c), res.curvature_deg[c], d.normal, d.sign, d.spacing,
-                                     d.k, prm);
+    // The image frame is not an object edge: points on it never enter a grasp region.
+    std::vector<double> region_curv = res.curvature_deg[c];
+    if (ct.on_image_border.size() == region_curv.size())
+      for (std::size_t i = 0; i < region_curv.size(); ++i)
+        if (ct.on_image_border[i]) region_curv[i] = -1;
+    auto regs = regionsFromCurvature(static_cast<int>(c), region_curv, d.normal, d.sign, d.spacing, d.k, prm);
     res.regions.insert(res.regions.end(), regs.begin(), regs.end());
   }
   return cd;

@@ -12,7 +12,9 @@
 //         that pixel noise on a straight side cancels out: a straight side
 //         stays one region while a circle is cut into arcs (fig. 5.4);
 //       Excess (literal l. 1421): sum(alpha_i - alpha) >= region_excess_limit_deg.
-//     Regions shorter than min_region_length_px are dropped.
+//     Regions shorter than min_region_length_px are dropped. Points on the image
+//     border (Contour::on_image_border: the image frame cutting an object, not an
+//     object edge) are never part of a region.
 //  2. Compatible pairs (l. 1436-1450), over all pairs of regions of all contours:
 //     (a) normals opposite within pi +- 2 beta: n_a . n_b <= -cos(2 beta);
 //     (b) confronted: with d = normalized(n_a - n_b) and e = d rotated by 90 deg,

@@ -24,6 +24,10 @@ struct Contour {
   std::vector<int> reference;       ///< indices into points of the m-sampled points, increasing
   bool external = true;             ///< false for a hole
   bool touches_border = false;      ///< some raw contour pixel lies on the image border
+  /// Per point of `points` (same order), when not empty: its raw pixel lies on the
+  /// image border, so that stretch of contour is the image frame, not an object edge
+  /// (no finger can be placed there: grasp search keeps such points out of grasp regions).
+  std::vector<bool> on_image_border;
 
   std::size_t size() const { return points.size(); }
 };

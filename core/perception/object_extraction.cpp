@@ -26,6 +26,14 @@ void buildContour(const std::vector<cv::Point>& raw, double raw_area, bool exter
   }
   if ((external && raw_area < 0) || (!external && raw_area > 0))
     std::reverse(scratch.begin() + 1, scratch.end());
+  out.on_image_border.clear();
+  if (out.touches_border) {
+    out.on_image_border.resize(scratch.size());
+    for (std::size_t i = 0; i < scratch.size(); ++i) {
+      const cv::Point2d& q = scratch[i];
+      out.on_image_border[i] = q.x <= 0 || q.y <= 0 || q.x >= w1 || q.y >= h1;
+    }
+  }
   smoothClosedContour(scratch, p.smoothing_sigma_px, out.points);
   out.reference = mSampleIndices(out.points.size(), p.sampling_m);
 }

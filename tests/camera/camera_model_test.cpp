@@ -112,8 +112,8 @@ struct RoundTripCase {
 };
 
 void PrintTo(const RoundTripCase& c, std::ostream* os) {
-  *os << "P_e (" << c.X << ", " << c.Y << ", " << c.Z << ") m, f " << c.fl << "/" << c.fr << " px, dv0 " << c.dv0
-      << " px";
+  *os << "P_e (" << c.X << ", " << c.Y << ", " << c.Z << ") m, f " << c.fl << "/" << c.fr << " px, dv0 "
+      << c.dv0 << " px";
 }
 
 class ProjectionTriangulation : public ::testing::TestWithParam<RoundTripCase> {};

@@ -1,5 +1,6 @@
 // Grasp search on images through the primary perception (drawn by the test):
-// shapes touching the border, no object, a non-bimodal image, and the filter component.
+// shapes touching the border (never a finger on the image frame), no object,
+// non-bimodal images, and the filter component.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,12 +42,22 @@ TEST(ImageSearch, RectangleImageGivesTheShortSideGrasp) {
   EXPECT_LT(std::abs(g.eval.beta1_deg), 4.0);
 }
 
+/// No grasp point on the image frame: where the border cuts an object it is not an edge.
+void expectNoPointOnTheBorder(const cv::Mat& img, const GraspSearchResult& r) {
+  for (const auto& g : r.grasps)
+    for (const auto& p : {g.p1_px, g.p2_px}) {
+      EXPECT_GT(std::min(p.x, p.y), 1.0) << p;
+      EXPECT_LT(p.x, img.cols - 2.0) << p;
+      EXPECT_LT(p.y, img.rows - 2.0) << p;
+    }
+}
+
 /// What a shape touching the image border must give.
 struct BorderCase {
   const char* what;
   std::vector<cv::Point2d> poly;
   GraspSearchStatus status;
-  double opening_px;  ///< of the selected grasp (when Ok)
+  double opening_px;    ///< of the selected grasp (when Ok)
   double v1_px, v2_px;  ///< image rows of the two grasp points, smaller first (NaN: not checked)
 };
 
@@ -54,7 +65,8 @@ TEST(ImageSearch, ShapesTouchingTheBorder) {
   const double any = std::nan("");
   const std::vector<BorderCase> cases = {
       // The visible part keeps both long sides (60 px apart): the grasp goes across them.
-      {"cut by the left border", test::rotatedRect({20, 120}, 160, 60, 10), GraspSearchStatus::Ok, 60, any, any},
+      {"cut by the left border", test::rotatedRect({20, 120}, 160, 60, 10), GraspSearchStatus::Ok, 60, any,
+       any},
       // A band crossing the whole image: the grasp across it, at its two horizontal sides.
       {"spanning the image", test::rotatedRect({160, 120}, 400, 50, 0), GraspSearchStatus::Ok, 50, 95, 145},
   };
@@ -66,6 +78,7 @@ TEST(ImageSearch, ShapesTouchingTheBorder) {
     EXPECT_TRUE(per.selectedObject()->external().touches_border);
     const auto r = searchSelected(per, GraspParams{});
     expectSane(img, r);
+    expectNoPointOnTheBorder(img, r);
     ASSERT_EQ(r.status, c.status) << r.message;
     const Grasp& g = *r.selectedGrasp();
     EXPECT_TRUE(g.eval.stable()) << g.eval.reasons();
@@ -87,7 +100,8 @@ TEST(ImageSearch, ShapesTouchingTheBorder) {
   EXPECT_TRUE(per.selectedObject()->external().touches_border);
   const auto r = searchSelected(per, GraspParams{});
   expectSane(corner, r);
-  std::cout << "corner: " << name(r.status) << ": " << r.message << "\n";
+  expectNoPointOnTheBorder(corner, r);
+  EXPECT_EQ(r.status, GraspSearchStatus::NoCompatiblePair) << r.message;
   // A uniform image (the polygon covers it all) has no object.
   const cv::Mat1b whole = test::drawPolygon({320, 240}, {{-5, -5}, {330, -5}, {330, 250}, {-5, 250}}, 255, 0);
   EXPECT_EQ(searchSelected(perceive(whole), GraspParams{}).status, GraspSearchStatus::NoObject);
@@ -118,24 +132,40 @@ TEST(ImageSearch, NonBimodalImageDoesNotBreakTheSearch) {
   EXPECT_TRUE(per.not_bimodal);
   EXPECT_TRUE(per.binarization.fallback);
   EXPECT_NE(per.message.find("warning"), std::string::npos) << per.message;
-  std::cout << "ramp: threshold " << per.binarization.threshold << ", " << per.message << "\n";
+  // The "object" is the dark half of the ramp, cut by three image borders: its
+  // only real edge is the noisy threshold line, so no grasp (in particular none
+  // between the top and bottom image borders).
   const auto r = searchSelected(per, GraspParams{});
   expectSane(img, r);
-  std::cout << "ramp search: " << name(r.status) << ": " << r.message << "\n";
-  if (const Grasp* g = r.selectedGrasp())
-    std::cout << "  opening " << g->eval.opening_px << " p1 " << g->p1_px << " p2 " << g->p2_px << "\n";
-  // The object on a non-bimodal background (fig. 5.8): a disc on a ramp still gets a grasp.
-  cv::Mat1b disc = img.clone();
-  cv::circle(disc, {160, 120}, 50, cv::Scalar(0), cv::FILLED, cv::LINE_AA);
+  expectNoPointOnTheBorder(img, r);
+  EXPECT_NE(r.status, GraspSearchStatus::Ok) << r.message;
+}
+
+TEST(ImageSearch, ObjectOnANonBimodalBackgroundKeepsItsGrasp) {
+  // Fig. 5.8 (l. 1466): "as long as the shape of the object is preserved, valid grasps
+  // can still be obtained". A 256 x 150 px bar of uniform noise in 0-127 on a
+  // background of uniform noise in 128-255, each half of the image: the histogram
+  // is flat (no two modes), yet the bar's shape survives Otsu's threshold.
+  cv::Mat1b img(240, 320);
+  const cv::Rect bar(32, 45, 256, 150);
+  cv::RNG rng(8);
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x)
+      img(y, x) = static_cast<uchar>(bar.contains({x, y}) ? rng.uniform(0, 128) : rng.uniform(128, 256));
   PerceptionParams pp;
   pp.binarization.threshold_method = ThresholdMethod::Otsu;
-  const auto per2 = perceive(disc, pp);
-  const auto r2 = searchSelected(per2, GraspParams{});
-  expectSane(disc, r2);
-  std::cout << "disc: threshold " << per2.binarization.threshold << " " << per2.message << "\n";
-  std::cout << "disc search: " << name(r2.status) << ": " << r2.message << "\n";
-  if (const Grasp* g = r2.selectedGrasp())
-    std::cout << "  opening " << g->eval.opening_px << " p1 " << g->p1_px << " p2 " << g->p2_px << "\n";
+  const auto per = perceive(img, pp);
+  EXPECT_FALSE(per.binarization.bimodal) << per.binarization.message;
+  EXPECT_NEAR(per.binarization.threshold, 127, 3);
+  ASSERT_NE(per.selectedObject(), nullptr) << per.message;
+  EXPECT_NEAR(per.selectedObject()->moments.area_px2, bar.area(), 0.03 * bar.area());
+  const auto r = searchSelected(per, GraspParams{});
+  expectSane(img, r);
+  ASSERT_EQ(r.status, GraspSearchStatus::Ok) << r.message;
+  const Grasp& g = *r.selectedGrasp();
+  EXPECT_TRUE(g.eval.stable()) << g.eval.reasons();
+  EXPECT_NEAR(g.eval.opening_px, 150, 4.0);
+  EXPECT_LT(g.eval.gamma_px, 5.0);
 }
 
 TEST(ImageSearch, FilterComponentWiresPerceptionToSearch) {

@@ -1,7 +1,8 @@
 // Grasp search over the MPEG-7 CE-Shape-1 silhouettes of ../shared/data/mpeg7
-// (evaluation only): no failure on any shape, and a count of the silhouettes
-// with a stable grasp. Large images are downscaled (longer side <= 256 px)
-// to keep the suite fast; the search itself runs on the full perception output.
+// (evaluation only): no failure on any shape, and the share of silhouettes with
+// a stable grasp (at least 87 %; 88.9 % measured). Large images are downscaled
+// (longer side <= 256 px) to keep the suite fast; the search itself runs on the
+// full perception output.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -68,7 +69,9 @@ TEST(Mpeg7, EverySilhouetteIsProcessedAndMostHaveAStableGrasp) {
   RecordProperty("silhouettes", read);
   RecordProperty("stable_grasps", stable);
   EXPECT_EQ(with_object, read);
-  EXPECT_GT(stable, read / 2);
+  // Measured on the 700 silhouettes of ../shared/data/mpeg7: 622 (88.9 %) have a stable
+  // grasp (no_stable_grasp 63, no_compatible_pair 15); asserted with a 2-point margin.
+  EXPECT_GE(100.0 * stable / read, 87.0) << stable << " of " << read;
 }
 
 }  // namespace

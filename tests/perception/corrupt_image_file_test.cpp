@@ -5,12 +5,12 @@
 // every Mat type goes through perceive() too.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
-#include <unistd.h>
 
 #include "common/error.hpp"
 #include "perception/perception.hpp"
@@ -33,17 +33,17 @@ std::string encoded(const char* ext) {
 /// written by hand (OpenCV cannot write GIF).
 std::string brokenGif() {
   std::string g = "GIF89a";
-  g += std::string("\x10\x00\x10\x00\x80\x00\x00", 7);      // 16x16, global colour table of 2
-  g += std::string("\x00\x00\x00\xff\xff\xff", 6);          // black, white
+  g += std::string("\x10\x00\x10\x00\x80\x00\x00", 7);               // 16x16, global colour table of 2
+  g += std::string("\x00\x00\x00\xff\xff\xff", 6);                   // black, white
   g += std::string("\x2c\x00\x00\x00\x00\x10\x00\x10\x00\x00", 10);  // image descriptor
-  g += std::string("\x02\x05\xff\xff\xff\xff\xff", 7);      // code size 2, garbage data
-  return g;                                                 // no terminator
+  g += std::string("\x02\x05\xff\xff\xff\xff\xff", 7);               // code size 2, garbage data
+  return g;                                                          // no terminator
 }
 
 struct CorruptFile {
-  std::string name;   ///< file name (its extension matters to nobody but the reader)
+  std::string name;  ///< file name (its extension matters to nobody but the reader)
   std::string bytes;
-  bool must_fail;     ///< nothing decodable in it: the loader must refuse it
+  bool must_fail;  ///< nothing decodable in it: the loader must refuse it
 };
 
 std::vector<CorruptFile> corruptFiles() {

@@ -173,13 +173,12 @@ TEST_P(EvaluationTolerance, AcceptsUpToToleranceFailedCriteria) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Cases, EvaluationTolerance,
-    ::testing::Values(ToleranceCase{"Tol1OneFailedAccepted", 1, false, true},
-                      ToleranceCase{"Tol1TwoFailedRejected", 1, true, false},
-                      ToleranceCase{"Tol0OneFailedRejected", 0, false, false},
-                      ToleranceCase{"Tol2TwoFailedAccepted", 2, true, true}),
-    [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Cases, EvaluationTolerance,
+                         ::testing::Values(ToleranceCase{"Tol1OneFailedAccepted", 1, false, true},
+                                           ToleranceCase{"Tol1TwoFailedRejected", 1, true, false},
+                                           ToleranceCase{"Tol0OneFailedRejected", 0, false, false},
+                                           ToleranceCase{"Tol2TwoFailedAccepted", 2, true, true}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace gw

@@ -73,8 +73,10 @@ Config randomConfig(std::mt19937& rng) {
     }
     // Grasp points 4-15 cm apart, 0.3-1.5 m in front of the left camera, in e.
     const Eigen::Vector3d mid_c(0.2 * (u(rng) - 0.5), 0.15 * (u(rng) - 0.5), 0.3 + 1.2 * u(rng));
-    const Eigen::Vector3d half = randomPose(rng, 0, 180).linear() * Eigen::Vector3d(0.02 + 0.055 * u(rng), 0, 0);
-    const std::array<Eigen::Vector3d, 2> P_e{cMe_l.inverse() * (mid_c - half), cMe_l.inverse() * (mid_c + half)};
+    const Eigen::Vector3d half =
+        randomPose(rng, 0, 180).linear() * Eigen::Vector3d(0.02 + 0.055 * u(rng), 0, 0);
+    const std::array<Eigen::Vector3d, 2> P_e{cMe_l.inverse() * (mid_c - half),
+                                             cMe_l.inverse() * (mid_c + half)};
     const Eigen::Isometry3d move = randomPose(rng, 0.02, 8);  // object displacement in e
     bool ok = true;
     for (std::size_t k = 0; k < 2; ++k)
@@ -115,7 +117,9 @@ vpMatrix vispStacked(const Config& c, InteractionAt at) {
     const vpVelocityTwistMatrix cVe(toVisp(c.cams[k].cMe));
     for (std::size_t i = 0; i < 2; ++i) {
       const vpMatrix Ld = vispPointInteraction(c.des[k][i]), Lc = vispPointInteraction(c.cur[k][i]);
-      const vpMatrix Lp = at == InteractionAt::Desired ? Ld : at == InteractionAt::Current ? Lc : 0.5 * (Lc + Ld);
+      const vpMatrix Lp = at == InteractionAt::Desired   ? Ld
+                          : at == InteractionAt::Current ? Lc
+                                                         : 0.5 * (Lc + Ld);
       L.insert(Lp * cVe, static_cast<unsigned>(4 * k + 2 * i), 0);
     }
   }
@@ -185,12 +189,14 @@ TEST(ViSP, PointInteractionAndTwistTransformAgree) {
   for (int n = 0; n < kConfigurations; ++n) {
     const Config c = randomConfig(rng);
     for (std::size_t k = 0; k < 2; ++k) {
-      worst_V = std::max(worst_V, maxDiff(twistTransform(c.cams[k].cMe), vpVelocityTwistMatrix(toVisp(c.cams[k].cMe))));
+      worst_V = std::max(
+          worst_V, maxDiff(twistTransform(c.cams[k].cMe), vpVelocityTwistMatrix(toVisp(c.cams[k].cMe))));
       for (std::size_t i = 0; i < 2; ++i) {
         const PointFeature& f = c.cur[k][i];
         worst_L = std::max(worst_L, maxDiff(pointInteraction(f.x, f.y, f.Z_m), vispPointInteraction(f)));
         // The literal thesis matrix (eq. 6.30) is ViSP's with the opposite sign.
-        worst_L = std::max(worst_L, maxDiff(-thesisPointInteraction(f.x, f.y, f.Z_m), vispPointInteraction(f)));
+        worst_L =
+            std::max(worst_L, maxDiff(-thesisPointInteraction(f.x, f.y, f.Z_m), vispPointInteraction(f)));
       }
     }
   }
@@ -225,11 +231,13 @@ TEST(ViSP, MonoCameraLawAgreesWithVpServoOnFeaturePoints) {
     for (std::size_t k = 0; k < 2; ++k)
       for (int dof : {4, 6}) {
         Eigen::MatrixXd L(4, dof);
-        for (int j = 0; j < dof; ++j) L.col(j) = L8.block<4, 1>(4 * static_cast<int>(k), dof == 6 ? j : kDof4Columns[j]);
+        for (int j = 0; j < dof; ++j)
+          L.col(j) = L8.block<4, 1>(4 * static_cast<int>(k), dof == 6 ? j : kDof4Columns[j]);
         Eigen::Vector4d e;
         e << c.cur[k][0].x - c.des[k][0].x, c.cur[k][0].y - c.des[k][0].y, c.cur[k][1].x - c.des[k][1].x,
             c.cur[k][1].y - c.des[k][1].y;
-        const Eigen::VectorXd v = -c.lambda_per_s * truncatedPseudoInverse(L, ControlParams{}.rank_tolerance) * e;
+        const Eigen::VectorXd v =
+            -c.lambda_per_s * truncatedPseudoInverse(L, ControlParams{}.rank_tolerance) * e;
 
         vpFeaturePoint s[2], sd[2];
         vpServo task;
