@@ -15,7 +15,7 @@ target_precompile_headers(gw_test_support PRIVATE
   <vector> <string> <memory> <cmath> <opencv2/core.hpp> <opencv2/imgproc.hpp> <Eigen/Dense>
   <nlohmann/json.hpp> <gtest/gtest.h>)
 
-gw_test_folder(common LIBS gw::common)
+gw_test_folder(common LIBS gw::common gw::camera)
 gw_test_folder(architecture LIBS gw::architecture)
 gw_test_folder(perception LIBS gw::perception)
 gw_test_folder(grasp LIBS gw::grasp)

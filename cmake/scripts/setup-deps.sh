@@ -6,7 +6,8 @@ PKGS=(cmake ninja-build g++ ccache pkg-config
       qt6-base-dev libqcustomplot-dev libgl-dev
       libopencv-dev libeigen3-dev nlohmann-json3-dev
       libgtest-dev libgmock-dev libbenchmark-dev
-      xvfb xauth clang-format)
+      xvfb xauth clang-format
+      clang libclang-rt-14-dev)  # sanitizer build and libFuzzer targets
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

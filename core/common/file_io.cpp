@@ -1,6 +1,12 @@
 #include "common/file_io.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -11,28 +17,66 @@
 
 namespace gw {
 
+namespace {
+
+// Writes all of `content` to fd (retrying short writes and EINTR); false on error (errno set).
+bool writeAll(int fd, const std::string& content) {
+  const char* p = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+std::string errnoText() { return std::strerror(errno); }
+
+}  // namespace
+
 void writeFileAtomic(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
   const fs::path target(path);
+  const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   std::random_device rd;
-  const fs::path tmp = target.parent_path() / (target.filename().string() + ".tmp" + std::to_string(rd()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, "cannot open for writing");
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError(path, "write failed (disk full?)");
-    }
+  const fs::path tmp = dir / (target.filename().string() + ".tmp" + std::to_string(rd()));
+  // A replaced file keeps its permissions; a new one gets 0666 & ~umask (as std::ofstream would).
+  struct stat st {};
+  const mode_t mode = ::stat(path.c_str(), &st) == 0 ? (st.st_mode & 07777) : 0666;
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, mode);
+  if (fd < 0) throw InputError(path, "cannot open for writing: " + errnoText());
+  auto fail = [&](const std::string& what) {
+    const std::string why = what + ": " + errnoText();
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw InputError(path, why);
+  };
+  if (!writeAll(fd, content)) fail("write failed (disk full?)");
+  // The data reaches the disk before the rename makes it visible: a power cut
+  // leaves the complete old file or the complete new one, never an empty one.
+  if (::fsync(fd) != 0) fail("cannot flush to disk");
+  if (::close(fd) != 0) {
+    const std::string why = "write failed on close: " + errnoText();
+    ::unlink(tmp.c_str());
+    throw InputError(path, why);
   }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(path, "cannot replace file: " + ec.message());
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = "cannot replace file: " + errnoText();
+    ::unlink(tmp.c_str());
+    throw InputError(path, why);
   }
+  // The rename itself is durable once the folder is synced (some file systems
+  // cannot sync a folder and answer EINVAL: nothing more can be done there).
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd < 0) throw InputError(path, "saved, but cannot open its folder to sync it: " + errnoText());
+  const int rc = ::fsync(dfd);
+  const int err = errno;
+  ::close(dfd);
+  if (rc != 0 && err != EINVAL && err != EROFS)
+    throw InputError(path, std::string("saved, but syncing its folder failed: ") + std::strerror(err));
 }
 
 std::string readTextFile(const std::string& path) {

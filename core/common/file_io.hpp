@@ -7,7 +7,12 @@
 
 namespace gw {
 
-/// Writes `content` to `path` atomically. Throws InputError naming the file on failure.
+/// Writes `content` to `path` atomically and durably: a temporary file in the
+/// same folder is written and fsync'ed, renamed over `path`, then the folder is
+/// fsync'ed. A kill or a power cut at any moment leaves either the complete old
+/// file or the complete new one (a killed writer may leave a stray
+/// "<name>.tmp<N>" beside it). A replaced file keeps its permissions. Throws
+/// InputError naming the file on failure (the temporary file is removed).
 void writeFileAtomic(const std::string& path, const std::string& content);
 
 /// Reads a whole file; InputError if missing or unreadable.

@@ -7,30 +7,66 @@ namespace gw {
 
 namespace {
 
+using Ring = std::vector<cv::Point2d>;
+
+double coord(const cv::Point2d& p, int axis) { return axis == 0 ? p.x : p.y; }
+
+// Point of segment p-q where coordinate `axis` equals b (p and q on opposite
+// sides). The halves keep q - p finite for coordinates near DBL_MAX.
+cv::Point2d crossing(const cv::Point2d& p, const cv::Point2d& q, int axis, double b) {
+  const double cp = coord(p, axis), cq = coord(q, axis);
+  const double t = std::clamp((0.5 * b - 0.5 * cp) / (0.5 * cq - 0.5 * cp), 0.0, 1.0);
+  cv::Point2d r((1.0 - t) * p.x + t * q.x, (1.0 - t) * p.y + t * q.y);
+  (axis == 0 ? r.x : r.y) = b;
+  return r;
+}
+
+// Sutherland-Hodgman against one half-plane (coordinate `axis` >= b, or <= b
+// when `below`). For every point inside the half-plane the winding number is
+// unchanged (the part outside is replaced by a path along the border), so
+// clipping any ring, even a self-crossing one, keeps the coverage exact.
+void clipHalfPlane(const Ring& in, Ring& out, int axis, double b, bool below) {
+  out.clear();
+  const std::size_t n = in.size();
+  auto inside = [&](const cv::Point2d& p) { return below ? coord(p, axis) <= b : coord(p, axis) >= b; };
+  for (std::size_t i = 0; i < n; ++i) {
+    const cv::Point2d& p = in[i];
+    const cv::Point2d& q = in[(i + 1) % n];
+    const bool pin = inside(p), qin = inside(q);
+    if (pin) out.push_back(p);
+    if (pin != qin) out.push_back(crossing(p, q, axis, b));
+  }
+}
+
+// The ring clipped to [0, w] x [0, h]; every output coordinate is finite and
+// inside the box (a crossing that rounds outside is clamped back onto it).
+void clipToBox(const Ring& ring, double w, double h, Ring& out, Ring& tmp) {
+  clipHalfPlane(ring, out, 0, 0.0, false);
+  clipHalfPlane(out, tmp, 0, w, true);
+  clipHalfPlane(tmp, out, 1, 0.0, false);
+  clipHalfPlane(out, tmp, 1, h, true);
+  out.clear();
+  for (const cv::Point2d& p : tmp) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
+      out.clear();
+      return;
+    }
+    out.emplace_back(std::clamp(p.x, 0.0, w), std::clamp(p.y, 0.0, h));
+  }
+}
+
 // Exact signed-area accumulation (the "font-rs" method, R. Levien 2016): every
 // edge adds, to the cells of each pixel row it crosses, the signed area between
 // it and the cell's right border; a prefix sum along the row gives the winding
-// coverage. Coordinates are local: cell k of a row spans [k, k+1), row j spans [j, j+1).
+// coverage. Coordinates are local: cell k of a row spans [k, k+1), row j spans
+// [j, j+1). Edges must lie inside [0, w] x [0, h] (clipToBox); every index is
+// then in [0, w + 1], the row's storage.
 class Accumulator {
  public:
   Accumulator(int w, int h) : w_(w), h_(h), a_(static_cast<std::size_t>(h) * (w + 2), 0.0f) {}
 
-  void line(double x0, double y0, double x1, double y1, double sign) {
-    // Split at the left/right borders; parts outside are moved onto the border
-    // (a crossing left of the image still counts for every visible pixel).
-    const double xs[2] = {0.0, static_cast<double>(w_)};
-    for (double b : xs) {
-      if ((x0 < b && x1 > b) || (x0 > b && x1 < b)) {
-        const double t = (b - x0) / (x1 - x0);
-        const double yb = y0 + t * (y1 - y0);
-        line(x0, y0, b, yb, sign);
-        line(b, yb, x1, y1, sign);
-        return;
-      }
-    }
-    x0 = std::clamp(x0, 0.0, static_cast<double>(w_));
-    x1 = std::clamp(x1, 0.0, static_cast<double>(w_));
-    draw(x0, y0, x1, y1, sign);
+  void ring(const Ring& r, double sign) {
+    for (std::size_t k = 0, n = r.size(); k < n; ++k) draw(r[k], r[(k + 1) % n], sign);
   }
 
   void resolve(cv::Mat1f& alpha) const {
@@ -46,61 +82,63 @@ class Accumulator {
   }
 
  private:
-  void draw(double px0, double py0, double px1, double py1, double sign) {
-    if (std::abs(py0 - py1) <= 1e-12) return;
-    double dir = sign;
-    if (py0 > py1) {
-      std::swap(px0, px1);
-      std::swap(py0, py1);
+  void draw(cv::Point2d p, cv::Point2d q, double dir) {
+    if (p.y == q.y) return;
+    if (p.y > q.y) {
+      std::swap(p, q);
       dir = -dir;
     }
-    if (py1 <= 0 || py0 >= h_) return;
-    const double dxdy = (px1 - px0) / (py1 - py0);
-    double x = px0;
-    if (py0 < 0) x -= py0 * dxdy;
-    const int ystart = std::max(0, static_cast<int>(std::floor(py0)));
-    const int yend = std::min(h_, static_cast<int>(std::ceil(py1)));
+    const double w = w_;
+    // x along the edge at height y, from the edge parameter (never an inf slope).
+    auto xAt = [&](double y) {
+      const double t = std::clamp((y - p.y) / (q.y - p.y), 0.0, 1.0);
+      return std::clamp(p.x + t * (q.x - p.x), 0.0, w);
+    };
+    const int ystart = std::clamp(static_cast<int>(std::floor(p.y)), 0, h_);
+    const int yend = std::clamp(static_cast<int>(std::ceil(q.y)), 0, h_);
     for (int y = ystart; y < yend; ++y) {
-      float* row = &a_[static_cast<std::size_t>(y) * (w_ + 2)];
-      const double dy = std::min<double>(y + 1, py1) - std::max<double>(y, py0);
-      const double xnext = x + dxdy * dy;
-      const double d = dy * dir;
-      const double xa = std::min(x, xnext), xb = std::max(x, xnext);
-      const double xa_floor = std::floor(xa);
-      const int xai = static_cast<int>(xa_floor);
-      const double xb_ceil = std::ceil(xb);
-      const int xbi = static_cast<int>(xb_ceil);
-      if (xbi <= xai + 1) {
-        const double xmf = 0.5 * (x + xnext) - xa_floor;
-        row[xai] += static_cast<float>(d - d * xmf);
-        row[xai + 1] += static_cast<float>(d * xmf);
-      } else {
-        const double s = 1.0 / (xb - xa);
-        const double xaf = xa - xa_floor;
-        const double a0 = 0.5 * s * (1.0 - xaf) * (1.0 - xaf);
-        const double xbf = xb - xb_ceil + 1.0;
-        const double am = 0.5 * s * xbf * xbf;
-        row[xai] += static_cast<float>(d * a0);
-        if (xbi == xai + 2) {
-          row[xai + 1] += static_cast<float>(d * (1.0 - a0 - am));
-        } else {
-          const double a1 = s * (1.5 - xaf);
-          row[xai + 1] += static_cast<float>(d * (a1 - a0));
-          for (int xi = xai + 2; xi < xbi - 1; ++xi) row[xi] += static_cast<float>(d * s);
-          const double a2 = a1 + (xbi - xai - 3) * s;
-          row[xbi - 1] += static_cast<float>(d * (1.0 - a2 - am));
-        }
-        row[xbi] += static_cast<float>(d * am);
-      }
-      x = xnext;
+      const double ya = std::max<double>(y, p.y), yb = std::min<double>(y + 1, q.y);
+      if (yb <= ya) continue;
+      cell(&a_[static_cast<std::size_t>(y) * (w_ + 2)], xAt(ya), xAt(yb), (yb - ya) * dir);
     }
+  }
+
+  // One row: the edge goes from x to xnext (both in [0, w]) over a height d (signed).
+  static void cell(float* row, double x, double xnext, double d) {
+    const double xa = std::min(x, xnext), xb = std::max(x, xnext);
+    const double xa_floor = std::floor(xa);
+    const int xai = static_cast<int>(xa_floor);
+    const double xb_ceil = std::ceil(xb);
+    const int xbi = static_cast<int>(xb_ceil);
+    if (xbi <= xai + 1) {
+      const double xmf = 0.5 * (x + xnext) - xa_floor;
+      row[xai] += static_cast<float>(d - d * xmf);
+      row[xai + 1] += static_cast<float>(d * xmf);
+      return;
+    }
+    const double s = 1.0 / (xb - xa);
+    const double xaf = xa - xa_floor;
+    const double a0 = 0.5 * s * (1.0 - xaf) * (1.0 - xaf);
+    const double xbf = xb - xb_ceil + 1.0;
+    const double am = 0.5 * s * xbf * xbf;
+    row[xai] += static_cast<float>(d * a0);
+    if (xbi == xai + 2) {
+      row[xai + 1] += static_cast<float>(d * (1.0 - a0 - am));
+    } else {
+      const double a1 = s * (1.5 - xaf);
+      row[xai + 1] += static_cast<float>(d * (a1 - a0));
+      for (int xi = xai + 2; xi < xbi - 1; ++xi) row[xi] += static_cast<float>(d * s);
+      const double a2 = a1 + (xbi - xai - 3) * s;
+      row[xbi - 1] += static_cast<float>(d * (1.0 - a2 - am));
+    }
+    row[xbi] += static_cast<float>(d * am);
   }
 
   int w_, h_;
   std::vector<float> a_;
 };
 
-double ringArea(const std::vector<cv::Point2d>& r) {
+double ringArea(const Ring& r) {
   double a = 0;
   for (std::size_t i = 0, n = r.size(); i < n; ++i) {
     const cv::Point2d& p = r[i];
@@ -108,6 +146,12 @@ double ringArea(const std::vector<cv::Point2d>& r) {
     a += p.x * q.y - q.x * p.y;
   }
   return 0.5 * a;
+}
+
+// Pixel index of coordinate c (pixel k covers [k - 0.5, k + 0.5)), clamped to
+// [lo, hi] before the conversion so huge coordinates cannot overflow an int.
+int pixelIndex(double c, int lo, int hi) {
+  return static_cast<int>(std::clamp(std::floor(c + 0.5), static_cast<double>(lo), static_cast<double>(hi)));
 }
 
 }  // namespace
@@ -126,27 +170,27 @@ Coverage rasterizeCoverage(const std::vector<std::vector<cv::Point2d>>& rings, c
     }
   }
   if (!any) return cov;
-  const int x_lo = std::max(0, static_cast<int>(std::floor(minx + 0.5)));
-  const int x_hi = std::min(size.width - 1, static_cast<int>(std::floor(maxx + 0.5)));
-  const int y_lo = std::max(0, static_cast<int>(std::floor(miny + 0.5)));
-  const int y_hi = std::min(size.height - 1, static_cast<int>(std::floor(maxy + 0.5)));
+  const int x_lo = pixelIndex(minx, 0, size.width);
+  const int x_hi = pixelIndex(maxx, -1, size.width - 1);
+  const int y_lo = pixelIndex(miny, 0, size.height);
+  const int y_hi = pixelIndex(maxy, -1, size.height - 1);
   if (x_lo > x_hi || y_lo > y_hi) return cov;
   cov.roi = cv::Rect(x_lo, y_lo, x_hi - x_lo + 1, y_hi - y_lo + 1);
   cov.alpha.create(cov.roi.size());
   Accumulator acc(cov.roi.width, cov.roi.height);
   const double ox = 0.5 - x_lo, oy = 0.5 - y_lo;
+  Ring local, clipped, tmp;
   for (std::size_t i = 0; i < rings.size(); ++i) {
-    const auto& r = rings[i];
+    const Ring& r = rings[i];
     if (r.size() < 3) continue;
-    // Outline counted +1, holes -1, whatever their orientation.
-    const double a = ringArea(r);
-    if (a == 0) continue;
-    const double sign = (i == 0 ? 1.0 : -1.0) * (a > 0 ? 1.0 : -1.0);
-    for (std::size_t k = 0, n = r.size(); k < n; ++k) {
-      const cv::Point2d& p = r[k];
-      const cv::Point2d& q = r[(k + 1) % n];
-      acc.line(p.x + ox, p.y + oy, q.x + ox, q.y + oy, sign);
-    }
+    local.clear();
+    for (const cv::Point2d& p : r) local.emplace_back(p.x + ox, p.y + oy);
+    clipToBox(local, cov.roi.width, cov.roi.height, clipped, tmp);
+    // Outline counted +1, holes -1, whatever their orientation (the clipped
+    // ring keeps the orientation; its area is bounded, so it cannot overflow).
+    const double a = ringArea(clipped);
+    if (!(a != 0)) continue;
+    acc.ring(clipped, (i == 0 ? 1.0 : -1.0) * (a > 0 ? 1.0 : -1.0));
   }
   acc.resolve(cov.alpha);
   return cov;

@@ -19,7 +19,11 @@ struct Coverage {
 
 /// Coverage of a polygon with holes over an image of `size`: rings[0] is the
 /// outline, the other rings are holes inside it (any orientation; pixel
-/// coordinates). Rings must not cross each other.
+/// coordinates). Rings must not cross each other. Any input is safe: each ring
+/// is clipped to the image (Sutherland-Hodgman, exact for the coverage) before
+/// accumulation, so rings far outside, huge (up to DBL_MAX) or degenerate
+/// (fewer than 3 points, zero area) cost nothing and never write outside the
+/// buffer; a ring with a NaN or infinite coordinate gives an empty coverage.
 Coverage rasterizeCoverage(const std::vector<std::vector<cv::Point2d>>& rings, cv::Size size);
 
 /// img = img (1 - alpha) + value(u, v) alpha over the coverage, where value =

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Configures and builds the sanitizer build in build-asan/ (GW_ASAN_BUILD_DIR):
+# AddressSanitizer + UndefinedBehaviorSanitizer, -O1 -g, no recovery, core +
+# app/cli + the non-GUI tests (no GUI, no benchmarks). With clang (the default
+# when installed) the same build also holds the libFuzzer targets, so CI
+# compiles the core once for both (cmake/scripts/run-fuzz-smoke.sh).
+# Usage: cmake/scripts/build-sanitized.sh [target ...]   (ccache when available)
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+bash cmake/scripts/setup-deps.sh
+export CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
+export CCACHE_BASEDIR="$(pwd)"
+BUILD_DIR="${GW_ASAN_BUILD_DIR:-build-asan}"
+if [ ! -f "$BUILD_DIR/build.ninja" ]; then
+  extra=()
+  if command -v clang++ >/dev/null; then
+    extra=(-DCMAKE_CXX_COMPILER=clang++ -DGW_BUILD_FUZZERS=ON)
+  else
+    echo "build-sanitized: clang++ not found: sanitizer build with g++, no fuzzers" >&2
+  fi
+  cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+    -DGW_SANITIZE=address,undefined -DGW_BUILD_GUI=OFF -DGW_BUILD_BENCHMARKS=OFF "${extra[@]}"
+fi
+if [ $# -gt 0 ]; then
+  cmake --build "$BUILD_DIR" -j "$(nproc)" --target "$@"
+else
+  cmake --build "$BUILD_DIR" -j "$(nproc)"
+fi

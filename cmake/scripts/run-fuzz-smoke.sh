@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (in the sanitizer build, build-asan/) and runs
+# each for a short fixed time from its seed corpus (tests/fuzz/corpus/<loader>
+# plus the matching files of samples/). Any crash, leak, timeout or out-of-memory
+# fails the script; the failing input is kept in build-asan/fuzz-artifacts/.
+# Usage: cmake/scripts/run-fuzz-smoke.sh [seconds per target, default 20]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+SECONDS_EACH="${1:-${GW_FUZZ_SECONDS:-20}}"
+BUILD_DIR="${GW_ASAN_BUILD_DIR:-build-asan}"
+if ! command -v clang++ >/dev/null; then
+  echo "run-fuzz-smoke: clang++ is not installed (cmake/scripts/setup-deps.sh installs it)" >&2
+  exit 1
+fi
+targets=(image scene calibration session parameters)
+bash cmake/scripts/build-sanitized.sh "${targets[@]/#/gw_fuzz_}"
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
+work="$BUILD_DIR/fuzz-corpus"
+artifacts="$BUILD_DIR/fuzz-artifacts"
+mkdir -p "$artifacts"
+export TMPDIR="$BUILD_DIR/fuzz-tmp"
+mkdir -p "$TMPDIR"
+for t in "${targets[@]}"; do
+  # A fresh copy: the fuzzer adds inputs to its corpus folder.
+  rm -rf "${work:?}/$t"
+  mkdir -p "$work/$t"
+  cp tests/fuzz/corpus/"$t"/* "$work/$t"/
+  case "$t" in
+    image) cp samples/images/*.png samples/images/*.jpg "$work/$t"/ ;;
+    scene) cp samples/scenes/*.json "$work/$t"/ ;;
+  esac
+  echo "== gw_fuzz_$t: ${SECONDS_EACH} s"
+  # The progress lines are filtered out; the fuzzer's own exit status decides.
+  set +e
+  "$BUILD_DIR/tests/fuzz/gw_fuzz_$t" "$work/$t" -max_total_time="$SECONDS_EACH" -max_len=4096 \
+    -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/$t-" 2>&1 |
+    grep -vE '^#[0-9]+ +(NEW|REDUCE|pulse)'
+  status=${PIPESTATUS[0]}
+  set -e
+  if [ "$status" -ne 0 ]; then
+    echo "run-fuzz-smoke: gw_fuzz_$t failed (exit $status); input in $artifacts/" >&2
+    exit 1
+  fi
+done
+echo "run-fuzz-smoke: ${#targets[@]} targets, ${SECONDS_EACH} s each, no finding"

@@ -1,0 +1,30 @@
+// libFuzzer target: image decoding + perception + grasp search, as `grasp-cli
+// search IMAGE` runs them (OpenCV's decoders, gray; at most 512 x 512 pixels so
+// one execution stays fast, the limit is set through OPENCV_IO_MAX_IMAGE_PIXELS).
+#include <opencv2/imgcodecs.hpp>
+
+#include "fuzz_support.hpp"
+#include "grasp/grasp_search.hpp"
+#include "perception/perception.hpp"
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  setenv("OPENCV_IO_MAX_IMAGE_PIXELS", "262144", 1);
+  cv::setNumThreads(0);
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  gw::fuzz::expectOnlyGwErrors([&] {
+    cv::Mat img;
+    try {
+      img = cv::imdecode(cv::Mat(1, static_cast<int>(size), CV_8U, const_cast<uint8_t*>(data)),
+                         cv::IMREAD_GRAYSCALE);
+    } catch (const cv::Exception&) {
+      return;  // the decoder refused the bytes (the product reports "unreadable image")
+    }
+    if (img.empty() || img.total() > 512 * 512) return;
+    const gw::PerceptionResult per = gw::perceive(img);
+    if (const gw::ObjectDescription* obj = per.selectedObject()) gw::searchGrasps(*obj);
+  });
+  return 0;
+}
