@@ -116,8 +116,10 @@ TEST_F(AtomicSave, KilledWriterLeavesACompleteLargeFile) {
 
 TEST_F(AtomicSave, KilledParameterSaveLeavesALoadableFile) {
   const fs::path path = dir_ / "params.json";
+  // Built before the fork, so the child spends its time saving (versions 0 and 1 alternate).
+  const ParameterSet versions[2] = {bigParameters(0), bigParameters(1)};
   const int mid = killDuringSaves(
-      path, 20, [&](int k) { bigParameters(k).saveFile(path.string()); },
+      path, 20, [&](int k) { versions[k % 2].saveFile(path.string()); },
       [&] {
         ParameterSet p = bigParameters(0);
         ASSERT_NO_THROW(p.loadFile(path.string()));
