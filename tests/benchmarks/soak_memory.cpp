@@ -1,9 +1,8 @@
 // Soak: the closed loop of the product (Engine on a simulated scene, as
-// `grasp-cli servo` runs it) for many frames with a scripted motion that never
-// ends, recording the resident memory (/proc/self/statm) after the warm-up and
-// at the end. The motion script of samples/scenes/wrench_moving.json is
-// replaced by a repeating closed cycle (translate forth and back, yaw forth and
-// back) so the object keeps moving in the images for the whole run.
+// `grasp-cli servo` runs it) for many frames while the object moves on a
+// script (MovingObjectWorld below), recording the resident memory
+// (/proc/self/statm) after the warm-up and at the end. When the loop ends
+// (converged, or stopped for good) it is reset and started again.
 //   ./gw_bench_soak_memory [frames=100000] [warmup_frames=2000] [scene=wrench_moving.json]
 // Prints the resident memory every 10% and exits 1 if the end is more than 1%
 // above the warm-up figure.
@@ -16,11 +15,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "pipeline/engine.hpp"
 #include "simulation/scene.hpp"
+#include "simulation/simulated_world.hpp"
 
 namespace {
 
@@ -42,25 +44,35 @@ double residentMiB() {
   return static_cast<double>(resident_pages) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
 
-// The scene with a closed, repeating motion cycle (the pose comes back every 8 s).
-std::string soakScene(const std::string& name) {
-  gw::Scene scene = gw::loadScene(scenePath(name));
-  auto seg = [](double dur, Eigen::Vector3d v, Eigen::Vector3d w_deg) {
-    gw::ScriptSegment s;
-    s.duration_s = dur;
-    s.screw.v_mps = v;
-    s.screw.w_radps = w_deg * (M_PI / 180.0);
-    return s;
-  };
-  scene.motion.repeat = true;
-  scene.motion.segments = {seg(2.0, {0.01, 0.005, 0.0}, {0, 0, 0}), seg(2.0, {-0.01, -0.005, 0.0}, {0, 0, 0}),
-                           seg(2.0, {0, 0, 0}, {0, 0, 10}), seg(2.0, {0, 0, 0}, {0, 0, -10})};
-  const std::string path =
-      (std::filesystem::temp_directory_path() / ("gw_soak_scene_" + std::to_string(getpid()) + ".json"))
-          .string();
-  gw::saveScene(scene, path);
-  return path;
-}
+// The simulated world with the object moving on a script: every frame the
+// object to grasp (role Object) is placed at x0 + 2 cm sin(2 pi t / 8 s),
+// y0 + 1 cm sin(2 pi t / 11 s), yaw0 + 15 deg sin(2 pi t / 13 s) and the stereo
+// pair is rendered with it. Everything else is the product's world: the Engine
+// sees a SimulatedWorld, drives its robot with the control law (closed loop).
+class MovingObjectWorld : public gw::SimulatedWorld {
+ public:
+  explicit MovingObjectWorld(gw::Scene scene) : SimulatedWorld(scene), objects_(scene.objects) {}
+
+  std::optional<gw::StereoFrame> next() override {
+    std::optional<gw::StereoFrame> f = SimulatedWorld::next();  // the robot moves, the static scene is drawn
+    if (!f) return f;
+    const double t = f->time_s;
+    std::vector<gw::PlanarObject> moved = objects_;
+    for (gw::PlanarObject& o : moved) {
+      if (o.role != gw::ObjectRole::Object) continue;
+      o.x_m += 0.02 * std::sin(2 * M_PI * t / 8.0);
+      o.y_m += 0.01 * std::sin(2 * M_PI * t / 11.0);
+      o.yaw_rad += (15.0 * M_PI / 180.0) * std::sin(2 * M_PI * t / 13.0);
+    }
+    const auto index = static_cast<std::uint64_t>(f->index);
+    f->left = renderer().render(gw::CameraSide::Left, moved, robot().pose(), index);
+    f->right = renderer().render(gw::CameraSide::Right, moved, robot().pose(), index);
+    return f;
+  }
+
+ private:
+  std::vector<gw::PlanarObject> objects_;
+};
 
 }  // namespace
 
@@ -72,10 +84,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s [frames > warmup_frames] [warmup_frames >= 1] [scene]\n", argv[0]);
     return 2;
   }
-  const std::string path = soakScene(name);
   gw::Engine engine;
-  engine.openScene(path);
-  std::filesystem::remove(path);
+  engine.setSource(std::make_unique<MovingObjectWorld>(gw::loadScene(scenePath(name))));
   double rss_warm = 0, rss_max_after_warm = 0;
   long restarts = 0, tracked = 0;
   const auto t0 = std::chrono::steady_clock::now();
