@@ -118,8 +118,13 @@ CalibrationFile readFileStorage(const std::string& path) {
   cv::FileStorage fs;
   try {
     if (!fs.open(path, cv::FileStorage::READ)) throw InputError(path, "cannot open calibration file");
+  } catch (const InputError&) {
+    throw;
   } catch (const cv::Exception& e) {
     throw InputError(path, std::string("malformed calibration file: ") + e.err);
+  } catch (
+      const std::exception& e) {  // OpenCV's parser also throws e.g. std::length_error (found by fuzzing)
+    throw InputError(path, std::string("malformed calibration file: ") + e.what());
   }
   CalibrationFile out;
   try {
@@ -176,8 +181,12 @@ CalibrationFile readFileStorage(const std::string& path) {
       if (!D.empty() && cv::norm(D) > 1e-12)
         out.warnings.push_back(nd + " ignored: the camera model of thesis 4.1.1 neglects lens distortion");
     }
+  } catch (const InputError&) {
+    throw;
   } catch (const cv::Exception& e) {
     throw InputError(path, std::string("malformed calibration file: ") + e.err);
+  } catch (const std::exception& e) {
+    throw InputError(path, std::string("malformed calibration file: ") + e.what());
   }
   validateFor(out.calibration, path, "");
   return out;

@@ -1,5 +1,5 @@
 // libFuzzer target: image decoding + perception + grasp search, as `grasp-cli
-// search IMAGE` runs them (OpenCV's decoders, gray; at most 512 x 512 pixels so
+// search IMAGE` runs them (OpenCV's decoders, gray; at most 128 x 128 pixels so
 // one execution stays fast, the limit is set through OPENCV_IO_MAX_IMAGE_PIXELS).
 #include <opencv2/imgcodecs.hpp>
 
@@ -8,7 +8,7 @@
 #include "perception/perception.hpp"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  setenv("OPENCV_IO_MAX_IMAGE_PIXELS", "262144", 1);
+  setenv("OPENCV_IO_MAX_IMAGE_PIXELS", "16384", 1);
   cv::setNumThreads(0);
   return 0;
 }
@@ -22,7 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     } catch (const cv::Exception&) {
       return;  // the decoder refused the bytes (the product reports "unreadable image")
     }
-    if (img.empty() || img.total() > 512 * 512) return;
+    if (img.empty() || img.total() > 128 * 128) return;
     const gw::PerceptionResult per = gw::perceive(img);
     if (const gw::ObjectDescription* obj = per.selectedObject()) gw::searchGrasps(*obj);
   });

@@ -2,6 +2,7 @@
 // full set, as `grasp-cli ... --params FILE` loads them). All-or-nothing: a
 // refused file must leave every value as it was.
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 
 #include "fuzz_support.hpp"
 #include "pipeline/engine.hpp"

@@ -1,0 +1,51 @@
+// Inputs found by the libFuzzer target gw_fuzz_calibration (tests/fuzz) that
+// once escaped readCalibrationFile as something other than an InputError.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "camera/calibration_io.hpp"
+#include "common/error.hpp"
+#include "support/test_support.hpp"
+
+namespace gw {
+namespace {
+
+// A YAML file with a mangled matrix header ("   :d td" instead of "dt: d") and
+// 0xff bytes in a key: OpenCV's parser threw std::length_error
+// ("basic_string::_M_create"), a message naming neither the file nor the problem.
+TEST(CalibrationFuzzRegression, MangledYamlIsAnInputErrorNamingTheFile) {
+  const std::string text =
+      "%YAML:1.0\n"
+      "---\n"
+      "format_version: 1\n"
+      "image_width: 640\n"
+      "image_height: 480\n"
+      "left_camera_matrix: !!opencv-matrix\n"
+      "   rows: 3\n"
+      "   cols: 3\n"
+      "   :d td\n"
+      "   data: [ 800., 0., 319.5, 0., 800., 239.5, 0., 0., 1. ]\n"
+      "right_camera" +
+      std::string(11, '\xff') +
+      "_matrix: !!opencv-matrix\n"
+      "   rows: 3\n"
+      "   cols: 3\n"
+      "   dt: d\n"
+      "   data: [ 800., 0., 319.5, 0., 800., 239.5, 0., 0., 1. ]\n"
+      "T: !!open. ]\n"
+      "left_mount: ";
+  const std::string path = test::tempDir() + "/fuzz_regression_calibration.yml";
+  std::ofstream(path, std::ios::binary) << text;
+  try {
+    readCalibrationFile(path);
+    FAIL() << "a mangled calibration file was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), path);
+    EXPECT_NE(std::string(e.what()).find("malformed calibration file"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace gw
