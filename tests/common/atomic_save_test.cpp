@@ -2,9 +2,10 @@
 // product's save functions (writeFileAtomic, which the workbench's session save
 // also calls; ParameterSet::saveFile; saveCalibration) and the parent kills it
 // at seeded random moments. After every kill the file on disk must be one
-// complete version (old or new), never empty, truncated or mixed. A stray
-// temporary file beside it shows the kill landed mid-write; the test asserts
-// that happened, so it really exercised the dangerous window.
+// complete version (old or new), never empty, truncated or mixed. Half the
+// kills wait until the child is inside a save; a stray temporary file left
+// beside the file shows a kill landed mid-write, and the test asserts that
+// happened, so it really exercised the dangerous window.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -50,22 +51,33 @@ StereoCalibration calibrationVersion(int k) {
   return c;
 }
 
-// Stray temporary files beside `path` (left by killed writers); removes them.
-int removeStrayTemporaries(const fs::path& path) {
+// Temporary files beside `path` (a writer is between creating and renaming one,
+// or was killed there); removes them when `remove`.
+int temporaries(const fs::path& path, bool remove) {
   int n = 0;
   for (const auto& e : fs::directory_iterator(path.parent_path())) {
     const std::string name = e.path().filename().string();
     if (name.rfind(path.filename().string() + ".tmp", 0) == 0) {
-      fs::remove(e.path());
+      if (remove) fs::remove(e.path());
       ++n;
     }
   }
   return n;
 }
 
+// Waits (at most 30 s) until the writer has a temporary file open, i.e. is inside a save.
+void waitUntilWriting(const fs::path& path) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (temporaries(path, false) == 0 && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::microseconds(20));
+}
+
 // Saves version 0, then `kills` times: forks a child that saves versions 1, 2, ...
-// without end, SIGKILLs it after a seeded random delay and lets `check` read the file.
-// Returns how many kills landed mid-write.
+// without end, SIGKILLs it and lets `check` read the file. Even kills come after a
+// seeded random delay (anywhere in the save loop); odd kills once the child is
+// inside a save (its temporary file exists) plus a random 0-3 ms, so that the
+// dangerous window is hit whatever the machine's speed. Returns how many kills
+// landed mid-write (a temporary file was left behind).
 int killDuringSaves(const fs::path& path, int kills, const std::function<void(int)>& save,
                     const std::function<void()>& check) {
   save(0);
@@ -79,14 +91,15 @@ int killDuringSaves(const fs::path& path, int kills, const std::function<void(in
     }
     EXPECT_GT(pid, 0);
     if (pid <= 0) return mid_write;
-    std::this_thread::sleep_for(std::chrono::microseconds(delay_us(rng)));
+    if (i % 2 == 1) waitUntilWriting(path);
+    std::this_thread::sleep_for(std::chrono::microseconds(i % 2 == 1 ? delay_us(rng) / 20 : delay_us(rng)));
     kill(pid, SIGKILL);
     int status = 0;
     waitpid(pid, &status, 0);
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the writer ended on its own";
     SCOPED_TRACE("kill " + std::to_string(i));
     check();
-    mid_write += removeStrayTemporaries(path) > 0;
+    mid_write += temporaries(path, true) > 0;
   }
   return mid_write;
 }
