@@ -9,6 +9,7 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include "grasp/grasp.hpp"
 #include "widgets/curvature_plot.hpp"
 #include "widgets/frame_overlays.hpp"
 #include "widgets/grasp_table.hpp"
@@ -21,12 +22,6 @@
 #include "widgets/tracking_view.hpp"
 
 namespace gw::app {
-
-namespace {
-double paramOr(const ParameterSet& p, const char* name, double def) {
-  return p.has(name) ? p.getDouble(name) : def;
-}
-}  // namespace
 
 SessionDock::SessionDock(const QString& title, const QString& object_name, QWidget* parent)
     : QDockWidget(title, parent) {
@@ -104,8 +99,9 @@ void ImageDock::refresh() {
   widgets::OverlayOptions opt;
   opt.side = side_;
   opt.selected_grasp = session_->selectedGraspIndex();
-  opt.finger_width_px = paramOr(session_->parameters(), "finger_width_px", 9);
-  opt.cone_half_angle_deg = paramOr(session_->parameters(), "beta_deg", 10);
+  const GraspParams grasp = GraspParams::fromParameters(session_->parameters());
+  opt.finger_width_px = grasp.finger_width_px;
+  opt.cone_half_angle_deg = grasp.beta_deg;
   opt.visible = [view](const QString& id) { return view->layerVisible(id); };
   auto layers = widgets::buildOverlays(*f, opt);
   if (view->layerVisible("trajectory"))
@@ -140,7 +136,7 @@ CurvatureDock::CurvatureDock(QWidget* parent)
 void CurvatureDock::setSession(Session* s) {
   session_ = s;
   auto refresh = [this] {
-    plot_->setFrame(session_->currentFrame(), paramOr(session_->parameters(), "alpha_deg", 160),
+    plot_->setFrame(session_->currentFrame(), GraspParams::fromParameters(session_->parameters()).alpha_deg,
                     session_->selectedGraspIndex());
   };
   connect(s, &Session::frameChanged, this, refresh);

@@ -22,7 +22,7 @@ struct Sample {
   Inner inner;
   bool on = true;
   Colour colour = Colour::Green;
-  double limit = 2.0;
+  double limit = 5.0;
 
   static const ParamTable<Sample>& table() {
     using F = ParamFields<Sample>;
