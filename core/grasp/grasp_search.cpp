@@ -371,4 +371,16 @@ GraspSearchResult searchGrasps(const ObjectDescription& obj, const GraspParams& 
   return GraspSearch(params).search(obj);
 }
 
+GraspSearchResult searchSelected(const PerceptionResult& perception, const GraspParams& params) {
+  const ObjectDescription* obj = perception.selectedObject();
+  if (!obj) {
+    GraspSearchResult r;
+    r.status = GraspSearchStatus::NoObject;
+    r.message =
+        "no object selected by perception" + (perception.message.empty() ? "" : ": " + perception.message);
+    return r;
+  }
+  return GraspSearch(params).search(*obj);
+}
+
 }  // namespace gw

@@ -34,6 +34,7 @@
 //  4-5. Global evaluation, sort (stable grasps first, then fewer failures, then
 //     quality), select the best stable grasp (l. 1466-1484).
 #include "grasp/grasp.hpp"
+#include "perception/perception.hpp"
 
 namespace gw {
 
@@ -53,6 +54,8 @@ class GraspSearch {
 
 /// Convenience: GraspSearch(params).search(obj).
 GraspSearchResult searchGrasps(const ObjectDescription& obj, const GraspParams& params = {});
+/// Search on the selected object of a perception result (status NoObject when none).
+GraspSearchResult searchSelected(const PerceptionResult& perception, const GraspParams& params);
 
 /// Step 1 alone on one contour (used by the search and by tests):
 /// regions of `curvature_deg` (index-aligned with contour.points).

@@ -1,317 +1,10 @@
 #include "pipeline/behavior.hpp"
 
-#include <chrono>
-
-#include "common/param_table.hpp"
-#include "target/stereo_pairing.hpp"
-
 namespace gw {
 
 namespace {
-using Clock = std::chrono::steady_clock;
 using OptCalib = std::optional<StereoCalibration>;
-
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-class PerceptionStage : public Filter {
- public:
-  explicit PerceptionStage(StageTimings& t) : Filter("perception"), t_(t) {
-    params_.add(PerceptionParams::specs());
-  }
-  std::vector<PortSpec> inputs() const override {
-    return {PortSpec::of<cv::Mat>("left", "left gray image"),
-            PortSpec::of<cv::Mat>("right", "right gray image", true)};
-  }
-  std::vector<PortSpec> outputs() const override {
-    return {PortSpec::of<PerceptionResult>("left_perception", "objects of the left image"),
-            PortSpec::of<PerceptionResult>("right_perception", "objects of the right image")};
-  }
-  void process(Ports& p) override {
-    const PerceptionParams& pp = params_cache_.get(params_);
-    auto t0 = Clock::now();
-    p.out<PerceptionResult>("left_perception", perceive(*p.requireIn<cv::Mat>("left"), pp));
-    t_.perception_left_ms = msSince(t0);
-    auto right = p.in<cv::Mat>("right");
-    t0 = Clock::now();
-    p.out<PerceptionResult>("right_perception",
-                            right && !right->empty() ? perceive(*right, pp) : PerceptionResult{});
-    t_.perception_right_ms = right && !right->empty() ? msSince(t0) : 0.0;
-  }
-
- private:
-  StageTimings& t_;
-  ParamCache<PerceptionParams> params_cache_;
-};
-
-/// A tracked grasp keeps the p1/p2 order of the previous frame (see BehaviorState).
-void keepPointOrder(TrackedGrasp& g, std::optional<std::array<cv::Point2d, 2>>& previous) {
-  if (g.valid && !g.new_grasp && previous) {
-    const auto& q = *previous;
-    const double kept = cv::norm(g.p1_px - q[0]) + cv::norm(g.p2_px - q[1]);
-    const double swapped = cv::norm(g.p1_px - q[1]) + cv::norm(g.p2_px - q[0]);
-    if (swapped < kept) std::swap(g.p1_px, g.p2_px);
-  }
-  previous = g.valid ? std::optional<std::array<cv::Point2d, 2>>({g.p1_px, g.p2_px}) : std::nullopt;
-}
-
-class TrackingStage : public Filter {
- public:
-  TrackingStage(BehaviorState& s, StageTimings& t) : Filter("tracking"), s_(s), t_(t) {
-    params_.add(GraspParams::specs());
-    params_.add(TrackingParams::specs());
-    params_.add(BehaviorParams::specs());
-  }
-  std::vector<PortSpec> inputs() const override {
-    return {PortSpec::of<PerceptionResult>("left_perception", "objects of the left image")};
-  }
-  std::vector<PortSpec> outputs() const override {
-    return {PortSpec::of<TrackedGrasp>("left_grasp", "grasp followed in the left image"),
-            PortSpec::of<GraspSearchResult>("search", "last grasp search (ranked list)"),
-            PortSpec::of<bool>("search_ran", "a search ran this frame")};
-  }
-  void process(Ports& p) override {
-    const auto t0 = Clock::now();
-    bool ran = false;
-    GraspSearchResult sr;
-    const PerceptionResult& lp = *p.requireIn<PerceptionResult>("left_perception");
-    const GraspParams& gp = grasp_.get(params_);
-    s_.grasp_params = gp;
-    TrackedGrasp g;
-    if (behavior_.get(params_).tracker == ClosedLoopTracker::GraspTracker) {
-      const TrackingParams& tp = tracking_.get(params_);
-      s_.tracker.setParams(tp, gp);
-      const ObjectDescription* obj = lp.selectedObject();
-      TrackingResult tr = s_.tracker.update(obj ? *obj : ObjectDescription{}, &sr);
-      ran = tr.searched;
-      g.valid = tr.has_grasp;
-      g.p1_px = tr.grasp.p1_px;
-      g.p2_px = tr.grasp.p2_px;
-      g.new_grasp =
-          tr.has_grasp && (tr.status == TrackingStatus::NewGrasp || tr.window_entry_id != s_.last_entry_id);
-      g.state = followStatus(tr.status);
-      g.status = std::string(gw::name(tr.status)) + (tr.has_grasp ? "" : ": " + tr.message);
-      if (!obj) {
-        g.state = FollowStatus::Lost;
-        g.status = "lost: no object in the left image (" + lp.message + ")";
-      }
-      s_.last_entry_id = tr.has_grasp ? tr.window_entry_id : -1;
-      s_.left_tracking = std::move(tr);
-    } else {
-      g = s_.follower.update(lp, gp, &sr, &ran);
-      s_.left_tracking.reset();
-    }
-    if (ran) s_.last_search = std::move(sr);
-    keepPointOrder(g, s_.previous_left_px);
-    p.out<TrackedGrasp>("left_grasp", g);
-    p.out<GraspSearchResult>("search", s_.last_search);
-    p.out<bool>("search_ran", ran);
-    t_.tracking_ms = msSince(t0);
-  }
-
- private:
-  BehaviorState& s_;
-  StageTimings& t_;
-  ParamCache<GraspParams> grasp_;
-  ParamCache<TrackingParams> tracking_;
-  ParamCache<BehaviorParams> behavior_;
-};
-
-class ExternalStage : public Filter {
- public:
-  ExternalStage(BehaviorState& s, StageTimings& t) : Filter("external"), s_(s), t_(t) {}
-  // Uses the grasp parameters of the tracking stage (BehaviorState::grasp_params).
-  std::vector<PortSpec> inputs() const override {
-    return {PortSpec::of<PerceptionResult>("right_perception", "objects of the right image"),
-            PortSpec::of<TrackedGrasp>("left_grasp", "grasp of the left image"),
-            PortSpec::of<OptCalib>("calibration", "pairs p1/p2 with the left image (epipolar rows)", true)};
-  }
-  std::vector<PortSpec> outputs() const override {
-    return {PortSpec::of<TrackedGrasp>("right_grasp", "the left grasp applied to the right object")};
-  }
-  void process(Ports& p) override {
-    const auto t0 = Clock::now();
-    const PerceptionResult& rp = *p.requireIn<PerceptionResult>("right_perception");
-    const TrackedGrasp& lg = *p.requireIn<TrackedGrasp>("left_grasp");
-    TrackedGrasp g;
-    if (s_.left_tracking) {
-      const ObjectDescription* obj = rp.selectedObject();
-      if (!lg.valid) {
-        g.status = "no grasp in the left image";
-      } else if (!obj) {
-        g.state = FollowStatus::Lost;
-        g.status = "lost: no object in the right image (" + rp.message + ")";
-      } else {
-        const TrackingParams& tp = s_.tracker.trackingParams();
-        const ExternalTrackingResult er =
-            trackExternal(*s_.left_tracking, *obj, *makeTranslator(tp), s_.grasp_params, tp.grasp_tolerance);
-        g.valid = er.has_grasp;
-        g.new_grasp = lg.new_grasp;
-        g.p1_px = er.grasp.p1_px;
-        g.p2_px = er.grasp.p2_px;
-        g.state = followStatus(er.status);
-        g.status = std::string(gw::name(er.status)) + (er.has_grasp ? "" : ": " + er.message);
-      }
-    } else {
-      g = s_.follower.external(rp, lg);
-    }
-    const auto calib = p.in<OptCalib>("calibration");
-    if (g.valid && calib && *calib && rightGraspSwapped(**calib, {lg.p1_px, lg.p2_px}, {g.p1_px, g.p2_px})) {
-      std::swap(g.p1_px, g.p2_px);  // 180-deg symmetric shape: keep p1, p2 the stereo pairs
-      g.status += " (p1/p2 swapped to pair with the left image)";
-    }
-    p.out<TrackedGrasp>("right_grasp", g);
-    t_.external_ms = msSince(t0);
-  }
-
- private:
-  BehaviorState& s_;
-  StageTimings& t_;
-};
-
-class TargetStage : public Filter {
- public:
-  TargetStage(BehaviorState& s, StageTimings& t) : Filter("target"), s_(s), t_(t) {
-    params_.add(TargetParams::specs());
-  }
-  std::vector<PortSpec> inputs() const override {
-    return {PortSpec::of<TrackedGrasp>("left_grasp", ""), PortSpec::of<TrackedGrasp>("right_grasp", ""),
-            PortSpec::of<PerceptionResult>("left_perception", ""),
-            PortSpec::of<PerceptionResult>("right_perception", ""),
-            PortSpec::of<OptCalib>("calibration", "stereo calibration", true)};
-  }
-  std::vector<PortSpec> outputs() const override {
-    return {PortSpec::of<TargetResult>("target", "target grasp")};
-  }
-  void process(Ports& p) override {
-    const auto t0 = Clock::now();
-    s_.target.setParams(params_cache_.get(params_));
-    auto calib = p.in<OptCalib>("calibration");
-    const auto lg = p.requireIn<TrackedGrasp>("left_grasp"), rg = p.requireIn<TrackedGrasp>("right_grasp");
-    const auto lp = p.requireIn<PerceptionResult>("left_perception"),
-               rp = p.requireIn<PerceptionResult>("right_perception");
-    TargetResult r;
-    if (!calib || !*calib) {
-      r.status = TargetStatus::NoCalibration;
-      r.message = "no stereo calibration: the target generator needs a calibrated stereo head";
-    } else {
-      TargetInput in;
-      in.grasp_valid = lg->valid && rg->valid;
-      in.new_grasp = lg->new_grasp;
-      in.grasp_px = {{{lg->p1_px, lg->p2_px}, {rg->p1_px, rg->p2_px}}};
-      in.objects = {lp->selectedObject(), rp->selectedObject()};
-      r = s_.target.update(in, **calib);
-    }
-    p.out<TargetResult>("target", r);
-    t_.target_ms = msSince(t0);
-  }
-
- private:
-  BehaviorState& s_;
-  StageTimings& t_;
-  ParamCache<TargetParams> params_cache_;
-};
-
-/// What the restrictions of thesis 6.3.1 need: the tracked object of each image and the
-/// d.o.f. the grasp translation in use is invariant to (moments 4, homography 6).
-void fillRestrictions(ControlInput& in, const PerceptionResult& lp, const PerceptionResult& rp,
-                      const std::optional<TrackingResult>& alg52, const TrackingParams& tp) {
-  const PerceptionResult* per[2] = {&lp, &rp};
-  for (int c = 0; c < 2; ++c) {
-    const ObjectDescription* obj = per[c]->selectedObject();
-    if (!obj || obj->empty()) continue;
-    in.object[c] = ObjectView{true, obj->external().touches_border, cv::Rect2d(obj->bounding_box)};
-  }
-  const bool homography = alg52 && tp.method == TranslationMethod::Homography;
-  in.translation_dof = homography ? 6 : 4;
-  in.translation_name = alg52 ? name(tp.method) : "moments follower";
-}
-
-class ControlStage : public Filter {
- public:
-  ControlStage(BehaviorState& s, StageTimings& t) : Filter("control"), s_(s), t_(t) {
-    params_.add(ControlParams::specs());
-  }
-  std::vector<PortSpec> inputs() const override {
-    return {PortSpec::of<TrackedGrasp>("left_grasp", ""),
-            PortSpec::of<TrackedGrasp>("right_grasp", ""),
-            PortSpec::of<TargetResult>("target", ""),
-            PortSpec::of<OptCalib>("calibration", "", true),
-            PortSpec::of<PerceptionResult>("left_perception", "tracked object (full observability)"),
-            PortSpec::of<PerceptionResult>("right_perception", "tracked object (full observability)")};
-  }
-  std::vector<PortSpec> outputs() const override {
-    return {PortSpec::of<ControlOutput>("control", "features, velocity screw, state and reason"),
-            PortSpec::of<VelocityScrew>("velocity", "gripper velocity screw (e frame)")};
-  }
-  void process(Ports& p) override {
-    const auto t0 = Clock::now();
-    s_.control.setParams(params_cache_.get(params_));
-    auto calib = p.in<OptCalib>("calibration");
-    const auto lg = p.requireIn<TrackedGrasp>("left_grasp"), rg = p.requireIn<TrackedGrasp>("right_grasp");
-    const auto tg = p.requireIn<TargetResult>("target");
-    ControlOutput o;
-    if (!calib || !*calib) {
-      o.reason = StopReason::NoTarget;
-      o.reason_text = "no stereo calibration";
-    } else {
-      ControlInput in;
-      in.grasp_valid = lg->valid && rg->valid;
-      in.new_grasp = lg->new_grasp;
-      if (!in.grasp_valid) in.tracking_note = lg->valid ? rg->status : lg->status;
-      if (lg->state != FollowStatus::Lost && rg->state != FollowStatus::Lost && !in.grasp_valid)
-        in.tracking_note.clear();
-      in.current_px = {{{lg->p1_px, lg->p2_px}, {rg->p1_px, rg->p2_px}}};
-      for (int i = 0; i < 2 && in.grasp_valid; ++i) {
-        const StereoPoint sp = triangulate(**calib, in.current_px[0][i], in.current_px[1][i]);
-        const bool ok = sp.valid && sp.disparity > 0;
-        in.current_Z_m[0][i] = ok ? sp.P_l_m.z() : -1.0;  // -1: implausible (wrong stereo match)
-        in.current_Z_m[1][i] = ok ? sp.P_r_m.z() : -1.0;
-      }
-      in.target_valid = tg->valid();
-      in.target_feasible = tg->feasible();
-      in.target_note = tg->message;
-      in.target_px = tg->target_px;
-      for (int c = 0; c < 2; ++c)
-        for (int i = 0; i < 2; ++i) in.target_Z_m[c][i] = tg->target_P_m[c][i].z();
-      fillRestrictions(in, *p.requireIn<PerceptionResult>("left_perception"),
-                       *p.requireIn<PerceptionResult>("right_perception"), s_.left_tracking,
-                       s_.tracker.trackingParams());
-      o = s_.control.compute(in, controlCameras(**calib));
-    }
-    p.out<ControlOutput>("control", o);
-    p.out<VelocityScrew>("velocity", toScrew(o.velocity));
-    t_.control_ms = msSince(t0);
-  }
-
- private:
-  BehaviorState& s_;
-  StageTimings& t_;
-  ParamCache<ControlParams> params_cache_;
-};
-
 }  // namespace
-
-const ParamTable<BehaviorParams>& BehaviorParams::table() {
-  using F = ParamFields<BehaviorParams>;
-  static const ParamTable<BehaviorParams> t(
-      "tracking",
-      {F::choice("closed_loop_tracker", &BehaviorParams::tracker, kClosedLoopTrackerTable,
-                 "grasp tracking in the closed loop: algorithm 5.2 (window, tolerance) or the simple "
-                 "moments follower with continuity")});
-  return t;
-}
-
-std::vector<ParamSpec> BehaviorParams::specs() { return table().specs(); }
-BehaviorParams BehaviorParams::fromParameters(const ParameterSet& p) { return table().fromParameters(p); }
-
-VelocityScrew toScrew(const Vector6& v) {
-  VelocityScrew s;
-  s.v_mps = v.head<3>();
-  s.w_radps = v.tail<3>();
-  return s;
-}
 
 std::vector<PortSpec> HeadFrameSensor::outputs() const {
   return {PortSpec::of<cv::Mat>("left", "left gray image"),
@@ -330,6 +23,7 @@ std::vector<PortSpec> RecorderActuator::inputs() const {
           PortSpec::of<PerceptionResult>("right_perception", "", true),
           PortSpec::of<TrackedGrasp>("left_grasp", "", true),
           PortSpec::of<TrackedGrasp>("right_grasp", "", true),
+          PortSpec::of<LeftTracking>("left_tracking", "", true),
           PortSpec::of<GraspSearchResult>("search", "", true),
           PortSpec::of<bool>("search_ran", "", true),
           PortSpec::of<TargetResult>("target", "", true),
@@ -341,6 +35,7 @@ void RecorderActuator::process(Ports& p) {
   rp_ = p.in<PerceptionResult>("right_perception");
   lg_ = p.in<TrackedGrasp>("left_grasp");
   rg_ = p.in<TrackedGrasp>("right_grasp");
+  lt_ = p.in<LeftTracking>("left_tracking");
   search_ = p.in<GraspSearchResult>("search");
   search_ran_ = p.in<bool>("search_ran");
   target_ = p.in<TargetResult>("target");
@@ -351,6 +46,7 @@ void RecorderActuator::fill(FrameResult& r) const {
   if (lp_) r.left_perception = *lp_;
   if (rp_) r.right_perception = *rp_;
   if (search_) r.left_search = *search_;
+  if (lt_) r.left_tracking = lt_->alg52;
   r.search_ran = search_ran_ && *search_ran_;
   const std::shared_ptr<const TrackedGrasp> g[2] = {lg_, rg_};
   for (int c = 0; c < 2; ++c)
@@ -372,13 +68,14 @@ std::unique_ptr<CompositeFilter> makeBehavior(BehaviorState& state, StageTimings
   b->addInput(PortSpec::of<OptCalib>("calibration", "stereo calibration", true));
   b->add(std::make_unique<PerceptionStage>(timings));
   b->add(std::make_unique<TrackingStage>(state, timings));
-  b->add(std::make_unique<ExternalStage>(state, timings));
+  b->add(std::make_unique<ExternalStage>(timings));
   b->add(std::make_unique<TargetStage>(state, timings));
   b->add(std::make_unique<ControlStage>(state, timings));
   b->addOutput(PortSpec::of<PerceptionResult>("left_perception", ""));
   b->addOutput(PortSpec::of<PerceptionResult>("right_perception", ""));
   b->addOutput(PortSpec::of<TrackedGrasp>("left_grasp", ""));
   b->addOutput(PortSpec::of<TrackedGrasp>("right_grasp", ""));
+  b->addOutput(PortSpec::of<LeftTracking>("left_tracking", ""));
   b->addOutput(PortSpec::of<GraspSearchResult>("search", ""));
   b->addOutput(PortSpec::of<bool>("search_ran", ""));
   b->addOutput(PortSpec::of<TargetResult>("target", ""));
@@ -389,6 +86,7 @@ std::unique_ptr<CompositeFilter> makeBehavior(BehaviorState& state, StageTimings
   b->connect("perception.left_perception", "tracking.left_perception");
   b->connect("perception.right_perception", "external.right_perception");
   b->connect("tracking.left_grasp", "external.left_grasp");
+  b->connect("tracking.left_tracking", "external.left_tracking");
   for (const char* in : {"left_grasp"}) {
     b->connect(std::string("tracking.") + in, std::string("target.") + in);
     b->connect(std::string("tracking.") + in, std::string("control.") + in);
@@ -399,6 +97,7 @@ std::unique_ptr<CompositeFilter> makeBehavior(BehaviorState& state, StageTimings
   b->connect("perception.right_perception", "target.right_perception");
   b->connect("perception.left_perception", "control.left_perception");
   b->connect("perception.right_perception", "control.right_perception");
+  b->connect("tracking.left_tracking", "control.left_tracking");
   b->connect("calibration", "target.calibration");
   b->connect("calibration", "external.calibration");
   b->connect("calibration", "control.calibration");
@@ -408,6 +107,7 @@ std::unique_ptr<CompositeFilter> makeBehavior(BehaviorState& state, StageTimings
   b->connect("perception.right_perception", "right_perception");
   b->connect("tracking.left_grasp", "left_grasp");
   b->connect("external.right_grasp", "right_grasp");
+  b->connect("tracking.left_tracking", "left_tracking");
   b->connect("tracking.search", "search");
   b->connect("tracking.search_ran", "search_ran");
   b->connect("target.target", "target");

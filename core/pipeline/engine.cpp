@@ -116,8 +116,8 @@ struct Engine::Impl {
     task->connect("stereo_head.left", "behavior.left");
     task->connect("stereo_head.right", "behavior.right");
     task->connect("stereo_head.calibration", "behavior.calibration");
-    for (const char* p : {"left_perception", "right_perception", "left_grasp", "right_grasp", "search",
-                          "search_ran", "target", "control"})
+    for (const char* p : {"left_perception", "right_perception", "left_grasp", "right_grasp", "left_tracking",
+                          "search", "search_ran", "target", "control"})
       task->connect(std::string("behavior.") + p, std::string("recorder.") + p);
     robot = nullptr;
     if (world) {
@@ -328,7 +328,6 @@ std::shared_ptr<const FrameResult> Engine::Impl::process(const StereoFrame& f, b
   head->set(HeadOutput{f.left, f.stereo() ? f.right : cv::Mat(), f.stereo() ? calib : std::nullopt});
   task->step();
   recorder->fill(*r);
-  r->left_tracking = state.left_tracking;
   r->timings = timings;
   r->timings.source_ms = reprocessed ? 0.0 : frame_source_ms;
 

@@ -76,9 +76,10 @@ TrackedGrasp GraspFollower::update(const PerceptionResult& left, const GraspPara
   return t;
 }
 
-TrackedGrasp GraspFollower::external(const PerceptionResult& right, const TrackedGrasp& left) const {
+TrackedGrasp followExternal(const PerceptionResult& right, const TrackedGrasp& left,
+                            const std::optional<RelativeGraspCoords>& relative) {
   TrackedGrasp t;
-  if (!left.valid || !rel_) {
+  if (!left.valid || !relative) {
     t.state = FollowStatus::NoGrasp;
     t.status = "no grasp in the left image";
     return t;
@@ -89,7 +90,7 @@ TrackedGrasp GraspFollower::external(const PerceptionResult& right, const Tracke
     t.status = "lost: no object in the right image (" + right.message + ")";
     return t;
   }
-  const auto [a, b] = solutions(obj->moments, *rel_);
+  const auto [a, b] = solutions(obj->moments, *relative);
   const cv::Point2d dl = left.p2_px - left.p1_px;
   const auto& best = (a.second - a.first).dot(dl) >= (b.second - b.first).dot(dl) ? a : b;
   if (!finitePt(best.first) || !finitePt(best.second)) {

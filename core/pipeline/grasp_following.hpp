@@ -53,15 +53,21 @@ class GraspFollower {
   /// Left image: search or track. `search_out` receives the search result when a search ran.
   TrackedGrasp update(const PerceptionResult& left, const GraspParams& params, GraspSearchResult* search_out,
                       bool* search_ran);
-  /// Right image: translate the current left grasp onto the right object.
-  TrackedGrasp external(const PerceptionResult& right, const TrackedGrasp& left) const;
   void reset() { rel_.reset(); }
   bool hasGrasp() const { return rel_.has_value(); }
+  /// The followed grasp relative to the object's moments (table 5.1), if any.
+  const std::optional<RelativeGraspCoords>& relative() const { return rel_; }
 
  private:
   std::optional<RelativeGraspCoords> rel_;
   cv::Point2d prev1_, prev2_;
   double max_jump_px_ = 60;  ///< a tracked point moving more than this between frames = lost
 };
+
+/// Right image: the left grasp's relative coordinates `relative` (GraspFollower::relative())
+/// applied to the right object's moments; of the two solutions the one whose p1->p2
+/// direction agrees with the left image is kept.
+TrackedGrasp followExternal(const PerceptionResult& right, const TrackedGrasp& left,
+                            const std::optional<RelativeGraspCoords>& relative);
 
 }  // namespace gw

@@ -1,13 +1,12 @@
 // Grasp search on images through the primary perception (drawn by the test):
 // shapes touching the border (never a finger on the image frame), no object,
-// non-bimodal images, and the filter component.
+// non-bimodal images.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "architecture/component.hpp"
-#include "grasp/grasp_search_filter.hpp"
+#include "grasp/grasp_search.hpp"
 #include "perception/perception.hpp"
 #include "support/test_support.hpp"
 
@@ -166,23 +165,6 @@ TEST(ImageSearch, ObjectOnANonBimodalBackgroundKeepsItsGrasp) {
   EXPECT_TRUE(g.eval.stable()) << g.eval.reasons();
   EXPECT_NEAR(g.eval.opening_px, 150, 4.0);
   EXPECT_LT(g.eval.gamma_px, 5.0);
-}
-
-TEST(ImageSearch, FilterComponentWiresPerceptionToSearch) {
-  const cv::Mat1b img = test::drawPolygon({320, 240}, test::rotatedRect({160, 120}, 150, 60, 0), 255, 0);
-  DataStore store;
-  store.put<PerceptionResult>("per", perceive(img));
-  GraspSearchFilter f;
-  EXPECT_EQ(f.inputs().at(0).name, "perception");
-  EXPECT_EQ(f.outputs().at(0).name, "search");
-  EXPECT_TRUE(f.parameters().has("alpha_deg"));
-  f.parameters().set("gamma_px", 5.0);
-  Ports ports(store, {{"perception", "per"}}, {{"search", "out"}});
-  f.process(ports);
-  const auto r = store.require<GraspSearchResult>("out");
-  ASSERT_EQ(r->status, GraspSearchStatus::Ok) << r->message;
-  EXPECT_NEAR(r->selectedGrasp()->eval.opening_px, 60, 2.0);
-  EXPECT_EQ(r->selectedGrasp()->eval.checks[static_cast<int>(Criterion::Gamma)].threshold, 5.0);
 }
 
 }  // namespace

@@ -3,11 +3,9 @@
 
 #include <random>
 
-#include "architecture/component.hpp"
 #include "support/test_support.hpp"
 #include "tracking/grasp_tracker.hpp"
 #include "tracking/method_case_name.hpp"
-#include "tracking/tracking_filters.hpp"
 #include "tracking_fixtures.hpp"
 
 namespace gw {
@@ -144,33 +142,6 @@ TEST(ExternalTracking, TranslatesTheLeftGraspToTheRightImage) {
   EXPECT_LT(cv::norm(ext.grasp.p1_px - (left.grasp.p1_px - cv::Point2d(40, 0))), 2.0);
   EXPECT_LT(cv::norm(ext.grasp.p2_px - (left.grasp.p2_px - cv::Point2d(40, 0))), 2.0);
   EXPECT_EQ(trackExternal(TrackingResult{}, right_obj, tr, GraspParams{}, 1).status, TrackingStatus::Lost);
-}
-
-TEST(TrackingFilters, RunInATask) {
-  DataStore store;
-  GraspTrackingFilter f;
-  EXPECT_TRUE(f.parameters().has("translation_method"));
-  EXPECT_TRUE(f.parameters().has("grasp_tolerance"));
-  Ports ports(store, {{"perception", "left/perception"}}, {{"tracking", "tracking"}, {"search", "search"}});
-  PerceptionResult p;
-  p.objects.push_back(render(pose(300, 240, 0)));
-  p.selected = 0;
-  p.status = PerceptionStatus::Ok;
-  store.put<PerceptionResult>("left/perception", p);
-  f.process(ports);
-  ASSERT_TRUE(store.get<TrackingResult>("tracking"));
-  EXPECT_EQ(store.get<TrackingResult>("tracking")->status, TrackingStatus::NewGrasp);
-  const auto stamp = store.stamp("search");
-  EXPECT_GT(stamp, 0u);
-  f.process(ports);
-  EXPECT_EQ(store.get<TrackingResult>("tracking")->status, TrackingStatus::Tracked);
-  EXPECT_EQ(store.stamp("search"), stamp);  // no search on a tracked frame
-
-  ExternalGraspTrackingFilter ext;
-  Ports eports(store, {{"tracking", "tracking"}, {"perception", "left/perception"}},
-               {{"external", "external"}});
-  ext.process(eports);
-  EXPECT_EQ(store.get<ExternalTrackingResult>("external")->status, TrackingStatus::Tracked);
 }
 
 }  // namespace
