@@ -3,6 +3,7 @@
 #include "common/param_table.hpp"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 namespace gw {
@@ -110,6 +111,76 @@ std::string dofRestriction(int dof, const ControlInput& in) {
         "roll and pitch of the head are not (thesis 6.3.1). Use 4 d.o.f. or the homography translation";
   return ss.str();
 }
+/// Normalized features (6.2-6.4) of the current and target points, with the checks that
+/// stop the robot (non-finite, out of the image, implausible depth): the stop reason, if any.
+std::optional<std::pair<StopReason, std::string>> features(const ControlInput& in,
+                                                           const std::array<ControlCamera, 2>& cams,
+                                                           const ControlParams& P, ControlOutput& o,
+                                                           std::array<std::array<PointFeature, 2>, 2>& cur,
+                                                           std::array<std::array<PointFeature, 2>, 2>& des) {
+  for (int c = 0; c < 2; ++c)
+    for (int i = 0; i < 2; ++i) {
+      const cv::Point2d& p = in.current_px[c][i];
+      const cv::Point2d& q = in.target_px[c][i];
+      if (!finite(p) || !finite(q) || !std::isfinite(in.target_Z_m[c][i]))
+        return std::pair{StopReason::NotFinite,
+                         std::string("non-finite grasp point or target in the ") + kCam[c] + " image"};
+      const ControlCamera& K = cams[c];
+      const double m = P.image_margin_px;
+      if (p.x < m || p.y < m || p.x > K.width_px - 1 - m || p.y > K.height_px - 1 - m) {
+        std::ostringstream ss;
+        ss << "grasp point " << i + 1 << " at (" << p.x << ", " << p.y << ") px left the " << kCam[c]
+           << " image";
+        return std::pair{StopReason::FeatureOutOfImage, ss.str()};
+      }
+      const double Zt = in.target_Z_m[c][i];
+      const double Zc = in.current_Z_m[c][i];
+      auto implausible = [&](double Z) { return !(Z >= P.min_depth_m && Z <= P.max_depth_m); };
+      const bool need_current = P.interaction != InteractionAt::Desired;
+      if (implausible(Zt) || (std::isfinite(Zc) && implausible(Zc)) || (need_current && !std::isfinite(Zc))) {
+        std::ostringstream ss;
+        ss << kCam[c] << " grasp point " << i + 1 << ": depth target " << Zt << " m, current " << Zc
+           << " m outside [" << P.min_depth_m << ", " << P.max_depth_m << "] m";
+        return std::pair{StopReason::DepthImplausible, ss.str()};
+      }
+      const cv::Point2d n = normalize(K, p), nd = normalize(K, q);
+      cur[c][i] = {n.x, n.y, std::isfinite(Zc) ? Zc : Zt};
+      des[c][i] = {nd.x, nd.y, Zt};
+      o.s.segment<2>(4 * c + 2 * i) << n.x, n.y;
+      o.s_star.segment<2>(4 * c + 2 * i) << nd.x, nd.y;
+      o.pixel_error_px = std::max(o.pixel_error_px, std::hypot(p.x - q.x, p.y - q.y));
+    }
+  return std::nullopt;
+}
+
+/// The columns of the 8x6 stacked matrix the law controls: all 6, or Vx, Vy, Vz, wz (eq. 6.5).
+Eigen::MatrixXd reducedInteraction(const Eigen::Matrix<double, 8, 6>& L6, int dof) {
+  if (dof == 6) return L6;
+  Eigen::MatrixXd L(8, 4);
+  for (int k = 0; k < 4; ++k) L.col(k) = L6.col(kDof4Columns[k]);
+  return L;
+}
+
+/// A vector over the controlled d.o.f. as a 6-d.o.f. screw (zero on the uncontrolled ones).
+Vector6 toScrew6(const Eigen::VectorXd& v, int dof) {
+  Vector6 v6 = Vector6::Zero();
+  if (dof == 6)
+    v6 = v;
+  else
+    for (int k = 0; k < 4; ++k) v6(kDof4Columns[k]) = v(k);
+  return v6;
+}
+
+std::string rankNote(int dof, int rank) {
+  std::ostringstream ss;
+  ss << dof << "-dof interaction matrix has rank " << rank;
+  if (dof == 6 && rank == 5)
+    ss << ": the rotation about the 3D line through the two grasp points is unobservable (left "
+          "uncontrolled)";
+  else
+    ss << ": motion along the unobservable direction is left uncontrolled";
+  return ss.str();
+}
 }  // namespace
 
 ControlOutput ControlLaw::compute(const ControlInput& in, const std::array<ControlCamera, 2>& cams) {
@@ -138,77 +209,25 @@ ControlOutput ControlLaw::compute(const ControlInput& in, const std::array<Contr
   }
   // Features and finiteness.
   std::array<std::array<PointFeature, 2>, 2> cur{}, des{};
-  for (int c = 0; c < 2; ++c)
-    for (int i = 0; i < 2; ++i) {
-      const cv::Point2d& p = in.current_px[c][i];
-      const cv::Point2d& q = in.target_px[c][i];
-      if (!finite(p) || !finite(q) || !std::isfinite(in.target_Z_m[c][i])) {
-        reset();
-        return stop(o, StopReason::NotFinite,
-                    std::string("non-finite grasp point or target in the ") + kCam[c] + " image");
-      }
-      const ControlCamera& K = cams[c];
-      const double m = P.image_margin_px;
-      if (p.x < m || p.y < m || p.x > K.width_px - 1 - m || p.y > K.height_px - 1 - m) {
-        reset();
-        std::ostringstream ss;
-        ss << "grasp point " << i + 1 << " at (" << p.x << ", " << p.y << ") px left the " << kCam[c]
-           << " image";
-        return stop(o, StopReason::FeatureOutOfImage, ss.str());
-      }
-      const double Zt = in.target_Z_m[c][i];
-      const double Zc = in.current_Z_m[c][i];
-      auto implausible = [&](double Z) { return !(Z >= P.min_depth_m && Z <= P.max_depth_m); };
-      const bool need_current = P.interaction != InteractionAt::Desired;
-      if (implausible(Zt) || (std::isfinite(Zc) && implausible(Zc)) || (need_current && !std::isfinite(Zc))) {
-        reset();
-        std::ostringstream ss;
-        ss << kCam[c] << " grasp point " << i + 1 << ": depth target " << Zt << " m, current " << Zc
-           << " m outside [" << P.min_depth_m << ", " << P.max_depth_m << "] m";
-        return stop(o, StopReason::DepthImplausible, ss.str());
-      }
-      const cv::Point2d n = normalize(K, p), nd = normalize(K, q);
-      cur[c][i] = {n.x, n.y, std::isfinite(Zc) ? Zc : Zt};
-      des[c][i] = {nd.x, nd.y, Zt};
-      o.s.segment<2>(4 * c + 2 * i) << n.x, n.y;
-      o.s_star.segment<2>(4 * c + 2 * i) << nd.x, nd.y;
-      o.pixel_error_px = std::max(o.pixel_error_px, std::hypot(p.x - q.x, p.y - q.y));
-    }
+  if (auto why = features(in, cams, P, o, cur, des)) {
+    reset();
+    return stop(o, why->first, std::move(why->second));
+  }
   // Smoothing (6.33).
   o.s_bar = (P.smoothing && have_prev_) ? Vector8(0.5 * (o.s + s_prev_)) : o.s;
   s_prev_ = o.s;
   have_prev_ = true;
   o.error_norm = (o.s - o.s_star).norm();
   // Interaction matrix and law (6.28-6.35).
-  const Eigen::Matrix<double, 8, 6> L6 =
-      stackedInteraction(cur, des, {cams[0].cMe, cams[1].cMe}, P.interaction);
-  Eigen::MatrixXd L;
-  if (P.dof == 6) {
-    L = L6;
-  } else {
-    L.resize(8, 4);
-    for (int k = 0; k < 4; ++k) L.col(k) = L6.col(kDof4Columns[k]);
-  }
+  const Eigen::MatrixXd L =
+      reducedInteraction(stackedInteraction(cur, des, {cams[0].cMe, cams[1].cMe}, P.interaction), P.dof);
   int rank = 0;
   Eigen::VectorXd null_dir;
   const Eigen::MatrixXd Lp = truncatedPseudoInverse(L, P.rank_tolerance, &rank, &null_dir);
   o.rank = rank;
   o.rank_deficient = rank < L.cols();
-  if (P.dof == 6) {
-    o.unobservable_motion = null_dir;
-  } else {
-    for (int k = 0; k < 4; ++k) o.unobservable_motion(kDof4Columns[k]) = null_dir(k);
-  }
-  if (o.rank_deficient) {
-    std::ostringstream ss;
-    ss << P.dof << "-dof interaction matrix has rank " << rank;
-    if (P.dof == 6 && rank == 5)
-      ss << ": the rotation about the 3D line through the two grasp points is unobservable (left "
-            "uncontrolled)";
-    else
-      ss << ": motion along the unobservable direction is left uncontrolled";
-    o.rank_note = ss.str();
-  }
+  o.unobservable_motion = toScrew6(null_dir, P.dof);
+  if (o.rank_deficient) o.rank_note = rankNote(P.dof, rank);
   if (rank < std::min<int>(L.cols(), 4)) {
     reset();
     return stop(o, StopReason::Singular,
@@ -216,11 +235,7 @@ ControlOutput ControlLaw::compute(const ControlInput& in, const std::array<Contr
   }
   const Eigen::VectorXd e = Lp * (o.s_bar - o.s_star);  // task function (6.32)
   const Eigen::VectorXd v = -P.lambda_per_s * e;        // (6.34) / (6.35)
-  Vector6 v6 = Vector6::Zero();
-  if (P.dof == 6)
-    v6 = v;
-  else
-    for (int k = 0; k < 4; ++k) v6(kDof4Columns[k]) = v(k);
+  const Vector6 v6 = toScrew6(v, P.dof);
   if (!v6.allFinite()) {
     reset();
     return stop(o, StopReason::NotFinite, "the control law produced a non-finite velocity");
