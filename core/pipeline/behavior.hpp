@@ -5,13 +5,14 @@
 //   stereo_head.left  -> behavior.left  -> perception  -> left_perception  -> tracking -> left_grasp
 //   stereo_head.right -> behavior.right -> perception  -> right_perception -> external -> right_grasp
 //   left_grasp, right_grasp, perceptions, calibration -> target  -> target
-//   left_grasp, right_grasp, target, calibration      -> control -> control, velocity
+//   left_grasp, right_grasp, target, calibration, perceptions -> control -> control, velocity
 //   behavior.velocity -> robot (simulated world), everything -> recorder
 //
-// The stages (behavior_stages.hpp) talk only through these ports (the external stage also
-// and the control stage also read tracking.left_tracking, how the left grasp was tracked); their state lives
-// in a copyable BehaviorState owned by the caller (Engine), so a frame can be re-run from the same state
-// (reprocess); they write their wall-clock time into a shared StageTimings.
+// The stages (behavior_stages.hpp) talk only through these ports (the external and the
+// control stage also read tracking.left_tracking, how the left grasp was tracked); their
+// state lives in a copyable BehaviorState owned by the caller (Engine), so a frame can be
+// re-run from the same state (reprocess); they write their wall-clock time into a shared
+// StageTimings.
 #include <memory>
 #include <optional>
 

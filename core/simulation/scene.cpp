@@ -103,11 +103,7 @@ PlanarObject objectFrom(const JsonFields& f, const std::string& scene_path) {
     }
   }
   const std::string role = f.text("role", "object");
-  if (role == "object")
-    o.role = ObjectRole::Object;
-  else if (role == "distractor")
-    o.role = ObjectRole::Distractor;
-  else
+  if (!kObjectRoleTable.tryParse(role, o.role) || o.role == ObjectRole::Landmark)
     f.fail("role", "must be \"object\" or \"distractor\" (got \"" + role + "\")");
   o.x_m = f.number("x_m", 0.0);
   o.y_m = f.number("y_m", 0.0);
