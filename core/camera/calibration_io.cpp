@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include <opencv2/core/persistence.hpp>
 
@@ -98,6 +99,17 @@ cv::Mat readMat(const cv::FileStorage& fs, std::initializer_list<const char*> na
   for (const char* n : names) {
     cv::FileNode node = fs[n];
     if (!node.empty()) {
+      // cv::read allocates rows x cols before reading the data: refuse sizes no
+      // calibration matrix has (found by fuzzing: a mangled "rows" asked for 17 GB).
+      // Thrown as std::invalid_argument, reported as "<path>: malformed calibration file: ...".
+      if (node.isMap()) {
+        const cv::FileNode r = node["rows"], c = node["cols"];
+        if (!r.isInt() || !c.isInt() || static_cast<int>(r) < 1 || static_cast<int>(c) < 1 ||
+            static_cast<int>(r) > 16 || static_cast<int>(c) > 16 ||
+            static_cast<int>(r) * static_cast<int>(c) > 16)
+          throw std::invalid_argument(
+              std::string(n) + ": a calibration matrix needs integer rows and cols, at most 16 elements");
+      }
       cv::Mat m;
       node >> m;
       if (found) *found = n;

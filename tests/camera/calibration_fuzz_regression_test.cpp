@@ -47,5 +47,48 @@ TEST(CalibrationFuzzRegression, MangledYamlIsAnInputErrorNamingTheFile) {
   }
 }
 
+// A YAML file whose matrix "T" lost its "rows" (mangled to "rows:$3"): OpenCV's
+// reader allocated 17 GB for it (the process ran out of memory). Matrices are
+// now refused above 16 elements or without integer rows and cols.
+TEST(CalibrationFuzzRegression, MatrixWithoutUsableRowsIsRefusedBeforeAllocating) {
+  const std::string text = R"(%YAML:1.0
+---
+format_version: 1
+image_width: 640
+image_height: 480
+left_camera_matrix: !!opencv-matrix
+   rows: 3
+   cols: 3
+   dt: d
+   data: [ 800., 0., 319.5, 0., 800., 239.5, 0., 0., 1. ]
+right_camera_matrix: !!openct-matrix
+   rows: 3
+   cols: 3
+   dt: d
+   data: [ 800., 0., 319.5, 0., 800., 239.5, 0., 0., 1. ]
+T: !!opencv-matrix
+   rows:$3
+   cols: 1
+   dt: d
+   data: [ -0.12, 0., 0. ]
+distortion_coefficients: !!opencv-matrix
+   rows: 1
+   cols: 5
+   dt: d
+   data: [ 0., 0., 0., 0., 0. ]
+letf_mount: )";
+  const std::string path = test::tempDir() + "/fuzz_regression_calibration_oom.yml";
+  std::ofstream(path, std::ios::binary) << text;
+  try {
+    readCalibrationFile(path);
+    FAIL() << "a calibration file with a mangled matrix was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), path);
+    EXPECT_NE(std::string(e.what()).find("T: a calibration matrix needs integer rows and cols"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace gw
