@@ -96,7 +96,9 @@ nlohmann::json readJsonFile(const std::string& path) {
   if (text.empty()) throw InputError(path, "file is empty");
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number too large for a double ("1e999",
+    // found by gw_fuzz_session): both are a malformed file, not a crash.
     throw InputError(path, std::string("malformed JSON: ") + e.what());
   }
 }
