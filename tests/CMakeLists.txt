@@ -41,6 +41,9 @@ target_link_libraries(gw_test_control_visp PRIVATE gw::control GTest::gtest GTes
 if(GW_VISP_FOUND)
   target_link_libraries(gw_test_control_visp PRIVATE visp_vs visp_visual_features visp_core)
   target_compile_definitions(gw_test_control_visp PRIVATE GW_HAVE_VISP=1)
+  # ViSP 3.5's headers declare constructors as template-ids (vpArray2D<Type>()), an
+  # error in C++20: this one file is compiled as C++17 (the core headers it reads allow it).
+  set_target_properties(gw_test_control_visp PROPERTIES CXX_STANDARD 17)
 else()
   message(STATUS "ViSP not found: ViSP.* differential tests will report skipped")
 endif()
