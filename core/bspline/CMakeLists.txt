@@ -1,0 +1,1 @@
+gw_core_module(bspline DEPS grasp)
