@@ -53,14 +53,14 @@ ParameterSet trackParameters() {
 
 /// --method: the translation method (and homography reference) of the tracker.
 void applyMethod(ParameterSet& set, const std::string& method) {
-  if (method == "moments") {
-    set.set("translation_method", std::string("moments"));
+  if (method == "moments" || method == "bspline") {
+    set.set("translation_method", method);
   } else if (method == "homography-first" || method == "homography-previous") {
     set.set("translation_method", std::string("homography"));
     set.set("homography_reference", std::string(method == "homography-first" ? "first" : "previous"));
   } else {
-    throw UsageError("--method expects moments, homography-first or homography-previous, got '" + method +
-                     "'");
+    throw UsageError("--method expects moments, bspline, homography-first or homography-previous, got '" +
+                     method + "'");
   }
 }
 
@@ -148,7 +148,7 @@ Runner defineTrack(CLI::App& app) {
   auto o = std::make_shared<TrackOptions>();
   app.add_option("INPUT", o->inputs, "a sequence folder (left/, right/) or a simulated scene (SCENE.json)");
   app.add_option("--method", o->method, "translation of the grasp between frames and to the right image")
-      ->type_name("moments|homography-first|homography-previous");
+      ->type_name("moments|bspline|homography-first|homography-previous");
   app.add_flag("--stereo", o->stereo, "also track the grasp to the right images (external tracking)");
   app.add_option("--json", o->json, "write one JSON object per frame to FILE (- for stdout)")
       ->type_name("FILE|-");

@@ -21,11 +21,17 @@
 // Refinement (one iteration = one pass over all spans): each span is sampled
 // and every sample p_s is matched to the contour point p_c where the normal to
 // the spline at p_s crosses the contour (nearest crossing within search_px);
-// error = |p_s - p_c|. Deletion cases (l. 1115-1118), checked first:
+// error = |p_s - p_c|. Not in the thesis: the error also covers contour ->
+// spline (each contour point's distance to the spline, charged to the span
+// holding its nearest spline point), so a spline that doubles back and skips a
+// part of the contour cannot pass with small normal errors. Deletion cases (l. 1115-1118), checked first:
 //   1. no correspondence for the span's first point, or the normals at both
 //      ends cross each other before reaching the contour: the span's second
 //      control point (Q_j of Q_{j-1}, Q_j, Q_{j+1}) is deleted;
 //   2. no correspondence for the span's last point: the third (Q_{j+1}) is deleted.
+// They are applied while no span has been split yet (on the initial spline):
+// later, the tight spans a split makes at a concave corner have crossing end
+// normals by nature, and deleting their control point would undo the split.
 // Otherwise every span whose maximum error exceeds E is split at its break
 // location b (the correspondence of its worst sample): Q_j is replaced by the
 // intersections of the tangent at b with the span's end tangents, so the two

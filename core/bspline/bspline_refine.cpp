@@ -92,6 +92,33 @@ std::pair<cv::Point2d, cv::Point2d> splitControls(const QuadraticBSpline& s, int
   return {a, c};
 }
 
+/// Contour -> spline: every contour point farther than the span's current error
+/// from the whole spline makes it the span's break location (the span holding
+/// the nearest spline point), so a spline that skips part of the contour fails.
+void addReverseErrors(const QuadraticBSpline& s, const std::vector<cv::Point2d>& c,
+                      std::vector<SpanError>& err) {
+  std::vector<cv::Point2d> pts;
+  std::vector<int> span_of;
+  for (int j = 0; j < s.spans(); ++j)
+    for (int k = 0; k < 16; ++k) pts.push_back(s.spanPoint(j, k / 16.0)), span_of.push_back(j);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    double best = 1e300;
+    std::size_t arg = 0;
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      const cv::Point2d a = pts[k], d = pts[(k + 1) % pts.size()] - a;
+      const double t = std::clamp((c[i] - a).dot(d) / std::max(d.dot(d), 1e-12), 0.0, 1.0);
+      const double dd = cv::norm(c[i] - (a + t * d));
+      if (dd < best) best = dd, arg = k;
+    }
+    SpanError& e = err[static_cast<std::size_t>(span_of[arg])];
+    if (best > e.max_error_px) {
+      e.max_error_px = best;
+      e.break_location = c[i];
+      e.break_index = static_cast<int>(i);
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<SpanError> splineErrors(const QuadraticBSpline& s, const std::vector<cv::Point2d>& c,
@@ -99,6 +126,7 @@ std::vector<SpanError> splineErrors(const QuadraticBSpline& s, const std::vector
   std::vector<SpanError> out;
   out.reserve(s.control.size());
   for (int j = 0; j < s.spans(); ++j) out.push_back(spanError(s, j, c, search_px));
+  addReverseErrors(s, c, out);
   return out;
 }
 
@@ -146,13 +174,14 @@ BSplineFitResult fitBSpline(const std::vector<cv::Point2d>& c, const BSplineFitP
       p.search_px > 0 ? p.search_px : std::max({10.0, 5 * p.accuracy_px, 0.1 * std::sqrt(area)});
   const int h = std::max(1, r.k / 2);
   const int n_max = std::max(4, static_cast<int>(c.size()) / 2);
+  bool split_yet = false;
   for (int it = 0; it <= p.max_iterations; ++it) {
     const auto err = splineErrors(r.spline, c, search);
     BSplineIteration log{r.spline.spans(), maxError(err), 0, 0};
     r.achieved_accuracy_px = log.max_error_px;
     r.converged = log.max_error_px <= p.accuracy_px;
     if (it == p.max_iterations) break;
-    log.deletions = deleteControls(r.spline, err);
+    if (!split_yet) log.deletions = deleteControls(r.spline, err);
     if (log.deletions == 0) {
       if (r.converged) {
         r.log.push_back(log);
@@ -178,6 +207,7 @@ BSplineFitResult fitBSpline(const std::vector<cv::Point2d>& c, const BSplineFitP
         break;
       }
       r.spline = std::move(next);
+      split_yet = true;
       r.break_locations = std::move(breaks);
     }
     r.log.push_back(log);

@@ -1,1 +1,1 @@
-gw_core_module(tracking DEPS grasp)
+gw_core_module(tracking DEPS grasp bspline)

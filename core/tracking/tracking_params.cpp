@@ -10,9 +10,10 @@ const ParamTable<TrackingParams>& TrackingParams::table() {
   static const ParamTable<TrackingParams> t(
       "tracking",
       {
-          F::choice(
-              "translation_method", &P::method, kTranslationMethodTable,
-              "grasp translation between descriptions: second-order moments (4 dof) or homography (6 dof)"),
+          F::choice("translation_method", &P::method, kTranslationMethodTable,
+                    "grasp translation between descriptions: second-order moments (4 dof), homography (6 "
+                    "dof) or RRP "
+                    "coordinates on a B-spline (4 dof)"),
           F::choice("homography_reference", &P::homography_reference, kHomographyReferenceTable,
                     "homography from the contour where the grasp was found, or from the previous one"),
           F::integer("homography_points", &P::homography_points, 4, 32, "",
@@ -27,6 +28,8 @@ const ParamTable<TrackingParams>& TrackingParams::table() {
                   "reject a homography whose median contour distance exceeds this times sqrt(area); 0 = off"),
           F::real("moments_skew_min", &P::moments_skew_min, 0, 1, "",
                   "third-order skewness below which the inertia-axis direction is ambiguous"),
+          F::real("bspline_accuracy_px", &P::bspline_accuracy_px, 0.1, 50, "px",
+                  "bspline translation: degree of accuracy of the reference contour's spline"),
           F::integer("tracking_window", &P::tracking_window, 1, 100, "",
                      "grasps kept in the tracking window"),
           F::integer("grasp_tolerance", &P::grasp_tolerance, 0, 7, "",
@@ -55,7 +58,14 @@ HomographyTranslatorParams TrackingParams::homographyParams() const {
   return h;
 }
 
+BSplineTranslatorParams TrackingParams::bsplineParams() const {
+  BSplineTranslatorParams b;
+  b.fit.accuracy_px = bspline_accuracy_px;
+  return b;
+}
+
 std::unique_ptr<GraspTranslator> makeTranslator(const TrackingParams& p) {
+  if (p.method == TranslationMethod::BSpline) return std::make_unique<BSplineTranslator>(p.bsplineParams());
   if (p.method == TranslationMethod::Homography)
     return std::make_unique<HomographyTranslator>(p.homographyParams());
   return std::make_unique<MomentsTranslator>(p.momentsParams());

@@ -5,8 +5,7 @@
 // (target) description of the same object, a GraspTranslator returns the
 // corresponding points ON the target contours, or a failure with its reason.
 // Implementations: MomentsTranslator (5.3.2, 4 d.o.f.), HomographyTranslator
-// (5.3.3, 6 d.o.f.); the B-spline/RRP translator of 5.3.1 (a later issue)
-// implements the same interface.
+// (5.3.3, 6 d.o.f.), BSplineTranslator (5.3.1, RRP coordinates on a B-spline, 4 d.o.f.).
 //
 // Frames: image pixels, u right, v down (perception/object_description.hpp).
 #include <memory>
@@ -28,6 +27,7 @@ enum class TranslationFailure {
   InconsistentCorrespondences,  ///< homography: matches break the cyclic order of the contour
   DegenerateHomography,         ///< collinear points, singular / mirroring / horizon-crossing H
   GraspLineMissesContour,       ///< the translated grasp line meets the target contours < 2 times
+  SplineFitFailed,              ///< bspline: the moved reference spline does not fit the target contour
 };
 inline constexpr auto kTranslationFailureTable = makeEnumTable<TranslationFailure>(
     "translation failure", {{TranslationFailure::None, "none"},
@@ -37,7 +37,8 @@ inline constexpr auto kTranslationFailureTable = makeEnumTable<TranslationFailur
                             {TranslationFailure::TooFewCorrespondences, "too few correspondences"},
                             {TranslationFailure::InconsistentCorrespondences, "inconsistent correspondences"},
                             {TranslationFailure::DegenerateHomography, "degenerate homography"},
-                            {TranslationFailure::GraspLineMissesContour, "grasp line misses contour"}});
+                            {TranslationFailure::GraspLineMissesContour, "grasp line misses contour"},
+                            {TranslationFailure::SplineFitFailed, "spline fit failed"}});
 constexpr const auto& enumTable(TranslationFailure) { return kTranslationFailureTable; }
 inline const char* name(TranslationFailure f) { return enumName(f); }
 
@@ -75,7 +76,11 @@ struct TranslationDiagnostics {
   bool has_homography = false;
   cv::Matx33d homography = cv::Matx33d::eye();  ///< target ~ H * ref (homogeneous px)
   int inliers = 0;                              ///< RANSAC inliers (all points without RANSAC)
-  double fit_error_px = 0;                      ///< median distance of H(ref contour) to the target contour
+  double fit_error_px =
+      0;  ///< median distance of H(ref contour) (bspline: of T(spline)) to the target contour
+  // bspline
+  int spline_control_points = 0;               ///< of the reference contour's spline
+  std::vector<cv::Point2d> spline_control_px;  ///< the spline moved onto the target, px
 };
 
 struct TranslationResult {

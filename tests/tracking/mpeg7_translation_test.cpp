@@ -13,6 +13,7 @@
 
 #include "support/gif_reader.hpp"
 #include "support/test_support.hpp"
+#include "tracking/bspline_translator.hpp"
 #include "tracking/homography_translator.hpp"
 #include "tracking/moments_translator.hpp"
 #include "tracking_fixtures.hpp"
@@ -86,12 +87,14 @@ TEST(Mpeg7Translation, KnownTransformErrors) {
 
   Stats moments{"mpeg7 moments / similarity"}, homog{"mpeg7 homography(4) / perspective"},
       homog_sim{"mpeg7 homography(4) / similarity"},
-      robust{"mpeg7 homography(12, RANSAC, 2 refinements) / perspective"};
+      robust{"mpeg7 homography(12, RANSAC, 2 refinements) / perspective"},
+      bspline{"mpeg7 bspline / similarity"};
   HomographyTranslatorParams rp;
   rp.matching.count = 12;
   rp.ransac = true;
   rp.refine_iterations = 2;
   const MomentsTranslator mt;
+  const BSplineTranslator bt;
   const HomographyTranslator ht, hr(rp);
   int unreadable = 0;
   const cv::Size canvas(480, 480);
@@ -117,6 +120,7 @@ TEST(Mpeg7Translation, KnownTransformErrors) {
       const auto sim = test::describeMask(warp(ref_mask, ts));
       moments.add(mt.translate(g, ref, sim), ts, g);
       homog_sim.add(ht.translate(g, ref, sim), ts, g);
+      bspline.add(bt.translate(g, ref, sim), ts, g);
       const cv::Matx33d tp = to_c * test::randomPerspective(rng, {0, 0}, 30, 600) * from_c;
       const auto per = test::describeMask(warp(ref_mask, tp));
       homog.add(ht.translate(g, ref, per), tp, g);
@@ -128,9 +132,11 @@ TEST(Mpeg7Translation, KnownTransformErrors) {
   homog_sim.print();
   homog.print();
   robust.print();
+  bspline.print();
   EXPECT_EQ(unreadable, 0);
   ASSERT_GT(moments.trials, 20);
   EXPECT_LT(test::median(moments.err), 1.0);
+  EXPECT_LE(test::median(bspline.err), 1.0);
   EXPECT_LT(test::median(homog.err), 3.0);
   EXPECT_LT(homog.failures, homog.trials / 2);
 }
