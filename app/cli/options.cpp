@@ -43,8 +43,8 @@ std::string helpText(const ParamSpec& s) {
 
 CLI::Validator numberText() {
   return CLI::Validator(
-      [](std::string& s) { return parsesAs(s, false) ? std::string() : "expects a number, got '" + s + "'"; }, "",
-      "number");
+      [](std::string& s) { return parsesAs(s, false) ? std::string() : "expects a number, got '" + s + "'"; },
+      "", "number");
 }
 
 CLI::Validator integerText() {

@@ -1,1 +1,1 @@
-gw_core_module(bspline DEPS grasp)
+gw_core_module(bspline DEPS grasp common)

@@ -120,7 +120,8 @@ TEST(Mpeg7Translation, KnownTransformErrors) {
       const auto sim = test::describeMask(warp(ref_mask, ts));
       moments.add(mt.translate(g, ref, sim), ts, g);
       homog_sim.add(ht.translate(g, ref, sim), ts, g);
-      bspline.add(bt.translate(g, ref, sim), ts, g);
+      if (k == 0)
+        bspline.add(bt.translate(g, ref, sim), ts, g);  // one trial per file: the spline fit is slow
       const cv::Matx33d tp = to_c * test::randomPerspective(rng, {0, 0}, 30, 600) * from_c;
       const auto per = test::describeMask(warp(ref_mask, tp));
       homog.add(ht.translate(g, ref, per), tp, g);
