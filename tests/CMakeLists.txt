@@ -19,6 +19,8 @@ gw_test_folder(common LIBS gw::common gw::camera)
 gw_test_folder(architecture LIBS gw::architecture)
 gw_test_folder(perception LIBS gw::perception gw::sources)  # sources: the image loader
 gw_test_folder(grasp LIBS gw::grasp)
+gw_test_folder(polygon LIBS gw::polygon)
+gw_test_folder(bspline LIBS gw::bspline)
 gw_test_folder(camera LIBS gw::camera)
 gw_test_folder(simulation LIBS gw::simulation)
 gw_test_folder(sources LIBS gw::sources)
