@@ -384,8 +384,10 @@ void MainWindow::onFrame(const FramePtr& f) {
   const ImageGrasp& g = f->grasp[0];
   QString track = g.status.empty() ? tr("no grasp") : QString::fromStdString(g.status);
   if (f->control_ran) track += QStringLiteral(" · ") + QString::fromStdString(f->control.reason_text);
+  const bool warn = f->control_ran && !f->control.dof_warning.empty();  // 6 d.o.f. on a 4-d.o.f. translation
+  if (warn) track += tr(" · WARNING: %1").arg(QString::fromStdString(f->control.dof_warning));
   tracking_label_->setText(track);
-  tracking_label_->setStyleSheet(g.valid ? QString() : QStringLiteral("color: #b00000"));
+  tracking_label_->setStyleSheet(g.valid && !warn ? QString() : QStringLiteral("color: #b00000"));
 }
 
 QString MainWindow::statusText() const {

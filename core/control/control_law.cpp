@@ -42,6 +42,8 @@ const ParamTable<ControlParams>& ControlParams::table() {
                   "a grasp point closer than this to the border has left the image (stop)"),
           F::real("rank_tolerance", &P::rank_tolerance, 1e-12, 1e-1, "",
                   "relative singular-value threshold of the pseudo-inverse"),
+          F::integer("stall_frames", &P::stall_frames, 0, 100000, "frames",
+                     "stop when the pixel error has not improved by 1 % for this many frames (0 = never)"),
       });
   return t;
 }
@@ -59,6 +61,24 @@ std::array<ControlCamera, 2> controlCameras(const StereoCalibration& calib) {
         K.fx_px(), K.fy_px(), K.u0_px, K.v0_px, K.width_px, K.height_px, calib.mount(side).cMe()};
   }
   return out;
+}
+
+std::string ControlLaw::stallCheck(double error_px) {
+  if (params_.stall_frames <= 0) return {};
+  if (since_best_ == 0 && best_error_px_ == 0) best_error_px_ = error_px;
+  if (!stalled_) {
+    if (error_px < 0.99 * best_error_px_) {
+      best_error_px_ = error_px;
+      since_best_ = 1;
+    } else if (++since_best_ > params_.stall_frames) {
+      stalled_ = true;
+    }
+  }
+  if (!stalled_) return {};
+  std::ostringstream ss;
+  ss << "stalled: the pixel error (best " << best_error_px_ << " px, now " << error_px
+     << " px) did not improve by 1 % in " << params_.stall_frames << " frames";
+  return ss.str();
 }
 
 void ControlLaw::reset() {
@@ -188,7 +208,10 @@ ControlOutput ControlLaw::compute(const ControlInput& in, const std::array<Contr
   ControlOutput o;
   o.dof = P.dof;
   o.dof_warning = dofRestriction(P.dof, in);
-  if (in.new_grasp) reset();
+  if (in.new_grasp) {
+    reset();
+    stalled_ = false, since_best_ = 0, best_error_px_ = 0;
+  }
   if (!in.grasp_valid) {
     reset();
     return stop(o, in.tracking_note.empty() ? StopReason::NoGrasp : StopReason::TrackingLost,
@@ -212,6 +235,10 @@ ControlOutput ControlLaw::compute(const ControlInput& in, const std::array<Contr
   if (auto why = features(in, cams, P, o, cur, des)) {
     reset();
     return stop(o, why->first, std::move(why->second));
+  }
+  if (std::string why = stallCheck(o.pixel_error_px); !why.empty()) {
+    reset();
+    return stop(o, StopReason::Stalled, std::move(why));
   }
   // Smoothing (6.33).
   o.s_bar = (P.smoothing && have_prev_) ? Vector8(0.5 * (o.s + s_prev_)) : o.s;

@@ -45,6 +45,9 @@ struct ControlParams {
   double image_margin_px =
       2.0;  ///< a feature or the object closer than this to the border has "left the image"
   double rank_tolerance = 1e-6;  ///< relative singular-value threshold of the pseudo-inverse
+  /// Stop (StopReason::Stalled) when the pixel error has not improved by 1 % on its best
+  /// value for this many frames (a loop stuck on a saddle or in noise); 0 = never.
+  int stall_frames = 250;
 
   /// The field table (common/param_table.hpp) behind specs(), fromParameters() and toParameters().
   static const ParamTable<ControlParams>& table();
@@ -100,7 +103,8 @@ enum class StopReason {
   ObjectOutOfImage,
   DepthImplausible,
   NotFinite,
-  Singular
+  Singular,
+  Stalled
 };
 inline constexpr auto kControlStateTable =
     makeEnumTable<ControlState>("control state", {{ControlState::Moving, "moving"},
@@ -118,7 +122,8 @@ inline constexpr auto kStopReasonTable =
                                               {StopReason::ObjectOutOfImage, "object out of image"},
                                               {StopReason::DepthImplausible, "depth implausible"},
                                               {StopReason::NotFinite, "not finite"},
-                                              {StopReason::Singular, "singular interaction matrix"}});
+                                              {StopReason::Singular, "singular interaction matrix"},
+                                              {StopReason::Stalled, "stalled"}});
 constexpr const auto& enumTable(StopReason) { return kStopReasonTable; }
 inline const char* toString(StopReason r) { return enumName(r); }
 
@@ -158,10 +163,17 @@ class ControlLaw {
   void reset();
 
  private:
+  /// Empty, or why the loop is stalled (see ControlParams::stall_frames).
+  std::string stallCheck(double error_px);
+
+ private:
   ControlParams params_;
   bool have_prev_ = false;
   Vector8 s_prev_ = Vector8::Zero();
   int below_ = 0;
+  double best_error_px_ = 0;  ///< stall detection (kept across stops, cleared by a new grasp)
+  int since_best_ = 0;
+  bool stalled_ = false;
 };
 
 /// The two control cameras of a stereo head (intrinsics + cMe of each mount).

@@ -99,9 +99,39 @@ TEST(ClosedLoopSafety, StopsWithAReasonWhenTheObjectLeavesTheView) {
   auto r = e.step();
   ASSERT_NE(r, nullptr);
   EXPECT_EQ(r->control.state, ControlState::Stopped);
+  // What the head sees there is only the shading of the table, cut by the image border.
+  EXPECT_EQ(r->control.reason, StopReason::ObjectOutOfImage) << toString(r->control.reason);
+  EXPECT_NE(r->control.reason_text.find("touches the border of the left image"), std::string::npos)
+      << r->control.reason_text;
   EXPECT_TRUE(r->control.velocity.isZero());
-  EXPECT_FALSE(r->control.reason_text.empty());
   EXPECT_FALSE(r->messages.empty());
+}
+
+TEST(ClosedLoopSafety, StopsWhenTheObjectTouchesTheBorder) {
+  Scene scene = loadScene(test::sourceDir() + "/samples/scenes/default.json");
+  scene.wMe0 = poseXyzYaw(0.16, 0, 0, 0);  // the wrench cut by the left border of the left image
+  Engine e;
+  e.setSource(std::make_unique<SimulatedWorld>(scene));
+  auto r = e.step();
+  ASSERT_NE(r, nullptr);
+  ASSERT_TRUE(r->grasp[0].valid && r->grasp[1].valid) << r->grasp[0].status << " / " << r->grasp[1].status;
+  EXPECT_EQ(r->control.state, ControlState::Stopped);
+  EXPECT_EQ(r->control.reason, StopReason::ObjectOutOfImage) << r->control.reason_text;
+  EXPECT_TRUE(r->control.velocity.isZero());
+}
+
+TEST(ClosedLoopSafety, SixDofOnTheMomentsTranslationIsWarned) {
+  Engine e;
+  e.openScene(test::sourceDir() + "/samples/scenes/default.json");
+  e.parameters().set("control_dof", std::string("6"));
+  auto r = e.step();
+  ASSERT_NE(r, nullptr);
+  EXPECT_NE(r->control.dof_warning.find("4-d.o.f. grasp translation"), std::string::npos);
+  bool logged = false;
+  for (const std::string& m : r->messages) logged |= m.find("WARNING") == 0 || m.find("warning: 6") == 0;
+  EXPECT_TRUE(logged);
+  e.parameters().set("control_dof", std::string("4"));
+  EXPECT_TRUE(e.reprocess()->control.dof_warning.empty());
 }
 
 TEST(ClosedLoopSafety, ReprocessDoesNotMoveTheRobot) {
