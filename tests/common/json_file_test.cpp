@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "common/error.hpp"
@@ -17,6 +18,8 @@ struct BadJson {
   const char* text;
   const char* expected;  ///< part of the message
 };
+
+void PrintTo(const BadJson& c, std::ostream* os) { *os << c.name; }
 
 class ReadJsonFile : public ::testing::TestWithParam<BadJson> {};
 
