@@ -13,6 +13,14 @@ add_subdirectory(tracking)
 add_subdirectory(target)
 add_subdirectory(control)
 add_subdirectory(pipeline)
+# Remote transmission (thesis 3.1.2, fig. 3.4) over Cyclone DDS, only when it is installed.
+find_package(CycloneDDS QUIET)
+if(CycloneDDS_FOUND)
+  add_subdirectory(middleware)
+  set(GW_HAVE_DDS ON PARENT_SCOPE)
+else()
+  message(STATUS "Cyclone DDS not found: core/middleware, grasp-robot and the DDS tests are not built")
+endif()
 
 # Everything the core offers, for the CLI and the GUI.
 add_library(gw_core INTERFACE)
