@@ -1,0 +1,158 @@
+#include "middleware/robot_server.hpp"
+
+#include <chrono>
+#include <ostream>
+#include <thread>
+
+#include "architecture/component.hpp"
+#include "middleware/command_guard.hpp"
+#include "middleware/port_proxies.hpp"
+#include "middleware/robot_topics.hpp"
+#include "simulation/robot_actuator.hpp"
+#include "simulation/simulated_world.hpp"
+
+namespace gw::dds {
+namespace {
+
+/// Kernel: the stereo head on the simulated robot. Each process() advances the world
+/// (not before the first frame) and renders; outputs the images and the pose wMe.
+class HeadSensor : public Sensor {
+ public:
+  HeadSensor(SimulatedWorld& w, bool camera) : Sensor("head"), world_(w), camera_(camera) {}
+  std::vector<PortSpec> outputs() const override {
+    std::vector<PortSpec> v{PortSpec::of<Eigen::Isometry3d>("pose", "end-effector pose wMe (m)")};
+    if (camera_) {
+      v.push_back(PortSpec::of<cv::Mat>("left", "left gray image"));
+      v.push_back(PortSpec::of<cv::Mat>("right", "right gray image"));
+    }
+    return v;
+  }
+  void process(Ports& p) override {
+    std::optional<StereoFrame> f = camera_ ? world_.next() : std::nullopt;
+    if (!camera_) {  // no rendering: advance like next() does
+      if (started_) world_.advance(world_.scene().frame_interval_s);
+      started_ = true;
+    }
+    time_s = world_.robot().time_s();
+    p.out<Eigen::Isometry3d>("pose", world_.robot().pose());
+    if (f) {
+      p.out<cv::Mat>("left", f->left);
+      p.out<cv::Mat>("right", f->right);
+    }
+  }
+  double time_s = 0;
+
+ private:
+  SimulatedWorld& world_;
+  bool camera_;
+  bool started_ = false;
+};
+
+std::vector<RemotePort> wrapperPorts(const RobotTopics& t, bool camera) {
+  std::vector<RemotePort> v{{PortSpec::of<Eigen::Isometry3d>("pose", ""), t.pose, "world"}};
+  if (camera) {
+    v.push_back({PortSpec::of<cv::Mat>("left", ""), t.left_image, "left_camera"});
+    v.push_back({PortSpec::of<cv::Mat>("right", ""), t.right_image, "right_camera"});
+  }
+  return v;
+}
+
+}  // namespace
+
+struct RobotServer::Impl {
+  RobotServerOptions opt;
+  RobotTopics topics;
+  SimulatedWorld world;
+  CommandGuard guard;
+  Task in, out;
+  InputProxy* link = nullptr;
+  HeadSensor* head = nullptr;
+  OutputProxy* wrapper = nullptr;
+  Writer status;
+  std::string last_said;
+
+  Impl(const Participant& p, Scene scene, RobotServerOptions o)
+      : opt(std::move(o)),
+        topics(RobotTopics::forNamespace(opt.ns)),
+        world(std::move(scene)),
+        guard(world.robot(), world.robot().limits(), opt.watchdog_s),
+        status(p, &grasp_workbench_msgs_msg_dds__RobotStatus__desc, topics.status, QosProfile::Commands) {
+    world.setScriptEnabled(false);
+    link = static_cast<InputProxy*>(&in.addSensor(std::make_unique<InputProxy>(
+        "link", p,
+        std::vector<RemotePort>{{PortSpec::of<VelocityScrew>("velocity", ""), topics.cmd_vel, ""}})));
+    in.addActuator(std::make_unique<RobotActuator>(guard, "robot"));
+    in.connect("link.velocity", "robot.velocity");
+    head = static_cast<HeadSensor*>(&out.addSensor(std::make_unique<HeadSensor>(world, opt.camera)));
+    wrapper = static_cast<OutputProxy*>(&out.addActuator(std::make_unique<OutputProxy>(
+        "wrapper", p, wrapperPorts(topics, opt.camera), [this] { return head->time_s; })));
+    for (const char* port : {"pose", "left", "right"})
+      if (port == std::string("pose") || opt.camera)
+        out.connect(std::string("head.") + port, std::string("wrapper.") + port);
+  }
+
+  /// Publishes the status and logs it when it changed.
+  void report(std::ostream& log) {
+    std::string state = toString(guard.state()), reason = guard.reason();
+    if (guard.state() == GuardState::Commanded) {
+      state = toString(world.robot().state());
+      reason = world.robot().stateReason();
+    }
+    Holder<RobotStatusMsg> h;
+    h.text1 = state;
+    h.text2 = reason;
+    h.frame_id = "world";
+    h.msg.header = {toTime(head->time_s), h.frame_id.data()};
+    h.msg.state = h.text1.data();
+    h.msg.reason = h.text2.data();
+    h.msg.commands_received = static_cast<uint32_t>(guard.received());
+    h.msg.commands_refused = static_cast<uint32_t>(guard.refused());
+    status.write(&h.msg);
+    const std::string said = state + ": " + reason;
+    if (said != last_said) log << "t = " << head->time_s << " s: " << said << std::endl;
+    last_said = said;
+  }
+
+  void waitForPeer(const std::atomic<bool>& stop, std::ostream& log) {
+    const auto t_end = std::chrono::steady_clock::now() + std::chrono::duration<double>(opt.wait_for_peer_s);
+    const std::size_t ports = opt.camera ? 3 : 1;
+    auto matched = [&] {
+      for (std::size_t i = 0; i < ports; ++i)
+        if (wrapper->matchedReaders(i) == 0) return false;
+      return true;
+    };
+    while (!stop && !matched() && std::chrono::steady_clock::now() < t_end)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    log << (matched() ? "controller matched on " : "no controller yet on ") << topics.pose << std::endl;
+  }
+};
+
+RobotServer::RobotServer(const Participant& p, Scene scene, RobotServerOptions opt)
+    : impl_(std::make_unique<Impl>(p, std::move(scene), std::move(opt))) {}
+
+RobotServer::~RobotServer() = default;
+
+long RobotServer::run(const std::atomic<bool>& stop, std::ostream& log) {
+  Impl& m = *impl_;
+  if (m.opt.lockstep) m.waitForPeer(stop, log);
+  const auto dt = std::chrono::duration<double>(m.world.scene().frame_interval_s);
+  auto next_tick = std::chrono::steady_clock::now();
+  long k = 0;
+  while (!stop && (m.opt.max_frames < 0 || k < m.opt.max_frames)) {
+    if (k > 0 && m.opt.lockstep) {
+      m.link->waitForData(0, m.opt.watchdog_s);
+    } else if (k > 0) {
+      next_tick += std::chrono::duration_cast<std::chrono::steady_clock::duration>(dt);
+      std::this_thread::sleep_until(next_tick);
+    }
+    m.in.step();  // the commands received -> the guarded robot
+    if (m.guard.checkWatchdog(wallTimeS())) log << "robot: " << m.guard.reason() << std::endl;
+    m.out.step();  // advance, render, publish
+    m.report(log);
+    ++k;
+  }
+  m.guard.stop();
+  return k;
+}
+
+}  // namespace gw::dds
