@@ -6,6 +6,9 @@
 
 #include "command.hpp"
 #include "common/error.hpp"
+#ifdef GW_HAVE_DDS
+#include "middleware/dds_frame_source.hpp"
+#endif
 
 namespace {
 
@@ -18,6 +21,9 @@ std::string commandName(const CLI::App& app) {
 
 int main(int argc, char** argv) {
   using namespace gw::cli;
+#ifdef GW_HAVE_DDS
+  gw::dds::registerDdsSource();  // openSource("dds:/left/image_raw,/right/image_raw")
+#endif
   CLI::App app{
       "grasp-cli: perception, grasp search, tracking, landmark learning and visual servoing "
       "(Recatala 2003) from the shell",

@@ -97,6 +97,7 @@ struct Engine::Impl {
   HeadFrameSensor* head = nullptr;
   RecorderActuator* recorder = nullptr;
   RobotActuator* robot = nullptr;
+  std::function<std::unique_ptr<Actuator>()> make_remote_robot;  ///< setRobotActuator()
 
   /// A frame kept for reprocessFrame(): its images and the state before it ran.
   struct Kept {
@@ -124,6 +125,9 @@ struct Engine::Impl {
       robot =
           static_cast<RobotActuator*>(&task->addActuator(std::make_unique<RobotActuator>(world->robot())));
       task->connect("behavior.velocity", "robot.velocity");
+    } else if (make_remote_robot) {
+      task->addActuator(make_remote_robot());
+      task->connect("behavior.velocity", "robot.velocity");
     }
     task->validate();
     behavior_pushed = 0;
@@ -148,6 +152,10 @@ Engine::~Engine() = default;
 
 ParameterSet& Engine::parameters() { return impl_->params; }
 const ParameterSet& Engine::parameters() const { return impl_->params; }
+
+void Engine::setRobotActuator(std::function<std::unique_ptr<Actuator>()> make) {
+  impl_->make_remote_robot = std::move(make);
+}
 
 void Engine::setSource(std::unique_ptr<FrameSource> src) {
   impl_->world = dynamic_cast<SimulatedWorld*>(src.get());

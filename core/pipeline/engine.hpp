@@ -16,10 +16,12 @@
 // Errors: bad files throw InputError; parameter problems ParameterError; the
 // outcome of each frame (no object, lost tracking, stopped control) is in the
 // FrameResult, never an exception.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "architecture/component.hpp"
 #include "architecture/frame_source.hpp"
 #include "camera/camera_model.hpp"
 #include "common/parameters.hpp"
@@ -44,6 +46,13 @@ class Engine {
   /// A simulated world + robot from a scene file (closed loop). InputError on a bad file.
   void openScene(const std::string& scene_json);
   const FrameSource* source() const;
+
+  /// Declares the robot remote (thesis 3.1.2, fig. 3.4): when the source is not a simulated
+  /// world, the task gets the actuator `make()` returns (e.g. the DDS output proxy of a robot
+  /// in another process, core/middleware/remote_robot.hpp), named "robot" with the input
+  /// "velocity", connected to the behavior's "velocity" like the in-process robot. Applies to
+  /// the next setSource(); an empty function: no robot (the default).
+  void setRobotActuator(std::function<std::unique_ptr<Actuator>()> make);
 
   /// Calibration used by the target generator and the control law for non-simulated
   /// stereo sources (a scene brings its own). Without one, only perception and

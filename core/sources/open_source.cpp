@@ -1,6 +1,7 @@
 #include "sources/open_source.hpp"
 
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -40,9 +41,28 @@ bool isJson(const std::string& p) {
   return e == ".json";
 }
 
+std::map<std::string, SourceFactory>& schemes() {
+  static std::map<std::string, SourceFactory> m;
+  return m;
+}
+
+const SourceFactory* schemeOf(const std::string& spec) {
+  const auto colon = spec.find(':');
+  if (colon == std::string::npos) return nullptr;
+  const auto it = schemes().find(spec.substr(0, colon));
+  return it == schemes().end() ? nullptr : &it->second;
+}
+
 }  // namespace
 
+void registerSourceScheme(const std::string& scheme, SourceFactory make) {
+  schemes()[scheme] = std::move(make);
+}
+
 SourceKind classifySource(const std::string& spec) {
+  if (schemeOf(spec)) return SourceKind::Remote;
+  if (spec.rfind("dds:", 0) == 0)
+    throw InputError(spec, "DDS sources need the DDS middleware (Cyclone DDS), which is not built in");
   if (spec.rfind("camera:", 0) == 0) return SourceKind::Camera;
   if (spec == "builtin") return SourceKind::Scene;
   if (spec.empty()) throw InputError("(empty)", "no source given");
@@ -62,6 +82,8 @@ SourceKind classifySource(const std::string& spec) {
 
 std::unique_ptr<FrameSource> openSource(const std::string& spec) {
   switch (classifySource(spec)) {
+    case SourceKind::Remote:
+      return (*schemeOf(spec))(spec);
     case SourceKind::Camera:
       return std::make_unique<CameraSource>(cameraDevices(spec));
     case SourceKind::Scene: {

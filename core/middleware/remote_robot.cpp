@@ -1,0 +1,59 @@
+#include "middleware/remote_robot.hpp"
+
+#include <cstdio>
+
+#include "middleware/port_codecs.hpp"
+#include "middleware/port_proxies.hpp"
+
+namespace gw::dds {
+
+RemoteRobot::RemoteRobot(std::shared_ptr<Participant> p, const std::string& ns, double stale_s)
+    : participant_(std::move(p)),
+      topics_(RobotTopics::forNamespace(ns)),
+      stale_s_(stale_s),
+      pose_reader_(*participant_, &geometry_msgs_msg_dds__PoseStamped__desc, topics_.pose,
+                   QosProfile::Commands),
+      status_reader_(*participant_, &grasp_workbench_msgs_msg_dds__RobotStatus__desc, topics_.status,
+                     QosProfile::Commands),
+      stop_writer_(*participant_, &geometry_msgs_msg_dds__TwistStamped__desc, topics_.cmd_vel,
+                   QosProfile::Commands),
+      created_s_(wallTimeS()) {}
+
+std::unique_ptr<Actuator> RemoteRobot::makeActuator(std::function<double()> stamp_s) const {
+  std::vector<RemotePort> ports{
+      {PortSpec::of<VelocityScrew>("velocity", "velocity screw in the end-effector frame (m/s, rad/s)", true),
+       topics_.cmd_vel, "end_effector"}};
+  return std::make_unique<OutputProxy>("robot", *participant_, std::move(ports), std::move(stamp_s));
+}
+
+std::optional<std::string> RemoteRobot::poll(double now_s) {
+  pose_reader_.take([&](const void* s, const dds_sample_info_t&) {
+    const auto& m = *static_cast<const PoseStampedMsg*>(s);
+    try {
+      pose_ = fromMsg(m);
+      pose_stamp_s_ = toSeconds(m.header.stamp);
+      last_pose_wall_s_ = now_s;
+    } catch (const DdsError&) {
+      // a malformed pose counts as no pose
+    }
+  });
+  status_reader_.take([&](const void* s, const dds_sample_info_t&) {
+    const auto& m = *static_cast<const RobotStatusMsg*>(s);
+    state_ = m.state ? m.state : "";
+    reason_ = m.reason ? m.reason : "";
+  });
+  const double since = last_pose_wall_s_ < 0 ? created_s_ : last_pose_wall_s_;
+  const double age = now_s - since;
+  if (age <= stale_s_) return std::nullopt;
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "robot state stale: %s on %s for %.3f s (limit %.3f s)",
+                last_pose_wall_s_ < 0 ? "no pose yet" : "no new pose", topics_.pose.c_str(), age, stale_s_);
+  return std::string(buf);
+}
+
+void RemoteRobot::stopRobot() {
+  auto h = toMsg(VelocityScrew{}, pose_stamp_s_, "end_effector");
+  stop_writer_.write(&h.msg);
+}
+
+}  // namespace gw::dds
