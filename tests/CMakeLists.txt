@@ -51,6 +51,17 @@ else()
 endif()
 gtest_discover_tests(gw_test_control_visp DISCOVERY_TIMEOUT 60)
 gw_test_folder(cli LIBS gw::core)
+if(GW_HAVE_DDS)  # remote transmission (core/middleware): loopback only, one DDS domain per test
+  gw_test_folder(middleware LIBS gw::middleware)
+  add_dependencies(gw_test_middleware grasp-cli grasp-robot)
+  target_compile_definitions(gw_test_middleware PRIVATE GW_CLI_PATH="$<TARGET_FILE:grasp-cli>"
+    GW_ROBOT_PATH="$<TARGET_FILE:grasp-robot>")
+  find_package(fastcdr QUIET)  # independent CDR encoder for the golden-bytes test
+  if(fastcdr_FOUND)
+    target_link_libraries(gw_test_middleware PRIVATE fastcdr)
+    target_compile_definitions(gw_test_middleware PRIVATE GW_HAVE_FASTCDR)
+  endif()
+endif()
 if(GW_BUILD_GUI)
   # GUI tests: Qt offscreen; their own precompiled header (Qt flags differ).
   function(gw_gui_test_folder NAME)

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <vector>
 
+#include <dds/ddsi/ddsi_serdata.h>
+
 namespace gw::dds {
 
 dds_return_t check(dds_return_t rc, const std::string& what) {
@@ -103,6 +105,25 @@ int Reader::take(const std::function<void(const void*, const dds_sample_info_t&)
       }
     if (n > 0) dds_return_loan(reader_.handle(), samples, n);
     if (n < kBatch) return total;
+  }
+}
+
+std::vector<std::vector<unsigned char>> Reader::takeSerialized() {
+  std::vector<std::vector<unsigned char>> out;
+  for (;;) {
+    struct ddsi_serdata* d[16];
+    dds_sample_info_t infos[16];
+    const dds_return_t n = check(dds_takecdr(reader_.handle(), d, 16, infos, DDS_ANY_STATE),
+                                 "cannot take serialized data from '" + topic_name_ + "'");
+    for (int i = 0; i < n; ++i) {
+      if (infos[i].valid_data) {
+        std::vector<unsigned char> bytes(ddsi_serdata_size(d[i]));
+        ddsi_serdata_to_ser(d[i], 0, bytes.size(), bytes.data());
+        out.push_back(std::move(bytes));
+      }
+      ddsi_serdata_unref(d[i]);
+    }
+    if (n < 16) return out;
   }
 }
 

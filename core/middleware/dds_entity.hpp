@@ -9,6 +9,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <dds/dds.h>
 
@@ -77,6 +78,9 @@ class Reader {
          QosProfile qos);
   /// Takes every received sample (oldest first), calling `fn` on each valid one; returns the count.
   int take(const std::function<void(const void* sample, const dds_sample_info_t& info)>& fn);
+  /// Takes every received sample as its serialized bytes on the wire (CDR encapsulation
+  /// header included), oldest first.
+  std::vector<std::vector<unsigned char>> takeSerialized();
   /// Blocks until data is available or `timeout_s` passed; true if data is there.
   bool waitForData(double timeout_s);
   std::uint32_t matchedWriters() const;
