@@ -13,6 +13,13 @@
 
 namespace gw::cli {
 
+std::string poseText(const Eigen::Isometry3d& p) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%.6f %.6f %.6f m, yaw %.4f deg", p.translation().x(), p.translation().y(),
+                p.translation().z(), std::atan2(p.linear()(1, 0), p.linear()(0, 0)) * 180 / M_PI);
+  return buf;
+}
+
 #ifdef GW_HAVE_DDS
 namespace {
 
@@ -47,13 +54,9 @@ class DdsServo : public RemoteServo {
     return std::nullopt;
   }
   void stopRobot() override { robot_->stopRobot(); }
-  std::string lastPose() const override {
-    if (!robot_->pose()) return "unknown";
-    const Eigen::Isometry3d& p = *robot_->pose();
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "%.6f %.6f %.6f m, yaw %.4f deg", p.translation().x(), p.translation().y(),
-                  p.translation().z(), std::atan2(p.linear()(1, 0), p.linear()(0, 0)) * 180 / M_PI);
-    return buf;
+  std::string lastPose() override {
+    robot_->poll(dds::wallTimeS());  // the pose of the last frame may still be in the reader
+    return robot_->pose() ? poseText(*robot_->pose()) : "unknown";
   }
   std::string description() const override {
     return "robot " + opt_.ns + " over DDS (domain " + std::to_string(participant_->domain()) + ", " +

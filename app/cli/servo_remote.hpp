@@ -24,10 +24,13 @@ class RemoteServo {
   virtual std::optional<std::string> check() = 0;
   /// Zero velocity to the robot (end of the run, or a stop).
   virtual void stopRobot() = 0;
-  /// "x_m y_m z_m yaw_deg" of the last pose the robot published, or "unknown".
-  virtual std::string lastPose() const = 0;
+  /// poseText() of the last pose the robot published, or "unknown".
+  virtual std::string lastPose() = 0;
   virtual std::string description() const = 0;
 };
+
+/// "x y z m, yaw Y deg" of a pose wMe (6 decimals in metres, 4 in degrees).
+std::string poseText(const Eigen::Isometry3d& wMe);
 
 /// Connects `engine` to the remote robot (source + actuator; calibration from `scene`).
 /// UsageError when this grasp-cli was built without Cyclone DDS.
