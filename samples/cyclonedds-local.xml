@@ -9,6 +9,9 @@
         <NetworkInterface name="lo"/>
       </Interfaces>
       <AllowMulticast>false</AllowMulticast>
+      <!-- loopback MTU is 64 KiB: a 640x480 image in 5 datagrams instead of 230 -->
+      <MaxMessageSize>65000B</MaxMessageSize>
+      <FragmentSize>62000B</FragmentSize>
     </General>
     <Discovery>
       <ParticipantIndex>auto</ParticipantIndex>
@@ -18,7 +21,8 @@
       </Peers>
     </Discovery>
     <Internal>
-      <SocketReceiveBufferSize min="default"/>
+      <!-- as large as the kernel allows up to 4 MB (net.core.rmem_max), never an error -->
+      <SocketReceiveBufferSize min="default" max="4MB"/>
     </Internal>
   </Domain>
 </CycloneDDS>
