@@ -38,6 +38,7 @@ std::string graspLine(const Grasp& g) {
 
 struct TrackOptions {
   std::vector<std::string> inputs;
+  std::string source;  ///< --source: any openSource() spec (e.g. dds:/left/image_raw,/right/image_raw)
   std::string method = "moments", json;
   long frames = -1;
   bool frames_given = false, stereo = false, quiet = false;
@@ -70,17 +71,21 @@ int runTrack(const TrackOptions& opt) {
     opt.params->print(std::cout);
     return 0;
   }
-  requirePositionals(opt.inputs, 1, "missing SEQUENCE_DIR or SCENE.json", "one SEQUENCE_DIR or SCENE.json");
+  if (opt.source.empty())
+    requirePositionals(opt.inputs, 1, "missing SEQUENCE_DIR or SCENE.json", "one SEQUENCE_DIR or SCENE.json");
+  else if (!opt.inputs.empty())
+    throw UsageError("give either INPUT or --source, not both");
+  const std::string spec = opt.source.empty() ? opt.inputs[0] : opt.source;
   ParameterSet set = trackParameters();
   opt.params->apply(set);
   applyMethod(set, opt.method);
   const long max_frames = opt.frames;
   if (opt.frames_given && max_frames < 1) throw UsageError("--frames expects an integer >= 1");
 
-  auto source = openSource(opt.inputs[0]);
+  auto source = openSource(spec);
   const bool stereo = opt.stereo;
   if (stereo && !source->isStereo())
-    throw InputError(opt.inputs[0], "--stereo needs a stereo source (no right images)");
+    throw InputError(spec, "--stereo needs a stereo source (no right images)");
   const long limit = max_frames > 0 ? max_frames : (source->frameCount() >= 0 ? source->frameCount() : 20);
 
   const PerceptionParams pp = PerceptionParams::fromParameters(set);
@@ -147,6 +152,11 @@ int runTrack(const TrackOptions& opt) {
 Runner defineTrack(CLI::App& app) {
   auto o = std::make_shared<TrackOptions>();
   app.add_option("INPUT", o->inputs, "a sequence folder (left/, right/) or a simulated scene (SCENE.json)");
+  app.add_option(
+         "--source", o->source,
+         "instead of INPUT, any source (sources/open_source.hpp), e.g. dds:/left/image_raw,/right/image_raw: "
+         "a stereo pair from two ROS 2 image topics, stamps paired")
+      ->type_name("SOURCE");
   app.add_option("--method", o->method, "translation of the grasp between frames and to the right image")
       ->type_name("moments|bspline|homography-first|homography-previous");
   app.add_flag("--stereo", o->stereo, "also track the grasp to the right images (external tracking)");
