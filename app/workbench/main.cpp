@@ -30,6 +30,9 @@
 #include "main_window.hpp"
 #include "session.hpp"
 #include "widgets/image_panel.hpp"
+#ifdef GW_HAVE_DDS
+#include "middleware/dds_frame_source.hpp"
+#endif
 
 namespace {
 
@@ -118,6 +121,9 @@ int runBenchmark(gw::app::MainWindow& w, gw::app::Session& s, int n) {
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
+#ifdef GW_HAVE_DDS
+  gw::dds::registerDdsSource();  // sources "dds:/left/image_raw,/right/image_raw"
+#endif
   QApplication::setApplicationName("Grasp Workbench");
   QApplication::setOrganizationName("GraspWorkbench");
   QApplication::setApplicationVersion("0.1.0");
@@ -127,7 +133,8 @@ int main(int argc, char** argv) {
   cli.addHelpOption();
   cli.addVersionOption();
   cli.addPositionalArgument("source",
-                            "image, sequence folder, video, scene (.json), session (.gwsession) or camera:N");
+                            "image, sequence folder, video, scene (.json), session (.gwsession), camera:N or "
+                            "dds:LEFT_TOPIC,RIGHT_TOPIC");
   QCommandLineOption play_opt("play", "start playing");
   QCommandLineOption fps_opt("fps", "playback rate", "N", "30");
   QCommandLineOption shot_opt("screenshot", "grab the window to FILE before quitting", "FILE");

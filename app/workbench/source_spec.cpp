@@ -57,6 +57,8 @@ const char* kindName(SourceSpec::Kind k) {
       return "video";
     case SourceSpec::Kind::Camera:
       return "camera";
+    case SourceSpec::Kind::Remote:
+      return "remote";
   }
   return "none";
 }
@@ -75,7 +77,7 @@ SourceSpec SourceSpec::fromJson(const nlohmann::json& j) {
     throw InputError("session", "\"source\" must be an object with a \"kind\"");
   const std::string k = j["kind"].get<std::string>();
   SourceSpec s;
-  for (Kind c : {Kind::None, Kind::Scene, Kind::Image, Kind::Folder, Kind::Video, Kind::Camera})
+  for (Kind c : {Kind::None, Kind::Scene, Kind::Image, Kind::Folder, Kind::Video, Kind::Camera, Kind::Remote})
     if (k == kindName(c)) s.kind = c;
   if (s.kind == Kind::None && k != "none") throw InputError("session", "unknown source kind \"" + k + "\"");
   s.path = QString::fromStdString(j.value("path", std::string()));
@@ -85,6 +87,10 @@ SourceSpec SourceSpec::fromJson(const nlohmann::json& j) {
 SourceSpec SourceSpec::guess(const QString& path) {
   SourceSpec s;
   s.path = path;
+  if (path.startsWith("dds:")) {
+    s.kind = Kind::Remote;
+    return s;
+  }
   if (path.startsWith("camera:")) {
     s.kind = Kind::Camera;
     s.path = path.mid(7);
@@ -129,6 +135,9 @@ void openSourceSpec(Engine& engine, const SourceSpec& spec) {
       return;
     case SourceSpec::Kind::Camera:
       engine.setSource(openSource("camera:" + path));
+      return;
+    case SourceSpec::Kind::Remote:
+      engine.setSource(openSource(path));  // registered schemes, e.g. dds: (core/middleware)
       return;
   }
 }

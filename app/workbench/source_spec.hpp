@@ -13,7 +13,7 @@ class Engine;
 namespace gw::app {
 
 struct SourceSpec {
-  enum class Kind { None, Scene, Image, Folder, Video, Camera };
+  enum class Kind { None, Scene, Image, Folder, Video, Camera, Remote };
   Kind kind = Kind::None;
   QString path;  ///< file / folder path, or the camera index as text
 
@@ -23,7 +23,8 @@ struct SourceSpec {
   static SourceSpec fromJson(
       const nlohmann::json& j);  ///< ParameterError-free: throws InputError("session", ...)
   /// Guesses the kind of a path from the file system: folder, scene (.json), video
-  /// (.avi .mp4 .mkv .mov .mpg), image (everything else), camera ("camera:N").
+  /// (.avi .mp4 .mkv .mov .mpg), image (everything else), camera ("camera:N"), remote
+  /// ("dds:/left/image_raw,/right/image_raw": two ROS 2 image topics, core/middleware).
   static SourceSpec guess(const QString& path);
   bool operator==(const SourceSpec&) const = default;
 };

@@ -13,8 +13,8 @@
 #include <memory>
 #include <string>
 
-#include "middleware/dds_entity.hpp"
 #include "architecture/frame_source.hpp"
+#include "middleware/dds_entity.hpp"
 
 namespace gw::dds {
 

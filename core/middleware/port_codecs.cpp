@@ -5,6 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "common/error.hpp"
 #include "middleware/ros_names.hpp"
 
 namespace gw::dds {
@@ -100,11 +101,13 @@ Holder<GraspPointsMsg> toMsg(const TrackedGrasp& g, double stamp_s, const std::s
   Holder<GraspPointsMsg> h;
   setHeader(h, stamp_s, frame_id);
   h.text1 = g.status;
+  h.text2 = enumName(g.state);
   h.msg.valid = g.valid;
   h.msg.new_grasp = g.new_grasp;
   h.msg.p1 = {g.p1_px.x, g.p1_px.y};
   h.msg.p2 = {g.p2_px.x, g.p2_px.y};
   h.msg.status = text(h.text1);
+  h.msg.state = text(h.text2);
   return h;
 }
 
@@ -115,6 +118,11 @@ TrackedGrasp fromMsg(const GraspPointsMsg& m) {
   g.p1_px = {m.p1.x_px, m.p1.y_px};
   g.p2_px = {m.p2.x_px, m.p2.y_px};
   g.status = m.status ? m.status : "";
+  try {
+    g.state = parseEnum<FollowStatus>(m.state ? m.state : "");
+  } catch (const ParameterError& e) {
+    throw DdsError(std::string("GraspPoints: ") + e.what());
+  }
   return g;
 }
 

@@ -56,6 +56,7 @@ Holder<ImageMsg> toMsg(const cv::Mat& image, double stamp_s, const std::string& 
 cv::Mat fromMsg(const ImageMsg& m);
 
 Holder<GraspPointsMsg> toMsg(const TrackedGrasp& g, double stamp_s, const std::string& frame_id);
+/// DdsError for an unknown state name.
 TrackedGrasp fromMsg(const GraspPointsMsg& m);
 
 /// Status as toString(TargetStatus); target_px / target_m in the order

@@ -137,7 +137,8 @@ TEST(PortProxies, CarryEveryPortTypeFromOneStoreToAnother) {
     in.waitForData(0, 0.01);  // discovery
   sa.put<gw::VelocityScrew>("v", gw::VelocityScrew::fourDof(0.01, 0.02, 0.03, 0.04));
   sa.put<cv::Mat>("i", cv::Mat(cv::Mat1b(3, 4, 7)));
-  sa.put<gw::TrackedGrasp>("g", gw::TrackedGrasp{true, false, {1, 2}, {3, 4}, "tracked"});
+  sa.put<gw::TrackedGrasp>(
+      "g", gw::TrackedGrasp{true, false, {1, 2}, {3, 4}, gw::FollowStatus::Tracked, "tracked"});
   out.process(pout);
   out.process(pout);  // nothing fresh: nothing sent again
   EXPECT_EQ(out.messagesSent(), 3);
@@ -150,6 +151,7 @@ TEST(PortProxies, CarryEveryPortTypeFromOneStoreToAnother) {
   EXPECT_EQ(sb.require<cv::Mat>("i")->at<unsigned char>(2, 3), 7);
   EXPECT_EQ(sb.require<gw::TrackedGrasp>("g")->status, "tracked");
   EXPECT_EQ(sb.require<gw::TrackedGrasp>("g")->p2_px, cv::Point2d(3, 4));
+  EXPECT_EQ(sb.require<gw::TrackedGrasp>("g")->state, gw::FollowStatus::Tracked);
 }
 
 TEST(PortProxies, APortTypeWithoutCodecIsAnErrorNamingThePort) {
