@@ -1,0 +1,6 @@
+# What the robot does and why (watchdog, refused command ...).
+std_msgs/Header header
+string state
+string reason
+uint32 commands_received
+uint32 commands_refused
