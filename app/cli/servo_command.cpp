@@ -9,6 +9,7 @@
 #include "options.hpp"
 #include "pipeline/engine.hpp"
 #include "pipeline/frame_csv.hpp"
+#include "servo_remote.hpp"
 #include "simulation/simulated_world.hpp"
 #include "target/landmark.hpp"
 
@@ -26,6 +27,8 @@ struct ServoOptions {
   std::string dof, interaction, csv, calib, start;
   double lambda_per_s = 0.3;
   long frames = 1500, max_stopped = 50;
+  std::string robot = "sim";  ///< sim: in-process; dds: another process (servo_remote.hpp)
+  RemoteOptions remote;
   CLI::Option* lambda_opt = nullptr;
   std::unique_ptr<Engine> engine = std::make_unique<Engine>();
   std::unique_ptr<ParameterOptions> params;
@@ -51,17 +54,10 @@ Eigen::Isometry3d parseStart(const std::string& text) {
   return poseXyzYaw(v[0], v[1], v[2], v[3] * M_PI / 180);
 }
 
-int runServo(ServoOptions& opt) {
-  if (opt.params->listRequested()) {
-    opt.params->print(std::cout);
-    return 0;
-  }
-  if (opt.scenes.size() != 1) throw UsageError("expected one scene file");
-  const std::string scene_path = opt.scenes[0];
-  Scene scene = loadScene(scene_path);
+/// Applies the options to the engine (parameters, landmark) and the scene (start pose).
+void configure(ServoOptions& opt, Scene& scene) {
   if (!opt.start.empty()) scene.wMe0 = parseStart(opt.start);
-  Engine& engine = *opt.engine;
-  ParameterSet& ps = engine.parameters();
+  ParameterSet& ps = opt.engine->parameters();
   opt.params->apply(ps);
   if (!opt.dof.empty()) {
     if (opt.dof != "4" && opt.dof != "6") throw UsageError("--dof must be 4 or 6");
@@ -69,39 +65,25 @@ int runServo(ServoOptions& opt) {
   }
   if (opt.lambda_opt->count()) ps.set("lambda_per_s", opt.lambda_per_s);
   if (!opt.interaction.empty()) ps.set("interaction_matrix", opt.interaction);
-  const long frames = opt.frames;
-  const long max_stopped = opt.max_stopped;
-  if (frames <= 0) throw UsageError("--frames must be > 0");
+  if (opt.frames <= 0) throw UsageError("--frames must be > 0");
   if (!opt.calib.empty()) {
     auto lm = loadLandmark(opt.calib);
     if (!lm) throw InputError(opt.calib, "has no \"landmark\" section (run grasp-cli landmark first)");
-    engine.setLandmark(lm);
+    opt.engine->setLandmark(lm);
   }
-  engine.setSource(std::make_unique<SimulatedWorld>(scene));
+  if (opt.robot != "sim" && opt.robot != "dds") throw UsageError("--robot must be sim or dds");
+  if (!(opt.remote.stale_s > 0)) throw UsageError("--stale must be > 0 s");
+}
 
-  FrameCsv csv;
-  std::shared_ptr<const FrameResult> r;
-  long n = 0, stopped_run = 0, searches = 0;
-  while (n < frames && !engine.finished()) {
-    r = engine.step();
-    if (!r) break;
-    ++n;
-    searches += r->search_ran ? 1 : 0;
-    stopped_run = r->control.state == ControlState::Stopped ? stopped_run + 1 : 0;
-    if (!opt.csv.empty()) csv.add(*r);
-    if (stopped_run >= max_stopped) break;
-  }
-  if (!opt.csv.empty()) writeOutput(opt.csv, csv.text());
-  if (!r) {
-    std::cout << "servo: no frame was produced\n";
-    return 0;
-  }
-  const ControlOutput& c = r->control;
-  std::cout << "scene: " << scene_path << " (" << scene.name << "), " << ps.getString("control_dof")
+void printSummary(const ServoOptions& opt, const Scene& scene, const FrameResult& r, long n, long searches,
+                  RemoteServo* remote) {
+  const ControlOutput& c = r.control;
+  const ParameterSet& ps = opt.engine->parameters();
+  std::cout << "scene: " << opt.scenes[0] << " (" << scene.name << "), " << ps.getString("control_dof")
             << " d.o.f., lambda " << ps.getDouble("lambda_per_s") << " 1/s, interaction matrix "
             << ps.getString("interaction_matrix") << "\n";
   if (c.state == ControlState::Converged)
-    std::cout << "result: CONVERGED after " << n << " frames (" << fmt(r->time_s, 4) << " s simulated)\n";
+    std::cout << "result: CONVERGED after " << n << " frames (" << fmt(r.time_s, 4) << " s simulated)\n";
   else if (c.state == ControlState::Stopped)
     std::cout << "result: NOT converged: stopped after " << n << " frames (" << toString(c.reason)
               << "): " << c.reason_text << "\n";
@@ -109,15 +91,66 @@ int runServo(ServoOptions& opt) {
     std::cout << "result: NOT converged within " << n << " frames (still moving)\n";
   std::cout << "final pixel error: " << fmt(c.pixel_error_px, 4)
             << " px (max over the 4 image points), feature error " << fmt(c.error_norm, 4) << "\n";
-  if (r->robot.desired_known)
-    std::cout << "final pose error: " << fmt(r->robot.position_error_m * 1000, 4) << " mm, yaw "
-              << fmt(r->robot.yaw_error_deg, 4) << " deg (ground truth)\n";
+  if (r.robot.desired_known)
+    std::cout << "final pose error: " << fmt(r.robot.position_error_m * 1000, 4) << " mm, yaw "
+              << fmt(r.robot.yaw_error_deg, 4) << " deg (ground truth)\n";
+  else if (remote)
+    std::cout << "final pose error: no ground truth here (remote robot; its pose is below)\n";
   else
     std::cout << "final pose error: unknown (no target was computed)\n";
-  std::cout << "grasp searches: " << searches << ", target: " << toString(r->target.status)
-            << (r->target.message.empty() ? "" : " (" + r->target.message + ")") << "\n";
+  std::cout << "grasp searches: " << searches << ", target: " << toString(r.target.status)
+            << (r.target.message.empty() ? "" : " (" + r.target.message + ")") << "\n";
   if (!c.rank_note.empty()) std::cout << "note: " << c.rank_note << "\n";
   if (!c.dof_warning.empty()) std::cout << "WARNING: " << c.dof_warning << "\n";
+  if (remote)
+    std::cout << "robot pose (last published): " << remote->lastPose() << "\n";
+  else if (r.robot.available)
+    std::cout << "robot pose (last frame): " << poseText(r.robot.wMe) << "\n";
+}
+
+int runServo(ServoOptions& opt) {
+  if (opt.params->listRequested()) {
+    opt.params->print(std::cout);
+    return 0;
+  }
+  if (opt.scenes.size() != 1) throw UsageError("expected one scene file");
+  Scene scene = loadScene(opt.scenes[0]);
+  configure(opt, scene);
+  Engine& engine = *opt.engine;
+  std::unique_ptr<RemoteServo> remote;
+  if (opt.robot == "dds") {
+    remote = connectRemoteRobot(engine, scene, opt.remote);
+    std::cout << "robot: " << remote->description() << std::endl;
+  } else {
+    engine.setSource(std::make_unique<SimulatedWorld>(scene));
+  }
+  FrameCsv csv;
+  std::shared_ptr<const FrameResult> r;
+  std::string stop_why;
+  long n = 0, stopped_run = 0, searches = 0;
+  while (n < opt.frames && !engine.finished()) {
+    r = engine.step();
+    if (!r) break;
+    if (remote) stop_why = remote->check().value_or("");
+    if (!stop_why.empty()) break;
+    ++n;
+    searches += r->search_ran ? 1 : 0;
+    stopped_run = r->control.state == ControlState::Stopped ? stopped_run + 1 : 0;
+    if (!opt.csv.empty()) csv.add(*r);
+    if (stopped_run >= opt.max_stopped) break;
+    if (remote && r->control_ran && r->control.state == ControlState::Converged) break;
+  }
+  if (remote) remote->stopRobot();
+  if (!opt.csv.empty()) writeOutput(opt.csv, csv.text());
+  if (!stop_why.empty()) {
+    std::cout << "result: STOPPED after " << n << " frames: " << stop_why << " (zero velocity sent)\n";
+    return 1;
+  }
+  if (!r) {
+    std::cout << "servo: no frame was produced\n";
+    return 0;
+  }
+  printSummary(opt, scene, *r, n, searches, remote.get());
   return 0;
 }
 
@@ -143,13 +176,26 @@ Runner defineServo(CLI::App& app) {
       ->type_name("x_m,y_m,z_m,yaw_deg");
   app.add_option("--calib", o->calib, "calibration file whose landmark the target generator uses")
       ->type_name("CALIB_WITH_LANDMARK");
+  app.add_option(
+         "--robot", o->robot,
+         "sim: the simulated robot in this process (default); dds: a robot and stereo head in another "
+         "process (grasp-robot, or a ROS 2 driver) over DDS; exit 1 when its state goes stale")
+      ->type_name("sim|dds");
+  app.add_option("--ns", o->remote.ns, "--robot dds: ROS namespace of the robot's topics (default /robot1)")
+      ->type_name("/NS");
+  app.add_option("--stale", o->remote.stale_s,
+                 "--robot dds: stop when the robot's pose is older (default 0.5 s)")
+      ->type_name("SECONDS")
+      ->check(numberText());
   o->params = std::make_unique<ParameterOptions>(app, o->engine->parameters().specs());
   return [o] { return runServo(*o); };
 }
 
-const Registration reg{
-    "servo", "closed-loop visual servoing on a simulated scene; prints a summary, CSV one row per frame",
-    &defineServo};
+const Registration reg{"servo",
+                       "closed-loop visual servoing on a simulated scene (robot in-process, or over DDS with "
+                       "--robot dds); prints a "
+                       "summary, CSV one row per frame",
+                       &defineServo};
 
 }  // namespace
 }  // namespace gw::cli
