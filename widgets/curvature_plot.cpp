@@ -19,6 +19,7 @@ CurvaturePlot::CurvaturePlot(QWidget* parent) : QWidget(parent) {
   contour_box_->setObjectName("contourBox");
   top->addWidget(contour_box_);
   info_ = new QLabel(this);
+  info_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);  // never widens the window
   top->addWidget(info_, 1);
   layout->addLayout(top);
   plot_ = new QCustomPlot(this);
@@ -89,11 +90,7 @@ void CurvaturePlot::setHighlight(int contour, int index) {
   }
 }
 
-void CurvaturePlot::rebuild() {
-  plot_->clearGraphs();
-  plot_->clearItems();
-  tracer_ = nullptr;
-  const GraspSearchResult* gs = frame_ ? &frame_->left_search : nullptr;
+void CurvaturePlot::updateContourBox(const GraspSearchResult* gs) {
   const int n_contours = gs ? static_cast<int>(gs->curvature_deg.size()) : 0;
   if (contour_box_->count() != n_contours) {
     contour_box_->clear();
@@ -107,7 +104,68 @@ void CurvaturePlot::rebuild() {
   }
   if (contour_ >= n_contours) contour_ = 0;
   contour_box_->setCurrentIndex(contour_);
-  if (!gs || n_contours == 0) {
+}
+
+void CurvaturePlot::addRegionShading(const GraspSearchResult& gs, int n) {
+  // Grasp regions shaded (may wrap around the end of the contour): one filled graph of
+  // flat segments separated by NaN gaps, drawn on the background layer — one item to
+  // draw instead of one translucent rectangle per region (measured: 17 regions cost ~4.6 ms
+  // per replot as rectangles).
+  QVector<double> shade_x, shade_y;
+  auto shade = [&](double a, double b) {
+    shade_x << a - 0.5 << b + 0.5 << b + 0.5;
+    shade_y << 185 << 185 << std::numeric_limits<double>::quiet_NaN();
+  };
+  for (const GraspRegion& r : gs.regions) {
+    if (r.contour != contour_) continue;
+    if (r.last >= r.first)
+      shade(r.first, r.last);
+    else {
+      shade(r.first, n - 1);
+      shade(0, r.last);
+    }
+  }
+  QCPGraph* regions_graph = plot_->addGraph();  // graph(0) stays the curvature
+  regions_graph->setName(tr("grasp regions"));
+  regions_graph->setLayer("background");
+  regions_graph->setPen(Qt::NoPen);
+  regions_graph->setBrush(QColor(255, 215, 0, 70));
+  regions_graph->setAntialiasedFill(false);
+  regions_graph->setData(shade_x, shade_y, true);
+}
+
+void CurvaturePlot::addSelectionAndTracer(const GraspSearchResult& gs, QCPGraph* curve, int n) {
+  // The selected grasp's contact points on this contour.
+  const int sel = selected_ >= 0 ? selected_ : gs.selected;
+  if (sel >= 0 && sel < static_cast<int>(gs.grasps.size())) {
+    const Grasp& gr = gs.grasps[static_cast<std::size_t>(sel)];
+    for (const LocationCoord& l : {gr.p1_loc, gr.p2_loc}) {
+      if (l.contour != contour_) continue;
+      auto* v = new QCPItemStraightLine(plot_);
+      v->point1->setCoords(l.point, 0);
+      v->point2->setCoords(l.point, 1);
+      v->setPen(QPen(QColor(230, 40, 40), 1.5));
+    }
+  }
+  tracer_ = new QCPItemTracer(plot_);
+  tracer_->setGraph(curve);
+  tracer_->setStyle(QCPItemTracer::tsCircle);
+  tracer_->setSize(9);
+  tracer_->setPen(QPen(QColor(255, 0, 255), 2));
+  tracer_->setVisible(false);
+  if (hl_contour_ == contour_ && hl_index_ >= 0 && hl_index_ < n) {
+    tracer_->setGraphKey(hl_index_);
+    tracer_->setVisible(true);
+  }
+}
+
+void CurvaturePlot::rebuild() {
+  plot_->clearGraphs();
+  plot_->clearItems();
+  tracer_ = nullptr;
+  const GraspSearchResult* gs = frame_ ? &frame_->left_search : nullptr;
+  updateContourBox(gs);
+  if (!gs || gs->curvature_deg.empty()) {
     info_->setText(tr("no grasp search"));
     plot_->replot(QCustomPlot::rpQueuedReplot);
     return;
@@ -125,35 +183,11 @@ void CurvaturePlot::rebuild() {
   plot_->xAxis->setRange(0, std::max(1, n - 1));
   plot_->yAxis->setRange(ymin, 185);
 
-  // Grasp regions shaded (may wrap around the end of the contour): one filled graph of
-  // flat segments separated by NaN gaps, drawn on the background layer — one item to
-  // draw instead of one translucent rectangle per region (measured: 17 regions cost ~4.6 ms
-  // per replot as rectangles).
-  QVector<double> shade_x, shade_y;
-  auto shade = [&](double a, double b) {
-    shade_x << a - 0.5 << b + 0.5 << b + 0.5;
-    shade_y << 185 << 185 << std::numeric_limits<double>::quiet_NaN();
-  };
-  for (const GraspRegion& r : gs->regions) {
-    if (r.contour != contour_) continue;
-    if (r.last >= r.first)
-      shade(r.first, r.last);
-    else {
-      shade(r.first, n - 1);
-      shade(0, r.last);
-    }
-  }
   QCPGraph* g = plot_->addGraph();
   g->setData(x, y, true);
   g->setPen(QPen(QColor(20, 90, 200), 1.0));  // 1.5 px doubled the replot time (raster stroker)
   g->setName(tr("alpha_i"));
-  QCPGraph* regions_graph = plot_->addGraph();  // graph(0) stays the curvature
-  regions_graph->setName(tr("grasp regions"));
-  regions_graph->setLayer("background");
-  regions_graph->setPen(Qt::NoPen);
-  regions_graph->setBrush(QColor(255, 215, 0, 70));
-  regions_graph->setAntialiasedFill(false);
-  regions_graph->setData(shade_x, shade_y, true);
+  addRegionShading(*gs, n);
 
   auto* thr = new QCPItemStraightLine(plot_);
   thr->point1->setCoords(0, alpha_deg_);
@@ -165,29 +199,7 @@ void CurvaturePlot::rebuild() {
                     "<span style='color:#e02828'>| selected grasp points</span>")
                      .arg(alpha_deg_, 0, 'f', 1)
                      .arg(regions));
-
-  // The selected grasp's contact points on this contour.
-  const int sel = selected_ >= 0 ? selected_ : gs->selected;
-  if (sel >= 0 && sel < static_cast<int>(gs->grasps.size())) {
-    const Grasp& gr = gs->grasps[static_cast<std::size_t>(sel)];
-    for (const LocationCoord& l : {gr.p1_loc, gr.p2_loc}) {
-      if (l.contour != contour_) continue;
-      auto* v = new QCPItemStraightLine(plot_);
-      v->point1->setCoords(l.point, 0);
-      v->point2->setCoords(l.point, 1);
-      v->setPen(QPen(QColor(230, 40, 40), 1.5));
-    }
-  }
-  tracer_ = new QCPItemTracer(plot_);
-  tracer_->setGraph(g);
-  tracer_->setStyle(QCPItemTracer::tsCircle);
-  tracer_->setSize(9);
-  tracer_->setPen(QPen(QColor(255, 0, 255), 2));
-  tracer_->setVisible(false);
-  if (hl_contour_ == contour_ && hl_index_ >= 0 && hl_index_ < n) {
-    tracer_->setGraphKey(hl_index_);
-    tracer_->setVisible(true);
-  }
+  addSelectionAndTracer(*gs, g, n);
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 

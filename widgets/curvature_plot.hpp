@@ -12,6 +12,7 @@
 
 class QCustomPlot;
 class QCPItemTracer;
+class QCPGraph;
 class QComboBox;
 class QLabel;
 
@@ -35,6 +36,9 @@ class CurvaturePlot : public QWidget {
 
  private:
   void rebuild();
+  void updateContourBox(const GraspSearchResult* gs);
+  void addRegionShading(const GraspSearchResult& gs, int n);
+  void addSelectionAndTracer(const GraspSearchResult& gs, QCPGraph* curve, int n);
   QCustomPlot* plot_ = nullptr;
   QComboBox* contour_box_ = nullptr;
   QLabel* info_ = nullptr;

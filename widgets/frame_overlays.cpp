@@ -106,6 +106,141 @@ bool searchMatchesContours(const FrameResult& f, const ObjectDescription& obj) {
   return true;
 }
 
+void addMaskShapes(OverlayLayer& L, const PerceptionResult& per) {
+  if (per.binarization.mask.empty()) return;
+  OverlayShape s = shape(OverlayShape::Kind::Image, Qt::transparent);
+  s.image = maskImage(per.binarization.mask);
+  s.rect = QRectF(0, 0, per.binarization.mask.cols, per.binarization.mask.rows);
+  L.shapes.push_back(std::move(s));
+}
+
+/// External (or internal) contours of every object; the selected object's in colour.
+void addContourShapes(OverlayLayer& L, const PerceptionResult& per, bool external) {
+  for (std::size_t o = 0; o < per.objects.size(); ++o) {
+    const bool sel = static_cast<int>(o) == per.selected;
+    for (const Contour& c : per.objects[o].contours) {
+      if (c.external != external) continue;
+      OverlayShape s =
+          shape(OverlayShape::Kind::Polyline,
+                sel ? (external ? QColor(0, 230, 90) : QColor(255, 150, 0)) : QColor(150, 150, 150, 170),
+                sel ? 2.0 : 1.0);
+      s.points = contourPolyline(c);
+      L.shapes.push_back(std::move(s));
+    }
+  }
+}
+
+/// The m-sampled (reference) points of the selected object.
+void addSampleShapes(OverlayLayer& L, const ObjectDescription& obj) {
+  OverlayShape s = shape(OverlayShape::Kind::Points, QColor(255, 255, 255), 0.5);
+  s.radius_px = 1.8;
+  for (const Contour& c : obj.contours)
+    for (int i : c.reference)
+      if (i >= 0 && i < static_cast<int>(c.points.size()))
+        s.points << q(c.points[static_cast<std::size_t>(i)]);
+  L.shapes.push_back(std::move(s));
+}
+
+/// Centroid and the inertia axes (half lengths 2 sqrt(lambda / area)).
+void addCentroidShapes(OverlayLayer& L, const ObjectDescription& obj) {
+  const ShapeMoments& m = obj.moments;
+  const double area = std::max(1.0, m.area_px2);
+  const double lmax = std::max(m.inertia_min, m.inertia_max), lmin = std::min(m.inertia_min, m.inertia_max);
+  const double a = 2.0 * std::sqrt(std::max(0.0, lmax) / area),
+               b = 2.0 * std::sqrt(std::max(0.0, lmin) / area);
+  const cv::Point2d e(std::cos(m.theta_min_rad), std::sin(m.theta_min_rad)), n(-e.y, e.x);
+  OverlayShape axes = shape(OverlayShape::Kind::Segments, QColor(0, 220, 255), 1.5);
+  axes.points << q(m.centroid_px - e * a) << q(m.centroid_px + e * a) << q(m.centroid_px - n * b)
+              << q(m.centroid_px + n * b);
+  axes.dashed = true;
+  L.shapes.push_back(std::move(axes));
+  OverlayShape c = shape(OverlayShape::Kind::Points, QColor(0, 220, 255), 1.0);
+  c.points = {q(m.centroid_px)};
+  c.radius_px = 4;
+  L.shapes.push_back(std::move(c));
+}
+
+void addRegionShapes(OverlayLayer& L, const GraspSearchResult& gs, const ObjectDescription& obj) {
+  for (const GraspRegion& r : gs.regions) {
+    if (r.contour < 0 || r.contour >= static_cast<int>(obj.contours.size())) continue;
+    const auto& pts = obj.contours[static_cast<std::size_t>(r.contour)].points;
+    const int n = static_cast<int>(pts.size());
+    if (n == 0) continue;
+    OverlayShape s = shape(OverlayShape::Kind::Polyline, QColor(255, 230, 0, 220), 4.0);
+    for (int i = r.first, k = 0; k <= n; i = (i + 1) % n, ++k) {
+      s.points << q(pts[static_cast<std::size_t>(std::clamp(i, 0, n - 1))]);
+      if (i == r.last) break;
+    }
+    L.shapes.push_back(std::move(s));
+  }
+}
+
+/// Compatible region pairs, centre to centre: squeezing and expanding in two colours.
+void addPairShapes(OverlayLayer& L, const FrameResult& f, const GraspSearchResult& gs) {
+  OverlayShape sq = shape(OverlayShape::Kind::Segments, QColor(200, 120, 255, 200), 1.0);
+  OverlayShape ex = sq;
+  ex.color = QColor(255, 120, 200, 200);
+  sq.dashed = ex.dashed = true;
+  for (const CompatiblePair& p : gs.pairs) {
+    if (p.region1 < 0 || p.region2 < 0 || p.region1 >= static_cast<int>(gs.regions.size()) ||
+        p.region2 >= static_cast<int>(gs.regions.size()))
+      continue;
+    const GraspRegion& a = gs.regions[static_cast<std::size_t>(p.region1)];
+    const GraspRegion& b = gs.regions[static_cast<std::size_t>(p.region2)];
+    const auto pa = contourPoint(f, 0, a.contour, a.center), pb = contourPoint(f, 0, b.contour, b.center);
+    if (!pa || !pb) continue;
+    (p.type == GraspType::Squeezing ? sq : ex).points << *pa << *pb;
+  }
+  L.shapes.push_back(std::move(sq));
+  L.shapes.push_back(std::move(ex));
+}
+
+void addCandidateShapes(OverlayLayer& L, const GraspSearchResult& gs) {
+  for (std::size_t i = 0; i < gs.grasps.size() && i < 300; ++i) {
+    const Grasp& g = gs.grasps[i];
+    addGrasp(L, g, g.eval.stable() ? QColor(120, 255, 120, 150) : QColor(255, 90, 90, 90), 1.0);
+  }
+}
+
+void addSelectedShapes(OverlayLayer& L, const FrameResult& f, const OverlayOptions& opt) {
+  const GraspSearchResult& gs = f.left_search;
+  // Without a search this frame, left_search is the last search's copy (its grasp lies
+  // where the object was then): show the grasp the tracker applies to this frame's object.
+  const bool tracked =
+      !f.search_ran && opt.selected_grasp < 0 && f.left_tracking && f.left_tracking->has_grasp;
+  const int idx = opt.selected_grasp >= 0 ? opt.selected_grasp : gs.selected;
+  if (tracked)
+    addSelected(L, f.left_tracking->grasp, opt.cone_half_angle_deg);
+  else if (idx >= 0 && idx < static_cast<int>(gs.grasps.size()))
+    addSelected(L, gs.grasps[static_cast<std::size_t>(idx)], opt.cone_half_angle_deg);
+}
+
+/// The finger tips at the grasp points of this image (and, right image, the grasp segment).
+void addFingerShapes(OverlayLayer& L, const FrameResult& f, const OverlayOptions& opt) {
+  const bool left = opt.side == 0;
+  const ImageGrasp& g = f.grasp[static_cast<std::size_t>(left ? 0 : 1)];
+  if (!g.valid) return;
+  const cv::Point2d d = g.p2_px - g.p1_px;
+  const double len = cv::norm(d);
+  if (len > 1e-9) {
+    const cv::Point2d u = d / len, n(-u.y, u.x);
+    const double hw = opt.finger_width_px / 2.0, depth = std::max(6.0, opt.finger_width_px);
+    // Each finger tip: a rectangle of the finger width, outside the grasp segment.
+    for (auto [p, dir] : {std::pair{g.p1_px, -u}, std::pair{g.p2_px, u}}) {
+      OverlayShape s = shape(OverlayShape::Kind::Polygon, QColor(255, 255, 255), 1.2);
+      s.fill = QColor(255, 255, 255, 70);
+      s.points << q(p + n * hw) << q(p + n * hw + dir * depth) << q(p - n * hw + dir * depth)
+               << q(p - n * hw);
+      L.shapes.push_back(std::move(s));
+    }
+  }
+  if (!left) {
+    OverlayShape s = shape(OverlayShape::Kind::Segments, QColor(255, 40, 40), 2.5);
+    s.points = {q(g.p1_px), q(g.p2_px)};
+    L.shapes.push_back(std::move(s));
+  }
+}
+
 }  // namespace
 
 std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptions& opt) {
@@ -117,55 +252,13 @@ std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptio
     out.push_back(OverlayLayer{QString::fromLatin1(id), QString(), {}});
     return &out.back();
   };
-
-  if (OverlayLayer* L = layer("mask"); L && !per.binarization.mask.empty()) {
-    OverlayShape s = shape(OverlayShape::Kind::Image, Qt::transparent);
-    s.image = maskImage(per.binarization.mask);
-    s.rect = QRectF(0, 0, per.binarization.mask.cols, per.binarization.mask.rows);
-    L->shapes.push_back(std::move(s));
-  }
-  for (bool external : {true, false}) {
-    OverlayLayer* L = layer(external ? "contours_external" : "contours_internal");
-    if (!L) continue;
-    for (std::size_t o = 0; o < per.objects.size(); ++o) {
-      const bool sel = static_cast<int>(o) == per.selected;
-      for (const Contour& c : per.objects[o].contours) {
-        if (c.external != external) continue;
-        OverlayShape s =
-            shape(OverlayShape::Kind::Polyline,
-                  sel ? (external ? QColor(0, 230, 90) : QColor(255, 150, 0)) : QColor(150, 150, 150, 170),
-                  sel ? 2.0 : 1.0);
-        s.points = contourPolyline(c);
-        L->shapes.push_back(std::move(s));
-      }
-    }
-  }
-  if (OverlayLayer* L = layer("samples"); L && obj) {
-    OverlayShape s = shape(OverlayShape::Kind::Points, QColor(255, 255, 255), 0.5);
-    s.radius_px = 1.8;
-    for (const Contour& c : obj->contours)
-      for (int i : c.reference)
-        if (i >= 0 && i < static_cast<int>(c.points.size()))
-          s.points << q(c.points[static_cast<std::size_t>(i)]);
-    L->shapes.push_back(std::move(s));
-  }
-  if (OverlayLayer* L = layer("centroid"); L && obj) {
-    const ShapeMoments& m = obj->moments;
-    const double area = std::max(1.0, m.area_px2);
-    const double lmax = std::max(m.inertia_min, m.inertia_max), lmin = std::min(m.inertia_min, m.inertia_max);
-    const double a = 2.0 * std::sqrt(std::max(0.0, lmax) / area),
-                 b = 2.0 * std::sqrt(std::max(0.0, lmin) / area);
-    const cv::Point2d e(std::cos(m.theta_min_rad), std::sin(m.theta_min_rad)), n(-e.y, e.x);
-    OverlayShape axes = shape(OverlayShape::Kind::Segments, QColor(0, 220, 255), 1.5);
-    axes.points << q(m.centroid_px - e * a) << q(m.centroid_px + e * a) << q(m.centroid_px - n * b)
-                << q(m.centroid_px + n * b);
-    axes.dashed = true;
-    L->shapes.push_back(std::move(axes));
-    OverlayShape c = shape(OverlayShape::Kind::Points, QColor(0, 220, 255), 1.0);
-    c.points = {q(m.centroid_px)};
-    c.radius_px = 4;
-    L->shapes.push_back(std::move(c));
-  }
+  // Perception: mask, contours, m-sampled points, centroid and inertia axes.
+  if (OverlayLayer* L = layer("mask")) addMaskShapes(*L, per);
+  for (bool external : {true, false})
+    if (OverlayLayer* L = layer(external ? "contours_external" : "contours_internal"))
+      addContourShapes(*L, per, external);
+  if (OverlayLayer* L = layer("samples"); L && obj) addSampleShapes(*L, *obj);
+  if (OverlayLayer* L = layer("centroid"); L && obj) addCentroidShapes(*L, *obj);
 
   const bool left = opt.side == 0;
   const GraspSearchResult& gs = f.left_search;
@@ -173,85 +266,17 @@ std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptio
   // this frame left_search is the last search's copy: drawn only while the contour is
   // still the one it indexes (a still scene), not on a moved object.
   if (left && obj && searchMatchesContours(f, *obj)) {
-    if (OverlayLayer* L = layer("regions")) {
-      for (const GraspRegion& r : gs.regions) {
-        if (r.contour < 0 || r.contour >= static_cast<int>(obj->contours.size())) continue;
-        const auto& pts = obj->contours[static_cast<std::size_t>(r.contour)].points;
-        const int n = static_cast<int>(pts.size());
-        if (n == 0) continue;
-        OverlayShape s = shape(OverlayShape::Kind::Polyline, QColor(255, 230, 0, 220), 4.0);
-        for (int i = r.first, k = 0; k <= n; i = (i + 1) % n, ++k) {
-          s.points << q(pts[static_cast<std::size_t>(std::clamp(i, 0, n - 1))]);
-          if (i == r.last) break;
-        }
-        L->shapes.push_back(std::move(s));
-      }
-    }
-    if (OverlayLayer* L = layer("pairs")) {
-      OverlayShape sq = shape(OverlayShape::Kind::Segments, QColor(200, 120, 255, 200), 1.0);
-      OverlayShape ex = sq;
-      ex.color = QColor(255, 120, 200, 200);
-      sq.dashed = ex.dashed = true;
-      for (const CompatiblePair& p : gs.pairs) {
-        if (p.region1 < 0 || p.region2 < 0 || p.region1 >= static_cast<int>(gs.regions.size()) ||
-            p.region2 >= static_cast<int>(gs.regions.size()))
-          continue;
-        const GraspRegion& a = gs.regions[static_cast<std::size_t>(p.region1)];
-        const GraspRegion& b = gs.regions[static_cast<std::size_t>(p.region2)];
-        const auto pa = contourPoint(f, 0, a.contour, a.center), pb = contourPoint(f, 0, b.contour, b.center);
-        if (!pa || !pb) continue;
-        (p.type == GraspType::Squeezing ? sq : ex).points << *pa << *pb;
-      }
-      L->shapes.push_back(std::move(sq));
-      L->shapes.push_back(std::move(ex));
-    }
-    if (OverlayLayer* L = layer("candidates")) {
-      for (std::size_t i = 0; i < gs.grasps.size() && i < 300; ++i) {
-        const Grasp& g = gs.grasps[i];
-        addGrasp(*L, g, g.eval.stable() ? QColor(120, 255, 120, 150) : QColor(255, 90, 90, 90), 1.0);
-      }
-    }
+    if (OverlayLayer* L = layer("regions")) addRegionShapes(*L, gs, *obj);
+    if (OverlayLayer* L = layer("pairs")) addPairShapes(*L, f, gs);
+    if (OverlayLayer* L = layer("candidates")) addCandidateShapes(*L, gs);
   }
+  // Tracking, landmark and target; the selected grasp; finger tips; target grasp points.
   if (OverlayLayer* L = layer("tracking_window")) addTrackingWindowShapes(*L, f, opt.side);
   if (OverlayLayer* L = layer("landmark")) addLandmarkShapes(*L, f, opt.side);
   if (OverlayLayer* L = layer("target_box")) addTargetBoxShapes(*L, f, opt.side);
-  if (left && obj) {
-    if (OverlayLayer* L = layer("selected")) {
-      // Without a search this frame, left_search is the last search's copy (its grasp lies
-      // where the object was then): show the grasp the tracker applies to this frame's object.
-      const bool tracked =
-          !f.search_ran && opt.selected_grasp < 0 && f.left_tracking && f.left_tracking->has_grasp;
-      const int idx = opt.selected_grasp >= 0 ? opt.selected_grasp : gs.selected;
-      if (tracked)
-        addSelected(*L, f.left_tracking->grasp, opt.cone_half_angle_deg);
-      else if (idx >= 0 && idx < static_cast<int>(gs.grasps.size()))
-        addSelected(*L, gs.grasps[static_cast<std::size_t>(idx)], opt.cone_half_angle_deg);
-    }
-  }
-  if (OverlayLayer* L = layer("fingers")) {
-    const ImageGrasp& g = f.grasp[static_cast<std::size_t>(left ? 0 : 1)];
-    if (g.valid) {
-      const cv::Point2d d = g.p2_px - g.p1_px;
-      const double len = cv::norm(d);
-      if (len > 1e-9) {
-        const cv::Point2d u = d / len, n(-u.y, u.x);
-        const double hw = opt.finger_width_px / 2.0, depth = std::max(6.0, opt.finger_width_px);
-        // Each finger tip: a rectangle of the finger width, outside the grasp segment.
-        for (auto [p, dir] : {std::pair{g.p1_px, -u}, std::pair{g.p2_px, u}}) {
-          OverlayShape s = shape(OverlayShape::Kind::Polygon, QColor(255, 255, 255), 1.2);
-          s.fill = QColor(255, 255, 255, 70);
-          s.points << q(p + n * hw) << q(p + n * hw + dir * depth) << q(p - n * hw + dir * depth)
-                   << q(p - n * hw);
-          L->shapes.push_back(std::move(s));
-        }
-      }
-      if (!left) {
-        OverlayShape s = shape(OverlayShape::Kind::Segments, QColor(255, 40, 40), 2.5);
-        s.points = {q(g.p1_px), q(g.p2_px)};
-        L->shapes.push_back(std::move(s));
-      }
-    }
-  }
+  if (left && obj)
+    if (OverlayLayer* L = layer("selected")) addSelectedShapes(*L, f, opt);
+  if (OverlayLayer* L = layer("fingers")) addFingerShapes(*L, f, opt);
   if (OverlayLayer* L = layer("target_grasp")) addTargetGraspShapes(*L, f, opt.side);
   return out;
 }

@@ -20,6 +20,7 @@ HistogramPlot::HistogramPlot(QWidget* parent) : QWidget(parent) {
   top->addWidget(side_box_);
   top->addWidget(log_box);
   info_ = new QLabel(this);
+  info_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);  // never widens the window
   top->addWidget(info_, 1);
   layout->addLayout(top);
   plot_ = new QCustomPlot(this);

@@ -43,11 +43,13 @@ ImagePanel::ImagePanel(const QString& title, QWidget* parent) : QWidget(parent),
   });
   caption_ = new QLabel(bar);
   caption_->setContentsMargins(8, 0, 4, 0);
+  caption_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);  // never widens the window
   bar->addWidget(caption_);
   layout->addWidget(bar);
   layout->addWidget(view_, 1);
   readout_ = new QLabel(this);
   readout_->setContentsMargins(4, 1, 4, 1);
+  readout_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   readout_->setText(" ");
   layout->addWidget(readout_);
   connect(view_, &ImageView::pixelHovered, this, [this](QPointF p, int v) {

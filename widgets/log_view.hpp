@@ -5,12 +5,14 @@
 // are folded into one line with a counter so a lost-tracking storm stays readable.
 #include <QWidget>
 
+#include "common/log_level.hpp"
+
 class QPlainTextEdit;
 class QComboBox;
 
 namespace gw::widgets {
 
-enum class LogLevel { Info = 0, Warning = 1, Error = 2 };
+using LogLevel = gw::LogLevel;
 
 class LogView : public QWidget {
   Q_OBJECT
@@ -21,7 +23,7 @@ class LogView : public QWidget {
   QString text() const;
 
  public slots:
-  void append(gw::widgets::LogLevel level, const QString& message);
+  void append(gw::LogLevel level, const QString& message);
   void clear();
 
  private:

@@ -59,11 +59,11 @@ ImageDock::ImageDock(int side, QWidget* parent)
 
 void ImageDock::setSession(Session* s) {
   session_ = s;
-  connect(s, &Session::frameChanged, this, [this] { refresh(); });
+  connect(s->playback(), &PlaybackController::frameChanged, this, [this] { refresh(); });
   connect(s, &Session::selectedGraspChanged, this, [this] { refresh(); });
   connect(s, &Session::highlightChanged, this, [this] { updateHighlight(); });
   connect(panel_->view(), &widgets::ImageView::clicked, this, [this](QPointF p) {
-    const FramePtr f = session_->currentFrame();
+    const FramePtr f = session_->playback()->currentFrame();
     if (!f || side_ != 0) return;
     const auto [c, i] =
         widgets::nearestContourPoint(*f, side_, p, 12.0 / std::max(0.1, panel_->view()->zoom()));
@@ -76,7 +76,7 @@ void ImageDock::setSession(Session* s) {
 }
 
 void ImageDock::updateHighlight() {
-  const FramePtr f = session_->currentFrame();
+  const FramePtr f = session_->playback()->currentFrame();
   if (!f || side_ != 0) return panel_->view()->setHighlight(std::nullopt);
   panel_->view()->setHighlight(
       widgets::contourPoint(*f, side_, session_->highlightContour(), session_->highlightIndex()));
@@ -86,7 +86,7 @@ void ImageDock::refresh() {
   // Hidden while the main window is shown: skip (a never-shown window, e.g. in tests, still updates).
   stale_ = !shownToUser() && window()->isVisible();
   if (stale_) return;
-  const FramePtr f = session_ ? session_->currentFrame() : nullptr;
+  const FramePtr f = session_ ? session_->playback()->currentFrame() : nullptr;
   widgets::ImageView* view = panel_->view();
   if (!f) {
     view->setImage({});
@@ -105,7 +105,8 @@ void ImageDock::refresh() {
   opt.visible = [view](const QString& id) { return view->layerVisible(id); };
   auto layers = widgets::buildOverlays(*f, opt);
   if (view->layerVisible("trajectory"))
-    layers.push_back(widgets::trajectoryLayer(session_->history(), session_->currentHistoryIndex(), side_));
+    layers.push_back(widgets::trajectoryLayer(session_->playback()->history().frames(),
+                                              session_->playback()->currentHistoryIndex(), side_));
   view->setLayers(std::move(layers));
   const PerceptionResult& p = side_ == 0 ? f->left_perception : f->right_perception;
   if (img.empty()) {
@@ -136,10 +137,11 @@ CurvatureDock::CurvatureDock(QWidget* parent)
 void CurvatureDock::setSession(Session* s) {
   session_ = s;
   auto refresh = [this] {
-    plot_->setFrame(session_->currentFrame(), GraspParams::fromParameters(session_->parameters()).alpha_deg,
+    plot_->setFrame(session_->playback()->currentFrame(),
+                    GraspParams::fromParameters(session_->parameters()).alpha_deg,
                     session_->selectedGraspIndex());
   };
-  connect(s, &Session::frameChanged, this, refresh);
+  connect(s->playback(), &PlaybackController::frameChanged, this, refresh);
   connect(s, &Session::selectedGraspChanged, this, refresh);
   connect(s, &Session::highlightChanged, plot_, &widgets::CurvaturePlot::setHighlight);
   connect(plot_, &widgets::CurvaturePlot::pointClicked, s, &Session::setHighlightedPoint);
@@ -155,7 +157,8 @@ HistogramDock::HistogramDock(QWidget* parent)
 
 void HistogramDock::setSession(Session* s) {
   session_ = s;
-  connect(s, &Session::frameChanged, plot_, [this](const FramePtr& f) { plot_->setFrame(f); });
+  connect(s->playback(), &PlaybackController::frameChanged, plot_,
+          [this](const FramePtr& f) { plot_->setFrame(f); });
   s->registerPanelState(
       "histogram", [this] { return plot_->saveState(); },
       [this](const nlohmann::json& j) { plot_->restoreState(j); });
@@ -168,7 +171,7 @@ GraspTableDock::GraspTableDock(QWidget* parent)
 
 void GraspTableDock::setSession(Session* s) {
   session_ = s;
-  connect(s, &Session::frameChanged, table_,
+  connect(s->playback(), &PlaybackController::frameChanged, table_,
           [this](const FramePtr& f) { table_->setFrame(f, session_->selectedGraspIndex()); });
   connect(s, &Session::selectedGraspChanged, table_, &widgets::GraspTable::setSelectedGrasp);
   connect(table_, &widgets::GraspTable::graspSelected, s, &Session::setSelectedGraspIndex);
@@ -182,14 +185,18 @@ VelocityDock::VelocityDock(QWidget* parent)
 
 void VelocityDock::setSession(Session* s) {
   session_ = s;
-  connect(s, &Session::frameChanged, this, [this] {
-    if (shownToUser()) plot_->setHistory(session_->history(), session_->currentHistoryIndex());
+  connect(s->playback(), &PlaybackController::frameChanged, this, [this] {
+    if (shownToUser())
+      plot_->setHistory(session_->playback()->history().frames(),
+                        session_->playback()->currentHistoryIndex());
   });
   // Not refreshed behind another tab: catch up when its tab is selected.
   connect(this, &QDockWidget::visibilityChanged, this, [this](bool v) {
     if (v)
       queueRefresh([this] {
-        if (shownToUser()) plot_->setHistory(session_->history(), session_->currentHistoryIndex());
+        if (shownToUser())
+          plot_->setHistory(session_->playback()->history().frames(),
+                            session_->playback()->currentHistoryIndex());
       });
   });
 }
@@ -204,11 +211,13 @@ void TrajectoryDock::setSession(Session* s) {
   session_ = s;
   auto refresh = [this] {
     queueRefresh([this] {
-      if (shownToUser()) plot_->setHistory(session_->history(), session_->currentHistoryIndex());
+      if (shownToUser())
+        plot_->setHistory(session_->playback()->history().frames(),
+                          session_->playback()->currentHistoryIndex());
     });
   };
-  connect(s, &Session::frameChanged, this, refresh);
-  connect(s, &Session::historyChanged, this, refresh);
+  connect(s->playback(), &PlaybackController::frameChanged, this, refresh);
+  connect(s->playback(), &PlaybackController::historyChanged, this, refresh);
   connect(this, &QDockWidget::visibilityChanged, this, refresh);
 }
 
@@ -240,7 +249,7 @@ TrackingDock::TrackingDock(QWidget* parent) : SessionDock(tr("Tracking"), "track
   layout->addWidget(split, 1);
   setWidget(w);
   connect(table_, &QTableWidget::cellDoubleClicked, this, [this](int row, int) {
-    if (session_) session_->jumpToHistoryIndex(row);
+    if (session_) session_->playback()->jumpToHistoryIndex(row);
   });
 }
 
@@ -251,15 +260,15 @@ void TrackingDock::setSession(Session* s) {
       if (shownToUser()) refresh();
     });
   };
-  connect(s, &Session::frameChanged, this, queue);
-  connect(s, &Session::historyChanged, this, queue);
+  connect(s->playback(), &PlaybackController::frameChanged, this, queue);
+  connect(s->playback(), &PlaybackController::historyChanged, this, queue);
   connect(this, &QDockWidget::visibilityChanged, this, [queue](bool v) {
     if (v) queue();
   });
 }
 
 void TrackingDock::refresh() {
-  const auto& h = session_->history();
+  const auto& h = session_->playback()->history().frames();
   const int n = static_cast<int>(h.size());
   const int first_new = std::min(table_->rowCount(), n);
   // Rows are history entries; rebuild only when the history was trimmed or replaced.
@@ -295,7 +304,7 @@ void TrackingDock::refresh() {
                                                                                 : QColor(0, 0, 0));
     }
   }
-  const int cur = session_->currentHistoryIndex();
+  const int cur = session_->playback()->currentHistoryIndex();
   if (cur >= 0 && cur < n) {
     table_->selectRow(cur);
     table_->scrollToItem(table_->item(cur, 0));

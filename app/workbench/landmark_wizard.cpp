@@ -107,7 +107,7 @@ QWizardPage* LandmarkWizard::buildImagesPage() {
   auto* form = new QFormLayout(page);
   from_frame_ = new QRadioButton(tr("The stereo frame on screen"), page);
   from_files_ = new QRadioButton(tr("Two image files (left, right)"), page);
-  const FramePtr f = session_->currentFrame();
+  const FramePtr f = session_->playback()->currentFrame();
   const bool have_frame = f && !f->left_gray.empty() && !f->right_gray.empty();
   from_frame_->setEnabled(have_frame);
   (have_frame ? from_frame_ : from_files_)->setChecked(true);
@@ -230,7 +230,7 @@ void LandmarkWizard::setSaveTo(const QString& path) {
 bool LandmarkWizard::loadImages(cv::Mat& left, cv::Mat& right) {
   error_.clear();
   if (from_frame_->isChecked()) {
-    const FramePtr f = session_->currentFrame();
+    const FramePtr f = session_->playback()->currentFrame();
     if (!f || f->left_gray.empty() || f->right_gray.empty()) {
       error_ = tr("the frame on screen is not a stereo pair: choose two image files");
       return false;
@@ -348,10 +348,10 @@ bool LandmarkWizard::apply() {
     try {
       QString from;
       saveCalibrationWithLandmark(calibration(&from), result_->landmark, path.toStdString());
-      session_->log(widgets::LogLevel::Info, tr("calibration with the landmark written to %1").arg(path));
+      session_->log(gw::LogLevel::Info, tr("calibration with the landmark written to %1").arg(path));
     } catch (const std::exception& e) {
       error_ = QString::fromStdString(e.what());
-      session_->log(widgets::LogLevel::Error, error_);
+      session_->log(gw::LogLevel::Error, error_);
       return false;
     }
   }

@@ -8,111 +8,56 @@
 //   --report-cpu                at quit, print the CPU time of the GUI thread and of the process
 //   --no-settings               ignore the saved layout (reproducible screenshots)
 #include <unistd.h>
+#include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QMenu>
+#include <QSettings>
 #include <QTimer>
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
-#include <map>
-#include <sstream>
-#include <vector>
 
-#include <qcustomplot.h>
-#include <QAction>
-#include <QDockWidget>
-#include <QMenu>
-#include <QSettings>
-
+#include "cpu_time.hpp"
 #include "docks.hpp"
 #include "main_window.hpp"
+#include "param_change_benchmark.hpp"
 #include "session.hpp"
 #include "widgets/image_panel.hpp"
+#include "workbench_actions.hpp"
 
 namespace {
 
-/// utime + stime in seconds from a /proc stat file.
-double cpuSeconds(const std::string& stat_path) {
-  std::ifstream in(stat_path);
-  std::string s((std::istreambuf_iterator<char>(in)), {});
-  const auto close = s.rfind(')');
-  if (close == std::string::npos) return -1;
-  std::istringstream rest(s.substr(close + 2));
-  std::string tok;
-  std::vector<std::string> f;
-  while (rest >> tok) f.push_back(tok);
-  if (f.size() < 13) return -1;
-  return (std::stod(f[11]) + std::stod(f[12])) / static_cast<double>(sysconf(_SC_CLK_TCK));
+/// --layers: turns on the named overlay layers in both image docks.
+void showLayers(gw::app::MainWindow& w, const QString& ids) {
+  for (const QString& id : ids.split(',', Qt::SkipEmptyParts))
+    for (int side = 0; side < 2; ++side)
+      for (QAction* a : w.imageDock(side)->panel()->layersMenu()->actions())
+        if (a->objectName() == id.trimmed()) a->setChecked(true);
 }
 
-QString dockTitle(QWidget* w) {
-  for (; w; w = w->parentWidget())
-    if (auto* d = qobject_cast<QDockWidget*>(w)) return d->windowTitle();
-  return QStringLiteral("?");
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return -1;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-int runBenchmark(gw::app::MainWindow& w, gw::app::Session& s, int n) {
-  s.waitIdle(30000);
-  if (!s.currentFrame()) {
-    std::fprintf(stderr, "benchmark: no frame\n");
-    return 1;
+/// --report-cpu: the CPU time of the GUI thread and of the process since construction.
+class CpuReport {
+ public:
+  CpuReport() : proc0_(gw::app::processCpuSeconds()), gui0_(gw::app::mainThreadCpuSeconds()) {
+    wall_.start();
   }
-  const gw::app::FramePtr first = s.currentFrame();
-  const auto& f = *first;
-  std::vector<double> data_ms, painted_ms, engine_ms, idle_ms, events_ms, repaint_ms;
-  std::map<QString, std::vector<double>> dock_ms,
-      replot_ms;  // dock repaint, QCustomPlot replot  // synchronous repaint of each visible dock
-  for (int i = 0; i < n; ++i) {
-    const double alpha = (i % 2 == 0) ? 150.0 : 160.0;
-    QElapsedTimer t;
-    t.start();
-    s.editParameter("alpha_deg", gw::ParamValue(alpha));
-    // Spin (no blocking wait) until the engine answered, so the figure is the latency itself.
-    while (s.busy() && t.elapsed() < 10000) QCoreApplication::processEvents(QEventLoop::AllEvents);
-    data_ms.push_back(s.lastEditLatencyMs());
-    const double t_idle = static_cast<double>(t.nsecsElapsed()) / 1e6;
-    QCoreApplication::processEvents();  // queued plot replots
-    const double t_events = static_cast<double>(t.nsecsElapsed()) / 1e6;
-    w.repaint();  // synchronous paint of every visible dock
-    painted_ms.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
-    idle_ms.push_back(t_idle);
-    events_ms.push_back(t_events - t_idle);
-    repaint_ms.push_back(painted_ms.back() - t_events);
-    if (auto cur = s.currentFrame()) engine_ms.push_back(cur->timings.total_ms);
-    for (QCustomPlot* plot : w.findChildren<QCustomPlot*>())
-      if (plot->isVisible() && !plot->visibleRegion().isEmpty())
-        replot_ms[dockTitle(plot)].push_back(plot->replotTime(false));
-    for (QDockWidget* d : w.findChildren<QDockWidget*>()) {
-      if (!d->isVisible() || d->visibleRegion().isEmpty()) continue;
-      QElapsedTimer td;
-      td.start();
-      d->repaint();
-      dock_ms[d->windowTitle()].push_back(static_cast<double>(td.nsecsElapsed()) / 1e6);
-    }
+  void print(const gw::app::PlaybackController& p) const {
+    const double secs = static_cast<double>(wall_.elapsed()) / 1000.0;
+    const double gui = gw::app::mainThreadCpuSeconds() - gui0_;
+    const double proc = gw::app::processCpuSeconds() - proc0_;
+    const gw::app::FramePtr f = p.currentFrame();
+    std::printf(
+        "cpu over %.1f s wall, %d frames kept (last frame %d): GUI thread %.2f s = %.1f%% of one core; "
+        "whole process (GUI + engine) %.2f s = %.1f%%\n",
+        secs, p.historySize(), f ? f->frame_index : -1, gui, 100 * gui / secs, proc, 100 * proc / secs);
   }
-  std::printf("benchmark-param-change: %d edits of alpha_deg on a %dx%d %s frame\n", n, f.left_gray.cols,
-              f.left_gray.rows, f.right_gray.empty() ? "mono" : "stereo");
-  std::printf("  engine reprocess (worker thread) median %.2f ms\n", median(engine_ms));
-  std::printf("  edit -> all viewers' data updated median %.2f ms\n", median(data_ms));
-  std::printf("  edit -> all viewers updated and repainted median %.2f ms\n", median(painted_ms));
-  std::printf(
-      "    of which: engine idle %.2f ms, pending events (plot replots) %.2f ms, window repaint %.2f ms\n",
-      median(idle_ms), median(events_ms), median(repaint_ms));
-  for (const auto& [name, v] : replot_ms)
-    std::printf("    replot of plot %-18s median %.2f ms\n", name.toLocal8Bit().constData(), median(v));
-  for (const auto& [title, v] : dock_ms)
-    std::printf("    repaint of %-22s median %.2f ms\n", title.toLocal8Bit().constData(), median(v));
-  std::fflush(stdout);
-  return 0;
-}
+
+ private:
+  QElapsedTimer wall_;
+  double proc0_, gui0_;
+};
 
 }  // namespace
 
@@ -147,52 +92,36 @@ int main(int argc, char** argv) {
 
   gw::app::Session session;
   gw::app::MainWindow w(&session);
-  session.setFps(cli.value(fps_opt).toDouble());
+  session.playback()->setFps(cli.value(fps_opt).toDouble());
   w.show();
 
   const QStringList args = cli.positionalArguments();
   if (args.isEmpty())
-    w.openPath(QString(GW_SAMPLES_DIR) + "/scenes/default.json");
+    w.actions()->openPath(QString(GW_SAMPLES_DIR) + "/scenes/default.json");
   else
-    w.openPath(args.front());
-  if (cli.isSet(layer_opt)) {
-    for (const QString& id : cli.value(layer_opt).split(',', Qt::SkipEmptyParts))
-      for (int side = 0; side < 2; ++side)
-        for (QAction* a : w.imageDock(side)->panel()->layersMenu()->actions())
-          if (a->objectName() == id.trimmed()) a->setChecked(true);
-  }
+    w.actions()->openPath(args.front());
+  if (cli.isSet(layer_opt)) showLayers(w, cli.value(layer_opt));
 
-  if (cli.isSet(bench_opt)) return runBenchmark(w, session, std::max(1, cli.value(bench_opt).toInt()));
+  if (cli.isSet(bench_opt))
+    return gw::app::runParamChangeBenchmark(w, session, std::max(1, cli.value(bench_opt).toInt()));
   if (cli.isSet(play_opt))
     QTimer::singleShot(0, &session, [&] {
-      session.waitIdle(30000);
-      session.play();
+      session.engine()->waitIdle(30000);
+      session.playback()->play();
     });
 
-  QElapsedTimer wall;
-  wall.start();
-  const double cpu0_proc = cpuSeconds("/proc/self/stat");
-  const double cpu0_gui = cpuSeconds("/proc/self/task/" + std::to_string(getpid()) + "/stat");
+  const CpuReport cpu;
   if (cli.isSet(quit_opt)) {
     const int ms = cli.value(quit_opt).toInt();
     QTimer::singleShot(ms, &w, [&] {
-      session.pause();
-      session.waitIdle(5000);
+      session.playback()->pause();
+      session.engine()->waitIdle(5000);
       if (cli.isSet(shot_opt)) {
         QCoreApplication::processEvents();
         if (!w.grab().save(cli.value(shot_opt)))
           std::fprintf(stderr, "cannot write %s\n", qPrintable(cli.value(shot_opt)));
       }
-      if (cli.isSet(cpu_opt)) {
-        const double secs = static_cast<double>(wall.elapsed()) / 1000.0;
-        const double gui = cpuSeconds("/proc/self/task/" + std::to_string(getpid()) + "/stat") - cpu0_gui;
-        const double proc = cpuSeconds("/proc/self/stat") - cpu0_proc;
-        std::printf(
-            "cpu over %.1f s wall, %d frames kept (last frame %d): GUI thread %.2f s = %.1f%% of one core; "
-            "whole process (GUI + engine) %.2f s = %.1f%%\n",
-            secs, session.historySize(), session.currentFrame() ? session.currentFrame()->frame_index : -1,
-            gui, 100 * gui / secs, proc, 100 * proc / secs);
-      }
+      if (cli.isSet(cpu_opt)) cpu.print(*session.playback());
       QApplication::quit();
     });
   }

@@ -1,18 +1,11 @@
 #pragma once
-// Assembles the docks, menus, tool bar and status bar around a Session; owns
-// no algorithm state. Layout (Qt saveState/saveGeometry) is kept in QSettings
-// and in session files; View > Reset layout restores the default.
+// Assembles the docks, the menus (WorkbenchActions), the playback tool bar and the
+// status bar around a Session; owns no algorithm state. Layout (Qt saveState /
+// saveGeometry) is kept in QSettings and in session files; View > Reset layout
+// restores the default. The window fits the screen it opens on.
 #include <QMainWindow>
-#include <QStringList>
 
 #include "session.hpp"
-
-class QLabel;
-class QProgressBar;
-class QSpinBox;
-class QSlider;
-class QToolButton;
-class QMenu;
 
 namespace gw::app {
 
@@ -25,6 +18,8 @@ class TrajectoryDock;
 class TrackingDock;
 class ParameterDock;
 class LogDock;
+class WorkbenchActions;
+class WorkbenchStatusBar;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -33,13 +28,8 @@ class MainWindow : public QMainWindow {
   ~MainWindow() override;
 
   Session* session() const { return session_; }
-  /// Opens anything: a session file, a scene, an image, a folder, a video, "camera:N".
-  void openPath(const QString& path);
-  bool saveSession(const QString& path);
-  bool loadSession(const QString& path);  ///< refused (logged) on a corrupt/newer file
-  /// Per-frame results of the kept history as CSV (one line per frame).
-  bool exportFramesCsv(const QString& path);
-  QString statusText() const;  ///< frame / timing / tracking labels (tests)
+  WorkbenchActions* actions() const { return actions_; }
+  WorkbenchStatusBar* workbenchStatusBar() const { return status_; }
 
   ImageDock* imageDock(int side) const { return side == 0 ? left_ : right_; }
   CurvatureDock* curvatureDock() const { return curvature_; }
@@ -48,6 +38,7 @@ class MainWindow : public QMainWindow {
   ParameterDock* parameterDock() const { return params_; }
   LogDock* logDock() const { return log_; }
   void resetLayout();
+  /// The default dock sizes for the current window size (once, when first shown).
   void applyDefaultSizes();
 
  protected:
@@ -58,11 +49,8 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildDocks();
-  void buildActions();
-  void buildStatusBar();
-  void addRecent(const QString& path);
-  void updateRecentMenu();
-  void onFrame(const FramePtr& f);
+  void registerLayoutState();
+  void fitToScreen();
   void updateTitle();
 
   Session* session_;
@@ -76,18 +64,9 @@ class MainWindow : public QMainWindow {
   TrackingDock* tracking_ = nullptr;
   ParameterDock* params_ = nullptr;
   LogDock* log_ = nullptr;
-
-  QLabel* frame_label_ = nullptr;
-  QLabel* timing_label_ = nullptr;
-  QLabel* tracking_label_ = nullptr;
-  QProgressBar* progress_ = nullptr;
-  QToolButton* cancel_ = nullptr;
-  QSpinBox* frame_box_ = nullptr;
-  QSlider* frame_slider_ = nullptr;
-  QAction* play_action_ = nullptr;
-  QMenu* recent_menu_ = nullptr;
+  WorkbenchActions* actions_ = nullptr;
+  WorkbenchStatusBar* status_ = nullptr;
   QByteArray default_state_;
-  QString session_path_;
   bool sized_ = false;
   bool restored_layout_ = false;
 };

@@ -1,6 +1,7 @@
 #include "session_file.hpp"
 
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <fstream>
 #include <sstream>
@@ -18,7 +19,7 @@ nlohmann::json sessionToJson(const Session& s) {
   j["format"] = "grasp-workbench-session";
   j["version"] = kSessionVersion;
   j["source"] = s.source().toJson();
-  const FramePtr f = s.currentFrame();
+  const FramePtr f = s.playback()->currentFrame();
   j["frame_index"] = f ? f->frame_index : 0;
   j["parameters"] = s.parameters().toJson();
   j["calibration"] = s.calibrationJson();
@@ -86,14 +87,22 @@ void applySession(Session& s, const nlohmann::json& j) {
     const SourceSpec spec = SourceSpec::fromJson(j["source"]);
     if (!spec.empty() && !(spec == s.source())) {
       s.openSource(spec);
-      s.waitIdle(30000);
+      s.engine()->waitIdle(30000);
     }
   }
   const int frame = j.value("frame_index", 0);
-  const FramePtr cur = s.currentFrame();
-  if (!cur || cur->frame_index != frame) s.jumpToFrame(frame);
+  const FramePtr cur = s.playback()->currentFrame();
+  if (!cur || cur->frame_index != frame) s.playback()->jumpToFrame(frame);
 }
 
 void loadSessionFile(Session& s, const QString& path) { applySession(s, readSessionFile(s, path)); }
+
+bool isSessionFile(const QString& path) {
+  if (path.endsWith(".gwsession", Qt::CaseInsensitive)) return true;
+  if (!path.endsWith(".json", Qt::CaseInsensitive)) return false;
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) return false;
+  return f.read(4096).contains("grasp-workbench-session");
+}
 
 }  // namespace gw::app

@@ -25,5 +25,8 @@ nlohmann::json readSessionFile(const Session& s, const QString& path);
 void applySession(Session& s, const nlohmann::json& j);
 /// readSessionFile + applySession.
 void loadSessionFile(Session& s, const QString& path);
+/// A .gwsession file, or a .json file whose first 4 KiB name the session format
+/// (a scene or parameter JSON is not a session).
+bool isSessionFile(const QString& path);
 
 }  // namespace gw::app

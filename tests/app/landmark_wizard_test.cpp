@@ -70,7 +70,7 @@ TEST(LandmarkWizard, LearnsWhatAlgorithm61GivesAndAppliesItUndoably) {
   QFile::remove(out);
   wizard.setSaveTo(out);
   ASSERT_TRUE(wizard.apply()) << wizard.errorText().toStdString();
-  ASSERT_TRUE(session.waitIdle());
+  ASSERT_TRUE(session.engine()->waitIdle());
   EXPECT_EQ(session.landmarkJson(), landmarkToJson(lm));
   const auto saved = loadLandmark(out.toStdString());
   ASSERT_TRUE(saved.has_value());
@@ -79,13 +79,13 @@ TEST(LandmarkWizard, LearnsWhatAlgorithm61GivesAndAppliesItUndoably) {
   EXPECT_FALSE(QFileInfo::exists(out + ".tmp"));
 
   // The engine uses it: the shown frame's target carries the learned segment.
-  const FramePtr f = session.currentFrame();
+  const FramePtr f = session.playback()->currentFrame();
   ASSERT_NE(f, nullptr);
   ASSERT_TRUE(f->target_ran);
   EXPECT_NEAR(f->target.landmark_px[0][0].x, lm.p_px[0][0].x, 1e-9);
 
   session.undoStack()->undo();
-  ASSERT_TRUE(session.waitIdle());
+  ASSERT_TRUE(session.engine()->waitIdle());
   EXPECT_TRUE(session.landmarkJson().is_null());
 }
 
@@ -120,7 +120,7 @@ TEST(LandmarkWizard, BadImagesGiveAReasonAndChangeNothing) {
   EXPECT_TRUE(wizard.errorText().contains("no such file"));
 
   // An image with no rectangle: the default scene's wrench is not a template.
-  const FramePtr f = session.currentFrame();
+  const FramePtr f = session.playback()->currentFrame();
   ASSERT_NE(f, nullptr);
   wizard.useCurrentFrame();
   EXPECT_FALSE(wizard.learn());

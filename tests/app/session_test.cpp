@@ -24,51 +24,52 @@ TEST(Session, ParameterChangeOnAPastFrameRerunsThatFrame) {
   b.open(sceneDefault());
   b.steps(5);
   ASSERT_EQ(b.frameIndex(), 5);
-  const FramePtr latest = b.session.historyAt(5), f2 = b.session.historyAt(2);
+  const FramePtr latest = b.session.playback()->historyAt(5), f2 = b.session.playback()->historyAt(2);
   ASSERT_TRUE(f2->control_ran);
-  b.session.stepBack();
-  b.session.stepBack();
-  b.session.stepBack();
+  b.session.playback()->stepBack();
+  b.session.playback()->stepBack();
+  b.session.playback()->stepBack();
   ASSERT_EQ(b.frameIndex(), 2);
 
   const double lambda = b.session.parameters().getDouble("lambda_per_s");
   ASSERT_TRUE(b.session.editParameter("lambda_per_s", ParamValue(lambda * 2)));
-  ASSERT_TRUE(b.session.waitIdle());
+  ASSERT_TRUE(b.session.engine()->waitIdle());
   ASSERT_TRUE(b.errors.isEmpty()) << b.errors.join("\n").toStdString();
-  const FramePtr rerun = b.session.currentFrame();
+  const FramePtr rerun = b.session.playback()->currentFrame();
   EXPECT_EQ(rerun->frame_index, 2);  // the frame on screen, not the latest
   EXPECT_TRUE(rerun->reprocessed);
-  EXPECT_EQ(b.session.currentHistoryIndex(), 2);
-  EXPECT_EQ(b.session.historySize(), 6);
-  EXPECT_EQ(b.session.historyAt(5), latest);  // the live frame is untouched
+  EXPECT_EQ(b.session.playback()->currentHistoryIndex(), 2);
+  EXPECT_EQ(b.session.playback()->historySize(), 6);
+  EXPECT_EQ(b.session.playback()->historyAt(5), latest);  // the live frame is untouched
   for (int i = 0; i < 6; ++i)
     EXPECT_NEAR(rerun->control.velocity_unsaturated[i], 2 * f2->control.velocity_unsaturated[i], 1e-9) << i;
-  EXPECT_FALSE(b.session.currentFrameStale());
+  EXPECT_FALSE(b.session.playback()->currentFrameStale());
 
-  b.session.stepForward();  // frame 3 was computed with the old gain
-  EXPECT_TRUE(b.session.currentFrameStale());
-  EXPECT_TRUE(b.window.statusText().contains("earlier parameters")) << b.window.statusText().toStdString();
-  b.session.reprocess();
-  ASSERT_TRUE(b.session.waitIdle());
+  b.session.playback()->stepForward();  // frame 3 was computed with the old gain
+  EXPECT_TRUE(b.session.playback()->currentFrameStale());
+  EXPECT_TRUE(b.window.workbenchStatusBar()->text().contains("earlier parameters"))
+      << b.window.workbenchStatusBar()->text().toStdString();
+  b.session.playback()->reprocess();
+  ASSERT_TRUE(b.session.engine()->waitIdle());
   EXPECT_EQ(b.frameIndex(), 3);
-  EXPECT_FALSE(b.session.currentFrameStale());
+  EXPECT_FALSE(b.session.playback()->currentFrameStale());
 
   // Undo puts the old gain back; the live loop goes on from frame 5.
   b.session.undoStack()->undo();
-  ASSERT_TRUE(b.session.waitIdle());
+  ASSERT_TRUE(b.session.engine()->waitIdle());
   EXPECT_DOUBLE_EQ(b.session.parameters().getDouble("lambda_per_s"), lambda);
-  b.session.jumpToHistoryIndex(5);
-  b.session.stepForward();
-  ASSERT_TRUE(b.session.waitIdle());
+  b.session.playback()->jumpToHistoryIndex(5);
+  b.session.playback()->stepForward();
+  ASSERT_TRUE(b.session.engine()->waitIdle());
   EXPECT_EQ(b.frameIndex(), 6);
 }
 
 TEST(Session, BatchRunReportsProgressAndEnds) {
   Workbench b;
   b.open(sceneDefault());
-  QSignalSpy spy(&b.session, &Session::progress);
-  b.session.runBatch(20);
-  ASSERT_TRUE(b.session.waitIdle(60000));
+  QSignalSpy spy(b.session.playback(), &PlaybackController::progress);
+  b.session.playback()->runBatch(20);
+  ASSERT_TRUE(b.session.engine()->waitIdle(60000));
   EXPECT_EQ(b.frameIndex(), 20);
   ASSERT_GE(spy.count(), 3);
   EXPECT_EQ(spy.first().at(1).toInt(), 20);  // total announced first
@@ -81,8 +82,8 @@ TEST(Session, BatchRunReportsProgressAndEnds) {
 TEST(Session, BatchRunToTheEndCanBeCancelled) {
   Workbench b;
   b.open(sceneDefault());
-  QSignalSpy spy(&b.session, &Session::progress);
-  b.session.runBatch(0);  // the simulated loop has no end but convergence: unknown length
+  QSignalSpy spy(b.session.playback(), &PlaybackController::progress);
+  b.session.playback()->runBatch(0);  // the simulated loop has no end but convergence: unknown length
   ASSERT_GE(spy.count(), 1);
   EXPECT_EQ(spy.first().at(1).toInt(), -1);
   // Let a few frames run, then cancel.
@@ -91,8 +92,8 @@ TEST(Session, BatchRunToTheEndCanBeCancelled) {
   while (b.frameIndex() < 5 && waited.elapsed() < 30000)
     QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
   ASSERT_GE(b.frameIndex(), 5) << "the batch run did not start";
-  b.session.cancelWork();
-  ASSERT_TRUE(b.session.waitIdle(30000));
+  b.session.playback()->cancelWork();
+  ASSERT_TRUE(b.session.engine()->waitIdle(30000));
   const int stopped_at = b.frameIndex();
   EXPECT_LT(stopped_at, 60);  // the default scene converges after ~500 frames at the default gain
   EXPECT_EQ(spy.last().at(1).toInt(), 0);
@@ -104,7 +105,7 @@ TEST(Session, LandmarkEditIsUndoableAndReachesTheEngine) {
   Workbench b;
   b.open(sceneDefault());
   b.steps(2);
-  const FramePtr before = b.session.currentFrame();
+  const FramePtr before = b.session.playback()->currentFrame();
   ASSERT_TRUE(before->target_ran && before->target.valid());
   const auto default_px = before->target.landmark_px;
 
@@ -117,20 +118,20 @@ TEST(Session, LandmarkEditIsUndoableAndReachesTheEngine) {
     lm[cam[c]] = {{"p1_px", {default_px[c][0].x, default_px[c][0].y + 12}},
                   {"p2_px", {default_px[c][1].x, default_px[c][1].y + 12}}};
   ASSERT_TRUE(b.session.editLandmark(lm, "test landmark"));
-  ASSERT_TRUE(b.session.waitIdle());
+  ASSERT_TRUE(b.session.engine()->waitIdle());
   ASSERT_TRUE(b.errors.isEmpty()) << b.errors.join("\n").toStdString();
-  const FramePtr after = b.session.currentFrame();
+  const FramePtr after = b.session.playback()->currentFrame();
   ASSERT_TRUE(after->target_ran);
   for (int c = 0; c < 2; ++c)
     for (int i = 0; i < 2; ++i) EXPECT_NEAR(after->target.landmark_px[c][i].y, default_px[c][i].y + 12, 1e-9);
   EXPECT_EQ(b.session.landmarkJson(), lm);
 
   b.session.undoStack()->undo();
-  ASSERT_TRUE(b.session.waitIdle());
+  ASSERT_TRUE(b.session.engine()->waitIdle());
   EXPECT_TRUE(b.session.landmarkJson().is_null());
   for (int c = 0; c < 2; ++c)
     for (int i = 0; i < 2; ++i)
-      EXPECT_NEAR(b.session.currentFrame()->target.landmark_px[c][i].y, default_px[c][i].y, 1e-9);
+      EXPECT_NEAR(b.session.playback()->currentFrame()->target.landmark_px[c][i].y, default_px[c][i].y, 1e-9);
 
   nlohmann::json bad = lm;
   bad.erase("right");
@@ -159,13 +160,13 @@ TEST(Session, OpensAStereoFolderAndSteps) {
   EXPECT_EQ(b.session.source().kind, SourceSpec::Kind::Folder);
   EXPECT_TRUE(b.session.sourceStereo());
   EXPECT_EQ(b.session.sourceFrameCount(), 3);
-  ASSERT_NE(b.session.currentFrame(), nullptr);
-  EXPECT_FALSE(b.session.currentFrame()->right_gray.empty());
-  EXPECT_EQ(b.session.currentFrame()->right_perception.status, PerceptionStatus::Ok);
+  ASSERT_NE(b.session.playback()->currentFrame(), nullptr);
+  EXPECT_FALSE(b.session.playback()->currentFrame()->right_gray.empty());
+  EXPECT_EQ(b.session.playback()->currentFrame()->right_perception.status, PerceptionStatus::Ok);
   b.steps(2);
   EXPECT_EQ(b.frameIndex(), 2);
-  b.session.stepForward();  // past the end: logged, nothing breaks
-  ASSERT_TRUE(b.session.waitIdle());
+  b.session.playback()->stepForward();  // past the end: logged, nothing breaks
+  ASSERT_TRUE(b.session.engine()->waitIdle());
   EXPECT_EQ(b.frameIndex(), 2);
 }
 
@@ -176,24 +177,24 @@ TEST(Session, SessionFileBringsBackLandmarkFrameAndLayout) {
     Workbench b;
     b.open(sceneDefault());
     b.steps(4);
-    const auto px = b.session.currentFrame()->target.landmark_px;
+    const auto px = b.session.playback()->currentFrame()->target.landmark_px;
     lm["border"] = "bottom";
     lm["depth_m"] = {0.4, 0.4};
     const char* cam[2] = {"left", "right"};
     for (int c = 0; c < 2; ++c)
       lm[cam[c]] = {{"p1_px", {px[c][0].x - 5, px[c][0].y + 8}}, {"p2_px", {px[c][1].x + 5, px[c][1].y + 8}}};
     ASSERT_TRUE(b.session.editLandmark(lm, "test"));
-    ASSERT_TRUE(b.session.waitIdle());
-    ASSERT_TRUE(b.window.saveSession(path));
+    ASSERT_TRUE(b.session.engine()->waitIdle());
+    ASSERT_TRUE(b.window.actions()->saveSession(path));
   }
   Workbench b2;
   b2.open(sceneDefault());
-  ASSERT_TRUE(b2.window.loadSession(path));
-  ASSERT_TRUE(b2.session.waitIdle(30000));
+  ASSERT_TRUE(b2.window.actions()->loadSession(path));
+  ASSERT_TRUE(b2.session.engine()->waitIdle(30000));
   ASSERT_TRUE(b2.errors.isEmpty()) << b2.errors.join("\n").toStdString();
   EXPECT_EQ(b2.session.landmarkJson(), lm);
   EXPECT_EQ(b2.frameIndex(), 4);
-  const FramePtr f = b2.session.currentFrame();
+  const FramePtr f = b2.session.playback()->currentFrame();
   ASSERT_TRUE(f->target_ran);
   EXPECT_NEAR(f->target.landmark_px[0][0].y, lm["left"]["p1_px"][1].get<double>(),
               1e-9);  // the engine uses it
@@ -211,10 +212,10 @@ TEST(Session, OpensAVideoFile) {
   b.open(QString::fromStdString(path));
   ASSERT_TRUE(b.errors.isEmpty()) << b.errors.join("\n").toStdString();
   EXPECT_EQ(b.session.source().kind, SourceSpec::Kind::Video);
-  ASSERT_NE(b.session.currentFrame(), nullptr);
-  EXPECT_EQ(b.session.currentFrame()->left_perception.status, PerceptionStatus::Ok);
-  EXPECT_TRUE(b.session.currentFrame()->right_gray.empty());  // mono
+  ASSERT_NE(b.session.playback()->currentFrame(), nullptr);
+  EXPECT_EQ(b.session.playback()->currentFrame()->left_perception.status, PerceptionStatus::Ok);
+  EXPECT_TRUE(b.session.playback()->currentFrame()->right_gray.empty());  // mono
   b.steps(2);
   EXPECT_EQ(b.frameIndex(), 2);
-  EXPECT_TRUE(b.session.currentFrame()->grasp[0].valid);
+  EXPECT_TRUE(b.session.playback()->currentFrame()->grasp[0].valid);
 }

@@ -6,7 +6,9 @@
 
 #include "main_window.hpp"
 #include "session.hpp"
+#include "status_bar.hpp"
 #include "support/test_support.hpp"
+#include "workbench_actions.hpp"
 
 namespace gw::test {
 
@@ -17,24 +19,26 @@ struct Workbench {
   app::MainWindow window{&session};
   QStringList errors;  ///< every message logged at error level
   Workbench() {
-    QObject::connect(&session, &app::Session::logMessage, [this](widgets::LogLevel l, const QString& m) {
-      if (l == widgets::LogLevel::Error) errors << m;
+    QObject::connect(&session, &app::Session::logMessage, [this](gw::LogLevel l, const QString& m) {
+      if (l == gw::LogLevel::Error) errors << m;
     });
-    session.setHistoryBudget(256u << 20, 100);
+    session.playback()->setHistoryBudget(256u << 20, 100);
   }
   /// Opens a path as the user would (File > Open, drag and drop) and waits for the first frame.
   void open(const QString& p) {
-    window.openPath(p);
-    ASSERT_TRUE(session.waitIdle(30000));
+    window.actions()->openPath(p);
+    ASSERT_TRUE(session.engine()->waitIdle(30000));
   }
   /// Steps forward n frames, waiting for each.
   void steps(int n) {
     for (int i = 0; i < n; ++i) {
-      session.stepForward();
-      ASSERT_TRUE(session.waitIdle());
+      session.playback()->stepForward();
+      ASSERT_TRUE(session.engine()->waitIdle());
     }
   }
-  int frameIndex() const { return session.currentFrame() ? session.currentFrame()->frame_index : -1; }
+  int frameIndex() const {
+    return session.playback()->currentFrame() ? session.playback()->currentFrame()->frame_index : -1;
+  }
 };
 
 }  // namespace gw::test

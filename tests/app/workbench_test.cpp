@@ -8,6 +8,7 @@
 
 #include "docks.hpp"
 #include "main_window.hpp"
+#include "pipeline/frame_csv.hpp"
 #include "session.hpp"
 #include "session_file.hpp"
 #include "support/test_support.hpp"
@@ -39,7 +40,7 @@ TEST(Workbench, OpensOnTheDefaultSceneAndShowsEveryViewer) {
   Workbench w;
   w.open(sceneDefault());
   ASSERT_TRUE(w.errors.isEmpty()) << w.errors.join("\n").toStdString();
-  const FramePtr f = w.session.currentFrame();
+  const FramePtr f = w.session.playback()->currentFrame();
   ASSERT_NE(f, nullptr);
   EXPECT_EQ(f->frame_index, 0);
   EXPECT_FALSE(f->left_gray.empty());
@@ -50,32 +51,32 @@ TEST(Workbench, OpensOnTheDefaultSceneAndShowsEveryViewer) {
     EXPECT_EQ(w.window.curvatureDock()->plot()->pointCount(),
               static_cast<int>(f->left_search.curvature_deg[0].size()));
   EXPECT_EQ(w.window.graspTableDock()->table()->rowCount(), static_cast<int>(f->left_search.grasps.size()));
-  EXPECT_TRUE(w.window.statusText().contains("frame 0"));
+  EXPECT_TRUE(w.window.workbenchStatusBar()->text().contains("frame 0"));
 }
 
 TEST(Workbench, ParameterChangeRerunsTheFrameAndUpdatesViewersWithUndoRedo) {
   Workbench w;
   w.open(rectangleImage());
-  ASSERT_NE(w.session.currentFrame(), nullptr);
-  const int auto_threshold = w.session.currentFrame()->left_perception.binarization.threshold;
+  ASSERT_NE(w.session.playback()->currentFrame(), nullptr);
+  const int auto_threshold = w.session.playback()->currentFrame()->left_perception.binarization.threshold;
   EXPECT_EQ(w.window.histogramDock()->plot()->shownThreshold(), auto_threshold);
 
   ASSERT_TRUE(w.session.editParameter("threshold_method", ParamValue(std::string("manual"))));
   ASSERT_TRUE(w.session.editParameter("manual_threshold", ParamValue(std::int64_t{77})));
-  ASSERT_TRUE(w.session.waitIdle());
-  EXPECT_TRUE(w.session.currentFrame()->reprocessed);
-  EXPECT_EQ(w.session.currentFrame()->left_perception.binarization.threshold, 77);
+  ASSERT_TRUE(w.session.engine()->waitIdle());
+  EXPECT_TRUE(w.session.playback()->currentFrame()->reprocessed);
+  EXPECT_EQ(w.session.playback()->currentFrame()->left_perception.binarization.threshold, 77);
   EXPECT_EQ(w.window.histogramDock()->plot()->shownThreshold(), 77);
-  EXPECT_GE(w.session.lastEditLatencyMs(), 0.0);
+  EXPECT_GE(w.session.playback()->lastEditLatencyMs(), 0.0);
 
   w.session.undoStack()->undo();  // manual_threshold back to its previous value
   w.session.undoStack()->undo();  // threshold_method back to valley
-  ASSERT_TRUE(w.session.waitIdle());
+  ASSERT_TRUE(w.session.engine()->waitIdle());
   EXPECT_EQ(w.session.parameters().getString("threshold_method"), "valley");
   EXPECT_EQ(w.window.histogramDock()->plot()->shownThreshold(), auto_threshold);
   w.session.undoStack()->redo();
   w.session.undoStack()->redo();
-  ASSERT_TRUE(w.session.waitIdle());
+  ASSERT_TRUE(w.session.engine()->waitIdle());
   EXPECT_EQ(w.session.parameters().getInt("manual_threshold"), 77);
   EXPECT_EQ(w.window.histogramDock()->plot()->shownThreshold(), 77);
 }
@@ -83,34 +84,34 @@ TEST(Workbench, ParameterChangeRerunsTheFrameAndUpdatesViewersWithUndoRedo) {
 TEST(Workbench, BadParameterAndUnreadableFileAreLoggedAndStateKept) {
   Workbench w;
   w.open(rectangleImage());
-  const FramePtr before = w.session.currentFrame();
+  const FramePtr before = w.session.playback()->currentFrame();
   EXPECT_FALSE(w.session.editParameter("alpha_deg", ParamValue(1000.0)));
   EXPECT_DOUBLE_EQ(w.session.parameters().getDouble("alpha_deg"), 160.0);
   const std::string bad = test::tempDir() + "/broken.png";
   std::ofstream(bad) << "this is not a png";
   w.open(QString::fromStdString(bad));
   EXPECT_GE(w.errors.size(), 2);
-  EXPECT_EQ(w.session.currentFrame(), before);  // the old source and frame stay
+  EXPECT_EQ(w.session.playback()->currentFrame(), before);  // the old source and frame stay
 }
 
 TEST(Workbench, SteppingBackShowsTheEarlierResult) {
   Workbench w;
   w.open(sceneDefault());
   for (int i = 0; i < 3; ++i) {
-    w.session.stepForward();
-    ASSERT_TRUE(w.session.waitIdle());
+    w.session.playback()->stepForward();
+    ASSERT_TRUE(w.session.engine()->waitIdle());
   }
   ASSERT_EQ(w.frameIndex(), 3);
-  const FramePtr f1 = w.session.historyAt(1);
-  w.session.stepBack();
-  w.session.stepBack();
+  const FramePtr f1 = w.session.playback()->historyAt(1);
+  w.session.playback()->stepBack();
+  w.session.playback()->stepBack();
   EXPECT_EQ(w.frameIndex(), 1);
-  EXPECT_EQ(w.session.currentFrame(), f1);  // exactly what was computed then
+  EXPECT_EQ(w.session.playback()->currentFrame(), f1);  // exactly what was computed then
   EXPECT_EQ(w.window.histogramDock()->plot()->shownThreshold(), f1->left_perception.binarization.threshold);
-  w.session.stepForward();
+  w.session.playback()->stepForward();
   EXPECT_EQ(w.frameIndex(), 2);
-  w.session.jumpToFrame(6);
-  ASSERT_TRUE(w.session.waitIdle());
+  w.session.playback()->jumpToFrame(6);
+  ASSERT_TRUE(w.session.engine()->waitIdle());
   EXPECT_EQ(w.frameIndex(), 6);
 }
 
@@ -122,15 +123,15 @@ TEST(Workbench, SessionRoundTrips) {
     w.open(img);
     ASSERT_TRUE(w.session.editParameter("alpha_deg", ParamValue(150.0)));
     ASSERT_TRUE(w.session.editParameter("sampling_m", ParamValue(std::int64_t{5})));
-    ASSERT_TRUE(w.session.waitIdle());
+    ASSERT_TRUE(w.session.engine()->waitIdle());
     for (QAction* a : w.window.imageDock(0)->panel()->layersMenu()->actions())
       if (a->objectName() == "mask") a->setChecked(true);
-    ASSERT_TRUE(w.window.saveSession(path));
+    ASSERT_TRUE(w.window.actions()->saveSession(path));
   }
   Workbench w2;
   w2.open(sceneDefault());
-  ASSERT_TRUE(w2.window.loadSession(path));
-  ASSERT_TRUE(w2.session.waitIdle());
+  ASSERT_TRUE(w2.window.actions()->loadSession(path));
+  ASSERT_TRUE(w2.session.engine()->waitIdle());
   EXPECT_EQ(w2.session.source().path, img);
   EXPECT_EQ(w2.session.source().kind, SourceSpec::Kind::Image);
   EXPECT_DOUBLE_EQ(w2.session.parameters().getDouble("alpha_deg"), 150.0);
@@ -147,7 +148,7 @@ TEST(Workbench, CorruptOrNewerSessionIsRefusedAndStateKept) {
   Workbench w;
   w.open(rectangleImage());
   ASSERT_TRUE(w.session.editParameter("alpha_deg", ParamValue(155.0)));
-  ASSERT_TRUE(w.session.waitIdle());
+  ASSERT_TRUE(w.session.engine()->waitIdle());
   const SourceSpec src = w.session.source();
   const std::string dir = test::tempDir();
   std::ofstream(dir + "/corrupt.gwsession")
@@ -161,11 +162,27 @@ TEST(Workbench, CorruptOrNewerSessionIsRefusedAndStateKept) {
   for (const char* name : {"corrupt.gwsession", "newer.gwsession", "badparam.gwsession"}) {
     SCOPED_TRACE(name);
     const int errors_before = static_cast<int>(w.errors.size());
-    EXPECT_FALSE(w.window.loadSession(QString::fromStdString(dir + "/" + name)));
+    EXPECT_FALSE(w.window.actions()->loadSession(QString::fromStdString(dir + "/" + name)));
     EXPECT_GT(w.errors.size(), errors_before);
     EXPECT_TRUE(w.errors.back().contains("refused"));
     EXPECT_DOUBLE_EQ(w.session.parameters().getDouble("alpha_deg"), 155.0);
     EXPECT_EQ(w.session.source(), src);
   }
   EXPECT_TRUE(w.errors.join(" ").contains("newer"));
+}
+
+TEST(Workbench, ExportsTheKeptHistoryAsPerFrameCsv) {
+  Workbench w;
+  w.open(sceneDefault());
+  w.steps(3);
+  const std::string path = gw::test::tempDir() + "/frames.csv";
+  ASSERT_TRUE(w.window.actions()->exportFramesCsv(QString::fromStdString(path)));
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), 5u);                         // header + frames 0..3
+  EXPECT_EQ(lines[0] + "\n", gw::FrameCsv::header());  // the same columns as grasp-cli servo --csv
+  EXPECT_TRUE(w.errors.isEmpty()) << w.errors.join("\n").toStdString();
+  EXPECT_FALSE(w.window.actions()->exportFramesCsv("/nonexistent/dir/frames.csv"));
+  EXPECT_FALSE(w.errors.isEmpty());  // logged, not thrown
 }

@@ -1,0 +1,86 @@
+#include "status_bar.hpp"
+
+#include <QLabel>
+#include <QProgressBar>
+#include <QToolButton>
+
+namespace gw::app {
+
+WorkbenchStatusBar::WorkbenchStatusBar(Session* session, QWidget* parent)
+    : QStatusBar(parent), session_(session) {
+  setObjectName("statusBar");
+  frame_label_ = new QLabel(tr("no frame"), this);
+  timing_label_ = new QLabel(this);
+  tracking_label_ = new QLabel(this);
+  // Long texts are cut, never widen the window (it must fit a 1366 px screen).
+  for (QLabel* l : {timing_label_, tracking_label_})
+    l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  progress_ = new QProgressBar(this);
+  progress_->setMaximumWidth(180);
+  progress_->setVisible(false);
+  cancel_ = new QToolButton(this);
+  cancel_->setText(tr("Cancel"));
+  cancel_->setVisible(false);
+  PlaybackController* playback = session_->playback();
+  connect(cancel_, &QToolButton::clicked, playback, &PlaybackController::cancelWork);
+  addPermanentWidget(tracking_label_);
+  addPermanentWidget(timing_label_);
+  addPermanentWidget(frame_label_);
+  addPermanentWidget(progress_);
+  addPermanentWidget(cancel_);
+  connect(playback, &PlaybackController::progress, this, &WorkbenchStatusBar::showProgress);
+  connect(playback, &PlaybackController::frameChanged, this, &WorkbenchStatusBar::showFrame);
+  connect(session_, &Session::logMessage, this, [this](LogLevel l, const QString& m) {
+    if (l == LogLevel::Error) showMessage(m, 8000);
+  });
+}
+
+void WorkbenchStatusBar::showProgress(int done, int total) {
+  progress_->setVisible(total != 0);
+  cancel_->setVisible(total != 0);
+  if (total > 0) {
+    progress_->setRange(0, total);
+    progress_->setValue(done);
+    progress_->setFormat(tr("frame %v / %m"));
+  } else if (total < 0) {  // unknown length: a busy bar
+    progress_->setRange(0, 0);
+    progress_->setFormat(tr("%1 frames").arg(done));
+  }
+}
+
+void WorkbenchStatusBar::showFrame(const FramePtr& f) {
+  if (!f) {
+    frame_label_->setText(tr("no frame"));
+    timing_label_->clear();
+    tracking_label_->clear();
+    return;
+  }
+  const PlaybackController* playback = session_->playback();
+  const int total = session_->sourceFrameCount();
+  frame_label_->setText(
+      tr("frame %1%2 · %3 kept%4")
+          .arg(f->frame_index)
+          .arg(total > 0 ? QStringLiteral(" / %1").arg(total) : QString())
+          .arg(playback->historySize())
+          .arg(f->reprocessed ? tr(" · re-run") : QString()) +
+      (playback->currentFrameStale() ? tr(" · earlier parameters (F5 re-runs)") : QString()));
+  const StageTimings& t = f->timings;
+  timing_label_->setText(tr("source %1 · perception %2 + %3 · grasp %4 · control %5 · total %6 ms")
+                             .arg(t.source_ms, 0, 'f', 1)
+                             .arg(t.perception_left_ms, 0, 'f', 1)
+                             .arg(t.perception_right_ms, 0, 'f', 1)
+                             .arg(t.tracking_ms, 0, 'f', 1)
+                             .arg(t.control_ms, 0, 'f', 1)
+                             .arg(t.total_ms, 0, 'f', 1));
+  const ImageGrasp& g = f->grasp[0];
+  QString track = g.status.empty() ? tr("no grasp") : QString::fromStdString(g.status);
+  if (f->control_ran) track += QStringLiteral(" · ") + QString::fromStdString(f->control.reason_text);
+  tracking_label_->setText(track);
+  tracking_label_->setStyleSheet(g.valid ? QString() : QStringLiteral("color: #b00000"));
+}
+
+QString WorkbenchStatusBar::text() const {
+  return frame_label_->text() + " | " + timing_label_->text() + " | " + tracking_label_->text();
+}
+
+}  // namespace gw::app

@@ -1,0 +1,187 @@
+#include "workbench_actions.hpp"
+
+#include <QApplication>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QInputDialog>
+#include <QMenuBar>
+#include <QMessageBox>
+
+#include "landmark_wizard.hpp"
+#include "main_window.hpp"
+
+namespace gw::app {
+
+WorkbenchActions::WorkbenchActions(MainWindow* window, Session* session)
+    : QObject(window), window_(window), session_(session) {
+  QMenuBar* bar = window->menuBar();
+  buildFileMenu(bar);
+  buildEditMenu(bar);
+  buildViewMenu(bar);
+  buildPlaybackMenu(bar);
+  buildToolsMenu(bar);
+  buildHelpMenu(bar);
+  connect(&recent_, &RecentFiles::changed, this, &WorkbenchActions::updateRecentMenu);
+}
+
+QString WorkbenchActions::askOpen(const QString& title, const QString& dir, const QString& filter) {
+  return QFileDialog::getOpenFileName(window_, title, dir, filter);
+}
+
+QString WorkbenchActions::askSave(const QString& title, const QString& name, const QString& filter) {
+  return QFileDialog::getSaveFileName(window_, title, name, filter);
+}
+
+void WorkbenchActions::buildFileMenu(QMenuBar* bar) {
+  QMenu* file = bar->addMenu(tr("&File"));
+  file->addAction(tr("&Open image, video or scene..."), QKeySequence::Open, this, [this] {
+    const QString p =
+        askOpen(tr("Open"), QString(),
+                tr("Images, videos, scenes, sessions (*.png *.jpg *.jpeg *.bmp *.pgm *.ppm *.tif *.tiff "
+                   "*.avi *.mp4 *.mkv *.mov *.json *.gwsession);;All files (*)"));
+    if (!p.isEmpty()) openPath(p);
+  });
+  file->addAction(tr("Open sequence &folder..."), this, [this] {
+    const QString p =
+        QFileDialog::getExistingDirectory(window_, tr("Open a stereo or mono image sequence folder"));
+    if (!p.isEmpty()) openPath(p);
+  });
+  file->addAction(tr("Open simulated &scene..."), this, [this] {
+    const QString p = askOpen(tr("Open scene"), QString(GW_SAMPLES_DIR) + "/scenes", tr("Scenes (*.json)"));
+    if (!p.isEmpty()) openPath(p);
+  });
+  file->addAction(tr("Open &camera..."), this, [this] {
+    bool ok = false;
+    const int idx = QInputDialog::getInt(window_, tr("Open camera"), tr("Camera index:"), 0, 0, 16, 1, &ok);
+    if (ok) openPath(QStringLiteral("camera:%1").arg(idx));
+  });
+  recent_menu_ = file->addMenu(tr("&Recent"));
+  updateRecentMenu();
+  file->addSeparator();
+  buildSessionActions(file);
+  file->addSeparator();
+  buildExportMenu(file);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, window_, &QWidget::close);
+}
+
+void WorkbenchActions::buildSessionActions(QMenu* file) {
+  const QString sessions = tr("Sessions (*.gwsession)");
+  file->addAction(tr("Open sessio&n..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), this, [this] {
+    const QString p = askOpen(tr("Open session"), QString(), tr("Sessions (*.gwsession *.json)"));
+    if (!p.isEmpty()) loadSession(p);
+  });
+  file->addAction(tr("&Save session"), QKeySequence::Save, this, [this, sessions] {
+    const QString p =
+        session_path_.isEmpty() ? askSave(tr("Save session"), "session.gwsession", sessions) : session_path_;
+    if (!p.isEmpty()) saveSession(p);
+  });
+  file->addAction(tr("Save session &as..."), QKeySequence::SaveAs, this, [this, sessions] {
+    const QString p = askSave(tr("Save session"), "session.gwsession", sessions);
+    if (!p.isEmpty()) saveSession(p);
+  });
+  file->addSeparator();
+  file->addAction(tr("&Load parameters..."), this, [this] {
+    const QString p = askOpen(tr("Load parameters"), QString(GW_SAMPLES_DIR), tr("Parameters (*.json)"));
+    if (!p.isEmpty()) session_->loadParameterFile(p);
+  });
+  file->addAction(tr("Save &parameters..."), this, [this] {
+    const QString p = askSave(tr("Save parameters"), "parameters.json", tr("Parameters (*.json)"));
+    if (!p.isEmpty()) session_->saveParameterFile(p);
+  });
+  file->addAction(tr("Load &calibration..."), this, [this] {
+    const QString p = askOpen(tr("Load stereo calibration"), QString(), tr("Calibration (*.json)"));
+    if (!p.isEmpty()) session_->loadCalibration(p);
+  });
+}
+
+void WorkbenchActions::buildEditMenu(QMenuBar* bar) {
+  QMenu* edit = bar->addMenu(tr("&Edit"));
+  playback_.undo = session_->undoStack()->createUndoAction(this, tr("&Undo"));
+  playback_.undo->setShortcut(QKeySequence::Undo);
+  playback_.redo = session_->undoStack()->createRedoAction(this, tr("&Redo"));
+  playback_.redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(playback_.undo);
+  edit->addAction(playback_.redo);
+  edit->addSeparator();
+  edit->addAction(tr("Reset &all parameters"), session_, &Session::resetAllParameters);
+  edit->addAction(tr("Re-run current frame"), QKeySequence(Qt::Key_F5), session_->playback(),
+                  &PlaybackController::reprocess);
+}
+
+void WorkbenchActions::buildViewMenu(QMenuBar* bar) {
+  QMenu* view = bar->addMenu(tr("&View"));
+  for (QDockWidget* d : window_->findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+  view->addSeparator();
+  view->addAction(tr("Reset &layout"), window_, &MainWindow::resetLayout);
+}
+
+void WorkbenchActions::buildPlaybackMenu(QMenuBar* bar) {
+  PlaybackController* pb = session_->playback();
+  QMenu* play = bar->addMenu(tr("&Playback"));
+  playback_.play =
+      play->addAction(tr("&Run"), QKeySequence(Qt::Key_Space), pb, &PlaybackController::togglePlay);
+  playback_.play->setCheckable(true);
+  connect(pb, &PlaybackController::playingChanged, playback_.play, [this](bool on) {
+    playback_.play->setChecked(on);
+    playback_.play->setText(on ? tr("Pause") : tr("Run"));
+  });
+  playback_.back =
+      play->addAction(tr("Step &back"), QKeySequence(Qt::Key_Left), pb, &PlaybackController::stepBack);
+  playback_.forward =
+      play->addAction(tr("Step &forward"), QKeySequence(Qt::Key_Right), pb, &PlaybackController::stepForward);
+  playback_.restart =
+      play->addAction(tr("Re&start"), QKeySequence(Qt::Key_Home), pb, &PlaybackController::restart);
+  play->addAction(tr("&Jump to frame..."), QKeySequence(Qt::CTRL | Qt::Key_G), this, [this, pb] {
+    bool ok = false;
+    const FramePtr f = pb->currentFrame();
+    const int n = QInputDialog::getInt(window_, tr("Jump to frame"), tr("Frame:"), f ? f->frame_index : 0, 0,
+                                       1000000, 1, &ok);
+    if (ok) pb->jumpToFrame(n);
+  });
+  play->addAction(tr("Run &batch..."), QKeySequence(Qt::CTRL | Qt::Key_B), this, [this, pb] {
+    bool ok = false;
+    const int n = QInputDialog::getInt(
+        window_, tr("Batch run"), tr("Frames to process as fast as possible (0 = to the end of the source):"),
+        100, 0, 1000000, 10, &ok);
+    if (ok) pb->runBatch(n);
+  });
+  playback_.loop = play->addAction(tr("&Loop"));
+  playback_.loop->setCheckable(true);
+  connect(playback_.loop, &QAction::toggled, pb, &PlaybackController::setLoop);
+  play->addAction(tr("&Cancel long work"), QKeySequence(Qt::Key_Escape), pb, &PlaybackController::cancelWork);
+}
+
+void WorkbenchActions::buildToolsMenu(QMenuBar* bar) {
+  QMenu* tools = bar->addMenu(tr("&Tools"));
+  tools->addAction(tr("&Landmark calibration wizard..."), QKeySequence(Qt::CTRL | Qt::Key_L), this, [this] {
+    LandmarkWizard wizard(session_, window_);
+    wizard.exec();
+  });
+  tools->addAction(tr("Use the &default landmark"), this,
+                   [this] { session_->editLandmark(nlohmann::json(), tr("Default landmark")); });
+}
+
+void WorkbenchActions::buildHelpMenu(QMenuBar* bar) {
+  QMenu* help = bar->addMenu(tr("&Help"));
+  help->addAction(tr("&About Grasp Workbench"), this, [this] {
+    QMessageBox::about(
+        window_, tr("About Grasp Workbench"),
+        tr("<h3>Grasp Workbench %1</h3>"
+           "<p>Vision-guided grasping of planar objects with a two-finger gripper and an "
+           "eye-in-hand stereo head, after R. Recatal&aacute; (2003), <i>Visual determination, tracking "
+           "and execution of 2D grasps using a behavior-inspired approach</i>.</p>"
+           "<p>Qt %2 &middot; QCustomPlot &middot; OpenCV &middot; Eigen</p>")
+            .arg(QApplication::applicationVersion(), QString::fromLatin1(qVersion())));
+  });
+  help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+void WorkbenchActions::updateRecentMenu() {
+  recent_menu_->clear();
+  const QStringList list = recent_.list();
+  for (const QString& p : list) recent_menu_->addAction(p, this, [this, p] { openPath(p); });
+  recent_menu_->setEnabled(!list.isEmpty());
+}
+
+}  // namespace gw::app
