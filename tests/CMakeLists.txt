@@ -86,7 +86,5 @@ add_test(NAME Structure.CoreIncludesCatchesViolation
 set_tests_properties(Structure.CoreIncludesCatchesViolation PROPERTIES
   PASS_REGULAR_EXPRESSION "alpha/a.hpp includes beta/b.hpp but module 'alpha' does not depend on 'beta'")
 
-# Issue 11's size limits: no file over 400 lines, no function over 80 lines (app/, widgets/;
-# core/ is listed, not failing, until its long functions are cut).
-add_test(NAME Style.Sizes COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/scripts/check-sizes.sh --strict app widgets
-  --report core)
+# Issue 11's size limits: no file in app/, widgets/ or core/ over 400 lines, no function over 80 lines.
+add_test(NAME Style.Sizes COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/scripts/check-sizes.sh --strict app widgets core)
