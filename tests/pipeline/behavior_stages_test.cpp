@@ -22,9 +22,10 @@ struct StagesOnPorts : ::testing::Test {
       store,
       {{"left_perception", "lp"}},
       {{"left_grasp", "lg"}, {"left_tracking", "lt"}, {"search", "search"}, {"search_ran", "ran"}}};
-  Ports external_ports{store,
-                       {{"right_perception", "rp"}, {"left_grasp", "lg"}, {"left_tracking", "lt"}},
-                       {{"right_grasp", "rg"}}};
+  Ports external_ports{
+      store,
+      {{"right_perception", "rp"}, {"left_grasp", "lg"}, {"left_tracking", "lt"}, {"calibration", "calib"}},
+      {{"right_grasp", "rg"}}};
 
   void SetUp() override {
     store.put<PerceptionResult>("lp", rectangleAt({160, 120}));
