@@ -15,7 +15,7 @@ BUILD_DIR="${GW_ASAN_BUILD_DIR:-build-asan}"
 if [ ! -f "$BUILD_DIR/build.ninja" ]; then
   extra=()
   if command -v clang++ >/dev/null; then
-    extra=(-DCMAKE_CXX_COMPILER=clang++ -DGW_BUILD_FUZZERS=ON)
+    extra=(-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DGW_BUILD_FUZZERS=ON)
   else
     echo "build-sanitized: clang++ not found: sanitizer build with g++, no fuzzers" >&2
   fi
