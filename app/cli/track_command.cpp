@@ -65,6 +65,27 @@ void applyMethod(ParameterSet& set, const std::string& method) {
   }
 }
 
+/// External grasp tracking of one frame (left -> right image), into the frame's JSON row.
+template <class Frame, class Translator>
+void trackRight(const Frame& frame, const TrackingResult& r, const PerceptionParams& pp,
+                const GraspParams& gp, const TrackingParams& tp, const Translator& external, bool quiet,
+                nlohmann::json& j) {
+  ExternalTrackingResult e;
+  if (frame.stereo()) {
+    const PerceptionResult per = perceive(frame.right, pp);
+    const ObjectDescription* obj = per.selectedObject();
+    e = trackExternal(r, obj ? *obj : ObjectDescription{}, external, gp, tp.grasp_tolerance);
+  } else {
+    e.message = "lost: no right image";
+  }
+  j["right_status"] = name(e.status);
+  j["right"] = e.has_grasp ? graspJson(e.grasp) : nlohmann::json(nullptr);
+  j["right_message"] = e.message;
+  if (!quiet)
+    std::cout << "  right " << (e.has_grasp ? graspLine(e.grasp) : e.message) << "  [" << name(e.status)
+              << "]\n";
+}
+
 int runTrack(const TrackOptions& opt) {
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   if (opt.params->listRequested()) {
@@ -122,22 +143,7 @@ int runTrack(const TrackOptions& opt) {
     if (!quiet)
       std::cout << "frame " << frame->index << ": " << name(r.status) << (r.searched ? " (searched)" : "")
                 << "\n  left  " << (r.has_grasp ? graspLine(r.grasp) : r.message) << "\n";
-    if (stereo) {
-      ExternalTrackingResult e;
-      if (frame->stereo()) {
-        const PerceptionResult per = perceive(frame->right, pp);
-        const ObjectDescription* obj = per.selectedObject();
-        e = trackExternal(r, obj ? *obj : ObjectDescription{}, *external, gp, tp.grasp_tolerance);
-      } else {
-        e.message = "lost: no right image";
-      }
-      j["right_status"] = name(e.status);
-      j["right"] = e.has_grasp ? graspJson(e.grasp) : nlohmann::json(nullptr);
-      j["right_message"] = e.message;
-      if (!quiet)
-        std::cout << "  right " << (e.has_grasp ? graspLine(e.grasp) : e.message) << "  [" << name(e.status)
-                  << "]\n";
-    }
+    if (stereo) trackRight(*frame, r, pp, gp, tp, *external, quiet, j);
     frames.push_back(j);
   }
   if (!opt.json.empty()) writeOutput(opt.json, frames.dump(2) + "\n");

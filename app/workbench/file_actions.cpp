@@ -45,7 +45,8 @@ void WorkbenchActions::openPath(const QString& path) {
     return;
   }
   const SourceSpec spec = SourceSpec::guess(path);
-  if (spec.kind != SourceSpec::Kind::Camera && !QFileInfo::exists(path)) {
+  const bool live = spec.kind == SourceSpec::Kind::Camera || spec.kind == SourceSpec::Kind::Remote;
+  if (!live && !QFileInfo::exists(path)) {
     session_->log(LogLevel::Error, tr("%1: no such file or folder").arg(path));
     return;
   }

@@ -25,13 +25,10 @@
 #include "param_change_benchmark.hpp"
 #include "session.hpp"
 #include "widgets/image_panel.hpp"
-<<<<<<< HEAD
 #ifdef GW_HAVE_DDS
 #include "middleware/dds_frame_source.hpp"
 #endif
-=======
 #include "workbench_actions.hpp"
->>>>>>> struct-app
 
 namespace {
 

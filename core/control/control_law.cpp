@@ -201,6 +201,26 @@ std::string rankNote(int dof, int rank) {
     ss << ": motion along the unobservable direction is left uncontrolled";
   return ss.str();
 }
+
+/// The restrictions checked before any feature is computed (thesis 6.3): a grasp tracked in both
+/// images, the whole object observable, a computed and feasible target. The stop reason, or none.
+std::optional<std::pair<StopReason, std::string>> inputStop(const ControlInput& in,
+                                                            const std::array<ControlCamera, 2>& cams,
+                                                            double image_margin_px) {
+  if (!in.grasp_valid) {
+    if (in.tracking_note.empty())
+      return std::make_pair(StopReason::NoGrasp, std::string("no grasp is tracked in both images"));
+    return std::make_pair(StopReason::TrackingLost, in.tracking_note);
+  }
+  if (std::string why = objectObservability(in.object, cams, image_margin_px); !why.empty())
+    return std::make_pair(StopReason::ObjectOutOfImage, std::move(why));
+  if (!in.target_valid)
+    return std::make_pair(StopReason::NoTarget,
+                          in.target_note.empty() ? std::string("no target grasp computed") : in.target_note);
+  if (!in.target_feasible)
+    return std::make_pair(StopReason::TargetInfeasible, "target infeasible: " + in.target_note);
+  return std::nullopt;
+}
 }  // namespace
 
 ControlOutput ControlLaw::compute(const ControlInput& in, const std::array<ControlCamera, 2>& cams) {
@@ -212,23 +232,9 @@ ControlOutput ControlLaw::compute(const ControlInput& in, const std::array<Contr
     reset();
     stalled_ = false, since_best_ = 0, best_error_px_ = 0;
   }
-  if (!in.grasp_valid) {
+  if (auto why = inputStop(in, cams, P.image_margin_px)) {
     reset();
-    return stop(o, in.tracking_note.empty() ? StopReason::NoGrasp : StopReason::TrackingLost,
-                in.tracking_note.empty() ? "no grasp is tracked in both images" : in.tracking_note);
-  }
-  if (std::string why = objectObservability(in.object, cams, P.image_margin_px); !why.empty()) {
-    reset();
-    return stop(o, StopReason::ObjectOutOfImage, std::move(why));
-  }
-  if (!in.target_valid) {
-    reset();
-    return stop(o, StopReason::NoTarget,
-                in.target_note.empty() ? "no target grasp computed" : in.target_note);
-  }
-  if (!in.target_feasible) {
-    reset();
-    return stop(o, StopReason::TargetInfeasible, "target infeasible: " + in.target_note);
+    return stop(o, why->first, std::move(why->second));
   }
   // Features and finiteness.
   std::array<std::array<PointFeature, 2>, 2> cur{}, des{};
