@@ -34,7 +34,7 @@ class PlaybackController : public QObject {
   PlaybackState state() const { return state_; }
   bool playing() const { return state_ == PlaybackState::Playing || state_ == PlaybackState::PlayingBehind; }
   bool running() const { return state_ == PlaybackState::Running; }
-  bool sourceEnded() const { return source_ended_; }
+  bool atSourceEnd() const { return source_ended_; }
   bool loop() const { return loop_; }
   double speed() const { return speed_; }
   double fps() const { return fps_; }

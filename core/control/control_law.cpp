@@ -207,13 +207,15 @@ std::string rankNote(int dof, int rank) {
 std::optional<std::pair<StopReason, std::string>> inputStop(const ControlInput& in,
                                                             const std::array<ControlCamera, 2>& cams,
                                                             double image_margin_px) {
+  // Full observability first: an object cut by the image border also loses its grasp, and the
+  // border is the reason to report.
+  if (std::string why = objectObservability(in.object, cams, image_margin_px); !why.empty())
+    return std::make_pair(StopReason::ObjectOutOfImage, std::move(why));
   if (!in.grasp_valid) {
     if (in.tracking_note.empty())
       return std::make_pair(StopReason::NoGrasp, std::string("no grasp is tracked in both images"));
     return std::make_pair(StopReason::TrackingLost, in.tracking_note);
   }
-  if (std::string why = objectObservability(in.object, cams, image_margin_px); !why.empty())
-    return std::make_pair(StopReason::ObjectOutOfImage, std::move(why));
   if (!in.target_valid)
     return std::make_pair(StopReason::NoTarget,
                           in.target_note.empty() ? std::string("no target grasp computed") : in.target_note);

@@ -43,7 +43,7 @@ TemplatePair renderTemplate() {
 
 void openScene(Session& s, const std::string& name) {
   s.openSource(SourceSpec::guess(QString::fromStdString(test::sourceDir() + "/samples/scenes/" + name)));
-  ASSERT_TRUE(s.waitIdle(30000));
+  ASSERT_TRUE(s.engine()->waitIdle(30000));
 }
 
 }  // namespace

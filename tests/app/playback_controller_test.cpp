@@ -136,19 +136,20 @@ TEST(PlaybackController, BatchRunIsARunningStateThatEndsPaused) {
 TEST(PlaybackController, EndOfASingleImageSourceStopsPlayback) {
   Player p;
   QSignalSpy ended(&p.playback, &PlaybackController::sourceEnded);
-  p.open("samples/images/pic1.png");  // one frame: the source ends with it
+  p.open("samples/images/pic1.png");  // one frame: the next request finds the end
   ASSERT_EQ(p.frameIndex(), 0);
-  EXPECT_EQ(ended.count(), 1);
-  EXPECT_TRUE(p.playback.sourceEnded());
   p.playback.stepForward();
-  EXPECT_FALSE(p.engine.busy());
-  EXPECT_EQ(p.messages.last(), "end of the source");
+  ASSERT_TRUE(p.engine.waitIdle(30000));
+  EXPECT_EQ(p.frameIndex(), 0);
+  EXPECT_EQ(ended.count(), 1);
+  EXPECT_TRUE(p.playback.atSourceEnd());
   p.playback.play();  // nothing more to play, loop off
   EXPECT_EQ(p.playback.state(), PlaybackState::Paused);
+  ASSERT_FALSE(p.messages.isEmpty());
   EXPECT_TRUE(p.messages.last().contains("restart (Home) or enable loop"));
   p.playback.restart();
   ASSERT_TRUE(p.engine.waitIdle(30000));
-  EXPECT_EQ(ended.count(), 2);
+  EXPECT_FALSE(p.playback.atSourceEnd());  // reopened: the end is found again on the next request
   EXPECT_EQ(p.playback.historySize(), 1);
   EXPECT_EQ(p.frameIndex(), 0);
 }
