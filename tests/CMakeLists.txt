@@ -46,6 +46,11 @@ if(GW_VISP_FOUND)
   # ViSP 3.5's headers declare constructors as template-ids (vpArray2D<Type>()), an
   # error in C++20: this one file is compiled as C++17 (the core headers it reads allow it).
   set_target_properties(gw_test_control_visp PROPERTIES CXX_STANDARD 17)
+  if(GW_SANITIZE)
+    # vpArray2D's copy constructor (an inline ViSP header) memcpy's a null pointer with size 0:
+    # UBSan's nonnull check is turned off for this third-party code's one test, nothing else.
+    target_compile_options(gw_test_control_visp PRIVATE -fno-sanitize=nonnull-attribute)
+  endif()
 else()
   message(STATUS "ViSP not found: ViSP.* differential tests will report skipped")
 endif()
