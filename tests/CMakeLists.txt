@@ -4,7 +4,8 @@ get_filename_component(_gw_shared "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUT
 set(GW_SHARED_DATA "${_gw_shared}" CACHE PATH "Evaluation data folder (may be absent)")
 
 add_library(gw_test_support STATIC support/test_support.cpp support/test_support.hpp support/build_paths.cpp
-  support/gif_reader.cpp support/gif_reader.hpp)
+  support/gif_reader.cpp support/gif_reader.hpp
+  support/program_run.cpp support/program_run.hpp)
 target_include_directories(gw_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gw_test_support PUBLIC gw::core GTest::gtest)
 # Fallbacks for the environment (ctest drops all but the first ENVIRONMENT entry).

@@ -3,27 +3,19 @@
 // and names the file and line.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <sstream>
 
+#include "support/program_run.hpp"
 #include "support/test_support.hpp"
 
 namespace {
 
 int runCli(const std::string& args, std::string* err = nullptr) {
-  const std::string err_file = gw::test::tempDir() + "/stderr.txt";
-  const std::string cmd = std::string(GW_CLI_PATH) + " " + args + " > /dev/null 2> " + err_file;
-  const int rc = std::system(cmd.c_str());
-  if (err) {
-    std::ifstream in(err_file);
-    std::stringstream s;
-    s << in.rdbuf();
-    *err = s.str();
-  }
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  const gw::test::ProgramRun r = gw::test::runProgram(GW_CLI_PATH, args);
+  if (err) *err = r.err;
+  return r.code;
 }
 
 std::string squareFile() {  // a 40 x 40 px square sampled every px, corners at 0, 40, 80, 120

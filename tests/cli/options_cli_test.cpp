@@ -3,39 +3,23 @@
 // options, exit status 2 and a one-line message for bad options.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <algorithm>
-#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <sstream>
 
 #include "grasp/grasp.hpp"
 #include "perception/perception.hpp"
 #include "pipeline/engine.hpp"
+#include "support/program_run.hpp"
 #include "support/test_support.hpp"
 
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
+using CliRun = gw::test::ProgramRun;
+using gw::test::slurp;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-CliRun cli(const std::string& args) {
-  const std::string dir = gw::test::tempDir();
-  const std::string out = dir + "/stdout.txt", err = dir + "/stderr.txt";
-  const int st = std::system((std::string(GW_CLI_PATH) + " " + args + " >" + out + " 2>" + err).c_str());
-  return CliRun{WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out), slurp(err)};
-}
+CliRun cli(const std::string& args) { return gw::test::runProgram(GW_CLI_PATH, args); }
 
 std::string rectImage() {
   const std::string path = gw::test::tempDir() + "/rect.png";

@@ -2,23 +2,16 @@
 // reads back identically to the simulated world; bad input exits with 2.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 
 #include "simulation/simulated_world.hpp"
 #include "sources/open_source.hpp"
+#include "support/program_run.hpp"
 #include "support/test_support.hpp"
 
 namespace {
 
-int runCli(const std::string& args) {
-  std::string cmd = GW_CLI_PATH;
-  cmd += ' ';
-  cmd += args;
-  cmd += " > /dev/null 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
+int runCli(const std::string& args) { return gw::test::runProgram(GW_CLI_PATH, args).code; }
 
 TEST(RenderCli, RoundTripThroughTheSequenceSource) {
   const std::string scene = gw::test::sourceDir() + "/samples/scenes/wrench_moving.json";

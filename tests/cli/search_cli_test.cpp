@@ -2,50 +2,23 @@
 // test and checks the JSON keys of issue 2 section 5, exit codes and messages.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <sstream>
 
 #include "grasp/grasp.hpp"
 #include "perception/perception.hpp"
+#include "support/program_run.hpp"
 #include "support/test_support.hpp"
 
 namespace {
 
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
+using gw::test::slurp;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-Run cli(const std::string& dir, const std::vector<std::string>& args) {
-  std::string cmd = quote(GW_CLI_PATH);
-  for (const auto& a : args) cmd += " " + quote(a);
-  const std::string out = dir + "/stdout.txt", err = dir + "/stderr.txt";
-  cmd += " >" + quote(out) + " 2>" + quote(err);
-  const int st = std::system(cmd.c_str());
-  Run r;
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+gw::test::ProgramRun cli(const std::vector<std::string>& args) {
+  return gw::test::runProgram(GW_CLI_PATH, args);
 }
 
 int lines(const std::string& s) {
@@ -66,7 +39,7 @@ class SearchCli : public ::testing::Test {
 };
 
 TEST_F(SearchCli, JsonHasTheDocumentedKeys) {
-  const auto r = cli(dir_, {"search", rect_, "--json", dir_ + "/out.json"});
+  const auto r = cli({"search", rect_, "--json", dir_ + "/out.json"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(dir_ + "/out.json"));
   EXPECT_EQ(j["image"]["width"], 320);
@@ -102,7 +75,7 @@ TEST_F(SearchCli, JsonHasTheDocumentedKeys) {
 TEST_F(SearchCli, JsonToStdoutAndStatusWithoutObject) {
   const std::string black = dir_ + "/black.png";
   cv::imwrite(black, cv::Mat1b(100, 80, static_cast<uchar>(0)));
-  const auto r = cli(dir_, {"search", black, "--json", "-"});
+  const auto r = cli({"search", black, "--json", "-"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "no_object");
@@ -119,7 +92,7 @@ TEST_F(SearchCli, UnusableInputExitsWith2AndOneLineNamingTheFile) {
   std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 3);
   for (const auto& f : {missing, empty, junk, cut, dir_}) {
     SCOPED_TRACE(f);
-    const auto r = cli(dir_, {"search", f});
+    const auto r = cli({"search", f});
     EXPECT_EQ(r.code, 2);
     EXPECT_EQ(lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find(f), std::string::npos) << r.err;
@@ -137,7 +110,7 @@ TEST_F(SearchCli, BadOptionsExitWith2) {
                                              {"search", rect_, "--repeat", "0"},
                                              {"search"},
                                              {"search", rect_, rect_}}) {
-    const auto r = cli(dir_, args);
+    const auto r = cli(args);
     EXPECT_EQ(r.code, 2) << args.back();
     EXPECT_FALSE(r.err.empty());
   }
@@ -145,7 +118,7 @@ TEST_F(SearchCli, BadOptionsExitWith2) {
   std::ofstream(bad_json) << "{ \"alpha_deg\": ";
   std::ofstream(unknown) << "{ \"alpha_degrees\": 150 }";
   for (const auto& f : {bad_json, unknown}) {
-    const auto r = cli(dir_, {"search", rect_, "--params", f});
+    const auto r = cli({"search", rect_, "--params", f});
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find(f), std::string::npos) << r.err;
   }
@@ -160,7 +133,7 @@ TEST_F(SearchCli, EveryParameterIsSettableByNameAndAlias) {
     args.push_back(s.name + "=" + gw::toString(s.default_value));
   }
   args.insert(args.end(), {"--alpha", "150", "--beta", "12", "--gamma", "30", "--finger-width", "11"});
-  auto r = cli(dir_, args);
+  auto r = cli(args);
   ASSERT_EQ(r.code, 0) << r.err;
   auto j = nlohmann::json::parse(slurp(dir_ + "/p.json"));
   EXPECT_EQ(j["parameters"]["alpha_deg"], 150.0);
@@ -170,7 +143,7 @@ TEST_F(SearchCli, EveryParameterIsSettableByNameAndAlias) {
   // --params file, then the command line wins.
   const std::string pf = dir_ + "/params.json";
   std::ofstream(pf) << "{ \"alpha_deg\": 140, \"beta_deg\": 8 }";
-  r = cli(dir_, {"search", rect_, "--params", pf, "--beta", "9", "--json", dir_ + "/q.json"});
+  r = cli({"search", rect_, "--params", pf, "--beta", "9", "--json", dir_ + "/q.json"});
   ASSERT_EQ(r.code, 0) << r.err;
   j = nlohmann::json::parse(slurp(dir_ + "/q.json"));
   EXPECT_EQ(j["parameters"]["alpha_deg"], 140.0);
@@ -179,7 +152,7 @@ TEST_F(SearchCli, EveryParameterIsSettableByNameAndAlias) {
 
 TEST_F(SearchCli, OverlayAndRepeat) {
   const std::string ov = dir_ + "/ov.png";
-  const auto r = cli(dir_, {"search", rect_, "--overlay", ov, "--repeat", "3"});
+  const auto r = cli({"search", rect_, "--overlay", ov, "--repeat", "3"});
   ASSERT_EQ(r.code, 0) << r.err;
   const cv::Mat img = cv::imread(ov);
   ASSERT_FALSE(img.empty());
@@ -202,7 +175,7 @@ TEST_F(SearchCli, SampleImagesAreProcessed) {
   for (const auto& e : std::filesystem::directory_iterator(samples)) {
     const std::string ext = e.path().extension().string();
     if (ext != ".png" && ext != ".jpg") continue;
-    const auto r = cli(dir_, {"search", e.path().string(), "--json", dir_ + "/s.json"});
+    const auto r = cli({"search", e.path().string(), "--json", dir_ + "/s.json"});
     EXPECT_EQ(r.code, 0) << e.path() << r.err;
     const auto j = nlohmann::json::parse(slurp(dir_ + "/s.json"));
     EXPECT_TRUE(j.contains("status"));

@@ -2,30 +2,22 @@
 // template of samples/scenes/landmark.json, then servo the default scene with it.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <fstream>
-#include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
 
 #include "simulation/simulated_world.hpp"
+#include "support/program_run.hpp"
 #include "support/test_support.hpp"
 #include "target/landmark.hpp"
 
 namespace {
 
+/// Exit status; `out` (optional) gets stdout followed by stderr.
 int runCli(const std::string& args, std::string* out = nullptr) {
-  const std::string log = gw::test::tempDir() + "/cli_out.txt";
-  std::string cmd = GW_CLI_PATH;  // appended piecewise: GCC 12 warns falsely on the chained operator+
-  cmd.append(" ").append(args).append(" > ").append(log).append(" 2>&1");
-  const int rc = std::system(cmd.c_str());
-  if (out) {
-    std::ifstream f(log);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    *out = ss.str();
-  }
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  const gw::test::ProgramRun r = gw::test::runProgram(GW_CLI_PATH, args);
+  if (out) *out = r.out + r.err;
+  return r.code;
 }
 
 TEST(ServoCli, LearnsTheLandmarkThenConvergesWithIt) {

@@ -8,15 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <utility>
 
+#include "support/program_run.hpp"
 #include "support/test_support.hpp"
 
 namespace {
 
-int runTrackCli(const std::string& args) {
-  const std::string cmd = std::string(GW_CLI_PATH) + " track " + args + " > /dev/null 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
+int runTrackCli(const std::string& args) { return gw::test::runProgram(GW_CLI_PATH, "track " + args).code; }
 
 TEST(TrackCli, StereoJsonHasOneObjectPerFrame) {
   const std::string scene = gw::test::sourceDir() + "/samples/scenes/wrench_moving.json";

@@ -1,15 +1,14 @@
 // Landmark learning (alg. 6.1) on rendered templates, good and bad.
 #include <gtest/gtest.h>
 
+#include "stereo_rig.hpp"
 #include "support/test_support.hpp"
 #include "target/landmark_learning.hpp"
 
 namespace gw {
 namespace {
 
-StereoCalibration calib() {
-  return StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.0);
-}
+const auto calib = test::idealRig;
 
 /// Left/right images of a planar polygon (left-frame 3D corners).
 std::pair<cv::Mat, cv::Mat> render(const StereoCalibration& c, const std::vector<Eigen::Vector3d>& P) {

@@ -2,34 +2,16 @@
 // (issue 10 §2): known answers on a synthetic rectangle.
 #include <gtest/gtest.h>
 
+#include "stereo_rig.hpp"
 #include "target/stereo_pairing.hpp"
 #include "target/target_generator.hpp"
 
 namespace gw {
 namespace {
 
-StereoCalibration calib() {
-  return StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.0);
-}
-
-cv::Point2d proj(const StereoCalibration& c, int cam, const Eigen::Vector3d& P_l) {
-  const Eigen::Vector3d P = cam == 0 ? P_l : Eigen::Vector3d(P_l - Eigen::Vector3d(c.baseline_m, 0, 0));
-  return *project(cam == 0 ? c.left : c.right, P);
-}
-
-/// Rectangle w x h (left frame, plane Z = C.z) as camera `cam` sees it.
-ObjectDescription rectObject(const StereoCalibration& c, int cam, const Eigen::Vector3d& C, double w,
-                             double h) {
-  ObjectDescription o;
-  Contour ct;
-  const Eigen::Vector3d k[4] = {C + Eigen::Vector3d(-w / 2, -h / 2, 0), C + Eigen::Vector3d(w / 2, -h / 2, 0),
-                                C + Eigen::Vector3d(w / 2, h / 2, 0), C + Eigen::Vector3d(-w / 2, h / 2, 0)};
-  for (int i = 0; i < 4; ++i)
-    for (int t = 0; t < 50; ++t)
-      ct.points.push_back(proj(c, cam, k[i] + (k[(i + 1) % 4] - k[i]) * (t / 50.0)));
-  o.contours.push_back(ct);
-  return o;
-}
+using test::rectObject;
+const auto calib = test::idealRig;
+const auto proj = test::projectInto;
 
 // Rectangle 3 cm (X) x 6 cm (Y) centred at C, grasped horizontally 1 cm above its centre
 // (p1 left, p2 right). The thesis's base, the top side 2 cm away, would turn the object by
@@ -37,10 +19,7 @@ ObjectDescription rectObject(const StereoCalibration& c, int cam, const Eigen::V
 // Landmark along +X at y = 8 cm, depth 0.4 m, bottom border (V_lnn = -Y).
 TEST(GripperSymmetry, TheFarSideIsTakenWhenTheThesisBaseNeedsHalfATurn) {
   const StereoCalibration c = calib();
-  LandmarkSegment lm;
-  const Eigen::Vector3d A(-0.04, 0.08, 0.4), B(0.04, 0.08, 0.4);
-  for (int cam = 0; cam < 2; ++cam) lm.p_px[cam] = {proj(c, cam, A), proj(c, cam, B)};
-  lm.depth_m = {0.4, 0.4};
+  const LandmarkSegment lm = test::landmarkOf(c, {-0.04, 0.08, 0.4}, {0.04, 0.08, 0.4});
   const Eigen::Vector3d C(0.0, -0.01, 0.45);
   TargetInput in;
   in.grasp_valid = in.new_grasp = true;

@@ -5,44 +5,17 @@
 
 #include "camera/calibration_io.hpp"
 #include "common/error.hpp"
+#include "stereo_rig.hpp"
 #include "support/test_support.hpp"
 #include "target/target_generator.hpp"
 
 namespace gw {
 namespace {
 
-StereoCalibration calib() {
-  return StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.0);
-}
-
-cv::Point2d proj(const StereoCalibration& c, int cam, const Eigen::Vector3d& P_l) {
-  const Eigen::Vector3d P = cam == 0 ? P_l : Eigen::Vector3d(P_l - Eigen::Vector3d(c.baseline_m, 0, 0));
-  return *project(cam == 0 ? c.left : c.right, P);
-}
-
-/// A landmark whose 3D segment (left frame) runs from A to B at depth A.z().
-LandmarkSegment landmarkOf(const StereoCalibration& c, const Eigen::Vector3d& A, const Eigen::Vector3d& B) {
-  LandmarkSegment lm;
-  lm.border = ImageBorder::Bottom;
-  for (int cam = 0; cam < 2; ++cam) lm.p_px[cam] = {proj(c, cam, A), proj(c, cam, B)};
-  lm.depth_m = {A.z(), A.z()};
-  return lm;
-}
-
-/// Object description of a 3D rectangle (left frame, plane Z = const) seen by camera `cam`.
-ObjectDescription rectObject(const StereoCalibration& c, int cam, const Eigen::Vector3d& C, double w,
-                             double h) {
-  ObjectDescription o;
-  Contour ct;
-  const Eigen::Vector3d corner[4] = {
-      C + Eigen::Vector3d(-w / 2, -h / 2, 0), C + Eigen::Vector3d(w / 2, -h / 2, 0),
-      C + Eigen::Vector3d(w / 2, h / 2, 0), C + Eigen::Vector3d(-w / 2, h / 2, 0)};
-  for (int k = 0; k < 4; ++k)
-    for (int t = 0; t < 50; ++t)
-      ct.points.push_back(proj(c, cam, corner[k] + (corner[(k + 1) % 4] - corner[k]) * (t / 50.0)));
-  o.contours.push_back(ct);
-  return o;
-}
+using test::landmarkOf;
+using test::rectObject;
+const auto calib = test::idealRig;
+const auto proj = test::projectInto;
 
 void expectNear(const cv::Point2d& a, const cv::Point2d& b, double tol) {
   EXPECT_NEAR(a.x, b.x, tol);
