@@ -23,4 +23,21 @@ inline double signedAngleDeg(cv::Point2d a, cv::Point2d b) {
   return std::atan2(cross(a, b), a.dot(b)) * kRadToDeg;
 }
 
+/// |angle| (deg, [0, 180]) of a vector whose dot and cross products with a reference
+/// direction are c and s: atan2(|s|, c) by a degree-11 polynomial atan (error < 1e-3 deg,
+/// checked in tests/grasp/curvature_test.cpp); 0 for c = s = 0. The grasp search's hot loop.
+inline double fastAngleDeg(double c, double s) {
+  s = std::abs(s);
+  const double ac = std::abs(c);
+  if (s == 0 && ac == 0) return 0.0;
+  const bool swap = s > ac;
+  const double z = swap ? ac / s : s / ac, z2 = z * z;
+  double t =
+      z * (0.99997726 +
+           z2 * (-0.33262347 + z2 * (0.19354346 + z2 * (-0.11643287 + z2 * (0.05265332 - 0.01172120 * z2)))));
+  if (swap) t = CV_PI / 2 - t;
+  if (c < 0) t = CV_PI - t;
+  return t * kRadToDeg;
+}
+
 }  // namespace gw

@@ -10,25 +10,11 @@
 namespace gw {
 namespace {
 
-inline double fastAngle(double c, double s) {
-  s = std::abs(s);
-  const double ac = std::abs(c);
-  if (s == 0 && ac == 0) return 0.0;
-  const bool swap = s > ac;
-  const double z = swap ? ac / s : s / ac, z2 = z * z;
-  double t =
-      z * (0.99997726 +
-           z2 * (-0.33262347 + z2 * (0.19354346 + z2 * (-0.11643287 + z2 * (0.05265332 - 0.01172120 * z2)))));
-  if (swap) t = CV_PI / 2 - t;
-  if (c < 0) t = CV_PI - t;
-  return t * kRadToDeg;
-}
-
 /// Angle (deg, [0, 180]) between vectors a and b; 180 when one is null.
 inline double angleBetween(cv::Point2d a, cv::Point2d b) {
   const double cr = a.x * b.y - a.y * b.x, dt = a.dot(b);
   if ((cr == 0 && dt == 0)) return 180.0;
-  return fastAngle(dt, cr);
+  return fastAngleDeg(dt, cr);
 }
 
 /// Means of the k points before (pa) and after (pb) point i, O(k).
@@ -62,7 +48,7 @@ struct PrefixSums {
 
 }  // namespace
 
-double angleFromDotCross(double c, double s) { return fastAngle(c, s); }
+double angleFromDotCross(double c, double s) { return fastAngleDeg(c, s); }
 
 double meanPointSpacing(const std::vector<cv::Point2d>& points) {
   const std::size_t n = points.size();

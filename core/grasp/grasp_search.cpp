@@ -34,20 +34,6 @@ struct Score {
   bool better(const Score& o) const { return failed != o.failed ? failed < o.failed : quality < o.quality; }
 };
 
-/// |angle| (deg) between unit vectors with dot product c and cross product s,
-/// polynomial atan (error < 1e-3 deg): the refinement grid's hot loop.
-inline double fastAngleDeg(double c, double s) {
-  s = std::abs(s);
-  const bool swap = s > std::abs(c);
-  const double z = swap ? std::abs(c) / s : s / std::max(std::abs(c), 1e-300), z2 = z * z;
-  double t =
-      z * (0.99997726 +
-           z2 * (-0.33262347 + z2 * (0.19354346 + z2 * (-0.11643287 + z2 * (0.05265332 - 0.01172120 * z2)))));
-  if (swap) t = CV_PI / 2 - t;
-  if (c < 0) t = CV_PI - t;
-  return t * kRadToDeg;
-}
-
 /// Cheap score of a point pair of known type: (failed criteria, quality),
 /// same formulas as evaluateMeasures (which gives the exact figures afterwards).
 Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, double a1, double a2,

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "simulation/planar_object.hpp"
+
 namespace gw {
 
 namespace {
@@ -138,16 +140,6 @@ class Accumulator {
   std::vector<float> a_;
 };
 
-double ringArea(const Ring& r) {
-  double a = 0;
-  for (std::size_t i = 0, n = r.size(); i < n; ++i) {
-    const cv::Point2d& p = r[i];
-    const cv::Point2d& q = r[(i + 1) % n];
-    a += p.x * q.y - q.x * p.y;
-  }
-  return 0.5 * a;
-}
-
 // Pixel index of coordinate c (pixel k covers [k - 0.5, k + 0.5)), clamped to
 // [lo, hi] before the conversion so huge coordinates cannot overflow an int.
 int pixelIndex(double c, int lo, int hi) {
@@ -188,7 +180,7 @@ Coverage rasterizeCoverage(const std::vector<std::vector<cv::Point2d>>& rings, c
     clipToBox(local, cov.roi.width, cov.roi.height, clipped, tmp);
     // Outline counted +1, holes -1, whatever their orientation (the clipped
     // ring keeps the orientation; its area is bounded, so it cannot overflow).
-    const double a = ringArea(clipped);
+    const double a = signedArea(clipped);
     if (!(a != 0)) continue;
     acc.ring(clipped, (i == 0 ? 1.0 : -1.0) * (a > 0 ? 1.0 : -1.0));
   }
