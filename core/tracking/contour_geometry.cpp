@@ -33,24 +33,26 @@ double axisSkewness(const ObjectDescription& obj, cv::Point2d centroid, cv::Poin
 std::vector<ContourHit> lineContourIntersections(const ObjectDescription& obj, cv::Point2d a, cv::Point2d b) {
   std::vector<ContourHit> hits;
   const cv::Point2d d = b - a;
-  const double dn = std::sqrt(d.dot(d));
-  if (dn < 1e-12) return hits;
+  const double dd = d.dot(d);
+  if (std::sqrt(dd) < 1e-12) return hits;
   for (std::size_t ci = 0; ci < obj.contours.size(); ++ci) {
     const auto& pts = obj.contours[ci].points;
     const std::size_t n = pts.size();
     if (n < 2) continue;
+    // Side of each vertex, computed once per vertex (a vertex exactly on the line counts as
+    // the + side): every crossing of the line is found on exactly one segment, also where
+    // the line runs through vertices or along a segment (pixel chains on an integer row).
+    std::vector<double> side(n);
+    for (std::size_t i = 0; i < n; ++i) side[i] = cross(d, pts[i] - a);
     for (std::size_t i = 0; i < n; ++i) {
-      const cv::Point2d q0 = pts[i], e = pts[(i + 1) % n] - q0;
-      const double den = cross(d, e);
-      if (std::abs(den) < 1e-12 * dn * std::sqrt(e.dot(e)) || std::abs(den) < 1e-15) continue;
-      const cv::Point2d w = q0 - a;
-      const double s = cross(w, d) / den;
-      if (s < 0.0 || s >= 1.0) continue;
-      const double t = cross(w, e) / den;
+      const std::size_t j = (i + 1) % n;
+      const double f0 = side[i], f1 = side[j];
+      if ((f0 >= 0) == (f1 >= 0)) continue;
+      const double s = f0 / (f0 - f1);  // in [0, 1): the crossing on segment i -> j
       ContourHit h;
-      h.t = t;
-      h.point_px = q0 + s * e;
-      h.loc = {static_cast<int>(ci), static_cast<int>(s < 0.5 ? i : (i + 1) % n)};
+      h.point_px = pts[i] + s * (pts[j] - pts[i]);
+      h.t = (h.point_px - a).dot(d) / dd;
+      h.loc = {static_cast<int>(ci), static_cast<int>(s < 0.5 ? i : j)};
       hits.push_back(h);
     }
   }

@@ -55,6 +55,37 @@ TEST(ContourGeometry, LineMeetsSquareTwiceAndNearestPairIsKept) {
   EXPECT_EQ(through.size(), 2u);
 }
 
+// A pixel chain (every integer point of a 60 x 180 rectangle's border, as perception
+// returns it) cut by lines through its vertices: along every row and column inside, and
+// in both directions, the line meets the border exactly twice, at the known columns/rows.
+// (Before the vertex sides were computed once per vertex, a row through two vertices of
+// a vertical edge lost the hit there through rounding: "grasp line misses contour".)
+TEST(ContourGeometry, LinesThroughPixelChainVerticesMeetItTwice) {
+  std::vector<cv::Point2d> chain;
+  for (int x = 171; x < 231; ++x) chain.emplace_back(x, 220);
+  for (int y = 220; y < 400; ++y) chain.emplace_back(231, y);
+  for (int x = 231; x > 171; --x) chain.emplace_back(x, 400);
+  for (int y = 400; y > 220; --y) chain.emplace_back(171, y);
+  const auto d = test::describePolygon(chain);
+  for (int y = 221; y < 400; ++y)
+    for (const double dx : {59.0, -59.0, 1.0}) {
+      SCOPED_TRACE(::testing::Message() << "row " << y << " dx " << dx);
+      const cv::Point2d a(dx > 0 ? 172 : 230, y);
+      const auto hits = lineContourIntersections(d, a, a + cv::Point2d(dx, 0));
+      ASSERT_EQ(hits.size(), 2u);
+      EXPECT_NEAR(std::min(hits[0].point_px.x, hits[1].point_px.x), 171, 1e-9);
+      EXPECT_NEAR(std::max(hits[0].point_px.x, hits[1].point_px.x), 231, 1e-9);
+      EXPECT_TRUE(nearestHitPair(d, a, a + cv::Point2d(dx, 0)));
+    }
+  for (int x = 172; x < 231; ++x) {
+    SCOPED_TRACE(::testing::Message() << "column " << x);
+    const auto hits = lineContourIntersections(d, {double(x), 300}, {double(x), 250});
+    ASSERT_EQ(hits.size(), 2u);
+    EXPECT_NEAR(hits[0].point_px.y, 400, 1e-9);  // sorted by t: the line runs up (-v)
+    EXPECT_NEAR(hits[1].point_px.y, 220, 1e-9);
+  }
+}
+
 TEST(ContourGeometry, ResamplingIsUniformAndCurvaturePeaksAtCorners) {
   const std::vector<cv::Point2d> sq{{0, 0}, {100, 0}, {100, 100}, {0, 100}};
   const auto r = resampleByArcLength(sq, 40);
