@@ -203,6 +203,13 @@ void ExternalStage::process(Ports& p) {
     std::swap(g.p1_px, g.p2_px);  // 180-deg symmetric shape: keep p1, p2 the stereo pairs
     g.status += " (p1/p2 swapped to pair with the left image)";
   }
+  if (g.valid && calib && *calib && rp.selectedObject()) {
+    std::array<cv::Point2d, 2> r{g.p1_px, g.p2_px};
+    if (snapToEpipolarRows(**calib, {lg.p1_px, lg.p2_px}, *rp.selectedObject(), r) > 0) {
+      g.p1_px = r[0], g.p2_px = r[1];
+      g.status += " (on the epipolar rows)";
+    }
+  }
   p.out<TrackedGrasp>("right_grasp", g);
   t_.external_ms = msSince(t0);
 }

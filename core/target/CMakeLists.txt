@@ -1,1 +1,1 @@
-gw_core_module(target DEPS camera grasp)
+gw_core_module(target DEPS camera grasp tracking)

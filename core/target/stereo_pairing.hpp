@@ -15,6 +15,7 @@
 #include <opencv2/core.hpp>
 
 #include "camera/camera_model.hpp"
+#include "perception/object_description.hpp"
 
 namespace gw {
 
@@ -25,5 +26,19 @@ double stereoPairingCost(const StereoCalibration& calib, const std::array<cv::Po
 /// True when right[1], right[0] pairs the left points better than right[0], right[1].
 bool rightGraspSwapped(const StereoCalibration& calib, const std::array<cv::Point2d, 2>& left_px,
                        const std::array<cv::Point2d, 2>& right_px);
+
+/// The stereo correspondents of the left grasp points on the right object's contour.
+/// A contour point seen at left row y^l (normalized) appears in the right image on the
+/// epipolar line of the parallel head, the row v^r = v0^r + fy^r y^l. The external
+/// tracking places the right points by translating the left grasp (moments, homography)
+/// and is only accurate to a few pixels ALONG the contour; along a steep edge that error
+/// is a vertical disparity no robot motion can remove (the loop then stalls short of the
+/// target). Each right point moves to the intersection of that row with the right
+/// contours nearest to it, when that one is at most max(1.5 px, 0.1 |p1 - p2|) away
+/// and the contour there runs at 45 deg or more to the rows (a row almost along the
+/// contour, or no intersection, leaves the point as it was).
+/// Returns how many points moved (0..2); `right_px` is updated in place.
+int snapToEpipolarRows(const StereoCalibration& calib, const std::array<cv::Point2d, 2>& left_px,
+                       const ObjectDescription& right_obj, std::array<cv::Point2d, 2>& right_px);
 
 }  // namespace gw

@@ -1,7 +1,8 @@
 // Gripper symmetry (issue 10 §2): every shipped scene converges from gripper yaw offsets
-// 0..180 deg in 15 deg steps (4 d.o.f.; 6 d.o.f. every 45 deg), because the target
-// generator assigns p1, p2 to the targets needing the smaller rotation (never the
-// 180 deg saddle of point-feature IBVS).
+// 0..180 deg in 15 deg steps, in 4 and 6 d.o.f., because the target generator assigns
+// p1, p2 to the targets needing the smaller rotation (never the 180 deg saddle of
+// point-feature IBVS) and the right grasp points sit on the epipolar rows of the left
+// ones (no vertical disparity the robot cannot remove).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -30,10 +31,8 @@ std::vector<YawCase> cases() {
   std::sort(scenes.begin(), scenes.end());
   std::vector<YawCase> out;
   for (const std::string& s : scenes)
-    for (int yaw = 0; yaw <= 180; yaw += 15) {
-      out.push_back({s, 4, double(yaw)});
-      if (yaw % 45 == 0) out.push_back({s, 6, double(yaw)});
-    }
+    for (int yaw = 0; yaw <= 180; yaw += 15)
+      for (int dof : {4, 6}) out.push_back({s, dof, double(yaw)});
   return out;
 }
 
@@ -42,10 +41,6 @@ class YawSymmetry : public ::testing::TestWithParam<YawCase> {};
 TEST_P(YawSymmetry, ConvergesFromTheYawOffset) {
   const YawCase c = GetParam();
   SCOPED_TRACE(::testing::Message() << c);
-  // Known failures, open in issue 10: on the landmark scene at 90 and 165 deg the left tracking
-  // is lost ("grasp line misses contour") before convergence. Reported as skipped, not passed.
-  if (c.scene == "landmark" && c.dof == 4 && (c.yaw_deg == 90 || c.yaw_deg == 165))
-    GTEST_SKIP() << "known failure (issue 10): tracking lost on the landmark scene at this yaw";
   Scene scene = loadScene(test::sourceDir() + "/samples/scenes/" + c.scene + ".json");
   scene.motion = MotionScript{};
   scene.wMe0 = poseXyzYaw(0, 0, 0, c.yaw_deg * M_PI / 180);
