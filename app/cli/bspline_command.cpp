@@ -17,10 +17,15 @@ namespace {
 struct BSplineOptions {
   std::vector<std::string> inputs;
   std::string json;
-  double accuracy_px = 3;
-  int samples = 0, max_iterations = 20;
-  std::unique_ptr<ParameterOptions> params;
+  int samples = 0;
+  std::unique_ptr<ParameterOptions> params;  ///< perception + spline_* (BSplineFitParams::specs())
 };
+
+std::vector<ParamSpec> bsplineSpecs() {
+  std::vector<ParamSpec> s = PerceptionParams::specs();
+  for (const auto& b : BSplineFitParams::specs()) s.push_back(b);
+  return s;
+}
 
 nlohmann::json points(const std::vector<cv::Point2d>& v) {
   nlohmann::json a = nlohmann::json::array();
@@ -54,21 +59,16 @@ int runBSpline(const BSplineOptions& o) {
     return 0;
   }
   requirePositionals(o.inputs, 1, "missing IMAGE or POINTS.txt", "one IMAGE or POINTS.txt");
-  if (!(o.accuracy_px > 0) || o.accuracy_px > 1000)
-    throw UsageError("--accuracy expects a number in (0, 1000] px");
   if (o.samples < 0 || o.samples > 1000000) throw UsageError("--samples expects 0 .. 1000000");
-  if (o.max_iterations < 0 || o.max_iterations > 1000) throw UsageError("--iterations expects 0 .. 1000");
-  ParameterSet set(PerceptionParams::specs());
+  ParameterSet set(bsplineSpecs());
   o.params->apply(set);
   const auto contour = loadContourInput(o.inputs[0], set);
-  BSplineFitParams p;
-  p.accuracy_px = o.accuracy_px;
-  p.max_iterations = o.max_iterations;
+  const BSplineFitParams p = BSplineFitParams::fromParameters(set);
   const BSplineFitResult r = fitBSpline(contour, p);
   if (!o.json.empty()) writeOutput(o.json, fitJson(r, o.inputs[0], contour.size(), o.samples).dump(2) + "\n");
   if (o.json != "-")
     std::cout << o.inputs[0] << ": " << r.spline.spans() << " control points (initial " << r.initial.spans()
-              << "), achieved accuracy " << r.achieved_accuracy_px << " px (desired " << o.accuracy_px << ", "
+              << "), achieved accuracy " << r.achieved_accuracy_px << " px (desired " << p.accuracy_px << ", "
               << (r.converged ? "met" : "NOT met") << "), iterations " << r.iterations << ", time "
               << r.time_ms << " ms\n";
   return 0;
@@ -77,14 +77,11 @@ int runBSpline(const BSplineOptions& o) {
 Runner defineBSpline(CLI::App& app) {
   auto o = std::make_shared<BSplineOptions>();
   app.add_option("INPUT", o->inputs, "image or points file (one 'x y' per line)");
-  app.add_option("--accuracy", o->accuracy_px, "degree of accuracy E, px (default 3)")
-      ->type_name("PX")
-      ->check(numberText());
-  app.add_option("--iterations", o->max_iterations, "maximum refinement iterations (default 20)")
-      ->type_name("N");
   app.add_option("--samples", o->samples, "with --json: also M points sampled at u = i/M")->type_name("M");
   app.add_option("--json", o->json, "write the result as JSON to FILE (- for stdout)")->type_name("FILE|-");
-  o->params = std::make_unique<ParameterOptions>(app, PerceptionParams::specs());
+  o->params = std::make_unique<ParameterOptions>(app, bsplineSpecs());
+  o->params->alias("accuracy", "spline_accuracy_px");
+  o->params->alias("iterations", "spline_max_iterations");
   return [o] { return runBSpline(*o); };
 }
 

@@ -27,26 +27,31 @@ Runner definePolyapprox(CLI::App& app) {
   app.add_option("--max-error", o->max_error,
                  "error threshold (ga: nd_error() on --error; optimal: E2 px^2; dp: tolerance px)")
       ->type_name("E");
-  app.add_option("--error", o->error, "GA error function (table 4.5 default eo)")->type_name("e2|einf|eo");
-  app.add_option("--population", o->population, "GA individuals (table 4.5: 500)")->type_name("N");
-  app.add_option("--generations", o->generations, "GA generations (table 4.5: 100)")->type_name("N");
-  app.add_option("--init", o->init, "GA initial population")->type_name("random|seed");
-  app.add_option("--stop", o->stop, "GA stopping criterion")
-      ->type_name("generations|stability|similar|threshold");
-  app.add_option("--threads", o->threads, "GA evaluation threads (same result)")->type_name("1|2");
-  app.add_option("--seed", o->seed, "GA random seed")->type_name("S");
+  app.add_option("--setting", o->setting,
+                 "GA setting: improved (repair + vertex shift) or thesis (table 4.5, plain GA)")
+      ->type_name("improved|thesis");
   app.add_option("--json", o->json, "write the result as JSON to FILE (- for stdout)")->type_name("FILE|-");
-  o->params = std::make_unique<ParameterOptions>(app, PerceptionParams::specs());
+  o->params = std::make_unique<ParameterOptions>(app, polyapproxSpecs());
+  for (const auto& [option, name] : {std::pair{"error", "ga_error"},
+                                     {"population", "ga_population"},
+                                     {"generations", "ga_generations"},
+                                     {"init", "ga_initial"},
+                                     {"stop", "ga_stop"},
+                                     {"threads", "ga_threads"},
+                                     {"seed", "ga_seed"},
+                                     {"improvement", "ga_improvement"}})
+    o->params->alias(option, name);
   return [o] {
     if (o->params->listRequested()) {
       o->params->print(std::cout);
       return 0;
     }
     requirePositionals(o->inputs, 1, "missing IMAGE or POINTS.txt", "one IMAGE or POINTS.txt");
-    ParameterSet set(PerceptionParams::specs());
+    ParameterSet set(polyapproxSpecs());
+    applyPolyapproxPresets(*o, set);
     o->params->apply(set);
     const auto points = loadContourInput(o->inputs[0], set);
-    const PolygonApprox a = runPolyapprox(points, *o);
+    const PolygonApprox a = runPolyapprox(points, *o, PolygonGaParams::fromParameters(set));
     const nlohmann::json j = polyapproxJson(a, o->inputs[0], points.size());
     if (!o->json.empty()) writeOutput(o->json, j.dump(2) + "\n");
     if (o->json != "-") std::cout << polyapproxSummary(a, o->inputs[0]) << "\n";

@@ -5,46 +5,41 @@
 
 #include "command.hpp"
 #include "options.hpp"
+#include "perception/perception.hpp"
 #include "polygon/polygon_baselines.hpp"
 
 namespace gw::cli {
-namespace {
-
-PolygonGaParams gaParams(const PolyapproxOptions& o, std::size_t n) {
-  PolygonGaParams p;
-  if (o.vertices > 0) {  // minimum error within a vertex budget
-    p.evaluation = PolygonEvaluation::ErrorNd;
-    p.error = PolygonErrorFunction::E2;
-    p.nd_threshold = o.vertices;
-  } else if (o.max_error > 0) {  // fewest vertices within an error budget
-    p.evaluation = PolygonEvaluation::NdError;
-    p.error = PolygonErrorFunction::EInf;
-    p.error_threshold = o.max_error;
-  }
-  if (!o.error.empty()) p.error = polygonErrorFunctionFromName(o.error);
-  p.initial = gaInitialPopulationFromName(o.init);
-  p.ga.stop = gaStopCriterionFromName(o.stop);
-  p.ga.population = o.population;
-  p.ga.max_generations = o.generations;
-  p.ga.seed = o.seed;
-  p.ga.threads = o.threads;
-  (void)n;
-  return p;
+std::vector<ParamSpec> polyapproxSpecs() {
+  std::vector<ParamSpec> s = PerceptionParams::specs();
+  for (const auto& g : PolygonGaParams::specs()) s.push_back(g);
+  return s;
 }
 
-}  // namespace
-
-PolygonApprox runPolyapprox(const std::vector<cv::Point2d>& points, const PolyapproxOptions& o) {
+void applyPolyapproxPresets(const PolyapproxOptions& o, ParameterSet& set) {
   if (o.vertices > 0 && o.max_error > 0) throw UsageError("give --vertices or --max-error, not both");
   if (o.vertices < 0 || o.max_error < 0) throw UsageError("--vertices and --max-error must be positive");
+  if (o.setting == "thesis")
+    PolygonGaParams::thesisSetting().toParameters(set);
+  else if (o.setting != "improved")
+    throw UsageError("--setting expects thesis or improved, got '" + o.setting + "'");
+  if (o.vertices > 0) {  // minimum error within a vertex budget
+    set.set("ga_evaluation", std::string("error_nd"));
+    set.set("ga_error", std::string("e2"));
+    set.set("ga_nd_threshold", static_cast<std::int64_t>(o.vertices));
+  } else if (o.max_error > 0) {  // fewest vertices within an error budget
+    set.set("ga_evaluation", std::string("nd_error"));
+    set.set("ga_error", std::string("einf"));
+    set.set("ga_error_threshold", o.max_error);
+  }
+}
+
+PolygonApprox runPolyapprox(const std::vector<cv::Point2d>& points, const PolyapproxOptions& o,
+                            const PolygonGaParams& ga) {
   const int n = static_cast<int>(points.size());
   if (o.vertices > n)
     throw UsageError("--vertices " + std::to_string(o.vertices) + " exceeds the contour's " +
                      std::to_string(n) + " points");
-  if (o.population < 2 || o.population > 100000) throw UsageError("--population expects 2 .. 100000");
-  if (o.generations < 0 || o.generations > 1000000) throw UsageError("--generations expects 0 .. 1000000");
-  if (o.threads < 1 || o.threads > 2) throw UsageError("--threads expects 1 or 2");
-  if (o.method == "ga") return approximatePolygonGa(points, gaParams(o, points.size()));
+  if (o.method == "ga") return approximatePolygonGa(points, ga);
   if (o.method == "optimal") {
     if (o.max_error > 0) return optimalPolygonForError(points, o.max_error);
     const int m = o.vertices > 0 ? o.vertices : std::max(3, n / 5);
@@ -72,6 +67,7 @@ nlohmann::json polyapproxJson(const PolygonApprox& a, const std::string& input, 
   if (a.method == "ga") {
     j["generations"] = a.generations;
     j["stop_reason"] = a.stop_reason;
+    j["improvement"] = a.improvement;
     nlohmann::json h = nlohmann::json::array();
     for (const auto& g : a.history) h.push_back({{"best", g.best}, {"mean", g.mean}});
     j["fitness"] = h;
@@ -83,7 +79,8 @@ std::string polyapproxSummary(const PolygonApprox& a, const std::string& input) 
   std::ostringstream s;
   s << input << ": " << a.method << " n_d " << a.errors.n_d << " of " << a.errors.n_points << ", E2 "
     << a.errors.e2_px2 << " px^2, Einf " << a.errors.einf_px << " px, Eo " << a.errors.eo;
-  if (a.method == "ga") s << ", generations " << a.generations << " (" << a.stop_reason << ")";
+  if (a.method == "ga")
+    s << ", generations " << a.generations << " (" << a.stop_reason << "), improvement " << a.improvement;
   s << ", time " << a.time_ms << " ms";
   return s.str();
 }

@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "bspline/bspline.hpp"
+#include "common/param_table.hpp"
 
 namespace gw {
 
@@ -62,6 +63,12 @@ struct BSplineFitParams {
   double flat_threshold_deg = 4;  ///< |kappa| below this counts as flat
   int max_iterations = 20;
   double search_px = 0;  ///< normal-correspondence search distance; 0 = max(10, 5 E, 0.1 sqrt(area))
+
+  /// The field table (common/param_table.hpp, group "contour", names spline_*).
+  static const ParamTable<BSplineFitParams>& table();
+  static std::vector<ParamSpec> specs();
+  static BSplineFitParams fromParameters(const ParameterSet& p);  ///< absent names keep their default
+  void toParameters(ParameterSet& p) const;                       ///< `p` must hold specs()
 };
 
 struct BSplineIteration {

@@ -1,5 +1,7 @@
 #include "pipeline/behavior.hpp"
 
+#include "pipeline/contour_representation.hpp"
+
 namespace gw {
 
 namespace {
@@ -118,8 +120,9 @@ std::unique_ptr<CompositeFilter> makeBehavior(BehaviorState& state, StageTimings
 
 std::vector<ParamSpec> behaviorParameterSpecs() {
   std::vector<ParamSpec> s;
-  for (const auto& v : {PerceptionParams::specs(), GraspParams::specs(), TrackingParams::specs(),
-                        BehaviorParams::specs(), TargetParams::specs(), ControlParams::specs()})
+  for (const auto& v :
+       {PerceptionParams::specs(), GraspParams::specs(), TrackingParams::specs(), BehaviorParams::specs(),
+        TargetParams::specs(), ControlParams::specs(), ContourRepresentationParams::specs()})
     s.insert(s.end(), v.begin(), v.end());
   return s;
 }

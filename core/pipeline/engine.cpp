@@ -73,6 +73,35 @@ struct Engine::Impl {
   std::uint64_t behavior_pushed = 0;  ///< params.revision() last copied into the behavior (0: none)
   ParamCache<TargetParams> target_params;
   ParamCache<ControlParams> control_params;
+  ParamCache<ContourRepresentationParams> contour_params;
+  ContourGaProgress contour_progress;
+  std::string contour_key;  ///< parameters and contours of `contour_last`
+  ContourRepresentationResult contour_last;
+
+  /// The representation of the left selected object; reused when nothing it depends on changed.
+  void representContour(FrameResult& r) {
+    const ContourRepresentationParams& cp = contour_params.get(params);
+    const ObjectDescription* obj = r.left_perception.selectedObject();
+    std::string key;
+    for (const auto& sp : params.specs())
+      if (sp.group == "contour") key += toString(params.value(sp.name)) + ";";
+    if (obj)
+      for (const Contour& c : obj->contours)
+        key.append(reinterpret_cast<const char*>(c.points.data()), c.points.size() * sizeof(cv::Point2d));
+    if (cp.method == ContourMethod::None || !obj || obj->empty()) {
+      r.contour.method = cp.method;
+      return;
+    }
+    if (key == contour_key) {
+      r.contour = contour_last;
+      r.contour.reused = true;
+      return;
+    }
+    r.contour = representContours(*obj, cp, contour_progress);
+    r.timings.contour_ms = r.contour.time_ms;
+    contour_key = std::move(key);
+    contour_last = r.contour;
+  }
 
   std::string renderValues() const {
     std::string v;
@@ -152,6 +181,8 @@ Engine::~Engine() = default;
 
 ParameterSet& Engine::parameters() { return impl_->params; }
 const ParameterSet& Engine::parameters() const { return impl_->params; }
+
+void Engine::setContourProgress(ContourGaProgress progress) { impl_->contour_progress = std::move(progress); }
 
 void Engine::setRobotActuator(std::function<std::unique_ptr<Actuator>()> make) {
   impl_->make_remote_robot = std::move(make);
@@ -338,6 +369,7 @@ std::shared_ptr<const FrameResult> Engine::Impl::process(const StereoFrame& f, b
   recorder->fill(*r);
   r->timings = timings;
   r->timings.source_ms = reprocessed ? 0.0 : frame_source_ms;
+  representContour(*r);
 
   addStageMessages(*r, f.stereo());
 

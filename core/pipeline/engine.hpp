@@ -79,6 +79,10 @@ class Engine {
   /// nullptr when the frame is not kept (older than setKeptFrames() frames, or never run).
   std::shared_ptr<const FrameResult> reprocessFrame(int frame_index);
 
+  /// Called from the engine's thread after each GA generation while the contour
+  /// representation is the GA polygon (contour index, history so far); false cancels the GA.
+  void setContourProgress(ContourGaProgress progress);
+
   void reset();           ///< rewind the source, clear tracking state
   bool finished() const;  ///< end of a finite source / converged / stopped for good
 

@@ -16,6 +16,7 @@
 #include "control/control_law.hpp"
 #include "grasp/grasp.hpp"
 #include "perception/perception.hpp"
+#include "pipeline/contour_representation.hpp"
 #include "target/target_generator.hpp"
 #include "tracking/grasp_tracker.hpp"
 
@@ -30,6 +31,7 @@ struct StageTimings {
   double external_ms = 0;          ///< external grasp tracking (left -> right)
   double target_ms = 0;            ///< target generator
   double control_ms = 0;           ///< control law
+  double contour_ms = 0;           ///< contour representation (GA / optimal / DP / B-spline)
   double total_ms = 0;             ///< whole step() / reprocess() including the above
 };
 
@@ -62,6 +64,10 @@ struct FrameResult {
   /// Full ranked list when a search ran this frame (search_ran), else a copy of the last one.
   GraspSearchResult left_search;
   bool search_ran = false;
+
+  /// The left selected object's contours as a polygon or a B-spline (parameter
+  /// contour_representation; method None = not computed).
+  ContourRepresentationResult contour;
 
   std::array<ImageGrasp, 2> grasp;  ///< [left tracked, right external]
   /// Algorithm 5.2 on the left image this frame: status, tracking window (oldest

@@ -11,27 +11,9 @@
 
 namespace gw {
 
-const char* name(GaStopCriterion c) {
-  switch (c) {
-    case GaStopCriterion::Generations:
-      return "generations";
-    case GaStopCriterion::Stability:
-      return "stability";
-    case GaStopCriterion::TooSimilar:
-      return "similar";
-    case GaStopCriterion::Threshold:
-      return "threshold";
-  }
-  return "?";
-}
+const char* name(GaStopCriterion c) { return enumName(c); }
 
-GaStopCriterion gaStopCriterionFromName(const std::string& s) {
-  for (auto c : {GaStopCriterion::Generations, GaStopCriterion::Stability, GaStopCriterion::TooSimilar,
-                 GaStopCriterion::Threshold})
-    if (s == name(c)) return c;
-  throw ParameterError("unknown GA stopping criterion '" + s +
-                       "' (expected generations, stability, similar or threshold)");
-}
+GaStopCriterion gaStopCriterionFromName(const std::string& s) { return kGaStopCriterionTable.parse(s); }
 
 namespace {
 
@@ -40,9 +22,11 @@ struct Individual {
   double value = 0;
 };
 
-void evaluateAll(std::vector<Individual>& v, const GaEvaluate& evaluate, int threads) {
+void evaluateAll(std::vector<Individual>& v, const GaEvaluate& evaluate, const GaImprove& improve,
+                 int threads) {
   auto work = [&](std::size_t from, std::size_t step) {
-    for (std::size_t i = from; i < v.size(); i += step) v[i].value = evaluate(v[i].bits);
+    for (std::size_t i = from; i < v.size(); i += step)
+      v[i].value = improve ? improve(v[i].bits) : evaluate(v[i].bits);
   };
   if (threads < 2 || v.size() < 2) {
     work(0, 1);
@@ -120,11 +104,11 @@ double largestEqualShare(const std::vector<Individual>& pop) {
 }  // namespace
 
 GaResult runGenetic(std::vector<BitString> initial, const GaEvaluate& evaluate, const GaParams& params,
-                    const GaThreshold& threshold, const GaProgress& progress) {
+                    const GaThreshold& threshold, const GaProgress& progress, const GaImprove& improve) {
   if (initial.empty() || initial.front().empty()) throw std::invalid_argument("GA: empty initial population");
   std::vector<Individual> pop;
   for (auto& b : initial) pop.push_back({std::move(b), 0});
-  evaluateAll(pop, evaluate, params.threads);
+  evaluateAll(pop, evaluate, improve, params.threads);
   Breeder breeder(params, pop.front().bits.size());
   std::multiset<BitString> members;
   for (const auto& x : pop) members.insert(x.bits);
@@ -144,9 +128,11 @@ GaResult runGenetic(std::vector<BitString> initial, const GaEvaluate& evaluate, 
       for (int tries = 0; params.no_duplicates && tries < 10 && members.count(k.bits); ++tries)
         breeder.mutate(k.bits);
     }
-    evaluateAll(kids, evaluate, params.threads);
+    evaluateAll(kids, evaluate, improve, params.threads);
+    std::size_t replaced = 0;
     for (std::size_t i = 0; i < n_children; ++i) {  // children replace the worst
-      Individual& worst = pop[pop.size() - 1 - i];
+      if (improve && params.no_duplicates && members.count(kids[i].bits)) continue;
+      Individual& worst = pop[pop.size() - 1 - replaced++];
       members.erase(members.find(worst.bits));
       worst = std::move(kids[i]);
       members.insert(worst.bits);

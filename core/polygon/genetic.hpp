@@ -16,19 +16,32 @@
 // evaluation value (PGAPack MaxSimilarity = 95 %), Threshold = the caller's
 // predicate holds for the best individual.
 //
+// Optional local improvement (a memetic step, not in PGAPack): `improve` may
+// change an individual in place (a repair or a local search) and returns its
+// evaluation; it replaces `evaluate` for every new individual (Lamarckian). With
+// no_duplicates, an improved child equal to a member is dropped.
+//
 // Deterministic for a seed: every random draw comes from one std::mt19937_64 on
-// the calling thread; evaluations (pure functions) may run on 2 threads, with
-// results written by index, so the outcome does not depend on `threads`.
+// the calling thread; evaluations and improvements (pure functions) may run on 2
+// threads, with results written by index, so the outcome does not depend on `threads`.
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "common/enum_table.hpp"
 
 namespace gw {
 
 using BitString = std::vector<std::uint8_t>;  ///< one 0/1 per gene
 
 enum class GaStopCriterion { Generations, Stability, TooSimilar, Threshold };
+inline constexpr auto kGaStopCriterionTable =
+    makeEnumTable<GaStopCriterion>("ga_stop", {{GaStopCriterion::Generations, "generations"},
+                                               {GaStopCriterion::Stability, "stability"},
+                                               {GaStopCriterion::TooSimilar, "similar"},
+                                               {GaStopCriterion::Threshold, "threshold"}});
+constexpr const auto& enumTable(GaStopCriterion) { return kGaStopCriterionTable; }
 const char* name(GaStopCriterion c);  ///< "generations", "stability", "similar", "threshold"
 GaStopCriterion gaStopCriterionFromName(const std::string& s);  ///< throws ParameterError
 
@@ -40,14 +53,15 @@ struct GaParams {
   double similarity_fraction = 0.95;  ///< TooSimilar: share of equal evaluations
   double replace_fraction = 0.1;      ///< children per generation / population
   double crossover_prob = 0.85;
-  bool no_duplicates = false;
+  bool no_duplicates = true;  ///< PGAPack default false (thesisSetting())
   double mutation_prob = -1;  ///< per bit; < 0 means 1 / length
   std::uint64_t seed = 1;
-  int threads = 1;  ///< 1 or 2 evaluation threads (same result)
+  int threads = 2;  ///< 1 or 2 evaluation threads (same result; 1 where threads do not pay)
 };
 
 struct GaGeneration {
   double best = 0, mean = 0;  ///< evaluation of the best individual and population mean
+  bool operator==(const GaGeneration&) const = default;
 };
 
 struct GaResult {
@@ -59,6 +73,8 @@ struct GaResult {
 };
 
 using GaEvaluate = std::function<double(const BitString&)>;
+/// Improves an individual in place and returns its evaluation (a pure function of the input).
+using GaImprove = std::function<double(BitString&)>;
 using GaThreshold = std::function<bool(const BitString&, double value)>;
 /// Called after each generation (history so far); return false to cancel.
 using GaProgress = std::function<bool(const GaResult&)>;
@@ -66,6 +82,7 @@ using GaProgress = std::function<bool(const GaResult&)>;
 /// Runs the GA. `initial` gives the first population (all of the same length;
 /// its size is the population size). Throws std::invalid_argument when empty.
 GaResult runGenetic(std::vector<BitString> initial, const GaEvaluate& evaluate, const GaParams& params,
-                    const GaThreshold& threshold = {}, const GaProgress& progress = {});
+                    const GaThreshold& threshold = {}, const GaProgress& progress = {},
+                    const GaImprove& improve = {});
 
 }  // namespace gw

@@ -77,6 +77,13 @@ PolygonApprox optimalPolygon(const std::vector<cv::Point2d>& points, int n_verti
     for (int x : v)
       for (int d = -2; d <= 2; ++d) cand.insert(((x + d) % n + n) % n);
     starts.assign(cand.begin(), cand.end());
+    if (options.max_starts > 0 && static_cast<int>(starts.size()) > options.max_starts) {
+      std::vector<int> few;
+      for (int k = 0; k < options.max_starts; ++k)
+        few.push_back(starts[starts.size() * static_cast<std::size_t>(k) /
+                             static_cast<std::size_t>(options.max_starts)]);
+      starts = few;
+    }
   }
   for (int s : starts) {
     const double e = bestFromStart(cost, s, n_vertices, v);

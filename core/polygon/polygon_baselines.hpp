@@ -19,6 +19,7 @@ namespace gw {
 
 struct OptimalPolygonOptions {
   int exact_limit = 400;  ///< contours up to this many points: every start vertex
+  int max_starts = 0;  ///< > 0: above exact_limit, at most this many of the candidate starts (evenly spread)
 };
 
 /// Minimum-E2 polygon with `n_vertices` vertices (3 <= n_vertices <= N, else

@@ -8,22 +8,10 @@
 
 namespace gw {
 
-const char* name(PolygonErrorFunction f) {
-  switch (f) {
-    case PolygonErrorFunction::E2:
-      return "e2";
-    case PolygonErrorFunction::EInf:
-      return "einf";
-    case PolygonErrorFunction::Eo:
-      return "eo";
-  }
-  return "?";
-}
+const char* name(PolygonErrorFunction f) { return enumName(f); }
 
 PolygonErrorFunction polygonErrorFunctionFromName(const std::string& s) {
-  for (auto f : {PolygonErrorFunction::E2, PolygonErrorFunction::EInf, PolygonErrorFunction::Eo})
-    if (s == name(f)) return f;
-  throw ParameterError("unknown polygon error function '" + s + "' (expected e2, einf or eo)");
+  return kPolygonErrorFunctionTable.parse(s);
 }
 
 double PolygonErrors::value(PolygonErrorFunction f) const {

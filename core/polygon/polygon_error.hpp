@@ -17,9 +17,16 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_table.hpp"
+
 namespace gw {
 
 enum class PolygonErrorFunction { E2, EInf, Eo };
+inline constexpr auto kPolygonErrorFunctionTable =
+    makeEnumTable<PolygonErrorFunction>("ga_error", {{PolygonErrorFunction::Eo, "eo"},
+                                                     {PolygonErrorFunction::E2, "e2"},
+                                                     {PolygonErrorFunction::EInf, "einf"}});
+constexpr const auto& enumTable(PolygonErrorFunction) { return kPolygonErrorFunctionTable; }
 const char* name(PolygonErrorFunction f);                                 ///< "e2", "einf", "eo"
 PolygonErrorFunction polygonErrorFunctionFromName(const std::string& s);  ///< throws ParameterError
 

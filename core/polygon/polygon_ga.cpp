@@ -8,31 +8,11 @@
 
 namespace gw {
 
-const char* name(PolygonEvaluation e) {
-  switch (e) {
-    case PolygonEvaluation::Error:
-      return "error";
-    case PolygonEvaluation::ErrorNd:
-      return "error_nd";
-    case PolygonEvaluation::NdError:
-      return "nd_error";
-  }
-  return "?";
-}
-
-PolygonEvaluation polygonEvaluationFromName(const std::string& s) {
-  for (auto e : {PolygonEvaluation::Error, PolygonEvaluation::ErrorNd, PolygonEvaluation::NdError})
-    if (s == name(e)) return e;
-  throw ParameterError("unknown polygon evaluation function '" + s +
-                       "' (expected error, error_nd or nd_error)");
-}
-
-const char* name(GaInitialPopulation i) { return i == GaInitialPopulation::Seed ? "seed" : "random"; }
-
+const char* name(PolygonEvaluation e) { return enumName(e); }
+PolygonEvaluation polygonEvaluationFromName(const std::string& s) { return kPolygonEvaluationTable.parse(s); }
+const char* name(GaInitialPopulation i) { return enumName(i); }
 GaInitialPopulation gaInitialPopulationFromName(const std::string& s) {
-  if (s == "random") return GaInitialPopulation::Random;
-  if (s == "seed") return GaInitialPopulation::Seed;
-  throw ParameterError("unknown GA initial population '" + s + "' (expected random or seed)");
+  return kGaInitialPopulationTable.parse(s);
 }
 
 std::vector<int> bitsToVertices(const BitString& bits) {
@@ -92,6 +72,19 @@ class Evaluator {
     return err;
   }
 
+  /// The memetic step (polygon_improve.hpp): budget repair for error_nd(), vertex shift
+  /// for error() and error_nd() on E2 or Eo; then the evaluation.
+  double improve(BitString& b) const {
+    if (p_.improvement == GaImprovement::None || p_.evaluation == PolygonEvaluation::NdError)
+      return (*this)(b);
+    std::vector<int> v = bitsToVertices(b);
+    if (p_.evaluation == PolygonEvaluation::ErrorNd) v = repairVertexBudget(cost_, std::move(v), nd_max_);
+    if (p_.error != PolygonErrorFunction::EInf) shiftVertices(cost_, v);
+    std::fill(b.begin(), b.end(), 0);
+    for (int i : v) b[static_cast<std::size_t>(i)] = 1;
+    return (*this)(b);
+  }
+
   bool thresholdMet(const BitString& b) const {
     const PolygonErrors e = errors(b);
     const bool err_ok = e.value(p_.error) <= p_.error_threshold;
@@ -138,11 +131,15 @@ PolygonApprox approximatePolygonGa(const std::vector<cv::Point2d>& points, const
   const auto t0 = std::chrono::steady_clock::now();
   const Evaluator eval(points, params);
   GaParams ga = params.ga;
-  if (ga.threads > 1 && points.size() * static_cast<std::size_t>(ga.population) * ga.replace_fraction < 20000)
-    ga.threads = 1;  // thread start-up costs more than the evaluations
+  const bool improving = params.improvement != GaImprovement::None;
+  const double work =
+      static_cast<double>(points.size()) * ga.population * ga.replace_fraction * (improving ? 8 : 1);
+  if (ga.threads > 1 && work < 20000) ga.threads = 1;  // thread start-up costs more than the evaluations
+  GaImprove improve;
+  if (improving) improve = [&](BitString& b) { return eval.improve(b); };
   const GaResult r = runGenetic(
       initialPopulation(points, params), [&](const BitString& b) { return eval(b); }, ga,
-      [&](const BitString& b, double) { return eval.thresholdMet(b); }, progress);
+      [&](const BitString& b, double) { return eval.thresholdMet(b); }, progress, improve);
   PolygonApprox out;
   out.method = "ga";
   out.vertices = bitsToVertices(r.best);
@@ -150,6 +147,7 @@ PolygonApprox approximatePolygonGa(const std::vector<cv::Point2d>& points, const
   out.errors = polygonErrors(points, out.vertices);
   out.generations = r.generations;
   out.stop_reason = r.stop_reason;
+  out.improvement = enumName(params.improvement);
   out.history = r.history;
   out.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;

@@ -23,6 +23,12 @@
 // Seed = the non-zero-curvature individual (points where the contour turns:
 // cross(p_i - p_{i-1}, p_{i+1} - p_i) != 0) copied once and, for the rest of
 // the population, mutated with seed_mutation_prob per bit (default 0.1).
+// Local improvement (not in the thesis; ga_improvement, polygon_improve.hpp):
+// repair_shift repairs each new individual to the vertex budget T_nd
+// (error_nd()) and shifts its vertices to a local minimum of E2 (error() and
+// error_nd() with E2 or Eo; nd_error() and Einf are left to the GA alone);
+// none = the thesis's GA. The `thesis` setting (thesisSetting()) is table 4.5's
+// defaults with no improvement.
 // Threshold stopping criterion (l. 996, criterion 4): error() stops at
 // E <= T_E; error_nd() at E <= T_E with n_d <= T_nd; nd_error() at
 // n_d <= T_nd with E <= T_E.
@@ -31,16 +37,26 @@
 #include <string>
 #include <vector>
 
+#include "common/param_table.hpp"
 #include "polygon/genetic.hpp"
 #include "polygon/polygon_error.hpp"
+#include "polygon/polygon_improve.hpp"
 
 namespace gw {
 
 enum class PolygonEvaluation { Error, ErrorNd, NdError };
+inline constexpr auto kPolygonEvaluationTable =
+    makeEnumTable<PolygonEvaluation>("ga_evaluation", {{PolygonEvaluation::Error, "error"},
+                                                       {PolygonEvaluation::ErrorNd, "error_nd"},
+                                                       {PolygonEvaluation::NdError, "nd_error"}});
+constexpr const auto& enumTable(PolygonEvaluation) { return kPolygonEvaluationTable; }
 const char* name(PolygonEvaluation e);                              ///< "error", "error_nd", "nd_error"
 PolygonEvaluation polygonEvaluationFromName(const std::string& s);  ///< throws ParameterError
 
 enum class GaInitialPopulation { Random, Seed };
+inline constexpr auto kGaInitialPopulationTable = makeEnumTable<GaInitialPopulation>(
+    "ga_initial", {{GaInitialPopulation::Random, "random"}, {GaInitialPopulation::Seed, "seed"}});
+constexpr const auto& enumTable(GaInitialPopulation) { return kGaInitialPopulationTable; }
 const char* name(GaInitialPopulation i);  ///< "random", "seed"
 GaInitialPopulation gaInitialPopulationFromName(const std::string& s);
 
@@ -52,7 +68,16 @@ struct PolygonGaParams {
   double error_threshold = 0.05;       ///< T_E, in the units of `error`
   GaInitialPopulation initial = GaInitialPopulation::Random;
   double seed_mutation_prob = 0.1;  ///< table 4.5: [0.05, 0.9], default 0.1
-  GaParams ga;                      ///< population 500, 100 generations, ...
+  GaImprovement improvement = GaImprovement::RepairShift;
+  GaParams ga;  ///< population 500, 100 generations, ...
+
+  /// Table 4.5's defaults with the thesis's plain GA (no local improvement).
+  static PolygonGaParams thesisSetting();
+  /// The field table (common/param_table.hpp, group "contour", names ga_*).
+  static const ParamTable<PolygonGaParams>& table();
+  static std::vector<ParamSpec> specs();
+  static PolygonGaParams fromParameters(const ParameterSet& p);  ///< absent names keep their default
+  void toParameters(ParameterSet& p) const;                      ///< `p` must hold specs()
 };
 
 /// A polygonal approximation with its errors; vertices index the contour.
@@ -62,6 +87,7 @@ struct PolygonApprox {
   PolygonErrors errors;
   int generations = 0;                ///< GA only
   std::string stop_reason;            ///< GA only
+  std::string improvement;            ///< GA only: "repair_shift" or "none"
   std::vector<GaGeneration> history;  ///< GA only: best / mean evaluation per generation
   double time_ms = 0;
 };

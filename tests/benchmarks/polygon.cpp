@@ -2,6 +2,7 @@
 // Douglas-Peucker at the same vertex budget on ../shared/data/tehchin_curves;
 // skipped when absent) and the GA's time against the contour length.
 //   gw_bench_polygon [--benchmark_filter=TehChin|GaLength]
+// GaLength/N/0: the thesis's GA, GaLength/N/1: with the local improvement.
 // Counters: n_d, E2 (px^2), Einf (px), E2/E2_optimal at the same n_d.
 #include <benchmark/benchmark.h>
 
@@ -20,14 +21,18 @@ std::string curvePath(const std::string& name) {
   return dir + "/tehchin_curves/" + name + ".dat";
 }
 
-gw::PolygonGaParams gaParams(int n_vertices) {
-  gw::PolygonGaParams p;
+/// "ga": the default setting (repair + vertex shift, table 4.5's 500 individuals and 100
+/// generations); "ga_thesis": the thesis's plain GA, seeded, 200 individuals, 400 generations.
+gw::PolygonGaParams gaParams(int n_vertices, bool thesis) {
+  gw::PolygonGaParams p = thesis ? gw::PolygonGaParams::thesisSetting() : gw::PolygonGaParams{};
   p.error = gw::PolygonErrorFunction::E2;
   p.evaluation = gw::PolygonEvaluation::ErrorNd;
   p.nd_threshold = n_vertices;
-  p.initial = gw::GaInitialPopulation::Seed;
-  p.ga.max_generations = 400;
-  p.ga.population = 200;
+  if (thesis) {
+    p.initial = gw::GaInitialPopulation::Seed;
+    p.ga.max_generations = 400;
+    p.ga.population = 200;
+  }
   p.ga.seed = 1;
   return p;
 }
@@ -49,7 +54,8 @@ void BM_TehChin(benchmark::State& st, const std::string& curve, const std::strin
   const auto pts = gw::loadPointsFile(path);
   gw::PolygonApprox a;
   for (auto _ : st) {
-    if (method == "ga") a = gw::approximatePolygonGa(pts, gaParams(n_vertices));
+    if (method == "ga" || method == "ga_thesis")
+      a = gw::approximatePolygonGa(pts, gaParams(n_vertices, method == "ga_thesis"));
     if (method == "optimal") a = gw::optimalPolygon(pts, n_vertices);
     if (method == "dp") a = gw::douglasPeuckerVertices(pts, n_vertices);
     benchmark::DoNotOptimize(a);
@@ -65,7 +71,7 @@ const struct {
 
 const int kRegister = [] {
   for (const auto& c : kCurves)
-    for (const char* m : {"ga", "optimal", "dp"})
+    for (const char* m : {"ga", "ga_thesis", "optimal", "dp"})
       benchmark::RegisterBenchmark((std::string("TehChin/") + c.curve + "/" + m).c_str(), BM_TehChin, c.curve,
                                    m, c.n)
           ->Unit(benchmark::kMillisecond)
@@ -87,13 +93,19 @@ std::vector<cv::Point2d> contour(int n) {
   return v;
 }
 
-void BM_GaLength(benchmark::State& st) {  // table 4.5 defaults: 500 individuals, 100 generations, Eo
+/// Table 4.5 defaults (500 individuals, 100 generations, Eo, error()); arg 1: 0 = the thesis's
+/// plain GA, 1 = with the local improvement (vertex shift), both on 2 threads where it pays.
+void BM_GaLength(benchmark::State& st) {
   const auto pts = contour(static_cast<int>(st.range(0)));
-  gw::PolygonGaParams p;
+  gw::PolygonGaParams p = st.range(1) ? gw::PolygonGaParams{} : gw::PolygonGaParams::thesisSetting();
+  p.ga.threads = 2;
   for (auto _ : st) benchmark::DoNotOptimize(gw::approximatePolygonGa(pts, p));
   st.SetComplexityN(st.range(0));
 }
-BENCHMARK(BM_GaLength)->RangeMultiplier(2)->Range(100, 3200)->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(BM_GaLength)
+    ->ArgsProduct({{100, 200, 400, 800, 1600, 3200}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 

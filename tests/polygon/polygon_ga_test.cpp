@@ -75,9 +75,12 @@ TEST_P(OptimalVsOthers, OptimalE2NeverAboveGaOrDouglasPeuckerAtTheSameVertexCoun
 INSTANTIATE_TEST_SUITE_P(RandomContours, OptimalVsOthers, testing::Values(1u, 2u, 3u, 4u, 5u, 6u),
                          [](const auto& info) { return "seed" + std::to_string(info.param); });
 
-TEST(PolygonGa, ReproducibleForASeedAndIndependentOfThreads) {
+class GaSettings : public testing::TestWithParam<GaImprovement> {};
+
+TEST_P(GaSettings, ReproducibleForASeedAndIndependentOfThreads) {
   const auto pts = test::randomContour(11, 300);
-  PolygonGaParams p;  // table 4.5 defaults: Eo, error(), 500 individuals, 100 generations
+  PolygonGaParams p = PolygonGaParams::thesisSetting();  // table 4.5: Eo, error(), 500 individuals, 100 gen.
+  p.improvement = GetParam();
   p.ga.seed = 42;
   const PolygonApprox a = approximatePolygonGa(pts, p);
   const PolygonApprox b = approximatePolygonGa(pts, p);
@@ -88,12 +91,16 @@ TEST(PolygonGa, ReproducibleForASeedAndIndependentOfThreads) {
   ASSERT_EQ(a.history.size(), c.history.size());
   for (std::size_t g = 0; g < a.history.size(); ++g) EXPECT_EQ(a.history[g].mean, c.history[g].mean);
   p.ga.seed = 43;
-  EXPECT_NE(approximatePolygonGa(pts, p).vertices, a.vertices);
+  p.ga.threads = 1;
+  EXPECT_NE(approximatePolygonGa(pts, p).history, a.history);
 }
+
+INSTANTIATE_TEST_SUITE_P(Both, GaSettings, testing::Values(GaImprovement::None, GaImprovement::RepairShift),
+                         [](const auto& info) { return std::string(enumName(info.param)); });
 
 TEST(PolygonGa, BestEvaluationNeverWorsensAndHistoryCoversEveryGeneration) {
   const auto pts = test::randomContour(5, 120);
-  PolygonGaParams p;
+  PolygonGaParams p = PolygonGaParams::thesisSetting();
   p.ga.population = 100;
   const PolygonApprox a = approximatePolygonGa(pts, p);
   EXPECT_EQ(a.generations, 100);
@@ -104,6 +111,32 @@ TEST(PolygonGa, BestEvaluationNeverWorsensAndHistoryCoversEveryGeneration) {
     EXPECT_LE(a.history[g].best, a.history[g].mean);
   }
   EXPECT_LT(a.history.back().best, a.history.front().best);
+}
+
+TEST(PolygonGa, ImprovedRandomStartRecoversThePolygonsOwnVertices) {
+  std::vector<int> corners;
+  const auto pts = test::sampledPolygon(kPentagon, 1.0, &corners);
+  PolygonGaParams p = vertexBudget(5, 9);  // random initial population, repair_shift
+  p.ga.max_generations = 50;
+  const PolygonApprox a = approximatePolygonGa(pts, p);
+  EXPECT_EQ(a.improvement, "repair_shift");
+  EXPECT_EQ(a.vertices, corners);
+}
+
+TEST(PolygonGa, ImprovedIsNoWorseThanTheThesisSettingAtTheSameBudget) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const auto pts = test::randomContour(seed, 120);
+    PolygonGaParams p = vertexBudget(12, seed);
+    p.ga.max_generations = 100;
+    const PolygonApprox improved = approximatePolygonGa(pts, p);
+    p.improvement = GaImprovement::None;
+    const PolygonApprox thesis = approximatePolygonGa(pts, p);
+    ASSERT_EQ(improved.errors.n_d, 12);
+    const double opt = optimalPolygon(pts, 12).errors.e2_px2;
+    EXPECT_LE(improved.errors.e2_px2, 1.1 * opt);  // the aim: within 10 % of the optimum
+    if (thesis.errors.n_d == 12) EXPECT_LE(improved.errors.e2_px2, thesis.errors.e2_px2 + 1e-9);
+  }
 }
 
 TEST(PolygonGa, NdErrorKeepsTheErrorBelowItsThreshold) {
@@ -131,6 +164,8 @@ TEST_P(GaStopping, StopsBeforeTheGenerationLimitWithItsReason) {
   std::vector<int> corners;
   const auto pts = test::sampledPolygon(kPentagon, 2.0, &corners);
   PolygonGaParams p = vertexBudget(5, 1);
+  p.improvement = GaImprovement::None;  // the thesis's GA: duplicates allowed, so "similar" can occur
+  p.ga.no_duplicates = false;
   p.initial = GaInitialPopulation::Seed;  // the optimum is in the first population
   p.error_threshold = 1e-9;
   p.ga.population = 40;
