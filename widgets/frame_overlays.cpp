@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "widgets/contour_overlays.hpp"
 #include "widgets/target_overlays.hpp"
 
 namespace gw::widgets {
@@ -259,6 +260,7 @@ std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptio
       addContourShapes(*L, per, external);
   if (OverlayLayer* L = layer("samples"); L && obj) addSampleShapes(*L, *obj);
   if (OverlayLayer* L = layer("centroid"); L && obj) addCentroidShapes(*L, *obj);
+  if (opt.side == 0 && obj) addContourRepresentationLayers(out, f.contour, *obj, opt.visible);
 
   const bool left = opt.side == 0;
   const GraspSearchResult& gs = f.left_search;

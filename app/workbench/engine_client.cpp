@@ -14,6 +14,7 @@ EngineClient::EngineClient(QObject* parent) : QObject(parent) {
   worker_ = new EngineWorker(std::move(engine));
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
+  connect(worker_, &EngineWorker::contourProgress, this, &EngineClient::contourProgress);
   connect(worker_, &EngineWorker::frameReady, this, [this](const FramePtr& f, quint64) {
     if (f) emit frameReady(f);
   });

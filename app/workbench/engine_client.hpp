@@ -47,6 +47,8 @@ class EngineClient : public QObject {
 
  signals:
   void frameReady(const gw::app::FramePtr& frame);
+  /// The running GA's fitness per generation (EngineWorker::contourProgress).
+  void contourProgress(int contour, const QVector<double>& best, const QVector<double>& mean);
   void framesDone();
   void reprocessWanted();
   void sourceOpened(const gw::app::SourceSpec& spec, const QString& description, int frame_count, bool stereo,

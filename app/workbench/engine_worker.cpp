@@ -7,7 +7,20 @@
 
 namespace gw::app {
 
-EngineWorker::EngineWorker(std::unique_ptr<Engine> engine) : engine_(std::move(engine)) {}
+EngineWorker::EngineWorker(std::unique_ptr<Engine> engine) : engine_(std::move(engine)) {
+  qRegisterMetaType<QVector<double>>();
+  progress_clock_.start();
+  engine_->setContourProgress([this](int contour, const GaResult& r) {
+    if (r.generations > 1 && progress_clock_.elapsed() < 50) return true;  // the frame brings the rest
+    progress_clock_.restart();
+    QVector<double> best, mean;
+    best.reserve(static_cast<qsizetype>(r.history.size()));
+    mean.reserve(static_cast<qsizetype>(r.history.size()));
+    for (const GaGeneration& g : r.history) best.push_back(g.best), mean.push_back(g.mean);
+    emit contourProgress(contour, best, mean);
+    return true;
+  });
+}
 EngineWorker::~EngineWorker() = default;
 
 namespace {

@@ -2,8 +2,10 @@
 // Runs the gw::Engine in a worker thread: the Session posts requests (queued
 // slot calls) and receives results as signals, so processing never blocks
 // the GUI thread. Only this object (in its thread) touches the Engine.
+#include <QElapsedTimer>
 #include <QObject>
 #include <QString>
+#include <QVector>
 #include <atomic>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -48,6 +50,9 @@ class EngineWorker : public QObject {
   void sourceOpened(const gw::app::SourceSpec& spec, const QString& description, int frame_count, bool stereo,
                     const nlohmann::json& calibration, quint64 request);
   void frameReady(const gw::app::FramePtr& frame, quint64 request);
+  /// The GA polygon's fitness so far (best and mean evaluation per generation) of
+  /// contour `contour`, while the GA runs in this thread (about every 50 ms and at its end).
+  void contourProgress(int contour, const QVector<double>& best, const QVector<double>& mean);
   void sourceFinished(quint64 request);
   void failed(const QString& message, quint64 request);
   /// Every request ends with exactly one idle() (after its results).
@@ -56,6 +61,7 @@ class EngineWorker : public QObject {
  private:
   std::unique_ptr<Engine> engine_;
   std::atomic<bool> cancel_{false};
+  QElapsedTimer progress_clock_;
 };
 
 }  // namespace gw::app

@@ -7,11 +7,15 @@
 //   --benchmark-param-change N  N parameter edits; prints the edit -> all viewers updated latency
 //   --report-cpu                at quit, print the CPU time of the GUI thread and of the process
 //   --no-settings               ignore the saved layout (reproducible screenshots)
+//   --param NAME=VALUE          a parameter edit (repeatable; as the panel makes it, undoable)
+//   --dock NAME                 float dock NAME (object name, e.g. contour) at 1300 x 720, raised;
+//                               --screenshot then grabs that dock
 #include <unistd.h>
 #include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QMenu>
 #include <QSettings>
@@ -62,6 +66,42 @@ class CpuReport {
   double proc0_, gui0_;
 };
 
+/// --param NAME=VALUE edits, each as the panel makes it; false (message printed) on a bad one.
+bool applyParamOptions(gw::app::Session& session, const QStringList& values) {
+  for (const QString& pv : values) {
+    const qsizetype eq = pv.indexOf('=');
+    const std::string name = pv.left(eq).toStdString();
+    if (eq <= 0 || !session.parameters().has(name)) {
+      std::fprintf(stderr, "--param expects NAME=VALUE of a known parameter, got '%s'\n", qPrintable(pv));
+      return false;
+    }
+    gw::ParameterSet probe = session.parameters();
+    try {
+      probe.setFromText(name, pv.mid(eq + 1).toStdString());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "--param %s: %s\n", qPrintable(pv), e.what());
+      return false;
+    }
+    session.editParameter(QString::fromStdString(name), probe.value(name));
+  }
+  return true;
+}
+
+/// --dock NAME: that dock floating at 1300 x 720 and raised (nullptr when there is none).
+QDockWidget* floatDock(gw::app::MainWindow& w, const QString& name) {
+  QDockWidget* d = w.findChild<QDockWidget*>(name);
+  if (!d) {
+    std::fprintf(stderr, "--dock: no dock named '%s'\n", qPrintable(name));
+    return nullptr;
+  }
+  d->setFloating(true);
+  d->resize(1300, 720);
+  d->move(w.pos() + QPoint(30, 30));
+  d->show();
+  d->raise();
+  return d;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -89,7 +129,10 @@ int main(int argc, char** argv) {
   QCommandLineOption nosettings_opt("no-settings", "ignore the saved layout and recent files");
   QCommandLineOption layer_opt(
       "layers", "comma-separated overlay layers to show in addition (e.g. mask,candidates)", "IDS");
-  cli.addOptions({play_opt, fps_opt, shot_opt, quit_opt, bench_opt, cpu_opt, nosettings_opt, layer_opt});
+  QCommandLineOption param_opt("param", "parameter edit NAME=VALUE (repeatable)", "NAME=VALUE");
+  QCommandLineOption dock_opt("dock", "float dock NAME, raised (--screenshot grabs it)", "NAME");
+  cli.addOptions({play_opt, fps_opt, shot_opt, quit_opt, bench_opt, cpu_opt, nosettings_opt, layer_opt,
+                  param_opt, dock_opt});
   cli.process(app);
   if (cli.isSet(nosettings_opt) || cli.isSet(shot_opt) || cli.isSet(bench_opt)) {
     QSettings::setDefaultFormat(QSettings::IniFormat);
@@ -108,6 +151,8 @@ int main(int argc, char** argv) {
   else
     w.actions()->openPath(args.front());
   if (cli.isSet(layer_opt)) showLayers(w, cli.value(layer_opt));
+  if (!applyParamOptions(session, cli.values(param_opt))) return 2;
+  QDockWidget* shot_dock = cli.isSet(dock_opt) ? floatDock(w, cli.value(dock_opt)) : nullptr;
 
   if (cli.isSet(bench_opt))
     return gw::app::runParamChangeBenchmark(w, session, std::max(1, cli.value(bench_opt).toInt()));
@@ -125,7 +170,8 @@ int main(int argc, char** argv) {
       session.engine()->waitIdle(5000);
       if (cli.isSet(shot_opt)) {
         QCoreApplication::processEvents();
-        if (!w.grab().save(cli.value(shot_opt)))
+        const QPixmap shot = shot_dock ? shot_dock->grab() : w.grab();
+        if (!shot.save(cli.value(shot_opt)))
           std::fprintf(stderr, "cannot write %s\n", qPrintable(cli.value(shot_opt)));
       }
       if (cli.isSet(cpu_opt)) cpu.print(*session.playback());

@@ -7,6 +7,7 @@
 #include <QSettings>
 #include <QTimer>
 
+#include "contour_dock.hpp"
 #include "docks.hpp"
 #include "playback_bar.hpp"
 #include "status_bar.hpp"
@@ -101,6 +102,10 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(velocity_, trajectory_);
   tabifyDockWidget(histogram_, tracking_);
   tabifyDockWidget(tracking_, log_);
+  contour_ = new ContourDock(this);  // the contour viewer (thesis 4.3-4.5), tabbed with the curvature
+  contour_->setSession(session_);
+  tabifyDockWidget(curvature_, contour_);
+  curvature_->raise();
   grasps_->raise();
   histogram_->raise();
 }

@@ -18,6 +18,7 @@ class TrajectoryDock;
 class TrackingDock;
 class ParameterDock;
 class LogDock;
+class ContourDock;
 class WorkbenchActions;
 class WorkbenchStatusBar;
 
@@ -37,6 +38,7 @@ class MainWindow : public QMainWindow {
   GraspTableDock* graspTableDock() const { return grasps_; }
   ParameterDock* parameterDock() const { return params_; }
   LogDock* logDock() const { return log_; }
+  ContourDock* contourDock() const { return contour_; }
   void resetLayout();
   /// The default dock sizes for the current window size (once, when first shown).
   void applyDefaultSizes();
@@ -64,6 +66,7 @@ class MainWindow : public QMainWindow {
   TrackingDock* tracking_ = nullptr;
   ParameterDock* params_ = nullptr;
   LogDock* log_ = nullptr;
+  ContourDock* contour_ = nullptr;
   WorkbenchActions* actions_ = nullptr;
   WorkbenchStatusBar* status_ = nullptr;
   QByteArray default_state_;

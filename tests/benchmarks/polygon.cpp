@@ -75,6 +75,7 @@ const int kRegister = [] {
       benchmark::RegisterBenchmark((std::string("TehChin/") + c.curve + "/" + m).c_str(), BM_TehChin, c.curve,
                                    m, c.n)
           ->Unit(benchmark::kMillisecond)
+          ->MeasureProcessCPUTime()  // CPU of both evaluation threads
           ->Iterations(3);
   return 0;
 }();
@@ -105,6 +106,7 @@ void BM_GaLength(benchmark::State& st) {
 BENCHMARK(BM_GaLength)
     ->ArgsProduct({{100, 200, 400, 800, 1600, 3200}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->Iterations(1);
 
 }  // namespace

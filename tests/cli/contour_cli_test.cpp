@@ -86,6 +86,26 @@ TEST(PolyapproxCli, BadInputExitsWithTwoNamingFileAndLine) {
   EXPECT_EQ(runCli("polyapprox " + pts + " --error l1"), 2);
   EXPECT_EQ(runCli("polyapprox /nonexistent.txt"), 2);
   EXPECT_EQ(runCli("polyapprox"), 2);
+  std::string range;  // the parameter table validates the GA's parameters
+  EXPECT_EQ(runCli("polyapprox " + pts + " --ga_population 1", &range), 2);
+  EXPECT_NE(range.find("ga_population"), std::string::npos) << range;
+  EXPECT_EQ(runCli("polyapprox " + pts + " --population 1"), 2);  // the alias too
+  EXPECT_EQ(runCli("polyapprox " + pts + " --param ga_improvement=best"), 2);
+  EXPECT_EQ(runCli("polyapprox " + pts + " --setting fast"), 2);
+}
+
+TEST(PolyapproxCli, ThesisSettingIsThePlainGaAndParametersComeFromTheTable) {
+  const std::string pts = squareFile(), out = gw::test::tempDir() + "/thesis.json";
+  ASSERT_EQ(runCli("polyapprox " + pts + " --setting thesis --ga_generations 20 --vertices 4 --json " + out),
+            0);
+  auto j = readJson(out);
+  EXPECT_EQ(j["improvement"], "none");
+  EXPECT_EQ(j["generations"], 20);
+  ASSERT_EQ(runCli("polyapprox " + pts + " --param ga_generations=15 --vertices 4 --json " + out), 0);
+  j = readJson(out);
+  EXPECT_EQ(j["improvement"], "repair_shift");
+  EXPECT_EQ(j["generations"], 15);
+  EXPECT_EQ(j["vertices"], nlohmann::json::array({0, 40, 80, 120}));
 }
 
 TEST(BSplineCli, FitsAContourWithinTheAccuracy) {

@@ -2,6 +2,7 @@
 
 #include "common/param_table.hpp"
 #include "pipeline/behavior.hpp"
+#include "pipeline/contour_representation.hpp"
 #include "simulation/stereo_renderer.hpp"
 
 namespace gw {
@@ -58,6 +59,15 @@ TEST(ParameterTables, EveryCoreStructRoundTrips) {
   rs.fingers.visible = true;
   rs.seed = 42;
   expectRoundTrip(rs, "simulation");
+  PolygonGaParams ga;
+  ga.ga.population = 300;
+  ga.improvement = GaImprovement::None;
+  ga.initial = GaInitialPopulation::Seed;
+  expectRoundTrip(ga, "contour");
+  BSplineFitParams bs;
+  bs.accuracy_px = 1.5;
+  bs.k_min = 3;
+  expectRoundTrip(bs, "contour");
   BehaviorParams bp;
   bp.tracker = ClosedLoopTracker::MomentsFollow;
   expectRoundTrip(bp, "tracking");
