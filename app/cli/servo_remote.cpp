@@ -6,9 +6,7 @@
 #include "command.hpp"
 
 #ifdef GW_HAVE_DDS
-#include "middleware/dds_frame_source.hpp"
-#include "middleware/remote_robot.hpp"
-#include "middleware/ros_names.hpp"
+#include "middleware/remote_robot_link.hpp"
 #endif
 
 namespace gw::cli {
@@ -23,53 +21,30 @@ std::string poseText(const Eigen::Isometry3d& p) {
 #ifdef GW_HAVE_DDS
 namespace {
 
+dds::RemoteRobotOptions linkOptions(const RemoteOptions& opt) {
+  dds::RemoteRobotOptions o;
+  o.ns = opt.ns;
+  o.stale_s = opt.stale_s;
+  o.connect_s = opt.connect_s;  // the first images are awaited as long (frame_wait_s < 0)
+  return o;
+}
+
+/// The CLI's view of the shared link (core/middleware/remote_robot_link.hpp).
 class DdsServo : public RemoteServo {
  public:
   DdsServo(Engine& engine, const Scene& scene, const RemoteOptions& opt)
-      : opt_(opt), start_s_(dds::wallTimeS()) {
-    config_ = dds::useLocalConfigUnlessSet();
-    participant_ = std::make_shared<dds::Participant>(dds::rosDomainId());
-    robot_ = std::make_unique<dds::RemoteRobot>(participant_, opt.ns, opt.stale_s);
-    const dds::RobotTopics& t = robot_->topics();
-    auto src =
-        std::make_unique<dds::DdsFrameSource>(participant_, t.left_image, t.right_image, opt.connect_s);
-    source_ = src.get();
-    engine.setCalibration(scene.calibration);
-    dds::RemoteRobot* robot = robot_.get();
-    dds::DdsFrameSource* s = source_;
-    engine.setRobotActuator([robot, s] { return robot->makeActuator([s] { return s->lastStampS(); }); });
-    engine.setSource(std::move(src));
-  }
-
-  std::optional<std::string> check() override {
-    const double now = dds::wallTimeS();
-    std::optional<std::string> why = robot_->poll(now);
-    if (source_->framesPaired() > 0 || robot_->pose()) {  // connected: the state must stay fresh
-      source_->setTimeout(opt_.stale_s);
-      return why;
-    }
-    if (now - start_s_ > opt_.connect_s)
-      return "no robot: nothing on " + robot_->topics().pose + " and no images within " +
-             std::to_string(opt_.connect_s) + " s";
-    return std::nullopt;
-  }
-  void stopRobot() override { robot_->stopRobot(); }
+      : link_(engine, scene.calibration, linkOptions(opt)) {}
+  std::optional<std::string> check() override { return link_.check(); }
+  void stopRobot() override { link_.stopRobot(); }
   std::string lastPose() override {
-    robot_->poll(dds::wallTimeS());  // the pose of the last frame may still be in the reader
-    return robot_->pose() ? poseText(*robot_->pose()) : "unknown";
+    link_.check();  // the pose of the last frame may still be in the reader
+    const auto& wMe = link_.status().wMe;
+    return wMe ? poseText(*wMe) : "unknown";
   }
-  std::string description() const override {
-    return "robot " + opt_.ns + " over DDS (domain " + std::to_string(participant_->domain()) + ", " +
-           config_ + ")";
-  }
+  std::string description() const override { return link_.description(); }
 
  private:
-  RemoteOptions opt_;
-  double start_s_;
-  std::string config_;
-  std::shared_ptr<dds::Participant> participant_;
-  std::unique_ptr<dds::RemoteRobot> robot_;
-  dds::DdsFrameSource* source_ = nullptr;
+  dds::RemoteRobotLink link_;
 };
 
 }  // namespace

@@ -14,7 +14,7 @@ target_compile_definitions(grasp-workbench PRIVATE GW_SOURCE_DIR="${PROJECT_SOUR
 target_compile_definitions(gw_workbench_lib PUBLIC GW_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 # A header added later (found by the glob) must re-run AUTOMOC in an existing build dir.
 set_property(TARGET gw_workbench_lib APPEND PROPERTY AUTOGEN_TARGET_DEPENDS ${_a_srcs})
-if(GW_HAVE_DDS)  # dds: frame sources (core/middleware)
-  target_link_libraries(grasp-workbench PRIVATE gw::middleware)
-  target_compile_definitions(grasp-workbench PRIVATE GW_HAVE_DDS)
+if(GW_HAVE_DDS)  # dds: frame sources, Robot > DDS (core/middleware)
+  target_link_libraries(gw_workbench_lib PUBLIC gw::middleware)
+  target_compile_definitions(gw_workbench_lib PUBLIC GW_HAVE_DDS)
 endif()

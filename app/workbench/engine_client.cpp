@@ -9,6 +9,8 @@ EngineClient::EngineClient(QObject* parent) : QObject(parent) {
   qRegisterMetaType<FramePtr>("gw::app::FramePtr");
   qRegisterMetaType<SourceSpec>("gw::app::SourceSpec");
   qRegisterMetaType<nlohmann::json>("nlohmann::json");
+  qRegisterMetaType<RobotChoice>("gw::app::RobotChoice");
+  qRegisterMetaType<RobotLinkInfo>("gw::app::RobotLinkInfo");
   auto engine = std::make_unique<Engine>();
   defaults_ = engine->parameters();
   worker_ = new EngineWorker(std::move(engine));
@@ -19,6 +21,8 @@ EngineClient::EngineClient(QObject* parent) : QObject(parent) {
   });
   connect(worker_, &EngineWorker::idle, this, &EngineClient::onIdle);
   connect(worker_, &EngineWorker::failed, this, [this](const QString& msg, quint64) { emit failed(msg); });
+  connect(worker_, &EngineWorker::robotStatus, this, &EngineClient::robotStatus);
+  connect(worker_, &EngineWorker::robotStopped, this, &EngineClient::robotStopped);
   connect(worker_, &EngineWorker::sourceFinished, this, [this](quint64) { emit sourceFinished(); });
   connect(worker_, &EngineWorker::sourceOpened, this,
           [this](const SourceSpec& spec, const QString& description, int frames, bool stereo,
@@ -79,6 +83,10 @@ void EngineClient::setKeptFrames(int frames) {
 
 void EngineClient::reset() {
   post([](EngineWorker* w, quint64 id) { w->reset(id); });
+}
+
+void EngineClient::setRobot(const RobotChoice& choice) {
+  post([choice](EngineWorker* w, quint64 id) { w->setRobot(choice, id); });
 }
 
 void EngineClient::requestFrames(int n) {

@@ -34,6 +34,8 @@ class EngineClient : public QObject {
   void setLandmark(const nlohmann::json& landmark);
   void setKeptFrames(int frames);
   void reset();
+  /// The robot for the next scene opened (in-process or DDS, robot_choice.hpp).
+  void setRobot(const RobotChoice& choice);
   /// Asks for `n` (> 0) new frames; framesDone() when they are all delivered.
   void requestFrames(int n);
   /// Re-runs kept frame `frame_index` (-1: the live frame). While a re-run is in work the
@@ -54,6 +56,8 @@ class EngineClient : public QObject {
   void sourceFinished();
   void failed(const QString& message);
   void busyChanged(bool busy);
+  void robotStatus(const gw::app::RobotLinkInfo& info);
+  void robotStopped(const QString& reason);
 
  private:
   quint64 post(std::function<void(EngineWorker*, quint64)> call);

@@ -29,12 +29,19 @@ void EngineWorker::open(const SourceSpec& spec, quint64 request) {
   guarded(
       this, request,
       [&] {
-        openSourceSpec(*engine_, spec);
+        robot_.open(*engine_, spec);
         const FrameSource* src = engine_->source();
         nlohmann::json calib;
         if (src && src->calibration()) calib = calibrationToJson(*src->calibration());
-        emit sourceOpened(spec, src ? QString::fromStdString(src->description()) : spec.describe(),
-                          src ? src->frameCount() : -1, src && src->isStereo(), calib, request);
+        if (robot_.remote() && engine_->calibration())  // the scene's head, in another process
+          calib = calibrationToJson(*engine_->calibration());
+        const RobotLinkInfo info = robot_.poll();
+        QString description = src ? QString::fromStdString(src->description()) : spec.describe();
+        if (robot_.remote())
+          description = QStringLiteral("%1 with %2").arg(spec.describe(), info.description);
+        emit robotStatus(info);
+        emit sourceOpened(spec, description, src ? src->frameCount() : -1, src && src->isStereo(), calib,
+                          request);
       },
       &EngineWorker::failed);
   emit idle(request);
@@ -65,6 +72,7 @@ void EngineWorker::runFrames(int count, quint64 request) {
       break;
     }
     emit frameReady(r, request);
+    if (pollRobot()) break;
     if (engine_->finished()) {
       emit sourceFinished(request);
       break;
@@ -112,6 +120,30 @@ void EngineWorker::setLandmark(const nlohmann::json& landmark, quint64 request) 
       },
       &EngineWorker::failed);
   emit idle(request);
+}
+
+void EngineWorker::setRobot(const RobotChoice& choice, quint64 request) {
+  robot_.setChoice(choice);
+  if (!robot_timer_) {
+    robot_timer_ = new QTimer(this);
+    robot_timer_->setInterval(200);
+    connect(robot_timer_, &QTimer::timeout, this, [this] {
+      if (robot_.remote()) pollRobot();
+    });
+  }
+  if (choice.dds)
+    robot_timer_->start();
+  else
+    robot_timer_->stop();
+  emit idle(request);
+}
+
+bool EngineWorker::pollRobot() {
+  std::optional<QString> stop;
+  const RobotLinkInfo info = robot_.poll(&stop);
+  emit robotStatus(info);
+  if (stop) emit robotStopped(*stop);
+  return info.stopped();
 }
 
 void EngineWorker::reset(quint64 request) {

@@ -4,11 +4,13 @@
 // the GUI thread. Only this object (in its thread) touches the Engine.
 #include <QObject>
 #include <QString>
+#include <QTimer>
 #include <atomic>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "pipeline/engine.hpp"
+#include "robot_host.hpp"
 #include "source_spec.hpp"
 
 namespace gw::app {
@@ -42,6 +44,9 @@ class EngineWorker : public QObject {
   void setLandmark(const nlohmann::json& landmark, quint64 request);
   /// Rewinds the source and clears the behavior state.
   void reset(quint64 request);
+  /// The robot for the next open() of a scene (in-process or DDS); polls a remote
+  /// robot's state every 200 ms while idle (robotStatus).
+  void setRobot(const gw::app::RobotChoice& choice, quint64 request);
 
  signals:
   /// `calibration`: the source's own calibration (simulated head, rendered sequence), null if none.
@@ -50,12 +55,22 @@ class EngineWorker : public QObject {
   void frameReady(const gw::app::FramePtr& frame, quint64 request);
   void sourceFinished(quint64 request);
   void failed(const QString& message, quint64 request);
+  /// The remote robot's state: after each frame and every 200 ms while idle.
+  void robotStatus(const gw::app::RobotLinkInfo& info);
+  /// The remote robot went stale (or never answered): zero velocity was sent, the run
+  /// stopped, and the controller sends nothing else until the scene is opened again.
+  void robotStopped(const QString& reason);
   /// Every request ends with exactly one idle() (after its results).
   void idle(quint64 request);
 
  private:
+  /// Polls the remote robot; true when the controller had to stop now.
+  bool pollRobot();
+
   std::unique_ptr<Engine> engine_;
   std::atomic<bool> cancel_{false};
+  RobotHost robot_;
+  QTimer* robot_timer_ = nullptr;  // created in the worker's thread (setRobot)
 };
 
 }  // namespace gw::app

@@ -7,6 +7,8 @@
 //   --benchmark-param-change N  N parameter edits; prints the edit -> all viewers updated latency
 //   --report-cpu                at quit, print the CPU time of the GUI thread and of the process
 //   --no-settings               ignore the saved layout (reproducible screenshots)
+//   --robot in-process|dds      the scene's robot in this process (default) or over DDS
+//   --robot-ns NS, --robot-stale S  DDS namespace (default /robot1), staleness time (s)
 #include <unistd.h>
 #include <QAction>
 #include <QApplication>
@@ -18,6 +20,7 @@
 #include <QTimer>
 #include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 
 #include "cpu_time.hpp"
 #include "docks.hpp"
@@ -62,6 +65,33 @@ class CpuReport {
   double proc0_, gui0_;
 };
 
+/// --robot, --robot-ns, --robot-stale: the session's robot choice; false (message on
+/// stderr) when refused.
+bool applyRobotOptions(const QCommandLineParser& cli, const QCommandLineOption& kind_opt,
+                       const QCommandLineOption& ns_opt, const QCommandLineOption& stale_opt,
+                       gw::app::Session& session) {
+  if (!cli.isSet(kind_opt) && !cli.isSet(ns_opt) && !cli.isSet(stale_opt)) return true;
+  gw::app::RobotChoice c;
+  const QString kind = cli.value(kind_opt);
+  c.dds = kind == "dds";
+  if (cli.isSet(ns_opt)) c.ns = cli.value(ns_opt);
+  bool ok = true;
+  if (cli.isSet(stale_opt)) c.stale_s = cli.value(stale_opt).toDouble(&ok);
+  try {
+    if (cli.isSet(kind_opt) && kind != "dds" && kind != "in-process")
+      throw std::runtime_error("must be in-process or dds, not '" + kind.toStdString() + "'");
+    if (!ok) throw std::runtime_error("--robot-stale expects a number of seconds");
+    if (c.dds && !gw::app::ddsAvailable())
+      throw std::runtime_error(gw::app::ddsUnavailableReason().toStdString());
+    gw::app::RobotChoice::fromJson(c.toJson());  // namespace and staleness checks
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "grasp-workbench: --robot: %s\n", e.what());
+    return false;
+  }
+  session.setRobotChoice(c);
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -89,7 +119,11 @@ int main(int argc, char** argv) {
   QCommandLineOption nosettings_opt("no-settings", "ignore the saved layout and recent files");
   QCommandLineOption layer_opt(
       "layers", "comma-separated overlay layers to show in addition (e.g. mask,candidates)", "IDS");
-  cli.addOptions({play_opt, fps_opt, shot_opt, quit_opt, bench_opt, cpu_opt, nosettings_opt, layer_opt});
+  QCommandLineOption robot_opt("robot", "the scene's robot: in-process (default) or dds", "KIND");
+  QCommandLineOption robot_ns_opt("robot-ns", "DDS: ROS namespace of the robot (default /robot1)", "NS");
+  QCommandLineOption robot_stale_opt("robot-stale", "DDS: stop when the robot's state is older (s)", "S");
+  cli.addOptions({play_opt, fps_opt, shot_opt, quit_opt, bench_opt, cpu_opt, nosettings_opt, layer_opt,
+                  robot_opt, robot_ns_opt, robot_stale_opt});
   cli.process(app);
   if (cli.isSet(nosettings_opt) || cli.isSet(shot_opt) || cli.isSet(bench_opt)) {
     QSettings::setDefaultFormat(QSettings::IniFormat);
@@ -102,6 +136,7 @@ int main(int argc, char** argv) {
   session.playback()->setFps(cli.value(fps_opt).toDouble());
   w.show();
 
+  if (!applyRobotOptions(cli, robot_opt, robot_ns_opt, robot_stale_opt, session)) return 2;
   const QStringList args = cli.positionalArguments();
   if (args.isEmpty())
     w.actions()->openPath(QString(GW_SAMPLES_DIR) + "/scenes/default.json");

@@ -23,6 +23,14 @@ Session::Session(QObject* parent)
   connect(&engine_, &EngineClient::failed, this, [this](const QString& msg) { log(LogLevel::Error, msg); });
   connect(&engine_, &EngineClient::sourceOpened, this, &Session::onSourceOpened);
   connect(&playback_, &PlaybackController::logMessage, this, &Session::logMessage);
+  connect(&engine_, &EngineClient::robotStatus, this, [this](const RobotLinkInfo& info) {
+    robot_status_ = info;
+    emit robotStatusChanged();
+  });
+  connect(&engine_, &EngineClient::robotStopped, this, [this](const QString& reason) {
+    playback_.pause();
+    log(LogLevel::Error, tr("robot %1 stopped (zero velocity sent): %2").arg(robot_.ns, reason));
+  });
   // Before any dock's connection: a dock reading the selection on frameChanged sees it reset.
   connect(&playback_, &PlaybackController::frameChanged, this, [this] { selected_grasp_ = -1; });
 }
@@ -167,6 +175,34 @@ void Session::setCalibrationJson(const nlohmann::json& calib) {
   if (calib.is_null()) return;
   engine_.setCalibration(calib);
   playback_.inputsChanged();
+}
+
+// ---------------------------------------------------------------- robot
+
+bool Session::setRobotChoice(const RobotChoice& choice) {
+  try {
+    if (choice.dds && !ddsAvailable()) throw InputError("robot", ddsUnavailableReason().toStdString());
+    RobotChoice::fromJson(choice.toJson());  // the same checks as a session file's
+  } catch (const std::exception& e) {
+    log(LogLevel::Error, QString::fromStdString(e.what()));
+    emit robotChoiceChanged();  // the menu shows the kept choice again
+    return false;
+  }
+  if (choice == robot_) return true;
+  robot_ = choice;
+  robot_status_ = RobotLinkInfo{};
+  robot_status_.state = choice.dds ? RobotLinkInfo::State::NotUsed : RobotLinkInfo::State::InProcess;
+  engine_.setRobot(choice);
+  emit robotChoiceChanged();
+  emit robotStatusChanged();
+  log(LogLevel::Info, choice.dds
+                          ? tr("robot: DDS %1 (staleness %2 s, domain %3)")
+                                .arg(choice.ns)
+                                .arg(choice.stale_s)
+                                .arg(choice.domain < 0 ? tr("ROS_DOMAIN_ID") : QString::number(choice.domain))
+                          : tr("robot: in-process (simulated)"));
+  if (source_.kind == SourceSpec::Kind::Scene) openSource(source_);
+  return true;
 }
 
 // ---------------------------------------------------------------- highlight / panels

@@ -15,6 +15,7 @@
 #include "common/parameters.hpp"
 #include "engine_client.hpp"
 #include "playback_controller.hpp"
+#include "robot_choice.hpp"
 
 namespace gw::app {
 
@@ -65,6 +66,15 @@ class Session : public QObject {
   bool editLandmark(const nlohmann::json& landmark, const QString& text);
   const nlohmann::json& landmarkJson() const { return landmark_; }
 
+  // --- robot (robot_choice.hpp) ---
+  /// Chooses the robot: in-process, or DDS (namespace, staleness time, domain). A scene
+  /// that is open is opened again with it. A DDS choice in a build without Cyclone DDS,
+  /// or with a bad namespace / staleness time, is logged and refused (returns false).
+  bool setRobotChoice(const RobotChoice& choice);
+  const RobotChoice& robotChoice() const { return robot_; }
+  /// The remote robot's connection state as last reported by the engine's thread.
+  const RobotLinkInfo& robotStatus() const { return robot_status_; }
+
   // --- cross-highlighting and selection ---
   int highlightContour() const { return hl_contour_; }
   int highlightIndex() const { return hl_index_; }
@@ -90,6 +100,8 @@ class Session : public QObject {
   void highlightChanged(int contour, int index);
   void selectedGraspChanged(int index);
   void logMessage(gw::LogLevel level, const QString& message);
+  void robotChoiceChanged();
+  void robotStatusChanged();
 
  private:
   void onSourceOpened(const SourceSpec& spec, const QString& description, int frames, bool stereo,
@@ -106,6 +118,8 @@ class Session : public QObject {
   nlohmann::json calibration_;
   nlohmann::json source_calibration_;
   nlohmann::json landmark_;
+  RobotChoice robot_;
+  RobotLinkInfo robot_status_;
 
   int hl_contour_ = -1, hl_index_ = -1;
   int selected_grasp_ = -1;

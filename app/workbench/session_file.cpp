@@ -24,6 +24,7 @@ nlohmann::json sessionToJson(const Session& s) {
   j["parameters"] = s.parameters().toJson();
   j["calibration"] = s.calibrationJson();
   j["landmark"] = s.landmarkJson();
+  j["robot"] = s.robotChoice().toJson();
   j["panels"] = s.savePanelStates();
   return j;
 }
@@ -61,6 +62,7 @@ nlohmann::json readSessionFile(const Session& s, const QString& path) {
     }
     if (j.contains("calibration") && !j["calibration"].is_null()) calibrationFromJson(j["calibration"], p);
     if (j.contains("landmark") && !j["landmark"].is_null()) landmarkFromJson(j["landmark"], p);
+    if (j.contains("robot")) RobotChoice::fromJson(j["robot"]);
     if (j.contains("frame_index") && !j["frame_index"].is_number_integer())
       throw InputError(p, "\"frame_index\" must be an integer");
   } catch (const InputError& e) {
@@ -83,6 +85,10 @@ void applySession(Session& s, const nlohmann::json& j) {
   if (j.contains("calibration")) s.setCalibrationJson(j["calibration"]);
   if (j.contains("landmark")) s.setLandmarkJson(j["landmark"]);
   if (j.contains("panels")) s.restorePanelStates(j["panels"]);
+  // Before the source: a scene opens with the session's robot (a DDS choice in a build
+  // without DDS is logged and the in-process robot kept).
+  const RobotChoice robot = j.contains("robot") ? RobotChoice::fromJson(j["robot"]) : RobotChoice{};
+  if (!(robot == s.robotChoice()) && s.setRobotChoice(robot)) s.engine()->waitIdle(30000);
   if (j.contains("source")) {
     const SourceSpec spec = SourceSpec::fromJson(j["source"]);
     if (!spec.empty() && !(spec == s.source())) {

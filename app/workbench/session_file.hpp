@@ -3,7 +3,7 @@
 // calibration and landmark, per-panel states and the dock layout.
 //   {"format": "grasp-workbench-session", "version": 1, "source": {...},
 //    "frame_index": 12, "parameters": {...}, "calibration": {...} | null,
-//    "landmark": {...} | null, "panels": {...}, "layout": {...}}
+//    "landmark": {...} | null, "robot": {...} (robot_choice.hpp), "panels": {...}, "layout": {...}}
 // Saving is atomic (gw::writeFileAtomic). Loading validates everything first
 // (format, version, parameters, source) and only then applies, so a corrupt
 // or newer file is refused with an InputError and the current state is kept.

@@ -12,6 +12,8 @@ WorkbenchStatusBar::WorkbenchStatusBar(Session* session, QWidget* parent)
   frame_label_ = new QLabel(tr("no frame"), this);
   timing_label_ = new QLabel(this);
   tracking_label_ = new QLabel(this);
+  robot_label_ = new QLabel(this);
+  robot_label_->setObjectName("robotStatus");
   // Long texts are cut, never widen the window (it must fit a 1366 px screen).
   for (QLabel* l : {timing_label_, tracking_label_})
     l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
@@ -23,6 +25,7 @@ WorkbenchStatusBar::WorkbenchStatusBar(Session* session, QWidget* parent)
   cancel_->setVisible(false);
   PlaybackController* playback = session_->playback();
   connect(cancel_, &QToolButton::clicked, playback, &PlaybackController::cancelWork);
+  addPermanentWidget(robot_label_);
   addPermanentWidget(tracking_label_);
   addPermanentWidget(timing_label_);
   addPermanentWidget(frame_label_);
@@ -30,6 +33,9 @@ WorkbenchStatusBar::WorkbenchStatusBar(Session* session, QWidget* parent)
   addPermanentWidget(cancel_);
   connect(playback, &PlaybackController::progress, this, &WorkbenchStatusBar::showProgress);
   connect(playback, &PlaybackController::frameChanged, this, &WorkbenchStatusBar::showFrame);
+  connect(session_, &Session::robotChoiceChanged, this, &WorkbenchStatusBar::showRobot);
+  connect(session_, &Session::robotStatusChanged, this, &WorkbenchStatusBar::showRobot);
+  showRobot();
   connect(session_, &Session::logMessage, this, [this](LogLevel l, const QString& m) {
     if (l == LogLevel::Error) showMessage(m, 8000);
   });
@@ -80,6 +86,19 @@ void WorkbenchStatusBar::showFrame(const FramePtr& f) {
   tracking_label_->setText(track);
   tracking_label_->setStyleSheet(g.valid && !warn ? QString() : QStringLiteral("color: #b00000"));
 }
+
+void WorkbenchStatusBar::showRobot() {
+  const RobotLinkInfo& info = session_->robotStatus();
+  robot_label_->setText(statusText(session_->robotChoice(), info));
+  QString tip = info.description;
+  if (info.stopped() && !info.reason.isEmpty()) tip += (tip.isEmpty() ? "" : "\n") + info.reason;
+  if (!info.robot_state.isEmpty()) tip += tr("\nrobot says: %1").arg(info.robot_state);
+  robot_label_->setToolTip(tip);
+  const bool bad = info.stopped() || info.state == RobotLinkInfo::State::NotUsed;
+  robot_label_->setStyleSheet(bad ? QStringLiteral("color: #b00000") : QString());
+}
+
+QString WorkbenchStatusBar::robotText() const { return robot_label_->text(); }
 
 QString WorkbenchStatusBar::text() const {
   return frame_label_->text() + " | " + timing_label_->text() + " | " + tracking_label_->text();

@@ -9,6 +9,7 @@
 
 #include "landmark_wizard.hpp"
 #include "main_window.hpp"
+#include "robot_menu.hpp"
 
 namespace gw::app {
 
@@ -20,6 +21,7 @@ WorkbenchActions::WorkbenchActions(MainWindow* window, Session* session)
   buildViewMenu(bar);
   buildPlaybackMenu(bar);
   buildToolsMenu(bar);
+  robot_menu_ = new RobotMenu(session_, bar, window_);
   buildHelpMenu(bar);
   connect(&recent_, &RecentFiles::changed, this, &WorkbenchActions::updateRecentMenu);
 }

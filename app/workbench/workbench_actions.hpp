@@ -17,6 +17,7 @@ class QMenuBar;
 namespace gw::app {
 
 class MainWindow;
+class RobotMenu;
 
 class WorkbenchActions : public QObject {
   Q_OBJECT
@@ -32,6 +33,7 @@ class WorkbenchActions : public QObject {
   bool exportFramesCsv(const QString& path);
   const PlaybackActions& playbackActions() const { return playback_; }
   RecentFiles* recentFiles() { return &recent_; }
+  RobotMenu* robotMenu() const { return robot_menu_; }
 
  private:
   void buildFileMenu(QMenuBar* bar);
@@ -51,6 +53,7 @@ class WorkbenchActions : public QObject {
   RecentFiles recent_;
   PlaybackActions playback_;
   QMenu* recent_menu_ = nullptr;
+  RobotMenu* robot_menu_ = nullptr;
   QString session_path_;
 };
 

@@ -38,6 +38,8 @@ class RemoteRobot {
 
   const std::optional<Eigen::Isometry3d>& pose() const { return pose_; }
   double poseStampS() const { return pose_stamp_s_; }  ///< header.stamp of the last pose
+  /// Wall time (s, wallTimeS()) the last pose was taken by poll(); -1 before the first.
+  double lastPoseWallS() const { return last_pose_wall_s_; }
   const std::string& robotState() const { return state_; }
   const std::string& robotReason() const { return reason_; }
   const RobotTopics& topics() const { return topics_; }
