@@ -10,6 +10,8 @@
 //   --param NAME=VALUE          a parameter edit (repeatable; as the panel makes it, undoable)
 //   --dock NAME                 float dock NAME (object name, e.g. contour) at 1300 x 720, raised;
 //                               --screenshot then grabs that dock
+//   --robot in-process|dds      the scene's robot in this process (default) or over DDS
+//   --robot-ns NS, --robot-stale S  DDS namespace (default /robot1), staleness time (s)
 #include <unistd.h>
 #include <QAction>
 #include <QApplication>
@@ -22,6 +24,7 @@
 #include <QTimer>
 #include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 
 #include "cpu_time.hpp"
 #include "docks.hpp"
@@ -102,6 +105,33 @@ QDockWidget* floatDock(gw::app::MainWindow& w, const QString& name) {
   return d;
 }
 
+/// --robot, --robot-ns, --robot-stale: the session's robot choice; false (message on
+/// stderr) when refused.
+bool applyRobotOptions(const QCommandLineParser& cli, const QCommandLineOption& kind_opt,
+                       const QCommandLineOption& ns_opt, const QCommandLineOption& stale_opt,
+                       gw::app::Session& session) {
+  if (!cli.isSet(kind_opt) && !cli.isSet(ns_opt) && !cli.isSet(stale_opt)) return true;
+  gw::app::RobotChoice c;
+  const QString kind = cli.value(kind_opt);
+  c.dds = kind == "dds";
+  if (cli.isSet(ns_opt)) c.ns = cli.value(ns_opt);
+  bool ok = true;
+  if (cli.isSet(stale_opt)) c.stale_s = cli.value(stale_opt).toDouble(&ok);
+  try {
+    if (cli.isSet(kind_opt) && kind != "dds" && kind != "in-process")
+      throw std::runtime_error("must be in-process or dds, not '" + kind.toStdString() + "'");
+    if (!ok) throw std::runtime_error("--robot-stale expects a number of seconds");
+    if (c.dds && !gw::app::ddsAvailable())
+      throw std::runtime_error(gw::app::ddsUnavailableReason().toStdString());
+    gw::app::RobotChoice::fromJson(c.toJson());  // namespace and staleness checks
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "grasp-workbench: --robot: %s\n", e.what());
+    return false;
+  }
+  session.setRobotChoice(c);
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -131,8 +161,11 @@ int main(int argc, char** argv) {
       "layers", "comma-separated overlay layers to show in addition (e.g. mask,candidates)", "IDS");
   QCommandLineOption param_opt("param", "parameter edit NAME=VALUE (repeatable)", "NAME=VALUE");
   QCommandLineOption dock_opt("dock", "float dock NAME, raised (--screenshot grabs it)", "NAME");
+  QCommandLineOption robot_opt("robot", "the scene's robot: in-process (default) or dds", "KIND");
+  QCommandLineOption robot_ns_opt("robot-ns", "DDS: ROS namespace of the robot (default /robot1)", "NS");
+  QCommandLineOption robot_stale_opt("robot-stale", "DDS: stop when the robot's state is older (s)", "S");
   cli.addOptions({play_opt, fps_opt, shot_opt, quit_opt, bench_opt, cpu_opt, nosettings_opt, layer_opt,
-                  param_opt, dock_opt});
+                  param_opt, dock_opt, robot_opt, robot_ns_opt, robot_stale_opt});
   cli.process(app);
   if (cli.isSet(nosettings_opt) || cli.isSet(shot_opt) || cli.isSet(bench_opt)) {
     QSettings::setDefaultFormat(QSettings::IniFormat);
@@ -145,6 +178,7 @@ int main(int argc, char** argv) {
   session.playback()->setFps(cli.value(fps_opt).toDouble());
   w.show();
 
+  if (!applyRobotOptions(cli, robot_opt, robot_ns_opt, robot_stale_opt, session)) return 2;
   const QStringList args = cli.positionalArguments();
   if (args.isEmpty())
     w.actions()->openPath(QString(GW_SAMPLES_DIR) + "/scenes/default.json");
