@@ -1,0 +1,157 @@
+// grasp-cli qualitymap IMAGE|SCENE [--json FILE|-] [--png FILE]: the quality
+// of every pair of contour points of the selected object (grasp/quality_map.hpp),
+// the exhaustive optimum over all pairs, the grasp search's choice and the
+// ratio of their qualities and times (issue 15).
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <opencv2/core/utils/logger.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "command.hpp"
+#include "common/error.hpp"
+#include "common/file_io.hpp"
+#include "grasp/quality_map_drawing.hpp"
+#include "grasp_json.hpp"
+#include "options.hpp"
+#include "perception/perception.hpp"
+#include "simulation/simulated_world.hpp"
+
+namespace gw::cli {
+namespace {
+
+struct QualityMapOptionsCli {
+  std::vector<std::string> inputs;
+  std::string json, png;
+  long max_samples = 300, cell_px = 2;
+  std::unique_ptr<ParameterOptions> params;
+};
+
+ParameterSet mapParameters() {
+  ParameterSet set(PerceptionParams::specs());
+  set.add(GraspParams::specs());
+  return set;
+}
+
+bool isScene(const std::string& path) {
+  return path == "builtin" || std::filesystem::path(path).extension() == ".json";
+}
+
+/// The image to perceive: the file, or the left image of the scene's first frame.
+cv::Mat loadInput(const std::string& path) {
+  if (isScene(path)) {
+    SimulatedWorld world(path == "builtin" ? builtinScene() : loadScene(path));
+    return world.renderCurrent().left;
+  }
+  const std::string bytes = readTextFile(path);  // missing / folder / unreadable
+  if (bytes.empty()) throw InputError(path, "empty file");
+  cv::Mat img;
+  try {
+    img = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
+                       cv::IMREAD_GRAYSCALE);
+  } catch (const cv::Exception&) {
+    img.release();
+  }
+  if (img.empty()) throw InputError(path, "not a readable image (corrupt or unsupported format)");
+  return img;
+}
+
+nlohmann::json locJson(LocationCoord l) { return {{"contour", l.contour}, {"point", l.point}}; }
+
+nlohmann::json mapJson(const QualityMap& m, const ObjectDescription& obj, const GraspParams& gp) {
+  using nlohmann::json;
+  json j;
+  j["step"] = m.step;
+  j["samples"] = m.samples.size();
+  j["admissible_points"] = m.admissible_points;
+  j["pairs_evaluated"] = m.pairs_evaluated;
+  json blocks = json::array();
+  for (const QualityMapBlock& b : m.blocks)
+    blocks.push_back({{"contour", b.contour}, {"first_sample", b.first_sample}, {"samples", b.samples}});
+  j["blocks"] = blocks;
+  std::map<std::string, long> counts;
+  for (int r = 0; r < m.label.rows; ++r)
+    for (int c = r + 1; c < m.label.cols; ++c) ++counts[name(static_cast<PairLabel>(m.label(r, c)))];
+  j["sampled_pairs_by_label"] = counts;
+  if (m.optimum.found) {
+    const Grasp g = makeGrasp(obj, m.optimum.p1, m.optimum.p2, gp);
+    j["optimum"] = graspJson(g);
+  } else {
+    j["optimum"] = nullptr;
+  }
+  const Grasp* s = m.search.selectedGrasp();
+  j["search"] = {{"status", name(m.search.status)},
+                 {"grasps", m.search.grasps.size()},
+                 {"selected", s ? graspJson(*s) : json(nullptr)}};
+  const double ratio = m.qualityRatio();
+  j["quality_ratio"] = std::isfinite(ratio) ? json(ratio) : json(nullptr);
+  j["exhaustive_ms"] = m.exhaustive_ms;
+  j["search_ms"] = m.search_ms;
+  j["time_ratio"] = m.search_ms > 0 ? json(m.exhaustive_ms / m.search_ms) : json(nullptr);
+  return j;
+}
+
+int runQualityMap(const QualityMapOptionsCli& opt) {
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  if (opt.params->listRequested()) {
+    opt.params->print(std::cout);
+    return 0;
+  }
+  requirePositionals(opt.inputs, 1, "missing IMAGE or SCENE", "one IMAGE or SCENE");
+  if (opt.max_samples < 2 || opt.max_samples > 4000)
+    throw UsageError("--max-samples expects 2..4000, got " + std::to_string(opt.max_samples));
+  if (opt.cell_px < 1 || opt.cell_px > 16)
+    throw UsageError("--cell expects 1..16, got " + std::to_string(opt.cell_px));
+  const std::string& path = opt.inputs[0];
+  ParameterSet set = mapParameters();
+  opt.params->apply(set);
+  const GraspParams gp = GraspParams::fromParameters(set);
+  const PerceptionResult per = perceive(loadInput(path), PerceptionParams::fromParameters(set));
+  const ObjectDescription* obj = per.selectedObject();
+  if (!obj) throw InputError(path, "no object found" + (per.message.empty() ? "" : ": " + per.message));
+  QualityMapOptions mo;
+  mo.max_samples = static_cast<int>(opt.max_samples);
+  const QualityMap m = computeQualityMap(*obj, gp, mo);
+  nlohmann::json j = mapJson(m, *obj, gp);
+  j["file"] = path;
+  if (!opt.json.empty()) writeOutput(opt.json, j.dump(2) + "\n");
+  if (!opt.png.empty()) {
+    std::vector<uchar> buf;
+    if (!cv::imencode(".png", renderQualityMap(m, static_cast<int>(opt.cell_px)), buf))
+      throw InputError(opt.png, "cannot encode the map as PNG");
+    writeFileAtomic(opt.png, std::string(buf.begin(), buf.end()));
+  }
+  if (opt.json != "-") {
+    const Grasp* s = m.search.selectedGrasp();
+    std::cout << path << ": " << m.samples.size() << " samples (step " << m.step << "), " << m.pairs_evaluated
+              << " pairs; optimum "
+              << (m.optimum.found ? std::to_string(m.optimum.eval.quality) : std::string("none"))
+              << ", search " << (s ? std::to_string(s->eval.quality) : std::string("none")) << " (ratio "
+              << m.qualityRatio() << "); exhaustive " << m.exhaustive_ms << " ms, search " << m.search_ms
+              << " ms\n";
+  }
+  return 0;
+}
+
+Runner defineQualityMap(CLI::App& app) {
+  auto o = std::make_shared<QualityMapOptionsCli>();
+  app.add_option("INPUT", o->inputs, "an image (PNG, PGM, ...) or a scene (SCENE.json or \"builtin\")");
+  app.add_option("--json", o->json, "write the map summary as JSON to FILE (- for stdout)")
+      ->type_name("FILE|-");
+  app.add_option("--png", o->png, "write the heat map as PNG")->type_name("FILE.png");
+  app.add_option("--max-samples", o->max_samples, "map rows/columns at most (the step follows)")
+      ->type_name("N")
+      ->check(integerText());
+  app.add_option("--cell", o->cell_px, "pixels per map cell in the PNG")
+      ->type_name("PX")
+      ->check(integerText());
+  o->params = std::make_unique<ParameterOptions>(app, mapParameters().specs());
+  return [o] { return runQualityMap(*o); };
+}
+
+const Registration reg{"qualitymap",
+                       "quality of every pair of contour points, exhaustive optimum vs the grasp search",
+                       &defineQualityMap};
+
+}  // namespace
+}  // namespace gw::cli
