@@ -56,8 +56,6 @@ cv::Mat loadInput(const std::string& path) {
   return img;
 }
 
-nlohmann::json locJson(LocationCoord l) { return {{"contour", l.contour}, {"point", l.point}}; }
-
 nlohmann::json mapJson(const QualityMap& m, const ObjectDescription& obj, const GraspParams& gp) {
   using nlohmann::json;
   json j;

@@ -11,7 +11,8 @@ add_executable(grasp-workbench main.cpp)
 target_link_libraries(grasp-workbench PRIVATE gw_workbench_lib)
 target_compile_options(grasp-workbench PRIVATE -Wall -Wextra)
 target_compile_definitions(grasp-workbench PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_compile_definitions(gw_workbench_lib PUBLIC GW_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+target_compile_definitions(gw_workbench_lib PUBLIC GW_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
+  GW_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
 # A header added later (found by the glob) must re-run AUTOMOC in an existing build dir.
 set_property(TARGET gw_workbench_lib APPEND PROPERTY AUTOGEN_TARGET_DEPENDS ${_a_srcs})
 if(GW_HAVE_DDS)  # dds: frame sources (core/middleware)

@@ -7,13 +7,17 @@
 //   --benchmark-param-change N  N parameter edits; prints the edit -> all viewers updated latency
 //   --report-cpu                at quit, print the CPU time of the GUI thread and of the process
 //   --no-settings               ignore the saved layout (reproducible screenshots)
+//   --raise-docks NAMES         show and raise the docks with these object names (e.g. teaching,qualityMap)
+//   --guided-demo STEP          open Help > Guided demo at step STEP (1 = first)
 #include <unistd.h>
 #include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDialog>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QMenu>
+#include <QPainter>
 #include <QSettings>
 #include <QTimer>
 #include <algorithm>
@@ -21,6 +25,7 @@
 
 #include "cpu_time.hpp"
 #include "docks.hpp"
+#include "guided_demo.hpp"
 #include "main_window.hpp"
 #include "param_change_benchmark.hpp"
 #include "session.hpp"
@@ -62,6 +67,38 @@ class CpuReport {
   double proc0_, gui0_;
 };
 
+/// --raise-docks: shows and raises the docks named (object names, comma-separated).
+void raiseDocks(gw::app::MainWindow& w, const QString& names) {
+  for (const QString& n : names.split(',', Qt::SkipEmptyParts))
+    if (auto* d = w.findChild<QDockWidget*>(n.trimmed())) {
+      d->show();
+      d->raise();
+    }
+}
+
+/// --guided-demo STEP: opens the demo at that step once the first frame is there.
+void openDemoWhenReady(gw::app::MainWindow& w, gw::app::Session& session, int step) {
+  QTimer::singleShot(0, &session, [&w, &session, step] {
+    session.engine()->waitIdle(30000);
+    if (gw::app::GuidedDemoDialog* d = w.actions()->openGuidedDemo()) {
+      d->goTo(std::max(1, step) - 1);
+      d->move(w.geometry().topLeft() + QPoint(40, 80));
+    }
+  });
+}
+
+/// --screenshot: the window, with open dialogs (the guided demo) drawn where they are over it.
+void saveScreenshot(gw::app::MainWindow& w, const QString& path) {
+  QPixmap shot = w.grab();
+  {
+    QPainter painter(&shot);
+    for (QWidget* top : QApplication::topLevelWidgets())
+      if (top != &w && top->isVisible() && qobject_cast<QDialog*>(top))
+        painter.drawPixmap(top->frameGeometry().topLeft() - w.geometry().topLeft(), top->grab());
+  }
+  if (!shot.save(path)) std::fprintf(stderr, "cannot write %s\n", qPrintable(path));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -89,7 +126,10 @@ int main(int argc, char** argv) {
   QCommandLineOption nosettings_opt("no-settings", "ignore the saved layout and recent files");
   QCommandLineOption layer_opt(
       "layers", "comma-separated overlay layers to show in addition (e.g. mask,candidates)", "IDS");
-  cli.addOptions({play_opt, fps_opt, shot_opt, quit_opt, bench_opt, cpu_opt, nosettings_opt, layer_opt});
+  QCommandLineOption raise_opt("raise-docks", "show and raise these docks (object names)", "NAMES"),
+      demo_opt("guided-demo", "open the guided demo at step STEP (1 = first)", "STEP");
+  cli.addOptions({play_opt, fps_opt, shot_opt, quit_opt, bench_opt, cpu_opt, nosettings_opt, layer_opt,
+                  raise_opt, demo_opt});
   cli.process(app);
   if (cli.isSet(nosettings_opt) || cli.isSet(shot_opt) || cli.isSet(bench_opt)) {
     QSettings::setDefaultFormat(QSettings::IniFormat);
@@ -108,6 +148,8 @@ int main(int argc, char** argv) {
   else
     w.actions()->openPath(args.front());
   if (cli.isSet(layer_opt)) showLayers(w, cli.value(layer_opt));
+  if (cli.isSet(raise_opt)) raiseDocks(w, cli.value(raise_opt));
+  if (cli.isSet(demo_opt)) openDemoWhenReady(w, session, cli.value(demo_opt).toInt());
 
   if (cli.isSet(bench_opt))
     return gw::app::runParamChangeBenchmark(w, session, std::max(1, cli.value(bench_opt).toInt()));
@@ -125,8 +167,7 @@ int main(int argc, char** argv) {
       session.engine()->waitIdle(5000);
       if (cli.isSet(shot_opt)) {
         QCoreApplication::processEvents();
-        if (!w.grab().save(cli.value(shot_opt)))
-          std::fprintf(stderr, "cannot write %s\n", qPrintable(cli.value(shot_opt)));
+        saveScreenshot(w, cli.value(shot_opt));
       }
       if (cli.isSet(cpu_opt)) cpu.print(*session.playback());
       QApplication::quit();

@@ -10,6 +10,7 @@
 #include "docks.hpp"
 #include "playback_bar.hpp"
 #include "status_bar.hpp"
+#include "teaching_docks.hpp"
 #include "workbench_actions.hpp"
 
 // The resources live in a static library: reference them so the linker keeps them.
@@ -101,6 +102,14 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(velocity_, trajectory_);
   tabifyDockWidget(histogram_, tracking_);
   tabifyDockWidget(tracking_, log_);
+  // Teaching mode (issue 15): behind the right image and the candidate table.
+  teaching_ = new TeachingDock(this);
+  quality_map_ = new QualityMapDock(this);
+  teaching_->setSession(session_);
+  quality_map_->setSession(session_);
+  tabifyDockWidget(right_, teaching_);
+  tabifyDockWidget(trajectory_, quality_map_);
+  right_->raise();
   grasps_->raise();
   histogram_->raise();
 }

@@ -18,6 +18,8 @@ class TrajectoryDock;
 class TrackingDock;
 class ParameterDock;
 class LogDock;
+class TeachingDock;
+class QualityMapDock;
 class WorkbenchActions;
 class WorkbenchStatusBar;
 
@@ -37,6 +39,8 @@ class MainWindow : public QMainWindow {
   GraspTableDock* graspTableDock() const { return grasps_; }
   ParameterDock* parameterDock() const { return params_; }
   LogDock* logDock() const { return log_; }
+  TeachingDock* teachingDock() const { return teaching_; }
+  QualityMapDock* qualityMapDock() const { return quality_map_; }
   void resetLayout();
   /// The default dock sizes for the current window size (once, when first shown).
   void applyDefaultSizes();
@@ -64,6 +68,8 @@ class MainWindow : public QMainWindow {
   TrackingDock* tracking_ = nullptr;
   ParameterDock* params_ = nullptr;
   LogDock* log_ = nullptr;
+  TeachingDock* teaching_ = nullptr;
+  QualityMapDock* quality_map_ = nullptr;
   WorkbenchActions* actions_ = nullptr;
   WorkbenchStatusBar* status_ = nullptr;
   QByteArray default_state_;

@@ -11,6 +11,10 @@
 
 #include "main_window.hpp"
 #include "session.hpp"
+#include "teaching_docks.hpp"
+#include "teaching_model.hpp"
+#include "widgets/quality_map_plot.hpp"
+#include "widgets/teaching_view.hpp"
 
 namespace gw::app {
 namespace {
@@ -25,6 +29,53 @@ double median(std::vector<double> v) {
   if (v.empty()) return -1;
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
+}
+
+/// Teaching mode: a drag step (the next contour point) and a slider step, each until the
+/// verdict and the overlays are updated and the view repainted.
+void teachingBenchmark(MainWindow& w, Session& session, int n) {
+  TeachingDock* dock = w.teachingDock();
+  TeachingModel* m = session.teaching();
+  if (!dock || !m->object() || !m->pointsValid()) return;
+  const int points = static_cast<int>(m->object()->contours.front().points.size());
+  std::vector<double> drag_ms, slider_ms;
+  for (int i = 0; i < n; ++i) {
+    QElapsedTimer t;
+    t.start();
+    m->setPoint(0, {0, (m->point(0).point + 3) % points});
+    dock->view()->repaint();
+    drag_ms.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
+    t.restart();
+    session.editParameter("gamma_px", gw::ParamValue(i % 2 ? 25.0 : 30.0));  // what a slider step does
+    dock->view()->repaint();
+    slider_ms.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
+    while (session.engine()->busy()) QCoreApplication::processEvents(QEventLoop::AllEvents);
+  }
+  std::vector<double> map_ms;
+  QualityMapDock* qd = w.qualityMapDock();
+  QElapsedTimer wait;
+  wait.start();
+  while (qd && qd->isVisible() && (qd->computing() || !qd->plot()->map()) && wait.elapsed() < 120000)
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+  if (qd && qd->plot()->map()) {
+    const auto map = std::make_shared<const QualityMap>(*qd->plot()->map());
+    for (int i = 0; i < 5; ++i) {
+      QElapsedTimer t;
+      t.start();
+      qd->plot()->setMap(map);
+      qd->plot()->plot()->replot();
+      map_ms.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
+    }
+    std::printf(
+        "  quality map (%zu x %zu cells): rebuild + replot on arrival median %.2f ms (computed off the GUI "
+        "thread: %.1f ms CPU exhaustive, %.2f ms search)\n",
+        map->samples.size(), map->samples.size(), median(map_ms), map->exhaustive_ms, map->search_ms);
+  }
+  std::printf(
+      "  teaching mode (dock %s): drag step -> verdict, overlays, repaint median %.2f ms; "
+      "slider step -> verdict median %.2f ms\n",
+      dock->isVisible() && !dock->visibleRegion().isEmpty() ? "visible" : "hidden", median(drag_ms),
+      median(slider_ms));
 }
 
 }  // namespace
@@ -82,6 +133,7 @@ int runParamChangeBenchmark(MainWindow& w, Session& session, int n) {
     std::printf("    replot of plot %-18s median %.2f ms\n", name.toLocal8Bit().constData(), median(v));
   for (const auto& [title, v] : dock_ms)
     std::printf("    repaint of %-22s median %.2f ms\n", title.toLocal8Bit().constData(), median(v));
+  teachingBenchmark(w, session, n);
   std::fflush(stdout);
   return 0;
 }

@@ -1,5 +1,7 @@
 #include "session.hpp"
 
+#include "teaching_model.hpp"
+
 #include <QFileInfo>
 #include <nlohmann/json.hpp>
 #include <variant>
@@ -25,6 +27,10 @@ Session::Session(QObject* parent)
   connect(&playback_, &PlaybackController::logMessage, this, &Session::logMessage);
   // Before any dock's connection: a dock reading the selection on frameChanged sees it reset.
   connect(&playback_, &PlaybackController::frameChanged, this, [this] { selected_grasp_ = -1; });
+  teaching_ = new TeachingModel(this);
+  registerPanelState(
+      "teaching", [this] { return teaching_->saveState(); },
+      [this](const nlohmann::json& j) { teaching_->restoreState(j); });
 }
 
 Session::~Session() { engine_.cancel(); }

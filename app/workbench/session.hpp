@@ -18,6 +18,8 @@
 
 namespace gw::app {
 
+class TeachingModel;
+
 class Session : public QObject {
   Q_OBJECT
  public:
@@ -27,6 +29,8 @@ class Session : public QObject {
   EngineClient* engine() { return &engine_; }
   PlaybackController* playback() { return &playback_; }
   const PlaybackController* playback() const { return &playback_; }
+  /// Teaching mode's object and grasp points (teaching_model.hpp).
+  TeachingModel* teaching() const { return teaching_; }
 
   // --- parameters (GUI-side copy, mirrored into the engine) ---
   const ParameterSet& parameters() const { return params_; }
@@ -109,6 +113,7 @@ class Session : public QObject {
 
   int hl_contour_ = -1, hl_index_ = -1;
   int selected_grasp_ = -1;
+  TeachingModel* teaching_ = nullptr;
   std::map<QString, std::pair<StateSave, StateRestore>> panel_states_;
 };
 

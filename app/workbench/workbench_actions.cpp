@@ -7,6 +7,8 @@
 #include <QMenuBar>
 #include <QMessageBox>
 
+#include "common/error.hpp"
+#include "guided_demo.hpp"
 #include "landmark_wizard.hpp"
 #include "main_window.hpp"
 
@@ -175,6 +177,33 @@ void WorkbenchActions::buildHelpMenu(QMenuBar* bar) {
             .arg(QApplication::applicationVersion(), QString::fromLatin1(qVersion())));
   });
   help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+  help->addSeparator();
+  QAction* demo =
+      help->addAction(tr("&Guided demo: alpha, beta, gamma..."), this, [this] { openGuidedDemo(); });
+  demo->setObjectName("guidedDemo");
+}
+
+GuidedDemoDialog* WorkbenchActions::openGuidedDemo(const QString& path) {
+  const QString file = path.isEmpty() ? defaultDemoPath() : path;
+  std::vector<DemoStep> steps;
+  try {
+    steps = loadDemoSteps(file);
+  } catch (const Error& e) {
+    session_->log(LogLevel::Error, QString::fromStdString(e.what()));
+    if (window_->isVisible())
+      QMessageBox::warning(window_, tr("Guided demo"), QString::fromStdString(e.what()));
+    return nullptr;
+  }
+  auto raise = [this](const QString& name) {
+    if (auto* d = window_->findChild<QDockWidget*>(name)) {
+      d->show();
+      d->raise();
+    }
+  };
+  auto* dlg = new GuidedDemoDialog(session_, std::move(steps), raise, window_);
+  dlg->setAttribute(Qt::WA_DeleteOnClose);
+  dlg->show();
+  return dlg;
 }
 
 void WorkbenchActions::updateRecentMenu() {

@@ -17,6 +17,7 @@ class QMenuBar;
 namespace gw::app {
 
 class MainWindow;
+class GuidedDemoDialog;
 
 class WorkbenchActions : public QObject {
   Q_OBJECT
@@ -32,6 +33,9 @@ class WorkbenchActions : public QObject {
   bool exportFramesCsv(const QString& path);
   const PlaybackActions& playbackActions() const { return playback_; }
   RecentFiles* recentFiles() { return &recent_; }
+  /// Help > Guided demo: opens the steps file (default: defaultDemoPath()); nullptr and a
+  /// logged error naming the file (a message box when the window is shown) when it is unusable.
+  GuidedDemoDialog* openGuidedDemo(const QString& path = {});
 
  private:
   void buildFileMenu(QMenuBar* bar);

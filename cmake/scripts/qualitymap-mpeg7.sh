@@ -3,7 +3,8 @@
 # optimum over all contour-point pairs (grasp-cli qualitymap) on the MPEG-7
 # silhouettes of ../shared/data/mpeg7. GIFs are converted with ImageMagick
 # (longer side <= 256 px, as tests/grasp/mpeg7_test.cpp) into a temporary folder.
-# Usage: cmake/scripts/qualitymap-mpeg7.sh [BUILD_DIR] [DATA_DIR] [EXTRA qualitymap options...]
+# Usage: [STRIDE=k] cmake/scripts/qualitymap-mpeg7.sh [BUILD_DIR] [DATA_DIR] [EXTRA qualitymap options...]
+# (STRIDE=k: every k-th file in name order; default 1 = all). Times are thread CPU times.
 # Prints: shapes, shapes whose exhaustive optimum exists (a stable pair), share of
 # those where the search's selection is within 2 % of the optimum's quality, and
 # the median / 5th-percentile of exhaustive time / search time.
@@ -16,7 +17,10 @@ cli="$build/app/cli/grasp-cli"
 [ -d "$data" ] || { echo "no data folder $data" >&2; exit 2; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+i=0
 for f in "$data"/*.gif; do
+  i=$((i + 1))
+  [ $(( (i - 1) % ${STRIDE:-1} )) -eq 0 ] || continue
   b=$(basename "$f" .gif)
   convert "$f[0]" -colorspace Gray -resize '256x256>' "$tmp/$b.png"
   "$cli" qualitymap "$tmp/$b.png" --max-samples 60 --json "$tmp/$b.json" "$@" >/dev/null 2>"$tmp/$b.err" ||

@@ -1,8 +1,8 @@
 #include "grasp/quality_map.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <stdexcept>
 
@@ -11,8 +11,11 @@ namespace {
 
 constexpr std::size_t kMinContourPoints = 8;  // as grasp_search.cpp
 
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+/// CPU time of the calling thread, ms (a loaded machine does not inflate it).
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
 }
 
 }  // namespace
@@ -161,17 +164,17 @@ QualityMap computeQualityMap(const ObjectDescription& obj, const GraspParams& pa
     for (std::size_t i = 0; i < obj.contours[c].points.size(); ++i)
       map.admissible_points += ev.admissible({static_cast<int>(c), static_cast<int>(i)});
   if (options.exhaustive) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = threadCpuMs();
     map.optimum = exhaustiveOptimum(ev, &map.pairs_evaluated);
-    map.exhaustive_ms = msSince(t0);
+    map.exhaustive_ms = threadCpuMs() - t0;
   }
   if (options.with_search) {
     std::vector<double> times;
     const GraspSearch search(params);
     for (int i = 0; i < std::max(1, options.search_repeats); ++i) {
-      const auto t0 = std::chrono::steady_clock::now();
+      const double t0 = threadCpuMs();
       map.search = search.search(obj);
-      times.push_back(msSince(t0));
+      times.push_back(threadCpuMs() - t0);
     }
     std::nth_element(times.begin(), times.begin() + static_cast<long>(times.size() / 2), times.end());
     map.search_ms = times[times.size() / 2];

@@ -96,11 +96,11 @@ struct QualityMap {
 
   PairOptimum optimum;  ///< exhaustive, over ALL admissible pairs (not only the samples)
   long long pairs_evaluated = 0;
-  double exhaustive_ms = 0;
+  double exhaustive_ms = 0;  ///< CPU time of the calling thread
   int admissible_points = 0;
 
   GraspSearchResult search;  ///< the search's result on the same object (with_search)
-  double search_ms = 0;      ///< median time of one search
+  double search_ms = 0;      ///< median CPU time (calling thread) of one search
 
   /// Row/column of the sample nearest to contour point l (same contour), -1 if its contour is not mapped.
   int sampleIndex(LocationCoord l) const;

@@ -1,0 +1,357 @@
+#include "teaching_docks.hpp"
+
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QScrollArea>
+#include <QSlider>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QThread>
+#include <QTimer>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "teaching_model.hpp"
+#include "widgets/image_convert.hpp"
+#include "widgets/quality_map_plot.hpp"
+#include "widgets/teaching_overlays.hpp"
+#include "widgets/teaching_view.hpp"
+
+namespace gw::app {
+namespace {
+
+/// The sliders: parameter, label, slider steps per unit.
+struct SliderDef {
+  const char* parameter;
+  const char* label;
+  double scale;
+};
+constexpr int kMapDebounceMs = 120;
+
+constexpr SliderDef kSliders[] = {
+    {"alpha_deg", "α (curvature, deg)", 1},    {"beta_deg", "β (friction cone, deg)", 2},
+    {"gamma_px", "γ (to centroid, px)", 1},    {"finger_width_px", "finger width (px)", 2},
+    {"min_opening_px", "min opening (px)", 1}, {"max_opening_px", "max opening (px)", 1}};
+
+/// Slider upper bounds kept usable (the parameters allow far larger values).
+double sliderMax(const char* p, double spec_max) {
+  const std::string n = p;
+  if (n == "max_opening_px" || n == "min_opening_px") return std::min(spec_max, 1000.0);
+  if (n == "gamma_px") return std::min(spec_max, 200.0);
+  if (n == "finger_width_px") return std::min(spec_max, 60.0);
+  return spec_max;
+}
+
+}  // namespace
+
+TeachingDock::TeachingDock(QWidget* parent) : SessionDock(tr("Teaching mode"), "teaching", parent) {
+  auto* w = new QWidget(this);
+  auto* lay = new QVBoxLayout(w);
+  lay->setContentsMargins(2, 2, 2, 2);
+  auto* bar = new QHBoxLayout;
+  source_ = new QLabel(w);
+  draw_ = new QToolButton(w);
+  draw_->setText(tr("Draw polygon"));
+  draw_->setCheckable(true);
+  draw_->setToolTip(tr("Click the vertices of a shape, double click to close it"));
+  auto* frame_obj = new QToolButton(w);
+  frame_obj->setText(tr("Frame object"));
+  frame_obj->setToolTip(tr("Teach on the selected object of the shown frame again"));
+  bar->addWidget(source_, 1);
+  bar->addWidget(draw_);
+  bar->addWidget(frame_obj);
+  lay->addLayout(bar);
+  split_ = new QSplitter(Qt::Horizontal, w);
+  auto* left = new QWidget(split_);
+  auto* ll = new QVBoxLayout(left);
+  ll->setContentsMargins(0, 0, 0, 0);
+  view_ = new widgets::TeachingView(left);
+  ll->addWidget(view_, 1);
+  auto* sliders = new QWidget(left);
+  buildSliders(sliders);
+  ll->addWidget(sliders);
+  auto* scroll = new QScrollArea(split_);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  verdict_ = new QLabel(scroll);
+  verdict_->setWordWrap(true);
+  verdict_->setTextFormat(Qt::RichText);
+  verdict_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  verdict_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  scroll->setWidget(verdict_);
+  split_->addWidget(left);
+  split_->addWidget(scroll);
+  split_->setStretchFactor(0, 3);
+  split_->setStretchFactor(1, 2);
+  lay->addWidget(split_, 1);
+  setWidget(w);
+
+  connect(draw_, &QToolButton::toggled, this, [this](bool on) {
+    view_->setDrawMode(on);
+    draft_.clear();
+    updateVerdict();
+  });
+  connect(frame_obj, &QToolButton::clicked, this, [this] {
+    draw_->setChecked(false);
+    if (session_) session_->teaching()->clearPolygon();
+  });
+  connect(view_, &widgets::TeachingView::vertexAdded, this, [this](QPointF p) {
+    draft_.push_back(p);
+    updateVerdict();
+  });
+  connect(view_, &widgets::TeachingView::polygonFinished, this, [this] {
+    std::vector<cv::Point2d> poly;
+    for (const QPointF& p : draft_) poly.emplace_back(p.x(), p.y());
+    draft_.clear();
+    draw_->setChecked(false);
+    if (session_ && poly.size() >= 3) session_->teaching()->setPolygon(poly);
+  });
+  connect(view_, &widgets::TeachingView::pointDragged, this, [this](int h, QPointF p) {
+    if (!session_) return;
+    const auto obj = session_->teaching()->object();
+    if (!obj) return;
+    const LocationCoord l = nearestContourPoint(*obj, {p.x(), p.y()});
+    if (l.contour >= 0) session_->teaching()->setPoint(h, l);
+  });
+}
+
+void TeachingDock::buildSliders(QWidget* box) {
+  auto* grid = new QGridLayout(box);  // two columns of (label, slider, value)
+  grid->setContentsMargins(0, 0, 0, 0);
+  grid->setVerticalSpacing(1);
+  int index = 0;
+  for (const SliderDef& d : kSliders) {
+    auto* row = new QWidget(box);
+    auto* h = new QHBoxLayout(row);
+    h->setContentsMargins(0, 0, 0, 0);
+    auto* s = new QSlider(Qt::Horizontal, row);
+    auto* v = new QLabel(row);
+    v->setMinimumWidth(44);
+    h->addWidget(s, 1);
+    h->addWidget(v);
+    s->setObjectName(QString("slider_%1").arg(d.parameter));
+    auto* label = new QLabel(tr(d.label), box);
+    grid->addWidget(label, index / 2, (index % 2) * 2);
+    grid->addWidget(row, index / 2, (index % 2) * 2 + 1);
+    ++index;
+    sliders_[d.parameter] = s;
+    slider_values_[d.parameter] = v;
+    const QString name = d.parameter;
+    const double scale = d.scale;
+    connect(s, &QSlider::valueChanged, this, [this, name, scale](int pos) {
+      if (!session_) return;
+      const double value = pos / scale;
+      slider_values_[name]->setText(QString::number(value));
+      if (std::abs(session_->parameters().getDouble(name.toStdString()) - value) > 1e-9)
+        session_->editParameter(name, value);
+    });
+  }
+}
+
+QSlider* TeachingDock::slider(const QString& parameter) const {
+  auto it = sliders_.find(parameter);
+  return it == sliders_.end() ? nullptr : it->second;
+}
+
+void TeachingDock::syncSliders() {
+  for (const SliderDef& d : kSliders) {
+    QSlider* s = sliders_[d.parameter];
+    const ParamSpec& spec = session_->parameters().spec(d.parameter);
+    const double v = session_->parameters().getDouble(d.parameter);
+    const QSignalBlocker block(s);
+    s->setRange(static_cast<int>(std::ceil(spec.min * d.scale)),
+                static_cast<int>(std::floor(sliderMax(d.parameter, spec.max) * d.scale)));
+    s->setValue(static_cast<int>(std::lround(v * d.scale)));
+    s->setToolTip(QString("%1: %2").arg(d.parameter, QString::fromStdString(spec.description)));
+    slider_values_[d.parameter]->setText(QString::number(v));
+  }
+}
+
+void TeachingDock::setSession(Session* s) {
+  session_ = s;
+  TeachingModel* m = s->teaching();
+  connect(m, &TeachingModel::objectChanged, this, [this] { onImageChanged(); });
+  connect(m, &TeachingModel::pointsChanged, this, [this] { updateVerdict(); });
+  connect(s, &Session::parametersChanged, this, [this] {
+    syncSliders();
+    updateVerdict();
+  });
+  connect(this, &QDockWidget::visibilityChanged, this, [this](bool v) {
+    if (v) queueRefresh([this] { onImageChanged(); });
+  });
+  s->registerPanelState(
+      "teaching_dock",
+      [this] {
+        return nlohmann::json{{"split", {split_->sizes().value(0), split_->sizes().value(1)}},
+                              {"layers",
+                               {{"teach_neighbourhood", view_->layerVisible("teach_neighbourhood")},
+                                {"teach_normals", view_->layerVisible("teach_normals")},
+                                {"teach_line", view_->layerVisible("teach_line")}}}};
+      },
+      [this](const nlohmann::json& j) {
+        if (!j.is_object()) return;
+        if (j.contains("split") && j["split"].is_array() && j["split"].size() == 2 &&
+            j["split"][0].is_number_integer() && j["split"][1].is_number_integer())
+          split_->setSizes({j["split"][0].get<int>(), j["split"][1].get<int>()});
+        if (j.contains("layers") && j["layers"].is_object())
+          for (const auto& [k, v] : j["layers"].items())
+            if (v.is_boolean()) view_->setLayerVisible(QString::fromStdString(k), v.get<bool>());
+        updateVerdict();
+      });
+  syncSliders();
+  onImageChanged();
+}
+
+void TeachingDock::onImageChanged() {
+  if (!session_) return;
+  TeachingModel* m = session_->teaching();
+  // A re-run of the same frame keeps its image: convert it only when it changed.
+  if (m->image().data != shown_image_.data || m->image().size() != shown_image_.size() ||
+      view_->image().isNull()) {
+    shown_image_ = m->image();
+    view_->setImage(widgets::toQImage(shown_image_));
+    if (const auto obj = m->object(); obj && !obj->empty()) {
+      QRectF b;
+      for (const cv::Point2d& p : obj->external().points) b = b.united(QRectF(p.x, p.y, 1, 1));
+      view_->focusOn(b);
+    }
+  }
+  source_->setText(m->objectSource());
+  updateVerdict();
+}
+
+void TeachingDock::updateVerdict() {
+  if (!session_) return;
+  QElapsedTimer t;
+  t.start();
+  TeachingModel* m = session_->teaching();
+  const auto obj = m->object();
+  std::vector<widgets::OverlayLayer> layers;
+  inspection_.reset();
+  if (obj && m->pointsValid() && !(m->point(0) == m->point(1))) {
+    GraspParams prm;
+    try {
+      prm = GraspParams::fromParameters(session_->parameters());
+    } catch (const std::exception&) {
+    }
+    inspection_ = inspectPair(*obj, m->point(0), m->point(1), prm);
+    layers = widgets::teachingLayers(*obj, *inspection_);
+    verdict_->setText(widgets::verdictHtml(*inspection_, prm));
+    view_->setHandles(QPointF(inspection_->p1.p_px.x, inspection_->p1.p_px.y),
+                      QPointF(inspection_->p2.p_px.x, inspection_->p2.p_px.y), true);
+  } else {
+    verdict_->setText(
+        obj ? tr("Place two different grasp points (drag the handles, or click the quality map).")
+            : tr("No object: open a scene or an image, or draw a polygon."));
+    view_->setHandles({}, {}, false);
+  }
+  if (!draft_.empty()) layers.push_back(widgets::polygonDraftLayer(draft_));
+  view_->setLayers(std::move(layers));
+  last_update_ms_ = t.nsecsElapsed() / 1e6;
+}
+
+// ------------------------------------------------------------------ quality map
+
+QualityMapDock::QualityMapDock(QWidget* parent) : SessionDock(tr("Quality map"), "qualityMap", parent) {
+  auto* w = new QWidget(this);
+  auto* lay = new QVBoxLayout(w);
+  lay->setContentsMargins(2, 2, 2, 2);
+  auto* bar = new QHBoxLayout;
+  samples_ = new QSpinBox(w);
+  samples_->setRange(20, 1000);
+  samples_->setValue(300);
+  samples_->setSuffix(tr(" samples max"));
+  samples_->setToolTip(tr("Rows (= columns) of the map at most; the subsampling step follows"));
+  bar->addStretch(1);
+  bar->addWidget(samples_);
+  lay->addLayout(bar);
+  plot_ = new widgets::QualityMapPlot(w);
+  lay->addWidget(plot_, 1);
+  setWidget(w);
+  debounce_ = new QTimer(this);
+  debounce_->setSingleShot(true);
+  debounce_->setInterval(kMapDebounceMs);
+  connect(debounce_, &QTimer::timeout, this, [this] {
+    if (!worker_ && dirty_) start();
+  });
+  connect(samples_, &QSpinBox::valueChanged, this, [this] { request(); });
+  connect(this, &QDockWidget::visibilityChanged, this, [this](bool v) {
+    if (v && stale_) queueRefresh([this] { request(); });
+  });
+}
+
+QualityMapDock::~QualityMapDock() {
+  if (worker_) worker_->wait();
+}
+
+void QualityMapDock::setSession(Session* s) {
+  session_ = s;
+  TeachingModel* m = s->teaching();
+  connect(m, &TeachingModel::objectChanged, this, [this] { request(); });
+  connect(s, &Session::parametersChanged, this, [this] { request(); });
+  connect(m, &TeachingModel::pointsChanged, this,
+          [this, m] { plot_->setCurrentPair(m->point(0), m->point(1)); });
+  connect(plot_, &widgets::QualityMapPlot::pairClicked, this,
+          [this](LocationCoord a, LocationCoord b) { session_->teaching()->setPoints(a, b); });
+  s->registerPanelState(
+      "quality_map",
+      [this] {
+        return nlohmann::json{{"max_samples", samples_->value()}};
+      },
+      [this](const nlohmann::json& j) {
+        if (j.is_object() && j.contains("max_samples") && j["max_samples"].is_number_integer())
+          samples_->setValue(j["max_samples"].get<int>());
+      });
+  request();
+}
+
+void QualityMapDock::request() {
+  if (!session_) return;
+  stale_ = !shownToUser() && window()->isVisible();
+  if (stale_) return;
+  dirty_ = true;
+  debounce_->start();  // a burst of edits (a slider dragged) costs one map
+}
+
+void QualityMapDock::start() {
+  dirty_ = false;
+  const auto obj = session_->teaching()->object();
+  if (!obj) {
+    plot_->setMap(nullptr);
+    plot_->setStatus(tr("no object"));
+    emit mapReady();
+    return;
+  }
+  GraspParams prm;
+  try {
+    prm = GraspParams::fromParameters(session_->parameters());
+  } catch (const std::exception&) {
+  }
+  QualityMapOptions opt;
+  opt.max_samples = samples_->value();
+  plot_->setStatus(tr("computing the map of %1 contour points...").arg(obj->contours.front().points.size()));
+  QualityMapDock* self =
+      this;  // the destructor waits for the thread; a queued call to a deleted dock is dropped
+  worker_ = QThread::create([self, obj, prm, opt] {
+    auto map = std::make_shared<const QualityMap>(computeQualityMap(*obj, prm, opt));
+    QMetaObject::invokeMethod(
+        self,
+        [self, map] {
+          self->plot_->setMap(map);
+          TeachingModel* m = self->session_->teaching();
+          self->plot_->setCurrentPair(m->point(0), m->point(1));
+          if (!self->dirty_) emit self->mapReady();
+        },
+        Qt::QueuedConnection);
+  });
+  connect(worker_, &QThread::finished, this, [this] {
+    worker_->deleteLater();
+    worker_ = nullptr;
+    if (dirty_) debounce_->start();
+  });
+  worker_->start(QThread::LowPriority);
+}
+
+}  // namespace gw::app

@@ -1,0 +1,159 @@
+#include "widgets/teaching_overlays.hpp"
+
+#include <cmath>
+
+namespace gw::widgets {
+namespace {
+
+QPointF q(cv::Point2d p) { return {p.x, p.y}; }
+
+OverlayShape shape(OverlayShape::Kind k, QColor c, double w = 1.5) {
+  OverlayShape s;
+  s.kind = k;
+  s.color = c;
+  s.width_px = w;
+  return s;
+}
+
+OverlayShape text(cv::Point2d at, const QString& t, QColor c) {
+  OverlayShape s = shape(OverlayShape::Kind::Text, c);
+  s.points << q(at);
+  s.text = t;
+  s.fill = QColor(0, 0, 0, 160);
+  return s;
+}
+
+cv::Point2d rotate(cv::Point2d v, double deg) {
+  const double a = deg * CV_PI / 180.0, c = std::cos(a), s = std::sin(a);
+  return {c * v.x - s * v.y, s * v.x + c * v.y};
+}
+
+QColor verdict(bool failed) { return failed ? QColor(230, 40, 40) : QColor(40, 200, 60); }
+
+void addPoint(std::vector<OverlayLayer>& L, const PointInspection& p, const CriterionCheck& alpha,
+              const CriterionCheck& beta, double beta_deg, double signed_beta, int index, double cone_deg) {
+  OverlayShape nb = shape(OverlayShape::Kind::Segments, QColor(255, 170, 0), 2.0);
+  nb.points << q(p.p_px) << q(p.before_px) << q(p.p_px) << q(p.after_px);
+  OverlayShape ends = shape(OverlayShape::Kind::Points, QColor(255, 170, 0));
+  ends.points << q(p.before_px) << q(p.after_px);
+  ends.radius_px = 3.5;
+  L[1].shapes.push_back(nb);
+  L[1].shapes.push_back(ends);
+  L[1].shapes.push_back(text(p.before_px + p.normal * 14,
+                             QString("α%1 = %2°").arg(index).arg(alpha.value, 0, 'f', 1),
+                             verdict(alpha.failed)));
+  const double len = 28;
+  OverlayShape n = shape(OverlayShape::Kind::Segments, QColor(70, 150, 255), 2.0);
+  n.points << q(p.p_px) << q(p.p_px + p.normal * len);
+  OverlayShape cone = shape(OverlayShape::Kind::Segments, verdict(beta.failed), 1.2);
+  cone.dashed = true;
+  const cv::Point2d in = -p.normal;
+  for (double s : {-1.0, 1.0}) cone.points << q(p.p_px) << q(p.p_px + rotate(in, s * cone_deg) * len);
+  L[2].shapes.push_back(n);
+  L[2].shapes.push_back(cone);
+  L[2].shapes.push_back(text(p.p_px + p.normal * (len + 6),
+                             QString("β%1 = %2°").arg(index).arg(signed_beta, 0, 'f', 1),
+                             verdict(beta.failed)));
+  (void)beta_deg;
+  OverlayShape h = shape(OverlayShape::Kind::Points, QColor(255, 255, 255), 2.0);
+  h.points << q(p.p_px);
+  h.radius_px = 7;
+  h.hollow = true;
+  L[4].shapes.push_back(h);
+  L[4].shapes.push_back(text(p.p_px, QString::number(index), Qt::white));
+}
+
+}  // namespace
+
+std::vector<OverlayLayer> teachingLayers(const ObjectDescription& obj, const PairInspection& in) {
+  std::vector<OverlayLayer> L(5);
+  const char* ids[] = {"teach_contours", "teach_neighbourhood", "teach_normals", "teach_line",
+                       "teach_handles"};
+  const char* titles[] = {"Contours", "k-neighbourhoods and α", "Normals, friction cones and β",
+                          "Grasp line, centroid and γ", "Grasp points"};
+  for (int i = 0; i < 5; ++i) L[i].id = ids[i], L[i].title = titles[i];
+  for (std::size_t c = 0; c < obj.contours.size(); ++c) {
+    OverlayShape s =
+        shape(OverlayShape::Kind::Polygon, c == 0 ? QColor(0, 200, 120) : QColor(0, 190, 220), 1.2);
+    for (const auto& p : obj.contours[c].points) s.points << q(p);
+    L[0].shapes.push_back(std::move(s));
+  }
+  const auto& k = in.eval.checks;
+  if (k.size() < 7) return L;
+  addPoint(L, in.p1, k[0], k[2], in.friction_half_angle_deg, in.eval.beta1_deg, 1,
+           in.friction_half_angle_deg);
+  addPoint(L, in.p2, k[1], k[3], in.friction_half_angle_deg, in.eval.beta2_deg, 2,
+           in.friction_half_angle_deg);
+  const bool stable = in.eval.stable();
+  const cv::Point2d d = in.p2.p_px - in.p1.p_px;
+  OverlayShape ext = shape(OverlayShape::Kind::Polyline, QColor(200, 200, 200), 1.0);
+  ext.dashed = true;
+  ext.points << q(in.p1.p_px - d * 0.25) << q(in.p2.p_px + d * 0.25);
+  OverlayShape line = shape(OverlayShape::Kind::Polyline, verdict(!stable), 2.5);
+  line.points << q(in.p1.p_px) << q(in.p2.p_px);
+  OverlayShape perp = shape(OverlayShape::Kind::Polyline, verdict(k[4].failed), 1.5);
+  perp.points << q(in.centroid_px) << q(in.gamma_foot_px);
+  OverlayShape c = shape(OverlayShape::Kind::Points, QColor(255, 60, 200));
+  c.marker = OverlayShape::Marker::Diamond;
+  c.radius_px = 5;
+  c.points << q(in.centroid_px);
+  L[3].shapes = {ext, line, perp, c,
+                 text((in.centroid_px + in.gamma_foot_px) * 0.5,
+                      QString("γ = %1 px").arg(in.eval.gamma_px, 0, 'f', 1), verdict(k[4].failed))};
+  return L;
+}
+
+OverlayLayer polygonDraftLayer(const std::vector<QPointF>& vertices) {
+  OverlayLayer l;
+  l.id = "teach_polygon_draft";
+  l.title = "Polygon being drawn";
+  OverlayShape s = shape(OverlayShape::Kind::Polyline, QColor(255, 255, 0), 2.0);
+  OverlayShape v = shape(OverlayShape::Kind::Points, QColor(255, 255, 0));
+  for (const QPointF& p : vertices) s.points << p, v.points << p;
+  l.shapes = {s, v};
+  return l;
+}
+
+QString verdictHtml(const PairInspection& in, const GraspParams& prm) {
+  const auto& e = in.eval;
+  QString h = "<table cellspacing=0 cellpadding=2>";
+  h += "<tr><th align=left>criterion</th><th align=right>value</th><th></th><th "
+       "align=right>threshold</th></tr>";
+  for (const CriterionCheck& c : e.checks) {
+    const bool lower = c.criterion == Criterion::Alpha1 || c.criterion == Criterion::Alpha2 ||
+                       c.criterion == Criterion::OpeningMin;
+    const bool px = c.criterion == Criterion::Gamma || c.criterion == Criterion::OpeningMin ||
+                    c.criterion == Criterion::OpeningMax;
+    h += QString(
+             "<tr style='color:%1'><td>%2 %3</td><td align=right>%4 %5</td><td>%6</td><td "
+             "align=right>%7</td></tr>")
+             .arg(c.failed ? "#e03030" : "#20a040", c.failed ? "✗" : "✓", name(c.criterion))
+             .arg(c.value, 0, 'f', 1)
+             .arg(px ? "px" : "°", lower ? "≥" : "≤")
+             .arg(c.threshold, 0, 'f', 1);
+  }
+  h += "</table>";
+  h += QString("<p><b>%1</b> grasp · %2 · opening %3 px · <span style='color:%4'>%5</span></p>")
+           .arg(e.type == GraspType::Squeezing ? "squeezing" : "expansion",
+                e.stable() ? "<span style='color:#20a040'>stable</span>"
+                           : QString("<span style='color:#e03030'>unstable: %1</span>")
+                                 .arg(QString::fromStdString(e.reasons()).toHtmlEscaped()))
+           .arg(e.opening_px, 0, 'f', 1)
+           .arg(e.feasible ? "#20a040" : "#e03030",
+                e.feasible
+                    ? QString("fits the gripper [%1, %2] px").arg(prm.min_opening_px).arg(prm.max_opening_px)
+                    : QString("does not fit the gripper [%1, %2] px")
+                          .arg(prm.min_opening_px)
+                          .arg(prm.max_opening_px));
+  h += QString("<p><b>quality %1</b> (0 = best) =").arg(e.quality, 0, 'f', 3);
+  for (std::size_t i = 0; i < in.terms.size(); ++i)
+    h += QString("%1 %2×Q<sub>%3</sub>(%4)")
+             .arg(i ? " +" : "")
+             .arg(in.terms[i].weight, 0, 'g', 3)
+             .arg(QString::fromStdString(in.terms[i].name))
+             .arg(in.terms[i].term, 0, 'f', 3);
+  h += "</p>";
+  return h;
+}
+
+}  // namespace gw::widgets
