@@ -19,6 +19,8 @@ class TrackingDock;
 class ParameterDock;
 class LogDock;
 class ContourDock;
+class TeachingDock;
+class QualityMapDock;
 class WorkbenchActions;
 class WorkbenchStatusBar;
 
@@ -39,6 +41,8 @@ class MainWindow : public QMainWindow {
   ParameterDock* parameterDock() const { return params_; }
   LogDock* logDock() const { return log_; }
   ContourDock* contourDock() const { return contour_; }
+  TeachingDock* teachingDock() const { return teaching_; }
+  QualityMapDock* qualityMapDock() const { return quality_map_; }
   void resetLayout();
   /// The default dock sizes for the current window size (once, when first shown).
   void applyDefaultSizes();
@@ -67,6 +71,8 @@ class MainWindow : public QMainWindow {
   ParameterDock* params_ = nullptr;
   LogDock* log_ = nullptr;
   ContourDock* contour_ = nullptr;
+  TeachingDock* teaching_ = nullptr;
+  QualityMapDock* quality_map_ = nullptr;
   WorkbenchActions* actions_ = nullptr;
   WorkbenchStatusBar* status_ = nullptr;
   QByteArray default_state_;

@@ -18,6 +18,7 @@ namespace gw::app {
 
 class MainWindow;
 class RobotMenu;
+class GuidedDemoDialog;
 
 class WorkbenchActions : public QObject {
   Q_OBJECT
@@ -34,6 +35,9 @@ class WorkbenchActions : public QObject {
   const PlaybackActions& playbackActions() const { return playback_; }
   RecentFiles* recentFiles() { return &recent_; }
   RobotMenu* robotMenu() const { return robot_menu_; }
+  /// Help > Guided demo: opens the steps file (default: defaultDemoPath()); nullptr and a
+  /// logged error naming the file (a message box when the window is shown) when it is unusable.
+  GuidedDemoDialog* openGuidedDemo(const QString& path = {});
 
  private:
   void buildFileMenu(QMenuBar* bar);
