@@ -161,6 +161,8 @@ void ContourDock::showFitness(const QVector<double>& best, const QVector<double>
   plot_->graph(0)->setData(x, best, true);
   plot_->graph(1)->setData(x, mean, true);
   plot_->rescaleAxes();
+  const QCPRange y = plot_->yAxis->range();  // a margin: a flat best curve must not sit on the axis
+  if (y.lower > 0) plot_->yAxis->setRange(y.lower / 1.5, y.upper * 1.5);
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 

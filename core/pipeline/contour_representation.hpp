@@ -7,7 +7,8 @@
 // Vertex budget of the optimal polygon and of Douglas-Peucker: the GA's T_nd
 // (ga_nd_threshold, else round(ga_nd_threshold_fraction * N), at least 3), so
 // the three polygons are compared at equal n_d; dp_epsilon_px > 0 runs
-// Douglas-Peucker with that tolerance instead. Parameters: group "contour"
+// Douglas-Peucker with that tolerance instead. The optimal polygon of a contour
+// above 200 points tries 2 start vertices only (not exact). Parameters: group "contour"
 // (contour_representation, contour_holes, dp_epsilon_px, the GA's ga_* and the
 // spline's spline_*).
 #include <optional>

@@ -8,6 +8,7 @@
 #include <QComboBox>
 #include <QLabel>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "contour_dock.hpp"
 #include "support/test_support.hpp"
@@ -77,10 +78,18 @@ TEST(ContourDock, MethodSwitchChangesTheDrawnRepresentationAndTheErrors) {
   EXPECT_TRUE(dock->errorsLabel()->text().contains("control points"));
   EXPECT_EQ(dock->fitnessPlot()->graph(0)->dataCount(), 0);
 
-  w.session.undoStack()->undo();  // back to the GA, through the session's undo stack
+  // Undo through the session's stack: edits of one parameter within 1 s merge (as a
+  // slider drag does), so ga -> bspline undoes to the value before both, none.
+  w.session.undoStack()->undo();
   ASSERT_TRUE(w.session.engine()->waitIdle(60000));
-  EXPECT_EQ(dock->methodBox()->currentText(), "ga");
-  EXPECT_TRUE(hasLayer(dock->viewer(), "polygon"));
+  EXPECT_EQ(dock->methodBox()->currentText(), "none");
+  EXPECT_FALSE(hasLayer(dock->viewer(), "polygon"));
+  EXPECT_FALSE(hasLayer(dock->viewer(), "spline_curve"));
+  EXPECT_TRUE(dock->errorsLabel()->text().contains("no representation"));
+  w.session.undoStack()->redo();
+  ASSERT_TRUE(w.session.engine()->waitIdle(60000));
+  EXPECT_EQ(dock->methodBox()->currentText(), "bspline");
+  EXPECT_TRUE(hasLayer(dock->viewer(), "spline_curve"));
   EXPECT_TRUE(w.errors.isEmpty()) << w.errors.join("\n").toStdString();
 }
 

@@ -5,12 +5,24 @@
 // nothing it depends on changed, GA progress reported per generation).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "pipeline/contour_representation.hpp"
 #include "pipeline/engine.hpp"
 #include "support/test_support.hpp"
 
 namespace gw {
 namespace {
+
+/// A 60 x 35 px ellipse sampled at 360 points (the spline's case), clockwise on screen.
+Contour ellipse() {
+  Contour c;
+  for (int i = 0; i < 360; ++i) {
+    const double t = 2 * M_PI * i / 360;  // v down: increasing t runs clockwise on screen
+    c.points.emplace_back(65 + 60 * std::cos(t), 60 + 35 * std::sin(t));
+  }
+  return c;
+}
 
 /// A pentagon sampled every px (corners are points) with a square hole, as an ObjectDescription.
 ObjectDescription pentagonObject(std::vector<int>* corners) {
@@ -42,9 +54,10 @@ class EachMethod : public testing::TestWithParam<MethodCase> {};
 
 TEST_P(EachMethod, RepresentsTheExternalContourAndTheHole) {
   std::vector<int> corners;
-  const ObjectDescription obj = pentagonObject(&corners);
+  ObjectDescription obj = pentagonObject(&corners);
   ContourRepresentationParams p;
   p.method = GetParam().method;
+  if (p.method == ContourMethod::BSpline) obj.contours[0] = ellipse();
   p.ga.nd_threshold = 5;
   p.ga.evaluation = PolygonEvaluation::ErrorNd;
   p.ga.error = PolygonErrorFunction::E2;
