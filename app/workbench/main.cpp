@@ -8,8 +8,8 @@
 //   --report-cpu                at quit, print the CPU time of the GUI thread and of the process
 //   --no-settings               ignore the saved layout (reproducible screenshots)
 //   --param NAME=VALUE          a parameter edit (repeatable; as the panel makes it, undoable)
-//   --dock NAME                 float dock NAME (object name, e.g. contour) at 1300 x 720, raised;
-//                               --screenshot then grabs that dock
+//   --dock NAME                 with --quit-after-ms: float dock NAME (object name, e.g. contour)
+//                               at 1300 x 720, raised; --screenshot then grabs that dock
 //   --robot in-process|dds      the scene's robot in this process (default) or over DDS
 //   --robot-ns NS, --robot-stale S  DDS namespace (default /robot1), staleness time (s)
 //   --raise-docks NAMES         show and raise the docks with these object names (e.g. teaching,qualityMap)
@@ -169,6 +169,12 @@ void saveScreenshot(gw::app::MainWindow& w, const QString& path) {
   if (!shot.save(path)) std::fprintf(stderr, "cannot write %s\n", qPrintable(path));
 }
 
+/// --screenshot: the --dock dock when given, else the main window.
+void grabTo(gw::app::MainWindow& w, QDockWidget* dock, const QString& path) {
+  if (!dock) return saveScreenshot(w, path);
+  if (!dock->grab().save(path)) std::fprintf(stderr, "cannot write %s\n", qPrintable(path));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -196,8 +202,8 @@ int main(int argc, char** argv) {
   QCommandLineOption nosettings_opt("no-settings", "ignore the saved layout and recent files");
   QCommandLineOption layer_opt(
       "layers", "comma-separated overlay layers to show in addition (e.g. mask,candidates)", "IDS");
-  QCommandLineOption param_opt("param", "parameter edit NAME=VALUE (repeatable)", "NAME=VALUE");
-  QCommandLineOption dock_opt("dock", "float dock NAME, raised (--screenshot grabs it)", "NAME");
+  QCommandLineOption param_opt("param", "parameter edit NAME=VALUE (repeatable)", "NAME=VALUE"),
+      dock_opt("dock", "float dock NAME, raised (--screenshot grabs it)", "NAME");
   QCommandLineOption robot_opt("robot", "the scene's robot: in-process (default) or dds", "KIND");
   QCommandLineOption robot_ns_opt("robot-ns", "DDS: ROS namespace of the robot (default /robot1)", "NS");
   QCommandLineOption robot_stale_opt("robot-stale", "DDS: stop when the robot's state is older (s)", "S");
@@ -225,7 +231,6 @@ int main(int argc, char** argv) {
     w.actions()->openPath(args.front());
   if (cli.isSet(layer_opt)) showLayers(w, cli.value(layer_opt));
   if (!applyParamOptions(session, cli.values(param_opt))) return 2;
-  QDockWidget* shot_dock = cli.isSet(dock_opt) ? floatDock(w, cli.value(dock_opt)) : nullptr;
   if (cli.isSet(raise_opt)) raiseDocks(w, cli.value(raise_opt));
   if (cli.isSet(demo_opt)) openDemoWhenReady(w, session, cli.value(demo_opt).toInt());
 
@@ -236,21 +241,15 @@ int main(int argc, char** argv) {
       session.engine()->waitIdle(30000);
       session.playback()->play();
     });
-
   const CpuReport cpu;
   if (cli.isSet(quit_opt)) {
-    const int ms = cli.value(quit_opt).toInt();
-    QTimer::singleShot(ms, &w, [&] {
+    QDockWidget* shot_dock = cli.isSet(dock_opt) ? floatDock(w, cli.value(dock_opt)) : nullptr;
+    QTimer::singleShot(cli.value(quit_opt).toInt(), &w, [&, shot_dock] {
       session.playback()->pause();
       session.engine()->waitIdle(5000);
       if (cli.isSet(shot_opt)) {
         QCoreApplication::processEvents();
-        if (shot_dock) {
-          if (!shot_dock->grab().save(cli.value(shot_opt)))
-            std::fprintf(stderr, "cannot write %s\n", qPrintable(cli.value(shot_opt)));
-        } else {
-          saveScreenshot(w, cli.value(shot_opt));
-        }
+        grabTo(w, shot_dock, cli.value(shot_opt));
       }
       if (cli.isSet(cpu_opt)) cpu.print(*session.playback());
       QApplication::quit();
