@@ -24,6 +24,7 @@ CurvaturePlot::CurvaturePlot(QWidget* parent) : QWidget(parent) {
   layout->addLayout(top);
   plot_ = new QCustomPlot(this);
   plot_->setNoAntialiasingOnDrag(true);
+  plot_->setPlottingHint(QCP::phFastPolylines, true);  // one drawPolyline, not one line per segment
   plot_->xAxis->setLabel(tr("contour point index"));
   plot_->yAxis->setLabel(tr("curvature alpha (deg, 180 = flat)"));
   plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
@@ -186,6 +187,7 @@ void CurvaturePlot::rebuild() {
   QCPGraph* g = plot_->addGraph();
   g->setData(x, y, true);
   g->setPen(QPen(QColor(20, 90, 200), 1.0));  // 1.5 px doubled the replot time (raster stroker)
+  g->setAntialiased(false);  // ~1000 one-pixel steps: antialiased strokes were most of the replot
   g->setName(tr("alpha_i"));
   addRegionShading(*gs, n);
 

@@ -176,13 +176,15 @@ void ParameterPanel::setParameters(const ParameterSet& params) {
 
 void ParameterPanel::showValue(Row& row, const ParamValue& v, bool is_default) {
   QSignalBlocker block(row.editor);
+  // Only what changed is touched: every setFont / setValue re-lays the panel out, and one
+  // edit used to pay that for all the rows (issue 15, benchmark-param-change).
   if (auto* d = qobject_cast<QDoubleSpinBox*>(row.editor)) {
-    if (auto* x = std::get_if<double>(&v))
-      d->setValue(*x);
-    else if (auto* i = std::get_if<std::int64_t>(&v))
-      d->setValue(static_cast<double>(*i));
+    const double* x = std::get_if<double>(&v);
+    const std::int64_t* i = std::get_if<std::int64_t>(&v);
+    const double value = x ? *x : i ? static_cast<double>(*i) : d->value();
+    if (d->value() != value) d->setValue(value);
   } else if (auto* sp = qobject_cast<QSpinBox*>(row.editor)) {
-    if (auto* i = std::get_if<std::int64_t>(&v)) sp->setValue(static_cast<int>(*i));
+    if (auto* i = std::get_if<std::int64_t>(&v); i && sp->value() != *i) sp->setValue(static_cast<int>(*i));
   } else if (auto* c = qobject_cast<QComboBox*>(row.editor)) {
     if (auto* s = std::get_if<std::string>(&v)) c->setCurrentText(QString::fromStdString(*s));
   } else if (auto* b = qobject_cast<QCheckBox*>(row.editor)) {
@@ -190,10 +192,12 @@ void ParameterPanel::showValue(Row& row, const ParamValue& v, bool is_default) {
   } else if (auto* e = qobject_cast<QLineEdit*>(row.editor)) {
     if (auto* s = std::get_if<std::string>(&v)) e->setText(QString::fromStdString(*s));
   }
-  QFont f = row.label->font();
-  f.setBold(!is_default);  // changed parameters stand out
-  row.label->setFont(f);
-  row.reset->setEnabled(!is_default);
+  if (row.label->font().bold() != !is_default) {
+    QFont f = row.label->font();
+    f.setBold(!is_default);  // changed parameters stand out
+    row.label->setFont(f);
+  }
+  if (row.reset->isEnabled() != !is_default) row.reset->setEnabled(!is_default);
 }
 
 void ParameterPanel::setValues(const ParameterSet& params) {

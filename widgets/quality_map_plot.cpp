@@ -63,7 +63,14 @@ QualityMapPlot::QualityMapPlot(QWidget* parent) : QWidget(parent) {
                .arg(g)
                .arg(name(static_cast<PairLabel>(l)));
   }
-  legend_->setText(leg + tr("· colour = quality of stable pairs (yellow best)"));
+  legend_->setText(leg + tr("· colour: quality of stable pairs (yellow best) · ○ searched grasps, "
+                            "<span style='color:#ff2828'>✕</span> search's selection, "
+                            "<span style='color:#28c028'>□</span> exhaustive optimum, "
+                            "<span style='color:#00b0ff'>+</span> teaching pair"));
+  QFont small = legend_->font();
+  small.setPointSizeF(small.pointSizeF() * 0.85);
+  legend_->setFont(small);
+  info_->setFont(small);
   lay->addWidget(info_);
   lay->addWidget(plot_, 1);
   lay->addWidget(legend_);
@@ -71,16 +78,16 @@ QualityMapPlot::QualityMapPlot(QWidget* parent) : QWidget(parent) {
   cmap_->setGradient(mapGradient());
   cmap_->setInterpolate(false);
   cmap_->setDataRange(QCPRange(0, kMaxValue));
-  plot_->yAxis->setRangeReversed(true);
+  plot_->setPlottingHint(QCP::phFastPolylines, true);
   plot_->xAxis->setLabel(tr("sample of point 2 (contour index / step)"));
-  plot_->yAxis->setLabel(tr("sample of point 1"));
+  plot_->axisRect()->setupFullAxesBox();
+  plot_->yAxis->setLabel(tr("sample of point 1 (upwards)"));
   marks(plot_, QCPScatterStyle::ssCircle, Qt::white, 7, tr("searched grasps"));
   marks(plot_, QCPScatterStyle::ssCross, QColor(255, 40, 40), 12, tr("search's selection"));
   marks(plot_, QCPScatterStyle::ssSquare, QColor(40, 255, 40), 12, tr("exhaustive optimum"));
-  marks(plot_, QCPScatterStyle::ssPlus, QColor(0, 200, 255), 14, tr("teaching pair"));
-  plot_->legend->setVisible(true);
-  plot_->legend->setFont(QFont(font().family(), 7));
-  plot_->legend->removeItem(0);  // the colour map
+  // The teaching pair moves while a point is dragged: its own buffered layer, replotted alone.
+  marks(plot_, QCPScatterStyle::ssPlus, QColor(0, 200, 255), 14, tr("teaching pair"))->setLayer("overlay");
+  plot_->legend->setVisible(false);  // marks explained in the label below (a legend hides the map)
   connect(plot_, &QCustomPlot::mouseRelease, this, [this](QMouseEvent* e) {
     LocationCoord a, b;
     if (pairAt(e->position(), &a, &b)) emit pairClicked(a, b);
@@ -131,7 +138,7 @@ void QualityMapPlot::setCurrentPair(LocationCoord p1, LocationCoord p2) {
   QCPGraph* g = plot_->graph(3);
   g->data()->clear();
   if (map_) addPair(g, *map_, p1, p2);
-  plot_->replot(QCustomPlot::rpQueuedReplot);
+  plot_->layer("overlay")->replot();
 }
 
 void QualityMapPlot::rebuild() {

@@ -1,7 +1,7 @@
 #pragma once
 // The quality map (grasp/quality_map.hpp) as a QCustomPlot heat map
-// (QCPColorMap): column = sample of the second grasp point, row = sample of the
-// first, both along the contours laid end to end (block lines between the
+// (QCPColorMap): column = sample of the second grasp point, row (upwards) = sample
+// of the first, both along the contours laid end to end (block lines between the
 // external contour and the holes). Stable pairs are coloured by quality
 // (yellow = lowest = best, blue = worst stable); failing pairs are grey, one
 // level per FIRST failed criterion (legend below the plot). Marks: the searched

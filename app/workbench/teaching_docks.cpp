@@ -83,8 +83,9 @@ TeachingDock::TeachingDock(QWidget* parent) : SessionDock(tr("Teaching mode"), "
   scroll->setWidget(verdict_);
   split_->addWidget(left);
   split_->addWidget(scroll);
-  split_->setStretchFactor(0, 3);
-  split_->setStretchFactor(1, 2);
+  split_->setStretchFactor(0, 1);
+  split_->setStretchFactor(1, 1);
+  scroll->setMinimumWidth(235);  // the criteria table
   lay->addWidget(split_, 1);
   setWidget(w);
 

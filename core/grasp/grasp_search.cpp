@@ -6,6 +6,7 @@
 
 #include "common/cyclic_index.hpp"
 #include "common/geometry.hpp"
+#include "grasp/coarse_refinement.hpp"
 
 namespace gw {
 namespace {
@@ -277,6 +278,20 @@ Grasp refinePair(const ObjectDescription& obj, const CompatiblePair& pr, const G
     const double target = e.dot(centroid);
     const int sa = seedOffset(ra, pa, e, target), sb = seedOffset(rb, pb, e, target);
     if (sa != (ra.count - 1) / 2 || sb != (rb.count - 1) / 2) grid(sa, sb);
+  }
+  if (!prm.exhaustive_refinement) {  // coarse grid over the whole regions, then descent
+    const int na = static_cast<int>(pa.size()), nb = static_cast<int>(pb.size());
+    auto score = [&](int oa, int ob) {
+      const auto i = static_cast<std::size_t>(wrapIndex(ra.first + oa, na)),
+                 j = static_cast<std::size_t>(wrapIndex(rb.first + ob, nb));
+      return scorePair(pa[i], pb[j], da.normal[i], db.normal[j], ka[i], kb[j], centroid, inv_scale, squeezing,
+                       prm);
+    };
+    int oa = wrapIndex(bi - ra.first, na), ob = wrapIndex(bj - rb.first, nb);
+    detail::coarseToFine(ra.count, rb.count, static_cast<int>(std::lround(prm.refine_radius_px / da.spacing)),
+                         score, best, oa, ob);
+    bi = wrapIndex(ra.first + oa, na);
+    bj = wrapIndex(rb.first + ob, nb);
   }
   Grasp g;
   g.p1_loc = {ra.contour, bi};

@@ -30,7 +30,9 @@
 //     with refine_centroid_seed (default) also within refine_radius_px of the
 //     two region points closest to the ideal grasp line through the centroid
 //     (direction n_a - n_b), so that long regions (an L shape's arm) still get
-//     their low-gamma grasp; or over the whole regions if exhaustive_refinement.
+//     their low-gamma grasp; then a coarse grid over both whole regions, the
+//     neighbourhood of its best pair and a descent (coarse_refinement.hpp); or
+//     every point pair of the two regions if exhaustive_refinement.
 //  4-5. Global evaluation, sort (stable grasps first, then fewer failures, then
 //     quality), select the best stable grasp (l. 1466-1484).
 #include "grasp/grasp.hpp"
