@@ -157,16 +157,23 @@ void openDemoWhenReady(gw::app::MainWindow& w, gw::app::Session& session, int st
   });
 }
 
-/// --screenshot: the window, with open dialogs (the guided demo) drawn where they are over it.
-void saveScreenshot(gw::app::MainWindow& w, const QString& path) {
-  QPixmap shot = w.grab();
-  {
+/// --screenshot: the floated dock (--dock), else the window with open dialogs (the guided demo) drawn where
+/// they are over it.
+void saveScreenshot(gw::app::MainWindow& w, QDockWidget* dock, const QString& path) {
+  QPixmap shot = dock ? dock->grab() : w.grab();
+  if (!dock) {
     QPainter painter(&shot);
     for (QWidget* top : QApplication::topLevelWidgets())
       if (top != &w && top->isVisible() && qobject_cast<QDialog*>(top))
         painter.drawPixmap(top->frameGeometry().topLeft() - w.geometry().topLeft(), top->grab());
   }
   if (!shot.save(path)) std::fprintf(stderr, "cannot write %s\n", qPrintable(path));
+}
+
+void setIdentity() {
+  QApplication::setApplicationName("Grasp Workbench");
+  QApplication::setOrganizationName("GraspWorkbench");
+  QApplication::setApplicationVersion("0.1.0");
 }
 
 }  // namespace
@@ -176,9 +183,7 @@ int main(int argc, char** argv) {
 #ifdef GW_HAVE_DDS
   gw::dds::registerDdsSource();  // sources "dds:/left/image_raw,/right/image_raw"
 #endif
-  QApplication::setApplicationName("Grasp Workbench");
-  QApplication::setOrganizationName("GraspWorkbench");
-  QApplication::setApplicationVersion("0.1.0");
+  setIdentity();
 
   QCommandLineParser cli;
   cli.setApplicationDescription("Grasp Workbench: visual determination, tracking and execution of 2D grasps");
@@ -245,12 +250,7 @@ int main(int argc, char** argv) {
       session.engine()->waitIdle(5000);
       if (cli.isSet(shot_opt)) {
         QCoreApplication::processEvents();
-        if (shot_dock) {
-          if (!shot_dock->grab().save(cli.value(shot_opt)))
-            std::fprintf(stderr, "cannot write %s\n", qPrintable(cli.value(shot_opt)));
-        } else {
-          saveScreenshot(w, cli.value(shot_opt));
-        }
+        saveScreenshot(w, shot_dock, cli.value(shot_opt));
       }
       if (cli.isSet(cpu_opt)) cpu.print(*session.playback());
       QApplication::quit();
