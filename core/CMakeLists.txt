@@ -13,6 +13,7 @@ add_subdirectory(tracking)
 add_subdirectory(target)
 add_subdirectory(control)
 add_subdirectory(pipeline)
+add_subdirectory(evaluation)
 # Remote transmission (thesis 3.1.2, fig. 3.4) over Cyclone DDS, only when it is installed.
 find_package(CycloneDDS QUIET)
 if(CycloneDDS_FOUND)
@@ -25,5 +26,5 @@ endif()
 # Everything the core offers, for the CLI and the GUI.
 add_library(gw_core INTERFACE)
 add_library(gw::core ALIAS gw_core)
-target_link_libraries(gw_core INTERFACE gw::pipeline gw::simulation gw::sources gw::tracking
+target_link_libraries(gw_core INTERFACE gw::evaluation gw::pipeline gw::simulation gw::sources gw::tracking
   gw::target gw::control gw::polygon gw::bspline gw::grasp gw::perception gw::camera gw::architecture gw::common)

@@ -12,8 +12,16 @@ nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 
 nlohmann::json pointJson(cv::Point2d p) { return nlohmann::json::array({num(p.x), num(p.y)}); }
 
-nlohmann::json graspJson(const Grasp& g) {
+nlohmann::json rectangleJson(const GraspRectangle& r) {
+  return {{"center", pointJson(r.center_px)},
+          {"angle_deg", num(r.angle_deg)},
+          {"opening_px", num(r.opening_px)},
+          {"jaw_px", num(r.jaw_px)}};
+}
+
+nlohmann::json graspJson(const Grasp& g, const GraspParams& p) {
   using nlohmann::json;
+  const QualityTerms& t = g.eval.terms;
   json failed = json::array();
   for (const auto& c : g.eval.checks)
     if (c.failed)
@@ -46,16 +54,31 @@ nlohmann::json graspJson(const Grasp& g) {
         {"dist_gp1", num(g.relative.dist_gp1)},
         {"dist_gp2", num(g.relative.dist_gp2)}}},
       {"regions", json::array({g.region1, g.region2})},
+      {"quality_terms",
+       {{"alpha", num(t.alpha)},
+        {"beta", num(t.beta)},
+        {"gamma", num(t.gamma)},
+        {"opening", num(t.opening)},
+        {"torque", num(t.torque)},
+        {"jaw", num(t.jaw)},
+        {"range", num(t.range)},
+        {"ends", num(t.ends)}}},
+      {"rectangle", rectangleJson(graspRectangle(g.p1_px, g.p2_px, p.clearance_px, p.finger_width_px,
+                                                 p.min_opening_px, p.max_opening_px))},
   };
 }
 
-nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& s) {
+nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& s, const GraspParams& p) {
   using nlohmann::json;
   json j;
   j["image"] = {{"width", per.image_size.width}, {"height", per.image_size.height}};
   j["threshold"] = {{"value", per.binarization.threshold},
                     {"method", per.binarization.method},
                     {"bimodal", per.binarization.bimodal}};
+  j["segmentation"] = {{"method", toString(per.segmentation.used)},
+                       {"reason", per.segmentation.reason},
+                       {"polarity", toString(per.binarization.polarity)},
+                       {"competing_objects", per.competing_objects}};
   j["objects"] = per.objects.size();
   if (const ObjectDescription* o = per.selectedObject()) {
     json contours = json::array();
@@ -94,7 +117,7 @@ nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& 
     pairs.push_back({{"regions", {p.region1, p.region2}}, {"type", name(p.type)}});
   j["pairs"] = pairs;
   json grasps = json::array();
-  for (const auto& g : s.grasps) grasps.push_back(graspJson(g));
+  for (const auto& g : s.grasps) grasps.push_back(graspJson(g, p));
   j["grasps"] = grasps;
   j["selected"] = s.selected >= 0 ? json(s.selected) : json(nullptr);
   std::string status = "ok";

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "grasp/grasp.hpp"
+#include "grasp/grasp_rectangle.hpp"
 #include "perception/perception.hpp"
 
 namespace gw::cli {
@@ -12,11 +13,18 @@ namespace gw::cli {
 nlohmann::json pointJson(cv::Point2d p);
 /// {"p1", "p2", "type", "alpha", "beta", "gamma", "opening", "quality",
 ///  "failed_criteria" (count), "failed" [{criterion, value, threshold, excess}],
-///  "reasons", "location", "rrp", "relative", "regions"}.
-nlohmann::json graspJson(const Grasp& g);
+///  "reasons", "location", "rrp", "relative", "regions", "quality_terms" {alpha,
+///  beta, gamma, opening, torque, jaw, range, ends}, "rectangle" {center,
+///  angle_deg, opening_px, jaw_px} (grasp/grasp_rectangle.hpp with p's clearance,
+///  finger width and opening range)}.
+nlohmann::json graspJson(const Grasp& g, const GraspParams& p);
+/// {"center": [u, v], "angle_deg", "opening_px", "jaw_px"}.
+nlohmann::json rectangleJson(const GraspRectangle& r);
 /// The whole `search` document: image, threshold, objects, selected_object,
 /// grasps, selected, status ("ok" | "no_object" | "no_grasp"), grasp_status
-/// (detailed), message, regions, pairs.
-nlohmann::json searchJson(const PerceptionResult& perception, const GraspSearchResult& search);
+/// (detailed), message, regions, pairs, segmentation {method, reason, polarity,
+/// competing_objects}.
+nlohmann::json searchJson(const PerceptionResult& perception, const GraspSearchResult& search,
+                          const GraspParams& params);
 
 }  // namespace gw::cli

@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "common/error.hpp"
 #include "common/file_io.hpp"
+#include "common/image_file.hpp"
 #include "options.hpp"
 #include "target/landmark_learning.hpp"
 
@@ -15,10 +16,7 @@ namespace gw::cli {
 namespace {
 
 cv::Mat readGray(const std::string& path) {
-  readTextFile(path);  // InputError for missing / unreadable files
-  cv::Mat m = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  if (m.empty()) throw InputError(path, "not a readable image");
-  return m;
+  return readImageFile(path, ImageReadMode::Gray8);  // InputError naming the file
 }
 
 struct LandmarkOptions {

@@ -1,7 +1,5 @@
 // grasp-cli search IMAGE [options]: primary visual perception + grasp search
 // (thesis 4.2 and 5.2) on one image; JSON result, overlay, timing.
-#include <fcntl.h>
-#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,6 +12,7 @@
 #include "command.hpp"
 #include "common/error.hpp"
 #include "common/file_io.hpp"
+#include "common/image_file.hpp"
 #include "grasp/grasp_drawing.hpp"
 #include "grasp/grasp_search.hpp"
 #include "grasp_json.hpp"
@@ -58,49 +57,6 @@ ParameterSet searchParameters() {
   return set;
 }
 
-/// Sends stderr to /dev/null while alive: some decoders (libpng) print their
-/// own complaints, and the CLI promises a single line for a corrupt file.
-class StderrSilencer {
- public:
-  StderrSilencer() {
-    std::fflush(stderr);
-    saved_ = ::dup(2);
-    const int nul = ::open("/dev/null", O_WRONLY);
-    if (nul >= 0) {
-      ::dup2(nul, 2);
-      ::close(nul);
-    }
-  }
-  ~StderrSilencer() {
-    std::fflush(stderr);
-    if (saved_ >= 0) {
-      ::dup2(saved_, 2);
-      ::close(saved_);
-    }
-  }
-  StderrSilencer(const StderrSilencer&) = delete;
-  StderrSilencer& operator=(const StderrSilencer&) = delete;
-
- private:
-  int saved_ = -1;
-};
-
-/// Reads an image; InputError naming the file for every way it can be unusable.
-cv::Mat readImage(const std::string& path) {
-  const std::string bytes = readTextFile(path);  // missing / folder / unreadable
-  if (bytes.empty()) throw InputError(path, "empty file");
-  cv::Mat img;
-  try {
-    const StderrSilencer quiet;
-    img = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
-                       cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
-  } catch (const cv::Exception&) {
-    img.release();
-  }
-  if (img.empty()) throw InputError(path, "not a readable image (corrupt or unsupported format)");
-  return img;
-}
-
 void writeOverlay(const std::string& path, const cv::Mat& image, const PerceptionResult& per,
                   const GraspSearchResult& search, bool all_grasps) {
   cv::Mat canvas = toBgrCanvas(image);
@@ -140,7 +96,7 @@ int runSearch(const SearchOptions& opt) {
   const PerceptionParams pp = PerceptionParams::fromParameters(set);
   const GraspParams gp = GraspParams::fromParameters(set);
 
-  const cv::Mat image = readImage(image_path);
+  const cv::Mat image = readImageFile(image_path);
   PerceptionResult per;
   GraspSearchResult search;
   std::vector<double> times_us;
@@ -163,7 +119,7 @@ int runSearch(const SearchOptions& opt) {
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
   const double median_us = sorted[sorted.size() / 2];
 
-  nlohmann::json j = searchJson(per, search);
+  nlohmann::json j = searchJson(per, search, gp);
   j["file"] = image_path;
   j["parameters"] = set.toJson();
   j["time_us"] = median_us;

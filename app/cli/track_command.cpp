@@ -79,7 +79,7 @@ void trackRight(const Frame& frame, const TrackingResult& r, const PerceptionPar
     e.message = "lost: no right image";
   }
   j["right_status"] = name(e.status);
-  j["right"] = e.has_grasp ? graspJson(e.grasp) : nlohmann::json(nullptr);
+  j["right"] = e.has_grasp ? graspJson(e.grasp, gp) : nlohmann::json(nullptr);
   j["right_message"] = e.message;
   if (!quiet)
     std::cout << "  right " << (e.has_grasp ? graspLine(e.grasp) : e.message) << "  [" << name(e.status)
@@ -139,7 +139,7 @@ int runTrack(const TrackOptions& opt) {
     j["message"] = r.message;
     j["searched"] = r.searched;
     j["window_entry"] = r.window_entry_id;
-    j["left"] = r.has_grasp ? graspJson(r.grasp) : nlohmann::json(nullptr);
+    j["left"] = r.has_grasp ? graspJson(r.grasp, gp) : nlohmann::json(nullptr);
     if (!quiet)
       std::cout << "frame " << frame->index << ": " << name(r.status) << (r.searched ? " (searched)" : "")
                 << "\n  left  " << (r.has_grasp ? graspLine(r.grasp) : r.message) << "\n";

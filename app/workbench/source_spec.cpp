@@ -4,6 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/error.hpp"
+#include "common/image_file.hpp"
 #include "perception/binarization.hpp"
 #include "pipeline/engine.hpp"
 #include "sources/open_source.hpp"
@@ -119,13 +120,7 @@ void openSourceSpec(Engine& engine, const SourceSpec& spec) {
       return;
     case SourceSpec::Kind::Image: {
       if (!QFileInfo(spec.path).isFile()) throw InputError(path, "no such file");
-      cv::Mat img;
-      try {
-        img = cv::imread(path, cv::IMREAD_UNCHANGED);
-      } catch (const cv::Exception& e) {
-        throw InputError(path, std::string("cannot decode: ") + e.what());
-      }
-      if (img.empty()) throw InputError(path, "not a readable image");
+      const cv::Mat img = readImageFile(path);  // PNG, JPEG, ..., GIF; InputError naming the file
       engine.setSource(std::make_unique<StillImageSource>(path, convertToGray8(img).clone()));
       return;
     }

@@ -6,7 +6,7 @@ PKGS=(cmake ninja-build g++ ccache pkg-config
       qt6-base-dev libqcustomplot-dev libgl-dev
       libopencv-dev libeigen3-dev nlohmann-json3-dev
       libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libvisp-dev
-      xvfb xauth clang-format
+      libgif-dev xvfb xauth clang-format
       cyclonedds-dev cyclonedds-tools libfastcdr-dev  # core/middleware (DDS), its golden-bytes test
       clang libclang-rt-14-dev)  # sanitizer build and libFuzzer targets
 missing=()

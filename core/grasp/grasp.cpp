@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/cyclic_index.hpp"
 #include "common/error.hpp"
 #include "common/geometry.hpp"
 
@@ -43,7 +44,8 @@ std::string GraspEvaluation::reasons() const {
 
 GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2,
                                  double alpha1_deg, double alpha2_deg, const ShapeMoments& moments,
-                                 const GraspParams& prm) {
+                                 const GraspParams& prm, const QualityFrame* frame, double fit1_px,
+                                 double fit2_px) {
   const cv::Point2d centroid = moments.centroid_px;
   GraspEvaluation e;
   e.alpha1_deg = alpha1_deg;
@@ -81,18 +83,41 @@ GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1,
       std::count_if(e.checks.begin(), e.checks.end(), [](const auto& c) { return c.failed; }));
   e.feasible = !e.checks[5].failed && !e.checks[6].failed;
 
-  const double qa =
-      ((180.0 - alpha1_deg) + (180.0 - alpha2_deg)) / (2.0 * std::max(1e-9, 180.0 - prm.alpha_deg));
-  const double qb = (std::abs(e.beta1_deg) + std::abs(e.beta2_deg)) / (2.0 * std::max(1e-9, prm.beta_deg));
-  const double qg = e.gamma_px / std::max(1e-9, prm.gamma_px);
-  const double qo = e.opening_px / (moments.area_px2 > 0 ? std::sqrt(moments.area_px2) : 1.0);
-  e.quality = prm.quality_weight_alpha * qa + prm.quality_weight_beta * qb + prm.quality_weight_gamma * qg +
-              prm.quality_weight_opening * qo;
+  QualityTerms& t = e.terms;
+  t.alpha = ((180.0 - alpha1_deg) + (180.0 - alpha2_deg)) / (2.0 * std::max(1e-9, 180.0 - prm.alpha_deg));
+  t.beta = (std::abs(e.beta1_deg) + std::abs(e.beta2_deg)) / (2.0 * std::max(1e-9, prm.beta_deg));
+  t.gamma = e.gamma_px / std::max(1e-9, prm.gamma_px);
+  t.opening = e.opening_px / (moments.area_px2 > 0 ? std::sqrt(moments.area_px2) : 1.0);
+  if (frame)
+    gripperTerms(p1, p2, fit1_px, fit2_px, *frame, prm.finger_width_px, prm.clearance_px, prm.max_opening_px,
+                 t);
+  e.quality = t.total(prm.weights());
   return e;
 }
 
+namespace {
+
+/// Length (px) of the flat run (alpha >= alpha_deg) centred on point i, up to ~2 finger widths.
+double flatFitPx(const std::vector<cv::Point2d>& pts, int i, int k, const GraspParams& prm) {
+  const double spacing = std::max(1e-9, meanPointSpacing(pts));
+  const int n = static_cast<int>(pts.size());
+  const int reach = std::min(n / 2, static_cast<int>(std::ceil(prm.finger_width_px / spacing)));
+  auto run = [&](int dir) {
+    int s = 0;
+    while (s < reach &&
+           curvatureAt(pts, wrapIndex(i + dir * (s + 1), n), k, prm.curvature_function) >= prm.alpha_deg)
+      ++s;
+    return s;
+  };
+  return (2.0 * std::min(run(1), run(-1)) + 1.0) * spacing;
+}
+
+}  // namespace
+
 GraspEvaluation evaluateGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2,
                               const GraspParams& prm) {
+  double fit[2] = {0, 0};
+  int which = 0;
   auto measure = [&](const LocationCoord& l, double& alpha, cv::Point2d& n) {
     const Contour& c = obj.contours.at(static_cast<std::size_t>(l.contour));
     if (l.point < 0 || static_cast<std::size_t>(l.point) >= c.points.size())
@@ -100,12 +125,15 @@ GraspEvaluation evaluateGrasp(const ObjectDescription& obj, LocationCoord p1, Lo
     const int k = kFromFingerWidth(prm.finger_width_px, meanPointSpacing(c.points), c.points.size());
     alpha = curvatureAt(c.points, l.point, k, prm.curvature_function);
     n = normalAt(c.points, l.point, k);
+    fit[which++] = flatFitPx(c.points, l.point, k, prm);
   };
   double a1 = 180, a2 = 180;
   cv::Point2d n1, n2;
   measure(p1, a1, n1);
   measure(p2, a2, n2);
-  return evaluateMeasures(obj.point(p1), obj.point(p2), n1, n2, a1, a2, obj.moments, prm);
+  const QualityFrame frame = qualityFrame(obj);
+  return evaluateMeasures(obj.point(p1), obj.point(p2), n1, n2, a1, a2, obj.moments, prm, &frame, fit[0],
+                          fit[1]);
 }
 
 Grasp makeGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2, const GraspParams& prm) {

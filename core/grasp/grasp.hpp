@@ -36,10 +36,13 @@
 //   Q_open  = opening / sqrt(area)            (contact stability grows as the
 //             points get closer, l. 1249; breaks the tie between the two
 //             flat-sided grasps of a rectangle in favour of the short one)
-//   quality = w_alpha Q_alpha + w_beta Q_beta + w_gamma Q_gamma + w_open Q_open   (0 = best)
-// Q_alpha, Q_beta, Q_gamma are <= 1 when their criterion holds. w_alpha =
-// w_beta = w_gamma = 1 (equal weights, as in the thesis), w_open = 0.25;
-// parameters quality_weight_alpha/beta/gamma/opening.
+//   quality = w_alpha Q_alpha + w_beta Q_beta + w_gamma Q_gamma + w_open Q_open
+//           + w_torque Q_torque + w_jaw Q_jaw + w_range Q_range + w_ends Q_ends   (0 = best)
+// Q_alpha, Q_beta, Q_gamma are <= 1 when their criterion holds. The gripper
+// terms (torque arm, jaw fit, opening range, distance from the ends) and the
+// presets "default" / "thesis" / "custom" are defined in grasp_quality.hpp;
+// parameters quality_preset and quality_weight_*. The struct's default weights
+// are the "default" preset's.
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -47,6 +50,7 @@
 #include "common/enum_table.hpp"
 #include "common/parameters.hpp"
 #include "grasp/curvature.hpp"
+#include "grasp/grasp_quality.hpp"
 #include "perception/object_description.hpp"
 
 namespace gw {
@@ -99,8 +103,18 @@ struct GraspParams {
   bool exhaustive_refinement = false;  ///< check every point pair of each compatible region pair
   double min_opening_px = 0;           ///< gripper: minimum finger distance
   double max_opening_px = 10000;       ///< gripper: maximum finger distance
+  double clearance_px = 5;  ///< pre-grasp opening = contact distance + 2 clearance (grasp_rectangle.hpp)
+  QualityPreset quality_preset = QualityPreset::Default;  ///< how fromParameters() sets the weights
   double quality_weight_alpha = 1, quality_weight_beta = 1, quality_weight_gamma = 1;
-  double quality_weight_opening = 0.25;
+  double quality_weight_opening = 0;
+  double quality_weight_torque = 1, quality_weight_jaw = 1, quality_weight_range = 1, quality_weight_ends = 1;
+
+  QualityWeights weights() const {
+    return {quality_weight_alpha,  quality_weight_beta, quality_weight_gamma, quality_weight_opening,
+            quality_weight_torque, quality_weight_jaw,  quality_weight_range, quality_weight_ends};
+  }
+  /// Sets the quality_weight_* fields to `w`.
+  void setWeights(const QualityWeights& w);
 
   /// The field table (common/param_table.hpp) behind specs(), fromParameters() and toParameters().
   static const ParamTable<GraspParams>& table();
@@ -127,6 +141,7 @@ struct GraspEvaluation {
   std::vector<CriterionCheck> checks;  ///< one per Criterion, in enum order
   int failed_count = 0;
   double quality = 0;    ///< 0 = best, see above
+  QualityTerms terms;    ///< every normalised term of the quality
   bool feasible = true;  ///< opening within the gripper limits
 
   bool stable() const { return failed_count == 0; }
@@ -175,9 +190,13 @@ struct Grasp {
 GraspEvaluation evaluateGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2,
                               const GraspParams& params);
 /// Same, from already computed measures (used by the search; evaluateGrasp calls it).
+/// With `frame` (qualityFrame(obj)) the gripper terms are computed too, fit1_px
+/// and fit2_px being the flat contour lengths centred on the contacts (Q_jaw);
+/// without it they are 0.
 GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2,
                                  double alpha1_deg, double alpha2_deg, const ShapeMoments& moments,
-                                 const GraspParams& params);
+                                 const GraspParams& params, const QualityFrame* frame = nullptr,
+                                 double fit1_px = 0, double fit2_px = 0);
 /// Builds a complete Grasp (all descriptions + evaluation) for two contour points.
 Grasp makeGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2, const GraspParams& params);
 

@@ -50,6 +50,11 @@ const ParamTable<GraspParams>& GraspParams::table() {
                   "gripper minimum distance between the fingers"),
           F::real("max_opening_px", &P::max_opening_px, 0, 100000, "px",
                   "gripper maximum distance between the fingers"),
+          F::real("clearance_px", &P::clearance_px, 0, 10000, "px",
+                  "pre-grasp clearance each side: rectangle opening = contact distance + 2 clearance"),
+          F::choice("quality_preset", &P::quality_preset, kQualityPresetTable,
+                    "global quality weights: default (gripper terms, all weights 1), thesis (alpha, beta, "
+                    "gamma 1, opening 0.25), custom (the quality_weight_* parameters)"),
           F::real("quality_weight_alpha", &P::quality_weight_alpha, 0, 1000, "",
                   "weight of the normalized curvature measure in the global quality"),
           F::real("quality_weight_beta", &P::quality_weight_beta, 0, 1000, "",
@@ -57,14 +62,37 @@ const ParamTable<GraspParams>& GraspParams::table() {
           F::real("quality_weight_gamma", &P::quality_weight_gamma, 0, 1000, "",
                   "weight of the normalized centroid-distance measure in the global quality"),
           F::real("quality_weight_opening", &P::quality_weight_opening, 0, 1000, "",
-                  "weight of opening / sqrt(area) in the global quality (closer points grasp better)"),
+                  "custom: weight of opening / sqrt(area) (closer points grasp better)"),
+          F::real("quality_weight_torque", &P::quality_weight_torque, 0, 1000, "",
+                  "custom: weight of |grasp centre - centroid| / radius of gyration (torque arm)"),
+          F::real("quality_weight_jaw", &P::quality_weight_jaw, 0, 1000, "",
+                  "custom: weight of the jaws' overhang off their flat regions (finger width vs region)"),
+          F::real("quality_weight_range", &P::quality_weight_range, 0, 1000, "",
+                  "custom: weight of the pre-grasp opening / max_opening_px (gripper range used)"),
+          F::real("quality_weight_ends", &P::quality_weight_ends, 0, 1000, "",
+                  "custom: weight of the nearness of the grasp centre to the object's ends (major axis)"),
       },
       checkOpening);
   return t;
 }
 
 std::vector<ParamSpec> GraspParams::specs() { return table().specs(); }
-GraspParams GraspParams::fromParameters(const ParameterSet& p) { return table().fromParameters(p); }
+GraspParams GraspParams::fromParameters(const ParameterSet& p) {
+  GraspParams r = table().fromParameters(p);
+  r.setWeights(presetWeights(r.quality_preset, r.weights()));
+  return r;
+}
+
+void GraspParams::setWeights(const QualityWeights& w) {
+  quality_weight_alpha = w.alpha;
+  quality_weight_beta = w.beta;
+  quality_weight_gamma = w.gamma;
+  quality_weight_opening = w.opening;
+  quality_weight_torque = w.torque;
+  quality_weight_jaw = w.jaw;
+  quality_weight_range = w.range;
+  quality_weight_ends = w.ends;
+}
 void GraspParams::toParameters(ParameterSet& p) const { table().toParameters(*this, p); }
 
 }  // namespace gw

@@ -37,7 +37,8 @@ struct Score {
 /// Cheap score of a point pair of known type: (failed criteria, quality),
 /// same formulas as evaluateMeasures (which gives the exact figures afterwards).
 Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, double a1, double a2,
-                cv::Point2d centroid, double inv_scale, bool squeezing, const GraspParams& prm) {
+                double fit1, double fit2, const QualityFrame& f, bool squeezing, const GraspParams& prm,
+                const QualityWeights& w) {
   const cv::Point2d d = p2 - p1;
   const double len = std::sqrt(d.x * d.x + d.y * d.y);
   Score s;
@@ -46,15 +47,18 @@ Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, 
   if (squeezing) u = -u;            // now: ideal outward normal at p1
   const double b1 = fastAngleDeg(u.dot(n1), cross(u, n1));
   const double b2 = fastAngleDeg(-u.dot(n2), -cross(u, n2));
-  const double gamma = std::abs(cross(u, centroid - p1));
+  const double gamma = std::abs(cross(u, f.centroid_px - p1));
   const double min_open = squeezing ? prm.min_opening_px : std::max(prm.min_opening_px, prm.finger_width_px);
   s.failed = (a1 < prm.alpha_deg) + (a2 < prm.alpha_deg) + (b1 > prm.beta_deg) + (b2 > prm.beta_deg) +
              (gamma > prm.gamma_px) + (len < min_open) + (len > prm.max_opening_px);
-  s.quality = prm.quality_weight_alpha * ((180.0 - a1) + (180.0 - a2)) /
-                  (2.0 * std::max(1e-9, 180.0 - prm.alpha_deg)) +
-              prm.quality_weight_beta * (b1 + b2) / (2.0 * std::max(1e-9, prm.beta_deg)) +
-              prm.quality_weight_gamma * gamma / std::max(1e-9, prm.gamma_px) +
-              prm.quality_weight_opening * len * inv_scale;
+  QualityTerms t;
+  t.alpha = ((180.0 - a1) + (180.0 - a2)) / (2.0 * std::max(1e-9, 180.0 - prm.alpha_deg));
+  t.beta = (b1 + b2) / (2.0 * std::max(1e-9, prm.beta_deg));
+  t.gamma = gamma / std::max(1e-9, prm.gamma_px);
+  t.opening = len * f.inv_sqrt_area;
+  if (w.torque != 0 || w.jaw != 0 || w.range != 0 || w.ends != 0)
+    gripperTerms(p1, p2, fit1, fit2, f, prm.finger_width_px, prm.clearance_px, prm.max_opening_px, t);
+  s.quality = t.total(w);
   return s;
 }
 
@@ -62,15 +66,19 @@ Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, 
 /// region (exhaustive) or the points within the refinement radius of the
 /// region point at offset `mid` (0 <= mid < r.count).
 void candidates(const GraspRegion& r, int mid, int n, double spacing, const GraspParams& prm,
-                std::vector<int>& out) {
+                std::vector<int>& out, std::vector<double>& fit) {
   out.clear();
+  fit.clear();
   int lo = 0, hi = r.count - 1;
   if (!prm.exhaustive_refinement) {
     const int rad = static_cast<int>(std::lround(prm.refine_radius_px / std::max(1e-9, spacing)));
     lo = std::max(0, mid - rad);
     hi = std::min(r.count - 1, mid + rad);
   }
-  for (int o = lo; o <= hi; ++o) out.push_back(wrapIndex(r.first + o, n));
+  for (int o = lo; o <= hi; ++o) {
+    out.push_back(wrapIndex(r.first + o, n));
+    fit.push_back((2.0 * std::min(o, r.count - 1 - o) + 1.0) * spacing);  // flat run centred on the point
+  }
 }
 
 /// Offset in region r of the point whose projection on e is closest to `target`.
@@ -241,12 +249,20 @@ std::vector<CompatiblePair> compatiblePairs(const ObjectDescription& obj,
   return pairs;
 }
 
-/// Steps 3-4: the refined, evaluated grasp of one compatible pair. `ca`, `cb` are reused buffers.
+/// Per-search data of the refinement: the object's quality frame and reused candidate buffers.
+struct RefineBuffers {
+  QualityFrame frame;
+  std::vector<int> ca, cb;     // refinement candidates
+  std::vector<double> fa, fb;  // their flat-run lengths, px
+};
+
+/// Steps 3-4: the refined, evaluated grasp of one compatible pair.
 Grasp refinePair(const ObjectDescription& obj, const CompatiblePair& pr, const GraspSearchResult& res,
-                 const std::vector<ContourData>& cd, const GraspParams& prm, std::vector<int>& ca,
-                 std::vector<int>& cb) {
+                 const std::vector<ContourData>& cd, const GraspParams& prm, RefineBuffers& buf) {
   const cv::Point2d centroid = obj.moments.centroid_px;
-  const double inv_scale = obj.moments.area_px2 > 0 ? 1.0 / std::sqrt(obj.moments.area_px2) : 1.0;
+  const QualityWeights weights = prm.weights();
+  auto &ca = buf.ca, &cb = buf.cb;
+  auto &fa = buf.fa, &fb = buf.fb;
   const GraspRegion &ra = res.regions[static_cast<std::size_t>(pr.region1)],
                     &rb = res.regions[static_cast<std::size_t>(pr.region2)];
   const ContourData &da = cd[static_cast<std::size_t>(ra.contour)],
@@ -257,15 +273,16 @@ Grasp refinePair(const ObjectDescription& obj, const CompatiblePair& pr, const G
   const bool squeezing = pr.type == GraspType::Squeezing;
   Score best;
   int bi = ra.center, bj = rb.center;
+  double bfa = 0, bfb = 0;
   auto grid = [&](int mid_a, int mid_b) {
-    candidates(ra, mid_a, static_cast<int>(pa.size()), da.spacing, prm, ca);
-    candidates(rb, mid_b, static_cast<int>(pb.size()), db.spacing, prm, cb);
-    for (int i : ca)
-      for (int j : cb) {
-        const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
-        const Score sc = scorePair(pa[ui], pb[uj], da.normal[ui], db.normal[uj], ka[ui], kb[uj], centroid,
-                                   inv_scale, squeezing, prm);
-        if (sc.better(best)) best = sc, bi = i, bj = j;
+    candidates(ra, mid_a, static_cast<int>(pa.size()), da.spacing, prm, ca, fa);
+    candidates(rb, mid_b, static_cast<int>(pb.size()), db.spacing, prm, cb, fb);
+    for (std::size_t x = 0; x < ca.size(); ++x)
+      for (std::size_t y = 0; y < cb.size(); ++y) {
+        const auto ui = static_cast<std::size_t>(ca[x]), uj = static_cast<std::size_t>(cb[y]);
+        const Score sc = scorePair(pa[ui], pb[uj], da.normal[ui], db.normal[uj], ka[ui], kb[uj], fa[x], fb[y],
+                                   buf.frame, squeezing, prm, weights);
+        if (sc.better(best)) best = sc, bi = ca[x], bj = cb[y], bfa = fa[x], bfb = fb[y];
       }
   };
   // Neighbourhood of the region centres (l. 1460) ...
@@ -288,7 +305,7 @@ Grasp refinePair(const ObjectDescription& obj, const CompatiblePair& pr, const G
   g.n1 = da.normal[static_cast<std::size_t>(bi)];
   g.n2 = db.normal[static_cast<std::size_t>(bj)];
   g.eval = evaluateMeasures(g.p1_px, g.p2_px, g.n1, g.n2, ka[static_cast<std::size_t>(bi)],
-                            kb[static_cast<std::size_t>(bj)], obj.moments, prm);
+                            kb[static_cast<std::size_t>(bj)], obj.moments, prm, &buf.frame, bfa, bfb);
   g.type = g.eval.type;
   g.relative = relativeCoords(obj.moments, g.p1_px, g.p2_px);
   g.region1 = pr.region1;
@@ -346,9 +363,10 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
     res.message = std::to_string(res.regions.size()) + " grasp regions but no compatible pair";
     return res;
   }
-  std::vector<int> ca, cb;  // refinement candidates (reused buffers)
+  RefineBuffers buf;
+  buf.frame = qualityFrame(obj);
   res.grasps.reserve(res.pairs.size());
-  for (const CompatiblePair& pr : res.pairs) res.grasps.push_back(refinePair(obj, pr, res, cd, prm, ca, cb));
+  for (const CompatiblePair& pr : res.pairs) res.grasps.push_back(refinePair(obj, pr, res, cd, prm, buf));
   sortAndSelect(res);
   return res;
 }

@@ -76,10 +76,12 @@ std::vector<ObjectDescription> extractObjects(const cv::Mat1b& mask, const Extra
   return objects;
 }
 
-int selectObject(const std::vector<ObjectDescription>& objects, ObjectSelection criterion, cv::Point2d ref) {
+int selectObject(const std::vector<ObjectDescription>& objects, ObjectSelection criterion, cv::Point2d ref,
+                 const std::vector<char>* eligible) {
   int best = -1;
   double best_key = 0;
   for (std::size_t i = 0; i < objects.size(); ++i) {
+    if (eligible && (i >= eligible->size() || !(*eligible)[i])) continue;
     const ShapeMoments& m = objects[i].moments;
     double key = 0;
     switch (criterion) {

@@ -52,8 +52,9 @@ std::vector<ObjectDescription> extractObjects(const cv::Mat1b& mask, const Extra
 
 /// Index of the selected object, or -1 if `objects` is empty. Largest/Smallest
 /// compare moments.area_px2; Closest/Farthest compare the Euclidean distance of
-/// moments.centroid_px to `reference_px`. Ties: the first one.
+/// moments.centroid_px to `reference_px`. Ties: the first one. With
+/// `eligible` (same size as objects), only objects with eligible[i] count.
 int selectObject(const std::vector<ObjectDescription>& objects, ObjectSelection criterion,
-                 cv::Point2d reference_px);
+                 cv::Point2d reference_px, const std::vector<char>* eligible = nullptr);
 
 }  // namespace gw

@@ -57,6 +57,52 @@ const ParamTable<PerceptionParams>& PerceptionParams::table() {
                     "Reference point u for closest/farthest selection (negative = image centre)"),
           reference("reference_v_px", &cv::Point2d::y,
                     "Reference point v for closest/farthest selection (negative = image centre)"),
+          F::choice(
+              "segmentation_method", [](auto& s) -> auto& { return s.segmentation.method; },
+              kSegmentationMethodTable,
+              "Segmentation: histogram threshold (lab scenes), background model from the image border "
+              "(textured floor), the same refined by GrabCut, or auto (says why in the status)"),
+          F::real(
+              "border_fraction", [](auto& s) -> auto& { return s.segmentation.border_model.border_fraction; },
+              0.005, 0.4, "", "Width of the border strip that models the background, fraction of min(w, h)"),
+          F::real(
+              "background_blur_sigma_px",
+              [](auto& s) -> auto& { return s.segmentation.border_model.blur_sigma_px; }, 0.0, 50.0, "px",
+              "Gaussian smoothing against the background texture before the distance (0 = off)"),
+          F::choice(
+              "background_surface", [](auto& s) -> auto& { return s.segmentation.border_model.surface; },
+              kBackgroundSurfaceTable, "Background model: surface fitted to each channel over the border strip"),
+          F::real(
+              "background_quantile",
+              [](auto& s) -> auto& { return s.segmentation.border_model.border_quantile; }, 0.5, 1.0, "",
+              "Quantile of the border's own distances that sets the object threshold"),
+          F::real(
+              "background_threshold_factor",
+              [](auto& s) -> auto& { return s.segmentation.border_model.threshold_factor; }, 0.1, 100.0, "",
+              "Object threshold = this factor x the border quantile of the distance"),
+          F::real(
+              "background_min_threshold_sigma",
+              [](auto& s) -> auto& { return s.segmentation.border_model.min_threshold_sigma; }, 0.0, 100.0,
+              "sigma", "Lower bound of the object threshold, in background standard deviations"),
+          F::integer(
+              "morph_radius_px", [](auto& s) -> auto& { return s.segmentation.border_model.morph_radius_px; },
+              0, 50, "px", "Opening + closing radius of the border-model mask (0 = off)"),
+          F::integer(
+              "grabcut_iterations",
+              [](auto& s) -> auto& { return s.segmentation.border_model.grabcut_iterations; }, 1, 20, "",
+              "GrabCut iterations (border_model_grabcut)"),
+          F::boolean(
+              "use_colour", [](auto& s) -> auto& { return s.segmentation.border_model.use_colour; },
+              "Border model in L*a*b* colour (off: gray only)"),
+          F::real(
+              "auto_max_border_object_fraction",
+              [](auto& s) -> auto& { return s.segmentation.auto_max_border_object_fraction; }, 0.0, 1.0, "",
+              "auto: the threshold is kept when at most this fraction of the border strip is object"),
+          F::choice(
+              "border_objects", [](auto& s) -> auto& { return s.segmentation.border_objects; },
+              kBorderObjectsTable,
+              "Objects touching the image border: ignored when another object does not (auto = with the "
+              "border-model methods)"),
       });
   return t;
 }
@@ -71,34 +117,97 @@ PerceptionResult perceive(const cv::Mat& image, const PerceptionParams& params) 
   return r;
 }
 
+namespace {
+
+/// Why a threshold mask does not look like a lab scene's ("" when it does):
+/// no object at all, or the objects (>= min area) hold less than 80% of the
+/// object-class pixels (estimated from the sampled histogram): the rest is
+/// speckle, i.e. a textured background.
+std::string thresholdIncoherence(const PerceptionResult& r, int step) {
+  if (r.objects.empty()) return "threshold found no object";
+  const auto& h = r.binarization.histogram;
+  double cls = 0;
+  const bool bright = r.binarization.polarity == ObjectPolarity::BrightObject;
+  for (int g = 0; g < static_cast<int>(h.size()); ++g)
+    if ((g > r.binarization.threshold) == bright) cls += h[static_cast<std::size_t>(g)];
+  cls *= static_cast<double>(std::max(1, step)) * std::max(1, step);
+  double in_objects = 0;
+  for (const ObjectDescription& o : r.objects) in_objects += o.moments.area_px2;
+  if (cls > 0 && in_objects < 0.8 * cls)
+    return "threshold objects hold " + std::to_string(static_cast<int>(100 * in_objects / cls)) +
+           "% of the object-class pixels";
+  return "";
+}
+
+/// Selection among the eligible objects (border rule), and the competition count.
+void selectAmong(const PerceptionParams& params, PerceptionResult& r) {
+  std::vector<char> eligible(r.objects.size(), 1);
+  bool some_inside = false;
+  for (const ObjectDescription& o : r.objects) some_inside = some_inside || !o.external().touches_border;
+  if (r.segmentation.ignore_border_objects && some_inside)
+    for (std::size_t i = 0; i < r.objects.size(); ++i) eligible[i] = !r.objects[i].external().touches_border;
+  r.selected = selectObject(r.objects, params.selection, r.reference_px, &eligible);
+  r.competing_objects = 0;
+  if (r.selected < 0) return;
+  const double a = r.objects[static_cast<std::size_t>(r.selected)].moments.area_px2;
+  for (std::size_t i = 0; i < r.objects.size(); ++i)
+    if (eligible[i] && static_cast<int>(i) != r.selected && r.objects[i].moments.area_px2 >= 0.5 * a)
+      ++r.competing_objects;
+}
+
+}  // namespace
+
 void perceiveInto(const cv::Mat& image, const PerceptionParams& params, PerceptionResult& r) {
   r.image_size = image.empty() ? cv::Size() : image.size();
   r.objects.clear();
   r.selected = -1;
+  r.competing_objects = 0;
   r.not_bimodal = false;
   r.reference_px = params.reference_px;
-  binarizeInto(image, params.binarization, r.binarization);
+  r.segmentation = segmentImage(image, params.segmentation, params.binarization, r.binarization);
   if (image.empty() || r.binarization.mask.empty()) {
     r.status = PerceptionStatus::EmptyImage;
     r.message = "empty image";
     return;
   }
-  r.not_bimodal = !r.binarization.bimodal;
+  bool thresholded = r.segmentation.used == SegmentationMethod::Threshold;
+  r.not_bimodal = thresholded && !r.binarization.bimodal;
   r.objects = extractObjects(r.binarization.mask, params.extraction);
+  if (params.segmentation.method == SegmentationMethod::Auto && thresholded) {
+    const std::string why = thresholdIncoherence(r, params.binarization.histogram_step_px);
+    if (!why.empty()) {  // a textured background: fall back to the border model
+      SegmentationParams sp = params.segmentation;
+      sp.method = SegmentationMethod::BorderModel;
+      r.segmentation = segmentImage(image, sp, params.binarization, r.binarization);
+      r.segmentation.reason = "auto: " + why + " -> border_model";
+      r.objects = extractObjects(r.binarization.mask, params.extraction);
+      thresholded = false;
+      r.not_bimodal = false;
+    }
+  }
   const cv::Point2d centre((image.cols - 1) * 0.5, (image.rows - 1) * 0.5);
   r.reference_px = {params.reference_px.x < 0 ? centre.x : params.reference_px.x,
                     params.reference_px.y < 0 ? centre.y : params.reference_px.y};
-  r.selected = selectObject(r.objects, params.selection, r.reference_px);
+  selectAmong(params, r);
+  const std::string how = thresholded ? "threshold " + std::to_string(r.binarization.threshold) + ", "
+                                      : r.binarization.method + ", ";
   if (r.selected < 0) {
     r.status = PerceptionStatus::NoObject;
     r.message = "no object of at least " +
-                std::to_string(params.extraction.min_object_area_px2).substr(0, 8) + " px2 (threshold " +
-                std::to_string(r.binarization.threshold) + ", " + toString(r.binarization.polarity) + ")";
+                std::to_string(params.extraction.min_object_area_px2).substr(0, 8) + " px2 (" + how +
+                toString(r.binarization.polarity) + ")";
   } else {
     r.status = PerceptionStatus::Ok;
     r.message = std::to_string(r.objects.size()) + " object(s), selected #" + std::to_string(r.selected) +
                 " (" + toString(params.selection) + ")";
   }
+  if (params.segmentation.method == SegmentationMethod::Auto || !thresholded)
+    r.message += "; " + r.segmentation.reason;
+  if (!thresholded) r.message += "; " + r.binarization.message;
+  if (r.competing_objects > 0)
+    r.message += "; warning: " + std::to_string(r.competing_objects) +
+                 " other object(s) of at least half "
+                 "the selected one's area compete";
   if (r.not_bimodal) r.message += "; warning: " + r.binarization.message;
 }
 

@@ -14,6 +14,7 @@
 #include "perception/contour_ops.hpp"
 #include "perception/object_description.hpp"
 #include "perception/object_extraction.hpp"
+#include "perception/segmentation.hpp"
 
 namespace gw {
 
@@ -21,8 +22,9 @@ namespace gw {
 /// Names: threshold_method, manual_threshold, object_polarity,
 /// bimodal_max_valley_ratio, histogram_step_px, smoothing_sigma_px, sampling_m,
 /// min_object_area_px2, min_hole_area_px2, object_selection, reference_u_px,
-/// reference_v_px.
+/// reference_v_px, and SegmentationParams::specs().
 struct PerceptionParams {
+  SegmentationParams segmentation;  ///< method choice and border-model parameters
   BinarizationParams binarization;
   ExtractionParams extraction;
   ObjectSelection selection = ObjectSelection::Largest;
@@ -52,7 +54,9 @@ constexpr const auto& enumTable(PerceptionStatus) { return kPerceptionStatusTabl
 inline std::string toString(PerceptionStatus s) { return enumName(s); }  ///< "ok", "no_object", "empty_image"
 
 struct PerceptionResult {
-  BinarizationResult binarization;
+  BinarizationResult binarization;   ///< mask of whichever segmentation method ran
+  SegmentationOutcome segmentation;  ///< method used, why, border model (background, distance image)
+  int competing_objects = 0;         ///< eligible objects other than the selected one with >= half its area
   std::vector<ObjectDescription> objects;  ///< all objects found, each with moments and bounding box
   int selected = -1;                       ///< index into objects, -1 if none
   PerceptionStatus status = PerceptionStatus::EmptyImage;

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.hpp"
+#include "common/image_file.hpp"
 
 namespace gw {
 
@@ -157,13 +158,7 @@ PlanarObject PlanarObject::fromSilhouette(std::string name, const cv::Mat& mask_
 }
 
 PlanarObject PlanarObject::fromSilhouetteFile(const std::string& path, double width_m, bool invert) {
-  cv::Mat img;
-  try {
-    img = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception& e) {
-    throw InputError(path, std::string("cannot read silhouette image: ") + e.err);
-  }
-  if (img.empty()) throw InputError(path, "cannot read silhouette image (missing or not an image)");
+  const cv::Mat img = readImageFile(path, ImageReadMode::Gray8);  // InputError naming the file
   try {
     return fromSilhouette(path, img, width_m, invert);
   } catch (const ParameterError& e) {

@@ -11,6 +11,7 @@
 
 #include "camera/calibration_io.hpp"
 #include "common/error.hpp"
+#include "common/image_file.hpp"
 #include "sources/pose_csv.hpp"
 
 namespace fs = std::filesystem;
@@ -64,17 +65,12 @@ bool naturalLess(const std::string& a, const std::string& b) {
 
 // Reads one image as gray; on failure returns empty and appends an error.
 cv::Mat readGray(const std::string& path, const char* which, std::vector<std::string>& errors) {
-  cv::Mat img;
   try {
-    img = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception& e) {
-    errors.push_back(std::string("cannot read ") + which + " image " + path + ": " + e.err);
-    return {};
+    return readImageFile(path, ImageReadMode::Gray8);
+  } catch (const InputError& e) {
+    errors.push_back(std::string("cannot read ") + which + " image " + e.what());
   }
-  if (img.empty())
-    errors.push_back(std::string("cannot read ") + which + " image " + path +
-                     " (missing, unreadable or not an image)");
-  return img;
+  return {};
 }
 
 void loadSideFiles(const std::string& folder, std::size_t frames, double dt,
@@ -107,8 +103,8 @@ void loadSideFiles(const std::string& folder, std::size_t frames, double dt,
 }  // namespace
 
 bool isImageFile(const std::string& path) {
-  static const std::set<std::string> ext{".png",  ".jpg", ".jpeg", ".bmp", ".tif",
-                                         ".tiff", ".pgm", ".ppm",  ".pnm", ".webp"};
+  static const std::set<std::string> ext{".png", ".jpg", ".jpeg", ".bmp",  ".tif", ".tiff",
+                                         ".pgm", ".ppm", ".pnm",  ".webp", ".gif"};
   return ext.count(lowerExt(path)) > 0;
 }
 
@@ -211,7 +207,7 @@ std::optional<StereoFrame> StereoSequenceSource::next() {
 MonoSequenceSource::MonoSequenceSource(const std::string& folder, double dt) : folder_(folder) {
   if (!fs::is_directory(folder)) throw InputError(folder, "not a folder");
   files_ = listImageFiles(folder);
-  if (files_.empty()) throw InputError(folder, "no image files (png, jpg, bmp, tif, pgm, ppm, webp)");
+  if (files_.empty()) throw InputError(folder, "no image files (png, jpg, bmp, tif, pgm, ppm, webp, gif)");
   loadSideFiles(folder, files_.size(), dt, poses_, times_, calibration_, nullptr);
 }
 

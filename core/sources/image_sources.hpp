@@ -20,7 +20,8 @@ namespace gw {
 
 /// Image files of a folder in natural file-name order ("f2" before "f10"; for
 /// zero-padded names this is plain alphabetical order). Extensions: png, jpg,
-/// jpeg, bmp, tif, tiff, pgm, ppm, pnm, webp (case-insensitive).
+/// jpeg, bmp, tif, tiff, pgm, ppm, pnm, webp, gif (case-insensitive; read by
+/// common/image_file.hpp).
 std::vector<std::string> listImageFiles(const std::string& folder);
 /// True for the extensions above.
 bool isImageFile(const std::string& path);

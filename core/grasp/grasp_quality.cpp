@@ -1,0 +1,52 @@
+#include "grasp/grasp_quality.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.hpp"
+
+namespace gw {
+
+QualityWeights presetWeights(QualityPreset p, const QualityWeights& custom) {
+  switch (p) {
+    case QualityPreset::Default:
+      return QualityWeights{};
+    case QualityPreset::Thesis:
+      return QualityWeights{1, 1, 1, 0.25, 0, 0, 0, 0};
+    case QualityPreset::Custom:
+      return custom;
+  }
+  return custom;
+}
+
+QualityFrame qualityFrame(const ObjectDescription& obj) {
+  QualityFrame f;
+  const ShapeMoments& m = obj.moments;
+  f.centroid_px = m.centroid_px;
+  f.inv_sqrt_area = m.area_px2 > 0 ? 1.0 / std::sqrt(m.area_px2) : 1.0;
+  f.gyration_radius_px = m.area_px2 > 0 ? std::max(1e-9, std::sqrt((m.mu20 + m.mu02) / m.area_px2)) : 1.0;
+  f.major_axis = {std::cos(m.theta_min_rad), std::sin(m.theta_min_rad)};
+  if (obj.empty()) return f;
+  double lo = 1e300, hi = -1e300;
+  for (const cv::Point2d& p : obj.external().points) {
+    const double s = (p - f.centroid_px).dot(f.major_axis);
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  if (hi > lo) f.major_lo_px = lo, f.major_hi_px = hi;
+  return f;
+}
+
+void gripperTerms(cv::Point2d p1, cv::Point2d p2, double fit1_px, double fit2_px, const QualityFrame& f,
+                  double finger_width_px, double clearance_px, double max_opening_px, QualityTerms& t) {
+  const cv::Point2d mid = (p1 + p2) * 0.5, arm = mid - f.centroid_px;
+  t.torque = std::sqrt(arm.dot(arm)) / f.gyration_radius_px;
+  const double fw = std::max(1e-9, finger_width_px);
+  t.jaw = 0.5 * (std::max(0.0, 1.0 - fit1_px / fw) + std::max(0.0, 1.0 - fit2_px / fw));
+  const cv::Point2d d = p2 - p1;
+  t.range = (std::sqrt(d.dot(d)) + 2.0 * clearance_px) / std::max(1e-9, max_opening_px);
+  const double s = arm.dot(f.major_axis), half = 0.5 * (f.major_hi_px - f.major_lo_px);
+  t.ends = std::clamp(1.0 - std::min(s - f.major_lo_px, f.major_hi_px - s) / std::max(1e-9, half), 0.0, 1.0);
+}
+
+}  // namespace gw

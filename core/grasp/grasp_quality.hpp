@@ -1,0 +1,71 @@
+#pragma once
+// Extended global quality of a grasp (thesis 5.2.6 extended for a real
+// two-finger gripper). Every term is normalised so that 0 is best and about
+// 1 is the limit of what is acceptable; quality = sum_t w_t Q_t.
+//
+// Thesis terms (grasp.hpp): Q_alpha, Q_beta, Q_gamma, Q_open = opening / sqrt(area).
+// New terms, with p1, p2 the contacts, m = (p1 + p2) / 2 the grasp centre,
+// c the centroid, r_g = sqrt((mu20 + mu02) / area) the radius of gyration (px):
+//   Q_torque = |m - c| / r_g
+//              (torque arm of gravity about the grasp centre; gamma only
+//              measures the distance to the grasp LINE)
+//   Q_jaw    = mean_i max(0, 1 - fit_i / finger_width_px)
+//              (fit_i = length of flat contour (alpha_i >= alpha_deg) centred
+//              on contact i, px: both jaws must sit on their regions)
+//   Q_range  = (|p1 p2| + 2 clearance_px) / max_opening_px
+//              (share of the gripper's range the pre-grasp opening uses)
+//   Q_ends   = 1 - min(s - s_lo, s_hi - s) / ((s_hi - s_lo) / 2)
+//              (s = projection of m on the major (minimum-inertia) axis,
+//              [s_lo, s_hi] the object's extent along it: 0 in the middle,
+//              1 at an end)
+//
+// Presets (parameter quality_preset): "default" = all terms, weight 1 each,
+// Q_open 0 (no tie-break towards short grasps on tips); "thesis" =
+// w_alpha = w_beta = w_gamma = 1, w_open = 0.25, new terms 0 (the project's
+// behaviour before these terms); "custom" = the quality_weight_* parameters.
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "common/enum_table.hpp"
+#include "perception/object_description.hpp"
+
+namespace gw {
+
+enum class QualityPreset { Default, Thesis, Custom };
+inline constexpr auto kQualityPresetTable = makeEnumTable<QualityPreset>(
+    "quality_preset",
+    {{QualityPreset::Default, "default"}, {QualityPreset::Thesis, "thesis"}, {QualityPreset::Custom, "custom"}});
+constexpr const auto& enumTable(QualityPreset) { return kQualityPresetTable; }
+
+struct QualityWeights {
+  double alpha = 1, beta = 1, gamma = 1, opening = 1;
+  double torque = 1, jaw = 1, range = 1, ends = 1;
+};
+/// The weights of a preset (Custom: the argument returned unchanged).
+QualityWeights presetWeights(QualityPreset p, const QualityWeights& custom = {});
+
+/// Per-object data of the new terms, computed once per object.
+struct QualityFrame {
+  cv::Point2d centroid_px;
+  double gyration_radius_px = 1;
+  double inv_sqrt_area = 1;                  ///< 1 / sqrt(area), 1/px
+  cv::Point2d major_axis{1, 0};              ///< unit e_min
+  double major_lo_px = -1, major_hi_px = 1;  ///< extent of the external contour along e_min, from c
+};
+QualityFrame qualityFrame(const ObjectDescription& obj);
+
+/// Every term of a candidate (what the grasp table and the JSON show).
+struct QualityTerms {
+  double alpha = 0, beta = 0, gamma = 0, opening = 0;
+  double torque = 0, jaw = 0, range = 0, ends = 0;
+  double total(const QualityWeights& w) const {
+    return w.alpha * alpha + w.beta * beta + w.gamma * gamma + w.opening * opening + w.torque * torque +
+           w.jaw * jaw + w.range * range + w.ends * ends;
+  }
+};
+
+/// The four new terms of contacts p1, p2 (formulas above).
+void gripperTerms(cv::Point2d p1, cv::Point2d p2, double fit1_px, double fit2_px, const QualityFrame& f,
+                  double finger_width_px, double clearance_px, double max_opening_px, QualityTerms& t);
+
+}  // namespace gw

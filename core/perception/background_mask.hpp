@@ -1,0 +1,35 @@
+#pragma once
+// Mask steps of the border-model segmentation (background_model.hpp):
+// clean-up, the polarity score, and the GrabCut refinement.
+#include <opencv2/core.hpp>
+
+#include "perception/binarization.hpp"
+
+namespace gw {
+
+/// One polarity's result while the border model decides.
+struct PolarityCandidate {
+  ObjectPolarity polarity = ObjectPolarity::BrightObject;
+  cv::Mat1f distance;
+  cv::Mat1b mask;
+  double threshold_sigma = 0, border_quantile_sigma = 0;
+  double score = 0;
+};
+
+/// Morphological opening then closing with a disc of radius r px (r <= 0: nothing).
+void morphClean(cv::Mat1b& mask, int radius_px);
+
+/// Gray gradient magnitude (Sobel 3x3, L1 of |dx| and |dy| / 8, gray levels per px).
+cv::Mat1f gradientMagnitude(const cv::Mat& image);
+
+/// Object score of a mask: area (px2) of its largest 8-connected region times
+/// the mean of `gradient` along that region's outer outline (0 for an empty mask).
+double objectScore(const cv::Mat1b& mask, const cv::Mat1f& gradient);
+
+/// GrabCut (OpenCV) on the mask's bounding box plus a margin, seeded by the
+/// mask: eroded by ring_px = sure object, mask = probable object, a ring of
+/// 2 ring_px around it = probable background, the rest = sure background.
+/// False (mask unchanged) for a non-BGR image or an empty mask.
+bool grabCutRefine(const cv::Mat& image, cv::Mat1b& mask, int iterations, int ring_px);
+
+}  // namespace gw

@@ -1,0 +1,254 @@
+#include "perception/background_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "common/error.hpp"
+#include "perception/background_mask.hpp"
+
+namespace gw {
+
+namespace {
+
+/// Border-strip samples: normalised position (x, y in [-1, 1]) and the 3 channel values.
+struct Samples {
+  std::vector<cv::Point2d> pos;
+  std::vector<cv::Vec3f> val;
+};
+
+int stripWidth(cv::Size s, double fraction) {
+  return std::clamp(static_cast<int>(std::lround(fraction * std::min(s.width, s.height))), 1,
+                    std::max(1, std::min(s.width, s.height) / 2));
+}
+
+inline bool inStrip(int u, int v, cv::Size s, int w) {
+  return u < w || v < w || u >= s.width - w || v >= s.height - w;
+}
+
+inline cv::Point2d normPos(int u, int v, cv::Size s) {
+  return {2.0 * u / std::max(1, s.width - 1) - 1.0, 2.0 * v / std::max(1, s.height - 1) - 1.0};
+}
+
+Samples borderSamples(const cv::Mat3f& img, int w) {
+  Samples s;
+  const cv::Size sz = img.size();
+  const long strip = 2L * w * (sz.width + sz.height);
+  const int step = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(strip) / 20000.0)));
+  for (int v = 0; v < sz.height; v += step)
+    for (int u = 0; u < sz.width; u += step)
+      if (inStrip(u, v, sz, w)) {
+        s.pos.push_back(normPos(u, v, sz));
+        s.val.push_back(img(v, u));
+      }
+  return s;
+}
+
+int termCount(BackgroundSurface s) {
+  return s == BackgroundSurface::Constant ? 1 : s == BackgroundSurface::Plane ? 3 : 6;
+}
+
+inline void terms(cv::Point2d p, int n, double* t) {
+  const double all[6] = {1.0, p.x, p.y, p.x * p.x, p.x * p.y, p.y * p.y};
+  std::copy(all, all + n, t);
+}
+
+/// Least-squares surface of channel c over the samples with keep[i].
+cv::Mat1d fitChannel(const Samples& s, int c, int n, const std::vector<char>& keep) {
+  cv::Mat1d ata = cv::Mat1d::zeros(n, n), atb = cv::Mat1d::zeros(n, 1);
+  double t[6];
+  for (std::size_t i = 0; i < s.pos.size(); ++i) {
+    if (!keep[i]) continue;
+    terms(s.pos[i], n, t);
+    for (int a = 0; a < n; ++a) {
+      atb(a) += t[a] * s.val[i][c];
+      for (int b = 0; b < n; ++b) ata(a, b) += t[a] * t[b];
+    }
+  }
+  cv::Mat1d coef;
+  cv::solve(ata, atb, coef, cv::DECOMP_SVD);
+  return coef;
+}
+
+double evalSurface(const cv::Mat1d& coef, cv::Point2d p) {
+  double t[6];
+  terms(p, coef.rows, t);
+  double v = 0;
+  for (int a = 0; a < coef.rows; ++a) v += coef(a) * t[a];
+  return v;
+}
+
+double robustSigma(std::vector<double>& r, double floor) {
+  if (r.empty()) return floor;
+  for (double& x : r) x = std::abs(x);
+  std::nth_element(r.begin(), r.begin() + static_cast<long>(r.size() / 2), r.end());
+  return std::max(floor, 1.4826 * r[r.size() / 2]);
+}
+
+/// Fits the three channels (robust refit once), sets sigma; returns the coefficients.
+std::vector<cv::Mat1d> fitModel(const Samples& s, const BorderModelParams& p, cv::Vec3d& sigma) {
+  const int n = termCount(p.surface);
+  std::vector<char> keep(s.pos.size(), 1);
+  std::vector<cv::Mat1d> coef(3);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int c = 0; c < 3; ++c) coef[static_cast<std::size_t>(c)] = fitChannel(s, c, n, keep);
+    std::vector<std::vector<double>> res(3);
+    for (std::size_t i = 0; i < s.pos.size(); ++i)
+      for (int c = 0; c < 3; ++c)
+        res[static_cast<std::size_t>(c)].push_back(s.val[i][c] -
+                                                   evalSurface(coef[static_cast<std::size_t>(c)], s.pos[i]));
+    for (int c = 0; c < 3; ++c) {
+      std::vector<double> r = res[static_cast<std::size_t>(c)];
+      sigma[c] = robustSigma(r, p.min_sigma);
+    }
+    for (std::size_t i = 0; i < s.pos.size(); ++i) {
+      bool ok = true;
+      for (int c = 0; c < 3; ++c) ok = ok && std::abs(res[static_cast<std::size_t>(c)][i]) <= 3.0 * sigma[c];
+      keep[i] = ok;
+    }
+  }
+  return coef;
+}
+
+/// Smoothed L*a*b* (colour) or L (gray, a = b = 0) image, float.
+cv::Mat3f channels(const cv::Mat& image, const BorderModelParams& p, bool& colour) {
+  cv::Mat src = image;
+  if (src.channels() == 4) cv::cvtColor(src, src, cv::COLOR_BGRA2BGR);
+  if (src.depth() != CV_8U) cv::normalize(src, src, 0, 255, cv::NORM_MINMAX, CV_8U);
+  colour = src.channels() == 3 && p.use_colour;
+  if (src.channels() == 3 && !colour) cv::cvtColor(src, src, cv::COLOR_BGR2GRAY);
+  if (p.blur_sigma_px > 0) cv::GaussianBlur(src, src, cv::Size(), p.blur_sigma_px);
+  cv::Mat f;
+  src.convertTo(f, CV_32F, 1.0 / 255.0);
+  cv::Mat3f out;
+  if (colour) {
+    cv::cvtColor(f, out, cv::COLOR_BGR2Lab);
+  } else {
+    cv::Mat z = cv::Mat::zeros(f.size(), CV_32F), l = f * 100.0;
+    cv::merge(std::vector<cv::Mat>{l, z, z}, out);
+  }
+  return out;
+}
+
+}  // namespace
+
+namespace {
+
+/// Residuals r = image - model (per channel), and the model itself. On row v
+/// the surface is a quadratic in x: c0 + c1 x + c3 x^2 with c0, c1 from v.
+void residuals(const cv::Mat3f& img, const std::vector<cv::Mat1d>& coef, cv::Mat3f& res, cv::Mat3f& model) {
+  res.create(img.size());
+  model.create(img.size());
+  const cv::Size sz = img.size();
+  const double dx = 2.0 / std::max(1, sz.width - 1);
+  for (int v = 0; v < sz.height; ++v) {
+    const double y = normPos(0, v, sz).y;
+    double k0[3], k1[3], k2[3];
+    for (int c = 0; c < 3; ++c) {
+      const cv::Mat1d& q = coef[static_cast<std::size_t>(c)];
+      auto at = [&](int i) { return i < q.rows ? q(i) : 0.0; };
+      k0[c] = at(0) + at(2) * y + at(5) * y * y;
+      k1[c] = at(1) + at(4) * y;
+      k2[c] = at(3);
+    }
+    const cv::Vec3f* in = img[v];
+    cv::Vec3f *out = res[v], *bg = model[v];
+    for (int u = 0; u < sz.width; ++u) {
+      const double x = -1.0 + u * dx;
+      for (int c = 0; c < 3; ++c) {
+        bg[u][c] = static_cast<float>(k0[c] + x * (k1[c] + x * k2[c]));
+        out[u][c] = in[u][c] - bg[u][c];
+      }
+    }
+  }
+}
+
+cv::Mat1f distanceImage(const cv::Mat3f& res, cv::Vec3d sigma, double sign, bool colour) {
+  cv::Mat1f d(res.size());
+  const float il = static_cast<float>(sign / sigma[0]), ia = static_cast<float>(1.0 / sigma[1]),
+              ib = static_cast<float>(1.0 / sigma[2]);
+  for (int v = 0; v < res.rows; ++v) {
+    const cv::Vec3f* p = res[v];
+    float* o = d[v];
+    for (int u = 0; u < res.cols; ++u) {
+      const float l = std::max(0.0f, p[u][0] * il);
+      const float a = colour ? p[u][1] * ia : 0.0f, b = colour ? p[u][2] * ib : 0.0f;
+      o[u] = std::sqrt(l * l + a * a + b * b);
+    }
+  }
+  return d;
+}
+
+double borderQuantile(const cv::Mat1f& d, int w, double q) {
+  std::vector<float> vals;
+  for (int v = 0; v < d.rows; ++v)
+    for (int u = 0; u < d.cols; ++u)
+      if (inStrip(u, v, d.size(), w)) vals.push_back(d(v, u));
+  if (vals.empty()) return 0;
+  const auto k = static_cast<long>(std::clamp(q, 0.0, 1.0) * static_cast<double>(vals.size() - 1));
+  std::nth_element(vals.begin(), vals.begin() + k, vals.end());
+  return vals[static_cast<std::size_t>(k)];
+}
+
+}  // namespace
+
+double borderObjectFraction(const cv::Mat1b& mask, int w) {
+  if (mask.empty()) return 0.0;
+  const int W = mask.cols, H = mask.rows;
+  w = std::clamp(w, 1, std::max(1, std::min(W, H) / 2));
+  const cv::Rect strips[4] = {{0, 0, W, w}, {0, H - w, W, w}, {0, w, w, H - 2 * w}, {W - w, w, w, H - 2 * w}};
+  long n = 0, hit = 0;
+  for (const cv::Rect& r : strips)
+    if (r.area() > 0) n += r.area(), hit += cv::countNonZero(mask(r));
+  return n > 0 ? static_cast<double>(hit) / static_cast<double>(n) : 0.0;
+}
+
+BorderModelResult segmentByBorderModel(const cv::Mat& image, const BorderModelParams& p, ObjectPolarity pol) {
+  BorderModelResult r;
+  if (image.empty()) return r;
+  const cv::Mat3f lab = channels(image, p, r.colour);
+  const int w = stripWidth(lab.size(), p.border_fraction);
+  const Samples s = borderSamples(lab, w);
+  const std::vector<cv::Mat1d> coef = fitModel(s, p, r.sigma);
+  cv::Mat3f res;
+  residuals(lab, coef, res, r.background);
+  auto candidate = [&](ObjectPolarity q) {
+    PolarityCandidate c;
+    c.polarity = q;
+    c.distance = distanceImage(res, r.sigma, q == ObjectPolarity::BrightObject ? 1.0 : -1.0, r.colour);
+    c.border_quantile_sigma = borderQuantile(c.distance, w, p.border_quantile);
+    c.threshold_sigma = std::max(p.min_threshold_sigma, p.threshold_factor * c.border_quantile_sigma);
+    c.mask = c.distance > c.threshold_sigma;
+    morphClean(c.mask, p.morph_radius_px);
+    return c;
+  };
+  PolarityCandidate best;
+  if (pol != ObjectPolarity::Auto) {
+    best = candidate(pol);
+  } else {
+    PolarityCandidate bright = candidate(ObjectPolarity::BrightObject),
+                      dark = candidate(ObjectPolarity::DarkObject);
+    const cv::Mat1f grad = gradientMagnitude(image);
+    bright.score = objectScore(bright.mask, grad);
+    dark.score = objectScore(dark.mask, grad);
+    best = bright.score >= dark.score ? std::move(bright) : std::move(dark);
+  }
+  r.polarity = best.polarity;
+  r.polarity_score = best.score;
+  r.distance = best.distance;
+  r.mask = best.mask;
+  r.threshold_sigma = best.threshold_sigma;
+  r.border_quantile_sigma = best.border_quantile_sigma;
+  if (p.grabcut)
+    r.grabcut_applied =
+        grabCutRefine(image, r.mask, p.grabcut_iterations, std::max(2, p.morph_radius_px * 2));
+  char buf[240];
+  std::snprintf(buf, sizeof buf, "border model (%s, %s): %s%s, t = %.2f sigma (border q%.3g = %.2f)%s",
+                toString(p.surface).c_str(), r.colour ? "L*a*b*" : "gray", toString(r.polarity).c_str(),
+                pol == ObjectPolarity::Auto ? " (from the border model)" : "", r.threshold_sigma,
+                p.border_quantile, r.border_quantile_sigma, r.grabcut_applied ? ", GrabCut refined" : "");
+  r.message = buf;
+  return r;
+}
+
+}  // namespace gw
