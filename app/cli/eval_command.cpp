@@ -17,6 +17,7 @@
 #include "evaluation/evaluation_drawing.hpp"
 #include "evaluation/grasp_evaluation.hpp"
 #include "grasp_json.hpp"
+#include "options.hpp"
 
 namespace gw::cli {
 namespace {
@@ -100,63 +101,99 @@ void progressBar(int done, int total) {
   if (done == total) std::fprintf(stderr, "\n");
 }
 
-EvaluationOptions evalOptions(const Options& opt, ParameterSet& set) {
-  if (opt.has("params")) set.loadFile(opt.get("params"));
-  for (const auto& [key, val] : opt.pairs())
-    if (key == "param") setParamOption(set, val, " (see grasp-cli search --help-params)");
-  if (opt.has("preset")) set.set("quality_preset", opt.get("preset"));
+struct EvalCliOptions {
+  std::vector<std::string> dataset;
+  std::string format = "jacquard", input = "rgb", predictor = "workbench", json, csv, failures, preset;
+  long top_k = 5, jobs = 0;
+  bool quiet = false;
+  std::unique_ptr<ParameterOptions> params;
+};
+
+ParameterSet evalParameters() {
+  ParameterSet set(PerceptionParams::specs());
+  set.add(GraspParams::specs());
+  return set;
+}
+
+EvaluationOptions evalOptions(const EvalCliOptions& o, ParameterSet& set) {
+  o.params->apply(set);
+  if (!o.preset.empty()) set.setFromText("quality_preset", o.preset);
   EvaluationOptions eo;
   eo.predictor.perception = PerceptionParams::fromParameters(set);
   eo.predictor.grasp = GraspParams::fromParameters(set);
-  eo.predictor.input = predictorInputFromString(opt.get("input", "rgb"));
-  eo.predictor.predictor = graspPredictorFromString(opt.get("predictor", "workbench"));
-  eo.top_k = static_cast<int>(opt.getInt("top-k", 5));
-  if (eo.top_k < 1) throw UsageError("--top-k expects an integer >= 1");
+  eo.predictor.input = parseEnum<PredictorInput>(o.input);
+  eo.predictor.predictor = parseEnum<GraspPredictor>(o.predictor);
+  if (o.top_k < 1) throw UsageError("--top-k expects an integer >= 1");
+  eo.top_k = static_cast<int>(o.top_k);
   return eo;
 }
 
-int runEval(const Args& args) {
-  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
-  const Options opt(args, {"quiet"},
-                    {"format", "input", "top-k", "jobs", "json", "csv", "failures", "predictor", "param",
-                     "params", "preset"});
-  if (opt.positional().size() != 1) throw UsageError("expected one DATASET folder");
-  if (opt.get("format", "jacquard") != "jacquard")
-    throw UsageError("--format '" + opt.get("format") + "' is not supported (jacquard)");
-  ParameterSet set(PerceptionParams::specs());
-  set.add(GraspParams::specs());
-  const EvaluationOptions eo = evalOptions(opt, set);
-  const long hw = std::max(1u, std::thread::hardware_concurrency());
-  const long jobs = opt.getInt("jobs", std::min(2L, hw));
-  if (jobs < 1 || jobs > 256) throw UsageError("--jobs expects an integer in [1, 256]");
-  const std::vector<DatasetView> views = listJacquardViews(opt.positional()[0]);
-  const bool bar = ::isatty(2) && !opt.has("quiet");
-  const auto rows = evaluateViews(views, eo, static_cast<int>(jobs), bar ? progressBar : nullptr);
+void writeReports(const EvalCliOptions& o, const ParameterSet& set, const EvaluationOptions& eo,
+                  const std::vector<DatasetView>& views, const std::vector<ViewEvaluation>& rows) {
   const EvaluationSummary sum = summarize(rows);
-  if (opt.get("json") != "-") printTable(rows, sum, eo.top_k);
-  if (opt.has("json")) {
-    nlohmann::json j = {{"dataset", opt.positional()[0]},
-                        {"format", "jacquard"},
-                        {"input", toString(eo.predictor.input)},
-                        {"predictor", toString(eo.predictor.predictor)},
+  if (o.json != "-") printTable(rows, sum, eo.top_k);
+  if (!o.json.empty()) {
+    nlohmann::json j = {{"dataset", o.dataset[0]},
+                        {"format", o.format},
+                        {"input", enumName(eo.predictor.input)},
+                        {"predictor", enumName(eo.predictor.predictor)},
                         {"top_k", eo.top_k},
                         {"summary", summaryJson(sum)},
                         {"parameters", set.toJson()}};
     j["views"] = nlohmann::json::array();
     for (const ViewEvaluation& r : rows) j["views"].push_back(rowJson(r));
-    writeOutput(opt.get("json"), j.dump(2) + "\n");
+    writeOutput(o.json, j.dump(2) + "\n");
   }
-  if (opt.has("csv")) writeOutput(opt.get("csv"), csvText(rows));
-  if (opt.has("failures")) writeFailures(opt.get("failures"), views, rows, eo);
+  if (!o.csv.empty()) writeOutput(o.csv, csvText(rows));
+  if (!o.failures.empty()) writeFailures(o.failures, views, rows, eo);
+}
+
+int runEval(const EvalCliOptions& o) {
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  if (o.params->listRequested()) {
+    o.params->print(std::cout);
+    return 0;
+  }
+  requirePositionals(o.dataset, 1, "missing DATASET", "one DATASET folder");
+  if (o.format != "jacquard") throw UsageError("--format '" + o.format + "' is not supported (jacquard)");
+  ParameterSet set = evalParameters();
+  const EvaluationOptions eo = evalOptions(o, set);
+  const long jobs = o.jobs > 0
+                        ? o.jobs
+                        : std::min(2L, static_cast<long>(std::max(1u, std::thread::hardware_concurrency())));
+  if (jobs > 256) throw UsageError("--jobs expects an integer in [1, 256]");
+  const std::vector<DatasetView> views = listJacquardViews(o.dataset[0]);
+  const bool bar = ::isatty(2) && !o.quiet;
+  const auto rows = evaluateViews(views, eo, static_cast<int>(jobs), bar ? progressBar : nullptr);
+  writeReports(o, set, eo, views, rows);
   return 0;
 }
 
+Runner defineEval(CLI::App& app) {
+  auto o = std::make_shared<EvalCliOptions>();
+  app.add_option("DATASET", o->dataset, "dataset folder (searched recursively for *_RGB.png + *_grasps.txt)");
+  app.add_option("--format", o->format, "dataset format")->check(CLI::IsMember({"jacquard"}));
+  app.add_option("--input", o->input, "what the predictor sees: the RGB image or the true mask")
+      ->check(CLI::IsMember({"rgb", "mask"}));
+  app.add_option("--predictor", o->predictor, "workbench (perception + grasp search) or naive (README rule)")
+      ->check(CLI::IsMember({"workbench", "naive"}));
+  app.add_option("--top-k", o->top_k, "success when one of the first K grasps matches")->check(integerText());
+  app.add_option("--jobs", o->jobs, "threads over the views (default: min(2, cores))")->check(integerText());
+  app.add_option("--json", o->json, "write rows + summary as JSON to FILE (- for stdout)")
+      ->type_name("FILE|-");
+  app.add_option("--csv", o->csv, "write one CSV row per view to FILE (- for stdout)")->type_name("FILE|-");
+  app.add_option("--failures", o->failures, "write an overlay PNG of every view failed at top-1 into DIR")
+      ->type_name("DIR");
+  app.add_option("--preset", o->preset, "quality preset (same as --param quality_preset=...)")
+      ->check(CLI::IsMember({"default", "thesis", "custom"}));
+  app.add_flag("--quiet", o->quiet, "no progress bar");
+  o->params = std::make_unique<ParameterOptions>(app, evalParameters().specs());
+  return [o] { return runEval(*o); };
+}
+
 const Registration reg{
-    "eval",
-    "DATASET --format jacquard [--input rgb|mask] [--predictor workbench|naive] [--top-k 5] "
-    "[--jobs N] [--json FILE|-] [--csv FILE] [--failures DIR] [--preset default|thesis] "
-    "[--param NAME=VALUE]... [--params FILE.json] [--quiet]",
-    "grasp benchmark on a dataset: success top-1/top-k (rectangle metric), IoU, segmentation", &runEval};
+    "eval", "grasp benchmark on a dataset: success top-1/top-k (rectangle metric), IoU, segmentation",
+    &defineEval};
 
 }  // namespace
 }  // namespace gw::cli

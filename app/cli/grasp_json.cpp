@@ -68,7 +68,8 @@ nlohmann::json graspJson(const Grasp& g, const GraspParams& p) {
   };
 }
 
-nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& s, const GraspParams& p) {
+nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& s, const GraspParams& p,
+                          bool details) {
   using nlohmann::json;
   json j;
   j["image"] = {{"width", per.image_size.width}, {"height", per.image_size.height}};
@@ -84,7 +85,8 @@ nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& 
     json contours = json::array();
     for (const auto& c : o->contours) {
       json sampled = json::array();
-      for (int r : c.reference) sampled.push_back(pointJson(c.points[static_cast<std::size_t>(r)]));
+      if (details)
+        for (int r : c.reference) sampled.push_back(pointJson(c.points[static_cast<std::size_t>(r)]));
       contours.push_back({{"external", c.external},
                           {"points", c.points.size()},
                           {"touches_border", c.touches_border},
@@ -103,7 +105,7 @@ nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& 
     j["selected_object"] = nullptr;
   }
   json regions = json::array();
-  for (const auto& r : s.regions)
+  for (const auto& r : details ? s.regions : std::vector<GraspRegion>{})
     regions.push_back({{"contour", r.contour},
                        {"first", r.first},
                        {"last", r.last},
@@ -113,7 +115,7 @@ nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& 
                        {"accumulated_curvature_deg", num(r.accumulated_curvature)}});
   j["regions"] = regions;
   json pairs = json::array();
-  for (const auto& p : s.pairs)
+  for (const auto& p : details ? s.pairs : std::vector<CompatiblePair>{})
     pairs.push_back({{"regions", {p.region1, p.region2}}, {"type", name(p.type)}});
   j["pairs"] = pairs;
   json grasps = json::array();

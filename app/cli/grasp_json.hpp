@@ -23,8 +23,9 @@ nlohmann::json rectangleJson(const GraspRectangle& r);
 /// The whole `search` document: image, threshold, objects, selected_object,
 /// grasps, selected, status ("ok" | "no_object" | "no_grasp"), grasp_status
 /// (detailed), message, regions, pairs, segmentation {method, reason, polarity,
-/// competing_objects}.
+/// competing_objects}. Without `details` the regions, pairs and sampled contour
+/// points are left empty (batch JSON lines).
 nlohmann::json searchJson(const PerceptionResult& perception, const GraspSearchResult& search,
-                          const GraspParams& params);
+                          const GraspParams& params, bool details = true);
 
 }  // namespace gw::cli

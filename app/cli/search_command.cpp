@@ -8,11 +8,13 @@
 #include <map>
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <thread>
 
 #include "command.hpp"
 #include "common/error.hpp"
 #include "common/file_io.hpp"
 #include "common/image_file.hpp"
+#include "evaluation/batch_search.hpp"
 #include "grasp/grasp_drawing.hpp"
 #include "grasp/grasp_search.hpp"
 #include "grasp_json.hpp"
@@ -46,7 +48,7 @@ const std::map<std::string, std::string>& aliases() {
 struct SearchOptions {
   std::vector<std::string> images;
   std::string json, overlay;
-  long repeat = 1;
+  long repeat = 1, jobs = 0;
   bool repeat_given = false, exhaustive = false, no_holes = false, all_grasps = false;
   std::unique_ptr<ParameterOptions> params;
 };
@@ -78,18 +80,56 @@ void writeOverlay(const std::string& path, const cv::Mat& image, const Perceptio
   writeFileAtomic(path, std::string(buf.begin(), buf.end()));
 }
 
+/// The parameter set of a search command line.
+ParameterSet commandParameters(const SearchOptions& opt) {
+  ParameterSet set = searchParameters();
+  opt.params->apply(set);
+  if (opt.exhaustive) set.set("exhaustive_refinement", true);
+  if (opt.no_holes) set.set("use_holes", false);
+  return set;
+}
+
+/// Several images or folders: one JSON line per image, in order, computed on --jobs threads.
+int runBatchSearch(const SearchOptions& opt) {
+  if (!opt.overlay.empty()) throw UsageError("--overlay takes one IMAGE, not a batch");
+  const ParameterSet set = commandParameters(opt);
+  BatchSearchOptions bo;
+  bo.perception = PerceptionParams::fromParameters(set);
+  bo.grasp = GraspParams::fromParameters(set);
+  bo.jobs = opt.jobs > 0 ? static_cast<int>(opt.jobs)
+                         : std::min(2, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  const std::vector<std::string> files = expandImageArguments(opt.images);
+  const std::vector<BatchSearchResult> results = searchImages(files, bo);
+  std::string lines;
+  int bad = 0;
+  for (const BatchSearchResult& r : results) {
+    nlohmann::json j;
+    if (!r.error.empty()) {
+      ++bad;
+      std::cerr << "grasp-cli search: " << r.error << "\n";
+      j = {{"file", r.file}, {"status", "input_error"}, {"message", r.error}};
+    } else {
+      j = searchJson(r.perception, r.search, bo.grasp, false);
+      j["file"] = r.file;
+      j["time_us"] = r.time_us;
+    }
+    lines += j.dump() + "\n";
+  }
+  writeOutput(opt.json.empty() ? "-" : opt.json, lines);
+  return bad > 0 ? 2 : 0;
+}
+
 int runSearch(const SearchOptions& opt) {
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   if (opt.params->listRequested()) {
     opt.params->print(std::cout);
     return 0;
   }
+  if (opt.images.size() > 1 || (opt.images.size() == 1 && std::filesystem::is_directory(opt.images[0])))
+    return runBatchSearch(opt);
   requirePositionals(opt.images, 1, "missing IMAGE", "one IMAGE");
   const std::string image_path = opt.images[0];
-  ParameterSet set = searchParameters();
-  opt.params->apply(set);
-  if (opt.exhaustive) set.set("exhaustive_refinement", true);
-  if (opt.no_holes) set.set("use_holes", false);
+  const ParameterSet set = commandParameters(opt);
   if (opt.repeat < 1 || opt.repeat > 1000000)
     throw UsageError("--repeat expects an integer >= 1, got " + std::to_string(opt.repeat));
   const long repeat = opt.repeat;
@@ -140,7 +180,10 @@ int runSearch(const SearchOptions& opt) {
 
 Runner defineSearch(CLI::App& app) {
   auto o = std::make_shared<SearchOptions>();
-  app.add_option("IMAGE", o->images, "the image (PNG, JPEG, PGM, ...)");
+  app.add_option("IMAGE", o->images,
+                 "the image (PNG, JPEG, PGM, GIF, ...); several images or folders: one JSON line per image");
+  app.add_option("--jobs", o->jobs, "batch: threads over the images (default: min(2, cores))")
+      ->check(integerText());
   app.add_option("--json", o->json, "write the result as JSON to FILE (- for stdout)")->type_name("FILE|-");
   app.add_option("--overlay", o->overlay, "draw the contours and the selected grasp on the image, write PNG")
       ->type_name("FILE.png");
@@ -160,7 +203,10 @@ Runner defineSearch(CLI::App& app) {
   };
 }
 
-const Registration reg{"search", "perception + grasp search (thesis 4.2, 5.2) on one image", &defineSearch};
+const Registration reg{"search",
+                       "perception + grasp search (thesis 4.2, 5.2) on one image, or on several images / "
+                       "folders (JSON lines)",
+                       &defineSearch};
 
 }  // namespace
 }  // namespace gw::cli

@@ -1,1 +1,1 @@
-gw_core_module(evaluation DEPS grasp perception common)
+gw_core_module(evaluation DEPS grasp perception sources common)

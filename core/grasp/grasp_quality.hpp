@@ -32,9 +32,10 @@
 namespace gw {
 
 enum class QualityPreset { Default, Thesis, Custom };
-inline constexpr auto kQualityPresetTable = makeEnumTable<QualityPreset>(
-    "quality_preset",
-    {{QualityPreset::Default, "default"}, {QualityPreset::Thesis, "thesis"}, {QualityPreset::Custom, "custom"}});
+inline constexpr auto kQualityPresetTable =
+    makeEnumTable<QualityPreset>("quality_preset", {{QualityPreset::Default, "default"},
+                                                    {QualityPreset::Thesis, "thesis"},
+                                                    {QualityPreset::Custom, "custom"}});
 constexpr const auto& enumTable(QualityPreset) { return kQualityPresetTable; }
 
 struct QualityWeights {

@@ -37,8 +37,14 @@
 namespace gw {
 
 enum class BackgroundSurface { Constant, Plane, Quadratic };
-std::string toString(BackgroundSurface s);                            ///< "constant", "plane", "quadratic"
-BackgroundSurface backgroundSurfaceFromString(const std::string& s);  ///< throws ParameterError
+inline constexpr auto kBackgroundSurfaceTable =
+    makeEnumTable<BackgroundSurface>("background_surface", {{BackgroundSurface::Constant, "constant"},
+                                                            {BackgroundSurface::Plane, "plane"},
+                                                            {BackgroundSurface::Quadratic, "quadratic"}});
+constexpr const auto& enumTable(BackgroundSurface) { return kBackgroundSurfaceTable; }
+inline std::string toString(BackgroundSurface s) {
+  return enumName(s);
+}  ///< "constant", "plane", "quadratic"
 
 struct BorderModelParams {
   double border_fraction = 0.05;  ///< border strip width / min(width, height)

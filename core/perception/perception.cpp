@@ -71,7 +71,8 @@ const ParamTable<PerceptionParams>& PerceptionParams::table() {
               "Gaussian smoothing against the background texture before the distance (0 = off)"),
           F::choice(
               "background_surface", [](auto& s) -> auto& { return s.segmentation.border_model.surface; },
-              kBackgroundSurfaceTable, "Background model: surface fitted to each channel over the border strip"),
+              kBackgroundSurfaceTable,
+              "Background model: surface fitted to each channel over the border strip"),
           F::real(
               "background_quantile",
               [](auto& s) -> auto& { return s.segmentation.border_model.border_quantile; }, 0.5, 1.0, "",
@@ -94,10 +95,6 @@ const ParamTable<PerceptionParams>& PerceptionParams::table() {
           F::boolean(
               "use_colour", [](auto& s) -> auto& { return s.segmentation.border_model.use_colour; },
               "Border model in L*a*b* colour (off: gray only)"),
-          F::real(
-              "auto_max_border_object_fraction",
-              [](auto& s) -> auto& { return s.segmentation.auto_max_border_object_fraction; }, 0.0, 1.0, "",
-              "auto: the threshold is kept when at most this fraction of the border strip is object"),
           F::choice(
               "border_objects", [](auto& s) -> auto& { return s.segmentation.border_objects; },
               kBorderObjectsTable,

@@ -35,24 +35,9 @@ SegmentationOutcome segmentImage(const cv::Mat& image, const SegmentationParams&
     binarizeInto(image, bp, bin);
     out.used = SegmentationMethod::Threshold;
     out.reason = "segmentation threshold";
-    if (sp.method == SegmentationMethod::Auto && !bin.mask.empty()) {
-      const int w = std::max(
-          1, static_cast<int>(sp.border_model.border_fraction * std::min(bin.mask.cols, bin.mask.rows)));
-      const double f = borderObjectFraction(bin.mask, w);
-      char buf[160];
-      if (bin.bimodal && f <= sp.auto_max_border_object_fraction) {
-        std::snprintf(buf, sizeof buf, "auto: bimodal histogram, border %.1f%% object -> threshold", 100 * f);
-        out.reason = buf;
-      } else {
-        std::snprintf(buf, sizeof buf, "auto: %s -> border_model",
-                      bin.bimodal
-                          ? ("border " + std::to_string(static_cast<int>(100 * f)) + "% object").c_str()
-                          : "histogram not bimodal");
-        out.reason = buf;
-        bin = BinarizationResult{};
-        runBorderModel(image, sp, bp, false, out, bin);
-      }
-    }
+    if (sp.method == SegmentationMethod::Auto)
+      out.reason = std::string("auto: threshold kept (") + (bin.bimodal ? "bimodal" : "not bimodal") +
+                   " histogram, coherent objects)";
   }
   out.ignore_border_objects =
       sp.border_objects == BorderObjects::Ignore ||

@@ -5,10 +5,12 @@
 //  - BorderModel: background model from the image border (background_model.hpp),
 //    for uniform-but-textured backgrounds;
 //  - BorderModelGrabCut: the same, refined by GrabCut;
-//  - Auto: Threshold when the gray histogram is bimodal AND at most
-//    auto_max_border_object_fraction of the border strip falls in the object
-//    class (the border is background, as in a lab scene); BorderModel
-//    otherwise. The reason is given in SegmentationOutcome::reason.
+//  - Auto: Threshold first (cheap: the lab path pays nothing more); it is kept
+//    unless its objects are not coherent -- no object at all, or the objects
+//    (>= min_object_area_px2) hold less than 80% of the object-class pixels (the
+//    rest is speckle of a textured floor) -- and then BorderModel runs. The
+//    reason is given in SegmentationOutcome::reason and the perception message
+//    (perceiveInto() makes the coherence test, segmentImage() the threshold).
 #include <string>
 #include <vector>
 
@@ -34,19 +36,21 @@ enum class BorderObjects {
   Keep,    ///< every object is a candidate
   Ignore,  ///< objects touching the border are skipped when some object does not touch it
 };
-std::string toString(BorderObjects b);                        ///< "auto", "keep", "ignore"
-BorderObjects borderObjectsFromString(const std::string& s);  ///< throws ParameterError
+inline constexpr auto kBorderObjectsTable = makeEnumTable<BorderObjects>(
+    "border_objects",
+    {{BorderObjects::Auto, "auto"}, {BorderObjects::Keep, "keep"}, {BorderObjects::Ignore, "ignore"}});
+constexpr const auto& enumTable(BorderObjects) { return kBorderObjectsTable; }
+inline std::string toString(BorderObjects b) { return enumName(b); }  ///< "auto", "keep", "ignore"
 
 struct SegmentationParams {
   SegmentationMethod method = SegmentationMethod::Auto;
   BorderModelParams border_model;
-  double auto_max_border_object_fraction = 0.05;
   BorderObjects border_objects = BorderObjects::Auto;
   // Parameters (group "perception", rows of PerceptionParams::table()):
   // segmentation_method, border_fraction, background_blur_sigma_px,
   // background_surface, background_quantile, background_threshold_factor,
   // background_min_threshold_sigma, morph_radius_px, grabcut_iterations,
-  // use_colour, auto_max_border_object_fraction, border_objects.
+  // use_colour, border_objects.
 };
 
 struct SegmentationOutcome {

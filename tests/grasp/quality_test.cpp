@@ -1,0 +1,75 @@
+// Extended global quality (grasp/grasp_quality.hpp): known answers of the
+// gripper terms, the presets, and the choice on a long bar with a knob at
+// one end (no tie-break towards a short grasp on a tip).
+#include "grasp/grasp_quality.hpp"
+
+#include <gtest/gtest.h>
+
+#include "grasp/grasp_rectangle.hpp"
+#include "grasp/grasp_search.hpp"
+#include "shape_objects.hpp"
+#include "support/test_support.hpp"
+
+namespace gw {
+namespace {
+
+/// A 300 x 30 bar (axis along u, centre (200, 150)).
+ObjectDescription bar() { return test::makeObject(test::rotatedRect({200, 150}, 300, 30, 0)); }
+
+TEST(GripperTerms, TorqueEndsRangeAndJawKnownAnswers) {
+  const ObjectDescription o = bar();
+  const QualityFrame f = qualityFrame(o);
+  EXPECT_NEAR(f.major_hi_px - f.major_lo_px, 300, 1.0);
+  // r_g^2 = (300^2 + 30^2) / 12.
+  EXPECT_NEAR(f.gyration_radius_px, std::sqrt((300.0 * 300 + 30 * 30) / 12.0), 0.5);
+  QualityTerms t;
+  gripperTerms({200, 135}, {200, 165}, 20, 20, f, 10, 5, 100, t);  // across the middle
+  EXPECT_NEAR(t.torque, 0, 1e-6);
+  EXPECT_NEAR(t.ends, 0, 1e-3);
+  EXPECT_NEAR(t.range, (30 + 10) / 100.0, 1e-9);
+  EXPECT_EQ(t.jaw, 0);
+  gripperTerms({350, 135}, {350, 165}, 4, 10, f, 10, 5, 100, t);  // across the right tip, jaw 1 overhangs
+  EXPECT_NEAR(t.ends, 1, 1e-3);
+  EXPECT_NEAR(t.torque, 150 / f.gyration_radius_px, 1e-3);
+  EXPECT_NEAR(t.jaw, 0.5 * (1 - 4.0 / 10), 1e-9);
+}
+
+TEST(QualityPresets, ThesisIsTheOldWeightingDefaultAddsTheGripperTerms) {
+  const QualityWeights th = presetWeights(QualityPreset::Thesis), df = presetWeights(QualityPreset::Default);
+  EXPECT_EQ(th.opening, 0.25);
+  EXPECT_EQ(th.torque + th.jaw + th.range + th.ends, 0);
+  EXPECT_EQ(df.torque * df.jaw * df.range * df.ends, 1);
+  QualityWeights custom;
+  custom.ends = 7;
+  EXPECT_EQ(presetWeights(QualityPreset::Custom, custom).ends, 7);
+  ParameterSet set(GraspParams::specs());
+  set.setFromText("quality_preset", "thesis");
+  set.setFromText("quality_weight_ends", "3");  // ignored by a preset other than custom
+  EXPECT_EQ(GraspParams::fromParameters(set).quality_weight_ends, 0);
+  set.setFromText("quality_preset", "custom");
+  EXPECT_EQ(GraspParams::fromParameters(set).quality_weight_ends, 3);
+}
+
+TEST(QualityPresets, DefaultPicksTheBarsMiddleNotItsTip) {
+  const ObjectDescription o = bar();
+  const GraspSearchResult r = GraspSearch(GraspParams{}).search(o);
+  ASSERT_NE(r.selectedGrasp(), nullptr) << r.message;
+  const Grasp& g = *r.selectedGrasp();
+  const cv::Point2d mid = (g.p1_px + g.p2_px) * 0.5;
+  EXPECT_NEAR(mid.x, 200, 40) << "grasp centre " << mid;
+  EXPECT_NEAR(g.eval.opening_px, 30, 2);
+  EXPECT_GT(g.eval.terms.alpha + g.eval.terms.beta + g.eval.terms.gamma, -1);  // terms are filled
+  EXPECT_NEAR(g.eval.quality, g.eval.terms.total(GraspParams{}.weights()), 1e-9);
+}
+
+TEST(GraspRectangle, OpeningAddsTheClearanceWithinTheRange) {
+  const GraspRectangle r = graspRectangle({10, 10}, {10, 40}, 5, 9, 0, 100);
+  EXPECT_NEAR(r.opening_px, 40, 1e-12);
+  EXPECT_NEAR(r.angle_deg, 90, 1e-12);
+  EXPECT_EQ(r.center_px, cv::Point2d(10, 25));
+  EXPECT_EQ(r.jaw_px, 9);
+  EXPECT_NEAR(graspRectangle({0, 0}, {100, 0}, 5, 9, 0, 104).opening_px, 104, 1e-12);
+}
+
+}  // namespace
+}  // namespace gw

@@ -1,0 +1,173 @@
+// Border-model segmentation (perception/background_model.hpp) and the auto
+// choice of the segmentation method (perception/segmentation.hpp), on
+// synthetic scenes with known masks: a textured floor with seeded noise,
+// low-frequency blotches and a soft shadow, and a lab scene.
+#include "perception/background_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "perception/perception.hpp"
+
+namespace gw {
+namespace {
+
+double iou(const cv::Mat1b& a, const cv::Mat1b& b) {
+  return static_cast<double>(cv::countNonZero(a & b)) / std::max(1, cv::countNonZero(a | b));
+}
+
+/// Textured floor: gray 170, blotches of +-12 (sigma 40 px), pixel noise sigma 4.
+cv::Mat1f floorImage(cv::Size size, int seed) {
+  cv::RNG rng(static_cast<std::uint64_t>(seed));
+  cv::Mat1f low(size.height / 16, size.width / 16);
+  rng.fill(low, cv::RNG::NORMAL, 0, 12);
+  cv::Mat1f blotch;
+  cv::resize(low, blotch, size, 0, 0, cv::INTER_CUBIC);
+  cv::GaussianBlur(blotch, blotch, cv::Size(), 8);
+  cv::Mat1f noise(size);
+  rng.fill(noise, cv::RNG::NORMAL, 0, 4);
+  return 170.0f + blotch + noise;
+}
+
+struct Scene {
+  cv::Mat3b image;
+  cv::Mat1b truth;
+};
+
+/// A disc of gray `object_gray` at the centre; with `shadow`, a blurred dark
+/// crescent (-40 gray) beside it.
+Scene floorScene(int object_gray, bool shadow, int seed) {
+  const cv::Size size(320, 240);
+  cv::Mat1f f = floorImage(size, seed);
+  if (shadow) {
+    cv::Mat1f s = cv::Mat1f::zeros(size);
+    cv::circle(s, cv::Point(150, 126), 42, cv::Scalar(-40), cv::FILLED);
+    cv::GaussianBlur(s, s, cv::Size(), 5);
+    f += s;
+  }
+  Scene sc;
+  sc.truth = cv::Mat1b::zeros(size);
+  cv::circle(sc.truth, cv::Point(160, 120), 40, cv::Scalar(255), cv::FILLED);
+  cv::Mat1f obj(size, static_cast<float>(object_gray));
+  cv::RNG rng(static_cast<std::uint64_t>(seed + 7));
+  cv::Mat1f n(size);
+  rng.fill(n, cv::RNG::NORMAL, 0, 1);
+  obj += n;
+  obj.copyTo(f, sc.truth);
+  cv::Mat1b g;
+  f.convertTo(g, CV_8U);
+  cv::cvtColor(g, sc.image, cv::COLOR_GRAY2BGR);
+  return sc;
+}
+
+struct FloorCase {
+  const char* name;
+  int object_gray;
+  bool shadow;
+  ObjectPolarity expected;
+};
+
+class BorderModelSweep : public ::testing::TestWithParam<FloorCase> {};
+
+TEST_P(BorderModelSweep, FindsTheObjectWithItsPolarity) {
+  const FloorCase c = GetParam();
+  for (int seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE(std::string(c.name) + " seed " + std::to_string(seed));
+    const Scene sc = floorScene(c.object_gray, c.shadow, seed);
+    const BorderModelResult r = segmentByBorderModel(sc.image, BorderModelParams{});
+    EXPECT_EQ(r.polarity, c.expected) << r.message;
+    EXPECT_GT(iou(r.mask, sc.truth), 0.9) << r.message;
+    EXPECT_GE(r.threshold_sigma, BorderModelParams{}.min_threshold_sigma);
+    EXPECT_EQ(r.distance.size(), sc.image.size());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Floors, BorderModelSweep,
+                         ::testing::Values(FloorCase{"bright", 215, false, ObjectPolarity::BrightObject},
+                                           FloorCase{"bright_with_shadow", 215, true,
+                                                     ObjectPolarity::BrightObject},
+                                           FloorCase{"dark", 110, false, ObjectPolarity::DarkObject}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(BorderModel, GrabCutRefinementKeepsTheObject) {
+  const Scene sc = floorScene(215, false, 5);
+  BorderModelParams p;
+  p.grabcut = true;
+  const BorderModelResult r = segmentByBorderModel(sc.image, p);
+  EXPECT_TRUE(r.grabcut_applied);
+  EXPECT_GT(iou(r.mask, sc.truth), 0.9);
+}
+
+TEST(BorderModel, BorderObjectFractionCountsTheStrip) {
+  cv::Mat1b m = cv::Mat1b::zeros(100, 100);
+  m(cv::Rect(0, 0, 100, 5)).setTo(255);  // the whole top strip of width 5
+  EXPECT_NEAR(borderObjectFraction(m, 5), 500.0 / (100 * 100 - 90 * 90), 1e-12);
+  EXPECT_EQ(borderObjectFraction(cv::Mat1b::zeros(100, 100), 5), 0.0);
+}
+
+TEST(SegmentationAuto, TexturedFloorFindsTheObjectAndSaysWhy) {
+  const Scene sc = floorScene(215, true, 2);
+  const PerceptionResult r = perceive(sc.image, PerceptionParams{});
+  ASSERT_EQ(r.status, PerceptionStatus::Ok) << r.message;
+  EXPECT_NE(r.segmentation.reason.find("auto:"), std::string::npos);
+  EXPECT_NE(r.message.find(r.segmentation.reason), std::string::npos);
+  const ObjectDescription* o = r.selectedObject();
+  ASSERT_NE(o, nullptr);
+  EXPECT_NEAR(o->moments.centroid_px.x, 160, 2);
+  EXPECT_NEAR(o->moments.centroid_px.y, 120, 2);
+}
+
+TEST(SegmentationAuto, LabSceneKeepsTheThreshold) {
+  cv::Mat1b img(240, 320, uchar(200));
+  img(cv::Rect(100, 80, 120, 60)).setTo(40);
+  const PerceptionResult r = perceive(img, PerceptionParams{});
+  ASSERT_EQ(r.status, PerceptionStatus::Ok);
+  EXPECT_EQ(r.segmentation.used, SegmentationMethod::Threshold);
+  EXPECT_NE(r.segmentation.reason.find("threshold kept"), std::string::npos) << r.segmentation.reason;
+}
+
+TEST(SegmentationAuto, IgnoresBorderObjectsWhenAnObjectIsInside) {
+  Scene sc = floorScene(215, false, 3);
+  cv::rectangle(sc.image, cv::Rect(0, 0, 120, 100), cv::Scalar(235, 235, 235),
+                cv::FILLED);  // larger, on the border
+  PerceptionParams p;
+  p.segmentation.method = SegmentationMethod::BorderModel;
+  const PerceptionResult r = perceive(sc.image, p);
+  ASSERT_NE(r.selectedObject(), nullptr);
+  EXPECT_FALSE(r.selectedObject()->external().touches_border);
+  p.segmentation.border_objects = BorderObjects::Keep;
+  EXPECT_TRUE(perceive(sc.image, p).selectedObject()->external().touches_border);
+}
+
+TEST(SegmentationAuto, ReportsCompetingObjects) {
+  Scene sc = floorScene(215, false, 4);
+  cv::circle(sc.image, cv::Point(50, 60), 36, cv::Scalar(225, 225, 225), cv::FILLED);
+  PerceptionParams p;
+  p.segmentation.method = SegmentationMethod::BorderModel;
+  const PerceptionResult r = perceive(sc.image, p);
+  EXPECT_EQ(r.competing_objects, 1) << r.message;
+  EXPECT_NE(r.message.find("compete"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gw
+
+namespace gw {
+namespace {
+
+TEST(SegmentationAuto, ThresholdWithoutObjectFallsBackToTheBorderModel) {
+  // A small bright disc on a floor whose dark speckle dominates the histogram's minority class.
+  cv::Mat1b img(240, 320, uchar(180));
+  cv::RNG rng(3);
+  for (int i = 0; i < 3000; ++i) img(rng.uniform(0, 240), rng.uniform(0, 320)) = 60;
+  cv::circle(img, cv::Point(160, 120), 25, cv::Scalar(230), cv::FILLED);
+  const PerceptionResult r = perceive(img, PerceptionParams{});
+  EXPECT_EQ(r.segmentation.used, SegmentationMethod::BorderModel) << r.message;
+  EXPECT_NE(r.segmentation.reason.find("-> border_model"), std::string::npos) << r.segmentation.reason;
+  ASSERT_NE(r.selectedObject(), nullptr) << r.message;
+  EXPECT_NEAR(r.selectedObject()->moments.centroid_px.x, 160, 2);
+}
+
+}  // namespace
+}  // namespace gw
