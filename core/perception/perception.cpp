@@ -169,6 +169,7 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
   }
   bool thresholded = r.segmentation.used == SegmentationMethod::Threshold;
   r.not_bimodal = thresholded && !r.binarization.bimodal;
+  std::string bimodal_note = r.not_bimodal ? r.binarization.message : "";
   r.objects = extractObjects(r.binarization.mask, params.extraction);
   if (params.segmentation.method == SegmentationMethod::Auto && thresholded) {
     const std::string why = thresholdIncoherence(r, params.binarization.histogram_step_px);
@@ -178,8 +179,7 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
       r.segmentation = segmentImage(image, sp, params.binarization, r.binarization);
       r.segmentation.reason = "auto: " + why + " -> border_model";
       r.objects = extractObjects(r.binarization.mask, params.extraction);
-      thresholded = false;
-      r.not_bimodal = false;
+      thresholded = false;  // not_bimodal and its note stay: they describe the image's histogram
     }
   }
   const cv::Point2d centre((image.cols - 1) * 0.5, (image.rows - 1) * 0.5);
@@ -205,7 +205,7 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
     r.message += "; warning: " + std::to_string(r.competing_objects) +
                  " other object(s) of at least half "
                  "the selected one's area compete";
-  if (r.not_bimodal) r.message += "; warning: " + r.binarization.message;
+  if (r.not_bimodal) r.message += "; warning: " + bimodal_note;
 }
 
 PrimaryPerceptionFilter::PrimaryPerceptionFilter(std::string name) : Filter(std::move(name)) {

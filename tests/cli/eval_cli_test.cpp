@@ -1,0 +1,98 @@
+// grasp-cli eval (Jacquard format) and batch search: the real binary on a
+// synthetic dataset / folder drawn by the test.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "support/test_support.hpp"
+
+namespace {
+
+struct Run {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Run cli(const std::string& dir, const std::string& args) {
+  const std::string out = dir + "/stdout.txt", err = dir + "/stderr.txt";
+  const std::string cmd = std::string("'") + GW_CLI_PATH + "' " + args + " >'" + out + "' 2>'" + err + "'";
+  const int st = std::system(cmd.c_str());
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out), slurp(err)};
+}
+
+/// View i: a 200 x 30 bar (gray 230 on 30), true mask, grasps across its middle.
+void writeView(const std::string& dir, int i) {
+  const std::string base = dir + "/" + std::to_string(i) + "_bar";
+  const cv::Point2d c(200 + 5 * i, 150);
+  cv::imwrite(base + "_RGB.png",
+              gw::test::drawPolygon({400, 300}, gw::test::rotatedRect(c, 200, 30, 0), 230, 30));
+  cv::imwrite(base + "_mask.png", gw::test::drawPolygon({400, 300}, gw::test::rotatedRect(c, 200, 30, 0)));
+  std::ofstream g(base + "_grasps.txt");
+  for (int dx = -40; dx <= 40; dx += 10) g << c.x + dx << ";" << c.y << ";90;40;20\n";
+}
+
+TEST(EvalCli, PrintsRowsAndSummaryAndWritesJsonAndCsv) {
+  const std::string dir = gw::test::tempDir(), data = dir + "/data";
+  std::filesystem::create_directories(data);
+  for (int i = 0; i < 3; ++i) writeView(data, i);
+  const Run r = cli(dir, "eval '" + data + "' --format jacquard --json '" + dir + "/e.json' --csv '" + dir +
+                             "/e.csv' --failures '" + dir + "/fail'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("summary: 3 views, top-1 3/3"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir + "/e.json"));
+  EXPECT_EQ(j["summary"]["success_top1"], 3);
+  ASSERT_EQ(j["views"].size(), 3u);
+  EXPECT_TRUE(j["views"][0]["top"][0].contains("opening_px"));
+  const std::string csv = slurp(dir + "/e.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '
+'), 4);
+  const Run naive = cli(dir, "eval '" + data + "' --predictor naive --input mask --json -");
+  ASSERT_EQ(naive.code, 0) << naive.err;
+  EXPECT_EQ(nlohmann::json::parse(naive.out)["predictor"], "naive");
+}
+
+TEST(EvalCli, BadDatasetIsExit2NamingTheFolder) {
+  const std::string dir = gw::test::tempDir();
+  const Run r = cli(dir, "eval '" + dir + "/none' --format jacquard");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(dir + "/none"), std::string::npos) << r.err;
+  EXPECT_EQ(cli(dir, "eval '" + dir + "' --format cornell").code, 2);
+}
+
+TEST(BatchSearchCli, FolderGivesOneJsonLinePerImageAndNamesBadFiles) {
+  const std::string dir = gw::test::tempDir(), imgs = dir + "/imgs";
+  std::filesystem::create_directories(imgs);
+  for (int i = 0; i < 3; ++i)
+    cv::imwrite(
+        imgs + "/s" + std::to_string(i) + ".png",
+        gw::test::drawPolygon({320, 240}, gw::test::rotatedRect({160, 120}, 150, 60, 10.0 * i), 220, 30));
+  std::ofstream(imgs + "/broken.gif") << "GIF89a garbage";
+  const Run r = cli(dir, "search '" + imgs + "' --jobs 2");
+  EXPECT_EQ(r.code, 2);  // one unreadable file
+  EXPECT_NE(r.err.find("broken.gif"), std::string::npos) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  std::vector<nlohmann::json> rows;
+  while (std::getline(in, line)) rows.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(rows.size(), 4u);
+  int ok = 0;
+  for (const auto& j : rows) ok += j["status"] == "ok";
+  EXPECT_EQ(ok, 3);
+  EXPECT_TRUE(rows[1]["grasps"][0].contains("rectangle"));
+}
+
+}  // namespace
