@@ -58,8 +58,7 @@ TEST(EvalCli, PrintsRowsAndSummaryAndWritesJsonAndCsv) {
   ASSERT_EQ(j["views"].size(), 3u);
   EXPECT_TRUE(j["views"][0]["top"][0].contains("opening_px"));
   const std::string csv = slurp(dir + "/e.csv");
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '
-'), 4);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
   const Run naive = cli(dir, "eval '" + data + "' --predictor naive --input mask --json -");
   ASSERT_EQ(naive.code, 0) << naive.err;
   EXPECT_EQ(nlohmann::json::parse(naive.out)["predictor"], "naive");
