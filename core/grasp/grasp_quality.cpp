@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/cyclic_index.hpp"
 #include "common/error.hpp"
 
 namespace gw {
@@ -47,6 +48,23 @@ void gripperTerms(cv::Point2d p1, cv::Point2d p2, double fit1_px, double fit2_px
   t.range = (std::sqrt(d.dot(d)) + 2.0 * clearance_px) / std::max(1e-9, max_opening_px);
   const double s = arm.dot(f.major_axis), half = 0.5 * (f.major_hi_px - f.major_lo_px);
   t.ends = std::clamp(1.0 - std::min(s - f.major_lo_px, f.major_hi_px - s) / std::max(1e-9, half), 0.0, 1.0);
+}
+
+std::vector<double> flatRunFits(const std::vector<double>& curv, double alpha_deg, double spacing) {
+  const int n = static_cast<int>(curv.size());
+  std::vector<int> left(curv.size(), 0), right(curv.size(), 0);
+  auto flat = [&](int i) { return curv[static_cast<std::size_t>(wrapIndex(i, n))] >= alpha_deg; };
+  for (int pass = 0; pass < 2; ++pass)  // twice around so that runs crossing index 0 are counted
+    for (int i = 0; i < n; ++i) {
+      left[static_cast<std::size_t>(i)] =
+          flat(i - 1) ? std::min(n, left[static_cast<std::size_t>(wrapIndex(i - 1, n))] + 1) : 0;
+      const int j = n - 1 - i;
+      right[static_cast<std::size_t>(j)] =
+          flat(j + 1) ? std::min(n, right[static_cast<std::size_t>(wrapIndex(j + 1, n))] + 1) : 0;
+    }
+  std::vector<double> fit(curv.size());
+  for (std::size_t i = 0; i < curv.size(); ++i) fit[i] = (2.0 * std::min(left[i], right[i]) + 1.0) * spacing;
+  return fit;
 }
 
 }  // namespace gw

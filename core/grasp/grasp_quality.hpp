@@ -25,6 +25,7 @@
 // behaviour before these terms); "custom" = the quality_weight_* parameters.
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 #include "common/enum_table.hpp"
 #include "perception/object_description.hpp"
@@ -68,5 +69,11 @@ struct QualityTerms {
 /// The four new terms of contacts p1, p2 (formulas above).
 void gripperTerms(cv::Point2d p1, cv::Point2d p2, double fit1_px, double fit2_px, const QualityFrame& f,
                   double finger_width_px, double clearance_px, double max_opening_px, QualityTerms& t);
+
+/// Q_jaw's fit_i for every point of a contour from its curvature angles (deg):
+/// (2 min(left, right) + 1) spacing_px, left/right = consecutive points with
+/// alpha >= alpha_deg on each side (the run may wrap around the contour start).
+std::vector<double> flatRunFits(const std::vector<double>& curvature_deg, double alpha_deg,
+                                double spacing_px);
 
 }  // namespace gw

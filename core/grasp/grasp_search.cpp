@@ -19,6 +19,7 @@ struct ContourData {
   double spacing = 1;
   std::vector<cv::Point2d> normal;
   std::vector<int> sign;
+  std::vector<double> fit_px;  ///< length of the flat run (alpha >= alpha_deg) centred on each point
 };
 
 /// Geometry of a region kept for the pair tests.
@@ -66,7 +67,7 @@ Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, 
 /// region (exhaustive) or the points within the refinement radius of the
 /// region point at offset `mid` (0 <= mid < r.count).
 void candidates(const GraspRegion& r, int mid, int n, double spacing, const GraspParams& prm,
-                std::vector<int>& out, std::vector<double>& fit) {
+                const std::vector<double>& fit_px, std::vector<int>& out, std::vector<double>& fit) {
   out.clear();
   fit.clear();
   int lo = 0, hi = r.count - 1;
@@ -77,7 +78,7 @@ void candidates(const GraspRegion& r, int mid, int n, double spacing, const Gras
   }
   for (int o = lo; o <= hi; ++o) {
     out.push_back(wrapIndex(r.first + o, n));
-    fit.push_back((2.0 * std::min(o, r.count - 1 - o) + 1.0) * spacing);  // flat run centred on the point
+    fit.push_back(fit_px[static_cast<std::size_t>(out.back())]);
   }
 }
 
@@ -185,6 +186,10 @@ std::vector<ContourData> findRegions(const ObjectDescription& obj, const GraspPa
         if (ct.on_image_border[i]) region_curv[i] = -1;
     auto regs = regionsFromCurvature(static_cast<int>(c), region_curv, d.normal, d.sign, d.spacing, d.k, prm);
     res.regions.insert(res.regions.end(), regs.begin(), regs.end());
+    if (prm.quality_weight_jaw != 0)
+      d.fit_px = flatRunFits(res.curvature_deg[c], prm.alpha_deg, d.spacing);
+    else
+      d.fit_px.assign(ct.points.size(), 0.0);
   }
   return cd;
 }
@@ -275,8 +280,8 @@ Grasp refinePair(const ObjectDescription& obj, const CompatiblePair& pr, const G
   int bi = ra.center, bj = rb.center;
   double bfa = 0, bfb = 0;
   auto grid = [&](int mid_a, int mid_b) {
-    candidates(ra, mid_a, static_cast<int>(pa.size()), da.spacing, prm, ca, fa);
-    candidates(rb, mid_b, static_cast<int>(pb.size()), db.spacing, prm, cb, fb);
+    candidates(ra, mid_a, static_cast<int>(pa.size()), da.spacing, prm, da.fit_px, ca, fa);
+    candidates(rb, mid_b, static_cast<int>(pb.size()), db.spacing, prm, db.fit_px, cb, fb);
     for (std::size_t x = 0; x < ca.size(); ++x)
       for (std::size_t y = 0; y < cb.size(); ++y) {
         const auto ui = static_cast<std::size_t>(ca[x]), uj = static_cast<std::size_t>(cb[y]);

@@ -39,6 +39,7 @@ TEST(EvaluateGrasp, MatchesBruteForceOnAnEllipse) {
   const auto& pts = obj.external().points;
   const int n = static_cast<int>(pts.size());
   GraspParams prm;
+  prm.setWeights(presetWeights(QualityPreset::Thesis));  // the thesis quality, checked below
   const int k = kFromFingerWidth(prm.finger_width_px, meanPointSpacing(pts), pts.size());
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> pick(0, n - 1);

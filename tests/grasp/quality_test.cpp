@@ -73,3 +73,20 @@ TEST(GraspRectangle, OpeningAddsTheClearanceWithinTheRange) {
 
 }  // namespace
 }  // namespace gw
+
+namespace gw {
+namespace {
+
+TEST(GripperTerms, FlatRunFitsCountBothSidesAndWrap) {
+  // 10 points: flat except index 4; the run 5..3 wraps around the start.
+  std::vector<double> curv(10, 180.0);
+  curv[4] = 100;
+  const std::vector<double> fit = flatRunFits(curv, 160, 2.0);
+  EXPECT_DOUBLE_EQ(fit[4], (2 * 9 + 1) * 2.0);  // the point itself is not checked, only its neighbours
+  EXPECT_DOUBLE_EQ(fit[5], (2 * 0 + 1) * 2.0);  // its left neighbour (4) is not flat
+  EXPECT_DOUBLE_EQ(fit[9], (2 * 4 + 1) * 2.0);  // 4 flat on the left (5..8), 4 on the right (0..3)
+  EXPECT_DOUBLE_EQ(fit[0], (2 * 3 + 1) * 2.0);  // right: 1, 2, 3 -> 3
+}
+
+}  // namespace
+}  // namespace gw

@@ -129,8 +129,8 @@ TEST(SegmentationAuto, LabSceneKeepsTheThreshold) {
 
 TEST(SegmentationAuto, IgnoresBorderObjectsWhenAnObjectIsInside) {
   Scene sc = floorScene(215, false, 3);
-  cv::rectangle(sc.image, cv::Rect(0, 0, 120, 100), cv::Scalar(235, 235, 235),
-                cv::FILLED);  // larger, on the border
+  // Larger than the disc, touching the left border only (7% of the border strip).
+  cv::rectangle(sc.image, cv::Rect(0, 80, 100, 80), cv::Scalar(235, 235, 235), cv::FILLED);
   PerceptionParams p;
   p.segmentation.method = SegmentationMethod::BorderModel;
   const PerceptionResult r = perceive(sc.image, p);
