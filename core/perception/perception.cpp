@@ -117,18 +117,16 @@ PerceptionResult perceive(const cv::Mat& image, const PerceptionParams& params) 
 namespace {
 
 /// Why a threshold mask does not look like a lab scene's ("" when it does):
-/// (when the object class holds at least min_area_px2 pixels) no object at all,
-/// or the objects (>= min area) hold less than 80% of the
+/// no object at all, or the objects (>= min area) hold less than 80% of the
 /// object-class pixels (estimated from the sampled histogram): the rest is
 /// speckle, i.e. a textured background.
-std::string thresholdIncoherence(const PerceptionResult& r, int step, double min_area_px2) {
+std::string thresholdIncoherence(const PerceptionResult& r, int step) {
   const auto& h = r.binarization.histogram;
   double cls = 0;
   const bool bright = r.binarization.polarity == ObjectPolarity::BrightObject;
   for (int g = 0; g < static_cast<int>(h.size()); ++g)
     if ((g > r.binarization.threshold) == bright) cls += h[static_cast<std::size_t>(g)];
   cls *= static_cast<double>(std::max(1, step)) * std::max(1, step);
-  if (cls < min_area_px2) return "";  // (nearly) nothing in the object class: an empty scene
   if (r.objects.empty()) return "threshold found no object";
   double in_objects = 0;
   for (const ObjectDescription& o : r.objects) in_objects += o.moments.area_px2;
@@ -174,8 +172,7 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
   std::string bimodal_note = r.not_bimodal ? r.binarization.message : "";
   r.objects = extractObjects(r.binarization.mask, params.extraction);
   if (params.segmentation.method == SegmentationMethod::Auto && thresholded) {
-    const std::string why =
-        thresholdIncoherence(r, params.binarization.histogram_step_px, params.extraction.min_object_area_px2);
+    const std::string why = thresholdIncoherence(r, params.binarization.histogram_step_px);
     if (!why.empty()) {  // a textured background: fall back to the border model
       SegmentationParams sp = params.segmentation;
       sp.method = SegmentationMethod::BorderModel;
