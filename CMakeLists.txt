@@ -37,6 +37,9 @@ if(GW_SANITIZE)
 endif()
 
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)
+# What every target links: imgcodecs and videoio (~240 shared libraries between
+# them) are plugins loaded on first use (core/common/opencv_io.hpp).
+set(GW_OPENCV_LIBS opencv_core opencv_imgproc opencv_calib3d)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 

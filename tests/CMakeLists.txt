@@ -7,7 +7,7 @@ add_library(gw_test_support STATIC support/test_support.cpp support/test_support
   support/gif_reader.cpp support/gif_reader.hpp
   support/program_run.cpp support/program_run.hpp)
 target_include_directories(gw_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gw_test_support PUBLIC gw::core GTest::gtest)
+target_link_libraries(gw_test_support PUBLIC gw::core GTest::gtest opencv_imgcodecs)  # tests write images directly
 # Fallbacks for the environment (ctest drops all but the first ENVIRONMENT entry).
 # Set on one small source file (not the target) so the shared precompiled header stays reusable.
 set_source_files_properties(support/build_paths.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
@@ -24,7 +24,7 @@ gw_test_folder(polygon LIBS gw::polygon)
 gw_test_folder(bspline LIBS gw::bspline)
 gw_test_folder(camera LIBS gw::camera)
 gw_test_folder(simulation LIBS gw::simulation)
-gw_test_folder(sources LIBS gw::sources)
+gw_test_folder(sources LIBS gw::sources opencv_videoio)  # writes test videos (cv::VideoWriter)
 gw_test_folder(tracking LIBS gw::tracking)
 gw_test_folder(target LIBS gw::target)
 gw_test_folder(control LIBS gw::control)
@@ -84,7 +84,7 @@ if(GW_BUILD_GUI)
       PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;GW_SHARED_DATA=${GW_SHARED_DATA};GW_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endfunction()
   gw_gui_test_folder(widgets LIBS gw_widgets)
-  gw_gui_test_folder(app LIBS gw_workbench_lib)
+  gw_gui_test_folder(app LIBS gw_workbench_lib opencv_videoio)  # writes a test video
   if(GW_HAVE_DDS)  # Robot > DDS with the robot in grasp-robot (tests/app/robot_dds_test.cpp)
     add_dependencies(gw_test_app grasp-robot)
     target_compile_definitions(gw_test_app PRIVATE GW_ROBOT_PATH="$<TARGET_FILE:grasp-robot>")

@@ -1,10 +1,12 @@
 #include "contour_input.hpp"
 
 #include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgcodecs.hpp>  // IMREAD_* flags (the codecs are a plugin: common/opencv_io.hpp)
 
 #include "common/error.hpp"
 #include "common/file_io.hpp"
+#include "common/image_file.hpp"
+#include "common/opencv_io.hpp"
 #include "perception/perception.hpp"
 #include "polygon/points_file.hpp"
 
@@ -17,9 +19,11 @@ std::vector<cv::Point2d> loadContourInput(const std::string& path, const Paramet
   if (bytes.empty()) throw InputError(path, "empty file");
   cv::Mat img;
   try {
-    img = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
-                       cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
+    img = looksLikeGif(bytes) ? readImageFile(path)
+                              : decodeImageBytes(bytes, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
   } catch (const cv::Exception&) {
+    img.release();
+  } catch (const InputError&) {
     img.release();
   }
   if (img.empty())

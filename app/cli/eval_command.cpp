@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <iostream>
 #include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <thread>
 
@@ -14,6 +13,7 @@
 #include "common/error.hpp"
 #include "common/file_io.hpp"
 #include "common/image_file.hpp"
+#include "common/opencv_io.hpp"
 #include "evaluation/evaluation_drawing.hpp"
 #include "evaluation/grasp_evaluation.hpp"
 #include "grasp_json.hpp"
@@ -88,7 +88,7 @@ void writeFailures(const std::string& dir, const std::vector<DatasetView>& views
     cv::Mat1b mask;
     if (!views[i].mask_path.empty()) mask = readImageFile(views[i].mask_path, ImageReadMode::Gray8) > 127;
     std::vector<uchar> png;
-    cv::imencode(".png", evaluationOverlay(image, rows[i], mask, opt.metric), png);
+    encodeImageBytes(".png", evaluationOverlay(image, rows[i], mask, opt.metric), png);
     writeFileAtomic((std::filesystem::path(dir) / (rows[i].name + "_failure.png")).string(),
                     std::string(png.begin(), png.end()));
   }

@@ -2,7 +2,6 @@
 // pair of images of the rectangular template and store it in the calibration file.
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "camera/calibration_io.hpp"
 #include "command.hpp"

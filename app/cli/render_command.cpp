@@ -12,12 +12,11 @@
 #include <string>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "camera/calibration_io.hpp"
 #include "command.hpp"
 #include "common/error.hpp"
 #include "common/file_io.hpp"
+#include "common/opencv_io.hpp"
 #include "options.hpp"
 #include "simulation/scene.hpp"
 #include "simulation/simulated_world.hpp"
@@ -28,7 +27,7 @@ namespace {
 
 void writePng(const std::string& path, const cv::Mat& img) {
   std::vector<uchar> buf;
-  if (!cv::imencode(".png", img, buf)) throw InputError(path, "cannot encode PNG");
+  if (!encodeImageBytes(".png", img, buf)) throw InputError(path, "cannot encode PNG");
   writeFileAtomic(path, std::string(buf.begin(), buf.end()));
 }
 

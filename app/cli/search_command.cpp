@@ -7,13 +7,13 @@
 #include <iostream>
 #include <map>
 #include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <thread>
 
 #include "command.hpp"
 #include "common/error.hpp"
 #include "common/file_io.hpp"
 #include "common/image_file.hpp"
+#include "common/opencv_io.hpp"
 #include "evaluation/batch_search.hpp"
 #include "grasp/grasp_drawing.hpp"
 #include "grasp/grasp_search.hpp"
@@ -72,7 +72,7 @@ void writeOverlay(const std::string& path, const cv::Mat& image, const Perceptio
   std::vector<uchar> buf;
   bool ok = false;
   try {
-    ok = cv::imencode(ext, canvas, buf);
+    ok = encodeImageBytes(ext, canvas, buf);
   } catch (const cv::Exception&) {
     ok = false;
   }

@@ -6,11 +6,12 @@
 
 #include <cstdio>
 #include <cstring>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgcodecs.hpp>  // IMREAD_* flags only (the decoder is the plugin)
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.hpp"
 #include "common/file_io.hpp"
+#include "common/opencv_io.hpp"
 
 namespace gw {
 namespace {
@@ -119,7 +120,7 @@ cv::Mat decodeGif(const std::string& bytes, std::string& problem) {
     problem = std::string("not a readable GIF (") + GifErrorString(err) + ")";
     return {};
   }
-  if (DGifSlurp(gif.get()) != GIF_OK && gif->ImageCount < 1) {
+  if (DGifSlurp(gif.get()) != GIF_OK) {  // a defective raster is refused, not half-painted
     problem = std::string("corrupt GIF (") + GifErrorString(gif->Error) + ")";
     return {};
   }
@@ -146,9 +147,8 @@ cv::Mat readImageFile(const std::string& path, ImageReadMode mode) {
   } else {
     try {
       const StderrSilencer quiet;
-      const cv::Mat buf(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
-      img = cv::imdecode(buf, mode == ImageReadMode::Gray8 ? cv::IMREAD_GRAYSCALE
-                                                           : cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
+      img = decodeImageBytes(bytes, mode == ImageReadMode::Gray8 ? cv::IMREAD_GRAYSCALE
+                                                                 : cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
     } catch (const cv::Exception&) {
       img.release();
     }

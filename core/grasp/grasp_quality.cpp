@@ -45,7 +45,8 @@ void gripperTerms(cv::Point2d p1, cv::Point2d p2, double fit1_px, double fit2_px
   const double fw = std::max(1e-9, finger_width_px);
   t.jaw = 0.5 * (std::max(0.0, 1.0 - fit1_px / fw) + std::max(0.0, 1.0 - fit2_px / fw));
   const cv::Point2d d = p2 - p1;
-  t.range = (std::sqrt(d.dot(d)) + 2.0 * clearance_px) / std::max(1e-9, max_opening_px);
+  const double usable = std::min(max_opening_px, f.major_hi_px - f.major_lo_px);
+  t.range = (std::sqrt(d.dot(d)) + 2.0 * clearance_px) / std::max(1e-9, usable);
   const double s = arm.dot(f.major_axis), half = 0.5 * (f.major_hi_px - f.major_lo_px);
   t.ends = std::clamp(1.0 - std::min(s - f.major_lo_px, f.major_hi_px - s) / std::max(1e-9, half), 0.0, 1.0);
 }

@@ -12,8 +12,12 @@
 //   Q_jaw    = mean_i max(0, 1 - fit_i / finger_width_px)
 //              (fit_i = length of flat contour (alpha_i >= alpha_deg) centred
 //              on contact i, px: both jaws must sit on their regions)
-//   Q_range  = (|p1 p2| + 2 clearance_px) / max_opening_px
-//              (share of the gripper's range the pre-grasp opening uses)
+//   Q_range  = (|p1 p2| + 2 clearance_px) / min(max_opening_px, L)
+//              (share of the usable range the pre-grasp opening takes: the
+//              gripper's range, or the object's length L = s_hi - s_lo below
+//              when the gripper opens wider than that -- the default
+//              max_opening_px is "no limit", and a grasp across the object's
+//              narrow side is then still preferred to one along its length)
 //   Q_ends   = 1 - min(s - s_lo, s_hi - s) / ((s_hi - s_lo) / 2)
 //              (s = projection of m on the major (minimum-inertia) axis,
 //              [s_lo, s_hi] the object's extent along it: 0 in the middle,

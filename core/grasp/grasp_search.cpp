@@ -6,6 +6,7 @@
 
 #include "common/cyclic_index.hpp"
 #include "common/geometry.hpp"
+#include "grasp/grasp_regions.hpp"
 
 namespace gw {
 namespace {
@@ -95,72 +96,6 @@ int seedOffset(const GraspRegion& r, const std::vector<cv::Point2d>& pts, cv::Po
 }
 
 }  // namespace
-
-static std::vector<GraspRegion> regionsFromCurvature(int contour_index, const std::vector<double>& curv,
-                                                     const std::vector<cv::Point2d>& nrm,
-                                                     const std::vector<int>& sign, double spacing, int k,
-                                                     const GraspParams& prm) {
-  std::vector<GraspRegion> out;
-  const int n = static_cast<int>(curv.size());
-  if (n < 3 || static_cast<int>(nrm.size()) != n) return out;
-  const bool bending = prm.region_accumulation == RegionAccumulation::Bending;
-  if (bending && static_cast<int>(sign.size()) != n) return out;
-  const double limit = bending ? prm.region_bending_limit_deg : prm.region_excess_limit_deg;
-  const double inv_gain = 1.0 / bendingGain(prm.curvature_function, k);
-  double acc = 0;
-  // Start right after a non-flat point so that no region is cut by the index origin.
-  int start = 0;
-  for (int i = 0; i < n; ++i)
-    if (curv[static_cast<std::size_t>(i)] < prm.alpha_deg) {
-      start = i + 1;
-      break;
-    }
-  GraspRegion cur;
-  bool open = false;
-  auto close = [&] {
-    if (!open) return;
-    open = false;
-    if (cur.count * spacing < prm.min_region_length_px || cur.count < 1) return;
-    cv::Point2d ns(0, 0);
-    for (int o = 0; o < cur.count; ++o) ns += nrm[static_cast<std::size_t>(wrapIndex(cur.first + o, n))];
-    cur.normal = unit(ns);
-    cur.center = wrapIndex(cur.first + (cur.count - 1) / 2, n);
-    out.push_back(cur);
-  };
-  for (int s = 0; s < n; ++s) {
-    const int i = wrapIndex(start + s, n);
-    const double a = curv[static_cast<std::size_t>(i)];
-    if (a < prm.alpha_deg) {
-      close();
-      continue;
-    }
-    if (!open) {
-      acc = 0;
-      cur = GraspRegion{};
-      cur.contour = contour_index;
-      cur.first = i;
-      open = true;
-    }
-    cur.last = i;
-    ++cur.count;
-    acc += bending ? sign[static_cast<std::size_t>(i)] * (180.0 - a) * inv_gain : a - prm.alpha_deg;
-    cur.accumulated_curvature = std::abs(acc);
-    if (cur.accumulated_curvature >= limit) close();
-  }
-  close();
-  return out;
-}
-
-std::vector<GraspRegion> extractRegions(const Contour& contour, int contour_index,
-                                        const std::vector<double>& curv, const std::vector<cv::Point2d>& nrm,
-                                        const GraspParams& prm) {
-  const double spacing = std::max(1e-9, meanPointSpacing(contour.points));
-  const int k = kFromFingerWidth(prm.finger_width_px, spacing, contour.points.size());
-  std::vector<int> sign;
-  if (prm.region_accumulation == RegionAccumulation::Bending) sign = turnSigns(contour.points, k);
-  if (curv.size() != contour.points.size()) return {};
-  return regionsFromCurvature(contour_index, curv, nrm, sign, spacing, k, prm);
-}
 
 namespace {
 

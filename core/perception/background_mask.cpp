@@ -1,5 +1,6 @@
 #include "perception/background_mask.hpp"
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 
 namespace gw {
@@ -35,6 +36,33 @@ double objectScore(const cv::Mat1b& mask, const cv::Mat1f& gradient) {
   double g = 0;
   for (const cv::Point& p : *best) g += gradient(p);
   return best_area * g / static_cast<double>(best->size());
+}
+
+int dropSmallCores(cv::Mat1b& mask, const cv::Mat1f& distance, double min_area_px2) {
+  if (mask.empty() || distance.size() != mask.size() || min_area_px2 <= 0) return 0;
+  cv::Mat1i labels;
+  const int n = cv::connectedComponents(mask, labels, 8, CV_32S);
+  if (n <= 1) return 0;
+  std::vector<std::vector<float>> values(static_cast<std::size_t>(n));
+  for (int v = 0; v < mask.rows; ++v)
+    for (int u = 0; u < mask.cols; ++u)
+      if (const int l = labels(v, u); l > 0) values[static_cast<std::size_t>(l)].push_back(distance(v, u));
+  std::vector<char> drop(static_cast<std::size_t>(n), 0);
+  int removed = 0;
+  for (std::size_t l = 1; l < values.size(); ++l) {
+    std::vector<float>& d = values[l];
+    if (static_cast<double>(d.size()) >= 4 * min_area_px2) continue;  // large enough whatever its contrast
+    const auto k = static_cast<long>(0.9 * static_cast<double>(d.size() - 1));
+    std::nth_element(d.begin(), d.begin() + k, d.end());
+    const float half = 0.5f * d[static_cast<std::size_t>(k)];
+    const auto core = std::count_if(d.begin(), d.end(), [half](float x) { return x >= half; });
+    if (static_cast<double>(core) < min_area_px2) drop[l] = 1, ++removed;
+  }
+  if (removed == 0) return 0;
+  for (int v = 0; v < mask.rows; ++v)
+    for (int u = 0; u < mask.cols; ++u)
+      if (drop[static_cast<std::size_t>(labels(v, u))]) mask(v, u) = 0;
+  return removed;
 }
 
 bool grabCutRefine(const cv::Mat& image, cv::Mat1b& mask, int iterations, int ring_px) {

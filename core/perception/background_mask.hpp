@@ -26,6 +26,14 @@ cv::Mat1f gradientMagnitude(const cv::Mat& image);
 /// the mean of `gradient` along that region's outer outline (0 for an empty mask).
 double objectScore(const cv::Mat1b& mask, const cv::Mat1f& gradient);
 
+/// Removes from `mask` every 8-connected region whose half-contrast core --
+/// its pixels with distance >= half the region's contrast C, where a blurred
+/// step edge has its true position; C = the 90th percentile of the region's
+/// distances (robust to a few extreme pixels) -- is smaller than min_area_px2:
+/// the smoothing spreads a speck of a few pixels into a blob many times its
+/// size, which must not pass for an object. Returns the number removed.
+int dropSmallCores(cv::Mat1b& mask, const cv::Mat1f& distance, double min_area_px2);
+
 /// GrabCut (OpenCV) on the mask's bounding box plus a margin, seeded by the
 /// mask: eroded by ring_px = sure object, mask = probable object, a ring of
 /// 2 ring_px around it = probable background, the rest = sure background.

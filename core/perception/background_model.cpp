@@ -117,7 +117,11 @@ cv::Mat3f channels(const cv::Mat& image, const BorderModelParams& p, bool& colou
   if (src.depth() != CV_8U) cv::normalize(src, src, 0, 255, cv::NORM_MINMAX, CV_8U);
   colour = src.channels() == 3 && p.use_colour;
   if (src.channels() == 3 && !colour) cv::cvtColor(src, src, cv::COLOR_BGR2GRAY);
-  if (p.blur_sigma_px > 0) cv::GaussianBlur(src, src, cv::Size(), p.blur_sigma_px);
+  if (p.blur_sigma_px > 0) {  // into a new buffer: src may still be the caller's image
+    cv::Mat blurred;
+    cv::GaussianBlur(src, blurred, cv::Size(), p.blur_sigma_px);
+    src = blurred;
+  }
   cv::Mat f;
   src.convertTo(f, CV_32F, 1.0 / 255.0);
   cv::Mat3f out;
@@ -179,11 +183,15 @@ cv::Mat1f distanceImage(const cv::Mat3f& res, cv::Vec3d sigma, double sign, bool
   return d;
 }
 
+/// Quantile q of D over the border strip's background pixels: those within
+/// kBackgroundMaxSigma of the model (beyond is an object cut by the border,
+/// which must not raise the threshold above the object inside).
+constexpr float kBackgroundMaxSigma = 6.0f;
 double borderQuantile(const cv::Mat1f& d, int w, double q) {
   std::vector<float> vals;
   for (int v = 0; v < d.rows; ++v)
     for (int u = 0; u < d.cols; ++u)
-      if (inStrip(u, v, d.size(), w)) vals.push_back(d(v, u));
+      if (inStrip(u, v, d.size(), w) && d(v, u) <= kBackgroundMaxSigma) vals.push_back(d(v, u));
   if (vals.empty()) return 0;
   const auto k = static_cast<long>(std::clamp(q, 0.0, 1.0) * static_cast<double>(vals.size() - 1));
   std::nth_element(vals.begin(), vals.begin() + k, vals.end());
@@ -220,6 +228,7 @@ BorderModelResult segmentByBorderModel(const cv::Mat& image, const BorderModelPa
     c.threshold_sigma = std::max(p.min_threshold_sigma, p.threshold_factor * c.border_quantile_sigma);
     c.mask = c.distance > c.threshold_sigma;
     morphClean(c.mask, p.morph_radius_px);
+    dropSmallCores(c.mask, c.distance, p.min_core_area_px2);
     return c;
   };
   PolarityCandidate best;
@@ -228,7 +237,12 @@ BorderModelResult segmentByBorderModel(const cv::Mat& image, const BorderModelPa
   } else {
     PolarityCandidate bright = candidate(ObjectPolarity::BrightObject),
                       dark = candidate(ObjectPolarity::DarkObject);
-    const cv::Mat1f grad = gradientMagnitude(image);
+    cv::Mat smooth;  // the score's gradient is taken on the smoothed image (texture off)
+    if (p.blur_sigma_px > 0)
+      cv::GaussianBlur(image, smooth, cv::Size(), p.blur_sigma_px);
+    else
+      smooth = image;
+    const cv::Mat1f grad = gradientMagnitude(smooth);
     bright.score = objectScore(bright.mask, grad);
     dark.score = objectScore(dark.mask, grad);
     best = bright.score >= dark.score ? std::move(bright) : std::move(dark);

@@ -21,9 +21,11 @@
 //     (r_a / sigma_a)^2 + (r_b / sigma_b)^2) (gray: the L term only), so
 //     shadows (darker than a bright object's floor) are not object.
 //  5. Threshold from the data: t = threshold_factor * q_border, q_border the
-//     border_quantile of D over the border strip (how far the background
-//     itself strays), at least min_threshold_sigma.
-//  6. Clean-up: opening then closing with a disc of morph_radius_px.
+//     border_quantile of D over the border strip's background pixels (D <= 6:
+//     how far the background itself strays; an object cut by the border is
+//     not background), at least min_threshold_sigma.
+//  6. Clean-up: opening then closing with a disc of morph_radius_px; regions
+//     whose half-contrast core is below min_core_area_px2 are dropped.
 //  7. Optional GrabCut (OpenCV, grabcut_iterations) on the object's bounding
 //     box plus a margin, seeded by the mask: eroded mask = sure object,
 //     mask = probable object, a ring around it = probable background, the
@@ -55,7 +57,10 @@ struct BorderModelParams {
   double min_threshold_sigma = 3;  ///< lower bound of t, sigmas
   double min_sigma = 0.5;          ///< floor of each channel's sigma (L*a*b* units)
   int morph_radius_px = 2;         ///< opening + closing disc radius (0 = off)
-  bool grabcut = false;            ///< refine with GrabCut
+  /// Regions whose half-contrast core is smaller are dropped (dropSmallCores();
+  /// perception sets it to min_object_area_px2; 0 = off).
+  double min_core_area_px2 = 0;
+  bool grabcut = false;  ///< refine with GrabCut
   int grabcut_iterations = 3;
   bool use_colour = true;  ///< L*a*b* for colour images (false: gray only)
 };

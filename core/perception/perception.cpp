@@ -7,7 +7,58 @@
 
 namespace gw {
 
-const ParamTable<PerceptionParams>& PerceptionParams::table() {
+namespace {
+
+/// The rows of SegmentationParams (segmentation.hpp) in the perception group.
+std::vector<ParamField<PerceptionParams>> segmentationFields() {
+  using F = ParamFields<PerceptionParams>;
+  return {
+      F::choice(
+          "segmentation_method", [](auto& s) -> auto& { return s.segmentation.method; },
+          kSegmentationMethodTable,
+          "Segmentation: histogram threshold (lab scenes), background model from the image border "
+          "(textured floor), the same refined by GrabCut, or auto (says why in the status)"),
+      F::real(
+          "border_fraction", [](auto& s) -> auto& { return s.segmentation.border_model.border_fraction; },
+          0.005, 0.4, "", "Width of the border strip that models the background, fraction of min(w, h)"),
+      F::real(
+          "background_blur_sigma_px",
+          [](auto& s) -> auto& { return s.segmentation.border_model.blur_sigma_px; }, 0.0, 50.0, "px",
+          "Gaussian smoothing against the background texture before the distance (0 = off)"),
+      F::choice(
+          "background_surface", [](auto& s) -> auto& { return s.segmentation.border_model.surface; },
+          kBackgroundSurfaceTable, "Background model: surface fitted to each channel over the border strip"),
+      F::real(
+          "background_quantile", [](auto& s) -> auto& { return s.segmentation.border_model.border_quantile; },
+          0.5, 1.0, "", "Quantile of the border's own distances that sets the object threshold"),
+      F::real(
+          "background_threshold_factor",
+          [](auto& s) -> auto& { return s.segmentation.border_model.threshold_factor; }, 0.1, 100.0, "",
+          "Object threshold = this factor x the border quantile of the distance"),
+      F::real(
+          "background_min_threshold_sigma",
+          [](auto& s) -> auto& { return s.segmentation.border_model.min_threshold_sigma; }, 0.0, 100.0,
+          "sigma", "Lower bound of the object threshold, in background standard deviations"),
+      F::integer(
+          "morph_radius_px", [](auto& s) -> auto& { return s.segmentation.border_model.morph_radius_px; }, 0,
+          50, "px", "Opening + closing radius of the border-model mask (0 = off)"),
+      F::integer(
+          "grabcut_iterations",
+          [](auto& s) -> auto& { return s.segmentation.border_model.grabcut_iterations; }, 1, 20, "",
+          "GrabCut iterations (border_model_grabcut)"),
+      F::boolean(
+          "use_colour", [](auto& s) -> auto& { return s.segmentation.border_model.use_colour; },
+          "Border model in L*a*b* colour (off: gray only)"),
+      F::choice(
+          "border_objects", [](auto& s) -> auto& { return s.segmentation.border_objects; },
+          kBorderObjectsTable,
+          "Objects touching the image border: ignored when another object does not (auto = with the "
+          "border-model methods)"),
+  };
+}
+
+/// The binarization, extraction and selection rows.
+std::vector<ParamField<PerceptionParams>> thesisFields() {
   using F = ParamFields<PerceptionParams>;
   // The reference point is written back as -1 (image centre) when negative.
   auto reference = [](const char* name, double cv::Point2d::*axis, const char* description) {
@@ -18,89 +69,53 @@ const ParamTable<PerceptionParams>& PerceptionParams::table() {
     };
     return f;
   };
-  static const ParamTable<PerceptionParams> t(
-      "perception",
-      {
-          F::choice(
-              "threshold_method", [](auto& s) -> auto& { return s.binarization.threshold_method; },
-              kThresholdMethodTable,
-              "Binarization threshold: histogram valley (minimum) method, Otsu, or manual"),
-          F::integer(
-              "manual_threshold", [](auto& s) -> auto& { return s.binarization.manual_threshold; }, 0, 255,
-              "gray", "Gray level of the manual threshold (object/background border)"),
-          F::choice(
-              "object_polarity", [](auto& s) -> auto& { return s.binarization.polarity; },
-              kObjectPolarityTable,
-              "Object polarity: auto = background is the class dominating the image border"),
-          F::real(
-              "bimodal_max_valley_ratio",
-              [](auto& s) -> auto& { return s.binarization.bimodal_max_valley_ratio; }, 0.0, 1.0, "",
-              "Histogram is bimodal if valley <= this fraction of the lower mode"),
-          F::integer(
-              "histogram_step_px", [](auto& s) -> auto& { return s.binarization.histogram_step_px; }, 1, 16,
-              "px", "Histogram counts one pixel every this many in u and v (1 = all)"),
-          F::real(
-              "smoothing_sigma_px", [](auto& s) -> auto& { return s.extraction.smoothing_sigma_px; }, 0.0,
-              50.0, "px", "Gaussian smoothing of each contour along its length (0 = off)"),
-          F::integer(
-              "sampling_m", [](auto& s) -> auto& { return s.extraction.sampling_m; }, 1, 100, "",
-              "m-sampling: keep one contour point in m as reference point"),
-          F::real(
-              "min_object_area_px2", [](auto& s) -> auto& { return s.extraction.min_object_area_px2; }, 0.0,
-              1e9, "px2", "Objects with a smaller area (holes subtracted) are ignored"),
-          F::real(
-              "min_hole_area_px2", [](auto& s) -> auto& { return s.extraction.min_hole_area_px2; }, 0.0, 1e9,
-              "px2", "Holes with a smaller area are ignored (0 = keep all)"),
-          F::choice("object_selection", &PerceptionParams::selection, kObjectSelectionTable,
-                    "Object selection: by area, or by centroid distance to the reference point"),
-          reference("reference_u_px", &cv::Point2d::x,
-                    "Reference point u for closest/farthest selection (negative = image centre)"),
-          reference("reference_v_px", &cv::Point2d::y,
-                    "Reference point v for closest/farthest selection (negative = image centre)"),
-          F::choice(
-              "segmentation_method", [](auto& s) -> auto& { return s.segmentation.method; },
-              kSegmentationMethodTable,
-              "Segmentation: histogram threshold (lab scenes), background model from the image border "
-              "(textured floor), the same refined by GrabCut, or auto (says why in the status)"),
-          F::real(
-              "border_fraction", [](auto& s) -> auto& { return s.segmentation.border_model.border_fraction; },
-              0.005, 0.4, "", "Width of the border strip that models the background, fraction of min(w, h)"),
-          F::real(
-              "background_blur_sigma_px",
-              [](auto& s) -> auto& { return s.segmentation.border_model.blur_sigma_px; }, 0.0, 50.0, "px",
-              "Gaussian smoothing against the background texture before the distance (0 = off)"),
-          F::choice(
-              "background_surface", [](auto& s) -> auto& { return s.segmentation.border_model.surface; },
-              kBackgroundSurfaceTable,
-              "Background model: surface fitted to each channel over the border strip"),
-          F::real(
-              "background_quantile",
-              [](auto& s) -> auto& { return s.segmentation.border_model.border_quantile; }, 0.5, 1.0, "",
-              "Quantile of the border's own distances that sets the object threshold"),
-          F::real(
-              "background_threshold_factor",
-              [](auto& s) -> auto& { return s.segmentation.border_model.threshold_factor; }, 0.1, 100.0, "",
-              "Object threshold = this factor x the border quantile of the distance"),
-          F::real(
-              "background_min_threshold_sigma",
-              [](auto& s) -> auto& { return s.segmentation.border_model.min_threshold_sigma; }, 0.0, 100.0,
-              "sigma", "Lower bound of the object threshold, in background standard deviations"),
-          F::integer(
-              "morph_radius_px", [](auto& s) -> auto& { return s.segmentation.border_model.morph_radius_px; },
-              0, 50, "px", "Opening + closing radius of the border-model mask (0 = off)"),
-          F::integer(
-              "grabcut_iterations",
-              [](auto& s) -> auto& { return s.segmentation.border_model.grabcut_iterations; }, 1, 20, "",
-              "GrabCut iterations (border_model_grabcut)"),
-          F::boolean(
-              "use_colour", [](auto& s) -> auto& { return s.segmentation.border_model.use_colour; },
-              "Border model in L*a*b* colour (off: gray only)"),
-          F::choice(
-              "border_objects", [](auto& s) -> auto& { return s.segmentation.border_objects; },
-              kBorderObjectsTable,
-              "Objects touching the image border: ignored when another object does not (auto = with the "
-              "border-model methods)"),
-      });
+  return {
+      F::choice(
+          "threshold_method", [](auto& s) -> auto& { return s.binarization.threshold_method; },
+          kThresholdMethodTable,
+          "Binarization threshold: histogram valley (minimum) method, Otsu, or manual"),
+      F::integer(
+          "manual_threshold", [](auto& s) -> auto& { return s.binarization.manual_threshold; }, 0, 255,
+          "gray", "Gray level of the manual threshold (object/background border)"),
+      F::choice(
+          "object_polarity", [](auto& s) -> auto& { return s.binarization.polarity; }, kObjectPolarityTable,
+          "Object polarity: auto = background is the class dominating the image border"),
+      F::real(
+          "bimodal_max_valley_ratio",
+          [](auto& s) -> auto& { return s.binarization.bimodal_max_valley_ratio; }, 0.0, 1.0, "",
+          "Histogram is bimodal if valley <= this fraction of the lower mode"),
+      F::integer(
+          "histogram_step_px", [](auto& s) -> auto& { return s.binarization.histogram_step_px; }, 1, 16, "px",
+          "Histogram counts one pixel every this many in u and v (1 = all)"),
+      F::real(
+          "smoothing_sigma_px", [](auto& s) -> auto& { return s.extraction.smoothing_sigma_px; }, 0.0, 50.0,
+          "px", "Gaussian smoothing of each contour along its length (0 = off)"),
+      F::integer(
+          "sampling_m", [](auto& s) -> auto& { return s.extraction.sampling_m; }, 1, 100, "",
+          "m-sampling: keep one contour point in m as reference point"),
+      F::real(
+          "min_object_area_px2", [](auto& s) -> auto& { return s.extraction.min_object_area_px2; }, 0.0, 1e9,
+          "px2", "Objects with a smaller area (holes subtracted) are ignored"),
+      F::real(
+          "min_hole_area_px2", [](auto& s) -> auto& { return s.extraction.min_hole_area_px2; }, 0.0, 1e9,
+          "px2", "Holes with a smaller area are ignored (0 = keep all)"),
+      F::choice("object_selection", &PerceptionParams::selection, kObjectSelectionTable,
+                "Object selection: by area, or by centroid distance to the reference point"),
+      reference("reference_u_px", &cv::Point2d::x,
+                "Reference point u for closest/farthest selection (negative = image centre)"),
+      reference("reference_v_px", &cv::Point2d::y,
+                "Reference point v for closest/farthest selection (negative = image centre)"),
+  };
+}
+
+}  // namespace
+
+const ParamTable<PerceptionParams>& PerceptionParams::table() {
+  static const ParamTable<PerceptionParams> t("perception", [] {
+    std::vector<ParamField<PerceptionParams>> fields = thesisFields();
+    for (auto& f : segmentationFields()) fields.push_back(std::move(f));
+    return fields;
+  }());
   return t;
 }
 
@@ -161,7 +176,9 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
   r.competing_objects = 0;
   r.not_bimodal = false;
   r.reference_px = params.reference_px;
-  r.segmentation = segmentImage(image, params.segmentation, params.binarization, r.binarization);
+  SegmentationParams seg = params.segmentation;
+  seg.border_model.min_core_area_px2 = params.extraction.min_object_area_px2;
+  r.segmentation = segmentImage(image, seg, params.binarization, r.binarization);
   if (image.empty() || r.binarization.mask.empty()) {
     r.status = PerceptionStatus::EmptyImage;
     r.message = "empty image";
@@ -174,7 +191,7 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
   if (params.segmentation.method == SegmentationMethod::Auto && thresholded) {
     const std::string why = thresholdIncoherence(r, params.binarization.histogram_step_px);
     if (!why.empty()) {  // a textured background: fall back to the border model
-      SegmentationParams sp = params.segmentation;
+      SegmentationParams sp = seg;
       sp.method = SegmentationMethod::BorderModel;
       r.segmentation = segmentImage(image, sp, params.binarization, r.binarization);
       r.segmentation.reason = "auto: " + why + " -> border_model";

@@ -4,13 +4,12 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "camera/calibration_io.hpp"
 #include "camera/json_fields.hpp"
 #include "common/error.hpp"
 #include "common/file_io.hpp"
 #include "common/geometry.hpp"
+#include "common/image_file.hpp"
 
 namespace gw {
 
@@ -76,9 +75,13 @@ PlanarObject objectFrom(const JsonFields& f, const std::string& scene_path) {
     o.name = name;
     if (f.has("texture_file")) {
       const std::string tex = resolve(scene_path, f.text("texture_file"));
-      cv::Mat t = cv::imread(tex, cv::IMREAD_GRAYSCALE);
-      if (t.empty()) f.fail("texture_file", tex + ": cannot read image");
-      cv::Mat mask = cv::imread(file, cv::IMREAD_GRAYSCALE);
+      cv::Mat t, mask;
+      try {
+        t = readImageFile(tex, ImageReadMode::Gray8);
+        mask = readImageFile(file, ImageReadMode::Gray8);
+      } catch (const InputError& e) {
+        f.fail("texture_file", e.what());
+      }
       if (t.size() != mask.size())
         f.fail("texture_file", "must have the size of the silhouette image (" + std::to_string(mask.cols) +
                                    "x" + std::to_string(mask.rows) + ")");

@@ -6,12 +6,12 @@
 #include <map>
 #include <set>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "camera/calibration_io.hpp"
 #include "common/error.hpp"
 #include "common/image_file.hpp"
+#include "common/opencv_io.hpp"
 #include "sources/pose_csv.hpp"
 
 namespace fs = std::filesystem;
@@ -254,14 +254,17 @@ VideoFileSource::VideoFileSource(const std::string& path) : path_(path) {
   if (!fs::is_regular_file(path)) throw InputError(path, "video file does not exist");
   bool ok = false;
   try {
-    ok = cap_.open(path);
+    cap_ = newVideoCapture();  // loads the videoio plugin (common/opencv_io.hpp)
+    ok = cap_->open(path);
   } catch (const cv::Exception& e) {
     throw InputError(path, std::string("cannot open video: ") + e.err);
+  } catch (const Error& e) {
+    throw InputError(path, e.what());
   }
-  if (!ok || !cap_.isOpened()) throw InputError(path, "cannot open video (unsupported format or codec)");
-  const double n = cap_.get(cv::CAP_PROP_FRAME_COUNT);
+  if (!ok || !cap_->isOpened()) throw InputError(path, "cannot open video (unsupported format or codec)");
+  const double n = cap_->get(cv::CAP_PROP_FRAME_COUNT);
   count_ = n > 0 ? static_cast<int>(n) : -1;
-  const double fps = cap_.get(cv::CAP_PROP_FPS);
+  const double fps = cap_->get(cv::CAP_PROP_FPS);
   if (fps > 0 && std::isfinite(fps)) fps_ = fps;
 }
 
@@ -269,7 +272,7 @@ std::optional<StereoFrame> VideoFileSource::next() {
   cv::Mat img;
   bool ok = false;
   try {
-    ok = cap_.read(img);
+    ok = cap_->read(img);
   } catch (const cv::Exception& e) {
     StereoFrame f;
     f.index = index_++;
@@ -298,14 +301,14 @@ std::optional<StereoFrame> VideoFileSource::next() {
 std::optional<StereoFrame> VideoFileSource::frame(int index) {
   if (index < 0 || (count_ >= 0 && index >= count_)) return std::nullopt;
   if (index != index_) {
-    cap_.set(cv::CAP_PROP_POS_FRAMES, index);
+    cap_->set(cv::CAP_PROP_POS_FRAMES, index);
     index_ = index;
   }
   return next();
 }
 
 void VideoFileSource::rewind() {
-  cap_.set(cv::CAP_PROP_POS_FRAMES, 0);
+  cap_->set(cv::CAP_PROP_POS_FRAMES, 0);
   index_ = 0;
 }
 
@@ -315,12 +318,15 @@ CameraSource::CameraSource(std::vector<int> devices) : devices_(std::move(device
   if (devices_.empty() || devices_.size() > 2)
     throw InputError("camera", "give one (mono) or two (stereo) device indices");
   for (int d : devices_) {
-    auto cap = std::make_unique<cv::VideoCapture>();
+    std::unique_ptr<cv::VideoCapture> cap;
     bool ok = false;
     try {
+      cap = newVideoCapture();
       ok = cap->open(d);
     } catch (const cv::Exception&) {
       ok = false;
+    } catch (const Error& e) {
+      throw InputError("camera:" + std::to_string(d), e.what());
     }
     if (!ok || !cap->isOpened())
       throw InputError("camera:" + std::to_string(d), "cannot open camera device " + std::to_string(d));

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include <opencv2/videoio.hpp>
+#include <opencv2/videoio.hpp>  // the class; its code is the videoio plugin (common/opencv_io.hpp)
 
 #include "architecture/frame_source.hpp"
 
@@ -124,7 +124,7 @@ class VideoFileSource : public FrameSource {
 
  private:
   std::string path_;
-  cv::VideoCapture cap_;
+  std::unique_ptr<cv::VideoCapture> cap_;  ///< from newVideoCapture()
   int count_ = -1;
   int index_ = 0;
   double fps_ = 25.0;

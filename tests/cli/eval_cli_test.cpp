@@ -15,7 +15,7 @@
 
 namespace {
 
-struct Run {
+struct CliRun {
   int code = -1;
   std::string out, err;
 };
@@ -27,7 +27,7 @@ std::string slurp(const std::string& path) {
   return ss.str();
 }
 
-Run cli(const std::string& dir, const std::string& args) {
+CliRun cli(const std::string& dir, const std::string& args) {
   const std::string out = dir + "/stdout.txt", err = dir + "/stderr.txt";
   const std::string cmd = std::string("'") + GW_CLI_PATH + "' " + args + " >'" + out + "' 2>'" + err + "'";
   const int st = std::system(cmd.c_str());
@@ -49,8 +49,8 @@ TEST(EvalCli, PrintsRowsAndSummaryAndWritesJsonAndCsv) {
   const std::string dir = gw::test::tempDir(), data = dir + "/data";
   std::filesystem::create_directories(data);
   for (int i = 0; i < 3; ++i) writeView(data, i);
-  const Run r = cli(dir, "eval '" + data + "' --format jacquard --json '" + dir + "/e.json' --csv '" + dir +
-                             "/e.csv' --failures '" + dir + "/fail'");
+  const CliRun r = cli(dir, "eval '" + data + "' --format jacquard --json '" + dir + "/e.json' --csv '" +
+                                dir + "/e.csv' --failures '" + dir + "/fail'");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("summary: 3 views, top-1 3/3"), std::string::npos) << r.out;
   const nlohmann::json j = nlohmann::json::parse(slurp(dir + "/e.json"));
@@ -59,14 +59,14 @@ TEST(EvalCli, PrintsRowsAndSummaryAndWritesJsonAndCsv) {
   EXPECT_TRUE(j["views"][0]["top"][0].contains("opening_px"));
   const std::string csv = slurp(dir + "/e.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
-  const Run naive = cli(dir, "eval '" + data + "' --predictor naive --input mask --json -");
+  const CliRun naive = cli(dir, "eval '" + data + "' --predictor naive --input mask --json -");
   ASSERT_EQ(naive.code, 0) << naive.err;
   EXPECT_EQ(nlohmann::json::parse(naive.out)["predictor"], "naive");
 }
 
 TEST(EvalCli, BadDatasetIsExit2NamingTheFolder) {
   const std::string dir = gw::test::tempDir();
-  const Run r = cli(dir, "eval '" + dir + "/none' --format jacquard");
+  const CliRun r = cli(dir, "eval '" + dir + "/none' --format jacquard");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find(dir + "/none"), std::string::npos) << r.err;
   EXPECT_EQ(cli(dir, "eval '" + dir + "' --format cornell").code, 2);
@@ -80,7 +80,7 @@ TEST(BatchSearchCli, FolderGivesOneJsonLinePerImageAndNamesBadFiles) {
         imgs + "/s" + std::to_string(i) + ".png",
         gw::test::drawPolygon({320, 240}, gw::test::rotatedRect({160, 120}, 150, 60, 10.0 * i), 220, 30));
   std::ofstream(imgs + "/broken.gif") << "GIF89a garbage";
-  const Run r = cli(dir, "search '" + imgs + "' --jobs 2");
+  const CliRun r = cli(dir, "search '" + imgs + "' --jobs 2");
   EXPECT_EQ(r.code, 2);  // one unreadable file
   EXPECT_NE(r.err.find("broken.gif"), std::string::npos) << r.err;
   std::istringstream in(r.out);

@@ -8,7 +8,7 @@ foreach(src ${_fuzz_srcs})
   get_filename_component(_n ${src} NAME_WE)
   string(REPLACE "fuzz_" "" _n ${_n})
   add_executable(gw_fuzz_${_n} ${src} fuzz_support.hpp)
-  target_link_libraries(gw_fuzz_${_n} PRIVATE gw::core)
+  target_link_libraries(gw_fuzz_${_n} PRIVATE gw::core opencv_imgcodecs)  # fuzz_image: cv::imdecode
   target_compile_options(gw_fuzz_${_n} PRIVATE -fsanitize=fuzzer)
   target_link_options(gw_fuzz_${_n} PRIVATE -fsanitize=fuzzer)
 endforeach()

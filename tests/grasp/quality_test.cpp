@@ -32,6 +32,10 @@ TEST(GripperTerms, TorqueEndsRangeAndJawKnownAnswers) {
   EXPECT_NEAR(t.ends, 1, 1e-3);
   EXPECT_NEAR(t.torque, 150 / f.gyration_radius_px, 1e-3);
   EXPECT_NEAR(t.jaw, 0.5 * (1 - 4.0 / 10), 1e-9);
+  // A gripper opening wider than the object is long: the range is the object's length (300).
+  gripperTerms({200, 135}, {200, 165}, 20, 20, f, 10, 5, 10000, t);
+  EXPECT_NEAR(t.range, (30 + 10) / (f.major_hi_px - f.major_lo_px), 1e-9);
+  EXPECT_NEAR(t.range, 40.0 / 300, 0.002);
 }
 
 TEST(QualityPresets, ThesisIsTheOldWeightingDefaultAddsTheGripperTerms) {

@@ -99,6 +99,20 @@ TEST(BorderModel, GrabCutRefinementKeepsTheObject) {
   EXPECT_GT(iou(r.mask, sc.truth), 0.9);
 }
 
+TEST(BorderModel, LeavesTheInputImageUntouchedAndRepeats) {
+  // The smoothing once ran in place on the caller's colour image: every call
+  // blurred it further, and a second perceive() of the same image differed.
+  const Scene sc = floorScene(215, true, 3);
+  const cv::Mat3b original = sc.image.clone();
+  PerceptionParams p;
+  p.segmentation.method = SegmentationMethod::BorderModel;
+  const PerceptionResult first = perceive(sc.image, p);
+  EXPECT_EQ(cv::norm(sc.image, original, cv::NORM_INF), 0.0);
+  const PerceptionResult second = perceive(sc.image, p);
+  ASSERT_EQ(first.objects.size(), second.objects.size());
+  EXPECT_EQ(cv::countNonZero(first.binarization.mask != second.binarization.mask), 0);
+}
+
 TEST(BorderModel, BorderObjectFractionCountsTheStrip) {
   cv::Mat1b m = cv::Mat1b::zeros(100, 100);
   m(cv::Rect(0, 0, 100, 5)).setTo(255);  // the whole top strip of width 5
