@@ -6,11 +6,12 @@
 #include <filesystem>
 #include <iostream>
 #include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "command.hpp"
 #include "common/error.hpp"
 #include "common/file_io.hpp"
+#include "common/image_file.hpp"
+#include "common/opencv_io.hpp"
 #include "grasp/quality_map_drawing.hpp"
 #include "grasp_json.hpp"
 #include "options.hpp"
@@ -43,17 +44,7 @@ cv::Mat loadInput(const std::string& path) {
     SimulatedWorld world(path == "builtin" ? builtinScene() : loadScene(path));
     return world.renderCurrent().left;
   }
-  const std::string bytes = readTextFile(path);  // missing / folder / unreadable
-  if (bytes.empty()) throw InputError(path, "empty file");
-  cv::Mat img;
-  try {
-    img = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
-                       cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception&) {
-    img.release();
-  }
-  if (img.empty()) throw InputError(path, "not a readable image (corrupt or unsupported format)");
-  return img;
+  return readImageFile(path, ImageReadMode::Gray8);  // names the file and the problem; GIF too
 }
 
 nlohmann::json mapJson(const QualityMap& m, const ObjectDescription& obj, const GraspParams& gp) {
@@ -115,7 +106,7 @@ int runQualityMap(const QualityMapOptionsCli& opt) {
   if (!opt.json.empty()) writeOutput(opt.json, j.dump(2) + "\n");
   if (!opt.png.empty()) {
     std::vector<uchar> buf;
-    if (!cv::imencode(".png", renderQualityMap(m, static_cast<int>(opt.cell_px)), buf))
+    if (!encodeImageBytes(".png", renderQualityMap(m, static_cast<int>(opt.cell_px)), buf))
       throw InputError(opt.png, "cannot encode the map as PNG");
     writeFileAtomic(opt.png, std::string(buf.begin(), buf.end()));
   }

@@ -5,8 +5,8 @@
 #include <QElapsedTimer>
 #include <QObject>
 #include <QString>
-#include <QVector>
 #include <QTimer>
+#include <QVector>
 #include <atomic>
 #include <memory>
 #include <nlohmann/json.hpp>
