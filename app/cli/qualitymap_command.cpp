@@ -64,14 +64,14 @@ nlohmann::json mapJson(const QualityMap& m, const ObjectDescription& obj, const 
   j["sampled_pairs_by_label"] = counts;
   if (m.optimum.found) {
     const Grasp g = makeGrasp(obj, m.optimum.p1, m.optimum.p2, gp);
-    j["optimum"] = graspJson(g);
+    j["optimum"] = graspJson(g, gp);
   } else {
     j["optimum"] = nullptr;
   }
   const Grasp* s = m.search.selectedGrasp();
   j["search"] = {{"status", name(m.search.status)},
                  {"grasps", m.search.grasps.size()},
-                 {"selected", s ? graspJson(*s) : json(nullptr)}};
+                 {"selected", s ? graspJson(*s, gp) : json(nullptr)}};
   const double ratio = m.qualityRatio();
   j["quality_ratio"] = std::isfinite(ratio) ? json(ratio) : json(nullptr);
   j["exhaustive_ms"] = m.exhaustive_ms;

@@ -47,25 +47,25 @@ PairInspection inspectPair(const ObjectDescription& obj, LocationCoord p1, Locat
   const double len2 = d.dot(d);
   r.gamma_foot_px = len2 > 0 ? r.p1.p_px + d * ((r.centroid_px - r.p1.p_px).dot(d) / len2) : r.p1.p_px;
 
-  // Each term: the same evaluation with that term's weight 1 and the others 0.
+  // Each term of the global quality (grasp_quality.hpp) with its weight: they sum to eval.quality.
   struct Term {
     const char* name;
     double GraspParams::*weight;
+    double QualityTerms::*value;
   };
-  static constexpr Term kTerms[] = {{"alpha", &GraspParams::quality_weight_alpha},
-                                    {"beta", &GraspParams::quality_weight_beta},
-                                    {"gamma", &GraspParams::quality_weight_gamma},
-                                    {"opening", &GraspParams::quality_weight_opening}};
+  static constexpr Term kTerms[] = {{"alpha", &GraspParams::quality_weight_alpha, &QualityTerms::alpha},
+                                    {"beta", &GraspParams::quality_weight_beta, &QualityTerms::beta},
+                                    {"gamma", &GraspParams::quality_weight_gamma, &QualityTerms::gamma},
+                                    {"opening", &GraspParams::quality_weight_opening, &QualityTerms::opening},
+                                    {"torque", &GraspParams::quality_weight_torque, &QualityTerms::torque},
+                                    {"jaw", &GraspParams::quality_weight_jaw, &QualityTerms::jaw},
+                                    {"range", &GraspParams::quality_weight_range, &QualityTerms::range},
+                                    {"ends", &GraspParams::quality_weight_ends, &QualityTerms::ends}};
   for (const Term& t : kTerms) {
-    GraspParams one = prm;
-    for (const Term& o : kTerms) one.*(o.weight) = 0;
-    one.*(t.weight) = 1;
     QualityTermValue v;
     v.name = t.name;
     v.weight = prm.*(t.weight);
-    v.term = evaluateMeasures(r.p1.p_px, r.p2.p_px, r.p1.normal, r.p2.normal, r.p1.alpha_deg, r.p2.alpha_deg,
-                              obj.moments, one)
-                 .quality;
+    v.term = r.eval.terms.*(t.value);
     v.contribution = v.weight * v.term;
     r.terms.push_back(v);
   }

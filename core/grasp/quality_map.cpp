@@ -21,14 +21,15 @@ double threadCpuMs() {
 }  // namespace
 
 PairEvaluator::PairEvaluator(const ObjectDescription& obj, const GraspParams& params)
-    : obj_(&obj), prm_(params), measures_(obj.contours.size()) {
+    : obj_(&obj), prm_(params), frame_(qualityFrame(obj)), measures_(obj.contours.size()) {
   for (std::size_t c = 0; c < obj.contours.size(); ++c) {
     const Contour& ct = obj.contours[c];
     if ((c > 0 && !prm_.use_holes) || ct.points.size() < kMinContourPoints) continue;
-    const int k =
-        kFromFingerWidth(prm_.finger_width_px, std::max(1e-9, meanPointSpacing(ct.points)), ct.points.size());
+    const double spacing = std::max(1e-9, meanPointSpacing(ct.points));
+    const int k = kFromFingerWidth(prm_.finger_width_px, spacing, ct.points.size());
     contourGeometry(ct.points, k, prm_.curvature_function, &measures_[c].curvature_deg, &measures_[c].normals,
                     nullptr);
+    measures_[c].fit_px = flatRunFits(measures_[c].curvature_deg, prm_.alpha_deg, spacing);
   }
 }
 
@@ -46,19 +47,21 @@ bool PairEvaluator::admissible(LocationCoord l) const {
 }
 
 GraspEvaluation PairEvaluator::evaluate(LocationCoord p1, LocationCoord p2) const {
-  auto get = [&](LocationCoord l, double& alpha, cv::Point2d& n) {
+  auto get = [&](LocationCoord l, double& alpha, cv::Point2d& n, double& fit) {
     if (!contourUsed(l.contour)) throw std::out_of_range("contour not used by the grasp search");
     const ContourMeasures& m = measures_[static_cast<std::size_t>(l.contour)];
     if (l.point < 0 || static_cast<std::size_t>(l.point) >= m.curvature_deg.size())
       throw std::out_of_range("grasp point index out of range");
     alpha = m.curvature_deg[static_cast<std::size_t>(l.point)];
     n = m.normals[static_cast<std::size_t>(l.point)];
+    fit = m.fit_px[static_cast<std::size_t>(l.point)];
   };
-  double a1 = 180, a2 = 180;
+  double a1 = 180, a2 = 180, f1 = 0, f2 = 0;
   cv::Point2d n1, n2;
-  get(p1, a1, n1);
-  get(p2, a2, n2);
-  return evaluateMeasures(obj_->point(p1), obj_->point(p2), n1, n2, a1, a2, obj_->moments, prm_);
+  get(p1, a1, n1, f1);
+  get(p2, a2, n2, f2);
+  return evaluateMeasures(obj_->point(p1), obj_->point(p2), n1, n2, a1, a2, obj_->moments, prm_, &frame_, f1,
+                          f2);
 }
 
 const char* name(PairLabel l) {

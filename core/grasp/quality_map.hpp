@@ -47,9 +47,11 @@ class PairEvaluator {
   struct ContourMeasures {
     std::vector<double> curvature_deg;
     std::vector<cv::Point2d> normals;
+    std::vector<double> fit_px;  ///< flatRunFits() (the jaw term), as in the search
   };
   const ObjectDescription* obj_;
   GraspParams prm_;
+  QualityFrame frame_;                     ///< the gripper terms' per-object data, as in the search
   std::vector<ContourMeasures> measures_;  ///< empty for an unused contour
 };
 
