@@ -85,12 +85,13 @@ TEST_F(SearchCli, JsonToStdoutAndStatusWithoutObject) {
 
 TEST_F(SearchCli, UnusableInputExitsWith2AndOneLineNamingTheFile) {
   const std::string empty = dir_ + "/empty.png", junk = dir_ + "/junk.png", cut = dir_ + "/cut.png",
-                    missing = dir_ + "/nope.png";
+                    missing = dir_ + "/nope.png", no_images = dir_ + "/no_images";
+  std::filesystem::create_directories(no_images);  // a folder is a batch: one without images is an error
   std::ofstream(empty).close();
   std::ofstream(junk) << "this is not an image at all";
   const std::string bytes = slurp(rect_);
   std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 3);
-  for (const auto& f : {missing, empty, junk, cut, dir_}) {
+  for (const auto& f : {missing, empty, junk, cut, no_images}) {
     SCOPED_TRACE(f);
     const auto r = cli({"search", f});
     EXPECT_EQ(r.code, 2);
@@ -108,8 +109,7 @@ TEST_F(SearchCli, BadOptionsExitWith2) {
                                              {"search", rect_, "--param", "alpha_deg"},
                                              {"search", rect_, "--curvature", "k_banana"},
                                              {"search", rect_, "--repeat", "0"},
-                                             {"search"},
-                                             {"search", rect_, rect_}}) {
+                                             {"search"}}) {  // (several images: a batch, search_cli)
     const auto r = cli(args);
     EXPECT_EQ(r.code, 2) << args.back();
     EXPECT_FALSE(r.err.empty());

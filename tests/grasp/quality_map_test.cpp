@@ -181,7 +181,9 @@ TEST(PairInspection, NumbersAreTheCoreEvaluationsAndTermsSumToTheQuality) {
   double sum = 0;
   for (const auto& t : in.terms) sum += t.contribution;
   EXPECT_NEAR(sum, e.quality, 1e-9);
-  ASSERT_EQ(in.terms.size(), 4u);
+  ASSERT_EQ(in.terms.size(), 8u);  // alpha, beta, gamma, opening and the gripper terms (grasp_quality.hpp)
+  EXPECT_EQ(in.terms[4].name, "torque");
+  EXPECT_NEAR(in.terms[4].term, e.terms.torque, 1e-12);
   EXPECT_NEAR(in.terms[2].term, e.gamma_px / prm.gamma_px, 1e-12);
   EXPECT_DOUBLE_EQ(in.terms[3].weight, 0.5);
   // gamma = distance from the centroid to the foot of the perpendicular
