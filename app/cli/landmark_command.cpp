@@ -2,12 +2,12 @@
 // pair of images of the rectangular template and store it in the calibration file.
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "camera/calibration_io.hpp"
 #include "command.hpp"
 #include "common/error.hpp"
 #include "common/file_io.hpp"
+#include "common/image_file.hpp"
 #include "options.hpp"
 #include "target/landmark_learning.hpp"
 
@@ -15,10 +15,7 @@ namespace gw::cli {
 namespace {
 
 cv::Mat readGray(const std::string& path) {
-  readTextFile(path);  // InputError for missing / unreadable files
-  cv::Mat m = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  if (m.empty()) throw InputError(path, "not a readable image");
-  return m;
+  return readImageFile(path, ImageReadMode::Gray8);  // InputError naming the file
 }
 
 struct LandmarkOptions {

@@ -7,6 +7,7 @@
 #include "common/cyclic_index.hpp"
 #include "common/geometry.hpp"
 #include "grasp/coarse_refinement.hpp"
+#include "grasp/grasp_regions.hpp"
 
 namespace gw {
 namespace {
@@ -20,6 +21,7 @@ struct ContourData {
   double spacing = 1;
   std::vector<cv::Point2d> normal;
   std::vector<int> sign;
+  std::vector<double> fit_px;  ///< length of the flat run (alpha >= alpha_deg) centred on each point
 };
 
 /// Geometry of a region kept for the pair tests.
@@ -38,7 +40,8 @@ struct Score {
 /// Cheap score of a point pair of known type: (failed criteria, quality),
 /// same formulas as evaluateMeasures (which gives the exact figures afterwards).
 Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, double a1, double a2,
-                cv::Point2d centroid, double inv_scale, bool squeezing, const GraspParams& prm) {
+                double fit1, double fit2, const QualityFrame& f, bool squeezing, const GraspParams& prm,
+                const QualityWeights& w) {
   const cv::Point2d d = p2 - p1;
   const double len = std::sqrt(d.x * d.x + d.y * d.y);
   Score s;
@@ -47,15 +50,18 @@ Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, 
   if (squeezing) u = -u;            // now: ideal outward normal at p1
   const double b1 = fastAngleDeg(u.dot(n1), cross(u, n1));
   const double b2 = fastAngleDeg(-u.dot(n2), -cross(u, n2));
-  const double gamma = std::abs(cross(u, centroid - p1));
+  const double gamma = std::abs(cross(u, f.centroid_px - p1));
   const double min_open = squeezing ? prm.min_opening_px : std::max(prm.min_opening_px, prm.finger_width_px);
   s.failed = (a1 < prm.alpha_deg) + (a2 < prm.alpha_deg) + (b1 > prm.beta_deg) + (b2 > prm.beta_deg) +
              (gamma > prm.gamma_px) + (len < min_open) + (len > prm.max_opening_px);
-  s.quality = prm.quality_weight_alpha * ((180.0 - a1) + (180.0 - a2)) /
-                  (2.0 * std::max(1e-9, 180.0 - prm.alpha_deg)) +
-              prm.quality_weight_beta * (b1 + b2) / (2.0 * std::max(1e-9, prm.beta_deg)) +
-              prm.quality_weight_gamma * gamma / std::max(1e-9, prm.gamma_px) +
-              prm.quality_weight_opening * len * inv_scale;
+  QualityTerms t;
+  t.alpha = ((180.0 - a1) + (180.0 - a2)) / (2.0 * std::max(1e-9, 180.0 - prm.alpha_deg));
+  t.beta = (b1 + b2) / (2.0 * std::max(1e-9, prm.beta_deg));
+  t.gamma = gamma / std::max(1e-9, prm.gamma_px);
+  t.opening = len * f.inv_sqrt_area;
+  if (w.torque != 0 || w.jaw != 0 || w.range != 0 || w.ends != 0)
+    gripperTerms(p1, p2, fit1, fit2, f, prm.finger_width_px, prm.clearance_px, prm.max_opening_px, t);
+  s.quality = t.total(w);
   return s;
 }
 
@@ -63,15 +69,19 @@ Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, 
 /// region (exhaustive) or the points within the refinement radius of the
 /// region point at offset `mid` (0 <= mid < r.count).
 void candidates(const GraspRegion& r, int mid, int n, double spacing, const GraspParams& prm,
-                std::vector<int>& out) {
+                const std::vector<double>& fit_px, std::vector<int>& out, std::vector<double>& fit) {
   out.clear();
+  fit.clear();
   int lo = 0, hi = r.count - 1;
   if (!prm.exhaustive_refinement) {
     const int rad = static_cast<int>(std::lround(prm.refine_radius_px / std::max(1e-9, spacing)));
     lo = std::max(0, mid - rad);
     hi = std::min(r.count - 1, mid + rad);
   }
-  for (int o = lo; o <= hi; ++o) out.push_back(wrapIndex(r.first + o, n));
+  for (int o = lo; o <= hi; ++o) {
+    out.push_back(wrapIndex(r.first + o, n));
+    fit.push_back(fit_px[static_cast<std::size_t>(out.back())]);
+  }
 }
 
 /// Offset in region r of the point whose projection on e is closest to `target`.
@@ -87,72 +97,6 @@ int seedOffset(const GraspRegion& r, const std::vector<cv::Point2d>& pts, cv::Po
 }
 
 }  // namespace
-
-static std::vector<GraspRegion> regionsFromCurvature(int contour_index, const std::vector<double>& curv,
-                                                     const std::vector<cv::Point2d>& nrm,
-                                                     const std::vector<int>& sign, double spacing, int k,
-                                                     const GraspParams& prm) {
-  std::vector<GraspRegion> out;
-  const int n = static_cast<int>(curv.size());
-  if (n < 3 || static_cast<int>(nrm.size()) != n) return out;
-  const bool bending = prm.region_accumulation == RegionAccumulation::Bending;
-  if (bending && static_cast<int>(sign.size()) != n) return out;
-  const double limit = bending ? prm.region_bending_limit_deg : prm.region_excess_limit_deg;
-  const double inv_gain = 1.0 / bendingGain(prm.curvature_function, k);
-  double acc = 0;
-  // Start right after a non-flat point so that no region is cut by the index origin.
-  int start = 0;
-  for (int i = 0; i < n; ++i)
-    if (curv[static_cast<std::size_t>(i)] < prm.alpha_deg) {
-      start = i + 1;
-      break;
-    }
-  GraspRegion cur;
-  bool open = false;
-  auto close = [&] {
-    if (!open) return;
-    open = false;
-    if (cur.count * spacing < prm.min_region_length_px || cur.count < 1) return;
-    cv::Point2d ns(0, 0);
-    for (int o = 0; o < cur.count; ++o) ns += nrm[static_cast<std::size_t>(wrapIndex(cur.first + o, n))];
-    cur.normal = unit(ns);
-    cur.center = wrapIndex(cur.first + (cur.count - 1) / 2, n);
-    out.push_back(cur);
-  };
-  for (int s = 0; s < n; ++s) {
-    const int i = wrapIndex(start + s, n);
-    const double a = curv[static_cast<std::size_t>(i)];
-    if (a < prm.alpha_deg) {
-      close();
-      continue;
-    }
-    if (!open) {
-      acc = 0;
-      cur = GraspRegion{};
-      cur.contour = contour_index;
-      cur.first = i;
-      open = true;
-    }
-    cur.last = i;
-    ++cur.count;
-    acc += bending ? sign[static_cast<std::size_t>(i)] * (180.0 - a) * inv_gain : a - prm.alpha_deg;
-    cur.accumulated_curvature = std::abs(acc);
-    if (cur.accumulated_curvature >= limit) close();
-  }
-  close();
-  return out;
-}
-
-std::vector<GraspRegion> extractRegions(const Contour& contour, int contour_index,
-                                        const std::vector<double>& curv, const std::vector<cv::Point2d>& nrm,
-                                        const GraspParams& prm) {
-  const double spacing = std::max(1e-9, meanPointSpacing(contour.points));
-  const int k = kFromFingerWidth(prm.finger_width_px, spacing, contour.points.size());
-  std::vector<int> sign;
-  if (prm.region_accumulation == RegionAccumulation::Bending) sign = turnSigns(contour.points, k);
-  if (curv.size() != contour.points.size()) return {};
-  return regionsFromCurvature(contour_index, curv, nrm, sign, spacing, k, prm);
-}
 
 namespace {
 
@@ -178,6 +122,10 @@ std::vector<ContourData> findRegions(const ObjectDescription& obj, const GraspPa
         if (ct.on_image_border[i]) region_curv[i] = -1;
     auto regs = regionsFromCurvature(static_cast<int>(c), region_curv, d.normal, d.sign, d.spacing, d.k, prm);
     res.regions.insert(res.regions.end(), regs.begin(), regs.end());
+    if (prm.quality_weight_jaw != 0)
+      d.fit_px = flatRunFits(res.curvature_deg[c], prm.alpha_deg, d.spacing);
+    else
+      d.fit_px.assign(ct.points.size(), 0.0);
   }
   return cd;
 }
@@ -242,12 +190,20 @@ std::vector<CompatiblePair> compatiblePairs(const ObjectDescription& obj,
   return pairs;
 }
 
-/// Steps 3-4: the refined, evaluated grasp of one compatible pair. `ca`, `cb` are reused buffers.
+/// Per-search data of the refinement: the object's quality frame and reused candidate buffers.
+struct RefineBuffers {
+  QualityFrame frame;
+  std::vector<int> ca, cb;     // refinement candidates
+  std::vector<double> fa, fb;  // their flat-run lengths, px
+};
+
+/// Steps 3-4: the refined, evaluated grasp of one compatible pair.
 Grasp refinePair(const ObjectDescription& obj, const CompatiblePair& pr, const GraspSearchResult& res,
-                 const std::vector<ContourData>& cd, const GraspParams& prm, std::vector<int>& ca,
-                 std::vector<int>& cb) {
+                 const std::vector<ContourData>& cd, const GraspParams& prm, RefineBuffers& buf) {
   const cv::Point2d centroid = obj.moments.centroid_px;
-  const double inv_scale = obj.moments.area_px2 > 0 ? 1.0 / std::sqrt(obj.moments.area_px2) : 1.0;
+  const QualityWeights weights = prm.weights();
+  auto &ca = buf.ca, &cb = buf.cb;
+  auto &fa = buf.fa, &fb = buf.fb;
   const GraspRegion &ra = res.regions[static_cast<std::size_t>(pr.region1)],
                     &rb = res.regions[static_cast<std::size_t>(pr.region2)];
   const ContourData &da = cd[static_cast<std::size_t>(ra.contour)],
@@ -258,15 +214,16 @@ Grasp refinePair(const ObjectDescription& obj, const CompatiblePair& pr, const G
   const bool squeezing = pr.type == GraspType::Squeezing;
   Score best;
   int bi = ra.center, bj = rb.center;
+  double bfa = 0, bfb = 0;
   auto grid = [&](int mid_a, int mid_b) {
-    candidates(ra, mid_a, static_cast<int>(pa.size()), da.spacing, prm, ca);
-    candidates(rb, mid_b, static_cast<int>(pb.size()), db.spacing, prm, cb);
-    for (int i : ca)
-      for (int j : cb) {
-        const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
-        const Score sc = scorePair(pa[ui], pb[uj], da.normal[ui], db.normal[uj], ka[ui], kb[uj], centroid,
-                                   inv_scale, squeezing, prm);
-        if (sc.better(best)) best = sc, bi = i, bj = j;
+    candidates(ra, mid_a, static_cast<int>(pa.size()), da.spacing, prm, da.fit_px, ca, fa);
+    candidates(rb, mid_b, static_cast<int>(pb.size()), db.spacing, prm, db.fit_px, cb, fb);
+    for (std::size_t x = 0; x < ca.size(); ++x)
+      for (std::size_t y = 0; y < cb.size(); ++y) {
+        const auto ui = static_cast<std::size_t>(ca[x]), uj = static_cast<std::size_t>(cb[y]);
+        const Score sc = scorePair(pa[ui], pb[uj], da.normal[ui], db.normal[uj], ka[ui], kb[uj], fa[x], fb[y],
+                                   buf.frame, squeezing, prm, weights);
+        if (sc.better(best)) best = sc, bi = ca[x], bj = cb[y], bfa = fa[x], bfb = fb[y];
       }
   };
   // Neighbourhood of the region centres (l. 1460) ...
@@ -303,7 +260,7 @@ Grasp refinePair(const ObjectDescription& obj, const CompatiblePair& pr, const G
   g.n1 = da.normal[static_cast<std::size_t>(bi)];
   g.n2 = db.normal[static_cast<std::size_t>(bj)];
   g.eval = evaluateMeasures(g.p1_px, g.p2_px, g.n1, g.n2, ka[static_cast<std::size_t>(bi)],
-                            kb[static_cast<std::size_t>(bj)], obj.moments, prm);
+                            kb[static_cast<std::size_t>(bj)], obj.moments, prm, &buf.frame, bfa, bfb);
   g.type = g.eval.type;
   g.relative = relativeCoords(obj.moments, g.p1_px, g.p2_px);
   g.region1 = pr.region1;
@@ -361,9 +318,10 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
     res.message = std::to_string(res.regions.size()) + " grasp regions but no compatible pair";
     return res;
   }
-  std::vector<int> ca, cb;  // refinement candidates (reused buffers)
+  RefineBuffers buf;
+  buf.frame = qualityFrame(obj);
   res.grasps.reserve(res.pairs.size());
-  for (const CompatiblePair& pr : res.pairs) res.grasps.push_back(refinePair(obj, pr, res, cd, prm, ca, cb));
+  for (const CompatiblePair& pr : res.pairs) res.grasps.push_back(refinePair(obj, pr, res, cd, prm, buf));
   sortAndSelect(res);
   return res;
 }

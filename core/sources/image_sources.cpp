@@ -6,11 +6,12 @@
 #include <map>
 #include <set>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "camera/calibration_io.hpp"
 #include "common/error.hpp"
+#include "common/image_file.hpp"
+#include "common/opencv_io.hpp"
 #include "sources/pose_csv.hpp"
 
 namespace fs = std::filesystem;
@@ -64,17 +65,12 @@ bool naturalLess(const std::string& a, const std::string& b) {
 
 // Reads one image as gray; on failure returns empty and appends an error.
 cv::Mat readGray(const std::string& path, const char* which, std::vector<std::string>& errors) {
-  cv::Mat img;
   try {
-    img = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception& e) {
-    errors.push_back(std::string("cannot read ") + which + " image " + path + ": " + e.err);
-    return {};
+    return readImageFile(path, ImageReadMode::Gray8);
+  } catch (const InputError& e) {
+    errors.push_back(std::string("cannot read ") + which + " image " + e.what());
   }
-  if (img.empty())
-    errors.push_back(std::string("cannot read ") + which + " image " + path +
-                     " (missing, unreadable or not an image)");
-  return img;
+  return {};
 }
 
 void loadSideFiles(const std::string& folder, std::size_t frames, double dt,
@@ -107,8 +103,8 @@ void loadSideFiles(const std::string& folder, std::size_t frames, double dt,
 }  // namespace
 
 bool isImageFile(const std::string& path) {
-  static const std::set<std::string> ext{".png",  ".jpg", ".jpeg", ".bmp", ".tif",
-                                         ".tiff", ".pgm", ".ppm",  ".pnm", ".webp"};
+  static const std::set<std::string> ext{".png", ".jpg", ".jpeg", ".bmp",  ".tif", ".tiff",
+                                         ".pgm", ".ppm", ".pnm",  ".webp", ".gif"};
   return ext.count(lowerExt(path)) > 0;
 }
 
@@ -211,7 +207,7 @@ std::optional<StereoFrame> StereoSequenceSource::next() {
 MonoSequenceSource::MonoSequenceSource(const std::string& folder, double dt) : folder_(folder) {
   if (!fs::is_directory(folder)) throw InputError(folder, "not a folder");
   files_ = listImageFiles(folder);
-  if (files_.empty()) throw InputError(folder, "no image files (png, jpg, bmp, tif, pgm, ppm, webp)");
+  if (files_.empty()) throw InputError(folder, "no image files (png, jpg, bmp, tif, pgm, ppm, webp, gif)");
   loadSideFiles(folder, files_.size(), dt, poses_, times_, calibration_, nullptr);
 }
 
@@ -258,14 +254,17 @@ VideoFileSource::VideoFileSource(const std::string& path) : path_(path) {
   if (!fs::is_regular_file(path)) throw InputError(path, "video file does not exist");
   bool ok = false;
   try {
-    ok = cap_.open(path);
+    cap_ = newVideoCapture();  // loads the videoio plugin (common/opencv_io.hpp)
+    ok = cap_->open(path);
   } catch (const cv::Exception& e) {
     throw InputError(path, std::string("cannot open video: ") + e.err);
+  } catch (const Error& e) {
+    throw InputError(path, e.what());
   }
-  if (!ok || !cap_.isOpened()) throw InputError(path, "cannot open video (unsupported format or codec)");
-  const double n = cap_.get(cv::CAP_PROP_FRAME_COUNT);
+  if (!ok || !cap_->isOpened()) throw InputError(path, "cannot open video (unsupported format or codec)");
+  const double n = cap_->get(cv::CAP_PROP_FRAME_COUNT);
   count_ = n > 0 ? static_cast<int>(n) : -1;
-  const double fps = cap_.get(cv::CAP_PROP_FPS);
+  const double fps = cap_->get(cv::CAP_PROP_FPS);
   if (fps > 0 && std::isfinite(fps)) fps_ = fps;
 }
 
@@ -273,7 +272,7 @@ std::optional<StereoFrame> VideoFileSource::next() {
   cv::Mat img;
   bool ok = false;
   try {
-    ok = cap_.read(img);
+    ok = cap_->read(img);
   } catch (const cv::Exception& e) {
     StereoFrame f;
     f.index = index_++;
@@ -302,14 +301,14 @@ std::optional<StereoFrame> VideoFileSource::next() {
 std::optional<StereoFrame> VideoFileSource::frame(int index) {
   if (index < 0 || (count_ >= 0 && index >= count_)) return std::nullopt;
   if (index != index_) {
-    cap_.set(cv::CAP_PROP_POS_FRAMES, index);
+    cap_->set(cv::CAP_PROP_POS_FRAMES, index);
     index_ = index;
   }
   return next();
 }
 
 void VideoFileSource::rewind() {
-  cap_.set(cv::CAP_PROP_POS_FRAMES, 0);
+  cap_->set(cv::CAP_PROP_POS_FRAMES, 0);
   index_ = 0;
 }
 
@@ -319,12 +318,15 @@ CameraSource::CameraSource(std::vector<int> devices) : devices_(std::move(device
   if (devices_.empty() || devices_.size() > 2)
     throw InputError("camera", "give one (mono) or two (stereo) device indices");
   for (int d : devices_) {
-    auto cap = std::make_unique<cv::VideoCapture>();
+    std::unique_ptr<cv::VideoCapture> cap;
     bool ok = false;
     try {
+      cap = newVideoCapture();
       ok = cap->open(d);
     } catch (const cv::Exception&) {
       ok = false;
+    } catch (const Error& e) {
+      throw InputError("camera:" + std::to_string(d), e.what());
     }
     if (!ok || !cap->isOpened())
       throw InputError("camera:" + std::to_string(d), "cannot open camera device " + std::to_string(d));

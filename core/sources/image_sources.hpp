@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include <opencv2/videoio.hpp>
+#include <opencv2/videoio.hpp>  // the class; its code is the videoio plugin (common/opencv_io.hpp)
 
 #include "architecture/frame_source.hpp"
 
@@ -20,7 +20,8 @@ namespace gw {
 
 /// Image files of a folder in natural file-name order ("f2" before "f10"; for
 /// zero-padded names this is plain alphabetical order). Extensions: png, jpg,
-/// jpeg, bmp, tif, tiff, pgm, ppm, pnm, webp (case-insensitive).
+/// jpeg, bmp, tif, tiff, pgm, ppm, pnm, webp, gif (case-insensitive; read by
+/// common/image_file.hpp).
 std::vector<std::string> listImageFiles(const std::string& folder);
 /// True for the extensions above.
 bool isImageFile(const std::string& path);
@@ -123,7 +124,7 @@ class VideoFileSource : public FrameSource {
 
  private:
   std::string path_;
-  cv::VideoCapture cap_;
+  std::unique_ptr<cv::VideoCapture> cap_;  ///< from newVideoCapture()
   int count_ = -1;
   int index_ = 0;
   double fps_ = 25.0;

@@ -1,0 +1,199 @@
+// grasp-cli eval DATASET --format jacquard: the built-in grasp benchmark
+// (core/evaluation): every view in one process, one row per view, a summary.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <opencv2/core/utils/logger.hpp>
+#include <sstream>
+#include <thread>
+
+#include "command.hpp"
+#include "common/error.hpp"
+#include "common/file_io.hpp"
+#include "common/image_file.hpp"
+#include "common/opencv_io.hpp"
+#include "evaluation/evaluation_drawing.hpp"
+#include "evaluation/grasp_evaluation.hpp"
+#include "grasp_json.hpp"
+#include "options.hpp"
+
+namespace gw::cli {
+namespace {
+
+nlohmann::json rowJson(const ViewEvaluation& r) {
+  nlohmann::json top = nlohmann::json::array();
+  for (const GraspRectangle& g : r.top) top.push_back(rectangleJson(g));
+  return {
+      {"view", r.name},
+      {"success_top1", r.success_top1},
+      {"success_topk", r.success_topk},
+      {"iou", r.iou},
+      {"angle_error_deg", r.angle_error_deg},
+      {"segmentation_iou", r.segmentation_iou >= 0 ? nlohmann::json(r.segmentation_iou) : nlohmann::json()},
+      {"time_ms", r.time_ms},
+      {"predictions", r.predictions},
+      {"status", r.status},
+      {"message", r.message},
+      {"top", top}};
+}
+
+nlohmann::json summaryJson(const EvaluationSummary& s) {
+  auto opt = [](double v) { return v >= 0 ? nlohmann::json(v) : nlohmann::json(); };
+  return {{"views", s.views},
+          {"success_top1", s.success_top1},
+          {"success_topk", s.success_topk},
+          {"rate_top1", s.rate_top1},
+          {"rate_topk", s.rate_topk},
+          {"mean_iou", s.mean_iou},
+          {"failed_views", s.failed_views},
+          {"mean_segmentation_iou", opt(s.mean_segmentation_iou)},
+          {"min_segmentation_iou", opt(s.min_segmentation_iou)},
+          {"median_time_ms", s.median_time_ms}};
+}
+
+std::string csvText(const std::vector<ViewEvaluation>& rows) {
+  std::ostringstream o;
+  o << "view,success_top1,success_topk,iou,angle_error_deg,segmentation_iou,time_ms,predictions,status\n";
+  for (const ViewEvaluation& r : rows)
+    o << r.name << "," << r.success_top1 << "," << r.success_topk << "," << r.iou << "," << r.angle_error_deg
+      << "," << r.segmentation_iou << "," << r.time_ms << "," << r.predictions << "," << r.status << "\n";
+  return o.str();
+}
+
+void printTable(const std::vector<ViewEvaluation>& rows, const EvaluationSummary& s, int k) {
+  std::printf("%-42s %4s %4s %6s %7s %7s %8s  %s\n", "view", "top1", "topk", "iou", "angle", "seg_iou",
+              "time_ms", "status");
+  for (const ViewEvaluation& r : rows)
+    std::printf("%-42.42s %4s %4s %6.3f %7.1f %7.3f %8.1f  %s\n", r.name.c_str(),
+                r.success_top1 ? "yes" : "no", r.success_topk ? "yes" : "no", r.iou, r.angle_error_deg,
+                r.segmentation_iou, r.time_ms, r.status.c_str());
+  std::printf("summary: %d views, top-1 %d/%d (%.1f%%), top-%d %d/%d (%.1f%%), mean IoU %.3f", s.views,
+              s.success_top1, s.views, 100 * s.rate_top1, k, s.success_topk, s.views, 100 * s.rate_topk,
+              s.mean_iou);
+  if (s.mean_segmentation_iou >= 0)
+    std::printf(", segmentation IoU mean %.3f min %.3f", s.mean_segmentation_iou, s.min_segmentation_iou);
+  std::printf(", %d without prediction, median %.1f ms/view\n", s.failed_views, s.median_time_ms);
+}
+
+void writeFailures(const std::string& dir, const std::vector<DatasetView>& views,
+                   const std::vector<ViewEvaluation>& rows, const EvaluationOptions& opt) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir, "cannot create the folder: " + ec.message());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].success_top1 || rows[i].status == "input_error") continue;
+    const cv::Mat image = readImageFile(views[i].rgb_path);
+    cv::Mat1b mask;
+    if (!views[i].mask_path.empty()) mask = readImageFile(views[i].mask_path, ImageReadMode::Gray8) > 127;
+    std::vector<uchar> png;
+    encodeImageBytes(".png", evaluationOverlay(image, rows[i], mask, opt.metric), png);
+    writeFileAtomic((std::filesystem::path(dir) / (rows[i].name + "_failure.png")).string(),
+                    std::string(png.begin(), png.end()));
+  }
+}
+
+void progressBar(int done, int total) {
+  const int width = 30, filled = total > 0 ? done * width / total : width;
+  std::fprintf(stderr, "\r[%s%s] %d/%d", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+               std::string(static_cast<std::size_t>(width - filled), '.').c_str(), done, total);
+  if (done == total) std::fprintf(stderr, "\n");
+}
+
+struct EvalCliOptions {
+  std::vector<std::string> dataset;
+  std::string format = "jacquard", input = "rgb", predictor = "workbench", json, csv, failures, preset;
+  long top_k = 5, jobs = 0;
+  bool quiet = false;
+  std::unique_ptr<ParameterOptions> params;
+};
+
+ParameterSet evalParameters() {
+  ParameterSet set(PerceptionParams::specs());
+  set.add(GraspParams::specs());
+  return set;
+}
+
+EvaluationOptions evalOptions(const EvalCliOptions& o, ParameterSet& set) {
+  o.params->apply(set);
+  if (!o.preset.empty()) set.setFromText("quality_preset", o.preset);
+  EvaluationOptions eo;
+  eo.predictor.perception = PerceptionParams::fromParameters(set);
+  eo.predictor.grasp = GraspParams::fromParameters(set);
+  eo.predictor.input = parseEnum<PredictorInput>(o.input);
+  eo.predictor.predictor = parseEnum<GraspPredictor>(o.predictor);
+  if (o.top_k < 1) throw UsageError("--top-k expects an integer >= 1");
+  eo.top_k = static_cast<int>(o.top_k);
+  return eo;
+}
+
+void writeReports(const EvalCliOptions& o, const ParameterSet& set, const EvaluationOptions& eo,
+                  const std::vector<DatasetView>& views, const std::vector<ViewEvaluation>& rows) {
+  const EvaluationSummary sum = summarize(rows);
+  if (o.json != "-") printTable(rows, sum, eo.top_k);
+  if (!o.json.empty()) {
+    nlohmann::json j = {{"dataset", o.dataset[0]},
+                        {"format", o.format},
+                        {"input", enumName(eo.predictor.input)},
+                        {"predictor", enumName(eo.predictor.predictor)},
+                        {"top_k", eo.top_k},
+                        {"summary", summaryJson(sum)},
+                        {"parameters", set.toJson()}};
+    j["views"] = nlohmann::json::array();
+    for (const ViewEvaluation& r : rows) j["views"].push_back(rowJson(r));
+    writeOutput(o.json, j.dump(2) + "\n");
+  }
+  if (!o.csv.empty()) writeOutput(o.csv, csvText(rows));
+  if (!o.failures.empty()) writeFailures(o.failures, views, rows, eo);
+}
+
+int runEval(const EvalCliOptions& o) {
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  if (o.params->listRequested()) {
+    o.params->print(std::cout);
+    return 0;
+  }
+  requirePositionals(o.dataset, 1, "missing DATASET", "one DATASET folder");
+  if (o.format != "jacquard") throw UsageError("--format '" + o.format + "' is not supported (jacquard)");
+  ParameterSet set = evalParameters();
+  const EvaluationOptions eo = evalOptions(o, set);
+  const long jobs = o.jobs > 0
+                        ? o.jobs
+                        : std::min(2L, static_cast<long>(std::max(1u, std::thread::hardware_concurrency())));
+  if (jobs > 256) throw UsageError("--jobs expects an integer in [1, 256]");
+  const std::vector<DatasetView> views = listJacquardViews(o.dataset[0]);
+  const bool bar = ::isatty(2) && !o.quiet;
+  const auto rows = evaluateViews(views, eo, static_cast<int>(jobs), bar ? progressBar : nullptr);
+  writeReports(o, set, eo, views, rows);
+  return 0;
+}
+
+Runner defineEval(CLI::App& app) {
+  auto o = std::make_shared<EvalCliOptions>();
+  app.add_option("DATASET", o->dataset, "dataset folder (searched recursively for *_RGB.png + *_grasps.txt)");
+  app.add_option("--format", o->format, "dataset format")->check(CLI::IsMember({"jacquard"}));
+  app.add_option("--input", o->input, "what the predictor sees: the RGB image or the true mask")
+      ->check(CLI::IsMember({"rgb", "mask"}));
+  app.add_option("--predictor", o->predictor, "workbench (perception + grasp search) or naive (README rule)")
+      ->check(CLI::IsMember({"workbench", "naive"}));
+  app.add_option("--top-k", o->top_k, "success when one of the first K grasps matches")->check(integerText());
+  app.add_option("--jobs", o->jobs, "threads over the views (default: min(2, cores))")->check(integerText());
+  app.add_option("--json", o->json, "write rows + summary as JSON to FILE (- for stdout)")
+      ->type_name("FILE|-");
+  app.add_option("--csv", o->csv, "write one CSV row per view to FILE (- for stdout)")->type_name("FILE|-");
+  app.add_option("--failures", o->failures, "write an overlay PNG of every view failed at top-1 into DIR")
+      ->type_name("DIR");
+  app.add_option("--preset", o->preset, "quality preset (same as --param quality_preset=...)")
+      ->check(CLI::IsMember({"default", "thesis", "custom"}));
+  app.add_flag("--quiet", o->quiet, "no progress bar");
+  o->params = std::make_unique<ParameterOptions>(app, evalParameters().specs());
+  return [o] { return runEval(*o); };
+}
+
+const Registration reg{
+    "eval", "grasp benchmark on a dataset: success top-1/top-k (rectangle metric), IoU, segmentation",
+    &defineEval};
+
+}  // namespace
+}  // namespace gw::cli
