@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (in the sanitizer build, build-asan/) and runs
 # each for a short fixed time from its seed corpus (tests/fuzz/corpus/<loader>
-# plus the matching files of samples/). Any crash, leak, timeout or out-of-memory
-# fails the script; the failing input is kept in build-asan/fuzz-artifacts/.
+# plus the matching files of samples/; for points the Teh-Chin curves of
+# ../shared/data/tehchin_curves when present). Any crash, leak, timeout or
+# out-of-memory fails the script; the failing input is kept in build-asan/fuzz-artifacts/.
 # Usage: cmake/scripts/run-fuzz-smoke.sh [seconds per target, default 20]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -12,7 +13,7 @@ if ! command -v clang++ >/dev/null; then
   echo "run-fuzz-smoke: clang++ is not installed (cmake/scripts/setup-deps.sh installs it)" >&2
   exit 1
 fi
-targets=(image scene calibration session parameters)
+targets=(image scene calibration session parameters points)
 bash cmake/scripts/build-sanitized.sh "${targets[@]/#/gw_fuzz_}"
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
@@ -29,6 +30,9 @@ for t in "${targets[@]}"; do
   case "$t" in
     image) cp samples/images/*.png samples/images/*.jpg "$work/$t"/ ;;
     scene) cp samples/scenes/*.json "$work/$t"/ ;;
+    points) if compgen -G "../shared/data/tehchin_curves/*.dat" >/dev/null; then
+        cp ../shared/data/tehchin_curves/*.dat "$work/$t"/
+      fi ;;
   esac
   echo "== gw_fuzz_$t: ${SECONDS_EACH} s"
   # The progress lines are filtered out; the fuzzer's own exit status decides.

@@ -119,9 +119,11 @@ SweepRun runCase(const SweepCase& c, const std::string& scenes_dir) {
     ++run.frames;
     const ControlOutput& o = r->control;
     run.final_pixel_error_px = o.pixel_error_px;
-    if (run.frames == 1)
+    if (run.frames == 1) {
       run.start_outside_restrictions =
           o.reason == StopReason::ObjectOutOfImage || o.reason == StopReason::TargetInfeasible;
+      run.no_stable_grasp = !run.start_outside_restrictions && r->search_ran && r->left_search.selected < 0;
+    }
     if (std::string v = actuatorViolation(o, cp); !v.empty()) {
       run.reason = v;
       return run;
@@ -169,7 +171,8 @@ std::vector<SweepRun> runSweep(std::uint64_t first_seed, int n, int jobs, const 
 
 std::string sweepSummary(const std::vector<SweepRun>& runs) {
   struct Row {
-    int n = 0, outcome[4] = {0, 0, 0, 0}, inside = 0, inside_converged = 0;
+    int n = 0, outcome[4] = {0, 0, 0, 0}, inside = 0, inside_converged = 0, servoable = 0,
+        servoable_converged = 0;
   };
   std::map<std::string, Row> rows;
   for (const SweepRun& r : runs)
@@ -180,14 +183,18 @@ std::string sweepSummary(const std::vector<SweepRun>& runs) {
       ++row.outcome[static_cast<int>(r.outcome)];
       row.inside += !r.start_outside_restrictions;
       row.inside_converged += !r.start_outside_restrictions && r.outcome == SweepOutcome::Converged;
+      row.servoable += r.servoable();
+      row.servoable_converged += r.servoable() && r.outcome == SweepOutcome::Converged;
     }
   std::ostringstream ss;
   ss << "kind dof, runs, converged %, stopped, budget exhausted, violations, starts inside the "
-        "restrictions, of which converged %\n";
+        "restrictions, of which converged %, servoable starts (inside, with a stable grasp), of which "
+        "converged %\n";
   for (const auto& [key, row] : rows)
     ss << key << ", " << row.n << ", " << 100.0 * row.outcome[0] / row.n << ", " << row.outcome[1] << ", "
        << row.outcome[2] << ", " << row.outcome[3] << ", " << row.inside << ", "
-       << (row.inside ? 100.0 * row.inside_converged / row.inside : 0.0) << "\n";
+       << (row.inside ? 100.0 * row.inside_converged / row.inside : 0.0) << ", " << row.servoable << ", "
+       << (row.servoable ? 100.0 * row.servoable_converged / row.servoable : 0.0) << "\n";
   return ss.str();
 }
 

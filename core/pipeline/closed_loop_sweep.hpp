@@ -52,6 +52,12 @@ struct SweepRun {
   /// The first frame already failed a restriction of thesis 6.3.1 (object not fully in view,
   /// target infeasible): the start is outside the loop's domain (l. 1882), not a loop failure.
   bool start_outside_restrictions = false;
+  /// The first grasp search (frame 1, object in view) found no stable grasp on the object:
+  /// the loop has nothing to servo on and stops with "tracking lost: lost: no stable grasp"
+  /// (a property of the random polygon under alg. 5.1's criteria, not a loop failure).
+  bool no_stable_grasp = false;
+  /// A start the convergence aim is measured on: inside the restrictions, with a stable grasp.
+  bool servoable() const { return !start_outside_restrictions && !no_stable_grasp; }
 };
 
 inline constexpr int kStopFrames = 10;  ///< consecutive stopped frames that end a run
@@ -62,8 +68,9 @@ SweepRun runSweepCase(const SweepCase& c, const std::string& scenes_dir);
 /// Runs sweepCase(first_seed + i), i < n, on `jobs` threads; results in seed order.
 std::vector<SweepRun> runSweep(std::uint64_t first_seed, int n, int jobs, const std::string& scenes_dir);
 
-/// Per kind and d.o.f.: runs, converged %, stopped, budget, violations, and the converged %
-/// of the starts inside the restrictions (text table).
+/// Per kind and d.o.f.: runs, converged %, stopped, budget, violations, the converged %
+/// of the starts inside the restrictions, and the converged % of the servoable starts
+/// (inside the restrictions and with a stable grasp) (text table).
 std::string sweepSummary(const std::vector<SweepRun>& runs);
 
 }  // namespace gw

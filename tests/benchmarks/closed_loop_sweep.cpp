@@ -43,7 +43,9 @@ int main(int argc, char** argv) {
       std::cout << "seed " << r.c.seed << " " << r.c.kind << " " << r.c.dof << "dof lambda "
                 << r.c.lambda_per_s << " start (" << r.c.start_x_m << ", " << r.c.start_y_m << ", "
                 << r.c.start_z_m << " m, " << r.c.start_yaw_deg << " deg): " << gw::toString(r.outcome)
-                << " after " << r.frames << " frames: " << r.reason << "\n";
+                << " after " << r.frames << " frames: " << r.reason
+                << (r.start_outside_restrictions ? " [start outside the restrictions]" : "")
+                << (r.no_stable_grasp ? " [no stable grasp on the object]" : "") << "\n";
   }
   std::cout << gw::sweepSummary(res) << runs << " runs, " << frames << " frames, " << s << " s wall, jobs "
             << jobs << ", first seed " << seed << "\n";

@@ -17,25 +17,27 @@ TEST(ClosedLoopProperty, EveryRunEndsConvergedOrStoppedWithAReason) {
   const char* env = std::getenv("GW_PROPERTY_RUNS");
   const int n = env ? std::atoi(env) : 60;
   const auto runs = runSweep(1000, n, 2, test::sourceDir() + "/samples/scenes");
-  int converged4 = 0, inside4 = 0, budget_exhausted = 0;
+  int converged4 = 0, servoable4 = 0;
   for (const SweepRun& r : runs) {
     SCOPED_TRACE(::testing::Message() << "seed " << r.c.seed << " " << r.c.kind << " " << r.c.dof << " dof");
     EXPECT_NE(r.outcome, SweepOutcome::Violation) << r.reason;
-    // Known (issue 10): seed 1050 (random polygon, 6 d.o.f.) is still improving after its
-    // 600-frame budget; more than that one such run fails the test.
-    budget_exhausted += r.outcome == SweepOutcome::BudgetExhausted;
-    if (r.outcome == SweepOutcome::BudgetExhausted && r.c.seed != 1050) ADD_FAILURE() << r.reason;
+    EXPECT_NE(r.outcome, SweepOutcome::BudgetExhausted) << r.reason;
     EXPECT_LE(r.frames, r.c.frame_budget);
     if (r.outcome == SweepOutcome::Stopped) EXPECT_FALSE(r.reason.empty());
-    if (r.c.dof == 4 && !r.start_outside_restrictions) {
-      ++inside4;
+    // No stable grasp on the object: the run must stop at once, saying so.
+    if (r.no_stable_grasp) {
+      EXPECT_EQ(r.outcome, SweepOutcome::Stopped);
+      EXPECT_NE(r.reason.find("no stable grasp"), std::string::npos) << r.reason;
+    }
+    if (r.c.dof == 4 && r.servoable()) {
+      ++servoable4;
       converged4 += r.outcome == SweepOutcome::Converged;
     }
   }
-  // 4-d.o.f. starts inside the restrictions: most converge (the 10^4 sweep measures the rate).
-  EXPECT_LE(budget_exhausted, 1);
-  ASSERT_GT(inside4, 0);
-  EXPECT_GE(double(converged4) / inside4, 0.8) << sweepSummary(runs);
+  // 4-d.o.f. starts inside the restrictions with a stable grasp: most converge (the 10^4
+  // sweep measures the rate).
+  ASSERT_GT(servoable4, 0);
+  EXPECT_GE(double(converged4) / servoable4, 0.9) << sweepSummary(runs);
 }
 
 TEST(ClosedLoopProperty, ACaseIsReproducibleFromItsSeed) {
