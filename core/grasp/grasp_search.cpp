@@ -241,14 +241,16 @@ Grasp refinePair(const ObjectDescription& obj, const CompatiblePair& pr, const G
     auto score = [&](int oa, int ob) {
       const auto i = static_cast<std::size_t>(wrapIndex(ra.first + oa, na)),
                  j = static_cast<std::size_t>(wrapIndex(rb.first + ob, nb));
-      return scorePair(pa[i], pb[j], da.normal[i], db.normal[j], ka[i], kb[j], centroid, inv_scale, squeezing,
-                       prm);
+      return scorePair(pa[i], pb[j], da.normal[i], db.normal[j], ka[i], kb[j], da.fit_px[i], db.fit_px[j],
+                       buf.frame, squeezing, prm, weights);
     };
     int oa = wrapIndex(bi - ra.first, na), ob = wrapIndex(bj - rb.first, nb);
     detail::coarseToFine(ra.count, rb.count, static_cast<int>(std::lround(prm.refine_radius_px / da.spacing)),
                          score, best, oa, ob);
     bi = wrapIndex(ra.first + oa, na);
     bj = wrapIndex(rb.first + ob, nb);
+    bfa = da.fit_px[static_cast<std::size_t>(bi)];
+    bfb = db.fit_px[static_cast<std::size_t>(bj)];
   }
   Grasp g;
   g.p1_loc = {ra.contour, bi};
