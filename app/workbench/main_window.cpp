@@ -9,6 +9,7 @@
 
 #include "contour_dock.hpp"
 #include "docks.hpp"
+#include "experiments_dock.hpp"
 #include "playback_bar.hpp"
 #include "status_bar.hpp"
 #include "teaching_docks.hpp"
@@ -84,8 +85,10 @@ void MainWindow::buildDocks() {
   tracking_ = new TrackingDock(this);
   params_ = new ParameterDock(this);
   log_ = new LogDock(this);
-  for (SessionDock* d : std::initializer_list<SessionDock*>{left_, right_, curvature_, histogram_, grasps_,
-                                                            velocity_, trajectory_, tracking_, params_, log_})
+  experiments_ = new ExperimentsDock(this);
+  for (SessionDock* d :
+       std::initializer_list<SessionDock*>{left_, right_, curvature_, histogram_, grasps_, velocity_,
+                                           trajectory_, tracking_, params_, log_, experiments_})
     d->setSession(session_);
 
   // Default layout: parameters on the left; the two images on top; plots and
@@ -115,6 +118,7 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(right_, teaching_);
   tabifyDockWidget(trajectory_, quality_map_);
   right_->raise();
+  tabifyDockWidget(quality_map_, experiments_);
   grasps_->raise();
   histogram_->raise();
 }

@@ -21,6 +21,7 @@ class LogDock;
 class ContourDock;
 class TeachingDock;
 class QualityMapDock;
+class ExperimentsDock;
 class WorkbenchActions;
 class WorkbenchStatusBar;
 
@@ -43,6 +44,7 @@ class MainWindow : public QMainWindow {
   ContourDock* contourDock() const { return contour_; }
   TeachingDock* teachingDock() const { return teaching_; }
   QualityMapDock* qualityMapDock() const { return quality_map_; }
+  ExperimentsDock* experimentsDock() const { return experiments_; }
   void resetLayout();
   /// The default dock sizes for the current window size (once, when first shown).
   void applyDefaultSizes();
@@ -73,6 +75,7 @@ class MainWindow : public QMainWindow {
   ContourDock* contour_ = nullptr;
   TeachingDock* teaching_ = nullptr;
   QualityMapDock* quality_map_ = nullptr;
+  ExperimentsDock* experiments_ = nullptr;
   WorkbenchActions* actions_ = nullptr;
   WorkbenchStatusBar* status_ = nullptr;
   QByteArray default_state_;

@@ -25,6 +25,8 @@ Session::Session(QObject* parent)
   connect(&engine_, &EngineClient::failed, this, [this](const QString& msg) { log(LogLevel::Error, msg); });
   connect(&engine_, &EngineClient::sourceOpened, this, &Session::onSourceOpened);
   connect(&playback_, &PlaybackController::logMessage, this, &Session::logMessage);
+  connect(&experiments_, &ExperimentRunner::failed, this,
+          [this](const QString& m) { log(LogLevel::Error, m); });
   connect(&engine_, &EngineClient::robotStatus, this, [this](const RobotLinkInfo& info) {
     robot_status_ = info;
     emit robotStatusChanged();

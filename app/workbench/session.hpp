@@ -14,6 +14,7 @@
 #include "common/log_level.hpp"
 #include "common/parameters.hpp"
 #include "engine_client.hpp"
+#include "experiment_runner.hpp"
 #include "playback_controller.hpp"
 #include "robot_choice.hpp"
 
@@ -29,6 +30,8 @@ class Session : public QObject {
 
   EngineClient* engine() { return &engine_; }
   PlaybackController* playback() { return &playback_; }
+  /// Robustness experiments (their own thread; the Experiments dock shows them).
+  ExperimentRunner* experiments() { return &experiments_; }
   const PlaybackController* playback() const { return &playback_; }
   /// Teaching mode's object and grasp points (teaching_model.hpp).
   TeachingModel* teaching() const { return teaching_; }
@@ -113,6 +116,7 @@ class Session : public QObject {
 
   EngineClient engine_;
   PlaybackController playback_;
+  ExperimentRunner experiments_;
   ParameterSet params_;
   QUndoStack undo_;
   SourceSpec source_;

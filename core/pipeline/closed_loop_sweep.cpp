@@ -70,7 +70,9 @@ Ring2d randomPolygon(std::mt19937_64& rng) {
 
 Scene sweepScene(const SweepCase& c, const std::string& scenes_dir) {
   const bool random = c.kind == "random_polygon";
-  Scene s = loadScene(scenes_dir + "/" + (random ? std::string("default") : c.kind) + ".json");
+  Scene s = loadScene(!c.scene_path.empty()
+                          ? c.scene_path
+                          : scenes_dir + "/" + (random ? std::string("default") : c.kind) + ".json");
   s.motion = MotionScript{};
   s.render.noise_sigma_gray = c.noise_sigma_gray;
   s.render.blur_sigma_px = c.blur_sigma_px;
@@ -119,6 +121,10 @@ SweepRun runCase(const SweepCase& c, const std::string& scenes_dir) {
     ++run.frames;
     const ControlOutput& o = r->control;
     run.final_pixel_error_px = o.pixel_error_px;
+    if (r->robot.desired_known) {
+      run.final_position_error_m = r->robot.position_error_m;
+      run.final_yaw_error_deg = r->robot.yaw_error_deg;
+    }
     if (run.frames == 1)
       run.start_outside_restrictions =
           o.reason == StopReason::ObjectOutOfImage || o.reason == StopReason::TargetInfeasible;

@@ -9,6 +9,7 @@
 //                    the actuator, a stop without a reason or with a non-zero velocity.
 // Everything random derives from the case seed (std::mt19937_64), so a case is
 // reproducible from its seed alone: sweepCase(seed).
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -24,6 +25,7 @@ const std::vector<std::string>& sweepKinds();
 struct SweepCase {
   std::uint64_t seed = 0;
   std::string kind = "default";
+  std::string scene_path;  ///< when set: this scene file instead of kind's (robustness_sweep.hpp)
   int dof = 4;
   double lambda_per_s = 1.0;
   double start_x_m = 0, start_y_m = 0, start_z_m = 0, start_yaw_deg = 0;  ///< gripper start (wMe0)
@@ -49,6 +51,8 @@ struct SweepRun {
   int frames = 0;
   std::string reason;  ///< stop reason, or what was violated
   double final_pixel_error_px = 0;
+  /// Ground-truth pose error of the last frame with a known target (m, deg), NaN if none.
+  double final_position_error_m = NAN, final_yaw_error_deg = NAN;
   /// The first frame already failed a restriction of thesis 6.3.1 (object not fully in view,
   /// target infeasible): the start is outside the loop's domain (l. 1882), not a loop failure.
   bool start_outside_restrictions = false;

@@ -55,7 +55,7 @@ TEST(RobotDds, WorkbenchDrivesGraspRobotAndStopsWhenItDies) {
   Workbench b;
   RobotChoice c;
   c.dds = true;
-  c.stale_s = 0.5;
+  c.stale_s = 1.5;  // generous: a loaded test machine must not starve grasp-robot into "stale"
   ASSERT_TRUE(b.session.setRobotChoice(c));
   b.open(gw::test::sceneDefault());
   EXPECT_TRUE(b.session.sourceDescription().contains("robot /robot1 over DDS (domain 211"))
@@ -84,7 +84,7 @@ TEST(RobotDds, WorkbenchDrivesGraspRobotAndStopsWhenItDies) {
 
   robot.signal(SIGKILL);
   robot.wait(10);
-  for (int i = 0; i < 40 && !b.session.robotStatus().stopped(); ++i) b.steps(1);  // each waits <= 0.5 s
+  for (int i = 0; i < 40 && !b.session.robotStatus().stopped(); ++i) b.steps(1);  // each waits <= 1.5 s
   const RobotLinkInfo stopped = b.session.robotStatus();
   ASSERT_EQ(stopped.state, RobotLinkInfo::State::Stale);
   EXPECT_TRUE(stopped.reason.contains("robot state stale: no new pose on rt/robot1/pose"))

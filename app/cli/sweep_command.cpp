@@ -1,0 +1,150 @@
+// grasp-cli sweep: robustness experiments (issue 15 §4). Closed loop: N seeded loops per
+// setting (noise x lambda) over random start poses (core/pipeline/robustness_sweep.hpp);
+// --search: the grasp search against noise x blur (core/pipeline/search_robustness.hpp).
+// Prints the per-setting table; --csv every run, --png the plots (sweep_plot.hpp).
+#include <iostream>
+#include <sstream>
+
+#include "command.hpp"
+#include "common/error.hpp"
+#include "grasp/grasp.hpp"
+#include "options.hpp"
+#include "perception/perception.hpp"
+#include "pipeline/robustness_sweep.hpp"
+#include "pipeline/search_robustness.hpp"
+#include "sweep_plot.hpp"
+
+namespace gw::cli {
+namespace {
+
+struct SweepOptions {
+  std::vector<std::string> inputs;
+  bool search = false;
+  long runs = 20, dof = 4, jobs = 1, frames = 0;
+  std::string noise = "0,2", lambda = "1", blur, start_range = "0.03,0.03,0.02,60", csv, png;
+  long long seed = 1;
+  std::unique_ptr<ParameterOptions> params;
+};
+
+/// "a,b,c" -> numbers; UsageError naming the option for anything else.
+std::vector<double> numberList(const std::string& option, const std::string& text) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t pos = 0;
+    double x = 0;
+    try {
+      x = std::stod(item, &pos);
+    } catch (const std::exception&) {
+      pos = std::string::npos;
+    }
+    if (item.empty() || pos != item.size())
+      throw UsageError(option + " expects comma-separated numbers, got '" + text + "'");
+    v.push_back(x);
+  }
+  if (v.empty() || text.back() == ',')
+    throw UsageError(option + " expects comma-separated numbers, got '" + text + "'");
+  return v;
+}
+
+int runClosedLoop(const SweepOptions& o) {
+  RobustnessOptions r;
+  r.scene_path = o.inputs[0];
+  r.runs = static_cast<int>(o.runs);
+  r.noise_gray = numberList("--noise", o.noise);
+  r.lambdas_per_s = numberList("--lambda", o.lambda);
+  const std::vector<double> range = numberList("--start-range", o.start_range);
+  if (range.size() != 4) throw UsageError("--start-range expects x_m,y_m,z_m,yaw_deg (4 numbers)");
+  r.range_x_m = range[0], r.range_y_m = range[1], r.range_z_m = range[2], r.range_yaw_deg = range[3];
+  r.dof = static_cast<int>(o.dof);
+  if (!o.blur.empty()) {
+    const std::vector<double> b = numberList("--blur", o.blur);
+    if (b.size() != 1) throw UsageError("--blur: the closed loop takes one camera blur (px)");
+    r.blur_sigma_px = b[0];
+  }
+  r.seed = static_cast<std::uint64_t>(o.seed);
+  r.jobs = static_cast<int>(o.jobs);
+  r.frame_budget = static_cast<int>(o.frames);
+  if (const std::string bad = r.validate(); !bad.empty()) throw UsageError(bad);
+  const std::vector<SweepRun> runs = runRobustness(r);
+  const std::vector<RobustnessSetting> table = summarizeRobustness(r, runs);
+  std::cout << "scene: " << r.scene_path << ", " << r.dof << " d.o.f., " << r.runs
+            << " runs per setting, seed " << r.seed << "\n"
+            << robustnessTable(table);
+  if (!o.csv.empty()) writeOutput(o.csv, robustnessRunsCsv(runs));
+  if (!o.png.empty()) writeRobustnessPng(o.png, r, table, runs);
+  return 0;
+}
+
+int runSearch(const SweepOptions& o) {
+  SearchRobustnessOptions s;
+  s.input_path = o.inputs[0];
+  s.runs = static_cast<int>(o.runs);
+  s.noise_gray = numberList("--noise", o.noise);
+  s.blur_px = numberList("--blur", o.blur.empty() ? "0" : o.blur);
+  s.seed = static_cast<std::uint64_t>(o.seed);
+  s.jobs = static_cast<int>(o.jobs);
+  if (const std::string bad = s.validate(); !bad.empty()) throw UsageError(bad);
+  ParameterSet params(PerceptionParams::specs());
+  params.add(GraspParams::specs());
+  o.params->apply(params);
+  const std::vector<SearchRun> runs = runSearchRobustness(s, params);
+  const std::vector<SearchSetting> table = summarizeSearch(s, runs);
+  std::cout << "grasp search on " << s.input_path << ", " << s.runs << " runs per setting, seed " << s.seed
+            << "\n"
+            << searchTable(table);
+  if (!o.csv.empty()) writeOutput(o.csv, searchRunsCsv(runs));
+  if (!o.png.empty()) writeSearchPng(o.png, s, table);
+  return 0;
+}
+
+int runSweepCommand(const SweepOptions& o) {
+  if (o.params->listRequested()) {
+    o.params->print(std::cout);
+    return 0;
+  }
+  requirePositionals(o.inputs, 1, "expected a scene (or, with --search, an image or scene)", "one input");
+  if (o.runs < 1) throw UsageError("--runs must be >= 1, got " + std::to_string(o.runs));
+  if (o.jobs < 1 || o.jobs > 64) throw UsageError("--jobs must be in 1..64, got " + std::to_string(o.jobs));
+  if (o.seed < 0) throw UsageError("--seed must be >= 0");
+  return o.search ? runSearch(o) : runClosedLoop(o);
+}
+
+Runner defineSweep(CLI::App& app) {
+  auto o = std::make_shared<SweepOptions>();
+  app.add_option("INPUT", o->inputs, "the scene (SCENE.json); with --search an image or a scene");
+  app.add_flag("--search", o->search,
+               "the grasp search against --noise and --blur instead of the closed loop");
+  app.add_option("--runs", o->runs, "runs per setting (default 20)")->type_name("N")->check(integerText());
+  app.add_option("--noise", o->noise, "image noise sigmas, gray levels (default 0,2)")->type_name("A,B,..");
+  app.add_option("--lambda", o->lambda, "closed loop: gains, 1/s (default 1)")->type_name("L[,L2..]");
+  app.add_option("--blur", o->blur,
+                 "camera blur sigma, px (closed loop: one value, default 0.7; --search: levels)")
+      ->type_name("B[,B2..]");
+  app.add_option("--start-range", o->start_range,
+                 "closed loop: start poses uniform in the scene's start +- this (default 0.03,0.03,0.02,60)")
+      ->type_name("x_m,y_m,z_m,yaw_deg");
+  app.add_option("--dof", o->dof, "closed loop: 4 or 6 d.o.f. (default 4)")
+      ->type_name("4|6")
+      ->check(integerText());
+  app.add_option("--frames", o->frames, "closed loop: frame budget per run (default 200 + 300/lambda)")
+      ->type_name("N")
+      ->check(integerText());
+  app.add_option("--jobs", o->jobs, "threads (default 1)")->type_name("N")->check(integerText());
+  app.add_option("--seed", o->seed, "first seed (default 1)")->type_name("S")->check(integerText());
+  app.add_option("--csv", o->csv, "every run, one row each, to FILE (- for stdout)")->type_name("FILE|-");
+  app.add_option("--png", o->png, "the plots to FILE (PNG)")->type_name("FILE");
+  ParameterSet search_params(PerceptionParams::specs());
+  search_params.add(GraspParams::specs());
+  o->params = std::make_unique<ParameterOptions>(app, search_params.specs());
+  return [o] { return runSweepCommand(*o); };
+}
+
+const Registration reg{"sweep",
+                       "robustness experiments: seeded closed loops per noise level and gain over random "
+                       "start poses, or (--search) the grasp search against noise and blur",
+                       &defineSweep};
+
+}  // namespace
+}  // namespace gw::cli
