@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.hpp"
 #include "common/file_io.hpp"
+#include "common/opencv_io.hpp"
 #include "simulation/scene.hpp"
 
 namespace gw::cli {
@@ -62,7 +62,7 @@ std::pair<double, double> range(const std::vector<double>& v) {
 
 void savePng(const std::string& path, const cv::Mat& img) {
   std::vector<uchar> bytes;
-  if (!cv::imencode(".png", img, bytes)) throw InputError(path, "cannot encode the plot as PNG");
+  if (!encodeImageBytes(".png", img, bytes)) throw InputError(path, "cannot encode the plot as PNG");
   writeFileAtomic(path, std::string(bytes.begin(), bytes.end()));
 }
 

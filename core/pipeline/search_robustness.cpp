@@ -7,10 +7,10 @@
 #include <sstream>
 #include <thread>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.hpp"
+#include "common/image_file.hpp"
 #include "grasp/grasp_search.hpp"
 #include "perception/binarization.hpp"
 #include "perception/perception.hpp"
@@ -79,13 +79,7 @@ cv::Mat searchBaseImage(const std::string& path) {
     if (!f || f->left.empty()) throw InputError(path, "the scene renders no image");
     return convertToGray8(f->left).clone();
   }
-  cv::Mat img;
-  try {
-    img = cv::imread(path, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    throw InputError(path, std::string("cannot decode: ") + e.what());
-  }
-  if (img.empty()) throw InputError(path, "not a readable image");
+  const cv::Mat img = readImageFile(path);  // names the file and the problem (InputError)
   return convertToGray8(img).clone();
 }
 
