@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <mutex>
 #include <opencv2/imgcodecs.hpp>  // IMREAD_* flags only (the decoder is the plugin)
 #include <opencv2/imgproc.hpp>
 
@@ -18,11 +19,16 @@ namespace {
 
 /// Sends stderr to /dev/null while alive: some decoders (libpng) print their
 /// own complaints, and the callers promise a single line for a corrupt file.
+/// File descriptor 2 belongs to the process, so the silencers of all threads share one
+/// redirection: the first one in saves and redirects, the last one out restores (without
+/// the count, two overlapping decodes could restore /dev/null for good).
 class StderrSilencer {
  public:
   StderrSilencer() {
+    const std::lock_guard<std::mutex> lock(mutex());
+    if (depth()++ > 0) return;
     std::fflush(stderr);
-    saved_ = ::dup(2);
+    saved() = ::dup(2);
     const int nul = ::open("/dev/null", O_WRONLY);
     if (nul >= 0) {
       ::dup2(nul, 2);
@@ -30,17 +36,31 @@ class StderrSilencer {
     }
   }
   ~StderrSilencer() {
+    const std::lock_guard<std::mutex> lock(mutex());
+    if (--depth() > 0) return;
     std::fflush(stderr);
-    if (saved_ >= 0) {
-      ::dup2(saved_, 2);
-      ::close(saved_);
+    if (saved() >= 0) {
+      ::dup2(saved(), 2);
+      ::close(saved());
+      saved() = -1;
     }
   }
   StderrSilencer(const StderrSilencer&) = delete;
   StderrSilencer& operator=(const StderrSilencer&) = delete;
 
  private:
-  int saved_ = -1;
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static int& depth() {
+    static int d = 0;
+    return d;
+  }
+  static int& saved() {
+    static int fd = -1;
+    return fd;
+  }
 };
 
 struct MemoryReader {

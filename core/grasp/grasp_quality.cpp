@@ -10,8 +10,8 @@ namespace gw {
 
 QualityWeights presetWeights(QualityPreset p, const QualityWeights& custom) {
   switch (p) {
-    case QualityPreset::Default:
-      return QualityWeights{};
+    case QualityPreset::Default:  // no opening term: it favours the shortest grasp (tips)
+      return QualityWeights{1, 1, 1, 0, 1, 1, 1, 1};
     case QualityPreset::Thesis:
       return QualityWeights{1, 1, 1, 0.25, 0, 0, 0, 0};
     case QualityPreset::Custom:

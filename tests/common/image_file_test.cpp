@@ -5,9 +5,11 @@
 
 #include <gif_lib.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "common/error.hpp"
 #include "support/gif_reader.hpp"
@@ -76,6 +78,26 @@ TEST(ImageFile, BadFilesAreInputErrorsNamingTheFile) {
       EXPECT_NE(std::string(e.what()).find(p), std::string::npos);
     }
   }
+}
+
+// Decoders run with stderr silenced; fd 2 is the process's, so decodes on several threads
+// (grasp-cli search --jobs 2) must leave it where it was. A race here once sent the CLI's
+// error lines to /dev/null for the rest of the run.
+TEST(ImageFile, ConcurrentDecodesGiveStderrBack) {
+  const std::string dir = test::tempDir(), junk = dir + "/junk.png";
+  std::ofstream(junk) << "not an image at all";
+  struct stat before {};
+  ASSERT_EQ(::fstat(2, &before), 0);
+  auto work = [&junk] {
+    for (int i = 0; i < 300; ++i) EXPECT_THROW(readImageFile(junk), InputError);
+  };
+  std::thread a(work), b(work);
+  a.join();
+  b.join();
+  struct stat after {};
+  ASSERT_EQ(::fstat(2, &after), 0);
+  EXPECT_EQ(after.st_dev, before.st_dev);
+  EXPECT_EQ(after.st_ino, before.st_ino);
 }
 
 TEST(ImageFile, Mpeg7GifsMatchTheTestsReader) {

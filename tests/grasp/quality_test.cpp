@@ -43,6 +43,8 @@ TEST(QualityPresets, ThesisIsTheOldWeightingDefaultAddsTheGripperTerms) {
   EXPECT_EQ(th.opening, 0.25);
   EXPECT_EQ(th.torque + th.jaw + th.range + th.ends, 0);
   EXPECT_EQ(df.torque * df.jaw * df.range * df.ends, 1);
+  EXPECT_EQ(df.opening, 0);  // the struct's default too
+  EXPECT_EQ(GraspParams{}.weights().opening, df.opening);
   QualityWeights custom;
   custom.ends = 7;
   EXPECT_EQ(presetWeights(QualityPreset::Custom, custom).ends, 7);
