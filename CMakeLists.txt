@@ -71,3 +71,18 @@ if(GW_BUILD_BENCHMARKS)
     add_subdirectory(tests/benchmarks)
   endif()
 endif()
+if(GW_SANITIZE MATCHES "undefined")
+  # OpenCV's videoio is a plugin loaded at run time (core/common/opencv_io.hpp), so
+  # cv::VideoCapture's typeinfo is not in the link, and UBSan's vptr check in the files that
+  # hold a cv::VideoCapture would need it: those files only are compiled without that one
+  # check (and without the shared precompiled header, which has it).
+  foreach(_f core/common/opencv_io.cpp core/sources/image_sources.cpp tests/common/opencv_io_test.cpp
+          tests/sources/sources_test.cpp tests/app/session_test.cpp)
+    get_filename_component(_dir ${PROJECT_SOURCE_DIR}/${_f} DIRECTORY)
+    if(_f MATCHES "^tests/")
+      set(_dir ${PROJECT_SOURCE_DIR}/tests)  # the test folders' targets are made in tests/
+    endif()
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/${_f} DIRECTORY ${_dir}
+      PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr SKIP_PRECOMPILE_HEADERS ON)
+  endforeach()
+endif()
