@@ -4,6 +4,7 @@
 #include <QDragEnterEvent>
 #include <QMimeData>
 #include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QTimer>
 
@@ -119,6 +120,14 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(trajectory_, quality_map_);
   right_->raise();
   tabifyDockWidget(quality_map_, experiments_);
+  // The form-like docks scroll rather than widen the window past a 1366 px screen.
+  for (QDockWidget* d : std::initializer_list<QDockWidget*>{contour_, teaching_, experiments_}) {
+    auto* scroll = new QScrollArea(d);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidgetResizable(true);
+    scroll->setWidget(d->widget());
+    d->setWidget(scroll);
+  }
   grasps_->raise();
   histogram_->raise();
 }
