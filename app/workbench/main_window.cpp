@@ -87,6 +87,20 @@ void MainWindow::buildDocks() {
   params_ = new ParameterDock(this);
   log_ = new LogDock(this);
   experiments_ = new ExperimentsDock(this);
+  contour_ = new ContourDock(this);  // the contour viewer (thesis 4.3-4.5), tabbed with the curvature
+  teaching_ = new TeachingDock(this);
+  quality_map_ = new QualityMapDock(this);
+  contour_->setSession(session_);
+  teaching_->setSession(session_);
+  quality_map_->setSession(session_);
+  // The form-like docks scroll rather than widen the window past a 1366 px screen.
+  for (QDockWidget* d : std::initializer_list<QDockWidget*>{contour_, teaching_, experiments_}) {
+    auto* scroll = new QScrollArea(d);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidgetResizable(true);
+    scroll->setWidget(d->widget());
+    d->setWidget(scroll);
+  }
   for (SessionDock* d :
        std::initializer_list<SessionDock*>{left_, right_, curvature_, histogram_, grasps_, velocity_,
                                            trajectory_, tracking_, params_, log_, experiments_})
@@ -107,27 +121,13 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(velocity_, trajectory_);
   tabifyDockWidget(histogram_, tracking_);
   tabifyDockWidget(tracking_, log_);
-  contour_ = new ContourDock(this);  // the contour viewer (thesis 4.3-4.5), tabbed with the curvature
-  contour_->setSession(session_);
   tabifyDockWidget(curvature_, contour_);
   curvature_->raise();
   // Teaching mode (issue 15): behind the right image and the candidate table.
-  teaching_ = new TeachingDock(this);
-  quality_map_ = new QualityMapDock(this);
-  teaching_->setSession(session_);
-  quality_map_->setSession(session_);
   tabifyDockWidget(right_, teaching_);
   tabifyDockWidget(trajectory_, quality_map_);
   right_->raise();
   tabifyDockWidget(quality_map_, experiments_);
-  // The form-like docks scroll rather than widen the window past a 1366 px screen.
-  for (QDockWidget* d : std::initializer_list<QDockWidget*>{contour_, teaching_, experiments_}) {
-    auto* scroll = new QScrollArea(d);
-    scroll->setFrameShape(QFrame::NoFrame);
-    scroll->setWidgetResizable(true);
-    scroll->setWidget(d->widget());
-    d->setWidget(scroll);
-  }
   grasps_->raise();
   histogram_->raise();
 }
