@@ -12,10 +12,10 @@ export QT_QPA_PLATFORM=offscreen
 cd "$BUILD_DIR"
 # LeakSanitizer suppressions cover third-party libraries only (tests/sanitizers/lsan.supp).
 export LSAN_OPTIONS="suppressions=$(cd .. && pwd)/tests/sanitizers/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-# Tests that open a camera probe OpenCV's videoio back-ends (libusb, libgphoto2), whose
+# Tests that open a camera or a video (the videoio plugin) probe OpenCV's videoio back-ends (libusb, libgphoto2), whose
 # process-lifetime allocations LeakSanitizer only attributes with full unwinding: they run
 # apart with fast_unwind_on_malloc=0 (slow, so not for the whole suite).
-camera_tests='^OpenSource\.DispatchesOnTheSpec$'
+camera_tests='^(OpenSource\.DispatchesOnTheSpec|OpenCvIo\.VideoIoIsMappedOnlyOnceAVideoCaptureIsAskedFor)$'
 # The format check is the same in every build: run once, by run-tests.sh.
 ctest --output-on-failure -j "$(nproc)" --timeout 1200 -E "^Style\\.|$camera_tests"
 LSAN_OPTIONS="$LSAN_OPTIONS:fast_unwind_on_malloc=0" ctest --output-on-failure --timeout 1200 -R "$camera_tests"
