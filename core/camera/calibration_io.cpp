@@ -1,6 +1,7 @@
 #include "camera/calibration_io.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -126,7 +127,40 @@ cv::Matx33d toMatx33(const cv::Mat& m, const std::string& path, const std::strin
   return cv::Matx33d(d.ptr<double>());
 }
 
+/// OpenCV 4.6's XML reader dereferences null on a tag cut short after an attribute's '='
+/// (found by fuzzing): XML text is checked for unterminated tags and unquoted attribute
+/// values first. Comments are skipped.
+void checkXmlTags(const std::string& text, const std::string& path) {
+  auto bad = [&path](const std::string& what) {
+    return InputError(path, "malformed calibration file: " + what);
+  };
+  for (std::size_t i = text.find('<'); i != std::string::npos; i = text.find('<', i)) {
+    if (text.compare(i, 4, "<!--") == 0) {
+      const std::size_t end = text.find("-->", i + 4);
+      if (end == std::string::npos) throw bad("unterminated XML comment");
+      i = end + 3;
+      continue;
+    }
+    std::size_t j = i + 1;
+    for (; j < text.size() && text[j] != '>'; ++j) {
+      if (text[j] != '=') continue;
+      std::size_t k = j + 1;
+      while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k]))) ++k;
+      if (k >= text.size() || (text[k] != '"' && text[k] != '\''))
+        throw bad("XML attribute without a quoted value");
+      const std::size_t close = text.find(text[k], k + 1);
+      if (close == std::string::npos) throw bad("unterminated XML attribute value");
+      j = close;
+    }
+    if (j >= text.size()) throw bad("unterminated XML tag");
+    i = j + 1;
+  }
+}
+
 CalibrationFile readFileStorage(const std::string& path) {
+  if (const std::string text = readTextFile(path);
+      std::filesystem::path(path).extension() == ".xml" || text.find("<?xml") != std::string::npos)
+    checkXmlTags(text, path);
   cv::FileStorage fs;
   try {
     if (!fs.open(path, cv::FileStorage::READ)) throw InputError(path, "cannot open calibration file");

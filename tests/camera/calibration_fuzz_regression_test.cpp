@@ -90,5 +90,27 @@ letf_mount: )";
   }
 }
 
+// An XML file cut short after an attribute's '=' ("<camera_matrix type_id=\n" at the end):
+// OpenCV 4.6's XML reader dereferenced null (SEGV). Unterminated tags and unquoted attribute
+// values are refused before OpenCV reads the file.
+TEST(CalibrationFuzzRegression, XmlCutAfterAnAttributesEqualsSignIsAnInputError) {
+  const std::string text = std::string("\x02") +
+                           "<?xml version=\"1.0\"?>\n<opencv_storage>\n<image_width>640</image_width>\n"
+                           "<image_height>480</image_height>\n<camera_matrix type_id=\n";
+  for (const char* ext : {".xml", ".yml"}) {
+    SCOPED_TRACE(ext);
+    const std::string path = test::tempDir() + "/cut" + ext;
+    std::ofstream(path, std::ios::binary) << text;
+    try {
+      readCalibrationFile(path);
+      FAIL() << "a cut XML file was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.path(), path);
+      EXPECT_NE(std::string(e.what()).find("XML attribute without a quoted value"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gw
