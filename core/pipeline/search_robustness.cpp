@@ -14,25 +14,14 @@
 #include "grasp/grasp_search.hpp"
 #include "perception/binarization.hpp"
 #include "perception/perception.hpp"
+#include "pipeline/sweep_stats.hpp"
 #include "simulation/simulated_world.hpp"
 
 namespace gw {
 
 namespace {
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-double quantile(std::vector<double> v, double q) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(pos)), hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
+using sweep_stats::num;
+using sweep_stats::quantile;
 
 struct Search {
   PerceptionParams pp;
