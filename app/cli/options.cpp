@@ -1,5 +1,6 @@
 #include "options.hpp"
 
+#include <sstream>
 #include <string>
 
 namespace gw::cli {
@@ -131,6 +132,28 @@ void ParameterOptions::print(std::ostream& out) const {
     out << "  --param " << s.name << "=<" << toString(s.default_value) << ">  " << s.rangeText() << "  ["
         << s.group << "] " << s.description << "\n";
   for (const auto& [a, n] : aliases_) out << "  --" << a << " = --param " << n << "\n";
+}
+
+/// "a,b,c" -> numbers; UsageError naming the option for anything else.
+std::vector<double> numberList(const std::string& option, const std::string& text) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t pos = 0;
+    double x = 0;
+    try {
+      x = std::stod(item, &pos);
+    } catch (const std::exception&) {
+      pos = std::string::npos;
+    }
+    if (item.empty() || pos != item.size())
+      throw UsageError(option + " expects comma-separated numbers, got '" + text + "'");
+    v.push_back(x);
+  }
+  if (v.empty() || text.back() == ',')
+    throw UsageError(option + " expects comma-separated numbers, got '" + text + "'");
+  return v;
 }
 
 }  // namespace gw::cli

@@ -31,6 +31,9 @@ void setParameterText(ParameterSet& set, const std::string& name, const std::str
 /// "NAME=VALUE" of --param: splits the pair (UsageError when malformed) and sets it.
 void setParamOption(ParameterSet& set, const std::string& pair, const std::string& hint = "");
 
+/// "a,b,c" -> numbers; UsageError naming the option for anything else.
+std::vector<double> numberList(const std::string& option, const std::string& text);
+
 /// The positional arguments must be exactly `n`; else a UsageError: `missing` when there
 /// are none, "expected <what>" otherwise.
 void requirePositionals(const std::vector<std::string>& v, std::size_t n, const std::string& missing,

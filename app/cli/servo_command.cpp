@@ -37,20 +37,11 @@ struct ServoOptions {
 /// "x_m,y_m,z_m,yaw_deg" -> the start pose; UsageError when malformed.
 Eigen::Isometry3d parseStart(const std::string& text) {
   std::vector<double> v;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    std::size_t pos = 0;
-    double x = 0;
-    try {
-      x = std::stod(item, &pos);
-    } catch (const std::exception&) {
-      pos = std::string::npos;
-    }
-    if (pos != item.size()) throw UsageError("--start expects x_m,y_m,z_m,yaw_deg");
-    v.push_back(x);
+  try {
+    v = numberList("--start", text);
+  } catch (const UsageError&) {
   }
-  if (v.size() != 4 || text.back() == ',') throw UsageError("--start expects x_m,y_m,z_m,yaw_deg");
+  if (v.size() != 4) throw UsageError("--start expects x_m,y_m,z_m,yaw_deg");
   return poseXyzYaw(v[0], v[1], v[2], v[3] * M_PI / 180);
 }
 

@@ -26,28 +26,6 @@ struct SweepOptions {
   std::unique_ptr<ParameterOptions> params;
 };
 
-/// "a,b,c" -> numbers; UsageError naming the option for anything else.
-std::vector<double> numberList(const std::string& option, const std::string& text) {
-  std::vector<double> v;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    std::size_t pos = 0;
-    double x = 0;
-    try {
-      x = std::stod(item, &pos);
-    } catch (const std::exception&) {
-      pos = std::string::npos;
-    }
-    if (item.empty() || pos != item.size())
-      throw UsageError(option + " expects comma-separated numbers, got '" + text + "'");
-    v.push_back(x);
-  }
-  if (v.empty() || text.back() == ',')
-    throw UsageError(option + " expects comma-separated numbers, got '" + text + "'");
-  return v;
-}
-
 int runClosedLoop(const SweepOptions& o) {
   RobustnessOptions r;
   r.scene_path = o.inputs[0];
