@@ -25,6 +25,7 @@ void onSignal(int) { g_stop = true; }
 const char* kUsage =
     "usage: grasp-robot SCENE.json [--ns /robot1] [--no-camera] [--lockstep] [--watchdog SECONDS]\n"
     "                   [--frames N] [--domain ID] [--wait-peer SECONDS]\n"
+    "                   [--lockstep-wait SECONDS]\n"
     "  Subscribes <ns>/cmd_vel (geometry_msgs/TwistStamped), publishes <ns>/pose, <ns>/status and\n"
     "  <ns>/left/image_raw, <ns>/right/image_raw. Domain: --domain, else ROS_DOMAIN_ID, else 0.\n"
     "  Loopback only (samples/cyclonedds-local.xml) unless CYCLONEDDS_URI is set.\n";
@@ -62,6 +63,8 @@ Args parse(int argc, char** argv) {
       a.opt.max_frames = static_cast<long>(number("--frames", value()));
     else if (v[i] == "--domain")
       a.domain = static_cast<int>(number("--domain", value()));
+    else if (v[i] == "--lockstep-wait")
+      a.opt.lockstep_wait_s = number("--lockstep-wait", value());
     else if (v[i] == "--wait-peer")
       a.opt.wait_for_peer_s = number("--wait-peer", value());
     else if (v[i].rfind("--", 0) == 0)
@@ -73,6 +76,7 @@ Args parse(int argc, char** argv) {
   }
   if (a.scene.empty()) throw UsageError("expected a scene file");
   if (!(a.opt.watchdog_s > 0)) throw UsageError("--watchdog must be > 0 s");
+  if (!(a.opt.lockstep_wait_s > 0)) throw UsageError("--lockstep-wait must be > 0 s");
   return a;
 }
 

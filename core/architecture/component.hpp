@@ -169,10 +169,12 @@ class Task {
   Filter* behavior() { return behavior_.get(); }
   const std::vector<std::unique_ptr<Sensor>>& sensors() const { return sensors_; }
   const std::vector<std::unique_ptr<Actuator>>& actuators() const { return actuators_; }
+  /// The ports component `c` of this task sees (its wiring into the store), e.g. to run
+  /// one actuator again outside step().
+  Ports portsOf(Component& c);
 
  private:
   Component* find(const std::string& name) const;
-  Ports portsOf(Component& c);
 
   DataStore store_;
   std::vector<std::unique_ptr<Sensor>> sensors_;

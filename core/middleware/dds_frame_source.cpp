@@ -61,6 +61,12 @@ std::optional<StereoFrame> DdsFrameSource::pair() {
   // Both queues are in stamp order (one writer each): match the oldest common stamp.
   while (!lq_.empty() && !rq_.empty()) {
     const double dl = lq_.front().t_s, dr = rq_.front().t_s;
+    if (std::abs(dl - dr) <= 1e-6 && paired_ > 0 && std::abs(dl - last_stamp_s_) <= 1e-6) {
+      lq_.pop_front();  // the pair already given, sent again (a lockstep robot resends)
+      rq_.pop_front();
+      ++duplicates_;
+      continue;
+    }
     if (std::abs(dl - dr) <= 1e-6) {
       StereoFrame f;
       f.index = index_++;

@@ -39,6 +39,8 @@ class DdsFrameSource : public FrameSource {
   double lastStampS() const { return last_stamp_s_; }  ///< stamp of the last frame delivered (s)
   long framesPaired() const { return paired_; }
   long imagesDropped() const { return dropped_; }
+  /// Pairs dropped because they repeat the last pair's stamp (a lockstep robot resends).
+  long pairsRepeated() const { return duplicates_; }
 
  private:
   struct Stamped {
@@ -54,7 +56,7 @@ class DdsFrameSource : public FrameSource {
   std::deque<Stamped> lq_, rq_;
   std::string error_;
   double last_stamp_s_ = 0;
-  long paired_ = 0, dropped_ = 0;
+  long paired_ = 0, dropped_ = 0, duplicates_ = 0;
   int index_ = 0;
 };
 

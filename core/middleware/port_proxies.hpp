@@ -68,6 +68,8 @@ class InputProxy : public Sensor {
   const std::string& lastError() const { return error_; }
   /// Blocks until port `i` has data or `timeout_s` passed.
   bool waitForData(std::size_t i, double timeout_s) { return slots_.at(i).reader->waitForData(timeout_s); }
+  /// Writers matched on port `i` (0 until discovery completed).
+  std::uint32_t matchedWriters(std::size_t i) const { return slots_.at(i).reader->matchedWriters(); }
 
  private:
   struct Slot {

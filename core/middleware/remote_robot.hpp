@@ -8,6 +8,10 @@
 // Safety: poll() says why the robot's state is stale -- no <ns>/pose for more than
 // stale_s of wall-clock time (robot process gone, network cut) -- and the controller
 // must then stop (stopRobot() sends a zero TwistStamped, in case the robot still listens).
+// The age counts from the later of the last pose and the first command sent after it:
+// the controller's own time to answer a pose is not the robot's delay (a lockstep robot,
+// grasp-robot --lockstep, publishes nothing until it is answered).
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -27,11 +31,14 @@ class RemoteRobot {
 
   /// The "robot" actuator: an OutputProxy with input "velocity" on <ns>/cmd_vel, each
   /// message stamped by `stamp_s` (the controller gives the time of the frame it answers).
-  std::unique_ptr<Actuator> makeActuator(std::function<double()> stamp_s) const;
+  /// Each command written is noted (the staleness clock, above). The first one waits at
+  /// most `match_wait_s` for the robot's subscriber (discovery), so that it is not lost.
+  std::unique_ptr<Actuator> makeActuator(std::function<double()> stamp_s, double match_wait_s = 2.0);
 
   /// Takes the pose and status received; returns the reason when the state is stale at
   /// wall time `now_s` (seconds, wallTimeS()), std::nullopt when fresh. Before the first
-  /// pose, the age counts from construction.
+  /// pose, the age counts from construction; after it, from the later of the pose and the
+  /// first command written after it.
   std::optional<std::string> poll(double now_s);
   /// Sends a zero velocity.
   void stopRobot();
@@ -51,6 +58,9 @@ class RemoteRobot {
   Reader pose_reader_, status_reader_;
   Writer stop_writer_;
   double created_s_, last_pose_wall_s_ = -1;
+  /// Wall time of the first command written since the last pose, -1 if none (the actuator
+  /// may write from another thread than poll()'s).
+  std::shared_ptr<std::atomic<double>> answered_wall_s_ = std::make_shared<std::atomic<double>>(-1);
   std::optional<Eigen::Isometry3d> pose_;
   double pose_stamp_s_ = 0;
   std::string state_, reason_;

@@ -113,17 +113,38 @@ struct RobotServer::Impl {
     last_said = said;
   }
 
+  /// Lockstep: waits for the next command in short slices (so `stop` is seen), at most
+  /// lockstep_wait_s. Images are best effort (sensor QoS): one lost on a loaded machine would
+  /// leave both sides waiting, so the frame is published again every resend_s meanwhile
+  /// (same stamps; the controller drops a pair it already has, DdsFrameSource).
+  bool waitForCommand(const std::atomic<bool>& stop) {
+    using Clock = std::chrono::steady_clock;
+    const auto t_end = Clock::now() + std::chrono::duration<double>(opt.lockstep_wait_s);
+    const auto resend = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(0.25));
+    auto t_resend = Clock::now() + resend;
+    while (!stop && Clock::now() < t_end) {
+      if (link->waitForData(0, 0.05)) return true;
+      if (Clock::now() < t_resend) continue;
+      wrapper->reset();  // forget what was sent: the next process() writes every port again
+      Ports p = out.portsOf(*wrapper);
+      wrapper->process(p);
+      t_resend += resend;
+    }
+    return false;
+  }
+
   void waitForPeer(const std::atomic<bool>& stop, std::ostream& log) {
     const auto t_end = std::chrono::steady_clock::now() + std::chrono::duration<double>(opt.wait_for_peer_s);
     const std::size_t ports = opt.camera ? 3 : 1;
     auto matched = [&] {
       for (std::size_t i = 0; i < ports; ++i)
         if (wrapper->matchedReaders(i) == 0) return false;
-      return true;
+      return link->matchedWriters(0) > 0;  // and its cmd_vel, so that the first command is not lost
     };
     while (!stop && !matched() && std::chrono::steady_clock::now() < t_end)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    log << (matched() ? "controller matched on " : "no controller yet on ") << topics.pose << std::endl;
+    log << (matched() ? "controller matched on " : "no controller yet on ") << topics.pose << " and "
+        << topics.cmd_vel << std::endl;
   }
 };
 
@@ -140,7 +161,11 @@ long RobotServer::run(const std::atomic<bool>& stop, std::ostream& log) {
   long k = 0;
   while (!stop && (m.opt.max_frames < 0 || k < m.opt.max_frames)) {
     if (k > 0 && m.opt.lockstep) {
-      m.link->waitForData(0, m.opt.watchdog_s);
+      if (!m.waitForCommand(stop)) {
+        if (stop) break;
+        log << "lockstep: no command for frame " << k - 1 << " within " << m.opt.lockstep_wait_s << " s"
+            << std::endl;
+      }
     } else if (k > 0) {
       next_tick += std::chrono::duration_cast<std::chrono::steady_clock::duration>(dt);
       std::this_thread::sleep_until(next_tick);

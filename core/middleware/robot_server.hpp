@@ -9,8 +9,12 @@
 // (scene frame_interval_s; not before the first frame), render, publish pose,
 // images and status, all stamped with the simulation time t_k = k dt.
 //  - real time (default): one cycle per dt of wall-clock time;
-//  - lockstep: after publishing frame k, wait for the command stamped t_k (a
-//    deterministic loop that equals the in-process one), at most watchdog_s.
+//  - lockstep: after publishing frame k, wait for the controller's command
+//    answering it (a deterministic loop that equals the in-process one), at most
+//    lockstep_wait_s of wall-clock time. The world does not advance while it
+//    waits, so a slow controller (a loaded machine) neither moves the robot nor
+//    changes the result; a controller silent for lockstep_wait_s trips the
+//    watchdog and the robot stops.
 // Safety: CommandGuard (refuses NaN / over-limit commands, wall-clock watchdog).
 #include <atomic>
 #include <iosfwd>
@@ -29,6 +33,7 @@ struct RobotServerOptions {
   double watchdog_s = 0.5;      ///< wall clock, no command for this long -> stop
   long max_frames = -1;         ///< stop after this many frames (-1: never)
   double wait_for_peer_s = 10;  ///< before frame 0: wait this long for a controller to match
+  double lockstep_wait_s = 30;  ///< lockstep: wait this long (wall clock) for each frame's command
 };
 
 class RobotServer {

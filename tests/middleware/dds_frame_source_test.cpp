@@ -1,4 +1,5 @@
-// DdsFrameSource: stamp pairing of two image topics (a lost partner drops its image),
+// DdsFrameSource: stamp pairing of two image topics (a lost partner drops its image, a
+// repeated pair is not a new frame),
 // colour converted to gray, the error frame after the timeout, openSource("dds:..."),
 // and grasp-cli track reading grasp-robot's cameras from another process.
 #include <gtest/gtest.h>
@@ -41,6 +42,8 @@ TEST(DdsFrameSource, PairsEqualStampsAndDropsImagesWhosePartnerIsLost) {
   EXPECT_DOUBLE_EQ(f->time_s, 3.0);
   EXPECT_EQ(src.framesPaired(), 2);
   EXPECT_EQ(src.imagesDropped(), 1);
+  send(l, 3.0, gray);  // the same pair again (a lockstep robot resends): not a new frame
+  send(r, 3.0, bgr);
   src.setTimeout(0.2);
   f = src.next();  // nothing more: an error frame, not the end
   ASSERT_TRUE(f.has_value());
@@ -48,6 +51,8 @@ TEST(DdsFrameSource, PairsEqualStampsAndDropsImagesWhosePartnerIsLost) {
   ASSERT_EQ(f->errors.size(), 1u);
   EXPECT_NE(f->errors[0].find("no stereo pair on rt/cam/left + rt/cam/right"), std::string::npos)
       << f->errors[0];
+  EXPECT_EQ(src.pairsRepeated(), 1);
+  EXPECT_EQ(src.framesPaired(), 2);
 }
 
 TEST(DdsFrameSource, OpenSourceKnowsTheDdsScheme) {

@@ -48,6 +48,8 @@ TEST(TwoProcesses, ClosedLoopWithGraspRobotEqualsTheInProcessLoop) {
   ASSERT_GT(a.frames, 0) << local.output();
 
   ChildProcess robot({GW_ROBOT_PATH, kScene, "--lockstep", "--wait-peer", "30"}, dir + "/robot.txt");
+  // Default staleness (0.5 s): on a loaded machine the controller's time to answer a frame
+  // does not count (staleness_test.cpp), and a lost best-effort image is sent again.
   ChildProcess remote({GW_CLI_PATH, "servo", kScene, "--robot", "dds"}, dir + "/remote.txt");
   ASSERT_EQ(remote.wait(120), 0) << remote.output() << "\n--- robot:\n" << robot.output();
   robot.signal(SIGTERM);

@@ -1,0 +1,79 @@
+// The controller's staleness clock (core/middleware/remote_robot.hpp), in one process:
+// a pose written on rt/robot1/pose, commands through the remote actuator, and poll()
+// given clock values. The robot's state ages from the later of its last pose and the
+// first command sent after it, so the controller's own time to answer (a grasp search
+// on a loaded machine, with a lockstep robot waiting for it) is not counted as the
+// robot's delay, while a robot that does not answer a command is still stale.
+#include <gtest/gtest.h>
+
+#include "architecture/data_store.hpp"
+#include "dds_test_env.hpp"
+#include "middleware/port_codecs.hpp"
+#include "middleware/remote_robot.hpp"
+
+namespace {
+
+using namespace gw::dds;
+
+struct Rig {
+  std::shared_ptr<Participant> p = std::make_shared<Participant>(212);
+  RemoteRobot robot{p, "/robot1", 0.5};
+  Writer pose{*p, &geometry_msgs_msg_dds__PoseStamped__desc, "rt/robot1/pose", QosProfile::Commands};
+  std::unique_ptr<gw::Actuator> actuator = robot.makeActuator([] { return 1.0; }, 0.0);
+  gw::DataStore store;
+  gw::Ports ports{store, {{"velocity", "v"}}, {}};
+
+  /// Writes a pose and waits (bounded) until poll() at `now_s` has taken it.
+  bool posePolledAt(double now_s) {
+    const double before = robot.lastPoseWallS();
+    auto h = toMsg(Eigen::Isometry3d::Identity(), 1.0, "world");
+    for (int i = 0; i < 500 && pose.matchedReaders() == 0; ++i)  // discovery, then one pose
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    pose.write(&h.msg);
+    for (int i = 0; i < 500 && robot.lastPoseWallS() == before; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      robot.poll(now_s);
+    }
+    return robot.lastPoseWallS() == now_s;
+  }
+  void command() {
+    store.put<gw::VelocityScrew>("v", gw::VelocityScrew::fourDof(0.01, 0, 0, 0));
+    actuator->process(ports);
+  }
+};
+
+TEST(Staleness, ThePoseAgesFromItsArrivalWhenNothingWasCommanded) {
+  gw::test::useLoopbackDomain(212);
+  Rig r;
+  const double t0_s = wallTimeS();
+  ASSERT_TRUE(r.posePolledAt(t0_s));
+  EXPECT_FALSE(r.robot.poll(t0_s + 0.4));
+  const auto why = r.robot.poll(t0_s + 0.6);
+  ASSERT_TRUE(why);
+  EXPECT_NE(why->find("no new pose on rt/robot1/pose"), std::string::npos) << *why;
+}
+
+TEST(Staleness, TheControllersTimeToAnswerIsNotTheRobotsDelay) {
+  gw::test::useLoopbackDomain(212);
+  Rig r;
+  const double t0_s = wallTimeS() - 2.0;  // the pose was taken 2 s ago (a slow grasp search)
+  ASSERT_TRUE(r.posePolledAt(t0_s));
+  r.command();  // the answer, now
+  const double answered_s = wallTimeS();
+  EXPECT_FALSE(r.robot.poll(answered_s + 0.4)) << "the robot has had 0.4 s to answer";
+  r.command();  // later commands do not restart the clock
+  EXPECT_TRUE(r.robot.poll(answered_s + 0.6)) << "no pose 0.6 s after it was commanded";
+}
+
+TEST(Staleness, ANewPoseRestartsTheClockFromItsArrival) {
+  gw::test::useLoopbackDomain(212);
+  Rig r;
+  const double t0_s = wallTimeS();
+  ASSERT_TRUE(r.posePolledAt(t0_s));
+  r.command();
+  ASSERT_TRUE(r.posePolledAt(t0_s + 5.0));  // answered by a new pose, taken at t0 + 5 s
+  EXPECT_FALSE(r.robot.poll(t0_s + 5.4));
+  EXPECT_TRUE(r.robot.poll(t0_s + 5.6)) << "the command before the pose no longer counts";
+}
+
+}  // namespace
