@@ -29,7 +29,10 @@ if(GW_BUILD_FUZZERS)
   if(NOT GW_SANITIZE)
     set(GW_SANITIZE "address,undefined")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # Coverage feedback (and its comparison tracing) left out of fixed-size numeric
+  # loops that run thousands of times per input: see tests/fuzz/coverage_ignorelist.txt.
+  add_compile_options(-fsanitize=fuzzer-no-link
+                      -fsanitize-coverage-ignorelist=${CMAKE_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
 endif()
 if(GW_SANITIZE)
   add_compile_options(-fsanitize=${GW_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
