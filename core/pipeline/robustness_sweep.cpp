@@ -160,13 +160,7 @@ std::string robustnessTable(const std::vector<RobustnessSetting>& settings) {
     std::snprintf(buf, sizeof buf, "%g %g %d %.1f %.1f %.1f %.3f %.3f %.3f ", s.noise_gray, s.lambda_per_s,
                   s.runs, 100 * s.convergence_rate, s.frames_median, s.frames_p90, s.pixel_error_median_px,
                   1000 * s.position_error_median_m, s.yaw_error_median_deg);
-    ss << buf;
-    bool first = true;
-    for (const auto& [k, v] : s.stop_reasons) {
-      ss << (first ? "" : ";") << k << "=" << v;
-      first = false;
-    }
-    ss << "\n";
+    ss << buf << sweep_stats::countsText(s.stop_reasons) << "\n";
   }
   return ss.str();
 }

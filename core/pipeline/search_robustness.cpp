@@ -178,13 +178,7 @@ std::string searchTable(const std::vector<SearchSetting>& settings) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "%g %g %d %.1f %.4f %.2f %.2f ", s.noise_gray, s.blur_px, s.runs,
                   100 * s.success_rate, s.quality_median, s.shift_median_px, s.shift_p90_px);
-    ss << buf;
-    bool first = true;
-    for (const auto& [k, v] : s.statuses) {
-      ss << (first ? "" : ";") << k << "=" << v;
-      first = false;
-    }
-    ss << "\n";
+    ss << buf << sweep_stats::countsText(s.statuses) << "\n";
   }
   return ss.str();
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,13 @@ inline double quantile(std::vector<double> v, double q) {
   const double pos = q * static_cast<double>(v.size() - 1);
   const std::size_t lo = static_cast<std::size_t>(std::floor(pos)), hi = std::min(lo + 1, v.size() - 1);
   return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+/// Counts as "key=count;key=count" in key order ("" when empty), for the tables' last column.
+inline std::string countsText(const std::map<std::string, int>& counts) {
+  std::string out;
+  for (const auto& [k, v] : counts) out += (out.empty() ? "" : ";") + k + "=" + std::to_string(v);
+  return out;
 }
 
 }  // namespace gw::sweep_stats

@@ -10,6 +10,7 @@
 #include "perception/perception.hpp"
 #include "pipeline/robustness_sweep.hpp"
 #include "pipeline/search_robustness.hpp"
+#include "pipeline/sweep_stats.hpp"
 #include "simulation/scene.hpp"
 #include "support/test_support.hpp"
 
@@ -140,3 +141,11 @@ TEST(SearchRobustness, CleanImageFindsTheCleanGraspAndNoiseIsReproducible) {
 }
 
 }  // namespace
+
+TEST(SweepStats, CountsAndQuantilesHaveKnownAnswers) {
+  EXPECT_EQ(gw::sweep_stats::countsText({}), "");
+  EXPECT_EQ(gw::sweep_stats::countsText({{"stale", 2}, {"converged", 7}}), "converged=7;stale=2");
+  EXPECT_DOUBLE_EQ(gw::sweep_stats::quantile({4, 1, NAN, 3, 2}, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(gw::sweep_stats::quantile({1, 2, 3, 4, 5}, 0.9), 4.6);
+  EXPECT_TRUE(std::isnan(gw::sweep_stats::quantile({NAN}, 0.5)));
+}
