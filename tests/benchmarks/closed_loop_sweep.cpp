@@ -2,6 +2,9 @@
 // seeded random scenes; prints the outcome per scene kind and d.o.f., and every run
 // that did not converge. Not a Google Benchmark: a plain seeded program.
 //   gw_bench_closed_loop_sweep [--runs 10000] [--seed 1] [--jobs 2] [--scenes samples/scenes]
+//                              [--dump DIR]
+// --dump DIR: the scene of every run that did not converge is written to DIR/seed_N.json,
+// with the grasp-cli servo command that replays it (same parameters, --csv per frame).
 // Exit status 1 when any run violated a property (see closed_loop_sweep.hpp).
 #include <chrono>
 #include <cstdlib>
@@ -10,11 +13,12 @@
 #include <string>
 
 #include "pipeline/closed_loop_sweep.hpp"
+#include "simulation/scene.hpp"
 
 int main(int argc, char** argv) {
   long runs = 10000, seed = 1, jobs = 2;
   const char* src = std::getenv("GW_SOURCE_DIR");
-  std::string scenes = std::string(src ? src : ".") + "/samples/scenes";
+  std::string scenes = std::string(src ? src : ".") + "/samples/scenes", dump;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
     if (k == "--runs")
@@ -25,6 +29,8 @@ int main(int argc, char** argv) {
       jobs = std::atol(argv[i + 1]);
     else if (k == "--scenes")
       scenes = argv[i + 1];
+    else if (k == "--dump")
+      dump = argv[i + 1];
     else {
       std::cerr << "unknown option " << k << "\n";
       return 2;
@@ -46,6 +52,13 @@ int main(int argc, char** argv) {
                 << " after " << r.frames << " frames: " << r.reason
                 << (r.start_outside_restrictions ? " [start outside the restrictions]" : "")
                 << (r.no_stable_grasp ? " [no stable grasp on the object]" : "") << "\n";
+    if (!dump.empty() && r.outcome != gw::SweepOutcome::Converged) {
+      const std::string path = dump + "/seed_" + std::to_string(r.c.seed) + ".json";
+      gw::saveScene(gw::sweepScene(r.c, scenes), path);
+      std::cout << "  replay: grasp-cli servo " << path << " --dof " << r.c.dof << " --lambda "
+                << r.c.lambda_per_s << " --param convergence_threshold_px=1.5 --frames " << r.c.frame_budget
+                << " --csv -\n";
+    }
   }
   std::cout << gw::sweepSummary(res) << runs << " runs, " << frames << " frames, " << s << " s wall, jobs "
             << jobs << ", first seed " << seed << "\n";
