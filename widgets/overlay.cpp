@@ -23,6 +23,7 @@ const std::vector<LayerInfo>& standardLayers() {
       {"fingers", "Finger tips", true},
       {"target_grasp", "Target grasp points p1*, p2*", true},
       {"trajectory", "Grasp-point trajectories", true},
+      {"ground_truth", "Ground-truth grasps (benchmark view)", true},
   };
   return layers;
 }

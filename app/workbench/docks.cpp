@@ -10,6 +10,7 @@
 #include <QVBoxLayout>
 
 #include "grasp/grasp.hpp"
+#include "widgets/benchmark_overlays.hpp"
 #include "widgets/curvature_plot.hpp"
 #include "widgets/frame_overlays.hpp"
 #include "widgets/grasp_table.hpp"
@@ -61,6 +62,7 @@ void ImageDock::setSession(Session* s) {
   session_ = s;
   connect(s->playback(), &PlaybackController::frameChanged, this, [this] { refresh(); });
   connect(s, &Session::selectedGraspChanged, this, [this] { refresh(); });
+  connect(s, &Session::benchmarkViewChanged, this, [this] { refresh(); });
   connect(s, &Session::highlightChanged, this, [this] { updateHighlight(); });
   connect(panel_->view(), &widgets::ImageView::clicked, this, [this](QPointF p) {
     const FramePtr f = session_->playback()->currentFrame();
@@ -107,6 +109,10 @@ void ImageDock::refresh() {
   if (view->layerVisible("trajectory"))
     layers.push_back(widgets::trajectoryLayer(session_->playback()->history().frames(),
                                               session_->playback()->currentHistoryIndex(), side_));
+  if (side_ == 0 && view->layerVisible("ground_truth") && session_->benchmarkViewShown())
+    layers.push_back(
+        widgets::groundTruthLayer(session_->benchmarkTruths(), session_->benchmarkPredictions(),
+                                  session_->benchmark()->last().options.metric.predicted_width_ratio));
   view->setLayers(std::move(layers));
   const PerceptionResult& p = side_ == 0 ? f->left_perception : f->right_perception;
   if (img.empty()) {

@@ -14,6 +14,8 @@
 //   --robot-ns NS, --robot-stale S  DDS namespace (default /robot1), staleness time (s)
 //   --raise-docks NAMES         show and raise the docks with these object names (e.g. teaching,qualityMap)
 //   --guided-demo STEP          open Help > Guided demo at step STEP (1 = first)
+//   --benchmark-dataset DIR     run the Benchmark dock on a Jacquard-format dataset (raised)
+//   --benchmark-row N           with it: open row N (its view and ground-truth grasps) when done
 #include <unistd.h>
 #include <QAction>
 #include <QApplication>
@@ -22,6 +24,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QLineEdit>
 #include <QMenu>
 #include <QPainter>
 #include <QSettings>
@@ -30,6 +33,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "benchmark_dock.hpp"
 #include "cpu_time.hpp"
 #include "docks.hpp"
 #include "guided_demo.hpp"
@@ -157,6 +161,23 @@ void openDemoWhenReady(gw::app::MainWindow& w, gw::app::Session& session, int st
   });
 }
 
+/// --benchmark-dataset: fills the Benchmark dock with `dir` and runs it once the first frame is
+/// shown; when it finished, row `row` (>= 0) is opened as a click on it would.
+void runBenchmarkWhenReady(gw::app::MainWindow& w, gw::app::Session& session, const QString& dir, int row) {
+  QTimer::singleShot(0, &session, [&w, &session, dir, row] {
+    session.engine()->waitIdle(30000);
+    gw::app::BenchmarkDock* d = w.benchmarkDock();
+    d->datasetEdit()->setText(dir);
+    d->show();
+    d->raise();
+    if (row >= 0)
+      QObject::connect(
+          session.benchmark(), &gw::app::BenchmarkRunner::finished, d, [d, row] { d->openRow(row); },
+          Qt::SingleShotConnection);
+    d->start();
+  });
+}
+
 /// --screenshot: the floated dock (--dock), else the window with open dialogs (the guided demo) drawn where
 /// they are over it.
 void saveScreenshot(gw::app::MainWindow& w, QDockWidget* dock, const QString& path) {
@@ -168,6 +189,13 @@ void saveScreenshot(gw::app::MainWindow& w, QDockWidget* dock, const QString& pa
         painter.drawPixmap(top->frameGeometry().topLeft() - w.geometry().topLeft(), top->grab());
   }
   if (!shot.save(path)) std::fprintf(stderr, "cannot write %s\n", qPrintable(path));
+}
+
+/// Layout and recent files in a fresh per-process file (reproducible screenshots and runs).
+void useTemporarySettings() {
+  QSettings::setDefaultFormat(QSettings::IniFormat);
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope,
+                     QDir::temp().filePath("gw-workbench-settings-" + QString::number(getpid())));
 }
 
 void setIdentity() {
@@ -208,14 +236,13 @@ int main(int argc, char** argv) {
   QCommandLineOption robot_stale_opt("robot-stale", "DDS: stop when the robot's state is older (s)", "S");
   QCommandLineOption raise_opt("raise-docks", "show and raise these docks (object names)", "NAMES"),
       demo_opt("guided-demo", "open the guided demo at step STEP (1 = first)", "STEP");
+  QCommandLineOption bench_dir_opt("benchmark-dataset", "run the Benchmark dock on dataset DIR", "DIR"),
+      bench_row_opt("benchmark-row", "with --benchmark-dataset: open row N when done", "N", "-1");
   cli.addOptions({play_opt, fps_opt, shot_opt, quit_opt, bench_opt, cpu_opt, nosettings_opt, layer_opt,
-                  param_opt, dock_opt, robot_opt, robot_ns_opt, robot_stale_opt, raise_opt, demo_opt});
+                  param_opt, dock_opt, robot_opt, robot_ns_opt, robot_stale_opt, raise_opt, demo_opt,
+                  bench_dir_opt, bench_row_opt});
   cli.process(app);
-  if (cli.isSet(nosettings_opt) || cli.isSet(shot_opt) || cli.isSet(bench_opt)) {
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope,
-                       QDir::temp().filePath("gw-workbench-settings-" + QString::number(getpid())));
-  }
+  if (cli.isSet(nosettings_opt) || cli.isSet(shot_opt) || cli.isSet(bench_opt)) useTemporarySettings();
 
   gw::app::Session session;
   gw::app::MainWindow w(&session);
@@ -232,6 +259,8 @@ int main(int argc, char** argv) {
   if (!applyParamOptions(session, cli.values(param_opt))) return 2;
   if (cli.isSet(raise_opt)) raiseDocks(w, cli.value(raise_opt));
   if (cli.isSet(demo_opt)) openDemoWhenReady(w, session, cli.value(demo_opt).toInt());
+  if (cli.isSet(bench_dir_opt))
+    runBenchmarkWhenReady(w, session, cli.value(bench_dir_opt), cli.value(bench_row_opt).toInt());
 
   if (cli.isSet(bench_opt))
     return gw::app::runParamChangeBenchmark(w, session, std::max(1, cli.value(bench_opt).toInt()));

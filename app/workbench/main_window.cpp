@@ -8,6 +8,7 @@
 #include <QSettings>
 #include <QTimer>
 
+#include "benchmark_dock.hpp"
 #include "contour_dock.hpp"
 #include "docks.hpp"
 #include "experiments_dock.hpp"
@@ -87,6 +88,7 @@ void MainWindow::buildDocks() {
   params_ = new ParameterDock(this);
   log_ = new LogDock(this);
   experiments_ = new ExperimentsDock(this);
+  benchmark_ = new BenchmarkDock(this);
   contour_ = new ContourDock(this);  // the contour viewer (thesis 4.3-4.5), tabbed with the curvature
   teaching_ = new TeachingDock(this);
   quality_map_ = new QualityMapDock(this);
@@ -94,7 +96,7 @@ void MainWindow::buildDocks() {
   teaching_->setSession(session_);
   quality_map_->setSession(session_);
   // The form-like docks scroll rather than widen the window past a 1366 px screen.
-  for (QDockWidget* d : std::initializer_list<QDockWidget*>{contour_, teaching_, experiments_}) {
+  for (QDockWidget* d : std::initializer_list<QDockWidget*>{contour_, teaching_, experiments_, benchmark_}) {
     auto* scroll = new QScrollArea(d);
     scroll->setFrameShape(QFrame::NoFrame);
     scroll->setWidgetResizable(true);
@@ -103,7 +105,7 @@ void MainWindow::buildDocks() {
   }
   for (SessionDock* d :
        std::initializer_list<SessionDock*>{left_, right_, curvature_, histogram_, grasps_, velocity_,
-                                           trajectory_, tracking_, params_, log_, experiments_})
+                                           trajectory_, tracking_, params_, log_, experiments_, benchmark_})
     d->setSession(session_);
 
   // Default layout: parameters on the left; the two images on top; plots and
@@ -128,6 +130,7 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(trajectory_, quality_map_);
   right_->raise();
   tabifyDockWidget(quality_map_, experiments_);
+  tabifyDockWidget(experiments_, benchmark_);
   grasps_->raise();
   histogram_->raise();
 }

@@ -22,6 +22,7 @@ class ContourDock;
 class TeachingDock;
 class QualityMapDock;
 class ExperimentsDock;
+class BenchmarkDock;
 class WorkbenchActions;
 class WorkbenchStatusBar;
 
@@ -45,6 +46,7 @@ class MainWindow : public QMainWindow {
   TeachingDock* teachingDock() const { return teaching_; }
   QualityMapDock* qualityMapDock() const { return quality_map_; }
   ExperimentsDock* experimentsDock() const { return experiments_; }
+  BenchmarkDock* benchmarkDock() const { return benchmark_; }
   void resetLayout();
   /// The default dock sizes for the current window size (once, when first shown).
   void applyDefaultSizes();
@@ -76,6 +78,7 @@ class MainWindow : public QMainWindow {
   TeachingDock* teaching_ = nullptr;
   QualityMapDock* quality_map_ = nullptr;
   ExperimentsDock* experiments_ = nullptr;
+  BenchmarkDock* benchmark_ = nullptr;
   WorkbenchActions* actions_ = nullptr;
   WorkbenchStatusBar* status_ = nullptr;
   QByteArray default_state_;

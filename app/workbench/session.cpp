@@ -27,6 +27,7 @@ Session::Session(QObject* parent)
   connect(&playback_, &PlaybackController::logMessage, this, &Session::logMessage);
   connect(&experiments_, &ExperimentRunner::failed, this,
           [this](const QString& m) { log(LogLevel::Error, m); });
+  connect(&benchmark_, &BenchmarkRunner::failed, this, [this](const QString& m) { log(LogLevel::Error, m); });
   connect(&engine_, &EngineClient::robotStatus, this, [this](const RobotLinkInfo& info) {
     robot_status_ = info;
     emit robotStatusChanged();
@@ -54,6 +55,12 @@ void Session::onSourceOpened(const SourceSpec& spec, const QString& description,
   source_description_ = description;
   source_frames_ = frames;
   source_stereo_ = stereo;
+  if (!bench_path_.isEmpty() && spec.path != bench_path_) {  // another source: the benchmark view is gone
+    bench_path_.clear();
+    bench_truths_.clear();
+    bench_predictions_.clear();
+    emit benchmarkViewChanged();
+  }
   playback_.sourceOpened(frames);
   emit sourceChanged();
   log(LogLevel::Info, tr("opened %1").arg(description));
@@ -140,6 +147,20 @@ void Session::openSource(const SourceSpec& spec) {
   if (playback_.running()) playback_.cancelWork();
   engine_.open(spec);
   // The first frame is requested when the source opened; on failure the old source goes on.
+}
+
+bool Session::openBenchmarkView(int row) {
+  const BenchmarkResult& r = benchmark_.last();
+  if (row < 0 || row >= static_cast<int>(r.rows.size())) {
+    log(LogLevel::Error, tr("benchmark: no view %1 (%2 rows)").arg(row).arg(r.rows.size()));
+    return false;
+  }
+  bench_path_ = QString::fromStdString(r.views[static_cast<std::size_t>(row)].rgb_path);
+  bench_truths_ = r.rows[static_cast<std::size_t>(row)].truths;
+  bench_predictions_ = r.rows[static_cast<std::size_t>(row)].top;
+  emit benchmarkViewChanged();
+  openSource({SourceSpec::Kind::Image, bench_path_});
+  return true;
 }
 
 void Session::loadCalibration(const QString& path) {

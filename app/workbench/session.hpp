@@ -11,6 +11,7 @@
 #include <functional>
 #include <map>
 
+#include "benchmark_runner.hpp"
 #include "common/log_level.hpp"
 #include "common/parameters.hpp"
 #include "engine_client.hpp"
@@ -32,6 +33,8 @@ class Session : public QObject {
   PlaybackController* playback() { return &playback_; }
   /// Robustness experiments (their own thread; the Experiments dock shows them).
   ExperimentRunner* experiments() { return &experiments_; }
+  /// The grasp benchmark (its own thread; the Benchmark dock shows it).
+  BenchmarkRunner* benchmark() { return &benchmark_; }
   const PlaybackController* playback() const { return &playback_; }
   /// Teaching mode's object and grasp points (teaching_model.hpp).
   TeachingModel* teaching() const { return teaching_; }
@@ -82,6 +85,17 @@ class Session : public QObject {
   /// The remote robot's connection state as last reported by the engine's thread.
   const RobotLinkInfo& robotStatus() const { return robot_status_; }
 
+  // --- benchmark view ---
+  /// Opens row `row` of the last benchmark result: its RGB image becomes the source and,
+  /// while it stays the source, its ground-truth rectangles and the benchmark's top-k
+  /// predictions are benchmarkTruths() / benchmarkPredictions() (the "ground_truth" layer).
+  /// False (logged) for a row that does not exist.
+  bool openBenchmarkView(int row);
+  /// True while the source is the benchmark view opened last.
+  bool benchmarkViewShown() const { return !bench_path_.isEmpty() && source_.path == bench_path_; }
+  const std::vector<GraspRectangle>& benchmarkTruths() const { return bench_truths_; }
+  const std::vector<GraspRectangle>& benchmarkPredictions() const { return bench_predictions_; }
+
   // --- cross-highlighting and selection ---
   int highlightContour() const { return hl_contour_; }
   int highlightIndex() const { return hl_index_; }
@@ -109,6 +123,7 @@ class Session : public QObject {
   void logMessage(gw::LogLevel level, const QString& message);
   void robotChoiceChanged();
   void robotStatusChanged();
+  void benchmarkViewChanged();
 
  private:
   void onSourceOpened(const SourceSpec& spec, const QString& description, int frames, bool stereo,
@@ -117,6 +132,9 @@ class Session : public QObject {
   EngineClient engine_;
   PlaybackController playback_;
   ExperimentRunner experiments_;
+  BenchmarkRunner benchmark_;
+  QString bench_path_;  ///< the benchmark view's image while it is (or is being opened as) the source
+  std::vector<GraspRectangle> bench_truths_, bench_predictions_;
   ParameterSet params_;
   QUndoStack undo_;
   SourceSpec source_;

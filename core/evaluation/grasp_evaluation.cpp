@@ -63,8 +63,10 @@ ViewEvaluation evaluateView(const DatasetView& view, const EvaluationOptions& op
 }
 
 std::vector<ViewEvaluation> evaluateViews(const std::vector<DatasetView>& views, const EvaluationOptions& opt,
-                                          int jobs, const std::function<void(int, int)>& progress) {
+                                          int jobs, const std::function<void(int, int)>& progress,
+                                          const std::atomic<bool>* cancel) {
   std::vector<ViewEvaluation> rows(views.size());
+  std::vector<char> evaluated(views.size(), 0);
   std::atomic<std::size_t> next{0};
   std::mutex report;
   int done = 0;
@@ -72,7 +74,9 @@ std::vector<ViewEvaluation> evaluateViews(const std::vector<DatasetView>& views,
   cv::setNumThreads(jobs > 1 ? 1 : saved_threads);  // parallel over views, not inside one
   auto worker = [&] {
     for (std::size_t i = next++; i < views.size(); i = next++) {
+      if (cancel && *cancel) return;
       rows[i] = evaluateView(views[i], opt);
+      evaluated[i] = 1;
       const std::lock_guard<std::mutex> lock(report);
       ++done;
       if (progress) progress(done, static_cast<int>(views.size()));
@@ -84,7 +88,10 @@ std::vector<ViewEvaluation> evaluateViews(const std::vector<DatasetView>& views,
   worker();
   for (std::thread& t : pool) t.join();
   cv::setNumThreads(saved_threads);
-  return rows;
+  std::vector<ViewEvaluation> done_rows;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (evaluated[i]) done_rows.push_back(std::move(rows[i]));
+  return done_rows;
 }
 
 EvaluationSummary summarize(const std::vector<ViewEvaluation>& rows) {

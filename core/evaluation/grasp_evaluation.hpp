@@ -61,9 +61,12 @@ ViewEvaluation evaluateView(const DatasetView& view, const EvaluationOptions& op
 /// Every view on `jobs` threads (results in the order of `views`); `progress`
 /// (optional) is called after each view with (done, total), from any thread
 /// but never concurrently. OpenCV's own threads are disabled meanwhile.
+/// `cancel` (optional): once true, no further view starts and the result holds
+/// only the views evaluated (still in the order of `views`).
 std::vector<ViewEvaluation> evaluateViews(const std::vector<DatasetView>& views,
                                           const EvaluationOptions& options, int jobs,
-                                          const std::function<void(int, int)>& progress = {});
+                                          const std::function<void(int, int)>& progress = {},
+                                          const std::atomic<bool>* cancel = nullptr);
 
 EvaluationSummary summarize(const std::vector<ViewEvaluation>& rows);
 

@@ -9,37 +9,13 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "support/jacquard_synthetic.hpp"
 #include "support/test_support.hpp"
 
 namespace gw {
 namespace {
 
-/// Writes view `i` of a bar (length 200, width 30 px, axis along u, centre
-/// (200 + 10 i, 150)) on a floor of gray 170 with seeded noise.
-void writeBarView(const std::string& dir, int i) {
-  const std::string base = dir + "/" + std::to_string(i) + "_bar";
-  cv::Mat3b rgb(300, 400, cv::Vec3b(170, 170, 170));
-  cv::Mat noise(rgb.size(), CV_16SC3);
-  cv::RNG rng(1234 + i);
-  rng.fill(noise, cv::RNG::NORMAL, 0, 4);
-  cv::Mat3s tmp;
-  rgb.convertTo(tmp, CV_16S);
-  tmp += noise;
-  tmp.convertTo(rgb, CV_8U);
-  const cv::Point2d c(200 + 10 * i, 150);
-  cv::Mat1b mask = test::drawPolygon(rgb.size(), test::rotatedRect(c, 200, 30, 0));
-  rgb.setTo(cv::Scalar(235, 235, 235), mask);
-  cv::imwrite(base + "_RGB.png", rgb);
-  cv::imwrite(base + "_mask.png", mask);
-  std::ofstream g(base + "_grasps.txt");
-  for (int dx = -50; dx <= 50; dx += 10) g << c.x + dx << ";" << c.y << ";-90;40;20\n";
-}
-
-std::string barDataset(int views) {
-  const std::string dir = test::tempDir();
-  for (int i = 0; i < views; ++i) writeBarView(dir, i);
-  return dir;
-}
+using test::barDataset;
 
 TEST(GraspEvaluation, ListsViewsAndReadsTheirFiles) {
   const auto views = listJacquardViews(barDataset(3));
@@ -92,6 +68,19 @@ TEST(GraspEvaluation, TwoThreadsGiveTheSameRowsAsOne) {
     EXPECT_EQ(one[i].success_top1, two[i].success_top1);
     EXPECT_DOUBLE_EQ(one[i].iou, two[i].iou);
   }
+}
+
+TEST(GraspEvaluation, CancelledBeforeStartEvaluatesNoView) {
+  const auto views = listJacquardViews(barDataset(3));
+  std::atomic<bool> cancel{true};
+  EXPECT_TRUE(evaluateViews(views, EvaluationOptions{}, 2, {}, &cancel).empty());
+  int calls = 0;
+  cancel = false;
+  // Cancelled from the progress callback after the first view: one thread, so exactly one row.
+  const auto rows = evaluateViews(
+      views, EvaluationOptions{}, 1, [&](int, int) { cancel = ++calls >= 1; }, &cancel);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].name, "0_bar");
 }
 
 TEST(GraspEvaluation, ScoresTopKAndTheFirstRankedPrediction) {
