@@ -1,7 +1,9 @@
 // Benchmarks of the real-image methods (issue 13) on the 1024x1024 Jacquard
 // dev views (../shared/data/jacquard_dev; skipped when absent):
 //   BM_BorderModel      border-model segmentation alone (auto polarity: both tried)
-//   BM_PerceiveAuto     the perception filter with segmentation auto
+//   BM_Perceive/M/V     the perception filter with segmentation method M (0 auto,
+//                       1 threshold, 2 border_model, 3 border_model_grabcut) on view V
+//                       (0 the ladder 1a9fa4c2..., 1 the cap ffe702c0..., view 0 of each)
 //   BM_SearchDefault / BM_SearchThesis   grasp search on the true mask's object,
 //                       quality preset default vs thesis
 //
@@ -17,17 +19,17 @@
 
 namespace {
 
-std::string devView(const char* suffix) {
+std::string devView(const char* suffix, int object = 0) {
   const char* env = std::getenv("GW_SHARED_DATA");
-  const std::string base =
-      std::string(env ? env : "../shared/data") +
-      "/jacquard_dev/1a9fa4c269cfcc1b738e43095496b061/0_1a9fa4c269cfcc1b738e43095496b061";
+  const std::string id =
+      object == 0 ? "1a9fa4c269cfcc1b738e43095496b061" : "ffe702c059d0fe5e6617a7fd9720002b";
+  const std::string base = std::string(env ? env : "../shared/data") + "/jacquard_dev/" + id + "/0_" + id;
   const std::string p = base + suffix;
   return std::filesystem::exists(p) ? p : "";
 }
 
-bool load(benchmark::State& st, const char* suffix, cv::Mat& out) {
-  const std::string p = devView(suffix);
+bool load(benchmark::State& st, const char* suffix, cv::Mat& out, int object = 0) {
+  const std::string p = devView(suffix, object);
   if (p.empty()) {
     st.SkipWithError("jacquard_dev absent (set GW_SHARED_DATA)");
     return false;
@@ -47,15 +49,18 @@ void BM_BorderModel(benchmark::State& st) {
   st.counters["mask_px"] = cv::countNonZero(r.mask);
 }
 
-void BM_PerceiveAuto(benchmark::State& st) {
+void BM_Perceive(benchmark::State& st) {
   cv::Mat img;
-  if (!load(st, "_RGB.png", img)) return;
+  if (!load(st, "_RGB.png", img, static_cast<int>(st.range(1)))) return;
+  gw::PerceptionParams p;
+  p.segmentation.method = static_cast<gw::SegmentationMethod>(st.range(0));
   gw::PerceptionResult r;
   for (auto _ : st) {
-    gw::perceiveInto(img, gw::PerceptionParams{}, r);
+    gw::perceiveInto(img, p, r);
     benchmark::DoNotOptimize(r.objects.data());
   }
   st.counters["border_model"] = r.segmentation.used != gw::SegmentationMethod::Threshold;
+  st.counters["objects"] = static_cast<double>(r.objects.size());
 }
 
 void search(benchmark::State& st, gw::QualityPreset preset) {
@@ -83,7 +88,11 @@ void BM_SearchThesis(benchmark::State& st) { search(st, gw::QualityPreset::Thesi
 }  // namespace
 
 BENCHMARK(BM_BorderModel)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_PerceiveAuto)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Perceive)
+    ->ArgsProduct({{0, 1, 2, 3}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 BENCHMARK(BM_SearchDefault)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_SearchThesis)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK_MAIN();
