@@ -128,7 +128,8 @@ TEST(BenchmarkDock, ClickingARowOpensThatViewWithItsGroundTruth) {
 TEST(BenchmarkDock, CancelStopsALongerRun) {
   Workbench b;
   b.open(gw::test::sceneDefault());
-  const int views = 40;
+  const int views =
+      80;  // ~5 ms each: the cancel (one event-loop pass after the first) comes long before the end
   BenchmarkDock* d = b.window.benchmarkDock();
   d->datasetEdit()->setText(QString::fromStdString(gw::test::barDataset(views)));
   d->jobsSpin()->setValue(1);
