@@ -42,6 +42,15 @@ nlohmann::json fitJson(const BSplineFitResult& r, const std::string& input, std:
   j["initial_control_points"] = r.initial.spans();
   j["achieved_accuracy_px"] = r.achieved_accuracy_px;
   j["converged"] = r.converged;
+  j["stop_reason"] = r.stop_reason;
+  nlohmann::json log = nlohmann::json::array();
+  for (const auto& it : r.log)
+    log.push_back({{"control_points", it.control_points},
+                   {"max_error_px", it.max_error_px},
+                   {"worst_at", {it.worst_at.x, it.worst_at.y}},
+                   {"splits", it.splits},
+                   {"deletions", it.deletions}});
+  j["refinement_log"] = log;
   j["iterations"] = r.iterations;
   j["time_ms"] = r.time_ms;
   nlohmann::json ch = nlohmann::json::array();
@@ -69,8 +78,8 @@ int runBSpline(const BSplineOptions& o) {
   if (o.json != "-")
     std::cout << o.inputs[0] << ": " << r.spline.spans() << " control points (initial " << r.initial.spans()
               << "), achieved accuracy " << r.achieved_accuracy_px << " px (desired " << p.accuracy_px << ", "
-              << (r.converged ? "met" : "NOT met") << "), iterations " << r.iterations << ", time "
-              << r.time_ms << " ms\n";
+              << (r.converged ? "met" : "NOT met: " + r.stop_reason) << "), iterations " << r.iterations
+              << ", time " << r.time_ms << " ms\n";
   return 0;
 }
 
