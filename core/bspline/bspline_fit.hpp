@@ -46,11 +46,14 @@
 // its break location b: Q_j is replaced by the intersections of the tangent at
 // b (over +-h points inside the arc) with the span's end tangents, so the two
 // new spans join at (close to) b with the contour's tangent there; at a corner
-// (the contour turns by more than 60 deg over +-3 points at b) by a double
+// (the contour turns by more than 60 deg over +-3 points at b), on an arc of
+// fewer than 8 points (no reliable tangent), or when the new control polygon
+// would not progress along the span's chord m_j -> m_{j+1}, by a double
 // control point at b instead, through which the curve passes with two straight
 // half-spans (not in the thesis: a tangent is undefined there). A span over E
 // whose arc has no interior point (its control point strayed, e.g. around a
-// corner) gets Q_j moved onto the middle of its arc (not in the thesis). Stops
+// corner) gets Q_j moved onto the middle of its arc, or deleted if it is there
+// already (knots j and j+1 merge; not in the thesis). Stops
 // when every span is within E (converged), after max_iterations, when the
 // control points would exceed N/2, or when nothing changes although a span is
 // over E; stop_reason says which, and `log` the worst error and its place per

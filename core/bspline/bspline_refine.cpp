@@ -36,6 +36,8 @@ std::pair<cv::Point2d, cv::Point2d> splitControls(const QuadraticBSpline& s, int
     a = b - tb * (0.5 * da);
   if (!intersectLines(b, tb, m1, q2 - q1, c, &la, &lb) || la < 0 || lb > 0 || cv::norm(c - b) > 2 * dc)
     c = b + tb * (0.5 * dc);
+  const cv::Point2d chord = m1 - m0;  // the new control polygon must progress along the span
+  if ((b - a).dot(chord) < 0 || (c - b).dot(chord) < 0) a = c = b;  // else: a double control point at b
   return {a, c};
 }
 
@@ -108,21 +110,30 @@ int tryDeletions(QuadraticBSpline& s, std::vector<int>& knots, const std::vector
   return deleted;
 }
 
-/// Splits every span over E at its break location; returns the number split.
+/// Splits every span over E at its break location (see bspline_fit.hpp for
+/// degenerate arcs); returns the number split, `deleted` the control points deleted.
 int splitSpans(QuadraticBSpline& s, std::vector<int>& knots, const std::vector<SpanError>& err,
                const std::vector<cv::Point2d>& c, double accuracy_px, int h, int n_max,
-               std::vector<cv::Point2d>& breaks) {
+               std::vector<cv::Point2d>& breaks, int& deleted) {
   QuadraticBSpline next;
   std::vector<int> k;
   int splits = 0;
+  deleted = 0;
   for (int j = 0; j < s.spans(); ++j) {
     const SpanError& e = err[static_cast<std::size_t>(j)];
     k.push_back(knots[static_cast<std::size_t>(j)]);
     if (e.max_error_px > accuracy_px && e.break_index < 0) {  // an arc of <= 2 points: snap Q_j onto it
       const int b = knots[static_cast<std::size_t>(wrapIndex(j + 1, s.spans()))];
       const cv::Point2d q = 0.5 * (c[static_cast<std::size_t>(k.back())] + c[static_cast<std::size_t>(b)]);
-      splits += cv::norm(q - s.control[static_cast<std::size_t>(j)]) > 1e-6;
-      next.control.push_back(q);
+      if (cv::norm(q - s.control[static_cast<std::size_t>(j)]) > 1e-6) {
+        next.control.push_back(q);
+        ++splits;
+      } else if (s.spans() - deleted > 4) {  // already snapped: delete Q_j, knots j and j+1 merge
+        k.pop_back();
+        ++deleted;
+      } else {
+        next.control.push_back(q);
+      }
       continue;
     }
     if (e.max_error_px <= accuracy_px || s.spans() + splits >= n_max) {
@@ -134,7 +145,8 @@ int splitSpans(QuadraticBSpline& s, std::vector<int>& knots, const std::vector<S
     const int after =
         wrapIndex(knots[static_cast<std::size_t>(wrapIndex(j + 1, s.spans()))] - e.break_index, np);
     const int hb = std::max(1, std::min({h, before, after}));  // the tangent stays inside the arc
-    if (turnDeg(c, e.break_index, std::min(hb, 3)) > kCornerDeg) {
+    if (before + after < 8 ||
+        turnDeg(c, e.break_index, std::min(hb, 3)) > kCornerDeg) {  // tiny arc or corner
       next.control.push_back(e.break_location);  // a corner: a double control point, the curve passes
       next.control.push_back(e.break_location);  // through b with two straight half-spans
     } else {
@@ -146,7 +158,7 @@ int splitSpans(QuadraticBSpline& s, std::vector<int>& knots, const std::vector<S
     breaks.push_back(e.break_location);
     ++splits;
   }
-  if (splits > 0) s = std::move(next), knots = std::move(k);
+  if (splits + deleted > 0) s = std::move(next), knots = std::move(k);
   return splits;
 }
 
@@ -181,8 +193,8 @@ BSplineFitResult fitBSpline(const std::vector<cv::Point2d>& c, const BSplineFitP
     if (!split_yet) log.deletions = tryDeletions(r.spline, knots, err, c, search, worst.error_px);
     if (log.deletions == 0) {
       std::vector<cv::Point2d> breaks;
-      log.splits = splitSpans(r.spline, knots, err, c, p.accuracy_px, h, n_max, breaks);
-      if (log.splits == 0) {
+      log.splits = splitSpans(r.spline, knots, err, c, p.accuracy_px, h, n_max, breaks, log.deletions);
+      if (log.splits + log.deletions == 0) {
         r.stop_reason = r.spline.spans() >= n_max ? "control-point cap (N/2)" : "no span over E can be split";
         r.log.push_back(log);
         break;
