@@ -32,19 +32,35 @@ QString tooltipOf(const ParamSpec& s) {
   return tip;
 }
 
-/// Decimals and step for a double range: about 1/100 of the range, at least 1e-4.
 void configureDouble(QDoubleSpinBox* box, const ParamSpec& s) {
+  const DoubleEditorFormat f = doubleEditorFormat(s);
+  box->setDecimals(f.decimals);
+  box->setRange(s.min, s.max);
+  box->setSingleStep(f.step);
+}
+
+/// Decimals (at most 6) that show x exactly, 0 for an integer value.
+int decimalsOf(double x) {
+  if (!std::isfinite(x)) return 0;
+  for (int d = 0; d < 6; ++d) {
+    const double scaled = x * std::pow(10.0, d);
+    if (std::abs(scaled - std::round(scaled)) <= 1e-9 * std::max(1.0, std::abs(scaled))) return d;
+  }
+  return 6;
+}
+
+}  // namespace
+
+DoubleEditorFormat doubleEditorFormat(const ParamSpec& s) {
   const double span = s.max - s.min;
   double step = 1.0;
   if (span > 0 && std::isfinite(span)) step = std::pow(10.0, std::floor(std::log10(span / 100.0)));
   step = std::clamp(step, 1e-4, 1e6);
-  const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step))) + 1, 1, 6);
-  box->setDecimals(decimals);
-  box->setRange(s.min, s.max);
-  box->setSingleStep(step);
+  int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step))) + 1, 1, 6);
+  const double def = std::holds_alternative<double>(s.default_value) ? std::get<double>(s.default_value) : 0;
+  for (double v : {def, s.min}) decimals = std::max(decimals, decimalsOf(v));  // 0.05 shows as 0.05
+  return {std::min(decimals, 6), step};
 }
-
-}  // namespace
 
 ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   qRegisterMetaType<gw::ParamValue>("gw::ParamValue");

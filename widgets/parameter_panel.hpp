@@ -20,6 +20,15 @@ class QLabel;
 
 namespace gw::widgets {
 
+/// Spin-box format of a double parameter: step about 1/100 of the range (a
+/// power of ten, 1e-4 .. 1e6); decimals enough for that step and to show the
+/// default and the minimum exactly (at most 6).
+struct DoubleEditorFormat {
+  int decimals = 1;
+  double step = 1;
+};
+DoubleEditorFormat doubleEditorFormat(const ParamSpec& spec);
+
 class ParameterPanel : public QWidget {
   Q_OBJECT
  public:

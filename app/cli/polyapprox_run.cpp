@@ -64,6 +64,7 @@ nlohmann::json polyapproxJson(const PolygonApprox& a, const std::string& input, 
   j["einf_px"] = a.errors.einf_px;
   j["eo"] = a.errors.eo;
   j["time_ms"] = a.time_ms;
+  if (a.method == "optimal") j["exact"] = a.exact, j["starts_tried"] = a.starts_tried;
   if (a.method == "ga") {
     j["generations"] = a.generations;
     j["stop_reason"] = a.stop_reason;

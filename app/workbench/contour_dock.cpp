@@ -25,6 +25,14 @@ QString polygonText(const QString& what, const PolygonApprox& a) {
                   .arg(a.errors.eo, 0, 'g', 4);
   if (a.method == "ga")
     s += QObject::tr(" · %1 generations (%2)").arg(a.generations).arg(QString::fromStdString(a.stop_reason));
+  if (a.method == "optimal")
+    s += a.exact ? QObject::tr(" · exact (every start vertex)")
+                 : QObject::tr(
+                       " · APPROXIMATE: best of %1 start vertices of %2 (exact DP per start; "
+                       "every start only up to %3 points)")
+                       .arg(a.starts_tried)
+                       .arg(a.errors.n_points)
+                       .arg(kDockOptimalExactLimit);
   return s + QObject::tr(" · %1 ms").arg(a.time_ms, 0, 'f', 0);
 }
 
@@ -36,7 +44,8 @@ QString splineText(const QString& what, const BSplineFitResult& r, double accura
       .arg(r.initial.spans())
       .arg(r.achieved_accuracy_px, 0, 'f', 2)
       .arg(accuracy_px)
-      .arg(r.converged ? QObject::tr("met") : QObject::tr("not met"))
+      .arg(r.converged ? QObject::tr("met")
+                       : QObject::tr("NOT met: %1").arg(QString::fromStdString(r.stop_reason)))
       .arg(r.iterations)
       .arg(r.time_ms, 0, 'f', 0);
 }

@@ -37,7 +37,8 @@ ContourShape representOne(const Contour& c, int index, const ContourRepresentati
                                          [&](const GaResult& r) { return !progress || progress(index, r); });
         break;
       case ContourMethod::OptimalPolygon:
-        s.polygon = optimalPolygon(c.points, budget, {200, 1});  // above 200 points: 2 starts, not exact
+        s.polygon =
+            optimalPolygon(c.points, budget, {kDockOptimalExactLimit, 1});  // says exact = false above
         break;
       case ContourMethod::DouglasPeucker:
         s.polygon = p.dp_epsilon_px > 0 ? douglasPeucker(c.points, p.dp_epsilon_px)

@@ -8,7 +8,8 @@
 // (ga_nd_threshold, else round(ga_nd_threshold_fraction * N), at least 3), so
 // the three polygons are compared at equal n_d; dp_epsilon_px > 0 runs
 // Douglas-Peucker with that tolerance instead. The optimal polygon of a contour
-// above 200 points tries 2 start vertices only (not exact). Parameters: group "contour"
+// above kDockOptimalExactLimit points (O(M N^3) with every start) tries 2 start
+// vertices only and says so (PolygonApprox::exact = false). Parameters: group "contour"
 // (contour_representation, contour_holes, dp_epsilon_px, the GA's ga_* and the
 // spline's spline_*).
 #include <optional>
@@ -30,6 +31,9 @@ inline constexpr auto kContourMethodTable =
                                                             {ContourMethod::DouglasPeucker, "dp"},
                                                             {ContourMethod::BSpline, "bspline"}});
 constexpr const auto& enumTable(ContourMethod) { return kContourMethodTable; }
+
+/// Contours up to this many points get the exact optimal polygon (every start vertex).
+inline constexpr int kDockOptimalExactLimit = 200;
 
 struct ContourRepresentationParams {
   ContourMethod method = ContourMethod::None;

@@ -92,6 +92,8 @@ PolygonApprox optimalPolygon(const std::vector<cv::Point2d>& points, int n_verti
   if (exact) *exact = all;
   PolygonApprox out;
   out.method = "optimal";
+  out.exact = all;
+  out.starts_tried = static_cast<int>(starts.size()) + (all ? 0 : 1);  // + the first pass (s = 0)
   out.vertices = best_v;
   out.errors = polygonErrors(points, best_v);
   out.time_ms = msSince(t0);

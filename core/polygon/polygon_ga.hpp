@@ -89,6 +89,8 @@ struct PolygonApprox {
   std::string stop_reason;            ///< GA only
   std::string improvement;            ///< GA only: "repair_shift" or "none"
   std::vector<GaGeneration> history;  ///< GA only: best / mean evaluation per generation
+  bool exact = true;                  ///< optimal only: false when not every start vertex was tried
+  int starts_tried = 0;               ///< optimal only: start vertices tried by the DP
   double time_ms = 0;
 };
 

@@ -71,6 +71,14 @@ TEST(ContourDock, MethodSwitchChangesTheDrawnRepresentationAndTheErrors) {
   ASSERT_EQ(f->contour.contours.size(), 2u);  // external and the hole
   ASSERT_TRUE(f->contour.contours[0].polygon.has_value());
 
+  choose(w, "optimal");  // the optimal polygon says whether it is exact (every start vertex)
+  const FramePtr fo = w.session.playback()->currentFrame();
+  ASSERT_TRUE(fo->contour.contours.at(0).polygon.has_value());
+  const bool exact = fo->contour.contours[0].polygon->exact;
+  EXPECT_EQ(exact, fo->contour.contours[0].polygon->errors.n_points <= kDockOptimalExactLimit);
+  EXPECT_TRUE(dock->errorsLabel()->text().contains(exact ? "exact" : "APPROXIMATE"))
+      << dock->errorsLabel()->text().toStdString();
+
   choose(w, "bspline");
   EXPECT_TRUE(hasLayer(dock->viewer(), "spline_curve"));
   EXPECT_TRUE(hasLayer(dock->viewer(), "spline_control"));

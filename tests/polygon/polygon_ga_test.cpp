@@ -48,6 +48,13 @@ TEST(OptimalPolygon, RecoversThePolygonsOwnVertices) {
   EXPECT_EQ(a.vertices, corners);
   EXPECT_NEAR(a.errors.e2_px2, 0.0, 1e-9);
   EXPECT_EQ(optimalPolygonForError(pts, 1e-6).vertices, corners);
+  EXPECT_TRUE(a.exact);
+  EXPECT_EQ(a.starts_tried, static_cast<int>(pts.size()));
+  // Above exact_limit with 1 candidate start: s = 0 and one more, and the result says so.
+  const PolygonApprox b = optimalPolygon(pts, 5, {10, 1}, &exact);
+  EXPECT_FALSE(exact);
+  EXPECT_FALSE(b.exact);
+  EXPECT_EQ(b.starts_tried, 2);
 }
 
 TEST(DouglasPeucker, RecoversThePolygonsOwnVertices) {

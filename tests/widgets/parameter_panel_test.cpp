@@ -6,6 +6,9 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 
+#include <cmath>
+
+#include "pipeline/behavior.hpp"
 #include "widgets/parameter_panel.hpp"
 
 using namespace gw;
@@ -71,4 +74,29 @@ TEST(ParameterPanel, ResetButtonsAndFilter) {
   EXPECT_TRUE(panel.editor("sampling_m")->isHidden());
   panel.setFilter("");
   EXPECT_FALSE(panel.editor("sampling_m")->isHidden());
+}
+
+// Every double parameter of the behavior (all groups) shows its default, its
+// minimum and its step exactly in its spin box (ga_error_threshold 0.05 once showed as 0.1).
+TEST(ParameterPanel, EveryDoubleSpinBoxShowsItsDefaultAndStepExactly) {
+  widgets::ParameterPanel panel;
+  const ParameterSet all(behaviorParameterSpecs());
+  panel.setParameters(all);
+  int doubles = 0;
+  for (const ParamSpec& s : all.specs()) {
+    if (!std::holds_alternative<double>(s.default_value)) continue;
+    SCOPED_TRACE(s.name);
+    auto* box = qobject_cast<QDoubleSpinBox*>(panel.editor(s.name));
+    ASSERT_NE(box, nullptr);
+    ++doubles;
+    const double def = std::get<double>(s.default_value);
+    EXPECT_DOUBLE_EQ(box->value(), def);
+    EXPECT_EQ(box->valueFromText(box->textFromValue(def)), box->value());
+    const double scaled = box->singleStep() * std::pow(10.0, box->decimals());
+    EXPECT_NEAR(scaled, std::round(scaled), 1e-6) << "step " << box->singleStep();
+    if (s.min > -1e300 && std::abs(s.min) >= 1e-6) EXPECT_DOUBLE_EQ(box->minimum(), s.min);
+  }
+  EXPECT_GT(doubles, 20);
+  const ParamSpec ga = ParamSpec::real("ga_error_threshold", 0.05, 0, 1e9, "", "", "contour");
+  EXPECT_EQ(widgets::doubleEditorFormat(ga).decimals, 2);
 }
