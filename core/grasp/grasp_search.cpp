@@ -27,7 +27,8 @@ struct ContourData {
 /// Geometry of a region kept for the pair tests.
 struct RegionGeom {
   cv::Point2d center_px;
-  double radius_px = 0;  // max distance from center_px to a region point
+  double radius_px = 0;   // max distance from center_px to a region point
+  double spread_deg = 0;  // max angle between a point's normal and the region's mean normal
 };
 
 /// Cheap score of a point pair: (failed criteria, quality), same formulas as evaluateMeasures.
@@ -131,7 +132,7 @@ std::vector<ContourData> findRegions(const ObjectDescription& obj, const GraspPa
 }
 
 /// Centre and radius of each region, for the pair tests.
-std::vector<RegionGeom> regionGeometry(const ObjectDescription& obj,
+std::vector<RegionGeom> regionGeometry(const ObjectDescription& obj, const std::vector<ContourData>& cd,
                                        const std::vector<GraspRegion>& regions) {
   std::vector<RegionGeom> geom(regions.size());
   for (std::size_t r = 0; r < regions.size(); ++r) {
@@ -139,12 +140,16 @@ std::vector<RegionGeom> regionGeometry(const ObjectDescription& obj,
     const auto& pts = obj.contours[static_cast<std::size_t>(g.contour)].points;
     const int n = static_cast<int>(pts.size());
     geom[r].center_px = pts[static_cast<std::size_t>(g.center)];
-    double rad2 = 0;
+    const auto& nrm = cd[static_cast<std::size_t>(g.contour)].normal;
+    double rad2 = 0, min_cos = 1;
     for (int o = 0; o < g.count; ++o) {
-      const cv::Point2d v = pts[static_cast<std::size_t>(wrapIndex(g.first + o, n))] - geom[r].center_px;
+      const auto i = static_cast<std::size_t>(wrapIndex(g.first + o, n));
+      const cv::Point2d v = pts[i] - geom[r].center_px;
       rad2 = std::max(rad2, v.dot(v));
+      min_cos = std::min(min_cos, nrm[i].dot(g.normal));
     }
     geom[r].radius_px = std::sqrt(rad2);
+    geom[r].spread_deg = std::acos(std::clamp(min_cos, -1.0, 1.0)) * kRadToDeg;
   }
   return geom;
 }
@@ -163,26 +168,32 @@ std::pair<double, double> projection(const ObjectDescription& obj, const GraspRe
 }
 
 /// Step 2: compatible pairs of regions.
-std::vector<CompatiblePair> compatiblePairs(const ObjectDescription& obj,
+std::vector<CompatiblePair> compatiblePairs(const ObjectDescription& obj, const std::vector<ContourData>& cd,
                                             const std::vector<GraspRegion>& regions, const GraspParams& prm) {
-  const std::vector<RegionGeom> geom = regionGeometry(obj, regions);
+  const std::vector<RegionGeom> geom = regionGeometry(obj, cd, regions);
   const std::size_t nr = regions.size();
-  const double cos2b = std::cos(std::min(90.0, 2.0 * prm.beta_deg) / kRadToDeg);
   std::vector<CompatiblePair> pairs;
   for (std::size_t a = 0; a < nr; ++a) {
     for (std::size_t b = a + 1; b < nr; ++b) {
       const GraspRegion &ra = regions[a], &rb = regions[b];
-      if (ra.normal.dot(rb.normal) > -cos2b) continue;  // (a) not opposite within pi +- 2 beta
+      // (a) not opposite within pi +- (2 beta + the two regions' normal spreads)
+      const double tol_deg = 2.0 * prm.beta_deg + geom[a].spread_deg + geom[b].spread_deg;
+      const double dev_deg = std::acos(std::clamp(-ra.normal.dot(rb.normal), -1.0, 1.0)) * kRadToDeg;
+      if (dev_deg > tol_deg) continue;
       const cv::Point2d gap = geom[b].center_px - geom[a].center_px;
       const double dist = std::hypot(gap.x, gap.y), reach = geom[a].radius_px + geom[b].radius_px;
       if (dist - reach > prm.max_opening_px || dist + reach < prm.min_opening_px) continue;  // gripper limits
       const double sa = ra.normal.dot(gap), sb = -rb.normal.dot(gap);
       if (sa == 0 || (sa > 0) != (sb > 0)) continue;  // (c) normals disagree on the side of the gap
-      // (b) confronted: projections on the axis across the common direction overlap.
+      // (b) confronted: projections on the axis e across the common direction d overlap,
+      // within what a grasp line at most beta off a point normal can bridge.
       const cv::Point2d d = unit(ra.normal - rb.normal), e(-d.y, d.x);
       const auto [la, ha] = projection(obj, ra, e);
       const auto [lb, hb] = projection(obj, rb, e);
-      if (std::max(la, lb) > std::min(ha, hb)) continue;
+      const double skew_deg = prm.beta_deg + 0.5 * dev_deg + std::min(geom[a].spread_deg, geom[b].spread_deg);
+      const double bridge_px =
+          std::min(dist + reach, prm.max_opening_px) * std::sin(std::min(90.0, skew_deg) / kRadToDeg);
+      if (std::max(la, lb) - std::min(ha, hb) > bridge_px) continue;
       pairs.push_back(
           {static_cast<int>(a), static_cast<int>(b), sa < 0 ? GraspType::Squeezing : GraspType::Expansion});
     }
@@ -314,7 +325,7 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
         "no grasp region: no run of points with curvature angle >= " + std::to_string(prm.alpha_deg) + " deg";
     return res;
   }
-  res.pairs = compatiblePairs(obj, res.regions, prm);
+  res.pairs = compatiblePairs(obj, cd, res.regions, prm);
   if (res.pairs.empty()) {
     res.status = GraspSearchStatus::NoCompatiblePair;
     res.message = std::to_string(res.regions.size()) + " grasp regions but no compatible pair";

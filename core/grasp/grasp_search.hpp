@@ -15,11 +15,19 @@
 //     Regions shorter than min_region_length_px are dropped. Points on the image
 //     border (Contour::on_image_border: the image frame cutting an object, not an
 //     object edge) are never part of a region.
-//  2. Compatible pairs (l. 1436-1450), over all pairs of regions of all contours:
-//     (a) normals opposite within pi +- 2 beta: n_a . n_b <= -cos(2 beta);
+//  2. Compatible pairs (l. 1436-1450), over all pairs of regions of all contours.
+//     With s_a, s_b the regions' normal spreads (largest angle between a point's
+//     normal and the region's mean normal n_a, deg) -- so that a curved region whose
+//     mean normal is off but which holds a point facing the other region is kept
+//     (issue 15: such pairs were most of the misses against the exhaustive optimum):
+//     (a) normals opposite within pi +- (2 beta + s_a + s_b): the angle dev between
+//         n_a and -n_b is <= 2 beta + s_a + s_b (the thesis's pi +- 2 beta when both
+//         regions are straight);
 //     (b) confronted: with d = normalized(n_a - n_b) and e = d rotated by 90 deg,
-//         the projections of both regions on e overlap (each region projected
-//         along its normal meets the other);
+//         the projections of both regions on e overlap, or their gap is at most
+//         L sin(beta + dev / 2 + min(s_a, s_b)), L = min(centre distance + both
+//         radii, max_opening_px): what a grasp line at most beta off a point
+//         normal can bridge (each region projected along its normal meets the other);
 //     (c) type from the outward normals and the gap g = centre_b - centre_a:
 //         squeezing if n_a . g < 0 (normals point away from each other: the
 //         object lies between), expansion if n_a . g > 0 (the gap is free space).
