@@ -71,6 +71,11 @@ QualityMapPlot::QualityMapPlot(QWidget* parent) : QWidget(parent) {
   small.setPointSizeF(small.pointSizeF() * 0.85);
   legend_->setFont(small);
   info_->setFont(small);
+  // Fixed height: a status text of another line count ("computing..." <-> the summary, on
+  // every parameter edit) would resize the plot below it, and a resized QCustomPlot
+  // rebuilds its buffers and rescales the colour map: ~20 ms of the GUI thread per edit.
+  info_->setFixedHeight(4 * QFontMetrics(small).lineSpacing() + 4);
+  info_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
   lay->addWidget(info_);
   lay->addWidget(plot_, 1);
   lay->addWidget(legend_);

@@ -4,8 +4,10 @@
 #include <QCoreApplication>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QTimer>
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <map>
 #include <vector>
 
@@ -25,10 +27,19 @@ QString dockTitle(QWidget* w) {
   return QStringLiteral("?");
 }
 
-double median(std::vector<double> v) {
+/// q-quantile (nearest rank) of v, -1 when empty; median = quantile(v, 0.5).
+double quantile(std::vector<double> v, double q) {
   if (v.empty()) return -1;
   std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+}
+double median(const std::vector<double>& v) { return quantile(v, 0.5); }
+
+/// CPU time of the calling (GUI) thread, ms: the work of an edit, whatever the machine's load.
+double guiThreadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
 }
 
 /// Teaching mode: a drag step (the next contour point) and a slider step, each until the
@@ -90,22 +101,30 @@ int runParamChangeBenchmark(MainWindow& w, Session& session, int n) {
   }
   const FramePtr first = s.currentFrame();
   const auto& f = *first;
-  std::vector<double> data_ms, painted_ms, engine_ms, idle_ms, events_ms, repaint_ms;
+  std::vector<double> data_ms, painted_ms, cpu_ms, engine_ms, idle_ms, events_ms, repaint_ms;
   std::map<QString, std::vector<double>> dock_ms,
       replot_ms;  // dock repaint, QCustomPlot replot  // synchronous repaint of each visible dock
   for (int i = 0; i < n; ++i) {
     const double alpha = (i % 2 == 0) ? 150.0 : 160.0;
     QElapsedTimer t;
     t.start();
+    const double cpu0 = guiThreadCpuMs();
     session.editParameter("alpha_deg", gw::ParamValue(alpha));
-    // Spin (no blocking wait) until the engine answered, so the figure is the latency itself.
-    while (engine.busy() && t.elapsed() < 10000) QCoreApplication::processEvents(QEventLoop::AllEvents);
+    // Wait in the event loop as the application does (blocking until the next event, not
+    // spinning: a spin steals the engine's CPU on a loaded machine); the 1 ms timer only
+    // bounds the wait. The figure is the latency itself.
+    QTimer wake;
+    wake.start(1);
+    while (engine.busy() && t.elapsed() < 10000)
+      QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents);
+    wake.stop();
     data_ms.push_back(s.lastEditLatencyMs());
     const double t_idle = static_cast<double>(t.nsecsElapsed()) / 1e6;
     QCoreApplication::processEvents();  // queued plot replots
     const double t_events = static_cast<double>(t.nsecsElapsed()) / 1e6;
     w.repaint();  // synchronous paint of every visible dock
     painted_ms.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
+    cpu_ms.push_back(guiThreadCpuMs() - cpu0);
     idle_ms.push_back(t_idle);
     events_ms.push_back(t_events - t_idle);
     repaint_ms.push_back(painted_ms.back() - t_events);
@@ -124,8 +143,12 @@ int runParamChangeBenchmark(MainWindow& w, Session& session, int n) {
   std::printf("benchmark-param-change: %d edits of alpha_deg on a %dx%d %s frame\n", n, f.left_gray.cols,
               f.left_gray.rows, f.right_gray.empty() ? "mono" : "stereo");
   std::printf("  engine reprocess (worker thread) median %.2f ms\n", median(engine_ms));
-  std::printf("  edit -> all viewers' data updated median %.2f ms\n", median(data_ms));
-  std::printf("  edit -> all viewers updated and repainted median %.2f ms\n", median(painted_ms));
+  std::printf("  edit -> all viewers' data updated median %.2f ms, p90 %.2f ms\n", median(data_ms),
+              quantile(data_ms, 0.9));
+  std::printf("  edit -> all viewers updated and repainted median %.2f ms, p90 %.2f ms\n", median(painted_ms),
+              quantile(painted_ms, 0.9));
+  std::printf("    GUI thread CPU time per edit (load-independent) median %.2f ms, p90 %.2f ms\n",
+              median(cpu_ms), quantile(cpu_ms, 0.9));
   std::printf(
       "    of which: engine idle %.2f ms, pending events (plot replots) %.2f ms, window repaint %.2f ms\n",
       median(idle_ms), median(events_ms), median(repaint_ms));

@@ -3,10 +3,10 @@
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QScrollArea>
 #include <QSlider>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QTextBrowser>
 #include <QThread>
 #include <QTimer>
 #include <QToolButton>
@@ -72,20 +72,19 @@ TeachingDock::TeachingDock(QWidget* parent) : SessionDock(tr("Teaching mode"), "
   auto* sliders = new QWidget(left);
   buildSliders(sliders);
   ll->addWidget(sliders);
-  auto* scroll = new QScrollArea(split_);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  verdict_ = new QLabel(scroll);
-  verdict_->setWordWrap(true);
-  verdict_->setTextFormat(Qt::RichText);
-  verdict_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-  verdict_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  scroll->setWidget(verdict_);
+  // A text browser lays the criteria table out once per change, at its own width; a
+  // word-wrapped QLabel in a scroll area was laid out 3-4 times per edit (sizeHint,
+  // heightForWidth, paint): ~1/4 of the GUI thread's time in benchmark-param-change.
+  verdict_ = new QTextBrowser(split_);
+  verdict_->setFrameShape(QFrame::NoFrame);
+  verdict_->setOpenLinks(false);
+  verdict_->viewport()->setAutoFillBackground(false);
   split_->addWidget(left);
-  split_->addWidget(scroll);
+  split_->addWidget(verdict_);
   split_->setStretchFactor(0, 1);
   split_->setStretchFactor(1, 1);
-  scroll->setMinimumWidth(235);  // the criteria table
+  split_->setChildrenCollapsible(false);  // a narrow dock shrinks the view, never hides the verdict
+  verdict_->setMinimumWidth(235);         // the criteria table
   lay->addWidget(split_, 1);
   setWidget(w);
 
@@ -128,6 +127,7 @@ void TeachingDock::buildSliders(QWidget* box) {
     auto* h = new QHBoxLayout(row);
     h->setContentsMargins(0, 0, 0, 0);
     auto* s = new QSlider(Qt::Horizontal, row);
+    s->setMinimumWidth(70);  // never squeezed to a dot in a narrow dock (1366x768)
     auto* v = new QLabel(row);
     v->setMinimumWidth(44);
     h->addWidget(s, 1);
@@ -223,6 +223,12 @@ void TeachingDock::onImageChanged() {
   updateVerdict();
 }
 
+void TeachingDock::setVerdict(const QString& html) {
+  if (html == verdict_html_) return;  // unchanged: no layout at all
+  verdict_html_ = html;
+  verdict_->setHtml(html);
+}
+
 void TeachingDock::updateVerdict() {
   if (!session_) return;
   QElapsedTimer t;
@@ -239,13 +245,12 @@ void TeachingDock::updateVerdict() {
     }
     inspection_ = inspectPair(*obj, m->point(0), m->point(1), prm);
     layers = widgets::teachingLayers(*obj, *inspection_);
-    verdict_->setText(widgets::verdictHtml(*inspection_, prm));
+    setVerdict(widgets::verdictHtml(*inspection_, prm));
     view_->setHandles(QPointF(inspection_->p1.p_px.x, inspection_->p1.p_px.y),
                       QPointF(inspection_->p2.p_px.x, inspection_->p2.p_px.y), true);
   } else {
-    verdict_->setText(
-        obj ? tr("Place two different grasp points (drag the handles, or click the quality map).")
-            : tr("No object: open a scene or an image, or draw a polygon."));
+    setVerdict(obj ? tr("Place two different grasp points (drag the handles, or click the quality map).")
+                   : tr("No object: open a scene or an image, or draw a polygon."));
     view_->setHandles({}, {}, false);
   }
   if (!draft_.empty()) layers.push_back(widgets::polygonDraftLayer(draft_));

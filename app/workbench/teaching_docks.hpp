@@ -10,6 +10,7 @@
 // cell places the two teaching points through the TeachingModel).
 #include <QElapsedTimer>
 #include <QPointer>
+#include <QTextBrowser>
 #include <memory>
 
 #include "docks.hpp"
@@ -36,7 +37,7 @@ class TeachingDock : public SessionDock {
   explicit TeachingDock(QWidget* parent);
   void setSession(Session* s) override;
   widgets::TeachingView* view() const { return view_; }
-  QLabel* verdict() const { return verdict_; }
+  QTextBrowser* verdict() const { return verdict_; }
   /// The inspection shown (nullopt without an object).
   const std::optional<PairInspection>& inspection() const { return inspection_; }
   /// Wall time (ms) of the last verdict update (inspection + overlays + text).
@@ -46,12 +47,14 @@ class TeachingDock : public SessionDock {
   void updateVerdict();
 
  private:
+  void setVerdict(const QString& html);  ///< sets the text only when it changed
   void buildSliders(QWidget* box);
   void syncSliders();
   void onImageChanged();
   widgets::TeachingView* view_ = nullptr;
   QLabel* source_ = nullptr;
-  QLabel* verdict_ = nullptr;
+  QTextBrowser* verdict_ = nullptr;
+  QString verdict_html_;  ///< what verdict_ shows
   QToolButton* draw_ = nullptr;
   QSplitter* split_ = nullptr;
   std::map<QString, QSlider*> sliders_;

@@ -64,7 +64,7 @@ struct TeachingBench : ::testing::Test {
     EXPECT_DOUBLE_EQ(shown.beta2_deg, e.beta2_deg);
     EXPECT_DOUBLE_EQ(shown.gamma_px, e.gamma_px);
     EXPECT_DOUBLE_EQ(shown.quality, e.quality);
-    EXPECT_TRUE(dock->verdict()->text().contains(QString::number(e.quality, 'f', 3)));
+    EXPECT_TRUE(dock->verdict()->toPlainText().contains(QString::number(e.quality, 'f', 3)));
   }
 };
 
