@@ -58,6 +58,7 @@ TEST(ContourDock, MethodSwitchChangesTheDrawnRepresentationAndTheErrors) {
 
   ASSERT_TRUE(w.session.editParameter("ga_population", ParamValue(std::int64_t{60})));
   ASSERT_TRUE(w.session.editParameter("ga_generations", ParamValue(std::int64_t{30})));
+  const int undo_before_methods = w.session.undoStack()->index();
   choose(w, "ga");
   EXPECT_EQ(w.session.parameters().getString("contour_representation"), "ga");
   EXPECT_TRUE(hasLayer(dock->viewer(), "polygon"));
@@ -86,15 +87,16 @@ TEST(ContourDock, MethodSwitchChangesTheDrawnRepresentationAndTheErrors) {
   EXPECT_TRUE(dock->errorsLabel()->text().contains("control points"));
   EXPECT_EQ(dock->fitnessPlot()->graph(0)->dataCount(), 0);
 
-  // Undo through the session's stack: edits of one parameter within 1 s merge (as a
-  // slider drag does), so ga -> bspline undoes to the value before both, none.
-  w.session.undoStack()->undo();
+  // Undo through the session's stack back to before the method edits (edits of one
+  // parameter within 1 s merge, as a slider drag does, so how many commands the three
+  // choices made depends on the machine's speed): the value before them all, none.
+  w.session.undoStack()->setIndex(undo_before_methods);
   ASSERT_TRUE(w.session.engine()->waitIdle(60000));
   EXPECT_EQ(dock->methodBox()->currentText(), "none");
   EXPECT_FALSE(hasLayer(dock->viewer(), "polygon"));
   EXPECT_FALSE(hasLayer(dock->viewer(), "spline_curve"));
   EXPECT_TRUE(dock->errorsLabel()->text().contains("no representation"));
-  w.session.undoStack()->redo();
+  w.session.undoStack()->setIndex(w.session.undoStack()->count());  // redo them all
   ASSERT_TRUE(w.session.engine()->waitIdle(60000));
   EXPECT_EQ(dock->methodBox()->currentText(), "bspline");
   EXPECT_TRUE(hasLayer(dock->viewer(), "spline_curve"));
