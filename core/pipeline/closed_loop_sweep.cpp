@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "pipeline/engine.hpp"
+#include "pipeline/work_pool.hpp"
 #include "simulation/simulated_world.hpp"
 
 namespace gw {
@@ -164,14 +165,9 @@ SweepRun runSweepCase(const SweepCase& c, const std::string& scenes_dir) {
 
 std::vector<SweepRun> runSweep(std::uint64_t first_seed, int n, int jobs, const std::string& scenes_dir) {
   std::vector<SweepRun> runs(static_cast<std::size_t>(std::max(0, n)));
-  std::atomic<int> next{0};
-  auto worker = [&] {
-    for (int i = next++; i < n; i = next++)
-      runs[static_cast<std::size_t>(i)] = runSweepCase(sweepCase(first_seed + i), scenes_dir);
-  };
-  std::vector<std::thread> pool;
-  for (int j = 0; j < std::max(1, jobs); ++j) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
+  runPool(n, jobs, [&](int i) {
+    runs[static_cast<std::size_t>(i)] = runSweepCase(sweepCase(first_seed + i), scenes_dir);
+  });
   return runs;
 }
 

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "pipeline/sweep_stats.hpp"
+#include "pipeline/work_pool.hpp"
 #include "simulation/scene.hpp"
 
 namespace gw {
@@ -114,20 +115,12 @@ std::vector<SweepRun> runRobustness(const RobustnessOptions& o, const std::atomi
   const std::vector<SweepCase> cases = robustnessCases(o);
   const int n = static_cast<int>(cases.size());
   std::vector<SweepRun> runs(cases.size());
-  std::vector<char> done(cases.size(), 0);
-  std::atomic<int> next{0}, finished{0};
-  auto worker = [&] {
-    for (int i = next++; i < n; i = next++) {
-      if (cancel && *cancel) return;
-      runs[static_cast<std::size_t>(i)] = runSweepCase(cases[static_cast<std::size_t>(i)], "");
-      done[static_cast<std::size_t>(i)] = 1;
-      const int f = ++finished;
-      if (progress) progress(f, n);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 0; j < std::max(1, std::min(o.jobs, n)); ++j) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
+  const std::vector<char> done = runPool(
+      n, o.jobs,
+      [&](int i) {
+        runs[static_cast<std::size_t>(i)] = runSweepCase(cases[static_cast<std::size_t>(i)], "");
+      },
+      cancel, progress);
   std::vector<SweepRun> kept;
   for (std::size_t i = 0; i < runs.size(); ++i)
     if (done[i]) kept.push_back(std::move(runs[i]));

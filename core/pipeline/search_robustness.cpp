@@ -15,6 +15,7 @@
 #include "perception/binarization.hpp"
 #include "perception/perception.hpp"
 #include "pipeline/sweep_stats.hpp"
+#include "pipeline/work_pool.hpp"
 #include "simulation/simulated_world.hpp"
 
 namespace gw {
@@ -91,40 +92,30 @@ std::vector<SearchRun> runSearchRobustness(const SearchRobustnessOptions& o, con
         runs.push_back(r);
       }
   const int n = static_cast<int>(runs.size());
-  std::vector<char> done(runs.size(), 0);
-  std::atomic<int> next{0}, finished{0};
-  auto worker = [&] {
-    for (int i = next++; i < n; i = next++) {
-      if (cancel && *cancel) return;
-      SearchRun& r = runs[static_cast<std::size_t>(i)];
-      cv::Mat img;
-      if (r.blur_px > 0)
-        cv::GaussianBlur(base, img, cv::Size(), r.blur_px);
-      else
-        img = base.clone();
-      cv::Mat noisy(img.size(), CV_64F);
-      std::mt19937_64 rng(r.seed);
-      std::normal_distribution<double> N(0, r.noise_gray > 0 ? r.noise_gray : 1);
-      for (int y = 0; y < img.rows; ++y)
-        for (int x = 0; x < img.cols; ++x)
-          noisy.at<double>(y, x) = img.at<uchar>(y, x) + (r.noise_gray > 0 ? N(rng) : 0.0);
-      noisy.convertTo(img, CV_8U);  // saturating
-      GraspSearchResult res;
-      const Grasp* g = search.run(img, res, r.status);
-      r.candidates = static_cast<int>(res.grasps.size());
-      r.success = g != nullptr;
-      if (g) {
-        r.quality = g->eval.quality;
-        r.shift_px = shiftPx(*g, ref);
-      }
-      done[static_cast<std::size_t>(i)] = 1;
-      const int f = ++finished;
-      if (progress) progress(f, n);
+  auto item = [&](int i) {
+    SearchRun& r = runs[static_cast<std::size_t>(i)];
+    cv::Mat img;
+    if (r.blur_px > 0)
+      cv::GaussianBlur(base, img, cv::Size(), r.blur_px);
+    else
+      img = base.clone();
+    cv::Mat noisy(img.size(), CV_64F);
+    std::mt19937_64 rng(r.seed);
+    std::normal_distribution<double> N(0, r.noise_gray > 0 ? r.noise_gray : 1);
+    for (int y = 0; y < img.rows; ++y)
+      for (int x = 0; x < img.cols; ++x)
+        noisy.at<double>(y, x) = img.at<uchar>(y, x) + (r.noise_gray > 0 ? N(rng) : 0.0);
+    noisy.convertTo(img, CV_8U);  // saturating
+    GraspSearchResult res;
+    const Grasp* g = search.run(img, res, r.status);
+    r.candidates = static_cast<int>(res.grasps.size());
+    r.success = g != nullptr;
+    if (g) {
+      r.quality = g->eval.quality;
+      r.shift_px = shiftPx(*g, ref);
     }
   };
-  std::vector<std::thread> pool;
-  for (int j = 0; j < std::max(1, std::min(o.jobs, n)); ++j) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
+  const std::vector<char> done = runPool(n, o.jobs, item, cancel, progress);
   std::vector<SearchRun> kept;
   for (std::size_t i = 0; i < runs.size(); ++i)
     if (done[i]) kept.push_back(runs[i]);
