@@ -1,6 +1,9 @@
 // libFuzzer target: image decoding + perception + grasp search, as `grasp-cli
-// search IMAGE` runs them (OpenCV's decoders, gray; at most 128 x 128 pixels so
-// one execution stays fast, the limit is set through OPENCV_IO_MAX_IMAGE_PIXELS).
+// search IMAGE` runs them (OpenCV's decoders, gray). So that one execution stays
+// fast: at most 128 x 128 pixels (the limit is set through OPENCV_IO_MAX_IMAGE_PIXELS),
+// and the valley method's smoothing capped at 256 passes instead of 10 000 (a random
+// histogram is rarely bimodal, and each pass is the same fixed loop; the capped path,
+// the Otsu fallback, is the one the product takes too).
 #include <opencv2/imgcodecs.hpp>
 
 #include "fuzz_support.hpp"
@@ -23,7 +26,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       return;  // the decoder refused the bytes (the product reports "unreadable image")
     }
     if (img.empty() || img.total() > 128 * 128) return;
-    const gw::PerceptionResult per = gw::perceive(img);
+    gw::PerceptionParams params;
+    params.binarization.max_smoothing_iterations = 256;
+    const gw::PerceptionResult per = gw::perceive(img, params);
     if (const gw::ObjectDescription* obj = per.selectedObject()) gw::searchGrasps(*obj);
   });
   return 0;
