@@ -14,7 +14,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     set.loadFile(path);
   } catch (const gw::Error&) {
-    if (set.toJson() != defaults.toJson()) {
+    // Value by value (cheaper than comparing toJson() of both sets, which took 40 % of
+    // the time per input).
+    bool changed = false;
+    for (const gw::ParamSpec& spec : defaults.specs())
+      changed = changed || !(set.value(spec.name) == defaults.value(spec.name));
+    if (changed) {
       std::fprintf(stderr, "finding: a refused parameter file changed values\n");
       std::abort();
     }
