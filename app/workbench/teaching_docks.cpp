@@ -63,29 +63,28 @@ TeachingDock::TeachingDock(QWidget* parent) : SessionDock(tr("Teaching mode"), "
   bar->addWidget(draw_);
   bar->addWidget(frame_obj);
   lay->addLayout(bar);
+  // The view and the verdict side by side, the sliders below both: in a 500 px dock
+  // (1366 x 768 screen) the two slider columns fit under the pair, not beside the verdict.
   split_ = new QSplitter(Qt::Horizontal, w);
-  auto* left = new QWidget(split_);
-  auto* ll = new QVBoxLayout(left);
-  ll->setContentsMargins(0, 0, 0, 0);
-  view_ = new widgets::TeachingView(left);
-  ll->addWidget(view_, 1);
-  auto* sliders = new QWidget(left);
-  buildSliders(sliders);
-  ll->addWidget(sliders);
+  view_ = new widgets::TeachingView(split_);
   // A text browser lays the criteria table out once per change, at its own width; a
   // word-wrapped QLabel in a scroll area was laid out 3-4 times per edit (sizeHint,
   // heightForWidth, paint): ~1/4 of the GUI thread's time in benchmark-param-change.
   verdict_ = new QTextBrowser(split_);
+  verdict_->setObjectName("teachingVerdict");
   verdict_->setFrameShape(QFrame::NoFrame);
   verdict_->setOpenLinks(false);
   verdict_->viewport()->setAutoFillBackground(false);
-  split_->addWidget(left);
+  split_->addWidget(view_);
   split_->addWidget(verdict_);
   split_->setStretchFactor(0, 1);
   split_->setStretchFactor(1, 1);
   split_->setChildrenCollapsible(false);  // a narrow dock shrinks the view, never hides the verdict
   verdict_->setMinimumWidth(235);         // the criteria table
   lay->addWidget(split_, 1);
+  auto* sliders = new QWidget(w);
+  buildSliders(sliders);
+  lay->addWidget(sliders);
   setWidget(w);
 
   connect(draw_, &QToolButton::toggled, this, [this](bool on) {

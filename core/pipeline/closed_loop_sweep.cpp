@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -163,10 +164,15 @@ SweepRun runSweepCase(const SweepCase& c, const std::string& scenes_dir) {
   }
 }
 
-std::vector<SweepRun> runSweep(std::uint64_t first_seed, int n, int jobs, const std::string& scenes_dir) {
+std::vector<SweepRun> runSweep(std::uint64_t first_seed, int n, int jobs, const std::string& scenes_dir,
+                               const std::function<void(const SweepRun&)>& on_run) {
   std::vector<SweepRun> runs(static_cast<std::size_t>(std::max(0, n)));
+  std::mutex report;
   runPool(n, jobs, [&](int i) {
     runs[static_cast<std::size_t>(i)] = runSweepCase(sweepCase(first_seed + i), scenes_dir);
+    if (!on_run) return;
+    const std::lock_guard<std::mutex> lock(report);
+    on_run(runs[static_cast<std::size_t>(i)]);
   });
   return runs;
 }

@@ -11,6 +11,7 @@
 // reproducible from its seed alone: sweepCase(seed).
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -70,7 +71,10 @@ inline constexpr int kStopFrames = 10;  ///< consecutive stopped frames that end
 SweepRun runSweepCase(const SweepCase& c, const std::string& scenes_dir);
 
 /// Runs sweepCase(first_seed + i), i < n, on `jobs` threads; results in seed order.
-std::vector<SweepRun> runSweep(std::uint64_t first_seed, int n, int jobs, const std::string& scenes_dir);
+/// `on_run`, when given, sees each run as soon as it ends (in the order they end, one call
+/// at a time), so a long sweep can report as it goes.
+std::vector<SweepRun> runSweep(std::uint64_t first_seed, int n, int jobs, const std::string& scenes_dir,
+                               const std::function<void(const SweepRun&)>& on_run = {});
 
 /// Per kind and d.o.f.: runs, converged %, stopped, budget, violations, the converged %
 /// of the starts inside the restrictions, and the converged % of the servoable starts

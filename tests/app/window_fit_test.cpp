@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <QDockWidget>
 #include <QTest>
+#include <QTextBrowser>
 
 #include "main_window.hpp"
 #include "workbench_fixture.hpp"
@@ -23,4 +24,24 @@ TEST(WindowFit, MinimumSizeFitsA1366x768Screen) {
   EXPECT_LE(min.width(), 1366) << docks;
   EXPECT_LE(w.window.width(), 1366) << docks;
   EXPECT_LE(min.height(), 768 - 40) << docks;  // a panel or title bar takes the rest
+}
+
+// The guided demo points the class at the teaching dock's verdict: at 1366 x 768, with the
+// dock in its default place, the verdict lies inside the dock (not clipped off its edge).
+TEST(WindowFit, TeachingVerdictIsInsideItsDockAt1366x768) {
+  Workbench w;
+  w.open(sceneDefault());
+  w.window.resize(1366, 768);
+  w.window.show();
+  auto* dock = w.window.findChild<QDockWidget*>("teaching");
+  ASSERT_NE(dock, nullptr);
+  dock->show();
+  dock->raise();
+  QTest::qWait(1500);
+  auto* verdict = dock->findChild<QTextBrowser*>("teachingVerdict");
+  ASSERT_NE(verdict, nullptr);
+  ASSERT_TRUE(verdict->isVisible());
+  const QPoint right_edge = verdict->mapTo(dock, QPoint(verdict->width(), 0));
+  EXPECT_LE(right_edge.x(), dock->width()) << "dock " << dock->width() << " px wide";
+  EXPECT_GE(verdict->width(), 200);
 }
