@@ -13,6 +13,9 @@ namespace gw {
 namespace {
 
 constexpr int kMinContourPoints = 8;
+/// At most this many compatible pairs are refined (step 3): a jagged contour (image
+/// noise) can give thousands of pairs, and the refinement costs ~0.2 ms per pair.
+constexpr std::size_t kMaxRefinedPairs = 1500;
 
 /// Per-contour data prepared once per search.
 struct ContourData {
@@ -281,6 +284,38 @@ Grasp refinePair(const ObjectDescription& obj, const CompatiblePair& pr, const G
   return g;
 }
 
+/// Which pairs step 3 refines: all of them, or when there are more than kMaxRefinedPairs
+/// the kMaxRefinedPairs whose points at the two region centres score best (fewest failed
+/// criteria, then lowest quality), in pair order.
+std::vector<std::size_t> pairsToRefine(const GraspSearchResult& res, const std::vector<ContourData>& cd,
+                                       const GraspParams& prm, const QualityFrame& frame) {
+  std::vector<std::size_t> order(res.pairs.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  if (order.size() <= kMaxRefinedPairs) return order;
+  const QualityWeights weights = prm.weights();
+  std::vector<Score> seed(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const CompatiblePair& pr = res.pairs[k];
+    const GraspRegion &ra = res.regions[static_cast<std::size_t>(pr.region1)],
+                      &rb = res.regions[static_cast<std::size_t>(pr.region2)];
+    const ContourData &da = cd[static_cast<std::size_t>(ra.contour)],
+                      &db = cd[static_cast<std::size_t>(rb.contour)];
+    const auto i = static_cast<std::size_t>(
+        wrapIndex(ra.first + (ra.count - 1) / 2, static_cast<int>(da.contour->points.size())));
+    const auto j = static_cast<std::size_t>(
+        wrapIndex(rb.first + (rb.count - 1) / 2, static_cast<int>(db.contour->points.size())));
+    seed[k] = scorePair(da.contour->points[i], db.contour->points[j], da.normal[i], db.normal[j],
+                        res.curvature_deg[static_cast<std::size_t>(ra.contour)][i],
+                        res.curvature_deg[static_cast<std::size_t>(rb.contour)][j], da.fit_px[i],
+                        db.fit_px[j], frame, pr.type == GraspType::Squeezing, prm, weights);
+  }
+  std::nth_element(order.begin(), order.begin() + kMaxRefinedPairs, order.end(),
+                   [&](std::size_t x, std::size_t y) { return seed[x].better(seed[y]); });
+  order.resize(kMaxRefinedPairs);
+  std::sort(order.begin(), order.end());
+  return order;
+}
+
 /// Step 5: sort (stable first, then fewer failures, then quality) and select.
 void sortAndSelect(GraspSearchResult& res) {
   std::stable_sort(res.grasps.begin(), res.grasps.end(), [](const Grasp& x, const Grasp& y) {
@@ -333,9 +368,14 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
   }
   RefineBuffers buf;
   buf.frame = qualityFrame(obj);
-  res.grasps.reserve(res.pairs.size());
-  for (const CompatiblePair& pr : res.pairs) res.grasps.push_back(refinePair(obj, pr, res, cd, prm, buf));
+  const std::vector<std::size_t> refined = pairsToRefine(res, cd, prm, buf.frame);
+  res.grasps.reserve(refined.size());
+  for (std::size_t k : refined) res.grasps.push_back(refinePair(obj, res.pairs[k], res, cd, prm, buf));
   sortAndSelect(res);
+  if (refined.size() < res.pairs.size())
+    res.message += " (refined the " + std::to_string(refined.size()) + " of " +
+                   std::to_string(res.pairs.size()) +
+                   " compatible pairs that score best at their region centres)";
   return res;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "common/image_file.hpp"
 #include "grasp/grasp_search.hpp"
 #include "perception/perception.hpp"
 #include "support/test_support.hpp"
@@ -165,6 +166,26 @@ TEST(ImageSearch, ObjectOnANonBimodalBackgroundKeepsItsGrasp) {
   EXPECT_TRUE(g.eval.stable()) << g.eval.reasons();
   EXPECT_NEAR(g.eval.opening_px, 150, 4.0);
   EXPECT_LT(g.eval.gamma_px, 5.0);
+}
+
+// Found by gw_fuzz_image (a 12 s timeout under ASan): a corrupt 218 x 30 JPEG whose
+// object has a jagged contour, 138 grasp regions and 4720 compatible pairs. The search
+// refines only the 1500 pairs that score best at their region centres, says so, and
+// still selects a stable grasp: the best of all refined pairs.
+TEST(ImageSearch, ThousandsOfCompatiblePairsAreCappedAndSaidSo) {
+  const cv::Mat img =
+      readImageFile(test::sourceDir() + "/tests/grasp/data/jagged_noise_218x30.jpg", ImageReadMode::Gray8);
+  const auto per = perceive(img);
+  ASSERT_NE(per.selectedObject(), nullptr) << per.message;
+  const auto r = searchSelected(per, GraspParams{});
+  expectSane(img, r);
+  ASSERT_GT(r.pairs.size(), 1500u);
+  EXPECT_EQ(r.grasps.size(), 1500u);
+  EXPECT_NE(r.message.find("refined the 1500 of " + std::to_string(r.pairs.size())), std::string::npos)
+      << r.message;
+  ASSERT_EQ(r.status, GraspSearchStatus::Ok) << r.message;
+  for (const Grasp& g : r.grasps)
+    if (g.eval.stable()) EXPECT_GE(g.eval.quality, r.selectedGrasp()->eval.quality);
 }
 
 }  // namespace
