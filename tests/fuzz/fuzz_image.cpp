@@ -1,6 +1,8 @@
 // libFuzzer target: image decoding + perception + grasp search, as `grasp-cli
 // search IMAGE` runs them (OpenCV's decoders, gray). So that one execution stays
-// fast: at most 128 x 128 pixels (the limit is set through OPENCV_IO_MAX_IMAGE_PIXELS),
+// fast: at most 64 x 64 pixels (the limit is set through OPENCV_IO_MAX_IMAGE_PIXELS; at
+// 128 x 128 the fuzzer soon fed mostly jagged noise objects with thousands of grasp pairs,
+// ~1 s each under ASan: 29 exec/s; that case is tests/grasp/image_search_test.cpp's),
 // and the valley method's smoothing capped at 256 passes instead of 10 000 (a random
 // histogram is rarely bimodal, and each pass is the same fixed loop; the capped path,
 // the Otsu fallback, is the one the product takes too).
@@ -11,7 +13,7 @@
 #include "perception/perception.hpp"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  setenv("OPENCV_IO_MAX_IMAGE_PIXELS", "16384", 1);
+  setenv("OPENCV_IO_MAX_IMAGE_PIXELS", "4096", 1);
   cv::setNumThreads(0);
   return 0;
 }
@@ -25,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     } catch (const cv::Exception&) {
       return;  // the decoder refused the bytes (the product reports "unreadable image")
     }
-    if (img.empty() || img.total() > 128 * 128) return;
+    if (img.empty() || img.total() > 64 * 64) return;
     gw::PerceptionParams params;
     params.binarization.max_smoothing_iterations = 256;
     const gw::PerceptionResult per = gw::perceive(img, params);
