@@ -13,9 +13,11 @@ namespace gw {
 namespace {
 
 constexpr int kMinContourPoints = 8;
-/// At most this many compatible pairs are refined (step 3): a jagged contour (image
-/// noise) can give thousands of pairs, and the refinement costs ~0.2 ms per pair.
+/// Refined pairs at most (a jagged contour can give thousands, ~0.2 ms each).
 constexpr std::size_t kMaxRefinedPairs = 1500;
+/// Region pairs of at most this many point pairs are refined exhaustively (about what
+/// coarse-to-fine evaluates: 16 x 16 coarse cells + 4 neighbourhoods of 13 x 13).
+constexpr int kExhaustivePairCells = 1024;
 
 /// Per-contour data prepared once per search.
 struct ContourData {
@@ -72,12 +74,12 @@ Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, 
 /// Indices of the points of region r to try in the refinement: the whole
 /// region (exhaustive) or the points within the refinement radius of the
 /// region point at offset `mid` (0 <= mid < r.count).
-void candidates(const GraspRegion& r, int mid, int n, double spacing, const GraspParams& prm,
+void candidates(const GraspRegion& r, int mid, int n, double spacing, const GraspParams& prm, bool exhaustive,
                 const std::vector<double>& fit_px, std::vector<int>& out, std::vector<double>& fit) {
   out.clear();
   fit.clear();
   int lo = 0, hi = r.count - 1;
-  if (!prm.exhaustive_refinement) {
+  if (!exhaustive) {
     const int rad = static_cast<int>(std::lround(prm.refine_radius_px / std::max(1e-9, spacing)));
     lo = std::max(0, mid - rad);
     hi = std::min(r.count - 1, mid + rad);
@@ -99,10 +101,6 @@ int seedOffset(const GraspRegion& r, const std::vector<cv::Point2d>& pts, cv::Po
   }
   return best;
 }
-
-}  // namespace
-
-namespace {
 
 /// Step 1: curvature, normals and grasp regions on every contour (into res).
 std::vector<ContourData> findRegions(const ObjectDescription& obj, const GraspParams& prm,
@@ -226,12 +224,14 @@ Grasp refinePair(const ObjectDescription& obj, const CompatiblePair& pr, const G
   const auto &ka = res.curvature_deg[static_cast<std::size_t>(ra.contour)],
              &kb = res.curvature_deg[static_cast<std::size_t>(rb.contour)];
   const bool squeezing = pr.type == GraspType::Squeezing;
+  // A small pair is searched exhaustively: no dearer than coarse-to-fine, and its optimum.
+  const bool exhaustive = prm.exhaustive_refinement || ra.count * rb.count <= kExhaustivePairCells;
   Score best;
   int bi = ra.center, bj = rb.center;
   double bfa = 0, bfb = 0;
   auto grid = [&](int mid_a, int mid_b) {
-    candidates(ra, mid_a, static_cast<int>(pa.size()), da.spacing, prm, da.fit_px, ca, fa);
-    candidates(rb, mid_b, static_cast<int>(pb.size()), db.spacing, prm, db.fit_px, cb, fb);
+    candidates(ra, mid_a, static_cast<int>(pa.size()), da.spacing, prm, exhaustive, da.fit_px, ca, fa);
+    candidates(rb, mid_b, static_cast<int>(pb.size()), db.spacing, prm, exhaustive, db.fit_px, cb, fb);
     for (std::size_t x = 0; x < ca.size(); ++x)
       for (std::size_t y = 0; y < cb.size(); ++y) {
         const auto ui = static_cast<std::size_t>(ca[x]), uj = static_cast<std::size_t>(cb[y]);
@@ -242,7 +242,7 @@ Grasp refinePair(const ObjectDescription& obj, const CompatiblePair& pr, const G
   };
   // Neighbourhood of the region centres (l. 1460) ...
   grid((ra.count - 1) / 2, (rb.count - 1) / 2);
-  if (!prm.exhaustive_refinement && prm.refine_centroid_seed) {
+  if (!exhaustive && prm.refine_centroid_seed) {
     // ... and of the points where the ideal grasp line through the centroid
     // (direction n_a - n_b) meets the regions.
     const cv::Point2d d = unit(ra.normal - rb.normal), e(-d.y, d.x);
@@ -250,7 +250,7 @@ Grasp refinePair(const ObjectDescription& obj, const CompatiblePair& pr, const G
     const int sa = seedOffset(ra, pa, e, target), sb = seedOffset(rb, pb, e, target);
     if (sa != (ra.count - 1) / 2 || sb != (rb.count - 1) / 2) grid(sa, sb);
   }
-  if (!prm.exhaustive_refinement) {  // coarse grid over the whole regions, then descent
+  if (!exhaustive) {  // coarse grid over the whole regions, then descent
     const int na = static_cast<int>(pa.size()), nb = static_cast<int>(pb.size());
     auto score = [&](int oa, int ob) {
       const auto i = static_cast<std::size_t>(wrapIndex(ra.first + oa, na)),
@@ -284,13 +284,12 @@ Grasp refinePair(const ObjectDescription& obj, const CompatiblePair& pr, const G
   return g;
 }
 
-/// Which pairs step 3 refines: all of them, or when there are more than kMaxRefinedPairs
-/// the kMaxRefinedPairs whose points at the two region centres score best (fewest failed
-/// criteria, then lowest quality), in pair order.
+/// The pairs step 3 refines (in pair order): all, or the kMaxRefinedPairs whose points at
+/// the two region centres score best.
 std::vector<std::size_t> pairsToRefine(const GraspSearchResult& res, const std::vector<ContourData>& cd,
                                        const GraspParams& prm, const QualityFrame& frame) {
   std::vector<std::size_t> order(res.pairs.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::iota(order.begin(), order.end(), std::size_t{0});
   if (order.size() <= kMaxRefinedPairs) return order;
   const QualityWeights weights = prm.weights();
   std::vector<Score> seed(order.size());
