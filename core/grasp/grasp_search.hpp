@@ -40,9 +40,10 @@
 //     (direction n_a - n_b), so that long regions (an L shape's arm) still get
 //     their low-gamma grasp; then a coarse grid over both whole regions, the
 //     neighbourhood of its best pair and a descent (coarse_refinement.hpp); or
-//     every point pair of the two regions if exhaustive_refinement. At most 1500
-//     pairs are refined: beyond that (a jagged, noisy contour: thousands of pairs),
-//     the 1500 whose two region centres score best, and the message says so.
+//     every point pair of the two regions if exhaustive_refinement, or when the two
+//     regions have at most 1024 point pairs (no dearer than coarse-to-fine). At most
+//     1500 pairs are refined: beyond that (a jagged, noisy contour: thousands of
+//     pairs), the 1500 whose two region centres score best, and the message says so.
 //  4-5. Global evaluation, sort (stable grasps first, then fewer failures, then
 //     quality), select the best stable grasp (l. 1466-1484).
 #include "grasp/grasp.hpp"
