@@ -84,7 +84,7 @@ std::optional<std::string> RemoteRobot::poll(double now_s) {
     reason_ = m.reason ? m.reason : "";
   });
   const double since =
-      last_pose_wall_s_ < 0 ? created_s_ : std::max(last_pose_wall_s_, answered_wall_s_->load());
+      std::max(last_pose_wall_s_ < 0 ? created_s_ : last_pose_wall_s_, answered_wall_s_->load());
   const double age = now_s - since;
   if (age <= stale_s_) return std::nullopt;
   char buf[200];

@@ -36,9 +36,9 @@ class RemoteRobot {
   std::unique_ptr<Actuator> makeActuator(std::function<double()> stamp_s, double match_wait_s = 2.0);
 
   /// Takes the pose and status received; returns the reason when the state is stale at
-  /// wall time `now_s` (seconds, wallTimeS()), std::nullopt when fresh. Before the first
-  /// pose, the age counts from construction; after it, from the later of the pose and the
-  /// first command written after it.
+  /// wall time `now_s` (seconds, wallTimeS()), std::nullopt when fresh. The age counts
+  /// from the later of the last pose (before the first one: construction) and the first
+  /// command written after it.
   std::optional<std::string> poll(double now_s);
   /// Sends a zero velocity.
   void stopRobot();

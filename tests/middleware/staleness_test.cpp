@@ -76,4 +76,19 @@ TEST(Staleness, ANewPoseRestartsTheClockFromItsArrival) {
   EXPECT_TRUE(r.robot.poll(t0_s + 5.6)) << "the command before the pose no longer counts";
 }
 
+// Before the first pose the clock starts at construction, but the controller's first
+// answer restarts it too: a slow first frame (grasp search under load) is not the robot's
+// delay. Failed before (CTest on a loaded machine: "no pose yet ... for 1.377 s").
+TEST(Staleness, BeforeTheFirstPoseTheFirstCommandStartsTheClock) {
+  gw::test::useLoopbackDomain(212);
+  Rig r;
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));  // the first frame's work
+  r.command();
+  const double answered_s = wallTimeS();
+  EXPECT_FALSE(r.robot.poll(answered_s + 0.4)) << "the robot has had 0.4 s to answer";
+  const auto why = r.robot.poll(answered_s + 0.6);
+  ASSERT_TRUE(why);
+  EXPECT_NE(why->find("no pose yet on rt/robot1/pose"), std::string::npos) << *why;
+}
+
 }  // namespace
