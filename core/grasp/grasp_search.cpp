@@ -299,10 +299,7 @@ std::vector<std::size_t> pairsToRefine(const GraspSearchResult& res, const std::
                       &rb = res.regions[static_cast<std::size_t>(pr.region2)];
     const ContourData &da = cd[static_cast<std::size_t>(ra.contour)],
                       &db = cd[static_cast<std::size_t>(rb.contour)];
-    const auto i = static_cast<std::size_t>(
-        wrapIndex(ra.first + (ra.count - 1) / 2, static_cast<int>(da.contour->points.size())));
-    const auto j = static_cast<std::size_t>(
-        wrapIndex(rb.first + (rb.count - 1) / 2, static_cast<int>(db.contour->points.size())));
+    const auto i = static_cast<std::size_t>(ra.center), j = static_cast<std::size_t>(rb.center);
     seed[k] = scorePair(da.contour->points[i], db.contour->points[j], da.normal[i], db.normal[j],
                         res.curvature_deg[static_cast<std::size_t>(ra.contour)][i],
                         res.curvature_deg[static_cast<std::size_t>(rb.contour)][j], da.fit_px[i],
