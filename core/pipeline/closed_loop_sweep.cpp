@@ -1,13 +1,11 @@
 #include "pipeline/closed_loop_sweep.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <map>
 #include <mutex>
 #include <random>
 #include <sstream>
-#include <thread>
 
 #include "pipeline/engine.hpp"
 #include "pipeline/work_pool.hpp"

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <random>
 #include <sstream>
-#include <thread>
 
 #include "pipeline/sweep_stats.hpp"
 #include "pipeline/work_pool.hpp"

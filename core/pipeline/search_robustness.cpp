@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <random>
 #include <sstream>
-#include <thread>
 
 #include <opencv2/imgproc.hpp>
 

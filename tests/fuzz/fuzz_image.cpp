@@ -7,13 +7,16 @@
 // histogram is rarely bimodal, and each pass is the same fixed loop; the capped path,
 // the Otsu fallback, is the one the product takes too).
 #include <opencv2/imgcodecs.hpp>
+#include <string>
 
 #include "fuzz_support.hpp"
 #include "grasp/grasp_search.hpp"
 #include "perception/perception.hpp"
 
+constexpr int kMaxPixels = 64 * 64;  // both limits below
+
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  setenv("OPENCV_IO_MAX_IMAGE_PIXELS", "4096", 1);
+  setenv("OPENCV_IO_MAX_IMAGE_PIXELS", std::to_string(kMaxPixels).c_str(), 1);
   cv::setNumThreads(0);
   return 0;
 }
@@ -27,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     } catch (const cv::Exception&) {
       return;  // the decoder refused the bytes (the product reports "unreadable image")
     }
-    if (img.empty() || img.total() > 64 * 64) return;
+    if (img.empty() || img.total() > static_cast<std::size_t>(kMaxPixels)) return;
     gw::PerceptionParams params;
     params.binarization.max_smoothing_iterations = 256;
     const gw::PerceptionResult per = gw::perceive(img, params);
