@@ -69,7 +69,7 @@ nlohmann::json graspJson(const Grasp& g, const GraspParams& p) {
 }
 
 nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& s, const GraspParams& p,
-                          bool details) {
+                          bool details, std::size_t max_grasps) {
   using nlohmann::json;
   json j;
   j["image"] = {{"width", per.image_size.width}, {"height", per.image_size.height}};
@@ -119,8 +119,10 @@ nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& 
     pairs.push_back({{"regions", {p.region1, p.region2}}, {"type", name(p.type)}});
   j["pairs"] = pairs;
   json grasps = json::array();
-  for (const auto& g : s.grasps) grasps.push_back(graspJson(g, p));
+  for (std::size_t i = 0; i < std::min(max_grasps, s.grasps.size()); ++i)
+    grasps.push_back(graspJson(s.grasps[i], p));
   j["grasps"] = grasps;
+  j["grasps_total"] = s.grasps.size();
   j["selected"] = s.selected >= 0 ? json(s.selected) : json(nullptr);
   std::string status = "ok";
   if (!per.selectedObject() || s.status == GraspSearchStatus::NoObject)

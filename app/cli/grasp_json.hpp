@@ -24,8 +24,10 @@ nlohmann::json rectangleJson(const GraspRectangle& r);
 /// grasps, selected, status ("ok" | "no_object" | "no_grasp"), grasp_status
 /// (detailed), message, regions, pairs, segmentation {method, reason, polarity,
 /// competing_objects}. Without `details` the regions, pairs and sampled contour
-/// points are left empty (batch JSON lines).
+/// points are left empty (batch JSON lines). At most `max_grasps` candidates are
+/// written (the best first, as the search sorts them; "grasps_total" has the count).
 nlohmann::json searchJson(const PerceptionResult& perception, const GraspSearchResult& search,
-                          const GraspParams& params, bool details = true);
+                          const GraspParams& params, bool details = true,
+                          std::size_t max_grasps = static_cast<std::size_t>(-1));
 
 }  // namespace gw::cli

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <opencv2/core/utils/logger.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "command.hpp"
 #include "common/error.hpp"
@@ -24,7 +25,7 @@ namespace {
 struct QualityMapOptionsCli {
   std::vector<std::string> inputs;
   std::string json, png;
-  long max_samples = 300, cell_px = 2;
+  long max_samples = 300, cell_px = 2, max_side_px = 0;
   std::unique_ptr<ParameterOptions> params;
 };
 
@@ -74,6 +75,11 @@ nlohmann::json mapJson(const QualityMap& m, const ObjectDescription& obj, const 
                  {"selected", s ? graspJson(*s, gp) : json(nullptr)}};
   const double ratio = m.qualityRatio();
   j["quality_ratio"] = std::isfinite(ratio) ? json(ratio) : json(nullptr);
+  if (m.optimum.found) {
+    const SearchMissDiagnosis d = diagnoseSearchMiss(m, obj);
+    j["search_miss"] = {{"cause", name(d.cause)}, {"region1", d.region1}, {"region2", d.region2}};
+    if (d.cause == SearchMiss::RefinementMissed) j["search_miss"]["refined_quality"] = d.refined_quality;
+  }
   j["exhaustive_ms"] = m.exhaustive_ms;
   j["search_ms"] = m.search_ms;
   j["time_ratio"] = m.search_ms > 0 ? json(m.exhaustive_ms / m.search_ms) : json(nullptr);
@@ -91,11 +97,19 @@ int runQualityMap(const QualityMapOptionsCli& opt) {
     throw UsageError("--max-samples expects 2..4000, got " + std::to_string(opt.max_samples));
   if (opt.cell_px < 1 || opt.cell_px > 16)
     throw UsageError("--cell expects 1..16, got " + std::to_string(opt.cell_px));
+  if (opt.max_side_px < 0 || opt.max_side_px > 100000)
+    throw UsageError("--max-side expects 0..100000 px, got " + std::to_string(opt.max_side_px));
   const std::string& path = opt.inputs[0];
   ParameterSet set = mapParameters();
   opt.params->apply(set);
   const GraspParams gp = GraspParams::fromParameters(set);
-  const PerceptionResult per = perceive(loadInput(path), PerceptionParams::fromParameters(set));
+  cv::Mat input = loadInput(path);
+  const int side = std::max(input.cols, input.rows);
+  if (opt.max_side_px > 0 && side > opt.max_side_px) {  // area-averaged, as a thumbnail
+    const double f = static_cast<double>(opt.max_side_px) / side;
+    cv::resize(input, input, cv::Size(), f, f, cv::INTER_AREA);
+  }
+  const PerceptionResult per = perceive(input, PerceptionParams::fromParameters(set));
   const ObjectDescription* obj = per.selectedObject();
   if (!obj) throw InputError(path, "no object found" + (per.message.empty() ? "" : ": " + per.message));
   QualityMapOptions mo;
@@ -130,6 +144,10 @@ Runner defineQualityMap(CLI::App& app) {
   app.add_option("--png", o->png, "write the heat map as PNG")->type_name("FILE.png");
   app.add_option("--max-samples", o->max_samples, "map rows/columns at most (the step follows)")
       ->type_name("N")
+      ->check(integerText());
+  app.add_option("--max-side", o->max_side_px,
+                 "shrink the image so that its longer side is at most PX (0: as is)")
+      ->type_name("PX")
       ->check(integerText());
   app.add_option("--cell", o->cell_px, "pixels per map cell in the PNG")
       ->type_name("PX")

@@ -48,7 +48,7 @@ const std::map<std::string, std::string>& aliases() {
 struct SearchOptions {
   std::vector<std::string> images;
   std::string json, overlay;
-  long repeat = 1, jobs = 0;
+  long repeat = 1, jobs = 0, top_k = 5;
   bool repeat_given = false, exhaustive = false, no_holes = false, all_grasps = false;
   std::unique_ptr<ParameterOptions> params;
 };
@@ -92,6 +92,8 @@ ParameterSet commandParameters(const SearchOptions& opt) {
 /// Several images or folders: one JSON line per image, in order, computed on --jobs threads.
 int runBatchSearch(const SearchOptions& opt) {
   if (!opt.overlay.empty()) throw UsageError("--overlay takes one IMAGE, not a batch");
+  if (opt.top_k < 0 || opt.top_k > 1000000)
+    throw UsageError("--top-k expects an integer >= 0, got " + std::to_string(opt.top_k));
   const ParameterSet set = commandParameters(opt);
   BatchSearchOptions bo;
   bo.perception = PerceptionParams::fromParameters(set);
@@ -99,21 +101,30 @@ int runBatchSearch(const SearchOptions& opt) {
   bo.jobs = opt.jobs > 0 ? static_cast<int>(opt.jobs)
                          : std::min(2, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   const std::vector<std::string> files = expandImageArguments(opt.images);
-  const std::vector<BatchSearchResult> results = searchImages(files, bo);
-  std::string lines;
-  int bad = 0;
-  for (const BatchSearchResult& r : results) {
+  // Each result is formatted on the worker thread that computed it.
+  std::vector<std::string> rows(files.size());
+  const std::size_t max_grasps =
+      opt.all_grasps ? static_cast<std::size_t>(-1) : static_cast<std::size_t>(opt.top_k);
+  bo.on_result = [&rows, &bo, max_grasps](std::size_t i, const BatchSearchResult& r) {
     nlohmann::json j;
     if (!r.error.empty()) {
-      ++bad;
-      std::cerr << "grasp-cli search: " << r.error << "\n";
       j = {{"file", r.file}, {"status", "input_error"}, {"message", r.error}};
     } else {
-      j = searchJson(r.perception, r.search, bo.grasp, false);
+      j = searchJson(r.perception, r.search, bo.grasp, false, max_grasps);
       j["file"] = r.file;
       j["time_us"] = r.time_us;
     }
-    lines += j.dump() + "\n";
+    rows[i] = j.dump() + "\n";
+  };
+  const std::vector<BatchSearchResult> results = searchImages(files, bo);
+  std::string lines;
+  int bad = 0;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    if (!results[i].error.empty()) {
+      ++bad;
+      std::cerr << "grasp-cli search: " << results[i].error << "\n";
+    }
+    lines += rows[i];
   }
   writeOutput(opt.json.empty() ? "-" : opt.json, lines);
   return bad > 0 ? 2 : 0;
@@ -187,7 +198,12 @@ Runner defineSearch(CLI::App& app) {
   app.add_option("--json", o->json, "write the result as JSON to FILE (- for stdout)")->type_name("FILE|-");
   app.add_option("--overlay", o->overlay, "draw the contours and the selected grasp on the image, write PNG")
       ->type_name("FILE.png");
-  app.add_flag("--all-grasps", o->all_grasps, "with --overlay: draw every candidate, not only the selected");
+  app.add_flag("--all-grasps", o->all_grasps,
+               "with --overlay: draw every candidate, not only the selected; batch: write every candidate");
+  app.add_option("--top-k", o->top_k,
+                 "batch: write the K best candidates per image (default 5; --all-grasps: all)")
+      ->type_name("K")
+      ->check(integerText());
   CLI::Option* rep = app.add_option("--repeat", o->repeat, "run N times, print the median time (median_us)")
                          ->type_name("N")
                          ->check(integerText());

@@ -1,44 +1,27 @@
 #include "benchmark_runner.hpp"
 
-#include <QMetaObject>
-
-#include "common/error.hpp"
+#include <memory>
 
 namespace gw::app {
 
-BenchmarkRunner::BenchmarkRunner(QObject* parent) : QObject(parent) {}
-
-BenchmarkRunner::~BenchmarkRunner() {
-  cancel_ = true;
-  if (thread_.joinable()) thread_.join();
-}
+BenchmarkRunner::BenchmarkRunner(QObject* parent) : BackgroundJob(tr("a benchmark"), parent) {}
 
 bool BenchmarkRunner::start(const QString& dataset, const EvaluationOptions& options, int jobs) {
-  if (running_) {
-    emit failed(tr("a benchmark is already running"));
-    return false;
-  }
   std::vector<DatasetView> views;
+  std::string invalid;
   try {
     views = listJacquardViews(dataset.toStdString());
   } catch (const std::exception& e) {
-    emit failed(tr("benchmark: %1").arg(QString::fromStdString(e.what())));
-    return false;
+    invalid = std::string("benchmark: ") + e.what();
   }
-  if (thread_.joinable()) thread_.join();
-  cancel_ = false;
-  running_ = true;
-  emit started(static_cast<int>(views.size()));
-  thread_ = std::thread([this, dataset, options, jobs, views = std::move(views)] {
+  if (!begin(invalid)) return false;
+  const int total = static_cast<int>(views.size());  // before the move below
+  launch(total, [this, dataset, options, jobs, views = std::move(views)] {
     auto r = std::make_shared<BenchmarkResult>();
     r->dataset = dataset;
     r->options = options;
     try {
-      auto report = [this](int done, int total) {
-        QMetaObject::invokeMethod(
-            this, [this, done, total] { emit progress(done, total); }, Qt::QueuedConnection);
-      };
-      r->rows = evaluateViews(views, options, jobs, report, &cancel_);
+      r->rows = evaluateViews(views, options, jobs, progressReporter(), cancelFlag());
       // Rows keep the dataset's order: walk both lists to pair each row with its view.
       for (std::size_t v = 0, i = 0; v < views.size() && i < r->rows.size(); ++v)
         if (views[v].name == r->rows[i].name) r->views.push_back(views[v]), ++i;
@@ -46,16 +29,11 @@ bool BenchmarkRunner::start(const QString& dataset, const EvaluationOptions& opt
     } catch (const std::exception& e) {
       r->error = QString::fromStdString(e.what());
     }
-    r->cancelled = cancel_ && r->rows.size() < views.size();
-    QMetaObject::invokeMethod(
-        this,
-        [this, r] {
-          running_ = false;
-          last_ = *r;
-          if (!r->error.isEmpty()) emit failed(r->error);
-          emit finished();
-        },
-        Qt::QueuedConnection);
+    r->cancelled = cancelRequested() && r->rows.size() < views.size();
+    deliver([this, r] {
+      last_ = *r;
+      return r->error;
+    });
   });
   return true;
 }

@@ -4,12 +4,9 @@
 // thread of its own, off the engine's thread: progress(done, total) while it runs,
 // cancel() between runs, finished() with the results (the runs done so far when
 // cancelled). The Session owns one; the Experiments dock only listens to it.
-#include <QObject>
 #include <QString>
-#include <atomic>
-#include <memory>
-#include <thread>
 
+#include "background_job.hpp"
 #include "common/parameters.hpp"
 #include "pipeline/robustness_sweep.hpp"
 #include "pipeline/search_robustness.hpp"
@@ -33,33 +30,21 @@ struct ExperimentResult {
   std::string tableText() const;
 };
 
-class ExperimentRunner : public QObject {
+class ExperimentRunner : public BackgroundJob {
   Q_OBJECT
  public:
   explicit ExperimentRunner(QObject* parent = nullptr);
-  ~ExperimentRunner() override;  ///< cancels and joins
 
-  bool running() const { return running_; }
   /// Starts a closed-loop experiment; false (and failed()) when one runs or `o` is invalid.
   bool startClosedLoop(const RobustnessOptions& o);
   /// Starts a grasp-search experiment with `params` (perception + grasp parameters).
   bool startSearch(const SearchRobustnessOptions& o, const ParameterSet& params);
-  void cancel() { cancel_ = true; }
   const ExperimentResult& last() const { return last_; }
 
- signals:
-  void started(int total);
-  void progress(int done, int total);
-  void finished();
-  void failed(const QString& message);
-
  private:
-  bool begin(const std::string& invalid);
-  void deliver(std::shared_ptr<ExperimentResult> r);
+  /// Runs `body` (which fills the result) on the job's thread and delivers the result.
+  void run(int total, ExperimentResult seed, std::function<void(ExperimentResult&)> body);
 
-  std::thread thread_;
-  std::atomic<bool> cancel_{false};
-  bool running_ = false;
   ExperimentResult last_;
 };
 

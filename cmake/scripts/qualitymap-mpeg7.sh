@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Issue 15 measurement: the grasp search's selected grasp against the exhaustive
 # optimum over all contour-point pairs (grasp-cli qualitymap) on the MPEG-7
-# silhouettes of ../shared/data/mpeg7. GIFs are converted with ImageMagick
-# (longer side <= 256 px, as tests/grasp/mpeg7_test.cpp) into a temporary folder.
+# silhouettes of ../shared/data/mpeg7, read as GIFs by grasp-cli and shrunk to a
+# longer side <= 256 px (--max-side 256, area averaging), as tests/grasp/mpeg7_test.cpp.
 # Usage: [STRIDE=k] cmake/scripts/qualitymap-mpeg7.sh [BUILD_DIR] [DATA_DIR] [EXTRA qualitymap options...]
 # (STRIDE=k: every k-th file in name order; default 1 = all). Times are thread CPU times.
 # Prints: shapes, shapes whose exhaustive optimum exists (a stable pair), share of
@@ -22,8 +22,7 @@ for f in "$data"/*.gif; do
   i=$((i + 1))
   [ $(( (i - 1) % ${STRIDE:-1} )) -eq 0 ] || continue
   b=$(basename "$f" .gif)
-  convert "$f[0]" -colorspace Gray -resize '256x256>' "$tmp/$b.png"
-  "$cli" qualitymap "$tmp/$b.png" --max-samples 60 --json "$tmp/$b.json" "$@" >/dev/null 2>"$tmp/$b.err" ||
+  "$cli" qualitymap "$f" --max-side 256 --max-samples 60 --json "$tmp/$b.json" "$@" >/dev/null 2>"$tmp/$b.err" ||
     echo "{\"file\": \"$b\", \"error\": true}" >"$tmp/$b.json"
 done
 python3 - "$tmp" <<'PY'
@@ -44,5 +43,10 @@ print(f"time exhaustive/search: median {statistics.median(ratios):.0f}x, 5th per
 miss = sorted(((r["quality_ratio"] or 0), r["file"]) for r in found if r["quality_ratio"] > 1.02)
 nosel = [r["file"] for r in stable if r["search"]["selected"] is None]
 print("misses (ratio > 1.02):", " ".join(f"{f.split('/')[-1]}:{q:.3f}" for q, f in miss[-15:]))
+causes = {}
+for r in stable:
+    c = (r.get("search_miss") or {}).get("cause", "none")
+    if c != "none": causes[c] = causes.get(c, 0) + 1
+print("where the search loses the optimum:", ", ".join(f"{k} {v}" for k, v in sorted(causes.items())) or "nowhere")
 print("stable pair exists but the search selects none:", len(nosel), " ".join(f.split('/')[-1] for f in nosel[:15]))
 PY

@@ -5,10 +5,12 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <opencv2/imgcodecs.hpp>  // IMREAD_* flags only (the decoder is the plugin)
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "common/error.hpp"
 #include "common/file_io.hpp"
@@ -84,20 +86,75 @@ struct GifCloser {
   }
 };
 
-/// Paints frame 0 of a slurped GIF on its logical screen (BGR).
-cv::Mat paintFirstFrame(const GifFileType& gif, std::string& problem) {
-  const SavedImage& im = gif.SavedImages[0];
-  const ColorMapObject* map = im.ImageDesc.ColorMap ? im.ImageDesc.ColorMap : gif.SColorMap;
+/// Largest image decoded, pixels: OPENCV_IO_MAX_IMAGE_PIXELS when set (OpenCV's
+/// decoders obey it too), else 2^28.
+long maxImagePixels() {
+  if (const char* env = std::getenv("OPENCV_IO_MAX_IMAGE_PIXELS")) {
+    const long v = std::atol(env);
+    if (v > 0) return v;
+  }
+  return 1L << 28;
+}
+
+bool gifFailed(GifFileType* gif, const char* what, std::string& problem) {
+  problem = std::string(what) + " (" + GifErrorString(gif->Error) + ")";
+  return false;
+}
+
+/// The first image of a GIF: its descriptor, its raster (de-interlaced) and the graphics
+/// control block before it. Only that frame is read, so memory is bounded by its size.
+struct FirstFrame {
+  GifImageDesc desc{};
+  std::vector<GifByteType> raster;
+  GraphicsControlBlock gcb{};
+};
+
+bool readFirstFrame(GifFileType* gif, long max_pixels, FirstFrame& f, std::string& problem) {
+  f.gcb.TransparentColor = NO_TRANSPARENT_COLOR;
+  GifRecordType type = UNDEFINED_RECORD_TYPE;
+  do {
+    if (DGifGetRecordType(gif, &type) == GIF_ERROR) return gifFailed(gif, "corrupt GIF", problem);
+    if (type == EXTENSION_RECORD_TYPE) {
+      int code = 0;
+      GifByteType* ext = nullptr;
+      if (DGifGetExtension(gif, &code, &ext) == GIF_ERROR) return gifFailed(gif, "corrupt GIF", problem);
+      if (code == GRAPHICS_EXT_FUNC_CODE && ext && ext[0] == 4) DGifExtensionToGCB(ext[0], ext + 1, &f.gcb);
+      while (ext)
+        if (DGifGetExtensionNext(gif, &ext) == GIF_ERROR) return gifFailed(gif, "corrupt GIF", problem);
+    } else if (type == IMAGE_DESC_RECORD_TYPE) {
+      if (DGifGetImageDesc(gif) == GIF_ERROR) return gifFailed(gif, "corrupt GIF", problem);
+      f.desc = gif->Image;
+      const long w = f.desc.Width, h = f.desc.Height;
+      if (w <= 0 || h <= 0 || w * h > max_pixels) {
+        problem = "GIF frame of unusable size " + std::to_string(w) + "x" + std::to_string(h);
+        return false;
+      }
+      f.raster.assign(static_cast<std::size_t>(w * h), 0);
+      auto line = [&](long y) {
+        return DGifGetLine(gif, &f.raster[static_cast<std::size_t>(y * w)], static_cast<int>(w));
+      };
+      static constexpr int kOffset[4] = {0, 4, 2, 1}, kStep[4] = {8, 8, 4, 2};  // interlace passes
+      for (int pass = 0; pass < (f.desc.Interlace ? 4 : 1); ++pass)
+        for (long y = f.desc.Interlace ? kOffset[pass] : 0; y < h; y += f.desc.Interlace ? kStep[pass] : 1)
+          if (line(y) == GIF_ERROR)
+            return gifFailed(gif, "corrupt GIF", problem);  // refused, not half-painted
+      return true;
+    }
+  } while (type != TERMINATE_RECORD_TYPE);
+  problem = "GIF holds no image";
+  return false;
+}
+
+/// Paints the first frame on the GIF's logical screen (BGR).
+cv::Mat paintFirstFrame(const GifFileType& gif, const FirstFrame& f, long max_pixels, std::string& problem) {
+  const ColorMapObject* map = f.desc.ColorMap ? f.desc.ColorMap : gif.SColorMap;
   if (!map || !map->Colors || map->ColorCount <= 0) {
     problem = "GIF without a colour table";
     return {};
   }
-  GraphicsControlBlock gcb{};
-  gcb.TransparentColor = NO_TRANSPARENT_COLOR;
-  DGifSavedExtensionToGCB(const_cast<GifFileType*>(&gif), 0, &gcb);
-  const int w = gif.SWidth > 0 ? gif.SWidth : im.ImageDesc.Width;
-  const int h = gif.SHeight > 0 ? gif.SHeight : im.ImageDesc.Height;
-  if (w <= 0 || h <= 0 || static_cast<long>(w) * h > (1L << 28)) {
+  const int w = gif.SWidth > 0 ? gif.SWidth : f.desc.Width;
+  const int h = gif.SHeight > 0 ? gif.SHeight : f.desc.Height;
+  if (w <= 0 || h <= 0 || static_cast<long>(w) * h > max_pixels) {
     problem = "GIF of unusable size " + std::to_string(w) + "x" + std::to_string(h);
     return {};
   }
@@ -106,13 +163,13 @@ cv::Mat paintFirstFrame(const GifFileType& gif, std::string& problem) {
     return cv::Vec3b(c.Blue, c.Green, c.Red);
   };
   cv::Mat3b out(h, w, colour(gif.SColorMap ? gif.SBackGroundColor : 0));
-  const GifImageDesc& d = im.ImageDesc;
+  const GifImageDesc& d = f.desc;
   for (int y = 0; y < d.Height; ++y) {
     const int v = d.Top + y;
     if (v < 0 || v >= h) continue;
     for (int x = 0; x < d.Width; ++x) {
-      const int u = d.Left + x, idx = im.RasterBits[static_cast<std::size_t>(y) * d.Width + x];
-      if (u < 0 || u >= w || idx == gcb.TransparentColor) continue;
+      const int u = d.Left + x, idx = f.raster[static_cast<std::size_t>(y) * d.Width + x];
+      if (u < 0 || u >= w || idx == f.gcb.TransparentColor) continue;
       out(v, u) = colour(idx);
     }
   }
@@ -140,15 +197,10 @@ cv::Mat decodeGif(const std::string& bytes, std::string& problem) {
     problem = std::string("not a readable GIF (") + GifErrorString(err) + ")";
     return {};
   }
-  if (DGifSlurp(gif.get()) != GIF_OK) {  // a defective raster is refused, not half-painted
-    problem = std::string("corrupt GIF (") + GifErrorString(gif->Error) + ")";
-    return {};
-  }
-  if (gif->ImageCount < 1 || !gif->SavedImages || !gif->SavedImages[0].RasterBits) {
-    problem = "GIF holds no image";
-    return {};
-  }
-  cv::Mat3b bgr = paintFirstFrame(*gif, problem);
+  const long max_pixels = maxImagePixels();
+  FirstFrame frame;
+  if (!readFirstFrame(gif.get(), max_pixels, frame, problem)) return {};
+  cv::Mat3b bgr = paintFirstFrame(*gif, frame, max_pixels, problem);
   if (bgr.empty()) return {};
   if (!isGrayImage(bgr)) return bgr;
   cv::Mat1b gray;
@@ -156,14 +208,35 @@ cv::Mat decodeGif(const std::string& bytes, std::string& problem) {
   return gray;
 }
 
-cv::Mat readImageFile(const std::string& path, ImageReadMode mode) {
-  const std::string bytes = readTextFile(path);  // missing / folder / unreadable
-  if (bytes.empty()) throw InputError(path, "empty file");
+const char* imageFormatOf(const std::string& bytes) {
+  auto starts = [&](std::size_t at, const char* sig, std::size_t n) {
+    return bytes.size() >= at + n && bytes.compare(at, n, sig, n) == 0;
+  };
+  if (looksLikeGif(bytes)) return "GIF";
+  if (starts(0, "\x89PNG\r\n\x1a\n", 8)) return "PNG";
+  if (starts(0, "\xff\xd8\xff", 3)) return "JPEG";
+  if (starts(0, "BM", 2)) return "BMP";
+  if (starts(0, "II*\0", 4) || starts(0, "MM\0*", 4)) return "TIFF";
+  if (bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] >= '1' && bytes[1] <= '7') return "PNM";
+  if (starts(0, "RIFF", 4) && starts(8, "WEBP", 4)) return "WebP";
+  return nullptr;
+}
+
+cv::Mat decodeImageFileBytes(const std::string& bytes, ImageReadMode mode, std::string& problem) {
+  problem.clear();
+  if (bytes.empty()) {
+    problem = "empty file";
+    return {};
+  }
+  const char* format = imageFormatOf(bytes);
+  if (!format) {
+    problem = "not a readable image (not PNG, JPEG, BMP, TIFF, PNM, WebP or GIF)";
+    return {};
+  }
   cv::Mat img;
-  if (looksLikeGif(bytes)) {
-    std::string problem;
+  if (std::strcmp(format, "GIF") == 0) {
     img = decodeGif(bytes, problem);
-    if (img.empty()) throw InputError(path, problem);
+    if (img.empty()) return {};
   } else {
     try {
       const StderrSilencer quiet;
@@ -172,9 +245,20 @@ cv::Mat readImageFile(const std::string& path, ImageReadMode mode) {
     } catch (const cv::Exception&) {
       img.release();
     }
-    if (img.empty()) throw InputError(path, "not a readable image (corrupt or unsupported format)");
+    if (img.empty()) {
+      problem = std::string("not a readable image (corrupt ") + format + ")";
+      return {};
+    }
   }
   if (mode == ImageReadMode::Gray8 && img.channels() == 3) cv::cvtColor(img, img, cv::COLOR_BGR2GRAY);
+  return img;
+}
+
+cv::Mat readImageFile(const std::string& path, ImageReadMode mode) {
+  const std::string bytes = readTextFile(path);  // missing / folder / unreadable
+  std::string problem;
+  cv::Mat img = decodeImageFileBytes(bytes, mode, problem);
+  if (img.empty()) throw InputError(path, problem);
   return img;
 }
 

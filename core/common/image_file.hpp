@@ -17,7 +17,17 @@ enum class ImageReadMode {
 /// Reads the first frame of an image file. Throws InputError(path, problem).
 cv::Mat readImageFile(const std::string& path, ImageReadMode mode = ImageReadMode::Unchanged);
 
-/// Decodes a GIF held in memory (first frame, transparent pixels get the
+/// What readImageFile does with the file's bytes: the format from its signature
+/// (imageFormatOf; any other format is refused), then its decoder. Returns an
+/// empty Mat and sets `problem` ("empty file", "not a readable image (...)", a GIF
+/// problem) when the bytes cannot be decoded. Images larger than
+/// OPENCV_IO_MAX_IMAGE_PIXELS (GIF: that, or 2^28 when unset) are refused.
+cv::Mat decodeImageFileBytes(const std::string& bytes, ImageReadMode mode, std::string& problem);
+
+/// "PNG", "JPEG", "BMP", "TIFF", "PNM", "WebP" or "GIF" from the leading bytes; nullptr otherwise.
+const char* imageFormatOf(const std::string& bytes);
+
+/// Decodes a GIF held in memory (first frame only, transparent pixels get the
 /// background colour). Returns an empty Mat and sets `problem` when the bytes
 /// are not a readable GIF. Gray result when every palette entry used is gray.
 cv::Mat decodeGif(const std::string& bytes, std::string& problem);

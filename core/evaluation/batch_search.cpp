@@ -62,7 +62,10 @@ std::vector<BatchSearchResult> searchImages(const std::vector<std::string>& file
   const int saved = cv::getNumThreads();
   cv::setNumThreads(o.jobs > 1 ? 1 : saved);
   auto worker = [&] {
-    for (std::size_t i = next++; i < files.size(); i = next++) searchOne(files[i], o, out[i]);
+    for (std::size_t i = next++; i < files.size(); i = next++) {
+      searchOne(files[i], o, out[i]);
+      if (o.on_result) o.on_result(i, out[i]);
+    }
   };
   const int n = std::clamp(o.jobs, 1, std::max(1, static_cast<int>(files.size())));
   std::vector<std::thread> pool;

@@ -1,6 +1,7 @@
 #pragma once
 // Batch grasp search: perception + grasp search on many image files in one
 // process, on several threads (grasp-cli search IMAGE... | FOLDER).
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,18 +15,21 @@ namespace gw {
 /// anything else is taken as a file. InputError for a folder without images.
 std::vector<std::string> expandImageArguments(const std::vector<std::string>& args);
 
-struct BatchSearchOptions {
-  PerceptionParams perception;
-  GraspParams grasp;
-  int jobs = 2;  ///< threads (OpenCV's own threads are off meanwhile)
-};
-
 struct BatchSearchResult {
   std::string file;
   std::string error;  ///< InputError message when the file could not be read ("" otherwise)
   PerceptionResult perception;
   GraspSearchResult search;
   double time_us = 0;  ///< perception + search (reading excluded)
+};
+
+struct BatchSearchOptions {
+  PerceptionParams perception;
+  GraspParams grasp;
+  int jobs = 2;  ///< threads (OpenCV's own threads are off meanwhile)
+  /// When set, called on the worker thread with each result as soon as it is complete
+  /// (e.g. to format it: the formatting then runs on every thread too).
+  std::function<void(std::size_t index, const BatchSearchResult& result)> on_result;
 };
 
 /// Reads and searches every file; results in the order of `files`. Never throws

@@ -29,15 +29,32 @@ std::vector<GraspRegion> regionsFromCurvature(int contour_index, const std::vect
       break;
     }
   GraspRegion cur;
-  bool open = false;
+  bool open = false, continues = false;  // continues: cur goes on from the region closed by the limit
+  auto finish = [&](GraspRegion& r) {
+    cv::Point2d ns(0, 0);
+    for (int o = 0; o < r.count; ++o) ns += nrm[static_cast<std::size_t>(wrapIndex(r.first + o, n))];
+    r.normal = unit(ns);
+    r.center = wrapIndex(r.first + (r.count - 1) / 2, n);
+  };
+  auto longEnough = [&](const GraspRegion& r) {
+    return r.count >= 1 && r.count * spacing >= prm.min_region_length_px;
+  };
   auto close = [&] {
     if (!open) return;
     open = false;
-    if (cur.count * spacing < prm.min_region_length_px || cur.count < 1) return;
-    cv::Point2d ns(0, 0);
-    for (int o = 0; o < cur.count; ++o) ns += nrm[static_cast<std::size_t>(wrapIndex(cur.first + o, n))];
-    cur.normal = unit(ns);
-    cur.center = wrapIndex(cur.first + (cur.count - 1) / 2, n);
+    if (!longEnough(cur)) {
+      // The short tail of a run cut by the limit joins the region before it (every point of
+      // a long enough run can hold a finger); a whole run this short is dropped (l. 1424).
+      if (continues && !out.empty()) {
+        GraspRegion& prev = out.back();
+        prev.last = cur.last;
+        prev.count += cur.count;
+        prev.accumulated_curvature += cur.accumulated_curvature;
+        finish(prev);
+      }
+      return;
+    }
+    finish(cur);
     out.push_back(cur);
   };
   for (int s = 0; s < n; ++s) {
@@ -45,6 +62,7 @@ std::vector<GraspRegion> regionsFromCurvature(int contour_index, const std::vect
     const double a = curv[static_cast<std::size_t>(i)];
     if (a < prm.alpha_deg) {
       close();
+      continues = false;
       continue;
     }
     if (!open) {
@@ -58,7 +76,10 @@ std::vector<GraspRegion> regionsFromCurvature(int contour_index, const std::vect
     ++cur.count;
     acc += bending ? sign[static_cast<std::size_t>(i)] * (180.0 - a) * inv_gain : a - prm.alpha_deg;
     cur.accumulated_curvature = std::abs(acc);
-    if (cur.accumulated_curvature >= limit) close();
+    if (cur.accumulated_curvature >= limit && longEnough(cur)) {
+      close();
+      continues = true;
+    }
   }
   close();
   return out;

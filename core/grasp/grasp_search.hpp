@@ -12,9 +12,9 @@
 //         that pixel noise on a straight side cancels out: a straight side
 //         stays one region while a circle is cut into arcs (fig. 5.4);
 //       Excess (literal l. 1421): sum(alpha_i - alpha) >= region_excess_limit_deg.
-//     Regions shorter than min_region_length_px are dropped. Points on the image
-//     border (Contour::on_image_border: the image frame cutting an object, not an
-//     object edge) are never part of a region.
+//     The limit closes a region only once it is min_region_length_px long, a shorter
+//     tail joins the region before it, shorter runs are dropped. Points on the image border
+//     (Contour::on_image_border: the image frame, not an object edge) are never in a region.
 //  2. Compatible pairs (l. 1436-1450), over all pairs of regions of all contours.
 //     With s_a, s_b the regions' normal spreads (largest angle between a point's
 //     normal and the region's mean normal n_a, deg) -- so that a curved region whose

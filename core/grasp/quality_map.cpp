@@ -18,6 +18,24 @@ double threadCpuMs() {
   return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
 }
 
+/// Length (px) of the flat run (alpha >= alpha_deg, consecutive, wrapping) holding each
+/// point; 0 for the other points.
+std::vector<double> flatRunLengths(const std::vector<double>& curv, double alpha_deg, double spacing_px) {
+  const std::size_t n = curv.size();
+  std::vector<double> len(n, 0.0);
+  std::size_t start = n;  // a non-flat point: runs are walked from just after it
+  for (std::size_t i = 0; i < n && start == n; ++i)
+    if (curv[i] < alpha_deg) start = i;
+  if (start == n) return std::vector<double>(n, static_cast<double>(n) * spacing_px);  // all flat
+  for (std::size_t s = 1; s <= n;) {
+    std::size_t e = s;
+    while (e < n + 1 && curv[(start + e) % n] >= alpha_deg) ++e;
+    for (std::size_t k = s; k < e; ++k) len[(start + k) % n] = static_cast<double>(e - s) * spacing_px;
+    s = e + 1;
+  }
+  return len;
+}
+
 }  // namespace
 
 PairEvaluator::PairEvaluator(const ObjectDescription& obj, const GraspParams& params)
@@ -30,6 +48,11 @@ PairEvaluator::PairEvaluator(const ObjectDescription& obj, const GraspParams& pa
     contourGeometry(ct.points, k, prm_.curvature_function, &measures_[c].curvature_deg, &measures_[c].normals,
                     nullptr);
     measures_[c].fit_px = flatRunFits(measures_[c].curvature_deg, prm_.alpha_deg, spacing);
+    std::vector<double> region_curv = measures_[c].curvature_deg;  // as the search: the image
+    if (ct.on_image_border.size() == region_curv.size())           // frame cuts a run
+      for (std::size_t i = 0; i < region_curv.size(); ++i)
+        if (ct.on_image_border[i]) region_curv[i] = -1;
+    measures_[c].run_px = flatRunLengths(region_curv, prm_.alpha_deg, spacing);
   }
 }
 
@@ -42,8 +65,10 @@ bool PairEvaluator::admissible(LocationCoord l) const {
   if (!contourUsed(l.contour)) return false;
   const Contour& ct = obj_->contours[static_cast<std::size_t>(l.contour)];
   if (l.point < 0 || static_cast<std::size_t>(l.point) >= ct.points.size()) return false;
-  return ct.on_image_border.size() != ct.points.size() ||
-         !ct.on_image_border[static_cast<std::size_t>(l.point)];
+  const auto i = static_cast<std::size_t>(l.point);
+  const ContourMeasures& m = measures_[static_cast<std::size_t>(l.contour)];
+  if (m.curvature_deg[i] >= prm_.alpha_deg && m.run_px[i] < prm_.min_region_length_px) return false;
+  return ct.on_image_border.size() != ct.points.size() || !ct.on_image_border[i];
 }
 
 GraspEvaluation PairEvaluator::evaluate(LocationCoord p1, LocationCoord p2) const {
@@ -183,6 +208,68 @@ QualityMap computeQualityMap(const ObjectDescription& obj, const GraspParams& pa
     map.search_ms = times[times.size() / 2];
   }
   return map;
+}
+
+const char* name(SearchMiss m) {
+  switch (m) {
+    case SearchMiss::PointOutsideRegions:
+      return "point_outside_regions";
+    case SearchMiss::PairNotCompatible:
+      return "pair_not_compatible";
+    case SearchMiss::PairNotRefined:
+      return "pair_not_refined";
+    case SearchMiss::RefinementMissed:
+      return "refinement_missed";
+    default:
+      return "none";
+  }
+}
+
+namespace {
+
+/// Index of the region of `res` holding contour point l, -1 if none.
+int regionOf(const GraspSearchResult& res, const ObjectDescription& obj, LocationCoord l) {
+  for (std::size_t r = 0; r < res.regions.size(); ++r) {
+    const GraspRegion& g = res.regions[r];
+    if (g.contour != l.contour) continue;
+    const int n = static_cast<int>(obj.contours[static_cast<std::size_t>(g.contour)].points.size());
+    if (((l.point - g.first) % n + n) % n < g.count) return static_cast<int>(r);
+  }
+  return -1;
+}
+
+bool samePair(int a, int b, int x, int y) { return (a == x && b == y) || (a == y && b == x); }
+
+}  // namespace
+
+SearchMissDiagnosis diagnoseSearchMiss(const QualityMap& map, const ObjectDescription& obj) {
+  SearchMissDiagnosis d;
+  const double ratio = map.qualityRatio();
+  if (!map.optimum.found || (std::isfinite(ratio) && ratio <= 1.02)) return d;
+  const GraspSearchResult& res = map.search;
+  d.region1 = regionOf(res, obj, map.optimum.p1);
+  d.region2 = regionOf(res, obj, map.optimum.p2);
+  if (d.region1 < 0 || d.region2 < 0) {
+    d.cause = SearchMiss::PointOutsideRegions;
+    return d;
+  }
+  const bool compatible = std::any_of(res.pairs.begin(), res.pairs.end(), [&](const CompatiblePair& p) {
+    return samePair(p.region1, p.region2, d.region1, d.region2);
+  });
+  if (!compatible) {
+    d.cause = SearchMiss::PairNotCompatible;
+    return d;
+  }
+  const auto g = std::find_if(res.grasps.begin(), res.grasps.end(), [&](const Grasp& x) {
+    return samePair(x.region1, x.region2, d.region1, d.region2);
+  });
+  if (g == res.grasps.end()) {
+    d.cause = SearchMiss::PairNotRefined;
+    return d;
+  }
+  d.cause = SearchMiss::RefinementMissed;
+  d.refined_quality = g->eval.quality;
+  return d;
 }
 
 }  // namespace gw

@@ -12,8 +12,11 @@
 //
 // Admissible points: those of the contours the search uses (external contour
 // with >= 8 points; holes with >= 8 points when use_holes), not on the image
-// border (the search never places a finger there). Pairs (a, b) and (b, a)
-// have the same quality; a point with itself is not a grasp.
+// border (the search never places a finger there), and not on a flat run (alpha_i >=
+// alpha_deg) shorter than min_region_length_px: the thesis's lower bound on a grasp
+// region (l. 1424: too small to allow for the fingers' positioning tolerance), which
+// no search can place a finger on. Pairs (a, b) and (b, a) have the same quality;
+// a point with itself is not a grasp.
 //
 // Exhaustive optimum: the stable pair (every criterion holds) of lowest
 // quality over all admissible pairs, O(N^2) evaluations for N points.
@@ -48,6 +51,7 @@ class PairEvaluator {
     std::vector<double> curvature_deg;
     std::vector<cv::Point2d> normals;
     std::vector<double> fit_px;  ///< flatRunFits() (the jaw term), as in the search
+    std::vector<double> run_px;  ///< length of the flat run holding each point, 0 off runs
   };
   const ObjectDescription* obj_;
   GraspParams prm_;
@@ -115,5 +119,21 @@ QualityMap computeQualityMap(const ObjectDescription& obj, const GraspParams& pa
 
 /// The exhaustive optimum alone (also counts the pairs evaluated).
 PairOptimum exhaustiveOptimum(const PairEvaluator& ev, long long* pairs_evaluated = nullptr);
+
+/// Where the search's path loses the exhaustive optimum (first step that drops it):
+/// none (the selection is within 2 % of it, or there is no optimum), a point of the
+/// optimum outside every grasp region (step 1), its two regions not a compatible pair
+/// (step 2), the pair not among the refined ones (the kMaxRefinedPairs cap), or the
+/// pair refined to a worse grasp than the optimum (coarse-to-fine, step 3).
+enum class SearchMiss { None, PointOutsideRegions, PairNotCompatible, PairNotRefined, RefinementMissed };
+const char* name(SearchMiss m);  ///< "none", "point_outside_regions", ...
+
+struct SearchMissDiagnosis {
+  SearchMiss cause = SearchMiss::None;
+  int region1 = -1, region2 = -1;  ///< regions (search.regions) holding the optimum's points, -1 if none
+  double refined_quality = 0;      ///< quality of the refined grasp of that pair (RefinementMissed)
+};
+/// Diagnosis of map.search against map.optimum (both must have been computed).
+SearchMissDiagnosis diagnoseSearchMiss(const QualityMap& map, const ObjectDescription& obj);
 
 }  // namespace gw

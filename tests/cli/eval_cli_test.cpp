@@ -94,4 +94,30 @@ TEST(BatchSearchCli, FolderGivesOneJsonLinePerImageAndNamesBadFiles) {
   EXPECT_TRUE(rows[1]["grasps"][0].contains("rectangle"));
 }
 
+TEST(BatchSearchCli, TopKBoundsTheCandidatesWrittenAndAllGraspsWritesEvery) {
+  const std::string dir = gw::test::tempDir(), imgs = dir + "/imgs";
+  std::filesystem::create_directories(imgs);
+  // An L shape: many compatible pairs, so more than 2 candidates.
+  const std::vector<cv::Point2d> l_shape{{100, 100}, {400, 100}, {400, 180},
+                                       {200, 180}, {200, 380}, {100, 380}};
+  for (int i = 0; i < 2; ++i)
+    cv::imwrite(imgs + "/l" + std::to_string(i) + ".png",
+                gw::test::drawPolygon({480, 480}, l_shape, 220, 30));
+  auto firstRow = [&](const std::string& extra) {
+    const CliRun r = cli(dir, "search '" + imgs + "' " + extra);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return nlohmann::json::parse(r.out.substr(0, r.out.find('\n')));
+  };
+  const nlohmann::json all = firstRow("--all-grasps"), top2 = firstRow("--top-k 2"), def = firstRow("");
+  const std::size_t total = all["grasps_total"].get<std::size_t>();
+  ASSERT_GT(total, 2u);
+  EXPECT_EQ(all["grasps"].size(), total);
+  EXPECT_EQ(top2["grasps"].size(), 2u);
+  EXPECT_EQ(top2["grasps_total"], total);
+  EXPECT_EQ(def["grasps"].size(), std::min<std::size_t>(5, total));
+  EXPECT_EQ(top2["grasps"][0], all["grasps"][0]);  // the best first: the selected one
+  EXPECT_EQ(top2["selected"], 0);
+  EXPECT_EQ(cli(dir, "search '" + imgs + "' --top-k -1").code, 2);
+}
+
 }  // namespace

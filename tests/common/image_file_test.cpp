@@ -9,17 +9,21 @@
 
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
 #include <thread>
 
 #include "common/error.hpp"
 #include "support/gif_reader.hpp"
+#include "support/program_run.hpp"
 #include "support/test_support.hpp"
 
 namespace gw {
 namespace {
 
-/// Writes `index` (8-bit palette indices) as a GIF with `palette` (RGB triples).
-void writeGif(const std::string& path, const cv::Mat1b& index, const std::vector<GifColorType>& palette) {
+/// Writes `index` (8-bit palette indices) as a GIF with `palette` (RGB triples);
+/// `interlaced`: rows in the four interlace passes; `second`: a second frame after it.
+void writeGif(const std::string& path, const cv::Mat1b& index, const std::vector<GifColorType>& palette,
+              bool interlaced = false, const cv::Mat1b& second = {}) {
   int err = 0;
   GifFileType* g = EGifOpenFileName(path.c_str(), false, &err);
   ASSERT_NE(g, nullptr);
@@ -27,8 +31,16 @@ void writeGif(const std::string& path, const cv::Mat1b& index, const std::vector
   for (int i = 0; i < 256; ++i)
     map->Colors[i] = i < static_cast<int>(palette.size()) ? palette[i] : GifColorType{};
   EGifPutScreenDesc(g, index.cols, index.rows, 8, 0, map);
-  EGifPutImageDesc(g, 0, 0, index.cols, index.rows, false, nullptr);
-  for (int v = 0; v < index.rows; ++v) EGifPutLine(g, const_cast<GifPixelType*>(index.ptr(v)), index.cols);
+  EGifPutImageDesc(g, 0, 0, index.cols, index.rows, interlaced, nullptr);
+  static constexpr int kOffset[4] = {0, 4, 2, 1}, kStep[4] = {8, 8, 4, 2};
+  for (int pass = 0; pass < (interlaced ? 4 : 1); ++pass)
+    for (int v = interlaced ? kOffset[pass] : 0; v < index.rows; v += interlaced ? kStep[pass] : 1)
+      EGifPutLine(g, const_cast<GifPixelType*>(index.ptr(v)), index.cols);
+  if (!second.empty()) {
+    EGifPutImageDesc(g, 0, 0, second.cols, second.rows, false, nullptr);
+    for (int v = 0; v < second.rows; ++v)
+      EGifPutLine(g, const_cast<GifPixelType*>(second.ptr(v)), second.cols);
+  }
   EGifCloseFile(g, &err);
   GifFreeMapObject(map);
 }
@@ -59,6 +71,56 @@ TEST(ImageFile, ColourPaletteGifReadsAsBgrAndGray8ConvertsIt) {
   EXPECT_EQ(img.at<cv::Vec3b>(0, 0), cv::Vec3b(255, 0, 0));
   const cv::Mat gray = readImageFile(path, ImageReadMode::Gray8);
   EXPECT_EQ(gray.type(), CV_8UC1);
+}
+
+TEST(ImageFile, InterlacedGifReadsInRowOrder) {
+  const std::string path = test::tempDir() + "/interlaced.gif";
+  cv::Mat1b rows(37, 5);
+  for (int v = 0; v < rows.rows; ++v) rows.row(v).setTo(v);  // index = row: any pass mix-up shows
+  std::vector<GifColorType> gray(256);
+  for (int i = 0; i < 256; ++i) gray[static_cast<std::size_t>(i)] = {uchar(i), uchar(i), uchar(i)};
+  writeGif(path, rows, gray, true);
+  const cv::Mat img = readImageFile(path);
+  ASSERT_EQ(img.type(), CV_8UC1);
+  EXPECT_EQ(cv::norm(img, rows, cv::NORM_INF), 0.0);
+}
+
+TEST(ImageFile, OnlyTheFirstGifFrameIsReadAndHugeFramesAreRefused) {
+  const std::string dir = test::tempDir(), two = dir + "/two.gif", big = dir + "/big.gif";
+  cv::Mat1b later(40, 60, uchar(1));
+  writeGif(two, rectangleIndices(), {{0, 0, 0}, {255, 255, 255}}, false, later);
+  EXPECT_EQ(cv::countNonZero(readImageFile(two)), 30 * 20);  // frame 0, not the white frame 1
+  // A frame larger than OPENCV_IO_MAX_IMAGE_PIXELS is refused before its raster is allocated.
+  writeGif(big, cv::Mat1b(100, 100, uchar(1)), {{0, 0, 0}, {255, 255, 255}});
+  setenv("OPENCV_IO_MAX_IMAGE_PIXELS", "4096", 1);
+  std::string problem;
+  const cv::Mat refused = decodeImageFileBytes(test::slurp(big), ImageReadMode::Gray8, problem);
+  unsetenv("OPENCV_IO_MAX_IMAGE_PIXELS");
+  EXPECT_TRUE(refused.empty());
+  EXPECT_NE(problem.find("100x100"), std::string::npos) << problem;
+  EXPECT_EQ(decodeImageFileBytes(test::slurp(big), ImageReadMode::Gray8, problem).size(), cv::Size(100, 100));
+}
+
+TEST(ImageFile, FormatsAreKnownBySignatureAndOthersRefused) {
+  EXPECT_STREQ(imageFormatOf("\x89PNG\r\n\x1a\nrest"), "PNG");
+  EXPECT_STREQ(imageFormatOf("\xff\xd8\xff\xe0"), "JPEG");
+  EXPECT_STREQ(imageFormatOf("GIF89a..."), "GIF");
+  EXPECT_STREQ(imageFormatOf("P5\n3 2\n255\n"), "PNM");
+  EXPECT_STREQ(imageFormatOf(std::string("RIFF\0\0\0\0WEBPVP8 ", 16)), "WebP");
+  EXPECT_STREQ(imageFormatOf(std::string("II*\0", 4)), "TIFF");
+  EXPECT_EQ(imageFormatOf("DICM"), nullptr);
+  EXPECT_EQ(imageFormatOf(std::string("\x76\x2f\x31\x01", 4)), nullptr);  // OpenEXR: not a format we read
+  std::string problem;
+  EXPECT_TRUE(decodeImageFileBytes("#?RADIANCE\n", ImageReadMode::Unchanged, problem).empty());
+  EXPECT_NE(problem.find("not PNG, JPEG"), std::string::npos) << problem;
+  // A PGM written by OpenCV decodes through the same path.
+  cv::Mat1b img(3, 4, uchar(7));
+  std::vector<uchar> pgm;
+  ASSERT_TRUE(cv::imencode(".pgm", img, pgm));
+  const cv::Mat back =
+      decodeImageFileBytes(std::string(pgm.begin(), pgm.end()), ImageReadMode::Gray8, problem);
+  ASSERT_EQ(back.size(), img.size()) << problem;
+  EXPECT_EQ(cv::norm(back, img, cv::NORM_INF), 0.0);
 }
 
 TEST(ImageFile, BadFilesAreInputErrorsNamingTheFile) {

@@ -1,14 +1,16 @@
 // libFuzzer target: image decoding + perception + grasp search, as `grasp-cli
-// search IMAGE` runs them (OpenCV's decoders, gray). So that one execution stays
-// fast: at most 64 x 64 pixels (the limit is set through OPENCV_IO_MAX_IMAGE_PIXELS; at
-// 128 x 128 the fuzzer soon fed mostly jagged noise objects with thousands of grasp pairs,
-// ~1 s each under ASan: 29 exec/s; that case is tests/grasp/image_search_test.cpp's),
-// and the valley method's smoothing capped at 256 passes instead of 10 000 (a random
-// histogram is rarely bimodal, and each pass is the same fixed loop; the capped path,
-// the Otsu fallback, is the one the product takes too).
-#include <opencv2/imgcodecs.hpp>
+// search IMAGE` runs them (readImageFile's decoding: the format from its signature,
+// then OpenCV's decoder or the GIF reader; gray). So that one execution stays
+// fast: at most 64 x 64 pixels (OPENCV_IO_MAX_IMAGE_PIXELS, which the GIF reader obeys
+// too; at 128 x 128 the fuzzer soon fed mostly jagged noise objects with thousands of
+// grasp pairs, ~1 s each under ASan: 29 exec/s; that case is
+// tests/grasp/image_search_test.cpp's), and the valley method's smoothing capped at 256
+// passes instead of 10 000 (a random histogram is rarely bimodal, and each pass is the
+// same fixed loop; the capped path, the Otsu fallback, is the one the product takes too).
+#include <opencv2/core.hpp>
 #include <string>
 
+#include "common/image_file.hpp"
 #include "fuzz_support.hpp"
 #include "grasp/grasp_search.hpp"
 #include "perception/perception.hpp"
@@ -23,13 +25,10 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   gw::fuzz::expectOnlyGwErrors([&] {
-    cv::Mat img;
-    try {
-      img = cv::imdecode(cv::Mat(1, static_cast<int>(size), CV_8U, const_cast<uint8_t*>(data)),
-                         cv::IMREAD_GRAYSCALE);
-    } catch (const cv::Exception&) {
-      return;  // the decoder refused the bytes (the product reports "unreadable image")
-    }
+    std::string problem;
+    const cv::Mat img = gw::decodeImageFileBytes(std::string(reinterpret_cast<const char*>(data), size),
+                                                 gw::ImageReadMode::Gray8, problem);
+    if (img.empty() && problem.empty()) std::abort();  // every refusal says why
     if (img.empty() || img.total() > static_cast<std::size_t>(kMaxPixels)) return;
     gw::PerceptionParams params;
     params.binarization.max_smoothing_iterations = 256;

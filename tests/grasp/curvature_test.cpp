@@ -5,6 +5,7 @@
 
 #include "common/error.hpp"
 #include "grasp/curvature.hpp"
+#include "grasp/grasp_regions.hpp"
 #include "grasp/grasp_search.hpp"
 #include "grasp/shape_objects.hpp"
 #include "support/test_support.hpp"
@@ -115,6 +116,54 @@ TEST(GraspRegions, CircleIsCutIntoSmallRegionsByAccumulatedCurvature) {
     for (const auto& r : regs) total += r.count;
     EXPECT_GE(total, static_cast<int>(pts.size()) - 5 * static_cast<int>(regs.size()));
   }
+}
+
+/// Regions of a synthetic curvature array (Excess accumulation: each flat point adds
+/// alpha_i - alpha_deg; spacing 1 px, so min_region_length_px counts points).
+std::vector<GraspRegion> excessRegions(const std::vector<double>& curv, double limit_deg, double min_len_px) {
+  GraspParams prm;
+  prm.region_accumulation = RegionAccumulation::Excess;
+  prm.alpha_deg = 160;
+  prm.region_excess_limit_deg = limit_deg;
+  prm.min_region_length_px = min_len_px;
+  const std::vector<cv::Point2d> nrm(curv.size(), cv::Point2d(0, -1));
+  return regionsFromCurvature(0, curv, nrm, {}, 1.0, 1, prm);
+}
+
+/// Points [first, first + len) of an n-point contour set to `value`, others 100 (not flat).
+std::vector<double> runs(int n, const std::vector<std::pair<int, int>>& first_len, double value) {
+  std::vector<double> c(static_cast<std::size_t>(n), 100.0);
+  for (auto [f, l] : first_len)
+    for (int i = f; i < f + l; ++i) c[static_cast<std::size_t>(i % n)] = value;
+  return c;
+}
+
+TEST(GraspRegions, RunsShorterThanTheLowerBoundAreDropped) {
+  // Runs of 4 and 12 points; the bound 5 px drops the first (thesis l. 1424).
+  const auto regs = excessRegions(runs(60, {{5, 4}, {30, 12}}, 170), 1e9, 5);
+  ASSERT_EQ(regs.size(), 1u);
+  EXPECT_EQ(regs[0].first, 30);
+  EXPECT_EQ(regs[0].count, 12);
+}
+
+TEST(GraspRegions, TheLimitClosesARegionOnlyOnceItIsLongEnoughAndAShortTailJoinsIt) {
+  // One run of 23 points, each adding 10 deg of excess; limit 30 deg -> pieces of 3 points,
+  // but with a 5 px bound a piece closes at 5 points: 5 + 5 + 5 + 5, and the 3-point tail
+  // joins the last piece. Every point of the run is in a region.
+  const auto regs = excessRegions(runs(80, {{10, 23}}, 170), 30, 5);
+  ASSERT_EQ(regs.size(), 4u);
+  int total = 0;
+  for (const auto& r : regs) {
+    EXPECT_GE(r.count, 5);
+    total += r.count;
+  }
+  EXPECT_EQ(total, 23);
+  EXPECT_EQ(regs.front().first, 10);
+  EXPECT_EQ(regs.back().last, 32);
+  EXPECT_EQ(regs.back().count, 8);
+  // Without the bound the limit cuts every 3 points and the 2-point tail stands alone.
+  const auto loose = excessRegions(runs(80, {{10, 23}}, 170), 30, 0);
+  EXPECT_EQ(loose.size(), 8u);
 }
 
 }  // namespace

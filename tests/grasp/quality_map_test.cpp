@@ -39,15 +39,34 @@ std::vector<ShapeCase> shapes() {
 
 class QualityMapShapes : public ::testing::TestWithParam<ShapeCase> {};
 
+/// True when point i of contour c lies on a flat run (alpha >= alpha_deg) shorter than
+/// min_region_length_px: walks the contour both ways with evaluateGrasp()'s alpha.
+bool onShortFlatRun(const ObjectDescription& obj, int c, int i, const GraspParams& prm) {
+  const auto& pts = obj.contours[static_cast<std::size_t>(c)].points;
+  const int n = static_cast<int>(pts.size());
+  auto alpha = [&](int j) {
+    j = ((j % n) + n) % n;
+    return evaluateGrasp(obj, {c, j}, {c, (j + n / 2) % n}, prm).alpha1_deg;
+  };
+  if (alpha(i) < prm.alpha_deg) return false;
+  int count = 1;
+  for (int d = 1; d < n && alpha(i + d) >= prm.alpha_deg; ++d) ++count;
+  for (int d = 1; d < n && count < n && alpha(i - d) >= prm.alpha_deg; ++d) ++count;
+  return count * meanPointSpacing(pts) < prm.min_region_length_px;
+}
+
 /// Independent brute force: every admissible pair through the public per-pair
 /// evaluateGrasp() (curvature and normals computed point by point).
-double bruteForceOptimum(const ObjectDescription& obj, const GraspParams& prm, bool* found) {
+double bruteForceOptimum(const ObjectDescription& obj, const GraspParams& prm, bool* found,
+                         std::size_t* admissible = nullptr) {
   *found = false;
   double best = 1e300;
   std::vector<LocationCoord> pts;
   for (std::size_t c = 0; c < obj.contours.size(); ++c)
     for (std::size_t i = 0; i < obj.contours[c].points.size(); ++i)
-      pts.push_back({static_cast<int>(c), static_cast<int>(i)});
+      if (!onShortFlatRun(obj, static_cast<int>(c), static_cast<int>(i), prm))
+        pts.push_back({static_cast<int>(c), static_cast<int>(i)});
+  if (admissible) *admissible = pts.size();
   for (std::size_t a = 0; a < pts.size(); ++a)
     for (std::size_t b = a + 1; b < pts.size(); ++b) {
       const GraspEvaluation e = evaluateGrasp(obj, pts[a], pts[b], prm);
@@ -62,12 +81,11 @@ TEST_P(QualityMapShapes, ExhaustiveOptimumEqualsIndependentBruteForce) {
   const ObjectDescription obj = test::makeObject(sc.outer, sc.holes, sc.spacing_px);
   const GraspParams prm;
   bool found = false;
-  const double brute = bruteForceOptimum(obj, prm, &found);
+  std::size_t n = 0;
+  const double brute = bruteForceOptimum(obj, prm, &found, &n);
   long long pairs = 0;
   const PairOptimum opt = exhaustiveOptimum(PairEvaluator(obj, prm), &pairs);
   ASSERT_EQ(opt.found, found);
-  std::size_t n = 0;
-  for (const auto& c : obj.contours) n += c.points.size();
   EXPECT_EQ(pairs, static_cast<long long>(n * (n - 1) / 2));
   if (found) {
     EXPECT_NEAR(opt.eval.quality, brute, 1e-9);
