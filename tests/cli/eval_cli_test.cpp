@@ -99,7 +99,7 @@ TEST(BatchSearchCli, TopKBoundsTheCandidatesWrittenAndAllGraspsWritesEvery) {
   std::filesystem::create_directories(imgs);
   // An L shape: many compatible pairs, so more than 2 candidates.
   const std::vector<cv::Point2d> l_shape{{100, 100}, {400, 100}, {400, 180},
-                                       {200, 180}, {200, 380}, {100, 380}};
+                                         {200, 180}, {200, 380}, {100, 380}};
   for (int i = 0; i < 2; ++i)
     cv::imwrite(imgs + "/l" + std::to_string(i) + ".png",
                 gw::test::drawPolygon({480, 480}, l_shape, 220, 30));

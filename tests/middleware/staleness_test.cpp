@@ -15,8 +15,15 @@ namespace {
 
 using namespace gw::dds;
 
+/// One test's robot and pose writer on a DDS domain of its own (CTest runs the tests of
+/// this file in parallel processes: on a shared domain one test's pose reached another).
 struct Rig {
-  std::shared_ptr<Participant> p = std::make_shared<Participant>(212);
+  static std::shared_ptr<Participant> participant(int domain) {
+    gw::test::useLoopbackDomain(domain);  // the loopback configuration first
+    return std::make_shared<Participant>(domain);
+  }
+  explicit Rig(int domain) : p(participant(domain)) {}
+  std::shared_ptr<Participant> p;
   RemoteRobot robot{p, "/robot1", 0.5};
   Writer pose{*p, &geometry_msgs_msg_dds__PoseStamped__desc, "rt/robot1/pose", QosProfile::Commands};
   std::unique_ptr<gw::Actuator> actuator = robot.makeActuator([] { return 1.0; }, 0.0);
@@ -43,8 +50,7 @@ struct Rig {
 };
 
 TEST(Staleness, ThePoseAgesFromItsArrivalWhenNothingWasCommanded) {
-  gw::test::useLoopbackDomain(212);
-  Rig r;
+  Rig r(212);
   const double t0_s = wallTimeS();
   ASSERT_TRUE(r.posePolledAt(t0_s));
   EXPECT_FALSE(r.robot.poll(t0_s + 0.4));
@@ -54,8 +60,7 @@ TEST(Staleness, ThePoseAgesFromItsArrivalWhenNothingWasCommanded) {
 }
 
 TEST(Staleness, TheControllersTimeToAnswerIsNotTheRobotsDelay) {
-  gw::test::useLoopbackDomain(212);
-  Rig r;
+  Rig r(213);
   const double t0_s = wallTimeS() - 2.0;  // the pose was taken 2 s ago (a slow grasp search)
   ASSERT_TRUE(r.posePolledAt(t0_s));
   r.command();  // the answer, now
@@ -66,8 +71,7 @@ TEST(Staleness, TheControllersTimeToAnswerIsNotTheRobotsDelay) {
 }
 
 TEST(Staleness, ANewPoseRestartsTheClockFromItsArrival) {
-  gw::test::useLoopbackDomain(212);
-  Rig r;
+  Rig r(214);
   const double t0_s = wallTimeS();
   ASSERT_TRUE(r.posePolledAt(t0_s));
   r.command();
@@ -80,8 +84,7 @@ TEST(Staleness, ANewPoseRestartsTheClockFromItsArrival) {
 // answer restarts it too: a slow first frame (grasp search under load) is not the robot's
 // delay. Failed before (CTest on a loaded machine: "no pose yet ... for 1.377 s").
 TEST(Staleness, BeforeTheFirstPoseTheFirstCommandStartsTheClock) {
-  gw::test::useLoopbackDomain(212);
-  Rig r;
+  Rig r(215);
   std::this_thread::sleep_for(std::chrono::milliseconds(700));  // the first frame's work
   r.command();
   const double answered_s = wallTimeS();
