@@ -96,8 +96,15 @@ long maxImagePixels() {
   return 1L << 28;
 }
 
+/// giflib's text for an error code; GifErrorString() gives nullptr for codes it does not
+/// know (0 among them: some failures leave the code unset), so those are named by number.
+std::string gifErrorText(int code) {
+  const char* text = GifErrorString(code);
+  return text ? std::string(text) : "giflib error " + std::to_string(code);
+}
+
 bool gifFailed(GifFileType* gif, const char* what, std::string& problem) {
-  problem = std::string(what) + " (" + GifErrorString(gif->Error) + ")";
+  problem = std::string(what) + " (" + gifErrorText(gif->Error) + ")";
   return false;
 }
 
@@ -194,7 +201,7 @@ cv::Mat decodeGif(const std::string& bytes, std::string& problem) {
   int err = 0;
   std::unique_ptr<GifFileType, GifCloser> gif(DGifOpen(&reader, &readFromMemory, &err));
   if (!gif) {
-    problem = std::string("not a readable GIF (") + GifErrorString(err) + ")";
+    problem = "not a readable GIF (" + gifErrorText(err) + ")";
     return {};
   }
   const long max_pixels = maxImagePixels();

@@ -123,6 +123,20 @@ TEST(ImageFile, FormatsAreKnownBySignatureAndOthersRefused) {
   EXPECT_EQ(cv::norm(back, img, cv::NORM_INF), 0.0);
 }
 
+// Found by gw_fuzz_image: an image descriptor that giflib rejects without setting its error
+// code; GifErrorString() then gives a null pointer, which the message once dereferenced.
+TEST(ImageFile, GifFailureWithoutAnErrorCodeIsAMessageNotACrash) {
+  const std::string bytes = std::string(
+                                "\x47\x49\x46\x38\x39\x61\x18\x00\x10\x00\x80\x00\x00\x00\x00\x00\xff\xff\xff"
+                                "\x2c\x00\x4d\x00\xce\x2b\x78\x83",
+                                27) +
+                            std::string(87, '\xec') +
+                            std::string("\xbf\xbf\xbf\x37\x39\xde\x08\x4a\x09\x13\x26", 11);
+  std::string problem;
+  EXPECT_TRUE(decodeImageFileBytes(bytes, ImageReadMode::Gray8, problem).empty());
+  EXPECT_NE(problem.find("GIF"), std::string::npos) << problem;
+}
+
 TEST(ImageFile, BadFilesAreInputErrorsNamingTheFile) {
   const std::string dir = test::tempDir();
   const std::string trunc = dir + "/trunc.gif", junk = dir + "/junk.png", empty = dir + "/empty.gif";
