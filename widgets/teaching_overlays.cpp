@@ -114,46 +114,40 @@ OverlayLayer polygonDraftLayer(const std::vector<QPointF>& vertices) {
   return l;
 }
 
-QString verdictHtml(const PairInspection& in, const GraspParams& prm) {
+Verdict verdictOf(const PairInspection& in, const GraspParams& prm) {
+  const QColor ok(32, 160, 64), fail(224, 48, 48);
   const auto& e = in.eval;
-  QString h = "<table cellspacing=0 cellpadding=2>";
-  h += "<tr><th align=left>criterion</th><th align=right>value</th><th></th><th "
-       "align=right>threshold</th></tr>";
+  Verdict v;
   for (const CriterionCheck& c : e.checks) {
     const bool lower = c.criterion == Criterion::Alpha1 || c.criterion == Criterion::Alpha2 ||
                        c.criterion == Criterion::OpeningMin;
     const bool px = c.criterion == Criterion::Gamma || c.criterion == Criterion::OpeningMin ||
                     c.criterion == Criterion::OpeningMax;
-    h += QString(
-             "<tr style='color:%1'><td>%2 %3</td><td align=right>%4 %5</td><td>%6</td><td "
-             "align=right>%7</td></tr>")
-             .arg(c.failed ? "#e03030" : "#20a040", c.failed ? "✗" : "✓", name(c.criterion))
-             .arg(c.value, 0, 'f', 1)
-             .arg(px ? "px" : "°", lower ? "≥" : "≤")
-             .arg(c.threshold, 0, 'f', 1);
+    v.rows.push_back({QString::fromUtf8(name(c.criterion)),
+                      QString("%1 %2").arg(c.value, 0, 'f', 1).arg(px ? "px" : "°"), lower ? "≥" : "≤",
+                      QString::number(c.threshold, 'f', 1), !c.failed});
   }
-  h += "</table>";
-  h += QString("<p><b>%1</b> grasp · %2 · opening %3 px · <span style='color:%4'>%5</span></p>")
-           .arg(e.type == GraspType::Squeezing ? "squeezing" : "expansion",
-                e.stable() ? "<span style='color:#20a040'>stable</span>"
-                           : QString("<span style='color:#e03030'>unstable: %1</span>")
-                                 .arg(QString::fromStdString(e.reasons()).toHtmlEscaped()))
-           .arg(e.opening_px, 0, 'f', 1)
-           .arg(e.feasible ? "#20a040" : "#e03030",
-                e.feasible
-                    ? QString("fits the gripper [%1, %2] px").arg(prm.min_opening_px).arg(prm.max_opening_px)
-                    : QString("does not fit the gripper [%1, %2] px")
-                          .arg(prm.min_opening_px)
-                          .arg(prm.max_opening_px));
-  h += QString("<p><b>quality %1</b> (0 = best) =").arg(e.quality, 0, 'f', 3);
+  v.lines.push_back({QString("%1 grasp · opening %2 px")
+                         .arg(e.type == GraspType::Squeezing ? "squeezing" : "expansion")
+                         .arg(e.opening_px, 0, 'f', 1),
+                     QColor(), true});
+  v.lines.push_back(e.stable()
+                        ? VerdictLine{"stable", ok, false}
+                        : VerdictLine{"unstable: " + QString::fromStdString(e.reasons()), fail, false});
+  v.lines.push_back(
+      {QString(e.feasible ? "fits the gripper [%1, %2] px" : "does not fit the gripper [%1, %2] px")
+           .arg(prm.min_opening_px)
+           .arg(prm.max_opening_px),
+       e.feasible ? ok : fail, false});
+  QString q = QString("quality %1 (0 = best) =").arg(e.quality, 0, 'f', 3);
   for (std::size_t i = 0; i < in.terms.size(); ++i)
-    h += QString("%1 %2×Q<sub>%3</sub>(%4)")
+    q += QString("%1 %2×Q_%3(%4)")
              .arg(i ? " +" : "")
              .arg(in.terms[i].weight, 0, 'g', 3)
              .arg(QString::fromStdString(in.terms[i].name))
              .arg(in.terms[i].term, 0, 'f', 3);
-  h += "</p>";
-  return h;
+  v.lines.push_back({q, QColor(), true});
+  return v;
 }
 
 }  // namespace gw::widgets

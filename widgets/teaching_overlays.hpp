@@ -1,5 +1,5 @@
 #pragma once
-// Overlay layers and verdict text of teaching mode, built from the core's
+// Overlay layers and the verdict of teaching mode, built from the core's
 // PairInspection (grasp/pair_inspection.hpp): the viewer draws, it never
 // evaluates. Layer ids: "teach_contours", "teach_neighbourhood" (p_{i-k}, p_i,
 // p_{i+k} and alpha_i), "teach_normals" (outward normals, friction cones of
@@ -10,6 +10,7 @@
 
 #include "grasp/pair_inspection.hpp"
 #include "widgets/overlay.hpp"
+#include "widgets/verdict_view.hpp"
 
 namespace gw::widgets {
 
@@ -17,8 +18,8 @@ std::vector<OverlayLayer> teachingLayers(const ObjectDescription& obj, const Pai
 /// The polygon being drawn (open polyline and its vertices).
 OverlayLayer polygonDraftLayer(const std::vector<QPointF>& vertices);
 
-/// HTML table: each criterion green/red with value vs threshold, type, the
-/// global quality and each term (weight x term), fits-gripper.
-QString verdictHtml(const PairInspection& in, const GraspParams& params);
+/// The verdict: each criterion green/red with value vs threshold, then the type and
+/// opening, stable or why not, fits-gripper, the global quality and each term (weight x term).
+Verdict verdictOf(const PairInspection& in, const GraspParams& params);
 
 }  // namespace gw::widgets

@@ -6,7 +6,6 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QSplitter>
-#include <QTextBrowser>
 #include <QThread>
 #include <QTimer>
 #include <QToolButton>
@@ -67,14 +66,10 @@ TeachingDock::TeachingDock(QWidget* parent) : SessionDock(tr("Teaching mode"), "
   // (1366 x 768 screen) the two slider columns fit under the pair, not beside the verdict.
   split_ = new QSplitter(Qt::Horizontal, w);
   view_ = new widgets::TeachingView(split_);
-  // A text browser lays the criteria table out once per change, at its own width; a
-  // word-wrapped QLabel in a scroll area was laid out 3-4 times per edit (sizeHint,
-  // heightForWidth, paint): ~1/4 of the GUI thread's time in benchmark-param-change.
-  verdict_ = new QTextBrowser(split_);
+  // Painted, not a rich-text document: laying a criteria table out again on every edit was
+  // ~1/5 of the GUI thread's time in benchmark-param-change (widgets/verdict_view.hpp).
+  verdict_ = new widgets::VerdictView(split_);
   verdict_->setObjectName("teachingVerdict");
-  verdict_->setFrameShape(QFrame::NoFrame);
-  verdict_->setOpenLinks(false);
-  verdict_->viewport()->setAutoFillBackground(false);
   split_->addWidget(view_);
   split_->addWidget(verdict_);
   split_->setStretchFactor(0, 1);
@@ -222,10 +217,12 @@ void TeachingDock::onImageChanged() {
   updateVerdict();
 }
 
-void TeachingDock::setVerdict(const QString& html) {
-  if (html == verdict_html_) return;  // unchanged: no layout at all
-  verdict_html_ = html;
-  verdict_->setHtml(html);
+void TeachingDock::setVerdict(widgets::Verdict v) { verdict_->setVerdict(std::move(v)); }
+
+void TeachingDock::setVerdictMessage(const QString& text) {
+  widgets::Verdict v;
+  v.lines.push_back({text, QColor(), false});
+  setVerdict(std::move(v));
 }
 
 void TeachingDock::updateVerdict() {
@@ -244,12 +241,13 @@ void TeachingDock::updateVerdict() {
     }
     inspection_ = inspectPair(*obj, m->point(0), m->point(1), prm);
     layers = widgets::teachingLayers(*obj, *inspection_);
-    setVerdict(widgets::verdictHtml(*inspection_, prm));
+    setVerdict(widgets::verdictOf(*inspection_, prm));
     view_->setHandles(QPointF(inspection_->p1.p_px.x, inspection_->p1.p_px.y),
                       QPointF(inspection_->p2.p_px.x, inspection_->p2.p_px.y), true);
   } else {
-    setVerdict(obj ? tr("Place two different grasp points (drag the handles, or click the quality map).")
-                   : tr("No object: open a scene or an image, or draw a polygon."));
+    setVerdictMessage(
+        obj ? tr("Place two different grasp points (drag the handles, or click the quality map).")
+            : tr("No object: open a scene or an image, or draw a polygon."));
     view_->setHandles({}, {}, false);
   }
   if (!draft_.empty()) layers.push_back(widgets::polygonDraftLayer(draft_));

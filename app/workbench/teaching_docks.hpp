@@ -10,12 +10,12 @@
 // cell places the two teaching points through the TeachingModel).
 #include <QElapsedTimer>
 #include <QPointer>
-#include <QTextBrowser>
 #include <memory>
 
 #include "docks.hpp"
 #include "grasp/pair_inspection.hpp"
 #include "grasp/quality_map.hpp"
+#include "widgets/verdict_view.hpp"
 
 class QSlider;
 class QSplitter;
@@ -37,7 +37,7 @@ class TeachingDock : public SessionDock {
   explicit TeachingDock(QWidget* parent);
   void setSession(Session* s) override;
   widgets::TeachingView* view() const { return view_; }
-  QTextBrowser* verdict() const { return verdict_; }
+  widgets::VerdictView* verdict() const { return verdict_; }
   /// The inspection shown (nullopt without an object).
   const std::optional<PairInspection>& inspection() const { return inspection_; }
   /// Wall time (ms) of the last verdict update (inspection + overlays + text).
@@ -47,14 +47,14 @@ class TeachingDock : public SessionDock {
   void updateVerdict();
 
  private:
-  void setVerdict(const QString& html);  ///< sets the text only when it changed
+  void setVerdict(widgets::Verdict v);  ///< repaints only when it changed
+  void setVerdictMessage(const QString& text);
   void buildSliders(QWidget* box);
   void syncSliders();
   void onImageChanged();
   widgets::TeachingView* view_ = nullptr;
   QLabel* source_ = nullptr;
-  QTextBrowser* verdict_ = nullptr;
-  QString verdict_html_;  ///< what verdict_ shows
+  widgets::VerdictView* verdict_ = nullptr;
   QToolButton* draw_ = nullptr;
   QSplitter* split_ = nullptr;
   std::map<QString, QSlider*> sliders_;

@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 #include <QDockWidget>
 #include <QTest>
-#include <QTextBrowser>
 
 #include "main_window.hpp"
+#include "widgets/verdict_view.hpp"
 #include "workbench_fixture.hpp"
 
 using gw::test::sceneDefault;
@@ -38,7 +38,7 @@ TEST(WindowFit, TeachingVerdictIsInsideItsDockAt1366x768) {
   dock->show();
   dock->raise();
   QTest::qWait(1500);
-  auto* verdict = dock->findChild<QTextBrowser*>("teachingVerdict");
+  auto* verdict = dock->findChild<gw::widgets::VerdictView*>("teachingVerdict");
   ASSERT_NE(verdict, nullptr);
   ASSERT_TRUE(verdict->isVisible());
   const QPoint right_edge = verdict->mapTo(dock, QPoint(verdict->width(), 0));
