@@ -139,14 +139,15 @@ Verdict verdictOf(const PairInspection& in, const GraspParams& prm) {
            .arg(prm.min_opening_px)
            .arg(prm.max_opening_px),
        e.feasible ? ok : fail, false});
-  QString q = QString("quality %1 (0 = best) =").arg(e.quality, 0, 'f', 3);
+  v.lines.push_back({QString("quality %1 (0 = best)").arg(e.quality, 0, 'f', 3), QColor(), true});
+  QString terms = "=";
   for (std::size_t i = 0; i < in.terms.size(); ++i)
-    q += QString("%1 %2×Q_%3(%4)")
-             .arg(i ? " +" : "")
-             .arg(in.terms[i].weight, 0, 'g', 3)
-             .arg(QString::fromStdString(in.terms[i].name))
-             .arg(in.terms[i].term, 0, 'f', 3);
-  v.lines.push_back({q, QColor(), true});
+    terms += QString("%1 %2×%3 %4")
+                 .arg(i ? " +" : "")
+                 .arg(in.terms[i].weight, 0, 'g', 3)
+                 .arg(QString::fromStdString(in.terms[i].name))
+                 .arg(in.terms[i].term, 0, 'f', 3);
+  v.lines.push_back({terms, QColor(), false, true});
   return v;
 }
 

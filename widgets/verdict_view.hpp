@@ -8,6 +8,8 @@
 #include <QColor>
 #include <QString>
 #include <QWidget>
+
+class QPainter;
 #include <vector>
 
 namespace gw::widgets {
@@ -21,6 +23,7 @@ struct VerdictLine {
   QString text;
   QColor color;  ///< invalid: the palette's text colour
   bool bold = false;
+  bool small = false;  ///< 85 % of the font size
 };
 
 struct Verdict {
@@ -46,6 +49,9 @@ class VerdictView : public QWidget {
   void paintEvent(QPaintEvent* e) override;
 
  private:
+  /// Lays out (and with a painter, paints) the verdict at `scale` x the font size;
+  /// returns the height used, px.
+  int draw(QPainter* p, double scale) const;
   Verdict verdict_;
 };
 
