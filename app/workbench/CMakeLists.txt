@@ -4,7 +4,7 @@ list(FILTER _a_srcs EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(gw_workbench_lib STATIC ${_a_srcs} ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
 set_target_properties(gw_workbench_lib PROPERTIES AUTORCC ON AUTOMOC ON)
 target_include_directories(gw_workbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gw_workbench_lib PUBLIC gw_widgets opencv_imgcodecs)  # cv::imread (landmark wizard)
+target_link_libraries(gw_workbench_lib PUBLIC gw_widgets)  # images through core/common/image_file.hpp
 target_precompile_headers(gw_workbench_lib PRIVATE <QtWidgets>)
 target_compile_options(gw_workbench_lib PRIVATE -Wall -Wextra)
 add_executable(grasp-workbench main.cpp)

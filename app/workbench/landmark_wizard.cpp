@@ -13,9 +13,10 @@
 #include <QRadioButton>
 #include <QVBoxLayout>
 #include <functional>
-#include <opencv2/imgcodecs.hpp>
 
 #include "camera/calibration_io.hpp"
+#include "common/error.hpp"
+#include "common/image_file.hpp"
 #include "session.hpp"
 #include "widgets/image_convert.hpp"
 #include "widgets/image_view.hpp"
@@ -82,9 +83,12 @@ cv::Mat readGray(const QString& path, QString* error) {
     *error = QObject::tr("%1: no such file").arg(path);
     return {};
   }
-  cv::Mat m = cv::imread(path.toStdString(), cv::IMREAD_GRAYSCALE);
-  if (m.empty()) *error = QObject::tr("%1: not a readable image").arg(path);
-  return m;
+  try {
+    return readImageFile(path.toStdString(), ImageReadMode::Gray8);  // PNG, JPEG, ..., GIF
+  } catch (const InputError& e) {
+    *error = QString::fromStdString(e.what());  // "<path>: not a readable image (...)"
+    return {};
+  }
 }
 }  // namespace
 

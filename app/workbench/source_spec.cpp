@@ -1,7 +1,6 @@
 #include "source_spec.hpp"
 
 #include <QFileInfo>
-#include <opencv2/imgcodecs.hpp>
 
 #include "common/error.hpp"
 #include "common/image_file.hpp"
