@@ -4,6 +4,7 @@
 #include <gif_lib.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -229,6 +230,33 @@ const char* imageFormatOf(const std::string& bytes) {
   return nullptr;
 }
 
+namespace {
+
+/// The chunk structure of a PNG (length, type, data, CRC from byte 8 on): every chunk's
+/// declared length must fit in what is left of the file. libpng allocates a chunk's
+/// declared length before reading it: a 1 KB file whose chunk after IDAT claimed ~300 MB
+/// made it allocate that much (found by gw_fuzz_image).
+bool pngChunksFit(const std::string& bytes, std::string& problem) {
+  std::size_t pos = 8;
+  while (pos + 12 <= bytes.size()) {
+    const auto b = [&](std::size_t i) {
+      return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i]));
+    };
+    const std::uint32_t len = b(pos) << 24 | b(pos + 1) << 16 | b(pos + 2) << 8 | b(pos + 3);
+    if (len > bytes.size() - pos - 12) {
+      problem = "not a readable image (corrupt PNG: a chunk at byte " + std::to_string(pos) + " claims " +
+                std::to_string(len) + " bytes, the file has " + std::to_string(bytes.size() - pos - 12) +
+                " left)";
+      return false;
+    }
+    if (bytes.compare(pos + 4, 4, "IEND") == 0) return true;
+    pos += 12 + len;
+  }
+  return true;  // truncated before IEND: libpng reports it
+}
+
+}  // namespace
+
 cv::Mat decodeImageFileBytes(const std::string& bytes, ImageReadMode mode, std::string& problem) {
   problem.clear();
   if (bytes.empty()) {
@@ -240,6 +268,7 @@ cv::Mat decodeImageFileBytes(const std::string& bytes, ImageReadMode mode, std::
     problem = "not a readable image (not PNG, JPEG, BMP, TIFF, PNM, WebP or GIF)";
     return {};
   }
+  if (std::strcmp(format, "PNG") == 0 && !pngChunksFit(bytes, problem)) return {};
   cv::Mat img;
   if (std::strcmp(format, "GIF") == 0) {
     img = decodeGif(bytes, problem);

@@ -137,6 +137,22 @@ TEST(ImageFile, GifFailureWithoutAnErrorCodeIsAMessageNotACrash) {
   EXPECT_NE(problem.find("GIF"), std::string::npos) << problem;
 }
 
+// Found by gw_fuzz_image: libpng allocates a chunk's declared length before reading it,
+// so a 1 KB PNG whose chunk claimed ~300 MB made it allocate that much.
+TEST(ImageFile, PngChunkLongerThanTheFileIsRefusedBeforeDecoding) {
+  std::vector<uchar> png;
+  ASSERT_TRUE(cv::imencode(".png", cv::Mat1b(4, 6, uchar(9)), png));
+  const std::string good(png.begin(), png.end());
+  std::string problem;
+  ASSERT_EQ(decodeImageFileBytes(good, ImageReadMode::Gray8, problem).size(), cv::Size(6, 4)) << problem;
+  // A tEXt chunk claiming 0x6f74616c bytes inserted before IEND (the last 12 bytes).
+  std::string bad = good;
+  bad.insert(bad.size() - 12, std::string("\x6f\x74\x61\x6ctEXtdate", 12));
+  EXPECT_TRUE(decodeImageFileBytes(bad, ImageReadMode::Gray8, problem).empty());
+  EXPECT_NE(problem.find("corrupt PNG: a chunk at byte"), std::string::npos) << problem;
+  EXPECT_NE(problem.find("claims 1869898092 bytes"), std::string::npos) << problem;
+}
+
 TEST(ImageFile, BadFilesAreInputErrorsNamingTheFile) {
   const std::string dir = test::tempDir();
   const std::string trunc = dir + "/trunc.gif", junk = dir + "/junk.png", empty = dir + "/empty.gif";

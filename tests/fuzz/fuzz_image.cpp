@@ -7,6 +7,8 @@
 // tests/grasp/image_search_test.cpp's), and the valley method's smoothing capped at 256
 // passes instead of 10 000 (a random histogram is rarely bimodal, and each pass is the
 // same fixed loop; the capped path, the Otsu fallback, is the one the product takes too).
+// A libFuzzer report raised inside a decoder (out-of-memory: -malloc_limit_mb) is not
+// printed: the product silences decoders' stderr. Rerun the artifact under gdb, `break _exit`.
 #include <opencv2/core.hpp>
 #include <string>
 
