@@ -101,7 +101,7 @@ int runParamChangeBenchmark(MainWindow& w, Session& session, int n) {
   }
   const FramePtr first = s.currentFrame();
   const auto& f = *first;
-  std::vector<double> data_ms, painted_ms, cpu_ms, engine_ms, idle_ms, events_ms, repaint_ms;
+  std::vector<double> data_ms, painted_ms, forced_ms, cpu_ms, engine_ms, idle_ms, events_ms, repaint_ms;
   std::map<QString, std::vector<double>> dock_ms,
       replot_ms;  // dock repaint, QCustomPlot replot  // synchronous repaint of each visible dock
   for (int i = 0; i < n; ++i) {
@@ -120,14 +120,19 @@ int runParamChangeBenchmark(MainWindow& w, Session& session, int n) {
     wake.stop();
     data_ms.push_back(s.lastEditLatencyMs());
     const double t_idle = static_cast<double>(t.nsecsElapsed()) / 1e6;
-    QCoreApplication::processEvents();  // queued plot replots
+    QCoreApplication::processEvents();  // queued plot replots and the paints they request
+    // Every repaint still requested is done here: what the user sees is then up to date.
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::UpdateRequest);
     const double t_events = static_cast<double>(t.nsecsElapsed()) / 1e6;
-    w.repaint();  // synchronous paint of every visible dock
-    painted_ms.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
+    painted_ms.push_back(t_events);
     cpu_ms.push_back(guiThreadCpuMs() - cpu0);
     idle_ms.push_back(t_idle);
     events_ms.push_back(t_events - t_idle);
-    repaint_ms.push_back(painted_ms.back() - t_events);
+    // For comparison with earlier figures: a forced synchronous repaint of the whole window
+    // on top (it paints every visible dock a second time; the application never does this).
+    w.repaint();
+    forced_ms.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
+    repaint_ms.push_back(forced_ms.back() - t_events);
     if (auto cur = s.currentFrame()) engine_ms.push_back(cur->timings.total_ms);
     for (QCustomPlot* plot : w.findChildren<QCustomPlot*>())
       if (plot->isVisible() && !plot->visibleRegion().isEmpty())
@@ -147,10 +152,13 @@ int runParamChangeBenchmark(MainWindow& w, Session& session, int n) {
               quantile(data_ms, 0.9));
   std::printf("  edit -> all viewers updated and repainted median %.2f ms, p90 %.2f ms\n", median(painted_ms),
               quantile(painted_ms, 0.9));
+  std::printf("  the same plus a forced repaint of the whole window median %.2f ms, p90 %.2f ms\n",
+              median(forced_ms), quantile(forced_ms, 0.9));
   std::printf("    GUI thread CPU time per edit (load-independent) median %.2f ms, p90 %.2f ms\n",
               median(cpu_ms), quantile(cpu_ms, 0.9));
   std::printf(
-      "    of which: engine idle %.2f ms, pending events (plot replots) %.2f ms, window repaint %.2f ms\n",
+      "    of which: engine idle %.2f ms, pending events (plot replots, paints) %.2f ms; forced repaint %.2f "
+      "ms\n",
       median(idle_ms), median(events_ms), median(repaint_ms));
   for (const auto& [name, v] : replot_ms)
     std::printf("    replot of plot %-18s median %.2f ms\n", name.toLocal8Bit().constData(), median(v));
