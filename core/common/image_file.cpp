@@ -244,9 +244,9 @@ bool pngChunksFit(const std::string& bytes, std::string& problem) {
     };
     const std::uint32_t len = b(pos) << 24 | b(pos + 1) << 16 | b(pos + 2) << 8 | b(pos + 3);
     if (len > bytes.size() - pos - 12) {
-      problem = "not a readable image (corrupt PNG: a chunk at byte " + std::to_string(pos) + " claims " +
-                std::to_string(len) + " bytes, the file has " + std::to_string(bytes.size() - pos - 12) +
-                " left)";
+      problem = "not a readable image (truncated or corrupt PNG: a chunk at byte " + std::to_string(pos) +
+                " claims " + std::to_string(len) + " bytes, the file has " +
+                std::to_string(bytes.size() - pos - 12) + " left)";
       return false;
     }
     if (bytes.compare(pos + 4, 4, "IEND") == 0) return true;

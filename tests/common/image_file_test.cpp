@@ -149,7 +149,7 @@ TEST(ImageFile, PngChunkLongerThanTheFileIsRefusedBeforeDecoding) {
   std::string bad = good;
   bad.insert(bad.size() - 12, std::string("\x6f\x74\x61\x6ctEXtdate", 12));
   EXPECT_TRUE(decodeImageFileBytes(bad, ImageReadMode::Gray8, problem).empty());
-  EXPECT_NE(problem.find("corrupt PNG: a chunk at byte"), std::string::npos) << problem;
+  EXPECT_NE(problem.find("truncated or corrupt PNG: a chunk at byte"), std::string::npos) << problem;
   EXPECT_NE(problem.find("claims 1869898092 bytes"), std::string::npos) << problem;
 }
 
