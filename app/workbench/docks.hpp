@@ -31,8 +31,10 @@ class SessionDock : public QDockWidget {
   SessionDock(const QString& title, const QString& object_name, QWidget* parent);
   virtual void setSession(Session* s) = 0;
 
-  /// Visible and not behind another tab (QWidget::isVisible() is true for a background tab).
-  bool shownToUser() const { return isVisible() && tab_shown_; }
+  /// Visible and not behind another tab (QWidget::isVisible() is true for a background tab);
+  /// a floating dock is never behind a tab (floated from a background tab, it may not have
+  /// had a visibilityChanged(true): the quality map then stayed at "no object").
+  bool shownToUser() const { return isVisible() && (tab_shown_ || isFloating()); }
 
  protected:
   /// Runs fn once on the next event-loop pass however often it is queued before

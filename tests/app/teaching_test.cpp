@@ -111,6 +111,22 @@ TEST_F(TeachingBench, SlidersAreUndoableParameterEditsAndMoveTheVerdict) {
   EXPECT_DOUBLE_EQ(dock->inspection()->eval.checks[2].threshold, 10.0);
 }
 
+// Floated from a background tab (what `--dock qualityMap` does), the map dock may get no
+// visibilityChanged(true): it once stayed at "no object" for good.
+TEST(QualityMapDock, FloatedFromABackgroundTabComputesTheMap) {
+  test::Workbench wb;
+  wb.window.show();
+  app::QualityMapDock* qd = wb.window.qualityMapDock();
+  wb.window.teachingDock()->raise();  // some other dock in front
+  QCoreApplication::processEvents();
+  qd->setFloating(true);
+  qd->show();
+  wb.open(test::sceneDefault());
+  ASSERT_TRUE(waitFor([&] { return wb.session.teaching()->object() != nullptr; }));
+  ASSERT_TRUE(qd->shownToUser());
+  EXPECT_TRUE(waitFor([&] { return qd->plot()->map() && !qd->computing(); }, 120000));
+}
+
 TEST_F(TeachingBench, QualityMapOptimumIsTheExhaustiveOneAndAClickPlacesThePoints) {
   app::QualityMapDock* qd = wb.window.qualityMapDock();
   qd->show();
