@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/cyclic_index.hpp"
+
 namespace gw {
 namespace {
 
@@ -233,7 +235,7 @@ int regionOf(const GraspSearchResult& res, const ObjectDescription& obj, Locatio
     const GraspRegion& g = res.regions[r];
     if (g.contour != l.contour) continue;
     const int n = static_cast<int>(obj.contours[static_cast<std::size_t>(g.contour)].points.size());
-    if (((l.point - g.first) % n + n) % n < g.count) return static_cast<int>(r);
+    if (wrapIndex(l.point - g.first, n) < g.count) return static_cast<int>(r);
   }
   return -1;
 }
