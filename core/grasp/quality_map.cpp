@@ -212,21 +212,6 @@ QualityMap computeQualityMap(const ObjectDescription& obj, const GraspParams& pa
   return map;
 }
 
-const char* name(SearchMiss m) {
-  switch (m) {
-    case SearchMiss::PointOutsideRegions:
-      return "point_outside_regions";
-    case SearchMiss::PairNotCompatible:
-      return "pair_not_compatible";
-    case SearchMiss::PairNotRefined:
-      return "pair_not_refined";
-    case SearchMiss::RefinementMissed:
-      return "refinement_missed";
-    default:
-      return "none";
-  }
-}
-
 namespace {
 
 /// Index of the region of `res` holding contour point l, -1 if none.

@@ -126,7 +126,14 @@ PairOptimum exhaustiveOptimum(const PairEvaluator& ev, long long* pairs_evaluate
 /// (step 2), the pair not among the refined ones (the kMaxRefinedPairs cap), or the
 /// pair refined to a worse grasp than the optimum (coarse-to-fine, step 3).
 enum class SearchMiss { None, PointOutsideRegions, PairNotCompatible, PairNotRefined, RefinementMissed };
-const char* name(SearchMiss m);  ///< "none", "point_outside_regions", ...
+inline constexpr auto kSearchMissTable =
+    makeEnumTable<SearchMiss>("search miss", {{SearchMiss::None, "none"},
+                                              {SearchMiss::PointOutsideRegions, "point_outside_regions"},
+                                              {SearchMiss::PairNotCompatible, "pair_not_compatible"},
+                                              {SearchMiss::PairNotRefined, "pair_not_refined"},
+                                              {SearchMiss::RefinementMissed, "refinement_missed"}});
+constexpr const auto& enumTable(SearchMiss) { return kSearchMissTable; }
+inline const char* name(SearchMiss m) { return enumName(m); }  ///< "none", "point_outside_regions", ...
 
 struct SearchMissDiagnosis {
   SearchMiss cause = SearchMiss::None;
