@@ -62,7 +62,8 @@ nlohmann::json graspJson(const Grasp& g, const GraspParams& p) {
         {"torque", num(t.torque)},
         {"jaw", num(t.jaw)},
         {"range", num(t.range)},
-        {"ends", num(t.ends)}}},
+        {"ends", num(t.ends)},
+        {"gap", num(t.gap)}}},
       {"rectangle", rectangleJson(graspRectangle(g.p1_px, g.p2_px, p.clearance_px, p.finger_width_px,
                                                  p.min_opening_px, p.max_opening_px))},
   };

@@ -47,7 +47,7 @@ const std::map<std::string, std::string>& aliases() {
 
 struct SearchOptions {
   std::vector<std::string> images;
-  std::string json, overlay;
+  std::string json, overlay, mask;
   long repeat = 1, jobs = 0, top_k = 5;
   bool repeat_given = false, exhaustive = false, no_holes = false, all_grasps = false;
   std::unique_ptr<ParameterOptions> params;
@@ -80,6 +80,15 @@ void writeOverlay(const std::string& path, const cv::Mat& image, const Perceptio
   writeFileAtomic(path, std::string(buf.begin(), buf.end()));
 }
 
+/// The segmentation's binary mask (255 = object class), as the binary viewer shows it.
+void writeMask(const std::string& path, const PerceptionResult& per) {
+  if (per.binarization.mask.empty()) throw InputError(path, "no mask to write: the image was not segmented");
+  std::vector<uchar> buf;
+  if (!encodeImageBytes(".png", per.binarization.mask, buf))
+    throw InputError(path, "cannot encode the mask as PNG");
+  writeFileAtomic(path, std::string(buf.begin(), buf.end()));
+}
+
 /// The parameter set of a search command line.
 ParameterSet commandParameters(const SearchOptions& opt) {
   ParameterSet set = searchParameters();
@@ -92,6 +101,7 @@ ParameterSet commandParameters(const SearchOptions& opt) {
 /// Several images or folders: one JSON line per image, in order, computed on --jobs threads.
 int runBatchSearch(const SearchOptions& opt) {
   if (!opt.overlay.empty()) throw UsageError("--overlay takes one IMAGE, not a batch");
+  if (!opt.mask.empty()) throw UsageError("--mask takes one IMAGE, not a batch");
   if (opt.top_k < 0 || opt.top_k > 1000000)
     throw UsageError("--top-k expects an integer >= 0, got " + std::to_string(opt.top_k));
   const ParameterSet set = commandParameters(opt);
@@ -176,6 +186,7 @@ int runSearch(const SearchOptions& opt) {
   j["time_us"] = median_us;
   if (!opt.json.empty()) writeOutput(opt.json, j.dump(2) + "\n");
   if (!opt.overlay.empty()) writeOverlay(opt.overlay, image, per, search, opt.all_grasps);
+  if (!opt.mask.empty()) writeMask(opt.mask, per);
   if (opt.json.empty()) {
     std::cout << image_path << ": " << j["status"].get<std::string>() << " ("
               << j["grasp_status"].get<std::string>() << "), " << per.objects.size() << " objects, "
@@ -197,6 +208,8 @@ Runner defineSearch(CLI::App& app) {
       ->check(integerText());
   app.add_option("--json", o->json, "write the result as JSON to FILE (- for stdout)")->type_name("FILE|-");
   app.add_option("--overlay", o->overlay, "draw the contours and the selected grasp on the image, write PNG")
+      ->type_name("FILE.png");
+  app.add_option("--mask", o->mask, "write the segmentation's binary mask (255 = object class) as PNG")
       ->type_name("FILE.png");
   app.add_flag("--all-grasps", o->all_grasps,
                "with --overlay: draw every candidate, not only the selected; batch: write every candidate");

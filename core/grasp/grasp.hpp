@@ -108,10 +108,11 @@ struct GraspParams {
   double quality_weight_alpha = 1, quality_weight_beta = 1, quality_weight_gamma = 1;
   double quality_weight_opening = 0;
   double quality_weight_torque = 1, quality_weight_jaw = 1, quality_weight_range = 1, quality_weight_ends = 1;
-
+  double quality_weight_gap = 1;
   QualityWeights weights() const {
-    return {quality_weight_alpha,  quality_weight_beta, quality_weight_gamma, quality_weight_opening,
-            quality_weight_torque, quality_weight_jaw,  quality_weight_range, quality_weight_ends};
+    return {quality_weight_alpha,   quality_weight_beta,   quality_weight_gamma,
+            quality_weight_opening, quality_weight_torque, quality_weight_jaw,
+            quality_weight_range,   quality_weight_ends,   quality_weight_gap};
   }
   /// Sets the quality_weight_* fields to `w`.
   void setWeights(const QualityWeights& w);

@@ -71,6 +71,9 @@ const ParamTable<GraspParams>& GraspParams::table() {
                   "custom: weight of the pre-grasp opening / max_opening_px (gripper range used)"),
           F::real("quality_weight_ends", &P::quality_weight_ends, 0, 1000, "",
                   "custom: weight of the nearness of the grasp centre to the object's ends (major axis)"),
+          F::real("quality_weight_gap", &P::quality_weight_gap, 0, 1000, "",
+                  "custom: weight of the share of the jaws' closing segment over a gap (squeeze) or over "
+                  "material (expansion)"),
       },
       checkOpening);
   return t;
@@ -92,6 +95,7 @@ void GraspParams::setWeights(const QualityWeights& w) {
   quality_weight_jaw = w.jaw;
   quality_weight_range = w.range;
   quality_weight_ends = w.ends;
+  quality_weight_gap = w.gap;
 }
 void GraspParams::toParameters(ParameterSet& p) const { table().toParameters(*this, p); }
 

@@ -11,9 +11,9 @@ namespace gw {
 QualityWeights presetWeights(QualityPreset p, const QualityWeights& custom) {
   switch (p) {
     case QualityPreset::Default:  // no opening term: it favours the shortest grasp (tips)
-      return QualityWeights{1, 1, 1, 0, 1, 1, 1, 1};
+      return QualityWeights{1, 1, 1, 0, 1, 1, 1, 1, 1};
     case QualityPreset::Thesis:
-      return QualityWeights{1, 1, 1, 0.25, 0, 0, 0, 0};
+      return QualityWeights{1, 1, 1, 0.25, 0, 0, 0, 0, 0};
     case QualityPreset::Custom:
       return custom;
   }
@@ -27,6 +27,7 @@ QualityFrame qualityFrame(const ObjectDescription& obj) {
   f.inv_sqrt_area = m.area_px2 > 0 ? 1.0 / std::sqrt(m.area_px2) : 1.0;
   f.gyration_radius_px = m.area_px2 > 0 ? std::max(1e-9, std::sqrt((m.mu20 + m.mu02) / m.area_px2)) : 1.0;
   f.major_axis = {std::cos(m.theta_min_rad), std::sin(m.theta_min_rad)};
+  f.contours = &obj.contours;
   if (obj.empty()) return f;
   double lo = 1e300, hi = -1e300;
   for (const cv::Point2d& p : obj.external().points) {
@@ -49,6 +50,52 @@ void gripperTerms(cv::Point2d p1, cv::Point2d p2, double fit1_px, double fit2_px
   t.range = (std::sqrt(d.dot(d)) + 2.0 * clearance_px) / std::max(1e-9, usable);
   const double s = arm.dot(f.major_axis), half = 0.5 * (f.major_hi_px - f.major_lo_px);
   t.ends = std::clamp(1.0 - std::min(s - f.major_lo_px, f.major_hi_px - s) / std::max(1e-9, half), 0.0, 1.0);
+}
+
+namespace {
+
+/// Even-odd inside test of q against every contour (holes included).
+bool insideObject(cv::Point2d q, const std::vector<Contour>& contours) {
+  bool in = false;
+  for (const Contour& c : contours) {
+    const std::size_t n = c.points.size();
+    for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+      const cv::Point2d &a = c.points[i], &b = c.points[j];
+      if ((a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) * (b.x - a.x) / (b.y - a.y)) in = !in;
+    }
+  }
+  return in;
+}
+
+}  // namespace
+
+double gapFraction(cv::Point2d p1, cv::Point2d p2, const std::vector<Contour>& contours, bool squeezing) {
+  const cv::Point2d d = p2 - p1;
+  const double len2 = d.dot(d);
+  if (!(len2 > 0)) return 0.0;
+  // Parameters t in (0, 1) where the segment crosses a contour edge; the contacts' own
+  // edges (within half a pixel of either end) are not crossings.
+  const double eps = 0.5 / std::sqrt(len2);
+  std::vector<double> ts{0.0, 1.0};
+  for (const Contour& c : contours) {
+    const std::size_t n = c.points.size();
+    for (std::size_t i = 0, j = n - 1; i < n && n > 1; j = i++) {
+      const cv::Point2d a = c.points[j], e = c.points[i] - a, w = a - p1;
+      const double den = d.x * e.y - d.y * e.x;
+      if (den == 0) continue;
+      const double t = (w.x * e.y - w.y * e.x) / den, s = (w.x * d.y - w.y * d.x) / den;
+      if (t > eps && t < 1 - eps && s >= 0 && s < 1) ts.push_back(t);
+    }
+  }
+  std::sort(ts.begin(), ts.end());
+  double wrong = 0;
+  for (std::size_t k = 1; k < ts.size(); ++k) {
+    const double a = ts[k - 1], b = ts[k];
+    if (b - a <= 0) continue;
+    const bool in = insideObject(p1 + d * (0.5 * (a + b)), contours);
+    if (in != squeezing) wrong += b - a;
+  }
+  return std::clamp(wrong, 0.0, 1.0);
 }
 
 std::vector<double> flatRunFits(const std::vector<double>& curv, double alpha_deg, double spacing) {

@@ -22,8 +22,18 @@
 //              (s = projection of m on the major (minimum-inertia) axis,
 //              [s_lo, s_hi] the object's extent along it: 0 in the middle,
 //              1 at an end)
+//   Q_gap    = share of the segment p1 p2 that is not what the jaws close
+//              over: free space (hole or outside) for a squeezing grasp,
+//              object for an expansion grasp (gapFraction(): exact, from the
+//              segment's crossings with every contour). A squeeze across a
+//              ladder's whole width over a hole, or across a mug and its
+//              handle, is worse than one across a single rail or the body.
+//              evaluateMeasures() computes it for stable pairs only (the
+//              others rank by their failures first); the search's cheap score
+//              leaves it out and adds it to each region pair's refined grasp.
 //
 // Presets (parameter quality_preset): "default" = all terms, weight 1 each,
+// Q_gap included,
 // Q_open 0 (no tie-break towards short grasps on tips); "thesis" =
 // w_alpha = w_beta = w_gamma = 1, w_open = 0.25, new terms 0 (the project's
 // behaviour before these terms); "custom" = the quality_weight_* parameters.
@@ -46,6 +56,7 @@ constexpr const auto& enumTable(QualityPreset) { return kQualityPresetTable; }
 struct QualityWeights {
   double alpha = 1, beta = 1, gamma = 1, opening = 1;
   double torque = 1, jaw = 1, range = 1, ends = 1;
+  double gap = 1;
 };
 /// The weights of a preset (Custom: the argument returned unchanged).
 QualityWeights presetWeights(QualityPreset p, const QualityWeights& custom = {});
@@ -54,9 +65,10 @@ QualityWeights presetWeights(QualityPreset p, const QualityWeights& custom = {})
 struct QualityFrame {
   cv::Point2d centroid_px;
   double gyration_radius_px = 1;
-  double inv_sqrt_area = 1;                  ///< 1 / sqrt(area), 1/px
-  cv::Point2d major_axis{1, 0};              ///< unit e_min
-  double major_lo_px = -1, major_hi_px = 1;  ///< extent of the external contour along e_min, from c
+  double inv_sqrt_area = 1;                        ///< 1 / sqrt(area), 1/px
+  cv::Point2d major_axis{1, 0};                    ///< unit e_min
+  double major_lo_px = -1, major_hi_px = 1;        ///< extent of the external contour along e_min, from c
+  const std::vector<Contour>* contours = nullptr;  ///< the object's contours (Q_gap), owned by the object
 };
 QualityFrame qualityFrame(const ObjectDescription& obj);
 
@@ -64,15 +76,21 @@ QualityFrame qualityFrame(const ObjectDescription& obj);
 struct QualityTerms {
   double alpha = 0, beta = 0, gamma = 0, opening = 0;
   double torque = 0, jaw = 0, range = 0, ends = 0;
+  double gap = 0;
   double total(const QualityWeights& w) const {
     return w.alpha * alpha + w.beta * beta + w.gamma * gamma + w.opening * opening + w.torque * torque +
-           w.jaw * jaw + w.range * range + w.ends * ends;
+           w.jaw * jaw + w.range * range + w.ends * ends + w.gap * gap;
   }
 };
 
 /// The four new terms of contacts p1, p2 (formulas above).
 void gripperTerms(cv::Point2d p1, cv::Point2d p2, double fit1_px, double fit2_px, const QualityFrame& f,
                   double finger_width_px, double clearance_px, double max_opening_px, QualityTerms& t);
+
+/// Q_gap (formula above): the share (0-1) of the open segment p1 p2 inside the
+/// object (even-odd over `contours`, holes included) when !squeezing, outside
+/// it when squeezing. O(contour points x (crossings + 1)).
+double gapFraction(cv::Point2d p1, cv::Point2d p2, const std::vector<Contour>& contours, bool squeezing);
 
 /// Q_jaw's fit_i for every point of a contour from its curvature angles (deg):
 /// (2 min(left, right) + 1) spacing_px, left/right = consecutive points with

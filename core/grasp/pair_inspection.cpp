@@ -60,7 +60,8 @@ PairInspection inspectPair(const ObjectDescription& obj, LocationCoord p1, Locat
                                     {"torque", &GraspParams::quality_weight_torque, &QualityTerms::torque},
                                     {"jaw", &GraspParams::quality_weight_jaw, &QualityTerms::jaw},
                                     {"range", &GraspParams::quality_weight_range, &QualityTerms::range},
-                                    {"ends", &GraspParams::quality_weight_ends, &QualityTerms::ends}};
+                                    {"ends", &GraspParams::quality_weight_ends, &QualityTerms::ends},
+                                    {"gap", &GraspParams::quality_weight_gap, &QualityTerms::gap}};
   for (const Term& t : kTerms) {
     QualityTermValue v;
     v.name = t.name;

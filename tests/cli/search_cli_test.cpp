@@ -168,6 +168,23 @@ TEST_F(SearchCli, OverlayAndRepeat) {
   EXPECT_GT(us, 0);
 }
 
+TEST_F(SearchCli, MaskIsTheSegmentationAndIsRefusedInABatch) {
+  const std::string mask = dir_ + "/mask.png";
+  const auto r = cli({"search", rect_, "--mask", mask});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const cv::Mat m = cv::imread(mask, cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(m.empty());
+  ASSERT_EQ(m.type(), CV_8UC1);
+  EXPECT_EQ(m.size(), cv::Size(320, 240));
+  // The bright 150 x 60 rectangle is the object: 255 inside, 0 far outside.
+  EXPECT_EQ(m.at<uchar>(120, 160), 255);
+  EXPECT_EQ(m.at<uchar>(5, 5), 0);
+  EXPECT_NEAR(cv::countNonZero(m), 150 * 60, 0.03 * 150 * 60);
+  const auto b = cli({"search", rect_, rect_, "--mask", mask});
+  EXPECT_NE(b.code, 0);
+  EXPECT_NE(b.err.find("--mask takes one IMAGE"), std::string::npos) << b.err;
+}
+
 TEST_F(SearchCli, SampleImagesAreProcessed) {
   const std::string samples = gw::test::sourceDir() + "/samples/images";
   if (!std::filesystem::is_directory(samples)) GTEST_SKIP() << "no samples/images";

@@ -199,7 +199,7 @@ TEST(PairInspection, NumbersAreTheCoreEvaluationsAndTermsSumToTheQuality) {
   double sum = 0;
   for (const auto& t : in.terms) sum += t.contribution;
   EXPECT_NEAR(sum, e.quality, 1e-9);
-  ASSERT_EQ(in.terms.size(), 8u);  // alpha, beta, gamma, opening and the gripper terms (grasp_quality.hpp)
+  ASSERT_EQ(in.terms.size(), 9u);  // alpha, beta, gamma, opening and the gripper terms (grasp_quality.hpp)
   EXPECT_EQ(in.terms[4].name, "torque");
   EXPECT_NEAR(in.terms[4].term, e.terms.torque, 1e-12);
   EXPECT_NEAR(in.terms[2].term, e.gamma_px / prm.gamma_px, 1e-12);

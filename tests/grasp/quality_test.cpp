@@ -41,8 +41,8 @@ TEST(GripperTerms, TorqueEndsRangeAndJawKnownAnswers) {
 TEST(QualityPresets, ThesisIsTheOldWeightingDefaultAddsTheGripperTerms) {
   const QualityWeights th = presetWeights(QualityPreset::Thesis), df = presetWeights(QualityPreset::Default);
   EXPECT_EQ(th.opening, 0.25);
-  EXPECT_EQ(th.torque + th.jaw + th.range + th.ends, 0);
-  EXPECT_EQ(df.torque * df.jaw * df.range * df.ends, 1);
+  EXPECT_EQ(th.torque + th.jaw + th.range + th.ends + th.gap, 0);
+  EXPECT_EQ(df.torque * df.jaw * df.range * df.ends * df.gap, 1);
   EXPECT_EQ(df.opening, 0);  // the struct's default too
   EXPECT_EQ(GraspParams{}.weights().opening, df.opening);
   QualityWeights custom;
@@ -92,6 +92,66 @@ TEST(GripperTerms, FlatRunFitsCountBothSidesAndWrap) {
   EXPECT_DOUBLE_EQ(fit[5], (2 * 0 + 1) * 2.0);  // its left neighbour (4) is not flat
   EXPECT_DOUBLE_EQ(fit[9], (2 * 4 + 1) * 2.0);  // 4 flat on the left (5..8), 4 on the right (0..3)
   EXPECT_DOUBLE_EQ(fit[0], (2 * 3 + 1) * 2.0);  // right: 1, 2, 3 -> 3
+}
+
+}  // namespace
+}  // namespace gw
+
+namespace gw {
+namespace {
+
+/// Axis-aligned box [u0, u1] x [v0, v1] as a polygon.
+std::vector<cv::Point2d> box(double u0, double v0, double u1, double v1) {
+  return {{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}};
+}
+
+TEST(GapFraction, KnownAnswersOnASquareRing) {
+  // Outer 200 x 200 around (200, 200), hole 100 x 100: the rim is 50 px wide.
+  const ObjectDescription ring = test::makeObject(box(100, 100, 300, 300), {box(150, 150, 250, 250)});
+  const auto& c = ring.contours;
+  EXPECT_NEAR(gapFraction({100, 200}, {300, 200}, c, true), 0.5, 1e-9);   // squeeze across the hole
+  EXPECT_NEAR(gapFraction({100, 200}, {150, 200}, c, true), 0.0, 1e-9);   // squeeze across the rim
+  EXPECT_NEAR(gapFraction({150, 200}, {250, 200}, c, false), 0.0, 1e-9);  // expansion inside the hole
+  EXPECT_NEAR(gapFraction({100, 200}, {300, 200}, c, false), 0.5, 1e-9);  // "expansion" over the rims
+  EXPECT_NEAR(gapFraction({120, 120}, {280, 280}, c, true), 100.0 / 160.0, 1e-9);  // diagonal, hole 150-250
+  EXPECT_EQ(gapFraction({100, 200}, {100, 200}, c, true), 0.0);                    // degenerate segment
+}
+
+/// A ladder 400 x 140 (u from 100 to 500): rails 20 px thick, 4 rungs 20 px wide, the centroid
+/// (300, 200) in the middle hole -- the shape of the Jacquard ladder views.
+ObjectDescription ladder() {
+  return test::makeObject(box(100, 130, 500, 270),
+                          {box(120, 150, 230, 250), box(250, 150, 350, 250), box(370, 150, 480, 250)});
+}
+
+/// The best stable squeezing grasp (what a gripper that only closes, e.g. Jacquard's, can do).
+const Grasp* bestSqueeze(const GraspSearchResult& r) {
+  for (const Grasp& g : r.grasps)
+    if (g.type == GraspType::Squeezing && g.eval.stable()) return &g;
+  return nullptr;
+}
+
+TEST(QualityPresets, DefaultSqueezesOneRailOfALadderNotItsWholeWidthOverAHole) {
+  const ObjectDescription o = ladder();
+  const GraspSearchResult r = GraspSearch(GraspParams{}).search(o);
+  const Grasp* g = bestSqueeze(r);
+  ASSERT_NE(g, nullptr) << r.message;
+  EXPECT_NEAR(g->eval.opening_px, 20, 2) << g->p1_px << " " << g->p2_px;
+  EXPECT_NEAR(g->eval.terms.gap, 0, 1e-9);
+  EXPECT_NEAR(g->eval.quality, g->eval.terms.total(GraspParams{}.weights()), 1e-9);
+  // An expansion grasp inside the middle hole closes over nothing: no gap either.
+  ASSERT_NE(r.selectedGrasp(), nullptr);
+  if (r.selectedGrasp()->type == GraspType::Expansion)
+    EXPECT_NEAR(r.selectedGrasp()->eval.terms.gap, 0, 1e-9);
+  // Without the term, the squeeze across the whole width (over the middle hole) wins:
+  // its centre is the centroid, and a share 100 / 140 of its closing segment is a gap.
+  GraspParams no_gap;
+  no_gap.quality_weight_gap = 0;
+  const Grasp* w = bestSqueeze(GraspSearch(no_gap).search(o));
+  ASSERT_NE(w, nullptr);
+  EXPECT_NEAR(w->eval.opening_px, 140, 2);
+  EXPECT_EQ(w->eval.terms.gap, 0);  // not computed at weight 0
+  EXPECT_NEAR(gapFraction(w->p1_px, w->p2_px, o.contours, true), 100.0 / 140, 0.01);
 }
 
 }  // namespace
