@@ -5,12 +5,45 @@
 #include <QLabel>
 #include <QTableView>
 #include <QVBoxLayout>
+#include <iterator>
 
 namespace gw::widgets {
 
+namespace {
+
+/// The terms of the global quality (grasp_quality.hpp), one column each after "quality".
+struct TermColumn {
+  const char* header;  // shown
+  const char* csv;     // CSV column
+  double QualityTerms::*value;
+};
+constexpr TermColumn kTermColumns[] = {
+    {"Q α", "q_alpha", &QualityTerms::alpha},      {"Q β", "q_beta", &QualityTerms::beta},
+    {"Q γ", "q_gamma", &QualityTerms::gamma},      {"Q open", "q_opening", &QualityTerms::opening},
+    {"torque", "q_torque", &QualityTerms::torque}, {"jaw", "q_jaw", &QualityTerms::jaw},
+    {"range", "q_range", &QualityTerms::range},    {"ends", "q_ends", &QualityTerms::ends},
+    {"gap", "q_gap", &QualityTerms::gap}};
+constexpr int kTermCount = static_cast<int>(std::size(kTermColumns));
+
+}  // namespace
+
 class GraspTableModel : public QAbstractTableModel {
  public:
-  enum Col { Rank, Type, A1, A2, B1, B2, G, Open, Quality, Failed, NCols };
+  // Quality, then one column per term (kTermColumns), then the failing criteria.
+  enum Col {
+    Rank,
+    Type,
+    A1,
+    A2,
+    B1,
+    B2,
+    G,
+    Open,
+    Quality,
+    FirstTerm,
+    Failed = FirstTerm + kTermCount,
+    NCols
+  };
   std::shared_ptr<const FrameResult> frame;
   int selected = -1;
 
@@ -22,9 +55,10 @@ class GraspTableModel : public QAbstractTableModel {
 
   QVariant headerData(int s, Qt::Orientation o, int role) const override {
     if (o != Qt::Horizontal || role != Qt::DisplayRole) return {};
-    static const char* h[] = {"#",      "type",   "α1 (°)",       "α2 (°)",  "β1 (°)",
-                              "β2 (°)", "γ (px)", "opening (px)", "quality", "failing criteria"};
-    return QString::fromUtf8(h[s]);
+    static const char* h[] = {"#",      "type",   "α1 (°)",       "α2 (°)", "β1 (°)",
+                              "β2 (°)", "γ (px)", "opening (px)", "quality"};
+    if (s >= FirstTerm && s < Failed) return QString::fromUtf8(kTermColumns[s - FirstTerm].header);
+    return QString::fromUtf8(s == Failed ? "failing criteria" : h[s]);
   }
 
   static bool failed(const GraspEvaluation& e, Criterion c) {
@@ -59,10 +93,12 @@ class GraspTableModel : public QAbstractTableModel {
           return QString::number(e.quality, 'f', 3);
         case Failed:
           return e.failed_count ? QString::fromStdString(e.reasons()) : QStringLiteral("stable");
+        default:
+          if (c >= FirstTerm && c < Failed)
+            return QString::number(e.terms.*(kTermColumns[c - FirstTerm].value), 'f', 3);
       }
     }
-    if (role == Qt::TextAlignmentRole && c >= A1 && c <= Quality)
-      return int(Qt::AlignRight | Qt::AlignVCenter);
+    if (role == Qt::TextAlignmentRole && c >= A1 && c < Failed) return int(Qt::AlignRight | Qt::AlignVCenter);
     const bool bad = (c == A1 && failed(e, Criterion::Alpha1)) || (c == A2 && failed(e, Criterion::Alpha2)) ||
                      (c == B1 && failed(e, Criterion::Beta1)) || (c == B2 && failed(e, Criterion::Beta2)) ||
                      (c == G && failed(e, Criterion::Gamma)) ||
@@ -148,7 +184,9 @@ int GraspTable::rowCount() const { return model_->rowCount(); }
 QString GraspTable::toCsv() const {
   QString out =
       "rank,type,alpha1_deg,alpha2_deg,beta1_deg,beta2_deg,gamma_px,opening_px,quality,failed,p1_u,p1_v,p2_u,"
-      "p2_v\n";
+      "p2_v";
+  for (const TermColumn& t : kTermColumns) out += QStringLiteral(",") + QString::fromLatin1(t.csv);
+  out += "\n";
   if (!model_->grasps()) return out;
   int i = 0;
   for (const Grasp& g : *model_->grasps()) {
@@ -167,7 +205,10 @@ QString GraspTable::toCsv() const {
                .arg(g.p1_px.x)
                .arg(g.p1_px.y)
                .arg(g.p2_px.x)
-               .arg(g.p2_px.y);
+               .arg(g.p2_px.y)
+               .chopped(1);
+    for (const TermColumn& t : kTermColumns) out += QStringLiteral(",%1").arg(e.terms.*(t.value));
+    out += "\n";
   }
   return out;
 }

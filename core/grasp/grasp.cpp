@@ -91,8 +91,8 @@ GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1,
   if (frame)
     gripperTerms(p1, p2, fit1_px, fit2_px, *frame, prm.finger_width_px, prm.clearance_px, prm.max_opening_px,
                  t);
-  if (frame && frame->contours && prm.quality_weight_gap != 0 && e.failed_count == 0)
-    t.gap = gapFraction(p1, p2, *frame->contours, e.type == GraspType::Squeezing);
+  if (frame && frame->gap_index && prm.quality_weight_gap != 0 && e.failed_count == 0)
+    t.gap = gapFraction(p1, p2, *frame->gap_index, e.type == GraspType::Squeezing);
   e.quality = t.total(prm.weights());
   return e;
 }

@@ -5,6 +5,7 @@
 
 #include "common/cyclic_index.hpp"
 #include "common/error.hpp"
+#include "common/geometry.hpp"
 
 namespace gw {
 
@@ -27,7 +28,7 @@ QualityFrame qualityFrame(const ObjectDescription& obj) {
   f.inv_sqrt_area = m.area_px2 > 0 ? 1.0 / std::sqrt(m.area_px2) : 1.0;
   f.gyration_radius_px = m.area_px2 > 0 ? std::max(1e-9, std::sqrt((m.mu20 + m.mu02) / m.area_px2)) : 1.0;
   f.major_axis = {std::cos(m.theta_min_rad), std::sin(m.theta_min_rad)};
-  f.contours = &obj.contours;
+  f.gap_index = std::make_shared<const GapIndex>(gapIndex(obj.contours));
   if (obj.empty()) return f;
   double lo = 1e300, hi = -1e300;
   for (const cv::Point2d& p : obj.external().points) {
@@ -54,17 +55,33 @@ void gripperTerms(cv::Point2d p1, cv::Point2d p2, double fit1_px, double fit2_px
 
 namespace {
 
-/// Even-odd inside test of q against every contour (holes included).
-bool insideObject(cv::Point2d q, const std::vector<Contour>& contours) {
-  bool in = false;
-  for (const Contour& c : contours) {
-    const std::size_t n = c.points.size();
-    for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-      const cv::Point2d &a = c.points[i], &b = c.points[j];
-      if ((a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) * (b.x - a.x) / (b.y - a.y)) in = !in;
-    }
+/// Parameter t of the segment p1 + t d where it crosses edge (a, a + e), or -1.
+inline double crossingT(cv::Point2d p1, cv::Point2d d, cv::Point2d a, cv::Point2d b) {
+  const cv::Point2d e = b - a, w = a - p1;
+  const double den = d.x * e.y - d.y * e.x;
+  if (den == 0) return -1;
+  const double t = (w.x * e.y - w.y * e.x) / den, s = (w.x * d.y - w.y * d.x) / den;
+  return s >= 0 && s < 1 ? t : -1;
+}
+
+/// Whether the ray from q towards +u crosses edge (a, b) (even-odd rule).
+inline bool rayCrosses(cv::Point2d q, cv::Point2d a, cv::Point2d b) {
+  return (a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) * (b.x - a.x) / (b.y - a.y);
+}
+
+/// Sums the lengths (in t) of the intervals between consecutive crossings `ts` (which
+/// hold 0 and 1) whose midpoint's side (inside(q)) is not what the jaws close over.
+template <class Inside>
+double wrongShare(cv::Point2d p1, cv::Point2d d, std::vector<double>& ts, bool squeezing,
+                  const Inside& inside) {
+  std::sort(ts.begin(), ts.end());
+  double wrong = 0;
+  for (std::size_t k = 1; k < ts.size(); ++k) {
+    const double a = ts[k - 1], b = ts[k];
+    if (b - a <= 0) continue;
+    if (inside(p1 + d * (0.5 * (a + b))) != squeezing) wrong += b - a;
   }
-  return in;
+  return std::clamp(wrong, 0.0, 1.0);
 }
 
 }  // namespace
@@ -73,28 +90,104 @@ double gapFraction(cv::Point2d p1, cv::Point2d p2, const std::vector<Contour>& c
   const cv::Point2d d = p2 - p1;
   const double len2 = d.dot(d);
   if (!(len2 > 0)) return 0.0;
-  // Parameters t in (0, 1) where the segment crosses a contour edge; the contacts' own
-  // edges (within half a pixel of either end) are not crossings.
+  // Crossings at t in (0, 1); the contacts' own edges (within half a pixel of either end) are not.
   const double eps = 0.5 / std::sqrt(len2);
   std::vector<double> ts{0.0, 1.0};
-  for (const Contour& c : contours) {
-    const std::size_t n = c.points.size();
-    for (std::size_t i = 0, j = n - 1; i < n && n > 1; j = i++) {
-      const cv::Point2d a = c.points[j], e = c.points[i] - a, w = a - p1;
-      const double den = d.x * e.y - d.y * e.x;
-      if (den == 0) continue;
-      const double t = (w.x * e.y - w.y * e.x) / den, s = (w.x * d.y - w.y * d.x) / den;
-      if (t > eps && t < 1 - eps && s >= 0 && s < 1) ts.push_back(t);
+  for (const Contour& c : contours)
+    for (std::size_t i = 0, j = c.points.size() - 1; i < c.points.size() && c.points.size() > 1; j = i++)
+      if (const double t = crossingT(p1, d, c.points[j], c.points[i]); t > eps && t < 1 - eps)
+        ts.push_back(t);
+  return wrongShare(p1, d, ts, squeezing, [&](cv::Point2d q) {
+    bool in = false;
+    for (const Contour& c : contours)
+      for (std::size_t i = 0, j = c.points.size() - 1; i < c.points.size(); j = i++)
+        in = in != rayCrosses(q, c.points[i], c.points[j]);
+    return in;
+  });
+}
+
+GapIndex gapIndex(const std::vector<Contour>& contours) {
+  GapIndex g;
+  g.contours = &contours;
+  for (std::size_t c = 0; c < contours.size(); ++c) {
+    const auto& pts = contours[c].points;
+    const int n = static_cast<int>(pts.size());
+    if (n < 2) continue;
+    for (int first = 0; first < n; first += GapIndex::kGapChunk) {
+      GapIndex::Chunk k{
+          static_cast<int>(c), first, std::min(n, first + GapIndex::kGapChunk), 1e300, -1e300, 1e300, -1e300};
+      for (int i = first - 1; i < k.last; ++i) {
+        const cv::Point2d& p = pts[static_cast<std::size_t>(wrapIndex(i, n))];
+        k.u_lo = std::min(k.u_lo, p.x), k.u_hi = std::max(k.u_hi, p.x);
+        k.v_lo = std::min(k.v_lo, p.y), k.v_hi = std::max(k.v_hi, p.y);
+      }
+      g.chunks.push_back(k);
     }
   }
-  std::sort(ts.begin(), ts.end());
-  double wrong = 0;
-  for (std::size_t k = 1; k < ts.size(); ++k) {
-    const double a = ts[k - 1], b = ts[k];
-    if (b - a <= 0) continue;
-    const bool in = insideObject(p1 + d * (0.5 * (a + b)), contours);
-    if (in != squeezing) wrong += b - a;
+  return g;
+}
+
+namespace {
+
+/// Whether the chunk's box lies wholly on one side of the line through p1 with direction d.
+inline bool boxOffLine(const GapIndex::Chunk& k, cv::Point2d p1, cv::Point2d d) {
+  const double c[4] = {cross(d, cv::Point2d(k.u_lo, k.v_lo) - p1), cross(d, cv::Point2d(k.u_hi, k.v_lo) - p1),
+                       cross(d, cv::Point2d(k.u_lo, k.v_hi) - p1),
+                       cross(d, cv::Point2d(k.u_hi, k.v_hi) - p1)};
+  return (c[0] > 0 && c[1] > 0 && c[2] > 0 && c[3] > 0) || (c[0] < 0 && c[1] < 0 && c[2] < 0 && c[3] < 0);
+}
+
+}  // namespace
+
+double gapFraction(cv::Point2d p1, cv::Point2d p2, const GapIndex& index, bool squeezing) {
+  const cv::Point2d d = p2 - p1;
+  const double len2 = d.dot(d);
+  if (!(len2 > 0) || !index.contours) return 0.0;
+  const double eps = 0.5 / std::sqrt(len2);
+  const double u_lo = std::min(p1.x, p2.x), u_hi = std::max(p1.x, p2.x), v_lo = std::min(p1.y, p2.y),
+               v_hi = std::max(p1.y, p2.y);
+  const auto& cs = *index.contours;
+  auto edge = [&](const GapIndex::Chunk& k, int i) {
+    const auto& pts = cs[static_cast<std::size_t>(k.contour)].points;
+    const int n = static_cast<int>(pts.size());
+    return std::pair<const cv::Point2d&, const cv::Point2d&>(
+        pts[static_cast<std::size_t>(i)], pts[static_cast<std::size_t>(i > 0 ? i - 1 : n - 1)]);
+  };
+  std::vector<double> ts{0.0, 1.0};
+  for (const GapIndex::Chunk& k : index.chunks) {
+    if (k.u_hi < u_lo || k.u_lo > u_hi || k.v_hi < v_lo || k.v_lo > v_hi || boxOffLine(k, p1, d)) continue;
+    for (int i = k.first; i < k.last; ++i) {
+      const auto [b, a] = edge(k, i);
+      if (const double t = crossingT(p1, d, a, b); t > eps && t < 1 - eps) ts.push_back(t);
+    }
   }
+  auto inside = [&](cv::Point2d q) {
+    bool in = false;
+    for (const GapIndex::Chunk& k : index.chunks) {
+      if (q.y < k.v_lo || q.y >= k.v_hi || q.x >= k.u_hi) continue;  // no edge can cross the ray
+      for (int i = k.first; i < k.last; ++i) {
+        const auto [b, a] = edge(k, i);
+        in = in != rayCrosses(q, b, a);
+      }
+    }
+    return in;
+  };
+  std::sort(ts.begin(), ts.end());
+  // Even-odd: the side flips at each crossing. Two ray tests (first and last interval) check
+  // it; a segment that touches a vertex or runs along an edge breaks it: every interval is
+  // then tested on its own, as the reference does.
+  std::vector<double> iv;  // interval bounds without empty intervals
+  for (double t : ts)
+    if (iv.empty() || t > iv.back()) iv.push_back(t);
+  const std::size_t m = iv.size() - 1;  // intervals
+  if (m == 0) return 0.0;
+  const bool first_in = inside(p1 + d * (0.5 * (iv[0] + iv[1])));
+  const bool last_in = inside(p1 + d * (0.5 * (iv[m - 1] + iv[m])));
+  if (first_in != (last_in != ((m - 1) % 2 == 1))) return wrongShare(p1, d, ts, squeezing, inside);
+  double wrong = 0;
+  bool in = first_in;
+  for (std::size_t k = 0; k < m; ++k, in = !in)
+    if (in != squeezing) wrong += iv[k + 1] - iv[k];
   return std::clamp(wrong, 0.0, 1.0);
 }
 

@@ -28,15 +28,16 @@
 //              segment's crossings with every contour). A squeeze across a
 //              ladder's whole width over a hole, or across a mug and its
 //              handle, is worse than one across a single rail or the body.
-//              evaluateMeasures() computes it for stable pairs only (the
-//              others rank by their failures first); the search's cheap score
-//              leaves it out and adds it to each region pair's refined grasp.
+//              It is computed for stable pairs only (the others rank by their
+//              failures first), and by the search only for a pair that would
+//              beat its rival without it (the term is >= 0: exact, lazily).
 //
 // Presets (parameter quality_preset): "default" = all terms, weight 1 each,
 // Q_gap included,
 // Q_open 0 (no tie-break towards short grasps on tips); "thesis" =
 // w_alpha = w_beta = w_gamma = 1, w_open = 0.25, new terms 0 (the project's
 // behaviour before these terms); "custom" = the quality_weight_* parameters.
+#include <memory>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -65,10 +66,10 @@ QualityWeights presetWeights(QualityPreset p, const QualityWeights& custom = {})
 struct QualityFrame {
   cv::Point2d centroid_px;
   double gyration_radius_px = 1;
-  double inv_sqrt_area = 1;                        ///< 1 / sqrt(area), 1/px
-  cv::Point2d major_axis{1, 0};                    ///< unit e_min
-  double major_lo_px = -1, major_hi_px = 1;        ///< extent of the external contour along e_min, from c
-  const std::vector<Contour>* contours = nullptr;  ///< the object's contours (Q_gap), owned by the object
+  double inv_sqrt_area = 1;                          ///< 1 / sqrt(area), 1/px
+  cv::Point2d major_axis{1, 0};                      ///< unit e_min
+  double major_lo_px = -1, major_hi_px = 1;          ///< extent of the external contour along e_min, from c
+  std::shared_ptr<const struct GapIndex> gap_index;  ///< Q_gap's index of the object's contours
 };
 QualityFrame qualityFrame(const ObjectDescription& obj);
 
@@ -90,7 +91,24 @@ void gripperTerms(cv::Point2d p1, cv::Point2d p2, double fit1_px, double fit2_px
 /// Q_gap (formula above): the share (0-1) of the open segment p1 p2 inside the
 /// object (even-odd over `contours`, holes included) when !squeezing, outside
 /// it when squeezing. O(contour points x (crossings + 1)).
+/// The reference implementation, over every contour edge.
 double gapFraction(cv::Point2d p1, cv::Point2d p2, const std::vector<Contour>& contours, bool squeezing);
+
+/// The contours' edges in runs of kGapChunk with their bounding boxes: the crossing and
+/// inside tests skip the runs a segment or a ray cannot meet. Points to `contours`.
+struct GapIndex {
+  static constexpr int kGapChunk = 32;
+  struct Chunk {
+    int contour = 0, first = 0, last = 0;  ///< edges (i - 1, i) for i in [first, last)
+    double u_lo = 0, u_hi = 0, v_lo = 0, v_hi = 0;
+  };
+  const std::vector<Contour>* contours = nullptr;
+  std::vector<Chunk> chunks;
+};
+GapIndex gapIndex(const std::vector<Contour>& contours);
+/// Same value as the reference (tests/grasp/quality_test.cpp compares them), usually in
+/// O(contour points / kGapChunk) instead of O(contour points).
+double gapFraction(cv::Point2d p1, cv::Point2d p2, const GapIndex& index, bool squeezing);
 
 /// Q_jaw's fit_i for every point of a contour from its curvature angles (deg):
 /// (2 min(left, right) + 1) spacing_px, left/right = consecutive points with

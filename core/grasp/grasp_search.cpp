@@ -8,9 +8,15 @@
 #include "common/geometry.hpp"
 #include "grasp/coarse_refinement.hpp"
 #include "grasp/grasp_regions.hpp"
+#include "grasp/pair_score.hpp"
 
 namespace gw {
 namespace {
+
+using detail::kMaxGapPairs;
+using detail::kWithoutGap;
+using detail::Score;
+using detail::scorePair;
 
 constexpr int kMinContourPoints = 8;
 /// Refined pairs at most (a jagged contour can give thousands, ~0.2 ms each).
@@ -35,41 +41,6 @@ struct RegionGeom {
   double radius_px = 0;   // max distance from center_px to a region point
   double spread_deg = 0;  // max angle between a point's normal and the region's mean normal
 };
-
-/// Cheap score of a point pair: (failed criteria, quality), same formulas as evaluateMeasures.
-struct Score {
-  int failed = 1000;
-  double quality = 1e300;
-  bool better(const Score& o) const { return failed != o.failed ? failed < o.failed : quality < o.quality; }
-};
-
-/// Cheap score of a point pair of known type: (failed criteria, quality),
-/// same formulas as evaluateMeasures (which gives the exact figures afterwards).
-Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, double a1, double a2,
-                double fit1, double fit2, const QualityFrame& f, bool squeezing, const GraspParams& prm,
-                const QualityWeights& w) {
-  const cv::Point2d d = p2 - p1;
-  const double len = std::sqrt(d.x * d.x + d.y * d.y);
-  Score s;
-  if (!(len > 0)) return s;
-  cv::Point2d u = d * (1.0 / len);  // ideal outward normal at p2 for squeezing, at p1 for expansion
-  if (squeezing) u = -u;            // now: ideal outward normal at p1
-  const double b1 = fastAngleDeg(u.dot(n1), cross(u, n1));
-  const double b2 = fastAngleDeg(-u.dot(n2), -cross(u, n2));
-  const double gamma = std::abs(cross(u, f.centroid_px - p1));
-  const double min_open = squeezing ? prm.min_opening_px : std::max(prm.min_opening_px, prm.finger_width_px);
-  s.failed = (a1 < prm.alpha_deg) + (a2 < prm.alpha_deg) + (b1 > prm.beta_deg) + (b2 > prm.beta_deg) +
-             (gamma > prm.gamma_px) + (len < min_open) + (len > prm.max_opening_px);
-  QualityTerms t;
-  t.alpha = ((180.0 - a1) + (180.0 - a2)) / (2.0 * std::max(1e-9, 180.0 - prm.alpha_deg));
-  t.beta = (b1 + b2) / (2.0 * std::max(1e-9, prm.beta_deg));
-  t.gamma = gamma / std::max(1e-9, prm.gamma_px);
-  t.opening = len * f.inv_sqrt_area;
-  if (w.torque != 0 || w.jaw != 0 || w.range != 0 || w.ends != 0)
-    gripperTerms(p1, p2, fit1, fit2, f, prm.finger_width_px, prm.clearance_px, prm.max_opening_px, t);
-  s.quality = t.total(w);
-  return s;
-}
 
 /// Indices of the points of region r to try in the refinement: the whole
 /// region (exhaustive) or the points within the refinement radius of the
@@ -205,8 +176,9 @@ std::vector<CompatiblePair> compatiblePairs(const ObjectDescription& obj, const 
 /// Per-search data of the refinement: the object's quality frame and reused candidate buffers.
 struct RefineBuffers {
   QualityFrame frame;
-  std::vector<int> ca, cb;     // refinement candidates
-  std::vector<double> fa, fb;  // their flat-run lengths, px
+  std::vector<int> ca, cb;              // refinement candidates
+  std::vector<double> fa, fb;           // their flat-run lengths, px
+  std::vector<detail::GridCell> cells;  // a grid's pairs (bestInGrid)
 };
 
 /// Steps 3-4: the refined, evaluated grasp of one compatible pair.
@@ -232,35 +204,36 @@ Grasp refinePair(const ObjectDescription& obj, const CompatiblePair& pr, const G
   auto grid = [&](int mid_a, int mid_b) {
     candidates(ra, mid_a, static_cast<int>(pa.size()), da.spacing, prm, exhaustive, da.fit_px, ca, fa);
     candidates(rb, mid_b, static_cast<int>(pb.size()), db.spacing, prm, exhaustive, db.fit_px, cb, fb);
-    for (std::size_t x = 0; x < ca.size(); ++x)
-      for (std::size_t y = 0; y < cb.size(); ++y) {
-        const auto ui = static_cast<std::size_t>(ca[x]), uj = static_cast<std::size_t>(cb[y]);
-        const Score sc = scorePair(pa[ui], pb[uj], da.normal[ui], db.normal[uj], ka[ui], kb[uj], fa[x], fb[y],
-                                   buf.frame, squeezing, prm, weights);
-        if (sc.better(best)) best = sc, bi = ca[x], bj = cb[y], bfa = fa[x], bfb = fb[y];
-      }
+    auto score = [&](std::size_t x, std::size_t y, const Score* bound) {
+      const auto ui = static_cast<std::size_t>(ca[x]), uj = static_cast<std::size_t>(cb[y]);
+      return scorePair(pa[ui], pb[uj], da.normal[ui], db.normal[uj], ka[ui], kb[uj], fa[x], fb[y], buf.frame,
+                       squeezing, prm, weights, bound);
+    };
+    std::size_t x = 0, y = 0;
+    if (detail::bestInGrid(ca.size(), cb.size(), score, weights.gap != 0, buf.cells, best, x, y))
+      bi = ca[x], bj = cb[y], bfa = fa[x], bfb = fb[y];
   };
-  // Neighbourhood of the region centres (l. 1460) ...
+  // Neighbourhood of the region centres (l. 1460).
   grid((ra.count - 1) / 2, (rb.count - 1) / 2);
-  if (!exhaustive && prm.refine_centroid_seed) {
-    // ... and of the points where the ideal grasp line through the centroid
-    // (direction n_a - n_b) meets the regions.
-    const cv::Point2d d = unit(ra.normal - rb.normal), e(-d.y, d.x);
-    const double target = e.dot(centroid);
-    const int sa = seedOffset(ra, pa, e, target), sb = seedOffset(rb, pb, e, target);
-    if (sa != (ra.count - 1) / 2 || sb != (rb.count - 1) / 2) grid(sa, sb);
-  }
   if (!exhaustive) {  // coarse grid over the whole regions, then descent
     const int na = static_cast<int>(pa.size()), nb = static_cast<int>(pb.size());
-    auto score = [&](int oa, int ob) {
+    auto score = [&](int oa, int ob, const Score* bound) {
       const auto i = static_cast<std::size_t>(wrapIndex(ra.first + oa, na)),
                  j = static_cast<std::size_t>(wrapIndex(rb.first + ob, nb));
       return scorePair(pa[i], pb[j], da.normal[i], db.normal[j], ka[i], kb[j], da.fit_px[i], db.fit_px[j],
-                       buf.frame, squeezing, prm, weights);
+                       buf.frame, squeezing, prm, weights, bound);
     };
+    // One more seed: the points where the ideal grasp line through the centroid
+    // (direction n_a - n_b) meets the regions.
+    int seed_a = -1, seed_b = -1;
+    if (prm.refine_centroid_seed) {
+      const cv::Point2d d = unit(ra.normal - rb.normal), e(-d.y, d.x);
+      const double target = e.dot(centroid);
+      seed_a = seedOffset(ra, pa, e, target), seed_b = seedOffset(rb, pb, e, target);
+    }
     int oa = wrapIndex(bi - ra.first, na), ob = wrapIndex(bj - rb.first, nb);
     detail::coarseToFine(ra.count, rb.count, static_cast<int>(std::lround(prm.refine_radius_px / da.spacing)),
-                         score, best, oa, ob);
+                         score, best, oa, ob, seed_a, seed_b);
     bi = wrapIndex(ra.first + oa, na);
     bj = wrapIndex(rb.first + ob, nb);
     bfa = da.fit_px[static_cast<std::size_t>(bi)];
@@ -303,7 +276,7 @@ std::vector<std::size_t> pairsToRefine(const GraspSearchResult& res, const std::
     seed[k] = scorePair(da.contour->points[i], db.contour->points[j], da.normal[i], db.normal[j],
                         res.curvature_deg[static_cast<std::size_t>(ra.contour)][i],
                         res.curvature_deg[static_cast<std::size_t>(rb.contour)][j], da.fit_px[i],
-                        db.fit_px[j], frame, pr.type == GraspType::Squeezing, prm, weights);
+                        db.fit_px[j], frame, pr.type == GraspType::Squeezing, prm, weights, nullptr);
   }
   std::nth_element(order.begin(), order.begin() + kMaxRefinedPairs, order.end(),
                    [&](std::size_t x, std::size_t y) { return seed[x].better(seed[y]); });

@@ -35,11 +35,11 @@
 //     point pair are pruned with a bounding-distance test.
 //  3. Refinement (l. 1454-1460): the best point pair (fewest failed criteria,
 //     then lowest quality) within refine_radius_px of both region centres;
-//     with refine_centroid_seed (default) also within refine_radius_px of the
-//     two region points closest to the ideal grasp line through the centroid
-//     (direction n_a - n_b), so that long regions (an L shape's arm) still get
-//     their low-gamma grasp; then a coarse grid over both whole regions, the
-//     neighbourhood of its best pair and a descent (coarse_refinement.hpp); or
+//     then a coarse grid over both whole regions, the neighbourhoods of its best
+//     pairs and, with refine_centroid_seed (default), of the two region points
+//     closest to the ideal grasp line through the centroid (direction n_a - n_b:
+//     long regions, an L shape's arm, still get their low-gamma grasp), each
+//     followed by a descent (coarse_refinement.hpp); or
 //     every point pair of the two regions if exhaustive_refinement, or when the two
 //     regions have at most 1024 point pairs (no dearer than coarse-to-fine). At most
 //     1500 pairs are refined: beyond that (a jagged, noisy contour: thousands of

@@ -117,6 +117,30 @@ TEST(GapFraction, KnownAnswersOnASquareRing) {
   EXPECT_EQ(gapFraction({100, 200}, {100, 200}, c, true), 0.0);                    // degenerate segment
 }
 
+TEST(GapFraction, TheIndexGivesTheReferenceValueOnRandomSegmentsOfAStarWithHoles) {
+  // 24-point star (radii 60-140) around (300, 300) with two square holes; 2000 seeded segments.
+  std::vector<cv::Point2d> star;
+  cv::RNG rng(7);
+  for (int i = 0; i < 24; ++i) {
+    const double a = i * CV_PI / 12, r = i % 2 ? 60 + rng.uniform(0.0, 20.0) : 120 + rng.uniform(0.0, 20.0);
+    star.push_back({300 + r * std::cos(a), 300 + r * std::sin(a)});
+  }
+  const ObjectDescription o = test::makeObject(star, {box(270, 270, 300, 300), box(310, 300, 330, 340)});
+  const GapIndex index = gapIndex(o.contours);
+  EXPECT_GT(index.chunks.size(), 4u);
+  int with_gap = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const cv::Point2d p1(rng.uniform(150.0, 450.0), rng.uniform(150.0, 450.0)),
+        p2(rng.uniform(150.0, 450.0), rng.uniform(150.0, 450.0));
+    const bool squeezing = k % 2 == 0;
+    const double ref = gapFraction(p1, p2, o.contours, squeezing);
+    SCOPED_TRACE(testing::Message() << p1 << " " << p2 << " squeezing " << squeezing);
+    EXPECT_NEAR(gapFraction(p1, p2, index, squeezing), ref, 1e-12);
+    with_gap += ref > 0.05 && ref < 0.95;
+  }
+  EXPECT_GT(with_gap, 500);  // the sweep meets mixed segments, not only all-in or all-out ones
+}
+
 /// A ladder 400 x 140 (u from 100 to 500): rails 20 px thick, 4 rungs 20 px wide, the centroid
 /// (300, 200) in the middle hole -- the shape of the Jacquard ladder views.
 ObjectDescription ladder() {

@@ -71,6 +71,33 @@ TEST(GraspTable, RowsPerGraspFailingCriteriaInRedAndSelectionSignal) {
   EXPECT_TRUE(table.toCsv().contains("gamma"));
 }
 
+TEST(GraspTable, EveryQualityTermHasAColumnAndACsvField) {
+  auto f = frameWithGrasps();
+  f->left_search.grasps[0].eval.terms.torque = 0.25;
+  f->left_search.grasps[0].eval.terms.gap = 0.5;
+  widgets::GraspTable table;
+  table.setFrame(f, -1);
+  auto* model = table.view()->model();
+  int torque = -1, gap = -1;
+  for (int c = 0; c < model->columnCount(); ++c) {
+    const QString h = model->headerData(c, Qt::Horizontal, Qt::DisplayRole).toString();
+    if (h == "torque") torque = c;
+    if (h == "gap") gap = c;
+  }
+  ASSERT_GE(torque, 0);
+  ASSERT_GE(gap, 0);
+  EXPECT_EQ(model->data(model->index(0, torque)).toString(), "0.250");
+  EXPECT_EQ(model->data(model->index(0, gap)).toString(), "0.500");
+  EXPECT_EQ(model->headerData(model->columnCount() - 1, Qt::Horizontal, Qt::DisplayRole).toString(),
+            "failing criteria");
+  const QStringList lines = table.toCsv().split('\n', Qt::SkipEmptyParts);
+  ASSERT_EQ(lines.size(), 3);
+  const QStringList head = lines[0].split(','), row = lines[1].split(',');
+  ASSERT_EQ(head.size(), row.size()) << lines[1].toStdString();
+  EXPECT_EQ(row[head.indexOf("q_gap")], "0.5");
+  EXPECT_EQ(row[head.indexOf("q_torque")], "0.25");
+}
+
 TEST(HistogramPlot, ShowsTheThresholdOfTheChosenSide) {
   auto f = std::make_shared<FrameResult>();
   f->left_perception.binarization.histogram.assign(256, 1);
