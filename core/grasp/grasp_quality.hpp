@@ -30,7 +30,7 @@
 //              handle, is worse than one across a single rail or the body.
 //              It is computed for stable pairs only (the others rank by their
 //              failures first), and by the search only for a pair that would
-//              beat its rival without it (the term is >= 0: exact, lazily).
+//              beat its rival without it (>= 0), at most 32 per grid (pair_score.hpp).
 //
 // Presets (parameter quality_preset): "default" = all terms, weight 1 each,
 // Q_gap included,
