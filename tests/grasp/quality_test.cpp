@@ -171,7 +171,8 @@ TEST(QualityPresets, DefaultSqueezesOneRailOfALadderNotItsWholeWidthOverAHole) {
   // its centre is the centroid, and a share 100 / 140 of its closing segment is a gap.
   GraspParams no_gap;
   no_gap.quality_weight_gap = 0;
-  const Grasp* w = bestSqueeze(GraspSearch(no_gap).search(o));
+  const GraspSearchResult rw = GraspSearch(no_gap).search(o);
+  const Grasp* w = bestSqueeze(rw);
   ASSERT_NE(w, nullptr);
   EXPECT_NEAR(w->eval.opening_px, 140, 2);
   EXPECT_EQ(w->eval.terms.gap, 0);  // not computed at weight 0
