@@ -80,7 +80,8 @@ nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& 
   j["segmentation"] = {{"method", toString(per.segmentation.used)},
                        {"reason", per.segmentation.reason},
                        {"polarity", toString(per.binarization.polarity)},
-                       {"competing_objects", per.competing_objects}};
+                       {"competing_objects", per.competing_objects},
+                       {"perception_message", per.message}};
   j["objects"] = per.objects.size();
   if (const ObjectDescription* o = per.selectedObject()) {
     json contours = json::array();

@@ -65,12 +65,16 @@ int dropSmallCores(cv::Mat1b& mask, const cv::Mat1f& distance, double min_area_p
   return removed;
 }
 
-bool grabCutRefine(const cv::Mat& image, cv::Mat1b& mask, int iterations, int ring_px) {
-  if (image.channels() != 3 || image.depth() != CV_8U || cv::countNonZero(mask) == 0) return false;
+cv::Rect grabCutRegion(const cv::Mat1b& mask, int ring_px) {
+  if (mask.empty() || cv::countNonZero(mask) == 0) return {};
   const cv::Rect box = cv::boundingRect(mask);
   const int m = std::max(ring_px * 2, std::max(box.width, box.height) / 5);
-  const cv::Rect roi =
-      (box + cv::Size(2 * m, 2 * m) - cv::Point(m, m)) & cv::Rect(0, 0, mask.cols, mask.rows);
+  return (box + cv::Size(2 * m, 2 * m) - cv::Point(m, m)) & cv::Rect(0, 0, mask.cols, mask.rows);
+}
+
+bool grabCutRefine(const cv::Mat& image, cv::Mat1b& mask, int iterations, int ring_px) {
+  if (image.channels() != 3 || image.depth() != CV_8U || cv::countNonZero(mask) == 0) return false;
+  const cv::Rect roi = grabCutRegion(mask, ring_px);
   const cv::Mat1b sub = mask(roi);
   const cv::Mat k = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * ring_px + 1, 2 * ring_px + 1));
   cv::Mat1b sure, ring;

@@ -39,5 +39,8 @@ int dropSmallCores(cv::Mat1b& mask, const cv::Mat1f& distance, double min_area_p
 /// 2 ring_px around it = probable background, the rest = sure background.
 /// False (mask unchanged) for a non-BGR image or an empty mask.
 bool grabCutRefine(const cv::Mat& image, cv::Mat1b& mask, int iterations, int ring_px);
+/// The region grabCutRefine() works on: the mask's bounding box plus a margin of
+/// max(2 ring_px, box side / 5), clipped to the image (empty for an empty mask).
+cv::Rect grabCutRegion(const cv::Mat1b& mask, int ring_px);
 
 }  // namespace gw

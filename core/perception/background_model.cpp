@@ -253,15 +253,25 @@ BorderModelResult segmentByBorderModel(const cv::Mat& image, const BorderModelPa
   r.mask = best.mask;
   r.threshold_sigma = best.threshold_sigma;
   r.border_quantile_sigma = best.border_quantile_sigma;
-  if (p.grabcut)
-    r.grabcut_applied =
-        grabCutRefine(image, r.mask, p.grabcut_iterations, std::max(2, p.morph_radius_px * 2));
+  const int ring_px = std::max(2, p.morph_radius_px * 2);
+  if (p.grabcut) {
+    const cv::Rect roi = grabCutRegion(r.mask, ring_px);
+    if (image.channels() != 3)
+      r.grabcut_skipped = "GrabCut skipped: not a colour image";
+    else if (p.grabcut_max_roi_px2 > 0 && roi.area() > p.grabcut_max_roi_px2)
+      r.grabcut_skipped = "GrabCut skipped: its region " + std::to_string(roi.width) + " x " +
+                          std::to_string(roi.height) + " px exceeds " +
+                          std::to_string(static_cast<long>(p.grabcut_max_roi_px2)) + " px2";
+    else
+      r.grabcut_applied = grabCutRefine(image, r.mask, p.grabcut_iterations, ring_px);
+  }
   char buf[240];
   std::snprintf(buf, sizeof buf, "border model (%s, %s): %s%s, t = %.2f sigma (border q%.3g = %.2f)%s",
                 toString(p.surface).c_str(), r.colour ? "L*a*b*" : "gray", toString(r.polarity).c_str(),
                 pol == ObjectPolarity::Auto ? " (from the border model)" : "", r.threshold_sigma,
                 p.border_quantile, r.border_quantile_sigma, r.grabcut_applied ? ", GrabCut refined" : "");
   r.message = buf;
+  if (!r.grabcut_skipped.empty()) r.message += ", " + r.grabcut_skipped;
   return r;
 }
 

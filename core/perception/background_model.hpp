@@ -62,7 +62,8 @@ struct BorderModelParams {
   double min_core_area_px2 = 0;
   bool grabcut = false;  ///< refine with GrabCut
   int grabcut_iterations = 3;
-  bool use_colour = true;  ///< L*a*b* for colour images (false: gray only)
+  double grabcut_max_roi_px2 = 0;  ///< GrabCut is skipped when its region is larger, px2 (0 = no limit)
+  bool use_colour = true;          ///< L*a*b* for colour images (false: gray only)
 };
 
 struct BorderModelResult {
@@ -76,7 +77,8 @@ struct BorderModelResult {
   double polarity_score = 0;  ///< objectScore() of the kept polarity (0 when forced)
   bool colour = false;        ///< colour channels were used
   bool grabcut_applied = false;
-  std::string message;  ///< e.g. "border model (quadratic, L*a*b*): bright object, t = 4.1 sigma"
+  std::string grabcut_skipped;  ///< why GrabCut did not run although asked ("" otherwise)
+  std::string message;          ///< e.g. "border model (quadratic, L*a*b*): bright object, t = 4.1 sigma"
 };
 
 /// Runs steps 1-7 on `image` (8-bit gray or BGR). `polarity` Auto = from the border.

@@ -46,6 +46,11 @@ std::vector<ParamField<PerceptionParams>> segmentationFields() {
           "grabcut_iterations",
           [](auto& s) -> auto& { return s.segmentation.border_model.grabcut_iterations; }, 1, 20, "",
           "GrabCut iterations (border_model_grabcut)"),
+      F::real(
+          "auto_grabcut_max_px2", [](auto& s) -> auto& { return s.segmentation.auto_grabcut_max_px2; }, 0.0,
+          1e8, "px2",
+          "auto: GrabCut refines the border-model fallback of a colour image when its region (object box + "
+          "margin) is at most this (0 = never)"),
       F::boolean(
           "use_colour", [](auto& s) -> auto& { return s.segmentation.border_model.use_colour; },
           "Border model in L*a*b* colour (off: gray only)"),
@@ -192,9 +197,11 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
     const std::string why = thresholdIncoherence(r, params.binarization.histogram_step_px);
     if (!why.empty()) {  // a textured background: fall back to the border model
       SegmentationParams sp = seg;
-      sp.method = SegmentationMethod::BorderModel;
+      const bool grabcut = image.channels() == 3 && seg.auto_grabcut_max_px2 > 0;
+      sp.method = grabcut ? SegmentationMethod::BorderModelGrabCut : SegmentationMethod::BorderModel;
+      sp.border_model.grabcut_max_roi_px2 = seg.auto_grabcut_max_px2;
       r.segmentation = segmentImage(image, sp, params.binarization, r.binarization);
-      r.segmentation.reason = "auto: " + why + " -> border_model";
+      r.segmentation.reason = "auto: " + why + " -> " + toString(sp.method);
       r.objects = extractObjects(r.binarization.mask, params.extraction);
       thresholded = false;  // not_bimodal and its note stay: they describe the image's histogram
     }

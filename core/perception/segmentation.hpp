@@ -8,7 +8,8 @@
 //  - Auto: Threshold first (cheap: the lab path pays nothing more); it is kept
 //    unless its objects are not coherent -- no object at all, or the objects
 //    (>= min_object_area_px2) hold less than 80% of the object-class pixels (the
-//    rest is speckle of a textured floor) -- and then BorderModel runs. The
+//    rest is speckle of a textured floor) -- and then BorderModel runs (refined
+//    by GrabCut on a colour image, see auto_grabcut_max_px2). The
 //    reason is given in SegmentationOutcome::reason and the perception message
 //    (perceiveInto() makes the coherence test, segmentImage() the threshold).
 #include <string>
@@ -45,12 +46,16 @@ inline std::string toString(BorderObjects b) { return enumName(b); }  ///< "auto
 struct SegmentationParams {
   SegmentationMethod method = SegmentationMethod::Auto;
   BorderModelParams border_model;
+  /// Auto's border-model fallback on a colour image is refined by GrabCut when GrabCut's
+  /// region (object box + margin) is at most this, px2 (0 = never): on the Jacquard caps the
+  /// shaded side band, darker than the floor, is otherwise left out. Larger regions: too slow.
+  double auto_grabcut_max_px2 = 512.0 * 512.0;
   BorderObjects border_objects = BorderObjects::Auto;
   // Parameters (group "perception", rows of PerceptionParams::table()):
   // segmentation_method, border_fraction, background_blur_sigma_px,
   // background_surface, background_quantile, background_threshold_factor,
   // background_min_threshold_sigma, morph_radius_px, grabcut_iterations,
-  // use_colour, border_objects.
+  // use_colour, border_objects, auto_grabcut_max_px2.
 };
 
 struct SegmentationOutcome {

@@ -45,6 +45,12 @@ TEST_F(SearchCli, JsonHasTheDocumentedKeys) {
   EXPECT_EQ(j["image"]["width"], 320);
   EXPECT_EQ(j["image"]["height"], 240);
   for (const char* k : {"value", "method", "bimodal"}) EXPECT_TRUE(j["threshold"].contains(k)) << k;
+  for (const char* k : {"method", "reason", "polarity", "competing_objects", "perception_message"})
+    EXPECT_TRUE(j["segmentation"].contains(k)) << k;
+  EXPECT_NE(j["segmentation"]["perception_message"].get<std::string>().find("selected #0"),
+            std::string::npos);
+  for (const char* k : {"gap", "torque", "jaw", "range", "ends"})
+    EXPECT_TRUE(j["grasps"][0]["quality_terms"].contains(k)) << k;
   EXPECT_EQ(j["objects"], 1);
   const auto& so = j["selected_object"];
   EXPECT_NEAR(so["area"].get<double>(), 150.0 * 60.0, 400.0);

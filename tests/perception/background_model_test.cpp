@@ -185,3 +185,41 @@ TEST(SegmentationAuto, ThresholdWithoutObjectFallsBackToTheBorderModel) {
 
 }  // namespace
 }  // namespace gw
+
+namespace gw {
+namespace {
+
+/// The speckled floor of the test above, in colour: the threshold is not coherent.
+cv::Mat3b speckledColourFloor() {
+  cv::Mat1b img(240, 320, uchar(180));
+  cv::RNG rng(3);
+  for (int i = 0; i < 3000; ++i) img(rng.uniform(0, 240), rng.uniform(0, 320)) = 60;
+  cv::circle(img, cv::Point(160, 120), 25, cv::Scalar(230), cv::FILLED);
+  cv::Mat3b bgr;
+  cv::cvtColor(img, bgr, cv::COLOR_GRAY2BGR);
+  return bgr;
+}
+
+TEST(SegmentationAuto, ColourFallbackIsRefinedByGrabCutWithinItsBudget) {
+  const cv::Mat3b img = speckledColourFloor();
+  PerceptionParams p;
+  const PerceptionResult r = perceive(img, p);
+  EXPECT_EQ(r.segmentation.used, SegmentationMethod::BorderModelGrabCut) << r.message;
+  EXPECT_NE(r.segmentation.reason.find("-> border_model_grabcut"), std::string::npos)
+      << r.segmentation.reason;
+  EXPECT_TRUE(r.segmentation.border_model.grabcut_applied) << r.message;
+  ASSERT_NE(r.selectedObject(), nullptr) << r.message;
+  EXPECT_NEAR(r.selectedObject()->moments.area_px2, CV_PI * 25 * 25, 0.05 * CV_PI * 25 * 25);
+  // A region larger than the budget (the disc's box + margin is about 70 x 70 px): not refined, and said so.
+  p.segmentation.auto_grabcut_max_px2 = 1000;
+  const PerceptionResult s = perceive(img, p);
+  EXPECT_FALSE(s.segmentation.border_model.grabcut_applied);
+  EXPECT_NE(s.message.find("GrabCut skipped: its region"), std::string::npos) << s.message;
+  ASSERT_NE(s.selectedObject(), nullptr) << s.message;
+  // 0: never, the plain border model.
+  p.segmentation.auto_grabcut_max_px2 = 0;
+  EXPECT_EQ(perceive(img, p).segmentation.used, SegmentationMethod::BorderModel);
+}
+
+}  // namespace
+}  // namespace gw
