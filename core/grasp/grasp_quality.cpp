@@ -176,18 +176,16 @@ double gapFraction(cv::Point2d p1, cv::Point2d p2, const GapIndex& index, bool s
   // Even-odd: the side flips at each crossing. Two ray tests (first and last interval) check
   // it; a segment that touches a vertex or runs along an edge breaks it: every interval is
   // then tested on its own, as the reference does.
-  std::vector<double> iv;  // interval bounds without empty intervals
-  for (double t : ts)
-    if (iv.empty() || t > iv.back()) iv.push_back(t);
-  const std::size_t m = iv.size() - 1;  // intervals
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());  // no empty intervals
+  const std::size_t m = ts.size() - 1;                    // intervals
   if (m == 0) return 0.0;
-  const bool first_in = inside(p1 + d * (0.5 * (iv[0] + iv[1])));
-  const bool last_in = inside(p1 + d * (0.5 * (iv[m - 1] + iv[m])));
+  const bool first_in = inside(p1 + d * (0.5 * (ts[0] + ts[1])));
+  const bool last_in = inside(p1 + d * (0.5 * (ts[m - 1] + ts[m])));
   if (first_in != (last_in != ((m - 1) % 2 == 1))) return wrongShare(p1, d, ts, squeezing, inside);
   double wrong = 0;
   bool in = first_in;
   for (std::size_t k = 0; k < m; ++k, in = !in)
-    if (in != squeezing) wrong += iv[k + 1] - iv[k];
+    if (in != squeezing) wrong += ts[k + 1] - ts[k];
   return std::clamp(wrong, 0.0, 1.0);
 }
 
