@@ -147,17 +147,17 @@ double gapFraction(cv::Point2d p1, cv::Point2d p2, const GapIndex& index, bool s
   const double u_lo = std::min(p1.x, p2.x), u_hi = std::max(p1.x, p2.x), v_lo = std::min(p1.y, p2.y),
                v_hi = std::max(p1.y, p2.y);
   const auto& cs = *index.contours;
-  auto edge = [&](const GapIndex::Chunk& k, int i) {
+  auto edge = [&](const GapIndex::Chunk& k, int i) {  // (p_{i-1}, p_i)
     const auto& pts = cs[static_cast<std::size_t>(k.contour)].points;
     const int n = static_cast<int>(pts.size());
     return std::pair<const cv::Point2d&, const cv::Point2d&>(
-        pts[static_cast<std::size_t>(i)], pts[static_cast<std::size_t>(i > 0 ? i - 1 : n - 1)]);
+        pts[static_cast<std::size_t>(i > 0 ? i - 1 : n - 1)], pts[static_cast<std::size_t>(i)]);
   };
   std::vector<double> ts{0.0, 1.0};
   for (const GapIndex::Chunk& k : index.chunks) {
     if (k.u_hi < u_lo || k.u_lo > u_hi || k.v_hi < v_lo || k.v_lo > v_hi || boxOffLine(k, p1, d)) continue;
     for (int i = k.first; i < k.last; ++i) {
-      const auto [b, a] = edge(k, i);
+      const auto [a, b] = edge(k, i);
       if (const double t = crossingT(p1, d, a, b); t > eps && t < 1 - eps) ts.push_back(t);
     }
   }
@@ -166,7 +166,7 @@ double gapFraction(cv::Point2d p1, cv::Point2d p2, const GapIndex& index, bool s
     for (const GapIndex::Chunk& k : index.chunks) {
       if (q.y < k.v_lo || q.y >= k.v_hi || q.x >= k.u_hi) continue;  // no edge can cross the ray
       for (int i = k.first; i < k.last; ++i) {
-        const auto [b, a] = edge(k, i);
+        const auto [a, b] = edge(k, i);
         in = in != rayCrosses(q, b, a);
       }
     }

@@ -13,8 +13,6 @@
 namespace gw {
 namespace {
 
-using detail::kMaxGapPairs;
-using detail::kWithoutGap;
 using detail::Score;
 using detail::scorePair;
 
