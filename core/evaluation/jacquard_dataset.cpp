@@ -75,7 +75,7 @@ std::vector<GraspRectangle> readJacquardGrasps(const std::string& path) {
       throw InputError(path, "line " + std::to_string(no) + ": opening and jaw must be > 0");
     GraspRectangle r;
     r.center_px = {f[0], f[1]};
-    r.angle_deg = -f[2];
+    r.angle_deg = f[2];
     r.opening_px = f[3];
     r.jaw_px = f[4];
     out.push_back(r);

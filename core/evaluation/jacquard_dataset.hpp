@@ -2,8 +2,14 @@
 // Jacquard-format grasp datasets (Depierre et al., IROS 2018): per view
 // `<i>_<object>_RGB.png`, optional `<i>_<object>_mask.png` (0/255, the true
 // object mask) and `<i>_<object>_grasps.txt`, one grasp a line
-// `x;y;theta;opening;jaw` (x = column, y = row, px; theta deg with image y
-// down, opening direction (cos(-theta), sin(-theta)); opening and jaw px).
+// `x;y;theta;opening;jaw` (x = column, y = row, px; opening and jaw px;
+// theta deg, clockwise on screen: the opening direction is (cos theta,
+// sin theta) in (x, y) with y down, as GG-CNN reads these files: its
+// Grasp(angle = -theta) is counter-clockwise and puts the jaws at
+// (x -+ L/2 cos angle, y +- L/2 sin angle)). The dev data's README writes
+// (cos(-theta), sin(-theta)); the ground truth says otherwise: on the ladder
+// views the theta grasps cross a rail or a rung, the -theta ones cut it at
+// ~45 deg (test JacquardFile.DevGraspsCrossTheObjectAtTheReadAngle).
 #include <string>
 #include <vector>
 
@@ -23,7 +29,7 @@ struct DatasetView {
 /// when it is missing or holds no view.
 std::vector<DatasetView> listJacquardViews(const std::string& folder);
 
-/// Reads a grasps file into rectangles: center (x, y), angle_deg = -theta
+/// Reads a grasps file into rectangles: center (x, y), angle_deg = theta
 /// (GraspRectangle's convention), opening_px, jaw_px. InputError naming the
 /// file and line for a malformed line; an empty file is an error too.
 std::vector<GraspRectangle> readJacquardGrasps(const std::string& path);

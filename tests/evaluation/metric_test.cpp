@@ -4,9 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 
+#include <opencv2/imgproc.hpp>
 #include "common/error.hpp"
+#include "common/image_file.hpp"
 #include "evaluation/jacquard_dataset.hpp"
 #include "support/test_support.hpp"
 
@@ -79,7 +83,7 @@ TEST(JacquardFile, ReadsRectanglesWithImageAngle) {
   ASSERT_EQ(g.size(), 2u);
   EXPECT_DOUBLE_EQ(g[0].center_px.x, 470.5);
   EXPECT_DOUBLE_EQ(g[0].center_px.y, 253.25);
-  EXPECT_DOUBLE_EQ(g[0].angle_deg, -68.2615);
+  EXPECT_DOUBLE_EQ(g[0].angle_deg, 68.2615);
   EXPECT_DOUBLE_EQ(g[0].opening_px, 25.5);
   EXPECT_DOUBLE_EQ(g[1].jaw_px, 26);
 }
@@ -99,6 +103,65 @@ TEST(JacquardFile, MalformedLinesNameTheFileAndLine) {
       if (!text.empty()) EXPECT_NE(std::string(e.what()).find("line 1"), std::string::npos) << e.what();
     }
   }
+}
+
+// A parallel-jaw grasp closes along the normal of the faces it squeezes: where
+// its opening line, walked from the centre, leaves the object, the mask's
+// gradient is parallel to it. On the dev ladder (straight rails and rungs) that
+// holds for the reader's angle, not for its mirror image (-angle, the dev
+// README's formula), which cuts a rail at ~45 deg.
+TEST(JacquardFile, DevGraspsCrossTheObjectAtTheReadAngle) {
+  GW_REQUIRE_SHARED_DATA();
+  const std::string dir = test::sharedDataDir() + "/jacquard_dev";
+  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no jacquard_dev folder";
+  int views = 0, n_all = 0;
+  double read_all = 0, mirrored_all = 0;
+  for (const DatasetView& v : listJacquardViews(dir)) {
+    if (v.mask_path.empty() || v.name.find("1a9fa4c2") == std::string::npos) continue;
+    SCOPED_TRACE(v.name);
+    ++views;
+    cv::Mat1f soft;
+    readImageFile(v.mask_path, ImageReadMode::Gray8).convertTo(soft, CV_32F, 1.0 / 255);
+    cv::GaussianBlur(soft, soft, {0, 0}, 2);
+    cv::Mat1f gu, gv;
+    cv::Sobel(soft, gu, CV_32F, 1, 0);
+    cv::Sobel(soft, gv, CV_32F, 0, 1);
+    const cv::Rect inside({}, soft.size());
+    // |cos| between the opening direction and the boundary normal where the line leaves the object.
+    const auto alignment = [&](cv::Point2d c, cv::Point2d dir, double reach_px) {
+      for (double t = 0; t <= reach_px; t += 0.5) {
+        const cv::Point q(cvRound(c.x + t * dir.x), cvRound(c.y + t * dir.y));
+        if (!inside.contains(q)) return 0.0;
+        if (soft(q) < 0.5) {
+          const cv::Point2d g(gu(q), gv(q));
+          return std::abs(g.dot(dir)) / std::max(1e-9, std::hypot(g.x, g.y));
+        }
+      }
+      return 0.0;
+    };
+    double read = 0, mirrored = 0;
+    int n = 0;
+    for (const GraspRectangle& g : readJacquardGrasps(v.grasps_path)) {
+      ++n;
+      for (const double sign : {1.0, -1.0}) {
+        const double a = sign * g.angle_deg * CV_PI / 180;
+        const cv::Point2d dir(std::cos(a), std::sin(a));
+        const double m =
+            0.5 * (alignment(g.center_px, dir, g.opening_px) + alignment(g.center_px, -dir, g.opening_px));
+        (sign > 0 ? read : mirrored) += m;
+      }
+    }
+    // A view whose rails are near an image axis barely changes under the mirror: the sums decide.
+    EXPECT_GT(read / n, 0.9) << "mean |cos| " << read / n << " vs mirrored " << mirrored / n;
+    EXPECT_GE(read, mirrored);
+    read_all += read;
+    mirrored_all += mirrored;
+    n_all += n;
+  }
+  EXPECT_EQ(views, 5);
+  EXPECT_LT(mirrored_all / n_all, read_all / n_all - 0.15)
+      << "mean |cos| " << read_all / n_all << " vs mirrored " << mirrored_all / n_all << ", " << n_all
+      << " grasps";
 }
 
 }  // namespace
