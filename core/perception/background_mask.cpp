@@ -65,6 +65,28 @@ int dropSmallCores(cv::Mat1b& mask, const cv::Mat1f& distance, double min_area_p
   return removed;
 }
 
+int placeEdgesAtHalfContrast(cv::Mat1b& mask, const cv::Mat1f& distance, int reach_px) {
+  if (reach_px <= 0 || mask.empty() || distance.size() != mask.size()) return 0;
+  const cv::Mat k =
+      cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * reach_px + 1, 2 * reach_px + 1));
+  cv::Mat1f inside(mask.size(), 0.0f);
+  distance.copyTo(inside, mask);
+  cv::Mat1f local;
+  cv::dilate(inside, local, k);  // the local object contrast
+  cv::Mat1b deep;
+  cv::erode(mask, deep, k, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  int removed = 0;
+  for (int v = 0; v < mask.rows; ++v) {
+    uchar* m = mask.ptr<uchar>(v);
+    const uchar* d = deep.ptr<uchar>(v);
+    const float* x = distance.ptr<float>(v);
+    const float* c = local.ptr<float>(v);
+    for (int u = 0; u < mask.cols; ++u)
+      if (m[u] && !d[u] && x[u] < 0.5f * c[u]) m[u] = 0, ++removed;
+  }
+  return removed;
+}
+
 cv::Rect grabCutRegion(const cv::Mat1b& mask, int ring_px) {
   if (mask.empty() || cv::countNonZero(mask) == 0) return {};
   const cv::Rect box = cv::boundingRect(mask);

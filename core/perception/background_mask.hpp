@@ -34,6 +34,15 @@ double objectScore(const cv::Mat1b& mask, const cv::Mat1f& gradient);
 /// size, which must not pass for an object. Returns the number removed.
 int dropSmallCores(cv::Mat1b& mask, const cv::Mat1f& distance, double min_area_px2);
 
+/// Moves the mask's outline inwards to where a blurred step edge really is:
+/// a pixel within reach_px of the outside is kept only when its distance is
+/// at least half the local object contrast, the largest distance of the mask
+/// within reach_px (a Gaussian blur of sigma s spreads a step of contrast C
+/// over ~3 s each side, and crosses C / 2 at the step). Pixels deeper inside
+/// are kept whatever their contrast (a textured object gets no holes).
+/// reach_px <= 0: nothing. Returns the number of pixels removed.
+int placeEdgesAtHalfContrast(cv::Mat1b& mask, const cv::Mat1f& distance, int reach_px);
+
 /// GrabCut (OpenCV) on the mask's bounding box plus a margin, seeded by the
 /// mask: eroded by ring_px = sure object, mask = probable object, a ring of
 /// 2 ring_px around it = probable background, the rest = sure background.

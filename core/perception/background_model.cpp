@@ -113,7 +113,13 @@ std::vector<cv::Mat1d> fitModel(const Samples& s, const BorderModelParams& p, cv
 /// Smoothed L*a*b* (colour) or L (gray, a = b = 0) image, float.
 cv::Mat3f channels(const cv::Mat& image, const BorderModelParams& p, bool& colour) {
   cv::Mat src = image;
-  if (src.channels() == 4) cv::cvtColor(src, src, cv::COLOR_BGRA2BGR);
+  if (src.channels() == 4) {
+    cv::cvtColor(src, src, cv::COLOR_BGRA2BGR);
+  } else if (src.channels() != 1 && src.channels() != 3) {  // e.g. gray + alpha: the first channel
+    cv::Mat first;
+    cv::extractChannel(src, first, 0);
+    src = first;
+  }
   if (src.depth() != CV_8U) cv::normalize(src, src, 0, 255, cv::NORM_MINMAX, CV_8U);
   colour = src.channels() == 3 && p.use_colour;
   if (src.channels() == 3 && !colour) cv::cvtColor(src, src, cv::COLOR_BGR2GRAY);
@@ -264,6 +270,10 @@ BorderModelResult segmentByBorderModel(const cv::Mat& image, const BorderModelPa
                           std::to_string(static_cast<long>(p.grabcut_max_roi_px2)) + " px2";
     else
       r.grabcut_applied = grabCutRefine(image, r.mask, p.grabcut_iterations, ring_px);
+  }
+  if (!r.grabcut_applied && p.blur_sigma_px > 0) {  // GrabCut places the edges itself
+    placeEdgesAtHalfContrast(r.mask, r.distance, static_cast<int>(std::ceil(3 * p.blur_sigma_px)));
+    morphClean(r.mask, p.morph_radius_px);
   }
   char buf[240];
   std::snprintf(buf, sizeof buf, "border model (%s, %s): %s%s, t = %.2f sigma (border q%.3g = %.2f)%s",

@@ -136,11 +136,16 @@ PerceptionResult perceive(const cv::Mat& image, const PerceptionParams& params) 
 
 namespace {
 
+/// Selection among the eligible objects (border rule), and the competition count.
+void selectAmong(const PerceptionParams& params, PerceptionResult& r);
+
 /// Why a threshold mask does not look like a lab scene's ("" when it does):
-/// no object at all, or the objects (>= min area) hold less than 80% of the
+/// no object at all; the objects (>= min area) hold less than 80% of the
 /// object-class pixels (estimated from the sampled histogram): the rest is
-/// speckle, i.e. a textured background.
-std::string thresholdIncoherence(const PerceptionResult& r, int step) {
+/// speckle, i.e. a textured background; or the histogram is not bimodal and
+/// the object that would be selected touches the image border (the threshold
+/// split an unevenly lit floor, not object from background).
+std::string thresholdIncoherence(const PerceptionParams& params, PerceptionResult& r, int step) {
   const auto& h = r.binarization.histogram;
   double cls = 0;
   const bool bright = r.binarization.polarity == ObjectPolarity::BrightObject;
@@ -153,6 +158,11 @@ std::string thresholdIncoherence(const PerceptionResult& r, int step) {
   if (in_objects < 0.8 * cls)
     return "threshold objects hold " + std::to_string(static_cast<int>(100 * in_objects / cls)) +
            "% of the object-class pixels";
+  if (!r.binarization.bimodal) {
+    selectAmong(params, r);
+    if (r.selected >= 0 && r.objects[static_cast<std::size_t>(r.selected)].external().touches_border)
+      return "histogram not bimodal and the threshold's object touches the image border";
+  }
   return "";
 }
 
@@ -194,7 +204,7 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
   std::string bimodal_note = r.not_bimodal ? r.binarization.message : "";
   r.objects = extractObjects(r.binarization.mask, params.extraction);
   if (params.segmentation.method == SegmentationMethod::Auto && thresholded) {
-    const std::string why = thresholdIncoherence(r, params.binarization.histogram_step_px);
+    const std::string why = thresholdIncoherence(params, r, params.binarization.histogram_step_px);
     if (!why.empty()) {  // a textured background: fall back to the border model
       SegmentationParams sp = seg;
       const bool grabcut = image.channels() == 3 && seg.auto_grabcut_max_px2 > 0;

@@ -127,7 +127,9 @@ TEST(ImageSearch, NonBimodalImageDoesNotBreakTheSearch) {
   cv::RNG rng(5);
   rng.fill(noise, cv::RNG::UNIFORM, 0, 40);
   img = img + noise;
-  const auto per = perceive(img);
+  PerceptionParams thesis;
+  thesis.segmentation.method = SegmentationMethod::Threshold;
+  const auto per = perceive(img, thesis);
   // Reported as not bimodal, binarized by the Otsu fallback, and said so.
   EXPECT_TRUE(per.not_bimodal);
   EXPECT_TRUE(per.binarization.fallback);
@@ -139,6 +141,14 @@ TEST(ImageSearch, NonBimodalImageDoesNotBreakTheSearch) {
   expectSane(img, r);
   expectNoPointOnTheBorder(img, r);
   EXPECT_NE(r.status, GraspSearchStatus::Ok) << r.message;
+  // `auto` does not keep that threshold: not bimodal, and its object touches the border.
+  const auto per_auto = perceive(img);
+  EXPECT_TRUE(per_auto.not_bimodal);
+  EXPECT_NE(per_auto.segmentation.used, SegmentationMethod::Threshold) << per_auto.message;
+  EXPECT_NE(per_auto.message.find("touches the image border"), std::string::npos) << per_auto.message;
+  const auto ra = searchSelected(per_auto, GraspParams{});
+  expectSane(img, ra);
+  expectNoPointOnTheBorder(img, ra);
 }
 
 TEST(ImageSearch, ObjectOnANonBimodalBackgroundKeepsItsGrasp) {

@@ -8,6 +8,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "perception/background_mask.hpp"
 #include "perception/perception.hpp"
 
 namespace gw {
@@ -219,6 +220,81 @@ TEST(SegmentationAuto, ColourFallbackIsRefinedByGrabCutWithinItsBudget) {
   // 0: never, the plain border model.
   p.segmentation.auto_grabcut_max_px2 = 0;
   EXPECT_EQ(perceive(img, p).segmentation.used, SegmentationMethod::BorderModel);
+}
+
+}  // namespace
+}  // namespace gw
+
+namespace gw {
+namespace {
+
+TEST(SegmentationAuto, UnevenlyLitFloorIsNotSplitByTheThreshold) {
+  // A floor lit from the right (gray 110 -> 210 across the image, noise sigma 6) and a
+  // bright disc (235) left of the centre: no two modes, and the threshold cuts the floor.
+  cv::Mat1f f(240, 320);
+  for (int x = 0; x < f.cols; ++x) f.col(x).setTo(110.0f + 100.0f * x / (f.cols - 1));
+  cv::Mat1f n(f.size());
+  cv::RNG rng(11);
+  rng.fill(n, cv::RNG::NORMAL, 0, 6);
+  f += n;
+  cv::circle(f, cv::Point(120, 120), 30, cv::Scalar(235), cv::FILLED);
+  cv::Mat1b img;
+  f.convertTo(img, CV_8U);
+  PerceptionParams thesis;
+  thesis.segmentation.method = SegmentationMethod::Threshold;
+  const PerceptionResult t = perceive(img, thesis);
+  ASSERT_NE(t.selectedObject(), nullptr) << t.message;
+  ASSERT_TRUE(t.not_bimodal) << t.message;
+  ASSERT_TRUE(t.selectedObject()->external().touches_border) << "premise: the threshold splits the floor";
+  const PerceptionResult r = perceive(img, PerceptionParams{});
+  EXPECT_NE(r.segmentation.used, SegmentationMethod::Threshold) << r.message;
+  EXPECT_NE(r.segmentation.reason.find("touches the image border"), std::string::npos)
+      << r.segmentation.reason;
+  ASSERT_NE(r.selectedObject(), nullptr) << r.message;
+  EXPECT_FALSE(r.selectedObject()->external().touches_border);
+  EXPECT_NEAR(r.selectedObject()->moments.centroid_px.x, 120, 2) << r.message;
+  EXPECT_NEAR(r.selectedObject()->moments.centroid_px.y, 120, 2) << r.message;
+  EXPECT_NEAR(r.selectedObject()->moments.area_px2, CV_PI * 30 * 30, 0.08 * CV_PI * 30 * 30) << r.message;
+}
+
+}  // namespace
+}  // namespace gw
+
+namespace gw {
+namespace {
+
+TEST(BorderMask, HalfContrastPutsABlurredStepEdgeBackInPlace) {
+  // A disc of radius 30 px and contrast C = 40, blurred with sigma 2 px, thresholded
+  // low (C / 10): the mask spreads ~2.5 px beyond the disc; half contrast brings it back.
+  cv::Mat1f d = cv::Mat1f::zeros(160, 160);
+  cv::circle(d, cv::Point(80, 80), 30, cv::Scalar(40), cv::FILLED);
+  cv::GaussianBlur(d, d, cv::Size(), 2);
+  cv::Mat1b mask = d > 4.0f;
+  const double spread_px2 = cv::countNonZero(mask);
+  ASSERT_GT(spread_px2, 1.1 * CV_PI * 30 * 30);
+  EXPECT_GT(placeEdgesAtHalfContrast(mask, d, 6), 0);
+  EXPECT_NEAR(cv::countNonZero(mask), CV_PI * 30 * 30, 0.02 * CV_PI * 30 * 30);
+  // reach 0: unchanged; deep pixels are kept whatever their contrast (a dim core stays).
+  cv::Mat1b same = d > 4.0f;
+  EXPECT_EQ(placeEdgesAtHalfContrast(same, d, 0), 0);
+  cv::Mat1f dim = d.clone();
+  cv::circle(dim, cv::Point(80, 80), 8, cv::Scalar(5), cv::FILLED);
+  cv::Mat1b m2 = d > 4.0f;
+  placeEdgesAtHalfContrast(m2, dim, 6);
+  EXPECT_EQ(m2(80, 80), 255);
+}
+
+TEST(BorderModel, TwoChannelImageUsesItsFirstChannel) {
+  // Gray + alpha (2 channels): segmented on the gray channel, no exception.
+  cv::Mat1b gray(120, 160, uchar(90));
+  cv::circle(gray, cv::Point(80, 60), 25, cv::Scalar(220), cv::FILLED);
+  cv::Mat ga;
+  cv::merge(std::vector<cv::Mat>{gray, cv::Mat1b(gray.size(), uchar(255))}, ga);
+  ASSERT_EQ(ga.channels(), 2);
+  const BorderModelResult r = segmentByBorderModel(ga, BorderModelParams{}, ObjectPolarity::Auto);
+  EXPECT_EQ(r.polarity, ObjectPolarity::BrightObject);
+  const cv::Mat1b truth = gray > 150;
+  EXPECT_GT(iou(r.mask, truth), 0.95);
 }
 
 }  // namespace

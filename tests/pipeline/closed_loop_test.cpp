@@ -99,10 +99,23 @@ TEST(ClosedLoopSafety, StopsWithAReasonWhenTheObjectLeavesTheView) {
   auto r = e.step();
   ASSERT_NE(r, nullptr);
   EXPECT_EQ(r->control.state, ControlState::Stopped);
-  // What the head sees there is only the shading of the table, cut by the image border.
-  EXPECT_EQ(r->control.reason, StopReason::ObjectOutOfImage) << toString(r->control.reason);
-  EXPECT_NE(r->control.reason_text.find("touches the border of the left image"), std::string::npos)
+  // What the head sees there is only the shading of the table, cut by the image border: the
+  // threshold would split it (not bimodal, touching the border), so auto segments with the
+  // border model, which finds no object there.
+  EXPECT_EQ(r->control.reason, StopReason::TrackingLost) << toString(r->control.reason);
+  EXPECT_NE(r->control.reason_text.find("no object in the left image"), std::string::npos)
       << r->control.reason_text;
+  // The thesis's threshold alone takes the shading for an object cut by the border.
+  Engine t;
+  t.parameters().set("segmentation_method", std::string("threshold"));
+  t.setSource(std::make_unique<SimulatedWorld>(scene));
+  auto rt = t.step();
+  ASSERT_NE(rt, nullptr);
+  EXPECT_EQ(rt->control.state, ControlState::Stopped);
+  EXPECT_EQ(rt->control.reason, StopReason::ObjectOutOfImage) << toString(rt->control.reason);
+  EXPECT_NE(rt->control.reason_text.find("touches the border of the left image"), std::string::npos)
+      << rt->control.reason_text;
+  EXPECT_TRUE(rt->control.velocity.isZero());
   EXPECT_TRUE(r->control.velocity.isZero());
   EXPECT_FALSE(r->messages.empty());
 }
