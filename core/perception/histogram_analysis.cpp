@@ -6,6 +6,16 @@
 
 #include "perception/binarization.hpp"
 
+// The block convolution is most of the valley analysis: compiled for AVX2 as well (chosen at
+// run time) and, with GCC, vectorized as at -O3 (9.6 us instead of 14.8 for the benchmark image).
+#if defined(__GNUC__) && !defined(__clang__)
+#define GW_VECTOR_LOOP __attribute__((target_clones("avx2", "default"), optimize("O3")))
+#elif defined(__clang__)
+#define GW_VECTOR_LOOP __attribute__((target_clones("avx2", "default")))
+#else
+#define GW_VECTOR_LOOP
+#endif
+
 namespace gw {
 
 namespace {
@@ -60,18 +70,20 @@ int strictModeLowerBound(const float* h, int n) {
 // (h[-1-i] = h[i]).
 constexpr int kBlock = 16, kTaps = 2 * kBlock + 1;
 
-std::array<float, kTaps> blockKernel() {
+/// Coefficients of `passes` (<= kBlock) 3-tap means in one kernel, centred in
+/// kTaps entries (zero beyond +-passes).
+std::array<float, kTaps> passKernel(int passes) {
   std::array<double, kTaps> c{};
   c[0] = 1;
-  for (int p = 0; p < kBlock; ++p)
+  for (int p = 0; p < passes; ++p)
     for (int i = 2 * p + 2; i >= 0; --i)
       c[static_cast<std::size_t>(i)] =
           (c[static_cast<std::size_t>(i)] + (i >= 1 ? c[static_cast<std::size_t>(i - 1)] : 0) +
            (i >= 2 ? c[static_cast<std::size_t>(i - 2)] : 0)) /
           3.0;
   std::array<float, kTaps> kern{};
-  for (int i = 0; i < kTaps; ++i)
-    kern[static_cast<std::size_t>(i)] = static_cast<float>(c[static_cast<std::size_t>(i)]);
+  for (int i = 0; i <= 2 * passes; ++i)
+    kern[static_cast<std::size_t>(kBlock - passes + i)] = static_cast<float>(c[static_cast<std::size_t>(i)]);
   return kern;
 }
 
@@ -107,48 +119,71 @@ struct Smoother {
     count = strictModeLowerBound(cur.data(), n) > 2 ? 3 : findModes(cur.data(), n, modes);
   }
 
-  /// kBlock passes as one convolution (256 bins) into `tmp`.
-  void blockInto(const std::array<float, kTaps>& kern) {
+  /// `passes` (<= kBlock) passes of `src` as one convolution (256 bins) into `dst`.
+  GW_VECTOR_LOOP static void convolve(const std::vector<float>& src, const std::array<float, kTaps>& kern,
+                                      int passes, std::vector<float>& dst) {
     // Fixed sizes (256 bins) so that the compiler vectorizes the convolution.
     alignas(32) std::array<float, 256 + 2 * kBlock> pd{};
     alignas(32) std::array<float, 256> acc{};
-    std::copy(cur.begin(), cur.end(), pd.begin() + kBlock);
+    std::copy(src.begin(), src.end(), pd.begin() + kBlock);
     for (int i = 0; i < kBlock; ++i) {
-      pd[static_cast<std::size_t>(kBlock - 1 - i)] = cur[static_cast<std::size_t>(i)];
-      pd[static_cast<std::size_t>(kBlock + 256 + i)] = cur[static_cast<std::size_t>(255 - i)];
+      pd[static_cast<std::size_t>(kBlock - 1 - i)] = src[static_cast<std::size_t>(i)];
+      pd[static_cast<std::size_t>(kBlock + 256 + i)] = src[static_cast<std::size_t>(255 - i)];
     }
     const float wc = kern[kBlock];
     for (std::size_t i = 0; i < 256; ++i) acc[i] = wc * pd[i + kBlock];
-    for (std::size_t j = 0; j < static_cast<std::size_t>(kBlock); ++j) {
+    for (auto j = static_cast<std::size_t>(kBlock - passes); j < static_cast<std::size_t>(kBlock); ++j) {
       const float w = kern[j];
       for (std::size_t i = 0; i < 256; ++i) acc[i] += w * (pd[i + j] + pd[i + kTaps - 1 - j]);
     }
-    std::copy(acc.begin(), acc.end(), tmp.begin());
+    dst.assign(acc.begin(), acc.end());
+  }
+
+  /// Mode count of h (3 = more than two), modes into m.
+  int modeCount(const std::vector<float>& h, std::array<Mode, 3>& m) const {
+    return strictModeLowerBound(h.data(), n) > 2 ? 3 : findModes(h.data(), n, m);
   }
 
   /// Smooths until at most two modes remain or max_iterations passes are done. Modes are
-  /// counted after each block; when a block reaches <= 2 modes it is redone pass by pass
-  /// so that the first pass with <= 2 modes is found.
+  /// counted after each block of kBlock passes; in the block that reaches <= 2 modes the
+  /// first such pass is found by bisection (8, 4, 2, 1 passes from the last state known to
+  /// have more than two; the count only falls as the smoothing goes on).
   void run(int max_iterations) {
-    const std::array<float, kTaps> kern = blockKernel();
+    static const std::array<std::array<float, kTaps>, 5> kernels = {
+        passKernel(1), passKernel(2), passKernel(4), passKernel(8), passKernel(kBlock)};
+    static_assert(kBlock == 16, "the bisection steps are 8, 4, 2, 1");
     while (count > 2 && iterations + kBlock <= max_iterations && n == 256) {
-      blockInto(kern);
-      if (strictModeLowerBound(tmp.data(), n) > 2) {  // certainly still > 2 modes
-        cur.swap(tmp);
-        iterations += kBlock;
-        continue;
-      }
-      std::array<Mode, 3> m2{};
-      const int c2 = findModes(tmp.data(), n, m2);
+      convolve(cur, kernels[4], kBlock, tmp);
+      std::array<Mode, 3> hi_modes{};
+      const int c2 = modeCount(tmp, hi_modes);
       if (c2 > 2) {
         cur.swap(tmp);
         iterations += kBlock;
         count = c2;
-        modes = m2;
         continue;
       }
-      for (int k = 0; k < kBlock && count > 2; ++k) singlePass();  // redo this block pass by pass
-      break;
+      std::vector<float> hi = tmp, mid;
+      int hi_count = c2, lo_pass = 0, hi_pass = kBlock;
+      for (int k = 3; k >= 0; --k) {  // steps of 8, 4, 2, 1 passes from cur (lo_pass passes in)
+        const int step = 1 << k;
+        convolve(cur, kernels[static_cast<std::size_t>(k)], step, mid);
+        std::array<Mode, 3> m{};
+        const int c = modeCount(mid, m);
+        if (c > 2) {
+          cur.swap(mid);
+          lo_pass += step;
+        } else {
+          hi.swap(mid);
+          hi_count = c;
+          hi_modes = m;
+          hi_pass = lo_pass + step;
+        }
+      }
+      cur.swap(hi);
+      iterations += hi_pass;
+      count = hi_count;
+      modes = hi_modes;
+      return;
     }
     while (count > 2 && iterations < max_iterations) singlePass();
   }
