@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.hpp"
+#include "common/vector_loop.hpp"
 
 namespace gw {
 
@@ -42,6 +43,28 @@ cv::Mat recycledBuffer(cv::Size size) {
 void prepare(cv::Mat1b& m, cv::Size size) {
   unshare(m);
   if (m.empty() || m.size() != size) m = recycledBuffer(size);
+}
+
+// The same as cv::threshold(THRESH_BINARY / _INV, maxval 255) on 8 bits, without
+// OpenCV's thread pool: for a lab image (0.3 MB) waking its worker costs more than the
+// comparison itself. Compiled for AVX2 as well (chosen at run time).
+GW_VECTOR_LOOP void thresholdRow(const uchar* src, uchar* dst, int n, uchar t, uchar above, uchar below) {
+  for (int i = 0; i < n; ++i) dst[i] = src[i] > t ? above : below;
+}
+
+void thresholdInto(const cv::Mat1b& gray, int threshold, bool bright, cv::Mat1b& mask) {
+  const uchar above = bright ? 255 : 0, below = bright ? 0 : 255;
+  if (threshold < 0 || threshold > 254) {  // every pixel on one side
+    mask.setTo(threshold < 0 ? above : below);
+    return;
+  }
+  const auto t = static_cast<uchar>(threshold);
+  if (gray.isContinuous() && mask.isContinuous()) {
+    thresholdRow(gray.ptr<uchar>(0), mask.ptr<uchar>(0), static_cast<int>(gray.total()), t, above, below);
+    return;
+  }
+  for (int r = 0; r < gray.rows; ++r)
+    thresholdRow(gray.ptr<uchar>(r), mask.ptr<uchar>(r), gray.cols, t, above, below);
 }
 }  // namespace
 
@@ -187,8 +210,7 @@ void binarizeInto(const cv::Mat& image, const BinarizationParams& params, Binari
                                                        : params.polarity;
   if (r.mask.data == image.data) r.mask.release();
   prepare(r.mask, gray.size());
-  cv::threshold(gray, r.mask, r.threshold, 255,
-                r.polarity == ObjectPolarity::BrightObject ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV);
+  thresholdInto(gray, r.threshold, r.polarity == ObjectPolarity::BrightObject, r.mask);
 }
 
 BinarizationResult binarize(const cv::Mat& image, const BinarizationParams& params) {

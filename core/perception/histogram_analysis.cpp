@@ -4,17 +4,11 @@
 #include <array>
 #include <string>
 
+#include "common/vector_loop.hpp"
 #include "perception/binarization.hpp"
 
-// The block convolution is most of the valley analysis: compiled for AVX2 as well (chosen at
-// run time) and, with GCC, vectorized as at -O3 (9.6 us instead of 14.8 for the benchmark image).
-#if defined(__GNUC__) && !defined(__clang__)
-#define GW_VECTOR_LOOP __attribute__((target_clones("avx2", "default"), optimize("O3")))
-#elif defined(__clang__)
-#define GW_VECTOR_LOOP __attribute__((target_clones("avx2", "default")))
-#else
-#define GW_VECTOR_LOOP
-#endif
+// The block convolution is most of the valley analysis (GW_VECTOR_LOOP: 9.6 us instead of
+// 14.8 for the benchmark image).
 
 namespace gw {
 

@@ -5,6 +5,7 @@
 //   ./gw_bench_grasp_search            (prints the median of 9 repetitions each)
 #include <benchmark/benchmark.h>
 
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
 
@@ -17,7 +18,18 @@ namespace {
 
 using gw::bench::testImage;
 
+/// OpenCV's thread count for one benchmark: range(0) = -1 keeps OpenCV's default
+/// (its pool on every core), 1 runs OpenCV on the calling thread only.
+struct OpenCvThreads {
+  int saved = cv::getNumThreads();
+  explicit OpenCvThreads(const benchmark::State& st) {
+    if (st.range(0) > 0) cv::setNumThreads(static_cast<int>(st.range(0)));
+  }
+  ~OpenCvThreads() { cv::setNumThreads(saved); }
+};
+
 void BM_ThresholdFindContours(benchmark::State& st) {
+  const OpenCvThreads threads(st);
   const cv::Mat1b& img = testImage();
   cv::Mat1b bin;
   std::vector<std::vector<cv::Point>> contours;
@@ -33,6 +45,7 @@ void BM_ThresholdFindContours(benchmark::State& st) {
 }
 
 void BM_Perception(benchmark::State& st) {
+  const OpenCvThreads threads(st);
   const cv::Mat1b& img = testImage();
   gw::PerceptionResult r;
   for (auto _ : st) {
@@ -61,6 +74,7 @@ void BM_GraspSearch(benchmark::State& st) {
 }
 
 void BM_PerceptionAndSearch(benchmark::State& st) {
+  const OpenCvThreads threads(st);
   const cv::Mat1b& img = testImage();
   gw::GraspSearchResult r;
   for (auto _ : st) {
@@ -73,11 +87,24 @@ void BM_PerceptionAndSearch(benchmark::State& st) {
 
 }  // namespace
 
+// Arg: OpenCV threads (-1 = OpenCV's default pool, 1 = the calling thread only).
 BENCHMARK(BM_ThresholdFindContours)
+    ->Arg(-1)
+    ->Arg(1)
     ->Unit(benchmark::kMicrosecond)
     ->Repetitions(9)
     ->ReportAggregatesOnly(true);
-BENCHMARK(BM_Perception)->Unit(benchmark::kMicrosecond)->Repetitions(9)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Perception)
+    ->Arg(-1)
+    ->Arg(1)
+    ->Unit(benchmark::kMicrosecond)
+    ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
 BENCHMARK(BM_GraspSearch)->Unit(benchmark::kMicrosecond)->Repetitions(9)->ReportAggregatesOnly(true);
-BENCHMARK(BM_PerceptionAndSearch)->Unit(benchmark::kMicrosecond)->Repetitions(9)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PerceptionAndSearch)
+    ->Arg(-1)
+    ->Arg(1)
+    ->Unit(benchmark::kMicrosecond)
+    ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
 BENCHMARK_MAIN();

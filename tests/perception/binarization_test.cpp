@@ -352,3 +352,36 @@ TEST(Binarization, HistogramStep) {
 
 }  // namespace
 }  // namespace gw
+
+namespace gw {
+namespace {
+
+// binarizeInto's own threshold loop (no OpenCV thread pool) against cv::threshold: every
+// threshold at the ends and inside, both polarities, a continuous image and a strided view.
+TEST(Binarization, ThresholdLoopEqualsOpenCvThreshold) {
+  cv::Mat1b big(97, 131);
+  cv::RNG rng(21);
+  rng.fill(big, cv::RNG::UNIFORM, 0, 256);
+  const cv::Mat1b view = big(cv::Rect(3, 5, 101, 77));
+  for (const cv::Mat1b& img : {big, view}) {
+    for (const int t : {0, 1, 100, 254, 255}) {
+      for (const ObjectPolarity pol : {ObjectPolarity::BrightObject, ObjectPolarity::DarkObject}) {
+        SCOPED_TRACE(std::to_string(t) + " " + toString(pol) +
+                     (img.isContinuous() ? " continuous" : " view"));
+        BinarizationParams p;
+        p.threshold_method = ThresholdMethod::Manual;
+        p.manual_threshold = t;
+        p.polarity = pol;
+        const BinarizationResult r = binarize(img, p);
+        cv::Mat1b ref;
+        cv::threshold(img, ref, t, 255,
+                      pol == ObjectPolarity::BrightObject ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV);
+        ASSERT_EQ(r.mask.size(), img.size());
+        EXPECT_EQ(cv::norm(r.mask, ref, cv::NORM_INF), 0.0);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gw
