@@ -7,9 +7,6 @@
 #include "common/vector_loop.hpp"
 #include "perception/binarization.hpp"
 
-// The block convolution is most of the valley analysis (GW_VECTOR_LOOP: 9.6 us instead of
-// 14.8 for the benchmark image).
-
 namespace gw {
 
 namespace {
@@ -110,10 +107,11 @@ struct Smoother {
     t[n - 1] = (h[n - 2] + 2 * h[n - 1]) * third;
     cur.swap(tmp);
     ++iterations;
-    count = strictModeLowerBound(cur.data(), n) > 2 ? 3 : findModes(cur.data(), n, modes);
+    count = modeCount(cur, modes);
   }
 
-  /// `passes` (<= kBlock) passes of `src` as one convolution (256 bins) into `dst`.
+  /// `passes` (<= kBlock) passes of `src` as one convolution (256 bins) into `dst`. Most of
+  /// the valley analysis's time (GW_VECTOR_LOOP: BM_ValleyAnalysis 9.6 us instead of 14.8).
   GW_VECTOR_LOOP static void convolve(const std::vector<float>& src, const std::array<float, kTaps>& kern,
                                       int passes, std::vector<float>& dst) {
     // Fixed sizes (256 bins) so that the compiler vectorizes the convolution.

@@ -136,8 +136,16 @@ PerceptionResult perceive(const cv::Mat& image, const PerceptionParams& params) 
 
 namespace {
 
-/// Selection among the eligible objects (border rule), and the competition count.
-void selectAmong(const PerceptionParams& params, PerceptionResult& r);
+/// The objects selection may pick: all, or with the border rule those that do not
+/// touch the image border when one does not.
+std::vector<char> eligibleObjects(const PerceptionResult& r) {
+  std::vector<char> eligible(r.objects.size(), 1);
+  bool some_inside = false;
+  for (const ObjectDescription& o : r.objects) some_inside = some_inside || !o.external().touches_border;
+  if (r.segmentation.ignore_border_objects && some_inside)
+    for (std::size_t i = 0; i < r.objects.size(); ++i) eligible[i] = !r.objects[i].external().touches_border;
+  return eligible;
+}
 
 /// Why a threshold mask does not look like a lab scene's ("" when it does):
 /// no object at all; the objects (>= min area) hold less than 80% of the
@@ -145,7 +153,7 @@ void selectAmong(const PerceptionParams& params, PerceptionResult& r);
 /// speckle, i.e. a textured background; or the histogram is not bimodal and
 /// the object that would be selected touches the image border (the threshold
 /// split an unevenly lit floor, not object from background).
-std::string thresholdIncoherence(const PerceptionParams& params, PerceptionResult& r, int step) {
+std::string thresholdIncoherence(const PerceptionParams& params, const PerceptionResult& r, int step) {
   const auto& h = r.binarization.histogram;
   double cls = 0;
   const bool bright = r.binarization.polarity == ObjectPolarity::BrightObject;
@@ -159,8 +167,9 @@ std::string thresholdIncoherence(const PerceptionParams& params, PerceptionResul
     return "threshold objects hold " + std::to_string(static_cast<int>(100 * in_objects / cls)) +
            "% of the object-class pixels";
   if (!r.binarization.bimodal) {
-    selectAmong(params, r);
-    if (r.selected >= 0 && r.objects[static_cast<std::size_t>(r.selected)].external().touches_border)
+    const std::vector<char> eligible = eligibleObjects(r);
+    const int s = selectObject(r.objects, params.selection, r.reference_px, &eligible);
+    if (s >= 0 && r.objects[static_cast<std::size_t>(s)].external().touches_border)
       return "histogram not bimodal and the threshold's object touches the image border";
   }
   return "";
@@ -168,11 +177,7 @@ std::string thresholdIncoherence(const PerceptionParams& params, PerceptionResul
 
 /// Selection among the eligible objects (border rule), and the competition count.
 void selectAmong(const PerceptionParams& params, PerceptionResult& r) {
-  std::vector<char> eligible(r.objects.size(), 1);
-  bool some_inside = false;
-  for (const ObjectDescription& o : r.objects) some_inside = some_inside || !o.external().touches_border;
-  if (r.segmentation.ignore_border_objects && some_inside)
-    for (std::size_t i = 0; i < r.objects.size(); ++i) eligible[i] = !r.objects[i].external().touches_border;
+  const std::vector<char> eligible = eligibleObjects(r);
   r.selected = selectObject(r.objects, params.selection, r.reference_px, &eligible);
   r.competing_objects = 0;
   if (r.selected < 0) return;
@@ -202,6 +207,9 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
   bool thresholded = r.segmentation.used == SegmentationMethod::Threshold;
   r.not_bimodal = thresholded && !r.binarization.bimodal;
   std::string bimodal_note = r.not_bimodal ? r.binarization.message : "";
+  const cv::Point2d centre((image.cols - 1) * 0.5, (image.rows - 1) * 0.5);
+  r.reference_px = {params.reference_px.x < 0 ? centre.x : params.reference_px.x,
+                    params.reference_px.y < 0 ? centre.y : params.reference_px.y};
   r.objects = extractObjects(r.binarization.mask, params.extraction);
   if (params.segmentation.method == SegmentationMethod::Auto && thresholded) {
     const std::string why = thresholdIncoherence(params, r, params.binarization.histogram_step_px);
@@ -216,9 +224,6 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
       thresholded = false;  // not_bimodal and its note stay: they describe the image's histogram
     }
   }
-  const cv::Point2d centre((image.cols - 1) * 0.5, (image.rows - 1) * 0.5);
-  r.reference_px = {params.reference_px.x < 0 ? centre.x : params.reference_px.x,
-                    params.reference_px.y < 0 ? centre.y : params.reference_px.y};
   selectAmong(params, r);
   const std::string how = thresholded ? "threshold " + std::to_string(r.binarization.threshold) + ", "
                                       : r.binarization.method + ", ";
