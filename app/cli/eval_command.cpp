@@ -58,17 +58,22 @@ std::string csvText(const std::vector<ViewEvaluation>& rows) {
   o << "view,success_top1,success_topk,iou,angle_error_deg,segmentation_iou,time_ms,predictions,status\n";
   for (const ViewEvaluation& r : rows)
     o << r.name << "," << r.success_top1 << "," << r.success_topk << "," << r.iou << "," << r.angle_error_deg
-      << "," << r.segmentation_iou << "," << r.time_ms << "," << r.predictions << "," << r.status << "\n";
+      << "," << (r.segmentation_iou >= 0 ? std::to_string(r.segmentation_iou) : std::string()) << ","
+      << r.time_ms << "," << r.predictions << "," << r.status << "\n";
   return o.str();
 }
 
 void printTable(const std::vector<ViewEvaluation>& rows, const EvaluationSummary& s, int k) {
   std::printf("%-42s %4s %4s %6s %7s %7s %8s  %s\n", "view", "top1", "topk", "iou", "angle", "seg_iou",
               "time_ms", "status");
-  for (const ViewEvaluation& r : rows)
-    std::printf("%-42.42s %4s %4s %6.3f %7.1f %7.3f %8.1f  %s\n", r.name.c_str(),
-                r.success_top1 ? "yes" : "no", r.success_topk ? "yes" : "no", r.iou, r.angle_error_deg,
-                r.segmentation_iou, r.time_ms, r.status.c_str());
+  for (const ViewEvaluation& r : rows) {
+    char seg[16] = "      -";  // no true mask beside the view
+    if (r.segmentation_iou >= 0) std::snprintf(seg, sizeof seg, "%7.3f", r.segmentation_iou);
+    std::printf("%-42.42s %4s %4s %6.3f %7.1f %s %8.1f  %s%s%s\n", r.name.c_str(),
+                r.success_top1 ? "yes" : "no", r.success_topk ? "yes" : "no", r.iou, r.angle_error_deg, seg,
+                r.time_ms, r.status.c_str(), r.status == "ok" ? "" : ": ",
+                r.status == "ok" ? "" : r.message.c_str());
+  }
   std::printf("summary: %d views, top-1 %d/%d (%.1f%%), top-%d %d/%d (%.1f%%), mean IoU %.3f", s.views,
               s.success_top1, s.views, 100 * s.rate_top1, k, s.success_topk, s.views, 100 * s.rate_topk,
               s.mean_iou);

@@ -64,6 +64,25 @@ TEST(EvalCli, PrintsRowsAndSummaryAndWritesJsonAndCsv) {
   EXPECT_EQ(nlohmann::json::parse(naive.out)["predictor"], "naive");
 }
 
+TEST(EvalCli, ViewWithoutMaskHasNoSegmentationFigureAndSaysWhyMaskInputFails) {
+  const std::string dir = gw::test::tempDir(), data = dir + "/data";
+  std::filesystem::create_directories(data);
+  writeView(data, 0);
+  std::filesystem::remove(data + "/0_bar_mask.png");
+  const CliRun r = cli(dir, "eval '" + data + "' --format jacquard --csv '" + dir + "/e.csv'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string row =
+      r.out.substr(r.out.find("0_bar"), r.out.find('\n', r.out.find("0_bar")) - r.out.find("0_bar"));
+  EXPECT_NE(row.find("      -"), std::string::npos) << row;  // no "-1.000"
+  EXPECT_EQ(row.find("-1.0"), std::string::npos) << row;
+  EXPECT_EQ(r.out.find("segmentation IoU"), std::string::npos) << r.out;
+  EXPECT_NE(slurp(dir + "/e.csv").find(",,"), std::string::npos);  // empty segmentation_iou field
+  const CliRun m = cli(dir, "eval '" + data + "' --format jacquard --input mask");
+  ASSERT_EQ(m.code, 0) << m.err;
+  EXPECT_NE(m.out.find("input_error: "), std::string::npos) << m.out;
+  EXPECT_NE(m.out.find("0_bar_RGB.png"), std::string::npos) << m.out;
+}
+
 TEST(EvalCli, BadDatasetIsExit2NamingTheFolder) {
   const std::string dir = gw::test::tempDir();
   const CliRun r = cli(dir, "eval '" + dir + "/none' --format jacquard");
