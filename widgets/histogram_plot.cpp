@@ -102,16 +102,22 @@ void HistogramPlot::rebuild() {
   }
   if (b->mode_low >= 0) vline(b->mode_low, QColor(0, 150, 60), Qt::DashLine);
   if (b->mode_high >= 0) vline(b->mode_high, QColor(0, 150, 60), Qt::DashLine);
-  info_->setText(tr("<span style='color:#dc0000'>| threshold %1</span> (%2)%3 · <span "
-                    "style='color:#009640'>modes %4, %5</span>")
-                     .arg(b->threshold)
-                     .arg(QString::fromStdString(b->method))
-                     .arg(b->bimodal ? QString() : tr(", <b style='color:#c86400'>not bimodal</b>"))
-                     .arg(b->mode_low)
-                     .arg(b->mode_high));
+  const QString not_bimodal = b->bimodal ? QString() : tr(", <b style='color:#c86400'>not bimodal</b>");
+  if (b->threshold >= 0)
+    info_->setText(tr("<span style='color:#dc0000'>| threshold %1</span> (%2)%3 · <span "
+                      "style='color:#009640'>modes %4, %5</span>")
+                       .arg(b->threshold)
+                       .arg(QString::fromStdString(b->method))
+                       .arg(not_bimodal)
+                       .arg(b->mode_low)
+                       .arg(b->mode_high));
+  else  // segmented without a gray threshold (border model): the histogram is shown for reference
+    info_->setText(tr("no gray threshold: %1%2").arg(QString::fromStdString(b->method)).arg(not_bimodal));
   plot_->xAxis->setRange(-1, 256);
   plot_->yAxis->setRange(log_ ? 0.5 : 0, ymax * 1.08);
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }
+
+QString HistogramPlot::infoText() const { return info_->text(); }
 
 }  // namespace gw::widgets

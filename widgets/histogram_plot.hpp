@@ -23,6 +23,7 @@ class HistogramPlot : public QWidget {
   void setSide(int side);
   QCustomPlot* plot() const { return plot_; }
   int shownThreshold() const { return shown_threshold_; }  ///< tests
+  QString infoText() const;                                ///< the caption above the plot (tests)
   nlohmann::json saveState() const { return {{"side", side_}, {"log", log_}}; }
   void restoreState(const nlohmann::json& j);
 

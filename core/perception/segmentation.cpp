@@ -16,6 +16,7 @@ void runBorderModel(const cv::Mat& image, const SegmentationParams& sp, const Bi
   out.border_model = segmentByBorderModel(image, p, bp.polarity);
   bin.mask = out.border_model.mask;
   if (bin.gray.empty()) convertToGray8(image, bin.gray);
+  if (!bin.gray.empty()) bin.histogram = grayHistogram(bin.gray, bp.histogram_step_px);  // shown, not used
   bin.threshold = -1;
   bin.method = toString(out.used);
   bin.polarity = out.border_model.polarity;

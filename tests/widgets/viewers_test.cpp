@@ -2,6 +2,9 @@
 #include <QSignalSpy>
 #include <QTableView>
 
+#include <opencv2/imgproc.hpp>
+
+#include "perception/perception.hpp"
 #include "widgets/frame_overlays.hpp"
 #include "widgets/grasp_table.hpp"
 #include "widgets/histogram_plot.hpp"
@@ -109,6 +112,25 @@ TEST(HistogramPlot, ShowsTheThresholdOfTheChosenSide) {
   EXPECT_EQ(plot.shownThreshold(), 99);
   plot.setSide(1);
   EXPECT_EQ(plot.shownThreshold(), 42);
+}
+
+TEST(HistogramPlot, BorderModelFrameShowsTheHistogramWithoutAThreshold) {
+  // A cap-like bright disc on a speckled colour floor: auto leaves the threshold for the
+  // border model; the histogram (and the analysis that made auto leave) is still shown.
+  cv::Mat1b img(240, 320, uchar(180));
+  cv::RNG rng(3);
+  for (int i = 0; i < 3000; ++i) img(rng.uniform(0, 240), rng.uniform(0, 320)) = 60;
+  cv::circle(img, cv::Point(160, 120), 25, cv::Scalar(230), cv::FILLED);
+  auto f = std::make_shared<FrameResult>();
+  f->left_perception = perceive(img);
+  ASSERT_NE(f->left_perception.segmentation.used, SegmentationMethod::Threshold)
+      << f->left_perception.message;
+  ASSERT_EQ(f->left_perception.binarization.histogram.size(), 256u);
+  EXPECT_EQ(f->left_perception.binarization.smoothed_histogram.size(), 256u);
+  widgets::HistogramPlot plot;
+  plot.setFrame(f);
+  EXPECT_EQ(plot.shownThreshold(), -1);
+  EXPECT_TRUE(plot.infoText().startsWith("no gray threshold: border_model")) << plot.infoText().toStdString();
 }
 
 TEST(FrameOverlays, NearestContourPointAndLayers) {
