@@ -219,18 +219,13 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
       sp.method = grabcut ? SegmentationMethod::BorderModelGrabCut : SegmentationMethod::BorderModel;
       sp.border_model.grabcut_max_roi_px2 = seg.auto_grabcut_max_px2;
       // The histogram analysis that made auto leave the threshold stays, for the viewers.
-      ValleyAnalysis seen;
-      seen.smoothed = std::move(r.binarization.smoothed_histogram);
-      seen.iterations = r.binarization.smoothing_iterations;
-      seen.bimodal = r.binarization.bimodal;
-      seen.mode_low = r.binarization.mode_low;
-      seen.mode_high = r.binarization.mode_high;
+      BinarizationResult left = std::move(r.binarization);
       r.segmentation = segmentImage(image, sp, params.binarization, r.binarization);
-      r.binarization.smoothed_histogram = std::move(seen.smoothed);
-      r.binarization.smoothing_iterations = seen.iterations;
-      r.binarization.bimodal = seen.bimodal;
-      r.binarization.mode_low = seen.mode_low;
-      r.binarization.mode_high = seen.mode_high;
+      r.binarization.smoothed_histogram = std::move(left.smoothed_histogram);
+      r.binarization.smoothing_iterations = left.smoothing_iterations;
+      r.binarization.bimodal = left.bimodal;
+      r.binarization.mode_low = left.mode_low;
+      r.binarization.mode_high = left.mode_high;
       r.segmentation.reason = "auto: " + why + " -> " + toString(sp.method);
       r.objects = extractObjects(r.binarization.mask, params.extraction);
       thresholded = false;  // not_bimodal and its note stay: they describe the image's histogram
