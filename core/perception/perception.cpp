@@ -1,6 +1,8 @@
 #include "perception/perception.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "common/error.hpp"
 #include "common/param_table.hpp"
@@ -175,6 +177,71 @@ std::string thresholdIncoherence(const PerceptionParams& params, const Perceptio
   return "";
 }
 
+constexpr int kNeckRadiusPx = 4;
+
+/// Filled mask (255) of one object: its external contour minus its holes, px.
+cv::Mat1b filledObject(const ObjectDescription& o, cv::Size size) {
+  cv::Mat1b m = cv::Mat1b::zeros(size);
+  for (const Contour& c : o.contours) {  // the external contour first, then the holes
+    std::vector<std::vector<cv::Point>> poly(1);
+    poly[0].reserve(c.points.size());
+    for (const cv::Point2d& p : c.points) poly[0].emplace_back(cvRound(p.x), cvRound(p.y));
+    cv::fillPoly(m, poly, cv::Scalar(c.external ? 255 : 0));
+  }
+  return m;
+}
+
+/// On a colour image the gray threshold can take a many-coloured object for its darker (or
+/// brighter) part alone. "" when the threshold's object is whole, else why it is not: the
+/// border model (colour distance from the image border, no GrabCut) has a region that holds
+/// >= 90 % of the threshold's selected object and is >= 1.25 times its area.
+std::string partOfALargerObject(const cv::Mat& image, const SegmentationParams& seg,
+                                const PerceptionParams& params, const PerceptionResult& r) {
+  if (image.channels() != 3) return "";
+  const std::vector<char> eligible = eligibleObjects(r);
+  const int s = selectObject(r.objects, params.selection, r.reference_px, &eligible);
+  if (s < 0) return "";
+  SegmentationParams sp = seg;
+  sp.method = SegmentationMethod::BorderModel;
+  BinarizationResult bm;
+  const SegmentationOutcome o = segmentImage(image, sp, params.binarization, bm);
+  const cv::Mat1f& dist = o.border_model.distance;
+  if (bm.mask.empty() || dist.size() != image.size()) return "";
+  const cv::Mat1b t = filledObject(r.objects[static_cast<std::size_t>(s)], image.size());
+  // Opened first: the blur can join the object to a neighbour or to floor blotches by a
+  // thin neck, which must not pass for the rest of the object.
+  cv::Mat1b solid;
+  cv::morphologyEx(
+      bm.mask, solid, cv::MORPH_OPEN,
+      cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * kNeckRadiusPx + 1, 2 * kNeckRadiusPx + 1)));
+  cv::Mat1i labels;
+  cv::Mat stats, centroids;
+  const int n = cv::connectedComponentsWithStats(solid, labels, stats, centroids, 4, CV_32S);
+  if (n < 2) return "";
+  std::vector<long> overlap(static_cast<std::size_t>(n), 0);
+  long t_area = 0;
+  for (int v = 0; v < t.rows; ++v)
+    for (int u = 0; u < t.cols; ++u)
+      if (t(v, u)) ++t_area, ++overlap[static_cast<std::size_t>(labels(v, u))];
+  if (t_area == 0) return "";
+  const int best = static_cast<int>(std::max_element(overlap.begin() + 1, overlap.end()) - overlap.begin());
+  const double contain =
+      static_cast<double>(overlap[static_cast<std::size_t>(best)]) / static_cast<double>(t_area);
+  const double grow = stats.at<int>(best, cv::CC_STAT_AREA) / static_cast<double>(t_area);
+  if (contain < 0.9 || grow < 1.25) return "";
+  // The rest must differ from the floor clearly (a second colour of the object: mean distance
+  // >= 3 times the border model's threshold), not barely (floor blotches, a soft shadow: the
+  // ladder's view 4 1.8 times).
+  double rest = 0;
+  long n_rest = 0;
+  for (int v = 0; v < t.rows; ++v)
+    for (int u = 0; u < t.cols; ++u)
+      if (labels(v, u) == best && !t(v, u)) rest += dist(v, u), ++n_rest;
+  if (n_rest == 0 || rest / static_cast<double>(n_rest) < 3 * o.border_model.threshold_sigma) return "";
+  return "the threshold's object is " + std::to_string(static_cast<int>(std::lround(100 / grow))) +
+         "% of a border-model object (a many-coloured object)";
+}
+
 /// Selection among the eligible objects (border rule), and the competition count.
 void selectAmong(const PerceptionParams& params, PerceptionResult& r) {
   const std::vector<char> eligible = eligibleObjects(r);
@@ -212,7 +279,8 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
                     params.reference_px.y < 0 ? centre.y : params.reference_px.y};
   r.objects = extractObjects(r.binarization.mask, params.extraction);
   if (params.segmentation.method == SegmentationMethod::Auto && thresholded) {
-    const std::string why = thresholdIncoherence(params, r, params.binarization.histogram_step_px);
+    std::string why = thresholdIncoherence(params, r, params.binarization.histogram_step_px);
+    if (why.empty()) why = partOfALargerObject(image, seg, params, r);
     if (!why.empty()) {  // a textured background: fall back to the border model
       SegmentationParams sp = seg;
       const bool grabcut = image.channels() == 3 && seg.auto_grabcut_max_px2 > 0;
