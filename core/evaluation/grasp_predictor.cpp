@@ -9,18 +9,6 @@
 
 namespace gw {
 
-cv::Mat1b objectMask(const ObjectDescription& object, cv::Size size) {
-  cv::Mat1b m = cv::Mat1b::zeros(size);
-  if (object.empty()) return m;
-  std::vector<std::vector<cv::Point>> polys;
-  for (const Contour& c : object.contours) {
-    polys.emplace_back();
-    for (const cv::Point2d& p : c.points) polys.back().emplace_back(cvRound(p.x), cvRound(p.y));
-  }
-  cv::fillPoly(m, polys, cv::Scalar(255));  // even-odd: holes stay empty
-  return m;
-}
-
 GraspRectangle naiveGrasp(const ObjectDescription& object, double finger_width_px) {
   const ShapeMoments& m = object.moments;
   const double a = m.theta_min_rad + CV_PI / 2;

@@ -16,6 +16,7 @@
 #include "common/enum_table.hpp"
 #include "grasp/grasp.hpp"
 #include "grasp/grasp_rectangle.hpp"
+#include "perception/object_mask.hpp"
 #include "perception/perception.hpp"
 
 namespace gw {
@@ -50,8 +51,5 @@ GraspPrediction predictGrasps(const cv::Mat& image, const PredictorOptions& opti
 
 /// The naive rule on one object (see above).
 GraspRectangle naiveGrasp(const ObjectDescription& object, double finger_width_px);
-
-/// Filled mask (255) of one object: its external contour minus its holes.
-cv::Mat1b objectMask(const ObjectDescription& object, cv::Size size);
 
 }  // namespace gw

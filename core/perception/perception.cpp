@@ -6,6 +6,7 @@
 
 #include "common/error.hpp"
 #include "common/param_table.hpp"
+#include "perception/object_mask.hpp"
 
 namespace gw {
 
@@ -179,18 +180,6 @@ std::string thresholdIncoherence(const PerceptionParams& params, const Perceptio
 
 constexpr int kNeckRadiusPx = 4;
 
-/// Filled mask (255) of one object: its external contour minus its holes, px.
-cv::Mat1b filledObject(const ObjectDescription& o, cv::Size size) {
-  cv::Mat1b m = cv::Mat1b::zeros(size);
-  for (const Contour& c : o.contours) {  // the external contour first, then the holes
-    std::vector<std::vector<cv::Point>> poly(1);
-    poly[0].reserve(c.points.size());
-    for (const cv::Point2d& p : c.points) poly[0].emplace_back(cvRound(p.x), cvRound(p.y));
-    cv::fillPoly(m, poly, cv::Scalar(c.external ? 255 : 0));
-  }
-  return m;
-}
-
 /// On a colour image the gray threshold can take a many-coloured object for its darker (or
 /// brighter) part alone. "" when the threshold's object is whole, else why it is not: the
 /// border model (colour distance from the image border, no GrabCut) has a region that holds
@@ -207,7 +196,7 @@ std::string partOfALargerObject(const cv::Mat& image, const SegmentationParams& 
   const SegmentationOutcome o = segmentImage(image, sp, params.binarization, bm);
   const cv::Mat1f& dist = o.border_model.distance;
   if (bm.mask.empty() || dist.size() != image.size()) return "";
-  const cv::Mat1b t = filledObject(r.objects[static_cast<std::size_t>(s)], image.size());
+  const cv::Mat1b t = objectMask(r.objects[static_cast<std::size_t>(s)], image.size());
   // Opened first: the blur can join the object to a neighbour or to floor blotches by a
   // thin neck, which must not pass for the rest of the object.
   cv::Mat1b solid;
