@@ -150,6 +150,12 @@ std::vector<char> eligibleObjects(const PerceptionResult& r) {
   return eligible;
 }
 
+/// The object selection picks among the eligible ones (-1: none).
+int selectedIndex(const PerceptionParams& params, const PerceptionResult& r) {
+  const std::vector<char> eligible = eligibleObjects(r);
+  return selectObject(r.objects, params.selection, r.reference_px, &eligible);
+}
+
 /// Why a threshold mask does not look like a lab scene's ("" when it does):
 /// no object at all; the objects (>= min area) hold less than 80% of the
 /// object-class pixels (estimated from the sampled histogram): the rest is
@@ -170,8 +176,7 @@ std::string thresholdIncoherence(const PerceptionParams& params, const Perceptio
     return "threshold objects hold " + std::to_string(static_cast<int>(100 * in_objects / cls)) +
            "% of the object-class pixels";
   if (!r.binarization.bimodal) {
-    const std::vector<char> eligible = eligibleObjects(r);
-    const int s = selectObject(r.objects, params.selection, r.reference_px, &eligible);
+    const int s = selectedIndex(params, r);
     if (s >= 0 && r.objects[static_cast<std::size_t>(s)].external().touches_border)
       return "histogram not bimodal and the threshold's object touches the image border";
   }
@@ -187,8 +192,7 @@ constexpr int kNeckRadiusPx = 4;
 std::string partOfALargerObject(const cv::Mat& image, const SegmentationParams& seg,
                                 const PerceptionParams& params, const PerceptionResult& r) {
   if (image.channels() != 3) return "";
-  const std::vector<char> eligible = eligibleObjects(r);
-  const int s = selectObject(r.objects, params.selection, r.reference_px, &eligible);
+  const int s = selectedIndex(params, r);
   if (s < 0) return "";
   SegmentationParams sp = seg;
   sp.method = SegmentationMethod::BorderModel;
