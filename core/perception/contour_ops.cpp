@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <memory>
+#include <type_traits>
 
 namespace gw {
 
@@ -18,6 +21,18 @@ double shoelace(const std::vector<P>& c) {
     s += (c[i].x - u0) * (c[j].y - v0) - (c[j].x - u0) * (c[i].y - v0);
   }
   return 0.5 * s;
+}
+
+/// Integer points: the same sum in exact 64-bit arithmetic (equal to the double one,
+/// whose products and sums of pixel coordinates are exact too), vectorizable.
+double shoelace(const std::vector<cv::Point>& c) {
+  const std::size_t n = c.size();
+  if (n < 3) return 0.0;
+  std::int64_t s =
+      static_cast<std::int64_t>(c[n - 1].x) * c[0].y - static_cast<std::int64_t>(c[0].x) * c[n - 1].y;
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    s += static_cast<std::int64_t>(c[i].x) * c[i + 1].y - static_cast<std::int64_t>(c[i + 1].x) * c[i].y;
+  return 0.5 * static_cast<double>(s);
 }
 
 cv::Point2d unit(cv::Point2d p) {
@@ -177,6 +192,73 @@ void forEachOffsetVertex(const Poly& in, double d, bool integer_steps, Emit&& em
   }
 }
 
+/// Chain code (0..7) of an 8-connected unit step, -1 for anything else.
+int stepCode(int du, int dv) {
+  if (du < -1 || du > 1 || dv < -1 || dv > 1) return -1;
+  static constexpr int kCode[3][3] = {{3, 4, 5}, {2, -1, 6}, {1, 0, 7}};  // [du + 1][dv + 1]
+  return kCode[du + 1][dv + 1];
+}
+
+/// forEachOffsetVertex's one or two offset vertices of a raw pixel border's vertex, as
+/// displacements for every pair (incoming step, outgoing step), computed by the same
+/// formulas (so the vertices are bit-identical).
+struct StepTurns {
+  cv::Point2d first[8][8], second[8][8];
+  bool two[8][8] = {};
+  explicit StepTurns(double d) {
+    static constexpr int kDu[8] = {1, 1, 0, -1, -1, -1, 0, 1}, kDv[8] = {0, -1, -1, -1, 0, 1, 1, 1};
+    for (int a = 0; a < 8; ++a)
+      for (int b = 0; b < 8; ++b) {
+        const cv::Point2d tin = unitEdge({0, 0}, {double(kDu[a]), double(kDv[a])}, true);
+        const cv::Point2d tout = unitEdge({0, 0}, {double(kDu[b]), double(kDv[b])}, true);
+        const cv::Point2d nin(tin.y, -tin.x), nout(tout.y, -tout.x);
+        two[a][b] = nin.dot(nout) < -0.5;
+        if (two[a][b]) {
+          first[a][b] = d * (nin + tin);
+          second[a][b] = d * (nout - tout);
+        } else {
+          const cv::Point2d s = nin + nout;
+          first[a][b] = s * (2.0 * d / s.dot(s));
+        }
+      }
+  }
+};
+
+/// forEachOffsetVertex() for a raw pixel border (every step an 8-connected unit step,
+/// the output of border following): a table lookup a vertex instead of two unit
+/// vectors and a division. Other polygons go the general way.
+template <class Emit>
+void forEachPixelOffsetVertex(const PolyRef<cv::Point>& in, double d, Emit&& emit) {
+  const std::size_t n = in.size();
+  if (n < 2 || d == 0) return forEachOffsetVertex(in, d, true, emit);
+  auto pixel = [&](std::size_t i) -> const cv::Point& {
+    return (*in.pts)[in.reversed && i != 0 ? n - i : i];
+  };
+  thread_local std::vector<signed char> codes;
+  codes.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const cv::Point& p = pixel(i);
+    const cv::Point& q = pixel(i + 1 == n ? 0 : i + 1);
+    const int c = stepCode(q.x - p.x, q.y - p.y);
+    if (c < 0) return forEachOffsetVertex(in, d, true, emit);
+    codes[i] = static_cast<signed char>(c);
+  }
+  thread_local double turns_d = -1;
+  thread_local std::unique_ptr<StepTurns> turns;
+  if (!turns || turns_d != d) {
+    turns = std::make_unique<StepTurns>(d);
+    turns_d = d;
+  }
+  int cin = codes[n - 1];
+  for (std::size_t i = 0; i < n; ++i) {
+    const int cout = codes[i];
+    const cv::Point2d p(pixel(i).x, pixel(i).y);
+    emit(p + turns->first[cin][cout]);
+    if (turns->two[cin][cout]) emit(p + turns->second[cin][cout]);
+    cin = cout;
+  }
+}
+
 }  // namespace
 
 void offsetOutward(const std::vector<cv::Point2d>& in, double d, std::vector<cv::Point2d>& out) {
@@ -213,7 +295,7 @@ ShapeMoments momentsOf(const std::vector<PolyRef<P>>& polygons, double offset, b
       m02 += (y0 * y0 + y0 * y1 + y1 * y1) * cr;
       m11 += (x0 * y1 + 2 * x0 * y0 + 2 * x1 * y1 + x1 * y0) * cr;
     };
-    forEachOffsetVertex(poly, offset, integer_steps, [&](const cv::Point2d& q) {
+    auto vertex = [&](const cv::Point2d& q) {
       const cv::Point2d r = q - o;
       if (first) {
         q0 = r;
@@ -223,7 +305,11 @@ ShapeMoments momentsOf(const std::vector<PolyRef<P>>& polygons, double offset, b
       }
       prev = r;
       ++count;
-    });
+    };
+    if constexpr (std::is_same_v<P, cv::Point>)
+      forEachPixelOffsetVertex(poly, offset, vertex);
+    else
+      forEachOffsetVertex(poly, offset, integer_steps, vertex);
     if (count > 1) edge(prev, q0);  // closing edge (with 2 vertices it cancels the first)
   }
   m00 /= 2;

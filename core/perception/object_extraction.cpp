@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.hpp"
+#include "perception/border_following.hpp"
 #include "perception/contour_ops.hpp"
 
 namespace gw {
@@ -45,7 +46,7 @@ std::vector<ObjectDescription> extractObjects(const cv::Mat1b& mask, const Extra
   if (mask.empty()) return objects;
   std::vector<std::vector<cv::Point>> raw;
   std::vector<cv::Vec4i> hierarchy;
-  cv::findContours(mask, raw, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+  followBorders(mask, raw, hierarchy);  // = cv::findContours(RETR_CCOMP, CHAIN_APPROX_NONE)
   std::vector<cv::Point2d> scratch;
   for (std::size_t i = 0; i < raw.size(); ++i) {
     if (hierarchy[i][3] >= 0) continue;  // a hole: handled with its parent

@@ -2,8 +2,8 @@
 // Object extraction and object selection of the primary visual perception
 // filter (thesis 4.2.2-4.2.4, l. 908-935).
 //
-// Extraction: border following on the binary mask (cv::findContours,
-// RETR_CCOMP, CHAIN_APPROX_NONE) gives external contours and holes, two
+// Extraction: border following on the binary mask (followBorders(), the
+// output of cv::findContours RETR_CCOMP, CHAIN_APPROX_NONE) gives external contours and holes, two
 // levels; each hole is grouped with the external contour that encloses it
 // (an object inside a hole is again a separate object). Each contour is
 // oriented per object_description.hpp (external clockwise on screen, holes
@@ -45,9 +45,9 @@ inline ObjectSelection objectSelectionFromString(const std::string& s) {
 }
 
 /// Extracts all objects of a binary mask (non-zero = object). Objects are in
-/// the order of the external contours found by the border following (raster
-/// order of their first pixel). Never throws on mask content; an empty mask
-/// gives no object.
+/// the order followBorders() lists the external contours (the one whose first
+/// pixel comes last in raster order first). Never throws on mask content; an
+/// empty mask gives no object.
 std::vector<ObjectDescription> extractObjects(const cv::Mat1b& mask, const ExtractionParams& params = {});
 
 /// Index of the selected object, or -1 if `objects` is empty. Largest/Smallest

@@ -9,6 +9,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "perception/border_following.hpp"
 #include "perception/perception.hpp"
 
 #include "bench_images.hpp"
@@ -51,6 +52,17 @@ void BM_FindContoursOnly(benchmark::State& st) {
   }
 }
 
+// The same borders by the project's own border following (core/perception/border_following.hpp).
+void BM_FollowBorders(benchmark::State& st) {
+  const gw::BinarizationResult b = gw::binarize(testImage());
+  std::vector<std::vector<cv::Point>> contours;
+  std::vector<cv::Vec4i> hierarchy;
+  for (auto _ : st) {
+    gw::followBorders(b.mask, contours, hierarchy);
+    benchmark::DoNotOptimize(contours.data());
+  }
+}
+
 void BM_ExtractObjects(benchmark::State& st) {
   const gw::BinarizationResult b = gw::binarize(testImage());
   std::vector<gw::ObjectDescription> objs;
@@ -87,6 +99,7 @@ BENCHMARK(BM_Histogram)
 BENCHMARK(BM_ValleyAnalysis)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Binarize)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_FindContoursOnly)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_FollowBorders)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ExtractObjects)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_PerceiveInto)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Perceive)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
