@@ -214,6 +214,9 @@ void followBorders(const cv::Mat1b& mask, std::vector<std::vector<cv::Point>>& c
     }
   }
   emitInOpenCvOrder(found, contours, hierarchy);
+  // Kept for the next frame of the same size, unless large (5 bytes a pixel).
+  constexpr std::size_t kKeepPixels = std::size_t{2048} * 2048;
+  if (w.pixels.size() > kKeepPixels) w = WorkImage();
 }
 
 }  // namespace gw

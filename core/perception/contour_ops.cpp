@@ -201,7 +201,8 @@ int stepCode(int du, int dv) {
 
 /// forEachOffsetVertex's one or two offset vertices of a raw pixel border's vertex, as
 /// displacements for every pair (incoming step, outgoing step), computed by the same
-/// formulas (so the vertices are bit-identical).
+/// formulas (ContourOps.PixelBorderMomentsEqualPolygonMomentsOfTheSameBorders compares
+/// the moments of the two paths).
 struct StepTurns {
   cv::Point2d first[8][8], second[8][8];
   bool two[8][8] = {};

@@ -430,6 +430,54 @@ TEST(ContourOps, PixelBorderMomentsAnyOrientation) {
   }
 }
 
+TEST(ContourOps, PixelBorderMomentsEqualPolygonMomentsOfTheSameBorders) {
+  // The raw-border path (a table of turns) against the general polygon path (unit
+  // vectors and a division a vertex) on the same borders: random blobs with holes.
+  for (int seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    cv::Mat1f noise(120, 160);
+    cv::RNG rng(static_cast<std::uint64_t>(seed));
+    rng.fill(noise, cv::RNG::UNIFORM, 0.0, 1.0);
+    cv::GaussianBlur(noise, noise, cv::Size(), 3.0);
+    cv::Mat1b mask = noise > 0.5;
+    std::vector<std::vector<cv::Point>> borders;
+    std::vector<cv::Vec4i> hierarchy;
+    cv::findContours(mask, borders, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+    int compared = 0;
+    for (std::size_t i = 0; i < borders.size(); ++i) {
+      if (hierarchy[i][3] >= 0 || borders[i].size() < 3) continue;
+      std::vector<const std::vector<cv::Point>*> raw{&borders[i]};
+      for (int h = hierarchy[i][2]; h >= 0; h = hierarchy[static_cast<std::size_t>(h)][0])
+        raw.push_back(&borders[static_cast<std::size_t>(h)]);
+      std::vector<bool> external(raw.size(), false);
+      external[0] = true;
+      // The same polygons, oriented as pixelBorderMoments traverses them (index 0 kept).
+      std::vector<std::vector<cv::Point2d>> polys;
+      for (std::size_t k = 0; k < raw.size(); ++k) {
+        const auto& b = *raw[k];
+        const double a = signedAreaScreen(b);
+        const bool reverse = external[k] ? a < 0 : a > 0;
+        std::vector<cv::Point2d> q;
+        for (std::size_t j = 0; j < b.size(); ++j) {
+          const cv::Point& p = b[reverse && j != 0 ? b.size() - j : j];
+          q.emplace_back(p.x, p.y);
+        }
+        polys.push_back(q);
+      }
+      const ShapeMoments fast = pixelBorderMoments(raw, external), general = polygonMoments(polys);
+      const double scale = std::max(1.0, std::abs(general.area_px2));
+      EXPECT_NEAR(fast.area_px2, general.area_px2, 1e-9 * scale);
+      EXPECT_NEAR(fast.centroid_px.x, general.centroid_px.x, 1e-9);
+      EXPECT_NEAR(fast.centroid_px.y, general.centroid_px.y, 1e-9);
+      EXPECT_NEAR(fast.mu20, general.mu20, 1e-9 * scale * scale);
+      EXPECT_NEAR(fast.mu11, general.mu11, 1e-9 * scale * scale);
+      EXPECT_NEAR(fast.mu02, general.mu02, 1e-9 * scale * scale);
+      ++compared;
+    }
+    EXPECT_GT(compared, 3);
+  }
+}
+
 TEST(ContourOps, MSampleIndices) {
   EXPECT_EQ(mSampleIndices(10, 3), (std::vector<int>{0, 3, 6, 9}));
   EXPECT_EQ(mSampleIndices(9, 3), (std::vector<int>{0, 3, 6}));
