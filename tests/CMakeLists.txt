@@ -81,6 +81,9 @@ if(GW_BUILD_GUI)
     add_executable(gw_test_${NAME} ${_srcs})
     target_link_libraries(gw_test_${NAME} PRIVATE ${ARG_LIBS} gw_test_support Qt6::Test GTest::gtest)
     set_target_properties(gw_test_${NAME} PROPERTIES AUTOMOC ON)
+    # Parsing Qt, QCustomPlot and GoogleTest is most of a GUI test's compile time.
+    target_precompile_headers(gw_test_${NAME} PRIVATE <QtWidgets> <QtTest> <qcustomplot.h> <gtest/gtest.h>
+      <opencv2/core.hpp> <opencv2/imgproc.hpp> <nlohmann/json.hpp>)
     gtest_discover_tests(gw_test_${NAME} DISCOVERY_TIMEOUT 60
       PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;GW_SHARED_DATA=${GW_SHARED_DATA};GW_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endfunction()

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Configures and builds the sanitizer build in build-asan/ (GW_ASAN_BUILD_DIR):
-# AddressSanitizer + UndefinedBehaviorSanitizer, -O1 -g, no recovery, core +
+# AddressSanitizer + UndefinedBehaviorSanitizer, -O1 -g1 (line tables), no recovery, core +
 # app/cli + the non-GUI tests (no GUI, no benchmarks). With clang (the default
 # when installed) the same build also holds the libFuzzer targets, so CI
 # compiles the core once for both (cmake/scripts/run-fuzz-smoke.sh).
@@ -19,7 +19,7 @@ if [ ! -f "$BUILD_DIR/build.ninja" ]; then
   else
     echo "build-sanitized: clang++ not found: sanitizer build with g++, no fuzzers" >&2
   fi
-  cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+  cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
     -DGW_SANITIZE=address,undefined -DGW_BUILD_GUI=OFF -DGW_BUILD_BENCHMARKS=OFF "${extra[@]}"
 fi
 if [ $# -gt 0 ]; then

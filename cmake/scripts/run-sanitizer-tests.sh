@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the sanitizer build (cmake/scripts/build-sanitized.sh: ASan + UBSan,
-# -O1 -g) and runs every non-GUI test under it. Any sanitizer report (memory
+# -O1 -g1) and runs every non-GUI test under it. Any sanitizer report (memory
 # error, leak, undefined behaviour) aborts that test, so the script fails.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
