@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "common/vector_loop.hpp"
+#include "perception/chain_code.hpp"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -12,10 +13,6 @@
 namespace gw {
 
 namespace {
-
-// Chain-code directions 0..7: east, then counter-clockwise on screen (y down).
-constexpr int kDu[8] = {1, 1, 0, -1, -1, -1, 0, 1};
-constexpr int kDv[8] = {0, -1, -1, -1, 0, 1, 1, 1};
 
 // Pixel values in the padded work image: 0 background, 1 foreground not yet on a
 // followed border; a followed border pixel holds its border's mark (2..127), with
@@ -93,7 +90,7 @@ void follow(WorkImage& w, std::ptrdiff_t start, cv::Point pt, bool hole, int mar
   schar* img = w.pixels.data();
   int* owner = w.owner.data();
   std::ptrdiff_t delta[8];
-  for (int k = 0; k < 8; ++k) delta[k] = kDu[k] + static_cast<std::ptrdiff_t>(kDv[k]) * w.step;
+  for (int k = 0; k < 8; ++k) delta[k] = kChainDu[k] + static_cast<std::ptrdiff_t>(kChainDv[k]) * w.step;
   const auto right = static_cast<schar>(mark | 0x80), left = static_cast<schar>(mark);
 
   const int from = hole ? 0 : 4;
@@ -129,8 +126,8 @@ void follow(WorkImage& w, std::ptrdiff_t start, cv::Point pt, bool hole, int mar
       owner[here] = id;
     }
     out.push_back(pt);
-    pt.x += kDu[s];
-    pt.y += kDv[s];
+    pt.x += kChainDu[s];
+    pt.y += kChainDv[s];
     if (next == start && here == first) break;
     here = next;
     s = (s + 4) & 7;

@@ -6,6 +6,8 @@
 #include <memory>
 #include <type_traits>
 
+#include "perception/chain_code.hpp"
+
 namespace gw {
 
 namespace {
@@ -192,13 +194,6 @@ void forEachOffsetVertex(const Poly& in, double d, bool integer_steps, Emit&& em
   }
 }
 
-/// Chain code (0..7) of an 8-connected unit step, -1 for anything else.
-int stepCode(int du, int dv) {
-  if (du < -1 || du > 1 || dv < -1 || dv > 1) return -1;
-  static constexpr int kCode[3][3] = {{3, 4, 5}, {2, -1, 6}, {1, 0, 7}};  // [du + 1][dv + 1]
-  return kCode[du + 1][dv + 1];
-}
-
 /// forEachOffsetVertex's one or two offset vertices of a raw pixel border's vertex, as
 /// displacements for every pair (incoming step, outgoing step), computed by the same
 /// formulas (ContourOps.PixelBorderMomentsEqualPolygonMomentsOfTheSameBorders compares
@@ -207,11 +202,10 @@ struct StepTurns {
   cv::Point2d first[8][8], second[8][8];
   bool two[8][8] = {};
   explicit StepTurns(double d) {
-    static constexpr int kDu[8] = {1, 1, 0, -1, -1, -1, 0, 1}, kDv[8] = {0, -1, -1, -1, 0, 1, 1, 1};
     for (int a = 0; a < 8; ++a)
       for (int b = 0; b < 8; ++b) {
-        const cv::Point2d tin = unitEdge({0, 0}, {double(kDu[a]), double(kDv[a])}, true);
-        const cv::Point2d tout = unitEdge({0, 0}, {double(kDu[b]), double(kDv[b])}, true);
+        const cv::Point2d tin = unitEdge({0, 0}, {double(kChainDu[a]), double(kChainDv[a])}, true);
+        const cv::Point2d tout = unitEdge({0, 0}, {double(kChainDu[b]), double(kChainDv[b])}, true);
         const cv::Point2d nin(tin.y, -tin.x), nout(tout.y, -tout.x);
         two[a][b] = nin.dot(nout) < -0.5;
         if (two[a][b]) {
@@ -240,7 +234,7 @@ void forEachPixelOffsetVertex(const PolyRef<cv::Point>& in, double d, Emit&& emi
   for (std::size_t i = 0; i < n; ++i) {
     const cv::Point& p = pixel(i);
     const cv::Point& q = pixel(i + 1 == n ? 0 : i + 1);
-    const int c = stepCode(q.x - p.x, q.y - p.y);
+    const int c = chainCode(q.x - p.x, q.y - p.y);
     if (c < 0) return forEachOffsetVertex(in, d, true, emit);
     codes[i] = static_cast<signed char>(c);
   }

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "perception/border_following.hpp"
+#include "perception/chain_code.hpp"
 
 namespace gw {
 namespace {
@@ -30,6 +31,14 @@ void expectSameAsOpenCv(const cv::Mat1b& mask) {
     ASSERT_EQ(got[i], want[i]);
     ASSERT_EQ(got_h[i], want_h[i]);
   }
+}
+
+TEST(ChainCode, StepsAndCodesAreInverseAndTurnCounterClockwiseOnScreen) {
+  for (int k = 0; k < 8; ++k) EXPECT_EQ(chainCode(kChainDu[k], kChainDv[k]), k);
+  EXPECT_EQ(chainCode(0, 0), -1);
+  EXPECT_EQ(chainCode(2, 0), -1);
+  EXPECT_EQ(chainCode(1, -1), 1);  // north-east: v points down, so up is v - 1
+  EXPECT_EQ(chainCode(0, 1), 6);   // south
 }
 
 TEST(BorderFollowing, RectangleStartsTopLeftAndRunsDownFirst) {
