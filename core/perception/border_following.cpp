@@ -1,7 +1,7 @@
 #include "perception/border_following.hpp"
 
-#include <algorithm>
 #include <cstring>
+#include <utility>
 
 #include "common/vector_loop.hpp"
 #include "perception/chain_code.hpp"

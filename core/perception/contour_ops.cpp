@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <memory>
 #include <type_traits>
 
 #include "perception/chain_code.hpp"
@@ -199,9 +198,10 @@ void forEachOffsetVertex(const Poly& in, double d, bool integer_steps, Emit&& em
 /// formulas (ContourOps.PixelBorderMomentsEqualPolygonMomentsOfTheSameBorders compares
 /// the moments of the two paths).
 struct StepTurns {
+  double d;  ///< the offset the table was built for, px
   cv::Point2d first[8][8], second[8][8];
   bool two[8][8] = {};
-  explicit StepTurns(double d) {
+  explicit StepTurns(double offset_px) : d(offset_px) {
     for (int a = 0; a < 8; ++a)
       for (int b = 0; b < 8; ++b) {
         const cv::Point2d tin = unitEdge({0, 0}, {double(kChainDu[a]), double(kChainDv[a])}, true);
@@ -238,18 +238,14 @@ void forEachPixelOffsetVertex(const PolyRef<cv::Point>& in, double d, Emit&& emi
     if (c < 0) return forEachOffsetVertex(in, d, true, emit);
     codes[i] = static_cast<signed char>(c);
   }
-  thread_local double turns_d = -1;
-  thread_local std::unique_ptr<StepTurns> turns;
-  if (!turns || turns_d != d) {
-    turns = std::make_unique<StepTurns>(d);
-    turns_d = d;
-  }
+  thread_local StepTurns turns(d);
+  if (turns.d != d) turns = StepTurns(d);
   int cin = codes[n - 1];
   for (std::size_t i = 0; i < n; ++i) {
     const int cout = codes[i];
     const cv::Point2d p(pixel(i).x, pixel(i).y);
-    emit(p + turns->first[cin][cout]);
-    if (turns->two[cin][cout]) emit(p + turns->second[cin][cout]);
+    emit(p + turns.first[cin][cout]);
+    if (turns.two[cin][cout]) emit(p + turns.second[cin][cout]);
     cin = cout;
   }
 }
