@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.hpp"
 #include "common/param_table.hpp"
 #include "perception/object_mask.hpp"
+#include "perception/second_colour.hpp"
 
 namespace gw {
 
@@ -188,7 +190,8 @@ constexpr int kNeckRadiusPx = 4;
 /// On a colour image the gray threshold can take a many-coloured object for its darker (or
 /// brighter) part alone. "" when the threshold's object is whole, else why it is not: the
 /// border model (colour distance from the image border, no GrabCut) has a region that holds
-/// >= 90 % of the threshold's selected object and is >= 1.25 times its area.
+/// >= 90 % of the threshold's selected object, is >= 1.25 times its area, and whose rest is a
+/// second colour (isSecondColour: flat distances, not a ramp like a shadow's).
 std::string partOfALargerObject(const cv::Mat& image, const SegmentationParams& seg,
                                 const PerceptionParams& params, const PerceptionResult& r) {
   if (image.channels() != 3) return "";
@@ -222,17 +225,19 @@ std::string partOfALargerObject(const cv::Mat& image, const SegmentationParams& 
       static_cast<double>(overlap[static_cast<std::size_t>(best)]) / static_cast<double>(t_area);
   const double grow = stats.at<int>(best, cv::CC_STAT_AREA) / static_cast<double>(t_area);
   if (contain < 0.9 || grow < 1.25) return "";
-  // The rest must differ from the floor clearly (a second colour of the object: mean distance
-  // >= 3 times the border model's threshold), not barely (floor blotches, a soft shadow: the
-  // ladder's view 4 1.8 times).
-  double rest = 0;
-  long n_rest = 0;
+  std::vector<float> rest;
   for (int v = 0; v < t.rows; ++v)
     for (int u = 0; u < t.cols; ++u)
-      if (labels(v, u) == best && !t(v, u)) rest += dist(v, u), ++n_rest;
-  if (n_rest == 0 || rest / static_cast<double>(n_rest) < 3 * o.border_model.threshold_sigma) return "";
-  return "the threshold's object is " + std::to_string(static_cast<int>(std::lround(100 / grow))) +
-         "% of a border-model object (a many-coloured object)";
+      if (labels(v, u) == best && !t(v, u)) rest.push_back(dist(v, u));
+  const double t_sigma = o.border_model.threshold_sigma;
+  const DistanceSpread d = distanceSpread(rest);
+  if (!isSecondColour(d, t_sigma)) return "";
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "the threshold's object is %d%% of a border-model object (a many-coloured object: the "
+                "rest's distance median %.1f t, spread %.2f)",
+                static_cast<int>(std::lround(100 / grow)), d.median / t_sigma, d.spread);
+  return buf;
 }
 
 /// Selection among the eligible objects (border rule), and the competition count.

@@ -10,6 +10,7 @@
 
 #include "perception/background_mask.hpp"
 #include "perception/perception.hpp"
+#include "support/floor_scene.hpp"
 
 namespace gw {
 namespace {
@@ -18,18 +19,7 @@ double iou(const cv::Mat1b& a, const cv::Mat1b& b) {
   return static_cast<double>(cv::countNonZero(a & b)) / std::max(1, cv::countNonZero(a | b));
 }
 
-/// Textured floor: gray 170, blotches of +-12 (sigma 40 px), pixel noise sigma 4.
-cv::Mat1f floorImage(cv::Size size, int seed) {
-  cv::RNG rng(static_cast<std::uint64_t>(seed));
-  cv::Mat1f low(size.height / 16, size.width / 16);
-  rng.fill(low, cv::RNG::NORMAL, 0, 12);
-  cv::Mat1f blotch;
-  cv::resize(low, blotch, size, 0, 0, cv::INTER_CUBIC);
-  cv::GaussianBlur(blotch, blotch, cv::Size(), 8);
-  cv::Mat1f noise(size);
-  rng.fill(noise, cv::RNG::NORMAL, 0, 4);
-  return 170.0f + blotch + noise;
-}
+using test::floorImage;
 
 struct Scene {
   cv::Mat3b image;
@@ -295,53 +285,6 @@ TEST(BorderModel, TwoChannelImageUsesItsFirstChannel) {
   EXPECT_EQ(r.polarity, ObjectPolarity::BrightObject);
   const cv::Mat1b truth = gray > 150;
   EXPECT_GT(iou(r.mask, truth), 0.95);
-}
-
-}  // namespace
-}  // namespace gw
-
-namespace gw {
-namespace {
-
-/// A 300 x 120 px bar on a gray floor (170, blotches and noise): left half dark red,
-/// right half light yellow (`two_tone`), or all dark red.
-Scene colourBarScene(bool two_tone) {
-  const cv::Size size(480, 320);
-  cv::Mat1b g;
-  floorImage(size, 9).convertTo(g, CV_8U);
-  Scene sc;
-  cv::cvtColor(g, sc.image, cv::COLOR_GRAY2BGR);
-  sc.truth = cv::Mat1b::zeros(size);
-  const cv::Rect bar(90, 100, 300, 120), left(90, 100, 150, 120), right(240, 100, 150, 120);
-  sc.truth(bar).setTo(255);
-  sc.image(left).setTo(cv::Scalar(40, 40, 150));
-  sc.image(right).setTo(two_tone ? cv::Scalar(170, 225, 240) : cv::Scalar(40, 40, 150));
-  return sc;
-}
-
-TEST(SegmentationAuto, ManyColouredObjectIsNotCutToOneColourByTheThreshold) {
-  // The gray threshold keeps the dark half only (the yellow half is brighter than the floor);
-  // the border model's colour distance holds both, so auto takes it and says why.
-  const Scene sc = colourBarScene(true);
-  PerceptionParams thesis;
-  thesis.segmentation.method = SegmentationMethod::Threshold;
-  const PerceptionResult t = perceive(sc.image, thesis);
-  ASSERT_NE(t.selectedObject(), nullptr);
-  ASSERT_LT(t.selectedObject()->moments.area_px2, 0.6 * 300 * 120) << "premise: the threshold takes one half";
-  const PerceptionResult r = perceive(sc.image, PerceptionParams{});
-  EXPECT_NE(r.segmentation.used, SegmentationMethod::Threshold) << r.message;
-  EXPECT_NE(r.segmentation.reason.find("many-coloured"), std::string::npos) << r.segmentation.reason;
-  ASSERT_NE(r.selectedObject(), nullptr) << r.message;
-  EXPECT_NEAR(r.selectedObject()->moments.area_px2, 300 * 120, 0.05 * 300 * 120) << r.message;
-  EXPECT_NEAR(r.selectedObject()->moments.centroid_px.x, 239.5, 3) << r.message;
-}
-
-TEST(SegmentationAuto, OneColouredObjectKeepsTheThreshold) {
-  const Scene sc = colourBarScene(false);
-  const PerceptionResult r = perceive(sc.image, PerceptionParams{});
-  EXPECT_EQ(r.segmentation.used, SegmentationMethod::Threshold) << r.message;
-  ASSERT_NE(r.selectedObject(), nullptr) << r.message;
-  EXPECT_NEAR(r.selectedObject()->moments.area_px2, 300 * 120, 0.05 * 300 * 120) << r.message;
 }
 
 }  // namespace

@@ -1,0 +1,26 @@
+#pragma once
+// Whether a region beside the threshold's object is a second colour of that object (auto
+// segmentation's many-coloured check, perception.cpp) or floor blotches / a soft shadow.
+#include <vector>
+
+namespace gw {
+
+/// Summary of a region's colour distances to the border model (sigma units, image px).
+struct DistanceSpread {
+  double mean = 0;    ///< mean distance
+  double median = 0;  ///< 50th percentile
+  double spread = 0;  ///< (q75 - q25) / median; 1e9 when the median is 0
+};
+
+/// Quartiles of `distances` (sorted in place); all 0 for none.
+DistanceSpread distanceSpread(std::vector<float>& distances);
+
+/// A painted part is one colour, so its distances are flat: spread <= 0.4 and median >= 1.5 t
+/// (t = the border model's threshold, `threshold_sigma`). A shadow or a floor blotch ramps up
+/// from the floor (a wide spread) and passes only when it is far off the floor on average:
+/// mean >= 3 t and spread <= 0.7. False for t <= 0 (and for no distances: all 0). The rule
+/// reads distances only: a hard shadow with a flat core would pass for a colour. Tests:
+/// SecondColourSweep.*, SegmentationAuto.FaintSecondColourIsStillPartOfTheObject.
+bool isSecondColour(const DistanceSpread& s, double threshold_sigma);
+
+}  // namespace gw
