@@ -186,6 +186,42 @@ std::string thresholdIncoherence(const PerceptionParams& params, const Perceptio
 }
 
 constexpr int kNeckRadiusPx = 4;
+constexpr int kGapPx = 5;
+
+/// The border-model region that holds the threshold's object `t`, or lies beside it (within
+/// kGapPx): the distances of its pixels outside `t`, and `grow` = (region + t) / t in area (0
+/// when t does not lie mostly, >= 90 %, in one such region). The mask is opened first: the blur
+/// can join the object to a neighbour or to floor blotches by a thin neck, which must not pass
+/// for the rest of the object. "Beside" counts too: when `t` is a part that the border model
+/// does not take (the shaded side of a light object whose top face is near the floor's gray),
+/// the region next to it is still the object's rest.
+std::vector<float> restBeside(const cv::Mat1b& mask, const cv::Mat1b& t, const cv::Mat1f& dist,
+                              double& grow) {
+  grow = 0;
+  const auto disc = [](int r) {
+    return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1));
+  };
+  cv::Mat1b solid, near_t;
+  cv::morphologyEx(mask, solid, cv::MORPH_OPEN, disc(kNeckRadiusPx));
+  cv::dilate(t, near_t, disc(kGapPx));
+  cv::Mat1i labels;
+  const int n = cv::connectedComponents(solid | near_t, labels, 4, CV_32S);
+  std::vector<long> overlap(static_cast<std::size_t>(std::max(n, 1)), 0);
+  long t_area = 0;
+  for (int v = 0; v < t.rows; ++v)
+    for (int u = 0; u < t.cols; ++u)
+      if (t(v, u)) ++t_area, ++overlap[static_cast<std::size_t>(labels(v, u))];
+  if (n < 2 || t_area == 0) return {};
+  const int best = static_cast<int>(std::max_element(overlap.begin() + 1, overlap.end()) - overlap.begin());
+  if (static_cast<double>(overlap[static_cast<std::size_t>(best)]) < 0.9 * static_cast<double>(t_area))
+    return {};
+  std::vector<float> rest;
+  for (int v = 0; v < t.rows; ++v)
+    for (int u = 0; u < t.cols; ++u)
+      if (labels(v, u) == best && solid(v, u) && !t(v, u)) rest.push_back(dist(v, u));
+  grow = static_cast<double>(t_area + static_cast<long>(rest.size())) / static_cast<double>(t_area);
+  return rest;
+}
 
 /// On a colour image the gray threshold can take a many-coloured object for its darker (or
 /// brighter) part alone. "" when the threshold's object is whole, else why it is not: the
@@ -199,36 +235,19 @@ std::string partOfALargerObject(const cv::Mat& image, const SegmentationParams& 
   if (s < 0) return "";
   SegmentationParams sp = seg;
   sp.method = SegmentationMethod::BorderModel;
+  // The rest of a dark object is what the gray threshold put on the floor's side: brighter, or
+  // another hue. The bright-object distance holds both and no shadow (darker than the floor).
+  BinarizationParams bp = params.binarization;
+  if (bp.polarity == ObjectPolarity::Auto && r.binarization.polarity == ObjectPolarity::DarkObject)
+    bp.polarity = ObjectPolarity::BrightObject;
   BinarizationResult bm;
-  const SegmentationOutcome o = segmentImage(image, sp, params.binarization, bm);
+  const SegmentationOutcome o = segmentImage(image, sp, bp, bm);
   const cv::Mat1f& dist = o.border_model.distance;
   if (bm.mask.empty() || dist.size() != image.size()) return "";
   const cv::Mat1b t = objectMask(r.objects[static_cast<std::size_t>(s)], image.size());
-  // Opened first: the blur can join the object to a neighbour or to floor blotches by a
-  // thin neck, which must not pass for the rest of the object.
-  cv::Mat1b solid;
-  cv::morphologyEx(
-      bm.mask, solid, cv::MORPH_OPEN,
-      cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * kNeckRadiusPx + 1, 2 * kNeckRadiusPx + 1)));
-  cv::Mat1i labels;
-  cv::Mat stats, centroids;
-  const int n = cv::connectedComponentsWithStats(solid, labels, stats, centroids, 4, CV_32S);
-  if (n < 2) return "";
-  std::vector<long> overlap(static_cast<std::size_t>(n), 0);
-  long t_area = 0;
-  for (int v = 0; v < t.rows; ++v)
-    for (int u = 0; u < t.cols; ++u)
-      if (t(v, u)) ++t_area, ++overlap[static_cast<std::size_t>(labels(v, u))];
-  if (t_area == 0) return "";
-  const int best = static_cast<int>(std::max_element(overlap.begin() + 1, overlap.end()) - overlap.begin());
-  const double contain =
-      static_cast<double>(overlap[static_cast<std::size_t>(best)]) / static_cast<double>(t_area);
-  const double grow = stats.at<int>(best, cv::CC_STAT_AREA) / static_cast<double>(t_area);
-  if (contain < 0.9 || grow < 1.25) return "";
-  std::vector<float> rest;
-  for (int v = 0; v < t.rows; ++v)
-    for (int u = 0; u < t.cols; ++u)
-      if (labels(v, u) == best && !t(v, u)) rest.push_back(dist(v, u));
+  double grow = 0;
+  std::vector<float> rest = restBeside(bm.mask, t, dist, grow);
+  if (grow < 1.25) return "";
   const double t_sigma = o.border_model.threshold_sigma;
   const DistanceSpread d = distanceSpread(rest);
   if (!isSecondColour(d, t_sigma)) return "";

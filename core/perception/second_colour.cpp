@@ -22,7 +22,7 @@ DistanceSpread distanceSpread(std::vector<float>& d) {
 
 bool isSecondColour(const DistanceSpread& s, double threshold_sigma) {
   if (!(threshold_sigma > 0) || !(s.median > 0)) return false;
-  return (s.median >= 1.5 * threshold_sigma && s.spread <= 0.4) ||
+  return (s.median >= 1.5 * threshold_sigma && s.spread <= 0.4) || s.median >= 6 * threshold_sigma ||
          (s.mean >= 3 * threshold_sigma && s.spread <= 0.7);
 }
 

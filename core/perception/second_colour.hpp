@@ -18,7 +18,8 @@ DistanceSpread distanceSpread(std::vector<float>& distances);
 /// A painted part is one colour, so its distances are flat: spread <= 0.4 and median >= 1.5 t
 /// (t = the border model's threshold, `threshold_sigma`). A shadow or a floor blotch ramps up
 /// from the floor (a wide spread) and passes only when it is far off the floor on average:
-/// mean >= 3 t and spread <= 0.7. False for t <= 0 (and for no distances: all 0). The rule
+/// mean >= 3 t and spread <= 0.7; or median >= 6 t, beyond what a shadow darkens (a floor
+/// blotch or a soft shadow reaches 1-4 t). False for t <= 0 (and for no distances: all 0). The rule
 /// reads distances only: a hard shadow with a flat core would pass for a colour. Tests:
 /// SecondColourSweep.*, SegmentationAuto.FaintSecondColourIsStillPartOfTheObject.
 bool isSecondColour(const DistanceSpread& s, double threshold_sigma);
