@@ -16,6 +16,8 @@ export LSAN_OPTIONS="suppressions=$(cd .. && pwd)/tests/sanitizers/lsan.supp${LS
 # process-lifetime allocations LeakSanitizer only attributes with full unwinding: they run
 # apart with fast_unwind_on_malloc=0 (slow, so not for the whole suite).
 camera_tests='^(OpenSource\.DispatchesOnTheSpec|OpenCvIo\.VideoIoIsMappedOnlyOnceAVideoCaptureIsAskedFor)$'
-# The format check is the same in every build: run once, by run-tests.sh.
-ctest --output-on-failure -j "$(nproc)" --timeout 1200 -E "^Style\\.|$camera_tests"
+# The format check is the same in every build: run once, by run-tests.sh. So is the composite
+# segmentation measure (64 views of 1024 x 1024 px through the whole perception: minutes under
+# ASan; the same code runs under ASan in the perception tests' small scenes).
+ctest --output-on-failure -j "$(nproc)" --timeout 1200 -E "^Style\\.|^CompositeSegmentation\\.|$camera_tests"
 LSAN_OPTIONS="$LSAN_OPTIONS:fast_unwind_on_malloc=0" ctest --output-on-failure --timeout 1200 -R "$camera_tests"
