@@ -28,7 +28,7 @@ using gw::test::Workbench;
 namespace {
 
 /// Waits (bounded: 600 waits of at most 1 s) for the runner to finish.
-bool waitFinished(Session& s) {
+bool waitBenchmarkFinished(Session& s) {
   QSignalSpy done(s.benchmark(), &BenchmarkRunner::finished);
   for (int i = 0; i < 600 && s.benchmark()->running(); ++i) done.wait(1000);
   QCoreApplication::processEvents();
@@ -62,7 +62,7 @@ TEST_P(BenchmarkDockInput, RowsAndSummaryAreTheCoreEvaluations) {
   ASSERT_TRUE(d->start());
   EXPECT_FALSE(d->runButton()->isEnabled());
   EXPECT_TRUE(d->cancelButton()->isEnabled());
-  ASSERT_TRUE(waitFinished(b.session));
+  ASSERT_TRUE(waitBenchmarkFinished(b.session));
   EXPECT_EQ(progress.count(), 2);
   EXPECT_EQ(d->progressBar()->maximum(), 2);
   EXPECT_EQ(d->progressBar()->value(), 2);
@@ -100,7 +100,7 @@ TEST(BenchmarkDock, ClickingARowOpensThatViewWithItsGroundTruth) {
   BenchmarkDock* d = b.window.benchmarkDock();
   d->datasetEdit()->setText(QString::fromStdString(dir));
   ASSERT_TRUE(d->start());
-  ASSERT_TRUE(waitFinished(b.session));
+  ASSERT_TRUE(waitBenchmarkFinished(b.session));
   b.window.show();
   d->show();
   d->raise();
@@ -137,7 +137,7 @@ TEST(BenchmarkDock, CancelStopsALongerRun) {
   ASSERT_TRUE(d->start());
   ASSERT_TRUE(progress.wait(60000));  // the first view done
   d->cancelButton()->click();
-  ASSERT_TRUE(waitFinished(b.session));
+  ASSERT_TRUE(waitBenchmarkFinished(b.session));
   const BenchmarkResult& r = b.session.benchmark()->last();
   EXPECT_TRUE(r.cancelled);
   EXPECT_GE(r.rows.size(), 1u);

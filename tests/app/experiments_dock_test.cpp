@@ -25,7 +25,7 @@ using gw::test::Workbench;
 namespace {
 
 /// Waits (bounded by run count, not by time) for the runner to finish.
-bool waitFinished(Session& s) {
+bool waitExperimentsFinished(Session& s) {
   QSignalSpy done(s.experiments(), &ExperimentRunner::finished);
   for (int i = 0; i < 600 && s.experiments()->running(); ++i) done.wait(1000);
   QCoreApplication::processEvents();
@@ -46,7 +46,7 @@ TEST(ExperimentsDock, RunsATinyClosedLoopSweepAndExportsIt) {
   ASSERT_TRUE(d->start());
   EXPECT_FALSE(d->runButton()->isEnabled());
   EXPECT_TRUE(d->cancelButton()->isEnabled());
-  ASSERT_TRUE(waitFinished(b.session));
+  ASSERT_TRUE(waitExperimentsFinished(b.session));
   EXPECT_EQ(d->progressBar()->maximum(), 4);
   EXPECT_EQ(d->progressBar()->value(), 4);
   EXPECT_GE(progress.count(), 4);
@@ -88,7 +88,7 @@ TEST(ExperimentsDock, CancelStopsALongSweep) {
   ASSERT_TRUE(d->start());
   ASSERT_TRUE(progress.wait(60000));  // the first run done
   d->cancelButton()->click();
-  ASSERT_TRUE(waitFinished(b.session));
+  ASSERT_TRUE(waitExperimentsFinished(b.session));
   const ExperimentResult& r = b.session.experiments()->last();
   EXPECT_TRUE(r.cancelled);
   EXPECT_GE(r.loop_runs.size(), 1u);

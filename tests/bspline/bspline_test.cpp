@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "bspline/bspline_fit.hpp"
+#include "bspline/one_sided_distance.hpp"
 
 namespace gw {
 namespace {
@@ -21,20 +22,7 @@ QuadraticBSpline referenceSpline(int n, double radius, double amp, int lobes, cv
   return s;
 }
 
-/// Largest distance from the points of `a` to the polyline `b`.
-double oneSidedDistance(const std::vector<cv::Point2d>& a, const std::vector<cv::Point2d>& b) {
-  double worst = 0;
-  for (const auto& p : a) {
-    double best = 1e18;
-    for (std::size_t i = 0; i < b.size(); ++i) {
-      const cv::Point2d u = b[i], v = b[(i + 1) % b.size()], d = v - u;
-      const double t = std::clamp((p - u).dot(d) / std::max(d.dot(d), 1e-12), 0.0, 1.0);
-      best = std::min(best, cv::norm(p - (u + t * d)));
-    }
-    worst = std::max(worst, best);
-  }
-  return worst;
-}
+using test::oneSidedDistance;
 
 TEST(QuadraticBSpline, SpansJoinContinuouslyAtTheKnots) {
   const QuadraticBSpline s = referenceSpline(7, 50, 0.3, 3);

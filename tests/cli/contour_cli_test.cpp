@@ -12,7 +12,7 @@
 
 namespace {
 
-int runCli(const std::string& args, std::string* err = nullptr) {
+int contourCli(const std::string& args, std::string* err = nullptr) {
   const gw::test::ProgramRun r = gw::test::runProgram(GW_CLI_PATH, args);
   if (err) *err = r.err;
   return r.code;
@@ -39,7 +39,8 @@ TEST(PolyapproxCli, EveryMethodFindsTheSquaresCorners) {
     SCOPED_TRACE(method);
     const std::string out = gw::test::tempDir() + "/poly.json";
     ASSERT_EQ(
-        runCli("polyapprox " + pts + " --method " + std::string(method) + " --vertices 4 --json " + out), 0);
+        contourCli("polyapprox " + pts + " --method " + std::string(method) + " --vertices 4 --json " + out),
+        0);
     const auto j = readJson(out);
     EXPECT_EQ(j["n_d"], 4);
     EXPECT_EQ(j["vertices"], nlohmann::json::array({0, 40, 80, 120}));
@@ -53,8 +54,8 @@ TEST(PolyapproxCli, GaIsReproducibleForASeedAndReportsItsFitness) {
                     b = gw::test::tempDir() + "/b.json";
   const std::string args =
       "polyapprox " + pts + " --method ga --population 60 --generations 50 --seed 7 --json ";
-  ASSERT_EQ(runCli(args + a), 0);
-  ASSERT_EQ(runCli(args + b + " --threads 2"), 0);
+  ASSERT_EQ(contourCli(args + a), 0);
+  ASSERT_EQ(contourCli(args + b + " --threads 2"), 0);
   const auto ja = readJson(a), jb = readJson(b);
   EXPECT_EQ(ja["vertices"], jb["vertices"]);
   EXPECT_EQ(ja["generations"], 50);
@@ -66,7 +67,7 @@ TEST(PolyapproxCli, WorksOnAnImage) {
   const std::string img = gw::test::tempDir() + "/square.png";
   cv::imwrite(img, gw::test::drawPolygon({200, 160}, {{40, 30}, {150, 30}, {150, 120}, {40, 120}}));
   const std::string out = gw::test::tempDir() + "/img.json";
-  ASSERT_EQ(runCli("polyapprox " + img + " --method dp --max-error 1.5 --json " + out), 0);
+  ASSERT_EQ(contourCli("polyapprox " + img + " --method dp --max-error 1.5 --json " + out), 0);
   const auto j = readJson(out);
   EXPECT_GE(j["n_d"].get<int>(), 4);
   EXPECT_LE(j["einf_px"].get<double>(), 1.5 + 1e-9);
@@ -76,32 +77,33 @@ TEST(PolyapproxCli, BadInputExitsWithTwoNamingFileAndLine) {
   const std::string bad = gw::test::tempDir() + "/bad.txt";
   std::ofstream(bad) << "1 2\n3 4\nfive 6\n7 8\n";
   std::string err;
-  EXPECT_EQ(runCli("polyapprox " + bad + " --method dp", &err), 2);
+  EXPECT_EQ(contourCli("polyapprox " + bad + " --method dp", &err), 2);
   EXPECT_NE(err.find(bad), std::string::npos) << err;
   EXPECT_NE(err.find("line 3"), std::string::npos) << err;
   const std::string pts = squareFile();
-  EXPECT_EQ(runCli("polyapprox " + pts + " --method fast"), 2);
-  EXPECT_EQ(runCli("polyapprox " + pts + " --vertices 4 --max-error 2"), 2);
-  EXPECT_EQ(runCli("polyapprox " + pts + " --method optimal --vertices 500"), 2);
-  EXPECT_EQ(runCli("polyapprox " + pts + " --error l1"), 2);
-  EXPECT_EQ(runCli("polyapprox /nonexistent.txt"), 2);
-  EXPECT_EQ(runCli("polyapprox"), 2);
+  EXPECT_EQ(contourCli("polyapprox " + pts + " --method fast"), 2);
+  EXPECT_EQ(contourCli("polyapprox " + pts + " --vertices 4 --max-error 2"), 2);
+  EXPECT_EQ(contourCli("polyapprox " + pts + " --method optimal --vertices 500"), 2);
+  EXPECT_EQ(contourCli("polyapprox " + pts + " --error l1"), 2);
+  EXPECT_EQ(contourCli("polyapprox /nonexistent.txt"), 2);
+  EXPECT_EQ(contourCli("polyapprox"), 2);
   std::string range;  // the parameter table validates the GA's parameters
-  EXPECT_EQ(runCli("polyapprox " + pts + " --ga_population 1", &range), 2);
+  EXPECT_EQ(contourCli("polyapprox " + pts + " --ga_population 1", &range), 2);
   EXPECT_NE(range.find("ga_population"), std::string::npos) << range;
-  EXPECT_EQ(runCli("polyapprox " + pts + " --population 1"), 2);  // the alias too
-  EXPECT_EQ(runCli("polyapprox " + pts + " --param ga_improvement=best"), 2);
-  EXPECT_EQ(runCli("polyapprox " + pts + " --setting fast"), 2);
+  EXPECT_EQ(contourCli("polyapprox " + pts + " --population 1"), 2);  // the alias too
+  EXPECT_EQ(contourCli("polyapprox " + pts + " --param ga_improvement=best"), 2);
+  EXPECT_EQ(contourCli("polyapprox " + pts + " --setting fast"), 2);
 }
 
 TEST(PolyapproxCli, ThesisSettingIsThePlainGaAndParametersComeFromTheTable) {
   const std::string pts = squareFile(), out = gw::test::tempDir() + "/thesis.json";
-  ASSERT_EQ(runCli("polyapprox " + pts + " --setting thesis --ga_generations 20 --vertices 4 --json " + out),
-            0);
+  ASSERT_EQ(
+      contourCli("polyapprox " + pts + " --setting thesis --ga_generations 20 --vertices 4 --json " + out),
+      0);
   auto j = readJson(out);
   EXPECT_EQ(j["improvement"], "none");
   EXPECT_EQ(j["generations"], 20);
-  ASSERT_EQ(runCli("polyapprox " + pts + " --param ga_generations=15 --vertices 4 --json " + out), 0);
+  ASSERT_EQ(contourCli("polyapprox " + pts + " --param ga_generations=15 --vertices 4 --json " + out), 0);
   j = readJson(out);
   EXPECT_EQ(j["improvement"], "repair_shift");
   EXPECT_EQ(j["generations"], 15);
@@ -118,17 +120,17 @@ TEST(BSplineCli, FitsAContourWithinTheAccuracy) {
     }
   }
   const std::string out = gw::test::tempDir() + "/spline.json";
-  ASSERT_EQ(runCli("bspline " + path + " --accuracy 1 --samples 50 --json " + out), 0);
+  ASSERT_EQ(contourCli("bspline " + path + " --accuracy 1 --samples 50 --json " + out), 0);
   const auto j = readJson(out);
   EXPECT_TRUE(j["converged"].get<bool>());
   EXPECT_LE(j["achieved_accuracy_px"].get<double>(), 1.0);
   EXPECT_GE(j["control_points"].size(), 4u);
   EXPECT_EQ(j["samples"].size(), 50u);
   std::string err;
-  EXPECT_EQ(runCli("bspline " + path + " --accuracy -1", &err), 2);
+  EXPECT_EQ(contourCli("bspline " + path + " --accuracy -1", &err), 2);
   const std::string bad = gw::test::tempDir() + "/bad.dat";
   std::ofstream(bad) << "1 2\n3\n";
-  EXPECT_EQ(runCli("bspline " + bad, &err), 2);
+  EXPECT_EQ(contourCli("bspline " + bad, &err), 2);
   EXPECT_NE(err.find("line 2"), std::string::npos) << err;
 }
 

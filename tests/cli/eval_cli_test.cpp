@@ -2,7 +2,6 @@
 // synthetic dataset / folder drawn by the test.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -11,27 +10,17 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "support/program_run.hpp"
 #include "support/test_support.hpp"
 
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
+using CliRun = gw::test::ProgramRun;
+using gw::test::slurp;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-CliRun cli(const std::string& dir, const std::string& args) {
-  const std::string out = dir + "/stdout.txt", err = dir + "/stderr.txt";
-  const std::string cmd = std::string("'") + GW_CLI_PATH + "' " + args + " >'" + out + "' 2>'" + err + "'";
-  const int st = std::system(cmd.c_str());
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out), slurp(err)};
+/// grasp-cli with `args` (its output captured in a fresh folder; `dir` is the test's own).
+CliRun cli(const std::string& /*dir*/, const std::string& args) {
+  return gw::test::runProgram(GW_CLI_PATH, args);
 }
 
 /// View i: a 200 x 30 bar (gray 230 on 30), true mask, grasps across its middle.

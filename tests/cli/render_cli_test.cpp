@@ -11,12 +11,12 @@
 
 namespace {
 
-int runCli(const std::string& args) { return gw::test::runProgram(GW_CLI_PATH, args).code; }
+int renderCli(const std::string& args) { return gw::test::runProgram(GW_CLI_PATH, args).code; }
 
 TEST(RenderCli, RoundTripThroughTheSequenceSource) {
   const std::string scene = gw::test::sourceDir() + "/samples/scenes/wrench_moving.json";
   const std::string out = gw::test::tempDir() + "/seq";
-  ASSERT_EQ(runCli("render " + scene + " --frames 5 --out " + out), 0);
+  ASSERT_EQ(renderCli("render " + scene + " --frames 5 --out " + out), 0);
   for (const char* f : {"left/000000.png", "right/000004.png", "poses.csv", "calibration.json", "scene.json"})
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
 
@@ -46,11 +46,11 @@ TEST(RenderCli, RoundTripThroughTheSequenceSource) {
 
 TEST(RenderCli, BadInputExitsWithTwo) {
   const std::string out = gw::test::tempDir() + "/x";
-  EXPECT_EQ(runCli("render /nonexistent/scene.json --out " + out), 2);
-  EXPECT_EQ(runCli("render builtin"), 2);                               // no --out
-  EXPECT_EQ(runCli("render builtin --out " + out + " --frames 0"), 2);  // bad count
-  EXPECT_EQ(runCli("render builtin --out " + out + " --bogus 1"), 2);
-  EXPECT_EQ(runCli("render builtin --out " + out + " --frames 2 --noise 0"), 0);
+  EXPECT_EQ(renderCli("render /nonexistent/scene.json --out " + out), 2);
+  EXPECT_EQ(renderCli("render builtin"), 2);                               // no --out
+  EXPECT_EQ(renderCli("render builtin --out " + out + " --frames 0"), 2);  // bad count
+  EXPECT_EQ(renderCli("render builtin --out " + out + " --bogus 1"), 2);
+  EXPECT_EQ(renderCli("render builtin --out " + out + " --frames 2 --noise 0"), 0);
 }
 
 }  // namespace

@@ -14,7 +14,7 @@
 namespace {
 
 /// Exit status; `out` (optional) gets stdout followed by stderr.
-int runCli(const std::string& args, std::string* out = nullptr) {
+int servoCli(const std::string& args, std::string* out = nullptr) {
   const gw::test::ProgramRun r = gw::test::runProgram(GW_CLI_PATH, args);
   if (out) *out = r.out + r.err;
   return r.code;
@@ -29,8 +29,8 @@ TEST(ServoCli, LearnsTheLandmarkThenConvergesWithIt) {
   cv::imwrite(dir + "/r.png", f->right);
   std::string out;
   ASSERT_EQ(
-      runCli("landmark " + dir + "/l.png " + dir + "/r.png --border bottom --out " + dir + "/calib.json",
-             &out),
+      servoCli("landmark " + dir + "/l.png " + dir + "/r.png --border bottom --out " + dir + "/calib.json",
+               &out),
       0)
       << out;
   const auto lm = gw::loadLandmark(dir + "/calib.json");
@@ -38,9 +38,9 @@ TEST(ServoCli, LearnsTheLandmarkThenConvergesWithIt) {
   EXPECT_EQ(lm->border, gw::ImageBorder::Bottom);
 
   const std::string scene = gw::test::sourceDir() + "/samples/scenes/default.json";
-  ASSERT_EQ(runCli("servo " + scene + " --calib " + dir + "/calib.json --lambda 1 --frames 600 --csv " + dir +
-                       "/servo.csv",
-                   &out),
+  ASSERT_EQ(servoCli("servo " + scene + " --calib " + dir + "/calib.json --lambda 1 --frames 600 --csv " +
+                         dir + "/servo.csv",
+                     &out),
             0)
       << out;
   EXPECT_NE(out.find("CONVERGED"), std::string::npos) << out;
@@ -59,22 +59,22 @@ TEST(ServoCli, LearnsTheLandmarkThenConvergesWithIt) {
 TEST(ServoCli, SixDofReportsTheRank) {
   std::string out;
   const std::string scene = gw::test::sourceDir() + "/samples/scenes/default.json";
-  ASSERT_EQ(runCli("servo " + scene + " --dof 6 --lambda 1 --frames 400", &out), 0) << out;
+  ASSERT_EQ(servoCli("servo " + scene + " --dof 6 --lambda 1 --frames 400", &out), 0) << out;
   EXPECT_NE(out.find("rank 5"), std::string::npos) << out;
 }
 
 TEST(ServoCli, BadInputExitsWith2) {
-  EXPECT_EQ(runCli("servo"), 2);
-  EXPECT_EQ(runCli("servo /nonexistent.json"), 2);
+  EXPECT_EQ(servoCli("servo"), 2);
+  EXPECT_EQ(servoCli("servo /nonexistent.json"), 2);
   const std::string scene = gw::test::sourceDir() + "/samples/scenes/default.json";
-  EXPECT_EQ(runCli("servo " + scene + " --dof 5"), 2);
-  EXPECT_EQ(runCli("servo " + scene + " --param no_such=1"), 2);
+  EXPECT_EQ(servoCli("servo " + scene + " --dof 5"), 2);
+  EXPECT_EQ(servoCli("servo " + scene + " --param no_such=1"), 2);
   const std::string dir = gw::test::tempDir();
   cv::imwrite(dir + "/black.png", cv::Mat1b::zeros(480, 640));
   std::string out;
-  EXPECT_EQ(runCli("landmark " + dir + "/black.png " + dir + "/black.png --border bottom", &out), 2);
+  EXPECT_EQ(servoCli("landmark " + dir + "/black.png " + dir + "/black.png --border bottom", &out), 2);
   EXPECT_NE(out.find("cannot learn the landmark"), std::string::npos) << out;
-  EXPECT_EQ(runCli("landmark " + dir + "/black.png " + dir + "/black.png --border diagonal"), 2);
+  EXPECT_EQ(servoCli("landmark " + dir + "/black.png " + dir + "/black.png --border diagonal"), 2);
 }
 
 }  // namespace

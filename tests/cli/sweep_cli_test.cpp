@@ -12,7 +12,7 @@
 namespace {
 
 /// Exit status; `out` gets stdout followed by stderr.
-int runCli(const std::string& args, std::string* out) {
+int sweepCli(const std::string& args, std::string* out) {
   const gw::test::ProgramRun r = gw::test::runProgram(GW_CLI_PATH, args);
   *out = r.out + r.err;
   return r.code;
@@ -27,8 +27,8 @@ TEST(SweepCli, SeededClosedLoopSweepGivesTheSameTableTwice) {
   const std::string args =
       "sweep " + kScene + " --runs 2 --noise 0,3 --lambda 1.5 --frames 30 --seed 5 --jobs 2";
   std::string a, b;
-  ASSERT_EQ(runCli(args + " --csv " + dir + "/a.csv --png " + dir + "/a.png", &a), 0) << a;
-  ASSERT_EQ(runCli(args + " --csv " + dir + "/b.csv", &b), 0) << b;
+  ASSERT_EQ(sweepCli(args + " --csv " + dir + "/a.csv --png " + dir + "/a.png", &a), 0) << a;
+  ASSERT_EQ(sweepCli(args + " --csv " + dir + "/b.csv", &b), 0) << b;
   EXPECT_EQ(a, b);
   EXPECT_NE(a.find("noise_gray lambda_per_s runs converged_%"), std::string::npos) << a;
   EXPECT_EQ(slurp(dir + "/a.csv"), slurp(dir + "/b.csv"));
@@ -43,7 +43,8 @@ TEST(SweepCli, SeededClosedLoopSweepGivesTheSameTableTwice) {
 
 TEST(SweepCli, SearchSweepReportsSuccessPerNoiseAndBlur) {
   std::string out;
-  ASSERT_EQ(runCli("sweep " + kScene + " --search --runs 2 --noise 0,5 --blur 0,1 --seed 2", &out), 0) << out;
+  ASSERT_EQ(sweepCli("sweep " + kScene + " --search --runs 2 --noise 0,5 --blur 0,1 --seed 2", &out), 0)
+      << out;
   EXPECT_NE(out.find("noise_gray blur_px runs success_%"), std::string::npos) << out;
   EXPECT_NE(out.find("\n0 0 2 100.0 "), std::string::npos) << out;  // the clean image: its grasp
 }
@@ -60,7 +61,7 @@ TEST_P(SweepCliBad, ExitsTwoWithAClearMessage) {
   const BadArgs& p = GetParam();
   SCOPED_TRACE(p.args);
   std::string out;
-  EXPECT_EQ(runCli(std::string("sweep ") + kScene + " " + p.args, &out), 2) << out;
+  EXPECT_EQ(sweepCli(std::string("sweep ") + kScene + " " + p.args, &out), 2) << out;
   EXPECT_NE(out.find(p.message), std::string::npos) << out;
 }
 
@@ -79,7 +80,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(SweepCli, MissingSceneIsNamed) {
   std::string out;
-  EXPECT_EQ(runCli("sweep /nonexistent/scene.json --runs 1", &out), 2) << out;
+  EXPECT_EQ(sweepCli("sweep /nonexistent/scene.json --runs 1", &out), 2) << out;
   EXPECT_NE(out.find("/nonexistent/scene.json"), std::string::npos) << out;
 }
 

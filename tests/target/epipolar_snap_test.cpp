@@ -8,7 +8,7 @@
 namespace gw {
 namespace {
 
-StereoCalibration calib() {
+StereoCalibration snapRig() {
   return StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.0);
 }
 
@@ -30,12 +30,12 @@ TEST(EpipolarSnap, PointsOnSteepEdgesMoveOntoTheLeftRows) {
   const ObjectDescription right = pixelRect(171, 231, 220, 400);
   const std::array<cv::Point2d, 2> left = {cv::Point2d(471, 313.5), cv::Point2d(411, 313.5)};
   std::array<cv::Point2d, 2> r = {cv::Point2d(231, 309.5), cv::Point2d(171, 309.5)};
-  EXPECT_EQ(snapToEpipolarRows(calib(), left, right, r), 2);
+  EXPECT_EQ(snapToEpipolarRows(snapRig(), left, right, r), 2);
   EXPECT_NEAR(cv::norm(r[0] - cv::Point2d(231, 313.5)), 0, 1e-9);
   EXPECT_NEAR(cv::norm(r[1] - cv::Point2d(171, 313.5)), 0, 1e-9);
-  EXPECT_NEAR(stereoPairingCost(calib(), left, r), 0, 1e-9);
+  EXPECT_NEAR(stereoPairingCost(snapRig(), left, r), 0, 1e-9);
   // Already on the rows: nothing moves.
-  EXPECT_EQ(snapToEpipolarRows(calib(), left, right, r), 0);
+  EXPECT_EQ(snapToEpipolarRows(snapRig(), left, right, r), 0);
 }
 
 TEST(EpipolarSnap, PointsOnEdgesAlongTheRowsOrTooFarStay) {
@@ -43,16 +43,16 @@ TEST(EpipolarSnap, PointsOnEdgesAlongTheRowsOrTooFarStay) {
   // Vertical grasp: the points are on the top and bottom edges, which run along the rows.
   const std::array<cv::Point2d, 2> left = {cv::Point2d(320, 222), cv::Point2d(320, 398)};
   std::array<cv::Point2d, 2> r = {cv::Point2d(200, 220), cv::Point2d(200, 400)};
-  EXPECT_EQ(snapToEpipolarRows(calib(), left, right, r), 0);
+  EXPECT_EQ(snapToEpipolarRows(snapRig(), left, right, r), 0);
   EXPECT_EQ(r[0], cv::Point2d(200, 220));
   EXPECT_EQ(r[1], cv::Point2d(200, 400));
   // Horizontal grasp 60 px long whose left rows are 20 px away: more than max(1.5, 6) px.
   const std::array<cv::Point2d, 2> far_left = {cv::Point2d(470, 330), cv::Point2d(411, 330)};
   std::array<cv::Point2d, 2> f = {cv::Point2d(231, 310), cv::Point2d(171, 310)};
-  EXPECT_EQ(snapToEpipolarRows(calib(), far_left, right, f), 0);
+  EXPECT_EQ(snapToEpipolarRows(snapRig(), far_left, right, f), 0);
   EXPECT_EQ(f[0], cv::Point2d(231, 310));
   // No object: nothing moves.
-  EXPECT_EQ(snapToEpipolarRows(calib(), far_left, ObjectDescription{}, f), 0);
+  EXPECT_EQ(snapToEpipolarRows(snapRig(), far_left, ObjectDescription{}, f), 0);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 namespace gw {
 namespace {
 
-const auto calib = test::idealRig;
+using test::idealRig;
 
 /// Left/right images of a planar polygon (left-frame 3D corners).
 std::pair<cv::Mat, cv::Mat> render(const StereoCalibration& c, const std::vector<Eigen::Vector3d>& P) {
@@ -27,7 +27,7 @@ std::vector<Eigen::Vector3d> rect(double cx, double cy, double w, double h, doub
 }
 
 TEST(LandmarkLearning, FindsTheSideNearestToTheBorder) {
-  const StereoCalibration c = calib();
+  const StereoCalibration c = idealRig();
   const auto [L, R] = render(c, rect(0.06, 0.05, 0.08, 0.04, 5, 0.4));
   for (ImageBorder b : {ImageBorder::Bottom, ImageBorder::Top}) {
     SCOPED_TRACE(toString(b));
@@ -49,7 +49,7 @@ TEST(LandmarkLearning, FindsTheSideNearestToTheBorder) {
 }
 
 TEST(LandmarkLearning, BadTemplatesGiveAReason) {
-  const StereoCalibration c = calib();
+  const StereoCalibration c = idealRig();
   auto expectReason = [&](const std::vector<Eigen::Vector3d>& poly, const std::string& what) {
     const auto [L, R] = render(c, poly);
     const LandmarkLearningResult r = learnLandmark(L, R, ImageBorder::Bottom, c, std::nullopt);

@@ -12,10 +12,10 @@
 namespace gw {
 namespace {
 
+using test::idealRig;
 using test::landmarkOf;
+using test::projectInto;
 using test::rectObject;
-const auto calib = test::idealRig;
-const auto proj = test::projectInto;
 
 void expectNear(const cv::Point2d& a, const cv::Point2d& b, double tol) {
   EXPECT_NEAR(a.x, b.x, tol);
@@ -23,7 +23,7 @@ void expectNear(const cv::Point2d& a, const cv::Point2d& b, double tol) {
 }
 
 TEST(Landmark, ThreeDModelOfFig61) {
-  const StereoCalibration c = calib();
+  const StereoCalibration c = idealRig();
   const LandmarkSegment lm = landmarkOf(c, {-0.04, 0.08, 0.4}, {0.04, 0.08, 0.4});
   for (CameraSide s : {CameraSide::Left, CameraSide::Right}) {
     const LandmarkFrame f = landmarkFrame(lm, c, s);
@@ -36,7 +36,7 @@ TEST(Landmark, ThreeDModelOfFig61) {
 }
 
 TEST(Landmark, SavedInTheCalibrationFileAndReadBack) {
-  const StereoCalibration c = calib();
+  const StereoCalibration c = idealRig();
   LandmarkSegment lm = landmarkOf(c, {-0.04, 0.08, 0.4}, {0.04, 0.08, 0.4});
   lm.border = ImageBorder::Left;
   const std::string path = test::tempDir() + "/calib.json";
@@ -68,7 +68,7 @@ TEST(Landmark, SavedInTheCalibrationFileAndReadBack) {
 // w_bb1 = w_bb2 = 1.5 cm. Landmark along +X at y = 8 cm, bottom border: the target
 // is the object turned by -90 deg with the base on the landmark line.
 TEST(TargetGenerator, KnownAnswer) {
-  const StereoCalibration c = calib();
+  const StereoCalibration c = idealRig();
   const LandmarkSegment lm = landmarkOf(c, {-0.04, 0.08, 0.4}, {0.04, 0.08, 0.4});
   const Eigen::Vector3d C(0.01, -0.02, 0.45);
   TargetInput in;
@@ -76,7 +76,7 @@ TEST(TargetGenerator, KnownAnswer) {
   const Eigen::Vector3d G1 = C + Eigen::Vector3d(-0.01, -0.015, 0), G2 = C + Eigen::Vector3d(-0.01, 0.015, 0);
   ObjectDescription obj[2];
   for (int cam = 0; cam < 2; ++cam) {
-    in.grasp_px[cam] = {proj(c, cam, G1), proj(c, cam, G2)};
+    in.grasp_px[cam] = {projectInto(c, cam, G1), projectInto(c, cam, G2)};
     obj[cam] = rectObject(c, cam, C, 0.06, 0.03);
     in.objects[cam] = &obj[cam];
   }
@@ -92,12 +92,12 @@ TEST(TargetGenerator, KnownAnswer) {
   EXPECT_EQ(r.side, -1);
   for (int cam = 0; cam < 2; ++cam) {
     SCOPED_TRACE(cam);
-    expectNear(r.target_px[cam][0], proj(c, cam, {-0.015, 0.06, 0.4}), 1e-6);
-    expectNear(r.target_px[cam][1], proj(c, cam, {0.015, 0.06, 0.4}), 1e-6);
-    expectNear(r.target_box_px[cam][0], proj(c, cam, {-0.015, 0.08, 0.4}), 1e-6);
-    expectNear(r.target_box_px[cam][1], proj(c, cam, {-0.015, 0.02, 0.4}), 1e-6);
-    expectNear(r.target_box_px[cam][2], proj(c, cam, {0.015, 0.02, 0.4}), 1e-6);
-    expectNear(r.target_box_px[cam][3], proj(c, cam, {0.015, 0.08, 0.4}), 1e-6);
+    expectNear(r.target_px[cam][0], projectInto(c, cam, {-0.015, 0.06, 0.4}), 1e-6);
+    expectNear(r.target_px[cam][1], projectInto(c, cam, {0.015, 0.06, 0.4}), 1e-6);
+    expectNear(r.target_box_px[cam][0], projectInto(c, cam, {-0.015, 0.08, 0.4}), 1e-6);
+    expectNear(r.target_box_px[cam][1], projectInto(c, cam, {-0.015, 0.02, 0.4}), 1e-6);
+    expectNear(r.target_box_px[cam][2], projectInto(c, cam, {0.015, 0.02, 0.4}), 1e-6);
+    expectNear(r.target_box_px[cam][3], projectInto(c, cam, {0.015, 0.08, 0.4}), 1e-6);
   }
   // The target is a rotation of the current configuration (not a mirror image):
   // the signed area of (g1, g2, base centre) keeps its sign.
@@ -106,14 +106,14 @@ TEST(TargetGenerator, KnownAnswer) {
 }
 
 TEST(TargetGenerator, Infeasibility) {
-  const StereoCalibration c = calib();
+  const StereoCalibration c = idealRig();
   const Eigen::Vector3d C(0.0, 0.0, 0.45);
   TargetInput in;
   in.grasp_valid = true;
   const Eigen::Vector3d G1 = C + Eigen::Vector3d(0, -0.015, 0), G2 = C + Eigen::Vector3d(0, 0.015, 0);
   ObjectDescription obj[2];
   for (int cam = 0; cam < 2; ++cam) {
-    in.grasp_px[cam] = {proj(c, cam, G1), proj(c, cam, G2)};
+    in.grasp_px[cam] = {projectInto(c, cam, G1), projectInto(c, cam, G2)};
     obj[cam] = rectObject(c, cam, C + Eigen::Vector3d(0.005, 0, 0), 0.06, 0.03);
     in.objects[cam] = &obj[cam];
   }
@@ -143,14 +143,14 @@ TEST(TargetGenerator, Infeasibility) {
 }
 
 TEST(TargetGenerator, RecomputedOnlyForANewGrasp) {
-  const StereoCalibration c = calib();
+  const StereoCalibration c = idealRig();
   const Eigen::Vector3d C(0.0, 0.0, 0.45);
   TargetInput in;
   in.grasp_valid = true;
   ObjectDescription obj[2];
   for (int cam = 0; cam < 2; ++cam) {
-    in.grasp_px[cam] = {proj(c, cam, C + Eigen::Vector3d(0, -0.015, 0)),
-                        proj(c, cam, C + Eigen::Vector3d(0, 0.015, 0))};
+    in.grasp_px[cam] = {projectInto(c, cam, C + Eigen::Vector3d(0, -0.015, 0)),
+                        projectInto(c, cam, C + Eigen::Vector3d(0, 0.015, 0))};
     obj[cam] = rectObject(c, cam, C + Eigen::Vector3d(0.005, 0, 0), 0.06, 0.03);
     in.objects[cam] = &obj[cam];
   }
