@@ -225,9 +225,10 @@ std::vector<float> restBeside(const cv::Mat1b& mask, const cv::Mat1b& t, const c
 
 /// On a colour image the gray threshold can take a many-coloured object for its darker (or
 /// brighter) part alone. "" when the threshold's object is whole, else why it is not: the
-/// border model (colour distance from the image border, no GrabCut) has a region that holds
-/// >= 90 % of the threshold's selected object, is >= 1.25 times its area, and whose rest is a
-/// second colour (isSecondColour: flat distances, not a ramp like a shadow's).
+/// border model (colour distance from the image border, no GrabCut; for a dark threshold object
+/// the bright-object distance) has a region that holds the threshold's selected object or lies
+/// beside it (restBeside), is with it >= 1.25 times its area, and whose rest is a second colour
+/// (isSecondColour: flat distances, not a ramp like a shadow's).
 std::string partOfALargerObject(const cv::Mat& image, const SegmentationParams& seg,
                                 const PerceptionParams& params, const PerceptionResult& r) {
   if (image.channels() != 3) return "";
