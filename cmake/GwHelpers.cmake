@@ -39,6 +39,18 @@ function(gw_test_folder NAME)
   add_executable(gw_test_${NAME} ${_srcs})
   target_link_libraries(gw_test_${NAME} PRIVATE ${ARG_LIBS} gw_test_support GTest::gtest GTest::gtest_main)
   target_precompile_headers(gw_test_${NAME} REUSE_FROM gw_test_support)
+  gw_unity_sources(gw_test_${NAME})
   gtest_discover_tests(gw_test_${NAME} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;GW_SHARED_DATA=${GW_SHARED_DATA};GW_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+# gw_unity_sources(TARGET): compile TARGET's sources in batches of GW_UNITY_BATCH files
+# (one translation unit each; 0 = off): the test executables, where parsing GoogleTest and
+# the project's headers is most of each file's compile time (clean build 761 -> 666 s, README).
+# Helpers in a test file's anonymous namespace must then have names unique in its folder.
+set(GW_UNITY_BATCH 6 CACHE STRING "Test sources per unity translation unit (0 = no unity build)")
+function(gw_unity_sources TARGET)
+  if(GW_UNITY_BATCH GREATER 0)
+    set_target_properties(${TARGET} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${GW_UNITY_BATCH})
+  endif()
 endfunction()

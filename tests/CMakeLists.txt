@@ -86,6 +86,7 @@ if(GW_BUILD_GUI)
     # Parsing Qt, QCustomPlot and GoogleTest is most of a GUI test's compile time.
     target_precompile_headers(gw_test_${NAME} PRIVATE <QtWidgets> <QtTest> <qcustomplot.h> <gtest/gtest.h>
       <opencv2/core.hpp> <opencv2/imgproc.hpp> <nlohmann/json.hpp>)
+    gw_unity_sources(gw_test_${NAME})
     gtest_discover_tests(gw_test_${NAME} DISCOVERY_TIMEOUT 60
       PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;GW_SHARED_DATA=${GW_SHARED_DATA};GW_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endfunction()
