@@ -3,21 +3,12 @@
 #include <cmath>
 
 #include "widgets/contour_overlays.hpp"
+#include "widgets/overlay_build.hpp"
 #include "widgets/target_overlays.hpp"
 
 namespace gw::widgets {
 
 namespace {
-
-QPointF q(const cv::Point2d& p) { return {p.x, p.y}; }
-
-OverlayShape shape(OverlayShape::Kind k, QColor c, double w = 1.5) {
-  OverlayShape s;
-  s.kind = k;
-  s.color = c;
-  s.width_px = w;
-  return s;
-}
 
 const PerceptionResult& perceptionOf(const FrameResult& f, int side) {
   return side == 0 ? f.left_perception : f.right_perception;
@@ -54,14 +45,14 @@ QImage maskImage(const cv::Mat1b& mask) {
 QVector<QPointF> contourPolyline(const Contour& c) {
   QVector<QPointF> pts;
   pts.reserve(static_cast<qsizetype>(c.points.size()) + 1);
-  for (const auto& p : c.points) pts.push_back(q(p));
-  if (!c.points.empty()) pts.push_back(q(c.points.front()));
+  for (const auto& p : c.points) pts.push_back(toQt(p));
+  if (!c.points.empty()) pts.push_back(toQt(c.points.front()));
   return pts;
 }
 
 void addGrasp(OverlayLayer& layer, const Grasp& g, QColor c, double w) {
-  OverlayShape s = shape(OverlayShape::Kind::Segments, c, w);
-  s.points = {q(g.p1_px), q(g.p2_px)};
+  OverlayShape s = makeShape(OverlayShape::Kind::Segments, c, w);
+  s.points = {toQt(g.p1_px), toQt(g.p2_px)};
   layer.shapes.push_back(std::move(s));
 }
 
@@ -69,30 +60,30 @@ void addGrasp(OverlayLayer& layer, const Grasp& g, QColor c, double w) {
 void addSelected(OverlayLayer& layer, const Grasp& g, double cone_deg) {
   addGrasp(layer, g, QColor(255, 40, 40), 3.0);
   const double len = std::max(12.0, cv::norm(g.p2_px - g.p1_px) * 0.18);
-  OverlayShape normals = shape(OverlayShape::Kind::Segments, QColor(255, 220, 0), 2.0);
-  OverlayShape cones = shape(OverlayShape::Kind::Segments, QColor(255, 140, 0), 1.2);
+  OverlayShape normals = makeShape(OverlayShape::Kind::Segments, QColor(255, 220, 0), 2.0);
+  OverlayShape cones = makeShape(OverlayShape::Kind::Segments, QColor(255, 140, 0), 1.2);
   cones.dashed = true;
   const double a = cone_deg * CV_PI / 180.0;
   for (auto [p, n] : {std::pair{g.p1_px, g.n1}, std::pair{g.p2_px, g.n2}}) {
-    normals.points << q(p) << q(p + n * len);
+    normals.points << toQt(p) << toQt(p + n * len);
     // Friction cone around the outward normal, half angle = beta threshold.
     for (double s : {-a, a}) {
       const cv::Point2d d(n.x * std::cos(s) - n.y * std::sin(s), n.x * std::sin(s) + n.y * std::cos(s));
-      cones.points << q(p) << q(p + d * len * 1.2);
+      cones.points << toQt(p) << toQt(p + d * len * 1.2);
     }
   }
   layer.shapes.push_back(std::move(normals));
   layer.shapes.push_back(std::move(cones));
-  OverlayShape pts = shape(OverlayShape::Kind::Points, QColor(255, 40, 40), 1.0);
-  pts.points = {q(g.p1_px), q(g.p2_px)};
+  OverlayShape pts = makeShape(OverlayShape::Kind::Points, QColor(255, 40, 40), 1.0);
+  pts.points = {toQt(g.p1_px), toQt(g.p2_px)};
   pts.radius_px = 4.5;
   pts.fill = Qt::white;
   layer.shapes.push_back(std::move(pts));
-  OverlayShape t1 = shape(OverlayShape::Kind::Text, Qt::white);
-  t1.points = {q(g.p1_px)};
+  OverlayShape t1 = makeShape(OverlayShape::Kind::Text, Qt::white);
+  t1.points = {toQt(g.p1_px)};
   t1.text = "p1";
   OverlayShape t2 = t1;
-  t2.points = {q(g.p2_px)};
+  t2.points = {toQt(g.p2_px)};
   t2.text = QStringLiteral("p2  Q=%1").arg(g.eval.quality, 0, 'f', 2);
   layer.shapes.push_back(std::move(t1));
   layer.shapes.push_back(std::move(t2));
@@ -109,7 +100,7 @@ bool searchMatchesContours(const FrameResult& f, const ObjectDescription& obj) {
 
 void addMaskShapes(OverlayLayer& L, const PerceptionResult& per) {
   if (per.binarization.mask.empty()) return;
-  OverlayShape s = shape(OverlayShape::Kind::Image, Qt::transparent);
+  OverlayShape s = makeShape(OverlayShape::Kind::Image, Qt::transparent);
   s.image = maskImage(per.binarization.mask);
   s.rect = QRectF(0, 0, per.binarization.mask.cols, per.binarization.mask.rows);
   L.shapes.push_back(std::move(s));
@@ -122,9 +113,9 @@ void addContourShapes(OverlayLayer& L, const PerceptionResult& per, bool externa
     for (const Contour& c : per.objects[o].contours) {
       if (c.external != external) continue;
       OverlayShape s =
-          shape(OverlayShape::Kind::Polyline,
-                sel ? (external ? QColor(0, 230, 90) : QColor(255, 150, 0)) : QColor(150, 150, 150, 170),
-                sel ? 2.0 : 1.0);
+          makeShape(OverlayShape::Kind::Polyline,
+                    sel ? (external ? QColor(0, 230, 90) : QColor(255, 150, 0)) : QColor(150, 150, 150, 170),
+                    sel ? 2.0 : 1.0);
       s.points = contourPolyline(c);
       L.shapes.push_back(std::move(s));
     }
@@ -133,12 +124,12 @@ void addContourShapes(OverlayLayer& L, const PerceptionResult& per, bool externa
 
 /// The m-sampled (reference) points of the selected object.
 void addSampleShapes(OverlayLayer& L, const ObjectDescription& obj) {
-  OverlayShape s = shape(OverlayShape::Kind::Points, QColor(255, 255, 255), 0.5);
+  OverlayShape s = makeShape(OverlayShape::Kind::Points, QColor(255, 255, 255), 0.5);
   s.radius_px = 1.8;
   for (const Contour& c : obj.contours)
     for (int i : c.reference)
       if (i >= 0 && i < static_cast<int>(c.points.size()))
-        s.points << q(c.points[static_cast<std::size_t>(i)]);
+        s.points << toQt(c.points[static_cast<std::size_t>(i)]);
   L.shapes.push_back(std::move(s));
 }
 
@@ -150,13 +141,13 @@ void addCentroidShapes(OverlayLayer& L, const ObjectDescription& obj) {
   const double a = 2.0 * std::sqrt(std::max(0.0, lmax) / area),
                b = 2.0 * std::sqrt(std::max(0.0, lmin) / area);
   const cv::Point2d e(std::cos(m.theta_min_rad), std::sin(m.theta_min_rad)), n(-e.y, e.x);
-  OverlayShape axes = shape(OverlayShape::Kind::Segments, QColor(0, 220, 255), 1.5);
-  axes.points << q(m.centroid_px - e * a) << q(m.centroid_px + e * a) << q(m.centroid_px - n * b)
-              << q(m.centroid_px + n * b);
+  OverlayShape axes = makeShape(OverlayShape::Kind::Segments, QColor(0, 220, 255), 1.5);
+  axes.points << toQt(m.centroid_px - e * a) << toQt(m.centroid_px + e * a) << toQt(m.centroid_px - n * b)
+              << toQt(m.centroid_px + n * b);
   axes.dashed = true;
   L.shapes.push_back(std::move(axes));
-  OverlayShape c = shape(OverlayShape::Kind::Points, QColor(0, 220, 255), 1.0);
-  c.points = {q(m.centroid_px)};
+  OverlayShape c = makeShape(OverlayShape::Kind::Points, QColor(0, 220, 255), 1.0);
+  c.points = {toQt(m.centroid_px)};
   c.radius_px = 4;
   L.shapes.push_back(std::move(c));
 }
@@ -167,9 +158,9 @@ void addRegionShapes(OverlayLayer& L, const GraspSearchResult& gs, const ObjectD
     const auto& pts = obj.contours[static_cast<std::size_t>(r.contour)].points;
     const int n = static_cast<int>(pts.size());
     if (n == 0) continue;
-    OverlayShape s = shape(OverlayShape::Kind::Polyline, QColor(255, 230, 0, 220), 4.0);
+    OverlayShape s = makeShape(OverlayShape::Kind::Polyline, QColor(255, 230, 0, 220), 4.0);
     for (int i = r.first, k = 0; k <= n; i = (i + 1) % n, ++k) {
-      s.points << q(pts[static_cast<std::size_t>(std::clamp(i, 0, n - 1))]);
+      s.points << toQt(pts[static_cast<std::size_t>(std::clamp(i, 0, n - 1))]);
       if (i == r.last) break;
     }
     L.shapes.push_back(std::move(s));
@@ -178,7 +169,7 @@ void addRegionShapes(OverlayLayer& L, const GraspSearchResult& gs, const ObjectD
 
 /// Compatible region pairs, centre to centre: squeezing and expanding in two colours.
 void addPairShapes(OverlayLayer& L, const FrameResult& f, const GraspSearchResult& gs) {
-  OverlayShape sq = shape(OverlayShape::Kind::Segments, QColor(200, 120, 255, 200), 1.0);
+  OverlayShape sq = makeShape(OverlayShape::Kind::Segments, QColor(200, 120, 255, 200), 1.0);
   OverlayShape ex = sq;
   ex.color = QColor(255, 120, 200, 200);
   sq.dashed = ex.dashed = true;
@@ -228,16 +219,16 @@ void addFingerShapes(OverlayLayer& L, const FrameResult& f, const OverlayOptions
     const double hw = opt.finger_width_px / 2.0, depth = std::max(6.0, opt.finger_width_px);
     // Each finger tip: a rectangle of the finger width, outside the grasp segment.
     for (auto [p, dir] : {std::pair{g.p1_px, -u}, std::pair{g.p2_px, u}}) {
-      OverlayShape s = shape(OverlayShape::Kind::Polygon, QColor(255, 255, 255), 1.2);
+      OverlayShape s = makeShape(OverlayShape::Kind::Polygon, QColor(255, 255, 255), 1.2);
       s.fill = QColor(255, 255, 255, 70);
-      s.points << q(p + n * hw) << q(p + n * hw + dir * depth) << q(p - n * hw + dir * depth)
-               << q(p - n * hw);
+      s.points << toQt(p + n * hw) << toQt(p + n * hw + dir * depth) << toQt(p - n * hw + dir * depth)
+               << toQt(p - n * hw);
       L.shapes.push_back(std::move(s));
     }
   }
   if (!left) {
-    OverlayShape s = shape(OverlayShape::Kind::Segments, QColor(255, 40, 40), 2.5);
-    s.points = {q(g.p1_px), q(g.p2_px)};
+    OverlayShape s = makeShape(OverlayShape::Kind::Segments, QColor(255, 40, 40), 2.5);
+    s.points = {toQt(g.p1_px), toQt(g.p2_px)};
     L.shapes.push_back(std::move(s));
   }
 }
@@ -286,10 +277,10 @@ std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptio
 OverlayLayer trajectoryLayer(const std::deque<std::shared_ptr<const FrameResult>>& frames, int current,
                              int side) {
   OverlayLayer L{QStringLiteral("trajectory"), QString(), {}};
-  OverlayShape p1 = shape(OverlayShape::Kind::Polyline, graspPointColor(0), 1.5);
-  OverlayShape p2 = shape(OverlayShape::Kind::Polyline, graspPointColor(1), 1.5);
+  OverlayShape p1 = makeShape(OverlayShape::Kind::Polyline, graspPointColor(0), 1.5);
+  OverlayShape p2 = makeShape(OverlayShape::Kind::Polyline, graspPointColor(1), 1.5);
   // Target points p1*, p2* of each computed target (they change only with a new grasp).
-  OverlayShape targets = shape(OverlayShape::Kind::Points, QColor(255, 255, 255, 200), 1.0);
+  OverlayShape targets = makeShape(OverlayShape::Kind::Points, QColor(255, 255, 255, 200), 1.0);
   targets.marker = OverlayShape::Marker::Square;
   targets.hollow = true;
   targets.radius_px = 3.0;
@@ -302,13 +293,13 @@ OverlayLayer trajectoryLayer(const std::deque<std::shared_ptr<const FrameResult>
       const auto& t = f->target.target_px[s];
       const bool finite = std::isfinite(t[0].x + t[0].y + t[1].x + t[1].y);
       const qsizetype k = targets.points.size();
-      if (finite && (k < 2 || targets.points[k - 2] != q(t[0]) || targets.points[k - 1] != q(t[1])))
-        targets.points << q(t[0]) << q(t[1]);
+      if (finite && (k < 2 || targets.points[k - 2] != toQt(t[0]) || targets.points[k - 1] != toQt(t[1])))
+        targets.points << toQt(t[0]) << toQt(t[1]);
     }
     const ImageGrasp& g = f->grasp[s];
     if (!g.valid) continue;
-    p1.points << q(g.p1_px);
-    p2.points << q(g.p2_px);
+    p1.points << toQt(g.p1_px);
+    p2.points << toQt(g.p2_px);
   }
   if (p1.points.size() >= 2) {
     L.shapes.push_back(std::move(p1));
@@ -323,7 +314,7 @@ std::optional<QPointF> contourPoint(const FrameResult& f, int side, int contour,
   if (!obj || contour < 0 || contour >= static_cast<int>(obj->contours.size())) return std::nullopt;
   const auto& pts = obj->contours[static_cast<std::size_t>(contour)].points;
   if (index < 0 || index >= static_cast<int>(pts.size())) return std::nullopt;
-  return q(pts[static_cast<std::size_t>(index)]);
+  return toQt(pts[static_cast<std::size_t>(index)]);
 }
 
 std::pair<int, int> nearestContourPoint(const FrameResult& f, int side, QPointF p, double max_dist_px) {

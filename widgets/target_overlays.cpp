@@ -3,13 +3,13 @@
 #include <cmath>
 #include <limits>
 
+#include "widgets/overlay_build.hpp"
+
 namespace gw::widgets {
 
 namespace {
 
 bool finite(const cv::Point2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
-QPointF q(const cv::Point2d& p) { return {p.x, p.y}; }
-
 OverlayShape make(OverlayShape::Kind k, QColor c, double w) {
   OverlayShape s;
   s.kind = k;
@@ -20,7 +20,7 @@ OverlayShape make(OverlayShape::Kind k, QColor c, double w) {
 
 OverlayShape label(const cv::Point2d& at, const QString& text, QColor c, QPointF offset = {6, -6}) {
   OverlayShape t = make(OverlayShape::Kind::Text, c, 1.0);
-  t.points = {q(at)};
+  t.points = {toQt(at)};
   t.text = text;
   t.fill = QColor(0, 0, 0, 150);
   t.text_offset_px = offset;
@@ -95,10 +95,10 @@ void addLandmarkShapes(OverlayLayer& layer, const FrameResult& f, int side) {
   const double len = cv::norm(d);
   if (len < 1e-9) return;
   OverlayShape seg = make(OverlayShape::Kind::Segments, kLandmark, 3.0);
-  seg.points = {q(lm[0]), q(lm[1])};
+  seg.points = {toQt(lm[0]), toQt(lm[1])};
   layer.shapes.push_back(std::move(seg));
   OverlayShape ends = make(OverlayShape::Kind::Points, kLandmark, 1.0);
-  ends.points = {q(lm[0]), q(lm[1])};
+  ends.points = {toQt(lm[0]), toQt(lm[1])};
   ends.radius_px = 3.5;
   layer.shapes.push_back(std::move(ends));
 
@@ -114,8 +114,8 @@ void addLandmarkShapes(OverlayLayer& layer, const FrameResult& f, int side) {
   const double a_len = std::clamp(0.25 * len, 14.0, 40.0), head = 0.35 * a_len;
   const cv::Point2d tip = c + n * a_len;
   OverlayShape arrow = make(OverlayShape::Kind::Segments, kLandmark, 1.5);
-  arrow.points << q(c) << q(tip) << q(tip) << q(tip - n * head + u * head * 0.6) << q(tip)
-               << q(tip - n * head - u * head * 0.6);
+  arrow.points << toQt(c) << toQt(tip) << toQt(tip) << toQt(tip - n * head + u * head * 0.6) << toQt(tip)
+               << toQt(tip - n * head - u * head * 0.6);
   layer.shapes.push_back(std::move(arrow));
   // Label on the other side of the segment, away from the arrow and the target.
   layer.shapes.push_back(label(lm[0] - n * 6.0, QStringLiteral("landmark"), kLandmark, QPointF(0, 12)));
@@ -127,14 +127,14 @@ void addTargetGraspShapes(OverlayLayer& layer, const FrameResult& f, int side) {
   if (!finite(t[0]) || !finite(t[1])) return;
   const ImageGrasp& g = f.grasp[static_cast<std::size_t>(side)];
   OverlayShape pts = make(OverlayShape::Kind::Points, QColor(255, 255, 255), 1.5);
-  pts.points = {q(t[0]), q(t[1])};
+  pts.points = {toQt(t[0]), toQt(t[1])};
   pts.marker = OverlayShape::Marker::Square;
   pts.radius_px = 5.0;
   pts.fill = Qt::transparent;
   pts.hollow = true;
   layer.shapes.push_back(std::move(pts));
   OverlayShape target_line = make(OverlayShape::Kind::Segments, QColor(255, 255, 255, 120), 1.0);
-  target_line.points = {q(t[0]), q(t[1])};
+  target_line.points = {toQt(t[0]), toQt(t[1])};
   target_line.dashed = true;
   layer.shapes.push_back(std::move(target_line));
   for (int i = 0; i < 2; ++i) {
@@ -142,12 +142,12 @@ void addTargetGraspShapes(OverlayLayer& layer, const FrameResult& f, int side) {
     if (g.valid) {
       const cv::Point2d& ci = i == 0 ? g.p1_px : g.p2_px;
       OverlayShape err = make(OverlayShape::Kind::Segments, graspPointColor(i), 1.2);
-      err.points = {q(ci), q(ti)};
+      err.points = {toQt(ci), toQt(ti)};
       err.dashed = true;
       layer.shapes.push_back(std::move(err));
     }
     OverlayShape inner = make(OverlayShape::Kind::Points, graspPointColor(i), 2.0);
-    inner.points = {q(ti)};
+    inner.points = {toQt(ti)};
     inner.marker = OverlayShape::Marker::Square;
     inner.radius_px = 3.5;
     inner.hollow = true;
@@ -168,7 +168,7 @@ void addTargetBoxShapes(OverlayLayer& layer, const FrameResult& f, int side) {
   for (const auto& p : box) all = all && finite(p);
   if (all) {
     OverlayShape poly = make(OverlayShape::Kind::Polygon, ok ? kTargetBox : kWarning, ok ? 1.8 : 2.2);
-    for (const auto& p : box) poly.points << q(p);
+    for (const auto& p : box) poly.points << toQt(p);
     poly.fill = ok ? QColor(0, 235, 170, 28) : QColor(255, 170, 0, 40);
     layer.shapes.push_back(std::move(poly));
   }
@@ -176,7 +176,7 @@ void addTargetBoxShapes(OverlayLayer& layer, const FrameResult& f, int side) {
   for (const auto& p : cur) cur_ok = cur_ok && finite(p);
   if (cur_ok) {
     OverlayShape poly = make(OverlayShape::Kind::Polygon, kCurrentBox, 1.0);
-    for (const auto& p : cur) poly.points << q(p);
+    for (const auto& p : cur) poly.points << toQt(p);
     poly.dashed = true;
     layer.shapes.push_back(std::move(poly));
   }
@@ -214,7 +214,7 @@ void addTrackingWindowShapes(OverlayLayer& layer, const FrameResult& f, int side
     const bool applied = w.id == t.window_entry_id;
     const QColor c = applied ? QColor(255, 255, 80) : QColor(255, 215, 120, 170);
     OverlayShape s = make(OverlayShape::Kind::Segments, c, applied ? 2.5 : 1.2);
-    s.points = {q(w.p1_px), q(w.p2_px)};
+    s.points = {toQt(w.p1_px), toQt(w.p2_px)};
     s.dashed = !applied;
     layer.shapes.push_back(std::move(s));
     const QString text =

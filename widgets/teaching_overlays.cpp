@@ -2,22 +2,14 @@
 
 #include <cmath>
 
+#include "widgets/overlay_build.hpp"
+
 namespace gw::widgets {
 namespace {
 
-QPointF q(cv::Point2d p) { return {p.x, p.y}; }
-
-OverlayShape shape(OverlayShape::Kind k, QColor c, double w = 1.5) {
-  OverlayShape s;
-  s.kind = k;
-  s.color = c;
-  s.width_px = w;
-  return s;
-}
-
 OverlayShape text(cv::Point2d at, const QString& t, QColor c) {
-  OverlayShape s = shape(OverlayShape::Kind::Text, c);
-  s.points << q(at);
+  OverlayShape s = makeShape(OverlayShape::Kind::Text, c);
+  s.points << toQt(at);
   s.text = t;
   s.fill = QColor(0, 0, 0, 160);
   return s;
@@ -32,10 +24,10 @@ QColor verdict(bool failed) { return failed ? QColor(230, 40, 40) : QColor(40, 2
 
 void addPoint(std::vector<OverlayLayer>& L, const PointInspection& p, const CriterionCheck& alpha,
               const CriterionCheck& beta, double beta_deg, double signed_beta, int index, double cone_deg) {
-  OverlayShape nb = shape(OverlayShape::Kind::Segments, QColor(255, 170, 0), 2.0);
-  nb.points << q(p.p_px) << q(p.before_px) << q(p.p_px) << q(p.after_px);
-  OverlayShape ends = shape(OverlayShape::Kind::Points, QColor(255, 170, 0));
-  ends.points << q(p.before_px) << q(p.after_px);
+  OverlayShape nb = makeShape(OverlayShape::Kind::Segments, QColor(255, 170, 0), 2.0);
+  nb.points << toQt(p.p_px) << toQt(p.before_px) << toQt(p.p_px) << toQt(p.after_px);
+  OverlayShape ends = makeShape(OverlayShape::Kind::Points, QColor(255, 170, 0));
+  ends.points << toQt(p.before_px) << toQt(p.after_px);
   ends.radius_px = 3.5;
   L[1].shapes.push_back(nb);
   L[1].shapes.push_back(ends);
@@ -43,20 +35,20 @@ void addPoint(std::vector<OverlayLayer>& L, const PointInspection& p, const Crit
                              QString("α%1 = %2°").arg(index).arg(alpha.value, 0, 'f', 1),
                              verdict(alpha.failed)));
   const double len = 28;
-  OverlayShape n = shape(OverlayShape::Kind::Segments, QColor(70, 150, 255), 2.0);
-  n.points << q(p.p_px) << q(p.p_px + p.normal * len);
-  OverlayShape cone = shape(OverlayShape::Kind::Segments, verdict(beta.failed), 1.2);
+  OverlayShape n = makeShape(OverlayShape::Kind::Segments, QColor(70, 150, 255), 2.0);
+  n.points << toQt(p.p_px) << toQt(p.p_px + p.normal * len);
+  OverlayShape cone = makeShape(OverlayShape::Kind::Segments, verdict(beta.failed), 1.2);
   cone.dashed = true;
   const cv::Point2d in = -p.normal;
-  for (double s : {-1.0, 1.0}) cone.points << q(p.p_px) << q(p.p_px + rotate(in, s * cone_deg) * len);
+  for (double s : {-1.0, 1.0}) cone.points << toQt(p.p_px) << toQt(p.p_px + rotate(in, s * cone_deg) * len);
   L[2].shapes.push_back(n);
   L[2].shapes.push_back(cone);
   L[2].shapes.push_back(text(p.p_px + p.normal * (len + 6),
                              QString("β%1 = %2°").arg(index).arg(signed_beta, 0, 'f', 1),
                              verdict(beta.failed)));
   (void)beta_deg;
-  OverlayShape h = shape(OverlayShape::Kind::Points, QColor(255, 255, 255), 2.0);
-  h.points << q(p.p_px);
+  OverlayShape h = makeShape(OverlayShape::Kind::Points, QColor(255, 255, 255), 2.0);
+  h.points << toQt(p.p_px);
   h.radius_px = 7;
   h.hollow = true;
   L[4].shapes.push_back(h);
@@ -74,8 +66,8 @@ std::vector<OverlayLayer> teachingLayers(const ObjectDescription& obj, const Pai
   for (int i = 0; i < 5; ++i) L[i].id = ids[i], L[i].title = titles[i];
   for (std::size_t c = 0; c < obj.contours.size(); ++c) {
     OverlayShape s =
-        shape(OverlayShape::Kind::Polygon, c == 0 ? QColor(0, 200, 120) : QColor(0, 190, 220), 1.2);
-    for (const auto& p : obj.contours[c].points) s.points << q(p);
+        makeShape(OverlayShape::Kind::Polygon, c == 0 ? QColor(0, 200, 120) : QColor(0, 190, 220), 1.2);
+    for (const auto& p : obj.contours[c].points) s.points << toQt(p);
     L[0].shapes.push_back(std::move(s));
   }
   const auto& k = in.eval.checks;
@@ -86,17 +78,17 @@ std::vector<OverlayLayer> teachingLayers(const ObjectDescription& obj, const Pai
            in.friction_half_angle_deg);
   const bool stable = in.eval.stable();
   const cv::Point2d d = in.p2.p_px - in.p1.p_px;
-  OverlayShape ext = shape(OverlayShape::Kind::Polyline, QColor(200, 200, 200), 1.0);
+  OverlayShape ext = makeShape(OverlayShape::Kind::Polyline, QColor(200, 200, 200), 1.0);
   ext.dashed = true;
-  ext.points << q(in.p1.p_px - d * 0.25) << q(in.p2.p_px + d * 0.25);
-  OverlayShape line = shape(OverlayShape::Kind::Polyline, verdict(!stable), 2.5);
-  line.points << q(in.p1.p_px) << q(in.p2.p_px);
-  OverlayShape perp = shape(OverlayShape::Kind::Polyline, verdict(k[4].failed), 1.5);
-  perp.points << q(in.centroid_px) << q(in.gamma_foot_px);
-  OverlayShape c = shape(OverlayShape::Kind::Points, QColor(255, 60, 200));
+  ext.points << toQt(in.p1.p_px - d * 0.25) << toQt(in.p2.p_px + d * 0.25);
+  OverlayShape line = makeShape(OverlayShape::Kind::Polyline, verdict(!stable), 2.5);
+  line.points << toQt(in.p1.p_px) << toQt(in.p2.p_px);
+  OverlayShape perp = makeShape(OverlayShape::Kind::Polyline, verdict(k[4].failed), 1.5);
+  perp.points << toQt(in.centroid_px) << toQt(in.gamma_foot_px);
+  OverlayShape c = makeShape(OverlayShape::Kind::Points, QColor(255, 60, 200));
   c.marker = OverlayShape::Marker::Diamond;
   c.radius_px = 5;
-  c.points << q(in.centroid_px);
+  c.points << toQt(in.centroid_px);
   L[3].shapes = {ext, line, perp, c,
                  text((in.centroid_px + in.gamma_foot_px) * 0.5,
                       QString("γ = %1 px").arg(in.eval.gamma_px, 0, 'f', 1), verdict(k[4].failed))};
@@ -107,8 +99,8 @@ OverlayLayer polygonDraftLayer(const std::vector<QPointF>& vertices) {
   OverlayLayer l;
   l.id = "teach_polygon_draft";
   l.title = "Polygon being drawn";
-  OverlayShape s = shape(OverlayShape::Kind::Polyline, QColor(255, 255, 0), 2.0);
-  OverlayShape v = shape(OverlayShape::Kind::Points, QColor(255, 255, 0));
+  OverlayShape s = makeShape(OverlayShape::Kind::Polyline, QColor(255, 255, 0), 2.0);
+  OverlayShape v = makeShape(OverlayShape::Kind::Points, QColor(255, 255, 0));
   for (const QPointF& p : vertices) s.points << p, v.points << p;
   l.shapes = {s, v};
   return l;

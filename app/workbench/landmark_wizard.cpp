@@ -20,10 +20,13 @@
 #include "session.hpp"
 #include "widgets/image_convert.hpp"
 #include "widgets/image_view.hpp"
+#include "widgets/overlay_build.hpp"
 
 namespace gw::app {
 
 namespace {
+
+using widgets::toQt;
 enum Page { kImages, kResult, kApply };
 
 /// A page whose Next/Finish button is enabled by a predicate.
@@ -37,8 +40,6 @@ class CheckedPage : public QWizardPage {
   std::function<bool()> complete_;
 };
 
-QPointF q(const cv::Point2d& p) { return {p.x, p.y}; }
-
 /// The template contour, its corners and the learned side, for one image.
 std::vector<widgets::OverlayLayer> resultLayers(const LandmarkImageResult& r) {
   using widgets::OverlayShape;
@@ -46,27 +47,27 @@ std::vector<widgets::OverlayLayer> resultLayers(const LandmarkImageResult& r) {
   OverlayShape contour;
   contour.kind = OverlayShape::Kind::Polygon;
   contour.color = QColor(0, 230, 90);
-  for (const auto& p : r.contour) contour.points << q(p);
+  for (const auto& p : r.contour) contour.points << toQt(p);
   L.shapes.push_back(contour);
   OverlayShape corners;
   corners.kind = OverlayShape::Kind::Points;
   corners.color = QColor(255, 220, 0);
   corners.fill = QColor(255, 220, 0, 120);
   corners.radius_px = 5;
-  for (const auto& p : r.corners) corners.points << q(p);
+  for (const auto& p : r.corners) corners.points << toQt(p);
   L.shapes.push_back(corners);
   if (r.ok) {
     OverlayShape seg;
     seg.kind = OverlayShape::Kind::Segments;
     seg.color = QColor(255, 60, 200);
     seg.width_px = 4;
-    seg.points = {q(r.endpoints[0]), q(r.endpoints[1])};
+    seg.points = {toQt(r.endpoints[0]), toQt(r.endpoints[1])};
     L.shapes.push_back(seg);
     for (int i = 0; i < 2; ++i) {
       OverlayShape t;
       t.kind = OverlayShape::Kind::Text;
       t.color = Qt::white;
-      t.points = {q(r.endpoints[static_cast<std::size_t>(i)])};
+      t.points = {toQt(r.endpoints[static_cast<std::size_t>(i)])};
       t.text = i == 0 ? QStringLiteral("p_ln1") : QStringLiteral("p_ln2");
       L.shapes.push_back(t);
     }
