@@ -6,6 +6,7 @@ set_target_properties(gw_workbench_lib PROPERTIES AUTORCC ON AUTOMOC ON)
 target_include_directories(gw_workbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gw_workbench_lib PUBLIC gw_widgets)  # images through core/common/image_file.hpp
 target_precompile_headers(gw_workbench_lib PRIVATE <QtWidgets>)
+gw_unity_sources(gw_workbench_lib)
 target_compile_options(gw_workbench_lib PRIVATE -Wall -Wextra)
 add_executable(grasp-workbench main.cpp)
 target_link_libraries(grasp-workbench PRIVATE gw_workbench_lib)
