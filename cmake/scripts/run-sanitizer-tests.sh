@@ -19,5 +19,12 @@ camera_tests='^(OpenSource\.DispatchesOnTheSpec|OpenCvIo\.VideoIoIsMappedOnlyOnc
 # The format check is the same in every build: run once, by run-tests.sh. So is the composite
 # segmentation measure (64 views of 1024 x 1024 px through the whole perception: minutes under
 # ASan; the same code runs under ASan in the perception tests' small scenes).
-ctest --output-on-failure -j "$(nproc)" --timeout 1200 -E "^Style\\.|^CompositeSegmentation\\.|$camera_tests"
+# Two sweeps repeat the same code paths with other numbers: under the sanitizers the closed-loop
+# property sweep makes 20 seeded runs (60 in the main build) and the yaw-symmetry convergence
+# takes 5 of its 13 yaw offsets (0, 45, 90, 135, 180 deg) for every scene and d.o.f.; the main
+# build runs all of both. (Measured in session 11: 171 s and 448 s of the 1200 s of test time
+# summed over the jobs.)
+export GW_PROPERTY_RUNS="${GW_PROPERTY_RUNS:-20}"
+yaw_subset='YawSymmetry\..*_yaw(15|30|60|75|105|120|150|165)( |$)'
+ctest --output-on-failure -j "$(nproc)" --timeout 1200 -E "^Style\\.|^CompositeSegmentation\\.|$yaw_subset|$camera_tests"
 LSAN_OPTIONS="$LSAN_OPTIONS:fast_unwind_on_malloc=0" ctest --output-on-failure --timeout 1200 -R "$camera_tests"
