@@ -15,13 +15,14 @@ struct DistanceSpread {
 /// Quartiles of `distances` (sorted in place); all 0 for none.
 DistanceSpread distanceSpread(std::vector<float>& distances);
 
-/// A painted part is one colour, so its distances are flat: spread <= 0.4 and median >= 1.5 t
-/// (t = the border model's threshold, `threshold_sigma`). A shadow or a floor blotch ramps up
-/// from the floor (a wide spread) and passes only when it is far off the floor on average:
-/// mean >= 3 t and spread <= 0.7; or median >= 6 t, beyond what a shadow darkens (a floor
-/// blotch or a soft shadow reaches 1-4 t). False for t <= 0 (and for no distances: all 0). The rule
-/// reads distances only: a hard shadow with a flat core would pass for a colour. Tests:
-/// SecondColourSweep.*, SegmentationAuto.FaintSecondColourIsStillPartOfTheObject.
+/// True when the distances look like a painted part, which is one colour: flat (spread <= 0.4)
+/// and median >= 1.5 t (t = the border model's threshold, `threshold_sigma`); or far off the
+/// floor on average with a moderate spread (mean >= 3 t, spread <= 0.7); or median >= 6 t. A
+/// shadow or a floor blotch ramps up from the floor (a wide spread); the 6 t bound sits above
+/// the medians of 1.3-2.7 t such ramps had in the session-11 composite study (README). False
+/// for t <= 0 and for no distances. The rule reads distances only: a hard shadow with a flat
+/// core would pass for a colour. Tests: SecondColourSweep.*,
+/// SegmentationAuto.FaintSecondColourIsStillPartOfTheObject.
 bool isSecondColour(const DistanceSpread& s, double threshold_sigma);
 
 }  // namespace gw
