@@ -7,8 +7,7 @@ add_library(gw_test_support STATIC support/test_support.cpp support/test_support
   support/gif_reader.cpp support/gif_reader.hpp
   support/program_run.cpp support/program_run.hpp
   support/jacquard_synthetic.cpp support/jacquard_synthetic.hpp
-  support/floor_scene.cpp support/floor_scene.hpp
-  support/composite_scene.cpp support/composite_scene.hpp)
+  support/floor_scene.cpp support/floor_scene.hpp)
 target_include_directories(gw_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gw_test_support PUBLIC gw::core GTest::gtest opencv_imgcodecs)  # tests write images directly
 # Fallbacks for the environment (ctest drops all but the first ENVIRONMENT entry).

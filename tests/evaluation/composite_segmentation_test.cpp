@@ -1,6 +1,6 @@
 // Segmentation on shapes and colours nobody tuned on: MPEG-7 silhouettes painted onto the
 // floors of Jacquard views (the object removed), as boxes in perspective with a faint shadow
-// (support/composite_scene.hpp). Measures auto segmentation's mask IoU against the known mask.
+// (evaluation/composite_scene.hpp). Measures auto segmentation's mask IoU against the known mask.
 // Reads ../shared/data (skips without it).
 #include <gtest/gtest.h>
 
@@ -10,10 +10,10 @@
 #include <sstream>
 
 #include "common/image_file.hpp"
+#include "evaluation/composite_scene.hpp"
 #include "evaluation/grasp_evaluation.hpp"
 #include "perception/object_mask.hpp"
 #include "perception/perception.hpp"
-#include "support/composite_scene.hpp"
 #include "support/test_support.hpp"
 
 namespace gw {
@@ -33,7 +33,7 @@ std::vector<cv::Mat3b> capFloors(const std::string& data) {
   for (const std::string& p : rgb) {
     const cv::Mat image = readImageFile(p);
     const cv::Mat mask = readImageFile(p.substr(0, p.size() - 8) + "_mask.png", ImageReadMode::Gray8);
-    if (image.type() == CV_8UC3 && !mask.empty()) floors.push_back(test::floorWithoutObject(image, mask));
+    if (image.type() == CV_8UC3 && !mask.empty()) floors.push_back(floorWithoutObject(image, mask));
   }
   return floors;
 }
@@ -60,9 +60,9 @@ TEST(CompositeSegmentation, SilhouettesOnJacquardFloorsAreSegmentedWhole) {
     const std::string& gif = gifs[(static_cast<std::size_t>(i) * 97 + 13) % gifs.size()];
     const cv::Mat1b shape = readImageFile(gif, ImageReadMode::Gray8) > 127;
     ASSERT_FALSE(shape.empty()) << gif;
-    const auto paint = static_cast<test::CompositePaint>(i % 4);
-    const test::Composite c =
-        test::makeComposite(shape, floors[static_cast<std::size_t>(i) % floors.size()], paint, 1000 + i);
+    const auto paint = static_cast<CompositePaint>(i % 4);
+    const Composite c =
+        makeComposite(shape, floors[static_cast<std::size_t>(i) % floors.size()], paint, 1000 + i);
     const PerceptionResult r = perceive(c.image, PerceptionParams{});
     const ObjectDescription* o = r.selectedObject();
     const double iou = o ? maskIoU(objectMask(*o, c.image.size()), c.truth) : 0.0;

@@ -1,11 +1,11 @@
-#include "support/composite_scene.hpp"
+#include "evaluation/composite_scene.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-namespace gw::test {
+namespace gw {
 
 namespace {
 
@@ -129,4 +129,4 @@ Composite makeComposite(const cv::Mat1b& silhouette, const cv::Mat3b& floor_in, 
   return c;
 }
 
-}  // namespace gw::test
+}  // namespace gw
