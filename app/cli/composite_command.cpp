@@ -1,7 +1,6 @@
 // grasp-cli composite --silhouettes DIR --floors DATASET --out DIR: a Jacquard-format dataset of
 // silhouettes painted onto real floors (core/evaluation/composite_scene.hpp), for
 // `grasp-cli eval` on shapes and colours nobody tuned on.
-#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -11,6 +10,7 @@
 #include "evaluation/composite_scene.hpp"
 #include "evaluation/jacquard_dataset.hpp"
 #include "options.hpp"
+#include "sources/image_sources.hpp"
 
 namespace gw::cli {
 namespace {
@@ -28,16 +28,11 @@ ParameterSet compositeParameters() {
   return set;
 }
 
+/// The folder's image files (listImageFiles: natural order, GIF included).
 std::vector<std::string> silhouetteFiles(const std::string& dir) {
-  namespace fs = std::filesystem;
-  if (!fs::is_directory(dir)) throw InputError(dir, "not a folder of silhouette images");
-  std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string ext = e.path().extension().string();
-    if (ext == ".gif" || ext == ".png" || ext == ".pgm" || ext == ".bmp") files.push_back(e.path().string());
-  }
-  if (files.empty()) throw InputError(dir, "holds no silhouette image (.gif, .png, .pgm, .bmp)");
-  std::sort(files.begin(), files.end());
+  if (!std::filesystem::is_directory(dir)) throw InputError(dir, "not a folder of silhouette images");
+  std::vector<std::string> files = listImageFiles(dir);
+  if (files.empty()) throw InputError(dir, "holds no image file (png, jpg, bmp, tif, pgm, ppm, webp, gif)");
   return files;
 }
 
@@ -86,7 +81,7 @@ int runComposite(const CompositeCliOptions& o) {
 Runner defineComposite(CLI::App& app) {
   auto o = std::make_shared<CompositeCliOptions>();
   app.add_option("--silhouettes", o->silhouettes,
-                 "folder of binary silhouettes (GIF/PNG/PGM/BMP, object > 127)")
+                 "folder of binary silhouette images (GIF, PNG, ...; object > 127)")
       ->type_name("DIR");
   app.add_option("--floors", o->floors, "Jacquard-format dataset whose views (with masks) give the floors")
       ->type_name("DATASET");
