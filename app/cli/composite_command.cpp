@@ -22,12 +22,6 @@ struct CompositeCliOptions {
   std::unique_ptr<ParameterOptions> params;
 };
 
-ParameterSet compositeParameters() {
-  ParameterSet set(PerceptionParams::specs());
-  set.add(GraspParams::specs());
-  return set;
-}
-
 /// The folder's image files (listImageFiles: natural order, GIF included).
 std::vector<std::string> silhouetteFiles(const std::string& dir) {
   if (!std::filesystem::is_directory(dir)) throw InputError(dir, "not a folder of silhouette images");
@@ -61,7 +55,7 @@ int runComposite(const CompositeCliOptions& o) {
   if (o.views < 1 || o.views > 100000) throw UsageError("--views must be in [1, 100000]");
   if (o.seed < 0) throw UsageError("--seed must be >= 0");
   if (o.truth_grasps < 1 || o.truth_grasps > 100) throw UsageError("--truth-grasps must be in [1, 100]");
-  ParameterSet set = compositeParameters();
+  ParameterSet set = perceptionGraspParameters();
   o.params->apply(set);
   PredictorOptions predictor;
   predictor.perception = PerceptionParams::fromParameters(set);
@@ -95,7 +89,7 @@ Runner defineComposite(CLI::App& app) {
       ->type_name("K")
       ->check(integerText());
   app.add_flag("--quiet", o->quiet, "no summary line");
-  o->params = std::make_unique<ParameterOptions>(app, compositeParameters().specs());
+  o->params = std::make_unique<ParameterOptions>(app, perceptionGraspParameters().specs());
   return [o] { return runComposite(*o); };
 }
 

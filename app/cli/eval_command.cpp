@@ -114,12 +114,6 @@ struct EvalCliOptions {
   std::unique_ptr<ParameterOptions> params;
 };
 
-ParameterSet evalParameters() {
-  ParameterSet set(PerceptionParams::specs());
-  set.add(GraspParams::specs());
-  return set;
-}
-
 EvaluationOptions evalOptions(const EvalCliOptions& o, ParameterSet& set) {
   o.params->apply(set);
   if (!o.preset.empty()) set.setFromText("quality_preset", o.preset);
@@ -161,7 +155,7 @@ int runEval(const EvalCliOptions& o) {
   }
   requirePositionals(o.dataset, 1, "missing DATASET", "one DATASET folder");
   if (o.format != "jacquard") throw UsageError("--format '" + o.format + "' is not supported (jacquard)");
-  ParameterSet set = evalParameters();
+  ParameterSet set = perceptionGraspParameters();
   const EvaluationOptions eo = evalOptions(o, set);
   const long jobs = o.jobs > 0
                         ? o.jobs
@@ -192,7 +186,7 @@ Runner defineEval(CLI::App& app) {
   app.add_option("--preset", o->preset, "quality preset (same as --param quality_preset=...)")
       ->check(CLI::IsMember({"default", "thesis", "custom"}));
   app.add_flag("--quiet", o->quiet, "no progress bar");
-  o->params = std::make_unique<ParameterOptions>(app, evalParameters().specs());
+  o->params = std::make_unique<ParameterOptions>(app, perceptionGraspParameters().specs());
   return [o] { return runEval(*o); };
 }
 

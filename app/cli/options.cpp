@@ -3,7 +3,16 @@
 #include <sstream>
 #include <string>
 
+#include "grasp/grasp.hpp"
+#include "perception/perception.hpp"
+
 namespace gw::cli {
+
+ParameterSet perceptionGraspParameters() {
+  ParameterSet set(PerceptionParams::specs());
+  set.add(GraspParams::specs());
+  return set;
+}
 namespace {
 
 bool parsesAs(const std::string& s, bool integer) {

@@ -19,6 +19,10 @@
 
 namespace gw::cli {
 
+/// The parameters of perception (thesis 4.2) and grasp search (5.2), as the image commands
+/// (search, eval, qualitymap, composite, and track with its own) take them.
+ParameterSet perceptionGraspParameters();
+
 /// Check for a numeric option: "expects a number, got 'abc'" (CLI11 prefixes the option).
 CLI::Validator numberText();
 /// Check for an integer option: "expects an integer, got '1.5'".

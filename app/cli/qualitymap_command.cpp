@@ -29,12 +29,6 @@ struct QualityMapOptionsCli {
   std::unique_ptr<ParameterOptions> params;
 };
 
-ParameterSet mapParameters() {
-  ParameterSet set(PerceptionParams::specs());
-  set.add(GraspParams::specs());
-  return set;
-}
-
 bool isScene(const std::string& path) {
   return path == "builtin" || std::filesystem::path(path).extension() == ".json";
 }
@@ -100,7 +94,7 @@ int runQualityMap(const QualityMapOptionsCli& opt) {
   if (opt.max_side_px < 0 || opt.max_side_px > 100000)
     throw UsageError("--max-side expects 0..100000 px, got " + std::to_string(opt.max_side_px));
   const std::string& path = opt.inputs[0];
-  ParameterSet set = mapParameters();
+  ParameterSet set = perceptionGraspParameters();
   opt.params->apply(set);
   const GraspParams gp = GraspParams::fromParameters(set);
   cv::Mat input = loadInput(path);
@@ -152,7 +146,7 @@ Runner defineQualityMap(CLI::App& app) {
   app.add_option("--cell", o->cell_px, "pixels per map cell in the PNG")
       ->type_name("PX")
       ->check(integerText());
-  o->params = std::make_unique<ParameterOptions>(app, mapParameters().specs());
+  o->params = std::make_unique<ParameterOptions>(app, perceptionGraspParameters().specs());
   return [o] { return runQualityMap(*o); };
 }
 

@@ -53,12 +53,6 @@ struct SearchOptions {
   std::unique_ptr<ParameterOptions> params;
 };
 
-ParameterSet searchParameters() {
-  ParameterSet set(PerceptionParams::specs());
-  set.add(GraspParams::specs());
-  return set;
-}
-
 void writeOverlay(const std::string& path, const cv::Mat& image, const PerceptionResult& per,
                   const GraspSearchResult& search, bool all_grasps) {
   cv::Mat canvas = toBgrCanvas(image);
@@ -91,7 +85,7 @@ void writeMask(const std::string& path, const PerceptionResult& per) {
 
 /// The parameter set of a search command line.
 ParameterSet commandParameters(const SearchOptions& opt) {
-  ParameterSet set = searchParameters();
+  ParameterSet set = perceptionGraspParameters();
   opt.params->apply(set);
   if (opt.exhaustive) set.set("exhaustive_refinement", true);
   if (opt.no_holes) set.set("use_holes", false);
@@ -222,7 +216,7 @@ Runner defineSearch(CLI::App& app) {
                          ->check(integerText());
   app.add_flag("--exhaustive", o->exhaustive, "same as --param exhaustive_refinement=true");
   app.add_flag("--no-holes", o->no_holes, "same as --param use_holes=false");
-  o->params = std::make_unique<ParameterOptions>(app, searchParameters().specs());
+  o->params = std::make_unique<ParameterOptions>(app, perceptionGraspParameters().specs());
   for (const auto& [a, n] : aliases()) o->params->alias(a, n);
   o->params->alias("threshold", "manual_threshold",
                    [](ParameterSet& set) { set.set("threshold_method", std::string("manual")); });

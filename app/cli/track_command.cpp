@@ -46,8 +46,7 @@ struct TrackOptions {
 };
 
 ParameterSet trackParameters() {
-  ParameterSet set(PerceptionParams::specs());
-  set.add(GraspParams::specs());
+  ParameterSet set = perceptionGraspParameters();
   set.add(TrackingParams::specs());
   return set;
 }
