@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "common/vector_loop.hpp"
 #include "perception/chain_code.hpp"
 
 namespace gw {
@@ -34,6 +35,18 @@ double shoelace(const std::vector<cv::Point>& c) {
   for (std::size_t i = 0; i + 1 < n; ++i)
     s += static_cast<std::int64_t>(c[i].x) * c[i + 1].y - static_cast<std::int64_t>(c[i + 1].x) * c[i].y;
   return 0.5 * static_cast<double>(s);
+}
+
+/// out[t] = sum_j k[j] in[t + 2 j] over t < len (interleaved u, v: a tap j moves by j points),
+/// summed in the order j = 0, 1, ... as a point-by-point loop would.
+GW_VECTOR_LOOP void convolveTaps(const double* in, const double* k, std::size_t taps, std::size_t len,
+                                 double* out) {
+  for (std::size_t t = 0; t < len; ++t) out[t] = k[0] * in[t];
+  for (std::size_t j = 1; j < taps; ++j) {
+    const double w = k[j];
+    const double* src = in + 2 * j;
+    for (std::size_t t = 0; t < len; ++t) out[t] += w * src[t];
+  }
 }
 
 cv::Point2d unit(cv::Point2d p) {
@@ -74,29 +87,16 @@ void smoothClosedContour(const std::vector<cv::Point2d>& in, double sigma_px, st
   out.resize(n);
   const auto nn = static_cast<std::ptrdiff_t>(n);
   if (static_cast<std::size_t>(2 * radius + 1) <= n) {
-    // Fast path: indices wrap at most once. Interior without modulo.
-    for (std::ptrdiff_t i = 0; i < nn; ++i) {
-      double su = 0, sv = 0;
-      if (i >= radius && i + radius < nn) {
-        const cv::Point2d* p = &in[static_cast<std::size_t>(i - radius)];
-        for (std::size_t j = 0; j < k.size(); ++j) {
-          su += k[j] * p[j].x;
-          sv += k[j] * p[j].y;
-        }
-      } else {
-        for (int j = -radius; j <= radius; ++j) {
-          std::ptrdiff_t q = i + j;
-          if (q < 0)
-            q += nn;
-          else if (q >= nn)
-            q -= nn;
-          const double w = k[static_cast<std::size_t>(j + radius)];
-          su += w * in[static_cast<std::size_t>(q)].x;
-          sv += w * in[static_cast<std::size_t>(q)].y;
-        }
-      }
-      out[static_cast<std::size_t>(i)] = {su, sv};
-    }
+    // Fast path: indices wrap at most once. The contour padded by `radius` points each side
+    // (circularly), then one tap at a time over all points: the same sums in the same order as
+    // point by point, without its chain of dependent additions.
+    thread_local std::vector<cv::Point2d> padded;
+    padded.resize(n + 2 * static_cast<std::size_t>(radius));
+    const auto r = static_cast<std::size_t>(radius);
+    std::copy(in.end() - radius, in.end(), padded.begin());
+    std::copy(in.begin(), in.end(), padded.begin() + radius);
+    std::copy(in.begin(), in.begin() + radius, padded.begin() + static_cast<std::ptrdiff_t>(r + n));
+    convolveTaps(&padded[0].x, k.data(), k.size(), 2 * n, &out[0].x);
   } else {
     for (std::ptrdiff_t i = 0; i < nn; ++i) {
       double su = 0, sv = 0;
