@@ -6,6 +6,7 @@
 
 #include "common/error.hpp"
 #include "perception/background_mask.hpp"
+#include "perception/second_colour.hpp"
 
 namespace gw {
 
@@ -193,6 +194,8 @@ cv::Mat1f distanceImage(const cv::Mat3f& res, cv::Vec3d sigma, double sign, bool
 /// kBackgroundMaxSigma of the model (beyond is an object cut by the border,
 /// which must not raise the threshold above the object inside).
 constexpr float kBackgroundMaxSigma = 6.0f;
+/// A region of the other polarity within this of the object is "beside" it (both_polarities).
+constexpr int kBesideGapPx = 5;
 double borderQuantile(const cv::Mat1f& d, int w, double q) {
   std::vector<float> vals;
   for (int v = 0; v < d.rows; ++v)
@@ -217,48 +220,62 @@ double borderObjectFraction(const cv::Mat1b& mask, int w) {
   return n > 0 ? static_cast<double>(hit) / static_cast<double>(n) : 0.0;
 }
 
-BorderModelResult segmentByBorderModel(const cv::Mat& image, const BorderModelParams& p, ObjectPolarity pol) {
-  BorderModelResult r;
-  if (image.empty()) return r;
-  const cv::Mat3f lab = channels(image, p, r.colour);
-  const int w = stripWidth(lab.size(), p.border_fraction);
-  const Samples s = borderSamples(lab, w);
-  const std::vector<cv::Mat1d> coef = fitModel(s, p, r.sigma);
-  cv::Mat3f res;
-  residuals(lab, coef, res, r.background);
-  auto candidate = [&](ObjectPolarity q) {
-    PolarityCandidate c;
-    c.polarity = q;
-    c.distance = distanceImage(res, r.sigma, q == ObjectPolarity::BrightObject ? 1.0 : -1.0, r.colour);
-    c.border_quantile_sigma = borderQuantile(c.distance, w, p.border_quantile);
-    c.threshold_sigma = std::max(p.min_threshold_sigma, p.threshold_factor * c.border_quantile_sigma);
-    c.mask = c.distance > c.threshold_sigma;
-    morphClean(c.mask, p.morph_radius_px);
-    dropSmallCores(c.mask, c.distance, p.min_core_area_px2);
-    return c;
-  };
+namespace {
+
+/// Steps 4-6 for one polarity.
+PolarityCandidate makeCandidate(const cv::Mat3f& res, const BorderModelResult& r, int strip_px,
+                                const BorderModelParams& p, ObjectPolarity q) {
+  PolarityCandidate c;
+  c.polarity = q;
+  c.distance = distanceImage(res, r.sigma, q == ObjectPolarity::BrightObject ? 1.0 : -1.0, r.colour);
+  c.border_quantile_sigma = borderQuantile(c.distance, strip_px, p.border_quantile);
+  c.threshold_sigma = std::max(p.min_threshold_sigma, p.threshold_factor * c.border_quantile_sigma);
+  c.mask = c.distance > c.threshold_sigma;
+  morphClean(c.mask, p.morph_radius_px);
+  dropSmallCores(c.mask, c.distance, p.min_core_area_px2);
+  return c;
+}
+
+/// The polarity kept and, with both_polarities, what the other one added.
+struct PolarityChoice {
   PolarityCandidate best;
-  if (pol != ObjectPolarity::Auto) {
-    best = candidate(pol);
-  } else {
-    PolarityCandidate bright = candidate(ObjectPolarity::BrightObject),
-                      dark = candidate(ObjectPolarity::DarkObject);
-    cv::Mat smooth;  // the score's gradient is taken on the smoothed image (texture off)
-    if (p.blur_sigma_px > 0)
-      cv::GaussianBlur(image, smooth, cv::Size(), p.blur_sigma_px);
-    else
-      smooth = image;
-    const cv::Mat1f grad = gradientMagnitude(smooth);
-    bright.score = objectScore(bright.mask, grad);
-    dark.score = objectScore(dark.mask, grad);
-    best = bright.score >= dark.score ? std::move(bright) : std::move(dark);
+  OtherPolarityMerge merge;
+  cv::Mat1f other_distance;  ///< of the other polarity, when regions of it were merged
+  double other_t_sigma = 0;
+};
+
+PolarityChoice choosePolarity(const cv::Mat& image, const cv::Mat3f& res, const BorderModelResult& r,
+                              int strip_px, const BorderModelParams& p) {
+  PolarityChoice c;
+  PolarityCandidate bright = makeCandidate(res, r, strip_px, p, ObjectPolarity::BrightObject),
+                    dark = makeCandidate(res, r, strip_px, p, ObjectPolarity::DarkObject);
+  cv::Mat smooth;  // the score's gradient is taken on the smoothed image (texture off)
+  if (p.blur_sigma_px > 0)
+    cv::GaussianBlur(image, smooth, cv::Size(), p.blur_sigma_px);
+  else
+    smooth = image;
+  const cv::Mat1f grad = gradientMagnitude(smooth);
+  bright.score = objectScore(bright.mask, grad);
+  dark.score = objectScore(dark.mask, grad);
+  const bool bright_kept = bright.score >= dark.score;
+  c.best = bright_kept ? std::move(bright) : std::move(dark);
+  const PolarityCandidate& other = bright_kept ? dark : bright;
+  if (!p.both_polarities) return c;
+  cv::Mat1f drop;  // beside a bright object: how far below the floor, L* units
+  if (bright_kept) {
+    cv::extractChannel(res, drop, 0);
+    drop = cv::max(-drop, 0.0f);
   }
-  r.polarity = best.polarity;
-  r.polarity_score = best.score;
-  r.distance = best.distance;
-  r.mask = best.mask;
-  r.threshold_sigma = best.threshold_sigma;
-  r.border_quantile_sigma = best.border_quantile_sigma;
+  c.merge = mergeOtherPolarity(c.best.mask, other.mask, other.distance, other.threshold_sigma, drop,
+                               kBesideGapPx, std::max(1.0, p.min_core_area_px2));
+  if (c.merge.regions > 0) c.other_distance = other.distance;
+  c.other_t_sigma = other.threshold_sigma;
+  return c;
+}
+
+/// Step 7 (GrabCut) or the edges at half contrast; merged regions on their own distance.
+void refineEdges(const cv::Mat& image, const BorderModelParams& p, const PolarityChoice& c,
+                 BorderModelResult& r) {
   const int ring_px = std::max(2, p.morph_radius_px * 2);
   if (p.grabcut) {
     const cv::Rect roi = grabCutRegion(r.mask, ring_px);
@@ -271,10 +288,49 @@ BorderModelResult segmentByBorderModel(const cv::Mat& image, const BorderModelPa
     else
       r.grabcut_applied = grabCutRefine(image, r.mask, p.grabcut_iterations, ring_px);
   }
+  const bool merged = c.merge.regions > 0;
   if (!r.grabcut_applied && p.blur_sigma_px > 0) {  // GrabCut places the edges itself
-    placeEdgesAtHalfContrast(r.mask, r.distance, static_cast<int>(std::ceil(3 * p.blur_sigma_px)));
+    const int reach = static_cast<int>(std::ceil(3 * p.blur_sigma_px));
+    if (merged) {  // each polarity's part on its own distance and contrast
+      cv::Mat1b kept = r.mask & ~c.merge.merged, added = r.mask & c.merge.merged;
+      placeEdgesAtHalfContrast(kept, r.distance, reach);
+      placeEdgesAtHalfContrast(added, c.other_distance, reach);
+      r.mask = kept | added;
+    } else {
+      placeEdgesAtHalfContrast(r.mask, r.distance, reach);
+    }
     morphClean(r.mask, p.morph_radius_px);
   }
+  if (merged) {  // the distance image: each part's own polarity
+    const cv::Mat1f larger = cv::max(r.distance, c.other_distance);
+    larger.copyTo(r.distance, c.merge.merged);
+  }
+}
+
+}  // namespace
+
+BorderModelResult segmentByBorderModel(const cv::Mat& image, const BorderModelParams& p, ObjectPolarity pol) {
+  BorderModelResult r;
+  if (image.empty()) return r;
+  const cv::Mat3f lab = channels(image, p, r.colour);
+  const int w = stripWidth(lab.size(), p.border_fraction);
+  const Samples s = borderSamples(lab, w);
+  const std::vector<cv::Mat1d> coef = fitModel(s, p, r.sigma);
+  cv::Mat3f res;
+  residuals(lab, coef, res, r.background);
+  PolarityChoice c;
+  if (pol != ObjectPolarity::Auto)
+    c.best = makeCandidate(res, r, w, p, pol);
+  else
+    c = choosePolarity(image, res, r, w, p);
+  r.polarity = c.best.polarity;
+  r.polarity_score = c.best.score;
+  r.distance = c.best.distance;
+  r.mask = c.best.mask;
+  r.threshold_sigma = c.best.threshold_sigma;
+  r.border_quantile_sigma = c.best.border_quantile_sigma;
+  r.other_polarity_regions = c.merge.regions;
+  refineEdges(image, p, c, r);
   char buf[240];
   std::snprintf(buf, sizeof buf, "border model (%s, %s): %s%s, t = %.2f sigma (border q%.3g = %.2f)%s",
                 toString(p.surface).c_str(), r.colour ? "L*a*b*" : "gray", toString(r.polarity).c_str(),
@@ -282,6 +338,14 @@ BorderModelResult segmentByBorderModel(const cv::Mat& image, const BorderModelPa
                 p.border_quantile, r.border_quantile_sigma, r.grabcut_applied ? ", GrabCut refined" : "");
   r.message = buf;
   if (!r.grabcut_skipped.empty()) r.message += ", " + r.grabcut_skipped;
+  if (c.merge.regions > 0) {
+    std::snprintf(buf, sizeof buf,
+                  "; + %d region(s) of the other polarity beside it, %ld px (a second colour: distance "
+                  "median %.1f t, spread %.2f)",
+                  c.merge.regions, c.merge.area_px,
+                  c.merge.distances.median / std::max(1e-9, c.other_t_sigma), c.merge.distances.spread);
+    r.message += buf;
+  }
   return r;
 }
 

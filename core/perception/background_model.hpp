@@ -17,6 +17,8 @@
 //     area of the largest region x mean gray gradient along its outline (an
 //     object is a large region with a sharp outline; shadows have soft
 //     penumbrae and floor blotches diffuse edges). ObjectPolarity forces it.
+//     With both_polarities, the other polarity's regions beside the kept object whose
+//     distances are a second colour's (flat, not a shadow's ramp) are added to it.
 //  4. Distance image, in sigmas: D = sqrt(max(0, s r_L / sigma_L)^2 +
 //     (r_a / sigma_a)^2 + (r_b / sigma_b)^2) (gray: the L term only), so
 //     shadows (darker than a bright object's floor) are not object.
@@ -64,18 +66,23 @@ struct BorderModelParams {
   int grabcut_iterations = 3;
   double grabcut_max_roi_px2 = 0;  ///< GrabCut is skipped when its region is larger, px2 (0 = no limit)
   bool use_colour = true;          ///< L*a*b* for colour images (false: gray only)
+  /// Auto polarity: also keep the other polarity's regions beside the object that are a second
+  /// colour of it (mergeOtherPolarity(), second_colour.hpp), for objects with a part brighter
+  /// and a part darker than the floor.
+  bool both_polarities = true;
 };
 
 struct BorderModelResult {
   cv::Mat1b mask;              ///< 255 = object
-  cv::Mat1f distance;          ///< D, sigmas (the "distance image")
+  cv::Mat1f distance;          ///< D, sigmas (the "distance image"; merged regions: the larger polarity's)
   cv::Mat3f background;        ///< b_c(u, v) per channel (L*a*b*; gray: L in all channels)
   double threshold_sigma = 0;  ///< t actually used
   double border_quantile_sigma = 0;
   cv::Vec3d sigma{0, 0, 0};                                ///< per channel
   ObjectPolarity polarity = ObjectPolarity::BrightObject;  ///< resolved
-  double polarity_score = 0;  ///< objectScore() of the kept polarity (0 when forced)
-  bool colour = false;        ///< colour channels were used
+  double polarity_score = 0;       ///< objectScore() of the kept polarity (0 when forced)
+  int other_polarity_regions = 0;  ///< regions of the other polarity merged (both_polarities)
+  bool colour = false;             ///< colour channels were used
   bool grabcut_applied = false;
   std::string grabcut_skipped;  ///< why GrabCut did not run although asked ("" otherwise)
   std::string message;          ///< e.g. "border model (quadratic, L*a*b*): bright object, t = 4.1 sigma"

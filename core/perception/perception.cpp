@@ -59,6 +59,10 @@ std::vector<ParamField<PerceptionParams>> segmentationFields() {
       F::boolean(
           "use_colour", [](auto& s) -> auto& { return s.segmentation.border_model.use_colour; },
           "Border model in L*a*b* colour (off: gray only)"),
+      F::boolean(
+          "both_polarities", [](auto& s) -> auto& { return s.segmentation.border_model.both_polarities; },
+          "Border model, auto polarity: also keep regions of the other polarity beside the object whose "
+          "distances are flat (a second colour, not a shadow)"),
       F::choice(
           "border_objects", [](auto& s) -> auto& { return s.segmentation.border_objects; },
           kBorderObjectsTable,
