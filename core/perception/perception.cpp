@@ -7,8 +7,8 @@
 
 #include "common/error.hpp"
 #include "common/param_table.hpp"
+#include "perception/many_coloured.hpp"
 #include "perception/object_mask.hpp"
-#include "perception/second_colour.hpp"
 
 namespace gw {
 
@@ -189,81 +189,6 @@ std::string thresholdIncoherence(const PerceptionParams& params, const Perceptio
   return "";
 }
 
-constexpr int kNeckRadiusPx = 4;
-constexpr int kGapPx = 5;
-
-/// The border-model region that holds the threshold's object `t`, or lies beside it (within
-/// kGapPx): the distances of its pixels outside `t`, and `grow` = (region + t) / t in area (0
-/// when t does not lie mostly, >= 90 %, in one such region). The mask is opened first: the blur
-/// can join the object to a neighbour or to floor blotches by a thin neck, which must not pass
-/// for the rest of the object. "Beside" counts too: when `t` is a part that the border model
-/// does not take (the shaded side of a light object whose top face is near the floor's gray),
-/// the region next to it is still the object's rest.
-std::vector<float> restBeside(const cv::Mat1b& mask, const cv::Mat1b& t, const cv::Mat1f& dist,
-                              double& grow) {
-  grow = 0;
-  const auto disc = [](int r) {
-    return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1));
-  };
-  cv::Mat1b solid, near_t;
-  cv::morphologyEx(mask, solid, cv::MORPH_OPEN, disc(kNeckRadiusPx));
-  cv::dilate(t, near_t, disc(kGapPx));
-  cv::Mat1i labels;
-  const int n = cv::connectedComponents(solid | near_t, labels, 4, CV_32S);
-  std::vector<long> overlap(static_cast<std::size_t>(std::max(n, 1)), 0);
-  long t_area = 0;
-  for (int v = 0; v < t.rows; ++v)
-    for (int u = 0; u < t.cols; ++u)
-      if (t(v, u)) ++t_area, ++overlap[static_cast<std::size_t>(labels(v, u))];
-  if (n < 2 || t_area == 0) return {};
-  const int best = static_cast<int>(std::max_element(overlap.begin() + 1, overlap.end()) - overlap.begin());
-  if (static_cast<double>(overlap[static_cast<std::size_t>(best)]) < 0.9 * static_cast<double>(t_area))
-    return {};
-  std::vector<float> rest;
-  for (int v = 0; v < t.rows; ++v)
-    for (int u = 0; u < t.cols; ++u)
-      if (labels(v, u) == best && solid(v, u) && !t(v, u)) rest.push_back(dist(v, u));
-  grow = static_cast<double>(t_area + static_cast<long>(rest.size())) / static_cast<double>(t_area);
-  return rest;
-}
-
-/// On a colour image the gray threshold can take a many-coloured object for its darker (or
-/// brighter) part alone. "" when the threshold's object is whole, else why it is not: the
-/// border model (colour distance from the image border, no GrabCut; for a dark threshold object
-/// the bright-object distance) has a region that holds the threshold's selected object or lies
-/// beside it (restBeside), is with it >= 1.25 times its area, and whose rest is a second colour
-/// (isSecondColour: flat distances, not a ramp like a shadow's).
-std::string partOfALargerObject(const cv::Mat& image, const SegmentationParams& seg,
-                                const PerceptionParams& params, const PerceptionResult& r) {
-  if (image.channels() != 3) return "";
-  const int s = selectedIndex(params, r);
-  if (s < 0) return "";
-  SegmentationParams sp = seg;
-  sp.method = SegmentationMethod::BorderModel;
-  // The rest of a dark object is what the gray threshold put on the floor's side: brighter, or
-  // another hue. The bright-object distance holds both and no shadow (darker than the floor).
-  BinarizationParams bp = params.binarization;
-  if (bp.polarity == ObjectPolarity::Auto && r.binarization.polarity == ObjectPolarity::DarkObject)
-    bp.polarity = ObjectPolarity::BrightObject;
-  BinarizationResult bm;
-  const SegmentationOutcome o = segmentImage(image, sp, bp, bm);
-  const cv::Mat1f& dist = o.border_model.distance;
-  if (bm.mask.empty() || dist.size() != image.size()) return "";
-  const cv::Mat1b t = objectMask(r.objects[static_cast<std::size_t>(s)], image.size());
-  double grow = 0;
-  std::vector<float> rest = restBeside(bm.mask, t, dist, grow);
-  if (grow < 1.25) return "";
-  const double t_sigma = o.border_model.threshold_sigma;
-  const DistanceSpread d = distanceSpread(rest);
-  if (!isSecondColour(d, t_sigma)) return "";
-  char buf[200];
-  std::snprintf(buf, sizeof buf,
-                "the threshold's object is %d%% of a border-model object (a many-coloured object: the "
-                "rest's distance median %.1f t, spread %.2f)",
-                static_cast<int>(std::lround(100 / grow)), d.median / t_sigma, d.spread);
-  return buf;
-}
-
 /// Selection among the eligible objects (border rule), and the competition count.
 void selectAmong(const PerceptionParams& params, PerceptionResult& r) {
   const std::vector<char> eligible = eligibleObjects(r);
@@ -302,7 +227,7 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
   r.objects = extractObjects(r.binarization.mask, params.extraction);
   if (params.segmentation.method == SegmentationMethod::Auto && thresholded) {
     std::string why = thresholdIncoherence(params, r, params.binarization.histogram_step_px);
-    if (why.empty()) why = partOfALargerObject(image, seg, params, r);
+    if (why.empty()) why = partOfALargerObject(image, seg, params, r, selectedIndex(params, r));
     if (!why.empty()) {  // a textured background: fall back to the border model
       SegmentationParams sp = seg;
       const bool grabcut = image.channels() == 3 && seg.auto_grabcut_max_px2 > 0;

@@ -36,10 +36,10 @@ struct OtherPolarityMerge {
   cv::Mat1b merged;          ///< 255 = the merged regions (whole), empty when none
 };
 
-/// A region darker than the floor beside a bright object is a part of it, not its shadow, when
-/// its median lies at least this far below the floor model, L* units (a gray ~35 % darker than a
-/// light floor: the soft shadows of the dev views' cap and ladder are 10-15 % darker).
-constexpr double kDarkPartMinDropLstar = 25.0;
+/// A flat region darker than the floor beside an object is a part of it, not its shadow, when its
+/// median lies at least this far below the floor model, L* units: about twice the soft shadows of
+/// the dev views (the cap's 185 -> 160 gray, ~9 L*; the ladder's 180 -> 163, ~7 L*).
+constexpr double kDarkPartMinDropLstar = 20.0;
 
 /// The border model keeps one polarity (brighter or darker than the floor) so that a bright
 /// object's shadow is not object. An object with a part brighter and a part darker than the floor

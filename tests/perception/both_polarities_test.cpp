@@ -125,5 +125,25 @@ TEST(BorderModelBothPolarities, ASoftShadowOfAWhiteObjectIsNotMerged) {
   EXPECT_NEAR(selectedArea(r), kBarArea, 0.04 * kBarArea) << r.message;
 }
 
+TEST(SegmentationAutoDarkTones, ADarkObjectsLighterDarkPartIsItsRest) {
+  // Halves gray 20 and 105 on the floor's 170: the threshold takes the black half; the other
+  // half is darker than the floor too (~25 L* below it), so it is read on the shadows' side.
+  const cv::Mat3b image = barScene(20, 105, false);
+  PerceptionParams thesis;
+  thesis.segmentation.method = SegmentationMethod::Threshold;
+  ASSERT_LT(selectedArea(perceive(image, thesis)), 0.6 * kBarArea) << "premise: the threshold takes one half";
+  const PerceptionResult a = perceive(image, PerceptionParams{});
+  EXPECT_NE(a.segmentation.reason.find("darker than the floor"), std::string::npos) << a.segmentation.reason;
+  EXPECT_NEAR(selectedArea(a), kBarArea, 0.04 * kBarArea) << a.message;
+}
+
+TEST(SegmentationAutoDarkTones, ADarkObjectsSoftShadowIsNotItsRest) {
+  // A black bar and its soft shadow (-45 gray, ~14 L* at its core): auto keeps the bar alone.
+  const cv::Mat3b image = barScene(20, 20, true);
+  const PerceptionResult a = perceive(image, PerceptionParams{});
+  EXPECT_EQ(a.segmentation.reason.find("many-coloured"), std::string::npos) << a.segmentation.reason;
+  EXPECT_NEAR(selectedArea(a), kBarArea, 0.04 * kBarArea) << a.message;
+}
+
 }  // namespace
 }  // namespace gw
