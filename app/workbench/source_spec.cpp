@@ -3,45 +3,11 @@
 #include <QFileInfo>
 
 #include "common/error.hpp"
-#include "common/image_file.hpp"
-#include "perception/binarization.hpp"
 #include "pipeline/engine.hpp"
+#include "sources/image_sources.hpp"
 #include "sources/open_source.hpp"
 
 namespace gw::app {
-
-namespace {
-
-/// A single still image shown as an endless mono sequence of the same frame
-/// (so parameter tuning and playback behave as for any source).
-class StillImageSource : public FrameSource {
- public:
-  StillImageSource(std::string path, cv::Mat gray) : path_(std::move(path)), gray_(std::move(gray)) {}
-  std::string description() const override { return "image " + path_; }
-  bool isStereo() const override { return false; }
-  int frameCount() const override { return 1; }
-  std::optional<StereoFrame> next() override {
-    if (index_ >= 1) return std::nullopt;
-    return frame(index_++);
-  }
-  bool seekable() const override { return true; }
-  std::optional<StereoFrame> frame(int index) override {
-    if (index != 0) return std::nullopt;
-    StereoFrame f;
-    f.index = 0;
-    f.left = gray_;
-    f.left_name = path_;
-    return f;
-  }
-  void rewind() override { index_ = 0; }
-
- private:
-  std::string path_;
-  cv::Mat gray_;
-  int index_ = 0;
-};
-
-}  // namespace
 
 const char* kindName(SourceSpec::Kind k) {
   switch (k) {
@@ -119,8 +85,8 @@ void openSourceSpec(Engine& engine, const SourceSpec& spec) {
       return;
     case SourceSpec::Kind::Image: {
       if (!QFileInfo(spec.path).isFile()) throw InputError(path, "no such file");
-      const cv::Mat img = readImageFile(path);  // PNG, JPEG, ..., GIF; InputError naming the file
-      engine.setSource(std::make_unique<StillImageSource>(path, convertToGray8(img).clone()));
+      // PNG, JPEG, ..., GIF; InputError naming the file. A colour file is perceived in colour.
+      engine.setSource(std::make_unique<SingleImageSource>(path));
       return;
     }
     case SourceSpec::Kind::Folder:

@@ -17,10 +17,14 @@ namespace gw {
 
 /// One acquisition. Images are 8-bit gray (converted by the source if needed).
 struct StereoFrame {
-  int index = 0;          ///< frame number from 0
-  double time_s = 0;      ///< acquisition time since the start of the source
-  cv::Mat left;           ///< CV_8UC1, never empty when the frame is usable
-  cv::Mat right;          ///< CV_8UC1, empty for a mono source
+  int index = 0;      ///< frame number from 0
+  double time_s = 0;  ///< acquisition time since the start of the source
+  cv::Mat left;       ///< CV_8UC1, never empty when the frame is usable
+  cv::Mat right;      ///< CV_8UC1, empty for a mono source
+  /// CV_8UC3 BGR when a mono source read a colour file (SingleImageSource), else empty. The
+  /// perception then runs on it (its colour segmentation, as `grasp-cli search` does); `left`
+  /// stays the gray image the viewers and the stereo path use.
+  cv::Mat left_colour;
   std::string left_name;  ///< file name / "camera 0" / "simulated", for messages
   std::string right_name;
   /// Problems with this frame (unreadable file, size mismatch...). A frame with

@@ -9,7 +9,7 @@ using OptCalib = std::optional<StereoCalibration>;
 }  // namespace
 
 std::vector<PortSpec> HeadFrameSensor::outputs() const {
-  return {PortSpec::of<cv::Mat>("left", "left gray image"),
+  return {PortSpec::of<cv::Mat>("left", "left image: gray, or BGR from a colour image file"),
           PortSpec::of<cv::Mat>("right", "right gray image"),
           PortSpec::of<OptCalib>("calibration", "calibration of the head, if known")};
 }
@@ -65,7 +65,7 @@ void RecorderActuator::fill(FrameResult& r) const {
 
 std::unique_ptr<CompositeFilter> makeBehavior(BehaviorState& state, StageTimings& timings) {
   auto b = std::make_unique<CompositeFilter>("behavior");
-  b->addInput(PortSpec::of<cv::Mat>("left", "left gray image"));
+  b->addInput(PortSpec::of<cv::Mat>("left", "left image: gray, or BGR from a colour image file"));
   b->addInput(PortSpec::of<cv::Mat>("right", "right gray image", true));
   b->addInput(PortSpec::of<OptCalib>("calibration", "stereo calibration", true));
   b->add(std::make_unique<PerceptionStage>(timings));

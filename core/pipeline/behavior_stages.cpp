@@ -68,7 +68,7 @@ PerceptionStage::PerceptionStage(StageTimings& t) : Filter("perception"), t_(t) 
 }
 
 std::vector<PortSpec> PerceptionStage::inputs() const {
-  return {PortSpec::of<cv::Mat>("left", "left gray image"),
+  return {PortSpec::of<cv::Mat>("left", "left image: gray, or BGR from a colour image file"),
           PortSpec::of<cv::Mat>("right", "right gray image", true)};
 }
 

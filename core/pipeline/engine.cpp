@@ -364,7 +364,9 @@ std::shared_ptr<const FrameResult> Engine::Impl::process(const StereoFrame& f, b
     behavior_pushed = params.revision();
   }
   timings = StageTimings{};
-  head->set(HeadOutput{f.left, f.stereo() ? f.right : cv::Mat(), f.stereo() ? calib : std::nullopt});
+  // A mono colour image is perceived in colour (StereoFrame::left_colour); stereo stays gray.
+  const cv::Mat& left = !f.stereo() && !f.left_colour.empty() ? f.left_colour : f.left;
+  head->set(HeadOutput{left, f.stereo() ? f.right : cv::Mat(), f.stereo() ? calib : std::nullopt});
   task->step();
   recorder->fill(*r);
   r->timings = timings;

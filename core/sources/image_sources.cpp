@@ -73,6 +73,19 @@ cv::Mat readGray(const std::string& path, const char* which, std::vector<std::st
   return {};
 }
 
+/// The 8-bit BGR image of a colour file (BGRA: alpha dropped); empty for a gray or a 16-bit file
+/// (or one that cannot be read: readGray() reports that).
+cv::Mat readColour(const std::string& path) {
+  try {
+    cv::Mat m = readImageFile(path, ImageReadMode::Unchanged);
+    if (m.depth() != CV_8U) return {};
+    if (m.channels() == 4) cv::cvtColor(m, m, cv::COLOR_BGRA2BGR);
+    return m.channels() == 3 ? m : cv::Mat();
+  } catch (const InputError&) {
+    return {};
+  }
+}
+
 void loadSideFiles(const std::string& folder, std::size_t frames, double dt,
                    std::vector<std::optional<Eigen::Isometry3d>>& poses, std::vector<double>& times,
                    std::optional<StereoCalibration>& calib, std::vector<std::string>* warnings) {
@@ -230,15 +243,21 @@ std::optional<StereoFrame> MonoSequenceSource::next() {
 // ---------------------------------------------------------------- single image
 
 SingleImageSource::SingleImageSource(const std::string& path) : path_(path) {
-  std::vector<std::string> errors;
-  gray_ = readGray(path, "", errors);
-  if (gray_.empty()) throw InputError(path, "cannot read image (missing, unreadable or not an image)");
+  try {
+    gray_ = readImageFile(path, ImageReadMode::Gray8);
+  } catch (const InputError& e) {  // "PATH: problem" -> "PATH: cannot read image: problem"
+    const std::string what = e.what(), prefix = path + ": ";
+    throw InputError(
+        path, "cannot read image: " + (what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what));
+  }
+  colour_ = readColour(path);
 }
 
 std::optional<StereoFrame> SingleImageSource::frame(int index) {
   if (index != 0) return std::nullopt;
   StereoFrame f;
   f.left = gray_;
+  f.left_colour = colour_;
   f.left_name = path_;
   return f;
 }

@@ -3,7 +3,8 @@
 // stereo image-sequence folders, video files, live cameras"), all FrameSource.
 //
 // Every image is delivered as 8-bit gray (colour converted with
-// cv::COLOR_BGR2GRAY, 16-bit scaled by 1/256 -- cv::IMREAD_GRAYSCALE).
+// cv::COLOR_BGR2GRAY, 16-bit scaled by 1/256 -- cv::IMREAD_GRAYSCALE); a single
+// colour image file also as its 8-bit BGR image (StereoFrame::left_colour).
 // A broken frame is never an exception: it is a StereoFrame whose `errors`
 // say what is wrong ("right image missing", "cannot read left/000012.png",
 // "left 640x480 and right 320x240 differ"), with `left` empty when the frame
@@ -107,6 +108,7 @@ class SingleImageSource : public FrameSource {
  private:
   std::string path_;
   cv::Mat gray_;
+  cv::Mat colour_;  ///< BGR of a colour file (StereoFrame::left_colour), else empty
   int index_ = 0;
 };
 

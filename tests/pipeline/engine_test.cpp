@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <opencv2/imgcodecs.hpp>
+
+#include "perception/perception.hpp"
 #include "pipeline/engine.hpp"
+#include "sources/image_sources.hpp"
 #include "support/test_support.hpp"
 
 namespace gw {
@@ -84,6 +88,36 @@ TEST(Engine, ReprocessUsesChangedParameters) {
   auto r2 = e.reprocess();
   EXPECT_EQ(r2->left_perception.status, PerceptionStatus::NoObject);
   EXPECT_FALSE(r2->messages.empty());
+}
+
+TEST(Engine, PerceivesAColourImageFileInColourAsTheCliDoes) {
+  // A red-orange square whose gray equals the floor's: invisible in gray, plain in colour.
+  cv::Mat3b img(240, 320, cv::Vec3b(128, 128, 128));
+  cv::RNG rng(3);
+  cv::Mat3b noise(img.size());
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 3);
+  img += noise;
+  img(cv::Rect(110, 70, 100, 100)).setTo(cv::Vec3b(83, 100, 200));  // BGR, luma ~128
+  const std::string path = test::tempDir() + "/colour_square.png";
+  ASSERT_TRUE(cv::imwrite(path, img));
+  SingleImageSource probe(path);
+  const std::optional<StereoFrame> f = probe.next();
+  ASSERT_TRUE(f && f->usable());
+  ASSERT_EQ(f->left_colour.type(), CV_8UC3);
+  ASSERT_EQ(perceive(f->left, PerceptionParams{}).status, PerceptionStatus::NoObject)
+      << "premise: the gray image shows no object";
+  Engine e;
+  e.setSource(std::make_unique<SingleImageSource>(path));
+  const auto r = e.step();
+  ASSERT_NE(r, nullptr);
+  ASSERT_EQ(r->left_perception.status, PerceptionStatus::Ok) << r->left_perception.message;
+  const ObjectDescription* o = r->left_perception.selectedObject();
+  ASSERT_NE(o, nullptr);
+  EXPECT_NEAR(o->moments.area_px2, 100 * 100, 500);
+  EXPECT_NEAR(o->moments.centroid_px.x, 159.5, 2);
+  EXPECT_EQ(r->left_perception.selectedObject()->moments.area_px2,
+            perceive(f->left_colour, PerceptionParams{}).selectedObject()->moments.area_px2)
+      << "the engine's perception is the colour image's";
 }
 
 }  // namespace

@@ -199,6 +199,25 @@ TEST(SingleImage, OneFrame) {
   s.rewind();
   EXPECT_TRUE(s.next());
   EXPECT_THROW(SingleImageSource(dir + "/missing.png"), InputError);
+  s.rewind();
+  EXPECT_TRUE(s.next()->left_colour.empty()) << "a gray file has no colour image";
+}
+
+TEST(SingleImage, AColourFileAlsoGivesItsBgrImage) {
+  const std::string dir = test::tempDir();
+  cv::Mat3b bgr(48, 64, cv::Vec3b(10, 120, 230));
+  cv::Mat4b bgra(48, 64, cv::Vec4b(10, 120, 230, 255));
+  cv::imwrite(dir + "/c.png", bgr);
+  cv::imwrite(dir + "/ca.png", bgra);
+  for (const char* name : {"/c.png", "/ca.png"}) {
+    SCOPED_TRACE(name);
+    SingleImageSource s(dir + name);
+    const auto f = s.next();
+    ASSERT_TRUE(f && f->usable());
+    EXPECT_EQ(f->left.type(), CV_8UC1);
+    ASSERT_EQ(f->left_colour.type(), CV_8UC3);
+    EXPECT_EQ(f->left_colour.at<cv::Vec3b>(20, 30), cv::Vec3b(10, 120, 230));
+  }
 }
 
 TEST(VideoFile, ReadsFramesWhenACodecIsAvailable) {
