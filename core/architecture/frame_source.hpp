@@ -21,7 +21,8 @@ struct StereoFrame {
   double time_s = 0;  ///< acquisition time since the start of the source
   cv::Mat left;       ///< CV_8UC1, never empty when the frame is usable
   cv::Mat right;      ///< CV_8UC1, empty for a mono source
-  /// CV_8UC3 BGR when a mono source read a colour file (SingleImageSource), else empty. The
+  /// CV_8UC3 BGR when a mono source read a colour file (SingleImageSource, MonoSequenceSource),
+  /// else empty. The
   /// perception then runs on it (its colour segmentation, as `grasp-cli search` does); `left`
   /// stays the gray image the viewers and the stereo path use.
   cv::Mat left_colour;

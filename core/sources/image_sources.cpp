@@ -73,17 +73,28 @@ cv::Mat readGray(const std::string& path, const char* which, std::vector<std::st
   return {};
 }
 
-/// The 8-bit BGR image of a colour file (BGRA: alpha dropped); empty for a gray or a 16-bit file
-/// (or one that cannot be read: readGray() reports that).
-cv::Mat readColour(const std::string& path) {
+/// The 8-bit BGR image of a colour image `m` as read unchanged (BGRA: alpha dropped); empty for
+/// gray or 16-bit images.
+cv::Mat colourOf(cv::Mat m) {
+  if (m.depth() != CV_8U || (m.channels() != 3 && m.channels() != 4)) return {};
+  if (m.channels() == 4) cv::cvtColor(m, m, cv::COLOR_BGRA2BGR);
+  return m;
+}
+
+/// A mono frame's images: `gray` as readGray() gives it (errors appended on failure) and, for a
+/// colour file, `colour` (StereoFrame::left_colour). An 8-bit gray file is decoded once.
+void readGrayAndColour(const std::string& path, std::vector<std::string>& errors, cv::Mat& gray,
+                       cv::Mat& colour) {
+  cv::Mat m;
   try {
-    cv::Mat m = readImageFile(path, ImageReadMode::Unchanged);
-    if (m.depth() != CV_8U) return {};
-    if (m.channels() == 4) cv::cvtColor(m, m, cv::COLOR_BGRA2BGR);
-    return m.channels() == 3 ? m : cv::Mat();
+    m = readImageFile(path, ImageReadMode::Unchanged);
   } catch (const InputError&) {
-    return {};
   }
+  colour = colourOf(m);
+  if (colour.empty() && !m.empty() && m.type() == CV_8UC1)
+    gray = m;  // the same pixels as the gray read
+  else
+    gray = readGray(path, "", errors);
 }
 
 void loadSideFiles(const std::string& folder, std::size_t frames, double dt,
@@ -231,7 +242,7 @@ std::optional<StereoFrame> MonoSequenceSource::frame(int index) {
   f.time_s = times_[index];
   f.wMe_truth = poses_[index];
   f.left_name = files_[index];
-  f.left = readGray(files_[index], "", f.errors);
+  readGrayAndColour(files_[index], f.errors, f.left, f.left_colour);
   return f;
 }
 
@@ -250,7 +261,7 @@ SingleImageSource::SingleImageSource(const std::string& path) : path_(path) {
     throw InputError(
         path, "cannot read image: " + (what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what));
   }
-  colour_ = readColour(path);
+  colour_ = colourOf(readImageFile(path, ImageReadMode::Unchanged));
 }
 
 std::optional<StereoFrame> SingleImageSource::frame(int index) {

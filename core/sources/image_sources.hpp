@@ -3,8 +3,9 @@
 // stereo image-sequence folders, video files, live cameras"), all FrameSource.
 //
 // Every image is delivered as 8-bit gray (colour converted with
-// cv::COLOR_BGR2GRAY, 16-bit scaled by 1/256 -- cv::IMREAD_GRAYSCALE); a single
-// colour image file also as its 8-bit BGR image (StereoFrame::left_colour).
+// cv::COLOR_BGR2GRAY, 16-bit scaled by 1/256 -- cv::IMREAD_GRAYSCALE); a colour
+// file of a mono source (single image, mono folder) also as its 8-bit BGR image
+// (StereoFrame::left_colour; a second decode of the file).
 // A broken frame is never an exception: it is a StereoFrame whose `errors`
 // say what is wrong ("right image missing", "cannot read left/000012.png",
 // "left 640x480 and right 320x240 differ"), with `left` empty when the frame

@@ -190,6 +190,21 @@ TEST(MonoSequence, ReadsAFolderAndReportsBadFiles) {
   EXPECT_FALSE(src.next());
 }
 
+TEST(MonoSequence, ColourFilesAlsoGiveTheirBgrImage) {
+  const std::string dir = test::tempDir() + "/mono_colour";
+  fs::create_directories(dir);
+  cv::imwrite(dir + "/f0.png", cv::Mat3b(24, 32, cv::Vec3b(200, 30, 60)));
+  cv::imwrite(dir + "/f1.png", pattern(1));  // gray
+  MonoSequenceSource src(dir);
+  const auto f0 = src.next(), f1 = src.next();
+  ASSERT_TRUE(f0 && f0->usable() && f1 && f1->usable());
+  EXPECT_EQ(f0->left.type(), CV_8UC1);
+  ASSERT_EQ(f0->left_colour.type(), CV_8UC3);
+  EXPECT_EQ(f0->left_colour.at<cv::Vec3b>(5, 5), cv::Vec3b(200, 30, 60));
+  EXPECT_TRUE(f1->left_colour.empty());
+  EXPECT_EQ(cv::norm(f1->left, pattern(1), cv::NORM_INF), 0.0) << "a gray file's pixels as written";
+}
+
 TEST(SingleImage, OneFrame) {
   const std::string dir = test::tempDir();
   cv::imwrite(dir + "/x.png", pattern(2));
