@@ -1,9 +1,14 @@
 #include "perception/background_mask.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <opencv2/imgproc.hpp>
 
 namespace gw {
+
+namespace {
+constexpr std::uint64_t kGrabCutRngState = 0x5EED6B0FULL;  ///< grabCutRefine()'s fixed RNG state
+}  // namespace
 
 void morphClean(cv::Mat1b& mask, int r) {
   if (r <= 0 || mask.empty()) return;
@@ -108,6 +113,13 @@ bool grabCutRefine(const cv::Mat& image, cv::Mat1b& mask, int iterations, int ri
   gc.setTo(cv::GC_FGD, sure);
   cv::Mat bgd, fgd;
   try {
+    // GrabCut seeds its colour models with k-means on the thread's cv::theRNG(): a fixed state
+    // makes the result the same whichever views this thread ran before (eval --jobs).
+    struct RngState {
+      std::uint64_t saved = cv::theRNG().state;
+      RngState() { cv::theRNG().state = kGrabCutRngState; }
+      ~RngState() { cv::theRNG().state = saved; }
+    } fixed;
     cv::grabCut(image(roi), gc, cv::Rect(), bgd, fgd, std::max(1, iterations), cv::GC_INIT_WITH_MASK);
   } catch (const cv::Exception&) {
     return false;

@@ -1,6 +1,7 @@
 #include "perception/background_model.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -309,20 +310,28 @@ void refineEdges(const cv::Mat& image, const BorderModelParams& p, const Polarit
 
 }  // namespace
 
-BorderModelResult segmentByBorderModel(const cv::Mat& image, const BorderModelParams& p, ObjectPolarity pol) {
-  BorderModelResult r;
-  if (image.empty()) return r;
-  const cv::Mat3f lab = channels(image, p, r.colour);
-  const int w = stripWidth(lab.size(), p.border_fraction);
-  const Samples s = borderSamples(lab, w);
-  const std::vector<cv::Mat1d> coef = fitModel(s, p, r.sigma);
+namespace {
+
+/// Steps 1-2 and the residuals: what every polarity shares.
+struct BackgroundFit {
+  BorderModelResult base;  ///< colour, sigma, background set
   cv::Mat3f res;
-  residuals(lab, coef, res, r.background);
-  PolarityChoice c;
-  if (pol != ObjectPolarity::Auto)
-    c.best = makeCandidate(res, r, w, p, pol);
-  else
-    c = choosePolarity(image, res, r, w, p);
+  int strip_px = 0;
+};
+
+BackgroundFit fitBackground(const cv::Mat& image, const BorderModelParams& p) {
+  BackgroundFit f;
+  const cv::Mat3f lab = channels(image, p, f.base.colour);
+  f.strip_px = stripWidth(lab.size(), p.border_fraction);
+  const Samples s = borderSamples(lab, f.strip_px);
+  const std::vector<cv::Mat1d> coef = fitModel(s, p, f.base.sigma);
+  residuals(lab, coef, f.res, f.base.background);
+  return f;
+}
+
+/// The result of polarity choice `c` (step 7 / edges, message).
+BorderModelResult finish(const cv::Mat& image, const BorderModelParams& p, ObjectPolarity pol,
+                         const PolarityChoice& c, BorderModelResult r) {
   r.polarity = c.best.polarity;
   r.polarity_score = c.best.score;
   r.distance = c.best.distance;
@@ -347,6 +356,33 @@ BorderModelResult segmentByBorderModel(const cv::Mat& image, const BorderModelPa
     r.message += buf;
   }
   return r;
+}
+
+}  // namespace
+
+BorderModelResult segmentByBorderModel(const cv::Mat& image, const BorderModelParams& p, ObjectPolarity pol) {
+  if (image.empty()) return {};
+  BackgroundFit f = fitBackground(image, p);
+  PolarityChoice c;
+  if (pol != ObjectPolarity::Auto)
+    c.best = makeCandidate(f.res, f.base, f.strip_px, p, pol);
+  else
+    c = choosePolarity(image, f.res, f.base, f.strip_px, p);
+  return finish(image, p, pol, c, std::move(f.base));
+}
+
+std::array<BorderModelResult, 2> segmentByBorderModelBothPolarities(const cv::Mat& image,
+                                                                    const BorderModelParams& p) {
+  if (image.empty()) return {};
+  const BackgroundFit f = fitBackground(image, p);
+  std::array<BorderModelResult, 2> out;
+  const ObjectPolarity pols[2] = {ObjectPolarity::BrightObject, ObjectPolarity::DarkObject};
+  for (int i = 0; i < 2; ++i) {
+    PolarityChoice c;
+    c.best = makeCandidate(f.res, f.base, f.strip_px, p, pols[i]);
+    out[static_cast<std::size_t>(i)] = finish(image, p, pols[i], c, f.base);
+  }
+  return out;
 }
 
 }  // namespace gw

@@ -32,6 +32,7 @@
 //     box plus a margin, seeded by the mask: eroded mask = sure object,
 //     mask = probable object, a ring around it = probable background, the
 //     rest = sure background.
+#include <array>
 #include <opencv2/core.hpp>
 #include <string>
 
@@ -91,6 +92,12 @@ struct BorderModelResult {
 /// Runs steps 1-7 on `image` (8-bit gray or BGR). `polarity` Auto = from the border.
 BorderModelResult segmentByBorderModel(const cv::Mat& image, const BorderModelParams& params,
                                        ObjectPolarity polarity = ObjectPolarity::Auto);
+
+/// segmentByBorderModel() forced to each polarity ([0] bright object, [1] dark object) from one
+/// background fit: what two forced calls give (test BorderModel.BothPolaritiesEqualTwoForcedRuns),
+/// with steps 1-2 done once.
+std::array<BorderModelResult, 2> segmentByBorderModelBothPolarities(const cv::Mat& image,
+                                                                    const BorderModelParams& params);
 
 /// Fraction (0-1) of the border strip's pixels that `mask` marks as object.
 double borderObjectFraction(const cv::Mat1b& mask, int strip_px);

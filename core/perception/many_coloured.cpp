@@ -1,10 +1,12 @@
 #include "perception/many_coloured.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
+#include "perception/background_model.hpp"
 #include "perception/object_mask.hpp"
 #include "perception/second_colour.hpp"
 
@@ -50,25 +52,18 @@ std::vector<float> restBeside(const cv::Mat1b& mask, const cv::Mat1b& t, const c
   return rest;
 }
 
-/// The check on one border model (polarity `polarity`); `darker_rest`: the rest lies on the
-/// shadows' side, only the far rule counts.
-std::string restReport(const cv::Mat& image, const SegmentationParams& seg, BinarizationParams bp,
-                       ObjectPolarity polarity, const cv::Mat1b& t, bool darker_rest) {
-  SegmentationParams sp = seg;
-  sp.method = SegmentationMethod::BorderModel;
-  bp.polarity = polarity;
-  BinarizationResult bm;
-  const SegmentationOutcome o = segmentImage(image, sp, bp, bm);
-  const cv::Mat1f& dist = o.border_model.distance;
-  if (bm.mask.empty() || dist.size() != image.size()) return "";
+/// The check on one border model's result `bm`; `darker_rest`: the rest lies on the shadows'
+/// side, where a flat shadow would pass.
+std::string restReport(const BorderModelResult& bm, const cv::Mat1b& t, bool darker_rest) {
+  if (bm.mask.empty() || bm.distance.size() != t.size()) return "";
   double grow = 0;
-  std::vector<float> rest = restBeside(bm.mask, t, dist, grow);
+  std::vector<float> rest = restBeside(bm.mask, t, bm.distance, grow);
   if (grow < 1.25) return "";
-  const double t_sigma = o.border_model.threshold_sigma;
+  const double t_sigma = bm.threshold_sigma;
   const DistanceSpread d = distanceSpread(rest);
   // On the shadows' side: far off the floor, or flat and at least kDarkPartMinDropLstar below it
   // (for a gray part the distance is the L* drop in sigma_L units).
-  const double drop_lstar = d.median * o.border_model.sigma[0];
+  const double drop_lstar = d.median * bm.sigma[0];
   const bool colour = darker_rest ? isFarFromTheFloor(d, t_sigma) ||
                                         (isSecondColour(d, t_sigma) && drop_lstar >= kDarkPartMinDropLstar)
                                   : isSecondColour(d, t_sigma);
@@ -89,13 +84,17 @@ std::string partOfALargerObject(const cv::Mat& image, const SegmentationParams& 
   if (image.channels() != 3 || selected < 0 || selected >= static_cast<int>(r.objects.size())) return "";
   const cv::Mat1b t = objectMask(r.objects[static_cast<std::size_t>(selected)], image.size());
   const BinarizationParams& bp = params.binarization;
-  const bool dark =
-      bp.polarity == ObjectPolarity::Auto && r.binarization.polarity == ObjectPolarity::DarkObject;
-  // The rest of a dark object is what the gray threshold put on the floor's side: brighter, or
-  // another hue. The bright-object distance holds both and no shadow (darker than the floor).
-  std::string why = restReport(image, seg, bp, dark ? ObjectPolarity::BrightObject : bp.polarity, t, false);
-  if (why.empty() && dark) why = restReport(image, seg, bp, ObjectPolarity::DarkObject, t, true);
-  return why;
+  BorderModelParams bmp = seg.border_model;
+  bmp.grabcut = false;
+  if (bp.polarity == ObjectPolarity::Auto && r.binarization.polarity == ObjectPolarity::DarkObject) {
+    // The rest of a dark object is what the gray threshold put on the floor's side: brighter, or
+    // another hue. The bright-object distance holds both and no shadow (darker than the floor);
+    // a second dark tone is read from the dark-object distance, with the shadow-side rule.
+    const std::array<BorderModelResult, 2> both = segmentByBorderModelBothPolarities(image, bmp);
+    std::string why = restReport(both[0], t, false);
+    return why.empty() ? restReport(both[1], t, true) : why;
+  }
+  return restReport(segmentByBorderModel(image, bmp, bp.polarity), t, false);
 }
 
 }  // namespace gw

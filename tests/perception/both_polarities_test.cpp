@@ -3,6 +3,7 @@
 // object's soft shadow is not merged. Known answers on synthetic masks, then floor scenes.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <opencv2/imgproc.hpp>
 
 #include "perception/background_model.hpp"
@@ -123,6 +124,37 @@ TEST(BorderModelBothPolarities, ASoftShadowOfAWhiteObjectIsNotMerged) {
   const PerceptionResult r = perceive(image, p);
   EXPECT_EQ(r.segmentation.border_model.other_polarity_regions, 0) << r.message;
   EXPECT_NEAR(selectedArea(r), kBarArea, 0.04 * kBarArea) << r.message;
+}
+
+TEST(BorderModel, BothPolaritiesEqualTwoForcedRuns) {
+  const cv::Mat3b image = barScene(20, 245, true);
+  const std::array<BorderModelResult, 2> both =
+      segmentByBorderModelBothPolarities(image, BorderModelParams{});
+  const ObjectPolarity pols[2] = {ObjectPolarity::BrightObject, ObjectPolarity::DarkObject};
+  for (int i = 0; i < 2; ++i) {
+    SCOPED_TRACE(i);
+    const BorderModelResult one = segmentByBorderModel(image, BorderModelParams{}, pols[i]);
+    const BorderModelResult& b = both[static_cast<std::size_t>(i)];
+    EXPECT_EQ(b.polarity, pols[i]);
+    EXPECT_EQ(cv::norm(b.mask, one.mask, cv::NORM_INF), 0.0);
+    EXPECT_EQ(cv::norm(b.distance, one.distance, cv::NORM_INF), 0.0);
+    EXPECT_EQ(b.threshold_sigma, one.threshold_sigma);
+    EXPECT_EQ(b.message, one.message);
+  }
+}
+
+TEST(BorderModel, GrabCutDoesNotDependOnTheThreadsRandomState) {
+  // GrabCut's k-means reads cv::theRNG(): whatever ran before on the thread, the same mask.
+  const cv::Mat3b image = barScene(60, 200, true);
+  BorderModelParams p;
+  p.grabcut = true;
+  cv::theRNG().state = 1;
+  const BorderModelResult a = segmentByBorderModel(image, p);
+  ASSERT_TRUE(a.grabcut_applied) << a.message;
+  cv::theRNG().state = 987654321;
+  const BorderModelResult b = segmentByBorderModel(image, p);
+  EXPECT_EQ(cv::norm(a.mask, b.mask, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::theRNG().state, 987654321u) << "the caller's state is given back";
 }
 
 TEST(SegmentationAutoDarkTones, ADarkObjectsLighterDarkPartIsItsRest) {
