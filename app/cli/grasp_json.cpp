@@ -82,6 +82,15 @@ nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& 
                        {"polarity", toString(per.binarization.polarity)},
                        {"competing_objects", per.competing_objects},
                        {"perception_message", per.message}};
+  if (per.walls.searched)
+    j["segmentation"]["walls"] = {{"applied", per.walls.applied},
+                                  {"offset_px", pointJson(per.walls.offset_px)},
+                                  {"convergence", num(per.walls.convergence)},
+                                  {"centre_px", pointJson(per.walls.centre_px)},
+                                  {"evidence_ratio", num(per.walls.evidence_ratio)},
+                                  {"sharpness", num(per.walls.sharpness)},
+                                  {"added_px", per.walls.added_px},
+                                  {"message", per.walls.message}};
   j["objects"] = per.objects.size();
   if (const ObjectDescription* o = per.selectedObject()) {
     json contours = json::array();

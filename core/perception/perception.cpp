@@ -64,6 +64,23 @@ std::vector<ParamField<PerceptionParams>> segmentationFields() {
           "Border model, auto polarity: also keep regions of the other polarity beside the object whose "
           "distances are flat (a second colour, not a shadow)"),
       F::choice(
+          "object_walls", [](auto& s) -> auto& { return s.walls.mode; }, kObjectWallsModeTable,
+          "Walls of a thick object (a wall of the floor's colour): found from the edge of their base and "
+          "added to the selected object; auto = on colour images"),
+      F::real(
+          "walls_min_evidence_ratio", [](auto& s) -> auto& { return s.walls.min_evidence_ratio; }, 1.0,
+          1000.0, "", "Walls are added when their base edge is this many times the floor's mean gradient"),
+      F::real(
+          "walls_max_offset_px", [](auto& s) -> auto& { return s.walls.max_offset_px; }, 6.0, 200.0, "px",
+          "Largest offset searched from the top face to its base, px"),
+      F::real(
+          "walls_max_convergence", [](auto& s) -> auto& { return s.walls.max_convergence; }, 0.0, 0.5, "",
+          "Largest height / camera distance (h / Z) searched"),
+      F::real(
+          "walls_min_sharpness", [](auto& s) -> auto& { return s.walls.min_sharpness; }, 1.0, 100.0, "",
+          "Walls are added when their base edge's gradient is this many times its flanks' 3 px away (a "
+          "step, not a shadow's penumbra)"),
+      F::choice(
           "border_objects", [](auto& s) -> auto& { return s.segmentation.border_objects; },
           kBorderObjectsTable,
           "Objects touching the image border: ignored when another object does not (auto = with the "
@@ -201,6 +218,23 @@ void selectAmong(const PerceptionParams& params, PerceptionResult& r) {
       ++r.competing_objects;
 }
 
+/// The walls step (object_walls.hpp): searched on the selected object, added when found.
+void addWalls(const cv::Mat& image, const PerceptionParams& params, PerceptionResult& r) {
+  r.walls = ObjectWallsResult{};
+  const ObjectWallsMode mode = params.walls.mode;
+  if (mode == ObjectWallsMode::Off || (mode == ObjectWallsMode::Auto && image.channels() != 3)) return;
+  const ObjectDescription* o = r.selectedObject();
+  if (!o) return;
+  cv::Mat1b gray = r.binarization.gray;
+  if (gray.empty() || gray.size() != image.size()) gray = convertToGray8(image);
+  r.walls = findObjectWalls(gray, r.binarization.mask, *o, params.walls);
+  if (!r.walls.applied) return;
+  r.walls.added_px = sweepObject(r.binarization.mask, r.walls.roi_px, r.walls);
+  r.walls.message += ", " + std::to_string(r.walls.added_px) + " px added";
+  r.objects = extractObjects(r.binarization.mask, params.extraction);
+  selectAmong(params, r);
+}
+
 }  // namespace
 
 void perceiveInto(const cv::Mat& image, const PerceptionParams& params, PerceptionResult& r) {
@@ -247,6 +281,7 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
     }
   }
   selectAmong(params, r);
+  addWalls(image, params, r);
   const std::string how = thresholded ? "threshold " + std::to_string(r.binarization.threshold) + ", "
                                       : r.binarization.method + ", ";
   if (r.selected < 0) {
@@ -262,6 +297,7 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
   if (params.segmentation.method == SegmentationMethod::Auto || !thresholded)
     r.message += "; " + r.segmentation.reason;
   if (!thresholded) r.message += "; " + r.binarization.message;
+  if (r.walls.searched) r.message += "; " + r.walls.message;
   if (r.competing_objects > 0)
     r.message += "; warning: " + std::to_string(r.competing_objects) +
                  " other object(s) of at least half "

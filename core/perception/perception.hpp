@@ -14,6 +14,7 @@
 #include "perception/contour_ops.hpp"
 #include "perception/object_description.hpp"
 #include "perception/object_extraction.hpp"
+#include "perception/object_walls.hpp"
 #include "perception/segmentation.hpp"
 
 namespace gw {
@@ -28,6 +29,9 @@ struct PerceptionParams {
   BinarizationParams binarization;
   ExtractionParams extraction;
   ObjectSelection selection = ObjectSelection::Largest;
+  /// Walls of a thick object added to the selected one (object_walls.hpp); rows object_walls,
+  /// walls_min_evidence_ratio, walls_max_offset_px, walls_max_convergence, walls_min_sharpness.
+  ObjectWallsParams walls;
   /// Reference point of Closest/Farthest selection, px; a negative coordinate
   /// means the image centre ((width-1)/2, (height-1)/2).
   cv::Point2d reference_px{-1.0, -1.0};
@@ -64,6 +68,7 @@ struct PerceptionResult {
   bool not_bimodal = false;  ///< warning: the histogram was not bimodal
   cv::Size image_size;       ///< of the input image
   cv::Point2d reference_px;  ///< reference point actually used for selection
+  ObjectWallsResult walls;   ///< the walls search on the selected object (searched = false: not run)
 
   const ObjectDescription* selectedObject() const {
     return selected >= 0 && selected < static_cast<int>(objects.size())

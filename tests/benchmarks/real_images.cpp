@@ -4,6 +4,8 @@
 //   BM_Perceive/M/V     the perception filter with segmentation method M (0 auto,
 //                       1 threshold, 2 border_model, 3 border_model_grabcut) on view V
 //                       (0 the ladder 1a9fa4c2..., 1 the cap ffe702c0..., view 0 of each)
+//   BM_Walls/V          the walls search (perception/object_walls.hpp) on view V's selected
+//                       object alone (the ladder: walls found; the cap: none)
 //   BM_SearchDefault / BM_SearchThesis   grasp search on the true mask's object,
 //                       quality preset default vs thesis
 //
@@ -63,6 +65,25 @@ void BM_Perceive(benchmark::State& st) {
   st.counters["objects"] = static_cast<double>(r.objects.size());
 }
 
+void BM_Walls(benchmark::State& st) {
+  cv::Mat img;
+  if (!load(st, "_RGB.png", img, static_cast<int>(st.range(0)))) return;
+  gw::PerceptionParams p;
+  p.walls.mode = gw::ObjectWallsMode::Off;
+  const gw::PerceptionResult per = gw::perceive(img, p);
+  if (!per.selectedObject()) {
+    st.SkipWithError("no object");
+    return;
+  }
+  gw::ObjectWallsResult w;
+  for (auto _ : st) {
+    w = gw::findObjectWalls(per.binarization.gray, per.binarization.mask, *per.selectedObject(), p.walls);
+    benchmark::DoNotOptimize(w.evidence);
+  }
+  st.counters["applied"] = w.applied;
+  st.counters["evidence_ratio"] = w.evidence_ratio;
+}
+
 void search(benchmark::State& st, gw::QualityPreset preset) {
   cv::Mat img;
   if (!load(st, "_mask.png", img)) return;
@@ -90,6 +111,12 @@ void BM_SearchThesis(benchmark::State& st) { search(st, gw::QualityPreset::Thesi
 BENCHMARK(BM_BorderModel)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Perceive)
     ->ArgsProduct({{0, 1, 2, 3}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_Walls)
+    ->Arg(0)
+    ->Arg(1)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);

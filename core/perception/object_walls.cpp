@@ -1,0 +1,243 @@
+#include "perception/object_walls.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+
+namespace gw {
+
+namespace {
+
+/// An outline point and its unit normal, in ROI coordinates.
+struct OutlinePoint {
+  float x, y, nx, ny;
+};
+
+/// Every `stride`-th point of every contour of `o`, with the normal of the chord between its
+/// neighbours 3 points away.
+std::vector<OutlinePoint> outlinePoints(const ObjectDescription& o, cv::Point origin, int stride) {
+  std::vector<OutlinePoint> out;
+  for (const Contour& c : o.contours) {
+    const int n = static_cast<int>(c.points.size());
+    if (n < 8) continue;
+    for (int i = 0; i < n; i += stride) {
+      const cv::Point2d t = c.points[static_cast<std::size_t>((i + 3) % n)] -
+                            c.points[static_cast<std::size_t>((i + n - 3) % n)];
+      const double len = std::hypot(t.x, t.y);
+      if (len <= 0) continue;
+      const cv::Point2d& p = c.points[static_cast<std::size_t>(i)];
+      out.push_back({static_cast<float>(p.x - origin.x), static_cast<float>(p.y - origin.y),
+                     static_cast<float>(-t.y / len), static_cast<float>(t.x / len)});
+    }
+  }
+  return out;
+}
+
+/// The gradient of the smoothed ROI, NaN where a base point would be too near the mask.
+struct EdgeField {
+  cv::Mat2f gradient;  ///< (dI/du, dI/dv), gray / px; NaN within the clearance of the mask
+  double floor = 0;    ///< F
+  int floor_px = 0;    ///< pixels behind F
+};
+
+EdgeField edgeField(const cv::Mat1b& gray, const cv::Mat1b& mask, const ObjectWallsParams& params) {
+  EdgeField f;
+  cv::Mat1f smooth, gx, gy, dist;
+  gray.convertTo(smooth, CV_32F);
+  cv::GaussianBlur(smooth, smooth, cv::Size(0, 0), 1.0);
+  cv::Sobel(smooth, gx, CV_32F, 1, 0, 3, 1.0 / 8);
+  cv::Sobel(smooth, gy, CV_32F, 0, 1, 3, 1.0 / 8);
+  cv::Mat1b background = mask == 0;
+  cv::distanceTransform(background, dist, cv::DIST_L2, 3);
+  f.gradient.create(gray.size());
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const double floor_dist = params.max_offset_px + kWallEdgeClearancePx;
+  double sum = 0;
+  for (int y = 0; y < gray.rows; ++y)
+    for (int x = 0; x < gray.cols; ++x) {
+      const float d = dist(y, x);
+      const float u = gx(y, x), v = gy(y, x);
+      f.gradient(y, x) = d < kWallEdgeClearancePx ? cv::Vec2f(nan, nan) : cv::Vec2f(u, v);
+      if (d > floor_dist) {
+        sum += 0.5 * (std::abs(u) + std::abs(v));
+        ++f.floor_px;
+      }
+    }
+  f.floor = f.floor_px > 0 ? sum / f.floor_px : 0;
+  return f;
+}
+
+struct Candidate {
+  double vx = 0, vy = 0, k = 0;
+  double evidence = -1;
+  int counted = 0;
+};
+
+/// E of one candidate, centre `c` in ROI coordinates.
+void score(const EdgeField& f, const std::vector<OutlinePoint>& pts, cv::Point2f c, Candidate& cand) {
+  double s = 0;
+  int n = 0;
+  const int w = f.gradient.cols, h = f.gradient.rows;
+  const float k = static_cast<float>(cand.k);
+  const float ox = static_cast<float>(cand.vx) - k * c.x, oy = static_cast<float>(cand.vy) - k * c.y;
+  for (const OutlinePoint& p : pts) {
+    const int x = cvRound(p.x * (1 + k) + ox);
+    const int y = cvRound(p.y * (1 + k) + oy);
+    if (x < 0 || y < 0 || x >= w || y >= h) continue;
+    const cv::Vec2f g = f.gradient(y, x);
+    if (std::isnan(g[0])) continue;
+    s += std::abs(g[0] * p.nx + g[1] * p.ny);
+    ++n;
+  }
+  cand.counted = n;
+  cand.evidence = n > 0 ? s / n : 0;
+}
+
+/// The best candidate of a grid, keeping `best` when none beats it.
+void searchGrid(const EdgeField& f, const std::vector<OutlinePoint>& pts, cv::Point2f c,
+                const std::vector<double>& ks, double vx0, double vy0, double half, double step,
+                Candidate& best) {
+  const int min_counted = static_cast<int>(0.2 * static_cast<double>(pts.size()));
+  for (double k : ks)
+    for (double vy = vy0 - half; vy <= vy0 + half + 1e-9; vy += step)
+      for (double vx = vx0 - half; vx <= vx0 + half + 1e-9; vx += step) {
+        if (std::hypot(vx, vy) < kMinWallOffsetPx) continue;
+        Candidate cand{vx, vy, k};
+        score(f, pts, c, cand);
+        if (cand.counted >= min_counted && cand.counted > 0 && cand.evidence > best.evidence) best = cand;
+      }
+}
+
+/// Sum over the candidate's counted base points of |grad . n| at b(p) and 3 px either side
+/// along n: a step's gradient falls off within a pixel or two, a penumbra's ramp does not.
+double sharpness(const EdgeField& f, const std::vector<OutlinePoint>& pts, cv::Point2f c,
+                 const Candidate& cand) {
+  const int w = f.gradient.cols, h = f.gradient.rows;
+  const auto at = [&](float x, float y, const OutlinePoint& p, double& out) {
+    const int u = cvRound(x), v = cvRound(y);
+    if (u < 0 || v < 0 || u >= w || v >= h) return false;
+    const cv::Vec2f g = f.gradient(v, u);
+    if (std::isnan(g[0])) return false;
+    out = std::abs(g[0] * p.nx + g[1] * p.ny);
+    return true;
+  };
+  const float k = static_cast<float>(cand.k);
+  const float ox = static_cast<float>(cand.vx) - k * c.x, oy = static_cast<float>(cand.vy) - k * c.y;
+  double peak = 0, flank = 0;
+  for (const OutlinePoint& p : pts) {
+    const float x = p.x * (1 + k) + ox, y = p.y * (1 + k) + oy;
+    double g0 = 0, a = 0, b = 0;
+    if (!at(x, y, p, g0)) continue;
+    const bool has_a = at(x + 3 * p.nx, y + 3 * p.ny, p, a), has_b = at(x - 3 * p.nx, y - 3 * p.ny, p, b);
+    if (!has_a && !has_b) continue;
+    peak += g0;
+    flank += has_a && has_b ? 0.5 * (a + b) : (has_a ? a : b);
+  }
+  return flank > 0 ? peak / flank : 0;
+}
+
+std::string fmt(const char* format, double a, double b = 0, double c = 0, double d = 0) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, format, a, b, c, d);
+  return buf;
+}
+
+}  // namespace
+
+ObjectWallsResult findObjectWalls(const cv::Mat1b& gray, const cv::Mat1b& mask,
+                                  const ObjectDescription& object, const ObjectWallsParams& params) {
+  ObjectWallsResult w;
+  if (gray.empty() || gray.size() != mask.size() || object.empty()) {
+    w.message = "walls: not searched (no image or object)";
+    return w;
+  }
+  w.searched = true;
+  w.centre_px = object.moments.centroid_px;
+  const cv::Rect box = object.bounding_box;
+  const double half_diagonal = 0.5 * std::hypot(box.width, box.height);
+  const int margin = static_cast<int>(std::ceil(
+      params.max_offset_px + params.max_convergence * half_diagonal + 2 * kWallEdgeClearancePx + 16));
+  w.roi_px = cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
+             cv::Rect(0, 0, gray.cols, gray.rows);
+  const EdgeField f = edgeField(gray(w.roi_px), mask(w.roi_px), params);
+  w.floor_gradient = f.floor;
+  if (f.floor_px < 500 || f.floor <= 0) {
+    w.message = "walls: none (too little floor around the object to compare its edges with)";
+    return w;
+  }
+  const cv::Point origin = w.roi_px.tl();
+  const cv::Point2f c(static_cast<float>(w.centre_px.x - origin.x),
+                      static_cast<float>(w.centre_px.y - origin.y));
+  Candidate best;
+  std::vector<double> ks;
+  for (int i = 0; i < 4; ++i) ks.push_back(-params.max_convergence * i / 4.0);
+  // About 500 points for the coarse grid, 2000 for the fine one: E is a mean.
+  std::size_t outline = 0;
+  for (const Contour& ct : object.contours) outline += ct.points.size();
+  const auto stride = [&](std::size_t target) {
+    return static_cast<int>(std::max<std::size_t>(2, outline / target));
+  };
+  searchGrid(f, outlinePoints(object, origin, stride(500)), c, ks, 0, 0, params.max_offset_px, 2, best);
+  if (best.evidence < 0) {
+    w.message = "walls: none (no base outline clear of the object)";
+    return w;
+  }
+  ks.clear();
+  for (int i = -3; i <= 3; ++i) {
+    const double k = best.k + 0.005 * i;
+    if (k <= 0 && k >= -params.max_convergence) ks.push_back(k);
+  }
+  const std::vector<OutlinePoint> fine = outlinePoints(object, origin, stride(2000));
+  best.evidence = -1;  // rescored on the fine points
+  searchGrid(f, fine, c, ks, best.vx, best.vy, 3, 1, best);
+  if (best.evidence < 0) {
+    w.message = "walls: none (no base outline clear of the object)";
+    return w;
+  }
+  w.offset_px = {best.vx, best.vy};
+  w.convergence = best.k;
+  w.evidence = best.evidence;
+  w.evidence_ratio = best.evidence / f.floor;
+  w.sharpness = sharpness(f, fine, c, best);
+  w.applied = w.evidence_ratio >= params.min_evidence_ratio && w.sharpness >= params.min_sharpness;
+  const std::string model = fmt("offset (%.0f, %.0f) px, k %.3f, base edge %.1fx the floor's gradient",
+                                best.vx, best.vy, best.k, w.evidence_ratio) +
+                            fmt(", %.1fx its flanks'", w.sharpness);
+  std::string why;
+  if (w.evidence_ratio < params.min_evidence_ratio)
+    why = fmt(": edge < %.1fx", params.min_evidence_ratio);
+  else if (w.sharpness < params.min_sharpness)
+    why = fmt(": flanks > 1/%.1f, a ramp (shadow)", params.min_sharpness);
+  w.message = w.applied ? "walls: " + model : "walls: none (best " + model + why + ")";
+  return w;
+}
+
+int sweepObject(cv::Mat1b& mask, const cv::Rect& roi, const ObjectWallsResult& walls) {
+  const cv::Rect r = roi & cv::Rect(0, 0, mask.cols, mask.rows);
+  if (r.empty()) return 0;
+  const cv::Mat1b top = mask(r) > 0;
+  cv::Mat1b acc = top.clone(), moved;
+  const cv::Point2d c = walls.centre_px - cv::Point2d(r.tl());
+  double longest = 0;
+  for (const cv::Point2d corner : {cv::Point2d(0, 0), cv::Point2d(r.width, 0), cv::Point2d(0, r.height),
+                                   cv::Point2d(r.width, r.height)}) {
+    const cv::Point2d v = walls.offset_px + walls.convergence * (corner - c);
+    longest = std::max(longest, std::hypot(v.x, v.y));
+  }
+  const int steps = std::max(1, static_cast<int>(std::ceil(longest)));
+  for (int i = 1; i <= steps; ++i) {
+    const double t = static_cast<double>(i) / steps, a = 1 + t * walls.convergence;
+    const cv::Matx23d map(a, 0, t * (walls.offset_px.x - walls.convergence * c.x), 0, a,
+                          t * (walls.offset_px.y - walls.convergence * c.y));
+    cv::warpAffine(top, moved, map, top.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
+    acc |= moved;
+  }
+  const int added = cv::countNonZero(acc & ~top);
+  cv::Mat1b dst = mask(r);
+  dst.setTo(255, acc);
+  return added;
+}
+
+}  // namespace gw
