@@ -4,6 +4,7 @@
 
 #include "widgets/contour_overlays.hpp"
 #include "widgets/overlay_build.hpp"
+#include "widgets/segmentation_overlays.hpp"
 #include "widgets/target_overlays.hpp"
 
 namespace gw::widgets {
@@ -244,8 +245,12 @@ std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptio
     out.push_back(OverlayLayer{QString::fromLatin1(id), QString(), {}});
     return &out.back();
   };
-  // Perception: mask, contours, m-sampled points, centroid and inertia axes.
+  // Perception: border model (background, distance), mask, walls, contours, m-sampled points, centroid and
+  // inertia axes.
+  if (OverlayLayer* L = layer("background")) addBackgroundShapes(*L, per);
+  if (OverlayLayer* L = layer("distance")) addDistanceShapes(*L, per);
   if (OverlayLayer* L = layer("mask")) addMaskShapes(*L, per);
+  if (OverlayLayer* L = layer("walls")) addWallShapes(*L, per);
   for (bool external : {true, false})
     if (OverlayLayer* L = layer(external ? "contours_external" : "contours_internal"))
       addContourShapes(*L, per, external);

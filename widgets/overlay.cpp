@@ -4,7 +4,10 @@ namespace gw::widgets {
 
 const std::vector<LayerInfo>& standardLayers() {
   static const std::vector<LayerInfo> layers = {
+      {"background", "Border model: background surface", false},
+      {"distance", "Border model: distance image (D / threshold)", false},
       {"mask", "Binarized mask", false},
+      {"walls", "Object walls: top face, base points", true},
       {"contours_external", "Contours (external)", true},
       {"contours_internal", "Contours (internal / holes)", true},
       {"samples", "m-sampled points", false},

@@ -201,6 +201,9 @@ ObjectWallsResult findObjectWalls(const cv::Mat1b& gray, const cv::Mat1b& mask,
   w.evidence = best.evidence;
   w.evidence_ratio = best.evidence / f.floor;
   w.sharpness = sharpness(f, fine, c, best);
+  const std::size_t every = std::max<std::size_t>(1, fine.size() / 300);
+  for (std::size_t i = 0; i < fine.size(); i += every)
+    w.top_outline_px.emplace_back(fine[i].x + origin.x, fine[i].y + origin.y);
   w.applied = w.evidence_ratio >= params.min_evidence_ratio && w.sharpness >= params.min_sharpness;
   const std::string model = fmt("offset (%.0f, %.0f) px, k %.3f, base edge %.1fx the floor's gradient",
                                 best.vx, best.vy, best.k, w.evidence_ratio) +

@@ -71,7 +71,10 @@ struct ObjectWallsResult {
   double sharpness = 0;         ///< S
   int added_px = 0;             ///< pixels the walls added to the mask
   cv::Rect roi_px;              ///< region searched (object box + margin) and swept
-  std::string message;          ///< e.g. "walls: swept by (-2, 12) px, k -0.035, edge 20.4x floor"
+  /// Top-face outline points (at most ~300, evenly along the outline) the base edge was read
+  /// at, px: b(p) = p + wallOffsetAt(p) is their base (the viewers draw both).
+  std::vector<cv::Point2d> top_outline_px;
+  std::string message;  ///< e.g. "walls: swept by (-2, 12) px, k -0.035, edge 20.4x floor"
 };
 
 /// v(p) of the model above.
