@@ -164,7 +164,9 @@ ObjectWallsResult findObjectWalls(const cv::Mat1b& gray, const cv::Mat1b& mask,
   const EdgeField f = edgeField(gray(w.roi_px), mask(w.roi_px), params);
   w.floor_gradient = f.floor;
   if (f.floor_px < 500 || f.floor <= 0) {
-    w.message = "walls: none (too little floor around the object to compare its edges with)";
+    w.message = f.floor_px < 500
+                    ? "walls: none (too little floor around the object to compare its edges with)"
+                    : "walls: none (a floor without texture: no gradient to compare edges with)";
     return w;
   }
   const cv::Point origin = w.roi_px.tl();

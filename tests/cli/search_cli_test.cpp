@@ -38,6 +38,31 @@ class SearchCli : public ::testing::Test {
   std::string dir_, rect_;
 };
 
+TEST_F(SearchCli, ColourImagesReportTheWallsSearch) {
+  cv::Mat1b gray = gw::test::drawPolygon({320, 240}, gw::test::rotatedRect({160, 120}, 150, 60, 25), 220, 30);
+  cv::Mat1b noise(gray.size());
+  cv::randn(noise, 0, 2);  // a floor with some texture, so edges can be compared with it
+  cv::Mat3b colour;
+  cv::cvtColor(gray + noise, colour, cv::COLOR_GRAY2BGR);
+  const std::string path = dir_ + "/colour.png";
+  cv::imwrite(path, colour);
+  auto r = cli({"search", path, "--json", dir_ + "/c.json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = nlohmann::json::parse(slurp(dir_ + "/c.json"));
+  ASSERT_TRUE(j["segmentation"].contains("walls")) << j["segmentation"].dump();
+  const auto& w = j["segmentation"]["walls"];
+  EXPECT_EQ(w["applied"], false);  // a flat rectangle: no base edge beyond its outline
+  for (const char* k : {"offset_px", "convergence", "evidence_ratio", "sharpness", "added_px", "message"})
+    EXPECT_TRUE(w.contains(k)) << k;
+  EXPECT_EQ(w["message"].get<std::string>().rfind("walls: none", 0), 0u) << w["message"];
+  r = cli({"search", path, "--param", "object_walls=off", "--json", dir_ + "/off.json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(nlohmann::json::parse(slurp(dir_ + "/off.json"))["segmentation"].contains("walls"));
+  r = cli({"search", rect_, "--json", dir_ + "/gray.json"});  // auto: gray images are not searched
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(nlohmann::json::parse(slurp(dir_ + "/gray.json"))["segmentation"].contains("walls"));
+}
+
 TEST_F(SearchCli, JsonHasTheDocumentedKeys) {
   const auto r = cli({"search", rect_, "--json", dir_ + "/out.json"});
   ASSERT_EQ(r.code, 0) << r.err;
