@@ -89,6 +89,7 @@ nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& 
                                   {"centre_px", pointJson(per.walls.centre_px)},
                                   {"evidence_ratio", num(per.walls.evidence_ratio)},
                                   {"sharpness", num(per.walls.sharpness)},
+                                  {"edge_on_the_way", num(per.walls.edge_on_the_way)},
                                   {"added_px", per.walls.added_px},
                                   {"message", per.walls.message}};
   j["objects"] = per.objects.size();

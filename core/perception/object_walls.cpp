@@ -59,7 +59,9 @@ EdgeField edgeField(const cv::Mat1b& gray, const cv::Mat1b& mask, const ObjectWa
     for (int x = 0; x < gray.cols; ++x) {
       const float d = dist(y, x);
       const float u = gx(y, x), v = gy(y, x);
-      f.gradient(y, x) = d < kWallEdgeClearancePx ? cv::Vec2f(nan, nan) : cv::Vec2f(u, v);
+      f.gradient(y, x) = d <= 0                     ? cv::Vec2f(nan, nan)
+                         : d < kWallEdgeClearancePx ? cv::Vec2f(0, 0)
+                                                    : cv::Vec2f(u, v);
       if (d > floor_dist) {
         sum += 0.5 * (std::abs(u) + std::abs(v));
         ++f.floor_px;
@@ -73,6 +75,7 @@ struct Candidate {
   double vx = 0, vy = 0, k = 0;
   double evidence = -1;
   int counted = 0;
+  double on_the_way = 0;  ///< edgeOnTheWay() / evidence
 };
 
 /// E of one candidate, centre `c` in ROI coordinates.
@@ -98,7 +101,7 @@ void score(const EdgeField& f, const std::vector<OutlinePoint>& pts, cv::Point2f
 /// The best candidate of a grid, keeping `best` when none beats it.
 void searchGrid(const EdgeField& f, const std::vector<OutlinePoint>& pts, cv::Point2f c,
                 const std::vector<double>& ks, double vx0, double vy0, double half, double step,
-                Candidate& best) {
+                Candidate& best, std::vector<Candidate>* all = nullptr) {
   const int min_counted = static_cast<int>(0.2 * static_cast<double>(pts.size()));
   for (double k : ks)
     for (double vy = vy0 - half; vy <= vy0 + half + 1e-9; vy += step)
@@ -106,8 +109,56 @@ void searchGrid(const EdgeField& f, const std::vector<OutlinePoint>& pts, cv::Po
         if (std::hypot(vx, vy) < kMinWallOffsetPx) continue;
         Candidate cand{vx, vy, k};
         score(f, pts, c, cand);
-        if (cand.counted >= min_counted && cand.counted > 0 && cand.evidence > best.evidence) best = cand;
+        if (cand.counted < min_counted || cand.counted == 0) continue;
+        if (all) all->push_back(cand);
+        if (cand.evidence > best.evidence) best = cand;
       }
+}
+
+/// The best coarse candidates, at most `n`, each at least 4 px (offset) or 0.02 (k) from the others.
+std::vector<Candidate> distinctBest(std::vector<Candidate> all, std::size_t n) {
+  std::sort(all.begin(), all.end(),
+            [](const Candidate& a, const Candidate& b) { return a.evidence > b.evidence; });
+  std::vector<Candidate> out;
+  for (const Candidate& c : all) {
+    bool near = false;
+    for (const Candidate& o : out)
+      near = near || (std::hypot(c.vx - o.vx, c.vy - o.vy) < 4 && std::abs(c.k - o.k) < 0.02);
+    if (!near) out.push_back(c);
+    if (out.size() == n) break;
+  }
+  return out;
+}
+
+/// Mean over the counted points of the strongest |grad . n| on the way from p to b(p) (t = 1/4,
+/// 1/2, 3/4): a wall is flat up to its base; a shadow's far edge has the base edge on the way.
+double edgeOnTheWay(const EdgeField& f, const std::vector<OutlinePoint>& pts, cv::Point2f c,
+                    const Candidate& cand) {
+  const int w = f.gradient.cols, h = f.gradient.rows;
+  double s = 0;
+  int n = 0;
+  for (const OutlinePoint& p : pts) {
+    const float k = static_cast<float>(cand.k);
+    const float vx = static_cast<float>(cand.vx) + k * (p.x - c.x),
+                vy = static_cast<float>(cand.vy) + k * (p.y - c.y);
+    const int x1 = cvRound(p.x + vx), y1 = cvRound(p.y + vy);
+    if (x1 < 0 || y1 < 0 || x1 >= w || y1 >= h || std::isnan(f.gradient(y1, x1)[0])) continue;
+    // From past the top face's own edge (5 px) to short of the base's (3 px), every 2 px.
+    const float len = std::hypot(vx, vy);
+    double strongest = 0;
+    bool counted = true;
+    for (float d = 5; d <= len - 3; d += 2) {
+      const int x = cvRound(p.x + vx * d / len), y = cvRound(p.y + vy * d / len);
+      if (x < 0 || y < 0 || x >= w || y >= h) break;
+      const cv::Vec2f g = f.gradient(y, x);
+      if (std::isnan(g[0])) continue;
+      strongest = std::max(strongest, static_cast<double>(std::abs(g[0] * p.nx + g[1] * p.ny)));
+    }
+    if (!counted) continue;
+    s += strongest;
+    ++n;
+  }
+  return n > 0 ? s / n : 0;
 }
 
 /// Sum over the candidate's counted base points of |grad . n| at b(p) and 3 px either side
@@ -181,19 +232,34 @@ ObjectWallsResult findObjectWalls(const cv::Mat1b& gray, const cv::Mat1b& mask,
   const auto stride = [&](std::size_t target) {
     return static_cast<int>(std::max<std::size_t>(2, outline / target));
   };
-  searchGrid(f, outlinePoints(object, origin, stride(500)), c, ks, 0, 0, params.max_offset_px, 2, best);
+  std::vector<Candidate> coarse;
+  searchGrid(f, outlinePoints(object, origin, stride(500)), c, ks, 0, 0, params.max_offset_px, 2, best,
+             &coarse);
   if (best.evidence < 0) {
     w.message = "walls: none (no base outline clear of the object)";
     return w;
   }
-  ks.clear();
-  for (int i = -3; i <= 3; ++i) {
-    const double k = best.k + 0.005 * i;
-    if (k <= 0 && k >= -params.max_convergence) ks.push_back(k);
-  }
+  // The three best distinct coarse candidates are refined: a long bar fixes only the offset's
+  // component across it, so one coarse optimum may fit one family of bars and not the others.
+  // Kept: the strongest base edge with no strong edge on the way to it (a wall is flat up to its
+  // base; a shadow's far edge, also sharp, has the base edge on the way).
   const std::vector<OutlinePoint> fine = outlinePoints(object, origin, stride(2000));
-  best.evidence = -1;  // rescored on the fine points
-  searchGrid(f, fine, c, ks, best.vx, best.vy, 3, 1, best);
+  Candidate strongest;
+  best = Candidate{};
+  for (const Candidate& start : distinctBest(std::move(coarse), 3)) {
+    ks.clear();
+    for (int i = -3; i <= 3; ++i) {
+      const double k = start.k + 0.005 * i;
+      if (k <= 0 && k >= -params.max_convergence) ks.push_back(k);
+    }
+    Candidate r;
+    searchGrid(f, fine, c, ks, start.vx, start.vy, 3, 1, r);
+    if (r.evidence <= 0) continue;
+    r.on_the_way = edgeOnTheWay(f, fine, c, r) / r.evidence;
+    if (r.evidence > strongest.evidence) strongest = r;
+    if (r.on_the_way <= params.max_edge_on_the_way && r.evidence > best.evidence) best = r;
+  }
+  if (best.evidence < 0) best = strongest;  // reported, and refused below
   if (best.evidence < 0) {
     w.message = "walls: none (no base outline clear of the object)";
     return w;
@@ -206,13 +272,17 @@ ObjectWallsResult findObjectWalls(const cv::Mat1b& gray, const cv::Mat1b& mask,
   const std::size_t every = std::max<std::size_t>(1, fine.size() / 300);
   for (std::size_t i = 0; i < fine.size(); i += every)
     w.top_outline_px.emplace_back(fine[i].x + origin.x, fine[i].y + origin.y);
-  w.applied = w.evidence_ratio >= params.min_evidence_ratio && w.sharpness >= params.min_sharpness;
+  w.edge_on_the_way = best.on_the_way;
+  w.applied = w.evidence_ratio >= params.min_evidence_ratio && w.sharpness >= params.min_sharpness &&
+              w.edge_on_the_way <= params.max_edge_on_the_way;
   const std::string model = fmt("offset (%.0f, %.0f) px, k %.3f, base edge %.1fx the floor's gradient",
                                 best.vx, best.vy, best.k, w.evidence_ratio) +
-                            fmt(", %.1fx its flanks'", w.sharpness);
+                            fmt(", %.1fx its flanks', %.2fx on the way", w.sharpness, w.edge_on_the_way);
   std::string why;
   if (w.evidence_ratio < params.min_evidence_ratio)
     why = fmt(": edge < %.1fx", params.min_evidence_ratio);
+  else if (w.edge_on_the_way > params.max_edge_on_the_way)
+    why = fmt(": an edge %.2fx as strong on the way to it (a shadow's far edge)", w.edge_on_the_way);
   else if (w.sharpness < params.min_sharpness)
     why = fmt(": flanks > 1/%.1f, a ramp (shadow)", params.min_sharpness);
   w.message = w.applied ? "walls: " + model : "walls: none (best " + model + why + ")";

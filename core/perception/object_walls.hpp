@@ -13,21 +13,29 @@
 // object's silhouette is the sweep of the top face from p to b(p): the union over t in [0, 1]
 // of the faces p + t v(p) (sweepObject()).
 //
-// Evidence (mean directional gradient at the base outline): E = mean over outline points p
-// whose b(p) lies at least kWallEdgeClearancePx outside the mask of |grad I(b(p)) . n(p)|,
-// I the gray image smoothed by a Gaussian of 1 px, n(p) the outline's unit normal at p
-// (gray levels per px); at least 20 % of the outline points must count. The floor's level F
-// = mean of |dI/du| and |dI/dv| over the pixels farther than max_offset_px + 4 from the
-// mask. The best (offset_px, convergence) over a coarse-to-fine grid (|offset| <= max_offset_px,
-// -max_convergence <= convergence <= 0, |offset| >= kMinWallOffsetPx) is applied when E / F >=
-// min_evidence_ratio and its edge is a step: S = sum of |grad I(b) . n| / sum of the mean of
-// |grad I(b +- 3 n) . n| (the flanks) >= min_sharpness (a blurred step's gradient is gone 3 px
-// away; a shadow's penumbra is a ramp, S ~ 1).
+// Evidence (mean directional gradient at the base outline): E = mean over the outline points p
+// whose b(p) is not inside the mask (there the base is hidden under the top face) of
+// |grad I(b(p)) . n(p)|, counted as 0 when b(p) lies within kWallEdgeClearancePx of the mask
+// (no wall seen there); I is the gray image smoothed by a Gaussian of 1 px, n(p) the outline's
+// unit normal at p (gray levels per px); at least 20 % of the outline points must count. The
+// floor's level F = mean of |dI/du| and |dI/dv| over the pixels farther than max_offset_px + 4
+// from the mask. Search: a coarse grid (2 px, k in 4 steps of max_convergence / 4; |offset| <=
+// max_offset_px and >= kMinWallOffsetPx, -max_convergence <= k <= 0), then a 1 px, 0.005 grid
+// around each of its three best distinct candidates (a long bar fixes only the offset's
+// component across it, so one optimum may fit one family of bars and not another). Of those,
+// the strongest E whose way is clear: W / E <= max_edge_on_the_way, W = mean over the counted
+// points of the strongest |grad I . n| on the way from 5 px past p to 3 px short of b(p) (a wall
+// is flat up to its base; a shadow's far edge, also sharp, has the base edge on its way). The
+// walls are added when E / F >= min_evidence_ratio, the way is clear, and the base edge is a
+// step: S = sum of |grad I(b) . n| / sum of the mean of |grad I(b +- 3 n) . n| (the flanks) >=
+// min_sharpness (a blurred step's gradient is gone 3 px away; a shadow's penumbra is a ramp,
+// S ~ 1).
 //
-// Measured: the ladder views of jacquard_dev give E / F = 20-25 and S = 3.7-4.8, the cap's
-// (walls segmented by colour) E / F = 3-8, S = 1.0-1.4. A shadow's far edge parallel to the outline, offset
-// at k ~ 0 or k > 0 (light at the camera: shadows diverge from the nadir), can still be taken for a base if E
-// / F is high and the grid's k < 0 fits it: the grid keeps k <= 0 for that reason.
+// Measured on jacquard_dev: the ladder views give E / F = 15-20, S = 3.6-4.2, W / E = 0.2-0.3
+// (mask IoU 0.96-0.97 on all five); the caps, whose walls the colour distance already holds,
+// have no candidate with a clear way. A shadow's far edge parallel to the outline with nothing
+// on its way (a flat object's sharp shadow, offset at k ~ 0) can still be taken for a base:
+// the grid keeps k <= 0 (a shadow from a light at the camera diverges from the nadir, k > 0).
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -56,6 +64,7 @@ struct ObjectWallsParams {
   double max_offset_px = 24.0;       ///< largest |offset_px| searched, px
   double max_convergence = 0.08;     ///< largest h / Z searched
   double min_sharpness = 2.0;        ///< S needed to add the walls (a step, not a penumbra)
+  double max_edge_on_the_way = 0.5;  ///< largest W / E of a candidate (its way to the base clear)
 };
 
 /// What the search found (plain result: the viewers and the JSON read it).
@@ -68,6 +77,7 @@ struct ObjectWallsResult {
   double evidence = 0;          ///< E, gray / px
   double floor_gradient = 0;    ///< F, gray / px
   double evidence_ratio = 0;    ///< E / F
+  double edge_on_the_way = 0;   ///< W / E
   double sharpness = 0;         ///< S
   int added_px = 0;             ///< pixels the walls added to the mask
   cv::Rect roi_px;              ///< region searched (object box + margin) and swept

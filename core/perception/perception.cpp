@@ -80,6 +80,11 @@ std::vector<ParamField<PerceptionParams>> segmentationFields() {
           "walls_min_sharpness", [](auto& s) -> auto& { return s.walls.min_sharpness; }, 1.0, 100.0, "",
           "Walls are added when their base edge's gradient is this many times its flanks' 3 px away (a "
           "step, not a shadow's penumbra)"),
+      F::real(
+          "walls_max_edge_on_the_way", [](auto& s) -> auto& { return s.walls.max_edge_on_the_way; }, 0.0,
+          10.0, "",
+          "A base edge counts when the strongest edge between the top face and it is at most this fraction "
+          "of it (a shadow's far edge has the wall's base on the way)"),
       F::choice(
           "border_objects", [](auto& s) -> auto& { return s.segmentation.border_objects; },
           kBorderObjectsTable,

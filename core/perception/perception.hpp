@@ -30,7 +30,8 @@ struct PerceptionParams {
   ExtractionParams extraction;
   ObjectSelection selection = ObjectSelection::Largest;
   /// Walls of a thick object added to the selected one (object_walls.hpp); rows object_walls,
-  /// walls_min_evidence_ratio, walls_max_offset_px, walls_max_convergence, walls_min_sharpness.
+  /// walls_min_evidence_ratio, walls_max_offset_px, walls_max_convergence, walls_min_sharpness,
+  /// walls_max_edge_on_the_way.
   ObjectWallsParams walls;
   /// Reference point of Closest/Farthest selection, px; a negative coordinate
   /// means the image centre ((width-1)/2, (height-1)/2).

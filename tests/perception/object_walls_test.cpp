@@ -150,6 +150,26 @@ INSTANTIATE_TEST_SUITE_P(Views, PrismWalls,
                                            WallCase{"nadir below, tall", {250, 650}, -0.05}),
                          [](const auto& info) { return "Case" + std::to_string(info.index); });
 
+TEST(PrismWalls, ASharpDarkShadowBeyondTheBaseDoesNotMoveThem) {
+  PrismScene scene;
+  scene.top = ladderTop();
+  scene.nadir_px = {260, 650};
+  scene.k = -0.025;  // walls about 11 px at the centre
+  scene.light_px = {0, 12};
+  scene.shadow_drop = 40;  // a dark shadow with a sharp far edge, 12 px beyond the base
+  scene.shadow_blur_px = 1.0;
+  const cv::Size size(512, 420);
+  const cv::Mat3b image = scene.render(size, 11);
+  const PerceptionResult r = perceive(image, PerceptionParams{});
+  ASSERT_TRUE(r.walls.applied) << r.walls.message;
+  const cv::Point2d c = r.walls.centre_px;
+  const cv::Point2d want = scene.base(c) - c;
+  const cv::Point2d got = wallOffsetAt(r.walls, c);
+  EXPECT_LT(std::hypot(got.x - want.x, got.y - want.y), 3.0) << r.walls.message;
+  EXPECT_GT(wallsIou(r.binarization.mask, scene.silhouette(size)), 0.93) << r.walls.message;
+  EXPECT_LT(r.walls.edge_on_the_way, 0.5) << r.walls.message;
+}
+
 TEST(PrismWalls, AFlatObjectWithASoftShadowGetsNone) {
   PrismScene scene;
   scene.top = ladderTop();
