@@ -189,6 +189,30 @@ double sharpness(const EdgeField& f, const std::vector<OutlinePoint>& pts, cv::P
   return flank > 0 ? peak / flank : 0;
 }
 
+/// The three best distinct coarse candidates refined on a 1 px, 0.005 grid: a long bar fixes only
+/// the offset's component across it, so one coarse optimum may fit one family of bars and not
+/// the others. Kept: the strongest base edge with no strong edge on the way to it (a wall is
+/// flat up to its base; a shadow's far edge, also sharp, has the base edge on the way); when
+/// every way has one, the strongest (reported and refused).
+Candidate refineCandidates(const EdgeField& f, const std::vector<OutlinePoint>& fine, cv::Point2f c,
+                           std::vector<Candidate> coarse, const ObjectWallsParams& params) {
+  Candidate strongest, best;
+  for (const Candidate& start : distinctBest(std::move(coarse), 3)) {
+    std::vector<double> ks;
+    for (int i = -3; i <= 3; ++i) {
+      const double k = start.k + 0.005 * i;
+      if (k <= 0 && k >= -params.max_convergence) ks.push_back(k);
+    }
+    Candidate r;
+    searchGrid(f, fine, c, ks, start.vx, start.vy, 3, 1, r);
+    if (r.evidence <= 0) continue;
+    r.on_the_way = edgeOnTheWay(f, fine, c, r) / r.evidence;
+    if (r.evidence > strongest.evidence) strongest = r;
+    if (r.on_the_way <= params.max_edge_on_the_way && r.evidence > best.evidence) best = r;
+  }
+  return best.evidence < 0 ? strongest : best;
+}
+
 std::string fmt(const char* format, double a, double b = 0, double c = 0, double d = 0) {
   char buf[160];
   std::snprintf(buf, sizeof buf, format, a, b, c, d);
@@ -239,27 +263,8 @@ ObjectWallsResult findObjectWalls(const cv::Mat1b& gray, const cv::Mat1b& mask,
     w.message = "walls: none (no base outline clear of the object)";
     return w;
   }
-  // The three best distinct coarse candidates are refined: a long bar fixes only the offset's
-  // component across it, so one coarse optimum may fit one family of bars and not the others.
-  // Kept: the strongest base edge with no strong edge on the way to it (a wall is flat up to its
-  // base; a shadow's far edge, also sharp, has the base edge on the way).
   const std::vector<OutlinePoint> fine = outlinePoints(object, origin, stride(2000));
-  Candidate strongest;
-  best = Candidate{};
-  for (const Candidate& start : distinctBest(std::move(coarse), 3)) {
-    ks.clear();
-    for (int i = -3; i <= 3; ++i) {
-      const double k = start.k + 0.005 * i;
-      if (k <= 0 && k >= -params.max_convergence) ks.push_back(k);
-    }
-    Candidate r;
-    searchGrid(f, fine, c, ks, start.vx, start.vy, 3, 1, r);
-    if (r.evidence <= 0) continue;
-    r.on_the_way = edgeOnTheWay(f, fine, c, r) / r.evidence;
-    if (r.evidence > strongest.evidence) strongest = r;
-    if (r.on_the_way <= params.max_edge_on_the_way && r.evidence > best.evidence) best = r;
-  }
-  if (best.evidence < 0) best = strongest;  // reported, and refused below
+  best = refineCandidates(f, fine, c, std::move(coarse), params);
   if (best.evidence < 0) {
     w.message = "walls: none (no base outline clear of the object)";
     return w;
