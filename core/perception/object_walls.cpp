@@ -35,9 +35,10 @@ std::vector<OutlinePoint> outlinePoints(const ObjectDescription& o, cv::Point or
   return out;
 }
 
-/// The gradient of the smoothed ROI, NaN where a base point would be too near the mask.
+/// The gradient of the smoothed ROI for the base points: NaN inside the mask (a base hidden under
+/// the top face: not counted), 0 within the clearance outside it (no wall seen: no evidence).
 struct EdgeField {
-  cv::Mat2f gradient;  ///< (dI/du, dI/dv), gray / px; NaN within the clearance of the mask
+  cv::Mat2f gradient;  ///< (dI/du, dI/dv), gray / px; NaN / 0 as above
   double floor = 0;    ///< F
   int floor_px = 0;    ///< pixels behind F
 };
@@ -130,8 +131,9 @@ std::vector<Candidate> distinctBest(std::vector<Candidate> all, std::size_t n) {
   return out;
 }
 
-/// Mean over the counted points of the strongest |grad . n| on the way from p to b(p) (t = 1/4,
-/// 1/2, 3/4): a wall is flat up to its base; a shadow's far edge has the base edge on the way.
+/// W: mean over the counted points of the strongest |grad . n| on the way from 5 px past p to 3 px
+/// short of b(p), every 2 px: a wall is flat up to its base; a shadow's far edge has the base
+/// edge on the way.
 double edgeOnTheWay(const EdgeField& f, const std::vector<OutlinePoint>& pts, cv::Point2f c,
                     const Candidate& cand) {
   const int w = f.gradient.cols, h = f.gradient.rows;
@@ -146,7 +148,6 @@ double edgeOnTheWay(const EdgeField& f, const std::vector<OutlinePoint>& pts, cv
     // From past the top face's own edge (5 px) to short of the base's (3 px), every 2 px.
     const float len = std::hypot(vx, vy);
     double strongest = 0;
-    bool counted = true;
     for (float d = 5; d <= len - 3; d += 2) {
       const int x = cvRound(p.x + vx * d / len), y = cvRound(p.y + vy * d / len);
       if (x < 0 || y < 0 || x >= w || y >= h) break;
@@ -154,7 +155,6 @@ double edgeOnTheWay(const EdgeField& f, const std::vector<OutlinePoint>& pts, cv
       if (std::isnan(g[0])) continue;
       strongest = std::max(strongest, static_cast<double>(std::abs(g[0] * p.nx + g[1] * p.ny)));
     }
-    if (!counted) continue;
     s += strongest;
     ++n;
   }
