@@ -96,7 +96,8 @@ void ImageDock::refresh() {
     panel_->setCaption({});
     return;
   }
-  const cv::Mat& img = side_ == 0 ? f->left_gray : f->right_gray;
+  // A mono colour source is shown in colour, as it is perceived.
+  const cv::Mat& img = side_ == 0 ? (f->left_colour.empty() ? f->left_gray : f->left_colour) : f->right_gray;
   view->setImage(widgets::toQImage(img));
   widgets::OverlayOptions opt;
   opt.side = side_;

@@ -338,6 +338,7 @@ std::shared_ptr<const FrameResult> Engine::Impl::process(const StereoFrame& f, b
   }
   r->left_gray = f.left;
   r->right_gray = f.right;
+  if (!f.stereo()) r->left_colour = f.left_colour;
 
   const std::optional<StereoCalibration> calib = calibration();
   // Landmark: learned/loaded, else the default one of the target parameters.

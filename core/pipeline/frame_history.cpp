@@ -9,6 +9,10 @@ std::size_t matBytes(const cv::Mat& m) { return m.empty() ? 0 : m.total() * m.el
 
 std::size_t perceptionBytes(const PerceptionResult& p) {
   std::size_t n = matBytes(p.binarization.mask) + p.binarization.histogram.size() * 12;
+  // The border model's images (a 1024 x 1024 view: 4 MB of distance, 12 MB of background).
+  const BorderModelResult& bm = p.segmentation.border_model;
+  n += matBytes(bm.mask) + matBytes(bm.distance) + matBytes(bm.background);
+  n += p.walls.top_outline_px.size() * sizeof(cv::Point2d);
   for (const auto& o : p.objects)
     for (const auto& c : o.contours)
       n += c.points.size() * sizeof(cv::Point2d) + c.reference.size() * sizeof(int);
@@ -18,7 +22,8 @@ std::size_t perceptionBytes(const PerceptionResult& p) {
 }  // namespace
 
 std::size_t estimateFrameBytes(const FrameResult& f) {
-  std::size_t n = sizeof(FrameResult) + matBytes(f.left_gray) + matBytes(f.right_gray);
+  std::size_t n =
+      sizeof(FrameResult) + matBytes(f.left_gray) + matBytes(f.right_gray) + matBytes(f.left_colour);
   n += perceptionBytes(f.left_perception) + perceptionBytes(f.right_perception);
   for (const auto& c : f.left_search.curvature_deg) n += c.size() * sizeof(double);
   n += f.left_search.grasps.size() * sizeof(Grasp);

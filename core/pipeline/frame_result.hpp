@@ -59,6 +59,9 @@ struct FrameResult {
   std::string source_description;
 
   cv::Mat left_gray, right_gray;  ///< right empty for mono sources
+  /// BGR of a mono colour source (StereoFrame::left_colour; empty otherwise): what it perceives
+  /// and what the left viewer shows (the same data as the source's frame, not a copy).
+  cv::Mat left_colour;
   PerceptionResult left_perception, right_perception;
 
   /// Full ranked list when a search ran this frame (search_ran), else a copy of the last one.

@@ -54,6 +54,23 @@ TEST(Workbench, OpensOnTheDefaultSceneAndShowsEveryViewer) {
   EXPECT_TRUE(w.window.workbenchStatusBar()->text().contains("frame 0"));
 }
 
+TEST(Workbench, ShowsAColourImageInColourAndAGrayOneInGray) {
+  const std::string path = test::tempDir() + "/colour_rect.png";
+  cv::Mat3b img(240, 320, cv::Vec3b(200, 200, 200));
+  img(cv::Rect(100, 80, 120, 60)).setTo(cv::Vec3b(40, 60, 200));  // BGR: a red rectangle
+  ASSERT_TRUE(cv::imwrite(path, img));
+  Workbench w;
+  w.open(QString::fromStdString(path));
+  ASSERT_TRUE(w.errors.isEmpty()) << w.errors.join("\n").toStdString();
+  const QImage shown = w.window.imageDock(0)->panel()->view()->image();
+  ASSERT_FALSE(shown.isNull());
+  EXPECT_FALSE(shown.isGrayscale());
+  EXPECT_EQ(shown.pixelColor(160, 110), QColor(200, 60, 40));
+  Workbench g;
+  g.open(rectangleImage());
+  EXPECT_TRUE(g.window.imageDock(0)->panel()->view()->image().isGrayscale());
+}
+
 TEST(Workbench, ParameterChangeRerunsTheFrameAndUpdatesViewersWithUndoRedo) {
   Workbench w;
   w.open(rectangleImage());

@@ -118,6 +118,8 @@ TEST(Engine, PerceivesAColourImageFileInColourAsTheCliDoes) {
   EXPECT_EQ(r->left_perception.selectedObject()->moments.area_px2,
             perceive(f->left_colour, PerceptionParams{}).selectedObject()->moments.area_px2)
       << "the engine's perception is the colour image's";
+  ASSERT_EQ(r->left_colour.type(), CV_8UC3) << "the result keeps the colour image for the viewer";
+  EXPECT_EQ(cv::norm(r->left_colour, f->left_colour, cv::NORM_INF), 0);
 }
 
 }  // namespace

@@ -37,6 +37,16 @@ TEST(FrameHistoryBytes, CountsImagesContoursCurvatureAndGrasps) {
   EXPECT_EQ(estimateFrameBytes(f), expected);
 }
 
+TEST(FrameHistoryBytes, CountsTheColourImageAndTheBorderModelsImages) {
+  FrameResult f;
+  f.left_colour = cv::Mat(50, 100, CV_8UC3);
+  BorderModelResult& bm = f.left_perception.segmentation.border_model;
+  bm.distance = cv::Mat1f(50, 100);
+  bm.background = cv::Mat3f(50, 100);
+  f.left_perception.walls.top_outline_px.assign(4, cv::Point2d(1, 1));
+  EXPECT_EQ(estimateFrameBytes(f), sizeof(FrameResult) + 15000 + 20000 + 60000 + 4 * sizeof(cv::Point2d));
+}
+
 TEST(FrameHistory, KeepsAtMostMaxFramesDroppingTheOldest) {
   FrameHistory h;
   h.setBudget(1u << 30, 3);
