@@ -338,7 +338,7 @@ std::shared_ptr<const FrameResult> Engine::Impl::process(const StereoFrame& f, b
   }
   r->left_gray = f.left;
   r->right_gray = f.right;
-  if (!f.stereo()) r->left_colour = f.left_colour;
+  if (!f.stereo()) r->left_colour = f.left_colour;  // a mono colour image: perceived and shown in colour
 
   const std::optional<StereoCalibration> calib = calibration();
   // Landmark: learned/loaded, else the default one of the target parameters.
@@ -365,8 +365,7 @@ std::shared_ptr<const FrameResult> Engine::Impl::process(const StereoFrame& f, b
     behavior_pushed = params.revision();
   }
   timings = StageTimings{};
-  // A mono colour image is perceived in colour (StereoFrame::left_colour); stereo stays gray.
-  const cv::Mat& left = !f.stereo() && !f.left_colour.empty() ? f.left_colour : f.left;
+  const cv::Mat& left = r->left_colour.empty() ? f.left : r->left_colour;  // stereo stays gray
   head->set(HeadOutput{left, f.stereo() ? f.right : cv::Mat(), f.stereo() ? calib : std::nullopt});
   task->step();
   recorder->fill(*r);
