@@ -79,16 +79,21 @@ struct Candidate {
   double on_the_way = 0;  ///< edgeOnTheWay() / evidence
 };
 
+/// b(p) = p + v(p) of `cand`, ROI coordinates (centre `c`).
+cv::Point2f basePoint(const OutlinePoint& p, cv::Point2f c, const Candidate& cand) {
+  const float k = static_cast<float>(cand.k);
+  return {p.x + static_cast<float>(cand.vx) + k * (p.x - c.x),
+          p.y + static_cast<float>(cand.vy) + k * (p.y - c.y)};
+}
+
 /// E of one candidate, centre `c` in ROI coordinates.
 void score(const EdgeField& f, const std::vector<OutlinePoint>& pts, cv::Point2f c, Candidate& cand) {
   double s = 0;
   int n = 0;
   const int w = f.gradient.cols, h = f.gradient.rows;
-  const float k = static_cast<float>(cand.k);
-  const float ox = static_cast<float>(cand.vx) - k * c.x, oy = static_cast<float>(cand.vy) - k * c.y;
   for (const OutlinePoint& p : pts) {
-    const int x = cvRound(p.x * (1 + k) + ox);
-    const int y = cvRound(p.y * (1 + k) + oy);
+    const cv::Point2f b = basePoint(p, c, cand);
+    const int x = cvRound(b.x), y = cvRound(b.y);
     if (x < 0 || y < 0 || x >= w || y >= h) continue;
     const cv::Vec2f g = f.gradient(y, x);
     if (std::isnan(g[0])) continue;
@@ -140,10 +145,9 @@ double edgeOnTheWay(const EdgeField& f, const std::vector<OutlinePoint>& pts, cv
   double s = 0;
   int n = 0;
   for (const OutlinePoint& p : pts) {
-    const float k = static_cast<float>(cand.k);
-    const float vx = static_cast<float>(cand.vx) + k * (p.x - c.x),
-                vy = static_cast<float>(cand.vy) + k * (p.y - c.y);
-    const int x1 = cvRound(p.x + vx), y1 = cvRound(p.y + vy);
+    const cv::Point2f b = basePoint(p, c, cand);
+    const float vx = b.x - p.x, vy = b.y - p.y;
+    const int x1 = cvRound(b.x), y1 = cvRound(b.y);
     if (x1 < 0 || y1 < 0 || x1 >= w || y1 >= h || std::isnan(f.gradient(y1, x1)[0])) continue;
     // From past the top face's own edge (5 px) to short of the base's (3 px), every 2 px.
     const float len = std::hypot(vx, vy);
@@ -174,11 +178,10 @@ double sharpness(const EdgeField& f, const std::vector<OutlinePoint>& pts, cv::P
     out = std::abs(g[0] * p.nx + g[1] * p.ny);
     return true;
   };
-  const float k = static_cast<float>(cand.k);
-  const float ox = static_cast<float>(cand.vx) - k * c.x, oy = static_cast<float>(cand.vy) - k * c.y;
   double peak = 0, flank = 0;
   for (const OutlinePoint& p : pts) {
-    const float x = p.x * (1 + k) + ox, y = p.y * (1 + k) + oy;
+    const cv::Point2f base = basePoint(p, c, cand);
+    const float x = base.x, y = base.y;
     double g0 = 0, a = 0, b = 0;
     if (!at(x, y, p, g0)) continue;
     const bool has_a = at(x + 3 * p.nx, y + 3 * p.ny, p, a), has_b = at(x - 3 * p.nx, y - 3 * p.ny, p, b);

@@ -19,8 +19,9 @@
 // (no wall seen there); I is the gray image smoothed by a Gaussian of 1 px, n(p) the outline's
 // unit normal at p (gray levels per px); at least 20 % of the outline points must count. The
 // floor's level F = mean of |dI/du| and |dI/dv| over the pixels farther than max_offset_px + 4
-// from the mask. Search: a coarse grid (2 px, k in 4 steps of max_convergence / 4; |offset| <=
-// max_offset_px and >= kMinWallOffsetPx, -max_convergence <= k <= 0), then a 1 px, 0.005 grid
+// from the mask. Search: a coarse grid (2 px, k in 4 steps of max_convergence / 4; each offset
+// component within +-max_offset_px, |offset| >= kMinWallOffsetPx, -max_convergence <= k <= 0),
+// then a 1 px, 0.005 grid (which may reach 3 px beyond the coarse one)
 // around each of its three best distinct candidates (a long bar fixes only the offset's
 // component across it, so one optimum may fit one family of bars and not another). Of those,
 // the strongest E whose way is clear: W / E <= max_edge_on_the_way, W = mean over the counted
@@ -61,7 +62,7 @@ inline constexpr double kMinWallOffsetPx = 5.0;      ///< smaller offsets: the t
 struct ObjectWallsParams {
   ObjectWallsMode mode = ObjectWallsMode::Auto;
   double min_evidence_ratio = 10.0;  ///< E / F needed to add the walls
-  double max_offset_px = 24.0;       ///< largest |offset_px| searched, px
+  double max_offset_px = 24.0;       ///< largest offset component of the coarse grid, px
   double max_convergence = 0.08;     ///< largest h / Z searched
   double min_sharpness = 2.0;        ///< S needed to add the walls (a step, not a penumbra)
   double max_edge_on_the_way = 0.5;  ///< largest W / E of a candidate (its way to the base clear)
