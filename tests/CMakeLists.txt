@@ -22,6 +22,7 @@ gw_test_folder(common LIBS gw::common gw::camera)
 gw_test_folder(architecture LIBS gw::architecture)
 gw_test_folder(perception LIBS gw::perception gw::sources)  # sources: the image loader
 gw_test_folder(grasp LIBS gw::grasp)
+gw_test_folder(execution LIBS gw::execution)
 gw_test_folder(polygon LIBS gw::polygon)
 gw_test_folder(bspline LIBS gw::bspline)
 gw_test_folder(camera LIBS gw::camera)

@@ -1,0 +1,1 @@
+gw_core_module(execution DEPS grasp perception)
