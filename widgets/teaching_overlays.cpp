@@ -111,10 +111,7 @@ Verdict verdictOf(const PairInspection& in, const GraspParams& prm) {
   const auto& e = in.eval;
   Verdict v;
   for (const CriterionCheck& c : e.checks) {
-    const bool lower = c.criterion == Criterion::Alpha1 || c.criterion == Criterion::Alpha2 ||
-                       c.criterion == Criterion::OpeningMin;
-    const bool px = c.criterion == Criterion::Gamma || c.criterion == Criterion::OpeningMin ||
-                    c.criterion == Criterion::OpeningMax;
+    const bool lower = criterionIsLowerBound(c.criterion), px = criterionInPx(c.criterion);
     v.rows.push_back({QString::fromUtf8(name(c.criterion)),
                       QString("%1 %2").arg(c.value, 0, 'f', 1).arg(px ? "px" : "°"), lower ? "≥" : "≤",
                       QString::number(c.threshold, 'f', 1), !c.failed});

@@ -13,7 +13,7 @@ if ! command -v clang++ >/dev/null; then
   echo "run-fuzz-smoke: clang++ is not installed (cmake/scripts/setup-deps.sh installs it)" >&2
   exit 1
 fi
-targets=(image scene calibration session parameters points)
+targets=(image scene calibration session parameters points execution)
 bash cmake/scripts/build-sanitized.sh "${targets[@]/#/gw_fuzz_}"
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"

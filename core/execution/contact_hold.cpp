@@ -35,8 +35,12 @@ JawContact jawContact(const std::vector<StripPoint>& pts, int jaw, double t) {
   j.jaw = jaw;
   j.t = t;
   const cv::Point2d pn = padNormal(jaw);
+  const double exact = t + 1e-9 * (1 + std::abs(t));
   for (const auto& p : pts) {
-    if (p.vertex || p.normal.dot(pn) >= kFaceCos) {
+    // On the pad's face: an edge parallel to it, or a vertex at the very extreme (a vertex
+    // merely within tolerance, between edges not parallel to the pad, is not pressed).
+    const bool flush = p.normal.dot(pn) >= kFaceCos;
+    if (flush || (p.vertex && p.local.x <= exact)) {
       if (!j.has_face) j.s_lo = j.s_hi = p.local.y;
       j.has_face = true;
       j.s_lo = std::min(j.s_lo, p.local.y);

@@ -12,10 +12,11 @@
 
 namespace gw {
 
-/// One jaw's contact: the object's vertices (and faces parallel to the pad
-/// within 0.5 deg) on the pad form a segment s in [s_lo, s_hi] with the pad's
-/// normal (a rigid pad can push anywhere on their convex hull); the pad's ends
-/// touching an edge are points with the edge's normal.
+/// One jaw's contact: the object's extreme vertex and its edges parallel to the
+/// pad within 0.5 deg (their points within tolerance of the pad) form a segment
+/// s in [s_lo, s_hi] with the pad's normal (a rigid pad can push anywhere on
+/// their convex hull); the pad's ends touching an edge are points with the
+/// edge's normal.
 struct JawContact {
   int jaw = 0;
   double t = 0;

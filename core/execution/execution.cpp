@@ -116,9 +116,10 @@ bool Simulator::approach() {
   if (land1 || land2) {
     const int jaw = land1 ? 1 : 2;
     const cv::Point2d at = f_.toWorld({jaw == 1 ? -h0_ : h0_, 0});
-    const std::string why = std::string(land1 && land2 ? "both jaws land" : "jaw " + std::to_string(jaw) + " lands") +
-                            " on the object at its pre-grasp position " + fmt(at) + " (opening " + fmt(open) +
-                            " px): another part of the object is in the way, or the object does not fit";
+    const std::string why =
+        std::string(land1 && land2 ? "both jaws land" : "jaw " + std::to_string(jaw) + " lands") +
+        " on the object at its pre-grasp position " + fmt(at) + " (opening " + fmt(open) +
+        " px): another part of the object is in the way, or the object does not fit";
     finish(ExecutionOutcome::Blocked, why, why);
     return false;
   }
@@ -128,8 +129,12 @@ bool Simulator::approach() {
                                          fmt(gripper_.jaw_width) + " px): no contact within the stroke");
     return false;
   }
-  r_.first_touch[0] = {true, f_.toWorld(x.at_min.front().local), -x.t_min};
-  r_.first_touch[1] = {true, f_.toWorld(x.at_max.front().local), x.t_max};
+  // The first jaw to touch meets the object where it lies; the other meets it once pushed (phase 2).
+  const double shift = -(x.t_min + x.t_max) / 2, half = (x.t_max - x.t_min) / 2;
+  r_.first_touch[0] = {true, f_.toWorld(x.at_min.front().local + cv::Point2d(std::min(0.0, shift), 0)),
+                       shift > 0 ? -x.t_min : half};
+  r_.first_touch[1] = {true, f_.toWorld(x.at_max.front().local + cv::Point2d(std::max(0.0, shift), 0)),
+                       shift < 0 ? x.t_max : half};
   if (x.t_max - x.t_min < gripper_.min_opening - tol) {
     finish(ExecutionOutcome::Misses, "the object is " + fmt(x.t_max - x.t_min) +
                                          " px across, less than the gripper's minimum opening " +
@@ -162,7 +167,8 @@ void Simulator::push(const StripExtent& x) {
 /// the object that most decreases the jaw separation; false at a local minimum.
 bool Simulator::descend(double S) {
   static const double kR = 1 / std::sqrt(2.0);
-  static const cv::Point2d kDirs[] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {kR, kR}, {kR, -kR}, {-kR, kR}, {-kR, -kR}};
+  static const cv::Point2d kDirs[] = {{1, 0},   {-1, 0},   {0, 1},    {0, -1},
+                                      {kR, kR}, {kR, -kR}, {-kR, kR}, {-kR, -kR}};
   for (double scale = 1; scale >= 1.0 / 64; scale /= 2) {
     double best = S - 1e-7;
     int pick = -1;
@@ -192,8 +198,8 @@ void Simulator::squeeze() {
     StripExtent x = extent(theta_, trans_, lo(), hi(), true);
     if (!x.any) {
       record("squeeze", {});
-      finish(ExecutionOutcome::Slips, "the object was squeezed out of the pads (turned " +
-                                          fmt(theta_ * kRadToDeg) + " deg)");
+      finish(ExecutionOutcome::Slips,
+             "the object was squeezed out of the pads (turned " + fmt(theta_ * kRadToDeg) + " deg)");
       return;
     }
     const double dx = -(x.t_min + x.t_max) / 2;
@@ -209,25 +215,28 @@ void Simulator::squeeze() {
     r_.final_opening_px = S;
     if (S < gripper_.min_opening) {
       record("squeeze", r_.contacts);
-      finish(ExecutionOutcome::Slips, "the jaws closed to the gripper's minimum opening without a stable grip");
+      finish(ExecutionOutcome::Slips,
+             "the jaws closed to the gripper's minimum opening without a stable grip");
       return;
     }
     if (antipodal(j1, j2, mu)) {
       record("held", r_.contacts);
-      finish(ExecutionOutcome::Holds, "held: the line between the contacts lies inside both friction cones (mu = " +
-                                          fmt(mu) + ") after turning " + fmt(theta_ * kRadToDeg) + " deg");
+      finish(ExecutionOutcome::Holds,
+             "held: the line between the contacts lies inside both friction cones (mu = " + fmt(mu) +
+                 ") after turning " + fmt(theta_ * kRadToDeg) + " deg");
       const cv::Point2d centroid = pivot_ + f_.dirToWorld(trans_);
       r_.epsilon = resistanceEpsilon(r_.contacts, mu, centroid, length_);
       return;
     }
     record("squeeze", r_.contacts);
     if (!descend(S)) {
-      finish(ExecutionOutcome::Slips, "no stable grip: the contacts are outside the friction cones (mu = " + fmt(mu) +
-                                          ") and no motion of the object narrows the jaws");
+      finish(ExecutionOutcome::Slips, "no stable grip: the contacts are outside the friction cones (mu = " +
+                                          fmt(mu) + ") and no motion of the object narrows the jaws");
       return;
     }
   }
-  finish(ExecutionOutcome::Slips, "no stable grip after " + std::to_string(prm_.max_steps) + " squeeze steps");
+  finish(ExecutionOutcome::Slips,
+         "no stable grip after " + std::to_string(prm_.max_steps) + " squeeze steps");
 }
 
 void Simulator::run() {
@@ -250,7 +259,8 @@ ExecutionResult simulateExecution(const ExecutionObject& obj, const ExecutionGra
   if (!(params.mu >= 0) || !std::isfinite(params.mu))
     throw ParameterError("execution: mu must be >= 0 (resolve its default with frictionFor), got " +
                          std::to_string(params.mu));
-  if (gripper.unit != LengthUnit::Px) throw ParameterError("execution: the gripper profile must be in px (toPx)");
+  if (gripper.unit != LengthUnit::Px)
+    throw ParameterError("execution: the gripper profile must be in px (toPx)");
   if (!(params.step_px > 0) || !(params.contact_tolerance_px > 0))
     throw ParameterError("execution: step_px and contact_tolerance_px must be > 0");
   ExecutionResult r;

@@ -64,8 +64,8 @@ struct ExecutionObject {
 /// A grasp to execute (formulas in the header comment).
 struct ExecutionGrasp {
   cv::Point2d center_px;
-  double angle_deg = 0;    ///< closing direction, from +u towards +v
-  double opening_px = 0;   ///< pre-grasp distance between the pads
+  double angle_deg = 0;   ///< closing direction, from +u towards +v
+  double opening_px = 0;  ///< pre-grasp distance between the pads
 };
 
 /// Simulation parameters (group "execution", execution_params.cpp).
@@ -76,13 +76,13 @@ struct ExecutionParams {
   int max_steps = 4000;               ///< squeeze steps before giving up (`slips`)
   bool record_trace = true;           ///< fill ExecutionResult::trace
   // Robust success (robust_success.hpp)
-  int samples = 0;                  ///< Monte-Carlo samples (0: not computed)
-  std::int64_t seed = 1;            ///< std::mt19937_64 seed
-  double sigma_center_px = 2;       ///< grasp centre, each axis
-  double sigma_angle_deg = 3;       ///< closing direction
-  double sigma_mu = 0.05;           ///< absolute, mu clamped to >= 0
-  double sigma_pose_deg = 2;        ///< object rotation about its centroid
-  double sigma_pose_px = 1;         ///< object translation, each axis
+  int samples = 0;             ///< Monte-Carlo samples (0: not computed)
+  std::int64_t seed = 1;       ///< std::mt19937_64 seed
+  double sigma_center_px = 2;  ///< grasp centre, each axis
+  double sigma_angle_deg = 3;  ///< closing direction
+  double sigma_mu = 0.05;      ///< absolute, mu clamped to >= 0
+  double sigma_pose_deg = 2;   ///< object rotation about its centroid
+  double sigma_pose_px = 1;    ///< object translation, each axis
 
   static std::vector<ParamSpec> specs();
   static ExecutionParams fromParameters(const ParameterSet& p);
@@ -91,10 +91,11 @@ struct ExecutionParams {
 
 /// One contact between a jaw and the object (world px, at the pose it belongs to).
 struct ExecutionContact {
-  int jaw = 0;              ///< 0 = jaw 1 (starts at c - opening/2 d), 1 = jaw 2
+  int jaw = 0;  ///< 0 = jaw 1 (starts at c - opening/2 d), 1 = jaw 2
   cv::Point2d point_px;
-  cv::Point2d normal;       ///< outward unit normal of the object there (the pad pushes along -normal)
-  bool on_pad_face = true;  ///< an object vertex / face on the pad (normal = pad's); false: pad end on an edge
+  cv::Point2d normal;  ///< outward unit normal of the object there (the pad pushes along -normal)
+  bool on_pad_face =
+      true;  ///< an object vertex / face on the pad (normal = pad's); false: pad end on an edge
 };
 
 /// The object's pose relative to its pose before the grasp: rotation about its
@@ -114,10 +115,11 @@ struct ExecutionStep {
   std::string phase;  ///< "approach", "push", "squeeze", "held"
 };
 
-/// Where a jaw first touches the object during the approach.
+/// Where a jaw first touches the object: the first jaw to touch meets it where
+/// it lies, the other once the first has pushed it (phase 2).
 struct FirstTouch {
   bool touched = false;
-  cv::Point2d point_px;
+  cv::Point2d point_px;        ///< world px, at the object's pose then
   double half_opening_px = 0;  ///< the jaw's distance from the centre then
 };
 
@@ -131,8 +133,8 @@ struct ExecutionResult {
   cv::Point2d translation_px() const { return pose.translation_px; }
   std::vector<ExecutionContact> contacts;  ///< final contacts (empty unless squeezed)
   std::array<FirstTouch, 2> first_touch;
-  double final_opening_px = 0;  ///< distance between the pads at the end
-  double epsilon = 0;           ///< Ferrari-Canny resistance of the final contacts (0 unless holds)
+  double final_opening_px = 0;       ///< distance between the pads at the end
+  double epsilon = 0;                ///< Ferrari-Canny resistance of the final contacts (0 unless holds)
   std::vector<ExecutionStep> trace;  ///< every step, first = pre-grasp (record_trace)
 };
 

@@ -24,8 +24,8 @@ double preGraspOpening(const ExecutionObject& obj, cv::Point2d center_px, double
   return std::clamp(contact + 2.0 * params.clearance_px, params.min_opening_px, params.max_opening_px);
 }
 
-GraspExecution executeGrasp(const ObjectDescription& obj, const ExecutionGrasp& g, const GraspParams& grasp_params,
-                            const ExecutionParams& exec) {
+GraspExecution executeGrasp(const ObjectDescription& obj, const ExecutionGrasp& g,
+                            const GraspParams& grasp_params, const ExecutionParams& exec) {
   GraspExecution out;
   out.grasp = g;
   const ExecutionObject o = ExecutionObject::fromDescription(obj);

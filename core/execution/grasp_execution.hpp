@@ -23,8 +23,8 @@ double preGraspOpening(const ExecutionObject& obj, cv::Point2d center_px, double
                        const GraspParams& params);
 
 struct GraspExecution {
-  ExecutionGrasp grasp;       ///< what was executed
-  ExecutionResult result;     ///< outcome, pose change, contacts, epsilon, trace
+  ExecutionGrasp grasp;                 ///< what was executed
+  ExecutionResult result;               ///< outcome, pose change, contacts, epsilon, trace
   std::optional<RobustSuccess> robust;  ///< with params.samples > 0
 };
 

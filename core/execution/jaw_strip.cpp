@@ -67,8 +67,9 @@ bool clip(cv::Point2d a, cv::Point2d b, double hw, double t_lo, double t_hi, dou
 }
 }  // namespace
 
-StripExtent stripExtentLocal(const std::vector<std::vector<cv::Point2d>>& local, const std::vector<double>& signs,
-                             double half_width, double t_lo, double t_hi, double tol, bool collect) {
+StripExtent stripExtentLocal(const std::vector<std::vector<cv::Point2d>>& local,
+                             const std::vector<double>& signs, double half_width, double t_lo, double t_hi,
+                             double tol, bool collect) {
   StripExtent x;
   x.t_min = std::numeric_limits<double>::infinity();
   x.t_max = -std::numeric_limits<double>::infinity();
@@ -92,8 +93,10 @@ StripExtent stripExtentLocal(const std::vector<std::vector<cv::Point2d>>& local,
       x.t_max = std::max({x.t_max, p0.x, p1.x});
       if (collect) {
         const cv::Point2d t = b - a, nrm = unit(cv::Point2d(t.y, -t.x) * sign);
-        pts.push_back({p0, nrm, c0 == Cut::None});
-        pts.push_back({p1, nrm, c1 == Cut::None});
+        // A vertex on the strip's side meets a pad's end: a corner on a corner, no pad-face contact.
+        const double side = half_width - 1e-9 * (1 + half_width);
+        pts.push_back({p0, nrm, c0 == Cut::None && std::abs(p0.y) < side});
+        pts.push_back({p1, nrm, c1 == Cut::None && std::abs(p1.y) < side});
       }
     }
   }
@@ -108,8 +111,8 @@ StripExtent stripExtentLocal(const std::vector<std::vector<cv::Point2d>>& local,
   return x;
 }
 
-StripExtent stripExtent(const std::vector<std::vector<cv::Point2d>>& contours, const JawFrame& frame, double t_lo,
-                        double t_hi, double tol, bool collect) {
+StripExtent stripExtent(const std::vector<std::vector<cv::Point2d>>& contours, const JawFrame& frame,
+                        double t_lo, double t_hi, double tol, bool collect) {
   std::vector<std::vector<cv::Point2d>> local(contours.size());
   for (std::size_t k = 0; k < contours.size(); ++k)
     for (const auto& p : contours[k]) local[k].push_back(frame.toLocal(p));

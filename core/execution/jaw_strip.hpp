@@ -23,12 +23,12 @@ JawFrame jawFrame(cv::Point2d center_px, double angle_deg, double jaw_width_px);
 struct StripPoint {
   cv::Point2d local;
   cv::Point2d normal;  ///< outward unit normal of the edge it lies on (local frame)
-  bool vertex = true;  ///< a contour vertex; false: where an edge leaves the strip (a pad end touches it)
+  bool vertex = true;  ///< a contour vertex inside the strip; false: on its side (a pad end touches it)
 };
 
 struct StripExtent {
-  bool any = false;                  ///< some material boundary lies in the box
-  double t_min = 0, t_max = 0;       ///< its extent along d
+  bool any = false;                             ///< some material boundary lies in the box
+  double t_min = 0, t_max = 0;                  ///< its extent along d
   bool crosses_lo = false, crosses_hi = false;  ///< an edge in the strip crosses t_lo / t_hi
   std::vector<StripPoint> at_min, at_max;       ///< points within `tol` of t_min / t_max (when collected)
 };
@@ -38,8 +38,9 @@ struct StripExtent {
 std::vector<double> outwardSigns(const std::vector<std::vector<cv::Point2d>>& contours);
 
 /// The extent of the contours' edges clipped to the box (Liang-Barsky), local frame.
-StripExtent stripExtentLocal(const std::vector<std::vector<cv::Point2d>>& local, const std::vector<double>& signs,
-                             double half_width, double t_lo, double t_hi, double tol, bool collect);
+StripExtent stripExtentLocal(const std::vector<std::vector<cv::Point2d>>& local,
+                             const std::vector<double>& signs, double half_width, double t_lo, double t_hi,
+                             double tol, bool collect);
 /// Same for world contours in `frame`.
 StripExtent stripExtent(const std::vector<std::vector<cv::Point2d>>& contours, const JawFrame& frame,
                         double t_lo, double t_hi, double tol = 0, bool collect = false);

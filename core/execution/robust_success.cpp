@@ -7,8 +7,8 @@
 
 namespace gw {
 
-RobustSuccess robustSuccess(const ExecutionObject& obj, const ExecutionGrasp& g, const GripperProfile& gripper,
-                            const ExecutionParams& params) {
+RobustSuccess robustSuccess(const ExecutionObject& obj, const ExecutionGrasp& g,
+                            const GripperProfile& gripper, const ExecutionParams& params) {
   RobustSuccess r;
   if (params.samples <= 0) return r;
   if (!(params.mu >= 0)) throw ParameterError("robust success: mu must be resolved to >= 0 (frictionFor)");
@@ -32,7 +32,8 @@ RobustSuccess robustSuccess(const ExecutionObject& obj, const ExecutionGrasp& g,
     pose.translation_px.y = params.sigma_pose_px * n01(rng);
     for (std::size_t c = 0; c < obj.contours.size(); ++c) {
       moved.contours[c].resize(obj.contours[c].size());
-      for (std::size_t i = 0; i < obj.contours[c].size(); ++i) moved.contours[c][i] = pose.apply(obj.contours[c][i]);
+      for (std::size_t i = 0; i < obj.contours[c].size(); ++i)
+        moved.contours[c][i] = pose.apply(obj.contours[c][i]);
     }
     const ExecutionResult e = simulateExecution(moved, q, gripper, p);
     ++r.by_outcome[static_cast<std::size_t>(e.outcome)];

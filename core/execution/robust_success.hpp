@@ -16,12 +16,12 @@ namespace gw {
 struct RobustSuccess {
   int samples = 0;
   int holds = 0;
-  double probability = 0;  ///< holds / samples (0 for 0 samples)
+  double probability = 0;           ///< holds / samples (0 for 0 samples)
   std::array<int, 4> by_outcome{};  ///< count per ExecutionOutcome, in enum order
 };
 
 /// params.samples draws (0: an empty result); params.mu must be resolved (>= 0).
-RobustSuccess robustSuccess(const ExecutionObject& obj, const ExecutionGrasp& g, const GripperProfile& gripper,
-                            const ExecutionParams& params);
+RobustSuccess robustSuccess(const ExecutionObject& obj, const ExecutionGrasp& g,
+                            const GripperProfile& gripper, const ExecutionParams& params);
 
 }  // namespace gw

@@ -22,21 +22,23 @@ CriterionCheck check(Criterion c, double value, double threshold, bool upper) {
   return k;
 }
 
+/// Jaw fit of one contact: measured only with a quality frame, failed only with jaw_fit_check.
+CriterionCheck jawFit(Criterion c, double fit_px, const GraspParams& prm, bool measured) {
+  CriterionCheck k = check(c, fit_px, prm.finger_width_px, false);
+  if (!measured || !prm.jaw_fit_check) k.failed = false, k.excess = 0;
+  return k;
+}
+
 }  // namespace
 
 std::string GraspEvaluation::reasons() const {
   std::string out;
   for (const auto& c : checks) {
     if (!c.failed) continue;
-    const bool px = c.criterion == Criterion::Gamma || c.criterion == Criterion::OpeningMin ||
-                    c.criterion == Criterion::OpeningMax;
     char buf[96];
     std::snprintf(buf, sizeof buf, "%s%s (%s%.1f %s)", out.empty() ? "" : ", ", name(c.criterion),
-                  c.criterion == Criterion::OpeningMin || c.criterion == Criterion::Alpha1 ||
-                          c.criterion == Criterion::Alpha2
-                      ? "-"
-                      : "+",
-                  c.excess, px ? "px" : "deg");
+                  criterionIsLowerBound(c.criterion) ? "-" : "+", c.excess,
+                  criterionInPx(c.criterion) ? "px" : "deg");
     out += buf;
   }
   return out;
@@ -78,7 +80,9 @@ GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1,
                     e.type == GraspType::Expansion ? std::max(prm.min_opening_px, prm.finger_width_px)
                                                    : prm.min_opening_px,
                     false),
-              check(Criterion::OpeningMax, e.opening_px, prm.max_opening_px, true)};
+              check(Criterion::OpeningMax, e.opening_px, prm.max_opening_px, true),
+              jawFit(Criterion::JawFit1, fit1_px, prm, frame != nullptr),
+              jawFit(Criterion::JawFit2, fit2_px, prm, frame != nullptr)};
   e.failed_count = static_cast<int>(
       std::count_if(e.checks.begin(), e.checks.end(), [](const auto& c) { return c.failed; }));
   e.feasible = !e.checks[5].failed && !e.checks[6].failed;

@@ -18,6 +18,8 @@
 //    (clockwise on screen) relative to the ideal direction.
 //  - distance to centroid: gamma = distance (px) from the centroid to the
 //    (infinite) grasp line through p1 and p2, must be <= gamma_px (25 px).
+//  - jaw fit (with jaw_fit_check): fit_i >= finger_width_px, fit_i the flat
+//    contour length centred on p_i (Q_jaw's, grasp_quality.hpp).
 //  - gripper limits (feasibility): min_opening_px <= |p1 p2| <= max_opening_px;
 //    an expansion grasp also needs |p1 p2| >= finger_width_px (both fingers
 //    must fit in the gap), so its OpeningMin threshold is max(min_opening, finger width).
@@ -62,8 +64,11 @@ inline constexpr auto kGraspTypeTable = makeEnumTable<GraspType>(
 constexpr const auto& enumTable(GraspType) { return kGraspTypeTable; }
 inline const char* name(GraspType t) { return enumName(t); }
 
-enum class Criterion { Alpha1, Alpha2, Beta1, Beta2, Gamma, OpeningMin, OpeningMax };
-/// "alpha1", "alpha2", "beta1", "beta2", "gamma", "opening_min", "opening_max".
+/// JawFit1/2: the flat contour (alpha >= alpha_deg) centred on contact i must be
+/// at least as long as the jaw (finger_width_px): a pad wider than the flat region
+/// it lands on rests on the region's ends. Enforced only with jaw_fit_check.
+enum class Criterion { Alpha1, Alpha2, Beta1, Beta2, Gamma, OpeningMin, OpeningMax, JawFit1, JawFit2 };
+/// "alpha1", "alpha2", "beta1", "beta2", "gamma", "opening_min", "opening_max", "jaw_fit1", "jaw_fit2".
 inline constexpr auto kCriterionTable =
     makeEnumTable<Criterion>("criterion", {{Criterion::Alpha1, "alpha1"},
                                            {Criterion::Alpha2, "alpha2"},
@@ -71,9 +76,21 @@ inline constexpr auto kCriterionTable =
                                            {Criterion::Beta2, "beta2"},
                                            {Criterion::Gamma, "gamma"},
                                            {Criterion::OpeningMin, "opening_min"},
-                                           {Criterion::OpeningMax, "opening_max"}});
+                                           {Criterion::OpeningMax, "opening_max"},
+                                           {Criterion::JawFit1, "jaw_fit1"},
+                                           {Criterion::JawFit2, "jaw_fit2"}});
 constexpr const auto& enumTable(Criterion) { return kCriterionTable; }
 inline const char* name(Criterion c) { return enumName(c); }
+/// The criterion's measure must be >= its threshold (alpha, opening_min, jaw fit); otherwise <=.
+constexpr bool criterionIsLowerBound(Criterion c) {
+  return c == Criterion::Alpha1 || c == Criterion::Alpha2 || c == Criterion::OpeningMin ||
+         c == Criterion::JawFit1 || c == Criterion::JawFit2;
+}
+/// The criterion's measure is a length in px (gamma, openings, jaw fit); otherwise an angle in deg.
+constexpr bool criterionInPx(Criterion c) {
+  return c == Criterion::Gamma || c == Criterion::OpeningMin || c == Criterion::OpeningMax ||
+         c == Criterion::JawFit1 || c == Criterion::JawFit2;
+}
 
 /// How grasp regions are limited (thesis l. 1418-1424, see grasp_search.hpp).
 enum class RegionAccumulation {
@@ -101,9 +118,14 @@ struct GraspParams {
   bool refine_centroid_seed =
       true;  ///< also refine around where the ideal line through the centroid meets the regions
   bool exhaustive_refinement = false;  ///< check every point pair of each compatible region pair
-  double min_opening_px = 0;           ///< gripper: minimum finger distance
-  double max_opening_px = 10000;       ///< gripper: maximum finger distance
+  // The gripper (min/max_opening_px, finger_width_px, clearance_px) is one
+  // GripperProfile (grasp/gripper_profile.hpp: gripperOf / applyGripper, JSON files).
+  double min_opening_px = 0;      ///< gripper: minimum finger distance
+  double max_opening_px = 10000;  ///< gripper: maximum finger distance
   double clearance_px = 5;  ///< pre-grasp opening = contact distance + 2 clearance (grasp_rectangle.hpp)
+  /// Enforce JawFit1/2 (off by default: the checks are reported, never failed, so the
+  /// rankings of the default parameters do not change).
+  bool jaw_fit_check = false;
   QualityPreset quality_preset = QualityPreset::Default;  ///< how fromParameters() sets the weights
   double quality_weight_alpha = 1, quality_weight_beta = 1, quality_weight_gamma = 1;
   double quality_weight_opening = 0;

@@ -52,6 +52,10 @@ const ParamTable<GraspParams>& GraspParams::table() {
                   "gripper maximum distance between the fingers"),
           F::real("clearance_px", &P::clearance_px, 0, 10000, "px",
                   "pre-grasp clearance each side: rectangle opening = contact distance + 2 clearance"),
+          F::boolean(
+              "jaw_fit_check", &P::jaw_fit_check,
+              "fail a candidate whose jaw (finger_width_px) is wider than the flat contour it lands on "
+              "(jaw_fit1/2; off: reported only)"),
           F::choice("quality_preset", &P::quality_preset, kQualityPresetTable,
                     "global quality weights: default (gripper terms, all weights 1), thesis (alpha, beta, "
                     "gamma 1, opening 0.25), custom (the quality_weight_* parameters)"),

@@ -27,8 +27,8 @@ void GripperProfile::validate() const {
   checkLength("clearance", clearance);
   if (jaw_width <= 0) throw ParameterError("gripper jaw_width must be > 0");
   if (min_opening > max_opening)
-    throw ParameterError("gripper min_opening = " + std::to_string(min_opening) + " exceeds max_opening = " +
-                         std::to_string(max_opening));
+    throw ParameterError("gripper min_opening = " + std::to_string(min_opening) +
+                         " exceeds max_opening = " + std::to_string(max_opening));
 }
 
 GripperProfile GripperProfile::toPx(double px_per_mm) const {

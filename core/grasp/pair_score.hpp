@@ -37,6 +37,7 @@ inline Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point
   const double min_open = squeezing ? prm.min_opening_px : std::max(prm.min_opening_px, prm.finger_width_px);
   s.failed = (a1 < prm.alpha_deg) + (a2 < prm.alpha_deg) + (b1 > prm.beta_deg) + (b2 > prm.beta_deg) +
              (gamma > prm.gamma_px) + (len < min_open) + (len > prm.max_opening_px);
+  if (prm.jaw_fit_check) s.failed += (fit1 < prm.finger_width_px) + (fit2 < prm.finger_width_px);
   QualityTerms t;
   t.alpha = ((180.0 - a1) + (180.0 - a2)) / (2.0 * std::max(1e-9, 180.0 - prm.alpha_deg));
   t.beta = (b1 + b2) / (2.0 * std::max(1e-9, prm.beta_deg));

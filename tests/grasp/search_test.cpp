@@ -22,9 +22,9 @@ void expectConsistent(const ObjectDescription& obj, const GraspSearchResult& r) 
     EXPECT_EQ(obj.point(g.p2_loc), g.p2_px);
     EXPECT_EQ(obj.toLocation(g.p1_rrp), g.p1_loc);
     EXPECT_EQ(obj.toLocation(g.p2_rrp), g.p2_loc);
-    ASSERT_EQ(g.eval.checks.size(), 7u);
+    ASSERT_EQ(g.eval.checks.size(), 9u);
     int failed = 0;
-    for (std::size_t c = 0; c < 7; ++c) {
+    for (std::size_t c = 0; c < 9; ++c) {
       EXPECT_EQ(static_cast<int>(g.eval.checks[c].criterion), static_cast<int>(c));
       failed += g.eval.checks[c].failed;
       EXPECT_EQ(g.eval.checks[c].failed, g.eval.checks[c].excess > 0);
