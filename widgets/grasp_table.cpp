@@ -91,8 +91,12 @@ class GraspTableModel : public QAbstractTableModel {
           return QString::number(e.opening_px, 'f', 1);
         case Quality:
           return QString::number(e.quality, 'f', 3);
-        case Failed:
-          return e.failed_count ? QString::fromStdString(e.reasons()) : QStringLiteral("stable");
+        case Failed: {  // the criteria, then how the search's refinement ended on the pair when pruned
+          QString text = e.failed_count ? QString::fromStdString(e.reasons()) : QStringLiteral("stable");
+          if (g.refinement.pruned)
+            text += QStringLiteral("; ") + QString::fromStdString(g.refinement.reason());
+          return text;
+        }
         default:
           if (c >= FirstTerm && c < Failed)
             return QString::number(e.terms.*(kTermColumns[c - FirstTerm].value), 'f', 3);

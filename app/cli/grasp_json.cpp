@@ -54,6 +54,7 @@ nlohmann::json graspJson(const Grasp& g, const GraspParams& p) {
         {"dist_gp1", num(g.relative.dist_gp1)},
         {"dist_gp2", num(g.relative.dist_gp2)}}},
       {"regions", json::array({g.region1, g.region2})},
+      {"refinement", {{"pruned", g.refinement.pruned}, {"reason", g.refinement.reason()}}},
       {"quality_terms",
        {{"alpha", num(t.alpha)},
         {"beta", num(t.beta)},

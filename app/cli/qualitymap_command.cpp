@@ -69,10 +69,14 @@ nlohmann::json mapJson(const QualityMap& m, const ObjectDescription& obj, const 
                  {"selected", s ? graspJson(*s, gp) : json(nullptr)}};
   const double ratio = m.qualityRatio();
   j["quality_ratio"] = std::isfinite(ratio) ? json(ratio) : json(nullptr);
+  j["search_finds_optimum"] = m.searchFindsOptimum();
   if (m.optimum.found) {
     const SearchMissDiagnosis d = diagnoseSearchMiss(m, obj);
     j["search_miss"] = {{"cause", name(d.cause)}, {"region1", d.region1}, {"region2", d.region2}};
-    if (d.cause == SearchMiss::RefinementMissed) j["search_miss"]["refined_quality"] = d.refined_quality;
+    if (d.cause == SearchMiss::RefinementMissed) {
+      j["search_miss"]["refined_quality"] = d.refined_quality;
+      j["search_miss"]["refinement"] = d.refinement;
+    }
   }
   j["exhaustive_ms"] = m.exhaustive_ms;
   j["search_ms"] = m.search_ms;

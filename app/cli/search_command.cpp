@@ -34,7 +34,6 @@ const std::map<std::string, std::string>& aliases() {
       {"min-opening", "min_opening_px"},
       {"max-opening", "max_opening_px"},
       {"curvature", "curvature_function"},
-      {"refine-radius", "refine_radius_px"},
       {"method", "threshold_method"},
       {"polarity", "object_polarity"},
       {"sigma", "smoothing_sigma_px"},

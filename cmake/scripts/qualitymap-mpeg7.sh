@@ -6,7 +6,7 @@
 # Usage: [STRIDE=k] cmake/scripts/qualitymap-mpeg7.sh [BUILD_DIR] [DATA_DIR] [EXTRA qualitymap options...]
 # (STRIDE=k: every k-th file in name order; default 1 = all). Times are thread CPU times.
 # Prints: shapes, shapes whose exhaustive optimum exists (a stable pair), share of
-# those where the search's selection is within 2 % of the optimum's quality, and
+# those where the search's selection has the optimum's quality (search_finds_optimum), and
 # the median / 5th-percentile of exhaustive time / search time.
 set -euo pipefail
 build=${1:-build}
@@ -32,17 +32,17 @@ errors = [r for r in rows if r.get("error")]
 ok = [r for r in rows if not r.get("error")]
 stable = [r for r in ok if r["optimum"] is not None]
 found = [r for r in stable if r["search"]["selected"] is not None]
-within = [r for r in found if r["quality_ratio"] <= 1.02]
+within = [r for r in found if r["search_finds_optimum"]]
 ratios = sorted(r["time_ratio"] for r in ok if r["time_ratio"])
 print(f"shapes {len(rows)} (no object / error {len(errors)}), with a stable pair (exhaustive) {len(stable)}")
-print(f"search selects a stable grasp on {len(found)} of them; within 2 % of the optimum: {len(within)} "
-      f"= {100.0 * len(within) / max(1, len(stable)):.1f} %")
+print(f"search selects a stable grasp on {len(found)} of them; equal to the optimum: {len(within)} "
+      f"= {100.0 * len(within) / max(1, len(stable)):.2f} %")
 q = sorted(r["quality_ratio"] for r in found)
 print(f"quality ratio search/optimum: median {statistics.median(q):.4f}, worst {q[-1]:.4f}")
 print(f"time exhaustive/search: median {statistics.median(ratios):.0f}x, 5th percentile {ratios[len(ratios)//20]:.0f}x")
-miss = sorted(((r["quality_ratio"] or 0), r["file"]) for r in found if r["quality_ratio"] > 1.02)
+miss = sorted(((r["quality_ratio"] or 0), r["file"]) for r in found if not r["search_finds_optimum"])
 nosel = [r["file"] for r in stable if r["search"]["selected"] is None]
-print("misses (ratio > 1.02):", " ".join(f"{f.split('/')[-1]}:{q:.3f}" for q, f in miss[-15:]))
+print("misses (ratio search/optimum):", " ".join(f"{f.split('/')[-1]}:{q:.3f}" for q, f in miss[-15:]))
 causes = {}
 for r in stable:
     c = (r.get("search_miss") or {}).get("cause", "none")

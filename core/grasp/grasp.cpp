@@ -42,6 +42,16 @@ std::string GraspEvaluation::reasons() const {
   return out;
 }
 
+std::string PairRefinement::reason() const {
+  if (!pruned) return {};
+  char buf[96];
+  if (bound_failed != best_failed)
+    std::snprintf(buf, sizeof buf, "pruned: bound fails %d >= best fails %d", bound_failed, best_failed);
+  else
+    std::snprintf(buf, sizeof buf, "pruned: bound %.4f >= best %.4f", bound_quality, best_quality);
+  return buf;
+}
+
 GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2,
                                  double alpha1_deg, double alpha2_deg, const ShapeMoments& moments,
                                  const GraspParams& prm, const QualityFrame* frame, double fit1_px,

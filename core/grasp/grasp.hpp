@@ -97,12 +97,9 @@ struct GraspParams {
   double region_excess_limit_deg = 600;  ///< Excess: close a region when sum(alpha_i - alpha) reaches this
   double min_region_length_px = 5;       ///< shorter regions are dropped (finger positioning tolerance)
   bool use_holes = true;                 ///< regions on internal contours too (l. 1426)
-  double refine_radius_px = 6;           ///< refinement neighbourhood around region centres (l. 1460)
-  bool refine_centroid_seed =
-      true;  ///< also refine around where the ideal line through the centroid meets the regions
-  bool exhaustive_refinement = false;  ///< check every point pair of each compatible region pair
-  double min_opening_px = 0;           ///< gripper: minimum finger distance
-  double max_opening_px = 10000;       ///< gripper: maximum finger distance
+  bool exhaustive_refinement = false;    ///< score every point pair of each compatible pair, no bound
+  double min_opening_px = 0;             ///< gripper: minimum finger distance
+  double max_opening_px = 10000;         ///< gripper: maximum finger distance
   double clearance_px = 5;  ///< pre-grasp opening = contact distance + 2 clearance (grasp_rectangle.hpp)
   QualityPreset quality_preset = QualityPreset::Default;  ///< how fromParameters() sets the weights
   double quality_weight_alpha = 1, quality_weight_beta = 1, quality_weight_gamma = 1;
@@ -172,6 +169,21 @@ RelativeGraspCoords relativeCoords(const ShapeMoments& m, cv::Point2d p1, cv::Po
 std::pair<cv::Point2d, cv::Point2d> graspLineFromRelative(const ShapeMoments& m,
                                                           const RelativeGraspCoords& r);
 
+/// How the search's exact refinement (grasp/pair_refinement.hpp) ended on a candidate's
+/// region pair: not pruned (the candidate is the pair's best point pair), or pruned by a
+/// bound that did not beat the selected grasp (the candidate is then the best point pair
+/// scored before the prune, or the points at the region centres).
+struct PairRefinement {
+  bool pruned = false;
+  int bound_failed = 0;      ///< lower bound of the failed criteria of the pruned point pairs
+  double bound_quality = 0;  ///< lower bound of their quality
+  int best_failed = 0;       ///< the search's best grasp (the selected one when stable)
+  double best_quality = 0;
+  /// "" when not pruned, else e.g. "pruned: bound 0.812 >= best 0.640" or
+  /// "pruned: bound fails 1 >= best fails 0".
+  std::string reason() const;
+};
+
 /// A grasp: two contact points in all descriptions plus its evaluation.
 struct Grasp {
   LocationCoord p1_loc, p2_loc;
@@ -182,6 +194,7 @@ struct Grasp {
   GraspEvaluation eval;
   RelativeGraspCoords relative;
   int region1 = -1, region2 = -1;  ///< indices into GraspSearchResult::regions, -1 if n/a
+  PairRefinement refinement;       ///< how the search's refinement ended on this pair
 };
 
 /// Evaluates the pair (p1, p2) on `obj` (thesis 5.2.6): computes alpha_i and
@@ -236,8 +249,10 @@ struct GraspSearchResult {
   std::vector<int> k_points;  ///< neighbourhood k used on each contour
   std::vector<GraspRegion> regions;
   std::vector<CompatiblePair> pairs;
-  std::vector<Grasp> grasps;  ///< ALL refined grasps, best first (stable first, then by quality)
-  int selected = -1;          ///< index into grasps of the selected grasp, -1 if none is stable
+  /// One candidate per compatible pair, best first (fewer failed criteria, then quality,
+  /// then the pairs not pruned first)
+  std::vector<Grasp> grasps;
+  int selected = -1;  ///< index into grasps of the selected grasp, -1 if none is stable
   GraspSearchStatus status = GraspSearchStatus::NoObject;
   std::string message;  ///< human-readable explanation of the status
 

@@ -33,17 +33,14 @@
 //         object lies between), expansion if n_a . g > 0 (the gap is free space).
 //     Pairs whose opening is out of [min_opening_px, max_opening_px] for every
 //     point pair are pruned with a bounding-distance test.
-//  3. Refinement (l. 1454-1460): the best point pair (fewest failed criteria,
-//     then lowest quality) within refine_radius_px of both region centres;
-//     then a coarse grid over both whole regions, the neighbourhoods of its best
-//     pairs and, with refine_centroid_seed (default), of the two region points
-//     closest to the ideal grasp line through the centroid (direction n_a - n_b:
-//     long regions, an L shape's arm, still get their low-gamma grasp), each
-//     followed by a descent (coarse_refinement.hpp); or
-//     every point pair of the two regions if exhaustive_refinement, or when the two
-//     regions have at most 1024 point pairs (no dearer than coarse-to-fine). At most
-//     1500 pairs are refined: beyond that (a jagged, noisy contour: thousands of
-//     pairs), the 1500 whose two region centres score best, and the message says so.
+//  3. Refinement (l. 1454-1460), exact: the thesis checks a neighbourhood of the region
+//     centres; here every point pair of every compatible pair is covered by a branch and
+//     bound (pair_refinement.hpp, bounds in pair_bound.hpp): pairs visited best lower
+//     bound first, ranges of points split recursively, a range pair pruned when its bound
+//     cannot beat the best grasp found. The selection is the best point pair (fewest failed
+//     criteria, then lowest quality) of all compatible pairs -- what exhaustive_refinement
+//     (every point pair scored, no bound) selects. Each compatible pair keeps one candidate,
+//     with Grasp::refinement saying whether it was pruned and by which bound.
 //  4-5. Global evaluation, sort (stable grasps first, then fewer failures, then
 //     quality), select the best stable grasp (l. 1466-1484).
 #include "grasp/grasp.hpp"

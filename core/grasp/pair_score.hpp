@@ -1,25 +1,25 @@
 #pragma once
-// The grasp search's cheap score of a point pair (used by grasp_search.cpp's
-// refinement): (failed criteria, quality) with the formulas of
-// evaluateMeasures() (grasp.hpp), which gives the exact figures afterwards.
+// The grasp search's score of a point pair (used by the refinement, pair_refinement.cpp):
+// (failed criteria, quality) with the formulas of evaluateMeasures() (grasp.hpp), which
+// gives the candidate's figures afterwards; the angles exact (atan2), so that the
+// refinement ranks pairs as the exhaustive optimum (quality_map.hpp) does.
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 #include "common/geometry.hpp"
 #include "grasp/grasp.hpp"
 
 namespace gw::detail {
 
-/// Cheap score of a point pair: (failed criteria, quality), same formulas as evaluateMeasures.
+/// Score of a point pair: (failed criteria, quality), lexicographic (fewer failures first).
 struct Score {
   int failed = 1000;
   double quality = 1e300;
   bool better(const Score& o) const { return failed != o.failed ? failed < o.failed : quality < o.quality; }
 };
 
-/// Cheap score of a point pair of known type: (failed criteria, quality),
-/// same formulas as evaluateMeasures (which gives the exact figures afterwards).
+/// Score of a point pair of known type: (failed criteria, quality),
+/// same formulas as evaluateMeasures (which gives the candidate's figures afterwards).
 /// Q_gap (>= 0, dear) is added only when the rest is better than `bound` (null:
 /// always): a pair that loses without it loses with it.
 inline Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point2d n2, double a1, double a2,
@@ -31,8 +31,8 @@ inline Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point
   if (!(len > 0)) return s;
   cv::Point2d u = d * (1.0 / len);  // ideal outward normal at p2 for squeezing, at p1 for expansion
   if (squeezing) u = -u;            // now: ideal outward normal at p1
-  const double b1 = fastAngleDeg(u.dot(n1), cross(u, n1));
-  const double b2 = fastAngleDeg(-u.dot(n2), -cross(u, n2));
+  const double b1 = std::atan2(std::abs(cross(u, n1)), u.dot(n1)) * kRadToDeg;
+  const double b2 = std::atan2(std::abs(cross(u, n2)), -u.dot(n2)) * kRadToDeg;
   const double gamma = std::abs(cross(u, f.centroid_px - p1));
   const double min_open = squeezing ? prm.min_opening_px : std::max(prm.min_opening_px, prm.finger_width_px);
   s.failed = (a1 < prm.alpha_deg) + (a2 < prm.alpha_deg) + (b1 > prm.beta_deg) + (b2 > prm.beta_deg) +
@@ -48,53 +48,6 @@ inline Score scorePair(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1, cv::Point
   if (w.gap != 0 && s.failed == 0 && f.gap_index && (!bound || s.better(*bound)))
     s.quality += w.gap * gapFraction(p1, p2, *f.gap_index, squeezing);
   return s;
-}
-
-/// At most this many pairs of a grid get their Q_gap, best first (a noisy contour's
-/// segments cross dozens of holes: every pair would have a different gap).
-constexpr int kMaxGapPairs = 32;
-/// A bound no score beats: scorePair() then leaves Q_gap out.
-constexpr Score kWithoutGap{-1, -1e300};
-
-struct GridCell {
-  Score s;  ///< without Q_gap
-  std::size_t x, y;
-};
-
-/// Best pair of an nx x ny grid scored by score(x, y, bound) (scorePair's bound): every cell
-/// without Q_gap, then best first (scan order among equals) the exact score while a cell
-/// beats the best without it (Q_gap >= 0: no later one can), at most kMaxGapPairs of them.
-/// Returns whether `best` was improved; (x, y) is then its cell.
-template <class ScoreXY>
-bool bestInGrid(std::size_t nx, std::size_t ny, const ScoreXY& score, bool with_gap,
-                std::vector<GridCell>& cells, Score& best, std::size_t& x, std::size_t& y) {
-  cells.clear();
-  for (std::size_t i = 0; i < nx; ++i)
-    for (std::size_t j = 0; j < ny; ++j) cells.push_back({score(i, j, &kWithoutGap), i, j});
-  if (cells.empty()) return false;
-  // The best cell without Q_gap (the first among equals), then its exact score.
-  const GridCell* first = &cells.front();
-  for (const GridCell& c : cells)
-    if (c.s.better(first->s)) first = &c;
-  bool improved = false;
-  auto consider = [&](const GridCell& c) {
-    const Score s = with_gap ? score(c.x, c.y, &best) : c.s;
-    if (s.better(best)) best = s, x = c.x, y = c.y, improved = true;
-  };
-  consider(*first);
-  if (!with_gap) return improved;
-  // The cells that still beat the best without Q_gap, best first (scan order among equals).
-  const GridCell picked = *first;
-  const auto end = std::stable_partition(cells.begin(), cells.end(), [&](const GridCell& c) {
-    return c.s.better(best) && !(c.x == picked.x && c.y == picked.y);
-  });
-  std::stable_sort(cells.begin(), end, [](const GridCell& p, const GridCell& q) { return p.s.better(q.s); });
-  int exact = 1;
-  for (auto it = cells.begin(); it != end; ++it) {
-    if (!it->s.better(best) || exact++ == kMaxGapPairs) break;
-    consider(*it);
-  }
-  return improved;
 }
 
 }  // namespace gw::detail

@@ -148,6 +148,13 @@ double QualityMap::qualityRatio() const {
   return optimum.eval.quality > 0 ? g->eval.quality / optimum.eval.quality : 1.0;
 }
 
+bool QualityMap::searchFindsOptimum() const {
+  const Grasp* g = search.selectedGrasp();
+  if (!g || !optimum.found) return false;
+  return std::abs(g->eval.quality - optimum.eval.quality) <=
+         1e-12 * std::max(1.0, std::abs(optimum.eval.quality));
+}
+
 namespace {
 
 /// Blocks, samples and cells of the map.
@@ -231,8 +238,7 @@ bool samePair(int a, int b, int x, int y) { return (a == x && b == y) || (a == y
 
 SearchMissDiagnosis diagnoseSearchMiss(const QualityMap& map, const ObjectDescription& obj) {
   SearchMissDiagnosis d;
-  const double ratio = map.qualityRatio();
-  if (!map.optimum.found || (std::isfinite(ratio) && ratio <= 1.02)) return d;
+  if (!map.optimum.found || map.searchFindsOptimum()) return d;
   const GraspSearchResult& res = map.search;
   d.region1 = regionOf(res, obj, map.optimum.p1);
   d.region2 = regionOf(res, obj, map.optimum.p2);
@@ -240,22 +246,25 @@ SearchMissDiagnosis diagnoseSearchMiss(const QualityMap& map, const ObjectDescri
     d.cause = SearchMiss::PointOutsideRegions;
     return d;
   }
-  const bool compatible = std::any_of(res.pairs.begin(), res.pairs.end(), [&](const CompatiblePair& p) {
-    return samePair(p.region1, p.region2, d.region1, d.region2);
+  const auto p = std::find_if(res.pairs.begin(), res.pairs.end(), [&](const CompatiblePair& x) {
+    return samePair(x.region1, x.region2, d.region1, d.region2);
   });
-  if (!compatible) {
+  if (p == res.pairs.end()) {
     d.cause = SearchMiss::PairNotCompatible;
     return d;
   }
-  const auto g = std::find_if(res.grasps.begin(), res.grasps.end(), [&](const Grasp& x) {
-    return samePair(x.region1, x.region2, d.region1, d.region2);
-  });
-  if (g == res.grasps.end()) {
-    d.cause = SearchMiss::PairNotRefined;
+  if (p->type != map.optimum.eval.type) {
+    d.cause = SearchMiss::PairTypeDiffers;
     return d;
   }
   d.cause = SearchMiss::RefinementMissed;
-  d.refined_quality = g->eval.quality;
+  const auto g = std::find_if(res.grasps.begin(), res.grasps.end(), [&](const Grasp& x) {
+    return samePair(x.region1, x.region2, d.region1, d.region2);
+  });
+  if (g != res.grasps.end()) {
+    d.refined_quality = g->eval.quality;
+    d.refinement = g->refinement.reason();
+  }
   return d;
 }
 

@@ -112,6 +112,8 @@ struct QualityMap {
   int sampleIndex(LocationCoord l) const;
   /// search quality / optimum quality (1 = the optimum; NaN when either has no stable grasp).
   double qualityRatio() const;
+  /// The search selected a grasp of the optimum's quality (within 1e-12 max(1, q_opt)).
+  bool searchFindsOptimum() const;
 };
 
 QualityMap computeQualityMap(const ObjectDescription& obj, const GraspParams& params,
@@ -121,16 +123,18 @@ QualityMap computeQualityMap(const ObjectDescription& obj, const GraspParams& pa
 PairOptimum exhaustiveOptimum(const PairEvaluator& ev, long long* pairs_evaluated = nullptr);
 
 /// Where the search's path loses the exhaustive optimum (first step that drops it):
-/// none (the selection is within 2 % of it, or there is no optimum), a point of the
-/// optimum outside every grasp region (step 1), its two regions not a compatible pair
-/// (step 2), the pair not among the refined ones (the kMaxRefinedPairs cap), or the
-/// pair refined to a worse grasp than the optimum (coarse-to-fine, step 3).
-enum class SearchMiss { None, PointOutsideRegions, PairNotCompatible, PairNotRefined, RefinementMissed };
+/// none (the selection's quality equals the optimum's: |q_search - q_opt| <= 1e-12 max(1, q_opt),
+/// or there is no optimum), a point of the optimum outside every grasp region (step 1),
+/// its two regions not a compatible pair (step 2), the compatible pair's grasp type (from the
+/// region centres' normals, step 2 (c)) not the optimum's, so its point pairs are scored as
+/// the other type, or the pair refined to a worse grasp than the optimum (step 3: the branch
+/// and bound is exact, so this names a wrong bound).
+enum class SearchMiss { None, PointOutsideRegions, PairNotCompatible, PairTypeDiffers, RefinementMissed };
 inline constexpr auto kSearchMissTable =
     makeEnumTable<SearchMiss>("search miss", {{SearchMiss::None, "none"},
                                               {SearchMiss::PointOutsideRegions, "point_outside_regions"},
                                               {SearchMiss::PairNotCompatible, "pair_not_compatible"},
-                                              {SearchMiss::PairNotRefined, "pair_not_refined"},
+                                              {SearchMiss::PairTypeDiffers, "pair_type_differs"},
                                               {SearchMiss::RefinementMissed, "refinement_missed"}});
 constexpr const auto& enumTable(SearchMiss) { return kSearchMissTable; }
 inline const char* name(SearchMiss m) { return enumName(m); }  ///< "none", "point_outside_regions", ...
@@ -139,6 +143,7 @@ struct SearchMissDiagnosis {
   SearchMiss cause = SearchMiss::None;
   int region1 = -1, region2 = -1;  ///< regions (search.regions) holding the optimum's points, -1 if none
   double refined_quality = 0;      ///< quality of the refined grasp of that pair (RefinementMissed)
+  std::string refinement;          ///< that candidate's PairRefinement::reason() (RefinementMissed)
 };
 /// Diagnosis of map.search against map.optimum (both must have been computed).
 SearchMissDiagnosis diagnoseSearchMiss(const QualityMap& map, const ObjectDescription& obj);

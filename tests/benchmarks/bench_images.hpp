@@ -1,7 +1,13 @@
 #pragma once
 // Synthetic benchmark inputs shared by the benchmark programs.
+#include <cstdlib>
+#include <filesystem>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "common/image_file.hpp"
 
 namespace gw::bench {
 
@@ -23,6 +29,36 @@ inline const cv::Mat1b& testImage() {
     return m;
   }();
   return img;
+}
+
+/// Adds the seeded noise of testImage() (normal, sigma 6 grey levels) to `m`.
+inline void addBenchNoise(cv::Mat1b& m) {
+  cv::Mat1s noise(m.size());
+  cv::RNG rng(12345);
+  rng.fill(noise, cv::RNG::NORMAL, 0, 6);
+  cv::Mat1s s;
+  m.convertTo(s, CV_16S);
+  s += noise;
+  s.convertTo(m, CV_8U);
+}
+
+/// 640x480 gray image of the MPEG-7 silhouette `name` (GW_BENCH_SHARED_DATA/mpeg7/name.gif,
+/// white object on black): scaled (nearest) to fit 600 x 440 px, centred, dark (40) on a
+/// bright (200) background with testImage()'s noise. Empty when the file is absent. With
+/// GW_BENCH_WRITE_SILHOUETTE set, also written to that path as PNG (for grasp-cli).
+inline cv::Mat1b silhouetteImage(const std::string& name) {
+  const std::string path = std::string(GW_BENCH_SHARED_DATA) + "/mpeg7/" + name + ".gif";
+  if (!std::filesystem::exists(path)) return {};
+  const cv::Mat1b src = readImageFile(path, ImageReadMode::Gray8);
+  const double scale = std::min(600.0 / src.cols, 440.0 / src.rows);
+  cv::Mat1b small;
+  cv::resize(src, small, cv::Size(), scale, scale, cv::INTER_NEAREST);
+  cv::Mat1b m(480, 640, static_cast<uchar>(200));
+  cv::Mat1b roi = m(cv::Rect((640 - small.cols) / 2, (480 - small.rows) / 2, small.cols, small.rows));
+  roi.setTo(40, small > 127);
+  addBenchNoise(m);
+  if (const char* out = std::getenv("GW_BENCH_WRITE_SILHOUETTE")) cv::imwrite(out, m);
+  return m;
 }
 
 }  // namespace gw::bench

@@ -3,6 +3,8 @@
 // threshold + findContours alone on the same image. The aim: within 3x.
 //
 //   ./gw_bench_grasp_search            (prints the median of 9 repetitions each)
+// BM_Silhouette*: the same on an MPEG-7 silhouette at 640x480 (bench_images.hpp), the
+// image grasp-cli search --repeat is timed on (GW_BENCH_WRITE_SILHOUETTE=out.png writes it).
 #include <benchmark/benchmark.h>
 
 #include <opencv2/core/utility.hpp>
@@ -85,6 +87,51 @@ void BM_PerceptionAndSearch(benchmark::State& st) {
   st.counters["stable"] = r.selected >= 0;
 }
 
+/// The MPEG-7 silhouette of the grasp-cli measurement (bench_images.hpp: 640x480, its
+/// external contour ~1000 points).
+const cv::Mat1b& silhouette() {
+  static const cv::Mat1b img = gw::bench::silhouetteImage("device9-5");
+  return img;
+}
+
+void BM_SilhouetteThresholdFindContours(benchmark::State& st) {
+  const OpenCvThreads threads(st);
+  const cv::Mat1b& img = silhouette();
+  if (img.empty()) {
+    st.SkipWithError("no MPEG-7 data (GW_SHARED_DATA)");
+    return;
+  }
+  cv::Mat1b bin;
+  std::vector<std::vector<cv::Point>> contours;
+  std::vector<cv::Vec4i> hierarchy;
+  for (auto _ : st) {
+    cv::threshold(img, bin, 120, 255, cv::THRESH_BINARY_INV);
+    cv::findContours(bin, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+    benchmark::DoNotOptimize(contours.data());
+  }
+  std::size_t most = 0;
+  for (const auto& c : contours) most = std::max(most, c.size());
+  st.counters["contour_points"] = static_cast<double>(most);
+}
+
+void BM_SilhouettePerceptionAndSearch(benchmark::State& st) {
+  const OpenCvThreads threads(st);
+  const cv::Mat1b& img = silhouette();
+  if (img.empty()) {
+    st.SkipWithError("no MPEG-7 data (GW_SHARED_DATA)");
+    return;
+  }
+  gw::GraspSearchResult r;
+  for (auto _ : st) {
+    const gw::PerceptionResult per = gw::perceive(img);
+    if (const auto* o = per.selectedObject()) r = gw::searchGrasps(*o);
+    benchmark::DoNotOptimize(r.grasps.data());
+  }
+  st.counters["regions"] = static_cast<double>(r.regions.size());
+  st.counters["pairs"] = static_cast<double>(r.pairs.size());
+  st.counters["stable"] = r.selected >= 0;
+}
+
 }  // namespace
 
 // Arg: OpenCV threads (-1 = OpenCV's default pool, 1 = the calling thread only).
@@ -103,6 +150,16 @@ BENCHMARK(BM_Perception)
 BENCHMARK(BM_GraspSearch)->Unit(benchmark::kMicrosecond)->Repetitions(9)->ReportAggregatesOnly(true);
 BENCHMARK(BM_PerceptionAndSearch)
     ->Arg(-1)
+    ->Arg(1)
+    ->Unit(benchmark::kMicrosecond)
+    ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_SilhouetteThresholdFindContours)
+    ->Arg(1)
+    ->Unit(benchmark::kMicrosecond)
+    ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_SilhouettePerceptionAndSearch)
     ->Arg(1)
     ->Unit(benchmark::kMicrosecond)
     ->Repetitions(9)

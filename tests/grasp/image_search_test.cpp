@@ -179,10 +179,10 @@ TEST(ImageSearch, ObjectOnANonBimodalBackgroundKeepsItsGrasp) {
 }
 
 // Found by gw_fuzz_image (a 12 s timeout under ASan): a corrupt 218 x 30 JPEG whose
-// object has a jagged contour, 138 grasp regions and 4720 compatible pairs. The search
-// refines only the 1500 pairs that score best at their region centres, says so, and
-// still selects a stable grasp: the best of all refined pairs.
-TEST(ImageSearch, ThousandsOfCompatiblePairsAreCappedAndSaidSo) {
+// object has a jagged contour, 138 grasp regions and 4720 compatible pairs. The branch and
+// bound covers every pair (no cap), prunes most by their bound and says so, and selects
+// what the brute force (exhaustive_refinement) selects.
+TEST(ImageSearch, ThousandsOfCompatiblePairsArePrunedByBoundAndSaidSo) {
   const cv::Mat img =
       readImageFile(test::sourceDir() + "/tests/grasp/data/jagged_noise_218x30.jpg", ImageReadMode::Gray8);
   const auto per = perceive(img);
@@ -190,12 +190,16 @@ TEST(ImageSearch, ThousandsOfCompatiblePairsAreCappedAndSaidSo) {
   const auto r = searchSelected(per, GraspParams{});
   expectSane(img, r);
   ASSERT_GT(r.pairs.size(), 1500u);
-  EXPECT_EQ(r.grasps.size(), 1500u);
-  EXPECT_NE(r.message.find("refined the 1500 of " + std::to_string(r.pairs.size())), std::string::npos)
-      << r.message;
+  EXPECT_EQ(r.grasps.size(), r.pairs.size());
+  EXPECT_NE(r.message.find("compatible pairs pruned by bound"), std::string::npos) << r.message;
   ASSERT_EQ(r.status, GraspSearchStatus::Ok) << r.message;
   for (const Grasp& g : r.grasps)
     if (g.eval.stable()) EXPECT_GE(g.eval.quality, r.selectedGrasp()->eval.quality);
+  GraspParams brute;
+  brute.exhaustive_refinement = true;
+  const auto ex = searchSelected(per, brute);
+  ASSERT_EQ(ex.status, GraspSearchStatus::Ok) << ex.message;
+  EXPECT_NEAR(r.selectedGrasp()->eval.quality, ex.selectedGrasp()->eval.quality, 1e-12);
 }
 
 }  // namespace

@@ -51,7 +51,7 @@ TEST_P(DShape, SearchFindsTheExhaustiveOptimumAcrossTheFlatSide) {
   const GraspSearchResult r = searchGrasps(obj, prm);
   ASSERT_EQ(r.status, GraspSearchStatus::Ok) << r.message;
   const Grasp& g = *r.selectedGrasp();
-  EXPECT_LE(g.eval.quality, 1.02 * opt.eval.quality) << "optimum " << opt.eval.quality;
+  EXPECT_NEAR(g.eval.quality, opt.eval.quality, 1e-12);  // the exact refinement: the optimum itself
   const cv::Point2d gf = g.p1_px.x < g.p2_px.x ? g.p1_px : g.p2_px,
                     ga = g.p1_px.x < g.p2_px.x ? g.p2_px : g.p1_px;
   EXPECT_NEAR(gf.y, 120, 4.0);

@@ -116,6 +116,9 @@ TEST_P(QualityMapShapes, MapEvaluationEqualsTheSearchForEverySearchedCandidate) 
     ASSERT_TRUE(map.optimum.found);  // the search's choice is an admissible stable pair
     EXPECT_LE(map.optimum.eval.quality, s->eval.quality + 1e-12);
     EXPECT_GE(map.qualityRatio(), 1.0 - 1e-12);
+    // the exact refinement: the search's choice is the optimum itself
+    EXPECT_TRUE(map.searchFindsOptimum()) << s->eval.quality << " vs optimum " << map.optimum.eval.quality
+                                          << ": " << name(diagnoseSearchMiss(map, obj).cause);
   }
 }
 

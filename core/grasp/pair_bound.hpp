@@ -1,0 +1,55 @@
+#pragma once
+// Lower bound of the grasp score over every point pair of two ranges of contour points
+// (the branch-and-bound refinement of algorithm 5.1 step 3, thesis 5.2.7; used by
+// pair_refinement.cpp). A range is summarised by the bounding box of its points, its
+// largest curvature angle, its largest flat-run length and the arc of its normals'
+// directions. For p1 in range A and p2 in range B, with D = box(A) - box(B) the box of
+// p1 - p2 (Minkowski difference) and M = (box(A) + box(B)) / 2 the box of the grasp centre:
+//   Q_alpha >= ((180 - max alpha_A) + (180 - max alpha_B)) / (2 (180 - alpha_deg));
+//   beta_i  >= the angle between the arc of range i's normals and the arc of the ideal
+//              normals (the directions of D, or of -D: grasp.hpp), 0 when D holds 0;
+//   gamma   >= max over i of min_{p in box(i)} |u0 x (c - p)| - max_{p in box(i)} |c - p| 2 sin(h / 2)
+//              (u0 the centre direction of D's arc, h its half width; |u x v| >= |u0 x v| - |v| |u - u0|);
+//   opening in [min |D|, max |D|] (Q_open, Q_range and the opening criteria from it);
+//   Q_torque >= min_{m in M} |m - c| / r_g;  Q_ends >= its value at the point of M's
+//   projection on the major axis nearest the object's middle;
+//   Q_jaw   >= mean_i max(0, 1 - max fit_i / finger_width);  Q_gap >= 0.
+// The failed-criteria bound counts the criteria that fail for every pair (alpha_i when
+// max alpha < alpha_deg, beta_i, gamma beyond their thresholds, the opening range wholly
+// outside the gripper's). Score order is (failed, quality) lexicographic, so
+// (failed bound, quality bound) is a lower bound of every pair's score. The bounds are
+// loosened by 1e-9 against rounding. Weights are >= 0 (grasp_params.cpp), so lower
+// bounds of the terms suffice. Checked against every pair of random ranges in
+// tests/grasp/pair_bound_test.cpp.
+#include <opencv2/core.hpp>
+
+#include "grasp/grasp.hpp"
+#include "grasp/pair_score.hpp"
+
+namespace gw::detail {
+
+/// What the bound needs of a range of contour points.
+struct RangeSummary {
+  double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;  ///< bounding box, px
+  double alpha_max_deg = -1e300;                                    ///< largest curvature angle
+  double fit_max_px = -1e300;                                       ///< largest flat-run length (Q_jaw)
+  double normal_lo_rad = 1e300, normal_hi_rad = -1e300;             ///< normals' angles relative to `ref_rad`
+  double ref_rad = 0;  ///< reference angle of the normals (region mean)
+
+  /// Adds a point with outward unit normal n (angle taken relative to ref_rad).
+  void add(cv::Point2d p, cv::Point2d n, double alpha_deg, double fit_px);
+  /// Union with another summary of the same reference angle.
+  void merge(const RangeSummary& o);
+};
+
+/// Per-search constants of the bound.
+struct BoundContext {
+  const QualityFrame* frame = nullptr;
+  GraspParams prm;
+  QualityWeights w;
+};
+
+/// Lower bound of scorePair() (with Q_gap) over p1 in range a, p2 in range b, type fixed.
+Score lowerBound(const RangeSummary& a, const RangeSummary& b, bool squeezing, const BoundContext& ctx);
+
+}  // namespace gw::detail

@@ -1,0 +1,40 @@
+#pragma once
+// Step 3 of algorithm 5.1 (thesis 5.2.7, l. 1454-1460), exact: the best point pair of
+// every compatible region pair by branch and bound (used by grasp_search.cpp).
+//  - Each region's points are split in halves recursively into a tree of ranges
+//    (kLeafPoints points at most per leaf), each range with its RangeSummary
+//    (pair_bound.hpp).
+//  - Every compatible pair gets the lower bound of the score (failed criteria, quality)
+//    over all its point pairs (its two whole regions); pairs are visited best bound first.
+//  - Inside a pair, a range pair whose bound does not beat the best grasp found so far
+//    (over all pairs) is pruned; otherwise the larger range is split and the child of
+//    better bound visited first; two leaves are scored point pair by point pair (scorePair,
+//    Q_gap when the rest beats the pair's best).
+// So the selected grasp is the best point pair of all compatible pairs (the score's order:
+// fewer failed criteria, then lower quality), equal to what exhaustive_refinement (every
+// point pair of every compatible pair, no bound) selects. Each compatible pair keeps one
+// candidate: its best point pair when no part of it was pruned below that (its own
+// optimum), else the best point pair found before the prune, or the points at the two
+// region centres when none was scored, with refinement.pruned, the bound and the best it
+// lost to (PairRefinement, grasp.hpp).
+#include <vector>
+
+#include "grasp/grasp.hpp"
+
+namespace gw::detail {
+
+inline constexpr int kLeafPoints = 4;  ///< points of a range scored pair by pair
+
+/// The measures of one contour the refinement reads (index-aligned with its points).
+struct ContourMeasuresView {
+  const std::vector<cv::Point2d>* points = nullptr;
+  const std::vector<cv::Point2d>* normals = nullptr;
+  const std::vector<double>* curvature_deg = nullptr;
+  const std::vector<double>* fit_px = nullptr;  ///< flat-run lengths (Q_jaw)
+};
+
+/// One candidate per compatible pair of res.pairs (same order), figures by evaluateMeasures.
+std::vector<Grasp> refinePairs(const ObjectDescription& obj, const GraspSearchResult& res,
+                               const std::vector<ContourMeasuresView>& contours, const GraspParams& prm);
+
+}  // namespace gw::detail

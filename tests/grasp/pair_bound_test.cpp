@@ -1,0 +1,117 @@
+// The branch and bound's lower bound (grasp/pair_bound.hpp) against every point pair of
+// seeded random ranges: no pair scores better than the bound of its two ranges (every
+// quality term on, Q_gap included, both grasp types), and the bound of two single points
+// is their score without Q_gap (the bound is tight where the refinement ends).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "grasp/pair_bound.hpp"
+#include "grasp/shape_objects.hpp"
+
+namespace gw::detail {
+namespace {
+
+struct RandomRange {
+  std::vector<cv::Point2d> p, n;
+  std::vector<double> alpha, fit;
+  RangeSummary s;
+};
+
+/// `count` points in a box of side `size` px at a random place of the 200 x 200 image,
+/// normals within +-spread_deg of a random direction, curvature angles 150-180 deg,
+/// flat-run lengths 0-15 px.
+RandomRange randomRange(std::mt19937_64& rng, int count, double size, double spread_deg) {
+  std::uniform_real_distribution<double> place(20, 180), in(0, size), dir(-M_PI, M_PI),
+      off(-spread_deg / 180.0 * M_PI, spread_deg / 180.0 * M_PI), alpha(150, 180), fit(0, 15);
+  RandomRange r;
+  const cv::Point2d o(place(rng), place(rng));
+  const double d = dir(rng);
+  r.s.ref_rad = d + off(rng);
+  for (int k = 0; k < count; ++k) {
+    const double a = d + off(rng);
+    r.p.push_back(o + cv::Point2d(in(rng), in(rng)));
+    r.n.push_back({std::cos(a), std::sin(a)});
+    r.alpha.push_back(alpha(rng));
+    r.fit.push_back(fit(rng));
+    r.s.add(r.p.back(), r.n.back(), r.alpha.back(), r.fit.back());
+  }
+  return r;
+}
+
+struct Fixture {
+  ObjectDescription obj = test::makeObject({{40, 40}, {160, 40}, {160, 150}, {40, 150}},
+                                           {{{80, 80}, {120, 80}, {120, 110}, {80, 110}}});
+  QualityFrame frame = qualityFrame(obj);
+  BoundContext ctx;
+  Fixture() {
+    ctx.frame = &frame;
+    ctx.prm.beta_deg = 25;  // looser thresholds: more random pairs stable, Q_gap computed
+    ctx.prm.gamma_px = 60;
+    ctx.prm.max_opening_px = 150;
+    ctx.w = ctx.prm.weights();
+    ctx.w.opening = 1;  // every term on
+  }
+};
+
+/// Checks every pair of 40 random range pairs of seed `seed` against their bound (both
+/// types); returns how many pairs were stable (their score then holds Q_gap).
+int checkSeed(int seed) {
+  const Fixture fx;
+  std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
+  int stable = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const double size = trial % 4 == 0 ? 2.0 : 30.0, spread = trial % 3 == 0 ? 2.0 : 40.0;
+    const RandomRange a = randomRange(rng, 6, size, spread), b = randomRange(rng, 6, size, spread);
+    for (const bool squeezing : {true, false}) {
+      const Score bound = lowerBound(a.s, b.s, squeezing, fx.ctx);
+      for (std::size_t i = 0; i < a.p.size(); ++i)
+        for (std::size_t j = 0; j < b.p.size(); ++j) {
+          const Score s = scorePair(a.p[i], b.p[j], a.n[i], b.n[j], a.alpha[i], b.alpha[j], a.fit[i],
+                                    b.fit[j], fx.frame, squeezing, fx.ctx.prm, fx.ctx.w, nullptr);
+          stable += s.failed == 0;
+          EXPECT_FALSE(s.better(bound))
+              << "trial " << trial << " pair " << i << "," << j << ": score (" << s.failed << ", "
+              << s.quality << ") bound (" << bound.failed << ", " << bound.quality << ")";
+        }
+    }
+  }
+  return stable;
+}
+
+class BoundSeeds : public ::testing::TestWithParam<int> {};
+
+TEST_P(BoundSeeds, NoPointPairScoresBetterThanTheBoundOfItsRanges) { checkSeed(GetParam()); }
+
+INSTANTIATE_TEST_SUITE_P(Seeds, BoundSeeds, ::testing::Range(1, 41),
+                         [](const ::testing::TestParamInfo<int>& i) {
+                           return "seed" + std::to_string(i.param);
+                         });
+
+// The sweep reaches stable pairs (whose score holds Q_gap, the bound's 0): a sweep of
+// failing pairs only would not test the quality bound where it prunes.
+TEST(Bound, SweepHoldsStablePairs) {
+  int stable = 0;
+  for (int seed = 1; seed < 41; ++seed) stable += checkSeed(seed);
+  EXPECT_GT(stable, 20);
+}
+
+TEST(Bound, OfTwoSinglePointsIsTheirScoreWithoutGap) {
+  Fixture fx;
+  fx.ctx.w.gap = 0;
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 200; ++trial) {
+    const RandomRange a = randomRange(rng, 1, 0, 30), b = randomRange(rng, 1, 0, 30);
+    for (const bool squeezing : {true, false}) {
+      const Score bound = lowerBound(a.s, b.s, squeezing, fx.ctx);
+      const Score s = scorePair(a.p[0], b.p[0], a.n[0], b.n[0], a.alpha[0], b.alpha[0], a.fit[0], b.fit[0],
+                                fx.frame, squeezing, fx.ctx.prm, fx.ctx.w, nullptr);
+      EXPECT_EQ(bound.failed, s.failed) << trial;
+      EXPECT_NEAR(bound.quality, s.quality, 1e-7) << trial;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gw::detail
