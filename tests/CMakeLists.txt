@@ -114,5 +114,26 @@ add_test(NAME Structure.CoreIncludesCatchesViolation
 set_tests_properties(Structure.CoreIncludesCatchesViolation PROPERTIES
   PASS_REGULAR_EXPRESSION "alpha/a.hpp includes beta/b.hpp but module 'alpha' does not depend on 'beta'")
 
-# Issue 11's size limits: no file in app/, widgets/ or core/ over 400 lines, no function over 80 lines.
+# docs/cli.md documents every command, option and parameter of grasp-cli (taken from the built
+# binary's --help and --help-params); the second test proves the check catches a missing option.
+if(TARGET grasp-cli)
+  add_test(NAME Docs.CliReference COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/scripts/check-cli-docs.sh
+    $<TARGET_FILE:grasp-cli> ${PROJECT_SOURCE_DIR}/docs/cli.md)
+  add_test(NAME Docs.CliReferenceCatchesAMissingOption
+    COMMAND bash -c "sed '/^| `--dt /d' \"$1\" > \"$0\" && bash \"$2\" \"$3\" \"$0\""
+      ${CMAKE_CURRENT_BINARY_DIR}/cli_without_an_option.md ${PROJECT_SOURCE_DIR}/docs/cli.md
+      ${PROJECT_SOURCE_DIR}/cmake/scripts/check-cli-docs.sh $<TARGET_FILE:grasp-cli>)
+  set_tests_properties(Docs.CliReferenceCatchesAMissingOption PROPERTIES
+    PASS_REGULAR_EXPRESSION "command 'render': option --dt")
+endif()
+
+# No development history in the product: no "session N", "issue N" or line numbers of the
+# thesis text file in any tracked file; the second test proves the check catches one.
+add_test(NAME Style.NoDevelopmentHistory COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/scripts/check-history.sh)
+add_test(NAME Style.NoDevelopmentHistoryCatchesViolation
+  COMMAND bash -c "d=$(mktemp -d) && printf 'see the thesis, l. %d\\n' 1424 > $d/a.md && bash '${PROJECT_SOURCE_DIR}/cmake/scripts/check-history.sh' $d; rc=$?; rm -rf $d; exit $rc")
+set_tests_properties(Style.NoDevelopmentHistoryCatchesViolation PROPERTIES
+  PASS_REGULAR_EXPRESSION "a[.]md:1:see the thesis, l[.] 1424")
+
+# Size limits: no file in app/, widgets/ or core/ over 400 lines, no function over 80 lines.
 add_test(NAME Style.Sizes COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/scripts/check-sizes.sh --strict app widgets core)
