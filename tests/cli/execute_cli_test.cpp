@@ -57,16 +57,17 @@ TEST_F(ExecuteCli, TheSelectedCandidateOfARectangleHolds) {
 }
 
 TEST_F(ExecuteCli, AGivenGraspAcrossTheLongSideWithAnOpeningTooSmallIsBlocked) {
-  // Along the rectangle's 150 px side (25 deg) with a 100 px opening: the jaws land on it.
-  const auto j = run({rect_, "--grasp-center", "160,120", "--grasp-angle", "25", "--opening", "100"});
+  // Along the rectangle's 150 px side (drawn 25 deg counter-clockwise: -25 deg) with a 100 px opening.
+  const auto j = run({rect_, "--grasp-center", "160,120", "--grasp-angle", "-25", "--opening", "100"});
   EXPECT_EQ(j["outcome"], "blocked");
   ASSERT_TRUE(j.contains("blocked_by"));
-  EXPECT_NE(j["blocked_by"].get<std::string>().find("lands on the object"), std::string::npos);
+  EXPECT_NE(j["blocked_by"].get<std::string>().find("on the object at its pre-grasp position"),
+            std::string::npos);
   EXPECT_EQ(j["grasp"]["source"], "given");
 }
 
 TEST_F(ExecuteCli, AGivenGraspAcrossTheShortSideHoldsWithTheDefaultOpening) {
-  const auto j = run({rect_, "--grasp-center", "160,120", "--grasp-angle", "115", "--friction", "0.3"});
+  const auto j = run({rect_, "--grasp-center", "160,120", "--grasp-angle", "65", "--friction", "0.3"});
   EXPECT_EQ(j["outcome"], "holds") << j["message"];
   EXPECT_NEAR(j["mu"].get<double>(), 0.3, 1e-12);
   EXPECT_NEAR(j["final_opening_px"].get<double>(), 60, 3);
@@ -98,8 +99,8 @@ TEST_F(ExecuteCli, AMmGripperNeedsTheScaleAndAPxOneChangesTheStroke) {
   EXPECT_NE(r.err.find("robotiq_2f85.json"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("--px-per-mm"), std::string::npos) << r.err;
   // 85 mm at 0.5 px/mm = 42.5 px of stroke: the 60 px side does not fit any more.
-  const auto j = run(
-      {rect_, "--gripper", mm, "--px-per-mm", "0.5", "--grasp-center", "160,120", "--grasp-angle", "115"});
+  const auto j =
+      run({rect_, "--gripper", mm, "--px-per-mm", "0.5", "--grasp-center", "160,120", "--grasp-angle", "65"});
   EXPECT_EQ(j["outcome"], "blocked") << j["message"];
   EXPECT_NEAR(j["gripper"]["max_opening_px"].get<double>(), 42.5, 1e-9);
 }
