@@ -21,6 +21,14 @@ std::string fmt(double v) {
 }
 std::string fmt(cv::Point2d p) { return "(" + fmt(p.x) + ", " + fmt(p.y) + ")"; }
 
+/// Of the points touching a pad (local frame), the one nearest to the grasp line.
+cv::Point2d nearestToLine(const std::vector<StripPoint>& pts) {
+  const auto it = std::min_element(pts.begin(), pts.end(), [](const StripPoint& a, const StripPoint& b) {
+    return std::abs(a.local.y) < std::abs(b.local.y);
+  });
+  return it->local;
+}
+
 /// The simulation state and its steps (phases 1-3 of execution.hpp).
 class Simulator {
  public:
@@ -131,9 +139,9 @@ bool Simulator::approach() {
   }
   // The first jaw to touch meets the object where it lies; the other meets it once pushed (phase 2).
   const double shift = -(x.t_min + x.t_max) / 2, half = (x.t_max - x.t_min) / 2;
-  r_.first_touch[0] = {true, f_.toWorld(x.at_min.front().local + cv::Point2d(std::min(0.0, shift), 0)),
+  r_.first_touch[0] = {true, f_.toWorld(nearestToLine(x.at_min) + cv::Point2d(std::min(0.0, shift), 0)),
                        shift > 0 ? -x.t_min : half};
-  r_.first_touch[1] = {true, f_.toWorld(x.at_max.front().local + cv::Point2d(std::max(0.0, shift), 0)),
+  r_.first_touch[1] = {true, f_.toWorld(nearestToLine(x.at_max) + cv::Point2d(std::max(0.0, shift), 0)),
                        shift < 0 ? x.t_max : half};
   if (x.t_max - x.t_min < gripper_.min_opening - tol) {
     finish(ExecutionOutcome::Misses, "the object is " + fmt(x.t_max - x.t_min) +
