@@ -58,6 +58,11 @@ else()
   message(STATUS "ViSP not found: ViSP.* differential tests will report skipped")
 endif()
 gtest_discover_tests(gw_test_control_visp DISCOVERY_TIMEOUT 60)
+# A control step allocates nothing: this executable replaces the global operator new with a
+# counting one, so it is kept apart from gw_test_control.
+add_executable(gw_test_control_alloc control/alloc/control_step_allocation_test.cpp)
+target_link_libraries(gw_test_control_alloc PRIVATE gw::control GTest::gtest GTest::gtest_main)
+gtest_discover_tests(gw_test_control_alloc DISCOVERY_TIMEOUT 60)
 gw_test_folder(evaluation LIBS gw::evaluation)
 gw_test_folder(cli LIBS gw::core)
 if(GW_HAVE_DDS)  # remote transmission (core/middleware): loopback only, one DDS domain per test

@@ -3,6 +3,7 @@
 #include "common/param_table.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <sstream>
 
@@ -89,12 +90,17 @@ void ControlLaw::reset() {
 namespace {
 const char* kCam[2] = {"left", "right"};
 
-ControlOutput stop(ControlOutput o, StopReason r, std::string text) {
+void stop(ControlOutput& o, StopReason r, std::string text) {
   o.state = ControlState::Stopped;
   o.reason = r;
   o.reason_text = std::move(text);
   o.velocity.setZero();
-  return o;
+}
+
+/// `o` as a default ControlOutput; its strings are emptied by assignment, which keeps their storage.
+void clearKeepingText(ControlOutput& o) {
+  static const ControlOutput kDefault;
+  o = kDefault;
 }
 
 bool finite(const cv::Point2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
@@ -138,6 +144,7 @@ std::optional<std::pair<StopReason, std::string>> features(const ControlInput& i
                                                            const ControlParams& P, ControlOutput& o,
                                                            std::array<std::array<PointFeature, 2>, 2>& cur,
                                                            std::array<std::array<PointFeature, 2>, 2>& des) {
+  double error2_px2 = 0;  ///< max squared pixel distance to the target
   for (int c = 0; c < 2; ++c)
     for (int i = 0; i < 2; ++i) {
       const cv::Point2d& p = in.current_px[c][i];
@@ -168,27 +175,11 @@ std::optional<std::pair<StopReason, std::string>> features(const ControlInput& i
       des[c][i] = {nd.x, nd.y, Zt};
       o.s.segment<2>(4 * c + 2 * i) << n.x, n.y;
       o.s_star.segment<2>(4 * c + 2 * i) << nd.x, nd.y;
-      o.pixel_error_px = std::max(o.pixel_error_px, std::hypot(p.x - q.x, p.y - q.y));
+      const double dx = p.x - q.x, dy = p.y - q.y;
+      error2_px2 = std::max(error2_px2, dx * dx + dy * dy);
     }
+  o.pixel_error_px = std::sqrt(error2_px2);  // max |p - p*| (sqrt is monotonic)
   return std::nullopt;
-}
-
-/// The columns of the 8x6 stacked matrix the law controls: all 6, or Vx, Vy, Vz, wz (eq. 6.5).
-Eigen::MatrixXd reducedInteraction(const Eigen::Matrix<double, 8, 6>& L6, int dof) {
-  if (dof == 6) return L6;
-  Eigen::MatrixXd L(8, 4);
-  for (int k = 0; k < 4; ++k) L.col(k) = L6.col(kDof4Columns[k]);
-  return L;
-}
-
-/// A vector over the controlled d.o.f. as a 6-d.o.f. screw (zero on the uncontrolled ones).
-Vector6 toScrew6(const Eigen::VectorXd& v, int dof) {
-  Vector6 v6 = Vector6::Zero();
-  if (dof == 6)
-    v6 = v;
-  else
-    for (int k = 0; k < 4; ++k) v6(kDof4Columns[k]) = v(k);
-  return v6;
 }
 
 std::string rankNote(int dof, int rank) {
@@ -226,10 +217,16 @@ std::optional<std::pair<StopReason, std::string>> inputStop(const ControlInput& 
 }  // namespace
 
 ControlOutput ControlLaw::compute(const ControlInput& in, const std::array<ControlCamera, 2>& cams) {
-  const ControlParams& P = params_;
   ControlOutput o;
+  compute(in, cams, o);
+  return o;
+}
+
+void ControlLaw::compute(const ControlInput& in, const std::array<ControlCamera, 2>& cams, ControlOutput& o) {
+  const ControlParams& P = params_;
+  clearKeepingText(o);
   o.dof = P.dof;
-  o.dof_warning = dofRestriction(P.dof, in);
+  o.dof_warning = dofWarning(in);
   if (in.new_grasp) {
     reset();
     stalled_ = false, since_best_ = 0, best_error_px_ = 0;
@@ -253,24 +250,20 @@ ControlOutput ControlLaw::compute(const ControlInput& in, const std::array<Contr
   s_prev_ = o.s;
   have_prev_ = true;
   o.error_norm = (o.s - o.s_star).norm();
-  // Interaction matrix and law (6.28-6.35).
-  const Eigen::MatrixXd L =
-      reducedInteraction(stackedInteraction(cur, des, {cams[0].cMe, cams[1].cMe}, P.interaction), P.dof);
-  int rank = 0;
-  Eigen::VectorXd null_dir;
-  const Eigen::MatrixXd Lp = truncatedPseudoInverse(L, P.rank_tolerance, &rank, &null_dir);
-  o.rank = rank;
-  o.rank_deficient = rank < L.cols();
-  o.unobservable_motion = toScrew6(null_dir, P.dof);
-  if (o.rank_deficient) o.rank_note = rankNote(P.dof, rank);
-  if (rank < std::min<int>(L.cols(), 4)) {
+  // Interaction matrix and its pseudo-inverse (6.28-6.31): once per target at the desired features.
+  const InverseInteraction& inv =
+      inverse_.update(cur, des, cams[0].cMe, cams[1].cMe, P.interaction, P.dof, P.rank_tolerance);
+  o.rank = inv.rank;
+  o.rank_deficient = inv.rank < P.dof;
+  o.unobservable_motion = inv.unobservable_motion;
+  if (o.rank_deficient) o.rank_note = rankNoteText(P.dof, inv.rank);
+  if (inv.rank < 4) {
     reset();
     return stop(o, StopReason::Singular,
-                "interaction matrix rank " + std::to_string(rank) + " (grasp points coincide?)");
+                "interaction matrix rank " + std::to_string(inv.rank) + " (grasp points coincide?)");
   }
-  const Eigen::VectorXd e = Lp * (o.s_bar - o.s_star);  // task function (6.32)
-  const Eigen::VectorXd v = -P.lambda_per_s * e;        // (6.34) / (6.35)
-  const Vector6 v6 = toScrew6(v, P.dof);
+  // The law (6.32, 6.34, 6.35): v_e = -lambda L^+ (s_bar - s*).
+  const Vector6 v6 = inv.apply(o.s_bar - o.s_star, -P.lambda_per_s);
   if (!v6.allFinite()) {
     reset();
     return stop(o, StopReason::NotFinite, "the control law produced a non-finite velocity");
@@ -286,17 +279,38 @@ ControlOutput ControlLaw::compute(const ControlInput& in, const std::array<Contr
   // Convergence (K frames below the threshold).
   below_ = o.pixel_error_px < P.convergence_threshold_px ? below_ + 1 : 0;
   o.frames_below_threshold = below_;
+  o.reason = StopReason::None;
   if (below_ >= P.convergence_frames) {
     o.state = ControlState::Converged;
-    o.reason = StopReason::None;
-    o.reason_text = "converged: grasp-point error below " + std::to_string(P.convergence_threshold_px) +
-                    " px for " + std::to_string(below_) + " frames";
+    char text[160];  // written in place: after the first, a converged step allocates nothing
+    std::snprintf(text, sizeof text, "converged: grasp-point error below %f px for %d frames",
+                  P.convergence_threshold_px, below_);
+    if (o.reason_text.capacity() < sizeof text) o.reason_text.reserve(sizeof text);
+    o.reason_text.assign(text);
     o.velocity.setZero();
-    return o;
+    return;
   }
   o.state = ControlState::Moving;
-  o.reason = StopReason::None;
-  return o;
+}
+
+const std::string& ControlLaw::dofWarning(const ControlInput& in) {
+  if (warning_dof_ != params_.dof || warning_translation_dof_ != in.translation_dof ||
+      warning_name_ != in.translation_name) {
+    warning_dof_ = params_.dof;
+    warning_translation_dof_ = in.translation_dof;
+    warning_name_ = in.translation_name;
+    warning_ = dofRestriction(params_.dof, in);
+  }
+  return warning_;
+}
+
+const std::string& ControlLaw::rankNoteText(int dof, int rank) {
+  if (note_dof_ != dof || note_rank_ != rank) {
+    note_dof_ = dof;
+    note_rank_ = rank;
+    note_ = rankNote(dof, rank);
+  }
+  return note_;
 }
 
 }  // namespace gw

@@ -26,11 +26,10 @@
 #include "camera/camera_model.hpp"
 #include "common/enum_table.hpp"
 #include "common/parameters.hpp"
+#include "control/interaction_inverse.hpp"
 #include "control/interaction_matrix.hpp"
 
 namespace gw {
-
-using Vector8 = Eigen::Matrix<double, 8, 1>;
 
 struct ControlParams {
   double lambda_per_s = 0.3;
@@ -160,11 +159,22 @@ class ControlLaw {
 
   /// Never throws for bad data and never returns a non-finite velocity.
   ControlOutput compute(const ControlInput& in, const std::array<ControlCamera, 2>& cams);
+  /// The same step written into `out` (every field set as compute() sets it), reusing its
+  /// strings' storage: with an unchanged target, a moving or converged step allocates nothing
+  /// once `out` has been through one step of each (test ControlStepAllocation).
+  void compute(const ControlInput& in, const std::array<ControlCamera, 2>& cams, ControlOutput& out);
   void reset();
+  /// How many times the pseudo-inverse of the interaction matrix was computed (once per
+  /// target change at the desired features, every step at the current or mean features).
+  long inversions() const { return inverse_.inversions(); }
 
  private:
   /// Empty, or why the loop is stalled (see ControlParams::stall_frames).
   std::string stallCheck(double error_px);
+  /// ControlOutput::dof_warning for this input, rebuilt only when the d.o.f. or the translation changed.
+  const std::string& dofWarning(const ControlInput& in);
+  /// ControlOutput::rank_note for a rank-deficient matrix, rebuilt only when dof or rank changed.
+  const std::string& rankNoteText(int dof, int rank);
 
  private:
   ControlParams params_;
@@ -174,6 +184,11 @@ class ControlLaw {
   double best_error_px_ = 0;  ///< stall detection (kept across stops, cleared by a new grasp)
   int since_best_ = 0;
   bool stalled_ = false;
+  InteractionInverseCache inverse_;  ///< L^+ of the last step (thesis 6.5.2)
+  int warning_dof_ = 0, warning_translation_dof_ = 0;
+  std::string warning_name_, warning_;  ///< dofWarning()'s key (with the two above) and text
+  int note_dof_ = 0, note_rank_ = -1;
+  std::string note_;  ///< rankNoteText()'s text
 };
 
 /// The two control cameras of a stereo head (intrinsics + cMe of each mount).
