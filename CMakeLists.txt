@@ -53,6 +53,34 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 
 include(cmake/GwHelpers.cmake)
+include(cmake/GwLayout.cmake)
+
+# The Python module grasp_workbench (app/python), on by default when pybind11 is installed
+# (Debian pybind11-dev). Its shared object links the core's static libraries, so everything
+# is compiled as position-independent code; without semantic interposition, so that the
+# compiler still inlines the core's functions as it does in an executable.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  # Debian's interpreter (the one python3-numpy and the package's dist-packages serve), not
+  # another one first in PATH (pyenv); -DPython3_EXECUTABLE=... chooses.
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python 3 interpreter for the module and its tests")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(pybind11_FOUND)
+  set(_gw_python_default ON)
+else()
+  set(_gw_python_default OFF)
+endif()
+option(GW_BUILD_PYTHON "Build the Python module grasp_workbench (pybind11)" ${_gw_python_default})
+if(GW_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "GW_BUILD_PYTHON needs pybind11 (Debian pybind11-dev, python3-dev)")
+  endif()
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(app/cli)
@@ -65,6 +93,10 @@ if(GW_BUILD_GUI)
   add_subdirectory(widgets)
   add_subdirectory(app/workbench)
 endif()
+if(GW_BUILD_PYTHON)
+  add_subdirectory(app/python)
+endif()
+include(cmake/GwInstall.cmake)
 if(GW_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

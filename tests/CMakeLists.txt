@@ -116,3 +116,21 @@ set_tests_properties(Structure.CoreIncludesCatchesViolation PROPERTIES
 
 # Issue 11's size limits: no file in app/, widgets/ or core/ over 400 lines, no function over 80 lines.
 add_test(NAME Style.Sizes COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/scripts/check-sizes.sh --strict app widgets core)
+
+# Install and package (cmake/GwInstall.cmake): the installed tree runs by itself, the .deb
+# holds the menu entry, icon and MIME type with dependencies from dpkg-shlibdeps.
+add_test(NAME Package.InstalledTreeRunsWithoutTheBuildTree
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          ${PROJECT_VERSION})
+add_test(NAME Package.DebHoldsTheDesktopEntryIconAndMimeType
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_VERSION})
+set_tests_properties(Package.InstalledTreeRunsWithoutTheBuildTree Package.DebHoldsTheDesktopEntryIconAndMimeType
+  PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# The Python bindings (app/python) with pytest, against the build's grasp-cli.
+if(GW_BUILD_PYTHON)
+  add_test(NAME Python.Bindings
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.Bindings PROPERTIES TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${GW_PYTHON_BUILD_DIR};GW_CLI=$<TARGET_FILE:grasp-cli>;GW_SOURCE_DIR=${PROJECT_SOURCE_DIR};GW_SHARED_DATA=${GW_SHARED_DATA};MPLBACKEND=Agg")
+endif()

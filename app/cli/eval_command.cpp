@@ -18,40 +18,10 @@
 #include "evaluation/grasp_evaluation.hpp"
 #include "grasp_json.hpp"
 #include "options.hpp"
+#include "result_json.hpp"
 
 namespace gw::cli {
 namespace {
-
-nlohmann::json rowJson(const ViewEvaluation& r) {
-  nlohmann::json top = nlohmann::json::array();
-  for (const GraspRectangle& g : r.top) top.push_back(rectangleJson(g));
-  return {
-      {"view", r.name},
-      {"success_top1", r.success_top1},
-      {"success_topk", r.success_topk},
-      {"iou", r.iou},
-      {"angle_error_deg", r.angle_error_deg},
-      {"segmentation_iou", r.segmentation_iou >= 0 ? nlohmann::json(r.segmentation_iou) : nlohmann::json()},
-      {"time_ms", r.time_ms},
-      {"predictions", r.predictions},
-      {"status", r.status},
-      {"message", r.message},
-      {"top", top}};
-}
-
-nlohmann::json summaryJson(const EvaluationSummary& s) {
-  auto opt = [](double v) { return v >= 0 ? nlohmann::json(v) : nlohmann::json(); };
-  return {{"views", s.views},
-          {"success_top1", s.success_top1},
-          {"success_topk", s.success_topk},
-          {"rate_top1", s.rate_top1},
-          {"rate_topk", s.rate_topk},
-          {"mean_iou", s.mean_iou},
-          {"failed_views", s.failed_views},
-          {"mean_segmentation_iou", opt(s.mean_segmentation_iou)},
-          {"min_segmentation_iou", opt(s.min_segmentation_iou)},
-          {"median_time_ms", s.median_time_ms}};
-}
 
 std::string csvText(const std::vector<ViewEvaluation>& rows) {
   std::ostringstream o;
@@ -137,10 +107,10 @@ void writeReports(const EvalCliOptions& o, const ParameterSet& set, const Evalua
                         {"input", enumName(eo.predictor.input)},
                         {"predictor", enumName(eo.predictor.predictor)},
                         {"top_k", eo.top_k},
-                        {"summary", summaryJson(sum)},
+                        {"summary", evaluationSummaryJson(sum)},
                         {"parameters", set.toJson()}};
     j["views"] = nlohmann::json::array();
-    for (const ViewEvaluation& r : rows) j["views"].push_back(rowJson(r));
+    for (const ViewEvaluation& r : rows) j["views"].push_back(viewEvaluationJson(r));
     writeOutput(o.json, j.dump(2) + "\n");
   }
   if (!o.csv.empty()) writeOutput(o.csv, csvText(rows));

@@ -6,6 +6,7 @@
 
 #include "command.hpp"
 #include "common/error.hpp"
+#include "common/install_layout.hpp"
 #ifdef GW_HAVE_DDS
 #include "middleware/dds_frame_source.hpp"
 #endif
@@ -29,6 +30,8 @@ int main(int argc, char** argv) {
       "(Recatala 2003) from the shell",
       "grasp-cli"};
   app.require_subcommand(1, 1);
+  app.set_version_flag("--version", std::string("grasp-cli ") + gw::versionString(),
+                       "print the version and exit");
   std::map<std::string, Runner> runners;
   for (const auto& [name, c] : registry()) runners[name] = c.define(*app.add_subcommand(name, c.help));
   if (argc < 2) {

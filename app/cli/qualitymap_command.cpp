@@ -17,6 +17,7 @@
 #include "grasp_json.hpp"
 #include "options.hpp"
 #include "perception/perception.hpp"
+#include "result_json.hpp"
 #include "simulation/simulated_world.hpp"
 
 namespace gw::cli {
@@ -40,44 +41,6 @@ cv::Mat loadInput(const std::string& path) {
     return world.renderCurrent().left;
   }
   return readImageFile(path, ImageReadMode::Gray8);  // names the file and the problem; GIF too
-}
-
-nlohmann::json mapJson(const QualityMap& m, const ObjectDescription& obj, const GraspParams& gp) {
-  using nlohmann::json;
-  json j;
-  j["step"] = m.step;
-  j["samples"] = m.samples.size();
-  j["admissible_points"] = m.admissible_points;
-  j["pairs_evaluated"] = m.pairs_evaluated;
-  json blocks = json::array();
-  for (const QualityMapBlock& b : m.blocks)
-    blocks.push_back({{"contour", b.contour}, {"first_sample", b.first_sample}, {"samples", b.samples}});
-  j["blocks"] = blocks;
-  std::map<std::string, long> counts;
-  for (int r = 0; r < m.label.rows; ++r)
-    for (int c = r + 1; c < m.label.cols; ++c) ++counts[name(static_cast<PairLabel>(m.label(r, c)))];
-  j["sampled_pairs_by_label"] = counts;
-  if (m.optimum.found) {
-    const Grasp g = makeGrasp(obj, m.optimum.p1, m.optimum.p2, gp);
-    j["optimum"] = graspJson(g, gp);
-  } else {
-    j["optimum"] = nullptr;
-  }
-  const Grasp* s = m.search.selectedGrasp();
-  j["search"] = {{"status", name(m.search.status)},
-                 {"grasps", m.search.grasps.size()},
-                 {"selected", s ? graspJson(*s, gp) : json(nullptr)}};
-  const double ratio = m.qualityRatio();
-  j["quality_ratio"] = std::isfinite(ratio) ? json(ratio) : json(nullptr);
-  if (m.optimum.found) {
-    const SearchMissDiagnosis d = diagnoseSearchMiss(m, obj);
-    j["search_miss"] = {{"cause", name(d.cause)}, {"region1", d.region1}, {"region2", d.region2}};
-    if (d.cause == SearchMiss::RefinementMissed) j["search_miss"]["refined_quality"] = d.refined_quality;
-  }
-  j["exhaustive_ms"] = m.exhaustive_ms;
-  j["search_ms"] = m.search_ms;
-  j["time_ratio"] = m.search_ms > 0 ? json(m.exhaustive_ms / m.search_ms) : json(nullptr);
-  return j;
 }
 
 int runQualityMap(const QualityMapOptionsCli& opt) {
@@ -109,7 +72,7 @@ int runQualityMap(const QualityMapOptionsCli& opt) {
   QualityMapOptions mo;
   mo.max_samples = static_cast<int>(opt.max_samples);
   const QualityMap m = computeQualityMap(*obj, gp, mo);
-  nlohmann::json j = mapJson(m, *obj, gp);
+  nlohmann::json j = qualityMapJson(m, *obj, gp);
   j["file"] = path;
   if (!opt.json.empty()) writeOutput(opt.json, j.dump(2) + "\n");
   if (!opt.png.empty()) {

@@ -15,9 +15,7 @@
 #include "common/error.hpp"
 #include "grasp_json.hpp"
 #include "options.hpp"
-#include "perception/perception.hpp"
-#include "sources/open_source.hpp"
-#include "tracking/grasp_tracker.hpp"
+#include "track_run.hpp"
 
 namespace gw::cli {
 namespace {
@@ -45,46 +43,6 @@ struct TrackOptions {
   std::unique_ptr<ParameterOptions> params;
 };
 
-ParameterSet trackParameters() {
-  ParameterSet set = perceptionGraspParameters();
-  set.add(TrackingParams::specs());
-  return set;
-}
-
-/// --method: the translation method (and homography reference) of the tracker.
-void applyMethod(ParameterSet& set, const std::string& method) {
-  if (method == "moments" || method == "bspline") {
-    set.set("translation_method", method);
-  } else if (method == "homography-first" || method == "homography-previous") {
-    set.set("translation_method", std::string("homography"));
-    set.set("homography_reference", std::string(method == "homography-first" ? "first" : "previous"));
-  } else {
-    throw UsageError("--method expects moments, bspline, homography-first or homography-previous, got '" +
-                     method + "'");
-  }
-}
-
-/// External grasp tracking of one frame (left -> right image), into the frame's JSON row.
-template <class Frame, class Translator>
-void trackRight(const Frame& frame, const TrackingResult& r, const PerceptionParams& pp,
-                const GraspParams& gp, const TrackingParams& tp, const Translator& external, bool quiet,
-                nlohmann::json& j) {
-  ExternalTrackingResult e;
-  if (frame.stereo()) {
-    const PerceptionResult per = perceive(frame.right, pp);
-    const ObjectDescription* obj = per.selectedObject();
-    e = trackExternal(r, obj ? *obj : ObjectDescription{}, external, gp, tp.grasp_tolerance);
-  } else {
-    e.message = "lost: no right image";
-  }
-  j["right_status"] = name(e.status);
-  j["right"] = e.has_grasp ? graspJson(e.grasp, gp) : nlohmann::json(nullptr);
-  j["right_message"] = e.message;
-  if (!quiet)
-    std::cout << "  right " << (e.has_grasp ? graspLine(e.grasp) : e.message) << "  [" << name(e.status)
-              << "]\n";
-}
-
 int runTrack(const TrackOptions& opt) {
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   if (opt.params->listRequested()) {
@@ -98,53 +56,25 @@ int runTrack(const TrackOptions& opt) {
   const std::string spec = opt.source.empty() ? opt.inputs[0] : opt.source;
   ParameterSet set = trackParameters();
   opt.params->apply(set);
-  applyMethod(set, opt.method);
+  applyTrackMethod(set, opt.method);
   const long max_frames = opt.frames;
   if (opt.frames_given && max_frames < 1) throw UsageError("--frames expects an integer >= 1");
 
-  auto source = openSource(spec);
-  const bool stereo = opt.stereo;
-  if (stereo && !source->isStereo())
-    throw InputError(spec, "--stereo needs a stereo source (no right images)");
-  const long limit = max_frames > 0 ? max_frames : (source->frameCount() >= 0 ? source->frameCount() : 20);
-
-  const PerceptionParams pp = PerceptionParams::fromParameters(set);
-  const GraspParams gp = GraspParams::fromParameters(set);
-  const TrackingParams tp = TrackingParams::fromParameters(set);
-  GraspTracker tracker(tp, gp);
-  const auto external = makeTranslator(tp);
   const bool quiet = opt.quiet || opt.json == "-";
-
-  nlohmann::json frames = nlohmann::json::array();
   std::map<std::string, int> counts;
-  for (long f = 0; f < limit; ++f) {
-    auto frame = source->next();
-    if (!frame) break;
-    nlohmann::json j;
-    j["frame"] = frame->index;
-    TrackingResult r;
-    if (!frame->usable()) {
-      r = tracker.update(ObjectDescription{});
-      r.message =
-          "unusable frame: " + (frame->errors.empty() ? std::string("no image") : frame->errors.front());
-    } else {
-      const PerceptionResult per = perceive(frame->left, pp);
-      const ObjectDescription* obj = per.selectedObject();
-      r = tracker.update(obj ? *obj : ObjectDescription{});
-      if (!obj) r.message = "lost: " + per.message;
-    }
+  const nlohmann::json frames = trackSequence(spec, set, max_frames, opt.stereo, [&](const TrackedFrame& f) {
+    const TrackingResult& r = f.left;
     ++counts[name(r.status)];
-    j["status"] = name(r.status);
-    j["message"] = r.message;
-    j["searched"] = r.searched;
-    j["window_entry"] = r.window_entry_id;
-    j["left"] = r.has_grasp ? graspJson(r.grasp, gp) : nlohmann::json(nullptr);
-    if (!quiet)
-      std::cout << "frame " << frame->index << ": " << name(r.status) << (r.searched ? " (searched)" : "")
-                << "\n  left  " << (r.has_grasp ? graspLine(r.grasp) : r.message) << "\n";
-    if (stereo) trackRight(*frame, r, pp, gp, tp, *external, quiet, j);
-    frames.push_back(j);
-  }
+    if (!quiet) {
+      std::cout << "frame " << f.row["frame"].get<long>() << ": " << name(r.status)
+                << (r.searched ? " (searched)" : "") << "\n  left  "
+                << (r.has_grasp ? graspLine(r.grasp) : r.message) << "\n";
+      if (f.right)
+        std::cout << "  right " << (f.right->has_grasp ? graspLine(f.right->grasp) : f.right->message)
+                  << "  [" << name(f.right->status) << "]\n";
+    }
+    return true;
+  });
   if (!opt.json.empty()) writeOutput(opt.json, frames.dump(2) + "\n");
   if (!quiet) {
     std::cout << frames.size() << " frames:";

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "common/install_layout.hpp"
 #include "middleware/robot_server.hpp"
 #include "middleware/robot_topics.hpp"
 
@@ -26,6 +27,7 @@ const char* kUsage =
     "usage: grasp-robot SCENE.json [--ns /robot1] [--no-camera] [--lockstep] [--watchdog SECONDS]\n"
     "                   [--frames N] [--domain ID] [--wait-peer SECONDS]\n"
     "                   [--lockstep-wait SECONDS]\n"
+    "       grasp-robot --help | --version\n"
     "  Subscribes <ns>/cmd_vel (geometry_msgs/TwistStamped), publishes <ns>/pose, <ns>/status and\n"
     "  <ns>/left/image_raw, <ns>/right/image_raw. Domain: --domain, else ROS_DOMAIN_ID, else 0.\n"
     "  Loopback only (samples/cyclonedds-local.xml) unless CYCLONEDDS_URI is set.\n";
@@ -39,6 +41,7 @@ double number(const std::string& opt, const std::string& v) {
 
 struct Args {
   std::string scene;
+  bool help = false, version = false;
   gw::dds::RobotServerOptions opt;
   int domain = -1;
 };
@@ -51,7 +54,11 @@ Args parse(int argc, char** argv) {
       if (i + 1 >= v.size()) throw UsageError(v[i] + " needs a value");
       return v[++i];
     };
-    if (v[i] == "--ns")
+    if (v[i] == "--help" || v[i] == "-h")
+      a.help = true;
+    else if (v[i] == "--version")
+      a.version = true;
+    else if (v[i] == "--ns")
       a.opt.ns = value();
     else if (v[i] == "--no-camera")
       a.opt.camera = false;
@@ -74,6 +81,7 @@ Args parse(int argc, char** argv) {
     else
       throw UsageError("expected one scene file, got also '" + v[i] + "'");
   }
+  if (a.help || a.version) return a;
   if (a.scene.empty()) throw UsageError("expected a scene file");
   if (!(a.opt.watchdog_s > 0)) throw UsageError("--watchdog must be > 0 s");
   if (!(a.opt.lockstep_wait_s > 0)) throw UsageError("--lockstep-wait must be > 0 s");
@@ -85,6 +93,10 @@ Args parse(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     const Args a = parse(argc, argv);
+    if (a.help || a.version) {
+      std::cout << (a.help ? std::string(kUsage) : std::string("grasp-robot ") + gw::versionString() + "\n");
+      return 0;
+    }
     const std::string config = gw::dds::useLocalConfigUnlessSet();
     const int domain = a.domain >= 0 ? a.domain : gw::dds::rosDomainId();
     const gw::dds::RobotTopics t = gw::dds::RobotTopics::forNamespace(a.opt.ns);

@@ -11,9 +11,8 @@ target_compile_options(gw_workbench_lib PRIVATE -Wall -Wextra)
 add_executable(grasp-workbench main.cpp)
 target_link_libraries(grasp-workbench PRIVATE gw_workbench_lib)
 target_compile_options(grasp-workbench PRIVATE -Wall -Wextra)
-target_compile_definitions(grasp-workbench PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_compile_definitions(gw_workbench_lib PUBLIC GW_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
-  GW_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+# Samples and resources are found relative to the program (core/common/install_layout.hpp).
+install(TARGETS grasp-workbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 # A header added later (found by the glob) must re-run AUTOMOC in an existing build dir.
 set_property(TARGET gw_workbench_lib APPEND PROPERTY AUTOGEN_TARGET_DEPENDS ${_a_srcs})
 if(GW_HAVE_DDS)  # dds: frame sources, Robot > DDS (core/middleware)

@@ -9,6 +9,7 @@
 #include <QVBoxLayout>
 
 #include "common/error.hpp"
+#include "common/install_layout.hpp"
 #include "grasp/pair_inspection.hpp"
 #include "session.hpp"
 #include "source_spec.hpp"
@@ -93,7 +94,7 @@ std::vector<DemoStep> loadDemoSteps(const QString& path) {
 QString defaultDemoPath() {
   const QString env = qEnvironmentVariable("GW_GUIDED_DEMO");
   if (!env.isEmpty()) return env;
-  const QString src = QStringLiteral(GW_RESOURCES_DIR "/guided_demo.json");
+  const QString src = QString::fromStdString(gw::resourcesDir()) + "/guided_demo.json";
   return QFile::exists(src) ? src : QStringLiteral(":/gw/guided_demo.json");
 }
 
@@ -144,7 +145,7 @@ void GuidedDemoDialog::goTo(int index) {
 void GuidedDemoDialog::apply(const DemoStep& s) {
   if (!s.scene.isEmpty()) {
     const QString path =
-        QDir::isAbsolutePath(s.scene) ? s.scene : QStringLiteral(GW_SAMPLES_DIR "/") + s.scene;
+        QDir::isAbsolutePath(s.scene) ? s.scene : QString::fromStdString(gw::samplesDir()) + "/" + s.scene;
     if (session_->source().path != path) session_->openSource(SourceSpec::guess(path));
   }
   for (const auto& [k, v] : s.parameters.items()) {

@@ -42,8 +42,8 @@ struct DemoStep {
 std::vector<DemoStep> parseDemoSteps(const nlohmann::json& json, const QString& path);
 /// Reads and parses the file (":/" resource paths too); InputError for unreadable or malformed files.
 std::vector<DemoStep> loadDemoSteps(const QString& path);
-/// The steps file: $GW_GUIDED_DEMO, else resources/guided_demo.json of the source tree, else the resource
-/// copy.
+/// The steps file: $GW_GUIDED_DEMO, else resources/guided_demo.json of the data folder (the source tree's
+/// in a build tree, common/install_layout.hpp), else the resource copy.
 QString defaultDemoPath();
 
 /// Non-modal dialog stepping through the demo; each step is applied through the

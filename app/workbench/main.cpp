@@ -34,6 +34,7 @@
 #include <stdexcept>
 
 #include "benchmark_dock.hpp"
+#include "common/install_layout.hpp"
 #include "cpu_time.hpp"
 #include "docks.hpp"
 #include "guided_demo.hpp"
@@ -201,7 +202,7 @@ void useTemporarySettings() {
 void setIdentity() {
   QApplication::setApplicationName("Grasp Workbench");
   QApplication::setOrganizationName("GraspWorkbench");
-  QApplication::setApplicationVersion("0.1.0");
+  QApplication::setApplicationVersion(gw::versionString());
 }
 
 }  // namespace
@@ -252,7 +253,7 @@ int main(int argc, char** argv) {
   if (!applyRobotOptions(cli, robot_opt, robot_ns_opt, robot_stale_opt, session)) return 2;
   const QStringList args = cli.positionalArguments();
   if (args.isEmpty())
-    w.actions()->openPath(QString(GW_SAMPLES_DIR) + "/scenes/default.json");
+    w.actions()->openPath(QString::fromStdString(gw::samplesDir()) + "/scenes/default.json");
   else
     w.actions()->openPath(args.front());
   if (cli.isSet(layer_opt)) showLayers(w, cli.value(layer_opt));

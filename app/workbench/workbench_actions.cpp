@@ -8,6 +8,7 @@
 #include <QMessageBox>
 
 #include "common/error.hpp"
+#include "common/install_layout.hpp"
 #include "guided_demo.hpp"
 #include "landmark_wizard.hpp"
 #include "main_window.hpp"
@@ -51,7 +52,8 @@ void WorkbenchActions::buildFileMenu(QMenuBar* bar) {
     if (!p.isEmpty()) openPath(p);
   });
   file->addAction(tr("Open simulated &scene..."), this, [this] {
-    const QString p = askOpen(tr("Open scene"), QString(GW_SAMPLES_DIR) + "/scenes", tr("Scenes (*.json)"));
+    const QString p = askOpen(tr("Open scene"), QString::fromStdString(gw::samplesDir()) + "/scenes",
+                              tr("Scenes (*.json)"));
     if (!p.isEmpty()) openPath(p);
   });
   file->addAction(tr("Open &camera..."), this, [this] {
@@ -86,7 +88,8 @@ void WorkbenchActions::buildSessionActions(QMenu* file) {
   });
   file->addSeparator();
   file->addAction(tr("&Load parameters..."), this, [this] {
-    const QString p = askOpen(tr("Load parameters"), QString(GW_SAMPLES_DIR), tr("Parameters (*.json)"));
+    const QString p =
+        askOpen(tr("Load parameters"), QString::fromStdString(gw::samplesDir()), tr("Parameters (*.json)"));
     if (!p.isEmpty()) session_->loadParameterFile(p);
   });
   file->addAction(tr("Save &parameters..."), this, [this] {

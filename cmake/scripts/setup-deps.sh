@@ -8,7 +8,10 @@ PKGS=(cmake ninja-build g++ ccache pkg-config
       libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libvisp-dev
       libgif-dev xvfb xauth clang-format
       cyclonedds-dev cyclonedds-tools libfastcdr-dev  # core/middleware (DDS), its golden-bytes test
-      clang libclang-rt-14-dev)  # sanitizer build and libFuzzer targets
+      clang libclang-rt-14-dev  # sanitizer build and libFuzzer targets
+      dpkg-dev fakeroot file binutils help2man desktop-file-utils  # cpack -G DEB (dpkg-shlibdeps), man pages
+      python3-dev pybind11-dev python3-pybind11 python3-numpy  # the Python module (app/python)
+      python3-pytest python3-matplotlib)  # its tests (tests/python), samples/python/tour.py
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

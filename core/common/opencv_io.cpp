@@ -1,45 +1,30 @@
 #include "common/opencv_io.hpp"
 
 #include <dlfcn.h>
-#include <unistd.h>
 
 #include <atomic>
-#include <cstdlib>
 #include <filesystem>
 #include <mutex>
 
 #include "common/error.hpp"
+#include "common/install_layout.hpp"
 #include "common/plugins/opencv_io_plugin.hpp"
-
-#ifndef GW_PLUGIN_DIR_DEFAULT
-#define GW_PLUGIN_DIR_DEFAULT ""
-#endif
 
 namespace gw {
 namespace {
 
-std::string executableDir() {
-  std::error_code ec;
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string() : exe.parent_path().string();
-}
-
-/// dlopen()s `file` from the plugin folders (see the header); "" and the
-/// reasons when none has it.
+/// dlopen()s `file` from pluginDir() (common/install_layout.hpp); nullptr and the reason
+/// when it cannot.
 void* openPlugin(const std::string& file, std::string& problem) {
-  std::vector<std::string> dirs;
-  if (const char* env = std::getenv("GW_PLUGIN_DIR"); env && *env) dirs.emplace_back(env);
-  dirs.push_back(executableDir());
-  dirs.emplace_back(GW_PLUGIN_DIR_DEFAULT);
-  for (const std::string& d : dirs) {
-    if (d.empty()) continue;
-    const std::string path = (std::filesystem::path(d) / file).string();
-    if (!std::filesystem::exists(path)) continue;
-    if (void* h = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) return h;
-    problem += std::string(" ") + ::dlerror() + ";";
+  const std::string dir = pluginDir();
+  if (dir.empty()) {
+    problem = "cannot load the OpenCV I/O plugin " + file + ": no share/grasp-workbench beside the program " +
+              binaryDir() + " or up to four folders above it, and GW_PLUGIN_DIR is not set";
+    return nullptr;
   }
-  problem = "cannot load the OpenCV I/O plugin " + file + " (looked in $GW_PLUGIN_DIR, beside the program, " +
-            GW_PLUGIN_DIR_DEFAULT + ")" + problem;
+  const std::string path = (std::filesystem::path(dir) / file).string();
+  if (void* h = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) return h;
+  problem = "cannot load the OpenCV I/O plugin " + path + ": " + ::dlerror();
   return nullptr;
 }
 

@@ -8,8 +8,9 @@
 // loads neither; reading images loads imgcodecs only; videos and cameras load
 // videoio only.
 //
-// The plugins are looked for in $GW_PLUGIN_DIR, then beside the running
-// executable, then in the build's plugin folder (GW_PLUGIN_DIR_DEFAULT).
+// The plugins are loaded from pluginDir() (common/install_layout.hpp): $GW_PLUGIN_DIR,
+// else lib/grasp-workbench/plugins under the prefix the program runs from (installed or
+// build tree), found relative to the program itself.
 #include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>  // the class only: every member used is virtual (no link)

@@ -1,0 +1,37 @@
+// The native part of the Python package grasp_workbench (app/python/grasp_workbench): the
+// functions return the CLI's JSON documents as dicts; the package turns them into typed,
+// picklable records (grasp_workbench/results.py).
+#include <pybind11/pybind11.h>
+
+#include <opencv2/core/utils/logger.hpp>
+
+#include "common/image_file.hpp"
+#include "common/install_layout.hpp"
+#include "image_calls.hpp"
+#include "numpy_image.hpp"
+#include "py_support.hpp"
+#include "run_calls.hpp"
+
+namespace py = pybind11;
+
+PYBIND11_MODULE(_native, m) {
+  m.doc() = "Grasp Workbench native module (use the package grasp_workbench)";
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  (void)gw::binaryDir();  // pinned now: the module's path may be relative to the working folder
+  gw::python::registerErrors(m);
+  m.attr("__version__") = gw::versionString();
+  m.def(
+      "read_image",
+      [](const std::string& path, bool gray) {
+        cv::Mat image;
+        {
+          py::gil_scoped_release release;
+          image = gw::readImageFile(path, gray ? gw::ImageReadMode::Gray8 : gw::ImageReadMode::Unchanged);
+        }
+        return gw::python::arrayFromMat(image);
+      },
+      py::arg("path"), py::arg("gray") = false);
+  m.def("data_dir", [] { return gw::dataDir(); });
+  gw::python::bindImageCalls(m);
+  gw::python::bindRunCalls(m);
+}

@@ -1,0 +1,31 @@
+#pragma once
+// The Python module's sequence functions: tracking along a sequence (grasp-cli track),
+// the grasp benchmark (grasp-cli eval) and the closed loop on a simulated scene
+// (grasp-cli servo), each run off the GIL and stoppable with Ctrl-C between frames/views.
+#include <pybind11/pybind11.h>
+
+namespace gw::python {
+
+/// grasp-cli track's rows (cli::trackSequence) for `spec` with --method `method`.
+pybind11::list trackRows(const std::string& spec, const std::string& method, const pybind11::object& params,
+                         long frames, bool stereo);
+
+/// grasp-cli eval --json's document: {dataset, format, input, predictor, top_k, summary,
+/// parameters, views}.
+pybind11::dict evaluateDataset(const std::string& dataset, const std::string& input, int top_k,
+                               const pybind11::object& params, const std::string& predictor, int jobs);
+
+/// The in-process loop of grasp-cli servo: at most `frames` frames, ended after 50 frames
+/// stopped in a row. {"scene", "dof", "lambda_per_s", "frames", "state", "reason",
+/// "reason_text", "converged", "pixel_error_px", "error_norm", "position_error_m",
+/// "yaw_error_deg", "grasp_searches", "csv" (core/pipeline/frame_csv.hpp's text)}.
+/// `seed` >= 0 replaces the scene's sensor-noise seed; `dof` "" keeps the parameters' value.
+pybind11::dict servoRun(const std::string& scene_path, const std::string& dof, long frames, long seed,
+                        const pybind11::object& params);
+
+/// The parameter names and defaults of each kind: "search", "track", "servo".
+pybind11::dict defaultParameters(const std::string& kind);
+
+void bindRunCalls(pybind11::module_& m);
+
+}  // namespace gw::python

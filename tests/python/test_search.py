@@ -1,0 +1,146 @@
+"""grasp_workbench.search / perceive / quality_map against grasp-cli on the sample images."""
+import pickle
+
+import numpy as np
+import pytest
+
+import grasp_workbench as gw
+from conftest import SAMPLE_IMAGES
+
+assert len(SAMPLE_IMAGES) >= 4, SAMPLE_IMAGES
+
+
+def approx_equal(a, b):
+    """Equal JSON-like values, floats to 1e-9 relative (both sides print the same doubles)."""
+    if isinstance(a, float) or isinstance(b, float):
+        return a == pytest.approx(b, rel=1e-9, abs=1e-12)
+    if isinstance(a, (list, tuple)):
+        return len(a) == len(b) and all(approx_equal(x, y) for x, y in zip(a, b))
+    if isinstance(a, dict):
+        return a.keys() == b.keys() and all(approx_equal(a[k], b[k]) for k in a)
+    return a == b
+
+
+@pytest.mark.parametrize("image", SAMPLE_IMAGES, ids=lambda p: p.name)
+def test_the_selected_grasp_is_grasp_cli_searchs(cli, image):
+    want = cli.json("search", image, "--json", "-")
+    got = gw.search(image)
+    assert got.status == want["status"] and got.grasp_status == want["grasp_status"]
+    assert got.selected == want["selected"]
+    assert got.grasps_total == want["grasps_total"]
+    if want["selected"] is None:
+        assert got.selected_grasp is None
+        return
+    w = want["grasps"][want["selected"]]
+    g = got.selected_grasp
+    for key in w:  # every key of the CLI's grasp, with its value
+        value = getattr(g, key)
+        if key in ("quality_terms", "rectangle"):
+            value = vars(value)
+        elif key == "failed":
+            value = [vars(c) for c in value]
+        assert approx_equal(value, w[key]), key
+    assert approx_equal(got.parameters, want["parameters"])
+
+
+def test_an_array_an_array_view_and_a_file_give_the_same_search():
+    path = next(p for p in SAMPLE_IMAGES if p.suffix == ".jpg")
+    image = gw.read_image(path)
+    assert image.dtype == np.uint8 and image.ndim == 3 and image.shape[2] == 3
+    padded = np.zeros((image.shape[0], image.shape[1] + 7, 3), np.uint8)
+    padded[:, 3:3 + image.shape[1]] = image
+    view = padded[:, 3:3 + image.shape[1]]  # rows of contiguous pixels, longer row stride: shared
+    reversed_copy = np.ascontiguousarray(image[:, ::-1])[:, ::-1]  # negative strides: copied
+    results = [gw.search(x) for x in (path, image, view, reversed_copy)]
+    assert results[0].file == str(path) and results[1].file is None
+    for r in results[1:]:
+        assert r.selected == results[0].selected
+        assert r.selected_grasp.p1 == results[0].selected_grasp.p1
+        assert r.selected_grasp.quality == results[0].selected_grasp.quality
+
+
+def test_a_perception_searched_later_equals_one_search():
+    path = SAMPLE_IMAGES[0]
+    per = gw.perceive(path)
+    assert per.status == "ok" and per.mask.dtype == np.uint8 and per.mask.shape == gw.read_image(path).shape[:2]
+    assert len(per.contours_px) == len(per.selected_object["contours"])
+    for c, meta in zip(per.contours_px, per.selected_object["contours"]):
+        assert c.shape == (meta["points"], 2)
+    a, b = gw.search(per), gw.search(path)
+    assert a.selected == b.selected and a.selected_grasp == b.selected_grasp
+    assert len(a.curvature_deg) == len(a.contours_px)
+    assert len(a.curvature_deg[0]) == len(a.contours_px[0]) > 0  # the outer contour
+    assert all(len(k) in (0, len(c)) for k, c in zip(a.curvature_deg, a.contours_px))
+
+
+def test_a_bad_parameter_raises_value_error_with_the_clis_message(cli):
+    image = SAMPLE_IMAGES[0]
+    r = cli(("search"), image, "--param", "alpha_deg=500", check=False)
+    assert r.returncode == 2
+    message = r.stderr.strip().removeprefix("grasp-cli search: ")
+    with pytest.raises(ValueError) as e:
+        gw.search(image, {"alpha_deg": 500})
+    assert str(e.value) == message
+    r = cli("search", image, "--param", "threshold_method=sideways", check=False)
+    with pytest.raises(ValueError) as e:
+        gw.search(image, {"threshold_method": "sideways"})
+    assert str(e.value) == r.stderr.strip().removeprefix("grasp-cli search: ")
+    with pytest.raises(ValueError, match="unknown parameter 'no_such_parameter'"):
+        gw.perceive(image, {"no_such_parameter": 1})
+    with pytest.raises(TypeError):
+        gw.search(image, {"alpha_deg": [1, 2]})
+
+
+def test_parameters_are_applied_as_the_clis(cli):
+    image = SAMPLE_IMAGES[0]
+    want = cli.json("search", image, "--json", "-", "--param", "alpha_deg=170", "--param", "use_holes=false")
+    got = gw.search(image, {"alpha_deg": 170, "use_holes": False})
+    assert got.parameters["alpha_deg"] == 170 and got.parameters["use_holes"] is False
+    assert got.selected == want["selected"] and got.grasps_total == want["grasps_total"]
+    assert set(gw.parameters()) == set(want["parameters"])
+
+
+def test_an_unreadable_image_raises_os_error_naming_the_file(tmp_path):
+    missing = tmp_path / "missing.png"
+    with pytest.raises(OSError) as e:
+        gw.search(missing)
+    assert str(missing) in str(e.value) and e.value.filename == str(missing)
+    junk = tmp_path / "junk.png"
+    junk.write_bytes(b"not an image at all")
+    with pytest.raises(OSError) as e:
+        gw.read_image(junk)
+    assert str(junk) in str(e.value)
+    with pytest.raises(TypeError):
+        gw.search(np.zeros((10, 10), np.float32))
+    with pytest.raises(ValueError):
+        gw.search(np.zeros((10, 10, 4), np.uint8))
+
+
+def test_results_survive_pickling():
+    r = gw.search(SAMPLE_IMAGES[0])
+    back = pickle.loads(pickle.dumps(r))
+    assert back.selected_grasp == r.selected_grasp and back.grasps == r.grasps
+    assert all(np.array_equal(x, y) for x, y in zip(back.curvature_deg, r.curvature_deg))
+    per = gw.perceive(SAMPLE_IMAGES[0])
+    per_back = pickle.loads(pickle.dumps(per))
+    assert np.array_equal(per_back.mask, per.mask)
+    assert gw.search(per_back).selected_grasp == gw.search(per).selected_grasp
+
+
+def test_the_quality_map_is_grasp_cli_qualitymaps(cli):
+    image = next(p for p in SAMPLE_IMAGES if p.name == "horse.png")
+    want = cli.json("qualitymap", image, "--json", "-", "--max-samples", 60)
+    got = gw.quality_map(image, max_samples=60)
+    assert got.samples == want["samples"] == got.quality.shape[0]
+    assert got.pairs_evaluated == want["pairs_evaluated"]
+    assert got.optimum.quality == pytest.approx(want["optimum"]["quality"], rel=1e-12)
+    assert got.optimum.p1 == want["optimum"]["p1"]
+    assert got.map_image.ndim == 3
+    assert pickle.loads(pickle.dumps(got)).optimum == got.optimum
+
+
+def test_search_of_a_perception_refuses_perception_parameters():
+    per = gw.perceive(SAMPLE_IMAGES[0])
+    with pytest.raises(ValueError, match="smoothing_sigma_px is a perception parameter"):
+        gw.search(per, {"smoothing_sigma_px": 2.0})
+    assert gw.search(per, {"alpha_deg": 170}).parameters["alpha_deg"] == 170
