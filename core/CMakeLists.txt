@@ -1,6 +1,7 @@
 # One folder per pipeline stage; each builds the static library gw::<stage>.
 # Order matters only for dependencies.
 add_subdirectory(common)
+add_subdirectory(security)  # DDS Security keystores (OpenSSL)
 add_subdirectory(camera)
 add_subdirectory(architecture)
 add_subdirectory(perception)
@@ -27,4 +28,4 @@ endif()
 add_library(gw_core INTERFACE)
 add_library(gw::core ALIAS gw_core)
 target_link_libraries(gw_core INTERFACE gw::evaluation gw::pipeline gw::simulation gw::sources gw::tracking
-  gw::target gw::control gw::polygon gw::bspline gw::grasp gw::perception gw::camera gw::architecture gw::common)
+  gw::target gw::control gw::polygon gw::bspline gw::grasp gw::perception gw::camera gw::architecture gw::security gw::common)

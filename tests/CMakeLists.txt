@@ -19,6 +19,7 @@ target_precompile_headers(gw_test_support PRIVATE
   <nlohmann/json.hpp> <gtest/gtest.h>)
 
 gw_test_folder(common LIBS gw::common gw::camera)
+gw_test_folder(security LIBS gw::security)
 gw_test_folder(architecture LIBS gw::architecture)
 gw_test_folder(perception LIBS gw::perception gw::sources)  # sources: the image loader
 gw_test_folder(grasp LIBS gw::grasp)

@@ -8,6 +8,7 @@ PKGS=(cmake ninja-build g++ ccache pkg-config
       libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libvisp-dev
       libgif-dev xvfb xauth clang-format
       cyclonedds-dev cyclonedds-tools libfastcdr-dev  # core/middleware (DDS), its golden-bytes test
+      libssl-dev  # core/security: keys, certificates, S/MIME (DDS Security, libddsc0debian's plugins)
       clang libclang-rt-14-dev)  # sanitizer build and libFuzzer targets
 missing=()
 for p in "${PKGS[@]}"; do

@@ -37,7 +37,7 @@ std::string errnoText() { return std::strerror(errno); }
 
 }  // namespace
 
-void writeFileAtomic(const std::string& path, const std::string& content) {
+void writeFileAtomic(const std::string& path, const std::string& content, int mode) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
@@ -45,8 +45,9 @@ void writeFileAtomic(const std::string& path, const std::string& content) {
   const fs::path tmp = dir / (target.filename().string() + ".tmp" + std::to_string(rd()));
   // A replaced file keeps its permissions; a new one gets 0666 & ~umask (as std::ofstream would).
   struct stat st {};
-  const mode_t mode = ::stat(path.c_str(), &st) == 0 ? (st.st_mode & 07777) : 0666;
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, mode);
+  const mode_t keep = ::stat(path.c_str(), &st) == 0 ? (st.st_mode & 07777) : 0666;
+  const mode_t new_mode = mode >= 0 ? static_cast<mode_t>(mode) : keep;
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, new_mode);
   if (fd < 0) throw InputError(path, "cannot open for writing: " + errnoText());
   auto fail = [&](const std::string& what) {
     const std::string why = what + ": " + errnoText();
@@ -54,6 +55,7 @@ void writeFileAtomic(const std::string& path, const std::string& content) {
     ::unlink(tmp.c_str());
     throw InputError(path, why);
   };
+  if (mode >= 0 && ::fchmod(fd, new_mode) != 0) fail("cannot set its permissions");  // umask aside
   if (!writeAll(fd, content)) fail("write failed (disk full?)");
   // The data reaches the disk before the rename makes it visible: a power cut
   // leaves the complete old file or the complete new one, never an empty one.

@@ -11,9 +11,11 @@ namespace gw {
 /// same folder is written and fsync'ed, renamed over `path`, then the folder is
 /// fsync'ed. A kill or a power cut at any moment leaves either the complete old
 /// file or the complete new one (a killed writer may leave a stray
-/// "<name>.tmp<N>" beside it). A replaced file keeps its permissions. Throws
-/// InputError naming the file on failure (the temporary file is removed).
-void writeFileAtomic(const std::string& path, const std::string& content);
+/// "<name>.tmp<N>" beside it). A replaced file keeps its permissions, unless `mode` is
+/// given (e.g. 0600 for a private key): then the temporary file is created with exactly
+/// that mode before any byte is written, so the content is never readable by others.
+/// Throws InputError naming the file on failure (the temporary file is removed).
+void writeFileAtomic(const std::string& path, const std::string& content, int mode = -1);
 
 /// Reads a whole file; InputError if missing or unreadable.
 std::string readTextFile(const std::string& path);

@@ -1,0 +1,99 @@
+#include "security/credentials.hpp"
+
+#include <openssl/pem.h>
+
+#include <filesystem>
+
+#include "common/error.hpp"
+#include "common/file_io.hpp"
+#include "security/keystore.hpp"
+#include "security/pki.hpp"
+
+namespace gw::sec {
+namespace {
+
+namespace fs = std::filesystem;
+
+X509Ptr readCert(const std::string& path) { return parseCertificatePem(readTextFile(path), path); }
+
+StorePtr storeOf(X509* ca) {
+  StorePtr s(X509_STORE_new());
+  if (!s || !X509_STORE_add_cert(s.get(), ca))
+    throw Error("cannot build a certificate store: " + opensslErrors());
+  return s;
+}
+
+/// X.509 path validation of `cert` against `ca` now; the reason when it fails.
+void verifyIdentity(X509* cert, const std::string& cert_path, X509* ca, const std::string& ca_path) {
+  StorePtr store = storeOf(ca);
+  StoreCtxPtr ctx(X509_STORE_CTX_new());
+  if (!ctx || !X509_STORE_CTX_init(ctx.get(), store.get(), cert, nullptr))
+    throw Error("cannot verify a certificate: " + opensslErrors());
+  if (X509_verify_cert(ctx.get()) == 1) return;
+  const int err = X509_STORE_CTX_get_error(ctx.get());
+  std::string why = X509_verify_cert_error_string(err);
+  if (err == X509_V_ERR_CERT_HAS_EXPIRED)
+    why = "expired on " + isoTime(X509_get0_notAfter(cert)) + " UTC";
+  else if (err == X509_V_ERR_CERT_NOT_YET_VALID)
+    why = "not valid before " + isoTime(X509_get0_notBefore(cert)) + " UTC";
+  else if (err == X509_V_ERR_UNABLE_TO_GET_ISSUER_CERT_LOCALLY || err == X509_V_ERR_CERT_SIGNATURE_FAILURE)
+    why = "not signed by the identity CA " + ca_path + " (" + why + ")";
+  throw InputError(cert_path, "certificate refused: " + why);
+}
+
+}  // namespace
+
+EnclaveFiles enclaveFiles(const std::string& keystore, const std::string& enclave_path) {
+  EnclaveFiles f;
+  f.dir = enclaveDir(keystore, enclave_path);
+  const auto at = [&](const char* n) { return (fs::path(f.dir) / n).string(); };
+  f.cert = at("cert.pem");
+  f.key = at("key.pem");
+  f.identity_ca = at("identity_ca.cert.pem");
+  f.permissions_ca = at("permissions_ca.cert.pem");
+  f.governance = at("governance.p7s");
+  f.permissions = at("permissions.p7s");
+  return f;
+}
+
+std::string verifiedSmimeContent(const std::string& p7s_path, const std::string& ca_pem_path) {
+  X509Ptr ca = readCert(ca_pem_path);
+  const std::string text = readTextFile(p7s_path);
+  BioPtr in = memBio(text);
+  BIO* content = nullptr;
+  Pkcs7Ptr p7(SMIME_read_PKCS7(in.get(), &content));
+  BioPtr content_owner(content);
+  if (!p7) throw InputError(p7s_path, "not an S/MIME signed document (" + opensslErrors() + ")");
+  StorePtr store = storeOf(ca.get());
+  BioPtr out(BIO_new(BIO_s_mem()));
+  if (PKCS7_verify(p7.get(), nullptr, store.get(), content, out.get(), PKCS7_TEXT) != 1)
+    throw InputError(p7s_path, "signature refused: not signed by the permissions CA " + ca_pem_path + " (" +
+                                   opensslErrors() + ")");
+  return bioText(out.get());
+}
+
+CheckedEnclave checkEnclave(const std::string& keystore, const std::string& enclave_path) {
+  CheckedEnclave c;
+  c.files = enclaveFiles(keystore, enclave_path);
+  const EnclaveFiles& f = c.files;
+  if (!fs::is_directory(f.dir))
+    throw InputError(f.dir, "missing: no enclave " + enclave_path + " in keystore " + keystore +
+                                " (grasp-cli keystore add-enclave)");
+  for (const std::string* p :
+       {&f.cert, &f.key, &f.identity_ca, &f.permissions_ca, &f.governance, &f.permissions})
+    if (!fs::exists(*p)) throw InputError(*p, "missing");
+  X509Ptr cert = readCert(f.cert), ca = readCert(f.identity_ca);
+  PkeyPtr key = parsePrivateKeyPem(readTextFile(f.key), f.key);
+  verifyIdentity(cert.get(), f.cert, ca.get(), f.identity_ca);
+  if (X509_check_private_key(cert.get(), key.get()) != 1)
+    throw InputError(f.key, "is not the private key of " + f.cert);
+  verifiedSmimeContent(f.governance, f.permissions_ca);
+  const std::string perm = verifiedSmimeContent(f.permissions, f.permissions_ca);
+  c.subject = subjectText(cert.get());
+  c.not_after = isoTime(X509_get0_notAfter(cert.get()));
+  if (perm.find("<subject_name>" + c.subject + "</subject_name>") == std::string::npos)
+    throw InputError(f.permissions, "grants nothing to " + c.subject + " (the subject of " + f.cert + ")");
+  return c;
+}
+
+}  // namespace gw::sec
