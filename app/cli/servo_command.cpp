@@ -178,6 +178,7 @@ Runner defineServo(CLI::App& app) {
                  "--robot dds: stop when the robot's pose is older (default 0.5 s)")
       ->type_name("SECONDS")
       ->check(numberText());
+  addSecurityOptions(app, o->remote);
   o->params = std::make_unique<ParameterOptions>(app, o->engine->parameters().specs());
   return [o] { return runServo(*o); };
 }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <CLI/CLI.hpp>
+
 #include "command.hpp"
 
 #ifdef GW_HAVE_DDS
@@ -10,6 +12,20 @@
 #endif
 
 namespace gw::cli {
+
+void addSecurityOptions(CLI::App& app, RemoteOptions& opt) {
+  app.add_option("--keystore", opt.keystore,
+                 "DDS Security: keystore folder (grasp-cli keystore create); default ROS_SECURITY_KEYSTORE "
+                 "when ROS_SECURITY_ENABLE=true, else unauthenticated")
+      ->type_name("DIR");
+  app.add_option("--enclave", opt.enclave,
+                 "DDS Security: this node's enclave, e.g. /grasp_workbench/controller")
+      ->type_name("PATH");
+  app.add_option("--security", opt.security,
+                 "enforce (default): refuse to start without valid credentials; permissive: run "
+                 "unauthenticated when they are not valid")
+      ->type_name("enforce|permissive");
+}
 
 std::string poseText(const Eigen::Isometry3d& p) {
   char buf[160];
@@ -26,6 +42,13 @@ dds::RemoteRobotOptions linkOptions(const RemoteOptions& opt) {
   o.ns = opt.ns;
   o.stale_s = opt.stale_s;
   o.connect_s = opt.connect_s;  // the first images are awaited as long (frame_wait_s < 0)
+  if (opt.keystore.empty()) {
+    o.security = dds::securityFromEnvironment();
+  } else {
+    o.security.keystore = opt.keystore;
+    o.security.enclave = opt.enclave;
+    o.security.mode = dds::parseSecurityMode(opt.security);
+  }
   return o;
 }
 

@@ -7,15 +7,24 @@
 #include <string>
 
 #include "pipeline/engine.hpp"
+
+namespace CLI {
+class App;
+}
 #include "simulation/scene.hpp"
 
 namespace gw::cli {
 
 struct RemoteOptions {
-  std::string ns = "/robot1";  ///< ROS namespace of the robot's topics
-  double stale_s = 0.5;        ///< robot state older than this (wall clock) -> stop
-  double connect_s = 10;       ///< first frame/pose: wait this long
+  std::string ns = "/robot1";        ///< ROS namespace of the robot's topics
+  double stale_s = 0.5;              ///< robot state older than this (wall clock) -> stop
+  double connect_s = 10;             ///< first frame/pose: wait this long
+  std::string keystore, enclave;     ///< DDS Security (empty keystore: ROS_SECURITY_* or none)
+  std::string security = "enforce";  ///< enforce | permissive
 };
+
+/// --keystore, --enclave and --security on `app` (servo, track), into `opt`.
+void addSecurityOptions(CLI::App& app, RemoteOptions& opt);
 
 class RemoteServo {
  public:

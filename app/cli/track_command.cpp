@@ -6,6 +6,7 @@
 //   {"frame", "status", "message", "searched", "window_entry",
 //    "left": graspJson (p1, p2, alpha, beta, gamma, failed_criteria, relative, ...),
 //    "right": same (with --stereo), "right_status"}
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 #include <opencv2/core/utils/logger.hpp>
@@ -16,6 +17,7 @@
 #include "grasp_json.hpp"
 #include "options.hpp"
 #include "perception/perception.hpp"
+#include "servo_remote.hpp"
 #include "sources/open_source.hpp"
 #include "tracking/grasp_tracker.hpp"
 
@@ -38,7 +40,8 @@ std::string graspLine(const Grasp& g) {
 
 struct TrackOptions {
   std::vector<std::string> inputs;
-  std::string source;  ///< --source: any openSource() spec (e.g. dds:/left/image_raw,/right/image_raw)
+  std::string source;      ///< --source: any openSource() spec (e.g. dds:/left/image_raw,/right/image_raw)
+  RemoteOptions security;  ///< --keystore, --enclave, --security for a dds: source
   std::string method = "moments", json;
   long frames = -1;
   bool frames_given = false, stereo = false, quiet = false;
@@ -102,7 +105,16 @@ int runTrack(const TrackOptions& opt) {
   const long max_frames = opt.frames;
   if (opt.frames_given && max_frames < 1) throw UsageError("--frames expects an integer >= 1");
 
+  const bool dds_source = spec.rfind("dds:", 0) == 0;
+  if (!opt.security.keystore.empty()) {  // the dds: source reads ROS 2's variables (dds_security.hpp)
+    if (!dds_source) throw UsageError("--keystore applies to a dds: source only");
+    setenv("ROS_SECURITY_ENABLE", "true", 1);
+    setenv("ROS_SECURITY_KEYSTORE", opt.security.keystore.c_str(), 1);
+    setenv("ROS_SECURITY_ENCLAVE_OVERRIDE", opt.security.enclave.c_str(), 1);
+    setenv("ROS_SECURITY_STRATEGY", opt.security.security.c_str(), 1);
+  }
   auto source = openSource(spec);
+  if (dds_source) std::cout << "source: " << source->description() << std::endl;
   const bool stereo = opt.stereo;
   if (stereo && !source->isStereo())
     throw InputError(spec, "--stereo needs a stereo source (no right images)");
@@ -172,6 +184,7 @@ Runner defineTrack(CLI::App& app) {
           ->type_name("N")
           ->check(integerText());
   app.add_flag("--quiet", o->quiet, "no per-frame text");
+  addSecurityOptions(app, o->security);
   o->params = std::make_unique<ParameterOptions>(app, trackParameters().specs());
   return [o, frames] {
     o->frames_given = frames->count() > 0;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "middleware/dds_security.hpp"
 #include "middleware/robot_server.hpp"
 #include "middleware/robot_topics.hpp"
 
@@ -26,9 +27,13 @@ const char* kUsage =
     "usage: grasp-robot SCENE.json [--ns /robot1] [--no-camera] [--lockstep] [--watchdog SECONDS]\n"
     "                   [--frames N] [--domain ID] [--wait-peer SECONDS]\n"
     "                   [--lockstep-wait SECONDS]\n"
+    "                   [--keystore DIR --enclave PATH [--security enforce|permissive]]\n"
     "  Subscribes <ns>/cmd_vel (geometry_msgs/TwistStamped), publishes <ns>/pose, <ns>/status and\n"
     "  <ns>/left/image_raw, <ns>/right/image_raw. Domain: --domain, else ROS_DOMAIN_ID, else 0.\n"
-    "  Loopback only (samples/cyclonedds-local.xml) unless CYCLONEDDS_URI is set.\n";
+    "  Loopback only (samples/cyclonedds-local.xml) unless CYCLONEDDS_URI is set.\n"
+    "  DDS Security (docs/security.md): --keystore/--enclave, else ROS_SECURITY_* when\n"
+    "  ROS_SECURITY_ENABLE=true; without, the link is unauthenticated. enforce (default):\n"
+    "  refuse to start without valid credentials; permissive: run unauthenticated then.\n";
 
 double number(const std::string& opt, const std::string& v) {
   char* end = nullptr;
@@ -41,6 +46,7 @@ struct Args {
   std::string scene;
   gw::dds::RobotServerOptions opt;
   int domain = -1;
+  gw::dds::SecurityOptions security = gw::dds::securityFromEnvironment();
 };
 
 Args parse(int argc, char** argv) {
@@ -67,6 +73,12 @@ Args parse(int argc, char** argv) {
       a.opt.lockstep_wait_s = number("--lockstep-wait", value());
     else if (v[i] == "--wait-peer")
       a.opt.wait_for_peer_s = number("--wait-peer", value());
+    else if (v[i] == "--keystore")
+      a.security.keystore = value();
+    else if (v[i] == "--enclave")
+      a.security.enclave = value();
+    else if (v[i] == "--security")
+      a.security.mode = gw::dds::parseSecurityMode(value());
     else if (v[i].rfind("--", 0) == 0)
       throw UsageError("unknown option " + v[i]);
     else if (a.scene.empty())
@@ -89,7 +101,9 @@ int main(int argc, char** argv) {
     const int domain = a.domain >= 0 ? a.domain : gw::dds::rosDomainId();
     const gw::dds::RobotTopics t = gw::dds::RobotTopics::forNamespace(a.opt.ns);
     gw::Scene scene = gw::loadScene(a.scene);
-    gw::dds::Participant participant(domain);
+    const gw::dds::LinkSecurity security =
+        gw::dds::LinkSecurity::prepare(a.security);  // enforce: names the file
+    gw::dds::Participant participant(domain, security);
     gw::dds::RobotServer server(participant, std::move(scene), a.opt);
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
@@ -97,7 +111,8 @@ int main(int argc, char** argv) {
               << "  subscribes " << t.cmd_vel << "; publishes " << t.pose << ", " << t.status
               << (a.opt.camera ? ", " + t.left_image + ", " + t.right_image : std::string()) << "\n"
               << "  " << (a.opt.lockstep ? "lockstep" : "real time") << ", watchdog " << a.opt.watchdog_s
-              << " s" << std::endl;
+              << " s, one controller at a time\n"
+              << "  " << security.description() << std::endl;
     const long n = server.run(g_stop, std::cout);
     std::cout << "grasp-robot: stopped after " << n << " frames" << std::endl;
     return 0;

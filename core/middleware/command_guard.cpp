@@ -16,6 +16,8 @@ const char* toString(GuardState s) {
       return "refused";
     case GuardState::WatchdogStopped:
       return "watchdog stopped";
+    case GuardState::ControllerLost:
+      return "controller lost";
   }
   return "?";
 }
@@ -66,6 +68,12 @@ bool CommandGuard::checkWatchdog(double now_s) {
                 watchdog_s_);
   reason_ = buf;
   return true;
+}
+
+void CommandGuard::stopControllerLost(const std::string& why) {
+  robot_.stop();
+  state_ = GuardState::ControllerLost;
+  reason_ = why;
 }
 
 }  // namespace gw::dds

@@ -13,7 +13,7 @@
 
 namespace gw::dds {
 
-enum class GuardState { Idle, Commanded, Refused, WatchdogStopped };
+enum class GuardState { Idle, Commanded, Refused, WatchdogStopped, ControllerLost };
 const char* toString(GuardState s);
 
 class CommandGuard : public VelocityRobot {
@@ -30,6 +30,8 @@ class CommandGuard : public VelocityRobot {
 
   /// Stops the robot (once) when the last command is older than watchdog_s; true if it stopped now.
   bool checkWatchdog(double now_s);
+  /// Stops the robot because its controller is gone (command_lease.hpp); `why` is the reason.
+  void stopControllerLost(const std::string& why);
 
   GuardState state() const { return state_; }
   const std::string& reason() const { return reason_; }

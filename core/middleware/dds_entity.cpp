@@ -4,10 +4,18 @@
 #include <vector>
 
 #include <dds/ddsi/ddsi_serdata.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+
+#include "middleware/dds_security.hpp"
 
 namespace gw::dds {
 
 dds_return_t check(dds_return_t rc, const std::string& what) {
+  if (rc == DDS_RETCODE_NOT_ALLOWED_BY_SECURITY)
+    throw DdsError(what + ": " + dds_strretcode(rc) + " (the enclave's signed permissions do not allow it)");
   if (rc < 0) throw DdsError(what + ": " + dds_strretcode(rc));
   return rc;
 }
@@ -51,11 +59,23 @@ Entity makeTopic(const Participant& p, const dds_topic_descriptor_t* type, const
 
 }  // namespace
 
-Participant::Participant(int domain_id) : domain_(domain_id) {
-  if (domain_id < 0 || domain_id > 232)
-    throw DdsError("DDS domain id " + std::to_string(domain_id) + " is out of range 0..232");
-  e_ = Entity(check(dds_create_participant(static_cast<dds_domainid_t>(domain_id), nullptr, nullptr),
-                    "cannot join DDS domain " + std::to_string(domain_id)));
+constexpr const char* kIdentityPrefix = "gw.identity=";
+
+Participant::Participant(int domain_id) : Participant(domain_id, LinkSecurity{}) {}
+
+Participant::Participant(int domain_id, const LinkSecurity& sec) : domain_(domain_id) {
+  const int max_id = sec.secured() ? 230 : 232;  // Cyclone's access control: 0..230
+  if (domain_id < 0 || domain_id > max_id)
+    throw DdsError("DDS domain id " + std::to_string(domain_id) + " is out of range 0.." +
+                   std::to_string(max_id) + (sec.secured() ? " (DDS Security)" : ""));
+  identity_ = sec.secured() ? sec.subject() : "unauthenticated (pid " + std::to_string(::getpid()) + ")";
+  Qos q;
+  sec.applyTo(q.q);
+  const dds_entity_t h = dds_create_participant(static_cast<dds_domainid_t>(domain_id), q.q, nullptr);
+  if (h < 0 && sec.secured())
+    throw DdsError("cannot join DDS domain " + std::to_string(domain_id) +
+                   " with DDS Security: " + dds_strretcode(h) + " (Cyclone's log above says why)");
+  e_ = Entity(check(h, "cannot join DDS domain " + std::to_string(domain_id)));
 }
 
 Writer::Writer(const Participant& p, const dds_topic_descriptor_t* type, const std::string& topic_name,
@@ -63,6 +83,8 @@ Writer::Writer(const Participant& p, const dds_topic_descriptor_t* type, const s
     : topic_(makeTopic(p, type, topic_name)), topic_name_(topic_name) {
   Qos q;
   applyProfile(q.q, qos);
+  const std::string id = kIdentityPrefix + p.identity();
+  dds_qset_userdata(q.q, id.data(), id.size());
   writer_ = Entity(check(dds_create_writer(p.handle(), topic_.handle(), q.q, nullptr),
                          "cannot create DDS writer on '" + topic_name + "'"));
 }
@@ -137,6 +159,34 @@ std::uint32_t Reader::matchedWriters() const {
   check(dds_get_subscription_matched_status(reader_.handle(), &st),
         "subscription status of '" + topic_name_ + "'");
   return st.current_count;
+}
+
+std::vector<dds_instance_handle_t> Reader::matchedPublications() const {
+  dds_instance_handle_t h[64];
+  const dds_return_t n = check(dds_get_matched_publications(reader_.handle(), h, 64),
+                               "matched publications of '" + topic_name_ + "'");
+  return std::vector<dds_instance_handle_t>(h, h + std::min<dds_return_t>(n, 64));
+}
+
+Reader::WriterInfo Reader::writerInfo(dds_instance_handle_t publication) const {
+  dds_builtintopic_endpoint_t* e = dds_get_matched_publication_data(reader_.handle(), publication);
+  if (!e) return {};
+  void* data = nullptr;
+  std::size_t size = 0;
+  std::string id;
+  if (e->qos && dds_qget_userdata(e->qos, &data, &size) && data) {
+    id.assign(static_cast<const char*>(data), size);
+    dds_free(data);
+  }
+  char guid[40];
+  for (int i = 0; i < 16; ++i) std::snprintf(guid + 2 * i, 3, "%02x", e->participant_key.v[i]);
+  dds_builtintopic_free_endpoint(e);
+  const std::string prefix = kIdentityPrefix;
+  if (id.rfind(prefix, 0) == 0)
+    id.erase(0, prefix.size());
+  else
+    id = "participant " + std::string(guid);
+  return {guid, id};
 }
 
 }  // namespace gw::dds

@@ -15,6 +15,8 @@
 
 namespace gw::dds {
 
+class LinkSecurity;
+
 class DdsError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -46,14 +48,22 @@ class Entity {
 
 class Participant {
  public:
-  /// Joins DDS domain `domain_id` (0..232). Throws DdsError.
+  /// Joins DDS domain `domain_id` (0..232; with security 0..230), unauthenticated.
+  /// Throws DdsError.
   explicit Participant(int domain_id);
+  /// Joins with DDS Security when `sec` is secured (dds_security.hpp); DdsError when
+  /// Cyclone refuses the credentials (its log says why).
+  Participant(int domain_id, const LinkSecurity& sec);
   dds_entity_t handle() const { return e_.handle(); }
   int domain() const { return domain_; }
+  /// What every writer of this participant declares in its USER_DATA ("gw.identity=..."):
+  /// the certificate subject when secured, else "unauthenticated (pid N)".
+  const std::string& identity() const { return identity_; }
 
  private:
   Entity e_;
   int domain_;
+  std::string identity_;
 };
 
 /// A writer of samples of one generated type on topic `topic_name` (e.g. "rt/robot1/cmd_vel").
@@ -84,6 +94,14 @@ class Reader {
   /// Blocks until data is available or `timeout_s` passed; true if data is there.
   bool waitForData(double timeout_s);
   std::uint32_t matchedWriters() const;
+  /// Instance handles of the writers matched now.
+  std::vector<dds_instance_handle_t> matchedPublications() const;
+  struct WriterInfo {
+    std::string participant;  ///< its participant's GUID (hex); "" when not matched
+    std::string identity;     ///< Participant::identity() it declared, else "participant <GUID>"
+  };
+  /// Who a matched writer is (a ROS 2 node declares no identity: its GUID stands for it).
+  WriterInfo writerInfo(dds_instance_handle_t publication) const;
   const std::string& topic() const { return topic_name_; }
 
  private:

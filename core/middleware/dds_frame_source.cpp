@@ -1,5 +1,7 @@
 #include "middleware/dds_frame_source.hpp"
 
+#include "middleware/dds_security.hpp"
+
 #include <chrono>
 
 #include <opencv2/imgproc.hpp>
@@ -31,12 +33,17 @@ std::unique_ptr<DdsFrameSource> DdsFrameSource::fromSpec(const std::string& spec
     throw InputError(spec, e.what());
   }
   useLocalConfigUnlessSet();
-  return std::make_unique<DdsFrameSource>(std::make_shared<Participant>(rosDomainId()), lt, rt, timeout_s);
+  // DDS Security from ROS 2's environment (ROS_SECURITY_*; grasp-cli track --keystore sets it).
+  const LinkSecurity sec = LinkSecurity::prepare(securityFromEnvironment());
+  auto src =
+      std::make_unique<DdsFrameSource>(std::make_shared<Participant>(rosDomainId(), sec), lt, rt, timeout_s);
+  src->setSecurityText(sec.description());
+  return src;
 }
 
 std::string DdsFrameSource::description() const {
   return "DDS images " + left_.topic() + " + " + right_.topic() + " (domain " +
-         std::to_string(participant_->domain()) + ")";
+         std::to_string(participant_->domain()) + (security_text_.empty() ? "" : "; " + security_text_) + ")";
 }
 
 void DdsFrameSource::takeInto(Reader& r, std::deque<Stamped>& q, std::string& error) {

@@ -26,7 +26,9 @@ class DdsFrameSource : public FrameSource {
   /// From "dds:/left/image_raw,/right/image_raw" (ROS names). InputError naming the spec when malformed.
   static std::unique_ptr<DdsFrameSource> fromSpec(const std::string& spec, double timeout_s = 2.0);
 
+  /// "DDS images L + R (domain N; <security>)"; the security part once setSecurityText() gave it.
   std::string description() const override;
+  void setSecurityText(std::string text) { security_text_ = std::move(text); }
   bool isStereo() const override { return true; }
   int frameCount() const override { return -1; }
   /// The next pair, or, after timeout_s without one, a frame with an error and no image
@@ -54,7 +56,7 @@ class DdsFrameSource : public FrameSource {
   Reader left_, right_;
   double timeout_s_;
   std::deque<Stamped> lq_, rq_;
-  std::string error_;
+  std::string error_, security_text_;
   double last_stamp_s_ = 0;
   long paired_ = 0, dropped_ = 0, duplicates_ = 0;
   int index_ = 0;

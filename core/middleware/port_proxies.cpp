@@ -65,9 +65,11 @@ std::vector<PortSpec> InputProxy::outputs() const {
 }
 
 void InputProxy::process(Ports& ports) {
-  for (auto& s : slots_) {
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    Slot& s = slots_[i];
     const std::string& key = ports.outputKey(s.port.spec.name);
-    s.reader->take([&](const void* sample, const dds_sample_info_t&) {
+    s.reader->take([&](const void* sample, const dds_sample_info_t& info) {
+      if (accept_ && !accept_(i, info)) return;
       try {
         s.codec->put(sample, ports.store(), key);
         ++received_;

@@ -64,6 +64,13 @@ class InputProxy : public Sensor {
   /// reason kept in lastError().
   void process(Ports& ports) override;
 
+  /// Only samples for which `accept(port index, sample info)` is true reach the store
+  /// (the robot's command lease, command_lease.hpp); the others are taken and dropped.
+  void setFilter(std::function<bool(std::size_t, const dds_sample_info_t&)> accept) {
+    accept_ = std::move(accept);
+  }
+  const Reader& reader(std::size_t i) const { return *slots_.at(i).reader; }
+
   int messagesReceived() const { return received_; }
   const std::string& lastError() const { return error_; }
   /// Blocks until port `i` has data or `timeout_s` passed.
@@ -78,6 +85,7 @@ class InputProxy : public Sensor {
     std::unique_ptr<Reader> reader;
   };
   std::vector<Slot> slots_;
+  std::function<bool(std::size_t, const dds_sample_info_t&)> accept_;
   int received_ = 0;
   std::string error_;
 };

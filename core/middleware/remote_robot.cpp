@@ -82,6 +82,7 @@ std::optional<std::string> RemoteRobot::poll(double now_s) {
     const auto& m = *static_cast<const RobotStatusMsg*>(s);
     state_ = m.state ? m.state : "";
     reason_ = m.reason ? m.reason : "";
+    controller_ = m.controller ? m.controller : "";
   });
   const double since =
       std::max(last_pose_wall_s_ < 0 ? created_s_ : last_pose_wall_s_, answered_wall_s_->load());

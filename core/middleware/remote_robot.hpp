@@ -49,6 +49,10 @@ class RemoteRobot {
   double lastPoseWallS() const { return last_pose_wall_s_; }
   const std::string& robotState() const { return state_; }
   const std::string& robotReason() const { return reason_; }
+  /// Who holds the robot's cmd_vel, from its last status ("" when free).
+  const std::string& robotController() const { return controller_; }
+  /// This controller's identity as the robot sees it (Participant::identity()).
+  const std::string& identity() const { return participant_->identity(); }
   const RobotTopics& topics() const { return topics_; }
 
  private:
@@ -63,7 +67,7 @@ class RemoteRobot {
   std::shared_ptr<std::atomic<double>> answered_wall_s_ = std::make_shared<std::atomic<double>>(-1);
   std::optional<Eigen::Isometry3d> pose_;
   double pose_stamp_s_ = 0;
-  std::string state_, reason_;
+  std::string state_, reason_, controller_;
 };
 
 }  // namespace gw::dds

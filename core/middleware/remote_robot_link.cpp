@@ -19,6 +19,8 @@ const char* toString(LinkState s) {
       return "stale";
     case LinkState::NoRobot:
       return "no robot";
+    case LinkState::Refused:
+      return "refused";
   }
   return "waiting";
 }
@@ -28,6 +30,7 @@ class RemoteRobotLink::Gate {
  public:
   bool stopped = false;
   VelocityScrew last;
+  long commands = 0;  ///< velocities written
 };
 
 namespace {
@@ -42,7 +45,10 @@ class GatedActuator : public Actuator {
   void process(Ports& ports) override {
     if (gate_->stopped) return;
     proxy_->process(ports);
-    if (auto v = ports.in<VelocityScrew>("velocity")) gate_->last = *v;
+    if (auto v = ports.in<VelocityScrew>("velocity")) {
+      gate_->last = *v;
+      ++gate_->commands;
+    }
   }
   void reset() override { proxy_->reset(); }
 
@@ -58,7 +64,8 @@ RemoteRobotLink::RemoteRobotLink(Engine& engine, const StereoCalibration& calib,
     : opt_(opt), start_s_(wallTimeS()), gate_(std::make_shared<Gate>()) {
   if (!(opt.stale_s > 0)) throw DdsError("the staleness time must be > 0 s");
   config_ = useLocalConfigUnlessSet();
-  participant_ = std::make_shared<Participant>(opt.domain >= 0 ? opt.domain : rosDomainId());
+  security_ = LinkSecurity::prepare(opt.security);  // enforce: InputError naming the file
+  participant_ = std::make_shared<Participant>(opt.domain >= 0 ? opt.domain : rosDomainId(), security_);
   robot_ = std::make_unique<RemoteRobot>(participant_, opt.ns, opt.stale_s);
   const RobotTopics& t = robot_->topics();
   const double wait_s = opt.frame_wait_s >= 0 ? opt.frame_wait_s : std::max(opt.connect_s, 0.0);
@@ -76,11 +83,27 @@ RemoteRobotLink::RemoteRobotLink(Engine& engine, const StereoCalibration& calib,
 
 RemoteRobotLink::~RemoteRobotLink() = default;
 
+bool RemoteRobotLink::heldByAnother(double now) {
+  const std::string& holder = robot_->robotController();
+  if (holder.empty() || holder == robot_->identity() || gate_->commands == 0) {
+    other_holder_since_s_ = -1;
+    return false;
+  }
+  if (other_holder_since_s_ < 0) other_holder_since_s_ = now;
+  if (now - other_holder_since_s_ < opt_.refused_after_s) return false;
+  reason_ = "refused: robot " + opt_.ns + " is commanded by " + holder + " (one controller at a time)";
+  return true;
+}
+
 std::optional<std::string> RemoteRobotLink::check() {
-  if (state_ == LinkState::Stale || state_ == LinkState::NoRobot) return reason_;
+  if (state_ == LinkState::Stale || state_ == LinkState::NoRobot || state_ == LinkState::Refused)
+    return reason_;
   const double now = wallTimeS();
   const std::optional<std::string> why = robot_->poll(now);
-  if (source_->framesPaired() > 0 || robot_->pose()) {  // connected: the state must stay fresh
+  if (heldByAnother(now)) state_ = LinkState::Refused;
+  if (state_ == LinkState::Refused) {
+    // another controller holds the robot: stop below
+  } else if (source_->framesPaired() > 0 || robot_->pose()) {  // connected: the state must stay fresh
     source_->setTimeout(opt_.stale_s);
     state_ = why ? LinkState::Stale : LinkState::Connected;
     if (why) reason_ = *why;
@@ -91,7 +114,8 @@ std::optional<std::string> RemoteRobotLink::check() {
     state_ = LinkState::NoRobot;
     reason_ = buf;
   }
-  if (state_ != LinkState::Stale && state_ != LinkState::NoRobot) return std::nullopt;
+  if (state_ != LinkState::Stale && state_ != LinkState::NoRobot && state_ != LinkState::Refused)
+    return std::nullopt;
   gate_->stopped = true;
   stopRobot();
   return reason_;
@@ -117,7 +141,7 @@ void RemoteRobotLink::stopRobot() {
 
 std::string RemoteRobotLink::description() const {
   return "robot " + opt_.ns + " over DDS (domain " + std::to_string(participant_->domain()) + ", " + config_ +
-         ")";
+         "; " + security_.description() + ")";
 }
 
 }  // namespace gw::dds

@@ -9,6 +9,9 @@
 // (a stereo pair or a pose), its state (<ns>/pose) older than stale_s of wall-clock time
 // is stale: check() says why, the link stops the robot (a zero TwistStamped) and from
 // then on its actuator sends nothing but zero velocity -- the controller is stopped.
+// One controller at a time (command_lease.hpp): when the robot's status names another
+// controller for refused_after_s while this one commands, check() says who holds it and
+// the link stops (Refused).
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,6 +19,7 @@
 #include <Eigen/Geometry>
 
 #include "camera/camera_model.hpp"
+#include "middleware/dds_security.hpp"
 #include "pipeline/engine.hpp"
 #include "simulation/robot.hpp"
 
@@ -31,6 +35,8 @@ struct RemoteRobotOptions {
   double connect_s = 10;       ///< nothing received for this long (s) -> NoRobot; <= 0: wait for ever
   double frame_wait_s = -1;    ///< before connection, a step waits this long for images; < 0: connect_s
   int domain = -1;             ///< DDS domain; -1: ROS_DOMAIN_ID (default 0)
+  SecurityOptions security;    ///< DDS Security (no keystore: unauthenticated, loopback)
+  double refused_after_s = 1;  ///< another controller holds the robot this long -> Refused
 };
 
 enum class LinkState {
@@ -38,6 +44,7 @@ enum class LinkState {
   Connected,  ///< the robot's state is fresh
   Stale,      ///< it was connected, its state is now older than stale_s: stopped
   NoRobot,    ///< nothing received within connect_s: stopped
+  Refused,    ///< another controller holds the robot (its status says who): stopped
 };
 const char* toString(LinkState s);
 
@@ -65,22 +72,28 @@ class RemoteRobotLink {
   LinkStatus status() const;
   /// Zero velocity to the robot (end of a run, or a stop).
   void stopRobot();
-  /// "robot /robot1 over DDS (domain 0, <configuration>)".
+  /// "robot /robot1 over DDS (domain 0, <configuration>; <security>)".
   std::string description() const;
+  /// The DDS Security in use (LinkSecurity::description() says it in words).
+  const LinkSecurity& security() const { return security_; }
   const RemoteRobotOptions& options() const { return opt_; }
 
   class Gate;  ///< what the link shares with the robot actuator in the engine's task (internal)
 
  private:
+  /// True (reason_ set) once the robot's status named another controller for refused_after_s.
+  bool heldByAnother(double now_s);
   RemoteRobotOptions opt_;
   double start_s_;
   std::string config_;
+  LinkSecurity security_;
   std::shared_ptr<Participant> participant_;
   std::unique_ptr<RemoteRobot> robot_;
   DdsFrameSource* source_ = nullptr;  // owned by the engine
   std::shared_ptr<Gate> gate_;        // shared with the robot actuator in the engine's task
   LinkState state_ = LinkState::Waiting;
   std::string reason_;
+  double other_holder_since_s_ = -1;  ///< wall time another controller was first seen holding it
 };
 
 }  // namespace gw::dds

@@ -1,11 +1,14 @@
 #include "middleware/robot_server.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <map>
 #include <ostream>
 #include <thread>
 
 #include "architecture/component.hpp"
 #include "middleware/command_guard.hpp"
+#include "middleware/command_lease.hpp"
 #include "middleware/port_proxies.hpp"
 #include "middleware/robot_topics.hpp"
 #include "simulation/robot_actuator.hpp"
@@ -69,7 +72,9 @@ struct RobotServer::Impl {
   HeadSensor* head = nullptr;
   OutputProxy* wrapper = nullptr;
   Writer status;
-  std::string last_said;
+  CommandLease lease;
+  std::map<dds_instance_handle_t, Reader::WriterInfo> writers;  ///< the cmd_vel writers seen
+  std::string last_said, last_refusal;
 
   Impl(const Participant& p, Scene scene, RobotServerOptions o)
       : opt(std::move(o)),
@@ -83,12 +88,47 @@ struct RobotServer::Impl {
         std::vector<RemotePort>{{PortSpec::of<VelocityScrew>("velocity", ""), topics.cmd_vel, ""}})));
     in.addActuator(std::make_unique<RobotActuator>(guard, "robot"));
     in.connect("link.velocity", "robot.velocity");
+    link->setFilter(
+        [this](std::size_t, const dds_sample_info_t& info) { return admit(info.publication_handle); });
     head = static_cast<HeadSensor*>(&out.addSensor(std::make_unique<HeadSensor>(world, opt.camera)));
     wrapper = static_cast<OutputProxy*>(&out.addActuator(std::make_unique<OutputProxy>(
         "wrapper", p, wrapperPorts(topics, opt.camera), [this] { return head->time_s; })));
     for (const char* port : {"pose", "left", "right"})
       if (port == std::string("pose") || opt.camera)
         out.connect(std::string("head.") + port, std::string("wrapper.") + port);
+  }
+
+  /// The command lease (command_lease.hpp) for a command of writer `h`.
+  bool admit(dds_instance_handle_t h) {
+    auto it = writers.find(h);
+    if (it == writers.end() || it->second.participant.empty())
+      it = writers.insert_or_assign(h, link->reader(0).writerInfo(h)).first;
+    return lease.admit(it->second.participant, it->second.identity);
+  }
+
+  /// After the commands were applied: the watchdog, then the holder's writer still matched.
+  void checkController(std::ostream& log) {
+    if (guard.checkWatchdog(wallTimeS())) {
+      log << "robot: " << guard.reason() << std::endl;
+      lease.release("watchdog");
+    }
+    if (lease.held()) {
+      const auto matched = link->reader(0).matchedPublications();
+      const bool present = std::any_of(matched.begin(), matched.end(), [&](dds_instance_handle_t h) {
+        auto it = writers.find(h);
+        return it != writers.end() && it->second.participant == lease.key();
+      });
+      if (!present) {
+        guard.stopControllerLost("controller " + lease.holder() + " lost (its writer is gone): stopped");
+        log << "robot: " << guard.reason() << std::endl;
+        lease.release("controller lost");
+      }
+    }
+    if (lease.refused() > 0 && lease.lastRefused() != last_refusal) {
+      last_refusal = lease.lastRefused();
+      log << "robot: refused commands from " << last_refusal << ": commanded by " << lease.holder()
+          << " (one controller at a time)" << std::endl;
+    }
   }
 
   /// Publishes the status and logs it when it changed.
@@ -106,9 +146,12 @@ struct RobotServer::Impl {
     h.msg.state = h.text1.data();
     h.msg.reason = h.text2.data();
     h.msg.commands_received = static_cast<uint32_t>(guard.received());
-    h.msg.commands_refused = static_cast<uint32_t>(guard.refused());
+    h.msg.commands_refused = static_cast<uint32_t>(guard.refused() + lease.refused());
+    std::string controller = lease.holder();
+    h.msg.controller = controller.data();
     status.write(&h.msg);
-    const std::string said = state + ": " + reason;
+    const std::string said =
+        state + ": " + reason + (controller.empty() ? std::string() : " (commanded by " + controller + ")");
     if (said != last_said) log << "t = " << head->time_s << " s: " << said << std::endl;
     last_said = said;
   }
@@ -170,8 +213,8 @@ long RobotServer::run(const std::atomic<bool>& stop, std::ostream& log) {
       next_tick += std::chrono::duration_cast<std::chrono::steady_clock::duration>(dt);
       std::this_thread::sleep_until(next_tick);
     }
-    m.in.step();  // the commands received -> the guarded robot
-    if (m.guard.checkWatchdog(wallTimeS())) log << "robot: " << m.guard.reason() << std::endl;
+    m.in.step();  // the commands admitted by the lease -> the guarded robot
+    m.checkController(log);
     m.out.step();  // advance, render, publish
     m.report(log);
     ++k;

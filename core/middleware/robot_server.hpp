@@ -15,7 +15,9 @@
 //    waits, so a slow controller (a loaded machine) neither moves the robot nor
 //    changes the result; a controller silent for lockstep_wait_s trips the
 //    watchdog and the robot stops.
-// Safety: CommandGuard (refuses NaN / over-limit commands, wall-clock watchdog).
+// Safety: CommandGuard (refuses NaN / over-limit commands, wall-clock watchdog) behind a
+// CommandLease (one controller at a time: the first writer whose command arrives holds
+// the robot until the watchdog stops it or its writer is gone; the status names it).
 #include <atomic>
 #include <iosfwd>
 #include <memory>

@@ -14,17 +14,19 @@
 #include <cstdlib>
 #include <vector>
 
+#include "bench_keystore.hpp"
 #include "middleware/port_codecs.hpp"
 #include "middleware/ros_names.hpp"
 
 namespace {
 
 using namespace gw::dds;
-constexpr int kDomain = 230;
+constexpr int kDomain = 230, kSecureDomain = 229;
 
-[[noreturn]] void echoForever() {
+[[noreturn]] void echoForever(bool secured) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);  // ends with the benchmark
-  Participant p(kDomain);
+  Participant p(secured ? kSecureDomain : kDomain,
+                secured ? gw::bench::benchSecurity("/bench/b") : LinkSecurity{});
   Reader in(p, &geometry_msgs_msg_dds__TwistStamped__desc, "rt/bench/cmd_vel", QosProfile::Commands);
   Writer out(p, &geometry_msgs_msg_dds__TwistStamped__desc, "rt/bench/echo", QosProfile::Commands);
   for (;;) {
@@ -34,7 +36,10 @@ constexpr int kDomain = 230;
 }
 
 void BM_CommandRoundTrip(benchmark::State& state) {
-  Participant p(kDomain);
+  const bool secured = state.range(0) != 0;
+  state.SetLabel(secured ? "DDS Security" : "unauthenticated");
+  Participant p(secured ? kSecureDomain : kDomain,
+                secured ? gw::bench::benchSecurity("/bench/a") : LinkSecurity{});
   Writer out(p, &geometry_msgs_msg_dds__TwistStamped__desc, "rt/bench/cmd_vel", QosProfile::Commands);
   Reader in(p, &geometry_msgs_msg_dds__TwistStamped__desc, "rt/bench/echo", QosProfile::Commands);
   for (int i = 0; i < 1000 && (out.matchedReaders() == 0 || in.matchedWriters() == 0); ++i)
@@ -67,14 +72,21 @@ void BM_CommandRoundTrip(benchmark::State& state) {
   state.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
   state.counters["max_us"] = us.back();
 }
-BENCHMARK(BM_CommandRoundTrip)->Iterations(5000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CommandRoundTrip)
+    ->ArgName("secured")
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(5000)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string uri = std::string("file://") + GW_SOURCE_DIR_DEFAULT + "/samples/cyclonedds-local.xml";
   setenv("CYCLONEDDS_URI", uri.c_str(), 0);
-  if (fork() == 0) echoForever();  // before any DDS entity exists in this process
+  gw::bench::benchKeystore();
+  if (fork() == 0) echoForever(false);  // before any DDS entity exists in this process
+  if (fork() == 0) echoForever(true);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -3,7 +3,9 @@
 // keep-last 5 like ROS 2 camera drivers) stamped k/30 s, with the frame number in
 // the first pixels; this process reads them with DdsFrameSource (stamp pairing).
 // One iteration = one paired frame. Counters: frames lost (number gaps), images
-// dropped unpaired, pairing latency. Default 10000 frames (5.5 min): run it once.
+// dropped unpaired, pairing latency. Default 10000 frames (5.5 min) per variant: run it
+// once. Two variants side by side: unauthenticated (domain 231) and with DDS Security
+// (bench_keystore.hpp: every image signed and encrypted, domain 228).
 //   ./gw_bench_dds_stereo_stream [--frames N]
 #include <benchmark/benchmark.h>
 #include <signal.h>
@@ -17,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_keystore.hpp"
 #include "middleware/dds_frame_source.hpp"
 #include "middleware/port_codecs.hpp"
 #include "middleware/ros_names.hpp"
@@ -24,7 +27,7 @@
 namespace {
 
 using namespace gw::dds;
-constexpr int kDomain = 231;
+constexpr int kDomain = 231, kSecureDomain = 228;
 constexpr double kRateHz = 30;
 long g_frames = 10000;
 
@@ -35,9 +38,10 @@ uint32_t frameNumber(const cv::Mat& img) {
   return k;
 }
 
-[[noreturn]] void cameraProcess() {
+[[noreturn]] void cameraProcess(bool secured) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);
-  Participant p(kDomain);
+  Participant p(secured ? kSecureDomain : kDomain,
+                secured ? gw::bench::benchSecurity("/bench/b") : LinkSecurity{});
   Writer l(p, &sensor_msgs_msg_dds__Image__desc, "rt/left/image_raw", QosProfile::SensorData);
   Writer r(p, &sensor_msgs_msg_dds__Image__desc, "rt/right/image_raw", QosProfile::SensorData);
   while (l.matchedReaders() == 0 || r.matchedReaders() == 0)
@@ -61,8 +65,9 @@ uint32_t frameNumber(const cv::Mat& img) {
   std::_Exit(0);
 }
 
-void BM_StereoStream640x480At30Hz(benchmark::State& state) {
-  auto p = std::make_shared<Participant>(kDomain);
+void BM_StereoStream640x480At30Hz(benchmark::State& state, bool secured) {
+  auto p = std::make_shared<Participant>(secured ? kSecureDomain : kDomain,
+                                         secured ? gw::bench::benchSecurity("/bench/a") : LinkSecurity{});
   DdsFrameSource src(p, "rt/left/image_raw", "rt/right/image_raw", 5.0);
   long lost = 0, received = 0;
   long expected = 0;
@@ -95,8 +100,14 @@ int main(int argc, char** argv) {
     if (std::string(argv[i]) == "--frames") g_frames = std::atol(argv[i + 1]);
   const std::string uri = std::string("file://") + GW_SOURCE_DIR_DEFAULT + "/samples/cyclonedds-local.xml";
   setenv("CYCLONEDDS_URI", uri.c_str(), 0);
-  if (fork() == 0) cameraProcess();  // before any DDS entity exists in this process
-  benchmark::RegisterBenchmark("BM_StereoStream640x480At30Hz", BM_StereoStream640x480At30Hz)
+  gw::bench::benchKeystore();
+  if (fork() == 0) cameraProcess(false);  // before any DDS entity exists in this process
+  if (fork() == 0) cameraProcess(true);
+  benchmark::RegisterBenchmark("BM_StereoStream640x480At30Hz/unauthenticated", BM_StereoStream640x480At30Hz,
+                               false)
+      ->Iterations(g_frames)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_StereoStream640x480At30Hz/secured", BM_StereoStream640x480At30Hz, true)
       ->Iterations(g_frames)
       ->Unit(benchmark::kMillisecond);
   std::vector<char*> args{argv[0]};

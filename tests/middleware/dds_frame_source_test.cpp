@@ -60,7 +60,11 @@ TEST(DdsFrameSource, OpenSourceKnowsTheDdsScheme) {
   registerDdsSource();
   EXPECT_EQ(gw::classifySource("dds:/left/image_raw,/right/image_raw"), gw::SourceKind::Remote);
   auto src = gw::openSource("dds:/left/image_raw,/right/image_raw");
-  EXPECT_EQ(src->description(), "DDS images rt/left/image_raw + rt/right/image_raw (domain 209)");
+  EXPECT_EQ(src->description().rfind("DDS images rt/left/image_raw + rt/right/image_raw (domain 209; "
+                                     "UNAUTHENTICATED link (no keystore given)",
+                                     0),
+            0u)
+      << src->description();
   for (const char* bad : {"dds:/left/image_raw", "dds:/a,/b,/c", "dds:/a b,/c"}) {
     SCOPED_TRACE(bad);
     EXPECT_THROW(gw::openSource(bad), gw::InputError);
