@@ -6,6 +6,7 @@
 //   {"frame", "status", "message", "searched", "window_entry",
 //    "left": graspJson (p1, p2, alpha, beta, gamma, failed_criteria, relative, ...),
 //    "right": same (with --stereo), "right_status"}
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 #include <opencv2/core/utils/logger.hpp>
@@ -15,6 +16,7 @@
 #include "common/error.hpp"
 #include "grasp_json.hpp"
 #include "options.hpp"
+#include "servo_remote.hpp"
 #include "track_run.hpp"
 
 namespace gw::cli {
@@ -36,7 +38,8 @@ std::string graspLine(const Grasp& g) {
 
 struct TrackOptions {
   std::vector<std::string> inputs;
-  std::string source;  ///< --source: any openSource() spec (e.g. dds:/left/image_raw,/right/image_raw)
+  std::string source;      ///< --source: any openSource() spec (e.g. dds:/left/image_raw,/right/image_raw)
+  RemoteOptions security;  ///< --keystore, --enclave, --security for a dds: source
   std::string method = "moments", json;
   long frames = -1;
   bool frames_given = false, stereo = false, quiet = false;
@@ -60,6 +63,14 @@ int runTrack(const TrackOptions& opt) {
   const long max_frames = opt.frames;
   if (opt.frames_given && max_frames < 1) throw UsageError("--frames expects an integer >= 1");
 
+  const bool dds_source = spec.rfind("dds:", 0) == 0;
+  if (!opt.security.keystore.empty()) {  // the dds: source reads ROS 2's variables (dds_security.hpp)
+    if (!dds_source) throw UsageError("--keystore applies to a dds: source only");
+    setenv("ROS_SECURITY_ENABLE", "true", 1);
+    setenv("ROS_SECURITY_KEYSTORE", opt.security.keystore.c_str(), 1);
+    setenv("ROS_SECURITY_ENCLAVE_OVERRIDE", opt.security.enclave.c_str(), 1);
+    setenv("ROS_SECURITY_STRATEGY", opt.security.security.c_str(), 1);
+  }
   const bool quiet = opt.quiet || opt.json == "-";
   std::map<std::string, int> counts;
   const nlohmann::json frames = trackSequence(spec, set, max_frames, opt.stereo, [&](const TrackedFrame& f) {
@@ -102,6 +113,7 @@ Runner defineTrack(CLI::App& app) {
           ->type_name("N")
           ->check(integerText());
   app.add_flag("--quiet", o->quiet, "no per-frame text");
+  addSecurityOptions(app, o->security);
   o->params = std::make_unique<ParameterOptions>(app, trackParameters().specs());
   return [o, frames] {
     o->frames_given = frames->count() > 0;
