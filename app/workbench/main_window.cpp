@@ -11,6 +11,7 @@
 #include "benchmark_dock.hpp"
 #include "contour_dock.hpp"
 #include "docks.hpp"
+#include "execution_dock.hpp"
 #include "experiments_dock.hpp"
 #include "playback_bar.hpp"
 #include "status_bar.hpp"
@@ -92,20 +93,22 @@ void MainWindow::buildDocks() {
   contour_ = new ContourDock(this);  // the contour viewer (thesis 4.3-4.5), tabbed with the curvature
   teaching_ = new TeachingDock(this);
   quality_map_ = new QualityMapDock(this);
+  execution_ = new ExecutionDock(this);  // the simulated closing of the selected grasp
   contour_->setSession(session_);
   teaching_->setSession(session_);
   quality_map_->setSession(session_);
   // The form-like docks scroll rather than widen the window past a 1366 px screen.
-  for (QDockWidget* d : std::initializer_list<QDockWidget*>{contour_, teaching_, experiments_, benchmark_}) {
+  for (QDockWidget* d :
+       std::initializer_list<QDockWidget*>{contour_, teaching_, execution_, experiments_, benchmark_}) {
     auto* scroll = new QScrollArea(d);
     scroll->setFrameShape(QFrame::NoFrame);
     scroll->setWidgetResizable(true);
     scroll->setWidget(d->widget());
     d->setWidget(scroll);
   }
-  for (SessionDock* d :
-       std::initializer_list<SessionDock*>{left_, right_, curvature_, histogram_, grasps_, velocity_,
-                                           trajectory_, tracking_, params_, log_, experiments_, benchmark_})
+  for (SessionDock* d : std::initializer_list<SessionDock*>{left_, right_, curvature_, histogram_, grasps_,
+                                                            velocity_, trajectory_, tracking_, params_, log_,
+                                                            experiments_, benchmark_, execution_})
     d->setSession(session_);
 
   // Default layout: parameters on the left; the two images on top; plots and
@@ -127,6 +130,7 @@ void MainWindow::buildDocks() {
   curvature_->raise();
   // Teaching mode (issue 15): behind the right image and the candidate table.
   tabifyDockWidget(right_, teaching_);
+  tabifyDockWidget(teaching_, execution_);  // beside teaching mode
   tabifyDockWidget(trajectory_, quality_map_);
   right_->raise();
   tabifyDockWidget(quality_map_, experiments_);

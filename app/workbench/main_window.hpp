@@ -20,6 +20,7 @@ class ParameterDock;
 class LogDock;
 class ContourDock;
 class TeachingDock;
+class ExecutionDock;
 class QualityMapDock;
 class ExperimentsDock;
 class BenchmarkDock;
@@ -44,6 +45,7 @@ class MainWindow : public QMainWindow {
   LogDock* logDock() const { return log_; }
   ContourDock* contourDock() const { return contour_; }
   TeachingDock* teachingDock() const { return teaching_; }
+  ExecutionDock* executionDock() const { return execution_; }
   QualityMapDock* qualityMapDock() const { return quality_map_; }
   ExperimentsDock* experimentsDock() const { return experiments_; }
   BenchmarkDock* benchmarkDock() const { return benchmark_; }
@@ -76,6 +78,7 @@ class MainWindow : public QMainWindow {
   LogDock* log_ = nullptr;
   ContourDock* contour_ = nullptr;
   TeachingDock* teaching_ = nullptr;
+  ExecutionDock* execution_ = nullptr;
   QualityMapDock* quality_map_ = nullptr;
   ExperimentsDock* experiments_ = nullptr;
   BenchmarkDock* benchmark_ = nullptr;

@@ -8,6 +8,7 @@
 
 #include "camera/calibration_io.hpp"
 #include "common/error.hpp"
+#include "execution/execution.hpp"
 #include "parameter_command.hpp"
 #include "target/landmark.hpp"
 
@@ -22,6 +23,11 @@ nlohmann::json toJsonValue(const ParamValue& v) {
 Session::Session(QObject* parent)
     : QObject(parent), playback_(&engine_), params_(engine_.defaultParameters()) {
   qRegisterMetaType<gw::LogLevel>("gw::LogLevel");
+  // The execution simulator's settings (Execution view, teaching's "would it hold?") are
+  // parameters like the others (panel, undo, session files); those the engine does not
+  // declare stay on this side (applyParameterValues forwards only the engine's).
+  for (const ParamSpec& spec : ExecutionParams::specs())
+    if (!params_.has(spec.name)) params_.add({spec});
   connect(&engine_, &EngineClient::failed, this, [this](const QString& msg) { log(LogLevel::Error, msg); });
   connect(&engine_, &EngineClient::sourceOpened, this, &Session::onSourceOpened);
   connect(&playback_, &PlaybackController::logMessage, this, &Session::logMessage);
@@ -76,7 +82,10 @@ void Session::applyParameterValues(const nlohmann::json& values) {
   ParameterSet copy = params_;
   copy.fromJson(values);  // throws ParameterError, nothing changed
   params_ = std::move(copy);
-  engine_.setParameters(values);
+  nlohmann::json engine_values = nlohmann::json::object();
+  for (const auto& [name, value] : values.items())
+    if (engine_.defaultParameters().has(name)) engine_values[name] = value;
+  if (!engine_values.empty()) engine_.setParameters(engine_values);
   emit parametersChanged();
   playback_.inputsChanged();
 }
@@ -98,6 +107,25 @@ bool Session::editParameter(const QString& name, const ParamValue& value) {
   nlohmann::json after = {{key, toJsonValue(coerced)}};
   undo_.push(new ParameterEditCommand(
       this, before, after, tr("Set %1 = %2").arg(name, QString::fromStdString(toString(coerced))), true));
+  return true;
+}
+
+bool Session::editParameters(const nlohmann::json& values, const QString& text) {
+  ParameterSet copy = params_;
+  try {
+    copy.fromJson(values);
+  } catch (const std::exception& e) {
+    log(LogLevel::Error, QString::fromStdString(e.what()));
+    emit parametersChanged();
+    return false;
+  }
+  nlohmann::json before = nlohmann::json::object(), after = nlohmann::json::object();
+  for (const auto& [name, value] : values.items()) {
+    before[name] = toJsonValue(params_.value(name));
+    after[name] = toJsonValue(copy.value(name));
+  }
+  if (before == after) return true;
+  undo_.push(new ParameterEditCommand(this, before, after, text, false));
   return true;
 }
 

@@ -44,6 +44,9 @@ class Session : public QObject {
   QUndoStack* undoStack() { return &undo_; }
   /// Pushes an undoable edit; a bad value is logged and refused (returns false).
   bool editParameter(const QString& name, const ParamValue& value);
+  /// Several parameters as one undoable edit (e.g. a gripper profile's four fields);
+  /// all-or-nothing: a bad value is logged and refused (returns false).
+  bool editParameters(const nlohmann::json& values, const QString& text);
   bool resetParameter(const QString& name);
   void resetAllParameters();
   /// Loads / saves a parameter set (JSON). Loading is one undoable edit.

@@ -12,7 +12,9 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "execution_request.hpp"
 #include "teaching_model.hpp"
+#include "widgets/execution_overlays.hpp"
 #include "widgets/image_convert.hpp"
 #include "widgets/quality_map_plot.hpp"
 #include "widgets/teaching_overlays.hpp"
@@ -241,7 +243,11 @@ void TeachingDock::updateVerdict() {
     }
     inspection_ = inspectPair(*obj, m->point(0), m->point(1), prm);
     layers = widgets::teachingLayers(*obj, *inspection_);
-    setVerdict(widgets::verdictOf(*inspection_, prm));
+    widgets::Verdict v = widgets::verdictOf(*inspection_, prm);
+    // Would it hold? The simulator closes the jaws on this pair (execution/execution.hpp).
+    widgets::appendWouldItHold(
+        v, simulatePair(*obj, inspection_->p1.p_px, inspection_->p2.p_px, session_->parameters()));
+    setVerdict(std::move(v));
     view_->setHandles(QPointF(inspection_->p1.p_px.x, inspection_->p1.p_px.y),
                       QPointF(inspection_->p2.p_px.x, inspection_->p2.p_px.y), true);
   } else {

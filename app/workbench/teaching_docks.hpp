@@ -5,7 +5,9 @@
 // friction cones and beta, grasp line, centroid and gamma, each criterion
 // against its threshold, the quality and its terms, fits-gripper), with
 // sliders for the criteria and gripper parameters (undoable edits through
-// the Session, the same parameters as the parameter panel); and the Quality
+// the Session, the same parameters as the parameter panel), and "would it hold?":
+// the execution simulator closing the jaws on the pair (execution_request.hpp's
+// simulatePair, updated with every move of a point); and the Quality
 // map dock (the map of every pair, computed off the GUI thread; clicking a
 // cell places the two teaching points through the TeachingModel).
 #include <QElapsedTimer>
