@@ -50,6 +50,7 @@ void RobotHost::open(Engine& engine, const SourceSpec& spec) {
   o.connect_s = 0;        // the workbench waits for grasp-robot as long as the user wants
   o.frame_wait_s = 0.25;  // ... a step without images at most this long
   o.domain = choice_.domain;
+  o.security = dds::securityFromEnvironment();  // ROS 2's ROS_SECURITY_* variables (docs/security.md)
   auto link = std::make_unique<Link>();
   link->link = std::make_unique<dds::RemoteRobotLink>(engine, scene.calibration, o);
   link_ = std::move(link);
@@ -74,6 +75,7 @@ RobotLinkInfo RobotHost::poll(std::optional<QString>* stop_reason) {
       info.state = S::Connected;
       break;
     case dds::LinkState::Stale:
+    case dds::LinkState::Refused:  // another controller holds the robot: stopped, with the reason
       info.state = S::Stale;
       break;
     case dds::LinkState::NoRobot:
