@@ -14,6 +14,8 @@
 //   --robot-ns NS, --robot-stale S  DDS namespace (default /robot1), staleness time (s)
 //   --raise-docks NAMES         show and raise the docks with these object names (e.g. teaching,qualityMap)
 //   --guided-demo STEP          open Help > Guided demo at step STEP (1 = first)
+//   --trigger IDS               trigger the actions with these ids (object names, e.g. helpShortcuts)
+//                               once the first frame is shown; --screenshot draws their dialogs
 //   --benchmark-dataset DIR     run the Benchmark dock on a Jacquard-format dataset (raised)
 //   --benchmark-row N           with it: open row N (its view and ground-truth grasps) when done
 #include <unistd.h>
@@ -161,6 +163,27 @@ void openDemoWhenReady(gw::app::MainWindow& w, gw::app::Session& session, int st
   });
 }
 
+/// --trigger: triggers the actions with these object names once the first frame is there.
+void triggerWhenReady(gw::app::MainWindow& w, gw::app::Session& session, const QString& ids) {
+  QTimer::singleShot(0, &session, [&w, &session, ids] {
+    session.engine()->waitIdle(30000);
+    for (const QString& id : ids.split(',', Qt::SkipEmptyParts)) {
+      if (QAction* a = w.findChild<QAction*>(id.trimmed()))
+        a->trigger();
+      else
+        std::fprintf(stderr, "--trigger: no action with id %s\n", qPrintable(id));
+    }
+  });
+}
+
+/// --guided-demo, --trigger: the windows to open once the first frame is shown.
+void openRequestedWindows(const QCommandLineParser& cli, const QCommandLineOption& demo,
+                          const QCommandLineOption& trigger, gw::app::MainWindow& w,
+                          gw::app::Session& session) {
+  if (cli.isSet(demo)) openDemoWhenReady(w, session, cli.value(demo).toInt());
+  if (cli.isSet(trigger)) triggerWhenReady(w, session, cli.value(trigger));
+}
+
 /// --benchmark-dataset: fills the Benchmark dock with `dir` and runs it once the first frame is
 /// shown; when it finished, row `row` (>= 0) is opened as a click on it would.
 void runBenchmarkWhenReady(gw::app::MainWindow& w, gw::app::Session& session, const QString& dir, int row) {
@@ -235,12 +258,13 @@ int main(int argc, char** argv) {
   QCommandLineOption robot_ns_opt("robot-ns", "DDS: ROS namespace of the robot (default /robot1)", "NS");
   QCommandLineOption robot_stale_opt("robot-stale", "DDS: stop when the robot's state is older (s)", "S");
   QCommandLineOption raise_opt("raise-docks", "show and raise these docks (object names)", "NAMES"),
-      demo_opt("guided-demo", "open the guided demo at step STEP (1 = first)", "STEP");
+      demo_opt("guided-demo", "open the guided demo at step STEP (1 = first)", "STEP"),
+      trigger_opt("trigger", "trigger the actions with these ids once the first frame is shown", "IDS");
   QCommandLineOption bench_dir_opt("benchmark-dataset", "run the Benchmark dock on dataset DIR", "DIR"),
       bench_row_opt("benchmark-row", "with --benchmark-dataset: open row N when done", "N", "-1");
   cli.addOptions({play_opt, fps_opt, shot_opt, quit_opt, bench_opt, cpu_opt, nosettings_opt, layer_opt,
                   param_opt, dock_opt, robot_opt, robot_ns_opt, robot_stale_opt, raise_opt, demo_opt,
-                  bench_dir_opt, bench_row_opt});
+                  trigger_opt, bench_dir_opt, bench_row_opt});
   cli.process(app);
   if (cli.isSet(nosettings_opt) || cli.isSet(shot_opt) || cli.isSet(bench_opt)) useTemporarySettings();
 
@@ -258,7 +282,7 @@ int main(int argc, char** argv) {
   if (cli.isSet(layer_opt)) showLayers(w, cli.value(layer_opt));
   if (!applyParamOptions(session, cli.values(param_opt))) return 2;
   if (cli.isSet(raise_opt)) raiseDocks(w, cli.value(raise_opt));
-  if (cli.isSet(demo_opt)) openDemoWhenReady(w, session, cli.value(demo_opt).toInt());
+  openRequestedWindows(cli, demo_opt, trigger_opt, w, session);
   if (cli.isSet(bench_dir_opt))
     runBenchmarkWhenReady(w, session, cli.value(bench_dir_opt), cli.value(bench_row_opt).toInt());
 

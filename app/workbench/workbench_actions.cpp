@@ -9,6 +9,7 @@
 
 #include "common/error.hpp"
 #include "guided_demo.hpp"
+#include "help_windows.hpp"
 #include "landmark_wizard.hpp"
 #include "main_window.hpp"
 #include "robot_menu.hpp"
@@ -168,21 +169,19 @@ void WorkbenchActions::buildToolsMenu(QMenuBar* bar) {
 
 void WorkbenchActions::buildHelpMenu(QMenuBar* bar) {
   QMenu* help = bar->addMenu(tr("&Help"));
-  help->addAction(tr("&About Grasp Workbench"), this, [this] {
-    QMessageBox::about(
-        window_, tr("About Grasp Workbench"),
-        tr("<h3>Grasp Workbench %1</h3>"
-           "<p>Vision-guided grasping of planar objects with a two-finger gripper and an "
-           "eye-in-hand stereo head, after R. Recatal&aacute; (2003), <i>Visual determination, tracking "
-           "and execution of 2D grasps using a behavior-inspired approach</i>.</p>"
-           "<p>Qt %2 &middot; QCustomPlot &middot; OpenCV &middot; Eigen</p>")
-            .arg(QApplication::applicationVersion(), QString::fromLatin1(qVersion())));
-  });
-  help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
-  help->addSeparator();
+  help->setObjectName("helpMenu");
+  QAction* guide = help->addAction(tr("&User guide"), QKeySequence::HelpContents, this,
+                                   [this] { openUserGuide(window_); });
+  guide->setObjectName("helpUserGuide");
+  QAction* keys = help->addAction(tr("&Keyboard shortcuts"), this, [this] { openShortcutList(window_); });
+  keys->setObjectName("helpShortcuts");
   QAction* demo =
       help->addAction(tr("&Guided demo: alpha, beta, gamma..."), this, [this] { openGuidedDemo(); });
   demo->setObjectName("guidedDemo");
+  help->addSeparator();
+  QAction* about = help->addAction(tr("&About Grasp Workbench"), this, [this] { openAbout(window_); });
+  about->setObjectName("helpAbout");
+  help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt)->setObjectName("helpAboutQt");
 }
 
 GuidedDemoDialog* WorkbenchActions::openGuidedDemo(const QString& path) {

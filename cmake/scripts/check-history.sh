@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fails (exit 1) listing every line of the project's files that carries development history:
-# "session N", "issue N" or a line number of the thesis text file ("l. 1424"). History lives
+# "session N", "issue N" or a line number of the thesis text file ("l. NNNN"). History lives
 # in git; the product cites thesis sections, equations, algorithms, tables and figures.
 # Usage: cmake/scripts/check-history.sh [DIR]   (default: the repository's tracked files)
 set -euo pipefail

@@ -8,12 +8,14 @@
 #include <QApplication>
 #include <QDialog>
 #include <QFile>
+#include <QImage>
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
 #include <QTableWidget>
 #include <QTextBlock>
 #include <QTextBrowser>
+#include <QUrl>
 
 #include "help_windows.hpp"
 #include "workbench_fixture.hpp"
