@@ -9,6 +9,15 @@ namespace gw::detail {
 namespace {
 
 constexpr double kSlack = 1e-9;  ///< bounds loosened by this against rounding
+/// Every arc's half width is widened by this (rad): the angles come from fastAngleDeg()
+/// (error < 1e-3 deg = 1.7e-5 rad each, a few per arc), not atan2.
+constexpr double kAngleSlack = 1e-4;
+
+/// Signed angle (rad) from a to b by fastAngleDeg (error < 1.7e-5 rad).
+double fastSignedRad(cv::Point2d a, cv::Point2d b) {
+  const double c = cross(a, b), t = fastAngleDeg(a.dot(b), c) * kDegToRad;
+  return c < 0 ? -t : t;
+}
 
 struct Box {
   double x_lo, x_hi, y_lo, y_hi;
@@ -32,20 +41,40 @@ struct Arc {
   double centre = 0, half = CV_PI;
 };
 
-double wrapPi(double a) { return std::remainder(a, 2.0 * CV_PI); }
+/// a wrapped to [-pi, pi] (|a| < 5 pi here).
+double wrapPi(double a) {
+  while (a > CV_PI) a -= 2.0 * CV_PI;
+  while (a < -CV_PI) a += 2.0 * CV_PI;
+  return a;
+}
 
 /// Directions of the vectors of a box that does not hold the origin (its angular span is
-/// that of its corners, < pi); every direction otherwise.
-Arc directions(const Box& d) {
-  if (d.holdsOrigin()) return {};
-  const cv::Point2d c(0.5 * (d.x_lo + d.x_hi), 0.5 * (d.y_lo + d.y_hi));
+/// that of its corners, < pi), as angles relative to the box centre's direction `c`
+/// (returned): [lo, hi] widened by kAngleSlack; every direction (half pi) otherwise.
+struct BoxDirections {
+  cv::Point2d c;  ///< the box centre (a direction, not unit)
+  double lo = -CV_PI, hi = CV_PI;
+  bool all = true;
+};
+BoxDirections directions(const Box& d) {
+  BoxDirections r;
+  if (d.holdsOrigin()) return r;
+  r.c = {0.5 * (d.x_lo + d.x_hi), 0.5 * (d.y_lo + d.y_hi)};
   double lo = 0, hi = 0;
   for (int k = 0; k < 4; ++k) {
-    const cv::Point2d q = d.corner(k);
-    const double a = std::atan2(cross(c, q), c.dot(q));
+    const double a = fastSignedRad(r.c, d.corner(k));
     lo = std::min(lo, a), hi = std::max(hi, a);
   }
-  return {std::atan2(c.y, c.x) + 0.5 * (lo + hi), 0.5 * (hi - lo)};
+  r.lo = lo - kAngleSlack, r.hi = hi + kAngleSlack, r.all = false;
+  return r;
+}
+
+/// The arc of directions of `dir` turned by `turn` (0 or pi), in the frame of reference
+/// direction ref (unit): its centre's angle relative to ref.
+Arc arcInFrame(const BoxDirections& dir, bool turn, cv::Point2d ref) {
+  if (dir.all) return {};
+  const double rel = fastSignedRad(ref, turn ? -dir.c : dir.c);
+  return {rel + 0.5 * (dir.lo + dir.hi), 0.5 * (dir.hi - dir.lo) + kAngleSlack};
 }
 
 /// Smallest angle (deg) between a direction of arc x and one of arc y.
@@ -64,7 +93,7 @@ double lineDistanceBound(const Box& b, cv::Point2d c, cv::Point2d u0, double hal
     rmax = std::max(rmax, std::sqrt(v.dot(v)));
   }
   const double near = mn <= 0 && mx >= 0 ? 0.0 : std::min(std::abs(mn), std::abs(mx));
-  return near - rmax * 2.0 * std::sin(0.5 * std::min(half, CV_PI));
+  return near - rmax * std::min(half, 2.0);  // 2 sin(h / 2) <= min(h, 2)
 }
 
 /// Q_ends (grasp_quality.hpp) at major-axis coordinate s.
@@ -80,7 +109,7 @@ void RangeSummary::add(cv::Point2d p, cv::Point2d n, double alpha_deg, double fi
   y_lo = std::min(y_lo, p.y), y_hi = std::max(y_hi, p.y);
   alpha_max_deg = std::max(alpha_max_deg, alpha_deg);
   fit_max_px = std::max(fit_max_px, fit_px);
-  const double a = wrapPi(std::atan2(n.y, n.x) - ref_rad);
+  const double a = fastSignedRad(ref, n);
   normal_lo_rad = std::min(normal_lo_rad, a), normal_hi_rad = std::max(normal_hi_rad, a);
 }
 
@@ -99,19 +128,22 @@ Score lowerBound(const RangeSummary& a, const RangeSummary& b, bool squeezing, c
   const QualityFrame& f = *ctx.frame;
   const Box ba = boxOf(a), bb = boxOf(b);
   const Box d{a.x_lo - b.x_hi, a.x_hi - b.x_lo, a.y_lo - b.y_hi, a.y_hi - b.y_lo};  // p1 - p2
-  const Arc dir = directions(d);
-  // Ideal outward normals: at p1 along p1 - p2 (squeezing) or p2 - p1 (expansion), at p2 opposite.
-  const Arc ideal1{dir.centre + (squeezing ? 0.0 : CV_PI), dir.half}, ideal2{ideal1.centre + CV_PI, dir.half};
-  const Arc na{a.ref_rad + 0.5 * (a.normal_lo_rad + a.normal_hi_rad),
-               0.5 * (a.normal_hi_rad - a.normal_lo_rad)};
-  const Arc nb{b.ref_rad + 0.5 * (b.normal_lo_rad + b.normal_hi_rad),
-               0.5 * (b.normal_hi_rad - b.normal_lo_rad)};
+  const BoxDirections dir = directions(d);
+  // Ideal outward normals: at p1 along p1 - p2 (squeezing) or p2 - p1 (expansion), at p2
+  // opposite; each compared with the range's normals in the range's own frame.
+  const Arc ideal1 = arcInFrame(dir, !squeezing, a.ref), ideal2 = arcInFrame(dir, squeezing, b.ref);
+  const Arc na{0.5 * (a.normal_lo_rad + a.normal_hi_rad),
+               0.5 * (a.normal_hi_rad - a.normal_lo_rad) + kAngleSlack};
+  const Arc nb{0.5 * (b.normal_lo_rad + b.normal_hi_rad),
+               0.5 * (b.normal_hi_rad - b.normal_lo_rad) + kAngleSlack};
   const double b1 = arcGapDeg(na, ideal1) - kSlack, b2 = arcGapDeg(nb, ideal2) - kSlack;
   double gamma = 0;
-  if (dir.half < CV_PI) {
-    const cv::Point2d u0(std::cos(dir.centre), std::sin(dir.centre));
-    gamma = std::max({0.0, lineDistanceBound(ba, f.centroid_px, u0, dir.half),
-                      lineDistanceBound(bb, f.centroid_px, u0, dir.half)}) -
+  if (!dir.all) {
+    const double cn = std::sqrt(dir.c.dot(dir.c));
+    const cv::Point2d u0 = dir.c * (1.0 / cn);
+    const double half = std::max(-dir.lo, dir.hi);
+    gamma = std::max({0.0, lineDistanceBound(ba, f.centroid_px, u0, half),
+                      lineDistanceBound(bb, f.centroid_px, u0, half)}) -
             kSlack;
   }
   const double len_lo = d.minNorm() - kSlack, len_hi = d.maxNorm() + kSlack;

@@ -3,8 +3,9 @@
 // (the branch-and-bound refinement of algorithm 5.1 step 3, thesis 5.2.7; used by
 // pair_refinement.cpp). A range is summarised by the bounding box of its points, its
 // largest curvature angle, its largest flat-run length and the arc of its normals'
-// directions. For p1 in range A and p2 in range B, with D = box(A) - box(B) the box of
-// p1 - p2 (Minkowski difference) and M = (box(A) + box(B)) / 2 the box of the grasp centre:
+// directions (by fastAngleDeg, every arc widened by 1e-4 rad for its error). For p1 in range A and p2 in
+// range B, with D = box(A) - box(B) the box of p1 - p2 (Minkowski difference) and M = (box(A) + box(B)) / 2
+// the box of the grasp centre:
 //   Q_alpha >= ((180 - max alpha_A) + (180 - max alpha_B)) / (2 (180 - alpha_deg));
 //   beta_i  >= the angle between the arc of range i's normals and the arc of the ideal
 //              normals (the directions of D, or of -D: grasp.hpp), 0 when D holds 0;
@@ -33,12 +34,12 @@ struct RangeSummary {
   double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;  ///< bounding box, px
   double alpha_max_deg = -1e300;                                    ///< largest curvature angle
   double fit_max_px = -1e300;                                       ///< largest flat-run length (Q_jaw)
-  double normal_lo_rad = 1e300, normal_hi_rad = -1e300;             ///< normals' angles relative to `ref_rad`
-  double ref_rad = 0;  ///< reference angle of the normals (region mean)
+  double normal_lo_rad = 1e300, normal_hi_rad = -1e300;             ///< normals' angles relative to `ref`
+  cv::Point2d ref{1, 0};  ///< reference direction of the normals (unit: the region's mean normal)
 
-  /// Adds a point with outward unit normal n (angle taken relative to ref_rad).
+  /// Adds a point with outward unit normal n (angle taken relative to ref).
   void add(cv::Point2d p, cv::Point2d n, double alpha_deg, double fit_px);
-  /// Union with another summary of the same reference angle.
+  /// Union with another summary of the same reference direction.
   void merge(const RangeSummary& o);
 };
 

@@ -22,7 +22,7 @@ struct RangeNode {
 /// ranges (node 0 = the whole region).
 struct RegionTree {
   int contour = 0;
-  double ref_rad = 0;      ///< the region's mean normal angle (the summaries' reference)
+  cv::Point2d ref{1, 0};   ///< the region's mean normal (unit: the summaries' reference)
   std::vector<int> index;  ///< contour point index of each offset
   std::vector<cv::Point2d> p, n;
   std::vector<double> alpha, fit;
@@ -33,7 +33,7 @@ int buildNode(RegionTree& t, int lo, int hi) {
   const int id = static_cast<int>(t.nodes.size());
   t.nodes.push_back({lo, hi, -1, -1, {}});
   RangeSummary s;
-  s.ref_rad = t.ref_rad;
+  s.ref = t.ref;
   if (hi - lo <= kLeafPoints) {
     for (int o = lo; o < hi; ++o) {
       const auto u = static_cast<std::size_t>(o);
@@ -54,7 +54,7 @@ int buildNode(RegionTree& t, int lo, int hi) {
 RegionTree regionTree(const GraspRegion& r, const ContourMeasuresView& c) {
   RegionTree t;
   t.contour = r.contour;
-  t.ref_rad = std::atan2(r.normal.y, r.normal.x);
+  t.ref = r.normal * (1.0 / std::max(1e-12, std::sqrt(r.normal.dot(r.normal))));
   const int n = static_cast<int>(c.points->size());
   for (int o = 0; o < r.count; ++o) {
     const auto i = static_cast<std::size_t>(wrapIndex(r.first + o, n));
@@ -99,6 +99,10 @@ void scoreRanges(const PairSearch& ps, const RangeNode& ra, const RangeNode& rb,
     const auto ui = static_cast<std::size_t>(i);
     for (int j = rb.lo; j < rb.hi; ++j) {
       const auto uj = static_cast<std::size_t>(j);
+      const Score lb =
+          scorePair<true>(ps.a.p[ui], ps.b.p[uj], ps.a.n[ui], ps.b.n[uj], ps.a.alpha[ui], ps.b.alpha[uj],
+                          ps.a.fit[ui], ps.b.fit[uj], f, ps.squeezing, ps.ctx.prm, ps.ctx.w, &kWithoutGap);
+      if (!lb.better(st.best)) continue;  // a lower bound of the exact score
       Score s = scorePair(ps.a.p[ui], ps.b.p[uj], ps.a.n[ui], ps.b.n[uj], ps.a.alpha[ui], ps.b.alpha[uj],
                           ps.a.fit[ui], ps.b.fit[uj], f, ps.squeezing, ps.ctx.prm, ps.ctx.w, &kWithoutGap);
       if (!s.better(st.best)) continue;  // Q_gap >= 0: no better with it

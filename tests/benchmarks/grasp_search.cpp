@@ -7,6 +7,7 @@
 // image grasp-cli search --repeat is timed on (GW_BENCH_WRITE_SILHOUETTE=out.png writes it).
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
@@ -88,9 +89,12 @@ void BM_PerceptionAndSearch(benchmark::State& st) {
 }
 
 /// The MPEG-7 silhouette of the grasp-cli measurement (bench_images.hpp: 640x480, its
-/// external contour ~1000 points).
+/// external contour ~1000 points): GW_BENCH_SILHOUETTE names it, default "apple-1".
 const cv::Mat1b& silhouette() {
-  static const cv::Mat1b img = gw::bench::silhouetteImage("device9-5");
+  static const cv::Mat1b img = [] {
+    const char* name = std::getenv("GW_BENCH_SILHOUETTE");
+    return gw::bench::silhouetteImage(name ? name : "apple-1");
+  }();
   return img;
 }
 

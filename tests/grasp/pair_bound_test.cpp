@@ -1,7 +1,8 @@
 // The branch and bound's lower bound (grasp/pair_bound.hpp) against every point pair of
 // seeded random ranges: no pair scores better than the bound of its two ranges (every
 // quality term on, Q_gap included, both grasp types), and the bound of two single points
-// is their score without Q_gap (the bound is tight where the refinement ends).
+// is their score without Q_gap within the bound's angle slack (the bound is tight where the
+// refinement ends).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -28,7 +29,8 @@ RandomRange randomRange(std::mt19937_64& rng, int count, double size, double spr
   RandomRange r;
   const cv::Point2d o(place(rng), place(rng));
   const double d = dir(rng);
-  r.s.ref_rad = d + off(rng);
+  const double ref = d + off(rng);
+  r.s.ref = {std::cos(ref), std::sin(ref)};
   for (int k = 0; k < count; ++k) {
     const double a = d + off(rng);
     r.p.push_back(o + cv::Point2d(in(rng), in(rng)));
@@ -101,16 +103,21 @@ TEST(Bound, OfTwoSinglePointsIsTheirScoreWithoutGap) {
   Fixture fx;
   fx.ctx.w.gap = 0;
   std::mt19937_64 rng(7);
+  int equal = 0;
   for (int trial = 0; trial < 200; ++trial) {
     const RandomRange a = randomRange(rng, 1, 0, 30), b = randomRange(rng, 1, 0, 30);
     for (const bool squeezing : {true, false}) {
       const Score bound = lowerBound(a.s, b.s, squeezing, fx.ctx);
       const Score s = scorePair(a.p[0], b.p[0], a.n[0], b.n[0], a.alpha[0], b.alpha[0], a.fit[0], b.fit[0],
                                 fx.frame, squeezing, fx.ctx.prm, fx.ctx.w, nullptr);
-      EXPECT_EQ(bound.failed, s.failed) << trial;
-      EXPECT_NEAR(bound.quality, s.quality, 1e-7) << trial;
+      // (a criterion within the slack of its threshold may count as not failed in the bound)
+      EXPECT_LE(bound.failed, s.failed) << trial;
+      if (bound.failed != s.failed) continue;
+      ++equal;
+      EXPECT_NEAR(bound.quality, s.quality, 1e-3) << trial;  // 1e-4 rad slack per arc
     }
   }
+  EXPECT_GE(equal, 390);  // of 400
 }
 
 }  // namespace

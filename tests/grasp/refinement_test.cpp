@@ -1,7 +1,7 @@
 // Step 3 of algorithm 5.1 (grasp/pair_refinement.hpp): the branch and bound selects what
 // the brute force (exhaustive_refinement: every point pair of every compatible pair
 // scored, no bound) selects, to 1e-12, on seeded random stars with and without holes
-// (squeezing and expansion pairs), every quality term on (the default preset); every
+// (squeezing and expansion pairs), every quality term on (weight 1 each); every
 // candidate not pruned is its pair's own optimum, a pruned one says why.
 #include <gtest/gtest.h>
 
@@ -39,16 +39,23 @@ ObjectDescription randomShape(int seed) {
   return test::makeObject(outer, holes);
 }
 
+/// Every quality term on, weight 1 (Q_open too, which the default preset leaves out).
+GraspParams allTerms(bool exhaustive = false) {
+  GraspParams p;
+  p.quality_preset = QualityPreset::Custom;
+  p.setWeights(QualityWeights{1, 1, 1, 1, 1, 1, 1, 1, 1});
+  p.exhaustive_refinement = exhaustive;
+  return p;
+}
+
 bool notBetter(int f, double q, int bf, double bq) { return f != bf ? f > bf : q >= bq - 1e-12; }
 
 class RandomShapes : public ::testing::TestWithParam<int> {};
 
 TEST_P(RandomShapes, BranchAndBoundSelectsTheBruteForceOptimum) {
   const ObjectDescription obj = randomShape(GetParam());
-  const GraspSearchResult bb = searchGrasps(obj, GraspParams{});
-  GraspParams ex_prm;
-  ex_prm.exhaustive_refinement = true;
-  const GraspSearchResult ex = searchGrasps(obj, ex_prm);
+  const GraspSearchResult bb = searchGrasps(obj, allTerms());
+  const GraspSearchResult ex = searchGrasps(obj, allTerms(true));
   ASSERT_EQ(bb.status, ex.status) << bb.message << " / " << ex.message;
   ASSERT_EQ(bb.pairs.size(), ex.pairs.size());
   ASSERT_EQ(bb.grasps.size(), ex.grasps.size());
@@ -91,7 +98,7 @@ INSTANTIATE_TEST_SUITE_P(Seeds, RandomShapes, ::testing::Range(1, 33),
 TEST(RandomShapes, CoverBothGraspTypesAndPrune) {
   int squeezing = 0, expansion = 0, pruned = 0;
   for (int seed = 1; seed < 33; ++seed) {
-    const GraspSearchResult r = searchGrasps(randomShape(seed), GraspParams{});
+    const GraspSearchResult r = searchGrasps(randomShape(seed), allTerms());
     for (const Grasp& g : r.grasps) {
       squeezing += g.eval.stable() && g.type == GraspType::Squeezing;
       expansion += g.eval.stable() && g.type == GraspType::Expansion;
