@@ -193,7 +193,7 @@ void ParameterPanel::setParameters(const ParameterSet& params) {
 void ParameterPanel::showValue(Row& row, const ParamValue& v, bool is_default) {
   QSignalBlocker block(row.editor);
   // Only what changed is touched: every setFont / setValue re-lays the panel out, and one
-  // edit used to pay that for all the rows (issue 15, benchmark-param-change).
+  // edit used to pay that for all the rows (benchmark-param-change).
   if (auto* d = qobject_cast<QDoubleSpinBox*>(row.editor)) {
     const double* x = std::get_if<double>(&v);
     const std::int64_t* i = std::get_if<std::int64_t>(&v);

@@ -1,5 +1,5 @@
 #pragma once
-// The plots of the robustness experiments (issue 15 §4), from the plain result structs
+// The plots of the robustness experiments, from the plain result structs
 // of core/pipeline/robustness_sweep.hpp and search_robustness.hpp:
 //  closed loop: convergence rate (%) against image noise (one graph per lambda), the
 //  histogram of frames to converge, start poses (x, y offset in mm) coloured by outcome;

@@ -1,6 +1,6 @@
 #pragma once
 // JSON form of perception and grasp-search results, as written by
-// `grasp-cli search --json` (keys listed in issue 2 section 5). Pixels: [u, v],
+// `grasp-cli search --json` (the keys of docs/cli.md). Pixels: [u, v],
 // u right, v down; angles in degrees.
 #include <nlohmann/json.hpp>
 

@@ -1,7 +1,7 @@
 // grasp-cli qualitymap IMAGE|SCENE [--json FILE|-] [--png FILE]: the quality
 // of every pair of contour points of the selected object (grasp/quality_map.hpp),
 // the exhaustive optimum over all pairs, the grasp search's choice and the
-// ratio of their qualities and times (issue 15).
+// ratio of their qualities and times.
 #include <cmath>
 #include <filesystem>
 #include <iostream>

@@ -1,4 +1,4 @@
-// grasp-cli sweep: robustness experiments (issue 15 §4). Closed loop: N seeded loops per
+// grasp-cli sweep: robustness experiments. Closed loop: N seeded loops per
 // setting (noise x lambda) over random start poses (core/pipeline/robustness_sweep.hpp);
 // --search: the grasp search against noise x blur (core/pipeline/search_robustness.hpp).
 // Prints the per-setting table; --csv every run, --png the plots (sweep_plot.hpp).

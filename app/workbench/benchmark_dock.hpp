@@ -1,5 +1,5 @@
 #pragma once
-// The Benchmark dock (issue 13 §3): the built-in grasp benchmark in the workbench. Form:
+// The Benchmark dock: the built-in grasp benchmark in the workbench. Form:
 // a Jacquard-format dataset folder, what the predictor sees (RGB image or true mask), top-k
 // and threads; Run / Cancel with a progress bar. The session's BenchmarkRunner runs the same
 // core evaluation as `grasp-cli eval` with the session's perception and grasp parameters

@@ -1,5 +1,5 @@
 #pragma once
-// The Experiments dock (issue 15 §4): robustness experiments on the open scene (closed
+// The Experiments dock: robustness experiments on the open scene (closed
 // loop: noise x lambda over random start poses) or on the open image or scene (grasp
 // search: noise x blur). Settings form, Run / Cancel with a progress bar, the plots
 // (widgets/robustness_plots.hpp), the per-setting table, export of every run as CSV and

@@ -1,5 +1,5 @@
 #pragma once
-// Help > Guided demo (issue 15): steps with explanatory text that walk a class
+// Help > Guided demo: steps with explanatory text that walk a class
 // through the grasp-stability criteria alpha, beta and gamma (thesis 5.2.6) on
 // the sample objects, with the workbench's own widgets. Steps come from a JSON
 // file (resources/guided_demo.json, read from the source tree so that a teacher

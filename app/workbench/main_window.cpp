@@ -128,7 +128,7 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(tracking_, log_);
   tabifyDockWidget(curvature_, contour_);
   curvature_->raise();
-  // Teaching mode (issue 15): behind the right image and the candidate table.
+  // Teaching mode: behind the right image and the candidate table.
   tabifyDockWidget(right_, teaching_);
   tabifyDockWidget(teaching_, execution_);  // beside teaching mode
   tabifyDockWidget(trajectory_, quality_map_);

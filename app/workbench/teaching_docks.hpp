@@ -1,5 +1,5 @@
 #pragma once
-// Teaching mode (issue 15): the Teaching dock, where two grasp points are
+// Teaching mode: the Teaching dock, where two grasp points are
 // dragged along the contours of the teaching object (TeachingModel) and the
 // core's PairInspection is shown live (k-neighbourhoods and alpha, normals,
 // friction cones and beta, grasp line, centroid and gamma, each criterion

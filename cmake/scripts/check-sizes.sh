@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Size limits of issue 11: no C++ file over 400 lines, no function over 80 lines.
+# Size limits: no C++ file over 400 lines, no function over 80 lines.
 # Usage: cmake/scripts/check-sizes.sh [--strict DIR...] [--report DIR...]
 #   --strict DIRs: a violation there fails the check (exit 1)
 #   --report DIRs: violations there are listed but do not fail

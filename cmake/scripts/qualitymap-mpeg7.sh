@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 15 measurement: the grasp search's selected grasp against the exhaustive
+# Measurement: the grasp search's selected grasp against the exhaustive
 # optimum over all contour-point pairs (grasp-cli qualitymap) on the MPEG-7
 # silhouettes of ../shared/data/mpeg7, read as GIFs by grasp-cli and shrunk to a
 # longer side <= 256 px (--max-side 256, area averaging), as tests/grasp/mpeg7_test.cpp.

@@ -22,7 +22,7 @@ camera_tests='^(OpenSource\.DispatchesOnTheSpec|OpenCvIo\.VideoIoIsMappedOnlyOnc
 # Two sweeps repeat the same code paths with other numbers: under the sanitizers the closed-loop
 # property sweep makes 20 seeded runs (60 in the main build) and the yaw-symmetry convergence
 # takes 5 of its 13 yaw offsets (0, 45, 90, 135, 180 deg) for every scene and d.o.f.; the main
-# build runs all of both. (Measured in session 11: 171 s and 448 s of the 1200 s of test time
+# build runs all of both. (Measured: 171 s and 448 s of the 1200 s of test time
 # summed over the jobs.)
 export GW_PROPERTY_RUNS="${GW_PROPERTY_RUNS:-20}"
 yaw_subset='YawSymmetry\..*_yaw(15|30|60|75|105|120|150|165)( |$)'

@@ -1,5 +1,5 @@
 #pragma once
-// The component architecture of thesis ch. 3 (l. 659-703, fig. 3.1-3.2).
+// The component architecture of thesis ch. 3 (fig. 3.1-3.2).
 //
 // - A virtual *sensor* has an output and a parameter interface,
 //   a *filter* has input, output and parameter interfaces,
@@ -7,9 +7,9 @@
 // - Ports are named and typed. A component reads and writes only through its
 //   Ports object, which maps port names to keys of the shared DataStore; the
 //   mapping is fixed when the task is built, so a component never knows who
-//   produces or consumes its data (l. 703).
+//   produces or consumes its data (thesis 3.1.2).
 // - A CompositeFilter (a chain or branching graph of filters) is itself a
-//   Filter; a behavior is such a composite (l. 663-697).
+//   Filter; a behavior is such a composite (thesis 3.1.1).
 #include <memory>
 #include <string>
 #include <typeindex>

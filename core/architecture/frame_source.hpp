@@ -1,5 +1,5 @@
 #pragma once
-// The output interface shared by every image source (thesis 4.1, l. 769-779:
+// The output interface shared by every image source (thesis 4.1:
 // "two gray images acquired simultaneously + calibration data"). The simulated
 // stereo head, stereo/mono image-sequence folders, video files and live cameras
 // all implement FrameSource, so the behavior runs unchanged on any of them.
@@ -55,7 +55,7 @@ class FrameSource {
   virtual std::optional<StereoFrame> frame(int /*index*/) { return std::nullopt; }
   /// Restarts from frame 0.
   virtual void rewind() = 0;
-  /// Calibration data of the head (thesis 4.1, l. 771), when the source knows
+  /// Calibration data of the head (thesis 4.1), when the source knows
   /// it (simulated scenes, folders with a calibration file); std::nullopt otherwise.
   virtual std::optional<StereoCalibration> calibration() const { return std::nullopt; }
 };

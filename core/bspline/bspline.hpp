@@ -1,8 +1,8 @@
 #pragma once
-// Closed uniform quadratic B-splines (thesis 4.4, l. 1064-1172).
+// Closed uniform quadratic B-splines (thesis 4.4).
 //
 // Control points Q_0 ... Q_{n-1} (px, image frame), cyclic. Span j (of n) is
-// influenced by the three control points Q_{j-1}, Q_j, Q_{j+1} (l. 1119):
+// influenced by the three control points Q_{j-1}, Q_j, Q_{j+1} (thesis 4.4.2, refinement step):
 //   S_j(t) = (1-t)^2/2 Q_{j-1} + (1/2 + t - t^2) Q_j + t^2/2 Q_{j+1},  t in [0, 1]
 // It starts at the knot m_j = (Q_{j-1} + Q_j)/2 with tangent Q_j - Q_{j-1} and
 // ends at m_{j+1}; consecutive spans join with C1 continuity. The normalised

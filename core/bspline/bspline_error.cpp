@@ -1,4 +1,4 @@
-// Error between a B-spline and its reference contour (thesis 4.4.2, l. 1105-1118):
+// Error between a B-spline and its reference contour (thesis 4.4.2):
 // knots tied to contour points in order, each span measured against its own arc.
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
-// Automatic setup of a B-spline approximating a closed contour (thesis 4.4.2,
-// l. 1083-1123): initialisation from the curvature, then refinement by span
+// Automatic setup of a B-spline approximating a closed contour (thesis 4.4.2):
+// initialisation from the curvature, then refinement by span
 // splitting until the degree of accuracy E (px) is met.
 //
 // Initialisation. Curvature: the k-cosine angle KCos(p_i) between p_i->p_{i-k}
@@ -31,7 +31,7 @@
 // distances to the other curve, so achieved_accuracy_px bounds the distance
 // between spline and contour both ways. The break location is the contour
 // point of the worst (a) point, or the arc point nearest to the worst (b) sample.
-// Deletion cases (l. 1115-1118), checked first, use the thesis's normal
+// Deletion cases (thesis 4.4.2, refinement step), checked first, use the thesis's normal
 // correspondence (the normal's crossing with the span's extended arc, within
 // search_px):
 //   1. no correspondence for the span's first point, or the normals at both

@@ -1,4 +1,4 @@
-// Initialisation step of the automatic B-spline setup (thesis 4.4.2, l. 1085-1103).
+// Initialisation step of the automatic B-spline setup (thesis 4.4.2).
 #include <algorithm>
 #include <cmath>
 

@@ -1,4 +1,4 @@
-// Refinement step of the automatic B-spline setup (thesis 4.4.2, l. 1105-1123).
+// Refinement step of the automatic B-spline setup (thesis 4.4.2).
 #include <algorithm>
 #include <chrono>
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// Camera and stereo-head models of thesis 4.1 (l. 767-878).
+// Camera and stereo-head models of thesis 4.1.
 //
 // Frames (all right-handed, metres):
 //   c  camera frame (c = l, r): origin at the optical centre, Z along the optical
@@ -142,7 +142,7 @@ struct StereoPoint {
   double disparity_px = 0.0;       ///< (u^l - u0^l) - (u^r - u0^r), pixels (the denominator of eq. 4.6)
 };
 
-/// Triangulation with each camera's own intrinsics (SPEC decision, l. 862):
+/// Triangulation with each camera's own intrinsics (SPEC decision, thesis 4.1.1):
 ///   Z = b / |x^l - x^r|,  x^c = (u^c - u0^c) / fx^c            (eq. 4.6 with eq. 4.9)
 ///   X^c = Z x^c,  Y^c = Z y^c,  y^c = (v^c - v0^c) / fy^c       (eq. 4.7-4.8)
 /// For identical cameras this is exactly eq. 4.6: Z = b F_u / (d_u |disparity_px|).

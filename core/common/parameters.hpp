@@ -1,5 +1,5 @@
 #pragma once
-// The parameter interface of the architecture (thesis ch. 3, l. 683: "for each
+// The parameter interface of the architecture (thesis ch. 3: "for each
 // parameter not specified during the setting up of the component, a default
 // value will be assumed").
 //

@@ -105,7 +105,7 @@ void clearKeepingText(ControlOutput& o) {
 
 bool finite(const cv::Point2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
-/// Full observability (thesis 6.3.1, l. 1872-1888): the whole tracked object inside
+/// Full observability (thesis 6.3.1): the whole tracked object inside
 /// both images, `margin_px` from the border. Empty when it is, else the reason.
 std::string objectObservability(const std::array<ObjectView, 2>& obj,
                                 const std::array<ControlCamera, 2>& cams, double margin_px) {
@@ -127,7 +127,7 @@ std::string objectObservability(const std::array<ObjectView, 2>& obj,
   return {};
 }
 
-/// The d.o.f. restriction of thesis 6.3.1 (l. 1858-1870): empty when `dof` is allowed.
+/// The d.o.f. restriction of thesis 6.3.1: empty when `dof` is allowed.
 std::string dofRestriction(int dof, const ControlInput& in) {
   if (dof <= in.translation_dof) return {};
   std::ostringstream ss;

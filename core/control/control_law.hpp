@@ -64,7 +64,7 @@ struct ControlCamera {
 };
 
 /// The tracked object as one camera sees it, for the full-observability restriction
-/// (thesis 6.3.1, l. 1872-1888: the whole object must stay in the field of view).
+/// (thesis 6.3.1: the whole object must stay in the field of view).
 struct ObjectView {
   bool known = false;           ///< false: no description given (the restriction is not checked)
   bool touches_border = false;  ///< a raw contour pixel lies on the image border (perception)
@@ -84,8 +84,8 @@ struct ControlInput {
   std::array<std::array<cv::Point2d, 2>, 2> target_px{};
   std::array<std::array<double, 2>, 2> target_Z_m{};
   std::array<ObjectView, 2> object{};  ///< the tracked object per camera (full observability)
-  /// D.o.f. of the camera motion the grasp translation is invariant to (thesis 6.3.1,
-  /// l. 1858-1870): 4 for second-order moments (image-plane translation, rotation,
+  /// D.o.f. of the camera motion the grasp translation is invariant to (thesis 6.3.1):
+  /// 4 for second-order moments (image-plane translation, rotation,
   /// scale), 6 for a homography. Control on more d.o.f. than this is warned about.
   int translation_dof = 4;
   std::string translation_name = "moments";  ///< named in the warning

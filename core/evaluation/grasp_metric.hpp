@@ -1,5 +1,5 @@
 #pragma once
-// The rectangle metric of grasp detection (Jiang et al. 2011, used by the
+// The rectangle metric of grasp detection (Jiang et al., 2011, used by the
 // Jacquard paper and GG-CNN's evaluation): a predicted grasp rectangle is a
 // success when, for at least one ground-truth rectangle,
 //   angleDifferenceDeg(pred, truth) < max_angle_deg (30)   and

@@ -1,6 +1,6 @@
 #pragma once
 // Discrete curvature functions of a closed contour (thesis 5.2.7, step 1,
-// eq. 5.2, l. 1406-1416). Every function here returns an ANGLE in degrees in
+// eq. 5.2, thesis 5.2.7). Every function here returns an ANGLE in degrees in
 // [0, 180] where 180 means "flat" (a straight line) and small values mean a
 // sharp corner, so the same curvature threshold alpha_deg (default 160) applies
 // to all of them. The contour is closed: indices wrap around.

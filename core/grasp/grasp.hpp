@@ -1,12 +1,12 @@
 #pragma once
 // Grasp description, evaluation and search results (thesis 5.2.5-5.2.7,
-// l. 1302-1502, fig. 5.2, tables 5.1-5.2).
+// fig. 5.2, tables 5.1-5.2).
 //
 // Frames and units: image pixels, u right, v DOWN (see
 // perception/object_description.hpp). Contours keep the object on the right of
 // travel; the outward unit normal at a point is n = (t.y, -t.x)/|t|.
 //
-// Stability criteria of a grasp (p1, p2) (l. 1369-1386, fig. 5.2):
+// Stability criteria of a grasp (p1, p2) (thesis 5.2.6, fig. 5.2):
 //  - gripper adaptation: alpha_i = curvature angle at p_i (180 = flat), must be
 //    >= alpha_deg (table 5.2: 160 deg). Curvature function: curvature.hpp.
 //  - force closure: beta_i = signed angle (deg, in (-180, 180]) from the ideal
@@ -31,12 +31,12 @@
 //                  between the points is empty: a hole or a concavity).
 // Mixed cases get the type with the smaller |beta1| + |beta2| (they fail beta).
 //
-// Global quality (l. 1470-1478; the thesis does not give its normalization):
+// Global quality (thesis 5.2.7, step 4; the thesis does not give its normalization):
 //   Q_alpha = mean_i (180 - alpha_i) / (180 - alpha_deg)
 //   Q_beta  = mean_i |beta_i| / beta_deg
 //   Q_gamma = gamma / gamma_px
 //   Q_open  = opening / sqrt(area)            (contact stability grows as the
-//             points get closer, l. 1249; breaks the tie between the two
+//             points get closer, thesis 5.2.1; breaks the tie between the two
 //             flat-sided grasps of a rectangle in favour of the short one)
 //   quality = w_alpha Q_alpha + w_beta Q_beta + w_gamma Q_gamma + w_open Q_open
 //           + w_torque Q_torque + w_jaw Q_jaw + w_range Q_range + w_ends Q_ends   (0 = best)
@@ -92,10 +92,10 @@ constexpr bool criterionInPx(Criterion c) {
          c == Criterion::JawFit1 || c == Criterion::JawFit2;
 }
 
-/// How grasp regions are limited (thesis l. 1418-1424, see grasp_search.hpp).
+/// How grasp regions are limited (thesis 5.2.7, step 1, see grasp_search.hpp).
 enum class RegionAccumulation {
   Bending,  ///< accumulate the signed turning of the region (sign(turn) (180 - alpha_i) / gain); default
-  Excess    ///< accumulate alpha_i - alpha (literal reading of l. 1421)
+  Excess    ///< accumulate alpha_i - alpha (literal reading of thesis 5.2.7, step 1)
 };
 inline constexpr auto kRegionAccumulationTable = makeEnumTable<RegionAccumulation>(
     "region_accumulation",
@@ -113,7 +113,7 @@ struct GraspParams {
   double region_bending_limit_deg = 40;  ///< Bending: close a region when it has turned by this much
   double region_excess_limit_deg = 600;  ///< Excess: close a region when sum(alpha_i - alpha) reaches this
   double min_region_length_px = 5;       ///< shorter regions are dropped (finger positioning tolerance)
-  bool use_holes = true;                 ///< regions on internal contours too (l. 1426)
+  bool use_holes = true;                 ///< regions on internal contours too (thesis 5.2.7, step 1)
   bool exhaustive_refinement = false;    ///< score every point pair of each compatible pair, no bound
   // The gripper (min/max_opening_px, finger_width_px, clearance_px) is one
   // GripperProfile (grasp/gripper_profile.hpp: gripperOf / applyGripper, JSON files).
@@ -169,7 +169,7 @@ struct GraspEvaluation {
   std::string reasons() const;
 };
 
-/// Relative location of the grasp line w.r.t. the moments (table 5.1, l. 1351-1365).
+/// Relative location of the grasp line w.r.t. the moments (table 5.1, thesis 5.2.5).
 /// Lengths are divided by s = sqrt(area_px2) so that the description is
 /// invariant to translation, rotation AND scale (the thesis says "normalized
 /// with respect to the area"; its table 5.1 magnitudes suggest dividing by the
@@ -187,7 +187,7 @@ struct RelativeGraspCoords {
 /// I_min axis (|sin| < 1e-12), X is taken as the foot of the perpendicular from the centroid.
 RelativeGraspCoords relativeCoords(const ShapeMoments& m, cv::Point2d p1, cv::Point2d p2);
 /// Inverse: the grasp points (px) of relative coordinates on an object with moments m
-/// (translation of a grasp via moments, thesis 5.3, l. 1539-1553).
+/// (translation of a grasp via moments, thesis 5.3).
 std::pair<cv::Point2d, cv::Point2d> graspLineFromRelative(const ShapeMoments& m,
                                                           const RelativeGraspCoords& r);
 
@@ -236,7 +236,7 @@ GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1,
 /// Builds a complete Grasp (all descriptions + evaluation) for two contour points.
 Grasp makeGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2, const GraspParams& params);
 
-/// A grasp region: consecutive contour points with alpha_i >= alpha (l. 1418).
+/// A grasp region: consecutive contour points with alpha_i >= alpha (thesis 5.2.7, step 1).
 struct GraspRegion {
   int contour = 0;
   int first = 0, last = 0,

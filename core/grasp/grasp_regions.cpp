@@ -44,7 +44,7 @@ std::vector<GraspRegion> regionsFromCurvature(int contour_index, const std::vect
     open = false;
     if (!longEnough(cur)) {
       // The short tail of a run cut by the limit joins the region before it (every point of
-      // a long enough run can hold a finger); a whole run this short is dropped (l. 1424).
+      // a long enough run can hold a finger); a whole run this short is dropped (thesis 5.2.7, step 1).
       if (continues && !out.empty()) {
         GraspRegion& prev = out.back();
         prev.last = cur.last;

@@ -1,7 +1,7 @@
 #pragma once
-// Grasp search, algorithm 5.1 of the thesis (5.2.7, l. 1388-1484).
+// Grasp search, algorithm 5.1 of the thesis (5.2.7).
 //
-//  1. Grasp regions (l. 1406-1426): the curvature function alpha_i (deg, 180 =
+//  1. Grasp regions (thesis 5.2.7): the curvature function alpha_i (deg, 180 =
 //     flat) is computed on every contour (external and, if use_holes, the
 //     holes). Consecutive points with alpha_i >= alpha_deg form a region. While
 //     points are added an accumulated quantity grows; when it reaches its limit
@@ -11,15 +11,15 @@
 //         sum estimates the real turning angle of the region, deg). Signed, so
 //         that pixel noise on a straight side cancels out: a straight side
 //         stays one region while a circle is cut into arcs (fig. 5.4);
-//       Excess (literal l. 1421): sum(alpha_i - alpha) >= region_excess_limit_deg.
+//       Excess (literal thesis 5.2.7, step 1): sum(alpha_i - alpha) >= region_excess_limit_deg.
 //     The limit closes a region only once it is min_region_length_px long, a shorter
 //     tail joins the region before it, shorter runs are dropped. Points on the image border
 //     (Contour::on_image_border: the image frame, not an object edge) are never in a region.
-//  2. Compatible pairs (l. 1436-1450), over all pairs of regions of all contours.
+//  2. Compatible pairs (thesis 5.2.7, step 2), over all pairs of regions of all contours.
 //     With s_a, s_b the regions' normal spreads (largest angle between a point's
 //     normal and the region's mean normal n_a, deg) -- so that a curved region whose
 //     mean normal is off but which holds a point facing the other region is kept
-//     (issue 15: such pairs were most of the misses against the exhaustive optimum):
+//     (such pairs were most of the misses against the exhaustive optimum):
 //     (a) normals opposite within pi +- (2 beta + s_a + s_b): the angle dev between
 //         n_a and -n_b is <= 2 beta + s_a + s_b (the thesis's pi +- 2 beta when both
 //         regions are straight);
@@ -33,7 +33,7 @@
 //         object lies between), expansion if n_a . g > 0 (the gap is free space).
 //     Pairs whose opening is out of [min_opening_px, max_opening_px] for every
 //     point pair are pruned with a bounding-distance test.
-//  3. Refinement (l. 1454-1460), exact: the thesis checks a neighbourhood of the region
+//  3. Refinement (thesis 5.2.7, step 2), exact: the thesis checks a neighbourhood of the region
 //     centres; here every point pair of every compatible pair is covered by a branch and
 //     bound (pair_refinement.hpp, bounds in pair_bound.hpp): pairs visited best lower
 //     bound first, ranges of points split recursively, a range pair pruned when its bound
@@ -42,7 +42,7 @@
 //     (every point pair scored, no bound) selects. Each compatible pair keeps one candidate,
 //     with Grasp::refinement saying whether it was pruned and by which bound.
 //  4-5. Global evaluation, sort (stable grasps first, then fewer failures, then
-//     quality), select the best stable grasp (l. 1466-1484).
+//     quality), select the best stable grasp (thesis 5.2.7).
 #include "grasp/grasp.hpp"
 #include "perception/perception.hpp"
 

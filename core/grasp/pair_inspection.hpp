@@ -1,7 +1,7 @@
 #pragma once
 // Inspection of ONE arbitrary pair of contour points (teaching mode, the
 // quality map's clicks): everything the grasp-stability criteria of thesis
-// 5.2.6 (l. 1369-1386, fig. 5.2) look at, for drawing and for explaining.
+// 5.2.6 (fig. 5.2) look at, for drawing and for explaining.
 // The numbers are evaluateGrasp()'s (grasp.hpp), the evaluation the grasp
 // search ranks its candidates with; this adds only the geometry behind them.
 //

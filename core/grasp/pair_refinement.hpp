@@ -1,5 +1,5 @@
 #pragma once
-// Step 3 of algorithm 5.1 (thesis 5.2.7, l. 1454-1460), exact: the best point pair of
+// Step 3 of algorithm 5.1 (thesis 5.2.7), exact: the best point pair of
 // every compatible region pair by branch and bound (used by grasp_search.cpp).
 //  - Each region's points are split in halves recursively into a tree of ranges
 //    (kLeafPoints points at most per leaf), each range with its RangeSummary

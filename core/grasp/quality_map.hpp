@@ -1,5 +1,5 @@
 #pragma once
-// The quality map: the global quality (grasp.hpp, thesis l. 1470-1478) of EVERY
+// The quality map: the global quality (grasp.hpp, thesis 5.2.7, step 4) of EVERY
 // pair of contour points of an object, the exhaustive optimum over all pairs,
 // and how the grasp search's choice (algorithm 5.1, grasp_search.hpp) compares.
 //
@@ -14,7 +14,7 @@
 // with >= 8 points; holes with >= 8 points when use_holes), not on the image
 // border (the search never places a finger there), and not on a flat run (alpha_i >=
 // alpha_deg) shorter than min_region_length_px: the thesis's lower bound on a grasp
-// region (l. 1424: too small to allow for the fingers' positioning tolerance), which
+// region (thesis 5.2.7, step 1: too small to allow for the fingers' positioning tolerance), which
 // no search can place a finger on. Pairs (a, b) and (b, a) have the same quality;
 // a point with itself is not a grasp.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Safety of a robot commanded over the network (the remote side of issue 12):
+// Safety of a robot commanded over the network:
 // a VelocityRobot decorator that
 //  - refuses a command with a NaN/Inf component or with |v| > max_linear_mps or
 //    |w| > max_angular_radps (no scaling: a remote controller asking for more than

@@ -1,5 +1,5 @@
 #pragma once
-// The communications wrapper of an extended component (thesis 3.1.2, l. 705-720,
+// The communications wrapper of an extended component (thesis 3.1.2,
 // fig. 3.4), on DDS. It reproduces the input or output interface of a component
 // that runs in another process, so the rest of the task does not change:
 //

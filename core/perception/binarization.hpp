@@ -1,6 +1,6 @@
 #pragma once
-// Image binarization of the primary visual perception filter (thesis 4.2.1,
-// l. 898-906): the objects are segmented from the background by a threshold
+// Image binarization of the primary visual perception filter (thesis 4.2.1):
+// the objects are segmented from the background by a threshold
 // at the border between the two modes of a bimodal gray-level histogram.
 //
 // Threshold semantics: a pixel with gray level g is "bright" when g > threshold

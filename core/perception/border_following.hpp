@@ -1,7 +1,7 @@
 #pragma once
 // Border following of a binary mask (Suzuki & Abe 1985, "Topological structural
 // analysis of digitized binary images by border following"), the algorithm behind
-// cv::findContours and the extraction step of thesis 4.2.2 (l. 908-935).
+// cv::findContours and the extraction step of thesis 4.2.2.
 //
 // Why not cv::findContours itself: on the lab path (a 640x480 mask) it spends most
 // of its time before following any border: a padded copy of the mask, a 0/1

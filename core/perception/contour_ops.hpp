@@ -34,7 +34,7 @@ cv::Point2d vertexOutwardNormal(const std::vector<cv::Point2d>& contour, std::si
 /// sigma_px <= 0 copies. O(n * kernel).
 void smoothClosedContour(const std::vector<cv::Point2d>& in, double sigma_px, std::vector<cv::Point2d>& out);
 
-/// m-sampling (thesis 4.2.2, l. 916): indices 0, m, 2m, ... < n. m >= 1.
+/// m-sampling (thesis 4.2.2): indices 0, m, 2m, ... < n. m >= 1.
 std::vector<int> mSampleIndices(std::size_t n, int m);
 
 /// Moments up to order 2 of the region bounded by `contours` (external
@@ -46,7 +46,7 @@ std::vector<int> mSampleIndices(std::size_t n, int m);
 ///   m11 = 1/24 sum (u_i v_{i+1} + 2 u_i v_i + 2 u_{i+1} v_{i+1} + u_{i+1} v_i) c_i,
 /// with c_i = u_i v_{i+1} - u_{i+1} v_i; central moments mu_pq about the centroid;
 /// theta_min = 1/2 atan2(2 mu11, mu20 - mu02) (from +u towards +v, the
-/// minimum-inertia axis; thesis 5.2.5, l. 1345), inertia_min/max = eigenvalues
+/// minimum-inertia axis; thesis 5.2.5), inertia_min/max = eigenvalues
 /// of [[mu20, mu11], [mu11, mu02]].
 ///
 /// boundary_offset_px: each polygon is first offset outward (away from the

@@ -1,5 +1,5 @@
 #pragma once
-// Gray-level histogram analysis of the binarization (thesis 4.2.1, l. 898-906):
+// Gray-level histogram analysis of the binarization (thesis 4.2.1):
 // the valley (minimum) method and Otsu's threshold. Gray levels 0-255.
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// The generic object description of thesis 4.2.4 and 4.5 (l. 931-935, 1178-1199).
+// The generic object description of thesis 4.2.4 and 4.5.
 //
 // Image coordinates: u to the right, v DOWN, in pixels, origin at the centre of
 // the top-left pixel. Orientation convention (thesis: "ordered clockwise"):
@@ -47,7 +47,7 @@ struct RrpCoord {
   bool operator==(const RrpCoord&) const = default;
 };
 
-/// Moments of the silhouette up to order 2, holes subtracted (thesis 5.2.5, l. 1345).
+/// Moments of the silhouette up to order 2, holes subtracted (thesis 5.2.5).
 struct ShapeMoments {
   double area_px2 = 0;                  ///< m00
   cv::Point2d centroid_px;              ///< (m10/m00, m01/m00)

@@ -1,6 +1,6 @@
 #pragma once
 // Object extraction and object selection of the primary visual perception
-// filter (thesis 4.2.2-4.2.4, l. 908-935).
+// filter (thesis 4.2.2-4.2.4).
 //
 // Extraction: border following on the binary mask (followBorders(), the
 // output of cv::findContours RETR_CCOMP, CHAIN_APPROX_NONE) gives external contours and holes, two

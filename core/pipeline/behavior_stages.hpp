@@ -1,6 +1,6 @@
 #pragma once
 // The five filters of the behavior of thesis fig. 3.6. Each reads only its input
-// ports and its own parameters (l. 703: a component never knows who produces its
+// ports and its own parameters (thesis 3.1.2: a component never knows who produces its
 // data); their state between frames lives in a copyable BehaviorState owned by the
 // caller (Engine), so a frame can be re-run from the same state (reprocess).
 //

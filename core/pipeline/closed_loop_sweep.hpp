@@ -1,5 +1,5 @@
 #pragma once
-// Property sweep over the closed loop (issue 10 §1): seeded random scenes (shape kind,
+// Property sweep over the closed loop: seeded random scenes (shape kind,
 // object pose, image noise, start pose, gain lambda, 4 or 6 d.o.f.) run headless
 // through the Engine. A run ends
 //   Converged        the control law reports convergence,
@@ -55,7 +55,7 @@ struct SweepRun {
   /// Ground-truth pose error of the last frame with a known target (m, deg), NaN if none.
   double final_position_error_m = NAN, final_yaw_error_deg = NAN;
   /// The first frame already failed a restriction of thesis 6.3.1 (object not fully in view,
-  /// target infeasible): the start is outside the loop's domain (l. 1882), not a loop failure.
+  /// target infeasible): the start is outside the loop's domain (thesis 6.3.1), not a loop failure.
   bool start_outside_restrictions = false;
   /// The first grasp search (frame 1, object in view) found no stable grasp on the object:
   /// the loop has nothing to servo on and stops with "tracking lost: lost: no stable grasp"

@@ -2,7 +2,7 @@
 // Grasp search + tracking on the left image and external tracking left -> right
 // (thesis 3.2, 5.3-5.4) as used by the closed loop. The grasp is described
 // relative to the second-order moments of the object (table 5.1, 5.3.2), which is
-// the description the thesis selects for the 4-d.o.f. servo (l. 1888):
+// the description the thesis selects for the 4-d.o.f. servo (thesis 6.3.1):
 //  - first frame / after a loss: grasp search (algorithm 5.1); the selected grasp is
 //    a NEW grasp (the target generator recomputes its target);
 //  - next frames: the relative coordinates are applied to the new object's moments;

@@ -1,5 +1,5 @@
 #pragma once
-// Robustness experiments on the closed loop (issue 15 §4, Monte-Carlo): for each setting
+// Robustness experiments on the closed loop (Monte-Carlo): for each setting
 // (image noise sigma x gain lambda) N seeded closed loops on one scene, from start poses
 // drawn uniformly in scene.wMe0 +- range (x, y, z in m, yaw in deg). Each run is a
 // SweepCase of closed_loop_sweep.hpp (scene_path set, no object offset) run by

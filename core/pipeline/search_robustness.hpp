@@ -1,6 +1,6 @@
 #pragma once
-// Robustness of the grasp search (thesis 4.2 + 5.2) against image noise and blur
-// (issue 15 §4): the base image (an image file, or the left image a scene's head sees
+// Robustness of the grasp search (thesis 4.2 + 5.2) against image noise and blur:
+// the base image (an image file, or the left image a scene's head sees
 // at its start pose, rendered without noise or blur) is blurred (Gaussian, sigma px)
 // and given Gaussian noise (sigma gray levels, seeded std::mt19937_64), then perceived
 // and searched with the given parameters. A run succeeds when a stable grasp is

@@ -10,7 +10,7 @@
 //    population is mutated again (up to 10 times; PGAPack's NoDuplicates flag,
 //    off by default as in PGAPack).
 // Minimisation: lower evaluation = better. Stops after max_generations, or
-// earlier by the selected criterion (thesis l. 996): Stability = the best
+// earlier by the selected criterion (thesis 4.3.2): Stability = the best
 // evaluation unchanged for stability_generations (PGAPack MaxNoChange = 100),
 // TooSimilar = at least similarity_fraction of the population shares one
 // evaluation value (PGAPack MaxSimilarity = 95 %), Threshold = the caller's

@@ -1,5 +1,5 @@
 #pragma once
-// Errors of a polygonal approximation of a closed contour (thesis 4.3.2, l. 968-978).
+// Errors of a polygonal approximation of a closed contour (thesis 4.3.2).
 //
 // A polygon is given by its vertices: increasing indices v_0 < ... < v_{n_d-1}
 // into the contour's N points (a subset of the contour, the "1" bits of the

@@ -1,6 +1,6 @@
 #pragma once
 // Polygonal approximation of a closed contour by the genetic algorithm of
-// thesis 4.3.2 (l. 953-1007, defaults of table 4.5).
+// thesis 4.3.2 (defaults of table 4.5).
 //
 // Individual: one bit per contour point, 1 = the point is a vertex. The GA
 // minimises an evaluation function of the polygon's error E (E2, Einf or Eo,
@@ -29,7 +29,7 @@
 // error_nd() with E2 or Eo; nd_error() and Einf are left to the GA alone);
 // none = the thesis's GA. The `thesis` setting (thesisSetting()) is table 4.5's
 // defaults with no improvement.
-// Threshold stopping criterion (l. 996, criterion 4): error() stops at
+// Threshold stopping criterion (thesis 4.3.2, criterion 4): error() stops at
 // E <= T_E; error_nd() at E <= T_E with n_d <= T_nd; nd_error() at
 // n_d <= T_nd with E <= T_E.
 #include <chrono>

@@ -41,7 +41,7 @@ const ParamTable<PolygonGaParams>& PolygonGaParams::table() {
           F::integer("ga_generations", ga(&GaParams::max_generations), 0, 1000000, "generations",
                      "maximum number of generations (table 4.5: 100)"),
           F::choice("ga_stop", ga(&GaParams::stop), kGaStopCriterionTable,
-                    "stopping criterion besides the generation limit (l. 996)"),
+                    "stopping criterion besides the generation limit (thesis 4.3.2)"),
           F::integer("ga_stability_generations", ga(&GaParams::stability_generations), 1, 1000000,
                      "generations", "stability: generations without a better best individual"),
           F::real("ga_similarity_fraction", ga(&GaParams::similarity_fraction), 0.01, 1, "",

@@ -1,5 +1,5 @@
 #pragma once
-// The velocity-controlled robot of thesis 6.6 (l. 2352): its input is a velocity
+// The velocity-controlled robot of thesis 6.6: its input is a velocity
 // screw expressed in the end-effector (gripper) frame e; four d.o.f. are used by
 // the thesis (Vx, Vy, Vz, wz), six are supported.
 //

@@ -1,7 +1,7 @@
 #pragma once
 // The "stereo head" virtual sensor of fig. 3.5 as an architecture component:
 // each process() acquires the next frame of a FrameSource and writes it, with
-// the head's calibration when the source knows it (thesis 4.1, l. 771).
+// the head's calibration when the source knows it (thesis 4.1).
 #include <memory>
 
 #include "architecture/component.hpp"

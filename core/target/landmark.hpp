@@ -1,7 +1,7 @@
 #pragma once
-// The landmark segment of thesis 6.4.1 (fig. 6.1, l. 1945-1976).
+// The landmark segment of thesis 6.4.1 (fig. 6.1).
 //
-// The model stores what the target generator is given (l. 1976): the image
+// The model stores what the target generator is given (thesis 6.4.1): the image
 // endpoints p_ln1, p_ln2 in each camera, plus the target depth and the image
 // border nearest to the fingers (which fixes the free-space side). The 3D
 // description in each camera frame c is recovered with that camera's parameters:

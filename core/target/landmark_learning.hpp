@@ -1,5 +1,5 @@
 #pragma once
-// Landmark learning, thesis algorithm 6.1 (6.4.5, l. 2085-2128, fig. 6.7): from a
+// Landmark learning, thesis algorithm 6.1 (6.4.5, fig. 6.7): from a
 // left/right pair of images of a rectangular template, one side of which is about
 // the maximum finger opening and lies nearest to the image border where the fingers
 // are (or would be), find in each image

@@ -22,7 +22,7 @@ const ParamTable<TargetParams>& TargetParams::table() {
           F::real("extra_clearance_m", &P::extra_clearance_m, -0.5, 0.5, "m",
                   "added to the landmark-grasp distance d_ln,g (eq. 6.7)"),
           F::boolean("recompute_target_every_frame", &P::recompute_every_frame,
-                     "recompute the target every frame (thesis: only for a new grasp, l. 1943)"),
+                     "recompute the target every frame (thesis: only for a new grasp, thesis 6.4)"),
           F::real("landmark_depth_m", &P::landmark_depth_m, 0.01, 10.0, "m",
                   "default landmark (when none is learned or loaded): target depth from the left camera"),
           F::real("landmark_offset_y_m", &P::landmark_offset_y_m, -2.0, 2.0, "m",

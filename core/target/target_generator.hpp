@@ -25,7 +25,7 @@
 // image is unreachable by the 4-d.o.f. robot): with D = unit vector from the grasp
 // centre to the base, g = unit P_g1 -> P_g2 and z the optical axis,
 //   side = sign(((g x D) . z)) * sign(((V_ln x V_lnn) . z)).
-// Gripper symmetry (decision, issue 10): a parallel-jaw gripper is symmetric, so which
+// Gripper symmetry (decision): a parallel-jaw gripper is symmetric, so which
 // finger goes to which target is free. Besides the thesis's base (the box side closer to
 // the grasp line) the generator builds the target on the farther side (d_ln,g = distance
 // to that side, side flipped: the object turned by 180 deg, p1 and p2 swap targets) and
@@ -34,7 +34,7 @@
 // target 180 deg away is a saddle of point-feature IBVS the loop never leaves.
 // Feasibility (6.4.4): grasp-size test d_g12 <= d_ln12; observability test: the four
 // target-box corners (and the target grasp points) inside both images, with margin.
-// Recomputation (l. 1943): only when the grasp is new or no target exists yet
+// Recomputation (thesis 6.4): only when the grasp is new or no target exists yet
 // (parameter recompute_target_every_frame overrides).
 #include <array>
 #include <optional>
@@ -55,10 +55,10 @@ namespace gw {
 struct TargetParams {
   double observability_margin_px = 0;  ///< corners must be this far inside the image
   double extra_clearance_m = 0;        ///< added to d_ln,g (more room between landmark and object)
-  bool recompute_every_frame = false;  ///< thesis: only for a new grasp (l. 1943)
+  bool recompute_every_frame = false;  ///< thesis: only for a new grasp (thesis 6.4)
   // Default landmark (landmarkFromEndEffector) when none is learned or loaded.
   double landmark_depth_m = 0.40;
-  double landmark_offset_y_m = 0.08;  ///< 0.08 (not 0.10): room below the object for the path (issue 10)
+  double landmark_offset_y_m = 0.08;  ///< 0.08 (not 0.10): room below the object for the path
   double landmark_length_m = 0.09;
 
   /// The field table (common/param_table.hpp) behind specs(), fromParameters() and toParameters().

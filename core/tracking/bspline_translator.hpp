@@ -1,6 +1,6 @@
 #pragma once
-// Grasp translation through RRP coordinates on a B-spline (thesis 5.3.1,
-// l. 1527-1537; spline setup 4.4, sampling 4.4.5). 4 d.o.f.
+// Grasp translation through RRP coordinates on a B-spline (thesis 5.3.1;
+// spline setup 4.4, sampling 4.4.5). 4 d.o.f.
 //
 // The reference external contour gets the automatic B-spline of 4.4
 // (bspline/bspline_fit.hpp). As an active contour, that spline is carried
@@ -17,7 +17,7 @@
 // towards r+1, offset (a, b) along the unit tangent/normal there, divided by
 // the spline's scale); on the target, p' = S'(u) + s (a t' + b n') with
 // S' = T(S), so the RRP coordinates are the same on both splines. p'1, p'2 are
-// then snapped to the target contours like the other translators (l. 1588).
+// then snapped to the target contours like the other translators (thesis 5.3.3).
 // Fails with SplineFitFailed when the best fit's median distance exceeds
 // max_fit_error_rel * sqrt(target area).
 #include <memory>

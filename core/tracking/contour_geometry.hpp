@@ -37,7 +37,7 @@ std::vector<ContourHit> lineContourIntersections(const ObjectDescription& obj, c
 /// The two distinct intersections of the line (a, b) with the contours that
 /// are closest to a and b respectively (the pair minimizing |h1 - a| + |h2 - b|),
 /// or nullopt when the line meets the contours fewer than twice
-/// (thesis l. 1588: "at least, there should be two intersections").
+/// (thesis 5.3.3: "at least, there should be two intersections").
 std::optional<std::pair<ContourHit, ContourHit>> nearestHitPair(const ObjectDescription& obj, cv::Point2d a,
                                                                 cv::Point2d b,
                                                                 double min_separation_px = 1.0);

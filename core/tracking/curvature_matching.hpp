@@ -1,6 +1,6 @@
 #pragma once
 // Point correspondences between two contours of the same object by comparing
-// neighbourhoods of their curvature functions (thesis 5.3.3, l. 1579-1581,
+// neighbourhoods of their curvature functions (thesis 5.3.3,
 // table 5.5).
 //
 // Both external contours are resampled at n points equally spaced in arc

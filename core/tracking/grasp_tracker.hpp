@@ -1,7 +1,7 @@
 #pragma once
 // Grasp tracking along a sequence of object descriptions, algorithm 5.2 of
-// the thesis (5.4, l. 1591-1680), and external grasp tracking between the
-// stereo images (l. 1692).
+// the thesis (5.4), and external grasp tracking between the
+// stereo images (thesis 5.4).
 //
 // Per object description:
 //   - nothing tracked yet: grasp search (alg. 5.1); a stable grasp starts the

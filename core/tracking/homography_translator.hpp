@@ -1,6 +1,6 @@
 #pragma once
 // Grasp translation through a homography between the external contours of two
-// views of a planar object (thesis 5.3.3, l. 1571-1589; 6 d.o.f.).
+// views of a planar object (thesis 5.3.3; 6 d.o.f.).
 //
 //   1. correspondences: curvature peaks of the reference external contour
 //      matched on the target one (curvature_matching.hpp); 4 in the thesis,

@@ -1,7 +1,7 @@
 #pragma once
 // Grasp translation through the relative description with respect to the
-// second-order moments (thesis 5.3.2, l. 1539-1553; description of 5.2.5,
-// l. 1340-1363). Invariant to translation, rotation and scale on the image
+// second-order moments (thesis 5.3.2; description of 5.2.5).
+// Invariant to translation, rotation and scale on the image
 // plane (4 d.o.f.).
 //
 // The object frame is the centroid c and the unit direction e of the
@@ -12,7 +12,7 @@
 // (both fix the two points up to the same 4 d.o.f.) but stay defined when the
 // grasp line is parallel to I_min. On the target, p' = c' + sqrt(A')(x e' + y e'_perp),
 // then p'1, p'2 are snapped to the target contours (nearest intersections of
-// the line p'1 p'2, as for the homography, l. 1588).
+// the line p'1 p'2, as for the homography, thesis 5.3.3).
 //
 // 180 deg ambiguity: moments of order 2 give the axis, not its direction. The
 // direction is chosen so that a third-order moment is positive on both

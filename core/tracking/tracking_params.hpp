@@ -16,7 +16,7 @@ namespace gw {
 
 enum class TranslationMethod { Moments, Homography, BSpline };
 enum class HomographyReference {
-  First,    ///< contour on which the grasp was found (thesis table 5.12; more accurate, l. 1690)
+  First,    ///< contour on which the grasp was found (thesis table 5.12; more accurate, thesis 5.4)
   Previous  ///< contour of the previous frame (table 5.11)
 };
 inline constexpr auto kTranslationMethodTable =
@@ -42,7 +42,7 @@ struct TrackingParams {
   double moments_skew_min = 0.05;              ///< below: 180 deg axis ambiguity, both directions tried
   double bspline_accuracy_px = 1.5;            ///< bspline: degree of accuracy E of the reference spline
   int tracking_window = 5;                     ///< grasps kept in the tracking window (alg. 5.2)
-  int grasp_tolerance = 1;                     ///< number of failed criteria still accepted (l. 1601)
+  int grasp_tolerance = 1;                     ///< number of failed criteria still accepted (thesis 5.4)
 
   /// The field table (common/param_table.hpp) behind specs(), fromParameters() and toParameters().
   static const ParamTable<TrackingParams>& table();

@@ -1,5 +1,5 @@
 #pragma once
-// Translation of a grasp between object descriptions (thesis 5.3, l. 1506-1589).
+// Translation of a grasp between object descriptions (thesis 5.3).
 //
 // Given the two grasp points on a reference object description and another
 // (target) description of the same object, a GraspTranslator returns the
@@ -51,7 +51,7 @@ struct GraspPoints {
 };
 
 /// A translated grasp: the points on the target contours (p'_g1, p'_g2 of
-/// thesis l. 1588) and the raw translated points before snapping (p'_1, p'_2).
+/// thesis 5.3.3) and the raw translated points before snapping (p'_1, p'_2).
 struct TranslatedGrasp {
   GraspPoints points;  ///< loc = nearest vertex; px = exact line/contour intersection
   cv::Point2d projected_p1_px, projected_p2_px;  ///< p'_1, p'_2: transform of the reference points
@@ -108,7 +108,7 @@ class GraspTranslator {
 };
 
 /// Snaps the transformed points p1', p2' to the target contours: the two
-/// distinct intersections of the line p1'p2' nearest to p1' and p2' (l. 1588).
+/// distinct intersections of the line p1'p2' nearest to p1' and p2' (thesis 5.3.3).
 /// Fills result.grasp and ok, or fails with GraspLineMissesContour.
 bool snapToContour(const ObjectDescription& target, cv::Point2d p1, cv::Point2d p2, TranslatedGrasp& out,
                    std::string& message);

@@ -1,4 +1,4 @@
-// Teaching mode, quality map and guided demo (issue 15), offscreen: dragging
+// Teaching mode, quality map and guided demo, offscreen: dragging
 // the grasp points gives the core's alpha, beta, gamma and quality; sliders are
 // undoable parameter edits; the map's optimum is the exhaustive one and a click
 // places the teaching points; the guided demo loads, steps, and refuses bad files.

@@ -1,4 +1,4 @@
-// The closed-loop property sweep of issue 10 (pipeline/closed_loop_sweep.hpp) over many
+// The closed-loop property sweep (pipeline/closed_loop_sweep.hpp) over many
 // seeded random scenes; prints the outcome per scene kind and d.o.f., and every run
 // that did not converge. Not a Google Benchmark: a plain seeded program.
 //   gw_bench_closed_loop_sweep [--runs 10000] [--seed 1] [--jobs 2] [--scenes samples/scenes]

@@ -1,4 +1,4 @@
-// Benchmark of issue 2 section 6: perception + grasp search from scratch on a
+// Benchmark: perception + grasp search from scratch on a
 // 640x480 image with a ~1000-point contour, against the floor of OpenCV's
 // threshold + findContours alone on the same image. The aim: within 3x.
 //

@@ -1,4 +1,4 @@
-// Benchmarks of the real-image methods (issue 13) on the 1024x1024 Jacquard
+// Benchmarks of the real-image methods on the 1024x1024 Jacquard
 // dev views (../shared/data/jacquard_dev; skipped when absent):
 //   BM_BorderModel      border-model segmentation alone (auto polarity: both tried)
 //   BM_Perceive/M/V     the perception filter with segmentation method M (0 auto,

@@ -1,4 +1,4 @@
-// Time to render one 640x480 stereo pair of the simulated head (issue 3: aim
+// Time to render one 640x480 stereo pair of the simulated head (aim
 // well under 2 ms, so the simulation never limits the loop).
 //   ./build/tests/benchmarks/gw_bench_render --benchmark_repetitions=5
 //   --benchmark_report_aggregates_only=true

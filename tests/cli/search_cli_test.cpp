@@ -1,5 +1,5 @@
 // grasp-cli search: runs the real binary (GW_CLI_PATH) on images drawn by the
-// test and checks the JSON keys of issue 2 section 5, exit codes and messages.
+// test and checks the JSON keys of docs/cli.md, exit codes and messages.
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -43,7 +43,7 @@ TEST(TrackCli, StereoJsonHasOneObjectPerFrame) {
 }
 
 /// Frames whose right-image (external) tracking is "tracked", i.e. the left grasp
-/// translated to the right object passes the evaluation tolerance (thesis l. 1692).
+/// translated to the right object passes the evaluation tolerance (thesis 5.4).
 struct RightRate {
   int tracked = 0, frames = 0;
   double max_row_diff_px = 0;  ///< |v_left - v_right| of the grasp points (near-rectified head)

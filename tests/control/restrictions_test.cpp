@@ -1,4 +1,4 @@
-// The restrictions of thesis 6.3.1 (l. 1858-1888) in the control law: full observability
+// The restrictions of thesis 6.3.1 in the control law: full observability
 // of the tracked object (stop with zero velocity and the reason) and the d.o.f. warning
 // for 6-d.o.f. control on a 4-d.o.f. grasp translation.
 #include <gtest/gtest.h>

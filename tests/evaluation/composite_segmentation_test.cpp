@@ -74,7 +74,7 @@ TEST(CompositeSegmentation, SilhouettesOnJacquardFloorsAreSegmentedWhole) {
   for (const double v : ious) mean += v / kViews;
   const auto poor = std::count_if(ious.begin(), ious.end(), [](double v) { return v < 0.8; });
   // Measured when written: mean 0.977, none below 0.8; before the flat-colour and beside rules of
-  // auto's many-coloured check (session 11) the same 64 views gave 0.947 and 3 below 0.8.
+  // auto's many-coloured check the same 64 views gave 0.947 and 3 below 0.8.
   std::printf("composite segmentation: %d views, mean IoU %.3f, %ld below 0.8\n", kViews, mean,
               static_cast<long>(poor));
   EXPECT_GE(mean, 0.95) << table.str();

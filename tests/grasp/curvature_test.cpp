@@ -139,7 +139,7 @@ std::vector<double> runs(int n, const std::vector<std::pair<int, int>>& first_le
 }
 
 TEST(GraspRegions, RunsShorterThanTheLowerBoundAreDropped) {
-  // Runs of 4 and 12 points; the bound 5 px drops the first (thesis l. 1424).
+  // Runs of 4 and 12 points; the bound 5 px drops the first (thesis 5.2.7, step 1).
   const auto regs = excessRegions(runs(60, {{5, 4}, {30, 12}}, 170), 1e9, 5);
   ASSERT_EQ(regs.size(), 1u);
   EXPECT_EQ(regs[0].first, 30);

@@ -152,7 +152,7 @@ TEST(ImageSearch, NonBimodalImageDoesNotBreakTheSearch) {
 }
 
 TEST(ImageSearch, ObjectOnANonBimodalBackgroundKeepsItsGrasp) {
-  // Fig. 5.8 (l. 1466): "as long as the shape of the object is preserved, valid grasps
+  // Fig. 5.8 (thesis 5.2.7, step 3): "as long as the shape of the object is preserved, valid grasps
   // can still be obtained". A 256 x 150 px bar of uniform noise in 0-127 on a
   // background of uniform noise in 128-255, each half of the image: the histogram
   // is flat (no two modes), yet the bar's shape survives Otsu's threshold.

@@ -3,7 +3,7 @@
 // (region_bending_limit_deg = 80), so the arc region holding the point opposite the
 // flat side's centre has a mean normal ~30 deg off. The thesis's test with the mean
 // normals alone (pi +- 2 beta) rejected that pair and the search missed the
-// exhaustive optimum (issue 15); the test with the regions' normal spreads keeps it.
+// exhaustive optimum; the test with the regions' normal spreads keeps it.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The behavior's tracking and external stages run on their ports alone (thesis l. 703):
+// The behavior's tracking and external stages run on their ports alone (thesis 3.1.2):
 // a DataStore with the perceptions in, the grasps out; no other stage present.
 #include <gtest/gtest.h>
 

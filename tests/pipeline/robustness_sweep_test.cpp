@@ -1,4 +1,4 @@
-// Robustness experiments (issue 15 §4): the closed-loop experiment over noise x lambda
+// Robustness experiments: the closed-loop experiment over noise x lambda
 // and the grasp-search experiment over noise x blur are reproducible from their seed
 // (equal tables and per-run CSV twice, with 1 or 2 threads), draw their start poses
 // inside the given range, and refuse bad options with a message naming the option.

@@ -1,4 +1,4 @@
-// Gripper symmetry (issue 10 §2): every shipped scene converges from gripper yaw offsets
+// Gripper symmetry: every shipped scene converges from gripper yaw offsets
 // 0..180 deg in 15 deg steps, in 4 and 6 d.o.f., because the target generator assigns
 // p1, p2 to the targets needing the smaller rotation (never the 180 deg saddle of
 // point-feature IBVS) and the right grasp points sit on the epipolar rows of the left

@@ -1,5 +1,5 @@
-// Gripper symmetry in the target generator and the stereo pairing of the grasp points
-// (issue 10 §2): known answers on a synthetic rectangle.
+// Gripper symmetry in the target generator and the stereo pairing of the grasp points:
+// known answers on a synthetic rectangle.
 #include <gtest/gtest.h>
 
 #include "stereo_rig.hpp"

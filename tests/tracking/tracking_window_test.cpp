@@ -1,4 +1,4 @@
-// Algorithm 5.2's tracking window (thesis l. 1591-1680), tested directly: a grasp
+// Algorithm 5.2's tracking window (thesis 5.4), tested directly: a grasp
 // resolved from the window (FromWindow), the search order from the window's end,
 // the window-size cap and the grasp evaluation tolerance.
 //
@@ -87,7 +87,7 @@ TEST(TrackingWindow, AnEarlierGraspIsResolvedFromTheWindow) {
   EXPECT_FALSE(r.searched);  // no search when the window resolves the frame
   EXPECT_EQ(r.grasp.eval.failed_count, 0);
   EXPECT_NEAR(r.grasp.eval.opening_px, 40, 3.0);
-  // The applied grasp moves to the end of the window (l. 1637: "copied at the end").
+  // The applied grasp moves to the end of the window (thesis 5.4: "copied at the end").
   EXPECT_EQ(ids(r), (std::vector<int>{1, 2, 0}));
   EXPECT_EQ(r.window.back().last_frame, 3);
   // Next frame, same limits: now it is the last entry, so plainly Tracked.
