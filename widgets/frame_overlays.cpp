@@ -103,7 +103,10 @@ void addMaskShapes(OverlayLayer& L, const PerceptionResult& per) {
   if (per.binarization.mask.empty()) return;
   OverlayShape s = makeShape(OverlayShape::Kind::Image, Qt::transparent);
   s.image = maskImage(per.binarization.mask);
-  s.rect = QRectF(0, 0, per.binarization.mask.cols, per.binarization.mask.rows);
+  // A tracking-window frame's mask covers the window only.
+  const cv::Point origin =
+      per.region.region == PerceptionRegion::Window ? per.region.window_px.tl() : cv::Point();
+  s.rect = QRectF(origin.x, origin.y, per.binarization.mask.cols, per.binarization.mask.rows);
   L.shapes.push_back(std::move(s));
 }
 

@@ -180,7 +180,15 @@ void binarizeInto(const cv::Mat& image, const BinarizationParams& params, Binari
     r.message = "empty image";
     return;
   }
-  const cv::Mat1b& gray = r.gray;
+  chooseThreshold(r.gray, params, r);
+  if (r.mask.data == image.data) r.mask.release();
+  prepare(r.mask, r.gray.size());
+  thresholdInto(r.gray, r.threshold, r.polarity == ObjectPolarity::BrightObject, r.mask);
+}
+
+void chooseThreshold(const cv::Mat1b& gray, const BinarizationParams& params, BinarizationResult& r) {
+  r.method = toString(params.threshold_method);
+  r.fallback = false;
   r.histogram = grayHistogram(gray, params.histogram_step_px);
   ValleyAnalysis va = analyzeValley(r.histogram, params);
   r.bimodal = va.bimodal;
@@ -208,9 +216,12 @@ void binarizeInto(const cv::Mat& image, const BinarizationParams& params, Binari
   r.message = va.bimodal ? "bimodal histogram" : "histogram not bimodal: " + va.message;
   r.polarity = params.polarity == ObjectPolarity::Auto ? borderPolarity(gray, r.threshold, r.histogram)
                                                        : params.polarity;
-  if (r.mask.data == image.data) r.mask.release();
-  prepare(r.mask, gray.size());
-  thresholdInto(gray, r.threshold, r.polarity == ObjectPolarity::BrightObject, r.mask);
+}
+
+void thresholdGray(const cv::Mat1b& gray, int threshold, ObjectPolarity polarity, cv::Mat1b& mask) {
+  if (mask.data == gray.data) mask.release();
+  prepare(mask, gray.size());
+  thresholdInto(gray, threshold, polarity == ObjectPolarity::BrightObject, mask);
 }
 
 BinarizationResult binarize(const cv::Mat& image, const BinarizationParams& params) {

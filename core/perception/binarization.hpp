@@ -100,5 +100,12 @@ BinarizationResult binarize(const cv::Mat& image, const BinarizationParams& para
 /// binarize() in a loop rarely allocates; a buffer is never handed out while
 /// any result still references it.)
 void binarizeInto(const cv::Mat& image, const BinarizationParams& params, BinarizationResult& out);
+/// The threshold analysis of binarizeInto() alone on an 8-bit gray image: histogram,
+/// valley analysis, threshold, polarity, method and message of `out` (not mask nor gray).
+void chooseThreshold(const cv::Mat1b& gray, const BinarizationParams& params, BinarizationResult& out);
+/// The thresholding step alone: mask = 255 on the object's side of `threshold` (g > threshold
+/// for BrightObject, g <= threshold for DarkObject; Auto counts as BrightObject), 0 elsewhere.
+/// `mask` is reused when unshared and of gray's size.
+void thresholdGray(const cv::Mat1b& gray, int threshold, ObjectPolarity polarity, cv::Mat1b& mask);
 
 }  // namespace gw

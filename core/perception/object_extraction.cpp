@@ -41,12 +41,30 @@ void buildContour(const std::vector<cv::Point>& raw, double raw_area, bool exter
 
 }  // namespace
 
-std::vector<ObjectDescription> extractObjects(const cv::Mat1b& mask, const ExtractionParams& p) {
+namespace {
+
+/// extractObjects() of a mask whose pixel (0, 0) is pixel `origin` of an image of `image_size`:
+/// raw borders moved to image pixels before anything is computed from them (exact integer shifts),
+/// so the contours, moments and boxes are those of the same mask pixels in the whole image.
+std::vector<ObjectDescription> extractShifted(const cv::Mat1b& mask, cv::Point origin, cv::Size image_size,
+                                              const ExtractionParams& p, bool* reaches_window_edge) {
   std::vector<ObjectDescription> objects;
+  if (reaches_window_edge) *reaches_window_edge = false;
   if (mask.empty()) return objects;
   std::vector<std::vector<cv::Point>> raw;
   std::vector<cv::Vec4i> hierarchy;
   followBorders(mask, raw, hierarchy);  // = cv::findContours(RETR_CCOMP, CHAIN_APPROX_NONE)
+  const cv::Rect window(origin, mask.size());
+  // A window edge strictly inside the image: an object pixel on it may continue outside.
+  const bool inner_left = window.x > 0, inner_top = window.y > 0,
+             inner_right = window.br().x < image_size.width, inner_bottom = window.br().y < image_size.height;
+  auto on_inner_edge = [&](const cv::Point& q) {
+    return (inner_left && q.x == window.x) || (inner_top && q.y == window.y) ||
+           (inner_right && q.x == window.br().x - 1) || (inner_bottom && q.y == window.br().y - 1);
+  };
+  if (origin != cv::Point())
+    for (auto& border : raw)
+      for (cv::Point& q : border) q += origin;
   std::vector<cv::Point2d> scratch;
   for (std::size_t i = 0; i < raw.size(); ++i) {
     if (hierarchy[i][3] >= 0) continue;  // a hole: handled with its parent
@@ -57,14 +75,14 @@ std::vector<ObjectDescription> extractObjects(const cv::Mat1b& mask, const Extra
     if (bound < p.min_object_area_px2) continue;
     ObjectDescription obj;
     obj.contours.emplace_back();
-    buildContour(ext, ext_area, true, mask.size(), p, scratch, obj.contours.back());
+    buildContour(ext, ext_area, true, image_size, p, scratch, obj.contours.back());
     std::vector<const std::vector<cv::Point>*> borders{&ext};
     for (int h = hierarchy[i][2]; h >= 0; h = hierarchy[static_cast<std::size_t>(h)][0]) {
       const auto& hole = raw[static_cast<std::size_t>(h)];
       const double hole_area = signedAreaScreen(hole);
       if (p.min_hole_area_px2 > 0 && std::abs(hole_area) < p.min_hole_area_px2) continue;
       obj.contours.emplace_back();
-      buildContour(hole, hole_area, false, mask.size(), p, scratch, obj.contours.back());
+      buildContour(hole, hole_area, false, image_size, p, scratch, obj.contours.back());
       borders.push_back(&hole);
     }
     std::vector<bool> external(borders.size(), false);
@@ -72,9 +90,24 @@ std::vector<ObjectDescription> extractObjects(const cv::Mat1b& mask, const Extra
     obj.moments = pixelBorderMoments(borders, external, p.moments_boundary_offset_px);
     if (obj.moments.area_px2 < p.min_object_area_px2) continue;
     obj.bounding_box = cv::boundingRect(ext);
+    // Only the external border can reach the window's edge (a hole lies inside it).
+    if (reaches_window_edge && !*reaches_window_edge)
+      *reaches_window_edge = std::any_of(ext.begin(), ext.end(), on_inner_edge);
     objects.push_back(std::move(obj));
   }
   return objects;
+}
+
+}  // namespace
+
+std::vector<ObjectDescription> extractObjects(const cv::Mat1b& mask, const ExtractionParams& p) {
+  return extractShifted(mask, cv::Point(), mask.size(), p, nullptr);
+}
+
+std::vector<ObjectDescription> extractObjectsInWindow(const cv::Mat1b& mask, cv::Point origin_px,
+                                                      cv::Size image_size, const ExtractionParams& p,
+                                                      bool& reaches_window_edge) {
+  return extractShifted(mask, origin_px, image_size, p, &reaches_window_edge);
 }
 
 int selectObject(const std::vector<ObjectDescription>& objects, ObjectSelection criterion, cv::Point2d ref,

@@ -49,6 +49,15 @@ inline ObjectSelection objectSelectionFromString(const std::string& s) {
 /// pixel comes last in raster order first). Never throws on mask content; an
 /// empty mask gives no object.
 std::vector<ObjectDescription> extractObjects(const cv::Mat1b& mask, const ExtractionParams& params = {});
+/// extractObjects() of the window of an image of `image_size` whose pixel (0, 0) is `origin_px`
+/// (`mask` covers the window): contours, moments and boxes in the image's pixels, equal to those
+/// of the same mask pixels extracted from the whole image (the raw borders are shifted before
+/// anything is computed from them); touches_border against the image's border.
+/// `reaches_window_edge`: some kept object's external border has a pixel on a window edge that
+/// lies inside the image (the object may continue outside the window).
+std::vector<ObjectDescription> extractObjectsInWindow(const cv::Mat1b& mask, cv::Point origin_px,
+                                                      cv::Size image_size, const ExtractionParams& params,
+                                                      bool& reaches_window_edge);
 
 /// Index of the selected object, or -1 if `objects` is empty. Largest/Smallest
 /// compare moments.area_px2; Closest/Farthest compare the Euclidean distance of

@@ -244,6 +244,7 @@ void addWalls(const cv::Mat& image, const PerceptionParams& params, PerceptionRe
 
 void perceiveInto(const cv::Mat& image, const PerceptionParams& params, PerceptionResult& r) {
   r.image_size = image.empty() ? cv::Size() : image.size();
+  r.region = PerceptionRegionUse{};
   r.objects.clear();
   r.selected = -1;
   r.competing_objects = 0;

@@ -15,6 +15,7 @@
 #include "perception/object_description.hpp"
 #include "perception/object_extraction.hpp"
 #include "perception/object_walls.hpp"
+#include "perception/perception_region.hpp"
 #include "perception/segmentation.hpp"
 
 namespace gw {
@@ -70,6 +71,9 @@ struct PerceptionResult {
   cv::Size image_size;       ///< of the input image
   cv::Point2d reference_px;  ///< reference point actually used for selection
   ObjectWallsResult walls;   ///< the walls search on the selected object (searched = false: not run)
+  /// Whole image or tracking window (window_perception.hpp). In a window frame the mask, gray
+  /// image and histogram cover region.window_px; contours, boxes and moments are image pixels.
+  PerceptionRegionUse region;
 
   const ObjectDescription* selectedObject() const {
     return selected >= 0 && selected < static_cast<int>(objects.size())

@@ -68,9 +68,9 @@ std::unique_ptr<CompositeFilter> makeBehavior(BehaviorState& state, StageTimings
   b->addInput(PortSpec::of<cv::Mat>("left", "left image: gray, or BGR from a colour image file"));
   b->addInput(PortSpec::of<cv::Mat>("right", "right gray image", true));
   b->addInput(PortSpec::of<OptCalib>("calibration", "stereo calibration", true));
-  b->add(std::make_unique<PerceptionStage>(timings));
+  b->add(std::make_unique<PerceptionStage>(state, timings));
   b->add(std::make_unique<TrackingStage>(state, timings));
-  b->add(std::make_unique<ExternalStage>(timings));
+  b->add(std::make_unique<ExternalStage>(state, timings));
   b->add(std::make_unique<TargetStage>(state, timings));
   b->add(std::make_unique<ControlStage>(state, timings));
   b->addOutput(PortSpec::of<PerceptionResult>("left_perception", ""));
@@ -120,9 +120,9 @@ std::unique_ptr<CompositeFilter> makeBehavior(BehaviorState& state, StageTimings
 
 std::vector<ParamSpec> behaviorParameterSpecs() {
   std::vector<ParamSpec> s;
-  for (const auto& v :
-       {PerceptionParams::specs(), GraspParams::specs(), TrackingParams::specs(), BehaviorParams::specs(),
-        TargetParams::specs(), ControlParams::specs(), ContourRepresentationParams::specs()})
+  for (const auto& v : {PerceptionParams::specs(), WindowParams::specs(), GraspParams::specs(),
+                        TrackingParams::specs(), BehaviorParams::specs(), TargetParams::specs(),
+                        ControlParams::specs(), ContourRepresentationParams::specs()})
     s.insert(s.end(), v.begin(), v.end());
   return s;
 }

@@ -63,8 +63,9 @@ VelocityScrew toScrew(const Vector6& v) {
 
 // ------------------------------------------------------------------ perception
 
-PerceptionStage::PerceptionStage(StageTimings& t) : Filter("perception"), t_(t) {
+PerceptionStage::PerceptionStage(BehaviorState& s, StageTimings& t) : Filter("perception"), s_(s), t_(t) {
   params_.add(PerceptionParams::specs());
+  params_.add(WindowParams::specs());
 }
 
 std::vector<PortSpec> PerceptionStage::inputs() const {
@@ -79,13 +80,17 @@ std::vector<PortSpec> PerceptionStage::outputs() const {
 
 void PerceptionStage::process(Ports& p) {
   const PerceptionParams& pp = params_cache_.get(params_);
+  const WindowParams& wp = window_cache_.get(params_);
   auto t0 = Clock::now();
-  p.out<PerceptionResult>("left_perception", perceive(*p.requireIn<cv::Mat>("left"), pp));
+  PerceptionResult left;
+  perceiveTracked(*p.requireIn<cv::Mat>("left"), s_.previous_left_px.has_value(), pp, wp, s_.window[0], left);
+  p.out<PerceptionResult>("left_perception", std::move(left));
   t_.perception_left_ms = msSince(t0);
   auto right = p.in<cv::Mat>("right");
   t0 = Clock::now();
-  p.out<PerceptionResult>("right_perception",
-                          right && !right->empty() ? perceive(*right, pp) : PerceptionResult{});
+  PerceptionResult rp;
+  if (right && !right->empty()) perceiveTracked(*right, s_.right_tracked, pp, wp, s_.window[1], rp);
+  p.out<PerceptionResult>("right_perception", std::move(rp));
   t_.perception_right_ms = right && !right->empty() ? msSince(t0) : 0.0;
 }
 
@@ -159,7 +164,7 @@ void TrackingStage::process(Ports& p) {
 
 // ------------------------------------------------------------------ external tracking
 
-ExternalStage::ExternalStage(StageTimings& t) : Filter("external"), t_(t) {}
+ExternalStage::ExternalStage(BehaviorState& s, StageTimings& t) : Filter("external"), s_(s), t_(t) {}
 
 std::vector<PortSpec> ExternalStage::inputs() const {
   return {PortSpec::of<PerceptionResult>("right_perception", "objects of the right image"),
@@ -210,6 +215,7 @@ void ExternalStage::process(Ports& p) {
       g.status += " (on the epipolar rows)";
     }
   }
+  s_.right_tracked = g.valid;
   p.out<TrackedGrasp>("right_grasp", g);
   t_.external_ms = msSince(t0);
 }
@@ -281,7 +287,7 @@ void ControlStage::process(Ports& p) {
   auto calib = p.in<OptCalib>("calibration");
   const auto lg = p.requireIn<TrackedGrasp>("left_grasp"), rg = p.requireIn<TrackedGrasp>("right_grasp");
   const auto tg = p.requireIn<TargetResult>("target");
-  ControlOutput o;
+  ControlOutput o;  // written in place by the law (ControlLaw::compute)
   if (!calib || !*calib) {
     o.reason = StopReason::NoTarget;
     o.reason_text = "no stereo calibration";
@@ -308,7 +314,7 @@ void ControlStage::process(Ports& p) {
     fillRestrictions(in, *p.requireIn<PerceptionResult>("left_perception"),
                      *p.requireIn<PerceptionResult>("right_perception"),
                      *p.requireIn<LeftTracking>("left_tracking"));
-    o = s_.control.compute(in, controlCameras(**calib));
+    s_.control.compute(in, controlCameras(**calib), o);
   }
   p.out<ControlOutput>("control", o);
   p.out<VelocityScrew>("velocity", toScrew(o.velocity));

@@ -19,6 +19,7 @@
 #include "camera/camera_model.hpp"
 #include "common/param_table.hpp"
 #include "control/control_law.hpp"
+#include "perception/window_perception.hpp"
 #include "pipeline/frame_result.hpp"
 #include "pipeline/grasp_following.hpp"
 #include "simulation/robot.hpp"
@@ -57,6 +58,9 @@ struct BehaviorState {
   GraspSearchResult last_search;  ///< tracking: the last search that ran
   TargetGenerator target;         ///< target
   ControlLaw control;             ///< control
+  /// perception: the tracking window of each image (0 = left, 1 = right), window_perception.hpp
+  std::array<WindowReference, 2> window;
+  bool right_tracked = false;  ///< external: a grasp was tracked in the right image on the last frame
 };
 
 /// Port "left_tracking": how the left grasp was tracked this frame, what the external
@@ -68,16 +72,20 @@ struct LeftTracking {
   GraspParams grasp;                            ///< grasp evaluation parameters in use
 };
 
+/// Primary perception of both images: in the tracking window once a grasp is tracked in that
+/// image (window_perception.hpp), else the whole image; parameters PerceptionParams and WindowParams.
 class PerceptionStage : public Filter {
  public:
-  explicit PerceptionStage(StageTimings& t);
+  PerceptionStage(BehaviorState& s, StageTimings& t);
   std::vector<PortSpec> inputs() const override;
   std::vector<PortSpec> outputs() const override;
   void process(Ports& p) override;
 
  private:
+  BehaviorState& s_;
   StageTimings& t_;
   ParamCache<PerceptionParams> params_cache_;
+  ParamCache<WindowParams> window_cache_;
 };
 
 /// Grasp search and tracking on the left image; parameters GraspParams, TrackingParams and
@@ -103,12 +111,13 @@ class TrackingStage : public Filter {
 /// own: the translation and evaluation parameters come with port left_tracking).
 class ExternalStage : public Filter {
  public:
-  explicit ExternalStage(StageTimings& t);
+  ExternalStage(BehaviorState& s, StageTimings& t);
   std::vector<PortSpec> inputs() const override;
   std::vector<PortSpec> outputs() const override;
   void process(Ports& p) override;
 
  private:
+  BehaviorState& s_;
   StageTimings& t_;
 };
 

@@ -42,6 +42,9 @@ void frameColumns(std::ostringstream& row, const FrameResult& r) {
       << r.right_perception.objects.size() << "," << r.left_search.grasps.size() << "," << stable << ","
       << (sel ? fmt(sel->eval.quality) : std::string()) << "," << (r.grasp[0].valid ? 1 : 0) << ","
       << (r.grasp[1].valid ? 1 : 0) << "," << (r.control_ran ? 1 : 0) << "," << fmt(r.timings.total_ms);
+  for (const PerceptionResult* p : {&r.left_perception, &r.right_perception})
+    row << "," << toString(p->region.region) << ","
+        << quote(p->region.full_reason == FullFrameReason::None ? "" : toString(p->region.full_reason));
 }
 
 }  // namespace
@@ -52,7 +55,8 @@ const std::string& FrameCsv::header() {
       "y2r_star,vx_mps,vy_mps,vz_mps,wx_radps,wy_radps,wz_radps,error_norm,pixel_error_px,control_state,"
       "stop_reason,tracking_left,tracking_right,position_error_m,yaw_error_deg,frame,reprocessed,"
       "threshold_left,objects_left,status_left,threshold_right,objects_right,grasps,stable,selected_quality,"
-      "left_grasp_valid,right_grasp_valid,control_ran,total_ms\n";
+      "left_grasp_valid,right_grasp_valid,control_ran,total_ms,region_left,full_reason_left,region_right,"
+      "full_reason_right\n";
   return h;
 }
 

@@ -9,7 +9,9 @@
 //   position_error_m, yaw_error_deg (simulated ground truth, NaN when unknown);
 //   frame, reprocessed (0/1); threshold/objects/perception status per image; grasps,
 //   stable (candidates with no failed criterion), selected_quality (empty when none);
-//   left/right_grasp_valid, control_ran (0/1); total_ms.
+//   left/right_grasp_valid, control_ran (0/1); total_ms; region_left, full_reason_left,
+//   region_right, full_reason_right: "window" (tracking window) or "full" (whole image) and why
+//   a loop frame was whole (PerceptionRegionUse, perception/perception_region.hpp).
 // Text fields are quoted ("" doubles a quote); numbers use %.9g for features and
 // velocities, %.6g elsewhere.
 #include <string>

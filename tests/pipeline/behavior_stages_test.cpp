@@ -17,7 +17,7 @@ struct StagesOnPorts : ::testing::Test {
   BehaviorState state;
   StageTimings timings;
   TrackingStage tracking{state, timings};
-  ExternalStage external{timings};
+  ExternalStage external{state, timings};
   Ports tracking_ports{
       store,
       {{"left_perception", "lp"}},
