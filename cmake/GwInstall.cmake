@@ -42,7 +42,7 @@ if(GW_HELP2MAN AND GW_GZIP)
     add_custom_command(OUTPUT ${_page}.gz
       COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/man
       COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen "PATH=$<TARGET_FILE_DIR:${_p}>:$ENV{PATH}"
-              ${GW_HELP2MAN} --no-info --no-discard-stderr --section=1 --include=${_h2m}
+              ${GW_HELP2MAN} --no-info --section=1 --include=${_h2m}
               --version-string=${PROJECT_VERSION} --output=${_page} ${_p}
       COMMAND ${GW_GZIP} -9nf ${_page}
       DEPENDS ${_p} ${_h2m} VERBATIM)
@@ -76,7 +76,7 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # <name>_<version>_<arch>.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS OFF)
-if(TARGET grasp_workbench)
+if(TARGET _native)  # the Python module
   set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
 endif()
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "shared-mime-info, desktop-file-utils, hicolor-icon-theme")

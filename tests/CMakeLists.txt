@@ -121,7 +121,7 @@ add_test(NAME Style.Sizes COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/scripts/check
 # holds the menu entry, icon and MIME type with dependencies from dpkg-shlibdeps.
 add_test(NAME Package.InstalledTreeRunsWithoutTheBuildTree
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-          ${PROJECT_VERSION})
+          ${PROJECT_VERSION} ${Python3_EXECUTABLE})
 add_test(NAME Package.DebHoldsTheDesktopEntryIconAndMimeType
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_VERSION})
 set_tests_properties(Package.InstalledTreeRunsWithoutTheBuildTree Package.DebHoldsTheDesktopEntryIconAndMimeType

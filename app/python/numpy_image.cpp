@@ -10,7 +10,7 @@ cv::Mat matFromArray(const py::array& image) {
   const py::dtype dt = image.dtype();
   if (dt.kind() != 'u' || dt.itemsize() != 1)
     throw py::type_error("image must be a uint8 array (8-bit gray or BGR), got dtype " +
-                         std::string(py::str(dt)));
+                         dt.attr("name").cast<std::string>());
   const py::ssize_t nd = image.ndim();
   if (nd != 2 && !(nd == 3 && image.shape(2) == 3)) {
     std::string shape;

@@ -7,9 +7,9 @@
 # grasp-workbench --screenshot offscreen writes a PNG; the Python module imports from the
 # prefix and searches; no installed binary names the build or source folder (strings) or
 # links anything outside the system (ldd, RUNPATH).
-# Usage: install_test.sh BUILD_DIR SOURCE_DIR VERSION
+# Usage: install_test.sh BUILD_DIR SOURCE_DIR VERSION [PYTHON]
 set -euo pipefail
-build=$(cd "$1" && pwd) src=$(cd "$2" && pwd) version=$3
+build=$(cd "$1" && pwd) src=$(cd "$2" && pwd) version=$3 python=${4:-python3}
 tmp=$(mktemp -d /tmp/gw-install-test.XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -38,7 +38,7 @@ echo "ok: grasp-workbench --screenshot from the prefix ($(stat -c %s "$tmp/shot.
 
 py=$(ls "$p"/lib/python3/dist-packages/grasp_workbench/_native*.so 2>/dev/null | head -1 || true)
 if [ -n "$py" ]; then
-  (cd "$tmp" && run env PYTHONPATH="$p/lib/python3/dist-packages" python3 -c "
+  (cd "$tmp" && run env PYTHONPATH="$p/lib/python3/dist-packages" "$python" -c "
 import grasp_workbench as gw, sys
 assert gw.__file__.startswith('$p'), gw.__file__
 assert gw.__version__ == '$version', gw.__version__
