@@ -9,8 +9,9 @@
 namespace gw::widgets {
 namespace {
 
-constexpr double kPlateDepthPx = 10;  ///< how far a pad's plate is drawn behind its face
-constexpr double kConeLengthPx = 26;  ///< drawn length of a friction cone's edges and of a normal
+constexpr double kPlateDepthPx = 10;    ///< how far a pad's plate is drawn behind its face
+constexpr double kConeLengthPx = 26;    ///< drawn length of a friction cone's edges at most
+constexpr double kNormalLengthPx = 12;  ///< drawn length of a contact's outward normal
 
 cv::Point2d rotate(cv::Point2d v, double rad) {
   const double c = std::cos(rad), s = std::sin(rad);
@@ -74,16 +75,19 @@ void addJaws(OverlayLayer& L, const ExecutionGrasp& g, const Shown& s, double ja
   }
 }
 
-void addContacts(OverlayLayer& L, const std::vector<ExecutionContact>& contacts, double mu) {
+/// Cones reach at most 45 % of the way to the other pad, so the two jaws' cones do not overlap.
+void addContacts(OverlayLayer& L, const std::vector<ExecutionContact>& contacts, double mu,
+                 double opening_px) {
   const double half = std::atan(std::max(0.0, mu));
+  const double len = std::clamp(0.45 * opening_px, 4.0, kConeLengthPx);
   for (const ExecutionContact& c : contacts) {
     OverlayShape n = makeShape(OverlayShape::Kind::Segments, QColor(70, 150, 255), 2.0);
-    n.points << toQt(c.point_px) << toQt(c.point_px + c.normal * kConeLengthPx);
+    n.points << toQt(c.point_px) << toQt(c.point_px + c.normal * kNormalLengthPx);
     OverlayShape cone = makeShape(OverlayShape::Kind::Polygon, QColor(80, 230, 255), 1.2);
     cone.fill = QColor(80, 230, 255, 60);
     const cv::Point2d in = -c.normal;
-    cone.points << toQt(c.point_px) << toQt(c.point_px + rotate(in, half) * kConeLengthPx)
-                << toQt(c.point_px + rotate(in, -half) * kConeLengthPx);
+    cone.points << toQt(c.point_px) << toQt(c.point_px + rotate(in, half) * len)
+                << toQt(c.point_px + rotate(in, -half) * len);
     OverlayShape p = makeShape(OverlayShape::Kind::Points, QColor(255, 60, 200));
     p.radius_px = 4.5;
     p.points << toQt(c.point_px);
@@ -150,7 +154,7 @@ std::vector<OverlayLayer> executionLayers(const ExecutionObject& obj, const Exec
   }
   addPath(L[1], g, r, step);
   addJaws(L[3], g, s, jaw_width_px);
-  if (s.contacts) addContacts(L[4], *s.contacts, r.mu);
+  if (s.contacts) addContacts(L[4], *s.contacts, r.mu, s.half1 + s.half2);
   return L;
 }
 

@@ -12,9 +12,9 @@
 namespace gw::app {
 
 /// Names of the ExecutionParams fields the Execution dock edits (its field table).
-inline constexpr const char* kFrictionParam = "mu";
-inline constexpr const char* kSamplesParam = "samples";
-inline constexpr const char* kSeedParam = "seed";
+inline constexpr const char* kFrictionParam = "friction_mu";
+inline constexpr const char* kSamplesParam = "robust_samples";
+inline constexpr const char* kSeedParam = "robust_seed";
 
 struct ExecutionRequest {
   FramePtr frame;  ///< keeps `object` alive

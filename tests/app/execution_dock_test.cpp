@@ -152,7 +152,8 @@ TEST_F(ExecutionBench, FrictionAndGripperProfileAreUndoableParameterEdits) {
       dock->loadGripperProfile(QString::fromStdString(test::sourceDir() + "/samples/scenes/default.json")));
   ASSERT_FALSE(wb.errors.isEmpty());
   EXPECT_TRUE(wb.errors.back().contains("default.json")) << wb.errors.back().toStdString();
-  EXPECT_EQ(wb.session.undoStack()->index(), undo1 + 1);
+  EXPECT_EQ(wb.session.undoStack()->index(), undo1);  // nothing pushed
+  EXPECT_DOUBLE_EQ(wb.session.parameters().getDouble("max_opening_px"), 10000.0);
 }
 
 TEST(TeachingWouldItHold, TheVerdictFollowsTheSimulatorWhileAPointMoves) {
