@@ -17,6 +17,7 @@
 #include <functional>
 #include <limits>
 
+#include "common/install_layout.hpp"
 #include "robust_success_job.hpp"
 #include "widgets/execution_overlays.hpp"
 #include "widgets/image_convert.hpp"
@@ -154,8 +155,9 @@ void ExecutionDock::connectSettings() {
   connect(samples_, &QSpinBox::valueChanged, this, [edit](int v) { edit(kSamplesParam, std::int64_t{v}); });
   connect(seed_, &QSpinBox::valueChanged, this, [edit](int v) { edit(kSeedParam, std::int64_t{v}); });
   connect(gripper_, &QToolButton::clicked, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Gripper profile"), QString(GW_SAMPLES_DIR) + "/grippers", tr("Gripper profiles (*.json)"));
+    const QString path = QFileDialog::getOpenFileName(this, tr("Gripper profile"),
+                                                      QString::fromStdString(gw::samplesDir()) + "/grippers",
+                                                      tr("Gripper profiles (*.json)"));
     if (!path.isEmpty()) loadGripperProfile(path);
   });
 }

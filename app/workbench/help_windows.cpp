@@ -18,6 +18,8 @@
 #include <QVBoxLayout>
 #include <utility>
 
+#include "common/install_layout.hpp"
+
 namespace gw::app {
 
 namespace {
@@ -70,7 +72,8 @@ void followLink(QTextBrowser* view, const QUrl& link) {
   } else if (url.scheme() == "http" || url.scheme() == "https") {
     QDesktopServices::openUrl(url);
   } else {
-    const QString file = QString(GW_RESOURCES_DIR) + "/../docs/" + QFileInfo(url.path()).fileName();
+    const QString file =
+        QString::fromStdString(gw::resourcesDir()) + "/../docs/" + QFileInfo(url.path()).fileName();
     if (QFileInfo::exists(file)) QDesktopServices::openUrl(QUrl::fromLocalFile(file));
   }
 }
