@@ -59,7 +59,7 @@ else()
   message(STATUS "ViSP not found: ViSP.* differential tests will report skipped")
 endif()
 gtest_discover_tests(gw_test_control_visp DISCOVERY_TIMEOUT 60)
-gw_test_folder(evaluation LIBS gw::evaluation)
+gw_test_folder(evaluation LIBS gw::evaluation gw::execution)
 gw_test_folder(cli LIBS gw::core)
 if(GW_HAVE_DDS)  # remote transmission (core/middleware): loopback only, one DDS domain per test
   gw_test_folder(middleware LIBS gw::middleware)

@@ -120,6 +120,8 @@ EvaluationOptions evalOptions(const EvalCliOptions& o, ParameterSet& set) {
   EvaluationOptions eo;
   eo.predictor.perception = PerceptionParams::fromParameters(set);
   eo.predictor.grasp = GraspParams::fromParameters(set);
+  eo.predictor.execution = ExecutionParams::fromParameters(set);
+  eo.predictor.ranking = RobustRankingParams::fromParameters(set);
   eo.predictor.input = parseEnum<PredictorInput>(o.input);
   eo.predictor.predictor = parseEnum<GraspPredictor>(o.predictor);
   if (o.top_k < 1) throw UsageError("--top-k expects an integer >= 1");
@@ -155,7 +157,7 @@ int runEval(const EvalCliOptions& o) {
   }
   requirePositionals(o.dataset, 1, "missing DATASET", "one DATASET folder");
   if (o.format != "jacquard") throw UsageError("--format '" + o.format + "' is not supported (jacquard)");
-  ParameterSet set = perceptionGraspParameters();
+  ParameterSet set = rankingParameters();
   const EvaluationOptions eo = evalOptions(o, set);
   const long jobs = o.jobs > 0
                         ? o.jobs
@@ -184,9 +186,9 @@ Runner defineEval(CLI::App& app) {
   app.add_option("--failures", o->failures, "write an overlay PNG of every view failed at top-1 into DIR")
       ->type_name("DIR");
   app.add_option("--preset", o->preset, "quality preset (same as --param quality_preset=...)")
-      ->check(CLI::IsMember({"default", "thesis", "custom"}));
+      ->check(CLI::IsMember({"default", "thesis", "mechanics", "custom"}));
   app.add_flag("--quiet", o->quiet, "no progress bar");
-  o->params = std::make_unique<ParameterOptions>(app, perceptionGraspParameters().specs());
+  o->params = std::make_unique<ParameterOptions>(app, rankingParameters().specs());
   return [o] { return runEval(*o); };
 }
 

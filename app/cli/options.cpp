@@ -3,6 +3,7 @@
 #include <sstream>
 #include <string>
 
+#include "evaluation/robust_ranking.hpp"
 #include "grasp/grasp.hpp"
 #include "perception/perception.hpp"
 
@@ -11,6 +12,12 @@ namespace gw::cli {
 ParameterSet perceptionGraspParameters() {
   ParameterSet set(PerceptionParams::specs());
   set.add(GraspParams::specs());
+  return set;
+}
+ParameterSet rankingParameters() {
+  ParameterSet set = perceptionGraspParameters();
+  set.add(ExecutionParams::specs());
+  set.add(RobustRankingParams::specs());
   return set;
 }
 namespace {

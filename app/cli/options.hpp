@@ -22,6 +22,9 @@ namespace gw::cli {
 /// The parameters of perception (thesis 4.2) and grasp search (5.2), as the image commands
 /// (search, eval, qualitymap, composite, and track with its own) take them.
 ParameterSet perceptionGraspParameters();
+/// perceptionGraspParameters() and the mechanics preset's: the simulator's (execution) and
+/// the re-ranking's (mechanics_candidates, mechanics_samples), for search and eval.
+ParameterSet rankingParameters();
 
 /// Check for a numeric option: "expects a number, got 'abc'" (CLI11 prefixes the option).
 CLI::Validator numberText();

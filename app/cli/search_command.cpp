@@ -85,7 +85,7 @@ void writeMask(const std::string& path, const PerceptionResult& per) {
 
 /// The parameter set of a search command line.
 ParameterSet commandParameters(const SearchOptions& opt) {
-  ParameterSet set = perceptionGraspParameters();
+  ParameterSet set = rankingParameters();
   opt.params->apply(set);
   if (opt.exhaustive) set.set("exhaustive_refinement", true);
   if (opt.no_holes) set.set("use_holes", false);
@@ -102,6 +102,8 @@ int runBatchSearch(const SearchOptions& opt) {
   BatchSearchOptions bo;
   bo.perception = PerceptionParams::fromParameters(set);
   bo.grasp = GraspParams::fromParameters(set);
+  bo.execution = ExecutionParams::fromParameters(set);
+  bo.ranking = RobustRankingParams::fromParameters(set);
   bo.jobs = opt.jobs > 0 ? static_cast<int>(opt.jobs)
                          : std::min(2, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   const std::vector<std::string> files = expandImageArguments(opt.images);
@@ -162,6 +164,8 @@ int runSearch(const SearchOptions& opt) {
     const ObjectDescription* obj = per.selectedObject();
     if (obj) {
       search = GraspSearch(gp).search(*obj);
+      rankByRobustSuccess(search, *obj, gp, ExecutionParams::fromParameters(set),
+                          RobustRankingParams::fromParameters(set));
     } else {
       search = GraspSearchResult{};
       search.status = GraspSearchStatus::NoObject;
@@ -216,7 +220,7 @@ Runner defineSearch(CLI::App& app) {
                          ->check(integerText());
   app.add_flag("--exhaustive", o->exhaustive, "same as --param exhaustive_refinement=true");
   app.add_flag("--no-holes", o->no_holes, "same as --param use_holes=false");
-  o->params = std::make_unique<ParameterOptions>(app, perceptionGraspParameters().specs());
+  o->params = std::make_unique<ParameterOptions>(app, rankingParameters().specs());
   for (const auto& [a, n] : aliases()) o->params->alias(a, n);
   o->params->alias("threshold", "manual_threshold",
                    [](ParameterSet& set) { set.set("threshold_method", std::string("manual")); });

@@ -1,1 +1,1 @@
-gw_core_module(evaluation DEPS grasp perception sources common)
+gw_core_module(evaluation DEPS execution grasp perception sources common)

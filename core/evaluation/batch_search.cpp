@@ -42,6 +42,7 @@ void searchOne(const std::string& file, const BatchSearchOptions& o, BatchSearch
   perceiveInto(image, o.perception, r.perception);
   if (const ObjectDescription* obj = r.perception.selectedObject()) {
     r.search = GraspSearch(o.grasp).search(*obj);
+    rankByRobustSuccess(r.search, *obj, o.grasp, o.execution, o.ranking);
   } else {
     r.search.status = GraspSearchStatus::NoObject;
     r.search.message = r.perception.message;

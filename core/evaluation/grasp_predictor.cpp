@@ -67,7 +67,8 @@ GraspPrediction predictGrasps(const cv::Mat& image, const PredictorOptions& opt)
     out.status = "ok";
     return out;
   }
-  const GraspSearchResult res = GraspSearch(opt.grasp).search(*obj);
+  GraspSearchResult res = GraspSearch(opt.grasp).search(*obj);
+  rankByRobustSuccess(res, *obj, opt.grasp, opt.execution, opt.ranking);
   out.message += "; " + res.message;
   const GraspParams& g = opt.grasp;
   for (const Grasp& gr : res.grasps)

@@ -5,7 +5,8 @@
 //  - Workbench: perception (thesis 4.2) + grasp search (algorithm 5.1) with the
 //    given parameters; every squeezing grasp of the search, in the search's
 //    order (stable first, then by global quality), as graspRectangle() of its
-//    contacts with the GraspParams' clearance, finger width and opening range.
+//    contacts with the GraspParams' clearance, finger width and opening range;
+//    with quality_preset = mechanics, reordered by rankByRobustSuccess first.
 //  - Naive (the reference rule of the Jacquard dev README): one rectangle
 //    through the centroid of the selected object, closing across its minor
 //    inertia axis (angle = theta_min + 90 deg), opening = the object's extent
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "common/enum_table.hpp"
+#include "evaluation/robust_ranking.hpp"
 #include "grasp/grasp.hpp"
 #include "grasp/grasp_rectangle.hpp"
 #include "perception/object_mask.hpp"
@@ -36,6 +38,8 @@ struct PredictorOptions {
   PredictorInput input = PredictorInput::Rgb;
   PerceptionParams perception;  ///< for Mask input the binarization is replaced by "mask > 127"
   GraspParams grasp;
+  ExecutionParams execution;    ///< the mechanics preset's simulator (robust_ranking.hpp)
+  RobustRankingParams ranking;  ///< its K and samples
 };
 
 struct GraspPrediction {

@@ -13,8 +13,9 @@ QualityWeights presetWeights(QualityPreset p, const QualityWeights& custom) {
   switch (p) {
     case QualityPreset::Default:  // no opening term: it favours the shortest grasp (tips)
       return QualityWeights{1, 1, 1, 0, 1, 1, 1, 1, 1};
-    case QualityPreset::Thesis:
-      return QualityWeights{1, 1, 1, 0.25, 0, 0, 0, 0, 0};
+    case QualityPreset::Thesis:     // 5.2.7 step 4: alpha, beta, gamma, equal weights
+    case QualityPreset::Mechanics:  // the same cheap quality; robust_ranking.hpp reorders
+      return QualityWeights{1, 1, 1, 0, 0, 0, 0, 0, 0};
     case QualityPreset::Custom:
       return custom;
   }

@@ -34,9 +34,12 @@
 //
 // Presets (parameter quality_preset): "default" = all terms, weight 1 each,
 // Q_gap included,
-// Q_open 0 (no tie-break towards short grasps on tips); "thesis" =
-// w_alpha = w_beta = w_gamma = 1, w_open = 0.25, new terms 0 (the project's
-// behaviour before these terms); "custom" = the quality_weight_* parameters.
+// Q_open 0 (no tie-break towards short grasps on tips); "thesis" = the
+// thesis's literal ranking (5.2.7 step 4: alpha, beta, gamma normalised, equal
+// weights: w_alpha = w_beta = w_gamma = 1, every other term 0); "mechanics" =
+// the thesis weights here, then the first K candidates reordered by simulated
+// robust success one level up (evaluation/robust_ranking.hpp: core/grasp does
+// not see the simulator); "custom" = the quality_weight_* parameters.
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
@@ -47,11 +50,12 @@
 
 namespace gw {
 
-enum class QualityPreset { Default, Thesis, Custom };
+enum class QualityPreset { Default, Thesis, Custom, Mechanics };
 inline constexpr auto kQualityPresetTable =
     makeEnumTable<QualityPreset>("quality_preset", {{QualityPreset::Default, "default"},
                                                     {QualityPreset::Thesis, "thesis"},
-                                                    {QualityPreset::Custom, "custom"}});
+                                                    {QualityPreset::Custom, "custom"},
+                                                    {QualityPreset::Mechanics, "mechanics"}});
 constexpr const auto& enumTable(QualityPreset) { return kQualityPresetTable; }
 
 struct QualityWeights {

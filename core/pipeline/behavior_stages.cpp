@@ -95,6 +95,7 @@ TrackingStage::TrackingStage(BehaviorState& s, StageTimings& t) : Filter("tracki
   params_.add(GraspParams::specs());
   params_.add(TrackingParams::specs());
   params_.add(BehaviorParams::specs());
+  params_.add(RobustRankingParams::specs());
 }
 
 std::vector<PortSpec> TrackingStage::inputs() const {
@@ -141,6 +142,15 @@ void TrackingStage::process(Ports& p) {
   LeftTracking lt;
   lt.grasp = grasp_.get(params_);
   lt.tracking = tracking_.get(params_);
+  // The mechanics preset's re-ranking, the same function as grasp-cli search/eval (simulator
+  // at its parameter defaults: the stage does not carry the execution group).
+  GraspTracker::SearchRanker ranker;
+  if (lt.grasp.quality_preset == QualityPreset::Mechanics)
+    ranker = [gp = lt.grasp, rp = ranking_.get(params_)](GraspSearchResult& r, const ObjectDescription& o) {
+      rankByRobustSuccess(r, o, gp, ExecutionParams{}, rp);
+    };
+  s_.tracker.setRanker(ranker);
+  s_.follower.setRanker(ranker);
   TrackedGrasp g;
   if (behavior_.get(params_).tracker == ClosedLoopTracker::GraspTracker) {
     g = trackAlg52(lp, lt.grasp, lt.tracking, sr, ran, lt);

@@ -19,6 +19,7 @@
 #include "camera/camera_model.hpp"
 #include "common/param_table.hpp"
 #include "control/control_law.hpp"
+#include "evaluation/robust_ranking.hpp"
 #include "pipeline/frame_result.hpp"
 #include "pipeline/grasp_following.hpp"
 #include "simulation/robot.hpp"
@@ -96,6 +97,7 @@ class TrackingStage : public Filter {
   StageTimings& t_;
   ParamCache<GraspParams> grasp_;
   ParamCache<TrackingParams> tracking_;
+  ParamCache<RobustRankingParams> ranking_;
   ParamCache<BehaviorParams> behavior_;
 };
 

@@ -61,6 +61,7 @@ TrackedGrasp GraspFollower::update(const PerceptionResult& left, const GraspPara
     rel_.reset();  // cannot be applied: search again (thesis 5.4)
   }
   *search_out = GraspSearch(params).search(*obj);
+  if (ranker_) ranker_(*search_out, *obj);
   *search_ran = true;
   if (const Grasp* g = search_out->selectedGrasp()) {
     rel_ = relativeCoords(obj->moments, g->p1_px, g->p2_px);

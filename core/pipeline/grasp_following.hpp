@@ -54,6 +54,8 @@ class GraspFollower {
   TrackedGrasp update(const PerceptionResult& left, const GraspParams& params, GraspSearchResult* search_out,
                       bool* search_ran);
   void reset() { rel_.reset(); }
+  /// As GraspTracker::setRanker: reorders each search result before its grasp is taken.
+  void setRanker(GraspTracker::SearchRanker ranker) { ranker_ = std::move(ranker); }
   bool hasGrasp() const { return rel_.has_value(); }
   /// The followed grasp relative to the object's moments (table 5.1), if any.
   const std::optional<RelativeGraspCoords>& relative() const { return rel_; }
@@ -62,6 +64,7 @@ class GraspFollower {
   std::optional<RelativeGraspCoords> rel_;
   cv::Point2d prev1_, prev2_;
   double max_jump_px_ = 60;  ///< a tracked point moving more than this between frames = lost
+  GraspTracker::SearchRanker ranker_;
 };
 
 /// Right image: the left grasp's relative coordinates `relative` (GraspFollower::relative())

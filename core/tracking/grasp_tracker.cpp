@@ -136,6 +136,7 @@ TrackingResult GraspTracker::update(const ObjectDescription& obj, GraspSearchRes
   }
 
   GraspSearchResult search = searchGrasps(obj, grasp_params_);
+  if (ranker_) ranker_(search, obj);
   r.searched = true;
   if (const Grasp* g = search.selectedGrasp()) {
     WindowEntry e;

@@ -22,6 +22,7 @@
 // evaluated and the one with fewest failures, then closest to the entry's last
 // points (continuity), is kept.
 #include <deque>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -89,6 +90,12 @@ class GraspTracker {
   TrackingResult update(const ObjectDescription& obj, GraspSearchResult* search_out = nullptr);
   void reset();
   const std::deque<WindowEntry>& window() const { return window_; }
+  /// Reorders a search result before its grasp is taken (`selected` after the call):
+  /// the mechanics preset's re-ranking by simulated success
+  /// (evaluation/robust_ranking.hpp), injected by the pipeline since core/tracking does
+  /// not see the simulator. Empty: the search's own order.
+  using SearchRanker = std::function<void(GraspSearchResult&, const ObjectDescription&)>;
+  void setRanker(SearchRanker ranker) { ranker_ = std::move(ranker); }
 
  private:
   struct Candidate {
@@ -106,6 +113,7 @@ class GraspTracker {
   std::deque<WindowEntry> window_;
   int frame_ = -1;
   int next_id_ = 0;
+  SearchRanker ranker_;
 };
 
 /// The contact points of a grasp, as the translators take them.

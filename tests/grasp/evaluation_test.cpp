@@ -39,7 +39,9 @@ TEST(EvaluateGrasp, MatchesBruteForceOnAnEllipse) {
   const auto& pts = obj.external().points;
   const int n = static_cast<int>(pts.size());
   GraspParams prm;
-  prm.setWeights(presetWeights(QualityPreset::Thesis));  // the thesis quality, checked below
+  // The thesis quality, checked below: 5.2.7 step 4, alpha, beta, gamma normalised, equal weights
+  // (no opening term since the thesis preset became the literal ranking).
+  prm.setWeights(presetWeights(QualityPreset::Thesis));
   const int k = kFromFingerWidth(prm.finger_width_px, meanPointSpacing(pts), pts.size());
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> pick(0, n - 1);
@@ -70,8 +72,7 @@ TEST(EvaluateGrasp, MatchesBruteForceOnAnEllipse) {
                        (std::abs(e.beta2_deg) > 10) + (e.gamma_px > 25);
     EXPECT_EQ(e.failed_count, failed);
     const double q = ((180 - e.alpha1_deg) + (180 - e.alpha2_deg)) / 40.0 +
-                     (std::abs(e.beta1_deg) + std::abs(e.beta2_deg)) / 20.0 + e.gamma_px / 25.0 +
-                     0.25 * L / std::sqrt(obj.moments.area_px2);
+                     (std::abs(e.beta1_deg) + std::abs(e.beta2_deg)) / 20.0 + e.gamma_px / 25.0;
     EXPECT_NEAR(e.quality, q, 1e-9);
   }
 }

@@ -38,10 +38,16 @@ TEST(GripperTerms, TorqueEndsRangeAndJawKnownAnswers) {
   EXPECT_NEAR(t.range, 40.0 / 300, 0.002);
 }
 
-TEST(QualityPresets, ThesisIsTheOldWeightingDefaultAddsTheGripperTerms) {
+TEST(QualityPresets, ThesisIsTheLiteralRankingDefaultAddsTheGripperTerms) {
   const QualityWeights th = presetWeights(QualityPreset::Thesis), df = presetWeights(QualityPreset::Default);
-  EXPECT_EQ(th.opening, 0.25);
-  EXPECT_EQ(th.torque + th.jaw + th.range + th.ends + th.gap, 0);
+  // Thesis 5.2.7 step 4: alpha, beta, gamma with equal weights, nothing else (the 0.25 opening
+  // term the preset had before was the project's, not the thesis's).
+  EXPECT_EQ(th.alpha * th.beta * th.gamma, 1);
+  EXPECT_EQ(th.opening + th.torque + th.jaw + th.range + th.ends + th.gap, 0);
+  // Mechanics ranks its first candidates by simulated success, on the thesis quality.
+  const QualityWeights me = presetWeights(QualityPreset::Mechanics);
+  EXPECT_EQ(me.alpha * me.beta * me.gamma, 1);
+  EXPECT_EQ(me.opening + me.torque + me.jaw + me.range + me.ends + me.gap, 0);
   EXPECT_EQ(df.torque * df.jaw * df.range * df.ends * df.gap, 1);
   EXPECT_EQ(df.opening, 0);  // the struct's default too
   EXPECT_EQ(GraspParams{}.weights().opening, df.opening);
