@@ -73,13 +73,14 @@ int runStudy(const StudyOptions& o) {
     }
     all.merge(tables[i]);
   }
+  if (bad > 0) return 2;  // no table of a partial run
   if (!o.csv.empty()) {
     std::string text = "file,candidate,fails_alpha,fails_beta,fails_gamma,fails_opening,outcome,quality\n";
     for (const std::string& r : rows) text += r;
     writeOutput(o.csv, text);
   }
   if (!o.markdown.empty()) writeOutput(o.markdown, studyMarkdown(all));
-  return bad > 0 ? 2 : 0;
+  return 0;
 }
 
 Runner defineStudy(CLI::App& app) {
