@@ -95,7 +95,6 @@ TrackingStage::TrackingStage(BehaviorState& s, StageTimings& t) : Filter("tracki
   params_.add(GraspParams::specs());
   params_.add(TrackingParams::specs());
   params_.add(BehaviorParams::specs());
-  params_.add(RobustRankingParams::specs());
 }
 
 std::vector<PortSpec> TrackingStage::inputs() const {
@@ -143,10 +142,11 @@ void TrackingStage::process(Ports& p) {
   lt.grasp = grasp_.get(params_);
   lt.tracking = tracking_.get(params_);
   // The mechanics preset's re-ranking, the same function as grasp-cli search/eval (simulator
-  // at its parameter defaults: the stage does not carry the execution group).
+  // and K at their parameter defaults: the stage carries neither the execution nor the
+  // mechanics group).
   GraspTracker::SearchRanker ranker;
   if (lt.grasp.quality_preset == QualityPreset::Mechanics)
-    ranker = [gp = lt.grasp, rp = ranking_.get(params_)](GraspSearchResult& r, const ObjectDescription& o) {
+    ranker = [gp = lt.grasp, rp = RobustRankingParams{}](GraspSearchResult& r, const ObjectDescription& o) {
       rankByRobustSuccess(r, o, gp, ExecutionParams{}, rp);
     };
   s_.tracker.setRanker(ranker);

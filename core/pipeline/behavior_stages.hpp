@@ -97,7 +97,6 @@ class TrackingStage : public Filter {
   StageTimings& t_;
   ParamCache<GraspParams> grasp_;
   ParamCache<TrackingParams> tracking_;
-  ParamCache<RobustRankingParams> ranking_;
   ParamCache<BehaviorParams> behavior_;
 };
 
