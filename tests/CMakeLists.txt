@@ -65,7 +65,7 @@ gtest_discover_tests(gw_test_control_visp DISCOVERY_TIMEOUT 60)
 add_executable(gw_test_control_alloc control/alloc/control_step_allocation_test.cpp)
 target_link_libraries(gw_test_control_alloc PRIVATE gw::control GTest::gtest GTest::gtest_main)
 gtest_discover_tests(gw_test_control_alloc DISCOVERY_TIMEOUT 60)
-gw_test_folder(evaluation LIBS gw::evaluation)
+gw_test_folder(evaluation LIBS gw::evaluation gw::execution)
 gw_test_folder(cli LIBS gw::core)
 if(GW_HAVE_DDS)  # remote transmission (core/middleware): loopback only, one DDS domain per test
   gw_test_folder(middleware LIBS gw::middleware)

@@ -146,6 +146,16 @@ void TrackingStage::process(Ports& p) {
   LeftTracking lt;
   lt.grasp = grasp_.get(params_);
   lt.tracking = tracking_.get(params_);
+  // The mechanics preset's re-ranking, the same function as grasp-cli search/eval (simulator
+  // and K at their parameter defaults: the stage carries neither the execution nor the
+  // mechanics group).
+  GraspTracker::SearchRanker ranker;
+  if (lt.grasp.quality_preset == QualityPreset::Mechanics)
+    ranker = [gp = lt.grasp, rp = RobustRankingParams{}](GraspSearchResult& r, const ObjectDescription& o) {
+      rankByRobustSuccess(r, o, gp, ExecutionParams{}, rp);
+    };
+  s_.tracker.setRanker(ranker);
+  s_.follower.setRanker(ranker);
   TrackedGrasp g;
   if (behavior_.get(params_).tracker == ClosedLoopTracker::GraspTracker) {
     g = trackAlg52(lp, lt.grasp, lt.tracking, sr, ran, lt);

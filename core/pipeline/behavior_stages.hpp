@@ -19,6 +19,7 @@
 #include "camera/camera_model.hpp"
 #include "common/param_table.hpp"
 #include "control/control_law.hpp"
+#include "evaluation/robust_ranking.hpp"
 #include "perception/window_perception.hpp"
 #include "pipeline/frame_result.hpp"
 #include "pipeline/grasp_following.hpp"
