@@ -7,6 +7,7 @@
 
 #include "common/error.hpp"
 #include "common/image_file.hpp"
+#include "evaluation/robust_ranking.hpp"
 #include "grasp/grasp_search.hpp"
 #include "grasp/quality_map.hpp"
 #include "grasp/quality_map_drawing.hpp"
@@ -63,7 +64,7 @@ NativePerception perceiveMat(cv::Mat image, ParameterSet set) {
 }  // namespace
 
 NativePerception perceiveImage(const py::object& image, const py::object& params) {
-  ParameterSet set = cli::perceptionGraspParameters();
+  ParameterSet set = cli::rankingParameters();  // as grasp-cli search: the mechanics preset's too
   applyParams(set, params);
   std::string file;
   cv::Mat mat = inputImage(image, file);
@@ -95,7 +96,7 @@ py::dict searchDict(const py::object& input, const py::object& params) {
                                 "Perception");
     applyParams(p.parameters, params);
   } else {
-    ParameterSet set = cli::perceptionGraspParameters();
+    ParameterSet set = cli::rankingParameters();
     applyParams(set, params);
     cv::Mat image = inputImage(input, file);
     p = perceiveMat(std::move(image), std::move(set));
@@ -109,6 +110,8 @@ py::dict searchDict(const py::object& input, const py::object& params) {
     const auto t0 = std::chrono::steady_clock::now();
     if (const ObjectDescription* obj = per.selectedObject()) {
       search = GraspSearch(gp).search(*obj);
+      rankByRobustSuccess(search, *obj, gp, ExecutionParams::fromParameters(p.parameters),
+                          RobustRankingParams::fromParameters(p.parameters));  // as grasp-cli search
     } else {
       search.status = GraspSearchStatus::NoObject;
       search.message = per.message;
@@ -171,7 +174,7 @@ void bindImageCalls(py::module_& m) {
             return py::make_tuple(arrayFromMat(p.image), p.parameters.toJson().dump());
           },
           [](const py::tuple& t) {
-            ParameterSet set = cli::perceptionGraspParameters();
+            ParameterSet set = cli::rankingParameters();
             set.fromJson(nlohmann::json::parse(t[1].cast<std::string>()));
             return perceiveMat(matFromArray(t[0].cast<py::array>()).clone(), std::move(set));
           }));

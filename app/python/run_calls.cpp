@@ -33,11 +33,13 @@ py::list trackRows(const std::string& spec, const std::string& method, const py:
 
 py::dict evaluateDataset(const std::string& dataset, const std::string& input, int top_k,
                          const py::object& params, const std::string& predictor, int jobs) {
-  ParameterSet set = cli::perceptionGraspParameters();
+  ParameterSet set = cli::rankingParameters();
   applyParams(set, params);
   EvaluationOptions eo;
   eo.predictor.perception = PerceptionParams::fromParameters(set);
   eo.predictor.grasp = GraspParams::fromParameters(set);
+  eo.predictor.execution = ExecutionParams::fromParameters(set);
+  eo.predictor.ranking = RobustRankingParams::fromParameters(set);
   if (input != "rgb" && input != "mask") throw cli::UsageError("--input: '" + input + "' not in {rgb, mask}");
   if (predictor != "workbench" && predictor != "naive")
     throw cli::UsageError("--predictor: '" + predictor + "' not in {workbench, naive}");
@@ -116,7 +118,7 @@ py::dict servoRun(const std::string& scene_path, const std::string& dof, long fr
 }
 
 py::dict defaultParameters(const std::string& kind) {
-  if (kind == "search") return paramsDict(cli::perceptionGraspParameters());
+  if (kind == "search") return paramsDict(cli::rankingParameters());
   if (kind == "track") return paramsDict(cli::trackParameters());
   if (kind == "servo") return paramsDict(Engine().parameters());
   throw py::value_error("kind must be search, track or servo, not '" + kind + "'");

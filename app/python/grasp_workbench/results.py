@@ -96,6 +96,8 @@ class Grasp:
     regions: list
     quality_terms: QualityTerms
     rectangle: Rectangle
+    refinement: Optional[dict] = None
+    """How the search's exact branch-and-bound ended on this pair: {"pruned": bool, "reason": str}."""
 
     @property
     def stable(self) -> bool:
@@ -182,6 +184,8 @@ class QualityMapResult:
     quality: np.ndarray
     map_image: np.ndarray
     search_miss: Optional[dict] = None
+    search_finds_optimum: Optional[bool] = None
+    """The search's choice is the exhaustive optimum (equal quality to 1e-12)."""
 
     @classmethod
     def from_dict(cls, d: dict) -> "QualityMapResult":
