@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Configures and builds the sanitizer build in build-asan/ (GW_ASAN_BUILD_DIR):
 # AddressSanitizer + UndefinedBehaviorSanitizer, -O1 -g1 (line tables), no recovery, core +
-# app/cli + the non-GUI tests (no GUI, no benchmarks). With clang (the default
+# app/cli + the non-GUI tests (no GUI, no benchmarks, no Python module: an instrumented
+# extension cannot be loaded into an uninstrumented interpreter). With clang (the default
 # when installed) the same build also holds the libFuzzer targets, so CI
 # compiles the core once for both (cmake/scripts/run-fuzz-smoke.sh).
 # Usage: cmake/scripts/build-sanitized.sh [target ...]   (ccache when available)
@@ -20,7 +21,7 @@ if [ ! -f "$BUILD_DIR/build.ninja" ]; then
     echo "build-sanitized: clang++ not found: sanitizer build with g++, no fuzzers" >&2
   fi
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
-    -DGW_SANITIZE=address,undefined -DGW_BUILD_GUI=OFF -DGW_BUILD_BENCHMARKS=OFF "${extra[@]}"
+    -DGW_SANITIZE=address,undefined -DGW_BUILD_GUI=OFF -DGW_BUILD_BENCHMARKS=OFF -DGW_BUILD_PYTHON=OFF "${extra[@]}"
 fi
 if [ $# -gt 0 ]; then
   cmake --build "$BUILD_DIR" -j "$(nproc)" --target "$@"

@@ -16,8 +16,9 @@ export LSAN_OPTIONS="suppressions=$(cd .. && pwd)/tests/sanitizers/lsan.supp${LS
 # process-lifetime allocations LeakSanitizer only attributes with full unwinding: they run
 # apart with fast_unwind_on_malloc=0 (slow, so not for the whole suite).
 camera_tests='^(OpenSource\.DispatchesOnTheSpec|OpenCvIo\.VideoIoIsMappedOnlyOnceAVideoCaptureIsAskedFor)$'
-# The format check is the same in every build: run once, by run-tests.sh. So is the composite
-# segmentation measure (64 views of 1024 x 1024 px through the whole perception: minutes under
+# The format check is the same in every build: run once, by run-tests.sh. So are the
+# install and package tests (they install and package the main build, whose GUI this one
+# lacks). So is the composite segmentation measure (64 views of 1024 x 1024 px through the whole perception: minutes under
 # ASan; the same code runs under ASan in the perception tests' small scenes).
 # Two sweeps repeat the same code paths with other numbers: under the sanitizers the closed-loop
 # property sweep makes 20 seeded runs (60 in the main build) and the yaw-symmetry convergence
@@ -26,5 +27,5 @@ camera_tests='^(OpenSource\.DispatchesOnTheSpec|OpenCvIo\.VideoIoIsMappedOnlyOnc
 # summed over the jobs.)
 export GW_PROPERTY_RUNS="${GW_PROPERTY_RUNS:-20}"
 yaw_subset='YawSymmetry\..*_yaw(15|30|60|75|105|120|150|165)( |$)'
-ctest --output-on-failure -j "$(nproc)" --timeout 1200 -E "^Style\\.|^CompositeSegmentation\\.|$yaw_subset|$camera_tests"
+ctest --output-on-failure -j "$(nproc)" --timeout 1200 -E "^Style\\.|^CompositeSegmentation\\.|^Package\\.|$yaw_subset|$camera_tests"
 LSAN_OPTIONS="$LSAN_OPTIONS:fast_unwind_on_malloc=0" ctest --output-on-failure --timeout 1200 -R "$camera_tests"
