@@ -37,7 +37,7 @@ for t in "${targets[@]}"; do
   echo "== gw_fuzz_$t: ${SECONDS_EACH} s"
   # The progress lines are filtered out; the fuzzer's own exit status decides.
   # -timeout=30: one input may take ~10 s under ASan + coverage (the grasp search on a
-  # jagged 218x30 object, 1500 refined pairs: 0.9 s in the release build); 30 s is a hang.
+  # jagged 218x30 object, every compatible pair refined); 30 s is a hang.
   # -malloc_limit_mb=256: no input of at most 4 KB may make one allocation that large.
   set +e
   "$BUILD_DIR/tests/fuzz/gw_fuzz_$t" "$work/$t" -max_total_time="$SECONDS_EACH" -max_len=4096 \

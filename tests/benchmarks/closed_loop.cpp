@@ -22,22 +22,36 @@ std::string scenePath() {
 #endif
 }
 
-void BM_ControlLaw(benchmark::State& state) {
-  const StereoCalibration calib =
-      StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.05);
-  const auto cams = controlCameras(calib);
-  ControlParams p;
-  p.dof = static_cast<int>(state.range(0));
-  p.stall_frames = 0;  // the same error every iteration: else the law stops as stalled after 250
-  ControlLaw law(p);
+/// The control step the two benchmarks below time: a stereo head, a law at `dof` d.o.f. with
+/// stall detection off (the same error every iteration: else the law stops as stalled after
+/// 250), and one fixed input.
+struct ControlStep {
+  std::array<ControlCamera, 2> cams;
+  ControlLaw law;
   ControlInput in;
-  in.grasp_valid = in.target_valid = in.target_feasible = true;
-  in.current_px[0] = {cv::Point2d(300, 200), cv::Point2d(380, 230)};
-  in.current_px[1] = {cv::Point2d(180, 200), cv::Point2d(260, 230)};
-  in.target_px[0] = {cv::Point2d(310, 300), cv::Point2d(390, 300)};
-  in.target_px[1] = {cv::Point2d(190, 300), cv::Point2d(270, 300)};
-  in.current_Z_m = {{{0.45, 0.45}, {0.45, 0.45}}};
-  in.target_Z_m = {{{0.4, 0.4}, {0.4, 0.4}}};
+  explicit ControlStep(int dof)
+      : cams(controlCameras(
+            StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.05))),
+        law(params(dof)) {
+    in.grasp_valid = in.target_valid = in.target_feasible = true;
+    in.current_px[0] = {cv::Point2d(300, 200), cv::Point2d(380, 230)};
+    in.current_px[1] = {cv::Point2d(180, 200), cv::Point2d(260, 230)};
+    in.target_px[0] = {cv::Point2d(310, 300), cv::Point2d(390, 300)};
+    in.target_px[1] = {cv::Point2d(190, 300), cv::Point2d(270, 300)};
+    in.current_Z_m = {{{0.45, 0.45}, {0.45, 0.45}}};
+    in.target_Z_m = {{{0.4, 0.4}, {0.4, 0.4}}};
+  }
+  static ControlParams params(int dof) {
+    ControlParams p;
+    p.dof = dof;
+    p.stall_frames = 0;
+    return p;
+  }
+};
+
+void BM_ControlLaw(benchmark::State& state) {
+  ControlStep step(static_cast<int>(state.range(0)));
+  auto& [cams, law, in] = step;
   ControlOutput o;  // the loop's form: the output written in place (no allocation per step)
   for (auto _ : state) {
     law.compute(in, cams, o);
@@ -49,21 +63,8 @@ BENCHMARK(BM_ControlLaw)->Arg(4)->Arg(6)->Unit(benchmark::kMicrosecond);
 /// The same step returning a fresh ControlOutput (at 6 d.o.f. its rank note and d.o.f.
 /// warning are new strings every step).
 void BM_ControlLawReturned(benchmark::State& state) {
-  const StereoCalibration calib =
-      StereoCalibration::symmetric(CameraIntrinsics::ideal({640, 480}, 800), 0.12, 0.05);
-  const auto cams = controlCameras(calib);
-  ControlParams p;
-  p.dof = static_cast<int>(state.range(0));
-  p.stall_frames = 0;  // the same error every iteration: else the law stops as stalled after 250
-  ControlLaw law(p);
-  ControlInput in;
-  in.grasp_valid = in.target_valid = in.target_feasible = true;
-  in.current_px[0] = {cv::Point2d(300, 200), cv::Point2d(380, 230)};
-  in.current_px[1] = {cv::Point2d(180, 200), cv::Point2d(260, 230)};
-  in.target_px[0] = {cv::Point2d(310, 300), cv::Point2d(390, 300)};
-  in.target_px[1] = {cv::Point2d(190, 300), cv::Point2d(270, 300)};
-  in.current_Z_m = {{{0.45, 0.45}, {0.45, 0.45}}};
-  in.target_Z_m = {{{0.4, 0.4}, {0.4, 0.4}}};
+  ControlStep step(static_cast<int>(state.range(0)));
+  auto& [cams, law, in] = step;
   for (auto _ : state) {
     ControlOutput o = law.compute(in, cams);
     benchmark::DoNotOptimize(o.velocity);
