@@ -6,11 +6,52 @@
 
 namespace gw::app {
 
+namespace {
+
+const QRegularExpression& rosName() {
+  static const QRegularExpression re("^/?[A-Za-z_][A-Za-z0-9_]*(/[A-Za-z_][A-Za-z0-9_]*)*$");
+  return re;
+}
+
+std::string stringField(const nlohmann::json& j, const char* key, const std::string& where) {
+  const nlohmann::json& v = j.at(key);
+  if (!v.is_string()) throw InputError("session", "\"" + where + "\" must be a string");
+  return v.get<std::string>();
+}
+
+/// The "security" object of a robot choice (a keystore, its enclave, the mode).
+void readSecurity(const nlohmann::json& j, RobotChoice& c) {
+  if (!j.is_object()) throw InputError("session", "\"robot.security\" must be an object");
+  if (j.contains("keystore"))
+    c.keystore = QString::fromStdString(stringField(j, "keystore", "robot.security.keystore"));
+  if (j.contains("enclave"))
+    c.enclave = QString::fromStdString(stringField(j, "enclave", "robot.security.enclave"));
+  if (j.contains("mode")) {
+    const std::string mode = stringField(j, "mode", "robot.security.mode");
+    if (mode != "enforce" && mode != "permissive")
+      throw InputError("session",
+                       "\"robot.security.mode\" must be \"enforce\" or \"permissive\", not \"" + mode + "\"");
+    c.permissive = mode == "permissive";
+  }
+  if (c.keystore.isEmpty())
+    throw InputError("session", "\"robot.security.keystore\" must name the keystore folder");
+  if (!c.enclave.startsWith('/') || !rosName().match(c.enclave).hasMatch())
+    throw InputError("session", "\"robot.security.enclave\" \"" + c.enclave.toStdString() +
+                                    "\" is not an enclave path (e.g. /grasp_workbench/controller)");
+}
+
+}  // namespace
+
 nlohmann::json RobotChoice::toJson() const {
-  return {{"kind", dds ? "dds" : "in-process"},
-          {"namespace", ns.toStdString()},
-          {"stale_s", stale_s},
-          {"domain", domain}};
+  nlohmann::json j = {{"kind", dds ? "dds" : "in-process"},
+                      {"namespace", ns.toStdString()},
+                      {"stale_s", stale_s},
+                      {"domain", domain}};
+  if (!keystore.isEmpty())
+    j["security"] = {{"keystore", keystore.toStdString()},
+                     {"enclave", enclave.toStdString()},
+                     {"mode", permissive ? "permissive" : "enforce"}};
+  return j;
 }
 
 RobotChoice RobotChoice::fromJson(const nlohmann::json& j) {
@@ -23,8 +64,7 @@ RobotChoice RobotChoice::fromJson(const nlohmann::json& j) {
   if (j.contains("namespace")) {
     if (!j["namespace"].is_string()) throw InputError("session", "\"robot.namespace\" must be a string");
     c.ns = QString::fromStdString(j["namespace"].get<std::string>());
-    static const QRegularExpression ros_name("^/?[A-Za-z_][A-Za-z0-9_]*(/[A-Za-z_][A-Za-z0-9_]*)*$");
-    if (!ros_name.match(c.ns).hasMatch())
+    if (!rosName().match(c.ns).hasMatch())
       throw InputError("session", "\"robot.namespace\" \"" + c.ns.toStdString() +
                                       "\" is not a ROS name (e.g. /robot1: letters, digits, _ and /)");
   }
@@ -42,6 +82,7 @@ RobotChoice RobotChoice::fromJson(const nlohmann::json& j) {
       throw InputError("session", "\"robot.domain\" must be -1 (ROS_DOMAIN_ID) or 0..232, got " +
                                       std::to_string(c.domain));
   }
+  if (j.contains("security")) readSecurity(j["security"], c);
   return c;
 }
 
@@ -67,9 +108,10 @@ QString ageText(double age_s) {
 }
 }  // namespace
 
-QString statusText(const RobotChoice& c, const RobotLinkInfo& i) {
+namespace {
+
+QString linkText(const RobotChoice& c, const RobotLinkInfo& i) {
   using S = RobotLinkInfo::State;
-  if (!c.dds || i.state == S::InProcess) return QStringLiteral("Robot: in-process (simulated)");
   const QString head = QStringLiteral("Robot: DDS %1 — ").arg(c.ns);
   switch (i.state) {
     case S::InProcess:
@@ -92,6 +134,15 @@ QString statusText(const RobotChoice& c, const RobotLinkInfo& i) {
       return head + QStringLiteral("failed: %1").arg(i.reason);
   }
   return head;
+}
+
+}  // namespace
+
+QString statusText(const RobotChoice& c, const RobotLinkInfo& i) {
+  if (!c.dds || i.state == RobotLinkInfo::State::InProcess)
+    return QStringLiteral("Robot: in-process (simulated)");
+  const QString text = linkText(c, i);
+  return i.security.isEmpty() ? text : text + QStringLiteral(" · ") + i.security;
 }
 
 }  // namespace gw::app

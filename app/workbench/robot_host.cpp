@@ -19,6 +19,28 @@ struct RobotHost::Link {
 struct RobotHost::Link {};
 #endif
 
+#ifdef GW_HAVE_DDS
+namespace {
+dds::SecurityOptions securityOptions(const RobotChoice& c) {
+  if (c.keystore.isEmpty()) return dds::securityFromEnvironment();  // ROS 2's ROS_SECURITY_* variables
+  dds::SecurityOptions o;
+  o.keystore = c.keystore.toStdString();
+  o.enclave = c.enclave.toStdString();
+  o.mode = c.permissive ? dds::SecurityMode::Permissive : dds::SecurityMode::Enforce;
+  return o;
+}
+}  // namespace
+#endif
+
+QString checkRobotSecurity(const RobotChoice& c) {
+#ifdef GW_HAVE_DDS
+  return QString::fromStdString(dds::LinkSecurity::prepare(securityOptions(c)).description());
+#else
+  (void)c;
+  return {};
+#endif
+}
+
 RobotHost::RobotHost() = default;
 RobotHost::~RobotHost() = default;
 
@@ -50,7 +72,7 @@ void RobotHost::open(Engine& engine, const SourceSpec& spec) {
   o.connect_s = 0;        // the workbench waits for grasp-robot as long as the user wants
   o.frame_wait_s = 0.25;  // ... a step without images at most this long
   o.domain = choice_.domain;
-  o.security = dds::securityFromEnvironment();  // ROS 2's ROS_SECURITY_* variables (docs/security.md)
+  o.security = securityOptions(choice_);  // a keystore's enclave, else ROS_SECURITY_* (docs/security.md)
   auto link = std::make_unique<Link>();
   link->link = std::make_unique<dds::RemoteRobotLink>(engine, scene.calibration, o);
   link_ = std::move(link);
@@ -97,6 +119,9 @@ RobotLinkInfo RobotHost::poll(std::optional<QString>* stop_reason) {
   }
   info.frames = s.frames;
   info.description = QString::fromStdString(l.description());
+  info.security = l.security().secured()
+                      ? QStringLiteral("secured as %1").arg(QString::fromStdString(l.security().subject()))
+                      : QStringLiteral("UNAUTHENTICATED");
   if (why && stop_reason && !stop_reported_) {
     stop_reported_ = true;
     *stop_reason = QString::fromStdString(*why);

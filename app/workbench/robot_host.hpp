@@ -15,6 +15,13 @@ class Engine;
 
 namespace gw::app {
 
+/// The DDS Security a choice's link would use, checked now (OpenSSL, security/credentials.hpp):
+/// its description ("DDS Security: enclave /x (CN=/x, valid until ...)" or "UNAUTHENTICATED
+/// link: ..."). Throws gw::InputError naming the missing, expired or unsigned file when the
+/// choice enforces a keystore's credentials. A choice without a keystore uses ROS 2's
+/// ROS_SECURITY_* variables; a build without DDS: empty.
+QString checkRobotSecurity(const RobotChoice& c);
+
 class RobotHost {
  public:
   RobotHost();

@@ -1,13 +1,20 @@
 #include "robot_menu.hpp"
 
 #include <QActionGroup>
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
 #include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QSpinBox>
+#include <QToolButton>
+
+#include "robot_host.hpp"
 
 namespace gw::app {
 
@@ -33,10 +40,71 @@ RobotSettingsDialog::RobotSettingsDialog(const RobotChoice& choice, QWidget* par
   form->addRow(tr("Namespace:"), ns_);
   form->addRow(tr("Stale after:"), stale_);
   form->addRow(tr("DDS domain:"), domain_);
+  addSecurityRows(form);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   form->addRow(buttons);
+}
+
+void RobotSettingsDialog::addSecurityRows(QFormLayout* form) {
+  keystore_ = new QLineEdit(base_.keystore, this);
+  keystore_->setObjectName("robotKeystore");
+  keystore_->setPlaceholderText(tr("none: ROS_SECURITY_* variables, else unauthenticated"));
+  keystore_->setToolTip(
+      tr("Keystore folder in SROS2's layout (grasp-cli keystore create DIR; docs/security.md): "
+         "the link is authenticated, its commands signed and encrypted with DDS Security"));
+  auto* browse = new QToolButton(this);
+  browse->setText(tr("..."));
+  browse->setToolTip(tr("Choose the keystore folder"));
+  connect(browse, &QToolButton::clicked, this, [this] {
+    const QString dir =
+        QFileDialog::getExistingDirectory(this, tr("DDS Security keystore"), keystore_->text());
+    if (!dir.isEmpty()) keystore_->setText(dir);
+  });
+  auto* row = new QHBoxLayout;
+  row->addWidget(keystore_, 1);
+  row->addWidget(browse);
+  enclave_ = new QLineEdit(base_.enclave, this);
+  enclave_->setObjectName("robotEnclave");
+  enclave_->setPlaceholderText("/grasp_workbench/controller");
+  enclave_->setToolTip(
+      tr("The workbench's enclave in the keystore (grasp-cli keystore add-enclave DIR "
+         "/grasp_workbench/controller --role controller)"));
+  mode_ = new QComboBox(this);
+  mode_->setObjectName("robotSecurityMode");
+  mode_->addItem(tr("Enforce: refuse invalid credentials"));
+  mode_->addItem(tr("Permissive: connect unauthenticated, say why"));
+  mode_->setCurrentIndex(base_.permissive ? 1 : 0);
+  check_ = new QLabel(this);
+  check_->setObjectName("robotSecurityCheck");
+  check_->setWordWrap(true);
+  check_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  form->addRow(tr("Keystore:"), row);
+  form->addRow(tr("Enclave:"), enclave_);
+  form->addRow(tr("Security:"), mode_);
+  form->addRow(QString(), check_);
+  connect(keystore_, &QLineEdit::textChanged, this, &RobotSettingsDialog::checkSecurity);
+  connect(enclave_, &QLineEdit::textChanged, this, &RobotSettingsDialog::checkSecurity);
+  connect(mode_, &QComboBox::currentIndexChanged, this, &RobotSettingsDialog::checkSecurity);
+  checkSecurity();
+}
+
+void RobotSettingsDialog::checkSecurity() {
+  const RobotChoice c = choice();
+  QString text;
+  bool ok = true;
+  try {
+    if (!c.keystore.isEmpty()) RobotChoice::fromJson(c.toJson());  // the enclave path's form
+    text = checkRobotSecurity(c);
+    if (text.isEmpty()) text = ddsUnavailableReason();
+    ok = !text.startsWith("UNAUTHENTICATED");
+  } catch (const std::exception& e) {
+    text = QString::fromStdString(e.what());
+    ok = false;
+  }
+  check_->setText(text);
+  check_->setStyleSheet(ok ? QString() : QStringLiteral("color: #b00020;"));
 }
 
 RobotChoice RobotSettingsDialog::choice() const {
@@ -44,6 +112,9 @@ RobotChoice RobotSettingsDialog::choice() const {
   c.ns = ns_->text().trimmed();
   c.stale_s = stale_->value();
   c.domain = domain_->value();
+  c.keystore = keystore_->text().trimmed();
+  c.enclave = enclave_->text().trimmed();
+  c.permissive = mode_->currentIndex() == 1;
   return c;
 }
 

@@ -10,6 +10,7 @@
 #include "common/error.hpp"
 #include "execution/execution.hpp"
 #include "parameter_command.hpp"
+#include "robot_host.hpp"
 #include "target/landmark.hpp"
 
 namespace gw::app {
@@ -240,6 +241,11 @@ bool Session::setRobotChoice(const RobotChoice& choice) {
   try {
     if (choice.dds && !ddsAvailable()) throw InputError("robot", ddsUnavailableReason().toStdString());
     RobotChoice::fromJson(choice.toJson());  // the same checks as a session file's
+    if (choice.dds) {
+      const QString security = checkRobotSecurity(choice);  // enforce: names the refused file
+      if (!security.isEmpty() && !(choice == robot_))
+        log(LogLevel::Info, QStringLiteral("Robot: ") + security);
+    }
   } catch (const std::exception& e) {
     log(LogLevel::Error, QString::fromStdString(e.what()));
     emit robotChoiceChanged();  // the menu shows the kept choice again

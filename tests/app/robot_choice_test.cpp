@@ -2,7 +2,9 @@
 // DDS), the settings dialog, the status bar text, and the session file round trip.
 #include <gtest/gtest.h>
 #include <QAction>
+#include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QLineEdit>
 #include <QSpinBox>
 #include <fstream>
@@ -136,4 +138,66 @@ TEST(RobotChoice, SessionWithABadRobotIsRefusedWholesale) {
     EXPECT_TRUE(b.errors.back().contains("robot")) << b.errors.back().toStdString();
     EXPECT_FALSE(b.session.robotChoice().dds);
   }
+}
+
+TEST(RobotChoice, SecurityRoundTripsThroughJsonAndBadSecurityIsNamed) {
+  RobotChoice c = ddsChoice("/robot1", 0.5, -1);
+  EXPECT_FALSE(c.toJson().contains("security"));  // no keystore: ROS_SECURITY_* variables
+  c.keystore = "/srv/lab keystore";
+  c.enclave = "/grasp_workbench/controller";
+  c.permissive = true;
+  const nlohmann::json j = c.toJson();
+  EXPECT_EQ(j["security"]["mode"], "permissive");
+  EXPECT_EQ(RobotChoice::fromJson(j), c);
+  const std::vector<std::pair<const char*, const char*>> bad = {
+      {R"({"keystore": "/k"})", "robot.security.enclave"},
+      {R"({"keystore": "/k", "enclave": "controller"})", "is not an enclave path"},
+      {R"({"keystore": "/k", "enclave": "/gw/c", "mode": "strict"})", "robot.security.mode"},
+      {R"({"keystore": 3, "enclave": "/gw/c"})", "robot.security.keystore\" must be a string"},
+      {R"({"enclave": "/gw/c"})", "must name the keystore folder"},
+      {R"("on")", "robot.security\" must be an object"}};
+  for (const auto& [security, why] : bad) {
+    SCOPED_TRACE(security);
+    nlohmann::json b = ddsChoice("/robot1", 0.5, -1).toJson();
+    b["security"] = nlohmann::json::parse(security);
+    try {
+      RobotChoice::fromJson(b);
+      ADD_FAILURE() << "accepted";
+    } catch (const gw::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(RobotChoice, SettingsDialogEditsTheSecurityAndChecksTheCredentials) {
+  RobotSettingsDialog d(ddsChoice("/robot1", 0.5, -1));
+  const std::string dir = gw::test::tempDir() + "/no-keystore-here";
+  d.keystoreEdit()->setText(QString::fromStdString(" " + dir + " "));
+  d.enclaveEdit()->setText("/grasp_workbench/controller");
+  const RobotChoice c = d.choice();
+  EXPECT_EQ(c.keystore.toStdString(), dir);
+  EXPECT_EQ(c.enclave, "/grasp_workbench/controller");
+  EXPECT_FALSE(c.permissive);
+  const QString check = d.securityCheck()->text();
+  d.adjustSize();
+  EXPECT_TRUE(
+      d.grab().save(QString::fromStdString(gw::test::tempDir() + "/robot_settings.png")));  // to look at
+  if (ddsAvailable()) {  // enforce: the first missing file is named
+    EXPECT_TRUE(check.contains("missing") && check.contains("no-keystore-here")) << check.toStdString();
+    d.securityModeEdit()->setCurrentIndex(1);
+    EXPECT_TRUE(d.choice().permissive);
+    EXPECT_TRUE(d.securityCheck()->text().startsWith("UNAUTHENTICATED link (permissive"))
+        << d.securityCheck()->text().toStdString();
+  } else {
+    EXPECT_TRUE(check.contains("without Cyclone DDS")) << check.toStdString();
+  }
+}
+
+TEST(RobotChoice, StatusTextEndsWithTheLinksSecurity) {
+  RobotLinkInfo i;
+  i.state = RobotLinkInfo::State::Connected;
+  i.state_age_s = 0.012;
+  i.security = "secured as CN=/gw/controller";
+  EXPECT_EQ(statusText(ddsChoice("/robot1", 0.5, -1), i),
+            "Robot: DDS /robot1 — connected (state 12 ms old) · secured as CN=/gw/controller");
 }

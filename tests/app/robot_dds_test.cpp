@@ -2,7 +2,9 @@
 // process, loopback only, DDS domain 211 of its own): the status bar says connected,
 // the loop moves the robot; killing grasp-robot makes the state stale, the controller
 // stops with the reason in the status bar and the log, and the last command on the
-// wire is the zero velocity. Waits are bounded (frame counts), never timed assertions.
+// wire is the zero velocity. Secured (DDS Security, an enclave of a keystore made by
+// grasp-cli): the workbench drives a secured grasp-robot and says so; expired credentials
+// are refused before anything connects. Waits are bounded (frame counts), never timed assertions.
 #include <gtest/gtest.h>
 
 #include "robot_choice.hpp"
@@ -13,6 +15,7 @@
 #include "middleware/dds_entity.hpp"
 #include "middleware/dds_test_env.hpp"
 #include "middleware/port_codecs.hpp"
+#include "middleware/secure_keystore.hpp"
 #endif
 
 using namespace gw;
@@ -91,7 +94,8 @@ TEST(RobotDds, WorkbenchDrivesGraspRobotAndStopsWhenItDies) {
       << stopped.reason.toStdString();
   for (double v : stopped.last_command) EXPECT_EQ(v, 0.0);
   const QString text = b.window.workbenchStatusBar()->robotText();
-  EXPECT_TRUE(text.contains("stale: no state for") && text.endsWith("robot stopped")) << text.toStdString();
+  EXPECT_TRUE(text.contains("stale: no state for") && text.contains("— robot stopped · UNAUTHENTICATED"))
+      << text.toStdString();
   ASSERT_FALSE(b.errors.isEmpty());
   EXPECT_TRUE(b.errors.back().contains("stopped (zero velocity sent)") &&
               b.errors.back().contains("no new pose on rt/robot1/pose"))
@@ -110,5 +114,62 @@ TEST(RobotDds, WorkbenchDrivesGraspRobotAndStopsWhenItDies) {
   commands.waitForData(0.3);
   for (const VelocityScrew& v : takeCommands(commands)) EXPECT_TRUE(v.isZero());
   EXPECT_EQ(b.session.robotStatus().state, RobotLinkInfo::State::Stale);
+#endif
+}
+
+TEST(RobotDds, WorkbenchDrivesASecuredGraspRobotWithItsEnclave) {
+#ifndef GW_HAVE_DDS
+  GTEST_SKIP() << "built without Cyclone DDS";
+#else
+  gw::test::useLoopbackDomain(218);
+  const std::string dir = gw::test::tempDir();
+  gw::test::ChildProcess robot(
+      gw::test::concat({GW_ROBOT_PATH, gw::test::sourceDir() + "/samples/scenes/default.json"},
+                       gw::test::enclaveArgs("/gw/robot")),
+      dir + "/robot218.txt");
+  ASSERT_TRUE(robot.started());
+  Workbench b;
+  RobotChoice c;
+  c.dds = true;
+  c.stale_s = 1.5;
+  c.keystore = QString::fromStdString(gw::test::secureKeystore());
+  c.enclave = "/gw/controller";
+  ASSERT_TRUE(b.session.setRobotChoice(c)) << b.errors.join("\n").toStdString();
+  b.open(gw::test::sceneDefault());
+  EXPECT_TRUE(b.session.sourceDescription().contains("DDS Security: enclave /gw/controller"))
+      << b.session.sourceDescription().toStdString();
+  for (int i = 0; i < 300 && !(b.session.robotStatus().state == RobotLinkInfo::State::Connected &&
+                               b.session.robotStatus().has_pose);
+       ++i)
+    b.steps(1);
+  ASSERT_EQ(b.session.robotStatus().state, RobotLinkInfo::State::Connected) << robot.output();
+  const QString text = b.window.workbenchStatusBar()->robotText();
+  EXPECT_TRUE(text.endsWith(" · secured as CN=/gw/controller")) << text.toStdString();
+  const RobotLinkInfo start = b.session.robotStatus();
+  for (int i = 0; i < 600 && moved_m(start, b.session.robotStatus()) < 1e-3; ++i) b.steps(1);
+  EXPECT_GE(moved_m(start, b.session.robotStatus()), 1e-3) << robot.output();
+  EXPECT_TRUE(gw::test::waitForOutput(robot, "(commanded by CN=/gw/controller)", 10)) << robot.output();
+  robot.signal(SIGTERM);
+  robot.wait(10);
+#endif
+}
+
+TEST(RobotDds, ExpiredCredentialsAreRefusedNamingTheCertificate) {
+#ifndef GW_HAVE_DDS
+  GTEST_SKIP() << "built without Cyclone DDS";
+#else
+  Workbench b;
+  RobotChoice c;
+  c.dds = true;
+  c.keystore = QString::fromStdString(gw::test::secureKeystore());
+  c.enclave = "/gw/expired";
+  EXPECT_FALSE(b.session.setRobotChoice(c));  // enforce: refused, the in-process robot stays
+  EXPECT_FALSE(b.session.robotChoice().dds);
+  ASSERT_FALSE(b.errors.isEmpty());
+  EXPECT_TRUE(b.errors.back().contains("cert.pem") && b.errors.back().contains("expired"))
+      << b.errors.back().toStdString();
+  c.permissive = true;  // permissive: connects unauthenticated and says why
+  ASSERT_TRUE(b.session.setRobotChoice(c)) << b.errors.join("\n").toStdString();
+  EXPECT_TRUE(b.session.robotChoice().dds);
 #endif
 }
