@@ -98,10 +98,12 @@ if(GW_BUILD_GUI)
   endfunction()
   gw_gui_test_folder(widgets LIBS gw_widgets)
   gw_gui_test_folder(app LIBS gw_workbench_lib opencv_videoio)  # writes a test video
+  # grasp-cli: the track equality test's sequence and run, the secured tests' keystore
+  add_dependencies(gw_test_app grasp-cli)
+  target_compile_definitions(gw_test_app PRIVATE GW_CLI_PATH="$<TARGET_FILE:grasp-cli>")
   if(GW_HAVE_DDS)  # Robot > DDS with the robot in grasp-robot (tests/app/robot_dds_test.cpp)
-    add_dependencies(gw_test_app grasp-robot grasp-cli)  # grasp-cli makes the secured tests' keystore
-    target_compile_definitions(gw_test_app PRIVATE GW_ROBOT_PATH="$<TARGET_FILE:grasp-robot>"
-      GW_CLI_PATH="$<TARGET_FILE:grasp-cli>")
+    add_dependencies(gw_test_app grasp-robot)
+    target_compile_definitions(gw_test_app PRIVATE GW_ROBOT_PATH="$<TARGET_FILE:grasp-robot>")
   endif()
 endif()
 

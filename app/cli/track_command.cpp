@@ -74,15 +74,19 @@ int runTrack(const TrackOptions& opt) {
   const bool quiet = opt.quiet || opt.json == "-";
   std::map<std::string, int> counts;
   const nlohmann::json frames = trackSequence(spec, set, max_frames, opt.stereo, [&](const TrackedFrame& f) {
-    const TrackingResult& r = f.left;
-    ++counts[name(r.status)];
+    const std::string status = f.row["status"];
+    ++counts[status];
     if (!quiet) {
-      std::cout << "frame " << f.row["frame"].get<long>() << ": " << name(r.status)
-                << (r.searched ? " (searched)" : "") << "\n  left  "
-                << (r.has_grasp ? graspLine(r.grasp) : r.message) << "\n";
-      if (f.right)
-        std::cout << "  right " << (f.right->has_grasp ? graspLine(f.right->grasp) : f.right->message)
-                  << "  [" << name(f.right->status) << "]\n";
+      const ImageGrasp& left = f.frame.grasp[0];
+      std::cout << "frame " << f.row["frame"].get<long>() << ": " << status
+                << (f.row["searched"].get<bool>() ? " (searched)" : "") << "\n  left  "
+                << (f.row["left"].is_object() ? graspLine(*left.grasp) : f.row["message"].get<std::string>())
+                << "\n";
+      if (opt.stereo)
+        std::cout << "  right "
+                  << (f.row["right"].is_object() ? graspLine(*f.frame.grasp[1].grasp)
+                                                 : f.row["right_message"].get<std::string>())
+                  << "  [" << f.row["right_status"].get<std::string>() << "]\n";
     }
     return true;
   });

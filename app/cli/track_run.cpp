@@ -4,29 +4,38 @@
 #include "common/error.hpp"
 #include "grasp_json.hpp"
 #include "options.hpp"
-#include "perception/perception.hpp"
+#include "pipeline/engine.hpp"
 #include "sources/open_source.hpp"
 
 namespace gw::cli {
 namespace {
 
-/// External grasp tracking of one frame (left -> right image), into the frame's JSON row.
-template <class Frame, class Translator>
-ExternalTrackingResult trackRight(const Frame& frame, const TrackingResult& r, const PerceptionParams& pp,
-                                  const GraspParams& gp, const TrackingParams& tp, const Translator& external,
-                                  nlohmann::json& j) {
-  ExternalTrackingResult e;
-  if (frame.stereo()) {
-    const PerceptionResult per = perceive(frame.right, pp);
-    const ObjectDescription* obj = per.selectedObject();
-    e = trackExternal(r, obj ? *obj : ObjectDescription{}, external, gp, tp.grasp_tolerance);
-  } else {
-    e.message = "lost: no right image";
+/// The row of one frame the behavior processed (see track_run.hpp for the keys).
+nlohmann::json frameRow(const FrameResult& r, const GraspParams& gp, bool stereo) {
+  nlohmann::json j;
+  j["frame"] = r.frame_index;
+  const ImageGrasp& left = r.grasp[0];
+  if (r.left_tracking) {
+    const TrackingResult& t = *r.left_tracking;
+    j["status"] = name(t.status);
+    j["message"] = t.has_grasp ? t.message : left.status;
+    j["searched"] = t.searched;
+    j["window_entry"] = t.window_entry_id;
+  } else {  // the behavior skipped the frame (unusable) or its tracker is not algorithm 5.2
+    j["status"] = name(TrackingStatus::Lost);
+    j["message"] = r.messages.empty() ? left.status : r.messages.front();
+    j["searched"] = false;
+    j["window_entry"] = -1;
   }
-  j["right_status"] = name(e.status);
-  j["right"] = e.has_grasp ? graspJson(e.grasp, gp) : nlohmann::json(nullptr);
-  j["right_message"] = e.message;
-  return e;
+  j["left"] = left.valid && left.grasp ? graspJson(*left.grasp, gp) : nlohmann::json(nullptr);
+  if (stereo) {
+    const ImageGrasp& right = r.grasp[1];
+    const bool has = right.valid && right.grasp;
+    j["right_status"] = has ? std::string(enumName(right.state)) : std::string(name(TrackingStatus::Lost));
+    j["right"] = has ? graspJson(*right.grasp, gp) : nlohmann::json(nullptr);
+    j["right_message"] = right.status.empty() ? std::string("lost: no right image") : right.status;
+  }
+  return j;
 }
 
 }  // namespace
@@ -55,37 +64,20 @@ nlohmann::json trackSequence(const std::string& spec, const ParameterSet& set, l
   if (stereo && !source->isStereo())
     throw InputError(spec, "--stereo needs a stereo source (no right images)");
   const long limit = max_frames > 0 ? max_frames : (source->frameCount() >= 0 ? source->frameCount() : 20);
-  const PerceptionParams pp = PerceptionParams::fromParameters(set);
+  // The workbench's behavior (pipeline/behavior.hpp) with algorithm 5.2's tracker, on the
+  // source's frames, commanding no robot: the same left and right grasps as the workbench.
+  Engine engine;
+  for (const ParamSpec& s : set.specs())
+    if (engine.parameters().has(s.name)) engine.parameters().set(s.name, set.value(s.name));
+  engine.parameters().set("closed_loop_tracker", std::string("grasp_tracker"));
+  engine.observeSource(std::move(source));
   const GraspParams gp = GraspParams::fromParameters(set);
-  const TrackingParams tp = TrackingParams::fromParameters(set);
-  GraspTracker tracker(tp, gp);
-  const auto external = makeTranslator(tp);
   nlohmann::json frames = nlohmann::json::array();
   for (long f = 0; f < limit; ++f) {
-    auto frame = source->next();
-    if (!frame) break;
-    nlohmann::json j;
-    j["frame"] = frame->index;
-    TrackingResult r;
-    if (!frame->usable()) {
-      r = tracker.update(ObjectDescription{});
-      r.message =
-          "unusable frame: " + (frame->errors.empty() ? std::string("no image") : frame->errors.front());
-    } else {
-      const PerceptionResult per = perceive(frame->left, pp);
-      const ObjectDescription* obj = per.selectedObject();
-      r = tracker.update(obj ? *obj : ObjectDescription{});
-      if (!obj) r.message = "lost: " + per.message;
-    }
-    j["status"] = name(r.status);
-    j["message"] = r.message;
-    j["searched"] = r.searched;
-    j["window_entry"] = r.window_entry_id;
-    j["left"] = r.has_grasp ? graspJson(r.grasp, gp) : nlohmann::json(nullptr);
-    ExternalTrackingResult right;
-    if (stereo) right = trackRight(*frame, r, pp, gp, tp, *external, j);
-    frames.push_back(j);
-    if (on_frame && !on_frame(TrackedFrame{frames.back(), r, stereo ? &right : nullptr})) break;
+    const std::shared_ptr<const FrameResult> r = engine.step();
+    if (!r) break;
+    frames.push_back(frameRow(*r, gp, stereo));
+    if (on_frame && !on_frame(TrackedFrame{frames.back(), *r})) break;
   }
   return frames;
 }

@@ -1,7 +1,9 @@
 #pragma once
 // Grasp tracking along a sequence (thesis 5.4, algorithm 5.2), with optional external
 // tracking to the right images: the loop of `grasp-cli track` and of the Python module's
-// track(). One JSON object per frame:
+// track(). It runs the workbench's behavior (pipeline/engine.hpp, Engine::observeSource):
+// the same perception, tracking, point order, left/right pairing and epipolar snapping as
+// the workbench on the same sequence, commanding no robot. One JSON object per frame:
 //   {"frame", "status", "message", "searched", "window_entry",
 //    "left": graspJson (p1, p2, alpha, beta, gamma, failed_criteria, relative, ...) or null,
 //    "right", "right_status", "right_message" (stereo only)}
@@ -10,7 +12,7 @@
 #include <string>
 
 #include "common/parameters.hpp"
-#include "tracking/grasp_tracker.hpp"
+#include "pipeline/frame_result.hpp"
 
 namespace gw::cli {
 
@@ -24,8 +26,7 @@ void applyTrackMethod(ParameterSet& set, const std::string& method);
 /// What one frame gave, for a caller that prints it (the CLI's text lines).
 struct TrackedFrame {
   const nlohmann::json& row;
-  const TrackingResult& left;
-  const ExternalTrackingResult* right;  ///< null without stereo
+  const FrameResult& frame;  ///< the behavior's result: grasp[0] left, grasp[1] right
 };
 
 /// Opens `spec` (sources/open_source.hpp), tracks at most `max_frames` frames (<= 0: the

@@ -12,10 +12,12 @@
 //   Filter; a behavior is such a composite (thesis 3.1.1).
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <typeindex>
 #include <vector>
 
 #include "architecture/data_store.hpp"
+#include "architecture/port.hpp"
 #include "common/parameters.hpp"
 
 namespace gw {
@@ -31,6 +33,11 @@ struct PortSpec {
   template <class T>
   static PortSpec of(std::string name, std::string description, bool optional = false) {
     return PortSpec{std::move(name), std::type_index(typeid(T)), std::move(description), optional};
+  }
+  /// The spec of a declared port (port.hpp): its name and type from one place.
+  template <class T>
+  static PortSpec of(Port<T> port, std::string description, bool optional = false) {
+    return of<T>(port.str(), std::move(description), optional);
   }
 };
 
@@ -56,6 +63,23 @@ class Ports {
   template <class T>
   void out(const std::string& port, T v) {
     store_.put<T>(outputKey(port), std::move(v));
+  }
+  // The same through declared ports (port.hpp): the type comes with the name.
+  template <class T>
+  std::shared_ptr<const T> in(Port<T> port) const {
+    return in<T>(port.str());
+  }
+  template <class T>
+  std::shared_ptr<const T> requireIn(Port<T> port) const {
+    return requireIn<T>(port.str());
+  }
+  template <class T>
+  void out(Port<T> port, std::type_identity_t<std::shared_ptr<const T>> v) {
+    out<T>(port.str(), std::move(v));
+  }
+  template <class T>
+  void out(Port<T> port, std::type_identity_t<T> v) {
+    out<T>(port.str(), std::move(v));
   }
   const std::string& inputKey(const std::string& port) const;
   const std::string& outputKey(const std::string& port) const;
@@ -131,6 +155,11 @@ class CompositeFilter : public Filter {
   /// Connects "child.port" or "port" (an external input of the composite) to "child.port"
   /// (an input of a child) or to an external output "port".
   void connect(const std::string& from, const std::string& to);
+  /// The same through declared ports: both ends must carry the same type.
+  template <class T>
+  void connect(const PortRef<T>& from, const PortRef<T>& to) {
+    connect(from.path(), to.path());
+  }
 
   std::vector<PortSpec> inputs() const override { return inputs_; }
   std::vector<PortSpec> outputs() const override { return outputs_; }
@@ -158,6 +187,11 @@ class Task {
   Actuator& addActuator(std::unique_ptr<Actuator> a);
   /// Connects "component.port" (output) to "component.port" (input).
   void connect(const std::string& from, const std::string& to);
+  /// The same through declared ports: both ends must carry the same type.
+  template <class T>
+  void connect(const PortRef<T>& from, const PortRef<T>& to) {
+    connect(from.path(), to.path());
+  }
   /// Checks that every required input is connected to an output of the same type.
   void validate() const;
   /// Runs sensors, the behavior, then actuators, once.

@@ -53,7 +53,7 @@ class CommandWriter : public Actuator {
 
 std::unique_ptr<Actuator> RemoteRobot::makeActuator(std::function<double()> stamp_s, double match_wait_s) {
   std::vector<RemotePort> ports{
-      {PortSpec::of<VelocityScrew>("velocity", "velocity screw in the end-effector frame (m/s, rad/s)", true),
+      {PortSpec::of(kVelocityPort, "velocity screw in the end-effector frame (m/s, rad/s)", true),
        topics_.cmd_vel, "end_effector"}};
   auto answered = answered_wall_s_;
   auto noted = [answered, stamp_s = std::move(stamp_s)] {

@@ -40,12 +40,12 @@ namespace {
 class GatedActuator : public Actuator {
  public:
   GatedActuator(std::unique_ptr<Actuator> proxy, std::shared_ptr<RemoteRobotLink::Gate> gate)
-      : Actuator("robot"), proxy_(std::move(proxy)), gate_(std::move(gate)) {}
+      : Actuator(std::string(kRobotActuatorName)), proxy_(std::move(proxy)), gate_(std::move(gate)) {}
   std::vector<PortSpec> inputs() const override { return proxy_->inputs(); }
   void process(Ports& ports) override {
     if (gate_->stopped) return;
     proxy_->process(ports);
-    if (auto v = ports.in<VelocityScrew>("velocity")) {
+    if (auto v = ports.in(kVelocityPort)) {
       gate_->last = *v;
       ++gate_->commands;
     }

@@ -17,16 +17,21 @@
 namespace gw::dds {
 namespace {
 
+/// The ports of grasp-robot's two tasks: the pose and images it publishes.
+inline constexpr Port<Eigen::Isometry3d> kPosePort{"pose"};
+inline constexpr Port<cv::Mat> kLeftImagePort{"left"};
+inline constexpr Port<cv::Mat> kRightImagePort{"right"};
+
 /// Kernel: the stereo head on the simulated robot. Each process() advances the world
 /// (not before the first frame) and renders; outputs the images and the pose wMe.
 class HeadSensor : public Sensor {
  public:
   HeadSensor(SimulatedWorld& w, bool camera) : Sensor("head"), world_(w), camera_(camera) {}
   std::vector<PortSpec> outputs() const override {
-    std::vector<PortSpec> v{PortSpec::of<Eigen::Isometry3d>("pose", "end-effector pose wMe (m)")};
+    std::vector<PortSpec> v{PortSpec::of(kPosePort, "end-effector pose wMe (m)")};
     if (camera_) {
-      v.push_back(PortSpec::of<cv::Mat>("left", "left gray image"));
-      v.push_back(PortSpec::of<cv::Mat>("right", "right gray image"));
+      v.push_back(PortSpec::of(kLeftImagePort, "left gray image"));
+      v.push_back(PortSpec::of(kRightImagePort, "right gray image"));
     }
     return v;
   }
@@ -37,10 +42,10 @@ class HeadSensor : public Sensor {
       started_ = true;
     }
     time_s = world_.robot().time_s();
-    p.out<Eigen::Isometry3d>("pose", world_.robot().pose());
+    p.out(kPosePort, world_.robot().pose());
     if (f) {
-      p.out<cv::Mat>("left", f->left);
-      p.out<cv::Mat>("right", f->right);
+      p.out(kLeftImagePort, f->left);
+      p.out(kRightImagePort, f->right);
     }
   }
   double time_s = 0;
@@ -52,10 +57,10 @@ class HeadSensor : public Sensor {
 };
 
 std::vector<RemotePort> wrapperPorts(const RobotTopics& t, bool camera) {
-  std::vector<RemotePort> v{{PortSpec::of<Eigen::Isometry3d>("pose", ""), t.pose, "world"}};
+  std::vector<RemotePort> v{{PortSpec::of(kPosePort, ""), t.pose, "world"}};
   if (camera) {
-    v.push_back({PortSpec::of<cv::Mat>("left", ""), t.left_image, "left_camera"});
-    v.push_back({PortSpec::of<cv::Mat>("right", ""), t.right_image, "right_camera"});
+    v.push_back({PortSpec::of(kLeftImagePort, ""), t.left_image, "left_camera"});
+    v.push_back({PortSpec::of(kRightImagePort, ""), t.right_image, "right_camera"});
   }
   return v;
 }
@@ -84,18 +89,18 @@ struct RobotServer::Impl {
         status(p, &grasp_workbench_msgs_msg_dds__RobotStatus__desc, topics.status, QosProfile::Commands) {
     world.setScriptEnabled(false);
     link = static_cast<InputProxy*>(&in.addSensor(std::make_unique<InputProxy>(
-        "link", p,
-        std::vector<RemotePort>{{PortSpec::of<VelocityScrew>("velocity", ""), topics.cmd_vel, ""}})));
-    in.addActuator(std::make_unique<RobotActuator>(guard, "robot"));
-    in.connect("link.velocity", "robot.velocity");
+        "link", p, std::vector<RemotePort>{{PortSpec::of(kVelocityPort, ""), topics.cmd_vel, ""}})));
+    in.addActuator(std::make_unique<RobotActuator>(guard));
+    in.connect(at("link", kVelocityPort), at(kRobotActuatorName, kVelocityPort));
     link->setFilter(
         [this](std::size_t, const dds_sample_info_t& info) { return admit(info.publication_handle); });
     head = static_cast<HeadSensor*>(&out.addSensor(std::make_unique<HeadSensor>(world, opt.camera)));
     wrapper = static_cast<OutputProxy*>(&out.addActuator(std::make_unique<OutputProxy>(
         "wrapper", p, wrapperPorts(topics, opt.camera), [this] { return head->time_s; })));
-    for (const char* port : {"pose", "left", "right"})
-      if (port == std::string("pose") || opt.camera)
-        out.connect(std::string("head.") + port, std::string("wrapper.") + port);
+    out.connect(at("head", kPosePort), at("wrapper", kPosePort));
+    if (opt.camera)
+      for (const Port<cv::Mat>& image : {kLeftImagePort, kRightImagePort})
+        out.connect(at("head", image), at("wrapper", image));
   }
 
   /// The command lease (command_lease.hpp) for a command of writer `h`.

@@ -316,28 +316,27 @@ PrimaryPerceptionFilter::PrimaryPerceptionFilter(std::string name) : Filter(std:
 }
 
 std::vector<PortSpec> PrimaryPerceptionFilter::inputs() const {
-  return {
-      PortSpec::of<cv::Mat>("image", "gray or colour image"),
-      PortSpec::of<cv::Point2d>("reference_px", "reference point for closest/farthest selection, px", true)};
+  return {PortSpec::of(kImage, "gray or colour image"),
+          PortSpec::of(kReferencePx, "reference point for closest/farthest selection, px", true)};
 }
 
 std::vector<PortSpec> PrimaryPerceptionFilter::outputs() const {
-  return {PortSpec::of<PerceptionResult>("perception", "objects found and the selected one")};
+  return {PortSpec::of(kPerception, "objects found and the selected one")};
 }
 
 void PrimaryPerceptionFilter::process(Ports& ports) {
   PerceptionParams p = PerceptionParams::fromParameters(params_);
   std::shared_ptr<const cv::Point2d> ref;
   try {
-    ref = ports.in<cv::Point2d>("reference_px");
+    ref = ports.in(kReferencePx);
   } catch (const WiringError&) {
     ref = nullptr;  // optional input not connected
   }
   if (ref) p.reference_px = *ref;
-  auto image = ports.requireIn<cv::Mat>("image");
+  auto image = ports.requireIn(kImage);
   // Reuse the buffers of the previous result when no consumer holds it any more.
   const bool in_store =
-      last_ && ports.store().get<PerceptionResult>(ports.outputKey("perception")).get() == last_.get();
+      last_ && ports.store().get<PerceptionResult>(ports.outputKey(kPerception.str())).get() == last_.get();
   std::shared_ptr<PerceptionResult> out;
   if (in_store && last_.use_count() == 2)  // held only by the store and by us
     out = last_;
@@ -345,7 +344,7 @@ void PrimaryPerceptionFilter::process(Ports& ports) {
     out = std::make_shared<PerceptionResult>();
   perceiveInto(*image, p, *out);
   last_ = out;
-  ports.out<PerceptionResult>("perception", std::shared_ptr<const PerceptionResult>(out));
+  ports.out(kPerception, std::shared_ptr<const PerceptionResult>(out));
 }
 
 }  // namespace gw

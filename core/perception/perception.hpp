@@ -95,6 +95,9 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
 /// Parameters: PerceptionParams::specs().
 class PrimaryPerceptionFilter : public Filter {
  public:
+  static constexpr Port<cv::Mat> kImage{"image"};                   ///< gray or colour image
+  static constexpr Port<cv::Point2d> kReferencePx{"reference_px"};  ///< optional reference point, px
+  static constexpr Port<PerceptionResult> kPerception{"perception"};
   explicit PrimaryPerceptionFilter(std::string name = "perception");
   std::vector<PortSpec> inputs() const override;
   std::vector<PortSpec> outputs() const override;

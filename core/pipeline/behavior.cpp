@@ -4,44 +4,36 @@
 
 namespace gw {
 
-namespace {
-using OptCalib = std::optional<StereoCalibration>;
-}  // namespace
-
 std::vector<PortSpec> HeadFrameSensor::outputs() const {
-  return {PortSpec::of<cv::Mat>("left", "left image: gray, or BGR from a colour image file"),
-          PortSpec::of<cv::Mat>("right", "right gray image"),
-          PortSpec::of<OptCalib>("calibration", "calibration of the head, if known")};
+  return {PortSpec::of(ports::kLeft, "left image: gray, or BGR from a colour image file"),
+          PortSpec::of(ports::kRight, "right gray image"),
+          PortSpec::of(ports::kCalibration, "calibration of the head, if known")};
 }
 
 void HeadFrameSensor::process(Ports& p) {
-  p.out<cv::Mat>("left", current_.left);
-  p.out<cv::Mat>("right", current_.right);
-  p.out<OptCalib>("calibration", current_.calibration);
+  p.out(ports::kLeft, current_.left);
+  p.out(ports::kRight, current_.right);
+  p.out(ports::kCalibration, current_.calibration);
 }
 
 std::vector<PortSpec> RecorderActuator::inputs() const {
-  return {PortSpec::of<PerceptionResult>("left_perception", "", true),
-          PortSpec::of<PerceptionResult>("right_perception", "", true),
-          PortSpec::of<TrackedGrasp>("left_grasp", "", true),
-          PortSpec::of<TrackedGrasp>("right_grasp", "", true),
-          PortSpec::of<LeftTracking>("left_tracking", "", true),
-          PortSpec::of<GraspSearchResult>("search", "", true),
-          PortSpec::of<bool>("search_ran", "", true),
-          PortSpec::of<TargetResult>("target", "", true),
-          PortSpec::of<ControlOutput>("control", "", true)};
+  return {PortSpec::of(ports::kLeftPerception, "", true), PortSpec::of(ports::kRightPerception, "", true),
+          PortSpec::of(ports::kLeftGrasp, "", true),      PortSpec::of(ports::kRightGrasp, "", true),
+          PortSpec::of(ports::kLeftTracking, "", true),   PortSpec::of(ports::kSearch, "", true),
+          PortSpec::of(ports::kSearchRan, "", true),      PortSpec::of(ports::kTarget, "", true),
+          PortSpec::of(ports::kControl, "", true)};
 }
 
 void RecorderActuator::process(Ports& p) {
-  lp_ = p.in<PerceptionResult>("left_perception");
-  rp_ = p.in<PerceptionResult>("right_perception");
-  lg_ = p.in<TrackedGrasp>("left_grasp");
-  rg_ = p.in<TrackedGrasp>("right_grasp");
-  lt_ = p.in<LeftTracking>("left_tracking");
-  search_ = p.in<GraspSearchResult>("search");
-  search_ran_ = p.in<bool>("search_ran");
-  target_ = p.in<TargetResult>("target");
-  control_ = p.in<ControlOutput>("control");
+  lp_ = p.in(ports::kLeftPerception);
+  rp_ = p.in(ports::kRightPerception);
+  lg_ = p.in(ports::kLeftGrasp);
+  rg_ = p.in(ports::kRightGrasp);
+  lt_ = p.in(ports::kLeftTracking);
+  search_ = p.in(ports::kSearch);
+  search_ran_ = p.in(ports::kSearchRan);
+  target_ = p.in(ports::kTarget);
+  control_ = p.in(ports::kControl);
 }
 
 void RecorderActuator::fill(FrameResult& r) const {
@@ -52,7 +44,8 @@ void RecorderActuator::fill(FrameResult& r) const {
   r.search_ran = search_ran_ && *search_ran_;
   const std::shared_ptr<const TrackedGrasp> g[2] = {lg_, rg_};
   for (int c = 0; c < 2; ++c)
-    if (g[c]) r.grasp[c] = ImageGrasp{g[c]->valid, g[c]->p1_px, g[c]->p2_px, g[c]->status};
+    if (g[c])
+      r.grasp[c] = ImageGrasp{g[c]->valid, g[c]->p1_px, g[c]->p2_px, g[c]->status, g[c]->grasp, g[c]->state};
   if (target_) {
     r.target = *target_;
     r.target_ran = true;
@@ -64,57 +57,55 @@ void RecorderActuator::fill(FrameResult& r) const {
 }
 
 std::unique_ptr<CompositeFilter> makeBehavior(BehaviorState& state, StageTimings& timings) {
-  auto b = std::make_unique<CompositeFilter>("behavior");
-  b->addInput(PortSpec::of<cv::Mat>("left", "left image: gray, or BGR from a colour image file"));
-  b->addInput(PortSpec::of<cv::Mat>("right", "right gray image", true));
-  b->addInput(PortSpec::of<OptCalib>("calibration", "stereo calibration", true));
+  auto b = std::make_unique<CompositeFilter>(std::string(stage::kBehavior));
+  b->addInput(PortSpec::of(ports::kLeft, "left image: gray, or BGR from a colour image file"));
+  b->addInput(PortSpec::of(ports::kRight, "right gray image", true));
+  b->addInput(PortSpec::of(ports::kCalibration, "stereo calibration", true));
   b->add(std::make_unique<PerceptionStage>(state, timings));
   b->add(std::make_unique<TrackingStage>(state, timings));
   b->add(std::make_unique<ExternalStage>(state, timings));
   b->add(std::make_unique<TargetStage>(state, timings));
   b->add(std::make_unique<ControlStage>(state, timings));
-  b->addOutput(PortSpec::of<PerceptionResult>("left_perception", ""));
-  b->addOutput(PortSpec::of<PerceptionResult>("right_perception", ""));
-  b->addOutput(PortSpec::of<TrackedGrasp>("left_grasp", ""));
-  b->addOutput(PortSpec::of<TrackedGrasp>("right_grasp", ""));
-  b->addOutput(PortSpec::of<LeftTracking>("left_tracking", ""));
-  b->addOutput(PortSpec::of<GraspSearchResult>("search", ""));
-  b->addOutput(PortSpec::of<bool>("search_ran", ""));
-  b->addOutput(PortSpec::of<TargetResult>("target", ""));
-  b->addOutput(PortSpec::of<ControlOutput>("control", ""));
-  b->addOutput(PortSpec::of<VelocityScrew>("velocity", ""));
-  b->connect("left", "perception.left");
-  b->connect("right", "perception.right");
-  b->connect("perception.left_perception", "tracking.left_perception");
-  b->connect("perception.right_perception", "external.right_perception");
-  b->connect("tracking.left_grasp", "external.left_grasp");
-  b->connect("tracking.left_tracking", "external.left_tracking");
-  for (const char* in : {"left_grasp"}) {
-    b->connect(std::string("tracking.") + in, std::string("target.") + in);
-    b->connect(std::string("tracking.") + in, std::string("control.") + in);
-  }
-  b->connect("external.right_grasp", "target.right_grasp");
-  b->connect("external.right_grasp", "control.right_grasp");
-  b->connect("perception.left_perception", "target.left_perception");
-  b->connect("perception.right_perception", "target.right_perception");
-  b->connect("perception.left_perception", "control.left_perception");
-  b->connect("perception.right_perception", "control.right_perception");
-  b->connect("tracking.left_tracking", "control.left_tracking");
-  b->connect("calibration", "target.calibration");
-  b->connect("calibration", "external.calibration");
-  b->connect("calibration", "control.calibration");
-  b->connect("target.target", "control.target");
+  b->addOutput(PortSpec::of(ports::kLeftPerception, ""));
+  b->addOutput(PortSpec::of(ports::kRightPerception, ""));
+  b->addOutput(PortSpec::of(ports::kLeftGrasp, ""));
+  b->addOutput(PortSpec::of(ports::kRightGrasp, ""));
+  b->addOutput(PortSpec::of(ports::kLeftTracking, ""));
+  b->addOutput(PortSpec::of(ports::kSearch, ""));
+  b->addOutput(PortSpec::of(ports::kSearchRan, ""));
+  b->addOutput(PortSpec::of(ports::kTarget, ""));
+  b->addOutput(PortSpec::of(ports::kControl, ""));
+  b->addOutput(PortSpec::of(ports::kVelocityPort, ""));
+  b->connect(external(ports::kLeft), at(stage::kPerception, ports::kLeft));
+  b->connect(external(ports::kRight), at(stage::kPerception, ports::kRight));
+  b->connect(at(stage::kPerception, ports::kLeftPerception), at(stage::kTracking, ports::kLeftPerception));
+  b->connect(at(stage::kPerception, ports::kRightPerception), at(stage::kExternal, ports::kRightPerception));
+  b->connect(at(stage::kTracking, ports::kLeftGrasp), at(stage::kExternal, ports::kLeftGrasp));
+  b->connect(at(stage::kTracking, ports::kLeftTracking), at(stage::kExternal, ports::kLeftTracking));
+  b->connect(at(stage::kTracking, ports::kLeftGrasp), at(stage::kTarget, ports::kLeftGrasp));
+  b->connect(at(stage::kTracking, ports::kLeftGrasp), at(stage::kControl, ports::kLeftGrasp));
+  b->connect(at(stage::kExternal, ports::kRightGrasp), at(stage::kTarget, ports::kRightGrasp));
+  b->connect(at(stage::kExternal, ports::kRightGrasp), at(stage::kControl, ports::kRightGrasp));
+  b->connect(at(stage::kPerception, ports::kLeftPerception), at(stage::kTarget, ports::kLeftPerception));
+  b->connect(at(stage::kPerception, ports::kRightPerception), at(stage::kTarget, ports::kRightPerception));
+  b->connect(at(stage::kPerception, ports::kLeftPerception), at(stage::kControl, ports::kLeftPerception));
+  b->connect(at(stage::kPerception, ports::kRightPerception), at(stage::kControl, ports::kRightPerception));
+  b->connect(at(stage::kTracking, ports::kLeftTracking), at(stage::kControl, ports::kLeftTracking));
+  b->connect(external(ports::kCalibration), at(stage::kTarget, ports::kCalibration));
+  b->connect(external(ports::kCalibration), at(stage::kExternal, ports::kCalibration));
+  b->connect(external(ports::kCalibration), at(stage::kControl, ports::kCalibration));
+  b->connect(at(stage::kTarget, ports::kTarget), at(stage::kControl, ports::kTarget));
   // External outputs (for the recorder and the robot).
-  b->connect("perception.left_perception", "left_perception");
-  b->connect("perception.right_perception", "right_perception");
-  b->connect("tracking.left_grasp", "left_grasp");
-  b->connect("external.right_grasp", "right_grasp");
-  b->connect("tracking.left_tracking", "left_tracking");
-  b->connect("tracking.search", "search");
-  b->connect("tracking.search_ran", "search_ran");
-  b->connect("target.target", "target");
-  b->connect("control.control", "control");
-  b->connect("control.velocity", "velocity");
+  b->connect(at(stage::kPerception, ports::kLeftPerception), external(ports::kLeftPerception));
+  b->connect(at(stage::kPerception, ports::kRightPerception), external(ports::kRightPerception));
+  b->connect(at(stage::kTracking, ports::kLeftGrasp), external(ports::kLeftGrasp));
+  b->connect(at(stage::kExternal, ports::kRightGrasp), external(ports::kRightGrasp));
+  b->connect(at(stage::kTracking, ports::kLeftTracking), external(ports::kLeftTracking));
+  b->connect(at(stage::kTracking, ports::kSearch), external(ports::kSearch));
+  b->connect(at(stage::kTracking, ports::kSearchRan), external(ports::kSearchRan));
+  b->connect(at(stage::kTarget, ports::kTarget), external(ports::kTarget));
+  b->connect(at(stage::kControl, ports::kControl), external(ports::kControl));
+  b->connect(at(stage::kControl, ports::kVelocityPort), external(ports::kVelocityPort));
   return b;
 }
 

@@ -30,7 +30,7 @@ struct HeadOutput {
 /// The stereo-head virtual sensor: emits the frame set by the Engine.
 class HeadFrameSensor : public Sensor {
  public:
-  HeadFrameSensor() : Sensor("stereo_head") {}
+  HeadFrameSensor() : Sensor(std::string(stage::kStereoHead)) {}
   std::vector<PortSpec> outputs() const override;
   void process(Ports& ports) override;
   void set(HeadOutput h) { current_ = std::move(h); }
@@ -42,7 +42,7 @@ class HeadFrameSensor : public Sensor {
 /// The recorder actuator: keeps the latest value of every intermediate result.
 class RecorderActuator : public Actuator {
  public:
-  RecorderActuator() : Actuator("recorder") {}
+  RecorderActuator() : Actuator(std::string(stage::kRecorder)) {}
   std::vector<PortSpec> inputs() const override;
   void process(Ports& ports) override;
   /// Copies the recorded data into `r` (perceptions, grasps, target, control).

@@ -2,25 +2,43 @@
 
 #include <chrono>
 
+#include "grasp/pair_inspection.hpp"
 #include "target/stereo_pairing.hpp"
 
 namespace gw {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-using OptCalib = std::optional<StereoCalibration>;
+using ports::OptCalib;
 
 double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+/// The full grasp of `g` again after its points were swapped or moved along the contour
+/// (makeGrasp at the contour points nearest to p1_px, p2_px, in that order; the points
+/// themselves are kept as they are).
+void regrasp(TrackedGrasp& g, const ObjectDescription* obj, const GraspParams& gp) {
+  if (!g.grasp || !obj || obj->empty()) return;
+  const bool swapped = g.p1_px == g.grasp->p2_px && g.p2_px == g.grasp->p1_px;
+  const LocationCoord l1 = swapped ? g.grasp->p2_loc : nearestContourPoint(*obj, g.p1_px);
+  const LocationCoord l2 = swapped ? g.grasp->p1_loc : nearestContourPoint(*obj, g.p2_px);
+  g.grasp = makeGrasp(*obj, l1, l2, gp);
+  g.grasp->p1_px = g.p1_px;
+  g.grasp->p2_px = g.p2_px;
+}
+
 /// A tracked grasp keeps the p1/p2 order of the previous frame (see BehaviorState).
-void keepPointOrder(TrackedGrasp& g, std::optional<std::array<cv::Point2d, 2>>& previous) {
+void keepPointOrder(TrackedGrasp& g, std::optional<std::array<cv::Point2d, 2>>& previous,
+                    const ObjectDescription* obj, const GraspParams& gp) {
   if (g.valid && !g.new_grasp && previous) {
     const auto& q = *previous;
     const double kept = cv::norm(g.p1_px - q[0]) + cv::norm(g.p2_px - q[1]);
     const double swapped = cv::norm(g.p1_px - q[1]) + cv::norm(g.p2_px - q[0]);
-    if (swapped < kept) std::swap(g.p1_px, g.p2_px);
+    if (swapped < kept) {
+      std::swap(g.p1_px, g.p2_px);
+      regrasp(g, obj, gp);
+    }
   }
   previous = g.valid ? std::optional<std::array<cv::Point2d, 2>>({g.p1_px, g.p2_px}) : std::nullopt;
 }
@@ -63,19 +81,20 @@ VelocityScrew toScrew(const Vector6& v) {
 
 // ------------------------------------------------------------------ perception
 
-PerceptionStage::PerceptionStage(BehaviorState& s, StageTimings& t) : Filter("perception"), s_(s), t_(t) {
+PerceptionStage::PerceptionStage(BehaviorState& s, StageTimings& t)
+    : Filter(std::string(stage::kPerception)), s_(s), t_(t) {
   params_.add(PerceptionParams::specs());
   params_.add(WindowParams::specs());
 }
 
 std::vector<PortSpec> PerceptionStage::inputs() const {
-  return {PortSpec::of<cv::Mat>("left", "left image: gray, or BGR from a colour image file"),
-          PortSpec::of<cv::Mat>("right", "right gray image", true)};
+  return {PortSpec::of(ports::kLeft, "left image: gray, or BGR from a colour image file"),
+          PortSpec::of(ports::kRight, "right gray image", true)};
 }
 
 std::vector<PortSpec> PerceptionStage::outputs() const {
-  return {PortSpec::of<PerceptionResult>("left_perception", "objects of the left image"),
-          PortSpec::of<PerceptionResult>("right_perception", "objects of the right image")};
+  return {PortSpec::of(ports::kLeftPerception, "objects of the left image"),
+          PortSpec::of(ports::kRightPerception, "objects of the right image")};
 }
 
 void PerceptionStage::process(Ports& p) {
@@ -83,35 +102,35 @@ void PerceptionStage::process(Ports& p) {
   const WindowParams& wp = window_cache_.get(params_);
   auto t0 = Clock::now();
   PerceptionResult left;
-  perceiveTracked(*p.requireIn<cv::Mat>("left"), s_.previous_left_px.has_value(), pp, wp, s_.window[0], left);
-  p.out<PerceptionResult>("left_perception", std::move(left));
+  perceiveTracked(*p.requireIn(ports::kLeft), s_.previous_left_px.has_value(), pp, wp, s_.window[0], left);
+  p.out(ports::kLeftPerception, std::move(left));
   t_.perception_left_ms = msSince(t0);
-  auto right = p.in<cv::Mat>("right");
+  auto right = p.in(ports::kRight);
   t0 = Clock::now();
   PerceptionResult rp;
   if (right && !right->empty()) perceiveTracked(*right, s_.right_tracked, pp, wp, s_.window[1], rp);
-  p.out<PerceptionResult>("right_perception", std::move(rp));
+  p.out(ports::kRightPerception, std::move(rp));
   t_.perception_right_ms = right && !right->empty() ? msSince(t0) : 0.0;
 }
 
 // ------------------------------------------------------------------ tracking
 
-TrackingStage::TrackingStage(BehaviorState& s, StageTimings& t) : Filter("tracking"), s_(s), t_(t) {
+TrackingStage::TrackingStage(BehaviorState& s, StageTimings& t)
+    : Filter(std::string(stage::kTracking)), s_(s), t_(t) {
   params_.add(GraspParams::specs());
   params_.add(TrackingParams::specs());
   params_.add(BehaviorParams::specs());
 }
 
 std::vector<PortSpec> TrackingStage::inputs() const {
-  return {PortSpec::of<PerceptionResult>("left_perception", "objects of the left image")};
+  return {PortSpec::of(ports::kLeftPerception, "objects of the left image")};
 }
 
 std::vector<PortSpec> TrackingStage::outputs() const {
-  return {
-      PortSpec::of<TrackedGrasp>("left_grasp", "grasp followed in the left image"),
-      PortSpec::of<LeftTracking>("left_tracking", "how the left grasp was tracked (for external tracking)"),
-      PortSpec::of<GraspSearchResult>("search", "last grasp search (ranked list)"),
-      PortSpec::of<bool>("search_ran", "a search ran this frame")};
+  return {PortSpec::of(ports::kLeftGrasp, "grasp followed in the left image"),
+          PortSpec::of(ports::kLeftTracking, "how the left grasp was tracked (for external tracking)"),
+          PortSpec::of(ports::kSearch, "last grasp search (ranked list)"),
+          PortSpec::of(ports::kSearchRan, "a search ran this frame")};
 }
 
 TrackedGrasp TrackingStage::trackAlg52(const PerceptionResult& lp, const GraspParams& gp,
@@ -129,6 +148,7 @@ TrackedGrasp TrackingStage::trackAlg52(const PerceptionResult& lp, const GraspPa
       tr.has_grasp && (tr.status == TrackingStatus::NewGrasp || tr.window_entry_id != s_.last_entry_id);
   g.state = followStatus(tr.status);
   g.status = std::string(gw::name(tr.status)) + (tr.has_grasp ? "" : ": " + tr.message);
+  if (tr.has_grasp) g.grasp = tr.grasp;
   if (!obj) {
     g.state = FollowStatus::Lost;
     g.status = "lost: no object in the left image (" + lp.message + ")";
@@ -142,7 +162,7 @@ void TrackingStage::process(Ports& p) {
   const auto t0 = Clock::now();
   bool ran = false;
   GraspSearchResult sr;
-  const PerceptionResult& lp = *p.requireIn<PerceptionResult>("left_perception");
+  const PerceptionResult& lp = *p.requireIn(ports::kLeftPerception);
   LeftTracking lt;
   lt.grasp = grasp_.get(params_);
   lt.tracking = tracking_.get(params_);
@@ -164,34 +184,35 @@ void TrackingStage::process(Ports& p) {
     lt.relative = s_.follower.relative();
   }
   if (ran) s_.last_search = std::move(sr);
-  keepPointOrder(g, s_.previous_left_px);
-  p.out<TrackedGrasp>("left_grasp", g);
-  p.out<LeftTracking>("left_tracking", std::move(lt));
-  p.out<GraspSearchResult>("search", s_.last_search);
-  p.out<bool>("search_ran", ran);
+  keepPointOrder(g, s_.previous_left_px, lp.selectedObject(), lt.grasp);
+  p.out(ports::kLeftGrasp, g);
+  p.out(ports::kLeftTracking, std::move(lt));
+  p.out(ports::kSearch, s_.last_search);
+  p.out(ports::kSearchRan, ran);
   t_.tracking_ms = msSince(t0);
 }
 
 // ------------------------------------------------------------------ external tracking
 
-ExternalStage::ExternalStage(BehaviorState& s, StageTimings& t) : Filter("external"), s_(s), t_(t) {}
+ExternalStage::ExternalStage(BehaviorState& s, StageTimings& t)
+    : Filter(std::string(stage::kExternal)), s_(s), t_(t) {}
 
 std::vector<PortSpec> ExternalStage::inputs() const {
-  return {PortSpec::of<PerceptionResult>("right_perception", "objects of the right image"),
-          PortSpec::of<TrackedGrasp>("left_grasp", "grasp of the left image"),
-          PortSpec::of<LeftTracking>("left_tracking", "how the left grasp was tracked"),
-          PortSpec::of<OptCalib>("calibration", "pairs p1/p2 with the left image (epipolar rows)", true)};
+  return {PortSpec::of(ports::kRightPerception, "objects of the right image"),
+          PortSpec::of(ports::kLeftGrasp, "grasp of the left image"),
+          PortSpec::of(ports::kLeftTracking, "how the left grasp was tracked"),
+          PortSpec::of(ports::kCalibration, "pairs p1/p2 with the left image (epipolar rows)", true)};
 }
 
 std::vector<PortSpec> ExternalStage::outputs() const {
-  return {PortSpec::of<TrackedGrasp>("right_grasp", "the left grasp applied to the right object")};
+  return {PortSpec::of(ports::kRightGrasp, "the left grasp applied to the right object")};
 }
 
 void ExternalStage::process(Ports& p) {
   const auto t0 = Clock::now();
-  const PerceptionResult& rp = *p.requireIn<PerceptionResult>("right_perception");
-  const TrackedGrasp& lg = *p.requireIn<TrackedGrasp>("left_grasp");
-  const LeftTracking& lt = *p.requireIn<LeftTracking>("left_tracking");
+  const PerceptionResult& rp = *p.requireIn(ports::kRightPerception);
+  const TrackedGrasp& lg = *p.requireIn(ports::kLeftGrasp);
+  const LeftTracking& lt = *p.requireIn(ports::kLeftTracking);
   TrackedGrasp g;
   if (lt.alg52) {
     const ObjectDescription* obj = rp.selectedObject();
@@ -209,51 +230,51 @@ void ExternalStage::process(Ports& p) {
       g.p2_px = er.grasp.p2_px;
       g.state = followStatus(er.status);
       g.status = std::string(gw::name(er.status)) + (er.has_grasp ? "" : ": " + er.message);
+      if (er.has_grasp) g.grasp = er.grasp;
     }
   } else {
     g = followExternal(rp, lg, lt.relative);
   }
-  const auto calib = p.in<OptCalib>("calibration");
+  const auto calib = p.in(ports::kCalibration);
   if (g.valid && calib && *calib && rightGraspSwapped(**calib, {lg.p1_px, lg.p2_px}, {g.p1_px, g.p2_px})) {
     std::swap(g.p1_px, g.p2_px);  // 180-deg symmetric shape: keep p1, p2 the stereo pairs
+    regrasp(g, rp.selectedObject(), lt.grasp);
     g.status += " (p1/p2 swapped to pair with the left image)";
   }
   if (g.valid && calib && *calib && rp.selectedObject()) {
     std::array<cv::Point2d, 2> r{g.p1_px, g.p2_px};
     if (snapToEpipolarRows(**calib, {lg.p1_px, lg.p2_px}, *rp.selectedObject(), r) > 0) {
       g.p1_px = r[0], g.p2_px = r[1];
+      regrasp(g, rp.selectedObject(), lt.grasp);
       g.status += " (on the epipolar rows)";
     }
   }
   s_.right_tracked = g.valid;
-  p.out<TrackedGrasp>("right_grasp", g);
+  p.out(ports::kRightGrasp, g);
   t_.external_ms = msSince(t0);
 }
 
 // ------------------------------------------------------------------ target
 
-TargetStage::TargetStage(BehaviorState& s, StageTimings& t) : Filter("target"), s_(s), t_(t) {
+TargetStage::TargetStage(BehaviorState& s, StageTimings& t)
+    : Filter(std::string(stage::kTarget)), s_(s), t_(t) {
   params_.add(TargetParams::specs());
 }
 
 std::vector<PortSpec> TargetStage::inputs() const {
-  return {PortSpec::of<TrackedGrasp>("left_grasp", ""), PortSpec::of<TrackedGrasp>("right_grasp", ""),
-          PortSpec::of<PerceptionResult>("left_perception", ""),
-          PortSpec::of<PerceptionResult>("right_perception", ""),
-          PortSpec::of<OptCalib>("calibration", "stereo calibration", true)};
+  return {PortSpec::of(ports::kLeftGrasp, ""), PortSpec::of(ports::kRightGrasp, ""),
+          PortSpec::of(ports::kLeftPerception, ""), PortSpec::of(ports::kRightPerception, ""),
+          PortSpec::of(ports::kCalibration, "stereo calibration", true)};
 }
 
-std::vector<PortSpec> TargetStage::outputs() const {
-  return {PortSpec::of<TargetResult>("target", "target grasp")};
-}
+std::vector<PortSpec> TargetStage::outputs() const { return {PortSpec::of(ports::kTarget, "target grasp")}; }
 
 void TargetStage::process(Ports& p) {
   const auto t0 = Clock::now();
   s_.target.setParams(params_cache_.get(params_));
-  auto calib = p.in<OptCalib>("calibration");
-  const auto lg = p.requireIn<TrackedGrasp>("left_grasp"), rg = p.requireIn<TrackedGrasp>("right_grasp");
-  const auto lp = p.requireIn<PerceptionResult>("left_perception"),
-             rp = p.requireIn<PerceptionResult>("right_perception");
+  auto calib = p.in(ports::kCalibration);
+  const auto lg = p.requireIn(ports::kLeftGrasp), rg = p.requireIn(ports::kRightGrasp);
+  const auto lp = p.requireIn(ports::kLeftPerception), rp = p.requireIn(ports::kRightPerception);
   TargetResult r;
   if (!calib || !*calib) {
     r.status = TargetStatus::NoCalibration;
@@ -266,37 +287,38 @@ void TargetStage::process(Ports& p) {
     in.objects = {lp->selectedObject(), rp->selectedObject()};
     r = s_.target.update(in, **calib);
   }
-  p.out<TargetResult>("target", r);
+  p.out(ports::kTarget, r);
   t_.target_ms = msSince(t0);
 }
 
 // ------------------------------------------------------------------ control
 
-ControlStage::ControlStage(BehaviorState& s, StageTimings& t) : Filter("control"), s_(s), t_(t) {
+ControlStage::ControlStage(BehaviorState& s, StageTimings& t)
+    : Filter(std::string(stage::kControl)), s_(s), t_(t) {
   params_.add(ControlParams::specs());
 }
 
 std::vector<PortSpec> ControlStage::inputs() const {
-  return {PortSpec::of<TrackedGrasp>("left_grasp", ""),
-          PortSpec::of<TrackedGrasp>("right_grasp", ""),
-          PortSpec::of<TargetResult>("target", ""),
-          PortSpec::of<OptCalib>("calibration", "", true),
-          PortSpec::of<PerceptionResult>("left_perception", "tracked object (full observability)"),
-          PortSpec::of<PerceptionResult>("right_perception", "tracked object (full observability)"),
-          PortSpec::of<LeftTracking>("left_tracking", "translation in use (d.o.f. restriction)")};
+  return {PortSpec::of(ports::kLeftGrasp, ""),
+          PortSpec::of(ports::kRightGrasp, ""),
+          PortSpec::of(ports::kTarget, ""),
+          PortSpec::of(ports::kCalibration, "", true),
+          PortSpec::of(ports::kLeftPerception, "tracked object (full observability)"),
+          PortSpec::of(ports::kRightPerception, "tracked object (full observability)"),
+          PortSpec::of(ports::kLeftTracking, "translation in use (d.o.f. restriction)")};
 }
 
 std::vector<PortSpec> ControlStage::outputs() const {
-  return {PortSpec::of<ControlOutput>("control", "features, velocity screw, state and reason"),
-          PortSpec::of<VelocityScrew>("velocity", "gripper velocity screw (e frame)")};
+  return {PortSpec::of(ports::kControl, "features, velocity screw, state and reason"),
+          PortSpec::of(ports::kVelocityPort, "gripper velocity screw (e frame)")};
 }
 
 void ControlStage::process(Ports& p) {
   const auto t0 = Clock::now();
   s_.control.setParams(params_cache_.get(params_));
-  auto calib = p.in<OptCalib>("calibration");
-  const auto lg = p.requireIn<TrackedGrasp>("left_grasp"), rg = p.requireIn<TrackedGrasp>("right_grasp");
-  const auto tg = p.requireIn<TargetResult>("target");
+  auto calib = p.in(ports::kCalibration);
+  const auto lg = p.requireIn(ports::kLeftGrasp), rg = p.requireIn(ports::kRightGrasp);
+  const auto tg = p.requireIn(ports::kTarget);
   ControlOutput o;  // written in place by the law (ControlLaw::compute)
   if (!calib || !*calib) {
     o.reason = StopReason::NoTarget;
@@ -321,13 +343,12 @@ void ControlStage::process(Ports& p) {
     in.target_px = tg->target_px;
     for (int c = 0; c < 2; ++c)
       for (int i = 0; i < 2; ++i) in.target_Z_m[c][i] = tg->target_P_m[c][i].z();
-    fillRestrictions(in, *p.requireIn<PerceptionResult>("left_perception"),
-                     *p.requireIn<PerceptionResult>("right_perception"),
-                     *p.requireIn<LeftTracking>("left_tracking"));
+    fillRestrictions(in, *p.requireIn(ports::kLeftPerception), *p.requireIn(ports::kRightPerception),
+                     *p.requireIn(ports::kLeftTracking));
     s_.control.compute(in, controlCameras(**calib), o);
   }
-  p.out<ControlOutput>("control", o);
-  p.out<VelocityScrew>("velocity", toScrew(o.velocity));
+  p.out(ports::kControl, o);
+  p.out(ports::kVelocityPort, toScrew(o.velocity));
   t_.control_ms = msSince(t0);
 }
 

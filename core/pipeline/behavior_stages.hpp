@@ -21,6 +21,7 @@
 #include "control/control_law.hpp"
 #include "evaluation/robust_ranking.hpp"
 #include "perception/window_perception.hpp"
+#include "pipeline/behavior_ports.hpp"
 #include "pipeline/frame_result.hpp"
 #include "pipeline/grasp_following.hpp"
 #include "simulation/robot.hpp"
@@ -62,15 +63,6 @@ struct BehaviorState {
   /// perception: the tracking window of each image (0 = left, 1 = right), window_perception.hpp
   std::array<WindowReference, 2> window;
   bool right_tracked = false;  ///< external: a grasp was tracked in the right image on the last frame
-};
-
-/// Port "left_tracking": how the left grasp was tracked this frame, what the external
-/// stage needs to carry it into the right image.
-struct LeftTracking {
-  std::optional<TrackingResult> alg52;          ///< algorithm 5.2 (closed_loop_tracker = grasp_tracker)
-  std::optional<RelativeGraspCoords> relative;  ///< moments follower: the grasp relative to the moments
-  TrackingParams tracking;                      ///< translation method and tolerance in use
-  GraspParams grasp;                            ///< grasp evaluation parameters in use
 };
 
 /// Primary perception of both images: in the tracking window once a grasp is tracked in that

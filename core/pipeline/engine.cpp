@@ -9,6 +9,7 @@
 
 #include "common/error.hpp"
 #include "pipeline/behavior.hpp"
+#include "pipeline/desired_pose.hpp"
 #include "simulation/robot_actuator.hpp"
 #include "simulation/simulated_world.hpp"
 
@@ -20,41 +21,6 @@ double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-bool sameLandmark(const std::optional<LandmarkSegment>& a, const std::optional<LandmarkSegment>& b) {
-  if (a.has_value() != b.has_value()) return false;
-  if (!a) return true;
-  if (a->border != b->border || a->depth_m != b->depth_m) return false;
-  for (int c = 0; c < 2; ++c)
-    for (int i = 0; i < 2; ++i)
-      if (a->p_px[c][i] != b->p_px[c][i]) return false;
-  return true;
-}
-
-/// The gripper pose at which the tracked grasp points (ground truth: the left-image
-/// grasp back-projected onto the object plane) coincide with the target points.
-/// 4-d.o.f. (x, y, z, yaw) solution; assumes no roll/pitch.
-std::optional<Eigen::Isometry3d> desiredPose(const Scene& scene, const StereoCalibration& calib,
-                                             const Eigen::Isometry3d& wMe, const TargetResult& t,
-                                             const ImageGrasp& left) {
-  const PlanarObject* obj = scene.target();
-  if (!obj || !left.valid || !t.valid()) return std::nullopt;
-  const Eigen::Isometry3d wMc = wMe * calib.left_mount.eMc();
-  Eigen::Vector3d W[2], Q[2];
-  const cv::Point2d px[2] = {left.p1_px, left.p2_px};
-  for (int i = 0; i < 2; ++i) {
-    const cv::Point2d x = calib.left.normalized(px[i]);
-    const Eigen::Vector3d d = wMc.linear() * Eigen::Vector3d(x.x, x.y, 1), o = wMc.translation();
-    if (std::abs(d.z()) < 1e-12) return std::nullopt;
-    W[i] = o + ((obj->depth_m - o.z()) / d.z()) * d;
-    Q[i] = calib.left_mount.eMc() * t.target_P_m[0][i];
-  }
-  const double yaw = std::atan2(W[1].y() - W[0].y(), W[1].x() - W[0].x()) -
-                     std::atan2(Q[1].y() - Q[0].y(), Q[1].x() - Q[0].x());
-  Eigen::Isometry3d wMe_star = Eigen::Isometry3d::Identity();
-  wMe_star.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  wMe_star.translation() = 0.5 * (W[0] + W[1]) - wMe_star.linear() * (0.5 * (Q[0] + Q[1]));
-  return wMe_star;
-}
 }  // namespace
 
 struct Engine::Impl {
@@ -127,6 +93,7 @@ struct Engine::Impl {
   RecorderActuator* recorder = nullptr;
   RobotActuator* robot = nullptr;
   std::function<std::unique_ptr<Actuator>()> make_remote_robot;  ///< setRobotActuator()
+  bool observing = false;                                        ///< observeSource(): no robot
 
   /// A frame kept for reprocessFrame(): its images and the state before it ran.
   struct Kept {
@@ -143,20 +110,32 @@ struct Engine::Impl {
     head = static_cast<HeadFrameSensor*>(&task->addSensor(std::make_unique<HeadFrameSensor>()));
     task->setBehavior(makeBehavior(state, timings));
     recorder = static_cast<RecorderActuator*>(&task->addActuator(std::make_unique<RecorderActuator>()));
-    task->connect("stereo_head.left", "behavior.left");
-    task->connect("stereo_head.right", "behavior.right");
-    task->connect("stereo_head.calibration", "behavior.calibration");
-    for (const char* p : {"left_perception", "right_perception", "left_grasp", "right_grasp", "left_tracking",
-                          "search", "search_ran", "target", "control"})
-      task->connect(std::string("behavior.") + p, std::string("recorder.") + p);
+    const auto headToBehavior = [&](auto port) {
+      task->connect(at(stage::kStereoHead, port), at(stage::kBehavior, port));
+    };
+    headToBehavior(ports::kLeft);
+    headToBehavior(ports::kRight);
+    headToBehavior(ports::kCalibration);
+    const auto record = [&](auto port) {
+      task->connect(at(stage::kBehavior, port), at(stage::kRecorder, port));
+    };
+    record(ports::kLeftPerception);
+    record(ports::kRightPerception);
+    record(ports::kLeftGrasp);
+    record(ports::kRightGrasp);
+    record(ports::kLeftTracking);
+    record(ports::kSearch);
+    record(ports::kSearchRan);
+    record(ports::kTarget);
+    record(ports::kControl);
     robot = nullptr;
     if (world) {
       robot =
           static_cast<RobotActuator*>(&task->addActuator(std::make_unique<RobotActuator>(world->robot())));
-      task->connect("behavior.velocity", "robot.velocity");
-    } else if (make_remote_robot) {
+      task->connect(at(stage::kBehavior, kVelocityPort), at(kRobotActuatorName, kVelocityPort));
+    } else if (make_remote_robot && !observing) {
       task->addActuator(make_remote_robot());
-      task->connect("behavior.velocity", "robot.velocity");
+      task->connect(at(stage::kBehavior, kVelocityPort), at(kRobotActuatorName, kVelocityPort));
     }
     task->validate();
     behavior_pushed = 0;
@@ -189,6 +168,7 @@ void Engine::setRobotActuator(std::function<std::unique_ptr<Actuator>()> make) {
 }
 
 void Engine::setSource(std::unique_ptr<FrameSource> src) {
+  impl_->observing = false;
   impl_->world = dynamic_cast<SimulatedWorld*>(src.get());
   impl_->source = std::move(src);
   if (impl_->world) {
@@ -196,6 +176,14 @@ void Engine::setSource(std::unique_ptr<FrameSource> src) {
     impl_->world->scene().render.toParameters(impl_->params);  // the panel shows the scene's settings
     impl_->render_applied = impl_->renderValues();
   }
+  impl_->buildTask();
+  reset();
+}
+
+void Engine::observeSource(std::unique_ptr<FrameSource> src) {
+  impl_->world = nullptr;  // a world is then only a source: its script runs, no robot actuator
+  impl_->observing = true;
+  impl_->source = std::move(src);
   impl_->buildTask();
   reset();
 }
@@ -347,7 +335,7 @@ std::shared_ptr<const FrameResult> Engine::Impl::process(const StereoFrame& f, b
     const TargetParams& tp = target_params.get(params);
     lm = landmarkFromEndEffector(*calib, tp.landmark_depth_m, tp.landmark_offset_y_m, tp.landmark_length_m);
   }
-  if (!sameLandmark(lm, landmark_active)) {
+  if (lm != landmark_active) {
     state.target.setLandmark(lm);
     landmark_active = lm;
   }

@@ -43,6 +43,10 @@ class Engine {
 
   /// Any source: sim world, sequence, image, video, camera. Resets the behavior.
   void setSource(std::unique_ptr<FrameSource> src);
+  /// The behavior on any source's frames with no robot commanded (grasp-cli track): a
+  /// simulated world plays its own script (its robot and object move as the scene says),
+  /// nothing is connected to the behavior's velocity. Resets the behavior.
+  void observeSource(std::unique_ptr<FrameSource> src);
   /// A simulated world + robot from a scene file (closed loop). InputError on a bad file.
   void openScene(const std::string& scene_json);
   const FrameSource* source() const;

@@ -17,6 +17,7 @@
 #include "grasp/grasp.hpp"
 #include "perception/perception.hpp"
 #include "pipeline/contour_representation.hpp"
+#include "pipeline/grasp_following.hpp"
 #include "target/target_generator.hpp"
 #include "tracking/grasp_tracker.hpp"
 
@@ -39,7 +40,9 @@ struct StageTimings {
 struct ImageGrasp {
   bool valid = false;
   cv::Point2d p1_px, p2_px;
-  std::string status;  ///< tracking status text ("new grasp", "tracked", "lost: ...")
+  std::string status;                          ///< tracking status text ("new grasp", "tracked", "lost: ...")
+  std::optional<Grasp> grasp;                  ///< TrackedGrasp::grasp: descriptions and evaluation at p1, p2
+  FollowStatus state = FollowStatus::NoGrasp;  ///< the status as a value (status is its text)
 };
 
 /// Ground truth of the simulated world (absent for real sources).

@@ -46,6 +46,10 @@ struct TrackedGrasp {
   cv::Point2d p1_px, p2_px;
   FollowStatus state = FollowStatus::NoGrasp;
   std::string status;  ///< the state with its reason, shown to the user: "new grasp", "tracked", "lost: ..."
+  /// The grasp at p1_px, p2_px with its descriptions and evaluation (thesis 5.2.5-5.2.6), in
+  /// this p1/p2 order, on the image's selected object; set by algorithm 5.2's tracking (left)
+  /// and the external tracking (right), absent with the moments follower.
+  std::optional<Grasp> grasp;
 };
 
 class GraspFollower {

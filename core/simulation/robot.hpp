@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include "architecture/port.hpp"
 #include "common/enum_table.hpp"
 #include "common/parameters.hpp"
 
@@ -26,6 +27,11 @@ struct VelocityScrew {
   bool allFinite() const { return v_mps.allFinite() && w_radps.allFinite(); }
   bool isZero() const { return v_mps.isZero(0) && w_radps.isZero(0); }
 };
+
+/// The port a robot actuator reads its command from (thesis fig. 3.5, 6.6), and the
+/// actuator's name in a task (the simulated robot's, or a remote robot's over DDS).
+inline constexpr Port<VelocityScrew> kVelocityPort{"velocity"};
+inline constexpr std::string_view kRobotActuatorName = "robot";
 
 /// exp(dt [xi]) in SE(3): R = exp(dt [w]x) (Rodrigues), t = V(dt w) dt v with
 /// V = I + (1-cos th)/th^2 [u]x + (th - sin th)/th^3 [u]x^2, u = dt w, th = |u|.

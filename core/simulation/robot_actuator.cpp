@@ -6,8 +6,7 @@ RobotActuator::RobotActuator(VelocityRobot& robot, std::string name)
     : Actuator(std::move(name)), robot_(robot) {}
 
 std::vector<PortSpec> RobotActuator::inputs() const {
-  return {
-      PortSpec::of<VelocityScrew>("velocity", "velocity screw in the end-effector frame (m/s, rad/s)", true)};
+  return {PortSpec::of(kVelocityPort, "velocity screw in the end-effector frame (m/s, rad/s)", true)};
 }
 
 void RobotActuator::process(Ports& ports) {
@@ -21,7 +20,7 @@ void RobotActuator::process(Ports& ports) {
   if (stamp == 0 || stamp == last_stamp_) return;
   last_stamp_ = stamp;
   if (muted_) return;
-  auto v = ports.in<VelocityScrew>("velocity");
+  auto v = ports.in(kVelocityPort);
   if (!v) return;
   last_ = robot_.command(*v);
   ++sent_;

@@ -11,7 +11,7 @@ namespace gw {
 class RobotActuator : public Actuator {
  public:
   /// `robot` must outlive the actuator.
-  explicit RobotActuator(VelocityRobot& robot, std::string name = "robot");
+  explicit RobotActuator(VelocityRobot& robot, std::string name = std::string(kRobotActuatorName));
 
   /// Input "velocity": VelocityScrew in the end-effector frame (m/s, rad/s).
   /// When the port holds no fresh value the actuator sends nothing (the robot's

@@ -6,9 +6,8 @@ StereoHeadSensor::StereoHeadSensor(FrameSource& source, std::string name)
     : Sensor(std::move(name)), source_(source) {}
 
 std::vector<PortSpec> StereoHeadSensor::outputs() const {
-  return {PortSpec::of<StereoFrame>("frame", "left/right 8-bit gray images of one acquisition"),
-          PortSpec::of<StereoCalibration>("calibration", "stereo-head calibration (when the source knows it)",
-                                          true)};
+  return {PortSpec::of(kFrame, "left/right 8-bit gray images of one acquisition"),
+          PortSpec::of(kCalibration, "stereo-head calibration (when the source knows it)", true)};
 }
 
 void StereoHeadSensor::process(Ports& ports) {
@@ -17,10 +16,10 @@ void StereoHeadSensor::process(Ports& ports) {
     finished_ = true;
     return;
   }
-  ports.out<StereoFrame>("frame", std::move(*f));
+  ports.out(kFrame, std::move(*f));
   if (auto c = source_.calibration()) {
     try {
-      ports.out<StereoCalibration>("calibration", *c);
+      ports.out(kCalibration, *c);
     } catch (const WiringError&) {
       // optional output not bound in this task
     }

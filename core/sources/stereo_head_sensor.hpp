@@ -13,6 +13,8 @@ class StereoHeadSensor : public Sensor {
  public:
   /// `source` must outlive the sensor.
   explicit StereoHeadSensor(FrameSource& source, std::string name = "stereo_head");
+  static constexpr Port<StereoFrame> kFrame{"frame"};
+  static constexpr Port<StereoCalibration> kCalibration{"calibration"};
 
   /// "frame": StereoFrame; "calibration": StereoCalibration (only when known).
   std::vector<PortSpec> outputs() const override;

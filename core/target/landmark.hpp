@@ -42,9 +42,10 @@ inline const char* toString(ImageBorder b) { return enumName(b); }
 inline ImageBorder imageBorderFromString(const std::string& s) { return parseEnum<ImageBorder>(s); }
 
 struct LandmarkSegment {
-  ImageBorder border = ImageBorder::Bottom;          ///< image border nearest to the fingers
-  std::array<double, 2> depth_m{0.3, 0.3};           ///< target depth Z in [left, right] camera frame
-  std::array<std::array<cv::Point2d, 2>, 2> p_px{};  ///< [camera][endpoint] image endpoints
+  ImageBorder border = ImageBorder::Bottom;                 ///< image border nearest to the fingers
+  std::array<double, 2> depth_m{0.3, 0.3};                  ///< target depth Z in [left, right] camera frame
+  std::array<std::array<cv::Point2d, 2>, 2> p_px{};         ///< [camera][endpoint] image endpoints
+  bool operator==(const LandmarkSegment&) const = default;  ///< every field exactly equal
 };
 
 /// The 3D description of fig. 6.1 in one camera frame (metres).
