@@ -155,10 +155,15 @@ add_test(NAME Package.DebHoldsTheDesktopEntryIconAndMimeType
 set_tests_properties(Package.InstalledTreeRunsWithoutTheBuildTree Package.DebHoldsTheDesktopEntryIconAndMimeType
   PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 
-# The Python bindings (app/python) with pytest, against the build's grasp-cli.
+# The Python bindings (app/python) with pytest, against the build's grasp-cli; the Dask runs
+# (grasp_workbench.distributed, a 2-worker LocalCluster) apart, as Python.Distributed.
 if(GW_BUILD_PYTHON)
   add_test(NAME Python.Bindings
-    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(Python.Bindings PROPERTIES TIMEOUT 600
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
+            --ignore=${CMAKE_CURRENT_SOURCE_DIR}/python/test_distributed.py)
+  add_test(NAME Python.Distributed
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+            ${CMAKE_CURRENT_SOURCE_DIR}/python/test_distributed.py)
+  set_tests_properties(Python.Bindings Python.Distributed PROPERTIES TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${GW_PYTHON_BUILD_DIR};GW_CLI=$<TARGET_FILE:grasp-cli>;GW_SOURCE_DIR=${PROJECT_SOURCE_DIR};GW_SHARED_DATA=${GW_SHARED_DATA};MPLBACKEND=Agg")
 endif()

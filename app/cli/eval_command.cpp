@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <iostream>
 #include <opencv2/core/utils/logger.hpp>
-#include <sstream>
 #include <thread>
 
 #include "command.hpp"
@@ -14,6 +13,7 @@
 #include "common/file_io.hpp"
 #include "common/image_file.hpp"
 #include "common/opencv_io.hpp"
+#include "eval_report.hpp"
 #include "evaluation/evaluation_drawing.hpp"
 #include "evaluation/grasp_evaluation.hpp"
 #include "grasp_json.hpp"
@@ -22,35 +22,6 @@
 
 namespace gw::cli {
 namespace {
-
-std::string csvText(const std::vector<ViewEvaluation>& rows) {
-  std::ostringstream o;
-  o << "view,success_top1,success_topk,iou,angle_error_deg,segmentation_iou,time_ms,predictions,status\n";
-  for (const ViewEvaluation& r : rows)
-    o << r.name << "," << r.success_top1 << "," << r.success_topk << "," << r.iou << "," << r.angle_error_deg
-      << "," << (r.segmentation_iou >= 0 ? std::to_string(r.segmentation_iou) : std::string()) << ","
-      << r.time_ms << "," << r.predictions << "," << r.status << "\n";
-  return o.str();
-}
-
-void printTable(const std::vector<ViewEvaluation>& rows, const EvaluationSummary& s, int k) {
-  std::printf("%-42s %4s %4s %6s %7s %7s %8s  %s\n", "view", "top1", "topk", "iou", "angle", "seg_iou",
-              "time_ms", "status");
-  for (const ViewEvaluation& r : rows) {
-    char seg[16] = "      -";  // no true mask beside the view
-    if (r.segmentation_iou >= 0) std::snprintf(seg, sizeof seg, "%7.3f", r.segmentation_iou);
-    std::printf("%-42.42s %4s %4s %6.3f %7.1f %s %8.1f  %s%s%s\n", r.name.c_str(),
-                r.success_top1 ? "yes" : "no", r.success_topk ? "yes" : "no", r.iou, r.angle_error_deg, seg,
-                r.time_ms, r.status.c_str(), r.status == "ok" ? "" : ": ",
-                r.status == "ok" ? "" : r.message.c_str());
-  }
-  std::printf("summary: %d views, top-1 %d/%d (%.1f%%), top-%d %d/%d (%.1f%%), mean IoU %.3f", s.views,
-              s.success_top1, s.views, 100 * s.rate_top1, k, s.success_topk, s.views, 100 * s.rate_topk,
-              s.mean_iou);
-  if (s.mean_segmentation_iou >= 0)
-    std::printf(", segmentation IoU mean %.3f min %.3f", s.mean_segmentation_iou, s.min_segmentation_iou);
-  std::printf(", %d without prediction, median %.1f ms/view\n", s.failed_views, s.median_time_ms);
-}
 
 void writeFailures(const std::string& dir, const std::vector<DatasetView>& views,
                    const std::vector<ViewEvaluation>& rows, const EvaluationOptions& opt) {
@@ -101,21 +72,9 @@ EvaluationOptions evalOptions(const EvalCliOptions& o, ParameterSet& set) {
 
 void writeReports(const EvalCliOptions& o, const ParameterSet& set, const EvaluationOptions& eo,
                   const std::vector<DatasetView>& views, const std::vector<ViewEvaluation>& rows) {
-  const EvaluationSummary sum = summarize(rows);
-  if (o.json != "-") printTable(rows, sum, eo.top_k);
-  if (!o.json.empty()) {
-    nlohmann::json j = {{"dataset", o.dataset[0]},
-                        {"format", o.format},
-                        {"input", enumName(eo.predictor.input)},
-                        {"predictor", enumName(eo.predictor.predictor)},
-                        {"top_k", eo.top_k},
-                        {"summary", evaluationSummaryJson(sum)},
-                        {"parameters", set.toJson()}};
-    j["views"] = nlohmann::json::array();
-    for (const ViewEvaluation& r : rows) j["views"].push_back(viewEvaluationJson(r));
-    writeOutput(o.json, j.dump(2) + "\n");
-  }
-  if (!o.csv.empty()) writeOutput(o.csv, csvText(rows));
+  if (o.json != "-") std::cout << evaluationTable(rows, summarize(rows), eo.top_k) << std::flush;
+  if (!o.json.empty()) writeOutput(o.json, evaluationDocument(o.dataset[0], eo, set, rows).dump(2) + "\n");
+  if (!o.csv.empty()) writeOutput(o.csv, evaluationCsv(rows));
   if (!o.failures.empty()) writeFailures(o.failures, views, rows, eo);
 }
 

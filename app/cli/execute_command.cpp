@@ -8,10 +8,7 @@
 #include "command.hpp"
 #include "common/error.hpp"
 #include "common/image_file.hpp"
-#include "execute_report.hpp"
-#include "execution/grasp_execution.hpp"
-#include "grasp/grasp_search.hpp"
-#include "grasp/gripper_profile.hpp"
+#include "execute_run.hpp"
 #include "options.hpp"
 #include "perception/perception.hpp"
 
@@ -28,48 +25,21 @@ struct ExecuteOptions {
   std::unique_ptr<ParameterOptions> params;
 };
 
-ParameterSet executeParameters() {
-  ParameterSet set = perceptionGraspParameters();
-  set.add(ExecutionParams::specs());
-  return set;
-}
-
-/// The grasp to execute: a search candidate, or the one given by centre and angle.
-ExecutionGrasp chooseGrasp(const ExecuteOptions& o, const ObjectDescription& obj,
-                           const GraspSearchResult& search, const GraspParams& gp, const std::string& image,
-                           ExecutedGraspSource& src) {
-  ExecutionGrasp g;
+/// The request of the command line: --grasp-center's text parsed, the options given.
+ExecuteRequest requestOf(const ExecuteOptions& o) {
+  ExecuteRequest r;
+  r.grasp = o.grasp;
   if (!o.center.empty()) {
     const std::vector<double> c = numberList("--grasp-center", o.center);
     if (c.size() != 2) throw UsageError("--grasp-center expects U,V (two numbers), got '" + o.center + "'");
-    g.center_px = {c[0], c[1]};
-    g.angle_deg = o.angle_deg;
-    g.opening_px = preGraspOpening(ExecutionObject::fromDescription(obj), g.center_px, g.angle_deg, gp);
-    src = {"given", -1};
-  } else {
-    if (search.grasps.empty())
-      throw InputError(image, "the grasp search found no candidate (" + search.message +
-                                  "): give one with --grasp-center U,V --grasp-angle DEG");
-    long i = o.grasp >= 0 ? o.grasp : (search.selected >= 0 ? search.selected : 0);
-    if (i >= static_cast<long>(search.grasps.size()))
-      throw UsageError("--grasp " + std::to_string(i) + ": the search found " +
-                       std::to_string(search.grasps.size()) + " candidates on " + image + " (0 to " +
-                       std::to_string(search.grasps.size() - 1) + ")");
-    g = executionGraspOf(search.grasps[static_cast<std::size_t>(i)], gp);
-    src = {"search", i};
+    r.center_px = cv::Point2d(c[0], c[1]);
   }
-  if (o.opening_px >= 0) g.opening_px = o.opening_px;
-  return g;
-}
-
-void checkOptions(const ExecuteOptions& o) {
-  if (!o.center.empty() && o.grasp >= 0) throw UsageError("--grasp and --grasp-center exclude each other");
-  if (!o.center.empty() && o.angle_opt->count() == 0)
-    throw UsageError("--grasp-center needs --grasp-angle DEG");
-  if (o.center.empty() && o.angle_opt->count() > 0)
-    throw UsageError("--grasp-angle needs --grasp-center U,V");
-  if (o.opening_opt->count() > 0 && !(o.opening_px >= 0))
-    throw UsageError("--opening expects a number >= 0 (px), got " + std::to_string(o.opening_px));
+  if (o.angle_opt->count() > 0) r.angle_deg = o.angle_deg;
+  if (o.opening_opt->count() > 0) r.opening_px = o.opening_px;
+  r.gripper = o.gripper;
+  r.px_per_mm = o.px_per_mm;
+  r.trace = o.trace;
+  return r;
 }
 
 int runExecute(const ExecuteOptions& o) {
@@ -79,35 +49,17 @@ int runExecute(const ExecuteOptions& o) {
     return 0;
   }
   requirePositionals(o.images, 1, "missing IMAGE", "one IMAGE");
-  checkOptions(o);
+  if (!o.center.empty() && o.grasp >= 0) throw UsageError("--grasp and --grasp-center exclude each other");
+  const ExecuteRequest request = requestOf(o);
+  checkExecuteRequest(request);
   const std::string& image_path = o.images[0];
   ParameterSet set = executeParameters();
   o.params->apply(set);
-  GraspParams gp = GraspParams::fromParameters(set);
-  if (!o.gripper.empty()) {
-    const GripperProfile profile = loadGripperProfile(o.gripper);
-    if (profile.unit == LengthUnit::Mm && !(o.px_per_mm > 0))
-      throw InputError(o.gripper,
-                       "the gripper is in mm: give the image scale with --px-per-mm S "
-                       "(focal_px / depth_mm)");
-    applyGripper(profile, gp, o.px_per_mm);
-    gp.toParameters(set);
-  }
-  const ExecutionParams ep = ExecutionParams::fromParameters(set);
+  applyExecuteGripper(request, set);
   const PerceptionResult per = perceive(readImageFile(image_path), PerceptionParams::fromParameters(set));
-  const ObjectDescription* obj = per.selectedObject();
-  if (!obj) throw InputError(image_path, "no object to grasp: " + per.message);
-  const GraspSearchResult search = GraspSearch(gp).search(*obj);
-  ExecutedGraspSource src;
-  const ExecutionGrasp g = chooseGrasp(o, *obj, search, gp, image_path, src);
-  const GraspExecution ex = executeGrasp(*obj, g, gp, ep);
-  if (!o.json.empty()) {
-    nlohmann::json j = executionJson(ex, src, gp, ep, o.trace);
-    j["file"] = image_path;
-    if (!o.gripper.empty()) j["gripper"]["file"] = o.gripper;
-    writeOutput(o.json, j.dump(2) + "\n");
-  }
-  if (o.json != "-") printExecutionSummary(std::cout, image_path, ex, src, ep);
+  const ExecuteRun run = executeOnPerception(request, per, set, image_path);
+  if (!o.json.empty()) writeOutput(o.json, run.document.dump(2) + "\n");
+  if (o.json != "-") printExecutionSummary(std::cout, image_path, run.execution, run.source, run.params);
   return 0;
 }
 

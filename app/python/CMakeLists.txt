@@ -3,8 +3,8 @@
 # build/app/python/grasp_workbench (PYTHONPATH=build/app/python), its .py files linked to
 # the source tree; installed under lib/python3/dist-packages (Debian's path).
 # NO_EXTRAS: no link-time optimisation (the core libraries are not LTO objects anyway).
-pybind11_add_module(_native MODULE NO_EXTRAS module.cpp image_calls.cpp run_calls.cpp numpy_image.cpp py_json.cpp
-  py_support.cpp)
+pybind11_add_module(_native MODULE NO_EXTRAS module.cpp image_calls.cpp run_calls.cpp eval_calls.cpp
+  sweep_calls.cpp execute_call.cpp numpy_image.cpp py_json.cpp py_support.cpp)
 target_link_libraries(_native PRIVATE gw_cli_shared gw::core)
 target_compile_options(_native PRIVATE -Wall -Wextra)
 set(_pkg_dir ${CMAKE_CURRENT_BINARY_DIR}/grasp_workbench)

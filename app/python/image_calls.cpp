@@ -24,26 +24,6 @@ namespace py = pybind11;
 
 namespace {
 
-/// The image of `input` (a copy: it outlives the call) and, for a path, the path.
-/// Gray8: as grasp-cli qualitymap reads it (BT.601 luma of a colour image).
-cv::Mat inputImage(const py::object& input, std::string& file,
-                   ImageReadMode mode = ImageReadMode::Unchanged) {
-  if (py::isinstance<py::str>(input)) {
-    file = input.cast<std::string>();
-    py::gil_scoped_release release;
-    return readImageFile(file, mode);
-  }
-  if (!py::isinstance<py::array>(input))
-    throw py::type_error("expected an image (uint8 ndarray) or an image file path");
-  const cv::Mat m = matFromArray(input.cast<py::array>());
-  if (mode == ImageReadMode::Gray8 && m.channels() == 3) {
-    cv::Mat gray;
-    cv::cvtColor(m, gray, cv::COLOR_BGR2GRAY);
-    return gray;
-  }
-  return m.clone();
-}
-
 py::list contourArrays(const PerceptionResult& per) {
   py::list out;
   if (const ObjectDescription* o = per.selectedObject())
@@ -62,6 +42,32 @@ NativePerception perceiveMat(cv::Mat image, ParameterSet set) {
 }
 
 }  // namespace
+
+void refusePerceptionParams(const py::object& params, const std::string& function) {
+  if (params.is_none() || !py::isinstance<py::dict>(params)) return;
+  for (const ParamSpec& s : PerceptionParams::specs())
+    if (params.cast<py::dict>().contains(s.name))
+      throw cli::UsageError("parameter " + s.name +
+                            " is a perception parameter: pass it to perceive(), not to " + function +
+                            "() of a Perception");
+}
+
+cv::Mat inputImage(const py::object& input, std::string& file, ImageReadMode mode) {
+  if (py::isinstance<py::str>(input)) {
+    file = input.cast<std::string>();
+    py::gil_scoped_release release;
+    return readImageFile(file, mode);
+  }
+  if (!py::isinstance<py::array>(input))
+    throw py::type_error("expected an image (uint8 ndarray) or an image file path");
+  const cv::Mat m = matFromArray(input.cast<py::array>());
+  if (mode == ImageReadMode::Gray8 && m.channels() == 3) {
+    cv::Mat gray;
+    cv::cvtColor(m, gray, cv::COLOR_BGR2GRAY);
+    return gray;
+  }
+  return m.clone();
+}
 
 NativePerception perceiveImage(const py::object& image, const py::object& params) {
   ParameterSet set = cli::rankingParameters();  // as grasp-cli search: the mechanics preset's too
@@ -88,12 +94,7 @@ py::dict searchDict(const py::object& input, const py::object& params) {
   std::string file;
   if (py::isinstance<NativePerception>(input)) {
     p = input.cast<NativePerception>();
-    if (!params.is_none() && py::isinstance<py::dict>(params))
-      for (const ParamSpec& s : PerceptionParams::specs())
-        if (params.cast<py::dict>().contains(s.name))
-          throw cli::UsageError("parameter " + s.name +
-                                " is a perception parameter: pass it to perceive(), not to search() of a "
-                                "Perception");
+    refusePerceptionParams(params, "search");
     applyParams(p.parameters, params);
   } else {
     ParameterSet set = cli::rankingParameters();

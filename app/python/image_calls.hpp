@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "common/image_file.hpp"
 #include "common/parameters.hpp"
 #include "perception/perception.hpp"
 
@@ -20,6 +21,16 @@ struct NativePerception {
   ParameterSet parameters;
   std::shared_ptr<const PerceptionResult> result;
 };
+
+/// The image of `input` (a copy: it outlives the call): an ndarray, or a str path read as
+/// grasp-cli reads it (then `file` is set). Gray8: as grasp-cli qualitymap reads it (BT.601
+/// luma of a colour image). TypeError for anything else.
+cv::Mat inputImage(const pybind11::object& input, std::string& file,
+                   ImageReadMode mode = ImageReadMode::Unchanged);
+
+/// ValueError when `params` names a perception parameter: `function` (search, execute) of a
+/// Perception keeps the perception it was given.
+void refusePerceptionParams(const pybind11::object& params, const std::string& function);
 
 /// Perceives `image` (ndarray, or str: a file read as grasp-cli reads it) with the
 /// perception + grasp-search parameter set updated by `params`.

@@ -7,10 +7,13 @@
 
 #include "common/image_file.hpp"
 #include "common/install_layout.hpp"
+#include "eval_calls.hpp"
+#include "execute_call.hpp"
 #include "image_calls.hpp"
 #include "numpy_image.hpp"
 #include "py_support.hpp"
 #include "run_calls.hpp"
+#include "sweep_calls.hpp"
 
 namespace py = pybind11;
 
@@ -34,4 +37,7 @@ PYBIND11_MODULE(_native, m) {
   m.def("data_dir", [] { return gw::dataDir(); });
   gw::python::bindImageCalls(m);
   gw::python::bindRunCalls(m);
+  gw::python::bindEvalCalls(m);
+  gw::python::bindSweepCalls(m);
+  gw::python::bindExecuteCall(m);
 }

@@ -35,4 +35,24 @@ py::object toPython(const nlohmann::json& j) {
   throw py::type_error("no Python form for a binary JSON value");
 }
 
+nlohmann::json fromPython(const py::handle& o) {
+  if (o.is_none()) return nullptr;
+  if (py::isinstance<py::bool_>(o)) return o.cast<bool>();
+  if (py::isinstance<py::int_>(o)) return o.cast<std::int64_t>();
+  if (py::isinstance<py::float_>(o)) return o.cast<double>();
+  if (py::isinstance<py::str>(o)) return o.cast<std::string>();
+  if (py::isinstance<py::dict>(o)) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& [k, v] : o.cast<py::dict>()) j[py::str(k).cast<std::string>()] = fromPython(v);
+    return j;
+  }
+  if (py::isinstance<py::list>(o) || py::isinstance<py::tuple>(o)) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const py::handle& v : o) j.push_back(fromPython(v));
+    return j;
+  }
+  throw py::type_error("expected a JSON-like value (dict, list, str, int, float, bool, None), got " +
+                       std::string(py::str(py::type::of(o).attr("__name__"))));
+}
+
 }  // namespace gw::python

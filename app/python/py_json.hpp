@@ -9,4 +9,9 @@ namespace gw::python {
 
 pybind11::object toPython(const nlohmann::json& j);
 
+/// The other way: dict, list, tuple, str, int, float (NaN kept), bool, None; TypeError for
+/// anything else. The distributed runs (grasp_workbench.distributed) hand rows gathered
+/// from other processes back to the C++ reports this way.
+nlohmann::json fromPython(const pybind11::handle& o);
+
 }  // namespace gw::python

@@ -1,16 +1,13 @@
 #include "run_calls.hpp"
 
-#include <thread>
-
 #include "command.hpp"
 #include "common/enum_table.hpp"
-#include "evaluation/grasp_evaluation.hpp"
+#include "execute_run.hpp"
 #include "options.hpp"
 #include "pipeline/engine.hpp"
 #include "pipeline/frame_csv.hpp"
 #include "py_json.hpp"
 #include "py_support.hpp"
-#include "result_json.hpp"
 #include "simulation/simulated_world.hpp"
 #include "track_run.hpp"
 
@@ -29,40 +26,6 @@ py::list trackRows(const std::string& spec, const std::string& method, const py:
     rows = cli::trackSequence(spec, set, frames, stereo, [&](const cli::TrackedFrame&) { return !cancel; });
   });
   return toPython(rows);
-}
-
-py::dict evaluateDataset(const std::string& dataset, const std::string& input, int top_k,
-                         const py::object& params, const std::string& predictor, int jobs) {
-  ParameterSet set = cli::rankingParameters();
-  applyParams(set, params);
-  EvaluationOptions eo;
-  eo.predictor.perception = PerceptionParams::fromParameters(set);
-  eo.predictor.grasp = GraspParams::fromParameters(set);
-  eo.predictor.execution = ExecutionParams::fromParameters(set);
-  eo.predictor.ranking = RobustRankingParams::fromParameters(set);
-  if (input != "rgb" && input != "mask") throw cli::UsageError("--input: '" + input + "' not in {rgb, mask}");
-  if (predictor != "workbench" && predictor != "naive")
-    throw cli::UsageError("--predictor: '" + predictor + "' not in {workbench, naive}");
-  eo.predictor.input = parseEnum<PredictorInput>(input);
-  eo.predictor.predictor = parseEnum<GraspPredictor>(predictor);
-  if (top_k < 1) throw cli::UsageError("--top-k expects an integer >= 1");
-  eo.top_k = top_k;
-  if (jobs <= 0) jobs = std::min(2, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-  if (jobs > 256) throw cli::UsageError("--jobs expects an integer in [1, 256]");
-  std::vector<ViewEvaluation> rows;
-  runInterruptible([&](const std::atomic<bool>& cancel) {
-    rows = evaluateViews(listJacquardViews(dataset), eo, jobs, {}, &cancel);
-  });
-  nlohmann::json j = {{"dataset", dataset},
-                      {"format", "jacquard"},
-                      {"input", enumName(eo.predictor.input)},
-                      {"predictor", enumName(eo.predictor.predictor)},
-                      {"top_k", eo.top_k},
-                      {"summary", cli::evaluationSummaryJson(summarize(rows))},
-                      {"parameters", set.toJson()}};
-  j["views"] = nlohmann::json::array();
-  for (const ViewEvaluation& r : rows) j["views"].push_back(cli::viewEvaluationJson(r));
-  return toPython(j);
 }
 
 py::dict servoRun(const std::string& scene_path, const std::string& dof, long frames, long seed,
@@ -121,12 +84,12 @@ py::dict defaultParameters(const std::string& kind) {
   if (kind == "search") return paramsDict(cli::rankingParameters());
   if (kind == "track") return paramsDict(cli::trackParameters());
   if (kind == "servo") return paramsDict(Engine().parameters());
-  throw py::value_error("kind must be search, track or servo, not '" + kind + "'");
+  if (kind == "execute") return paramsDict(cli::executeParameters());
+  throw py::value_error("kind must be search, track, servo or execute, not '" + kind + "'");
 }
 
 void bindRunCalls(py::module_& m) {
   m.def("track", &trackRows);
-  m.def("evaluate", &evaluateDataset);
   m.def("servo", &servoRun);
   m.def("parameters", &defaultParameters);
   m.def("frame_csv_header", [] { return FrameCsv::header(); });

@@ -1,7 +1,7 @@
 #pragma once
-// The Python module's sequence functions: tracking along a sequence (grasp-cli track),
-// the grasp benchmark (grasp-cli eval) and the closed loop on a simulated scene
-// (grasp-cli servo), each run off the GIL and stoppable with Ctrl-C between frames/views.
+// The Python module's sequence functions: tracking along a sequence (grasp-cli track) and
+// the closed loop on a simulated scene (grasp-cli servo), each run off the GIL and stoppable
+// with Ctrl-C between frames; the benchmark is in eval_calls.hpp, the sweep in sweep_calls.hpp.
 #include <pybind11/pybind11.h>
 
 namespace gw::python {
@@ -9,11 +9,6 @@ namespace gw::python {
 /// grasp-cli track's rows (cli::trackSequence) for `spec` with --method `method`.
 pybind11::list trackRows(const std::string& spec, const std::string& method, const pybind11::object& params,
                          long frames, bool stereo);
-
-/// grasp-cli eval --json's document: {dataset, format, input, predictor, top_k, summary,
-/// parameters, views}.
-pybind11::dict evaluateDataset(const std::string& dataset, const std::string& input, int top_k,
-                               const pybind11::object& params, const std::string& predictor, int jobs);
 
 /// The in-process loop of grasp-cli servo: at most `frames` frames, ended after 50 frames
 /// stopped in a row. {"scene", "dof", "lambda_per_s", "frames", "state", "reason",
@@ -23,7 +18,7 @@ pybind11::dict evaluateDataset(const std::string& dataset, const std::string& in
 pybind11::dict servoRun(const std::string& scene_path, const std::string& dof, long frames, long seed,
                         const pybind11::object& params);
 
-/// The parameter names and defaults of each kind: "search", "track", "servo".
+/// The parameter names and defaults of each kind: "search", "track", "servo", "execute".
 pybind11::dict defaultParameters(const std::string& kind);
 
 void bindRunCalls(pybind11::module_& m);

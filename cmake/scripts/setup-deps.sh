@@ -12,7 +12,8 @@ PKGS=(cmake ninja-build g++ ccache pkg-config
       clang libclang-rt-14-dev  # sanitizer build and libFuzzer targets
       dpkg-dev fakeroot file binutils help2man desktop-file-utils  # cpack -G DEB (dpkg-shlibdeps), man pages
       python3-dev pybind11-dev python3-pybind11 python3-numpy  # the Python module (app/python)
-      python3-pytest python3-matplotlib)  # its tests (tests/python), samples/python/tour.py
+      python3-pytest python3-matplotlib  # its tests (tests/python), samples/python/tour.py
+      python3-dask python3-distributed)  # grasp_workbench.distributed, samples/python/distributed_*.py
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,12 +1,14 @@
 """Grasp Workbench from Python: perception, grasp search, quality map, tracking, the grasp
-benchmark and visual servoing (Recatala 2003), on the code paths of grasp-cli.
+benchmark, visual servoing (Recatala 2003) and the grasp-execution simulator, on the code
+paths of grasp-cli. grasp_workbench.distributed runs the benchmark and the servo sweep on
+Dask.
 
 Images are NumPy uint8 arrays, 8-bit gray (H, W) or BGR (H, W, 3) as OpenCV orders them,
 shared without a copy when each row's pixels are contiguous. Parameters are a dict
 {name: value} with grasp-cli's names (``parameters()`` lists them with their defaults);
 a bad value raises ValueError with the CLI's message, an unreadable file OSError naming
 it. Results are typed dataclasses (grasp_workbench.results) named as the CLI's JSON keys,
-picklable. Long calls (track, evaluate, servo) release the GIL and stop on Ctrl-C.
+picklable. Every call releases the GIL; long calls (track, evaluate, servo) stop on Ctrl-C.
 """
 from __future__ import annotations
 
@@ -16,17 +18,17 @@ from typing import Optional, Union
 import numpy as np
 
 from . import _native
-from .results import (Evaluation, EvaluationSummary, FailedCriterion, FrameRecord, Grasp, Perception,
-                      QualityMapResult, QualityTerms, Rectangle, SearchResult, ServoResult, TrackFrame,
-                      ViewEvaluation)
+from .results import (Evaluation, EvaluationSummary, Execution, ExecutionContact, FailedCriterion, FrameRecord,
+                      Grasp, Perception, QualityMapResult, QualityTerms, Rectangle, SearchResult, ServoResult,
+                      TrackFrame, ViewEvaluation)
 
 __version__: str = _native.__version__
 
 __all__ = [
     "__version__", "read_image", "parameters", "data_dir", "perceive", "search", "quality_map", "track",
-    "evaluate", "servo", "Perception", "SearchResult", "Grasp", "FailedCriterion", "QualityTerms",
+    "evaluate", "servo", "execute", "Perception", "SearchResult", "Grasp", "FailedCriterion", "QualityTerms",
     "Rectangle", "QualityMapResult", "TrackFrame", "ViewEvaluation", "EvaluationSummary", "Evaluation",
-    "FrameRecord", "ServoResult",
+    "FrameRecord", "ServoResult", "Execution", "ExecutionContact",
 ]
 
 Image = Union[np.ndarray, str, os.PathLike]
@@ -43,7 +45,8 @@ def read_image(path: Union[str, os.PathLike], gray: bool = False) -> np.ndarray:
 
 def parameters(kind: str = "search") -> dict:
     """{name: default} of the parameters of "search" (perception 4.2 + grasp search 5.2, also
-    quality_map and evaluate), "track" (+ tracking 5.4) or "servo" (the whole task)."""
+    quality_map and evaluate), "track" (+ tracking 5.4), "servo" (the whole task) or
+    "execute" (perception + grasp search + the execution simulator)."""
     return _native.parameters(kind)
 
 
@@ -97,3 +100,28 @@ def servo(scene_path: Union[str, os.PathLike], dof: Optional[int] = None, frames
         params = dict(params or {}, lambda_per_s=lambda_per_s)
     return ServoResult.from_dict(_native.servo(os.fspath(scene_path), "" if dof is None else str(dof), frames,
                                                -1 if seed is None else seed, params))
+
+
+def execute(image_or_perception: Union[Image, Perception], params: Optional[dict] = None, *,
+            grasp: Optional[int] = None, center: Optional[tuple] = None, angle_deg: Optional[float] = None,
+            opening_px: Optional[float] = None, friction: Optional[float] = None, samples: Optional[int] = None,
+            seed: Optional[int] = None, gripper: Union[str, os.PathLike, None] = None,
+            px_per_mm: Optional[float] = None, trace: bool = False) -> Execution:
+    """Perception, grasp search, then the planar execution simulator closes the gripper on a
+    grasp (``grasp-cli execute --json``): the search's candidate `grasp` (default: the
+    selected one) or the grasp centred at `center` (u, v) px closing at `angle_deg` (deg from
+    +u towards +v). opening_px: the pre-grasp opening (default: contact distance + 2
+    clearance_px); friction, samples, seed: the parameters friction_mu, robust_samples,
+    robust_seed (as the CLI's --friction, --samples, --seed); gripper: a gripper profile file
+    (samples/grippers/*.json), px_per_mm its image scale when it is in mm. Given a Perception,
+    it is not perceived again. The CLI's checks and messages: ValueError, OSError."""
+    params = dict(params or {})
+    for name, value in (("friction_mu", friction), ("robust_samples", samples), ("robust_seed", seed)):
+        if value is not None:
+            params[name] = value
+    x = image_or_perception
+    native = x._native if isinstance(x, Perception) else _image(x)
+    doc = _native.execute(native, params, -1 if grasp is None else grasp, center, angle_deg, opening_px,
+                          "" if gripper is None else os.fspath(gripper), 0.0 if px_per_mm is None else px_per_mm,
+                          trace)
+    return Execution.from_dict(doc)

@@ -22,7 +22,7 @@ from . import _native
 __all__ = [
     "FailedCriterion", "QualityTerms", "Rectangle", "Grasp", "Perception", "SearchResult",
     "QualityMapResult", "TrackFrame", "ViewEvaluation", "EvaluationSummary", "Evaluation",
-    "FrameRecord", "ServoResult",
+    "FrameRecord", "ServoResult", "ExecutionContact", "Execution",
 ]
 
 
@@ -192,6 +192,46 @@ class QualityMapResult:
         def search(s):
             return dict(s, selected=None if s["selected"] is None else Grasp.from_dict(s["selected"]))
         return _record(cls, d, optimum=Grasp.from_dict, search=search)
+
+
+@dataclass(frozen=True)
+class ExecutionContact:
+    """A contact between a jaw (1 or 2) and the object at the end of the closing: the point
+    [u, v] px, the object's outward unit normal there, on a pad face or at a pad's end."""
+    jaw: int
+    point: list
+    normal: list
+    on_pad_face: bool
+
+
+@dataclass(frozen=True)
+class Execution:
+    """``grasp-cli execute --json``: the planar execution simulator (core/execution) closing
+    the gripper on a grasp. outcome holds | slips | blocked | misses; rotation_deg and
+    translation_px the object's pose change; epsilon the Ferrari-Canny quality of the final
+    contacts; with samples > 0 success_probability and robust {samples, seed, holds,
+    by_outcome}; blocked_by only when blocked; trace (with trace=True) every step."""
+    grasp: dict
+    gripper: dict
+    mu: float
+    outcome: str
+    message: str
+    rotation_deg: float
+    translation_px: list
+    contacts: list
+    first_touch: list
+    final_opening_px: float
+    epsilon: float
+    steps: int
+    file: Optional[str]
+    blocked_by: Optional[str] = None
+    success_probability: Optional[float] = None
+    robust: Optional[dict] = None
+    trace: Optional[list] = None
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "Execution":
+        return _record(cls, d, contacts=lambda v: [ExecutionContact(**c) for c in v])
 
 
 @dataclass(frozen=True)
