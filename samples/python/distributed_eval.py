@@ -56,8 +56,8 @@ def plot(path, ev):
     b.bar([i + 0.2 for i in x], [objects[n][2] for n in names], 0.4, label=f"top-{ev.top_k}")
     b.plot(list(x), [objects[n][0] for n in names], "k_", ms=20, label="views")
     b.set_xticks(list(x), names, rotation=30)
-    b.set(ylabel="successful views", title="per object")
-    b.legend()
+    b.set(ylabel="successful views", title="per object", ylim=(0, 1.35 * max(o[0] for o in objects.values())))
+    b.legend(loc="upper center", ncol=3)
     for ax in (a, b):
         ax.grid(alpha=0.3, axis="y")
     fig.tight_layout()

@@ -43,6 +43,7 @@ def plot(path, report):
     a.set(xlabel="image noise sigma (gray levels)", ylabel="converged runs (%)", ylim=(-5, 105),
           title=f"{len(runs)} seeded runs, {report.options['dof']} d.o.f.")
     b.set(xlabel="frames to converge", ylabel="runs", title="converged runs")
+    b.yaxis.get_major_locator().set_params(integer=True)
     for ax in (a, b):
         ax.grid(alpha=0.3)
         ax.legend()

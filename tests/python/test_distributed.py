@@ -90,6 +90,8 @@ def test_a_sweep_on_two_workers_prints_grasp_cli_sweeps_table_and_csv(cli, clien
     assert local.text() + local.csv == want
     assert spread.runs == local.runs and spread.table == local.table and spread.csv == local.csv
     assert [r["seed"] for r in spread.runs] == list(range(7, 7 + 4))
+    # glibc's dynamic mmap threshold is left on in the workers (connect() drops Dask's setting)
+    assert set(client.run(lambda: os.environ.get("MALLOC_TRIM_THRESHOLD_")).values()) == {None}
 
 
 def test_a_failed_sweep_task_is_retried(client, scene, tmp_path):

@@ -29,7 +29,7 @@ from . import _native
 from .results import Evaluation
 
 __all__ = [
-    "connect", "chunks", "map_gather", "sweep_options", "run_sweep_chunk", "sweep", "SweepReport",
+    "connect", "worker_environ", "chunks", "map_gather", "sweep_options", "run_sweep_chunk", "sweep", "SweepReport",
     "run_eval_chunk", "evaluate", "EvaluationReport", "write_output",
 ]
 
@@ -41,15 +41,33 @@ def connect(scheduler: Optional[str] = None, n_workers: int = 2, threads_per_wor
     LocalCluster of `n_workers` worker processes with `threads_per_worker` threads each (the
     native calls hold no GIL, but one thread per process keeps OpenCV's and the loop's timing
     apart). Closes what it opened."""
+    import dask
     from distributed import Client, LocalCluster
     if scheduler:
         with Client(scheduler) as client:
             yield client
         return
     cluster_kwargs.setdefault("dashboard_address", ":0")
-    with LocalCluster(n_workers=n_workers, threads_per_worker=threads_per_worker, processes=True,
-                      **cluster_kwargs) as cluster, Client(cluster) as client:
+    with dask.config.set({WORKER_ENVIRON_KEY: worker_environ()}), \
+            LocalCluster(n_workers=n_workers, threads_per_worker=threads_per_worker, processes=True,
+                         **cluster_kwargs) as cluster, Client(cluster) as client:
         yield client
+
+
+#: The Dask setting holding the environment its nannies give a worker process before it starts.
+WORKER_ENVIRON_KEY = "distributed.nanny.pre-spawn-environ"
+
+
+def worker_environ() -> dict:
+    """Dask's worker environment without MALLOC_TRIM_THRESHOLD_: setting it (Dask's default
+    65536) turns off glibc's dynamic mmap threshold, so every image-sized buffer of the closed
+    loop is mapped and unmapped again, which made a servo run 6-9 times slower in a worker
+    (measured, docs/distributed.md). The thread limits (OMP_NUM_THREADS=1, ...) are kept: one
+    thread per worker process."""
+    import dask
+    environ = dict(dask.config.get(WORKER_ENVIRON_KEY, default={}))
+    environ.pop("MALLOC_TRIM_THRESHOLD_", None)
+    return environ
 
 
 def chunks(items: Sequence, size: int) -> list:
