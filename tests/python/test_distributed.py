@@ -25,7 +25,7 @@ SWEEP = dict(runs=2, noise=(0, 2), lambdas=(1.5,), frames=30, seed=7)
 @pytest.fixture(scope="module")
 def client():
     with gwd.connect(n_workers=2, threads_per_worker=1) as c:
-        c.wait_for_workers(2)
+        c.wait_for_workers(2, timeout=120)
         yield c
 
 
@@ -123,7 +123,7 @@ def test_a_worker_killed_mid_run_loses_no_view(client, dataset, tmp_path):
     task = functools.partial(kill_worker_once, marker=str(marker), victim=views[3]["name"])
     spread = gwd.evaluate(dataset, client=client, task=task)
     assert marker.exists(), "no task killed its worker"
-    client.wait_for_workers(2)
+    client.wait_for_workers(2, timeout=120)
     assert set(client.run(os.getpid).values()) != pids_before, "no worker was replaced"
     assert [v.view for v in spread.evaluation.views] == [v["name"] for v in views]
     assert untimed_rows(spread.evaluation.views) == untimed_rows(local.evaluation.views)
