@@ -25,20 +25,23 @@ struct ExecuteOptions {
   std::unique_ptr<ParameterOptions> params;
 };
 
-/// The request of the command line: --grasp-center's text parsed, the options given.
+/// The request of the command line, checked (checkExecuteRequest) before --grasp-center's
+/// text is parsed, so an inconsistent request is reported first.
 ExecuteRequest requestOf(const ExecuteOptions& o) {
   ExecuteRequest r;
   r.grasp = o.grasp;
-  if (!o.center.empty()) {
-    const std::vector<double> c = numberList("--grasp-center", o.center);
-    if (c.size() != 2) throw UsageError("--grasp-center expects U,V (two numbers), got '" + o.center + "'");
-    r.center_px = cv::Point2d(c[0], c[1]);
-  }
+  if (!o.center.empty()) r.center_px = cv::Point2d();
   if (o.angle_opt->count() > 0) r.angle_deg = o.angle_deg;
   if (o.opening_opt->count() > 0) r.opening_px = o.opening_px;
   r.gripper = o.gripper;
   r.px_per_mm = o.px_per_mm;
   r.trace = o.trace;
+  checkExecuteRequest(r);
+  if (!o.center.empty()) {
+    const std::vector<double> c = numberList("--grasp-center", o.center);
+    if (c.size() != 2) throw UsageError("--grasp-center expects U,V (two numbers), got '" + o.center + "'");
+    r.center_px = cv::Point2d(c[0], c[1]);
+  }
   return r;
 }
 
@@ -49,9 +52,7 @@ int runExecute(const ExecuteOptions& o) {
     return 0;
   }
   requirePositionals(o.images, 1, "missing IMAGE", "one IMAGE");
-  if (!o.center.empty() && o.grasp >= 0) throw UsageError("--grasp and --grasp-center exclude each other");
   const ExecuteRequest request = requestOf(o);
-  checkExecuteRequest(request);
   const std::string& image_path = o.images[0];
   ParameterSet set = executeParameters();
   o.params->apply(set);
