@@ -6,6 +6,7 @@
 #include "common/cyclic_index.hpp"
 #include "common/error.hpp"
 #include "common/geometry.hpp"
+#include "common/vector_loop.hpp"
 
 namespace gw {
 namespace {
@@ -151,6 +152,46 @@ cv::Point2d normalFromChord(const std::vector<cv::Point2d>& p, int i, cv::Point2
 }
 }  // namespace
 
+namespace {
+
+/// contourGeometry's per-point formulas from the means pa, pb of the k points before and
+/// after each point (m = pa.x, pa.y, pb.x, pb.y per point; p and nrm interleaved x, y):
+/// the curvature angle (angleBetween: fastAngleDeg's operations without branches, so the
+/// loop vectorizes with the same values), the outward normal from the chord pb - pa (0
+/// where the chord is null: fixed afterwards) and the turn sign. Builtins only: the
+/// vectorized clone inlines nothing.
+GW_VECTOR_LOOP void geometryKernel(int n, const double* __restrict p, const double* __restrict m,
+                                   double* __restrict curv, double* __restrict nrm, int* __restrict sgn) {
+  for (int i = 0; i < n; ++i) {
+    const double x = p[2 * i], y = p[2 * i + 1];
+    const double pax = m[4 * i], pay = m[4 * i + 1], pbx = m[4 * i + 2], pby = m[4 * i + 3];
+    const double ax = pax - x, ay = pay - y, bx = pbx - x, by = pby - y;
+    const double dt = ax * bx + ay * by, cr = ax * by - ay * bx;
+    const double sa = __builtin_fabs(cr), ac = __builtin_fabs(dt);
+    const bool swap = sa > ac;
+    const double z = (swap ? ac : sa) / (swap ? sa : ac), z2 = z * z;
+    double t =
+        z *
+        (0.99997726 +
+         z2 * (-0.33262347 + z2 * (0.19354346 + z2 * (-0.11643287 + z2 * (0.05265332 - 0.01172120 * z2)))));
+    t = swap ? CV_PI / 2 - t : t;
+    t = dt < 0 ? CV_PI - t : t;
+    curv[i] = (sa == 0) & (ac == 0) ? 180.0 : t * kRadToDeg;
+    const double tx = pbx - pax, ty = pby - pay;
+    const double vx = ty, vy = -tx, l2 = vx * vx + vy * vy;
+    const bool ok = l2 > 1e-24;
+    const double inv = 1.0 / __builtin_sqrt(ok ? l2 : 1.0);
+    nrm[2 * i] = ok ? vx * inv : 0.0;
+    nrm[2 * i + 1] = ok ? vy * inv : 0.0;
+    const double a2x = x - pax, a2y = y - pay;
+    const double c = a2x * by - a2y * bx, eps = 1e-12 * (__builtin_fabs(a2x) + __builtin_fabs(a2y)) *
+                                                (__builtin_fabs(bx) + __builtin_fabs(by));
+    sgn[i] = static_cast<int>(c > eps) - static_cast<int>(c < -eps);
+  }
+}
+
+}  // namespace
+
 void contourGeometry(const std::vector<cv::Point2d>& p, int k, CurvatureFunction f, std::vector<double>* curv,
                      std::vector<cv::Point2d>* nrm, std::vector<int>* sgn) {
   const int n = static_cast<int>(p.size());
@@ -165,7 +206,11 @@ void contourGeometry(const std::vector<cv::Point2d>& p, int k, CurvatureFunction
     curv = nullptr;
   }
   if (n < 3) sgn = nullptr;
-  // Sliding sums of the k points before (sa) and after (sb) point i.
+  // Sliding sums of the k points before (sa) and after (sb) point i -> their means.
+  thread_local std::vector<double> means, curv_scratch;
+  thread_local std::vector<int> sgn_scratch;
+  thread_local std::vector<cv::Point2d> nrm_scratch;
+  means.resize(4 * un);
   cv::Point2d sa(0, 0), sb(0, 0);
   for (int j = 1; j <= k; ++j) {
     sa += p[static_cast<std::size_t>(wrapIndex(-j, n))];
@@ -174,22 +219,26 @@ void contourGeometry(const std::vector<cv::Point2d>& p, int k, CurvatureFunction
   const double inv = 1.0 / k;
   for (int i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
-    const cv::Point2d& pi = p[ui];
     const cv::Point2d pa = sa * inv, pb = sb * inv;
-    if (curv) (*curv)[ui] = angleBetween(pa - pi, pb - pi);
-    if (nrm) (*nrm)[ui] = normalFromChord(p, i, pb - pa);
-    if (sgn) {
-      const cv::Point2d a = pi - pa, b = pb - pi;
-      const double c = a.x * b.y - a.y * b.x,
-                   eps = 1e-12 * (std::abs(a.x) + std::abs(a.y)) * (std::abs(b.x) + std::abs(b.y));
-      (*sgn)[ui] = c > eps ? 1 : (c < -eps ? -1 : 0);
-    }
+    means[4 * ui] = pa.x, means[4 * ui + 1] = pa.y, means[4 * ui + 2] = pb.x, means[4 * ui + 3] = pb.y;
     // advance to i + 1
     const int out_a = i - k < 0 ? i - k + n : i - k;
     const int in_b = i + 1 + k >= n ? i + 1 + k - n : i + 1 + k;
     const int nx = i + 1 == n ? 0 : i + 1;
-    sa += pi - p[static_cast<std::size_t>(out_a)];
+    sa += p[ui] - p[static_cast<std::size_t>(out_a)];
     sb += p[static_cast<std::size_t>(in_b)] - p[static_cast<std::size_t>(nx)];
+  }
+  if (!curv) curv_scratch.resize(un);
+  if (!nrm) nrm_scratch.resize(un);
+  if (!sgn) sgn_scratch.resize(un);
+  std::vector<cv::Point2d>& nv = nrm ? *nrm : nrm_scratch;
+  geometryKernel(n, &p[0].x, means.data(), curv ? curv->data() : curv_scratch.data(), &nv[0].x,
+                 sgn ? sgn->data() : sgn_scratch.data());
+  if (!nrm) return;
+  for (int i = 0; i < n; ++i) {  // a null chord: normalFromChord's fallbacks
+    const auto ui = static_cast<std::size_t>(i);
+    if (means[4 * ui] == means[4 * ui + 2] && means[4 * ui + 1] == means[4 * ui + 3])
+      nv[ui] = normalFromChord(p, i, {0, 0});
   }
 }
 

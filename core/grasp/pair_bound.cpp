@@ -60,12 +60,17 @@ BoxDirections directions(const Box& d) {
   BoxDirections r;
   if (d.holdsOrigin()) return r;
   r.c = {0.5 * (d.x_lo + d.x_hi), 0.5 * (d.y_lo + d.y_hi)};
-  double lo = 0, hi = 0;
-  for (int k = 0; k < 4; ++k) {
-    const double a = fastSignedRad(r.c, d.corner(k));
-    lo = std::min(lo, a), hi = std::max(hi, a);
+  // The box spans less than pi seen from the origin: its extreme directions are the
+  // corners most clockwise and most counter-clockwise of the others (cross products).
+  cv::Point2d lo = d.corner(0), hi = lo;
+  for (int k = 1; k < 4; ++k) {
+    const cv::Point2d q = d.corner(k);
+    if (cross(lo, q) < 0) lo = q;
+    if (cross(hi, q) > 0) hi = q;
   }
-  r.lo = lo - kAngleSlack, r.hi = hi + kAngleSlack, r.all = false;
+  r.lo = std::min(0.0, fastSignedRad(r.c, lo)) - kAngleSlack;
+  r.hi = std::max(0.0, fastSignedRad(r.c, hi)) + kAngleSlack;
+  r.all = false;
   return r;
 }
 
@@ -85,15 +90,15 @@ double arcGapDeg(const Arc& x, const Arc& y) {
 
 /// Lower bound of |u x (c - p)| over p in box b (centroid c) and u in the arc (u0, half).
 double lineDistanceBound(const Box& b, cv::Point2d c, cv::Point2d u0, double half) {
-  double mn = 1e300, mx = -1e300, rmax = 0;
+  double mn = 1e300, mx = -1e300, r2max = 0;
   for (int k = 0; k < 4; ++k) {
     const cv::Point2d v = c - b.corner(k);
     const double x = cross(u0, v);
     mn = std::min(mn, x), mx = std::max(mx, x);
-    rmax = std::max(rmax, std::sqrt(v.dot(v)));
+    r2max = std::max(r2max, v.dot(v));
   }
   const double near = mn <= 0 && mx >= 0 ? 0.0 : std::min(std::abs(mn), std::abs(mx));
-  return near - rmax * std::min(half, 2.0);  // 2 sin(h / 2) <= min(h, 2)
+  return near - std::sqrt(r2max) * std::min(half, 2.0);  // 2 sin(h / 2) <= min(h, 2)
 }
 
 /// Q_ends (grasp_quality.hpp) at major-axis coordinate s.
@@ -105,12 +110,15 @@ double endsAt(double s, const QualityFrame& f) {
 }  // namespace
 
 void RangeSummary::add(cv::Point2d p, cv::Point2d n, double alpha_deg, double fit_px) {
-  x_lo = std::min(x_lo, p.x), x_hi = std::max(x_hi, p.x);
-  y_lo = std::min(y_lo, p.y), y_hi = std::max(y_hi, p.y);
+  addWithAngle(p.x, p.y, fastSignedRad(ref, n), alpha_deg, fit_px);
+}
+
+void RangeSummary::addWithAngle(double x, double y, double normal_rad, double alpha_deg, double fit_px) {
+  x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x);
+  y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
   alpha_max_deg = std::max(alpha_max_deg, alpha_deg);
   fit_max_px = std::max(fit_max_px, fit_px);
-  const double a = fastSignedRad(ref, n);
-  normal_lo_rad = std::min(normal_lo_rad, a), normal_hi_rad = std::max(normal_hi_rad, a);
+  normal_lo_rad = std::min(normal_lo_rad, normal_rad), normal_hi_rad = std::max(normal_hi_rad, normal_rad);
 }
 
 void RangeSummary::merge(const RangeSummary& o) {
@@ -122,12 +130,57 @@ void RangeSummary::merge(const RangeSummary& o) {
   normal_hi_rad = std::max(normal_hi_rad, o.normal_hi_rad);
 }
 
-Score lowerBound(const RangeSummary& a, const RangeSummary& b, bool squeezing, const BoundContext& ctx) {
+void BoundContext::prepare() {
+  const GraspParams& p = prm;
+  const QualityFrame& f = *frame;
+  inv_alpha = 1.0 / (2.0 * std::max(1e-9, 180.0 - p.alpha_deg));
+  inv_beta = 1.0 / (2.0 * std::max(1e-9, p.beta_deg));
+  inv_gamma = 1.0 / std::max(1e-9, p.gamma_px);
+  inv_gyration = 1.0 / f.gyration_radius_px;
+  inv_fw = 1.0 / std::max(1e-9, p.finger_width_px);
+  inv_usable = 1.0 / std::max(1e-9, std::min(p.max_opening_px, f.major_hi_px - f.major_lo_px));
+  gripper = w.torque != 0 || w.jaw != 0 || w.range != 0 || w.ends != 0;
+  prepared = true;
+}
+
+Score lowerBound(const RangeSummary& a, const RangeSummary& b, bool squeezing, const BoundContext& ctx,
+                 const Score* cutoff) {
+  if (!ctx.prepared) {
+    BoundContext c = ctx;
+    c.prepare();
+    return lowerBound(a, b, squeezing, c, cutoff);
+  }
   const GraspParams& prm = ctx.prm;
   const QualityWeights& w = ctx.w;
   const QualityFrame& f = *ctx.frame;
-  const Box ba = boxOf(a), bb = boxOf(b);
+  // The terms of the range boxes first (cheap), the angles (dear) only when these do not
+  // rule the ranges out already: a partial sum is a lower bound too (every term >= 0).
   const Box d{a.x_lo - b.x_hi, a.x_hi - b.x_lo, a.y_lo - b.y_hi, a.y_hi - b.y_lo};  // p1 - p2
+  const double len_lo = d.minNorm() - kSlack, len_hi = d.maxNorm() + kSlack;
+  const double min_open = squeezing ? prm.min_opening_px : std::max(prm.min_opening_px, prm.finger_width_px);
+  Score s;
+  s.failed = (a.alpha_max_deg < prm.alpha_deg) + (b.alpha_max_deg < prm.alpha_deg) + (len_hi < min_open) +
+             (len_lo > prm.max_opening_px);
+  QualityTerms t;
+  t.alpha = ((180.0 - a.alpha_max_deg) + (180.0 - b.alpha_max_deg)) * ctx.inv_alpha;
+  t.opening = std::max(0.0, len_lo) * f.inv_sqrt_area;
+  if (ctx.gripper) {
+    const Box m{0.5 * (a.x_lo + b.x_lo), 0.5 * (a.x_hi + b.x_hi), 0.5 * (a.y_lo + b.y_lo),
+                0.5 * (a.y_hi + b.y_hi)};
+    const Box arm = m.shifted(f.centroid_px);
+    t.torque = arm.minNorm() * ctx.inv_gyration;
+    t.jaw = 0.5 *
+            (std::max(0.0, 1.0 - a.fit_max_px * ctx.inv_fw) + std::max(0.0, 1.0 - b.fit_max_px * ctx.inv_fw));
+    t.range = (std::max(0.0, len_lo) + 2.0 * prm.clearance_px) * ctx.inv_usable;
+    double s_lo = 1e300, s_hi = -1e300;
+    for (int k = 0; k < 4; ++k) {
+      const double sk = arm.corner(k).dot(f.major_axis);
+      s_lo = std::min(s_lo, sk), s_hi = std::max(s_hi, sk);
+    }
+    t.ends = endsAt(std::clamp(0.5 * (f.major_lo_px + f.major_hi_px), s_lo, s_hi), f);
+  }
+  s.quality = t.total(w) - kSlack;
+  if (cutoff && !s.better(*cutoff)) return s;
   const BoxDirections dir = directions(d);
   // Ideal outward normals: at p1 along p1 - p2 (squeezing) or p2 - p1 (expansion), at p2
   // opposite; each compared with the range's normals in the range's own frame.
@@ -142,38 +195,13 @@ Score lowerBound(const RangeSummary& a, const RangeSummary& b, bool squeezing, c
     const double cn = std::sqrt(dir.c.dot(dir.c));
     const cv::Point2d u0 = dir.c * (1.0 / cn);
     const double half = std::max(-dir.lo, dir.hi);
-    gamma = std::max({0.0, lineDistanceBound(ba, f.centroid_px, u0, half),
-                      lineDistanceBound(bb, f.centroid_px, u0, half)}) -
+    gamma = std::max({0.0, lineDistanceBound(boxOf(a), f.centroid_px, u0, half),
+                      lineDistanceBound(boxOf(b), f.centroid_px, u0, half)}) -
             kSlack;
   }
-  const double len_lo = d.minNorm() - kSlack, len_hi = d.maxNorm() + kSlack;
-  const double min_open = squeezing ? prm.min_opening_px : std::max(prm.min_opening_px, prm.finger_width_px);
-  Score s;
-  s.failed = (a.alpha_max_deg < prm.alpha_deg) + (b.alpha_max_deg < prm.alpha_deg) + (b1 > prm.beta_deg) +
-             (b2 > prm.beta_deg) + (gamma > prm.gamma_px) + (len_hi < min_open) +
-             (len_lo > prm.max_opening_px);
-  QualityTerms t;
-  t.alpha =
-      ((180.0 - a.alpha_max_deg) + (180.0 - b.alpha_max_deg)) / (2.0 * std::max(1e-9, 180.0 - prm.alpha_deg));
-  t.beta = (std::max(0.0, b1) + std::max(0.0, b2)) / (2.0 * std::max(1e-9, prm.beta_deg));
-  t.gamma = std::max(0.0, gamma) / std::max(1e-9, prm.gamma_px);
-  t.opening = std::max(0.0, len_lo) * f.inv_sqrt_area;
-  if (w.torque != 0 || w.jaw != 0 || w.range != 0 || w.ends != 0) {
-    const Box m{0.5 * (a.x_lo + b.x_lo), 0.5 * (a.x_hi + b.x_hi), 0.5 * (a.y_lo + b.y_lo),
-                0.5 * (a.y_hi + b.y_hi)};
-    const Box arm = m.shifted(f.centroid_px);
-    t.torque = arm.minNorm() / f.gyration_radius_px;
-    const double fw = std::max(1e-9, prm.finger_width_px);
-    t.jaw = 0.5 * (std::max(0.0, 1.0 - a.fit_max_px / fw) + std::max(0.0, 1.0 - b.fit_max_px / fw));
-    const double usable = std::min(prm.max_opening_px, f.major_hi_px - f.major_lo_px);
-    t.range = (std::max(0.0, len_lo) + 2.0 * prm.clearance_px) / std::max(1e-9, usable);
-    double s_lo = 1e300, s_hi = -1e300;
-    for (int k = 0; k < 4; ++k) {
-      const double sk = arm.corner(k).dot(f.major_axis);
-      s_lo = std::min(s_lo, sk), s_hi = std::max(s_hi, sk);
-    }
-    t.ends = endsAt(std::clamp(0.5 * (f.major_lo_px + f.major_hi_px), s_lo, s_hi), f);
-  }
+  s.failed += (b1 > prm.beta_deg) + (b2 > prm.beta_deg) + (gamma > prm.gamma_px);
+  t.beta = (std::max(0.0, b1) + std::max(0.0, b2)) * ctx.inv_beta;
+  t.gamma = std::max(0.0, gamma) * ctx.inv_gamma;
   s.quality = t.total(w) - kSlack;
   return s;
 }

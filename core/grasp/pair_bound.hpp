@@ -39,18 +39,29 @@ struct RangeSummary {
 
   /// Adds a point with outward unit normal n (angle taken relative to ref).
   void add(cv::Point2d p, cv::Point2d n, double alpha_deg, double fit_px);
+  /// The same with the normal's angle relative to ref already taken (normalAnglesRad,
+  /// pair_kernels.hpp: the same value as add's).
+  void addWithAngle(double x, double y, double normal_rad, double alpha_deg, double fit_px);
   /// Union with another summary of the same reference direction.
   void merge(const RangeSummary& o);
 };
 
-/// Per-search constants of the bound.
+/// Per-search constants of the bound (prepare() derives the reciprocals of the terms'
+/// normalisations once; lowerBound prepares a copy when it was not called).
 struct BoundContext {
   const QualityFrame* frame = nullptr;
   GraspParams prm;
   QualityWeights w;
+  bool prepared = false, gripper = true;
+  double inv_alpha = 1, inv_beta = 1, inv_gamma = 1, inv_gyration = 1, inv_fw = 1, inv_usable = 1;
+  void prepare();
 };
 
 /// Lower bound of scorePair() (with Q_gap) over p1 in range a, p2 in range b, type fixed.
-Score lowerBound(const RangeSummary& a, const RangeSummary& b, bool squeezing, const BoundContext& ctx);
+/// With a cutoff, the terms of the angles (beta, gamma, the dear part) are left out once
+/// the others do not beat *cutoff: the result is then a weaker lower bound, still not
+/// better than *cutoff.
+Score lowerBound(const RangeSummary& a, const RangeSummary& b, bool squeezing, const BoundContext& ctx,
+                 const Score* cutoff = nullptr);
 
 }  // namespace gw::detail

@@ -6,44 +6,51 @@
 
 #include "common/cyclic_index.hpp"
 #include "grasp/pair_bound.hpp"
+#include "grasp/pair_kernels.hpp"
 #include "grasp/pair_score.hpp"
 
 namespace gw::detail {
 namespace {
 
-/// A range [lo, hi) of region offsets with its summary; children -1 for a leaf.
+/// A range [lo, hi) of the points of one region (offsets into RegionPoints) with its
+/// summary; children -1 for a leaf.
 struct RangeNode {
   int lo = 0, hi = 0;
   int child0 = -1, child1 = -1;
   RangeSummary s;
 };
 
-/// A region's points in order (offset 0 = region.first), their measures and the tree of
-/// ranges (node 0 = the whole region).
-struct RegionTree {
-  int contour = 0;
-  cv::Point2d ref{1, 0};   ///< the region's mean normal (unit: the summaries' reference)
-  std::vector<int> index;  ///< contour point index of each offset
-  std::vector<cv::Point2d> p, n;
-  std::vector<double> alpha, fit;
+/// The points of every region in order (region r at [begin[r], begin[r + 1]), offset 0 =
+/// its first point, centre[r] its centre point), structure of arrays, and the trees of ranges of all regions
+/// in one vector (region r's root: root[r], -1 for an empty region).
+struct RegionPoints {
+  std::vector<int> begin, root, contour, centre, index;  ///< per region (begin: + 1), per point
+  std::vector<double> x, y, nx, ny, alpha, fit, angle;
   std::vector<RangeNode> nodes;
+  PointArrays at(int o) const {
+    const auto u = static_cast<std::size_t>(o);
+    return {x.data() + u, y.data() + u, nx.data() + u, ny.data() + u, alpha.data() + u, fit.data() + u};
+  }
+  cv::Point2d p(int o) const { return {x[static_cast<std::size_t>(o)], y[static_cast<std::size_t>(o)]}; }
+  cv::Point2d n(int o) const { return {nx[static_cast<std::size_t>(o)], ny[static_cast<std::size_t>(o)]}; }
+  const RangeNode& node(int id) const { return nodes[static_cast<std::size_t>(id)]; }
 };
 
-int buildNode(RegionTree& t, int lo, int hi) {
+int buildNode(RegionPoints& t, cv::Point2d ref, int lo, int hi) {
   const int id = static_cast<int>(t.nodes.size());
   t.nodes.push_back({lo, hi, -1, -1, {}});
   RangeSummary s;
-  s.ref = t.ref;
+  s.ref = ref;
   if (hi - lo <= kLeafPoints) {
     for (int o = lo; o < hi; ++o) {
       const auto u = static_cast<std::size_t>(o);
-      s.add(t.p[u], t.n[u], t.alpha[u], t.fit[u]);
+      s.addWithAngle(t.x[u], t.y[u], t.angle[u], t.alpha[u], t.fit[u]);
     }
   } else {
     const int mid = lo + (hi - lo) / 2;
-    const int c0 = buildNode(t, lo, mid), c1 = buildNode(t, mid, hi);
-    s = t.nodes[static_cast<std::size_t>(c0)].s;
-    s.merge(t.nodes[static_cast<std::size_t>(c1)].s);
+    const int c0 = buildNode(t, ref, lo, mid), c1 = buildNode(t, ref, mid, hi);
+    s = t.node(c0).s;
+    s.merge(t.node(c1).s);
     t.nodes[static_cast<std::size_t>(id)].child0 = c0;
     t.nodes[static_cast<std::size_t>(id)].child1 = c1;
   }
@@ -51,21 +58,36 @@ int buildNode(RegionTree& t, int lo, int hi) {
   return id;
 }
 
-RegionTree regionTree(const GraspRegion& r, const ContourMeasuresView& c) {
-  RegionTree t;
-  t.contour = r.contour;
-  t.ref = r.normal * (1.0 / std::max(1e-12, std::sqrt(r.normal.dot(r.normal))));
-  const int n = static_cast<int>(c.points->size());
-  for (int o = 0; o < r.count; ++o) {
-    const auto i = static_cast<std::size_t>(wrapIndex(r.first + o, n));
-    t.index.push_back(static_cast<int>(i));
-    t.p.push_back((*c.points)[i]);
-    t.n.push_back((*c.normals)[i]);
-    t.alpha.push_back((*c.curvature_deg)[i]);
-    t.fit.push_back((*c.fit_px)[i]);
+RegionPoints regionPoints(const std::vector<GraspRegion>& regions,
+                          const std::vector<ContourMeasuresView>& cs) {
+  RegionPoints t;
+  std::size_t total = 0;
+  for (const GraspRegion& r : regions) total += static_cast<std::size_t>(std::max(0, r.count));
+  for (auto* v : {&t.x, &t.y, &t.nx, &t.ny, &t.alpha, &t.fit, &t.angle}) v->resize(total);
+  t.index.resize(total);
+  t.nodes.reserve(2 * (total / kLeafPoints + 2 * regions.size()));
+  std::size_t o = 0;
+  for (const GraspRegion& r : regions) {
+    const ContourMeasuresView& c = cs[static_cast<std::size_t>(r.contour)];
+    const int n = static_cast<int>(c.points->size()), first = static_cast<int>(o);
+    t.begin.push_back(first);
+    t.contour.push_back(r.contour);
+    t.centre.push_back(first + wrapIndex(r.center - r.first, n));
+    for (int k = 0; k < r.count; ++k, ++o) {
+      const auto i = static_cast<std::size_t>(wrapIndex(r.first + k, n));
+      t.index[o] = static_cast<int>(i);
+      t.x[o] = (*c.points)[i].x, t.y[o] = (*c.points)[i].y;
+      t.nx[o] = (*c.normals)[i].x, t.ny[o] = (*c.normals)[i].y;
+      t.alpha[o] = (*c.curvature_deg)[i];
+      t.fit[o] = (*c.fit_px)[i];
+    }
+    // The region's mean normal, unit: the summaries' reference direction.
+    const cv::Point2d ref = r.normal * (1.0 / std::max(1e-12, std::sqrt(r.normal.dot(r.normal))));
+    const auto f = static_cast<std::size_t>(first);
+    normalAnglesRad(ref.x, ref.y, t.nx.data() + f, t.ny.data() + f, r.count, t.angle.data() + f);
+    t.root.push_back(r.count > 0 ? buildNode(t, ref, first, first + r.count) : -1);
   }
-  t.nodes.reserve(static_cast<std::size_t>(2 * (r.count / kLeafPoints + 2)));
-  if (r.count > 0) buildNode(t, 0, r.count);
+  t.begin.push_back(static_cast<int>(o));
   return t;
 }
 
@@ -81,36 +103,66 @@ struct PairState {
   }
 };
 
-/// One region pair's ranges and the search's constants.
-struct PairSearch {
-  const RegionTree& a;
-  const RegionTree& b;
-  bool squeezing;
-  const BoundContext& ctx;
+/// The search's constants and buffers.
+struct SearchContext {
+  const RegionPoints& pts;
+  BoundContext bound;
+  LeafConstants leaf;
+  std::vector<double> failed, quality;  ///< leafLowerBounds' outputs
 };
 
-/// Scores every point pair of ranges [a_lo, a_hi) x [b_lo, b_hi) into st (and *global).
-void scoreRanges(const PairSearch& ps, const RangeNode& ra, const RangeNode& rb, PairState& st,
-                 Score* global) {
+LeafConstants leafConstants(const QualityFrame& f, const GraspParams& prm, const QualityWeights& w,
+                            bool squeezing) {
+  LeafConstants k;
+  k.cx = f.centroid_px.x, k.cy = f.centroid_px.y;
+  k.alpha_deg = prm.alpha_deg, k.beta_deg = prm.beta_deg, k.gamma_px = prm.gamma_px;
+  k.min_open_px = squeezing ? prm.min_opening_px : std::max(prm.min_opening_px, prm.finger_width_px);
+  k.max_open_px = prm.max_opening_px;
+  k.fw_px = prm.finger_width_px, k.jaw_check = prm.jaw_fit_check, k.squeezing = squeezing;
+  k.alpha_norm = 1.0 / (2.0 * std::max(1e-9, 180.0 - prm.alpha_deg));
+  k.beta_norm = 1.0 / (2.0 * std::max(1e-9, prm.beta_deg));
+  k.gamma_norm = 1.0 / std::max(1e-9, prm.gamma_px);
+  k.inv_sqrt_area = f.inv_sqrt_area, k.inv_gyration = 1.0 / f.gyration_radius_px;
+  k.inv_fw = 1.0 / std::max(1e-9, prm.finger_width_px), k.clearance2_px = 2.0 * prm.clearance_px;
+  k.inv_usable = 1.0 / std::max(1e-9, std::min(prm.max_opening_px, f.major_hi_px - f.major_lo_px));
+  k.major_x = f.major_axis.x, k.major_y = f.major_axis.y, k.major_lo = f.major_lo_px,
+  k.major_hi = f.major_hi_px;
+  k.inv_half = 1.0 / std::max(1e-9, 0.5 * (f.major_hi_px - f.major_lo_px));
+  const bool gripper = w.torque != 0 || w.jaw != 0 || w.range != 0 || w.ends != 0;
+  k.w_alpha = w.alpha, k.w_beta = w.beta, k.w_gamma = w.gamma, k.w_open = w.opening;
+  k.w_torque = gripper ? w.torque : 0, k.w_jaw = gripper ? w.jaw : 0, k.w_range = gripper ? w.range : 0;
+  k.w_ends = gripper ? w.ends : 0;
+  return k;
+}
+
+/// Scores every point pair of ranges ra x rb into st (and global): the vectorized lower
+/// bound first, scorePair for the pairs it does not rule out, Q_gap last.
+void scoreRanges(SearchContext& sc, bool squeezing, const RangeNode& ra, const RangeNode& rb, PairState& st,
+                 Score& global) {
   static constexpr Score kWithoutGap{-1, -1e300};  // no score beats it: scorePair leaves Q_gap out
-  const QualityFrame& f = *ps.ctx.frame;
-  const bool with_gap = ps.ctx.w.gap != 0 && f.gap_index;
+  const RegionPoints& t = sc.pts;
+  const QualityFrame& f = *sc.bound.frame;
+  const bool with_gap = sc.bound.w.gap != 0 && f.gap_index;
+  sc.leaf.squeezing = squeezing;
+  sc.leaf.min_open_px = squeezing ? sc.bound.prm.min_opening_px
+                                  : std::max(sc.bound.prm.min_opening_px, sc.bound.prm.finger_width_px);
+  const int nb = rb.hi - rb.lo;
+  const PointArrays a = t.at(0), b = t.at(rb.lo);
   for (int i = ra.lo; i < ra.hi; ++i) {
-    const auto ui = static_cast<std::size_t>(i);
-    for (int j = rb.lo; j < rb.hi; ++j) {
-      const auto uj = static_cast<std::size_t>(j);
-      const Score lb =
-          scorePair<true>(ps.a.p[ui], ps.b.p[uj], ps.a.n[ui], ps.b.n[uj], ps.a.alpha[ui], ps.b.alpha[uj],
-                          ps.a.fit[ui], ps.b.fit[uj], f, ps.squeezing, ps.ctx.prm, ps.ctx.w, &kWithoutGap);
-      if (!lb.better(st.best)) continue;  // a lower bound of the exact score
-      Score s = scorePair(ps.a.p[ui], ps.b.p[uj], ps.a.n[ui], ps.b.n[uj], ps.a.alpha[ui], ps.b.alpha[uj],
-                          ps.a.fit[ui], ps.b.fit[uj], f, ps.squeezing, ps.ctx.prm, ps.ctx.w, &kWithoutGap);
+    leafLowerBounds(sc.leaf, a, i, b, nb, sc.failed.data(), sc.quality.data());
+    for (int jj = 0; jj < nb; ++jj) {
+      const auto ujj = static_cast<std::size_t>(jj);
+      if (!Score{static_cast<int>(sc.failed[ujj]), sc.quality[ujj]}.better(st.best)) continue;
+      const int j = rb.lo + jj;
+      const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
+      Score s = scorePair(t.p(i), t.p(j), t.n(i), t.n(j), t.alpha[ui], t.alpha[uj], t.fit[ui], t.fit[uj], f,
+                          squeezing, sc.bound.prm, sc.bound.w, &kWithoutGap);
       if (!s.better(st.best)) continue;  // Q_gap >= 0: no better with it
       if (with_gap && s.failed == 0)
-        s.quality += ps.ctx.w.gap * gapFraction(ps.a.p[ui], ps.b.p[uj], *f.gap_index, ps.squeezing);
+        s.quality += sc.bound.w.gap * gapFraction(t.p(i), t.p(j), *f.gap_index, squeezing);
       if (!s.better(st.best)) continue;
       st.best = s, st.i = i, st.j = j;
-      if (global && s.better(*global)) *global = s;
+      if (s.better(global)) global = s;
     }
   }
 }
@@ -121,10 +173,11 @@ struct Item {
 };
 
 /// Branch and bound over the range pairs of one region pair (pair_refinement.hpp).
-void searchPair(const PairSearch& ps, const Score& root_bound, PairState& st, Score& global,
-                std::vector<Item>& stack) {
+void searchPair(SearchContext& sc, int root_a, int root_b, bool squeezing, const Score& root_bound,
+                PairState& st, Score& global, std::vector<Item>& stack) {
+  const RegionPoints& t = sc.pts;
   stack.clear();
-  stack.push_back({0, 0, root_bound});
+  stack.push_back({root_a, root_b, root_bound});
   while (!stack.empty()) {
     const Item it = stack.back();
     stack.pop_back();
@@ -133,11 +186,11 @@ void searchPair(const PairSearch& ps, const Score& root_bound, PairState& st, Sc
       st.prune(it.bound);
       continue;
     }
-    const RangeNode& na = ps.a.nodes[static_cast<std::size_t>(it.a)];
-    const RangeNode& nb = ps.b.nodes[static_cast<std::size_t>(it.b)];
+    const RangeNode& na = t.node(it.a);
+    const RangeNode& nb = t.node(it.b);
     const bool leaf_a = na.child0 < 0, leaf_b = nb.child0 < 0;
     if (leaf_a && leaf_b) {
-      scoreRanges(ps, na, nb, st, &global);
+      scoreRanges(sc, squeezing, na, nb, st, global);
       continue;
     }
     const bool split_a = !leaf_a && (leaf_b || na.hi - na.lo >= nb.hi - nb.lo);
@@ -147,10 +200,9 @@ void searchPair(const PairSearch& ps, const Score& root_bound, PairState& st, Sc
     } else {
       c0.b = nb.child0, c1.b = nb.child1;
     }
-    c0.bound = lowerBound(ps.a.nodes[static_cast<std::size_t>(c0.a)].s,
-                          ps.b.nodes[static_cast<std::size_t>(c0.b)].s, ps.squeezing, ps.ctx);
-    c1.bound = lowerBound(ps.a.nodes[static_cast<std::size_t>(c1.a)].s,
-                          ps.b.nodes[static_cast<std::size_t>(c1.b)].s, ps.squeezing, ps.ctx);
+    const Score& cut = st.best.better(global) ? st.best : global;  // what a child must beat
+    c0.bound = lowerBound(t.node(c0.a).s, t.node(c0.b).s, squeezing, sc.bound, &cut);
+    c1.bound = lowerBound(t.node(c1.a).s, t.node(c1.b).s, squeezing, sc.bound, &cut);
     if (c0.bound.better(c1.bound)) std::swap(c0, c1);
     stack.push_back(c0);  // the worse one, visited second
     stack.push_back(c1);
@@ -158,24 +210,43 @@ void searchPair(const PairSearch& ps, const Score& root_bound, PairState& st, Sc
 }
 
 /// The candidate of a pair: its points at offsets (oa, ob), figures by evaluateMeasures.
-Grasp candidate(const ObjectDescription& obj, const CompatiblePair& pr, const RegionTree& a,
-                const RegionTree& b, int oa, int ob, const GraspParams& prm, const QualityFrame& frame) {
+Grasp candidate(const ObjectDescription& obj, const CompatiblePair& pr, const RegionPoints& t, int oa, int ob,
+                const GraspParams& prm, const QualityFrame& frame) {
   const auto ua = static_cast<std::size_t>(oa), ub = static_cast<std::size_t>(ob);
   Grasp g;
-  g.p1_loc = {a.contour, a.index[ua]};
-  g.p2_loc = {b.contour, b.index[ub]};
+  g.p1_loc = {t.contour[static_cast<std::size_t>(pr.region1)], t.index[ua]};
+  g.p2_loc = {t.contour[static_cast<std::size_t>(pr.region2)], t.index[ub]};
   g.p1_rrp = obj.toRrp(g.p1_loc);
   g.p2_rrp = obj.toRrp(g.p2_loc);
-  g.p1_px = a.p[ua];
-  g.p2_px = b.p[ub];
-  g.n1 = a.n[ua];
-  g.n2 = b.n[ub];
-  g.eval = evaluateMeasures(g.p1_px, g.p2_px, g.n1, g.n2, a.alpha[ua], b.alpha[ub], obj.moments, prm, &frame,
-                            a.fit[ua], b.fit[ub]);
+  g.p1_px = t.p(oa);
+  g.p2_px = t.p(ob);
+  g.n1 = t.n(oa);
+  g.n2 = t.n(ob);
+  g.eval = evaluateMeasures(g.p1_px, g.p2_px, g.n1, g.n2, t.alpha[ua], t.alpha[ub], obj.moments, prm, &frame,
+                            t.fit[ua], t.fit[ub]);
   g.type = g.eval.type;
   g.relative = relativeCoords(obj.moments, g.p1_px, g.p2_px);
   g.region1 = pr.region1;
   g.region2 = pr.region2;
+  return g;
+}
+
+/// The candidate of pair k from its state (pair_refinement.hpp).
+Grasp pairCandidate(const ObjectDescription& obj, const GraspSearchResult& res, const RegionPoints& t,
+                    std::size_t k, const PairState& st, const Score& global, const GraspParams& prm,
+                    const QualityFrame& frame) {
+  const CompatiblePair& pr = res.pairs[k];
+  auto centre = [&](int r) { return t.centre[static_cast<std::size_t>(r)]; };
+  const int oa = st.i >= 0 ? st.i : centre(pr.region1), ob = st.i >= 0 ? st.j : centre(pr.region2);
+  Grasp g = candidate(obj, pr, t, oa, ob, prm, frame);
+  PairRefinement& note = g.refinement;
+  note.pruned = st.any_pruned && (st.i < 0 || st.pruned.better(st.best));
+  if (note.pruned) {
+    note.bound_failed = st.pruned.failed;
+    note.bound_quality = st.pruned.quality;
+    note.best_failed = global.failed;
+    note.best_quality = global.quality;
+  }
   return g;
 }
 
@@ -184,22 +255,25 @@ Grasp candidate(const ObjectDescription& obj, const CompatiblePair& pr, const Re
 std::vector<Grasp> refinePairs(const ObjectDescription& obj, const GraspSearchResult& res,
                                const std::vector<ContourMeasuresView>& contours, const GraspParams& prm) {
   const QualityFrame frame = qualityFrame(obj);
-  const BoundContext ctx{&frame, prm, prm.weights()};
-  std::vector<RegionTree> trees;
-  trees.reserve(res.regions.size());
-  for (const GraspRegion& r : res.regions)
-    trees.push_back(regionTree(r, contours[static_cast<std::size_t>(r.contour)]));
+  const RegionPoints pts = regionPoints(res.regions, contours);
+  SearchContext sc{pts, BoundContext{&frame, prm, prm.weights()}, {}, {}, {}};
+  sc.bound.prepare();
+  sc.leaf = leafConstants(frame, prm, sc.bound.w, true);
+  int most = 0;
+  for (const GraspRegion& r : res.regions) most = std::max(most, r.count);
+  sc.failed.resize(static_cast<std::size_t>(most));
+  sc.quality.resize(static_cast<std::size_t>(most));
   const std::size_t np = res.pairs.size();
-  auto search = [&](std::size_t k) {
-    const CompatiblePair& pr = res.pairs[k];
-    return PairSearch{trees[static_cast<std::size_t>(pr.region1)],
-                      trees[static_cast<std::size_t>(pr.region2)], pr.type == GraspType::Squeezing, ctx};
+  auto roots = [&](std::size_t k) {
+    return std::pair{pts.root[static_cast<std::size_t>(res.pairs[k].region1)],
+                     pts.root[static_cast<std::size_t>(res.pairs[k].region2)]};
   };
   std::vector<Score> root(np);
   for (std::size_t k = 0; k < np; ++k) {
-    const PairSearch ps = search(k);
-    if (!ps.a.nodes.empty() && !ps.b.nodes.empty())
-      root[k] = lowerBound(ps.a.nodes.front().s, ps.b.nodes.front().s, ps.squeezing, ctx);
+    const auto [ra, rb] = roots(k);
+    if (ra >= 0 && rb >= 0)
+      root[k] =
+          lowerBound(pts.node(ra).s, pts.node(rb).s, res.pairs[k].type == GraspType::Squeezing, sc.bound);
   }
   std::vector<std::size_t> order(np);
   std::iota(order.begin(), order.end(), std::size_t{0});
@@ -209,38 +283,19 @@ std::vector<Grasp> refinePairs(const ObjectDescription& obj, const GraspSearchRe
   Score global;
   std::vector<Item> stack;
   for (std::size_t k : order) {
-    const PairSearch ps = search(k);
-    if (ps.a.nodes.empty() || ps.b.nodes.empty()) continue;
+    const auto [ra, rb] = roots(k);
+    if (ra < 0 || rb < 0) continue;
+    const bool squeezing = res.pairs[k].type == GraspType::Squeezing;
     if (prm.exhaustive_refinement)
-      scoreRanges(ps, ps.a.nodes.front(), ps.b.nodes.front(), states[k], &global);
+      scoreRanges(sc, squeezing, pts.node(ra), pts.node(rb), states[k], global);
     else
-      searchPair(ps, root[k], states[k], global, stack);
+      searchPair(sc, ra, rb, squeezing, root[k], states[k], global, stack);
   }
   std::vector<Grasp> out;
   out.reserve(np);
   for (std::size_t k = 0; k < np; ++k) {
-    const CompatiblePair& pr = res.pairs[k];
-    const RegionTree &a = trees[static_cast<std::size_t>(pr.region1)],
-                     &b = trees[static_cast<std::size_t>(pr.region2)];
-    const PairState& st = states[k];
-    const GraspRegion &ra = res.regions[static_cast<std::size_t>(pr.region1)],
-                      &rb = res.regions[static_cast<std::size_t>(pr.region2)];
-    if (a.nodes.empty() || b.nodes.empty()) continue;
-    auto centre = [&](const GraspRegion& r) {
-      return wrapIndex(r.center - r.first,
-                       static_cast<int>(contours[static_cast<std::size_t>(r.contour)].points->size()));
-    };
-    const int oa = st.i >= 0 ? st.i : centre(ra), ob = st.i >= 0 ? st.j : centre(rb);
-    Grasp g = candidate(obj, pr, a, b, oa, ob, prm, frame);
-    PairRefinement& note = g.refinement;
-    note.pruned = st.any_pruned && (st.i < 0 || st.pruned.better(st.best));
-    if (note.pruned) {
-      note.bound_failed = st.pruned.failed;
-      note.bound_quality = st.pruned.quality;
-      note.best_failed = global.failed;
-      note.best_quality = global.quality;
-    }
-    out.push_back(std::move(g));
+    const auto [ra, rb] = roots(k);
+    if (ra >= 0 && rb >= 0) out.push_back(pairCandidate(obj, res, pts, k, states[k], global, prm, frame));
   }
   return out;
 }
