@@ -74,7 +74,9 @@ nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& 
                           bool details, std::size_t max_grasps) {
   using nlohmann::json;
   json j;
-  j["image"] = {{"width", per.image_size.width}, {"height", per.image_size.height}};
+  j["image"] = {{"width", per.image_size.width},
+                {"height", per.image_size.height},
+                {"working_scale", per.working_scale}};
   j["threshold"] = {{"value", per.binarization.threshold},
                     {"method", per.binarization.method},
                     {"bimodal", per.binarization.bimodal}};

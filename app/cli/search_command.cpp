@@ -15,6 +15,7 @@
 #include "common/image_file.hpp"
 #include "common/opencv_io.hpp"
 #include "evaluation/batch_search.hpp"
+#include "grasp/full_resolution.hpp"
 #include "grasp/grasp_drawing.hpp"
 #include "grasp/grasp_search.hpp"
 #include "grasp_json.hpp"
@@ -165,6 +166,8 @@ int runSearch(const SearchOptions& opt) {
       search = GraspSearch(gp).search(*obj);
       rankByRobustSuccess(search, *obj, gp, ExecutionParams::fromParameters(set),
                           RobustRankingParams::fromParameters(set));
+      const FullResolutionRefinement fr = refineAtFullResolution(image, per, pp, gp, search);
+      if (!fr.message.empty()) search.message += "; " + fr.message;
     } else {
       search = GraspSearchResult{};
       search.status = GraspSearchStatus::NoObject;

@@ -71,13 +71,17 @@ void WorkbenchStatusBar::showFrame(const FramePtr& f) {
           .arg(f->reprocessed ? tr(" · re-run") : QString()) +
       (playback->currentFrameStale() ? tr(" · earlier parameters (F5 re-runs)") : QString()));
   const StageTimings& t = f->timings;
-  timing_label_->setText(tr("source %1 · perception %2 + %3 · grasp %4 · control %5 · total %6 ms")
-                             .arg(t.source_ms, 0, 'f', 1)
-                             .arg(t.perception_left_ms, 0, 'f', 1)
-                             .arg(t.perception_right_ms, 0, 'f', 1)
-                             .arg(t.tracking_ms, 0, 'f', 1)
-                             .arg(t.control_ms, 0, 'f', 1)
-                             .arg(t.total_ms, 0, 'f', 1));
+  timing_label_->setText(
+      tr("source %1 · perception %2 + %3 · grasp %4 · control %5 · total %6 ms")
+          .arg(t.source_ms, 0, 'f', 1)
+          .arg(t.perception_left_ms, 0, 'f', 1)
+          .arg(t.perception_right_ms, 0, 'f', 1)
+          .arg(t.tracking_ms, 0, 'f', 1)
+          .arg(t.control_ms, 0, 'f', 1)
+          .arg(t.total_ms, 0, 'f', 1) +
+      (f->left_perception.working_scale < 1
+           ? tr(" · perceived at scale %1").arg(f->left_perception.working_scale, 0, 'f', 3)
+           : QString()));
   const ImageGrasp& g = f->grasp[0];
   QString track = g.status.empty() ? tr("no grasp") : QString::fromStdString(g.status);
   if (f->control_ran) track += QStringLiteral(" · ") + QString::fromStdString(f->control.reason_text);

@@ -7,6 +7,7 @@
 
 #include "common/error.hpp"
 #include "common/image_file.hpp"
+#include "grasp/full_resolution.hpp"
 #include "grasp/grasp_search.hpp"
 #include "sources/image_sources.hpp"
 
@@ -43,6 +44,9 @@ void searchOne(const std::string& file, const BatchSearchOptions& o, BatchSearch
   if (const ObjectDescription* obj = r.perception.selectedObject()) {
     r.search = GraspSearch(o.grasp).search(*obj);
     rankByRobustSuccess(r.search, *obj, o.grasp, o.execution, o.ranking);
+    const FullResolutionRefinement fr =
+        refineAtFullResolution(image, r.perception, o.perception, o.grasp, r.search);
+    if (!fr.message.empty()) r.search.message += "; " + fr.message;
   } else {
     r.search.status = GraspSearchStatus::NoObject;
     r.search.message = r.perception.message;

@@ -9,6 +9,7 @@
 #include "common/param_table.hpp"
 #include "perception/many_coloured.hpp"
 #include "perception/object_mask.hpp"
+#include "perception/working_resolution.hpp"
 
 namespace gw {
 
@@ -141,6 +142,10 @@ std::vector<ParamField<PerceptionParams>> thesisFields() {
                 "Reference point u for closest/farthest selection (negative = image centre)"),
       reference("reference_v_px", &cv::Point2d::y,
                 "Reference point v for closest/farthest selection (negative = image centre)"),
+      F::real(
+          "working_resolution_mp", &PerceptionParams::working_resolution_mp, 0.0, 1000.0, "MP",
+          "Larger images are perceived reduced to about this many megapixels, contours and grasps mapped "
+          "back to full-resolution pixels and the grasp points refined there (0 = always full resolution)"),
   };
 }
 
@@ -242,7 +247,32 @@ void addWalls(const cv::Mat& image, const PerceptionParams& params, PerceptionRe
 
 }  // namespace
 
+namespace {
+
+/// perceiveInto on the image reduced by s (working_resolution.hpp), mapped back.
+void perceiveReduced(const cv::Mat& image, const PerceptionParams& params, double s, PerceptionResult& r) {
+  cv::Mat reduced;  // fresh: an 8-bit gray result keeps it as its gray image
+  cv::resize(image, reduced, cv::Size(), s, s, cv::INTER_AREA);
+  PerceptionParams wp = workingParams(params, s);
+  wp.working_resolution_mp = 0;
+  perceiveInto(reduced, wp, r);
+  for (ObjectDescription& o : r.objects) mapToFullResolution(o, s, image.size());
+  r.reference_px = fullFromWorking(r.reference_px, s);
+  r.image_size = image.size();
+  r.working_scale = s;
+  char buf[120];
+  std::snprintf(buf, sizeof buf, "; perceived at %dx%d (working scale %.4f)", reduced.cols, reduced.rows, s);
+  r.message += buf;
+}
+
+}  // namespace
+
 void perceiveInto(const cv::Mat& image, const PerceptionParams& params, PerceptionResult& r) {
+  if (const double s = workingScale(image.size(), params.working_resolution_mp); s < 1) {
+    perceiveReduced(image, params, s, r);
+    return;
+  }
+  r.working_scale = 1.0;
   r.image_size = image.empty() ? cv::Size() : image.size();
   r.region = PerceptionRegionUse{};
   r.objects.clear();

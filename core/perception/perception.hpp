@@ -37,6 +37,9 @@ struct PerceptionParams {
   /// Reference point of Closest/Farthest selection, px; a negative coordinate
   /// means the image centre ((width-1)/2, (height-1)/2).
   cv::Point2d reference_px{-1.0, -1.0};
+  /// Larger images are perceived reduced to about this many megapixels, the results mapped
+  /// back to full-resolution pixels (working_resolution.hpp); 0 = always full resolution.
+  double working_resolution_mp = 1.0;
 
   /// The field table (common/param_table.hpp) behind specs(), fromParameters() and toParameters().
   static const ParamTable<PerceptionParams>& table();
@@ -74,6 +77,10 @@ struct PerceptionResult {
   /// Whole image or tracking window (window_perception.hpp). In a window frame the mask, gray
   /// image and histogram cover region.window_px; contours, boxes and moments are image pixels.
   PerceptionRegionUse region;
+  /// Working resolution / full resolution (working_resolution.hpp): 1 = perceived at full
+  /// resolution; < 1: the mask, gray image and histogram are of the reduced image, the
+  /// contours, moments, boxes and reference point in full-resolution pixels.
+  double working_scale = 1.0;
 
   const ObjectDescription* selectedObject() const {
     return selected >= 0 && selected < static_cast<int>(objects.size())

@@ -3,6 +3,10 @@
 // threshold + findContours alone on the same image. The aim: within 3x.
 //
 //   ./gw_bench_grasp_search            (prints the median of 9 repetitions each)
+// BM_Photo*: a 6000 x 4000 colour photo (bench_images.hpp): OpenCV's gray conversion,
+// threshold and findContours on the full image against perception at the default working
+// resolution (about 1 MP) + search + the grasp points' refinement on the full image
+// (GW_BENCH_WRITE_PHOTO=out.png writes it, for grasp-cli search).
 // BM_Silhouette*: the same on an MPEG-7 silhouette at 640x480 (bench_images.hpp), the
 // image grasp-cli search --repeat is timed on (GW_BENCH_WRITE_SILHOUETTE=out.png writes it).
 #include <benchmark/benchmark.h>
@@ -12,6 +16,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "grasp/full_resolution.hpp"
 #include "grasp/grasp_search.hpp"
 #include "perception/perception.hpp"
 
@@ -136,6 +141,43 @@ void BM_SilhouettePerceptionAndSearch(benchmark::State& st) {
   st.counters["stable"] = r.selected >= 0;
 }
 
+void BM_PhotoThresholdFindContours(benchmark::State& st) {
+  const OpenCvThreads threads(st);
+  const cv::Mat3b& img = gw::bench::photoImage();
+  cv::Mat1b gray, bin;
+  std::vector<std::vector<cv::Point>> contours;
+  std::vector<cv::Vec4i> hierarchy;
+  for (auto _ : st) {
+    cv::cvtColor(img, gray, cv::COLOR_BGR2GRAY);
+    cv::threshold(gray, bin, 110, 255, cv::THRESH_BINARY_INV);
+    cv::findContours(bin, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+    benchmark::DoNotOptimize(contours.data());
+  }
+  std::size_t most = 0;
+  for (const auto& c : contours) most = std::max(most, c.size());
+  st.counters["contour_points"] = static_cast<double>(most);
+}
+
+void BM_PhotoPerceptionAndSearch(benchmark::State& st) {
+  const OpenCvThreads threads(st);
+  const cv::Mat3b& img = gw::bench::photoImage();
+  const gw::PerceptionParams pp;
+  const gw::GraspParams gp;
+  gw::GraspSearchResult r;
+  double scale = 0;
+  for (auto _ : st) {
+    const gw::PerceptionResult per = gw::perceive(img, pp);
+    scale = per.working_scale;
+    if (per.selectedObject()) {
+      r = gw::searchSelected(per, gp);
+      gw::refineAtFullResolution(img, per, pp, gp, r);
+    }
+    benchmark::DoNotOptimize(r.grasps.data());
+  }
+  st.counters["working_scale"] = scale;
+  st.counters["stable"] = r.selected >= 0;
+}
+
 }  // namespace
 
 // Arg: OpenCV threads (-1 = OpenCV's default pool, 1 = the calling thread only).
@@ -167,5 +209,15 @@ BENCHMARK(BM_SilhouettePerceptionAndSearch)
     ->Arg(1)
     ->Unit(benchmark::kMicrosecond)
     ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_PhotoThresholdFindContours)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_PhotoPerceptionAndSearch)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 BENCHMARK_MAIN();

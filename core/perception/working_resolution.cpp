@@ -1,0 +1,50 @@
+#include "perception/working_resolution.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "perception/perception.hpp"
+
+namespace gw {
+
+double workingScale(cv::Size image, double working_mp) {
+  const double area = static_cast<double>(image.width) * image.height;
+  if (!(working_mp > 0) || area <= 0 || area <= working_mp * 1e6) return 1.0;
+  return 1.0 / std::ceil(std::sqrt(area / (working_mp * 1e6)) - 1e-9);
+}
+
+PerceptionParams workingParams(const PerceptionParams& full, double s) {
+  PerceptionParams p = full;
+  if (s >= 1) return p;
+  const double s2 = s * s;
+  p.extraction.min_object_area_px2 *= s2;
+  p.extraction.min_hole_area_px2 *= s2;
+  p.segmentation.auto_grabcut_max_px2 *= s2;
+  p.segmentation.border_model.blur_sigma_px *= s;
+  p.segmentation.border_model.morph_radius_px =
+      static_cast<int>(std::lround(p.segmentation.border_model.morph_radius_px * s));
+  p.walls.max_offset_px = std::max(6.0, p.walls.max_offset_px * s);
+  if (p.reference_px.x >= 0) p.reference_px.x = workingFromFull({p.reference_px.x, 0}, s).x;
+  if (p.reference_px.y >= 0) p.reference_px.y = workingFromFull({0, p.reference_px.y}, s).y;
+  return p;
+}
+
+void mapToFullResolution(ObjectDescription& obj, double s, cv::Size full_image) {
+  if (s >= 1) return;
+  for (Contour& c : obj.contours)
+    for (cv::Point2d& p : c.points) p = fullFromWorking(p, s);
+  ShapeMoments& m = obj.moments;
+  const double f2 = 1.0 / (s * s), f4 = f2 * f2;
+  m.area_px2 *= f2;
+  m.centroid_px = fullFromWorking(m.centroid_px, s);
+  m.mu20 *= f4, m.mu11 *= f4, m.mu02 *= f4;
+  m.inertia_min *= f4, m.inertia_max *= f4;
+  const cv::Rect& b = obj.bounding_box;
+  const int x0 = std::max(0, static_cast<int>(std::floor(b.x / s))),
+            y0 = std::max(0, static_cast<int>(std::floor(b.y / s)));
+  const int x1 = std::min(full_image.width, static_cast<int>(std::ceil((b.x + b.width) / s))),
+            y1 = std::min(full_image.height, static_cast<int>(std::ceil((b.y + b.height) / s)));
+  obj.bounding_box = cv::Rect(x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
+}
+
+}  // namespace gw
