@@ -9,8 +9,9 @@ namespace gw {
 
 double workingScale(cv::Size image, double working_mp) {
   const double area = static_cast<double>(image.width) * image.height;
-  if (!(working_mp > 0) || area <= 0 || area <= working_mp * 1e6) return 1.0;
-  return 1.0 / std::ceil(std::sqrt(area / (working_mp * 1e6)) - 1e-9);
+  if (!(working_mp > 0) || area <= 0) return 1.0;
+  const double n = std::round(std::sqrt(area / (working_mp * 1e6)));
+  return n >= 2 ? 1.0 / n : 1.0;
 }
 
 PerceptionParams workingParams(const PerceptionParams& full, double s) {

@@ -1,10 +1,10 @@
 #pragma once
-// Perception of a large image (a phone's 6000 x 4000 photo) at a working resolution: an
-// image of more than working_resolution_mp megapixels is reduced (cv::INTER_AREA, pixel
-// blocks averaged) by the integer factor n = ceil(sqrt(w h / (working_resolution_mp 1e6))),
-// s = 1 / n (an integer factor takes OpenCV's fast block average; the working image has at
-// most working_resolution_mp megapixels), perceived there, and every contour, moment and box is mapped back
-// to the full image's pixels,
+// Perception of a large image (a phone's 6000 x 4000 photo) at a working resolution: the
+// image is reduced (cv::INTER_AREA, pixel blocks averaged) by the integer factor
+// n = round(sqrt(w h / (working_resolution_mp 1e6))) when n >= 2, s = 1 / n (an integer
+// factor takes OpenCV's fast block average; images up to 2.25 working_resolution_mp
+// megapixels, a 1024 x 1024 view at the default, stay at full resolution), perceived there, and every
+// contour, moment and box is mapped back to the full image's pixels,
 //   p_full = (p_work + 1/2) / s - 1/2          (pixel centres; the areas' 1/s^2, the central
 //                                               moments' 1/s^4, the axis angle unchanged).
 // The parameters in pixels are read in full-resolution pixels and converted to working
@@ -21,8 +21,8 @@ namespace gw {
 
 struct PerceptionParams;
 
-/// s = 1 / ceil(sqrt(width height / (working_mp 1e6))) when the image has more than
-/// working_mp megapixels; 1 when working_mp <= 0 (off), for smaller images and an empty one.
+/// s = 1 / n, n = round(sqrt(width height / (working_mp 1e6))), when n >= 2; 1 otherwise,
+/// when working_mp <= 0 (off) and for an empty image.
 double workingScale(cv::Size image, double working_mp);
 
 /// The parameters to perceive the reduced image with (see above).

@@ -62,7 +62,7 @@ TEST_P(Shapes, RefinedGraspMatchesTheFullResolutionRun) {
   EXPECT_EQ(per_full.working_scale, 1.0);
   const GraspSearchResult res_full = searchSelected(per_full, gp);
   const PerceptionResult per_work = perceive(img, work);
-  EXPECT_EQ(per_work.working_scale, 0.25);  // 1 / ceil(sqrt(3.84 / 0.25))
+  EXPECT_EQ(per_work.working_scale, 0.25);  // 1 / round(sqrt(3.84 / 0.25))
   EXPECT_EQ(per_work.image_size, img.size());
   GraspSearchResult res_work = searchSelected(per_work, gp);
   ASSERT_NE(res_full.selectedGrasp(), nullptr) << res_full.message;
@@ -95,9 +95,10 @@ INSTANTIATE_TEST_SUITE_P(Synthetic, Shapes, ::testing::Values(0, 1, 2, 3));
 TEST(WorkingResolution, ScaleFollowsTheParameter) {
   EXPECT_EQ(workingScale({640, 480}, 1.0), 1.0);
   EXPECT_EQ(workingScale({6000, 4000}, 0.0), 1.0);
-  EXPECT_EQ(workingScale({6000, 4000}, 1.0), 0.2);  // 1 / ceil(4.90): 1200 x 800
+  EXPECT_EQ(workingScale({6000, 4000}, 1.0), 0.2);  // 1 / round(4.90): 1200 x 800
   EXPECT_EQ(workingScale({2000, 2000}, 1.0), 0.5);
-  EXPECT_EQ(workingScale({1000, 1000}, 1.0), 1.0);
+  EXPECT_EQ(workingScale({1024, 1024}, 1.0), 1.0);  // round(1.02) = 1: a Jacquard view stays
+  EXPECT_EQ(workingScale({1400, 1400}, 1.0), 1.0);  // round(1.4) = 1
   EXPECT_EQ(workingScale({}, 1.0), 1.0);
 }
 
