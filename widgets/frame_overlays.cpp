@@ -248,10 +248,12 @@ std::vector<OverlayLayer> buildOverlays(const FrameResult& f, const OverlayOptio
     out.push_back(OverlayLayer{QString::fromLatin1(id), QString(), {}});
     return &out.back();
   };
-  // Perception: border model (background, distance), mask, walls, contours, m-sampled points, centroid and
-  // inertia axes.
-  if (OverlayLayer* L = layer("background")) addBackgroundShapes(*L, per);
+  // Perception: floor model (floor, distance, shadow, object), mask, walls, contours, m-sampled points,
+  // centroid and inertia axes.
+  if (OverlayLayer* L = layer("floor")) addFloorShapes(*L, per);
   if (OverlayLayer* L = layer("distance")) addDistanceShapes(*L, per);
+  if (OverlayLayer* L = layer("shadow")) addShadowShapes(*L, per);
+  if (OverlayLayer* L = layer("object")) addObjectLabelShapes(*L, per);
   if (OverlayLayer* L = layer("mask")) addMaskShapes(*L, per);
   if (OverlayLayer* L = layer("walls")) addWallShapes(*L, per);
   for (bool external : {true, false})

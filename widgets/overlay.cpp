@@ -4,8 +4,10 @@ namespace gw::widgets {
 
 const std::vector<LayerInfo>& standardLayers() {
   static const std::vector<LayerInfo> layers = {
-      {"background", "Border model: background surface", false},
-      {"distance", "Border model: distance image (D / threshold)", false},
+      {"floor", "Floor model: the floor's colour with its illumination gradient", false},
+      {"distance", "Floor model: distance from floor or shadow (D / t)", false},
+      {"shadow", "Shadow model: shadow on the floor", false},
+      {"object", "Graph cut: object labels (not floor, not shadow)", false},
       {"mask", "Binarized mask", false},
       {"walls", "Object walls: top face, base points", true},
       {"contours_external", "Contours (external)", true},
@@ -32,9 +34,12 @@ const std::vector<LayerInfo>& standardLayers() {
 }
 
 const std::vector<LegacyLayerId>& legacyLayerIds() {
-  // Session files of earlier builds: "target" and "tracking" were placeholders.
-  static const std::vector<LegacyLayerId> ids = {
-      {"target", "target_grasp"}, {"target", "target_box"}, {"tracking", "tracking_window"}};
+  // Session files of earlier builds: "target" and "tracking" were placeholders; "background" was
+  // the border model's surface, now the floor model's.
+  static const std::vector<LegacyLayerId> ids = {{"target", "target_grasp"},
+                                                 {"target", "target_box"},
+                                                 {"tracking", "tracking_window"},
+                                                 {"background", "floor"}};
   return ids;
 }
 

@@ -28,15 +28,15 @@ QRgb distanceColour(double ratio) {
   return qPremultiply(qRgba(255, static_cast<int>(255 * (1 - b)), 0, 170));
 }
 
-void addBackgroundShapes(OverlayLayer& layer, const PerceptionResult& per) {
-  const BorderModelResult& bm = per.segmentation.border_model;
-  if (bm.background.empty()) return;
+void addFloorShapes(OverlayLayer& layer, const PerceptionResult& per) {
+  const FloorModel& m = per.segmentation.floor.model;
+  if (m.floor_lab.empty()) return;
   cv::Mat3f bgr;
-  if (bm.colour) {
-    cv::cvtColor(bm.background, bgr, cv::COLOR_Lab2BGR);  // float L*a*b* -> BGR in [0, 1]
+  if (m.colour) {
+    cv::cvtColor(m.floor_lab, bgr, cv::COLOR_Lab2BGR);  // float L*a*b* -> BGR in [0, 1]
   } else {
     cv::Mat1f l;
-    cv::extractChannel(bm.background, l, 0);
+    cv::extractChannel(m.floor_lab, l, 0);
     cv::merge(std::vector<cv::Mat>{l, l, l}, bgr);
     bgr /= 100.0;
   }
@@ -53,22 +53,51 @@ void addBackgroundShapes(OverlayLayer& layer, const PerceptionResult& per) {
 }
 
 void addDistanceShapes(OverlayLayer& layer, const PerceptionResult& per) {
-  const BorderModelResult& bm = per.segmentation.border_model;
-  if (bm.distance.empty() || bm.threshold_sigma <= 0) return;
-  QImage img(bm.distance.cols, bm.distance.rows, QImage::Format_ARGB32_Premultiplied);
-  const double inv_t = 1.0 / bm.threshold_sigma;
-  for (int r = 0; r < bm.distance.rows; ++r) {
-    const float* d = bm.distance.ptr<float>(r);
+  const FloorSegmentationResult& fs = per.segmentation.floor;
+  const cv::Mat1f& d = fs.model.distance;
+  if (d.empty() || fs.threshold_sigma <= 0) return;
+  QImage img(d.cols, d.rows, QImage::Format_ARGB32_Premultiplied);
+  const double inv_t = 1.0 / fs.threshold_sigma;
+  for (int r = 0; r < d.rows; ++r) {
+    const float* row = d.ptr<float>(r);
     auto* out = reinterpret_cast<QRgb*>(img.scanLine(r));
-    for (int c = 0; c < bm.distance.cols; ++c) out[c] = distanceColour(d[c] * inv_t);
+    for (int c = 0; c < d.cols; ++c) out[c] = distanceColour(row[c] * inv_t);
   }
   layer.shapes.push_back(imageShape(std::move(img)));
   OverlayShape t = makeShape(OverlayShape::Kind::Text, Qt::white);
   t.points = {QPointF(4, 14)};
   t.fill = QColor(0, 0, 0, 150);
-  t.text = QStringLiteral("distance D / t (t = %1 sigma): cyan < t, yellow t, red >= 3 t")
-               .arg(bm.threshold_sigma, 0, 'f', 1);
+  t.text =
+      QStringLiteral("distance from floor or shadow D / t (t = %1 sigma): cyan < t, yellow t, red >= 3 t")
+          .arg(fs.threshold_sigma, 0, 'f', 1);
   layer.shapes.push_back(std::move(t));
+}
+
+namespace {
+
+/// A tint image: `colour` where `on` is set (and `off`, when given, is not), transparent elsewhere.
+QImage tintImage(const cv::Mat1b& on, const cv::Mat1b& off, QRgb colour) {
+  QImage img(on.cols, on.rows, QImage::Format_ARGB32_Premultiplied);
+  const QRgb c = qPremultiply(colour);
+  for (int r = 0; r < on.rows; ++r) {
+    auto* out = reinterpret_cast<QRgb*>(img.scanLine(r));
+    for (int u = 0; u < on.cols; ++u) out[u] = on(r, u) && (off.empty() || !off(r, u)) ? c : 0u;
+  }
+  return img;
+}
+
+}  // namespace
+
+void addShadowShapes(OverlayLayer& layer, const PerceptionResult& per) {
+  const FloorSegmentationResult& fs = per.segmentation.floor;
+  if (fs.model.shadow.empty()) return;
+  layer.shapes.push_back(imageShape(tintImage(fs.model.shadow, fs.mask, qRgba(40, 90, 255, 150))));
+}
+
+void addObjectLabelShapes(OverlayLayer& layer, const PerceptionResult& per) {
+  const FloorSegmentationResult& fs = per.segmentation.floor;
+  if (fs.mask.empty()) return;
+  layer.shapes.push_back(imageShape(tintImage(fs.mask, cv::Mat1b(), qRgba(255, 140, 0, 140))));
 }
 
 void addWallShapes(OverlayLayer& layer, const PerceptionResult& per) {

@@ -16,6 +16,8 @@
 #include "common/opencv_io.hpp"
 #include "evaluation/evaluation_drawing.hpp"
 #include "evaluation/grasp_evaluation.hpp"
+#include "evaluation/leave_one_object_out.hpp"
+#include "grasp/gripper_profile.hpp"
 #include "grasp_json.hpp"
 #include "options.hpp"
 #include "result_json.hpp"
@@ -69,6 +71,61 @@ void writeFailures(const std::string& dir, const std::vector<DatasetView>& views
   }
 }
 
+struct EvalCliOptions {
+  std::vector<std::string> dataset;
+  std::string format = "jacquard", input = "rgb", predictor = "workbench", json, csv, failures, preset;
+  std::string gripper, grid;
+  long top_k = 5, jobs = 0;
+  bool quiet = false, leave_one_object_out = false;
+  std::unique_ptr<ParameterOptions> params;
+};
+
+void progressBar(int done, int total);
+
+void writeLeaveOneObjectOut(const EvalCliOptions& o, const LeaveOneObjectOutResult& r) {
+  const auto choice = [&r](int g) {
+    return g >= 0 ? r.points[static_cast<std::size_t>(g)] : std::string("-");
+  };
+  if (o.json != "-") {
+    std::printf("%-64s %8s %6s %6s\n", "grid point (every view)", "seg_iou", "top1", "topk");
+    for (std::size_t g = 0; g < r.points.size(); ++g)
+      std::printf("%-64.64s %8.3f %5.0f%% %5.0f%%\n", r.points[g].c_str(), r.point_scores[g].iou,
+                  100 * r.point_scores[g].top1, 100 * r.point_scores[g].topk);
+    std::printf("%-34s %5s %8s %8s %7s %7s  %s\n", "object (held out)", "views", "iou_out", "iou_all",
+                "top1_out", "top1_all", "chosen on the other objects");
+    for (const LeaveOneObjectOutRow& x : r.rows)
+      std::printf("%-34.34s %5d %8.3f %8.3f %7.0f%% %7.0f%%  %s\n", x.object.c_str(), x.held_out.views,
+                  x.held_out.iou, x.all_in.iou, 100 * x.held_out.top1, 100 * x.all_in.top1,
+                  choice(x.held_out_choice).c_str());
+    std::printf(
+        "summary: held out IoU %.3f, top-1 %.0f%%, top-%ld %.0f%%; all in (%s) IoU %.3f, top-1 %.0f%%, "
+        "top-%ld %.0f%%\n",
+        r.held_out.iou, 100 * r.held_out.top1, o.top_k, 100 * r.held_out.topk,
+        r.rows.empty() ? "-" : choice(r.rows.front().all_in_choice).c_str(), r.all_in.iou,
+        100 * r.all_in.top1, o.top_k, 100 * r.all_in.topk);
+  }
+  if (o.json.empty()) return;
+  const auto score = [](const ObjectScore& s) {
+    return nlohmann::json{
+        {"views", s.views}, {"segmentation_iou", s.iou}, {"top1", s.top1}, {"topk", s.topk}};
+  };
+  nlohmann::json points = nlohmann::json::array();
+  for (std::size_t g = 0; g < r.points.size(); ++g)
+    points.push_back({{"point", r.points[g]}, {"score", score(r.point_scores[g])}});
+  nlohmann::json j = {{"dataset", o.dataset[0]},
+                      {"grid", points},
+                      {"held_out", score(r.held_out)},
+                      {"all_in", score(r.all_in)},
+                      {"objects", nlohmann::json::array()}};
+  for (const LeaveOneObjectOutRow& x : r.rows)
+    j["objects"].push_back({{"object", x.object},
+                            {"held_out_choice", choice(x.held_out_choice)},
+                            {"all_in_choice", choice(x.all_in_choice)},
+                            {"held_out", score(x.held_out)},
+                            {"all_in", score(x.all_in)}});
+  writeOutput(o.json, j.dump(2) + "\n");
+}
+
 void progressBar(int done, int total) {
   const int width = 30, filled = total > 0 ? done * width / total : width;
   std::fprintf(stderr, "\r[%s%s] %d/%d", std::string(static_cast<std::size_t>(filled), '#').c_str(),
@@ -76,17 +133,21 @@ void progressBar(int done, int total) {
   if (done == total) std::fprintf(stderr, "\n");
 }
 
-struct EvalCliOptions {
-  std::vector<std::string> dataset;
-  std::string format = "jacquard", input = "rgb", predictor = "workbench", json, csv, failures, preset;
-  long top_k = 5, jobs = 0;
-  bool quiet = false;
-  std::unique_ptr<ParameterOptions> params;
-};
-
-EvaluationOptions evalOptions(const EvalCliOptions& o, ParameterSet& set) {
+/// The command line's parameters: --param, --preset, then the gripper profile (px) of --gripper.
+void applyCommandLine(const EvalCliOptions& o, ParameterSet& set) {
   o.params->apply(set);
   if (!o.preset.empty()) set.setFromText("quality_preset", o.preset);
+  if (o.gripper.empty()) return;
+  const GripperProfile profile = loadGripperProfile(o.gripper);
+  if (profile.unit != LengthUnit::Px)
+    throw InputError(o.gripper, "eval scores images: the gripper profile must be in px (unit \"px\")");
+  GraspParams gp = GraspParams::fromParameters(set);
+  applyGripper(profile, gp);
+  gp.toParameters(set);
+}
+
+/// The evaluation options of a parameter set (every option but the parameters from `o`).
+EvaluationOptions optionsOf(const EvalCliOptions& o, const ParameterSet& set) {
   EvaluationOptions eo;
   eo.predictor.perception = PerceptionParams::fromParameters(set);
   eo.predictor.grasp = GraspParams::fromParameters(set);
@@ -97,6 +158,11 @@ EvaluationOptions evalOptions(const EvalCliOptions& o, ParameterSet& set) {
   if (o.top_k < 1) throw UsageError("--top-k expects an integer >= 1");
   eo.top_k = static_cast<int>(o.top_k);
   return eo;
+}
+
+EvaluationOptions evalOptions(const EvalCliOptions& o, ParameterSet& set) {
+  applyCommandLine(o, set);
+  return optionsOf(o, set);
 }
 
 void writeReports(const EvalCliOptions& o, const ParameterSet& set, const EvaluationOptions& eo,
@@ -135,6 +201,18 @@ int runEval(const EvalCliOptions& o) {
   if (jobs > 256) throw UsageError("--jobs expects an integer in [1, 256]");
   const std::vector<DatasetView> views = listJacquardViews(o.dataset[0]);
   const bool bar = ::isatty(2) && !o.quiet;
+  if (o.leave_one_object_out) {
+    const std::vector<GridAxis> axes = o.grid.empty() ? defaultGrid() : parseGrid(o.grid);
+    ParameterSet probe = set;  // a bad name or value fails now, before any view is evaluated
+    for (const GridAxis& a : axes)
+      for (const std::string& v : a.values) probe.setFromText(a.name, v);
+    const auto at = [&o](const ParameterSet& s) { return optionsOf(o, s); };
+    const LeaveOneObjectOutResult r =
+        leaveOneObjectOut(views, set, axes, at, static_cast<int>(jobs), bar ? progressBar : nullptr);
+    writeLeaveOneObjectOut(o, r);
+    return 0;
+  }
+  if (!o.grid.empty()) throw UsageError("--grid needs --leave-one-object-out");
   const auto rows = evaluateViews(views, eo, static_cast<int>(jobs), bar ? progressBar : nullptr);
   writeReports(o, set, eo, views, rows);
   return 0;
@@ -158,6 +236,17 @@ Runner defineEval(CLI::App& app) {
   app.add_option("--preset", o->preset, "quality preset (same as --param quality_preset=...)")
       ->check(CLI::IsMember({"default", "thesis", "mechanics", "custom"}));
   app.add_flag("--quiet", o->quiet, "no progress bar");
+  app.add_option("--gripper", o->gripper,
+                 "gripper profile in px (samples/grippers/*.json): stroke, jaw, clearance")
+      ->type_name("FILE");
+  app.add_flag(
+      "--leave-one-object-out", o->leave_one_object_out,
+      "choose the grid's constants on all objects but one by mean segmentation IoU, score the one left "
+      "out; one row per object, held out beside all in");
+  app.add_option("--grid", o->grid,
+                 "the constants tried: \"name=v1,v2;name2=w1,w2\" (default: shadow_min_ratio x "
+                 "cut_smoothness)")
+      ->type_name("SPEC");
   o->params = std::make_unique<ParameterOptions>(app, rankingParameters().specs());
   return [o] { return runEval(*o); };
 }

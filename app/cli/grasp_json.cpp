@@ -70,6 +70,20 @@ nlohmann::json graspJson(const Grasp& g, const GraspParams& p) {
   };
 }
 
+nlohmann::json objectGraspsJson(const std::vector<ObjectGrasp>& objects, const GraspParams& p) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const ObjectGrasp& o : objects)
+    out.push_back({{"index", o.index},
+                   {"selected", o.selected},
+                   {"eligible", o.eligible},
+                   {"touches_border", o.touches_border},
+                   {"area", num(o.area_px2)},
+                   {"centroid", pointJson(o.centroid_px)},
+                   {"grasp_status", name(o.status)},
+                   {"grasp", o.has_grasp ? graspJson(o.grasp, p) : nlohmann::json(nullptr)}});
+  return out;
+}
+
 nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& s, const GraspParams& p,
                           bool details, std::size_t max_grasps) {
   using nlohmann::json;

@@ -4,6 +4,7 @@
 // u right, v down; angles in degrees.
 #include <nlohmann/json.hpp>
 
+#include "evaluation/object_grasps.hpp"
 #include "grasp/grasp.hpp"
 #include "grasp/grasp_rectangle.hpp"
 #include "perception/perception.hpp"
@@ -18,6 +19,9 @@ nlohmann::json pointJson(cv::Point2d p);
 ///  angle_deg, opening_px, jaw_px} (grasp/grasp_rectangle.hpp with p's clearance,
 ///  finger width and opening range)}.
 nlohmann::json graspJson(const Grasp& g, const GraspParams& p);
+/// Every object with its own grasp (evaluation/object_grasps.hpp): one entry per object,
+/// {index, selected, eligible, touches_border, area, centroid, grasp_status, grasp (or null)}.
+nlohmann::json objectGraspsJson(const std::vector<ObjectGrasp>& objects, const GraspParams& p);
 /// {"center": [u, v], "angle_deg", "opening_px", "jaw_px"}.
 nlohmann::json rectangleJson(const GraspRectangle& r);
 /// The whole `search` document: image, threshold, objects, selected_object,

@@ -116,6 +116,7 @@ int runBatchSearch(const SearchOptions& opt) {
       j = {{"file", r.file}, {"status", "input_error"}, {"message", r.error}};
     } else {
       j = searchJson(r.perception, r.search, bo.grasp, false, max_grasps);
+      j["objects_found"] = objectGraspsJson(r.objects, bo.grasp);
       j["file"] = r.file;
       j["time_us"] = r.time_us;
     }

@@ -48,10 +48,11 @@ void searchOne(const std::string& file, const BatchSearchOptions& o, BatchSearch
     r.search.message = r.perception.message;
   }
   r.time_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  r.objects = graspEveryObject(r.perception, r.search, o.grasp, o.execution, o.ranking);
   // The batch keeps only what the JSON needs: drop the image buffers.
   r.perception.binarization.mask.release();
   r.perception.binarization.gray.release();
-  r.perception.segmentation.border_model = BorderModelResult{};
+  r.perception.segmentation.floor = FloorSegmentationResult{};
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "evaluation/object_grasps.hpp"
 #include "evaluation/robust_ranking.hpp"
 #include "grasp/grasp.hpp"
 #include "perception/perception.hpp"
@@ -21,7 +22,10 @@ struct BatchSearchResult {
   std::string error;  ///< InputError message when the file could not be read ("" otherwise)
   PerceptionResult perception;
   GraspSearchResult search;
-  double time_us = 0;  ///< perception + search (reading excluded)
+  /// Every object found, each with its own first-ranked grasp (object_grasps.hpp); the selected
+  /// one's is `search`'s.
+  std::vector<ObjectGrasp> objects;
+  double time_us = 0;  ///< perception + search of the selected object (reading and the others excluded)
 };
 
 struct BatchSearchOptions {

@@ -7,7 +7,6 @@
 
 #include "common/error.hpp"
 #include "common/param_table.hpp"
-#include "perception/many_coloured.hpp"
 #include "perception/object_mask.hpp"
 
 namespace gw {
@@ -21,48 +20,37 @@ std::vector<ParamField<PerceptionParams>> segmentationFields() {
       F::choice(
           "segmentation_method", [](auto& s) -> auto& { return s.segmentation.method; },
           kSegmentationMethodTable,
-          "Segmentation: histogram threshold (lab scenes), background model from the image border "
-          "(textured floor), the same refined by GrabCut, or auto (says why in the status)"),
+          "Segmentation: histogram threshold (lab scenes), floor model + shadow model + graph cut (objects "
+          "on a textured floor), or auto (colour image: floor model; gray: threshold unless incoherent)"),
       F::real(
-          "border_fraction", [](auto& s) -> auto& { return s.segmentation.border_model.border_fraction; },
-          0.005, 0.4, "", "Width of the border strip that models the background, fraction of min(w, h)"),
+          "border_fraction", [](auto& s) -> auto& { return s.segmentation.floor.model.border_fraction; },
+          0.005, 0.4, "", "Width of the border strip the floor model is fitted on, fraction of min(w, h)"),
       F::real(
-          "background_blur_sigma_px",
-          [](auto& s) -> auto& { return s.segmentation.border_model.blur_sigma_px; }, 0.0, 50.0, "px",
-          "Gaussian smoothing against the background texture before the distance (0 = off)"),
-      F::choice(
-          "background_surface", [](auto& s) -> auto& { return s.segmentation.border_model.surface; },
-          kBackgroundSurfaceTable, "Background model: surface fitted to each channel over the border strip"),
-      F::real(
-          "background_quantile", [](auto& s) -> auto& { return s.segmentation.border_model.border_quantile; },
-          0.5, 1.0, "", "Quantile of the border's own distances that sets the object threshold"),
-      F::real(
-          "background_threshold_factor",
-          [](auto& s) -> auto& { return s.segmentation.border_model.threshold_factor; }, 0.1, 100.0, "",
-          "Object threshold = this factor x the border quantile of the distance"),
-      F::real(
-          "background_min_threshold_sigma",
-          [](auto& s) -> auto& { return s.segmentation.border_model.min_threshold_sigma; }, 0.0, 100.0,
-          "sigma", "Lower bound of the object threshold, in background standard deviations"),
+          "floor_smoothing_sigma_px",
+          [](auto& s) -> auto& { return s.segmentation.floor.model.smoothing_sigma_px; }, 0.0, 20.0, "px",
+          "Floor model: Gaussian smoothing of the colour features (0 = off)"),
       F::integer(
-          "morph_radius_px", [](auto& s) -> auto& { return s.segmentation.border_model.morph_radius_px; }, 0,
-          50, "px", "Opening + closing radius of the border-model mask (0 = off)"),
-      F::integer(
-          "grabcut_iterations",
-          [](auto& s) -> auto& { return s.segmentation.border_model.grabcut_iterations; }, 1, 20, "",
-          "GrabCut iterations (border_model_grabcut)"),
+          "texture_radius_px", [](auto& s) -> auto& { return s.segmentation.floor.model.texture_radius_px; },
+          1, 20, "px", "Floor model: half side of the texture window (local standard deviation of L*)"),
       F::real(
-          "auto_grabcut_max_px2", [](auto& s) -> auto& { return s.segmentation.auto_grabcut_max_px2; }, 0.0,
-          1e8, "px2",
-          "auto: GrabCut refines the border-model fallback of a colour image when its region (object box + "
-          "margin) is at most this (0 = never)"),
-      F::boolean(
-          "use_colour", [](auto& s) -> auto& { return s.segmentation.border_model.use_colour; },
-          "Border model in L*a*b* colour (off: gray only)"),
-      F::boolean(
-          "both_polarities", [](auto& s) -> auto& { return s.segmentation.border_model.both_polarities; },
-          "Border model, auto polarity: also keep regions of the other polarity beside the object whose "
-          "distances are flat (a second colour, not a shadow)"),
+          "texture_weight", [](auto& s) -> auto& { return s.segmentation.floor.model.texture_weight; }, 0.0,
+          10.0, "", "Floor model: weight of the texture difference in the distance D (0 = colour only)"),
+      F::real(
+          "texture_tolerance", [](auto& s) -> auto& { return s.segmentation.floor.model.texture_tolerance; },
+          0.0, 20.0, "sigma", "Floor model: texture within this many floor sigmas counts as floor"),
+      F::real(
+          "shadow_min_ratio", [](auto& s) -> auto& { return s.segmentation.floor.model.shadow_min_ratio; },
+          0.0, 1.0, "", "Shadow model: darkest shadow, L* / floor L* (darker: an object's dark part)"),
+      F::real(
+          "object_threshold_sigma",
+          [](auto& s) -> auto& { return s.segmentation.floor.cut.object_threshold_sigma; }, 0.5, 50.0,
+          "sigma", "Graph cut: distance D from floor or shadow where object and floor are equally likely"),
+      F::real(
+          "cut_smoothness", [](auto& s) -> auto& { return s.segmentation.floor.cut.smoothness; }, 0.0, 1000.0,
+          "", "Graph cut: cost of a label change along a flat edge (contrast-sensitive, as GrabCut's)"),
+      F::integer(
+          "cut_margin_px", [](auto& s) -> auto& { return s.segmentation.floor.cut.margin_px; }, 1, 200, "px",
+          "Graph cut: region around the candidate pixels (D > t / 2) the graph covers"),
       F::choice(
           "object_walls", [](auto& s) -> auto& { return s.walls.mode; }, kObjectWallsModeTable,
           "Walls of a thick object (a wall of the floor's colour): found from the edge of their base and "
@@ -159,16 +147,6 @@ std::vector<ParamSpec> PerceptionParams::specs() { return table().specs(); }
 PerceptionParams PerceptionParams::fromParameters(const ParameterSet& p) { return table().fromParameters(p); }
 void PerceptionParams::toParameters(ParameterSet& p) const { table().toParameters(*this, p); }
 
-PerceptionResult perceive(const cv::Mat& image, const PerceptionParams& params) {
-  PerceptionResult r;
-  perceiveInto(image, params, r);
-  return r;
-}
-
-namespace {
-
-/// The objects selection may pick: all, or with the border rule those that do not
-/// touch the image border when one does not.
 std::vector<char> eligibleObjects(const PerceptionResult& r) {
   std::vector<char> eligible(r.objects.size(), 1);
   bool some_inside = false;
@@ -177,6 +155,14 @@ std::vector<char> eligibleObjects(const PerceptionResult& r) {
     for (std::size_t i = 0; i < r.objects.size(); ++i) eligible[i] = !r.objects[i].external().touches_border;
   return eligible;
 }
+
+PerceptionResult perceive(const cv::Mat& image, const PerceptionParams& params) {
+  PerceptionResult r;
+  perceiveInto(image, params, r);
+  return r;
+}
+
+namespace {
 
 /// The object selection picks among the eligible ones (-1: none).
 int selectedIndex(const PerceptionParams& params, const PerceptionResult& r) {
@@ -250,9 +236,7 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
   r.competing_objects = 0;
   r.not_bimodal = false;
   r.reference_px = params.reference_px;
-  SegmentationParams seg = params.segmentation;
-  seg.border_model.min_core_area_px2 = params.extraction.min_object_area_px2;
-  r.segmentation = segmentImage(image, seg, params.binarization, r.binarization);
+  r.segmentation = segmentImage(image, params.segmentation, params.binarization, r.binarization);
   if (image.empty() || r.binarization.mask.empty()) {
     r.status = PerceptionStatus::EmptyImage;
     r.message = "empty image";
@@ -266,13 +250,10 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
                     params.reference_px.y < 0 ? centre.y : params.reference_px.y};
   r.objects = extractObjects(r.binarization.mask, params.extraction);
   if (params.segmentation.method == SegmentationMethod::Auto && thresholded) {
-    std::string why = thresholdIncoherence(params, r, params.binarization.histogram_step_px);
-    if (why.empty()) why = partOfALargerObject(image, seg, params, r, selectedIndex(params, r));
-    if (!why.empty()) {  // a textured background: fall back to the border model
-      SegmentationParams sp = seg;
-      const bool grabcut = image.channels() == 3 && seg.auto_grabcut_max_px2 > 0;
-      sp.method = grabcut ? SegmentationMethod::BorderModelGrabCut : SegmentationMethod::BorderModel;
-      sp.border_model.grabcut_max_roi_px2 = seg.auto_grabcut_max_px2;
+    const std::string why = thresholdIncoherence(params, r, params.binarization.histogram_step_px);
+    if (!why.empty()) {  // a textured background: the floor model on the gray image
+      SegmentationParams sp = params.segmentation;
+      sp.method = SegmentationMethod::FloorModel;
       // The histogram analysis that made auto leave the threshold stays, for the viewers.
       BinarizationResult left = std::move(r.binarization);
       r.segmentation = segmentImage(image, sp, params.binarization, r.binarization);
@@ -281,7 +262,7 @@ void perceiveInto(const cv::Mat& image, const PerceptionParams& params, Percepti
       r.binarization.bimodal = left.bimodal;
       r.binarization.mode_low = left.mode_low;
       r.binarization.mode_high = left.mode_high;
-      r.segmentation.reason = "auto: " + why + " -> " + toString(sp.method);
+      r.segmentation.reason = "auto: " + why + " -> floor_model";
       r.objects = extractObjects(r.binarization.mask, params.extraction);
       thresholded = false;  // not_bimodal and its note stay: they describe the image's histogram
     }

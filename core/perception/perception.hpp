@@ -82,6 +82,11 @@ struct PerceptionResult {
   }
 };
 
+/// The objects selection may pick (1) among r.objects: all, or when
+/// r.segmentation.ignore_border_objects (the floor model; border_objects) those that do not touch
+/// the image border, when one does not.
+std::vector<char> eligibleObjects(const PerceptionResult& r);
+
 /// Runs binarization, extraction and selection on `image` (gray or colour,
 /// any depth; not copied when 8-bit gray). Never throws on image content.
 PerceptionResult perceive(const cv::Mat& image, const PerceptionParams& params = {});

@@ -8,19 +8,25 @@ namespace gw {
 
 namespace {
 
-void runBorderModel(const cv::Mat& image, const SegmentationParams& sp, const BinarizationParams& bp,
-                    bool grabcut, SegmentationOutcome& out, BinarizationResult& bin) {
-  BorderModelParams p = sp.border_model;
-  p.grabcut = grabcut;
-  out.used = grabcut ? SegmentationMethod::BorderModelGrabCut : SegmentationMethod::BorderModel;
-  out.border_model = segmentByBorderModel(image, p, bp.polarity);
-  bin.mask = out.border_model.mask;
+/// A colour image: 3 or 4 channels that are not all equal (a gray picture saved as BGR is gray).
+bool isColourImage(const cv::Mat& image) {
+  if (image.channels() != 3 && image.channels() != 4) return false;
+  std::vector<cv::Mat> ch;
+  cv::split(image, ch);
+  return cv::norm(ch[0], ch[1], cv::NORM_INF) > 0 || cv::norm(ch[1], ch[2], cv::NORM_INF) > 0;
+}
+
+void runFloorModel(const cv::Mat& image, const SegmentationParams& sp, const BinarizationParams& bp,
+                   SegmentationOutcome& out, BinarizationResult& bin) {
+  out.used = SegmentationMethod::FloorModel;
+  out.floor = segmentByFloorModel(image, sp.floor);
+  bin.mask = out.floor.mask;
   if (bin.gray.empty()) convertToGray8(image, bin.gray);
   if (!bin.gray.empty()) bin.histogram = grayHistogram(bin.gray, bp.histogram_step_px);  // shown, not used
   bin.threshold = -1;
   bin.method = toString(out.used);
-  bin.polarity = out.border_model.polarity;
-  bin.message = out.border_model.message;
+  bin.polarity = ObjectPolarity::BrightObject;
+  bin.message = out.floor.message;
 }
 
 }  // namespace
@@ -28,10 +34,12 @@ void runBorderModel(const cv::Mat& image, const SegmentationParams& sp, const Bi
 SegmentationOutcome segmentImage(const cv::Mat& image, const SegmentationParams& sp,
                                  const BinarizationParams& bp, BinarizationResult& bin) {
   SegmentationOutcome out;
-  if (sp.method == SegmentationMethod::BorderModel || sp.method == SegmentationMethod::BorderModelGrabCut) {
+  const bool colour = sp.method == SegmentationMethod::Auto && isColourImage(image);
+  if (sp.method == SegmentationMethod::FloorModel || colour) {
     bin = BinarizationResult{};
-    runBorderModel(image, sp, bp, sp.method == SegmentationMethod::BorderModelGrabCut, out, bin);
-    out.reason = "segmentation " + toString(out.used);
+    runFloorModel(image, sp, bp, out, bin);
+    out.reason = sp.method == SegmentationMethod::Auto ? "auto: colour image -> floor_model"
+                                                       : "segmentation floor_model";
   } else {
     binarizeInto(image, bp, bin);
     out.used = SegmentationMethod::Threshold;

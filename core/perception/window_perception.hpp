@@ -13,7 +13,7 @@
 // mask). The whole image is perceived instead (perceiveInto()) and the reason kept when
 //  - no grasp was tracked in this image on the last frame (NotTracked),
 //  - the last full frame gave no threshold to carry (NoReference: not an 8-bit image, the
-//    border model or the walls step ran, or no object),
+//    floor model or the walls step ran, or no object),
 //  - window_full_frame_every frames have passed (Requested), or window_perception is off,
 //  - the mean gray of the object or of the background class in W differs from its value
 //    in W at the last full frame by more than window_contrast_tolerance_gray

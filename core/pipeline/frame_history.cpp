@@ -9,9 +9,10 @@ std::size_t matBytes(const cv::Mat& m) { return m.empty() ? 0 : m.total() * m.el
 
 std::size_t perceptionBytes(const PerceptionResult& p) {
   std::size_t n = matBytes(p.binarization.mask) + p.binarization.histogram.size() * 12;
-  // The border model's images (a 1024 x 1024 view: 4 MB of distance, 12 MB of background).
-  const BorderModelResult& bm = p.segmentation.border_model;
-  n += matBytes(bm.mask) + matBytes(bm.distance) + matBytes(bm.background);
+  // The floor model's images (a 1024 x 1024 view: 4 MB of distance, 12 MB of floor surface).
+  const FloorSegmentationResult& fs = p.segmentation.floor;
+  n += matBytes(fs.mask) + matBytes(fs.model.distance) + matBytes(fs.model.floor_lab) +
+       matBytes(fs.model.shadow) + matBytes(fs.model.lab);
   n += p.walls.top_outline_px.size() * sizeof(cv::Point2d);
   for (const auto& o : p.objects)
     for (const auto& c : o.contours)

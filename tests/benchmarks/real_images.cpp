@@ -1,8 +1,8 @@
 // Benchmarks of the real-image methods on the 1024x1024 Jacquard
 // dev views (../shared/data/jacquard_dev; skipped when absent):
-//   BM_BorderModel      border-model segmentation alone (auto polarity: both tried)
+//   BM_FloorModel       the floor model + graph cut alone (perception/floor_segmentation.hpp)
 //   BM_Perceive/M/V     the perception filter with segmentation method M (0 auto,
-//                       1 threshold, 2 border_model, 3 border_model_grabcut) on view V
+//                       1 threshold, 2 floor_model) on view V
 //                       (0 the ladder 1a9fa4c2..., 1 the cap ffe702c0..., view 0 of each)
 //   BM_Walls/V          the walls search (perception/object_walls.hpp) on view V's selected
 //                       object alone (the ladder: walls found; the cap: none)
@@ -40,12 +40,12 @@ bool load(benchmark::State& st, const char* suffix, cv::Mat& out, int object = 0
   return true;
 }
 
-void BM_BorderModel(benchmark::State& st) {
+void BM_FloorModel(benchmark::State& st) {
   cv::Mat img;
   if (!load(st, "_RGB.png", img)) return;
-  gw::BorderModelResult r;
+  gw::FloorSegmentationResult r;
   for (auto _ : st) {
-    r = gw::segmentByBorderModel(img, gw::BorderModelParams{});
+    r = gw::segmentByFloorModel(img, gw::FloorSegmentationParams{});
     benchmark::DoNotOptimize(r.mask.data);
   }
   st.counters["mask_px"] = cv::countNonZero(r.mask);
@@ -61,7 +61,7 @@ void BM_Perceive(benchmark::State& st) {
     gw::perceiveInto(img, p, r);
     benchmark::DoNotOptimize(r.objects.data());
   }
-  st.counters["border_model"] = r.segmentation.used != gw::SegmentationMethod::Threshold;
+  st.counters["floor_model"] = r.segmentation.used != gw::SegmentationMethod::Threshold;
   st.counters["objects"] = static_cast<double>(r.objects.size());
 }
 
@@ -108,9 +108,9 @@ void BM_SearchThesis(benchmark::State& st) { search(st, gw::QualityPreset::Thesi
 
 }  // namespace
 
-BENCHMARK(BM_BorderModel)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_FloorModel)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Perceive)
-    ->ArgsProduct({{0, 1, 2, 3}, {0, 1}})
+    ->ArgsProduct({{0, 1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);

@@ -37,12 +37,12 @@ TEST(FrameHistoryBytes, CountsImagesContoursCurvatureAndGrasps) {
   EXPECT_EQ(estimateFrameBytes(f), expected);
 }
 
-TEST(FrameHistoryBytes, CountsTheColourImageAndTheBorderModelsImages) {
+TEST(FrameHistoryBytes, CountsTheColourImageAndTheFloorModelsImages) {
   FrameResult f;
   f.left_colour = cv::Mat(50, 100, CV_8UC3);
-  BorderModelResult& bm = f.left_perception.segmentation.border_model;
-  bm.distance = cv::Mat1f(50, 100);
-  bm.background = cv::Mat3f(50, 100);
+  FloorModel& fm = f.left_perception.segmentation.floor.model;
+  fm.distance = cv::Mat1f(50, 100);
+  fm.floor_lab = cv::Mat3f(50, 100);
   f.left_perception.walls.top_outline_px.assign(4, cv::Point2d(1, 1));
   EXPECT_EQ(estimateFrameBytes(f), sizeof(FrameResult) + 15000 + 20000 + 60000 + 4 * sizeof(cv::Point2d));
 }

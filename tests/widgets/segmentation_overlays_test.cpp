@@ -30,19 +30,25 @@ TEST(SegmentationOverlays, DistanceColoursFollowTheThreshold) {
   EXPECT_LT(qGreen(far), 5);  // red at 3 t
 }
 
-TEST(SegmentationOverlays, BorderModelImagesShowTheModelAndTheDistance) {
+TEST(SegmentationOverlays, FloorModelLayersShowTheFloorTheDistanceTheShadowAndTheObject) {
   PerceptionResult per;
-  BorderModelResult& bm = per.segmentation.border_model;
-  bm.colour = true;
-  bm.background = cv::Mat3f(20, 30, cv::Vec3f(50.f, 0.f, 0.f));  // L* 50, neutral: sRGB ~119
-  bm.threshold_sigma = 4;
-  bm.distance = cv::Mat1f::zeros(20, 30);
-  bm.distance(cv::Rect(10, 5, 5, 5)).setTo(12.f);  // 3 t
-  widgets::OverlayLayer bg, dist;
-  widgets::addBackgroundShapes(bg, per);
+  FloorSegmentationResult& fs = per.segmentation.floor;
+  fs.model.colour = true;
+  fs.model.floor_lab = cv::Mat3f(20, 30, cv::Vec3f(50.f, 0.f, 0.f));  // L* 50, neutral: sRGB ~119
+  fs.threshold_sigma = 4;
+  fs.model.distance = cv::Mat1f::zeros(20, 30);
+  fs.model.distance(cv::Rect(10, 5, 5, 5)).setTo(12.f);  // 3 t
+  fs.model.shadow = cv::Mat1b::zeros(20, 30);
+  fs.model.shadow(cv::Rect(0, 10, 30, 10)).setTo(255);
+  fs.mask = cv::Mat1b::zeros(20, 30);
+  fs.mask(cv::Rect(10, 5, 5, 10)).setTo(255);  // overlaps the shadow's rows 10-14
+  widgets::OverlayLayer floor, dist, shadow, object;
+  widgets::addFloorShapes(floor, per);
   widgets::addDistanceShapes(dist, per);
-  ASSERT_FALSE(bg.shapes.empty());
-  const QColor c = bg.shapes.front().image.pixelColor(3, 3);
+  widgets::addShadowShapes(shadow, per);
+  widgets::addObjectLabelShapes(object, per);
+  ASSERT_FALSE(floor.shapes.empty());
+  const QColor c = floor.shapes.front().image.pixelColor(3, 3);
   EXPECT_NEAR(c.red(), 119, 3);
   EXPECT_EQ(c.red(), c.green());
   ASSERT_FALSE(dist.shapes.empty());
@@ -50,10 +56,20 @@ TEST(SegmentationOverlays, BorderModelImagesShowTheModelAndTheDistance) {
   EXPECT_EQ(qAlpha(d.pixel(2, 2)), 0);
   EXPECT_EQ(QColor(qUnpremultiply(d.pixel(12, 7))).red(), 255);
   EXPECT_TRUE(dist.shapes.back().text.contains("t = 4.0 sigma")) << dist.shapes.back().text.toStdString();
+  ASSERT_EQ(shadow.shapes.size(), 1u);
+  const QImage& sh = shadow.shapes.front().image;
+  EXPECT_GT(qAlpha(sh.pixel(2, 12)), 0);   // shadow
+  EXPECT_EQ(qAlpha(sh.pixel(12, 12)), 0);  // object over the shadow: not drawn as shadow
+  EXPECT_EQ(qAlpha(sh.pixel(2, 2)), 0);    // floor
+  ASSERT_EQ(object.shapes.size(), 1u);
+  EXPECT_GT(qAlpha(object.shapes.front().image.pixel(12, 12)), 0);
+  EXPECT_EQ(qAlpha(object.shapes.front().image.pixel(2, 12)), 0);
 
-  widgets::OverlayLayer none;  // the threshold path leaves the border model empty
+  widgets::OverlayLayer none;  // the threshold path leaves the floor model empty
   widgets::addDistanceShapes(none, PerceptionResult{});
-  widgets::addBackgroundShapes(none, PerceptionResult{});
+  widgets::addFloorShapes(none, PerceptionResult{});
+  widgets::addShadowShapes(none, PerceptionResult{});
+  widgets::addObjectLabelShapes(none, PerceptionResult{});
   EXPECT_TRUE(none.shapes.empty());
 }
 

@@ -114,9 +114,9 @@ TEST(HistogramPlot, ShowsTheThresholdOfTheChosenSide) {
   EXPECT_EQ(plot.shownThreshold(), 42);
 }
 
-TEST(HistogramPlot, BorderModelFrameShowsTheHistogramWithoutAThreshold) {
-  // A cap-like bright disc on a speckled colour floor: auto leaves the threshold for the
-  // border model; the histogram (and the analysis that made auto leave) is still shown.
+TEST(HistogramPlot, FloorModelFrameShowsTheHistogramWithoutAThreshold) {
+  // A cap-like bright disc on a speckled gray floor: auto leaves the threshold for the
+  // floor model; the histogram (and the analysis that made auto leave) is still shown.
   cv::Mat1b img(240, 320, uchar(180));
   cv::RNG rng(3);
   for (int i = 0; i < 3000; ++i) img(rng.uniform(0, 240), rng.uniform(0, 320)) = 60;
@@ -130,7 +130,7 @@ TEST(HistogramPlot, BorderModelFrameShowsTheHistogramWithoutAThreshold) {
   widgets::HistogramPlot plot;
   plot.setFrame(f);
   EXPECT_EQ(plot.shownThreshold(), -1);
-  EXPECT_TRUE(plot.infoText().startsWith("no gray threshold: border_model")) << plot.infoText().toStdString();
+  EXPECT_TRUE(plot.infoText().startsWith("no gray threshold: floor_model")) << plot.infoText().toStdString();
 }
 
 TEST(FrameOverlays, NearestContourPointAndLayers) {
