@@ -9,6 +9,7 @@
 #include "options.hpp"
 #include "pipeline/engine.hpp"
 #include "pipeline/frame_csv.hpp"
+#include "pipeline/loop_execution.hpp"
 #include "servo_remote.hpp"
 #include "simulation/simulated_world.hpp"
 #include "target/landmark.hpp"
@@ -27,6 +28,7 @@ struct ServoOptions {
   std::string dof, interaction, csv, calib, start;
   double lambda_per_s = 0.3;
   long frames = 1500, max_stopped = 50;
+  bool execute = false;       ///< close the gripper at convergence (servo_execute)
   std::string robot = "sim";  ///< sim: in-process; dds: another process (servo_remote.hpp)
   RemoteOptions remote;
   CLI::Option* lambda_opt = nullptr;
@@ -55,6 +57,7 @@ void configure(ServoOptions& opt, Scene& scene) {
     ps.set("control_dof", opt.dof);
   }
   if (opt.lambda_opt->count()) ps.set("lambda_per_s", opt.lambda_per_s);
+  if (opt.execute) ps.set("servo_execute", true);
   if (!opt.interaction.empty()) ps.set("interaction_matrix", opt.interaction);
   if (opt.frames <= 0) throw UsageError("--frames must be > 0");
   if (!opt.calib.empty()) {
@@ -73,8 +76,9 @@ void printSummary(const ServoOptions& opt, const Scene& scene, const FrameResult
   std::cout << "scene: " << opt.scenes[0] << " (" << scene.name << "), " << ps.getString("control_dof")
             << " d.o.f., lambda " << ps.getDouble("lambda_per_s") << " 1/s, interaction matrix "
             << ps.getString("interaction_matrix") << "\n";
+  const long n_loop = r.execution ? n - 1 : n;  // the last frame shows the closed grasp
   if (c.state == ControlState::Converged)
-    std::cout << "result: CONVERGED after " << n << " frames (" << fmt(r.time_s, 4) << " s simulated)\n";
+    std::cout << "result: CONVERGED after " << n_loop << " frames (" << fmt(r.time_s, 4) << " s simulated)\n";
   else if (c.state == ControlState::Stopped)
     std::cout << "result: NOT converged: stopped after " << n << " frames (" << toString(c.reason)
               << "): " << c.reason_text << "\n";
@@ -91,6 +95,10 @@ void printSummary(const ServoOptions& opt, const Scene& scene, const FrameResult
     std::cout << "final pose error: unknown (no target was computed)\n";
   std::cout << "grasp searches: " << searches << ", target: " << toString(r.target.status)
             << (r.target.message.empty() ? "" : " (" + r.target.message + ")") << "\n";
+  if (r.execution)
+    std::cout << "execution: " << executionSummary(*r.execution) << "\n";
+  else if (ps.getBool("servo_execute") && c.state != ControlState::Converged)
+    std::cout << "execution: not attempted (the servo did not converge)\n";
   if (!c.rank_note.empty()) std::cout << "note: " << c.rank_note << "\n";
   if (!c.dof_warning.empty()) std::cout << "WARNING: " << c.dof_warning << "\n";
   if (remote)
@@ -160,6 +168,9 @@ Runner defineServo(CLI::App& app) {
   app.add_option("--max-stopped", o->max_stopped, "end after N frames stopped in a row (default 50)")
       ->type_name("N")
       ->check(integerText());
+  app.add_flag("--execute", o->execute,
+               "close the gripper when the servo converges (same as --servo_execute true): the object is "
+               "squeezed in the simulated scene, the last frame shows it, the summary gives the outcome");
   app.add_option("--csv", o->csv,
                  "write one row per frame (core/pipeline/frame_csv.hpp) to FILE (- for stdout)")
       ->type_name("FILE|-");

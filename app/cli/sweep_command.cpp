@@ -1,7 +1,9 @@
 // grasp-cli sweep: robustness experiments. Closed loop: N seeded loops per
 // setting (noise x lambda) over random start poses (core/pipeline/robustness_sweep.hpp);
 // --search: the grasp search against noise x blur (core/pipeline/search_robustness.hpp).
+// --property: the closed-loop property sweep over seeded random cases (closed_loop_sweep.hpp).
 // Prints the per-setting table; --csv every run, --png the plots (sweep_plot.hpp).
+#include <chrono>
 #include <iostream>
 #include <sstream>
 
@@ -19,7 +21,7 @@ namespace {
 
 struct SweepOptions {
   std::vector<std::string> inputs;
-  bool search = false;
+  bool search = false, property = false;
   long runs = 20, dof = 4, jobs = 1, frames = 0;
   std::string noise = "0,2", lambda = "1", blur, start_range = "0.03,0.03,0.02,60", csv, png;
   long long seed = 1;
@@ -77,6 +79,34 @@ int runSearch(const SweepOptions& o) {
   return 0;
 }
 
+/// The closed-loop property sweep (core/pipeline/closed_loop_sweep.hpp) over the scenes of
+/// the folder o.inputs[0]: every run that did not converge or whose grasp did not hold is
+/// printed as it ends, a progress line goes to stderr every 100 runs. Exit 1 on a violation.
+int runProperty(const SweepOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  int done = 0, converged = 0, holds = 0, violations = 0;
+  auto report = [&](const SweepRun& r) {
+    ++done;
+    converged += r.outcome == SweepOutcome::Converged;
+    holds += r.outcome == SweepOutcome::Converged && r.holds();
+    violations += r.outcome == SweepOutcome::Violation;
+    if (done % 100 == 0)
+      std::cerr << done << "/" << o.runs << " runs, " << converged << " converged, " << holds << " hold, "
+                << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
+    if (r.outcome == SweepOutcome::Converged && r.holds()) return;
+    std::cout << "seed " << r.c.seed << " " << r.c.kind << " " << r.c.dof << "dof: " << toString(r.outcome)
+              << " after " << r.frames << " frames" << (r.reason.empty() ? "" : ": " + r.reason)
+              << (r.execution.empty() ? "" : "; grasp " + r.execution + ": " + r.execution_reason)
+              << (r.servoable() ? "" : " [not servoable]") << "\n";
+  };
+  const std::vector<SweepRun> runs = runSweep(static_cast<std::uint64_t>(o.seed), static_cast<int>(o.runs),
+                                              static_cast<int>(o.jobs), o.inputs[0], report);
+  std::cout << sweepSummary(runs) << o.runs << " runs, first seed " << o.seed << ", jobs " << o.jobs << ", "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s wall\n";
+  if (!o.csv.empty()) writeOutput(o.csv, robustnessRunsCsv(runs));
+  return violations > 0 ? 1 : 0;
+}
+
 int runSweepCommand(const SweepOptions& o) {
   if (o.params->listRequested()) {
     o.params->print(std::cout);
@@ -86,6 +116,8 @@ int runSweepCommand(const SweepOptions& o) {
   if (o.runs < 1) throw UsageError("--runs must be >= 1, got " + std::to_string(o.runs));
   if (o.jobs < 1 || o.jobs > 64) throw UsageError("--jobs must be in 1..64, got " + std::to_string(o.jobs));
   if (o.seed < 0) throw UsageError("--seed must be >= 0");
+  if (o.search && o.property) throw UsageError("--search and --property exclude each other");
+  if (o.property) return runProperty(o);
   return o.search ? runSearch(o) : runClosedLoop(o);
 }
 
@@ -94,6 +126,10 @@ Runner defineSweep(CLI::App& app) {
   app.add_option("INPUT", o->inputs, "the scene (SCENE.json); with --search an image or a scene");
   app.add_flag("--search", o->search,
                "the grasp search against --noise and --blur instead of the closed loop");
+  app.add_flag("--property", o->property,
+               "the closed-loop property sweep: INPUT is the scenes folder (samples/scenes); --runs seeded "
+               "random cases (kind, object pose, noise, start, lambda, 4/6 d.o.f.), each closing the grasp "
+               "at convergence; the table per kind and d.o.f.");
   app.add_option("--runs", o->runs, "runs per setting (default 20)")->type_name("N")->check(integerText());
   app.add_option("--noise", o->noise, "image noise sigmas, gray levels (default 0,2)")->type_name("A,B,..");
   app.add_option("--lambda", o->lambda, "closed loop: gains, 1/s (default 1)")->type_name("L[,L2..]");

@@ -1,1 +1,1 @@
-gw_core_module(pipeline DEPS evaluation architecture perception grasp camera simulation sources tracking target control polygon bspline)
+gw_core_module(pipeline DEPS evaluation execution architecture perception grasp camera simulation sources tracking target control polygon bspline)

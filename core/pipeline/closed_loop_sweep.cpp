@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "pipeline/engine.hpp"
+#include "pipeline/sweep_stats.hpp"
 #include "pipeline/work_pool.hpp"
 #include "simulation/simulated_world.hpp"
 
@@ -105,6 +106,26 @@ std::string actuatorViolation(const ControlOutput& o, const ControlParams& p) {
   return {};
 }
 
+/// The frame after convergence shows the closed grasp: keeps its outcome; a robot still
+/// commanded or moving then is a Violation.
+void recordExecution(Engine& e, SweepRun& run) {
+  const auto r = e.step();
+  const auto* world = dynamic_cast<const SimulatedWorld*>(e.source());
+  if (!r || !r->execution) {
+    run.outcome = SweepOutcome::Violation;
+    run.reason = "converged but no grasp was executed";
+    return;
+  }
+  const ExecutionResult& x = r->execution->result;
+  run.execution = name(x.outcome);
+  run.execution_reason =
+      x.outcome == ExecutionOutcome::Blocked && !x.blocked_by.empty() ? x.blocked_by : x.message;
+  if (!r->control.velocity.isZero(0) || !world || !world->robot().velocity().isZero()) {
+    run.outcome = SweepOutcome::Violation;
+    run.reason = "the robot moves after the grasp closed";
+  }
+}
+
 SweepRun runCase(const SweepCase& c, const std::string& scenes_dir) {
   SweepRun run;
   run.c = c;
@@ -112,6 +133,7 @@ SweepRun runCase(const SweepCase& c, const std::string& scenes_dir) {
   e.parameters().set("control_dof", std::to_string(c.dof));
   e.parameters().set("lambda_per_s", c.lambda_per_s);
   e.parameters().set("convergence_threshold_px", 1.5);  // contour-snapped points jitter with noise
+  e.parameters().set("servo_execute", c.execute);
   e.setSource(std::make_unique<SimulatedWorld>(sweepScene(c, scenes_dir)));
   const ControlParams cp = ControlParams::fromParameters(e.parameters());
   int stopped = 0;
@@ -136,6 +158,7 @@ SweepRun runCase(const SweepCase& c, const std::string& scenes_dir) {
     }
     if (o.state == ControlState::Converged) {
       run.outcome = SweepOutcome::Converged;
+      if (c.execute) recordExecution(e, run);
       return run;
     }
     stopped = o.state == ControlState::Stopped ? stopped + 1 : 0;
@@ -178,7 +201,8 @@ std::vector<SweepRun> runSweep(std::uint64_t first_seed, int n, int jobs, const 
 std::string sweepSummary(const std::vector<SweepRun>& runs) {
   struct Row {
     int n = 0, outcome[4] = {0, 0, 0, 0}, inside = 0, inside_converged = 0, servoable = 0,
-        servoable_converged = 0;
+        servoable_converged = 0, executed = 0, holds = 0;
+    std::map<std::string, int> failed;  ///< outcome of the executed grasps that do not hold
   };
   std::map<std::string, Row> rows;
   for (const SweepRun& r : runs)
@@ -191,16 +215,22 @@ std::string sweepSummary(const std::vector<SweepRun>& runs) {
       row.inside_converged += !r.start_outside_restrictions && r.outcome == SweepOutcome::Converged;
       row.servoable += r.servoable();
       row.servoable_converged += r.servoable() && r.outcome == SweepOutcome::Converged;
+      if (r.outcome != SweepOutcome::Converged || r.execution.empty()) continue;
+      ++row.executed;
+      row.holds += r.holds();
+      if (!r.holds()) ++row.failed[r.execution];
     }
   std::ostringstream ss;
   ss << "kind dof, runs, converged %, stopped, budget exhausted, violations, starts inside the "
         "restrictions, of which converged %, servoable starts (inside, with a stable grasp), of which "
-        "converged %\n";
+        "converged %, converged runs that closed the grasp, of which hold %, the others\n";
   for (const auto& [key, row] : rows)
     ss << key << ", " << row.n << ", " << 100.0 * row.outcome[0] / row.n << ", " << row.outcome[1] << ", "
        << row.outcome[2] << ", " << row.outcome[3] << ", " << row.inside << ", "
        << (row.inside ? 100.0 * row.inside_converged / row.inside : 0.0) << ", " << row.servoable << ", "
-       << (row.servoable ? 100.0 * row.servoable_converged / row.servoable : 0.0) << "\n";
+       << (row.servoable ? 100.0 * row.servoable_converged / row.servoable : 0.0) << ", " << row.executed
+       << ", " << (row.executed ? 100.0 * row.holds / row.executed : 0.0) << ", "
+       << sweep_stats::countsText(row.failed) << "\n";
   return ss.str();
 }
 

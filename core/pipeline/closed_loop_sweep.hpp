@@ -6,7 +6,10 @@
 //   Stopped          the control stopped (zero velocity + reason) for kStopFrames frames,
 //   BudgetExhausted  still moving after its frame budget,
 //   Violation        a property failed: exception, non-finite or over-limit velocity at
-//                    the actuator, a stop without a reason or with a non-zero velocity.
+//                    the actuator, a stop without a reason or with a non-zero velocity, a
+//                    robot still moving after the grasp closed.
+// With SweepCase::execute a converged run then closes the gripper (one more frame) and
+// keeps the outcome of the grasp (SweepRun::execution).
 // Everything random derives from the case seed (std::mt19937_64), so a case is
 // reproducible from its seed alone: sweepCase(seed).
 #include <cmath>
@@ -33,6 +36,10 @@ struct SweepCase {
   double object_dx_m = 0, object_dy_m = 0, object_dyaw_deg = 0, object_ddepth_m = 0;
   double noise_sigma_gray = 2, blur_sigma_px = 0.7;
   int frame_budget = 600;
+  /// Close the gripper when the loop converges (parameter servo_execute,
+  /// pipeline/loop_execution.hpp) and record the outcome: the sweeps report grasp
+  /// success next to convergence.
+  bool execute = true;
 };
 
 /// The case of `seed`: kind uniform over sweepKinds(), dof 4 or 6, lambda in [0.6, 1.5] 1/s,
@@ -63,6 +70,11 @@ struct SweepRun {
   bool no_stable_grasp = false;
   /// A start the convergence aim is measured on: inside the restrictions, with a stable grasp.
   bool servoable() const { return !start_outside_restrictions && !no_stable_grasp; }
+  /// The grasp closed at convergence (c.execute): "holds", "slips", "blocked", "misses";
+  /// empty when not executed. execution_reason: the simulator's message or blocked_by.
+  std::string execution;
+  std::string execution_reason;
+  bool holds() const { return execution == "holds"; }
 };
 
 inline constexpr int kStopFrames = 10;  ///< consecutive stopped frames that end a run
@@ -77,8 +89,9 @@ std::vector<SweepRun> runSweep(std::uint64_t first_seed, int n, int jobs, const 
                                const std::function<void(const SweepRun&)>& on_run = {});
 
 /// Per kind and d.o.f.: runs, converged %, stopped, budget, violations, the converged %
-/// of the starts inside the restrictions, and the converged % of the servoable starts
-/// (inside the restrictions and with a stable grasp) (text table).
+/// of the starts inside the restrictions, the converged % of the servoable starts
+/// (inside the restrictions and with a stable grasp), and of the converged runs that
+/// executed the grasp the % that hold with the other outcomes' counts (text table).
 std::string sweepSummary(const std::vector<SweepRun>& runs);
 
 }  // namespace gw

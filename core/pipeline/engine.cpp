@@ -9,6 +9,8 @@
 
 #include "common/error.hpp"
 #include "pipeline/behavior.hpp"
+#include "pipeline/ground_truth.hpp"
+#include "pipeline/loop_execution.hpp"
 #include "simulation/robot_actuator.hpp"
 #include "simulation/simulated_world.hpp"
 
@@ -30,31 +32,6 @@ bool sameLandmark(const std::optional<LandmarkSegment>& a, const std::optional<L
   return true;
 }
 
-/// The gripper pose at which the tracked grasp points (ground truth: the left-image
-/// grasp back-projected onto the object plane) coincide with the target points.
-/// 4-d.o.f. (x, y, z, yaw) solution; assumes no roll/pitch.
-std::optional<Eigen::Isometry3d> desiredPose(const Scene& scene, const StereoCalibration& calib,
-                                             const Eigen::Isometry3d& wMe, const TargetResult& t,
-                                             const ImageGrasp& left) {
-  const PlanarObject* obj = scene.target();
-  if (!obj || !left.valid || !t.valid()) return std::nullopt;
-  const Eigen::Isometry3d wMc = wMe * calib.left_mount.eMc();
-  Eigen::Vector3d W[2], Q[2];
-  const cv::Point2d px[2] = {left.p1_px, left.p2_px};
-  for (int i = 0; i < 2; ++i) {
-    const cv::Point2d x = calib.left.normalized(px[i]);
-    const Eigen::Vector3d d = wMc.linear() * Eigen::Vector3d(x.x, x.y, 1), o = wMc.translation();
-    if (std::abs(d.z()) < 1e-12) return std::nullopt;
-    W[i] = o + ((obj->depth_m - o.z()) / d.z()) * d;
-    Q[i] = calib.left_mount.eMc() * t.target_P_m[0][i];
-  }
-  const double yaw = std::atan2(W[1].y() - W[0].y(), W[1].x() - W[0].x()) -
-                     std::atan2(Q[1].y() - Q[0].y(), Q[1].x() - Q[0].x());
-  Eigen::Isometry3d wMe_star = Eigen::Isometry3d::Identity();
-  wMe_star.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  wMe_star.translation() = 0.5 * (W[0] + W[1]) - wMe_star.linear() * (0.5 * (Q[0] + Q[1]));
-  return wMe_star;
-}
 }  // namespace
 
 struct Engine::Impl {
@@ -74,6 +51,12 @@ struct Engine::Impl {
   ParamCache<TargetParams> target_params;
   ParamCache<ControlParams> control_params;
   ParamCache<ContourRepresentationParams> contour_params;
+  ParamCache<LoopExecutionParams> loop_execution;
+  /// The grasp closed at convergence (servo_execute), the converged frame it closed on, and
+  /// the index of the frame that shows it (-1 until it is rendered).
+  std::optional<LoopExecution> execution;
+  std::shared_ptr<const FrameResult> execution_base;
+  int execution_frame = -1;
   ContourGaProgress contour_progress;
   std::string contour_key;  ///< parameters and contours of `contour_last`
   ContourRepresentationResult contour_last;
@@ -169,11 +152,25 @@ struct Engine::Impl {
   }
 
   std::shared_ptr<const FrameResult> process(const StereoFrame& f, bool reprocessed);
+
+  /// The frame after the grasp closed: rendered with the object where the squeeze left it
+  /// (the robot holds still), the last frame of the run.
+  std::shared_ptr<const FrameResult> showExecution() {
+    world->robot().stop();
+    frame = source->next();
+    ended = true;
+    if (!frame) return nullptr;
+    execution_frame = frame->index;
+    last = executionFrame(*execution_base, *frame, *execution, params);
+    return last;
+  }
 };
 
 Engine::Engine() : impl_(std::make_unique<Impl>()) {
   impl_->params.add(behaviorParameterSpecs());
-  impl_->params.add(RenderSettings::specs());  // group "simulation": used when the source is a scene
+  impl_->params.add(RenderSettings::specs());   // group "simulation": used when the source is a scene
+  impl_->params.add(ExecutionParams::specs());  // group "execution": the simulator (core/execution)
+  impl_->params.add(LoopExecutionParams::specs());
   impl_->buildTask();
 }
 
@@ -222,6 +219,9 @@ void Engine::reset() {
   m.last.reset();
   m.ended = false;
   m.wMe_star.reset();
+  m.execution.reset();
+  m.execution_base.reset();
+  m.execution_frame = -1;
   m.state = BehaviorState();
   m.state_before = BehaviorState();
   m.landmark_active.reset();
@@ -269,6 +269,7 @@ bool Engine::finished() const { return impl_->ended; }
 std::shared_ptr<const FrameResult> Engine::step() {
   Impl& m = *impl_;
   if (!m.source || m.ended) return nullptr;
+  if (m.execution) return m.showExecution();
   m.applyRender();
   const auto t0 = Clock::now();
   std::optional<StereoFrame> f = m.source->next();
@@ -286,13 +287,24 @@ std::shared_ptr<const FrameResult> Engine::step() {
   }
   auto r = m.process(*m.frame, false);
   m.last = r;
-  if (m.world && r->control_ran && r->control.state == ControlState::Converged) m.ended = true;
+  if (m.world && r->control_ran && r->control.state == ControlState::Converged) {
+    if (m.loop_execution.get(m.params).execute) {
+      m.execution = executeInWorld(*m.world, *r, m.params);  // the next step() shows it
+      m.execution_base = r;
+    } else {
+      m.ended = true;
+    }
+  }
   return r;
 }
 
 std::shared_ptr<const FrameResult> Engine::reprocess() {
   Impl& m = *impl_;
   if (!m.frame) return nullptr;
+  if (m.execution && m.frame->index == m.execution_frame) {
+    m.last = executionFrame(*m.execution_base, *m.frame, *m.execution, m.params);
+    return m.last;
+  }
   m.state = m.state_before;
   m.landmark_active = m.landmark_before;  // a changed landmark is re-applied by process()
   auto r = m.process(*m.frame, true);
@@ -375,24 +387,7 @@ std::shared_ptr<const FrameResult> Engine::Impl::process(const StereoFrame& f, b
 
   addStageMessages(*r, f.stereo());
 
-  // Ground truth of the simulated world.
-  if (world && calib) {
-    r->robot.available = true;
-    r->robot.wMe = f.wMe_truth ? *f.wMe_truth : world->robot().pose();
-    if (r->target.computed_this_frame && r->target.valid())
-      wMe_star = desiredPose(world->scene(), *calib, r->robot.wMe, r->target, r->grasp[0]);
-    r->robot.desired_known = wMe_star.has_value();
-    r->robot.position_error_m = NAN;
-    r->robot.yaw_error_deg = NAN;
-    if (wMe_star) {
-      r->robot.wMe_star = *wMe_star;
-      r->robot.position_error_m = (r->robot.wMe.translation() - wMe_star->translation()).norm();
-      double dy = (yawOf(r->robot.wMe) - yawOf(*wMe_star)) * 180 / M_PI;
-      while (dy > 180) dy -= 360;
-      while (dy <= -180) dy += 360;
-      r->robot.yaw_error_deg = dy;
-    }
-  }
+  if (world && calib) fillGroundTruth(*r, *world, *calib, f, wMe_star);
   r->timings.total_ms = msSince(t_total) + r->timings.source_ms;
   return r;
 }

@@ -47,6 +47,19 @@ void frameColumns(std::ostringstream& row, const FrameResult& r) {
         << quote(p->region.full_reason == FullFrameReason::None ? "" : toString(p->region.full_reason));
 }
 
+/// Empty cells except on the frame that shows the executed grasp.
+void executionColumns(std::ostringstream& row, const FrameResult& r) {
+  if (!r.execution) {
+    row << ",,,,,";
+    return;
+  }
+  const ExecutionResult& x = r.execution->result;
+  const std::string why =
+      x.outcome == ExecutionOutcome::Blocked && !x.blocked_by.empty() ? x.blocked_by : x.message;
+  row << "," << name(x.outcome) << "," << quote(why) << "," << fmt(r.execution->rotation_deg) << ","
+      << fmt(r.execution->translation_m) << "," << fmt(x.epsilon);
+}
+
 }  // namespace
 
 const std::string& FrameCsv::header() {
@@ -56,7 +69,8 @@ const std::string& FrameCsv::header() {
       "stop_reason,tracking_left,tracking_right,position_error_m,yaw_error_deg,frame,reprocessed,"
       "threshold_left,objects_left,status_left,threshold_right,objects_right,grasps,stable,selected_quality,"
       "left_grasp_valid,right_grasp_valid,control_ran,total_ms,region_left,full_reason_left,region_right,"
-      "full_reason_right\n";
+      "full_reason_right,execution_outcome,execution_reason,execution_rotation_deg,execution_translation_m,"
+      "execution_epsilon\n";
   return h;
 }
 
@@ -66,6 +80,7 @@ void FrameCsv::add(const FrameResult& r) {
   std::ostringstream row;
   controlColumns(row, r);
   frameColumns(row, r);
+  executionColumns(row, r);
   row << "\n";
   text_ += row.str();
   ++rows_;

@@ -11,7 +11,10 @@
 //   stable (candidates with no failed criterion), selected_quality (empty when none);
 //   left/right_grasp_valid, control_ran (0/1); total_ms; region_left, full_reason_left,
 //   region_right, full_reason_right: "window" (tracking window) or "full" (whole image) and why
-//   a loop frame was whole (PerceptionRegionUse, perception/perception_region.hpp).
+//   a loop frame was whole (PerceptionRegionUse, perception/perception_region.hpp);
+//   execution_outcome (holds, slips, blocked, misses), execution_reason, execution_rotation_deg,
+//   execution_translation_m (the object's motion on its plane), execution_epsilon: on the frame
+//   that shows the grasp closed at convergence (servo_execute), empty on the others.
 // Text fields are quoted ("" doubles a quote); numbers use %.9g for features and
 // velocities, %.6g elsewhere.
 #include <string>

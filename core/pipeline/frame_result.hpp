@@ -14,6 +14,7 @@
 #include <opencv2/core.hpp>
 
 #include "control/control_law.hpp"
+#include "execution/execution.hpp"
 #include "grasp/grasp.hpp"
 #include "perception/perception.hpp"
 #include "pipeline/contour_representation.hpp"
@@ -52,6 +53,16 @@ struct RobotState {
   bool desired_known = false;
 };
 
+/// The grasp closed when the servo converged on a simulated scene (parameter
+/// servo_execute, pipeline/loop_execution.hpp).
+struct LoopExecution {
+  int converged_frame = -1;  ///< index of the frame that converged
+  ExecutionGrasp grasp;      ///< the jaws' grasp, left image px
+  ExecutionResult result;    ///< outcome with its reason, pose change (left px), contacts, epsilon
+  double rotation_deg = 0;   ///< the object's yaw change on its plane (world, from +X_w towards +Y_w)
+  double translation_m = 0;  ///< displacement of the object frame's origin on its plane
+};
+
 struct FrameResult {
   int frame_index = 0;
   double time_s = 0;
@@ -84,6 +95,9 @@ struct FrameResult {
   bool control_ran = false;
   ControlOutput control;  ///< features s, s*, velocity screw, error, state + reason, rank note
   RobotState robot;
+
+  /// Set on the frame that shows the executed grasp (the last of a run with servo_execute).
+  std::optional<LoopExecution> execution;
 
   StageTimings timings;
   std::vector<std::string> messages;  ///< warnings/errors of this frame, human readable

@@ -96,9 +96,12 @@ std::vector<RobustnessSetting> summarizeRobustness(const RobustnessOptions& o,
         if (r.outcome == SweepOutcome::Converged) {
           ++st.converged;
           frames.push_back(r.frames);
+          st.executed += !r.execution.empty();
+          st.holds += r.holds();
         }
       }
       st.convergence_rate = st.runs ? static_cast<double>(st.converged) / st.runs : 0;
+      st.success_rate = st.executed ? static_cast<double>(st.holds) / st.executed : NAN;
       st.frames_median = quantile(frames, 0.5);
       st.frames_p90 = quantile(frames, 0.9);
       st.pixel_error_median_px = quantile(px, 0.5);
@@ -129,16 +132,17 @@ std::vector<SweepRun> runRobustness(const RobustnessOptions& o, const std::atomi
 std::string robustnessRunsCsv(const std::vector<SweepRun>& runs) {
   std::ostringstream ss;
   ss << "seed,noise_gray,lambda_per_s,dof,start_x_m,start_y_m,start_z_m,start_yaw_deg,outcome,frames,"
-        "final_pixel_error_px,final_position_error_m,final_yaw_error_deg,reason\n";
+        "final_pixel_error_px,final_position_error_m,final_yaw_error_deg,reason,execution,execution_reason\n";
   for (const SweepRun& r : runs) {
-    std::string reason = r.reason;
+    std::string reason = r.reason, why = r.execution_reason;
     std::replace(reason.begin(), reason.end(), '"', '\'');
+    std::replace(why.begin(), why.end(), '"', '\'');
     char buf[400];
     std::snprintf(buf, sizeof buf, "%llu,%g,%g,%d,%.6f,%.6f,%.6f,%.4f,%s,%d,%.4f,%.6f,%.4f,",
                   static_cast<unsigned long long>(r.c.seed), r.c.noise_sigma_gray, r.c.lambda_per_s, r.c.dof,
                   r.c.start_x_m, r.c.start_y_m, r.c.start_z_m, r.c.start_yaw_deg, toString(r.outcome),
                   r.frames, r.final_pixel_error_px, r.final_position_error_m, r.final_yaw_error_deg);
-    ss << buf << '"' << reason << "\"\n";
+    ss << buf << '"' << reason << "\"," << r.execution << ",\"" << why << "\"\n";
   }
   return ss.str();
 }
@@ -146,12 +150,13 @@ std::string robustnessRunsCsv(const std::vector<SweepRun>& runs) {
 std::string robustnessTable(const std::vector<RobustnessSetting>& settings) {
   std::ostringstream ss;
   ss << "noise_gray lambda_per_s runs converged_% frames_median frames_p90 pixel_error_median_px "
-        "position_error_median_mm yaw_error_median_deg stop_reasons\n";
+        "position_error_median_mm yaw_error_median_deg holds_%_of_converged stop_reasons\n";
   for (const RobustnessSetting& s : settings) {
     char buf[300];
-    std::snprintf(buf, sizeof buf, "%g %g %d %.1f %.1f %.1f %.3f %.3f %.3f ", s.noise_gray, s.lambda_per_s,
-                  s.runs, 100 * s.convergence_rate, s.frames_median, s.frames_p90, s.pixel_error_median_px,
-                  1000 * s.position_error_median_m, s.yaw_error_median_deg);
+    std::snprintf(buf, sizeof buf, "%g %g %d %.1f %.1f %.1f %.3f %.3f %.3f %.1f ", s.noise_gray,
+                  s.lambda_per_s, s.runs, 100 * s.convergence_rate, s.frames_median, s.frames_p90,
+                  s.pixel_error_median_px, 1000 * s.position_error_median_m, s.yaw_error_median_deg,
+                  100 * s.success_rate);
     ss << buf << sweep_stats::countsText(s.stop_reasons) << "\n";
   }
   return ss.str();

@@ -40,6 +40,8 @@ struct RobustnessSetting {
   double noise_gray = 0, lambda_per_s = 0;
   int runs = 0, converged = 0;
   double convergence_rate = 0;                   ///< converged / runs (0..1)
+  int executed = 0, holds = 0;                   ///< converged runs that closed the grasp, that held
+  double success_rate = NAN;                     ///< holds / executed (0..1), NaN when none executed
   double frames_median = NAN, frames_p90 = NAN;  ///< frames to converge, converged runs only
   double pixel_error_median_px = NAN;            ///< final pixel error, all runs
   double position_error_median_m = NAN,
@@ -59,7 +61,9 @@ std::vector<SweepRun> runRobustness(const RobustnessOptions& o, const std::atomi
                                     const std::function<void(int, int)>& progress = {});
 
 /// One row per run: seed,noise_gray,lambda_per_s,dof,start_x_m,start_y_m,start_z_m,start_yaw_deg,
-/// outcome,frames,final_pixel_error_px,final_position_error_m,final_yaw_error_deg,reason.
+/// outcome,frames,final_pixel_error_px,final_position_error_m,final_yaw_error_deg,reason,execution
+/// (the grasp closed at convergence: holds, slips, blocked, misses; empty when not executed),
+/// execution_reason.
 std::string robustnessRunsCsv(const std::vector<SweepRun>& runs);
 /// One row per setting (text table, fixed precision: equal runs give equal text).
 std::string robustnessTable(const std::vector<RobustnessSetting>& settings);

@@ -175,6 +175,30 @@ Eigen::Matrix3d objectToImageHomography(const PlanarObject& obj, const Eigen::Is
   return cam.K() * M;
 }
 
+std::optional<Placement> placementAfterImageMotion(const PlanarObject& obj, const Eigen::Isometry3d& wMc,
+                                                   const CameraIntrinsics& cam,
+                                                   const std::function<cv::Point2d(cv::Point2d)>& motion) {
+  const Eigen::Matrix3d H = objectToImageHomography(obj, wMc, cam);
+  PlanarObject plane = obj;  // the plane's world frame: the object at the world origin, unrotated
+  plane.x_m = plane.y_m = plane.yaw_rad = 0;
+  const Eigen::Matrix3d G = objectToImageHomography(plane, wMc, cam);
+  if (std::abs(G.determinant()) < 1e-15) return std::nullopt;
+  const Eigen::Matrix3d Ginv = G.inverse();
+  std::optional<cv::Point2d> w[2];
+  const double axis_m = 0.01;
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector3d q = H * Eigen::Vector3d(k * axis_m, 0, 1);
+    if (std::abs(q.z()) < 1e-12) return std::nullopt;
+    const cv::Point2d moved = motion(cv::Point2d(q.x() / q.z(), q.y() / q.z()));
+    const Eigen::Vector3d b = Ginv * Eigen::Vector3d(moved.x, moved.y, 1);
+    if (std::abs(b.z()) < 1e-15) return std::nullopt;
+    w[k] = cv::Point2d(b.x() / b.z(), b.y() / b.z());
+  }
+  const cv::Point2d d = *w[1] - *w[0];
+  if (!std::isfinite(d.x) || !std::isfinite(d.y) || std::hypot(d.x, d.y) < 1e-12) return std::nullopt;
+  return Placement{w[0]->x, w[0]->y, std::atan2(d.y, d.x)};
+}
+
 std::optional<std::vector<Ring2d>> projectObject(const PlanarObject& obj, const Eigen::Isometry3d& wMc,
                                                  const CameraIntrinsics& cam) {
   const Eigen::Isometry3d cMo = wMc.inverse() * obj.wMo();

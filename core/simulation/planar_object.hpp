@@ -9,6 +9,7 @@
 // w world frame. wMo = Translation(x_m, y_m, depth_m) * Rz(yaw_rad): the
 // object plane is the world plane Z_w = depth_m, its normal along +Z_w (the
 // cameras look along +Z_w at the initial pose).
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -91,6 +92,24 @@ std::optional<std::vector<Ring2d>> projectObject(const PlanarObject& obj, const 
 /// H = K [r1 r2 t] of cMo = wMc^-1 wMo.
 Eigen::Matrix3d objectToImageHomography(const PlanarObject& obj, const Eigen::Isometry3d& wMc,
                                         const CameraIntrinsics& cam);
+
+/// Where an object lies on its plane (the placement fields of PlanarObject).
+struct Placement {
+  double x_m = 0, y_m = 0;  ///< world position of the object frame's origin
+  double yaw_rad = 0;       ///< rotation about Z_w
+};
+
+/// The placement whose image in a camera at wMc is the object's image moved by
+/// `motion` (image px -> px, a planar rigid motion such as a squeeze,
+/// execution/execution.hpp): the object frame's origin o and the point o + 1 cm
+/// along its x axis are projected (objectToImageHomography), moved, and mapped
+/// back onto the object plane through the homography of the plane's world frame;
+/// x, y = the moved origin, yaw = the direction of the moved x axis. Exact when
+/// the plane is parallel to the image plane (4 d.o.f.); otherwise the origin is
+/// exact and the yaw the moved axis's. std::nullopt when the plane is seen edge-on.
+std::optional<Placement> placementAfterImageMotion(const PlanarObject& obj, const Eigen::Isometry3d& wMc,
+                                                   const CameraIntrinsics& cam,
+                                                   const std::function<cv::Point2d(cv::Point2d)>& motion);
 
 /// Area (px^2) and centroid (px) of a polygon with holes (even-odd), by shoelace.
 struct PolygonMoments {

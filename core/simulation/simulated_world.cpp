@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/error.hpp"
+
 namespace gw {
 
 SimulatedWorld::SimulatedWorld(Scene scene)
     : scene_(std::move(scene)),
+      objects0_(scene_.objects),
       renderer_(std::make_unique<StereoRenderer>(scene_.calibration, scene_.render)),
       robot_(scene_.wMe0, scene_.robot),
       script_enabled_(!scene_.motion.empty()) {}
@@ -72,7 +75,20 @@ std::optional<StereoFrame> SimulatedWorld::next() {
 
 void SimulatedWorld::rewind() {
   robot_.reset(scene_.wMe0);
+  scene_.objects = objects0_;
   index_ = 0;
+}
+
+void SimulatedWorld::placeObject(std::size_t i, const Placement& where) {
+  if (i >= scene_.objects.size())
+    throw ParameterError("placeObject: object " + std::to_string(i) + " of " +
+                         std::to_string(scene_.objects.size()));
+  if (!std::isfinite(where.x_m) || !std::isfinite(where.y_m) || !std::isfinite(where.yaw_rad))
+    throw ParameterError("placeObject: the placement must be finite");
+  PlanarObject& o = scene_.objects[i];
+  o.x_m = where.x_m;
+  o.y_m = where.y_m;
+  o.yaw_rad = where.yaw_rad;
 }
 
 std::optional<std::vector<Ring2d>> SimulatedWorld::projectedObject(CameraSide side, std::size_t i) const {

@@ -51,12 +51,18 @@ class SimulatedWorld : public FrameSource {
   void setScriptEnabled(bool on) { script_enabled_ = on; }
   bool scriptEnabled() const { return script_enabled_; }
 
+  /// Moves object `i` on its plane (the squeeze of a closing gripper,
+  /// pipeline/loop_execution.hpp); rewind() puts every object back where the scene has it.
+  /// ParameterError for an index out of range or a non-finite placement.
+  void placeObject(std::size_t i, const Placement& where);
+
   /// Exact projection of object `i` in camera `side` at the current pose (ground truth).
   std::optional<std::vector<Ring2d>> projectedObject(CameraSide side, std::size_t i) const;
   int nextIndex() const { return index_; }
 
  private:
   Scene scene_;
+  std::vector<PlanarObject> objects0_;  ///< the scene's objects as loaded (rewind)
   std::unique_ptr<StereoRenderer> renderer_;
   SimulatedRobot robot_;
   int index_ = 0;

@@ -63,6 +63,26 @@ TEST(ServoCli, SixDofReportsTheRank) {
   EXPECT_NE(out.find("rank 5"), std::string::npos) << out;
 }
 
+TEST(ServoCli, ExecuteClosesTheGripperAtConvergenceAndReportsTheOutcome) {
+  const std::string scene = gw::test::sourceDir() + "/samples/scenes/default.json";
+  const std::string dir = gw::test::tempDir();
+  std::string out;
+  ASSERT_EQ(servoCli("servo " + scene +
+                         " --lambda 1 --frames 600 --param convergence_threshold_px=1.5 "
+                         "--execute --csv " +
+                         dir + "/servo.csv",
+                     &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("CONVERGED"), std::string::npos) << out;
+  EXPECT_NE(out.find("execution: holds (epsilon"), std::string::npos) << out;
+  // The last CSV row is the frame that shows the closed grasp.
+  std::ifstream csv(dir + "/servo.csv");
+  std::string line, last;
+  while (std::getline(csv, line)) last = line;
+  EXPECT_NE(last.find(",holds,"), std::string::npos) << last;
+}
+
 TEST(ServoCli, BadInputExitsWith2) {
   EXPECT_EQ(servoCli("servo"), 2);
   EXPECT_EQ(servoCli("servo /nonexistent.json"), 2);
