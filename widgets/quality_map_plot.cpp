@@ -63,10 +63,11 @@ QualityMapPlot::QualityMapPlot(QWidget* parent) : QWidget(parent) {
                .arg(g)
                .arg(name(static_cast<PairLabel>(l)));
   }
-  legend_->setText(leg + tr("· colour: quality of stable pairs (yellow best) · ○ searched grasps, "
-                            "<span style='color:#ff2828'>✕</span> search's selection, "
-                            "<span style='color:#28c028'>□</span> exhaustive optimum, "
-                            "<span style='color:#00b0ff'>+</span> teaching pair"));
+  legend_quality_ = leg + tr("· colour: quality of stable pairs (yellow best) · ○ searched grasps, "
+                             "<span style='color:#ff2828'>✕</span> search's selection, "
+                             "<span style='color:#28c028'>□</span> exhaustive optimum, "
+                             "<span style='color:#00b0ff'>+</span> teaching pair");
+  legend_->setText(legend_quality_);
   QFont small = legend_->font();
   small.setPointSizeF(small.pointSizeF() * 0.85);
   legend_->setFont(small);
@@ -134,7 +135,32 @@ QString QualityMapPlot::summary() const {
 
 void QualityMapPlot::setMap(std::shared_ptr<const QualityMap> map) {
   map_ = std::move(map);
+  success_.reset();  // it belongs to the previous map
   rebuild();
+}
+
+void QualityMapPlot::setSuccess(std::shared_ptr<const SuccessMap> success) {
+  success_ = std::move(success);
+  legend_->setText(success_
+                       ? tr("Colour: robust success P(holds) of each pair, %1 seeded samples on a "
+                            "%2 x %2 grid (yellow = always holds, purple = never, grey = not computed) "
+                            "· ○ searched grasps, <span style='color:#ff2828'>✕</span> search's selection, "
+                            "<span style='color:#28c028'>□</span> exhaustive optimum, "
+                            "<span style='color:#00b0ff'>+</span> teaching pair")
+                             .arg(success_->samples)
+                             .arg(success_->probability.rows)
+                       : legend_quality_);
+  rebuild();
+}
+
+double QualityMapPlot::cellValue(int r, int c) const {
+  if (!map_) return 0;
+  if (success_) {
+    const float p = success_->at(r, c);
+    return std::isfinite(p) ? 1.0 - p : 8.5;
+  }
+  const int l = map_->label(r, c);
+  return l == 0 ? (map_->quality(r, c) - lo_) / std::max(1e-12, hi_ - lo_) : l + 0.5;
 }
 
 void QualityMapPlot::setCurrentPair(LocationCoord p1, LocationCoord p2) {
@@ -158,17 +184,13 @@ void QualityMapPlot::rebuild() {
     return;
   }
   const QualityMap& m = *map_;
-  double lo = 1e300, hi = -1e300;
+  lo_ = 1e300, hi_ = -1e300;
   for (int r = 0; r < n; ++r)
     for (int c = 0; c < n; ++c)
       if (m.label(r, c) == 0)
-        lo = std::min(lo, double(m.quality(r, c))), hi = std::max(hi, double(m.quality(r, c)));
+        lo_ = std::min(lo_, double(m.quality(r, c))), hi_ = std::max(hi_, double(m.quality(r, c)));
   for (int r = 0; r < n; ++r)
-    for (int c = 0; c < n; ++c) {
-      const int l = m.label(r, c);
-      const double v = l == 0 ? (m.quality(r, c) - lo) / std::max(1e-12, hi - lo) : l + 0.5;
-      cmap_->data()->setCell(c, r, v);
-    }
+    for (int c = 0; c < n; ++c) cmap_->data()->setCell(c, r, cellValue(r, c));
   for (const QualityMapBlock& b : m.blocks)
     if (b.first_sample > 0)
       for (bool vertical : {true, false}) {

@@ -47,7 +47,7 @@ ExperimentsDock::ExperimentsDock(QWidget* parent) : SessionDock(tr("Experiments"
   split->addWidget(scroll);
   auto* right = new QSplitter(Qt::Vertical, split);
   plots_ = new widgets::RobustnessPlots(right);
-  table_ = new QTableWidget(0, 8, right);
+  table_ = new QTableWidget(0, 9, right);
   table_->horizontalHeader()->setStretchLastSection(true);
   table_->verticalHeader()->setVisible(false);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -198,14 +198,20 @@ void ExperimentsDock::showResult() {
                                  tr("λ"),
                                  tr("runs"),
                                  tr("converged %"),
+                                 tr("holds % of converged"),
                                  tr("frames median / p90"),
                                  tr("pixel err px"),
                                  tr("pose err mm / deg"),
                                  tr("stop reasons")};
-  const QStringList search_head = {tr("noise"),   tr("blur px"),
-                                   tr("runs"),    tr("stable grasp %"),
-                                   tr("quality"), tr("shift px median / p90"),
-                                   QString(),     tr("statuses")};
+  const QStringList search_head = {tr("noise"),
+                                   tr("blur px"),
+                                   tr("runs"),
+                                   tr("stable grasp %"),
+                                   QString(),
+                                   tr("quality"),
+                                   tr("shift px median / p90"),
+                                   QString(),
+                                   tr("statuses")};
   table_->setHorizontalHeaderLabels(r.search ? search_head : loop_head);
   std::vector<QStringList> rows;
   auto reasons = [](const std::map<std::string, int>& m) {
@@ -215,19 +221,19 @@ void ExperimentsDock::showResult() {
   };
   for (const RobustnessSetting& s : r.search ? std::vector<RobustnessSetting>{} : r.loop_table)
     rows.push_back({cell(s.noise_gray, 2), cell(s.lambda_per_s, 2), QString::number(s.runs),
-                    cell(100 * s.convergence_rate, 1),
+                    cell(100 * s.convergence_rate, 1), cell(100 * s.success_rate, 1),
                     cell(s.frames_median, 0) + " / " + cell(s.frames_p90, 0),
                     cell(s.pixel_error_median_px, 2),
                     cell(1000 * s.position_error_median_m, 2) + " / " + cell(s.yaw_error_median_deg, 2),
                     reasons(s.stop_reasons)});
   for (const SearchSetting& s : r.search ? r.search_table : std::vector<SearchSetting>{})
     rows.push_back({cell(s.noise_gray, 2), cell(s.blur_px, 2), QString::number(s.runs),
-                    cell(100 * s.success_rate, 1), cell(s.quality_median, 3),
+                    cell(100 * s.success_rate, 1), QString(), cell(s.quality_median, 3),
                     cell(s.shift_median_px, 2) + " / " + cell(s.shift_p90_px, 2), QString(),
                     reasons(s.statuses)});
   table_->setRowCount(static_cast<int>(rows.size()));
   for (int i = 0; i < static_cast<int>(rows.size()); ++i)
-    for (int c = 0; c < 8; ++c) table_->setItem(i, c, new QTableWidgetItem(rows[i][c]));
+    for (int c = 0; c < 9; ++c) table_->setItem(i, c, new QTableWidgetItem(rows[i][c]));
   if (r.search)
     plots_->showSearch(r.search_table);
   else

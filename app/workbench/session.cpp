@@ -8,7 +8,6 @@
 
 #include "camera/calibration_io.hpp"
 #include "common/error.hpp"
-#include "execution/execution.hpp"
 #include "parameter_command.hpp"
 #include "target/landmark.hpp"
 
@@ -23,11 +22,6 @@ nlohmann::json toJsonValue(const ParamValue& v) {
 Session::Session(QObject* parent)
     : QObject(parent), playback_(&engine_), params_(engine_.defaultParameters()) {
   qRegisterMetaType<gw::LogLevel>("gw::LogLevel");
-  // The execution simulator's settings (Execution view, teaching's "would it hold?") are
-  // parameters like the others (panel, undo, session files); those the engine does not
-  // declare stay on this side (applyParameterValues forwards only the engine's).
-  for (const ParamSpec& spec : ExecutionParams::specs())
-    if (!params_.has(spec.name)) params_.add({spec});
   connect(&engine_, &EngineClient::failed, this, [this](const QString& msg) { log(LogLevel::Error, msg); });
   connect(&engine_, &EngineClient::sourceOpened, this, &Session::onSourceOpened);
   connect(&playback_, &PlaybackController::logMessage, this, &Session::logMessage);

@@ -1,5 +1,7 @@
 #include "status_bar.hpp"
 
+#include "pipeline/loop_execution.hpp"
+
 #include <QLabel>
 #include <QProgressBar>
 #include <QToolButton>
@@ -83,6 +85,8 @@ void WorkbenchStatusBar::showFrame(const FramePtr& f) {
   if (f->control_ran) track += QStringLiteral(" · ") + QString::fromStdString(f->control.reason_text);
   const bool warn = f->control_ran && !f->control.dof_warning.empty();  // 6 d.o.f. on a 4-d.o.f. translation
   if (warn) track += tr(" · WARNING: %1").arg(QString::fromStdString(f->control.dof_warning));
+  if (f->execution)  // the grasp closed at convergence (servo_execute)
+    track += tr(" · grasp %1").arg(QString::fromStdString(executionSummary(*f->execution)));
   tracking_label_->setText(track);
   tracking_label_->setStyleSheet(g.valid && !warn ? QString() : QStringLiteral("color: #b00000"));
 }

@@ -16,7 +16,6 @@
 #include "teaching_model.hpp"
 #include "widgets/execution_overlays.hpp"
 #include "widgets/image_convert.hpp"
-#include "widgets/quality_map_plot.hpp"
 #include "widgets/teaching_overlays.hpp"
 #include "widgets/teaching_view.hpp"
 
@@ -29,7 +28,6 @@ struct SliderDef {
   const char* label;
   double scale;
 };
-constexpr int kMapDebounceMs = 120;
 
 constexpr SliderDef kSliders[] = {
     {"alpha_deg", "α (curvature, deg)", 1},    {"beta_deg", "β (friction cone, deg)", 2},
@@ -259,108 +257,6 @@ void TeachingDock::updateVerdict() {
   if (!draft_.empty()) layers.push_back(widgets::polygonDraftLayer(draft_));
   view_->setLayers(std::move(layers));
   last_update_ms_ = t.nsecsElapsed() / 1e6;
-}
-
-// ------------------------------------------------------------------ quality map
-
-QualityMapDock::QualityMapDock(QWidget* parent) : SessionDock(tr("Quality map"), "qualityMap", parent) {
-  auto* w = new QWidget(this);
-  auto* lay = new QVBoxLayout(w);
-  lay->setContentsMargins(2, 2, 2, 2);
-  auto* bar = new QHBoxLayout;
-  samples_ = new QSpinBox(w);
-  samples_->setRange(20, 1000);
-  samples_->setValue(300);
-  samples_->setSuffix(tr(" samples max"));
-  samples_->setToolTip(tr("Rows (= columns) of the map at most; the subsampling step follows"));
-  bar->addStretch(1);
-  bar->addWidget(samples_);
-  lay->addLayout(bar);
-  plot_ = new widgets::QualityMapPlot(w);
-  lay->addWidget(plot_, 1);
-  setWidget(w);
-  debounce_ = new QTimer(this);
-  debounce_->setSingleShot(true);
-  debounce_->setInterval(kMapDebounceMs);
-  connect(debounce_, &QTimer::timeout, this, [this] {
-    if (!worker_ && dirty_) start();
-  });
-  connect(samples_, &QSpinBox::valueChanged, this, [this] { request(); });
-  connect(this, &QDockWidget::visibilityChanged, this, [this](bool v) {
-    if (v && stale_) queueRefresh([this] { request(); });
-  });
-}
-
-QualityMapDock::~QualityMapDock() {
-  if (worker_) worker_->wait();
-}
-
-void QualityMapDock::setSession(Session* s) {
-  session_ = s;
-  TeachingModel* m = s->teaching();
-  connect(m, &TeachingModel::objectChanged, this, [this] { request(); });
-  connect(s, &Session::parametersChanged, this, [this] { request(); });
-  connect(m, &TeachingModel::pointsChanged, this,
-          [this, m] { plot_->setCurrentPair(m->point(0), m->point(1)); });
-  connect(plot_, &widgets::QualityMapPlot::pairClicked, this,
-          [this](LocationCoord a, LocationCoord b) { session_->teaching()->setPoints(a, b); });
-  s->registerPanelState(
-      "quality_map",
-      [this] {
-        return nlohmann::json{{"max_samples", samples_->value()}};
-      },
-      [this](const nlohmann::json& j) {
-        if (j.is_object() && j.contains("max_samples") && j["max_samples"].is_number_integer())
-          samples_->setValue(j["max_samples"].get<int>());
-      });
-  request();
-}
-
-void QualityMapDock::request() {
-  if (!session_) return;
-  stale_ = !shownToUser() && window()->isVisible();
-  if (stale_) return;
-  dirty_ = true;
-  debounce_->start();  // a burst of edits (a slider dragged) costs one map
-}
-
-void QualityMapDock::start() {
-  dirty_ = false;
-  const auto obj = session_->teaching()->object();
-  if (!obj) {
-    plot_->setMap(nullptr);
-    plot_->setStatus(tr("no object"));
-    emit mapReady();
-    return;
-  }
-  GraspParams prm;
-  try {
-    prm = GraspParams::fromParameters(session_->parameters());
-  } catch (const std::exception&) {
-  }
-  QualityMapOptions opt;
-  opt.max_samples = samples_->value();
-  plot_->setStatus(tr("computing the map of %1 contour points...").arg(obj->contours.front().points.size()));
-  QualityMapDock* self =
-      this;  // the destructor waits for the thread; a queued call to a deleted dock is dropped
-  worker_ = QThread::create([self, obj, prm, opt] {
-    auto map = std::make_shared<const QualityMap>(computeQualityMap(*obj, prm, opt));
-    QMetaObject::invokeMethod(
-        self,
-        [self, map] {
-          self->plot_->setMap(map);
-          TeachingModel* m = self->session_->teaching();
-          self->plot_->setCurrentPair(m->point(0), m->point(1));
-          if (!self->dirty_) emit self->mapReady();
-        },
-        Qt::QueuedConnection);
-  });
-  connect(worker_, &QThread::finished, this, [this] {
-    worker_->deleteLater();
-    worker_ = nullptr;
-    if (dirty_) debounce_->start();
-  });
-  worker_->start(QThread::LowPriority);
 }
 
 }  // namespace gw::app

@@ -19,6 +19,7 @@
 #include "grasp/quality_map.hpp"
 #include "widgets/verdict_view.hpp"
 
+class QComboBox;
 class QSlider;
 class QSplitter;
 class QSpinBox;
@@ -76,6 +77,10 @@ class QualityMapDock : public SessionDock {
   widgets::QualityMapPlot* plot() const { return plot_; }
   /// A computation is running or queued.
   bool computing() const { return worker_ != nullptr || dirty_; }
+  /// Pairs coloured by robust success (evaluation/success_map.hpp, computed on the
+  /// map's worker thread after the map) instead of quality; a panel state.
+  bool colourBySuccess() const;
+  void setColourBySuccess(bool on);
 
  signals:
   void mapReady();
@@ -85,6 +90,7 @@ class QualityMapDock : public SessionDock {
   void start();
   widgets::QualityMapPlot* plot_ = nullptr;
   QSpinBox* samples_ = nullptr;
+  QComboBox* colour_ = nullptr;
   QPointer<QThread> worker_;
   QTimer* debounce_ = nullptr;
   bool dirty_ = false;

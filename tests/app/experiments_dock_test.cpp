@@ -54,6 +54,13 @@ TEST(ExperimentsDock, RunsATinyClosedLoopSweepAndExportsIt) {
   ASSERT_EQ(d->table()->rowCount(), 2);
   EXPECT_EQ(d->table()->item(1, 0)->text(), "3.00");
   EXPECT_EQ(d->table()->item(0, 2)->text(), "2");
+  // Grasp success next to convergence: the converged runs closed the grasp.
+  EXPECT_EQ(d->table()->horizontalHeaderItem(4)->text(), "holds % of converged");
+  for (const auto& st : b.session.experiments()->last().loop_table) {
+    EXPECT_EQ(st.executed, st.converged);
+    EXPECT_EQ(d->table()->item(st.noise_gray > 0 ? 1 : 0, 4)->text(),
+              st.executed ? QString::number(100 * st.success_rate, 'f', 1) : QStringLiteral("—"));
+  }
   EXPECT_EQ(d->plots()->ratePlot()->graphCount(), 1);
   EXPECT_EQ(d->plots()->ratePlot()->graph(0)->dataCount(), 2);
   int starts = 0;
