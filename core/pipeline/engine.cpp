@@ -9,7 +9,9 @@
 
 #include "common/error.hpp"
 #include "pipeline/behavior.hpp"
-#include "pipeline/desired_pose.hpp"
+#include "pipeline/contour_cache.hpp"
+#include "pipeline/ground_truth.hpp"
+#include "pipeline/loop_execution.hpp"
 #include "simulation/robot_actuator.hpp"
 #include "simulation/simulated_world.hpp"
 
@@ -40,34 +42,14 @@ struct Engine::Impl {
   ParamCache<TargetParams> target_params;
   ParamCache<ControlParams> control_params;
   ParamCache<ContourRepresentationParams> contour_params;
+  ParamCache<LoopExecutionParams> loop_execution;
+  /// The grasp closed at convergence (servo_execute), the converged frame it closed on, and
+  /// the index of the frame that shows it (-1 until it is rendered).
+  std::optional<LoopExecution> execution;
+  std::shared_ptr<const FrameResult> execution_base;
+  int execution_frame = -1;
   ContourGaProgress contour_progress;
-  std::string contour_key;  ///< parameters and contours of `contour_last`
-  ContourRepresentationResult contour_last;
-
-  /// The representation of the left selected object; reused when nothing it depends on changed.
-  void representContour(FrameResult& r) {
-    const ContourRepresentationParams& cp = contour_params.get(params);
-    const ObjectDescription* obj = r.left_perception.selectedObject();
-    std::string key;
-    for (const auto& sp : params.specs())
-      if (sp.group == "contour") key += toString(params.value(sp.name)) + ";";
-    if (obj)
-      for (const Contour& c : obj->contours)
-        key.append(reinterpret_cast<const char*>(c.points.data()), c.points.size() * sizeof(cv::Point2d));
-    if (cp.method == ContourMethod::None || !obj || obj->empty()) {
-      r.contour.method = cp.method;
-      return;
-    }
-    if (key == contour_key) {
-      r.contour = contour_last;
-      r.contour.reused = true;
-      return;
-    }
-    r.contour = representContours(*obj, cp, contour_progress);
-    r.timings.contour_ms = r.contour.time_ms;
-    contour_key = std::move(key);
-    contour_last = r.contour;
-  }
+  ContourCache contour;  ///< the left object's contour representation, reused while unchanged
 
   std::string renderValues() const {
     std::string v;
@@ -148,11 +130,25 @@ struct Engine::Impl {
   }
 
   std::shared_ptr<const FrameResult> process(const StereoFrame& f, bool reprocessed);
+
+  /// The frame after the grasp closed: rendered with the object where the squeeze left it
+  /// (the robot holds still), the last frame of the run.
+  std::shared_ptr<const FrameResult> showExecution() {
+    world->robot().stop();
+    frame = source->next();
+    ended = true;
+    if (!frame) return nullptr;
+    execution_frame = frame->index;
+    last = executionFrame(*execution_base, *frame, *execution, params);
+    return last;
+  }
 };
 
 Engine::Engine() : impl_(std::make_unique<Impl>()) {
   impl_->params.add(behaviorParameterSpecs());
-  impl_->params.add(RenderSettings::specs());  // group "simulation": used when the source is a scene
+  impl_->params.add(RenderSettings::specs());   // group "simulation": used when the source is a scene
+  impl_->params.add(ExecutionParams::specs());  // group "execution": the simulator (core/execution)
+  impl_->params.add(LoopExecutionParams::specs());
   impl_->buildTask();
 }
 
@@ -210,6 +206,9 @@ void Engine::reset() {
   m.last.reset();
   m.ended = false;
   m.wMe_star.reset();
+  m.execution.reset();
+  m.execution_base.reset();
+  m.execution_frame = -1;
   m.state = BehaviorState();
   m.state_before = BehaviorState();
   m.landmark_active.reset();
@@ -257,6 +256,7 @@ bool Engine::finished() const { return impl_->ended; }
 std::shared_ptr<const FrameResult> Engine::step() {
   Impl& m = *impl_;
   if (!m.source || m.ended) return nullptr;
+  if (m.execution) return m.showExecution();
   m.applyRender();
   const auto t0 = Clock::now();
   std::optional<StereoFrame> f = m.source->next();
@@ -274,13 +274,24 @@ std::shared_ptr<const FrameResult> Engine::step() {
   }
   auto r = m.process(*m.frame, false);
   m.last = r;
-  if (m.world && r->control_ran && r->control.state == ControlState::Converged) m.ended = true;
+  if (m.world && r->control_ran && r->control.state == ControlState::Converged) {
+    if (m.loop_execution.get(m.params).execute) {
+      m.execution = executeInWorld(*m.world, *r, m.params);  // the next step() shows it
+      m.execution_base = r;
+    } else {
+      m.ended = true;
+    }
+  }
   return r;
 }
 
 std::shared_ptr<const FrameResult> Engine::reprocess() {
   Impl& m = *impl_;
   if (!m.frame) return nullptr;
+  if (m.execution && m.frame->index == m.execution_frame) {
+    m.last = executionFrame(*m.execution_base, *m.frame, *m.execution, m.params);
+    return m.last;
+  }
   m.state = m.state_before;
   m.landmark_active = m.landmark_before;  // a changed landmark is re-applied by process()
   auto r = m.process(*m.frame, true);
@@ -359,28 +370,11 @@ std::shared_ptr<const FrameResult> Engine::Impl::process(const StereoFrame& f, b
   recorder->fill(*r);
   r->timings = timings;
   r->timings.source_ms = reprocessed ? 0.0 : frame_source_ms;
-  representContour(*r);
+  contour.represent(*r, contour_params.get(params), params, contour_progress);
 
   addStageMessages(*r, f.stereo());
 
-  // Ground truth of the simulated world.
-  if (world && calib) {
-    r->robot.available = true;
-    r->robot.wMe = f.wMe_truth ? *f.wMe_truth : world->robot().pose();
-    if (r->target.computed_this_frame && r->target.valid())
-      wMe_star = desiredPose(world->scene(), *calib, r->robot.wMe, r->target, r->grasp[0]);
-    r->robot.desired_known = wMe_star.has_value();
-    r->robot.position_error_m = NAN;
-    r->robot.yaw_error_deg = NAN;
-    if (wMe_star) {
-      r->robot.wMe_star = *wMe_star;
-      r->robot.position_error_m = (r->robot.wMe.translation() - wMe_star->translation()).norm();
-      double dy = (yawOf(r->robot.wMe) - yawOf(*wMe_star)) * 180 / M_PI;
-      while (dy > 180) dy -= 360;
-      while (dy <= -180) dy += 360;
-      r->robot.yaw_error_deg = dy;
-    }
-  }
+  if (world && calib) fillGroundTruth(*r, *world, *calib, f, wMe_star);
   r->timings.total_ms = msSince(t_total) + r->timings.source_ms;
   return r;
 }

@@ -1,4 +1,4 @@
-#include "pipeline/desired_pose.hpp"
+#include "pipeline/ground_truth.hpp"
 
 #include <cmath>
 
@@ -25,6 +25,25 @@ std::optional<Eigen::Isometry3d> desiredPose(const Scene& scene, const StereoCal
   wMe_star.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   wMe_star.translation() = 0.5 * (W[0] + W[1]) - wMe_star.linear() * (0.5 * (Q[0] + Q[1]));
   return wMe_star;
+}
+
+void fillGroundTruth(FrameResult& r, const SimulatedWorld& world, const StereoCalibration& calib,
+                     const StereoFrame& f, std::optional<Eigen::Isometry3d>& wMe_star) {
+  r.robot.available = true;
+  r.robot.wMe = f.wMe_truth ? *f.wMe_truth : world.robot().pose();
+  if (r.target.computed_this_frame && r.target.valid())
+    wMe_star = desiredPose(world.scene(), calib, r.robot.wMe, r.target, r.grasp[0]);
+  r.robot.desired_known = wMe_star.has_value();
+  r.robot.position_error_m = NAN;
+  r.robot.yaw_error_deg = NAN;
+  if (wMe_star) {
+    r.robot.wMe_star = *wMe_star;
+    r.robot.position_error_m = (r.robot.wMe.translation() - wMe_star->translation()).norm();
+    double dy = (yawOf(r.robot.wMe) - yawOf(*wMe_star)) * 180 / M_PI;
+    while (dy > 180) dy -= 360;
+    while (dy <= -180) dy += 360;
+    r.robot.yaw_error_deg = dy;
+  }
 }
 
 }  // namespace gw
