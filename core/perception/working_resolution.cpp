@@ -20,10 +20,11 @@ PerceptionParams workingParams(const PerceptionParams& full, double s) {
   const double s2 = s * s;
   p.extraction.min_object_area_px2 *= s2;
   p.extraction.min_hole_area_px2 *= s2;
-  p.segmentation.auto_grabcut_max_px2 *= s2;
-  p.segmentation.border_model.blur_sigma_px *= s;
-  p.segmentation.border_model.morph_radius_px =
-      static_cast<int>(std::lround(p.segmentation.border_model.morph_radius_px * s));
+  FloorSegmentationParams& floor = p.segmentation.floor;  // the floor model's lengths, px
+  floor.model.smoothing_sigma_px *= s;
+  floor.model.texture_radius_px =
+      std::max(1, static_cast<int>(std::lround(floor.model.texture_radius_px * s)));
+  floor.cut.margin_px = std::max(1, static_cast<int>(std::lround(floor.cut.margin_px * s)));
   p.walls.max_offset_px = std::max(6.0, p.walls.max_offset_px * s);
   if (p.reference_px.x >= 0) p.reference_px.x = workingFromFull({p.reference_px.x, 0}, s).x;
   if (p.reference_px.y >= 0) p.reference_px.y = workingFromFull({0, p.reference_px.y}, s).y;
