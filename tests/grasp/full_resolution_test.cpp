@@ -126,7 +126,10 @@ cv::Mat3b photo() {
 
 TEST(WorkingResolution, PhotoIsPerceivedAtAboutOneMegapixelAndItsGraspRefined) {
   const cv::Mat3b img = photo();
-  const PerceptionParams pp;  // default: working_resolution_mp 1
+  PerceptionParams pp;  // default: working_resolution_mp 1
+  // The refinement re-thresholds windows of the full image: the histogram threshold's path
+  // (a plain floor); the floor model's grasps stay at the working resolution (below).
+  pp.segmentation.method = SegmentationMethod::Threshold;
   const PerceptionResult per = perceive(img, pp);
   EXPECT_EQ(per.working_scale, 0.2);
   EXPECT_EQ(per.binarization.mask.size(), cv::Size(1200, 800));
@@ -139,6 +142,20 @@ TEST(WorkingResolution, PhotoIsPerceivedAtAboutOneMegapixelAndItsGraspRefined) {
   const FullResolutionRefinement fr = refineAtFullResolution(img, per, pp, gp, res);
   EXPECT_TRUE(fr.applied) << fr.message;
   EXPECT_TRUE(res.selectedGrasp()->eval.stable());
+}
+
+TEST(WorkingResolution, AFloorModelPhotoSaysItsGraspIsNotRefined) {
+  const cv::Mat3b img = photo();
+  const PerceptionParams pp;  // auto: a colour image takes the floor model
+  const PerceptionResult per = perceive(img, pp);
+  ASSERT_EQ(per.segmentation.used, SegmentationMethod::FloorModel);
+  EXPECT_EQ(per.working_scale, 0.2);
+  ASSERT_NE(per.selectedObject(), nullptr) << per.message;
+  GraspSearchResult res = searchSelected(per, GraspParams{});
+  ASSERT_NE(res.selectedGrasp(), nullptr) << res.message;
+  const FullResolutionRefinement fr = refineAtFullResolution(img, per, pp, GraspParams{}, res);
+  EXPECT_FALSE(fr.applied);
+  EXPECT_NE(fr.message.find("not refined at full resolution (floor_model"), std::string::npos) << fr.message;
 }
 
 }  // namespace
