@@ -11,27 +11,7 @@
 
 namespace gw::bench {
 
-/// 640x480 gray image: a dark tilted ellipse-like blob (perimeter ~1000 px)
-/// with a notch, on a bright background with mild noise (seeded).
-inline const cv::Mat1b& testImage() {
-  static const cv::Mat1b img = [] {
-    cv::Mat1b m(480, 640, static_cast<uchar>(200));
-    cv::ellipse(m, cv::Point(320, 240), cv::Size(200, 122), 20, 0, 360, cv::Scalar(40), cv::FILLED,
-                cv::LINE_AA);
-    cv::circle(m, cv::Point(320 + 183, 240 + 67), 30, cv::Scalar(200), cv::FILLED, cv::LINE_AA);
-    cv::Mat1s noise(m.size());
-    cv::RNG rng(12345);
-    rng.fill(noise, cv::RNG::NORMAL, 0, 6);
-    cv::Mat1s s;
-    m.convertTo(s, CV_16S);
-    s += noise;
-    s.convertTo(m, CV_8U);
-    return m;
-  }();
-  return img;
-}
-
-/// Adds the seeded noise of testImage() (normal, sigma 6 grey levels) to `m`.
+/// Adds the benchmarks' seeded noise (normal, sigma 6 grey levels) to `m`.
 inline void addBenchNoise(cv::Mat1b& m) {
   cv::Mat1s noise(m.size());
   cv::RNG rng(12345);
@@ -40,6 +20,20 @@ inline void addBenchNoise(cv::Mat1b& m) {
   m.convertTo(s, CV_16S);
   s += noise;
   s.convertTo(m, CV_8U);
+}
+
+/// 640x480 gray image: a dark tilted ellipse-like blob (perimeter ~1000 px)
+/// with a notch, on a bright background with mild noise (seeded).
+inline const cv::Mat1b& testImage() {
+  static const cv::Mat1b img = [] {
+    cv::Mat1b m(480, 640, static_cast<uchar>(200));
+    cv::ellipse(m, cv::Point(320, 240), cv::Size(200, 122), 20, 0, 360, cv::Scalar(40), cv::FILLED,
+                cv::LINE_AA);
+    cv::circle(m, cv::Point(320 + 183, 240 + 67), 30, cv::Scalar(200), cv::FILLED, cv::LINE_AA);
+    addBenchNoise(m);
+    return m;
+  }();
+  return img;
 }
 
 /// 640x480 gray image of the MPEG-7 silhouette `name` (GW_BENCH_SHARED_DATA/mpeg7/name.gif,
