@@ -112,6 +112,20 @@ std::vector<cv::Mat1d> fitSurfaces(const Samples& s, const FloorModelParams& p, 
 }
 
 /// Step 1: the smoothed L*a*b* image (gray: L* only) and the texture T of the unsmoothed L*.
+/// OpenCV fills its L*a*b* conversion tables on the first conversion without a lock: two
+/// threads converting at once both fill them and one copy leaks. A function-local static
+/// is initialised once, the other threads waiting, so the first conversion runs alone.
+void labTablesReady() {
+  static const bool ready = [] {
+    cv::Mat3f one(1, 1, cv::Vec3f(0.5f, 0.5f, 0.5f)), lab;
+    cv::cvtColor(one, lab, cv::COLOR_BGR2Lab);
+    cv::Mat3b one8(1, 1, cv::Vec3b(128, 128, 128)), lab8;
+    cv::cvtColor(one8, lab8, cv::COLOR_BGR2Lab);
+    return true;
+  }();
+  (void)ready;
+}
+
 void features(const cv::Mat& image, const FloorModelParams& p, FloorModel& m, cv::Mat1f& texture) {
   cv::Mat src = image;
   if (src.channels() == 4) {
@@ -127,6 +141,7 @@ void features(const cv::Mat& image, const FloorModelParams& p, FloorModel& m, cv
   src.convertTo(f, CV_32F, 1.0 / 255.0);
   cv::Mat3f lab;
   if (m.colour) {
+    labTablesReady();
     cv::cvtColor(f, lab, cv::COLOR_BGR2Lab);
   } else {
     cv::Mat z = cv::Mat::zeros(f.size(), CV_32F), l = f * 100.0;

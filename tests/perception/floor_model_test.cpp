@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
+#include <thread>
+#include <vector>
 
 #include "perception/floor_segmentation.hpp"
 #include "perception/perception.hpp"
@@ -97,6 +99,21 @@ TEST(FloorModel, LeavesTheInputImageUntouchedAndRepeats) {
   const PerceptionResult second = perceive(sc.image, p);
   ASSERT_EQ(first.objects.size(), second.objects.size());
   EXPECT_EQ(cv::countNonZero(first.binarization.mask != second.binarization.mask), 0);
+}
+
+TEST(FloorModel, ThreadsFittingAtOnceGiveTheSameModelAsOne) {
+  // CTest runs each test in a fresh process, so these are the process's first colour
+  // conversions: under the sanitizers a race in filling the colour tables shows as a leak.
+  const Scene sc = floorScene(215, true, 5);
+  PerceptionParams p;
+  p.segmentation.method = SegmentationMethod::FloorModel;
+  std::vector<PerceptionResult> results(4);
+  std::vector<std::thread> threads;
+  for (PerceptionResult& r : results) threads.emplace_back([&] { r = perceive(sc.image, p); });
+  for (std::thread& t : threads) t.join();
+  for (const PerceptionResult& r : results)
+    EXPECT_EQ(cv::countNonZero(r.binarization.mask != results[0].binarization.mask), 0);
+  EXPECT_GT(iou(results[0].binarization.mask, sc.truth), 0.9);
 }
 
 TEST(SegmentationAuto, ColourImageTakesTheFloorModelAndSaysWhy) {
