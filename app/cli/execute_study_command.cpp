@@ -46,10 +46,7 @@ int runStudy(const StudyOptions& o) {
   ParameterSet set = rankingParameters();
   o.params->apply(set);
   BatchSearchOptions bo;
-  bo.perception = PerceptionParams::fromParameters(set);
-  bo.grasp = GraspParams::fromParameters(set);
-  bo.execution = ExecutionParams::fromParameters(set);
-  bo.ranking = RobustRankingParams::fromParameters(set);
+  bo.settings = ImageSearchSettings::fromParameters(set);
   bo.jobs = o.jobs > 0 ? static_cast<int>(o.jobs)
                        : std::min(2, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   const std::vector<std::string> files = expandImageArguments(o.images);
@@ -58,7 +55,8 @@ int runStudy(const StudyOptions& o) {
   bo.on_result = [&](std::size_t i, const BatchSearchResult& r) {
     const ObjectDescription* obj = r.perception.selectedObject();
     if (!r.error.empty() || !obj) return;
-    const std::vector<StudyCandidate> cs = studyCandidates(*obj, r.search, bo.grasp, bo.execution);
+    const std::vector<StudyCandidate> cs =
+        studyCandidates(*obj, r.search, bo.settings.grasp, bo.settings.execution);
     tables[i].shapes = 1;
     for (const StudyCandidate& c : cs) tables[i].add(c);
     rows[i] = csvRows(r.file, cs);

@@ -15,7 +15,7 @@
 #include "common/image_file.hpp"
 #include "common/opencv_io.hpp"
 #include "evaluation/batch_search.hpp"
-#include "grasp/full_resolution.hpp"
+#include "evaluation/image_search.hpp"
 #include "grasp/grasp_drawing.hpp"
 #include "grasp/grasp_search.hpp"
 #include "grasp_json.hpp"
@@ -100,10 +100,7 @@ int runBatchSearch(const SearchOptions& opt) {
     throw UsageError("--top-k expects an integer >= 0, got " + std::to_string(opt.top_k));
   const ParameterSet set = commandParameters(opt);
   BatchSearchOptions bo;
-  bo.perception = PerceptionParams::fromParameters(set);
-  bo.grasp = GraspParams::fromParameters(set);
-  bo.execution = ExecutionParams::fromParameters(set);
-  bo.ranking = RobustRankingParams::fromParameters(set);
+  bo.settings = ImageSearchSettings::fromParameters(set);
   bo.jobs = opt.jobs > 0 ? static_cast<int>(opt.jobs)
                          : std::min(2, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   const std::vector<std::string> files = expandImageArguments(opt.images);
@@ -116,8 +113,8 @@ int runBatchSearch(const SearchOptions& opt) {
     if (!r.error.empty()) {
       j = {{"file", r.file}, {"status", "input_error"}, {"message", r.error}};
     } else {
-      j = searchJson(r.perception, r.search, bo.grasp, false, max_grasps);
-      j["objects_found"] = objectGraspsJson(r.objects, bo.grasp);
+      j = searchJson(r.perception, r.search, bo.settings.grasp, false, max_grasps);
+      j["objects_found"] = objectGraspsJson(r.objects, bo.settings.grasp);
       j["file"] = r.file;
       j["time_us"] = r.time_us;
     }
@@ -151,8 +148,8 @@ int runSearch(const SearchOptions& opt) {
   if (opt.repeat < 1 || opt.repeat > 1000000)
     throw UsageError("--repeat expects an integer >= 1, got " + std::to_string(opt.repeat));
   const long repeat = opt.repeat;
-  const PerceptionParams pp = PerceptionParams::fromParameters(set);
-  const GraspParams gp = GraspParams::fromParameters(set);
+  const ImageSearchSettings settings = ImageSearchSettings::fromParameters(set);
+  const GraspParams& gp = settings.grasp;
 
   const cv::Mat image = readImageFile(image_path);
   PerceptionResult per;
@@ -161,19 +158,8 @@ int runSearch(const SearchOptions& opt) {
   times_us.reserve(static_cast<std::size_t>(repeat));
   for (long i = 0; i < repeat; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    per = perceive(image, pp);
-    const ObjectDescription* obj = per.selectedObject();
-    if (obj) {
-      search = GraspSearch(gp).search(*obj);
-      rankByRobustSuccess(search, *obj, gp, ExecutionParams::fromParameters(set),
-                          RobustRankingParams::fromParameters(set));
-      const FullResolutionRefinement fr = refineAtFullResolution(image, per, pp, gp, search);
-      if (!fr.message.empty()) search.message += "; " + fr.message;
-    } else {
-      search = GraspSearchResult{};
-      search.status = GraspSearchStatus::NoObject;
-      search.message = per.message;
-    }
+    per = perceive(image, settings.perception);
+    search = searchPerceived(image, per, settings);
     times_us.push_back(
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
   }

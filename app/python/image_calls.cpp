@@ -7,7 +7,7 @@
 
 #include "common/error.hpp"
 #include "common/image_file.hpp"
-#include "evaluation/robust_ranking.hpp"
+#include "evaluation/image_search.hpp"
 #include "grasp/grasp_search.hpp"
 #include "grasp/quality_map.hpp"
 #include "grasp/quality_map_drawing.hpp"
@@ -102,21 +102,15 @@ py::dict searchDict(const py::object& input, const py::object& params) {
     cv::Mat image = inputImage(input, file);
     p = perceiveMat(std::move(image), std::move(set));
   }
-  const GraspParams gp = GraspParams::fromParameters(p.parameters);
+  const ImageSearchSettings settings = ImageSearchSettings::fromParameters(p.parameters);
+  const GraspParams& gp = settings.grasp;
   const PerceptionResult& per = *p.result;
   GraspSearchResult search;
   double time_us = 0;
   {
     py::gil_scoped_release release;
     const auto t0 = std::chrono::steady_clock::now();
-    if (const ObjectDescription* obj = per.selectedObject()) {
-      search = GraspSearch(gp).search(*obj);
-      rankByRobustSuccess(search, *obj, gp, ExecutionParams::fromParameters(p.parameters),
-                          RobustRankingParams::fromParameters(p.parameters));  // as grasp-cli search
-    } else {
-      search.status = GraspSearchStatus::NoObject;
-      search.message = per.message;
-    }
+    search = searchPerceived(p.image, per, settings);  // as grasp-cli search
     time_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   }
   nlohmann::json j = cli::searchJson(per, search, gp);

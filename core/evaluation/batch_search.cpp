@@ -7,8 +7,6 @@
 
 #include "common/error.hpp"
 #include "common/image_file.hpp"
-#include "grasp/full_resolution.hpp"
-#include "grasp/grasp_search.hpp"
 #include "sources/image_sources.hpp"
 
 namespace gw {
@@ -39,20 +37,12 @@ void searchOne(const std::string& file, const BatchSearchOptions& o, BatchSearch
     r.error = e.what();
     return;
   }
+  const ImageSearchSettings& st = o.settings;
   const auto t0 = std::chrono::steady_clock::now();
-  perceiveInto(image, o.perception, r.perception);
-  if (const ObjectDescription* obj = r.perception.selectedObject()) {
-    r.search = GraspSearch(o.grasp).search(*obj);
-    rankByRobustSuccess(r.search, *obj, o.grasp, o.execution, o.ranking);
-    const FullResolutionRefinement fr =
-        refineAtFullResolution(image, r.perception, o.perception, o.grasp, r.search);
-    if (!fr.message.empty()) r.search.message += "; " + fr.message;
-  } else {
-    r.search.status = GraspSearchStatus::NoObject;
-    r.search.message = r.perception.message;
-  }
+  perceiveInto(image, st.perception, r.perception);
+  r.search = searchPerceived(image, r.perception, st);
   r.time_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-  r.objects = graspEveryObject(r.perception, r.search, o.grasp, o.execution, o.ranking);
+  r.objects = graspEveryObject(r.perception, r.search, st.grasp, st.execution, st.ranking);
   // The batch keeps only what the JSON needs: drop the image buffers.
   r.perception.binarization.mask.release();
   r.perception.binarization.gray.release();

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "evaluation/image_search.hpp"
 #include "evaluation/object_grasps.hpp"
 #include "evaluation/robust_ranking.hpp"
 #include "grasp/grasp.hpp"
@@ -29,11 +30,8 @@ struct BatchSearchResult {
 };
 
 struct BatchSearchOptions {
-  PerceptionParams perception;
-  GraspParams grasp;
-  ExecutionParams execution;    ///< mechanics preset: the simulator (robust_ranking.hpp)
-  RobustRankingParams ranking;  ///< mechanics preset: K and samples
-  int jobs = 2;                 ///< threads (OpenCV's own threads are off meanwhile)
+  ImageSearchSettings settings;  ///< what each image is searched with (image_search.hpp)
+  int jobs = 2;                  ///< threads (OpenCV's own threads are off meanwhile)
   /// When set, called on the worker thread with each result as soon as it is complete
   /// (e.g. to format it: the formatting then runs on every thread too).
   std::function<void(std::size_t index, const BatchSearchResult& result)> on_result;

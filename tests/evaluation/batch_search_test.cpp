@@ -49,8 +49,8 @@ TEST(BatchSearch, OrderedResultsOneCallbackPerFileAndBadFilesNamed) {
     ASSERT_TRUE(out[i].error.empty()) << out[i].error;
     ASSERT_EQ(out[i].search.status, GraspSearchStatus::Ok);
     // The same selection as a single search on the same image.
-    const PerceptionResult per = perceive(cv::imread(files[i], cv::IMREAD_GRAYSCALE), o.perception);
-    const GraspSearchResult one = GraspSearch(o.grasp).search(*per.selectedObject());
+    const PerceptionResult per = perceive(cv::imread(files[i], cv::IMREAD_GRAYSCALE), o.settings.perception);
+    const GraspSearchResult one = GraspSearch(o.settings.grasp).search(*per.selectedObject());
     ASSERT_NE(one.selectedGrasp(), nullptr);
     EXPECT_EQ(out[i].search.selectedGrasp()->p1_px, one.selectedGrasp()->p1_px);
     EXPECT_EQ(out[i].search.selectedGrasp()->p2_px, one.selectedGrasp()->p2_px);

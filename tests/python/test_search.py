@@ -43,6 +43,36 @@ def test_the_selected_grasp_is_grasp_cli_searchs(cli, image):
     assert approx_equal(got.parameters, want["parameters"])
 
 
+def write_pgm(path, gray):
+    """An 8-bit binary PGM (P5) of a 2-D uint8 array."""
+    with open(path, "wb") as f:
+        f.write(b"P5\n%d %d\n255\n" % (gray.shape[1], gray.shape[0]))
+        f.write(np.ascontiguousarray(gray, np.uint8).tobytes())
+
+
+def test_a_photo_above_the_working_resolution_is_refined_as_grasp_clis(cli, tmp_path):
+    # 2400 x 1600 px = 3.84 MP: perceived at the working resolution (about 1 MP), the grasp
+    # points refined on the full image by both.
+    h, w = 1600, 2400
+    yy, xx = np.mgrid[0:h, 0:w].astype(np.float64)
+    c, s = np.cos(np.radians(20)), np.sin(np.radians(20))
+    u, v = (xx - 1150) * c + (yy - 820) * s, -(xx - 1150) * s + (yy - 820) * c
+    gray = np.where((u / 700) ** 2 + (v / 380) ** 2 <= 1, 50.0, 205.0)
+    gray += np.random.default_rng(3).normal(0, 4, gray.shape)
+    path = tmp_path / "photo.pgm"
+    write_pgm(path, np.clip(gray, 0, 255).astype(np.uint8))
+    want = cli.json("search", path, "--json", "-")
+    got = gw.search(path)
+    assert 0 < want["image"]["working_scale"] < 1
+    assert "refined at full resolution" in want["message"], want["message"]
+    assert got.message == want["message"]
+    assert got.selected == want["selected"] is not None
+    w = want["grasps"][want["selected"]]
+    assert approx_equal(list(got.selected_grasp.p1), w["p1"])
+    assert approx_equal(list(got.selected_grasp.p2), w["p2"])
+    assert got.selected_grasp.quality == pytest.approx(w["quality"], rel=1e-9)
+
+
 def test_an_array_an_array_view_and_a_file_give_the_same_search():
     path = next(p for p in SAMPLE_IMAGES if p.suffix == ".jpg")
     image = gw.read_image(path)
