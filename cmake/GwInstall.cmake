@@ -65,10 +65,11 @@ set(CPACK_PACKAGE_NAME grasp-workbench)
 set(CPACK_PACKAGE_VENDOR "Grasp Workbench")
 set(CPACK_PACKAGE_CONTACT "Grasp Workbench maintainers <grasp-workbench@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Vision-guided planar grasping workbench (Recatala 2003)")
+# One string (several quoted arguments would make a list, its ";" written into the control file).
 set(CPACK_PACKAGE_DESCRIPTION
-    "Determination, tracking and execution of planar grasps from images: the Qt workbench, the\n"
-    "grasp-cli command line, the DDS robot (grasp-robot), the Python module grasp_workbench,\n"
-    "samples and the ROS 2 message package.")
+    "Determination, tracking and execution of planar grasps from images: the Qt workbench, the \
+grasp-cli command line, the DDS robot (grasp-robot), the Python module grasp_workbench, \
+samples and the ROS 2 message package.")
 set(CPACK_PACKAGE_INSTALL_DIRECTORY grasp-workbench)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)  # debug line tables hold the build's paths

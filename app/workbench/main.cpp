@@ -34,6 +34,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
+#include <string_view>
 
 #include "benchmark_dock.hpp"
 #include "common/install_layout.hpp"
@@ -228,9 +229,23 @@ void setIdentity() {
   QApplication::setApplicationVersion(gw::versionString());
 }
 
+/// --help and --version print and exit: they need no display (over ssh, in a script), so
+/// without a chosen Qt platform they run offscreen.
+void noDisplayForHelpOrVersion(int argc, char** argv) {
+  if (qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) return;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (a == "--help" || a == "-h" || a == "-?" || a == "--help-all" || a == "--version" || a == "-v") {
+      qputenv("QT_QPA_PLATFORM", "offscreen");
+      return;
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  noDisplayForHelpOrVersion(argc, argv);
   QApplication app(argc, argv);
 #ifdef GW_HAVE_DDS
   gw::dds::registerDdsSource();  // sources "dds:/left/image_raw,/right/image_raw"

@@ -31,6 +31,8 @@ for d in libopencv-core406 libopencv-imgcodecs406 libqt6widgets6; do
   grep -q "$d" <<<"$depends" || fail "Depends lacks $d (dpkg-shlibdeps): $depends"
 done
 echo "ok: Depends: $depends"
+description=$(dpkg-deb -f "$deb" Description)
+if grep -q ';' <<<"$description"; then fail "the Description holds a list separator: $description"; fi
 mkdir "$tmp/x" && dpkg-deb -x "$deb" "$tmp/x"
 if command -v desktop-file-validate >/dev/null; then
   desktop-file-validate "$tmp/x/usr/share/applications/grasp-workbench.desktop" || fail "desktop-file-validate"

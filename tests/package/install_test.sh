@@ -23,6 +23,11 @@ for prog in grasp-cli grasp-workbench grasp-robot; do
   out=$(run "$p/bin/$prog" --version)
   case "$out" in *"$version"*) echo "ok: $prog --version: $out" ;; *) fail "$prog --version printed '$out', not $version" ;; esac
 done
+for flag in --version --help; do  # no display: over ssh or in a script
+  env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM "$p/bin/grasp-workbench" $flag >"$tmp/flag.out" 2>&1 ||
+    { cat "$tmp/flag.out"; fail "grasp-workbench $flag without a display"; }
+done
+echo "ok: grasp-workbench --version and --help without a display"
 
 img=$p/share/grasp-workbench/samples/images/horse.png
 [ -f "$img" ] || fail "sample image not installed: $img"
