@@ -223,6 +223,13 @@ void useTemporarySettings() {
                      QDir::temp().filePath("gw-workbench-settings-" + QString::number(getpid())));
 }
 
+/// The sources beyond the core's: "dds:/left/image_raw,/right/image_raw" with Cyclone DDS.
+void registerSources() {
+#ifdef GW_HAVE_DDS
+  gw::dds::registerDdsSource();
+#endif
+}
+
 void setIdentity() {
   QApplication::setApplicationName("Grasp Workbench");
   QApplication::setOrganizationName("GraspWorkbench");
@@ -247,9 +254,7 @@ void noDisplayForHelpOrVersion(int argc, char** argv) {
 int main(int argc, char** argv) {
   noDisplayForHelpOrVersion(argc, argv);
   QApplication app(argc, argv);
-#ifdef GW_HAVE_DDS
-  gw::dds::registerDdsSource();  // sources "dds:/left/image_raw,/right/image_raw"
-#endif
+  registerSources();
   setIdentity();
 
   QCommandLineParser cli;
