@@ -80,8 +80,9 @@ set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS OFF)
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "shared-mime-info, desktop-file-utils, hicolor-icon-theme")
 if(TARGET _native)  # the Python module; Dask only for grasp_workbench.distributed (imported on use)
   set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
-  string(APPEND CPACK_DEBIAN_PACKAGE_RECOMMENDS ", python3-dask, python3-distributed")
-  set(CPACK_DEBIAN_PACKAGE_SUGGESTS "python3-matplotlib")
+  # Suggested, not recommended: apt installs recommendations by default, and Dask's own
+  # (pandas, numba, LLVM) would add about 3 GB to a plain install.
+  set(CPACK_DEBIAN_PACKAGE_SUGGESTS "python3-matplotlib, python3-dask, python3-distributed")
 endif()
 set(CPACK_GENERATOR DEB)
 include(CPack)

@@ -1,5 +1,7 @@
 #include "py_support.hpp"
 
+#include <pybind11/eval.h>
+
 #include <chrono>
 #include <exception>
 #include <future>
@@ -49,15 +51,31 @@ py::dict paramsDict(const ParameterSet& set) {
 }
 
 void registerErrors(py::module_& m) {
-  (void)m;
+  // An OSError whose str() is the message as grasp-cli prints it ("FILE: problem"): OSError's
+  // own str() with a filename set would be "[Errno None] None: 'FILE'".
+  py::dict ns;
+  ns["__builtins__"] = py::module_::import("builtins");
+  ns["__name__"] = "grasp_workbench";
+  py::exec(R"(
+class InputError(OSError):
+    """A file a call could not read or write: `filename` names it, str() says what is wrong."""
+    def __init__(self, message, filename=None):
+        super().__init__(message)
+        self.filename = filename
+    def __str__(self):
+        return str(self.args[0]) if self.args else ""
+    def __reduce__(self):  # pickled whole (Dask sends a worker's errors to the client)
+        return (type(self), (str(self), self.filename))
+)",
+           ns, ns);
+  static py::handle input_error = py::object(ns["InputError"]).release();
+  m.attr("InputError") = input_error;
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const InputError& e) {
-      py::object err = py::reinterpret_steal<py::object>(PyObject_CallFunction(PyExc_OSError, "s", e.what()));
-      if (!err) return;  // the call's own error is set
-      err.attr("filename") = py::str(e.path());
-      PyErr_SetObject(PyExc_OSError, err.ptr());
+      py::object err = py::reinterpret_borrow<py::object>(input_error)(e.what(), e.path());
+      PyErr_SetObject(input_error.ptr(), err.ptr());
     } catch (const ParameterError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const cli::UsageError& e) {

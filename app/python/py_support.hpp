@@ -22,7 +22,8 @@ void applyParams(ParameterSet& set, const pybind11::object& params);
 /// {name: value} of every parameter of `set`.
 pybind11::dict paramsDict(const ParameterSet& set);
 
-/// gw::InputError -> OSError (filename = the file), ParameterError and the CLI's
+/// gw::InputError -> grasp_workbench.InputError, an OSError (filename = the file, str() the
+/// message as grasp-cli prints it), ParameterError and the CLI's
 /// UsageError -> ValueError, other gw::Error -> RuntimeError.
 void registerErrors(pybind11::module_& m);
 

@@ -16,8 +16,6 @@ From a build tree: PYTHONPATH=build/app/python (the workers inherit it); install
 """
 import argparse
 import json
-import sys
-import time
 
 from grasp_workbench import distributed as gwd
 
@@ -72,28 +70,17 @@ def main():
     p.add_argument("--top-k", type=int, default=5)
     p.add_argument("--predictor", default="workbench", choices=["workbench", "naive"])
     p.add_argument("--param", type=param, action="append", default=[], metavar="NAME=VALUE")
-    p.add_argument("--scheduler", help="Dask scheduler address (default: a LocalCluster)")
-    p.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes (default 2)")
-    p.add_argument("--chunk", type=int, default=1, help="views per task (default 1)")
-    p.add_argument("--local", action="store_true", help="no Dask: every view in this process")
+    gwd.add_cluster_arguments(p, "views")
     p.add_argument("--csv", help="one CSV row per view to FILE (- for stdout)")
     p.add_argument("--json", help="rows + summary as JSON to FILE (- for stdout)")
     p.add_argument("--png", help="the plots to FILE (PNG)")
     a = p.parse_args()
     kw = dict(input=a.input, top_k=a.top_k, params=dict(a.param) or None, predictor=a.predictor,
               chunk_size=a.chunk)
-    t0 = time.monotonic()
-    try:
-        if a.local:
-            report = gwd.evaluate(a.dataset, **kw)
-        else:
-            with gwd.connect(a.scheduler, n_workers=a.workers) as client:
-                report = gwd.evaluate(a.dataset, client=client, **kw)
-    except (ValueError, OSError) as e:
-        sys.exit(f"distributed_eval: {e}")
+    report = gwd.run_from_arguments(a, lambda client: gwd.evaluate(a.dataset, client=client, **kw),
+                                    "distributed_eval")
     if a.json != "-":
         print(report.table, end="")
-    print(f"wall time {time.monotonic() - t0:.1f} s", file=sys.stderr)
     if a.json:
         gwd.write_output(a.json, json.dumps(report.document, indent=2) + "\n")
     if a.csv:

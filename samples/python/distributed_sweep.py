@@ -14,8 +14,6 @@ the frames to converge. Same seeds, same text as `grasp-cli sweep SCENE ... --se
 From a build tree: PYTHONPATH=build/app/python (the workers inherit it); installed: nothing.
 """
 import argparse
-import sys
-import time
 
 from grasp_workbench import distributed as gwd
 
@@ -63,27 +61,16 @@ def main():
     p.add_argument("--blur", type=float, default=None, help="camera blur sigma, px (default 0.7)")
     p.add_argument("--frames", type=int, default=0, help="frame budget per run (default 200 + 300/lambda)")
     p.add_argument("--seed", type=int, default=1)
-    p.add_argument("--scheduler", help="Dask scheduler address (default: a LocalCluster)")
-    p.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes (default 2)")
-    p.add_argument("--chunk", type=int, default=1, help="seeds per task (default 1)")
-    p.add_argument("--local", action="store_true", help="no Dask: every run in this process")
+    gwd.add_cluster_arguments(p, "seeds")
     p.add_argument("--csv", help="every run, one row each, to FILE (- for stdout)")
     p.add_argument("--png", help="the plots to FILE (PNG)")
     a = p.parse_args()
     kw = dict(runs=a.runs, noise=numbers(a.noise), lambdas=numbers(a.lambdas),
               start_range=numbers(a.start_range), dof=a.dof, blur=a.blur, frames=a.frames, seed=a.seed,
               chunk_size=a.chunk)
-    t0 = time.monotonic()
-    try:
-        if a.local:
-            report = gwd.sweep(a.scene, **kw)
-        else:
-            with gwd.connect(a.scheduler, n_workers=a.workers) as client:
-                report = gwd.sweep(a.scene, client=client, **kw)
-    except (ValueError, OSError) as e:
-        sys.exit(f"distributed_sweep: {e}")
+    report = gwd.run_from_arguments(a, lambda client: gwd.sweep(a.scene, client=client, **kw),
+                                    "distributed_sweep")
     print(report.text(), end="")
-    print(f"wall time {time.monotonic() - t0:.1f} s", file=sys.stderr)
     if a.csv:
         gwd.write_output(a.csv, report.csv)
     if a.png:

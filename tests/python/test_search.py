@@ -135,6 +135,10 @@ def test_an_unreadable_image_raises_os_error_naming_the_file(tmp_path):
     with pytest.raises(OSError) as e:
         gw.search(missing)
     assert str(missing) in str(e.value) and e.value.filename == str(missing)
+    assert str(e.value) == f"{missing}: file does not exist"  # the CLI's message, no "[Errno None]"
+    assert isinstance(e.value, gw.InputError)
+    again = pickle.loads(pickle.dumps(e.value))  # as Dask sends a worker's error
+    assert str(again) == str(e.value) and again.filename == str(missing)
     junk = tmp_path / "junk.png"
     junk.write_bytes(b"not an image at all")
     with pytest.raises(OSError) as e:

@@ -23,12 +23,13 @@ from .results import (Evaluation, EvaluationSummary, Execution, ExecutionContact
                       TrackFrame, ViewEvaluation)
 
 __version__: str = _native.__version__
+InputError = _native.InputError  # an OSError: a file could not be read or written
 
 __all__ = [
     "__version__", "read_image", "parameters", "data_dir", "perceive", "search", "quality_map", "track",
     "evaluate", "servo", "execute", "Perception", "SearchResult", "Grasp", "FailedCriterion", "QualityTerms",
     "Rectangle", "QualityMapResult", "TrackFrame", "ViewEvaluation", "EvaluationSummary", "Evaluation",
-    "FrameRecord", "ServoResult", "Execution", "ExecutionContact",
+    "FrameRecord", "ServoResult", "Execution", "ExecutionContact", "InputError",
 ]
 
 Image = Union[np.ndarray, str, os.PathLike]

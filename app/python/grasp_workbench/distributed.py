@@ -22,6 +22,7 @@ import contextlib
 import os
 import sys
 import tempfile
+import time
 from dataclasses import dataclass
 from typing import Callable, Iterator, Optional, Sequence
 
@@ -30,7 +31,8 @@ from .results import Evaluation
 
 __all__ = [
     "connect", "worker_environ", "chunks", "map_gather", "sweep_options", "run_sweep_chunk", "sweep", "SweepReport",
-    "run_eval_chunk", "evaluate", "EvaluationReport", "write_output",
+    "run_eval_chunk", "evaluate", "EvaluationReport", "write_output", "add_cluster_arguments",
+    "run_from_arguments",
 ]
 
 
@@ -107,6 +109,32 @@ def write_output(path: str, text: str) -> None:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
         raise
+
+
+def add_cluster_arguments(parser, unit: str) -> None:
+    """The options of a script that runs on Dask: --scheduler, --workers, --chunk (`unit`s per
+    task: "seeds", "views") and --local (no Dask)."""
+    parser.add_argument("--scheduler", help="Dask scheduler address (default: a LocalCluster)")
+    parser.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes (default 2)")
+    parser.add_argument("--chunk", type=int, default=1, help=f"{unit} per task (default 1)")
+    parser.add_argument("--local", action="store_true", help=f"no Dask: every one of the {unit} in this process")
+
+
+def run_from_arguments(args, run: Callable, program: str):
+    """run(client=...) as the options of add_cluster_arguments say: client None with --local,
+    else a client of connect(args.scheduler, args.workers). A ValueError or OSError ends the
+    program with "program: message" (exit 1); the wall time goes to stderr. Returns run's result."""
+    t0 = time.monotonic()
+    try:
+        if args.local:
+            result = run(client=None)
+        else:
+            with connect(args.scheduler, n_workers=args.workers) as client:
+                result = run(client=client)
+    except (ValueError, OSError) as e:
+        sys.exit(f"{program}: {e}")
+    print(f"wall time {time.monotonic() - t0:.1f} s", file=sys.stderr)
+    return result
 
 
 # ---------------------------------------------------------------- the servo sweep, by seed
