@@ -168,24 +168,41 @@ void scoreRanges(SearchContext& sc, bool squeezing, const RangeNode& ra, const R
 }
 
 struct Item {
-  int a = 0, b = 0;
+  int a = 0, b = 0;  ///< range nodes
+  int pair = 0;      ///< compatible pair
   Score bound;
 };
 
-/// Branch and bound over the range pairs of one region pair (pair_refinement.hpp).
-void searchPair(SearchContext& sc, int root_a, int root_b, bool squeezing, const Score& root_bound,
-                PairState& st, Score& global, std::vector<Item>& stack) {
+/// Branch and bound over the range pairs of every compatible pair at once, best bound
+/// first (one heap): a range pair is split (or, two leaves, scored) only when its bound
+/// beats both its pair's best and the best over all pairs; once the heap's best bound does
+/// not beat the search's best, what remains is pruned (pair_refinement.hpp).
+void bestFirst(SearchContext& sc, const GraspSearchResult& res, const std::vector<Score>& root,
+               std::vector<PairState>& states, Score& global) {
   const RegionPoints& t = sc.pts;
-  stack.clear();
-  stack.push_back({root_a, root_b, root_bound});
-  while (!stack.empty()) {
-    const Item it = stack.back();
-    stack.pop_back();
+  auto worse = [](const Item& x, const Item& y) { return y.bound.better(x.bound); };
+  std::vector<Item> heap;
+  heap.reserve(4 * root.size() + 64);
+  for (std::size_t k = 0; k < root.size(); ++k) {
+    const int ra = t.root[static_cast<std::size_t>(res.pairs[k].region1)];
+    const int rb = t.root[static_cast<std::size_t>(res.pairs[k].region2)];
+    if (ra >= 0 && rb >= 0) heap.push_back({ra, rb, static_cast<int>(k), root[k]});
+  }
+  std::make_heap(heap.begin(), heap.end(), worse);
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), worse);
+    const Item it = heap.back();
+    heap.pop_back();
+    PairState& st = states[static_cast<std::size_t>(it.pair)];
     if (!it.bound.better(st.best)) continue;  // cannot improve this pair: its optimum is unaffected
-    if (!it.bound.better(global)) {
+    if (!it.bound.better(global)) {           // nor anything left: the rest is pruned
       st.prune(it.bound);
-      continue;
+      for (const Item& r : heap)
+        if (r.bound.better(states[static_cast<std::size_t>(r.pair)].best))
+          states[static_cast<std::size_t>(r.pair)].prune(r.bound);
+      return;
     }
+    const bool squeezing = res.pairs[static_cast<std::size_t>(it.pair)].type == GraspType::Squeezing;
     const RangeNode& na = t.node(it.a);
     const RangeNode& nb = t.node(it.b);
     const bool leaf_a = na.child0 < 0, leaf_b = nb.child0 < 0;
@@ -194,18 +211,21 @@ void searchPair(SearchContext& sc, int root_a, int root_b, bool squeezing, const
       continue;
     }
     const bool split_a = !leaf_a && (leaf_b || na.hi - na.lo >= nb.hi - nb.lo);
-    Item c0 = it, c1 = it;
-    if (split_a) {
-      c0.a = na.child0, c1.a = na.child1;
-    } else {
-      c0.b = nb.child0, c1.b = nb.child1;
-    }
     const Score& cut = st.best.better(global) ? st.best : global;  // what a child must beat
-    c0.bound = lowerBound(t.node(c0.a).s, t.node(c0.b).s, squeezing, sc.bound, &cut);
-    c1.bound = lowerBound(t.node(c1.a).s, t.node(c1.b).s, squeezing, sc.bound, &cut);
-    if (c0.bound.better(c1.bound)) std::swap(c0, c1);
-    stack.push_back(c0);  // the worse one, visited second
-    stack.push_back(c1);
+    for (int c = 0; c < 2; ++c) {
+      Item ch = it;
+      if (split_a)
+        ch.a = c == 0 ? na.child0 : na.child1;
+      else
+        ch.b = c == 0 ? nb.child0 : nb.child1;
+      ch.bound = lowerBound(t.node(ch.a).s, t.node(ch.b).s, squeezing, sc.bound, &cut);
+      if (!ch.bound.better(cut)) {  // pruned now: recorded as the heap's end would
+        if (ch.bound.better(st.best)) st.prune(ch.bound);
+        continue;
+      }
+      heap.push_back(ch);
+      std::push_heap(heap.begin(), heap.end(), worse);
+    }
   }
 }
 
@@ -281,15 +301,15 @@ std::vector<Grasp> refinePairs(const ObjectDescription& obj, const GraspSearchRe
                    [&](std::size_t x, std::size_t y) { return root[x].better(root[y]); });
   std::vector<PairState> states(np);
   Score global;
-  std::vector<Item> stack;
-  for (std::size_t k : order) {
-    const auto [ra, rb] = roots(k);
-    if (ra < 0 || rb < 0) continue;
-    const bool squeezing = res.pairs[k].type == GraspType::Squeezing;
-    if (prm.exhaustive_refinement)
-      scoreRanges(sc, squeezing, pts.node(ra), pts.node(rb), states[k], global);
-    else
-      searchPair(sc, ra, rb, squeezing, root[k], states[k], global, stack);
+  if (prm.exhaustive_refinement) {
+    for (std::size_t k : order) {
+      const auto [ra, rb] = roots(k);
+      if (ra >= 0 && rb >= 0)
+        scoreRanges(sc, res.pairs[k].type == GraspType::Squeezing, pts.node(ra), pts.node(rb), states[k],
+                    global);
+    }
+  } else {
+    bestFirst(sc, res, root, states, global);
   }
   std::vector<Grasp> out;
   out.reserve(np);

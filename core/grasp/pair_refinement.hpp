@@ -5,11 +5,13 @@
 //    (kLeafPoints points at most per leaf), each range with its RangeSummary
 //    (pair_bound.hpp).
 //  - Every compatible pair gets the lower bound of the score (failed criteria, quality)
-//    over all its point pairs (its two whole regions); pairs are visited best bound first.
-//  - Inside a pair, a range pair whose bound does not beat the best grasp found so far
-//    (over all pairs) is pruned; otherwise the larger range is split and the child of
-//    better bound visited first; two leaves are scored point pair by point pair (scorePair,
-//    Q_gap when the rest beats the pair's best).
+//    over all its point pairs (its two whole regions); the range pairs of all compatible
+//    pairs wait in one heap, best bound first (best-first branch and bound: only range
+//    pairs whose bound beats the optimum are ever split).
+//  - A range pair whose bound does not beat the best grasp found so far (over all pairs)
+//    is pruned; otherwise the larger range is split and both children enter the heap; two
+//    leaves are scored point pair by point pair (scorePair, Q_gap when the rest beats the
+//    pair's best). The search ends when the heap's best bound does not beat the best grasp.
 // So the selected grasp is the best point pair of all compatible pairs (the score's order:
 // fewer failed criteria, then lower quality), equal to what exhaustive_refinement (every
 // point pair of every compatible pair, no bound) selects. Each compatible pair keeps one
@@ -23,7 +25,7 @@
 
 namespace gw::detail {
 
-inline constexpr int kLeafPoints = 4;  ///< points of a range scored pair by pair
+inline constexpr int kLeafPoints = 8;  ///< points of a range scored pair by pair
 
 /// The measures of one contour the refinement reads (index-aligned with its points).
 struct ContourMeasuresView {
