@@ -192,17 +192,25 @@ double gapFraction(cv::Point2d p1, cv::Point2d p2, const GapIndex& index, bool s
 
 std::vector<double> flatRunFits(const std::vector<double>& curv, double alpha_deg, double spacing) {
   const int n = static_cast<int>(curv.size());
-  std::vector<int> left(curv.size(), 0), right(curv.size(), 0);
-  auto flat = [&](int i) { return curv[static_cast<std::size_t>(wrapIndex(i, n))] >= alpha_deg; };
-  for (int pass = 0; pass < 2; ++pass)  // twice around so that runs crossing index 0 are counted
-    for (int i = 0; i < n; ++i) {
-      left[static_cast<std::size_t>(i)] =
-          flat(i - 1) ? std::min(n, left[static_cast<std::size_t>(wrapIndex(i - 1, n))] + 1) : 0;
-      const int j = n - 1 - i;
-      right[static_cast<std::size_t>(j)] =
-          flat(j + 1) ? std::min(n, right[static_cast<std::size_t>(wrapIndex(j + 1, n))] + 1) : 0;
-    }
   std::vector<double> fit(curv.size());
+  // left[i] / right[i]: flat points just before / after i (n when every point is flat),
+  // walked once around from a point that is not flat, so no run is cut by index 0.
+  int z = -1;
+  for (int i = 0; i < n && z < 0; ++i)
+    if (!(curv[static_cast<std::size_t>(i)] >= alpha_deg)) z = i;
+  if (z < 0) {
+    for (double& f : fit) f = (2.0 * n + 1.0) * spacing;
+    return fit;
+  }
+  std::vector<int> left(curv.size(), 0), right(curv.size(), 0);
+  for (int s = 1, prev = z, i = z + 1 == n ? 0 : z + 1; s <= n; ++s, prev = i, i = i + 1 == n ? 0 : i + 1) {
+    const auto up = static_cast<std::size_t>(prev);
+    left[static_cast<std::size_t>(i)] = curv[up] >= alpha_deg ? left[up] + 1 : 0;
+  }
+  for (int s = 1, next = z, j = z == 0 ? n - 1 : z - 1; s <= n; ++s, next = j, j = j == 0 ? n - 1 : j - 1) {
+    const auto un = static_cast<std::size_t>(next);
+    right[static_cast<std::size_t>(j)] = curv[un] >= alpha_deg ? right[un] + 1 : 0;
+  }
   for (std::size_t i = 0; i < curv.size(); ++i) fit[i] = (2.0 * std::min(left[i], right[i]) + 1.0) * spacing;
   return fit;
 }

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "grasp/grasp_rectangle.hpp"
 #include "grasp/grasp_search.hpp"
 #include "shape_objects.hpp"
@@ -98,6 +100,33 @@ TEST(GripperTerms, FlatRunFitsCountBothSidesAndWrap) {
   EXPECT_DOUBLE_EQ(fit[5], (2 * 0 + 1) * 2.0);  // its left neighbour (4) is not flat
   EXPECT_DOUBLE_EQ(fit[9], (2 * 4 + 1) * 2.0);  // 4 flat on the left (5..8), 4 on the right (0..3)
   EXPECT_DOUBLE_EQ(fit[0], (2 * 3 + 1) * 2.0);  // right: 1, 2, 3 -> 3
+}
+
+/// The flat run on each side of point i counted point by point around the contour (oracle).
+double fitByCounting(const std::vector<double>& curv, double alpha_deg, double spacing, int i) {
+  const int n = static_cast<int>(curv.size());
+  auto run = [&](int step) {
+    int c = 0;
+    while (c < n && curv[static_cast<std::size_t>(((i + step * (c + 1)) % n + n) % n)] >= alpha_deg) ++c;
+    return c;
+  };
+  return (2.0 * std::min(run(-1), run(1)) + 1.0) * spacing;
+}
+
+TEST(GripperTerms, FlatRunFitsEqualCountingOnRandomContours) {
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 1 + static_cast<int>(rng() % 40);
+    const double p_flat = trial % 10 == 0 ? 1.0 : trial % 10 == 1 ? 0.0 : 0.8;
+    std::bernoulli_distribution flat(p_flat);
+    std::vector<double> curv(static_cast<std::size_t>(n));
+    for (double& a : curv) a = flat(rng) ? 170.0 : 120.0;
+    const std::vector<double> fit = flatRunFits(curv, 160, 1.5);
+    ASSERT_EQ(fit.size(), curv.size());
+    for (int i = 0; i < n; ++i)
+      ASSERT_DOUBLE_EQ(fit[static_cast<std::size_t>(i)], fitByCounting(curv, 160, 1.5, i))
+          << "n " << n << " i " << i;
+  }
 }
 
 }  // namespace
