@@ -145,8 +145,15 @@ add_test(NAME Style.NoDevelopmentHistoryCatchesViolation
 set_tests_properties(Style.NoDevelopmentHistoryCatchesViolation PROPERTIES
   PASS_REGULAR_EXPRESSION "a[.]md:1:see the thesis, l[.] 1424")
 
-# Size limits: no file in app/, widgets/ or core/ over 400 lines, no function over 80 lines.
+# Size limits: no file in app/, widgets/ or core/ over 400 lines, no function over 80 lines
+# (free functions and functions defined in a class body).
 add_test(NAME Style.Sizes COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/scripts/check-sizes.sh --strict app widgets core)
+# The second test proves the check counts a function defined inside a class body: a member
+# function of 85 lines in a class fails it.
+add_test(NAME Style.SizesCatchesAnInClassFunction
+  COMMAND bash -c "d=$(mktemp -d) && { printf 'class A {\\n public:\\n  int f(int a) {\\n'; for i in $(seq 82); do printf '    a += 1;\\n'; done; printf '    return a;\\n  }\\n};\\n'; } > $d/a.hpp && bash '${PROJECT_SOURCE_DIR}/cmake/scripts/check-sizes.sh' --strict $d; rc=$?; rm -rf $d; exit $rc")
+set_tests_properties(Style.SizesCatchesAnInClassFunction PROPERTIES
+  PASS_REGULAR_EXPRESSION "a[.]hpp:3: function of 85 lines")
 
 # Install and package (cmake/GwInstall.cmake): the installed tree runs by itself, the .deb
 # holds the menu entry, icon and MIME type with dependencies from dpkg-shlibdeps.

@@ -84,55 +84,56 @@ nlohmann::json objectGraspsJson(const std::vector<ObjectGrasp>& objects, const G
   return out;
 }
 
-nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& s, const GraspParams& p,
-                          bool details, std::size_t max_grasps) {
-  using nlohmann::json;
-  json j;
-  j["image"] = {{"width", per.image_size.width},
-                {"height", per.image_size.height},
-                {"working_scale", per.working_scale}};
-  j["threshold"] = {{"value", per.binarization.threshold},
-                    {"method", per.binarization.method},
-                    {"bimodal", per.binarization.bimodal}};
-  j["segmentation"] = {{"method", toString(per.segmentation.used)},
-                       {"reason", per.segmentation.reason},
-                       {"polarity", toString(per.binarization.polarity)},
-                       {"competing_objects", per.competing_objects},
-                       {"perception_message", per.message}};
+namespace {
+
+/// How the image was segmented: threshold, method and its reason, the wall search.
+nlohmann::json segmentationJson(const PerceptionResult& per) {
+  nlohmann::json j = {{"method", toString(per.segmentation.used)},
+                      {"reason", per.segmentation.reason},
+                      {"polarity", toString(per.binarization.polarity)},
+                      {"competing_objects", per.competing_objects},
+                      {"perception_message", per.message}};
   if (per.walls.searched)
-    j["segmentation"]["walls"] = {{"applied", per.walls.applied},
-                                  {"offset_px", pointJson(per.walls.offset_px)},
-                                  {"convergence", num(per.walls.convergence)},
-                                  {"centre_px", pointJson(per.walls.centre_px)},
-                                  {"evidence_ratio", num(per.walls.evidence_ratio)},
-                                  {"sharpness", num(per.walls.sharpness)},
-                                  {"edge_on_the_way", num(per.walls.edge_on_the_way)},
-                                  {"added_px", per.walls.added_px},
-                                  {"message", per.walls.message}};
-  j["objects"] = per.objects.size();
-  if (const ObjectDescription* o = per.selectedObject()) {
-    json contours = json::array();
-    for (const auto& c : o->contours) {
-      json sampled = json::array();
-      if (details)
-        for (int r : c.reference) sampled.push_back(pointJson(c.points[static_cast<std::size_t>(r)]));
-      contours.push_back({{"external", c.external},
-                          {"points", c.points.size()},
-                          {"touches_border", c.touches_border},
-                          {"sampled", sampled}});
-    }
-    j["selected_object"] = {
-        {"index", per.selected},
-        {"area", num(o->moments.area_px2)},
-        {"centroid", pointJson(o->moments.centroid_px)},
-        {"theta_min_deg", num(o->moments.theta_min_rad * 180.0 / CV_PI)},
-        {"bounding_box",
-         {o->bounding_box.x, o->bounding_box.y, o->bounding_box.width, o->bounding_box.height}},
-        {"contours", contours},
-    };
-  } else {
-    j["selected_object"] = nullptr;
+    j["walls"] = {{"applied", per.walls.applied},
+                  {"offset_px", pointJson(per.walls.offset_px)},
+                  {"convergence", num(per.walls.convergence)},
+                  {"centre_px", pointJson(per.walls.centre_px)},
+                  {"evidence_ratio", num(per.walls.evidence_ratio)},
+                  {"sharpness", num(per.walls.sharpness)},
+                  {"edge_on_the_way", num(per.walls.edge_on_the_way)},
+                  {"added_px", per.walls.added_px},
+                  {"message", per.walls.message}};
+  return j;
+}
+
+/// The selected object's moments and contours (sampled points with `details`); null if none.
+nlohmann::json selectedObjectJson(const PerceptionResult& per, bool details) {
+  using nlohmann::json;
+  const ObjectDescription* o = per.selectedObject();
+  if (!o) return nullptr;
+  json contours = json::array();
+  for (const auto& c : o->contours) {
+    json sampled = json::array();
+    if (details)
+      for (int r : c.reference) sampled.push_back(pointJson(c.points[static_cast<std::size_t>(r)]));
+    contours.push_back({{"external", c.external},
+                        {"points", c.points.size()},
+                        {"touches_border", c.touches_border},
+                        {"sampled", sampled}});
   }
+  return {
+      {"index", per.selected},
+      {"area", num(o->moments.area_px2)},
+      {"centroid", pointJson(o->moments.centroid_px)},
+      {"theta_min_deg", num(o->moments.theta_min_rad * 180.0 / CV_PI)},
+      {"bounding_box", {o->bounding_box.x, o->bounding_box.y, o->bounding_box.width, o->bounding_box.height}},
+      {"contours", contours},
+  };
+}
+
+/// The grasp regions and compatible pairs of algorithm 3.1 (empty arrays without `details`).
+void regionsAndPairsJson(const GraspSearchResult& s, bool details, nlohmann::json& j) {
+  using nlohmann::json;
   json regions = json::array();
   for (const auto& r : details ? s.regions : std::vector<GraspRegion>{})
     regions.push_back({{"contour", r.contour},
@@ -147,6 +148,24 @@ nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& 
   for (const auto& p : details ? s.pairs : std::vector<CompatiblePair>{})
     pairs.push_back({{"regions", {p.region1, p.region2}}, {"type", name(p.type)}});
   j["pairs"] = pairs;
+}
+
+}  // namespace
+
+nlohmann::json searchJson(const PerceptionResult& per, const GraspSearchResult& s, const GraspParams& p,
+                          bool details, std::size_t max_grasps) {
+  using nlohmann::json;
+  json j;
+  j["image"] = {{"width", per.image_size.width},
+                {"height", per.image_size.height},
+                {"working_scale", per.working_scale}};
+  j["threshold"] = {{"value", per.binarization.threshold},
+                    {"method", per.binarization.method},
+                    {"bimodal", per.binarization.bimodal}};
+  j["segmentation"] = segmentationJson(per);
+  j["objects"] = per.objects.size();
+  j["selected_object"] = selectedObjectJson(per, details);
+  regionsAndPairsJson(s, details, j);
   json grasps = json::array();
   for (std::size_t i = 0; i < std::min(max_grasps, s.grasps.size()); ++i)
     grasps.push_back(graspJson(s.grasps[i], p));

@@ -157,7 +157,9 @@ void checkXmlTags(const std::string& text, const std::string& path) {
   }
 }
 
-CalibrationFile readFileStorage(const std::string& path) {
+/// Opens an OpenCV FileStorage calibration (XML checked first, see checkXmlTags); every parser
+/// failure becomes an InputError naming the file.
+cv::FileStorage openFileStorage(const std::string& path) {
   if (const std::string text = readTextFile(path);
       std::filesystem::path(path).extension() == ".xml" || text.find("<?xml") != std::string::npos)
     checkXmlTags(text, path);
@@ -172,55 +174,75 @@ CalibrationFile readFileStorage(const std::string& path) {
       const std::exception& e) {  // OpenCV's parser also throws e.g. std::length_error (found by fuzzing)
     throw InputError(path, std::string("malformed calibration file: ") + e.what());
   }
+  return fs;
+}
+
+/// Both cameras' intrinsics (thesis 4.1.1) from their 3x3 camera matrices, image size and pixel size.
+void readIntrinsics(const cv::FileStorage& fs, const std::string& path, StereoCalibration& c) {
+  if (fs["image_width"].empty() || fs["image_height"].empty())
+    throw InputError(path, "image_width / image_height: missing required field");
+  const cv::Size size(static_cast<int>(fs["image_width"]), static_cast<int>(fs["image_height"]));
+  const double pix = fs["pixel_size_m"].empty() ? 7.5e-6 : static_cast<double>(fs["pixel_size_m"]);
+  std::string nl, nr;
+  cv::Mat kl = readMat(fs, {"left_camera_matrix", "M1", "camera_matrix"}, &nl);
+  cv::Mat kr = readMat(fs, {"right_camera_matrix", "M2", "camera_matrix"}, &nr);
+  if (kl.empty())
+    throw InputError(path, "camera_matrix (or left_camera_matrix / M1): missing required field");
+  if (kr.empty()) throw InputError(path, "right_camera_matrix (or M2): missing required field");
+  auto intr = [&](const cv::Mat& k, const std::string& n) {
+    try {
+      return CameraIntrinsics::fromCameraMatrix(toMatx33(k, path, n), size, pix);
+    } catch (const ParameterError& e) {
+      throw InputError(path, n + ": " + e.what());
+    }
+  };
+  c.left = intr(kl, nl);
+  c.right = intr(kr, nr);
+}
+
+/// The stereo baseline: `baseline_m`, else |T| of OpenCV's stereoCalibrate (with a warning).
+void readBaseline(const cv::FileStorage& fs, const std::string& path, CalibrationFile& out) {
+  StereoCalibration& c = out.calibration;
+  if (!fs["baseline_m"].empty()) {
+    c.baseline_m = static_cast<double>(fs["baseline_m"]);
+  } else {
+    cv::Mat T = readMat(fs, {"T"}, nullptr);
+    if (T.empty()) throw InputError(path, "baseline_m (or T): missing required field");
+    if (T.total() != 3) throw InputError(path, "T: must be a 3x1 translation");
+    c.baseline_m = cv::norm(T);
+    out.warnings.push_back("baseline_m taken as |T| = " + std::to_string(c.baseline_m) +
+                           " (T assumed in metres)");
+  }
+  if (!(c.baseline_m > 0) || !std::isfinite(c.baseline_m))
+    throw InputError(path, "baseline_m: must be a finite number > 0");
+}
+
+/// The camera mounts: the symmetric head's, replaced by `left_mount` / `right_mount` when given.
+void readMounts(const cv::FileStorage& fs, const std::string& path, StereoCalibration& c) {
+  const StereoCalibration sym = StereoCalibration::symmetric(c.left, c.baseline_m, 0.0);
+  c.left_mount = sym.left_mount;
+  c.right_mount = sym.right_mount;
+  for (CameraSide s : {CameraSide::Left, CameraSide::Right}) {
+    const std::string key = std::string(toString(s)) + "_mount";
+    cv::Mat m = readMat(fs, {key.c_str()}, nullptr);
+    if (m.empty()) continue;
+    if (m.total() != 4) throw InputError(path, key + ": must be [tx_m, ty_m, tz_m, alpha_rad]");
+    cv::Mat d;
+    m.reshape(1, 4).convertTo(d, CV_64F);
+    c.mount(s) = CameraMount{d.at<double>(0), d.at<double>(1), d.at<double>(2), d.at<double>(3)};
+  }
+}
+
+CalibrationFile readFileStorage(const std::string& path) {
+  cv::FileStorage fs = openFileStorage(path);
   CalibrationFile out;
   try {
     if (!fs["format_version"].empty() && static_cast<int>(fs["format_version"]) != kCalibrationFormatVersion)
       throw InputError(path, "format_version: unsupported version " +
                                  std::to_string(static_cast<int>(fs["format_version"])) + " (expected 1)");
-    if (fs["image_width"].empty() || fs["image_height"].empty())
-      throw InputError(path, "image_width / image_height: missing required field");
-    const cv::Size size(static_cast<int>(fs["image_width"]), static_cast<int>(fs["image_height"]));
-    const double pix = fs["pixel_size_m"].empty() ? 7.5e-6 : static_cast<double>(fs["pixel_size_m"]);
-    std::string nl, nr;
-    cv::Mat kl = readMat(fs, {"left_camera_matrix", "M1", "camera_matrix"}, &nl);
-    cv::Mat kr = readMat(fs, {"right_camera_matrix", "M2", "camera_matrix"}, &nr);
-    if (kl.empty())
-      throw InputError(path, "camera_matrix (or left_camera_matrix / M1): missing required field");
-    if (kr.empty()) throw InputError(path, "right_camera_matrix (or M2): missing required field");
-    auto intr = [&](const cv::Mat& k, const std::string& n) {
-      try {
-        return CameraIntrinsics::fromCameraMatrix(toMatx33(k, path, n), size, pix);
-      } catch (const ParameterError& e) {
-        throw InputError(path, n + ": " + e.what());
-      }
-    };
-    StereoCalibration& c = out.calibration;
-    c.left = intr(kl, nl);
-    c.right = intr(kr, nr);
-    if (!fs["baseline_m"].empty()) {
-      c.baseline_m = static_cast<double>(fs["baseline_m"]);
-    } else {
-      cv::Mat T = readMat(fs, {"T"}, nullptr);
-      if (T.empty()) throw InputError(path, "baseline_m (or T): missing required field");
-      if (T.total() != 3) throw InputError(path, "T: must be a 3x1 translation");
-      c.baseline_m = cv::norm(T);
-      out.warnings.push_back("baseline_m taken as |T| = " + std::to_string(c.baseline_m) +
-                             " (T assumed in metres)");
-    }
-    if (!(c.baseline_m > 0) || !std::isfinite(c.baseline_m))
-      throw InputError(path, "baseline_m: must be a finite number > 0");
-    const StereoCalibration sym = StereoCalibration::symmetric(c.left, c.baseline_m, 0.0);
-    c.left_mount = sym.left_mount;
-    c.right_mount = sym.right_mount;
-    for (CameraSide s : {CameraSide::Left, CameraSide::Right}) {
-      const std::string key = std::string(toString(s)) + "_mount";
-      cv::Mat m = readMat(fs, {key.c_str()}, nullptr);
-      if (m.empty()) continue;
-      if (m.total() != 4) throw InputError(path, key + ": must be [tx_m, ty_m, tz_m, alpha_rad]");
-      cv::Mat d;
-      m.reshape(1, 4).convertTo(d, CV_64F);
-      c.mount(s) = CameraMount{d.at<double>(0), d.at<double>(1), d.at<double>(2), d.at<double>(3)};
-    }
+    readIntrinsics(fs, path, out.calibration);
+    readBaseline(fs, path, out);
+    readMounts(fs, path, out.calibration);
     std::string nd;
     for (const char* dn : {"distortion_coefficients", "D1", "D2"}) {
       cv::Mat D = readMat(fs, {dn}, &nd);
