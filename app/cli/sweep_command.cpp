@@ -95,7 +95,7 @@ int runProperty(const SweepOptions& o) {
                 << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
     if (r.outcome == SweepOutcome::Converged && r.holds()) return;
     std::cout << "seed " << r.c.seed << " " << r.c.kind << " " << r.c.dof << "dof: " << toString(r.outcome)
-              << " after " << r.frames << " frames" << (r.reason.empty() ? "" : ": " + r.reason)
+              << " after " << r.frames << " frames" << (r.reason().empty() ? "" : ": " + r.reason())
               << (r.execution.empty() ? "" : "; grasp " + r.execution + ": " + r.execution_reason)
               << (r.servoable() ? "" : " [not servoable]") << "\n";
   };

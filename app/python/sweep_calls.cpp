@@ -64,16 +64,23 @@ nlohmann::json runJson(std::size_t index, const SweepRun& r) {
           {"final_pixel_error_px", r.final_pixel_error_px},
           {"final_position_error_m", r.final_position_error_m},
           {"final_yaw_error_deg", r.final_yaw_error_deg},
-          {"reason", r.reason},
+          {"reason", r.reason()},
+          {"stop_reason", toString(r.stop_reason)},
+          {"violation", toString(r.violation)},
+          {"detail", r.detail},
           {"start_outside_restrictions", r.start_outside_restrictions},
           {"no_stable_grasp", r.no_stable_grasp}};
 }
 
-SweepOutcome outcomeOf(const std::string& text) {
-  for (SweepOutcome o : {SweepOutcome::Converged, SweepOutcome::Stopped, SweepOutcome::BudgetExhausted,
-                         SweepOutcome::Violation})
-    if (text == toString(o)) return o;
-  throw cli::UsageError("a sweep run's outcome '" + text + "' is none of grasp-cli sweep's");
+/// The value named `text` in E's table; UsageError naming the row's key otherwise.
+template <class E>
+E enumOf(const nlohmann::json& j, const char* key) {
+  const std::string text = j.at(key).get<std::string>();
+  E e{};
+  if (!enumTable(e).tryParse(text, e))
+    throw cli::UsageError(std::string("a sweep run's ") + key + " '" + text + "' is none of " +
+                          enumTable(e).choicesText());
+  return e;
 }
 
 /// A gathered run back: its case recomputed from the options (cases are a function of the
@@ -84,9 +91,11 @@ SweepRun runOf(const std::vector<SweepCase>& cases, const nlohmann::json& j) {
     throw cli::UsageError("a sweep run's index " + std::to_string(i) + " is out of range");
   SweepRun r;
   r.c = cases[i];
-  r.outcome = outcomeOf(j.at("outcome").get<std::string>());
+  r.outcome = enumOf<SweepOutcome>(j, "outcome");
   r.frames = j.at("frames").get<int>();
-  r.reason = j.at("reason").get<std::string>();
+  r.stop_reason = enumOf<StopReason>(j, "stop_reason");
+  r.violation = enumOf<SweepViolation>(j, "violation");
+  r.detail = j.at("detail").get<std::string>();
   r.final_pixel_error_px = j.at("final_pixel_error_px").get<double>();
   r.final_position_error_m = j.at("final_position_error_m").get<double>();
   r.final_yaw_error_deg = j.at("final_yaw_error_deg").get<double>();

@@ -18,8 +18,10 @@ pybind11::list sweepCases(const pybind11::dict& options);
 /// Runs the cases `indices` (into sweepCases) without the GIL, stoppable with Ctrl-C:
 /// [{"index", "seed", "noise_gray", "lambda_per_s", "dof", "start_x_m", "start_y_m",
 /// "start_z_m", "start_yaw_deg", "outcome", "frames", "final_pixel_error_px",
-/// "final_position_error_m", "final_yaw_error_deg", "reason", "start_outside_restrictions",
-/// "no_stable_grasp"}] (the full-precision values of grasp-cli sweep --csv's columns).
+/// "final_position_error_m", "final_yaw_error_deg", "reason", "stop_reason", "violation",
+/// "detail", "start_outside_restrictions", "no_stable_grasp"}] (the full-precision values of
+/// grasp-cli sweep --csv's columns; "reason" is the CSV's text, "stop_reason", "violation" and
+/// "detail" the values it is formatted from, which the gathering side reads back).
 pybind11::list sweepRuns(const pybind11::dict& options, const pybind11::list& indices);
 
 /// The reports of gathered runs (any order; sorted by index here): {"header" (the line

@@ -225,7 +225,7 @@ void ExperimentsDock::showResult() {
                     cell(s.frames_median, 0) + " / " + cell(s.frames_p90, 0),
                     cell(s.pixel_error_median_px, 2),
                     cell(1000 * s.position_error_median_m, 2) + " / " + cell(s.yaw_error_median_deg, 2),
-                    reasons(s.stop_reasons)});
+                    reasons(sweepStatusCountsText(s.stop_reasons))});
   for (const SearchSetting& s : r.search ? r.search_table : std::vector<SearchSetting>{})
     rows.push_back({cell(s.noise_gray, 2), cell(s.blur_px, 2), QString::number(s.runs),
                     cell(100 * s.success_rate, 1), QString(), cell(s.quality_median, 3),

@@ -26,6 +26,7 @@
 #include "camera/camera_model.hpp"
 #include "common/enum_table.hpp"
 #include "common/parameters.hpp"
+#include "common/stop_reason.hpp"
 #include "control/interaction_inverse.hpp"
 #include "control/interaction_matrix.hpp"
 
@@ -92,39 +93,12 @@ struct ControlInput {
 };
 
 enum class ControlState { Moving, Converged, Stopped };
-enum class StopReason {
-  None,
-  NoGrasp,
-  TrackingLost,
-  NoTarget,
-  TargetInfeasible,
-  FeatureOutOfImage,
-  ObjectOutOfImage,
-  DepthImplausible,
-  NotFinite,
-  Singular,
-  Stalled
-};
 inline constexpr auto kControlStateTable =
     makeEnumTable<ControlState>("control state", {{ControlState::Moving, "moving"},
                                                   {ControlState::Converged, "converged"},
                                                   {ControlState::Stopped, "stopped"}});
 constexpr const auto& enumTable(ControlState) { return kControlStateTable; }
 inline const char* toString(ControlState s) { return enumName(s); }
-inline constexpr auto kStopReasonTable =
-    makeEnumTable<StopReason>("stop reason", {{StopReason::None, "none"},
-                                              {StopReason::NoGrasp, "no grasp"},
-                                              {StopReason::TrackingLost, "tracking lost"},
-                                              {StopReason::NoTarget, "no target"},
-                                              {StopReason::TargetInfeasible, "target infeasible"},
-                                              {StopReason::FeatureOutOfImage, "feature out of image"},
-                                              {StopReason::ObjectOutOfImage, "object out of image"},
-                                              {StopReason::DepthImplausible, "depth implausible"},
-                                              {StopReason::NotFinite, "not finite"},
-                                              {StopReason::Singular, "singular interaction matrix"},
-                                              {StopReason::Stalled, "stalled"}});
-constexpr const auto& enumTable(StopReason) { return kStopReasonTable; }
-inline const char* toString(StopReason r) { return enumName(r); }
 
 struct ControlOutput {
   ControlState state = ControlState::Stopped;

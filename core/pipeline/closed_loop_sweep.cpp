@@ -1,5 +1,7 @@
 #include "pipeline/closed_loop_sweep.hpp"
 
+#include "pipeline/sweep_status.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -9,6 +11,7 @@
 
 #include "pipeline/engine.hpp"
 #include "pipeline/sweep_stats.hpp"
+#include "pipeline/sweep_status.hpp"
 #include "pipeline/work_pool.hpp"
 #include "simulation/simulated_world.hpp"
 
@@ -20,19 +23,7 @@ const std::vector<std::string>& sweepKinds() {
   return k;
 }
 
-const char* toString(SweepOutcome o) {
-  switch (o) {
-    case SweepOutcome::Converged:
-      return "converged";
-    case SweepOutcome::Stopped:
-      return "stopped";
-    case SweepOutcome::BudgetExhausted:
-      return "budget exhausted";
-    case SweepOutcome::Violation:
-      return "VIOLATION";
-  }
-  return "?";
-}
+std::string SweepRun::reason() const { return sweepReasonText(*this); }
 
 SweepCase sweepCase(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -93,17 +84,19 @@ Scene sweepScene(const SweepCase& c, const std::string& scenes_dir) {
 }
 
 namespace {
-/// Empty when the command sent to the actuator this frame is admissible, else what is wrong.
-std::string actuatorViolation(const ControlOutput& o, const ControlParams& p) {
+/// None when the command sent to the actuator this frame is admissible, else what is wrong
+/// (the velocities in `detail` when over the limit).
+SweepViolation actuatorViolation(const ControlOutput& o, const ControlParams& p, std::string& detail) {
   const double lin = o.velocity.head<3>().norm(), ang = o.velocity.tail<3>().norm();
-  if (!o.velocity.allFinite()) return "non-finite velocity";
-  if (lin > p.max_linear_mps * (1 + 1e-9) || ang > p.max_angular_radps * (1 + 1e-9))
-    return "over-limit velocity (" + std::to_string(lin) + " m/s, " + std::to_string(ang) + " rad/s)";
+  if (!o.velocity.allFinite()) return SweepViolation::NonFiniteVelocity;
+  if (lin > p.max_linear_mps * (1 + 1e-9) || ang > p.max_angular_radps * (1 + 1e-9)) {
+    detail = "(" + std::to_string(lin) + " m/s, " + std::to_string(ang) + " rad/s)";
+    return SweepViolation::OverLimitVelocity;
+  }
   if (o.state == ControlState::Stopped && (o.reason_text.empty() || !o.velocity.isZero(0)))
-    return "stop without a reason or with a non-zero velocity";
-  if (o.state == ControlState::Converged && !o.velocity.isZero(0))
-    return "converged with a non-zero velocity";
-  return {};
+    return SweepViolation::StopWithoutReason;
+  if (o.state == ControlState::Converged && !o.velocity.isZero(0)) return SweepViolation::ConvergedMoving;
+  return SweepViolation::None;
 }
 
 /// The frame after convergence shows the closed grasp: keeps its outcome; a robot still
@@ -113,7 +106,7 @@ void recordExecution(Engine& e, SweepRun& run) {
   const auto* world = dynamic_cast<const SimulatedWorld*>(e.source());
   if (!r || !r->execution) {
     run.outcome = SweepOutcome::Violation;
-    run.reason = "converged but no grasp was executed";
+    run.violation = SweepViolation::NotExecuted;
     return;
   }
   const ExecutionResult& x = r->execution->result;
@@ -122,7 +115,7 @@ void recordExecution(Engine& e, SweepRun& run) {
       x.outcome == ExecutionOutcome::Blocked && !x.blocked_by.empty() ? x.blocked_by : x.message;
   if (!r->control.velocity.isZero(0) || !world || !world->robot().velocity().isZero()) {
     run.outcome = SweepOutcome::Violation;
-    run.reason = "the robot moves after the grasp closed";
+    run.violation = SweepViolation::MovesAfterGrasp;
   }
 }
 
@@ -152,8 +145,8 @@ SweepRun runCase(const SweepCase& c, const std::string& scenes_dir) {
           o.reason == StopReason::ObjectOutOfImage || o.reason == StopReason::TargetInfeasible;
       run.no_stable_grasp = !run.start_outside_restrictions && r->search_ran && r->left_search.selected < 0;
     }
-    if (std::string v = actuatorViolation(o, cp); !v.empty()) {
-      run.reason = v;
+    if (const SweepViolation v = actuatorViolation(o, cp, run.detail); v != SweepViolation::None) {
+      run.violation = v;
       return run;
     }
     if (o.state == ControlState::Converged) {
@@ -164,12 +157,12 @@ SweepRun runCase(const SweepCase& c, const std::string& scenes_dir) {
     stopped = o.state == ControlState::Stopped ? stopped + 1 : 0;
     if (stopped >= kStopFrames) {
       run.outcome = SweepOutcome::Stopped;
-      run.reason = std::string(toString(o.reason)) + ": " + o.reason_text;
+      run.stop_reason = o.reason;
+      run.detail = o.reason_text;
       return run;
     }
   }
   run.outcome = SweepOutcome::BudgetExhausted;
-  run.reason = "still moving after " + std::to_string(run.frames) + " frames";
   return run;
 }
 }  // namespace
@@ -180,7 +173,8 @@ SweepRun runSweepCase(const SweepCase& c, const std::string& scenes_dir) {
   } catch (const std::exception& ex) {
     SweepRun run;
     run.c = c;
-    run.reason = std::string("exception: ") + ex.what();
+    run.violation = SweepViolation::Exception;
+    run.detail = ex.what();
     return run;
   }
 }

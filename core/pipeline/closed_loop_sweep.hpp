@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_table.hpp"
+#include "common/stop_reason.hpp"
 #include "simulation/scene.hpp"
 
 namespace gw {
@@ -51,13 +53,49 @@ SweepCase sweepCase(std::uint64_t seed);
 Scene sweepScene(const SweepCase& c, const std::string& scenes_dir);
 
 enum class SweepOutcome { Converged, Stopped, BudgetExhausted, Violation };
-const char* toString(SweepOutcome o);
+inline constexpr auto kSweepOutcomeTable =
+    makeEnumTable<SweepOutcome>("sweep outcome", {{SweepOutcome::Converged, "converged"},
+                                                  {SweepOutcome::Stopped, "stopped"},
+                                                  {SweepOutcome::BudgetExhausted, "budget exhausted"},
+                                                  {SweepOutcome::Violation, "VIOLATION"}});
+constexpr const auto& enumTable(SweepOutcome) { return kSweepOutcomeTable; }
+inline const char* toString(SweepOutcome o) { return enumName(o); }
+
+/// The property a Violation run failed (closed_loop_sweep.hpp's header lists them).
+enum class SweepViolation {
+  None,
+  NonFiniteVelocity,
+  OverLimitVelocity,
+  StopWithoutReason,
+  ConvergedMoving,
+  NotExecuted,
+  MovesAfterGrasp,
+  Exception
+};
+inline constexpr auto kSweepViolationTable = makeEnumTable<SweepViolation>(
+    "sweep violation",
+    {{SweepViolation::None, "none"},
+     {SweepViolation::NonFiniteVelocity, "non-finite velocity"},
+     {SweepViolation::OverLimitVelocity, "over-limit velocity"},
+     {SweepViolation::StopWithoutReason, "stop without a reason or with a non-zero velocity"},
+     {SweepViolation::ConvergedMoving, "converged with a non-zero velocity"},
+     {SweepViolation::NotExecuted, "converged but no grasp was executed"},
+     {SweepViolation::MovesAfterGrasp, "the robot moves after the grasp closed"},
+     {SweepViolation::Exception, "exception"}});
+constexpr const auto& enumTable(SweepViolation) { return kSweepViolationTable; }
+inline const char* toString(SweepViolation v) { return enumName(v); }
 
 struct SweepRun {
   SweepCase c;
   SweepOutcome outcome = SweepOutcome::Violation;
   int frames = 0;
-  std::string reason;  ///< stop reason, or what was violated
+  /// Why the run ended, as values: the control's stop reason (outcome Stopped), the property
+  /// failed (outcome Violation), and `detail`, the numbers (the control's reason_text, the
+  /// velocities, the exception's message). reason() formats them (sweep_status.hpp).
+  StopReason stop_reason = StopReason::None;
+  SweepViolation violation = SweepViolation::None;
+  std::string detail;
+  std::string reason() const;  ///< sweepReasonText(*this)
   double final_pixel_error_px = 0;
   /// Ground-truth pose error of the last frame with a known target (m, deg), NaN if none.
   double final_position_error_m = NAN, final_yaw_error_deg = NAN;

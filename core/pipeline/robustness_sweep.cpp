@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "pipeline/sweep_stats.hpp"
+#include "pipeline/sweep_status.hpp"
 #include "pipeline/work_pool.hpp"
 #include "simulation/scene.hpp"
 
@@ -71,12 +72,6 @@ std::vector<SweepCase> robustnessCases(const RobustnessOptions& o) {
   return cases;
 }
 
-std::string stopReasonKey(const SweepRun& r) {
-  if (r.outcome != SweepOutcome::Stopped) return toString(r.outcome);
-  const auto colon = r.reason.find(':');
-  return colon == std::string::npos ? r.reason : r.reason.substr(0, colon);
-}
-
 std::vector<RobustnessSetting> summarizeRobustness(const RobustnessOptions& o,
                                                    const std::vector<SweepRun>& runs) {
   std::vector<RobustnessSetting> out;
@@ -89,7 +84,7 @@ std::vector<RobustnessSetting> summarizeRobustness(const RobustnessOptions& o,
       for (const SweepRun& r : runs) {
         if (r.c.noise_sigma_gray != noise || r.c.lambda_per_s != lambda) continue;
         ++st.runs;
-        ++st.stop_reasons[stopReasonKey(r)];
+        ++st.stop_reasons[sweepStatus(r)];
         px.push_back(r.final_pixel_error_px);
         pos.push_back(std::abs(r.final_position_error_m));
         yaw.push_back(std::abs(r.final_yaw_error_deg));
@@ -134,7 +129,7 @@ std::string robustnessRunsCsv(const std::vector<SweepRun>& runs) {
   ss << "seed,noise_gray,lambda_per_s,dof,start_x_m,start_y_m,start_z_m,start_yaw_deg,outcome,frames,"
         "final_pixel_error_px,final_position_error_m,final_yaw_error_deg,reason,execution,execution_reason\n";
   for (const SweepRun& r : runs) {
-    std::string reason = r.reason, why = r.execution_reason;
+    std::string reason = sweepReasonText(r), why = r.execution_reason;
     std::replace(reason.begin(), reason.end(), '"', '\'');
     std::replace(why.begin(), why.end(), '"', '\'');
     char buf[400];
@@ -157,7 +152,7 @@ std::string robustnessTable(const std::vector<RobustnessSetting>& settings) {
                   s.lambda_per_s, s.runs, 100 * s.convergence_rate, s.frames_median, s.frames_p90,
                   s.pixel_error_median_px, 1000 * s.position_error_median_m, s.yaw_error_median_deg,
                   100 * s.success_rate);
-    ss << buf << sweep_stats::countsText(s.stop_reasons) << "\n";
+    ss << buf << sweep_stats::countsText(sweepStatusCountsText(s.stop_reasons)) << "\n";
   }
   return ss.str();
 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "pipeline/closed_loop_sweep.hpp"
+#include "pipeline/sweep_status.hpp"
 
 namespace gw {
 
@@ -46,8 +47,8 @@ struct RobustnessSetting {
   double pixel_error_median_px = NAN;            ///< final pixel error, all runs
   double position_error_median_m = NAN,
          yaw_error_median_deg = NAN;  ///< |final pose error|, runs with a target
-  std::map<std::string, int>
-      stop_reasons;  ///< outcome or stop reason ("ObjectOutOfImage", "budget exhausted"..)
+  /// Runs per outcome, stopped runs per stop reason (sweepStatusText formats the keys).
+  std::map<SweepStatus, int> stop_reasons;
 };
 
 /// Per setting, in robustnessCases() order. Runs of other settings are ignored.
@@ -67,9 +68,5 @@ std::vector<SweepRun> runRobustness(const RobustnessOptions& o, const std::atomi
 std::string robustnessRunsCsv(const std::vector<SweepRun>& runs);
 /// One row per setting (text table, fixed precision: equal runs give equal text).
 std::string robustnessTable(const std::vector<RobustnessSetting>& settings);
-
-/// The stop-reason key of a run: "converged", "budget exhausted", "VIOLATION", or the
-/// StopReason name before ':' in run.reason.
-std::string stopReasonKey(const SweepRun& run);
 
 }  // namespace gw

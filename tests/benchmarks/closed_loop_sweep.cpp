@@ -23,7 +23,7 @@ void printRun(const gw::SweepRun& r) {
   std::cout << "seed " << r.c.seed << " " << r.c.kind << " " << r.c.dof << "dof lambda " << r.c.lambda_per_s
             << " start (" << r.c.start_x_m << ", " << r.c.start_y_m << ", " << r.c.start_z_m << " m, "
             << r.c.start_yaw_deg << " deg): " << gw::toString(r.outcome) << " after " << r.frames
-            << " frames: " << r.reason
+            << " frames: " << r.reason()
             << (r.start_outside_restrictions ? " [start outside the restrictions]" : "")
             << (r.no_stable_grasp ? " [no stable grasp on the object]" : "") << "\n";
 }

@@ -20,14 +20,14 @@ TEST(ClosedLoopProperty, EveryRunEndsConvergedOrStoppedWithAReason) {
   int converged4 = 0, servoable4 = 0, converged = 0, held = 0;
   for (const SweepRun& r : runs) {
     SCOPED_TRACE(::testing::Message() << "seed " << r.c.seed << " " << r.c.kind << " " << r.c.dof << " dof");
-    EXPECT_NE(r.outcome, SweepOutcome::Violation) << r.reason;
-    EXPECT_NE(r.outcome, SweepOutcome::BudgetExhausted) << r.reason;
+    EXPECT_NE(r.outcome, SweepOutcome::Violation) << r.reason();
+    EXPECT_NE(r.outcome, SweepOutcome::BudgetExhausted) << r.reason();
     EXPECT_LE(r.frames, r.c.frame_budget);
-    if (r.outcome == SweepOutcome::Stopped) EXPECT_FALSE(r.reason.empty());
+    if (r.outcome == SweepOutcome::Stopped) EXPECT_FALSE(r.reason().empty());
     // No stable grasp on the object: the run must stop at once, saying so.
     if (r.no_stable_grasp) {
       EXPECT_EQ(r.outcome, SweepOutcome::Stopped);
-      EXPECT_NE(r.reason.find("no stable grasp"), std::string::npos) << r.reason;
+      EXPECT_NE(r.reason().find("no stable grasp"), std::string::npos) << r.reason();
     }
     // Every converged run closed the grasp (robot still afterwards, else a Violation).
     if (r.outcome == SweepOutcome::Converged) {
