@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <deque>
 
 #include "common/error.hpp"
 #include "pipeline/behavior.hpp"
 #include "pipeline/contour_cache.hpp"
 #include "pipeline/ground_truth.hpp"
+#include "pipeline/kept_frames.hpp"
 #include "pipeline/loop_execution.hpp"
 #include "simulation/robot_actuator.hpp"
 #include "simulation/simulated_world.hpp"
@@ -77,15 +77,7 @@ struct Engine::Impl {
   std::function<std::unique_ptr<Actuator>()> make_remote_robot;  ///< setRobotActuator()
   bool observing = false;                                        ///< observeSource(): no robot
 
-  /// A frame kept for reprocessFrame(): its images and the state before it ran.
-  struct Kept {
-    StereoFrame frame;
-    BehaviorState before;
-    std::optional<Eigen::Isometry3d> wMe_star_before;
-    std::optional<LandmarkSegment> landmark_before;  ///< the landmark `before` was given
-  };
-  std::deque<Kept> kept;
-  int max_kept = 0;
+  KeptFrames kept;  ///< the frames reprocessFrame() can re-run
 
   void buildTask() {
     task = std::make_unique<Task>();
@@ -130,6 +122,15 @@ struct Engine::Impl {
   }
 
   std::shared_ptr<const FrameResult> process(const StereoFrame& f, bool reprocessed);
+
+  /// The parameters as they are now (FrameResult::parameters): one copy per revision, shared
+  /// by the frames run with it (a copy keeps its source's revision).
+  std::shared_ptr<const ParameterSet> params_snapshot;
+  std::shared_ptr<const ParameterSet> parametersNow() {
+    if (!params_snapshot || params_snapshot->revision() != params.revision())
+      params_snapshot = std::make_shared<const ParameterSet>(params);
+    return params_snapshot;
+  }
 
   /// The frame after the grasp closed: rendered with the object where the squeeze left it
   /// (the robot holds still), the last frame of the run.
@@ -217,17 +218,13 @@ void Engine::reset() {
   if (m.task) m.task->reset();
 }
 
-void Engine::setKeptFrames(int frames) {
-  impl_->max_kept = std::max(0, frames);
-  while (static_cast<int>(impl_->kept.size()) > impl_->max_kept) impl_->kept.pop_front();
-}
+void Engine::setKeptFrames(int frames) { impl_->kept.setCapacity(frames); }
 
 std::shared_ptr<const FrameResult> Engine::reprocessFrame(int frame_index) {
   Impl& m = *impl_;
   if (m.frame && m.frame->index == frame_index) return reprocess();
-  const auto it = std::find_if(m.kept.begin(), m.kept.end(),
-                               [&](const Impl::Kept& k) { return k.frame.index == frame_index; });
-  if (it == m.kept.end()) return nullptr;
+  const KeptFrame* it = m.kept.find(frame_index);
+  if (!it) return nullptr;
   // Swap the past state in, run, and put the live state back whatever happens.
   BehaviorState live = m.state;
   const std::optional<LandmarkSegment> live_landmark = m.landmark_active;
@@ -268,10 +265,7 @@ std::shared_ptr<const FrameResult> Engine::step() {
   m.frame = std::move(f);
   m.state_before = m.state;
   m.landmark_before = m.landmark_active;
-  if (m.max_kept > 0) {
-    m.kept.push_back(Impl::Kept{*m.frame, m.state_before, m.wMe_star, m.landmark_before});
-    while (static_cast<int>(m.kept.size()) > m.max_kept) m.kept.pop_front();
-  }
+  if (m.kept.capacity() > 0) m.kept.keep(KeptFrame{*m.frame, m.state_before, m.wMe_star, m.landmark_before});
   auto r = m.process(*m.frame, false);
   m.last = r;
   if (m.world && r->control_ran && r->control.state == ControlState::Converged) {
@@ -328,6 +322,7 @@ std::shared_ptr<const FrameResult> Engine::Impl::process(const StereoFrame& f, b
   r->time_s = f.time_s;
   r->reprocessed = reprocessed;
   r->source_description = source ? source->description() : std::string();
+  r->parameters = parametersNow();
   for (const auto& e : f.errors) r->messages.push_back(e);
   if (!f.usable()) {
     r->messages.push_back("frame " + std::to_string(f.index) + " is not usable: skipped");

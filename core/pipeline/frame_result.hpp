@@ -6,6 +6,7 @@
 // Index conventions: [0] = left camera, [1] = right camera; grasp point 0 = p1,
 // 1 = p2. Pixels: u right, v down. Velocities: gripper frame e, m/s and rad/s.
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
+#include "common/parameters.hpp"
 #include "control/control_law.hpp"
 #include "execution/execution.hpp"
 #include "grasp/grasp.hpp"
@@ -71,6 +73,16 @@ struct FrameResult {
   double time_s = 0;
   bool reprocessed = false;  ///< produced by reprocess() (no robot motion)
   std::string source_description;
+  /// The parameter set the frame was computed with (a snapshot shared by the frames run with
+  /// the same revision; null only for a result built by hand). Viewers draw from it, so a kept
+  /// frame shows the parameters its regions and grasps came from, not the current ones.
+  std::shared_ptr<const ParameterSet> parameters;
+  /// The frame's parameters of type P (P::fromParameters of `parameters`); P's defaults when
+  /// the result has no parameter set.
+  template <class P>
+  P paramsOf() const {
+    return parameters ? P::fromParameters(*parameters) : P{};
+  }
 
   cv::Mat left_gray, right_gray;  ///< right empty for mono sources
   /// BGR of a mono colour source (StereoFrame::left_colour; empty otherwise): what it perceives

@@ -104,6 +104,7 @@ std::shared_ptr<FrameResult> executionFrame(const FrameResult& converged, const 
   r->frame_index = after.index;
   r->time_s = after.time_s;
   r->reprocessed = false;
+  r->parameters = std::make_shared<const ParameterSet>(params);
   r->left_gray = after.left;
   r->right_gray = after.right;
   r->left_colour = cv::Mat();
