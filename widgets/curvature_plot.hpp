@@ -25,6 +25,7 @@ class CurvaturePlot : public QWidget {
   /// Shows the left search of `f`; alpha_deg = threshold line; selected = grasp index (-1 = the search's).
   void setFrame(std::shared_ptr<const FrameResult> f, double alpha_deg, int selected_grasp);
   void setHighlight(int contour, int index);
+  double alphaDeg() const { return alpha_deg_; }  ///< the threshold line drawn (deg)
   int contour() const { return contour_; }
   QCustomPlot* plot() const { return plot_; }
   int pointCount() const;  ///< points of the shown curve (tests)

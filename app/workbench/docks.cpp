@@ -10,6 +10,7 @@
 #include <QVBoxLayout>
 
 #include "grasp/grasp.hpp"
+#include "view_params.hpp"
 #include "widgets/benchmark_overlays.hpp"
 #include "widgets/curvature_plot.hpp"
 #include "widgets/frame_overlays.hpp"
@@ -102,7 +103,7 @@ void ImageDock::refresh() {
   widgets::OverlayOptions opt;
   opt.side = side_;
   opt.selected_grasp = session_->selectedGraspIndex();
-  const GraspParams grasp = GraspParams::fromParameters(session_->parameters());
+  const GraspParams grasp = viewParams<GraspParams>(f, session_->parameters());  // the frame's own
   opt.finger_width_px = grasp.finger_width_px;
   opt.cone_half_angle_deg = grasp.beta_deg;
   opt.visible = [view](const QString& id) { return view->layerVisible(id); };
@@ -144,8 +145,8 @@ CurvatureDock::CurvatureDock(QWidget* parent)
 void CurvatureDock::setSession(Session* s) {
   session_ = s;
   auto refresh = [this] {
-    plot_->setFrame(session_->playback()->currentFrame(),
-                    GraspParams::fromParameters(session_->parameters()).alpha_deg,
+    const FramePtr f = session_->playback()->currentFrame();
+    plot_->setFrame(f, viewParams<GraspParams>(f, session_->parameters()).alpha_deg,
                     session_->selectedGraspIndex());
   };
   connect(s->playback(), &PlaybackController::frameChanged, this, refresh);
