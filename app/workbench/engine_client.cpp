@@ -9,6 +9,7 @@ EngineClient::EngineClient(QObject* parent) : QObject(parent) {
   qRegisterMetaType<FramePtr>("gw::app::FramePtr");
   qRegisterMetaType<SourceSpec>("gw::app::SourceSpec");
   qRegisterMetaType<nlohmann::json>("nlohmann::json");
+  qRegisterMetaType<std::optional<StereoCalibration>>("std::optional<gw::StereoCalibration>");
   qRegisterMetaType<RobotChoice>("gw::app::RobotChoice");
   qRegisterMetaType<RobotLinkInfo>("gw::app::RobotLinkInfo");
   auto engine = std::make_unique<Engine>();
@@ -27,7 +28,7 @@ EngineClient::EngineClient(QObject* parent) : QObject(parent) {
   connect(worker_, &EngineWorker::sourceFinished, this, [this](quint64) { emit sourceFinished(); });
   connect(worker_, &EngineWorker::sourceOpened, this,
           [this](const SourceSpec& spec, const QString& description, int frames, bool stereo,
-                 const nlohmann::json& calibration,
+                 const std::optional<StereoCalibration>& calibration,
                  quint64) { emit sourceOpened(spec, description, frames, stereo, calibration); });
   thread_.setObjectName("engine");
   thread_.start();
@@ -66,15 +67,15 @@ void EngineClient::open(const SourceSpec& spec) {
   post([spec](EngineWorker* w, quint64 id) { w->open(spec, id); });
 }
 
-void EngineClient::setParameters(const nlohmann::json& values) {
+void EngineClient::setParameters(const ParamValues& values) {
   post([values](EngineWorker* w, quint64 id) { w->setParameters(values, id); });
 }
 
-void EngineClient::setCalibration(const nlohmann::json& calibration) {
+void EngineClient::setCalibration(const StereoCalibration& calibration) {
   post([calibration](EngineWorker* w, quint64 id) { w->setCalibration(calibration, id); });
 }
 
-void EngineClient::setLandmark(const nlohmann::json& landmark) {
+void EngineClient::setLandmark(const std::optional<LandmarkSegment>& landmark) {
   post([landmark](EngineWorker* w, quint64 id) { w->setLandmark(landmark, id); });
 }
 

@@ -29,9 +29,9 @@ class EngineClient : public QObject {
   bool reprocessQueued() const { return reprocess_dirty_; }
 
   void open(const SourceSpec& spec);
-  void setParameters(const nlohmann::json& values);
-  void setCalibration(const nlohmann::json& calibration);
-  void setLandmark(const nlohmann::json& landmark);
+  void setParameters(const ParamValues& values);
+  void setCalibration(const StereoCalibration& calibration);
+  void setLandmark(const std::optional<LandmarkSegment>& landmark);  ///< nullopt: the default one
   void setKeptFrames(int frames);
   void reset();
   /// The robot for the next scene opened (in-process or DDS, robot_choice.hpp).
@@ -54,7 +54,7 @@ class EngineClient : public QObject {
   void framesDone();
   void reprocessWanted();
   void sourceOpened(const gw::app::SourceSpec& spec, const QString& description, int frame_count, bool stereo,
-                    const nlohmann::json& calibration);
+                    const std::optional<gw::StereoCalibration>& calibration);
   void sourceFinished();
   void failed(const QString& message);
   void busyChanged(bool busy);

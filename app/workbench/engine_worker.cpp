@@ -44,10 +44,10 @@ void EngineWorker::open(const SourceSpec& spec, quint64 request) {
       [&] {
         robot_.open(*engine_, spec);
         const FrameSource* src = engine_->source();
-        nlohmann::json calib;
-        if (src && src->calibration()) calib = calibrationToJson(*src->calibration());
+        std::optional<StereoCalibration> calib;
+        if (src && src->calibration()) calib = src->calibration();
         if (robot_.remote() && engine_->calibration())  // the scene's head, in another process
-          calib = calibrationToJson(*engine_->calibration());
+          calib = engine_->calibration();
         const RobotLinkInfo info = robot_.poll();
         QString description = src ? QString::fromStdString(src->description()) : spec.describe();
         if (robot_.remote())
@@ -60,16 +60,21 @@ void EngineWorker::open(const SourceSpec& spec, quint64 request) {
   emit idle(request);
 }
 
-void EngineWorker::setParameters(const nlohmann::json& values, quint64 request) {
+void EngineWorker::setParameters(const ParamValues& values, quint64 request) {
   guarded(
-      this, request, [&] { engine_->parameters().fromJson(values); }, &EngineWorker::failed);
+      this, request,
+      [&] {
+        ParameterSet& p = engine_->parameters();
+        for (const auto& [name, value] : values) p.spec(name).validate(value);  // all or nothing
+        for (const auto& [name, value] : values) p.set(name, value);
+      },
+      &EngineWorker::failed);
   emit idle(request);
 }
 
-void EngineWorker::setCalibration(const nlohmann::json& calibration, quint64 request) {
+void EngineWorker::setCalibration(const StereoCalibration& calibration, quint64 request) {
   guarded(
-      this, request, [&] { engine_->setCalibration(calibrationFromJson(calibration, "session")); },
-      &EngineWorker::failed);
+      this, request, [&] { engine_->setCalibration(calibration); }, &EngineWorker::failed);
   emit idle(request);
 }
 
@@ -123,15 +128,9 @@ void EngineWorker::setKeptFrames(int frames, quint64 request) {
   emit idle(request);
 }
 
-void EngineWorker::setLandmark(const nlohmann::json& landmark, quint64 request) {
+void EngineWorker::setLandmark(const std::optional<LandmarkSegment>& landmark, quint64 request) {
   guarded(
-      this, request,
-      [&] {
-        engine_->setLandmark(landmark.is_null()
-                                 ? std::nullopt
-                                 : std::optional<LandmarkSegment>(landmarkFromJson(landmark, "session")));
-      },
-      &EngineWorker::failed);
+      this, request, [&] { engine_->setLandmark(landmark); }, &EngineWorker::failed);
   emit idle(request);
 }
 

@@ -10,7 +10,9 @@
 #include <atomic>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
+#include "param_values.hpp"
 #include "pipeline/engine.hpp"
 #include "robot_host.hpp"
 #include "source_spec.hpp"
@@ -30,10 +32,9 @@ class EngineWorker : public QObject {
  public slots:
   /// Opens a source (resets the behavior); answers sourceOpened or failed.
   void open(const gw::app::SourceSpec& spec, quint64 request);
-  /// Applies parameter values (object of name -> value); answers failed on a bad value.
-  void setParameters(const nlohmann::json& values, quint64 request);
-  /// Sets the calibration from its JSON form (camera/calibration_io.hpp).
-  void setCalibration(const nlohmann::json& calibration, quint64 request);
+  /// Applies parameter values, all-or-nothing; answers failed on a bad value.
+  void setParameters(const gw::app::ParamValues& values, quint64 request);
+  void setCalibration(const gw::StereoCalibration& calibration, quint64 request);
   /// Processes up to `count` new frames, emitting each (cancellable); then idle().
   void runFrames(int count, quint64 request);
   /// Re-runs the current frame with the current parameters.
@@ -42,8 +43,8 @@ class EngineWorker : public QObject {
   void reprocessFrame(int frame_index, quint64 request);
   /// How many past frames the engine keeps for reprocessFrame().
   void setKeptFrames(int frames, quint64 request);
-  /// Sets the landmark segment from its JSON form (target/landmark.hpp); null = the default one.
-  void setLandmark(const nlohmann::json& landmark, quint64 request);
+  /// Sets the landmark segment; nullopt = the default one.
+  void setLandmark(const std::optional<gw::LandmarkSegment>& landmark, quint64 request);
   /// Rewinds the source and clears the behavior state.
   void reset(quint64 request);
   /// The robot for the next open() of a scene (in-process or DDS); polls a remote
@@ -51,9 +52,9 @@ class EngineWorker : public QObject {
   void setRobot(const gw::app::RobotChoice& choice, quint64 request);
 
  signals:
-  /// `calibration`: the source's own calibration (simulated head, rendered sequence), null if none.
+  /// `calibration`: the source's own calibration (simulated head, rendered sequence), if any.
   void sourceOpened(const gw::app::SourceSpec& spec, const QString& description, int frame_count, bool stereo,
-                    const nlohmann::json& calibration, quint64 request);
+                    const std::optional<gw::StereoCalibration>& calibration, quint64 request);
   void frameReady(const gw::app::FramePtr& frame, quint64 request);
   /// The GA polygon's fitness so far (best and mean evaluation per generation) of
   /// contour `contour`, while the GA runs in this thread (about every 50 ms and at its end).
@@ -84,3 +85,4 @@ class EngineWorker : public QObject {
 Q_DECLARE_METATYPE(gw::app::FramePtr)
 Q_DECLARE_METATYPE(gw::app::SourceSpec)
 Q_DECLARE_METATYPE(nlohmann::json)
+Q_DECLARE_METATYPE(std::optional<gw::StereoCalibration>)

@@ -260,11 +260,10 @@ bool LandmarkWizard::loadImages(cv::Mat& left, cv::Mat& right) {
 }
 
 StereoCalibration LandmarkWizard::calibration(QString* from) const {
-  const nlohmann::json j = session_->effectiveCalibrationJson();
-  if (!j.is_null()) {
+  if (const std::optional<StereoCalibration> c = session_->effectiveCalibration()) {
     *from =
-        session_->calibrationJson().is_null() ? tr("the source's stereo head") : tr("the loaded calibration");
-    return calibrationFromJson(j, "session");
+        session_->document()->calibration() ? tr("the loaded calibration") : tr("the source's stereo head");
+    return *c;
   }
   *from = tr("the default head (640x480, f 800 px, baseline 0.12 m): load a calibration for a real head");
   return StereoCalibration::symmetric(CameraIntrinsics{}, 0.12, 0.1);

@@ -2,13 +2,11 @@
 
 #include <QDateTime>
 
-#include "session.hpp"
-
 namespace gw::app {
 
-ParameterEditCommand::ParameterEditCommand(Session* session, nlohmann::json before, nlohmann::json after,
+ParameterEditCommand::ParameterEditCommand(SessionDocument* document, ParamValues before, ParamValues after,
                                            const QString& text, bool mergeable)
-    : session_(session),
+    : document_(document),
       before_(std::move(before)),
       after_(std::move(after)),
       mergeable_(mergeable),
@@ -16,14 +14,14 @@ ParameterEditCommand::ParameterEditCommand(Session* session, nlohmann::json befo
   setText(text);
 }
 
-void ParameterEditCommand::undo() { session_->applyParameterValues(before_); }
-void ParameterEditCommand::redo() { session_->applyParameterValues(after_); }
+void ParameterEditCommand::undo() { document_->applyParameterValues(before_); }
+void ParameterEditCommand::redo() { document_->applyParameterValues(after_); }
 
 bool ParameterEditCommand::mergeWith(const QUndoCommand* other) {
   auto* o = dynamic_cast<const ParameterEditCommand*>(other);
   if (!o || !o->mergeable_ || !mergeable_) return false;
   // Same single key only.
-  if (after_.size() != 1 || o->after_.size() != 1 || after_.begin().key() != o->after_.begin().key())
+  if (after_.size() != 1 || o->after_.size() != 1 || after_.begin()->first != o->after_.begin()->first)
     return false;
   if (o->time_ms_ - time_ms_ > 1000) return false;
   after_ = o->after_;
@@ -32,13 +30,13 @@ bool ParameterEditCommand::mergeWith(const QUndoCommand* other) {
   return true;
 }
 
-LandmarkEditCommand::LandmarkEditCommand(Session* session, nlohmann::json before, nlohmann::json after,
-                                         const QString& text)
-    : session_(session), before_(std::move(before)), after_(std::move(after)) {
+LandmarkEditCommand::LandmarkEditCommand(SessionDocument* document, std::optional<LandmarkSegment> before,
+                                         std::optional<LandmarkSegment> after, const QString& text)
+    : document_(document), before_(std::move(before)), after_(std::move(after)) {
   setText(text);
 }
 
-void LandmarkEditCommand::undo() { session_->setLandmarkJson(before_); }
-void LandmarkEditCommand::redo() { session_->setLandmarkJson(after_); }
+void LandmarkEditCommand::undo() { document_->setLandmark(before_); }
+void LandmarkEditCommand::redo() { document_->setLandmark(after_); }
 
 }  // namespace gw::app

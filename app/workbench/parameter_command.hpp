@@ -1,17 +1,17 @@
 #pragma once
-// Undoable parameter edits: each holds the values before and after (JSON
-// objects name -> value). Consecutive edits of the same single parameter merge
-// within one second (holding a spin box arrow is one undo step).
+// Undoable edits of the SessionDocument: each holds the values before and after.
+// Consecutive edits of the same single parameter merge within one second (holding a
+// spin box arrow is one undo step).
 #include <QUndoCommand>
-#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "session_document.hpp"
 
 namespace gw::app {
 
-class Session;
-
 class ParameterEditCommand : public QUndoCommand {
  public:
-  ParameterEditCommand(Session* session, nlohmann::json before, nlohmann::json after, const QString& text,
+  ParameterEditCommand(SessionDocument* document, ParamValues before, ParamValues after, const QString& text,
                        bool mergeable);
   void undo() override;
   void redo() override;
@@ -19,23 +19,24 @@ class ParameterEditCommand : public QUndoCommand {
   bool mergeWith(const QUndoCommand* other) override;
 
  private:
-  Session* session_;
-  nlohmann::json before_, after_;
+  SessionDocument* document_;
+  ParamValues before_, after_;
   bool mergeable_;
   qint64 time_ms_;  ///< creation time: only edits within 1 s merge
 };
 
 /// Undoable landmark change (learned in the wizard, loaded with a calibration):
-/// the landmark JSON before and after (null = the default landmark).
+/// the landmark before and after (nullopt = the default landmark).
 class LandmarkEditCommand : public QUndoCommand {
  public:
-  LandmarkEditCommand(Session* session, nlohmann::json before, nlohmann::json after, const QString& text);
+  LandmarkEditCommand(SessionDocument* document, std::optional<LandmarkSegment> before,
+                      std::optional<LandmarkSegment> after, const QString& text);
   void undo() override;
   void redo() override;
 
  private:
-  Session* session_;
-  nlohmann::json before_, after_;
+  SessionDocument* document_;
+  std::optional<LandmarkSegment> before_, after_;
 };
 
 }  // namespace gw::app

@@ -63,6 +63,7 @@ void PlaybackController::setHistoryBudget(std::size_t bytes, int max_frames) {
 
 void PlaybackController::setCurrent(int i) {
   current_ = i;
+  ++shown_serial_;
   emit frameChanged(currentFrame());
 }
 

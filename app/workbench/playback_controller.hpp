@@ -16,6 +16,7 @@
 #include <QElapsedTimer>
 #include <QObject>
 #include <QTimer>
+#include <cstdint>
 
 #include "common/log_level.hpp"
 #include "engine_client.hpp"
@@ -45,6 +46,10 @@ class PlaybackController : public QObject {
   FramePtr historyAt(int i) const { return history_.at(i); }
   FramePtr currentFrame() const;
   int currentHistoryIndex() const { return current_; }
+  /// Counts the frames shown: one more each time frameChanged() is emitted (a step, a jump, a
+  /// re-run replacing the shown frame). A view state made on a shown frame records it and is
+  /// void once it changed, whatever order the frameChanged() receivers run in.
+  std::uint64_t shownFrameSerial() const { return shown_serial_; }
   /// The shown frame was computed before the last inputsChanged() (F5 re-runs it).
   bool currentFrameStale() const;
   /// Bounds of the kept history; the engine keeps as many frames for re-runs.
@@ -100,6 +105,7 @@ class PlaybackController : public QObject {
   FrameHistory history_;
   int revision_ = 0;  ///< inputs revision; the history records the one each frame was computed with
   int current_ = -1;
+  std::uint64_t shown_serial_ = 0;
   PlaybackState state_ = PlaybackState::Paused;
   struct Run {
     int target = -1, first = 0;

@@ -4,24 +4,16 @@
 
 #include <QFileInfo>
 #include <nlohmann/json.hpp>
-#include <variant>
 
 #include "camera/calibration_io.hpp"
 #include "common/error.hpp"
-#include "parameter_command.hpp"
 #include "robot_host.hpp"
 #include "target/landmark.hpp"
 
 namespace gw::app {
 
-namespace {
-nlohmann::json toJsonValue(const ParamValue& v) {
-  return std::visit([](const auto& x) { return nlohmann::json(x); }, v);
-}
-}  // namespace
-
 Session::Session(QObject* parent)
-    : QObject(parent), playback_(&engine_), params_(engine_.defaultParameters()) {
+    : QObject(parent), playback_(&engine_), document_(engine_.defaultParameters()), selection_(&playback_) {
   qRegisterMetaType<gw::LogLevel>("gw::LogLevel");
   connect(&engine_, &EngineClient::failed, this, [this](const QString& msg) { log(LogLevel::Error, msg); });
   connect(&engine_, &EngineClient::sourceOpened, this, &Session::onSourceOpened);
@@ -37,8 +29,14 @@ Session::Session(QObject* parent)
     playback_.pause();
     log(LogLevel::Error, tr("robot %1 stopped (zero velocity sent): %2").arg(robot_.ns, reason));
   });
-  // Before any dock's connection: a dock reading the selection on frameChanged sees it reset.
-  connect(&playback_, &PlaybackController::frameChanged, this, [this] { selected_grasp_ = -1; });
+  // One handler per document change: engine first, then the views, then the re-run.
+  connect(&document_, &SessionDocument::parametersChanged, this, &Session::onParametersChanged);
+  connect(&document_, &SessionDocument::calibrationChanged, this, &Session::onCalibrationChanged);
+  connect(&document_, &SessionDocument::landmarkChanged, this, &Session::onLandmarkChanged);
+  connect(&document_, &SessionDocument::logMessage, this, &Session::logMessage);
+  connect(&source_model_, &SourceModel::changed, this, &Session::sourceChanged);
+  connect(&selection_, &SelectionModel::highlightChanged, this, &Session::highlightChanged);
+  connect(&selection_, &SelectionModel::selectedGraspChanged, this, &Session::selectedGraspChanged);
   teaching_ = new TeachingModel(this);
   registerPanelState(
       "teaching", [this] { return teaching_->saveState(); },
@@ -50,12 +48,7 @@ Session::~Session() { engine_.cancel(); }
 void Session::log(LogLevel level, const QString& message) { emit logMessage(level, message); }
 
 void Session::onSourceOpened(const SourceSpec& spec, const QString& description, int frames, bool stereo,
-                             const nlohmann::json& calibration) {
-  source_ = spec;
-  source_calibration_ = calibration;
-  source_description_ = description;
-  source_frames_ = frames;
-  source_stereo_ = stereo;
+                             const std::optional<StereoCalibration>& calibration) {
   if (!bench_path_.isEmpty() && spec.path != bench_path_) {  // another source: the benchmark view is gone
     bench_path_.clear();
     bench_truths_.clear();
@@ -63,105 +56,76 @@ void Session::onSourceOpened(const SourceSpec& spec, const QString& description,
     emit benchmarkViewChanged();
   }
   playback_.sourceOpened(frames);
-  emit sourceChanged();
+  source_model_.setOpened({spec, description, frames, stereo, calibration});  // sourceChanged()
   log(LogLevel::Info, tr("opened %1").arg(description));
 }
 
-nlohmann::json Session::effectiveCalibrationJson() const {
-  return calibration_.is_null() ? source_calibration_ : calibration_;
+std::optional<StereoCalibration> Session::effectiveCalibration() const {
+  return document_.calibration() ? document_.calibration() : source_model_.calibration();
 }
 
-// ---------------------------------------------------------------- parameters
+nlohmann::json Session::effectiveCalibrationJson() const {
+  const std::optional<StereoCalibration> c = effectiveCalibration();
+  return c ? calibrationToJson(*c) : nlohmann::json();
+}
 
-void Session::applyParameterValues(const nlohmann::json& values) {
-  ParameterSet copy = params_;
-  copy.fromJson(values);  // throws ParameterError, nothing changed
-  params_ = std::move(copy);
-  nlohmann::json engine_values = nlohmann::json::object();
-  for (const auto& [name, value] : values.items())
+nlohmann::json Session::calibrationJson() const {
+  return document_.calibration() ? calibrationToJson(*document_.calibration()) : nlohmann::json();
+}
+
+nlohmann::json Session::landmarkJson() const {
+  return document_.landmark() ? landmarkToJson(*document_.landmark()) : nlohmann::json();
+}
+
+// ---------------------------------------------------------------- document -> engine
+
+void Session::onParametersChanged(const ParamValues& applied) {
+  ParamValues engine_values;
+  for (const auto& [name, value] : applied)
     if (engine_.defaultParameters().has(name)) engine_values[name] = value;
   if (!engine_values.empty()) engine_.setParameters(engine_values);
   emit parametersChanged();
+  if (!applied.empty()) playback_.inputsChanged();
+}
+
+void Session::onCalibrationChanged() {
+  if (!document_.calibration()) return;  // forgotten: the engine keeps what it has
+  engine_.setCalibration(*document_.calibration());
   playback_.inputsChanged();
 }
 
+void Session::onLandmarkChanged() {
+  engine_.setLandmark(document_.landmark());
+  emit landmarkChanged();
+  playback_.inputsChanged();
+}
+
+// ---------------------------------------------------------------- parameters (forwarders)
+
+void Session::applyParameterValues(const nlohmann::json& values) {
+  document_.applyParameterValues(document_.valuesFromJson(values));
+}
+
 bool Session::editParameter(const QString& name, const ParamValue& value) {
-  const std::string key = name.toStdString();
-  ParamValue coerced;
-  try {
-    const ParamSpec& spec = params_.spec(key);
-    spec.validate(value);
-    coerced = spec.coerce(value);
-  } catch (const std::exception& e) {
-    log(LogLevel::Error, QString::fromStdString(e.what()));
-    emit parametersChanged();  // the panel shows the kept value again
-    return false;
-  }
-  if (coerced == params_.value(key)) return true;
-  nlohmann::json before = {{key, toJsonValue(params_.value(key))}};
-  nlohmann::json after = {{key, toJsonValue(coerced)}};
-  undo_.push(new ParameterEditCommand(
-      this, before, after, tr("Set %1 = %2").arg(name, QString::fromStdString(toString(coerced))), true));
-  return true;
+  return document_.editParameter(name.toStdString(), value);
 }
 
 bool Session::editParameters(const nlohmann::json& values, const QString& text) {
-  ParameterSet copy = params_;
+  ParamValues typed;
   try {
-    copy.fromJson(values);
+    typed = document_.valuesFromJson(values);
   } catch (const std::exception& e) {
     log(LogLevel::Error, QString::fromStdString(e.what()));
     emit parametersChanged();
     return false;
   }
-  nlohmann::json before = nlohmann::json::object(), after = nlohmann::json::object();
-  for (const auto& [name, value] : values.items()) {
-    before[name] = toJsonValue(params_.value(name));
-    after[name] = toJsonValue(copy.value(name));
-  }
-  if (before == after) return true;
-  undo_.push(new ParameterEditCommand(this, before, after, text, false));
-  return true;
+  return document_.editParameters(typed, text);
 }
 
-bool Session::resetParameter(const QString& name) {
-  const std::string key = name.toStdString();
-  if (!params_.has(key)) return false;
-  return editParameter(name, params_.spec(key).default_value);
-}
-
-void Session::resetAllParameters() {
-  ParameterSet copy = params_;
-  copy.resetAll();
-  const nlohmann::json before = params_.toJson(), after = copy.toJson();
-  if (before == after) return;
-  undo_.push(new ParameterEditCommand(this, before, after, tr("Reset all parameters"), false));
-}
-
-bool Session::loadParameterFile(const QString& path) {
-  ParameterSet copy = params_;
-  try {
-    copy.loadFile(path.toStdString());
-  } catch (const std::exception& e) {
-    log(LogLevel::Error, QString::fromStdString(e.what()));
-    return false;
-  }
-  undo_.push(new ParameterEditCommand(this, params_.toJson(), copy.toJson(),
-                                      tr("Load parameters %1").arg(QFileInfo(path).fileName()), false));
-  log(LogLevel::Info, tr("parameters loaded from %1").arg(path));
-  return true;
-}
-
-bool Session::saveParameterFile(const QString& path) {
-  try {
-    params_.saveFile(path.toStdString());
-  } catch (const std::exception& e) {
-    log(LogLevel::Error, QString::fromStdString(e.what()));
-    return false;
-  }
-  log(LogLevel::Info, tr("parameters saved to %1").arg(path));
-  return true;
-}
+bool Session::resetParameter(const QString& name) { return document_.resetParameter(name.toStdString()); }
+void Session::resetAllParameters() { document_.resetAllParameters(); }
+bool Session::loadParameterFile(const QString& path) { return document_.loadParameterFile(path); }
+bool Session::saveParameterFile(const QString& path) { return document_.saveParameterFile(path); }
 
 // ---------------------------------------------------------------- source
 
@@ -191,10 +155,10 @@ void Session::loadCalibration(const QString& path) {
     const StereoCalibration calib = gw::loadCalibration(path.toStdString());
     const std::optional<LandmarkSegment> lm =
         loadLandmark(path.toStdString());  // validated before anything changes
-    setCalibrationJson(calibrationToJson(calib));
+    document_.setCalibration(calib);
     log(LogLevel::Info, tr("calibration loaded from %1").arg(path));
     if (lm) {
-      editLandmark(landmarkToJson(*lm), tr("Landmark from %1").arg(QFileInfo(path).fileName()));
+      document_.editLandmark(*lm, tr("Landmark from %1").arg(QFileInfo(path).fileName()));
       log(LogLevel::Info, tr("landmark segment loaded from %1").arg(path));
     }
   } catch (const std::exception& e) {
@@ -203,30 +167,27 @@ void Session::loadCalibration(const QString& path) {
 }
 
 void Session::setLandmarkJson(const nlohmann::json& landmark) {
-  if (!landmark.is_null()) landmarkFromJson(landmark, "landmark");  // throws InputError, nothing changed
-  landmark_ = landmark;
-  engine_.setLandmark(landmark);
-  emit landmarkChanged();
-  playback_.inputsChanged();
+  document_.setLandmark(landmark.is_null()
+                            ? std::nullopt
+                            : std::optional<LandmarkSegment>(landmarkFromJson(landmark, "landmark")));
 }
 
 bool Session::editLandmark(const nlohmann::json& landmark, const QString& text) {
+  std::optional<LandmarkSegment> lm;
   try {
-    if (!landmark.is_null()) landmarkFromJson(landmark, "landmark");
+    if (!landmark.is_null()) lm = landmarkFromJson(landmark, "landmark");
   } catch (const std::exception& e) {
     log(LogLevel::Error, QString::fromStdString(e.what()));
     return false;
   }
-  if (landmark == landmark_) return true;
-  undo_.push(new LandmarkEditCommand(this, landmark_, landmark, text));
+  document_.editLandmark(lm, text);
   return true;
 }
 
 void Session::setCalibrationJson(const nlohmann::json& calib) {
-  calibration_ = calib;
-  if (calib.is_null()) return;
-  engine_.setCalibration(calib);
-  playback_.inputsChanged();
+  document_.setCalibration(calib.is_null()
+                               ? std::nullopt
+                               : std::optional<StereoCalibration>(calibrationFromJson(calib, "session")));
 }
 
 // ---------------------------------------------------------------- robot
@@ -258,24 +219,14 @@ bool Session::setRobotChoice(const RobotChoice& choice) {
                                 .arg(choice.stale_s)
                                 .arg(choice.domain < 0 ? tr("ROS_DOMAIN_ID") : QString::number(choice.domain))
                           : tr("robot: in-process (simulated)"));
-  if (source_.kind == SourceSpec::Kind::Scene) openSource(source_);
+  if (source().kind == SourceSpec::Kind::Scene) openSource(source());
   return true;
 }
 
 // ---------------------------------------------------------------- highlight / panels
 
-void Session::setHighlightedPoint(int contour, int index) {
-  if (contour == hl_contour_ && index == hl_index_) return;
-  hl_contour_ = contour;
-  hl_index_ = index;
-  emit highlightChanged(contour, index);
-}
-
-void Session::setSelectedGraspIndex(int index) {
-  if (index == selected_grasp_) return;
-  selected_grasp_ = index;
-  emit selectedGraspChanged(index);
-}
+void Session::setHighlightedPoint(int contour, int index) { selection_.setHighlightedPoint(contour, index); }
+void Session::setSelectedGraspIndex(int index) { selection_.setSelectedGraspIndex(index); }
 
 void Session::registerPanelState(const QString& key, StateSave save, StateRestore restore) {
   panel_states_[key] = {std::move(save), std::move(restore)};

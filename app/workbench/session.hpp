@@ -1,15 +1,22 @@
 #pragma once
-// The workbench document (Tiled style): the parameters and their undo stack, the
-// source, calibration, landmark, cross-highlighting, the selected grasp and the
-// per-panel states saved in session files. It emits a change signal for each and
-// mirrors every input change into the engine. Processing lives elsewhere: the
-// EngineClient (worker thread requests) and the PlaybackController (history,
-// playback, jumps and batch runs), both owned here so docks get one object
-// (setSession) and only listen.
+// The workbench session: one object the docks get (setSession) that holds three models
+// and the subsystems they drive.
+//   SessionDocument  the parameters, the loaded calibration and the landmark, and the undo
+//                    stack of their edits (session_document.hpp)
+//   SourceModel      the source the engine opened and its own calibration (source_model.hpp)
+//   SelectionModel   view state: the highlighted contour point, the selected grasp
+//                    (selection_model.hpp)
+// The Session mirrors every document change into the engine (typed values, never JSON,
+// between the threads) and re-runs the shown frame, each in one handler, in a fixed order.
+// Processing lives in the EngineClient (worker thread requests) and the
+// PlaybackController (history, playback, jumps and batch runs). The functions below
+// that read or edit a model forward to it (kept so that docks written against the
+// Session go on working).
 #include <QObject>
 #include <QUndoStack>
 #include <functional>
 #include <map>
+#include <optional>
 
 #include "benchmark_runner.hpp"
 #include "common/log_level.hpp"
@@ -18,6 +25,9 @@
 #include "experiment_runner.hpp"
 #include "playback_controller.hpp"
 #include "robot_choice.hpp"
+#include "selection_model.hpp"
+#include "session_document.hpp"
+#include "source_model.hpp"
 
 namespace gw::app {
 
@@ -39,9 +49,15 @@ class Session : public QObject {
   /// Teaching mode's object and grasp points (teaching_model.hpp).
   TeachingModel* teaching() const { return teaching_; }
 
-  // --- parameters (GUI-side copy, mirrored into the engine) ---
-  const ParameterSet& parameters() const { return params_; }
-  QUndoStack* undoStack() { return &undo_; }
+  /// The document (parameters, calibration, landmark, undo), the source and the view state.
+  SessionDocument* document() { return &document_; }
+  const SessionDocument* document() const { return &document_; }
+  const SourceModel* sourceModel() const { return &source_model_; }
+  SelectionModel* selection() { return &selection_; }
+
+  // --- parameters (the document's, mirrored into the engine) ---
+  const ParameterSet& parameters() const { return document_.parameters(); }
+  QUndoStack* undoStack() { return document_.undoStack(); }
   /// Pushes an undoable edit; a bad value is logged and refused (returns false).
   bool editParameter(const QString& name, const ParamValue& value);
   /// Several parameters as one undoable edit (e.g. a gripper profile's four fields);
@@ -60,15 +76,18 @@ class Session : public QObject {
   /// Opens a source in the engine (pauses playback); sourceChanged() once it opened,
   /// a logged error (and the old source kept) when it cannot be opened.
   void openSource(const SourceSpec& spec);
-  const SourceSpec& source() const { return source_; }
-  QString sourceDescription() const { return source_description_; }
-  int sourceFrameCount() const { return source_frames_; }
-  bool sourceStereo() const { return source_stereo_; }
+  const SourceSpec& source() const { return source_model_.spec(); }
+  QString sourceDescription() const { return source_model_.description(); }
+  int sourceFrameCount() const { return source_model_.frameCount(); }
+  bool sourceStereo() const { return source_model_.stereo(); }
   void loadCalibration(const QString& path);
+  /// The loaded calibration in its file form (null: none loaded); setting null forgets it.
+  /// Throws InputError on bad content.
   void setCalibrationJson(const nlohmann::json& calib);
-  const nlohmann::json& calibrationJson() const { return calibration_; }
+  nlohmann::json calibrationJson() const;
   /// The calibration the engine uses: the loaded one, else the source's own (simulated
-  /// head, rendered sequence); null when neither exists.
+  /// head, rendered sequence); nullopt / null when neither exists.
+  std::optional<StereoCalibration> effectiveCalibration() const;
   nlohmann::json effectiveCalibrationJson() const;
   /// Sets the landmark segment (JSON of target/landmark.hpp; null = the default
   /// landmark of the "target" parameters) and re-runs the shown frame. No undo
@@ -77,7 +96,7 @@ class Session : public QObject {
   /// The user's landmark change (wizard, calibration file): one undoable edit.
   /// A bad landmark is logged and refused (returns false).
   bool editLandmark(const nlohmann::json& landmark, const QString& text);
-  const nlohmann::json& landmarkJson() const { return landmark_; }
+  nlohmann::json landmarkJson() const;
 
   // --- robot (robot_choice.hpp) ---
   /// Chooses the robot: in-process, or DDS (namespace, staleness time, domain). A scene
@@ -95,15 +114,15 @@ class Session : public QObject {
   /// False (logged) for a row that does not exist.
   bool openBenchmarkView(int row);
   /// True while the source is the benchmark view opened last.
-  bool benchmarkViewShown() const { return !bench_path_.isEmpty() && source_.path == bench_path_; }
+  bool benchmarkViewShown() const { return !bench_path_.isEmpty() && source().path == bench_path_; }
   const std::vector<GraspRectangle>& benchmarkTruths() const { return bench_truths_; }
   const std::vector<GraspRectangle>& benchmarkPredictions() const { return bench_predictions_; }
 
-  // --- cross-highlighting and selection ---
-  int highlightContour() const { return hl_contour_; }
-  int highlightIndex() const { return hl_index_; }
-  /// -1 = the search's own selection (reset when another frame is shown).
-  int selectedGraspIndex() const { return selected_grasp_; }
+  // --- cross-highlighting and selection (the SelectionModel's) ---
+  int highlightContour() const { return selection_.highlightContour(); }
+  int highlightIndex() const { return selection_.highlightIndex(); }
+  /// -1 = the search's own selection (void once another frame is shown).
+  int selectedGraspIndex() const { return selection_.selectedGraspIndex(); }
 
   // --- per-panel state saved in session files ---
   using StateSave = std::function<nlohmann::json()>;
@@ -130,7 +149,10 @@ class Session : public QObject {
 
  private:
   void onSourceOpened(const SourceSpec& spec, const QString& description, int frames, bool stereo,
-                      const nlohmann::json& calibration);
+                      const std::optional<StereoCalibration>& calibration);
+  void onParametersChanged(const ParamValues& applied);
+  void onCalibrationChanged();
+  void onLandmarkChanged();
 
   EngineClient engine_;
   PlaybackController playback_;
@@ -138,20 +160,11 @@ class Session : public QObject {
   BenchmarkRunner benchmark_;
   QString bench_path_;  ///< the benchmark view's image while it is (or is being opened as) the source
   std::vector<GraspRectangle> bench_truths_, bench_predictions_;
-  ParameterSet params_;
-  QUndoStack undo_;
-  SourceSpec source_;
-  QString source_description_;
-  int source_frames_ = -1;
-  bool source_stereo_ = false;
-  nlohmann::json calibration_;
-  nlohmann::json source_calibration_;
-  nlohmann::json landmark_;
+  SessionDocument document_;
+  SourceModel source_model_;
+  SelectionModel selection_;
   RobotChoice robot_;
   RobotLinkInfo robot_status_;
-
-  int hl_contour_ = -1, hl_index_ = -1;
-  int selected_grasp_ = -1;
   TeachingModel* teaching_ = nullptr;
   std::map<QString, std::pair<StateSave, StateRestore>> panel_states_;
 };

@@ -25,9 +25,8 @@ struct Player {
   QStringList messages;
   Player() {
     QObject::connect(&engine, &EngineClient::sourceOpened, &playback,
-                     [this](const SourceSpec&, const QString&, int frames, bool, const nlohmann::json&) {
-                       playback.sourceOpened(frames);
-                     });
+                     [this](const SourceSpec&, const QString&, int frames, bool,
+                            const std::optional<StereoCalibration>&) { playback.sourceOpened(frames); });
     QObject::connect(&playback, &PlaybackController::logMessage,
                      [this](LogLevel, const QString& m) { messages << m; });
   }
