@@ -45,7 +45,7 @@ void writeFailures(const std::string& dir, const std::vector<DatasetView>& views
 struct EvalCliOptions {
   std::vector<std::string> dataset;
   std::string format = "jacquard", input = "rgb", predictor = "workbench", json, csv, failures, preset;
-  std::string gripper, grid;
+  std::string gripper, grid, choose_by = "iou";
   long top_k = 5, jobs = 0;
   bool quiet = false, leave_one_object_out = false;
   std::unique_ptr<ParameterOptions> params;
@@ -62,6 +62,7 @@ void writeLeaveOneObjectOut(const EvalCliOptions& o, const LeaveOneObjectOutResu
     for (std::size_t g = 0; g < r.points.size(); ++g)
       std::printf("%-64.64s %8.3f %5.0f%% %5.0f%%\n", r.points[g].c_str(), r.point_scores[g].iou,
                   100 * r.point_scores[g].top1, 100 * r.point_scores[g].topk);
+    std::printf("chosen by %s\n", o.choose_by == "iou" ? "mean segmentation IoU" : "top-1, then top-k");
     std::printf("%-34s %5s %8s %8s %7s %7s  %s\n", "object (held out)", "views", "iou_out", "iou_all",
                 "top1_out", "top1_all", "chosen on the other objects");
     for (const LeaveOneObjectOutRow& x : r.rows)
@@ -83,11 +84,9 @@ void writeLeaveOneObjectOut(const EvalCliOptions& o, const LeaveOneObjectOutResu
   nlohmann::json points = nlohmann::json::array();
   for (std::size_t g = 0; g < r.points.size(); ++g)
     points.push_back({{"point", r.points[g]}, {"score", score(r.point_scores[g])}});
-  nlohmann::json j = {{"dataset", o.dataset[0]},
-                      {"grid", points},
-                      {"held_out", score(r.held_out)},
-                      {"all_in", score(r.all_in)},
-                      {"objects", nlohmann::json::array()}};
+  nlohmann::json j = {{"dataset", o.dataset[0]},   {"grid", points},
+                      {"choose_by", o.choose_by},  {"held_out", score(r.held_out)},
+                      {"all_in", score(r.all_in)}, {"objects", nlohmann::json::array()}};
   for (const LeaveOneObjectOutRow& x : r.rows)
     j["objects"].push_back({{"object", x.object},
                             {"held_out_choice", choice(x.held_out_choice)},
@@ -138,7 +137,17 @@ EvaluationOptions evalOptions(const EvalCliOptions& o, ParameterSet& set) {
 
 void writeReports(const EvalCliOptions& o, const ParameterSet& set, const EvaluationOptions& eo,
                   const std::vector<DatasetView>& views, const std::vector<ViewEvaluation>& rows) {
-  if (o.json != "-") std::cout << evaluationTable(rows, summarize(rows), eo.top_k) << std::flush;
+  if (o.json != "-") {
+    const GraspParams& g = eo.predictor.grasp;
+    std::cout << evaluationTable(rows, summarize(rows), eo.top_k) << "gripper (px): stroke "
+              << g.min_opening_px << "-" << g.max_opening_px << ", jaw " << g.finger_width_px
+              << ", clearance " << g.clearance_px << " ("
+              << (o.gripper.empty() ? std::string("the grasp parameters; Jacquard's: --gripper "
+                                                  "samples/grippers/jacquard_px.json")
+                                    : o.gripper)
+              << ")\n"
+              << std::flush;
+  }
   if (!o.json.empty()) writeOutput(o.json, evaluationDocument(o.dataset[0], eo, set, rows).dump(2) + "\n");
   if (!o.csv.empty()) writeOutput(o.csv, evaluationCsv(rows));
   if (!o.failures.empty()) writeFailures(o.failures, views, rows, eo);
@@ -167,11 +176,13 @@ int runEval(const EvalCliOptions& o) {
       for (const std::string& v : a.values) probe.setFromText(a.name, v);
     const auto at = [&o](const ParameterSet& s) { return optionsOf(o, s); };
     const LeaveOneObjectOutResult r =
-        leaveOneObjectOut(views, set, axes, at, static_cast<int>(jobs), bar ? progressBar : nullptr);
+        leaveOneObjectOut(views, set, axes, at, static_cast<int>(jobs), bar ? progressBar : nullptr,
+                          parseEnum<ChoiceCriterion>(o.choose_by));
     writeLeaveOneObjectOut(o, r);
     return 0;
   }
   if (!o.grid.empty()) throw UsageError("--grid needs --leave-one-object-out");
+  if (o.choose_by != "iou") throw UsageError("--choose-by needs --leave-one-object-out");
   const auto rows = evaluateViews(views, eo, static_cast<int>(jobs), bar ? progressBar : nullptr);
   writeReports(o, set, eo, views, rows);
   return 0;
@@ -206,6 +217,10 @@ Runner defineEval(CLI::App& app) {
                  "the constants tried: \"name=v1,v2;name2=w1,w2\" (default: shadow_min_ratio x "
                  "cut_smoothness)")
       ->type_name("SPEC");
+  app.add_option("--choose-by", o->choose_by,
+                 "what --leave-one-object-out chooses the grid point by: iou (mean segmentation IoU) or top1 "
+                 "(top-1 success rate, then top-k; for ranking constants with --input mask)")
+      ->check(CLI::IsMember(enumChoices<ChoiceCriterion>()));
   o->params = std::make_unique<ParameterOptions>(app, rankingParameters().specs());
   return [o] { return runEval(*o); };
 }

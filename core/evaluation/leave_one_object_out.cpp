@@ -37,14 +37,19 @@ ObjectScore scoreOf(const std::vector<ViewEvaluation>& rows, const std::string& 
   return s;
 }
 
-/// The grid point of the best mean IoU on the views selected as in scoreOf() (first on ties).
-int bestPoint(const std::vector<std::vector<ViewEvaluation>>& per_point, const std::string& object,
-              bool keep) {
+/// The grid point of the best score by `criterion` on the views selected as in scoreOf()
+/// (first on ties).
+int bestPoint(const std::vector<std::vector<ViewEvaluation>>& per_point, const std::string& object, bool keep,
+              ChoiceCriterion criterion) {
   int best = -1;
-  double best_iou = -1;
+  ObjectScore b;
+  const auto better = [criterion](const ObjectScore& x, const ObjectScore& y) {
+    if (criterion == ChoiceCriterion::Iou) return x.iou > y.iou;
+    return x.top1 > y.top1 || (x.top1 == y.top1 && x.topk > y.topk);
+  };
   for (std::size_t g = 0; g < per_point.size(); ++g) {
-    const double iou = scoreOf(per_point[g], object, keep).iou;
-    if (iou > best_iou) best_iou = iou, best = static_cast<int>(g);
+    const ObjectScore s = scoreOf(per_point[g], object, keep);
+    if (best < 0 || better(s, b)) b = s, best = static_cast<int>(g);
   }
   return best;
 }
@@ -98,7 +103,8 @@ std::string viewObject(const std::string& name) {
 }
 
 LeaveOneObjectOutResult chooseLeaveOneObjectOut(const std::vector<std::vector<ViewEvaluation>>& per_point,
-                                                const std::vector<std::string>& point_texts) {
+                                                const std::vector<std::string>& point_texts,
+                                                ChoiceCriterion criterion) {
   LeaveOneObjectOutResult r;
   r.points = point_texts;
   for (const auto& rows : per_point) r.point_scores.push_back(scoreOf(rows, "", true));
@@ -107,13 +113,13 @@ LeaveOneObjectOutResult chooseLeaveOneObjectOut(const std::vector<std::vector<Vi
   for (const ViewEvaluation& v : per_point.front())
     if (std::find(objects.begin(), objects.end(), viewObject(v.name)) == objects.end())
       objects.push_back(viewObject(v.name));
-  const int all_in = bestPoint(per_point, "", true);
+  const int all_in = bestPoint(per_point, "", true, criterion);
   std::vector<ViewEvaluation> held_rows;
   for (const std::string& o : objects) {
     LeaveOneObjectOutRow row;
     row.object = o;
     row.all_in_choice = all_in;
-    row.held_out_choice = objects.size() > 1 ? bestPoint(per_point, o, false) : all_in;
+    row.held_out_choice = objects.size() > 1 ? bestPoint(per_point, o, false, criterion) : all_in;
     row.all_in = scoreOf(per_point[static_cast<std::size_t>(all_in)], o, true);
     row.held_out = scoreOf(per_point[static_cast<std::size_t>(row.held_out_choice)], o, true);
     for (const ViewEvaluation& v : per_point[static_cast<std::size_t>(row.held_out_choice)])
@@ -128,7 +134,7 @@ LeaveOneObjectOutResult chooseLeaveOneObjectOut(const std::vector<std::vector<Vi
 LeaveOneObjectOutResult leaveOneObjectOut(
     const std::vector<DatasetView>& views, const ParameterSet& base, const std::vector<GridAxis>& axes,
     const std::function<EvaluationOptions(const ParameterSet&)>& optionsAt, int jobs,
-    const std::function<void(int, int)>& progress) {
+    const std::function<void(int, int)>& progress, ChoiceCriterion criterion) {
   const auto points = gridPoints(axes);
   std::vector<std::vector<ViewEvaluation>> per_point;
   std::vector<std::string> texts;
@@ -139,7 +145,7 @@ LeaveOneObjectOutResult leaveOneObjectOut(
     texts.push_back(gridPointText(points[g]));
     if (progress) progress(static_cast<int>(g + 1), static_cast<int>(points.size()));
   }
-  return chooseLeaveOneObjectOut(per_point, texts);
+  return chooseLeaveOneObjectOut(per_point, texts, criterion);
 }
 
 }  // namespace gw

@@ -1,17 +1,27 @@
 #pragma once
 // Leave-one-object-out evaluation of the data-chosen constants: the dataset's views are grouped
 // by object (Jacquard's view name "<i>_<object>"); for each object O the constants are chosen
-// from a small grid by the mean segmentation IoU over the views of the other objects, and O's
-// views are scored with that choice ("held out"). The all-in choice is made over every view.
-// Ties keep the first grid point (the grid's order: the first axis varies slowest).
+// from a small grid by the mean segmentation IoU (or the top-1 success rate, then top-k) over the
+// views of the other objects, and O's views are scored with that choice ("held out"). The all-in
+// choice is made over every view. Ties keep the first grid point (the grid's order: the first
+// axis varies slowest).
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "common/enum_table.hpp"
 #include "common/parameters.hpp"
 #include "evaluation/grasp_evaluation.hpp"
 
 namespace gw {
+
+/// What a grid point is chosen by: the mean segmentation IoU (perception constants), or the
+/// top-1 success rate with the top-k rate breaking ties (ranking constants, e.g. with the true
+/// mask as input, where every IoU is the same).
+enum class ChoiceCriterion { Iou, Top1 };
+inline constexpr auto kChoiceCriterionTable = makeEnumTable<ChoiceCriterion>(
+    "choice criterion", {{ChoiceCriterion::Iou, "iou"}, {ChoiceCriterion::Top1, "top1"}});
+constexpr const auto& enumTable(ChoiceCriterion) { return kChoiceCriterionTable; }
 
 /// One constant of the grid: its parameter name and the values tried (parameter text).
 struct GridAxis {
@@ -57,7 +67,8 @@ struct LeaveOneObjectOutResult {
 /// The choice from the evaluated grid: `per_point[g]` holds the rows of every view (the same
 /// views, in the same order) evaluated at grid point g. Pure (tests give it hand-made rows).
 LeaveOneObjectOutResult chooseLeaveOneObjectOut(const std::vector<std::vector<ViewEvaluation>>& per_point,
-                                                const std::vector<std::string>& point_texts);
+                                                const std::vector<std::string>& point_texts,
+                                                ChoiceCriterion criterion = ChoiceCriterion::Iou);
 
 /// Evaluates every grid point on every view, then chooses. `optionsAt` builds the evaluation
 /// options from `base` with the point's assignments applied (the CLI's parameter path);
@@ -65,6 +76,6 @@ LeaveOneObjectOutResult chooseLeaveOneObjectOut(const std::vector<std::vector<Vi
 LeaveOneObjectOutResult leaveOneObjectOut(
     const std::vector<DatasetView>& views, const ParameterSet& base, const std::vector<GridAxis>& axes,
     const std::function<EvaluationOptions(const ParameterSet&)>& optionsAt, int jobs,
-    const std::function<void(int, int)>& progress = {});
+    const std::function<void(int, int)>& progress = {}, ChoiceCriterion criterion = ChoiceCriterion::Iou);
 
 }  // namespace gw

@@ -15,9 +15,10 @@ const ParamTable<RobustRankingParams>& table() {
   static const ParamTable<RobustRankingParams> t(
       "mechanics",
       {
-          F::integer("mechanics_candidates", &P::candidates, 1, 100000, "",
-                     "mechanics preset: the first K squeezing candidates of the thesis quality are simulated "
-                     "and reordered by robust success"),
+          F::integer(
+              "mechanics_candidates", &P::candidates, 1, 100000, "",
+              "mechanics preset: the first K squeezing candidates of the default quality are simulated "
+              "and reordered by robust success"),
           F::integer("mechanics_samples", &P::samples, 1, 100000, "",
                      "mechanics preset: Monte-Carlo samples of robust success per candidate"),
       });

@@ -1,7 +1,8 @@
 #pragma once
 // The `mechanics` quality preset's ranking (grasp_quality.hpp): the search
-// ranks its candidates by the cheap quality (the thesis's alpha, beta, gamma,
-// 5.2.7 step 4); the first K squeezing candidates are then simulated
+// ranks its candidates by the cheap quality (the default preset's: alpha,
+// beta, gamma and the gripper terms, grasp_quality.hpp); the first K squeezing
+// candidates are then simulated
 // (execution/robust_success.hpp: the probability of `holds` under seeded
 // perturbations of centre, angle, friction and pose) and reordered by that
 // probability, ties by the search's order. Stable candidates stay before

@@ -55,8 +55,8 @@ const ParamTable<GraspParams>& GraspParams::table() {
               "(jaw_fit1/2; off: reported only)"),
           F::choice("quality_preset", &P::quality_preset, kQualityPresetTable,
                     "global quality weights: default (gripper terms, all weights 1), thesis (alpha, beta, "
-                    "gamma 1, thesis 5.2.7), mechanics (thesis, then the first candidates reordered by "
-                    "simulated robust success), custom (the quality_weight_* parameters)"),
+                    "gamma 1, thesis 5.2.7), mechanics (default, then its best mechanics_candidates "
+                    "reordered by simulated robust success), custom (the quality_weight_* parameters)"),
           F::real("quality_weight_alpha", &P::quality_weight_alpha, 0, 1000, "",
                   "weight of the normalized curvature measure in the global quality"),
           F::real("quality_weight_beta", &P::quality_weight_beta, 0, 1000, "",

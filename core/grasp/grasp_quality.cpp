@@ -11,10 +11,10 @@ namespace gw {
 
 QualityWeights presetWeights(QualityPreset p, const QualityWeights& custom) {
   switch (p) {
-    case QualityPreset::Default:  // no opening term: it favours the shortest grasp (tips)
+    case QualityPreset::Default:    // no opening term: it favours the shortest grasp (tips)
+    case QualityPreset::Mechanics:  // the same cheap quality; robust_ranking.hpp reorders its best K
       return QualityWeights{1, 1, 1, 0, 1, 1, 1, 1, 1};
-    case QualityPreset::Thesis:     // 5.2.7 step 4: alpha, beta, gamma, equal weights
-    case QualityPreset::Mechanics:  // the same cheap quality; robust_ranking.hpp reorders
+    case QualityPreset::Thesis:  // 5.2.7 step 4: alpha, beta, gamma, equal weights
       return QualityWeights{1, 1, 1, 0, 0, 0, 0, 0, 0};
     case QualityPreset::Custom:
       return custom;

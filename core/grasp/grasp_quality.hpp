@@ -37,9 +37,10 @@
 // Q_open 0 (no tie-break towards short grasps on tips); "thesis" = the
 // thesis's literal ranking (5.2.7 step 4: alpha, beta, gamma normalised, equal
 // weights: w_alpha = w_beta = w_gamma = 1, every other term 0); "mechanics" =
-// the thesis weights here, then the first K candidates reordered by simulated
-// robust success one level up (evaluation/robust_ranking.hpp: core/grasp does
-// not see the simulator); "custom" = the quality_weight_* parameters.
+// the default weights here (the cheap bound), then its best K candidates
+// reordered by simulated robust success one level up
+// (evaluation/robust_ranking.hpp: core/grasp does not see the simulator);
+// "custom" = the quality_weight_* parameters.
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>

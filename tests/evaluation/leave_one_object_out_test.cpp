@@ -47,6 +47,30 @@ TEST(LeaveOneObjectOut, EachObjectIsScoredWithTheChoiceOfTheOthers) {
   EXPECT_NEAR(r.point_scores[1].iou, 0.6625, 1e-12);
 }
 
+TEST(LeaveOneObjectOut, ByTopOneTheSuccessRateChoosesAndTopKBreaksTies) {
+  // Top-1 of the rows above: held out a: b, c succeed 1 of 2 at point 0, 2 of 2 at point 1 -> 1;
+  // held out b: a, a, c 2/3 against 1/3 -> 0; held out c: 3/3 against 1/3 -> 0; all in 0.75
+  // against 0.5 -> 0. The IoUs of point 1 are lower for a: by IoU the choices are the same here,
+  // so point 0 is given a higher IoU for c to tell the criteria apart.
+  const std::vector<std::vector<ViewEvaluation>> per_point = {
+      {row("0_a", 0.9, true), row("1_a", 0.9, true), row("0_b", 0.8, true), row("0_c", 0.99, false)},
+      {row("0_a", 0.5, false), row("1_a", 0.5, false), row("0_b", 0.7, true), row("0_c", 0.95, true)},
+  };
+  const LeaveOneObjectOutResult iou = chooseLeaveOneObjectOut(per_point, {"x=0", "x=1"});
+  EXPECT_EQ(iou.rows[0].held_out_choice, 0);  // b, c: 0.895 against 0.825
+  const LeaveOneObjectOutResult r = chooseLeaveOneObjectOut(per_point, {"x=0", "x=1"}, ChoiceCriterion::Top1);
+  EXPECT_EQ(r.rows[0].held_out_choice, 1);
+  EXPECT_EQ(r.rows[1].held_out_choice, 0);
+  EXPECT_EQ(r.rows[2].held_out_choice, 0);
+  EXPECT_EQ(r.rows[0].all_in_choice, 0);
+  EXPECT_NEAR(r.held_out.top1, 0.25, 1e-12);  // a 0 of 2 at point 1, b 1 of 1, c 0 of 1
+  // Equal top-1, the second point succeeds more often within the first k: it is chosen.
+  std::vector<std::vector<ViewEvaluation>> tie = {{row("0_a", 1, false)}, {row("0_a", 1, false)}};
+  tie[1][0].success_topk = true;
+  EXPECT_EQ(chooseLeaveOneObjectOut(tie, {"x=0", "x=1"}, ChoiceCriterion::Top1).rows[0].all_in_choice, 1);
+  EXPECT_EQ(parseEnum<ChoiceCriterion>("top1"), ChoiceCriterion::Top1);
+}
+
 TEST(LeaveOneObjectOut, GridTextGivesEveryCombinationFirstAxisSlowest) {
   const auto axes = parseGrid("a=1,2; b=x,y,z");
   ASSERT_EQ(axes.size(), 2u);

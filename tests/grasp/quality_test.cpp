@@ -44,10 +44,11 @@ TEST(QualityPresets, ThesisIsTheLiteralRankingDefaultAddsTheGripperTerms) {
   // term the preset had before was the project's, not the thesis's).
   EXPECT_EQ(th.alpha * th.beta * th.gamma, 1);
   EXPECT_EQ(th.opening + th.torque + th.jaw + th.range + th.ends + th.gap, 0);
-  // Mechanics ranks its first candidates by simulated success, on the thesis quality.
+  // Mechanics re-ranks the best candidates of the default quality by simulated success.
   const QualityWeights me = presetWeights(QualityPreset::Mechanics);
   EXPECT_EQ(me.alpha * me.beta * me.gamma, 1);
-  EXPECT_EQ(me.opening + me.torque + me.jaw + me.range + me.ends + me.gap, 0);
+  EXPECT_EQ(me.torque * me.jaw * me.range * me.ends * me.gap, 1);
+  EXPECT_EQ(me.opening, 0);
   EXPECT_EQ(df.torque * df.jaw * df.range * df.ends * df.gap, 1);
   EXPECT_EQ(df.opening, 0);  // the struct's default too
   EXPECT_EQ(GraspParams{}.weights().opening, df.opening);
