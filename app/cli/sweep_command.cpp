@@ -15,6 +15,7 @@
 #include "pipeline/robustness_sweep.hpp"
 #include "pipeline/search_robustness.hpp"
 #include "sweep_plot.hpp"
+#include "tracking/tracking_params.hpp"
 
 namespace gw::cli {
 namespace {
@@ -79,6 +80,14 @@ int runSearch(const SweepOptions& o) {
   return 0;
 }
 
+/// The parameters a sweep's --param can set: perception, grasp search and tracking.
+ParameterSet sweepParameters() {
+  ParameterSet set(PerceptionParams::specs());
+  set.add(GraspParams::specs());
+  set.add(TrackingParams::specs());
+  return set;
+}
+
 /// The closed-loop property sweep (core/pipeline/closed_loop_sweep.hpp) over the scenes of
 /// the folder o.inputs[0]: every run that did not converge or whose grasp did not hold is
 /// printed as it ends, a progress line goes to stderr every 100 runs. Exit 1 on a violation.
@@ -99,8 +108,13 @@ int runProperty(const SweepOptions& o) {
               << (r.execution.empty() ? "" : "; grasp " + r.execution + ": " + r.execution_reason)
               << (r.servoable() ? "" : " [not servoable]") << "\n";
   };
+  ParameterSet set = sweepParameters();  // --param: every case runs with these settings
+  o.params->apply(set);
+  std::vector<std::pair<std::string, ParamValue>> params;
+  for (const ParamSpec& s : set.specs())
+    if (!set.isDefault(s.name)) params.emplace_back(s.name, set.value(s.name));
   const std::vector<SweepRun> runs = runSweep(static_cast<std::uint64_t>(o.seed), static_cast<int>(o.runs),
-                                              static_cast<int>(o.jobs), o.inputs[0], report);
+                                              static_cast<int>(o.jobs), o.inputs[0], report, params);
   std::cout << sweepSummary(runs) << o.runs << " runs, first seed " << o.seed << ", jobs " << o.jobs << ", "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s wall\n";
   if (!o.csv.empty()) writeOutput(o.csv, robustnessRunsCsv(runs));
@@ -149,9 +163,7 @@ Runner defineSweep(CLI::App& app) {
   app.add_option("--seed", o->seed, "first seed (default 1)")->type_name("S")->check(integerText());
   app.add_option("--csv", o->csv, "every run, one row each, to FILE (- for stdout)")->type_name("FILE|-");
   app.add_option("--png", o->png, "the plots to FILE (PNG)")->type_name("FILE");
-  ParameterSet search_params(PerceptionParams::specs());
-  search_params.add(GraspParams::specs());
-  o->params = std::make_unique<ParameterOptions>(app, search_params.specs());
+  o->params = std::make_unique<ParameterOptions>(app, sweepParameters().specs());
   return [o] { return runSweepCommand(*o); };
 }
 

@@ -223,7 +223,8 @@ void ExternalStage::process(Ports& p) {
       g.status = "lost: no object in the right image (" + rp.message + ")";
     } else {
       const ExternalTrackingResult er =
-          trackExternal(*lt.alg52, *obj, *makeTranslator(lt.tracking), lt.grasp, lt.tracking.grasp_tolerance);
+          trackExternal(*lt.alg52, *obj, *makeTranslator(lt.tracking), lt.grasp, lt.tracking.grasp_tolerance,
+                        lt.tracking.subsample_grasp_points);
       g.valid = er.has_grasp;
       g.new_grasp = lg.new_grasp;
       g.p1_px = er.grasp.p1_px;

@@ -134,6 +134,7 @@ SweepRun runCase(const SweepCase& c, const std::string& scenes_dir) {
   e.parameters().set("lambda_per_s", c.lambda_per_s);
   e.parameters().set("convergence_threshold_px", 1.5);  // contour-snapped points jitter with noise
   e.parameters().set("servo_execute", c.execute);
+  for (const auto& [name, value] : c.params) e.parameters().set(name, value);
   e.setSource(std::make_unique<SimulatedWorld>(sweepScene(c, scenes_dir)));
   const ControlParams cp = ControlParams::fromParameters(e.parameters());
   int stopped = 0;
@@ -186,11 +187,14 @@ SweepRun runSweepCase(const SweepCase& c, const std::string& scenes_dir) {
 }
 
 std::vector<SweepRun> runSweep(std::uint64_t first_seed, int n, int jobs, const std::string& scenes_dir,
-                               const std::function<void(const SweepRun&)>& on_run) {
+                               const std::function<void(const SweepRun&)>& on_run,
+                               const std::vector<std::pair<std::string, ParamValue>>& params) {
   std::vector<SweepRun> runs(static_cast<std::size_t>(std::max(0, n)));
   std::mutex report;
   runPool(n, jobs, [&](int i) {
-    runs[static_cast<std::size_t>(i)] = runSweepCase(sweepCase(first_seed + i), scenes_dir);
+    SweepCase c = sweepCase(first_seed + i);
+    c.params = params;
+    runs[static_cast<std::size_t>(i)] = runSweepCase(c, scenes_dir);
     if (!on_run) return;
     const std::lock_guard<std::mutex> lock(report);
     on_run(runs[static_cast<std::size_t>(i)]);

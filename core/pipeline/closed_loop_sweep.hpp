@@ -16,8 +16,10 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "common/parameters.hpp"
 #include "simulation/scene.hpp"
 
 namespace gw {
@@ -40,6 +42,9 @@ struct SweepCase {
   /// pipeline/loop_execution.hpp) and record the outcome: the sweeps report grasp
   /// success next to convergence.
   bool execute = true;
+  /// Parameters set on the engine after the case's own (grasp-cli sweep --property --param):
+  /// the same seeded cases run with another setting.
+  std::vector<std::pair<std::string, ParamValue>> params;
 };
 
 /// The case of `seed`: kind uniform over sweepKinds(), dof 4 or 6, lambda in [0.6, 1.5] 1/s,
@@ -85,8 +90,10 @@ SweepRun runSweepCase(const SweepCase& c, const std::string& scenes_dir);
 /// Runs sweepCase(first_seed + i), i < n, on `jobs` threads; results in seed order.
 /// `on_run`, when given, sees each run as soon as it ends (in the order they end, one call
 /// at a time), so a long sweep can report as it goes.
+/// `params` go into every case's SweepCase::params.
 std::vector<SweepRun> runSweep(std::uint64_t first_seed, int n, int jobs, const std::string& scenes_dir,
-                               const std::function<void(const SweepRun&)>& on_run = {});
+                               const std::function<void(const SweepRun&)>& on_run = {},
+                               const std::vector<std::pair<std::string, ParamValue>>& params = {});
 
 /// Per kind and d.o.f.: runs, converged %, stopped, budget, violations, the converged %
 /// of the starts inside the restrictions, the converged % of the servoable starts

@@ -177,7 +177,7 @@ TrackingResult GraspTracker::update(const ObjectDescription& obj, GraspSearchRes
 
 ExternalTrackingResult trackExternal(const TrackingResult& left, const ObjectDescription& right_obj,
                                      const GraspTranslator& translator, const GraspParams& grasp_params,
-                                     int grasp_tolerance) {
+                                     int grasp_tolerance, bool subsample) {
   ExternalTrackingResult r;
   if (!left.has_grasp || !left.object) {
     r.message = "lost: no grasp on the left image";
@@ -203,6 +203,10 @@ ExternalTrackingResult trackExternal(const TrackingResult& left, const ObjectDes
   r.has_grasp = true;
   r.grasp = grasps[static_cast<std::size_t>(best)];
   r.translation.grasp = all[static_cast<std::size_t>(best)];
+  if (subsample) {  // the crossings of the polyline, between its samples
+    r.grasp.p1_px = r.translation.grasp.points.p1_px;
+    r.grasp.p2_px = r.translation.grasp.points.p2_px;
+  }
   r.status =
       r.grasp.eval.failed_count <= grasp_tolerance ? TrackingStatus::Tracked : TrackingStatus::Unstable;
   r.message = std::string(name(r.status)) +

@@ -136,8 +136,13 @@ struct ExternalTrackingResult {
 
 /// External grasp tracking: translation of the left grasp to the right object
 /// description (always from the current left description) and evaluation there.
+/// The grasp is evaluated at the contour samples nearest to the translated line's
+/// crossings (thesis 5.3.3: p'_g1, p'_g2); with `subsample` its points p1_px, p2_px
+/// are the crossings themselves, on the polyline between the samples, so that they
+/// move continuously with the object (a shape moved by 0.3 px along an edge moves
+/// them by 0.3 px, where the nearest sample moves by 0 or by one sample spacing).
 ExternalTrackingResult trackExternal(const TrackingResult& left, const ObjectDescription& right_obj,
                                      const GraspTranslator& translator, const GraspParams& grasp_params,
-                                     int grasp_tolerance);
+                                     int grasp_tolerance, bool subsample = false);
 
 }  // namespace gw

@@ -34,6 +34,9 @@ const ParamTable<TrackingParams>& TrackingParams::table() {
                      "grasps kept in the tracking window"),
           F::integer("grasp_tolerance", &P::grasp_tolerance, 0, 7, "",
                      "number of failed stability criteria still accepted"),
+          F::boolean("subsample_grasp_points", &P::subsample_grasp_points,
+                     "external tracking: right grasp points where the translated grasp line crosses the "
+                     "contour, between its samples (off: the nearest contour sample)"),
       });
   return t;
 }

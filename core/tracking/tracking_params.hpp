@@ -43,6 +43,9 @@ struct TrackingParams {
   double bspline_accuracy_px = 1.5;            ///< bspline: degree of accuracy E of the reference spline
   int tracking_window = 5;                     ///< grasps kept in the tracking window (alg. 5.2)
   int grasp_tolerance = 1;                     ///< number of failed criteria still accepted (thesis 5.4)
+  /// External tracking: the right grasp points are where the translated grasp line crosses the
+  /// contour polyline (between its samples), not the nearest sample (trackExternal()).
+  bool subsample_grasp_points = true;
 
   /// The field table (common/param_table.hpp) behind specs(), fromParameters() and toParameters().
   static const ParamTable<TrackingParams>& table();
