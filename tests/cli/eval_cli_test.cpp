@@ -42,6 +42,9 @@ TEST(EvalCli, PrintsRowsAndSummaryAndWritesJsonAndCsv) {
                                 dir + "/e.csv' --failures '" + dir + "/fail'");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("summary: 3 views, top-1 3/3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("gripper (px): stroke 0-10000, jaw 9, clearance 5 (the grasp parameters"),
+            std::string::npos)
+      << r.out;  // the gripper the views were scored with
   const nlohmann::json j = nlohmann::json::parse(slurp(dir + "/e.json"));
   EXPECT_EQ(j["summary"]["success_top1"], 3);
   ASSERT_EQ(j["views"].size(), 3u);
