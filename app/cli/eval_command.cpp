@@ -109,11 +109,8 @@ void applyCommandLine(const EvalCliOptions& o, ParameterSet& set) {
   o.params->apply(set);
   if (!o.preset.empty()) set.setFromText("quality_preset", o.preset);
   if (o.gripper.empty()) return;
-  const GripperProfile profile = loadGripperProfile(o.gripper);
-  if (profile.unit != LengthUnit::Px)
-    throw InputError(o.gripper, "eval scores images: the gripper profile must be in px (unit \"px\")");
   GraspParams gp = GraspParams::fromParameters(set);
-  applyGripper(profile, gp);
+  applyImageGripperProfile(o.gripper, gp);
   gp.toParameters(set);
 }
 

@@ -1,7 +1,9 @@
 #include "benchmark_dock.hpp"
 
 #include <QComboBox>
+#include <QDir>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -14,6 +16,8 @@
 #include <QVBoxLayout>
 
 #include "benchmark_runner.hpp"
+#include "common/install_layout.hpp"
+#include "grasp/gripper_profile.hpp"
 
 namespace gw::app {
 
@@ -74,6 +78,7 @@ QWidget* BenchmarkDock::buildForm() {
   opts->addWidget(jobs_);
   opts->addStretch(1);
   form->addRow(tr("Input:"), opts);
+  form->addRow(tr("Gripper:"), buildGripperRow(w));
   run_ = new QPushButton(tr("Run"), w);
   cancel_ = new QPushButton(tr("Cancel"), w);
   cancel_->setEnabled(false);
@@ -91,6 +96,46 @@ QWidget* BenchmarkDock::buildForm() {
     if (!d.isEmpty()) dataset_->setText(d);
   });
   return w;
+}
+
+QLayout* BenchmarkDock::buildGripperRow(QWidget* w) {
+  gripper_ = new QComboBox(w);
+  gripper_->setToolTip(
+      tr("gripper profile (px) the run scores with, as grasp-cli eval --gripper; "
+         "none = the grasp parameters' own gripper fields"));
+  gripper_->addItem(tr("parameters (no profile)"), QString());
+  const QDir dir(QString::fromStdString(gw::samplesDir()) + "/grippers");
+  for (const QFileInfo& f : dir.entryInfoList({"*.json"}, QDir::Files, QDir::Name)) {
+    try {  // only px profiles: an image has no scale for a mm one
+      if (gw::loadGripperProfile(f.absoluteFilePath().toStdString()).unit == LengthUnit::Px)
+        gripper_->addItem(f.fileName(), f.absoluteFilePath());
+    } catch (const std::exception&) {
+    }
+  }
+  gripper_browse_ = new QPushButton(tr("Profile..."), w);
+  auto* row = new QHBoxLayout;
+  row->addWidget(gripper_, 1);
+  row->addWidget(gripper_browse_);
+  connect(gripper_browse_, &QPushButton::clicked, this, [this] {
+    const QString start = gripperProfile().isEmpty() ? QString::fromStdString(gw::samplesDir()) + "/grippers"
+                                                     : gripperProfile();
+    const QString f = QFileDialog::getOpenFileName(this, tr("Gripper profile (px)"), start,
+                                                   tr("Gripper profiles (*.json)"));
+    if (!f.isEmpty()) setGripperProfile(f);
+  });
+  return row;
+}
+
+QString BenchmarkDock::gripperProfile() const { return gripper_->currentData().toString(); }
+
+void BenchmarkDock::setGripperProfile(const QString& path) {
+  const QString p = path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath();
+  int i = gripper_->findData(p);
+  if (i < 0) {
+    gripper_->addItem(QFileInfo(p).fileName(), p);
+    i = gripper_->count() - 1;
+  }
+  gripper_->setCurrentIndex(i);
 }
 
 void BenchmarkDock::setSession(Session* s) {
@@ -117,6 +162,14 @@ bool BenchmarkDock::start() {
   o.predictor.grasp = GraspParams::fromParameters(p);
   o.predictor.input = input_->currentData().toString() == "mask" ? PredictorInput::Mask : PredictorInput::Rgb;
   o.top_k = top_k_->value();
+  if (!gripperProfile().isEmpty()) {
+    try {
+      applyImageGripperProfile(gripperProfile().toStdString(), o.predictor.grasp);
+    } catch (const std::exception& e) {
+      session_->log(LogLevel::Error, QString::fromStdString(e.what()));
+      return false;
+    }
+  }
   return session_->benchmark()->start(dataset_->text().trimmed(), o, jobs_->value());
 }
 
@@ -181,7 +234,8 @@ nlohmann::json BenchmarkDock::settings() const {
   return {{"dataset", dataset_->text().toStdString()},
           {"input", input_->currentData().toString().toStdString()},
           {"top_k", top_k_->value()},
-          {"jobs", jobs_->value()}};
+          {"jobs", jobs_->value()},
+          {"gripper", gripperProfile().toStdString()}};
 }
 
 void BenchmarkDock::restoreSettings(const nlohmann::json& j) {
@@ -191,6 +245,8 @@ void BenchmarkDock::restoreSettings(const nlohmann::json& j) {
   if (j.contains("input") && j["input"].is_string()) input_->setCurrentIndex(j["input"] == "mask" ? 1 : 0);
   if (j.contains("top_k") && j["top_k"].is_number_integer()) top_k_->setValue(j["top_k"].get<int>());
   if (j.contains("jobs") && j["jobs"].is_number_integer()) jobs_->setValue(j["jobs"].get<int>());
+  if (j.contains("gripper") && j["gripper"].is_string())
+    setGripperProfile(QString::fromStdString(j["gripper"].get<std::string>()));
 }
 
 }  // namespace gw::app

@@ -4,9 +4,11 @@
 // and threads; Run / Cancel with a progress bar. The session's BenchmarkRunner runs the same
 // core evaluation as `grasp-cli eval` with the session's perception and grasp parameters
 // (its own thread); the dock shows one row per view (success top-1 / top-k, IoU, angle error,
-// time, segmentation IoU, status) and the summary. A click on a row opens that view as the
-// image source with the "ground_truth" layer (Session::openBenchmarkView). The settings are
-// saved in session files ("benchmark" panel).
+// time, segmentation IoU, status) and the summary. A gripper profile (px, samples/grippers or
+// any file; the same as `grasp-cli eval --gripper`) may replace the parameters' gripper fields
+// for the run only (applyImageGripperProfile); the session's parameters are not edited. A click on a row
+// opens that view as the image source with the "ground_truth" layer (Session::openBenchmarkView). The
+// settings are saved in session files ("benchmark" panel).
 #include <nlohmann/json.hpp>
 
 #include "docks.hpp"
@@ -44,6 +46,11 @@ class BenchmarkDock : public SessionDock {
   QComboBox* inputCombo() const { return input_; }
   QSpinBox* topKSpin() const { return top_k_; }
   QSpinBox* jobsSpin() const { return jobs_; }
+  /// The gripper profile choice: data = file path, "" = the parameters' own gripper fields.
+  QComboBox* gripperCombo() const { return gripper_; }
+  /// Selects the profile at `path` ("" = none), adding it to the choice when it is not listed.
+  void setGripperProfile(const QString& path);
+  QString gripperProfile() const;
   QPushButton* runButton() const { return run_; }
   QPushButton* cancelButton() const { return cancel_; }
   QProgressBar* progressBar() const { return progress_; }
@@ -52,12 +59,13 @@ class BenchmarkDock : public SessionDock {
 
  private:
   QWidget* buildForm();
+  QLayout* buildGripperRow(QWidget* w);
   void showResult();
 
   QLineEdit* dataset_ = nullptr;
-  QComboBox* input_ = nullptr;
+  QComboBox *input_ = nullptr, *gripper_ = nullptr;
   QSpinBox *top_k_ = nullptr, *jobs_ = nullptr;
-  QPushButton *browse_ = nullptr, *run_ = nullptr, *cancel_ = nullptr;
+  QPushButton *browse_ = nullptr, *gripper_browse_ = nullptr, *run_ = nullptr, *cancel_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QLabel* summary_ = nullptr;
   QTableWidget* table_ = nullptr;

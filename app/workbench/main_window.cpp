@@ -13,6 +13,7 @@
 #include "docks.hpp"
 #include "execution_dock.hpp"
 #include "experiments_dock.hpp"
+#include "objects_dock.hpp"
 #include "playback_bar.hpp"
 #include "status_bar.hpp"
 #include "teaching_docks.hpp"
@@ -83,6 +84,7 @@ void MainWindow::buildDocks() {
   curvature_ = new CurvatureDock(this);
   histogram_ = new HistogramDock(this);
   grasps_ = new GraspTableDock(this);
+  objects_ = new ObjectsDock(this);  // every object found, each with its grasp
   velocity_ = new VelocityDock(this);
   trajectory_ = new TrajectoryDock(this);
   tracking_ = new TrackingDock(this);
@@ -108,7 +110,7 @@ void MainWindow::buildDocks() {
   }
   for (SessionDock* d : std::initializer_list<SessionDock*>{left_, right_, curvature_, histogram_, grasps_,
                                                             velocity_, trajectory_, tracking_, params_, log_,
-                                                            experiments_, benchmark_, execution_})
+                                                            experiments_, benchmark_, execution_, objects_})
     d->setSession(session_);
 
   // Default layout: parameters on the left; the two images on top; plots and
@@ -122,7 +124,8 @@ void MainWindow::buildDocks() {
   splitDockWidget(left_, curvature_, Qt::Vertical);
   splitDockWidget(right_, grasps_, Qt::Vertical);
   splitDockWidget(curvature_, histogram_, Qt::Horizontal);
-  tabifyDockWidget(grasps_, velocity_);
+  tabifyDockWidget(grasps_, objects_);
+  tabifyDockWidget(objects_, velocity_);
   tabifyDockWidget(velocity_, trajectory_);
   tabifyDockWidget(histogram_, tracking_);
   tabifyDockWidget(tracking_, log_);

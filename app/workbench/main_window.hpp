@@ -24,6 +24,7 @@ class ExecutionDock;
 class QualityMapDock;
 class ExperimentsDock;
 class BenchmarkDock;
+class ObjectsDock;
 class WorkbenchActions;
 class WorkbenchStatusBar;
 
@@ -49,6 +50,7 @@ class MainWindow : public QMainWindow {
   QualityMapDock* qualityMapDock() const { return quality_map_; }
   ExperimentsDock* experimentsDock() const { return experiments_; }
   BenchmarkDock* benchmarkDock() const { return benchmark_; }
+  ObjectsDock* objectsDock() const { return objects_; }
   void resetLayout();
   /// The default dock sizes for the current window size (once, when first shown).
   void applyDefaultSizes();
@@ -82,6 +84,7 @@ class MainWindow : public QMainWindow {
   QualityMapDock* quality_map_ = nullptr;
   ExperimentsDock* experiments_ = nullptr;
   BenchmarkDock* benchmark_ = nullptr;
+  ObjectsDock* objects_ = nullptr;
   WorkbenchActions* actions_ = nullptr;
   WorkbenchStatusBar* status_ = nullptr;
   QByteArray default_state_;

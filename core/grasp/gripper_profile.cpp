@@ -109,4 +109,11 @@ void applyGripper(const GripperProfile& g, GraspParams& p, double px_per_mm) {
   p.clearance_px = px.clearance;
 }
 
+void applyImageGripperProfile(const std::string& path, GraspParams& p) {
+  const GripperProfile profile = loadGripperProfile(path);
+  if (profile.unit != LengthUnit::Px)
+    throw InputError(path, "the benchmark scores images: the gripper profile must be in px (unit \"px\")");
+  applyGripper(profile, p);
+}
+
 }  // namespace gw

@@ -65,5 +65,9 @@ std::string gripperProfileJson(const GripperProfile& g);
 GripperProfile gripperOf(const GraspParams& p);
 /// Sets GraspParams' gripper fields from `g` (converted with toPx(px_per_mm)).
 void applyGripper(const GripperProfile& g, GraspParams& p, double px_per_mm = 0);
+/// The grasp benchmark's gripper (`grasp-cli eval --gripper`, the Benchmark dock): reads the
+/// profile at `path` and sets `p`'s gripper fields from it. Images carry no scale, so the
+/// profile must be in px: InputError naming the file otherwise (and for a bad file).
+void applyImageGripperProfile(const std::string& path, GraspParams& p);
 
 }  // namespace gw

@@ -5,6 +5,7 @@
 // the ground-truth layer, and the settings round-trip through a session file.
 #include <gtest/gtest.h>
 #include <QComboBox>
+#include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
 #include <QProgressBar>
@@ -16,6 +17,7 @@
 
 #include "benchmark_dock.hpp"
 #include "benchmark_runner.hpp"
+#include "grasp/gripper_profile.hpp"
 #include "support/jacquard_synthetic.hpp"
 #include "widgets/image_panel.hpp"
 #include "widgets/image_view.hpp"
@@ -171,4 +173,42 @@ TEST(BenchmarkDock, BadFolderIsRefusedAndSettingsRoundTrip) {
   EXPECT_EQ(d2->inputCombo()->currentIndex(), 1);
   EXPECT_EQ(d2->topKSpin()->value(), 7);
   EXPECT_EQ(d2->jobsSpin()->value(), 1);
+}
+
+TEST(BenchmarkDock, AGripperProfileScoresTheRunAsEvalGripperDoes) {
+  Workbench b;
+  b.open(gw::test::sceneDefault());
+  BenchmarkDock* d = b.window.benchmarkDock();
+  const QString samples = QString::fromStdString(gw::test::sourceDir() + "/samples/grippers/");
+  // The choice lists the px profiles of samples/grippers, not the mm ones (an image has no scale).
+  EXPECT_GE(d->gripperCombo()->findText("jacquard_px.json"), 1);
+  EXPECT_EQ(d->gripperCombo()->findText("robotiq_2f85.json"), -1);
+  const std::string dir = gw::test::barDataset(2);
+  d->datasetEdit()->setText(QString::fromStdString(dir));
+  d->setGripperProfile(samples + "jacquard_px.json");
+  ASSERT_TRUE(d->start());
+  ASSERT_TRUE(waitBenchmarkFinished(b.session));
+  EvaluationOptions o = optionsOf(b.session, 5, PredictorInput::Rgb);
+  applyImageGripperProfile((samples + "jacquard_px.json").toStdString(), o.predictor.grasp);
+  EXPECT_EQ(b.session.benchmark()->last().options.predictor.grasp.max_opening_px, 192);
+  EXPECT_EQ(b.session.benchmark()->last().options.predictor.grasp.finger_width_px,
+            o.predictor.grasp.finger_width_px);
+  const auto core = evaluateViews(listJacquardViews(dir), o, 1);
+  ASSERT_EQ(d->table()->rowCount(), 2);
+  for (int i = 0; i < 2; ++i) EXPECT_EQ(d->table()->item(i, 3)->text(), BenchmarkDock::rowCells(core[i])[3]);
+  // The session's own gripper fields are not edited.
+  EXPECT_EQ(GraspParams::fromParameters(b.session.parameters()).max_opening_px, GraspParams{}.max_opening_px);
+
+  const QString path = QString::fromStdString(gw::test::tempDir() + "/bench_gripper.gwsession");
+  ASSERT_TRUE(b.window.actions()->saveSession(path));
+  Workbench b2;
+  ASSERT_TRUE(b2.window.actions()->loadSession(path));
+  EXPECT_EQ(b2.window.benchmarkDock()->gripperProfile(),
+            QFileInfo(samples + "jacquard_px.json").absoluteFilePath());
+
+  d->setGripperProfile(samples + "robotiq_2f85.json");  // a mm profile chosen as a file: refused
+  EXPECT_FALSE(d->start());
+  ASSERT_FALSE(b.errors.isEmpty());
+  EXPECT_TRUE(b.errors.back().contains("robotiq_2f85.json")) << b.errors.back().toStdString();
+  EXPECT_TRUE(b.errors.back().contains("px")) << b.errors.back().toStdString();
 }
