@@ -135,15 +135,8 @@ EvaluationOptions evalOptions(const EvalCliOptions& o, ParameterSet& set) {
 void writeReports(const EvalCliOptions& o, const ParameterSet& set, const EvaluationOptions& eo,
                   const std::vector<DatasetView>& views, const std::vector<ViewEvaluation>& rows) {
   if (o.json != "-") {
-    const GraspParams& g = eo.predictor.grasp;
-    std::cout << evaluationTable(rows, summarize(rows), eo.top_k) << "gripper (px): stroke "
-              << g.min_opening_px << "-" << g.max_opening_px << ", jaw " << g.finger_width_px
-              << ", clearance " << g.clearance_px << " ("
-              << (o.gripper.empty() ? std::string("the grasp parameters; Jacquard's: --gripper "
-                                                  "samples/grippers/jacquard_px.json")
-                                    : o.gripper)
-              << ")\n"
-              << std::flush;
+    std::cout << evaluationTable(rows, summarize(rows), eo.top_k)
+              << evaluationGripperLine(eo.predictor.grasp, o.gripper) << std::flush;
   }
   if (!o.json.empty()) writeOutput(o.json, evaluationDocument(o.dataset[0], eo, set, rows).dump(2) + "\n");
   if (!o.csv.empty()) writeOutput(o.csv, evaluationCsv(rows));

@@ -86,4 +86,15 @@ ViewEvaluation viewEvaluationFromJson(const nlohmann::json& j) {
   return r;
 }
 
+std::string evaluationGripperLine(const GraspParams& g, const std::string& profile_file) {
+  std::ostringstream out;
+  out << "gripper (px): stroke " << g.min_opening_px << "-" << g.max_opening_px << ", jaw "
+      << g.finger_width_px << ", clearance " << g.clearance_px << " ("
+      << (profile_file.empty() ? std::string("the grasp parameters; Jacquard's: --gripper "
+                                             "samples/grippers/jacquard_px.json")
+                               : profile_file)
+      << ")\n";
+  return out.str();
+}
+
 }  // namespace gw::cli

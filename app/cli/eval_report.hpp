@@ -20,6 +20,11 @@ std::string evaluationCsv(const std::vector<ViewEvaluation>& rows);
 /// The text table grasp-cli eval prints: a header, one line per view, the summary line.
 std::string evaluationTable(const std::vector<ViewEvaluation>& rows, const EvaluationSummary& s, int top_k);
 
+/// The line under the table naming the gripper the views were scored with: its stroke, jaw and
+/// clearance in px, and `profile_file` (the --gripper file) or, when "", that they are the
+/// grasp parameters'.
+std::string evaluationGripperLine(const GraspParams& g, const std::string& profile_file);
+
 /// grasp-cli eval --json's document: {dataset, format "jacquard", input, predictor, top_k,
 /// summary, parameters, views}.
 nlohmann::json evaluationDocument(const std::string& dataset, const EvaluationOptions& eo,

@@ -101,7 +101,8 @@ py::dict evaluationReport(const std::string& dataset, const py::list& rows, cons
   py::dict d;
   d["document"] = toPython(cli::evaluationDocument(dataset, eo, set, views));
   d["csv"] = cli::evaluationCsv(views);
-  d["table"] = cli::evaluationTable(views, summarize(views), eo.top_k);
+  d["table"] = cli::evaluationTable(views, summarize(views), eo.top_k) +
+               cli::evaluationGripperLine(eo.predictor.grasp, "");  // as grasp-cli eval prints it
   return d;
 }
 
