@@ -117,7 +117,8 @@ if(GW_SANITIZE MATCHES "undefined")
   # cv::VideoCapture's typeinfo is not in the link, and UBSan's vptr check in the files that
   # hold a cv::VideoCapture would need it: those files only are compiled without that one
   # check (and without the shared precompiled header, which has it).
-  foreach(_f core/common/opencv_io.cpp core/sources/image_sources.cpp tests/common/opencv_io_test.cpp
+  foreach(_f core/common/opencv_io.cpp core/sources/image_sources.cpp core/sources/capture_sources.cpp
+          tests/common/opencv_io_test.cpp
           tests/sources/sources_test.cpp tests/app/session_test.cpp)
     get_filename_component(_dir ${PROJECT_SOURCE_DIR}/${_f} DIRECTORY)
     if(_f MATCHES "^tests/")
