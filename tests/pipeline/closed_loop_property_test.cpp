@@ -5,6 +5,8 @@
 // The full 10^4-run figures are measured with grasp-cli sweep --property (docs/execution.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "pipeline/closed_loop_sweep.hpp"
@@ -12,6 +14,25 @@
 
 namespace gw {
 namespace {
+
+/// P(X >= k) for X ~ Binomial(n, p).
+double binomialTailAtLeast(int k, int n, double p) {
+  double below = 0, term = std::pow(1 - p, n);  // P(X = 0)
+  for (int i = 0; i < k; ++i) {
+    below += term;
+    term *= (n - i) / double(i + 1) * p / (1 - p);  // P(X = i + 1)
+  }
+  return std::max(0.0, 1 - below);
+}
+
+TEST(ClosedLoopProperty, TheBinomialTailHasItsKnownValues) {
+  EXPECT_DOUBLE_EQ(binomialTailAtLeast(0, 19, 0.05), 1.0);
+  EXPECT_NEAR(binomialTailAtLeast(1, 19, 0.05), 1 - std::pow(0.95, 19), 1e-12);
+  EXPECT_NEAR(binomialTailAtLeast(2, 19, 0.05), 1 - std::pow(0.95, 19) - 19 * 0.05 * std::pow(0.95, 18),
+              1e-12);
+  EXPECT_LT(binomialTailAtLeast(12, 60, 0.05), 0.01);  // a 20 % slip rate in 60 runs
+  EXPECT_GT(binomialTailAtLeast(2, 19, 0.05), 0.01);
+}
 
 TEST(ClosedLoopProperty, EveryRunEndsConvergedOrStoppedWithAReason) {
   const char* env = std::getenv("GW_PROPERTY_RUNS");
@@ -44,9 +65,11 @@ TEST(ClosedLoopProperty, EveryRunEndsConvergedOrStoppedWithAReason) {
   // sweep measures the rate).
   ASSERT_GT(servoable4, 0);
   EXPECT_GE(double(converged4) / servoable4, 0.9) << sweepSummary(runs);
-  // The converged runs' grasps hold (the 10^4 sweep measures the rate).
+  // The converged runs' grasps hold (the 10^4 sweep measures the rate, about 1.5 % slip): the
+  // slips counted must be likely (P >= 1 %) under a 5 % slip rate, so a sample of 19 runs may
+  // carry 2 slips while a slip rate of 20 % in 60 runs fails.
   ASSERT_GT(converged, 0);
-  EXPECT_GE(double(held) / converged, 0.9) << sweepSummary(runs);
+  EXPECT_GE(binomialTailAtLeast(converged - held, converged, 0.05), 0.01) << sweepSummary(runs);
 }
 
 TEST(ClosedLoopProperty, ACaseIsReproducibleFromItsSeed) {
