@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
+#include "../support/phone_photo.hpp"
 #include "common/image_file.hpp"
 
 namespace gw::bench {
@@ -55,28 +56,11 @@ inline cv::Mat1b silhouetteImage(const std::string& name) {
   return m;
 }
 
-/// 6000 x 4000 colour photo of one object on a plain floor (what a phone takes): floor BGR
-/// (150, 165, 180) with a lighting gradient of +-8 and noise sigma 3 (seeded), a dark object
-/// of two overlapping ellipses (anti-aliased). With GW_BENCH_WRITE_PHOTO set, also written to
-/// that path (for grasp-cli search).
+/// The 6000 x 4000 photo of tests/support/phone_photo.hpp, made once. With
+/// GW_BENCH_WRITE_PHOTO set, also written to that path (for grasp-cli search).
 inline const cv::Mat3b& photoImage() {
   static const cv::Mat3b img = [] {
-    cv::Mat3b m(4000, 6000);
-    for (int v = 0; v < m.rows; ++v) {
-      const double g = 8.0 * (2.0 * v / m.rows - 1.0);
-      m.row(v).setTo(cv::Scalar(150 + g, 165 + g, 180 + g));
-    }
-    cv::ellipse(m, cv::Point(2700, 2100), cv::Size(1100, 700), 25, 0, 360, cv::Scalar(70, 55, 45), cv::FILLED,
-                cv::LINE_AA);
-    cv::ellipse(m, cv::Point(3800, 1500), cv::Size(520, 430), 0, 0, 360, cv::Scalar(70, 55, 45), cv::FILLED,
-                cv::LINE_AA);
-    cv::Mat noise(m.size(), CV_16SC3);
-    cv::RNG rng(2026);
-    rng.fill(noise, cv::RNG::NORMAL, 0, 3);
-    cv::Mat s;
-    m.convertTo(s, CV_16SC3);
-    s += noise;
-    s.convertTo(m, CV_8UC3);
+    cv::Mat3b m = test::phonePhoto();
     if (const char* out = std::getenv("GW_BENCH_WRITE_PHOTO")) cv::imwrite(out, m);
     return m;
   }();

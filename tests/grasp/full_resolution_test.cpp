@@ -12,6 +12,7 @@
 #include "grasp/full_resolution.hpp"
 #include "grasp/grasp_search.hpp"
 #include "perception/working_resolution.hpp"
+#include "support/phone_photo.hpp"
 
 namespace gw {
 namespace {
@@ -102,30 +103,8 @@ TEST(WorkingResolution, ScaleFollowsTheParameter) {
   EXPECT_EQ(workingScale({}, 1.0), 1.0);
 }
 
-/// 6000 x 4000 colour photo: a plain floor (BGR 150, 165, 180 with a lighting gradient of
-/// +-8 and noise sigma 3, seeded) with one dark object (a rounded pear-like outline).
-cv::Mat3b photo() {
-  cv::Mat3b m(4000, 6000);
-  for (int v = 0; v < m.rows; ++v) {
-    const double g = 8.0 * (2.0 * v / m.rows - 1.0);
-    m.row(v).setTo(cv::Scalar(150 + g, 165 + g, 180 + g));
-  }
-  cv::ellipse(m, cv::Point(2700, 2100), cv::Size(1100, 700), 25, 0, 360, cv::Scalar(70, 55, 45), cv::FILLED,
-              cv::LINE_AA);
-  cv::ellipse(m, cv::Point(3800, 1500), cv::Size(520, 430), 0, 0, 360, cv::Scalar(70, 55, 45), cv::FILLED,
-              cv::LINE_AA);
-  cv::Mat noise(m.size(), CV_16SC3);
-  cv::RNG rng(2026);
-  rng.fill(noise, cv::RNG::NORMAL, 0, 3);
-  cv::Mat s;
-  m.convertTo(s, CV_16SC3);
-  s += noise;
-  s.convertTo(m, CV_8UC3);
-  return m;
-}
-
 TEST(WorkingResolution, PhotoIsPerceivedAtAboutOneMegapixelAndItsGraspRefined) {
-  const cv::Mat3b img = photo();
+  const cv::Mat3b img = test::phonePhoto();
   PerceptionParams pp;  // default: working_resolution_mp 1
   // The refinement re-thresholds windows of the full image: the histogram threshold's path
   // (a plain floor); the floor model's grasps stay at the working resolution (below).
@@ -145,7 +124,7 @@ TEST(WorkingResolution, PhotoIsPerceivedAtAboutOneMegapixelAndItsGraspRefined) {
 }
 
 TEST(WorkingResolution, AFloorModelPhotoSaysItsGraspIsNotRefined) {
-  const cv::Mat3b img = photo();
+  const cv::Mat3b img = test::phonePhoto();
   const PerceptionParams pp;  // auto: a colour image takes the floor model
   const PerceptionResult per = perceive(img, pp);
   ASSERT_EQ(per.segmentation.used, SegmentationMethod::FloorModel);
