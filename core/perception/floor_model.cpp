@@ -117,10 +117,8 @@ std::vector<cv::Mat1d> fitSurfaces(const Samples& s, const FloorModelParams& p, 
 /// is initialised once, the other threads waiting, so the first conversion runs alone.
 void labTablesReady() {
   static const bool ready = [] {
-    cv::Mat3f one(1, 1, cv::Vec3f(0.5f, 0.5f, 0.5f)), lab;
+    cv::Mat3f one(1, 1, cv::Vec3f(0.5f, 0.5f, 0.5f)), lab;  // the floor model's float conversion
     cv::cvtColor(one, lab, cv::COLOR_BGR2Lab);
-    cv::Mat3b one8(1, 1, cv::Vec3b(128, 128, 128)), lab8;
-    cv::cvtColor(one8, lab8, cv::COLOR_BGR2Lab);
     return true;
   }();
   (void)ready;
