@@ -158,10 +158,13 @@ void checkXmlTags(const std::string& text, const std::string& path) {
 }
 
 /// Opens an OpenCV FileStorage calibration (XML checked first, see checkXmlTags); every parser
-/// failure becomes an InputError naming the file.
+/// failure becomes an InputError naming the file. A NUL byte is refused before OpenCV sees the
+/// file: OpenCV 4.6's YAML reader loops forever on one (found by fuzzing).
 cv::FileStorage openFileStorage(const std::string& path) {
-  if (const std::string text = readTextFile(path);
-      std::filesystem::path(path).extension() == ".xml" || text.find("<?xml") != std::string::npos)
+  const std::string text = readTextFile(path);
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
+    throw InputError(path, "NUL byte at offset " + std::to_string(nul) + ": not a text calibration file");
+  if (std::filesystem::path(path).extension() == ".xml" || text.find("<?xml") != std::string::npos)
     checkXmlTags(text, path);
   cv::FileStorage fs;
   try {

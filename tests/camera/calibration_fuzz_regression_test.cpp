@@ -112,5 +112,28 @@ TEST(CalibrationFuzzRegression, XmlCutAfterAnAttributesEqualsSignIsAnInputError)
   }
 }
 
+// A YAML file with NUL bytes inside keys and a value: OpenCV 4.6's YAML reader never
+// returned on it (the fuzzer's 30 s timeout). NUL bytes are refused before OpenCV reads.
+TEST(CalibrationFuzzRegression, NulBytesAreRefusedBeforeOpenCvReadsTheFile) {
+  const std::string piece = std::string(
+                                "%YAML:1.0\n---he\xe9ght: \xd5"
+                                "80\nl") +
+                            '\0' + "2t_";
+  const std::string text =
+      piece + piece + "camera_mat_camercamera_mat_camera_matrix: \"!opencv-m" + '\0' + "{\n  r";
+  for (const char* ext : {".yml", ".xml"}) {
+    SCOPED_TRACE(ext);
+    const std::string path = test::tempDir() + "/nul_bytes" + ext;
+    std::ofstream(path, std::ios::binary) << text;
+    try {
+      readCalibrationFile(path);
+      FAIL() << "a file with NUL bytes was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.path(), path);
+      EXPECT_NE(std::string(e.what()).find("NUL byte at offset 26"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gw
