@@ -53,15 +53,28 @@ struct EvalCliOptions {
 
 void progressBar(int done, int total);
 
+/// Views that could not be evaluated (an unreadable image, a missing mask) are rows scored 0;
+/// they are said on stderr, and when no view at all could be evaluated the run is an error
+/// naming the dataset and the first view's problem (exit 2), not a table of zeros.
+void reportInputErrors(const std::string& dataset, int errors, int evaluations, const std::string& first) {
+  if (errors == 0) return;
+  if (errors == evaluations)
+    throw InputError(dataset, "no view could be evaluated (" + std::to_string(errors) + " of " +
+                                  std::to_string(evaluations) + "); the first: " + first);
+  std::fprintf(stderr,
+               "grasp-cli eval: %d of %d view evaluations could not be made (scored 0); the first: %s\n",
+               errors, evaluations, first.c_str());
+}
+
 void writeLeaveOneObjectOut(const EvalCliOptions& o, const LeaveOneObjectOutResult& r) {
   const auto choice = [&r](int g) {
     return g >= 0 ? r.points[static_cast<std::size_t>(g)] : std::string("-");
   };
   if (o.json != "-") {
-    std::printf("%-64s %8s %6s %6s\n", "grid point (every view)", "seg_iou", "top1", "topk");
+    std::printf("%-64s %8s %6s %6s %6s\n", "grid point (every view)", "seg_iou", "top1", "topk", "errors");
     for (std::size_t g = 0; g < r.points.size(); ++g)
-      std::printf("%-64.64s %8.3f %5.0f%% %5.0f%%\n", r.points[g].c_str(), r.point_scores[g].iou,
-                  100 * r.point_scores[g].top1, 100 * r.point_scores[g].topk);
+      std::printf("%-64.64s %8.3f %5.0f%% %5.0f%% %6d\n", r.points[g].c_str(), r.point_scores[g].iou,
+                  100 * r.point_scores[g].top1, 100 * r.point_scores[g].topk, r.point_scores[g].input_errors);
     std::printf("chosen by %s\n", o.choose_by == "iou" ? "mean segmentation IoU" : "top-1, then top-k");
     std::printf("%-34s %5s %8s %8s %7s %7s  %s\n", "object (held out)", "views", "iou_out", "iou_all",
                 "top1_out", "top1_all", "chosen on the other objects");
@@ -78,8 +91,11 @@ void writeLeaveOneObjectOut(const EvalCliOptions& o, const LeaveOneObjectOutResu
   }
   if (o.json.empty()) return;
   const auto score = [](const ObjectScore& s) {
-    return nlohmann::json{
-        {"views", s.views}, {"segmentation_iou", s.iou}, {"top1", s.top1}, {"topk", s.topk}};
+    return nlohmann::json{{"views", s.views},
+                          {"segmentation_iou", s.iou},
+                          {"top1", s.top1},
+                          {"topk", s.topk},
+                          {"input_errors", s.input_errors}};
   };
   nlohmann::json points = nlohmann::json::array();
   for (std::size_t g = 0; g < r.points.size(); ++g)
@@ -169,12 +185,21 @@ int runEval(const EvalCliOptions& o) {
         leaveOneObjectOut(views, set, axes, at, static_cast<int>(jobs), bar ? progressBar : nullptr,
                           parseEnum<ChoiceCriterion>(o.choose_by));
     writeLeaveOneObjectOut(o, r);
+    int errors = 0;
+    for (const ObjectScore& p : r.point_scores) errors += p.input_errors;
+    reportInputErrors(o.dataset[0], errors, static_cast<int>(views.size() * r.points.size()),
+                      r.first_input_error);
     return 0;
   }
   if (!o.grid.empty()) throw UsageError("--grid needs --leave-one-object-out");
   if (o.choose_by != "iou") throw UsageError("--choose-by needs --leave-one-object-out");
   const auto rows = evaluateViews(views, eo, static_cast<int>(jobs), bar ? progressBar : nullptr);
   writeReports(o, set, eo, views, rows);
+  int errors = 0;
+  std::string first;
+  for (const ViewEvaluation& v : rows)
+    if (v.status == "input_error" && errors++ == 0) first = v.message;
+  reportInputErrors(o.dataset[0], errors, static_cast<int>(rows.size()), first);
   return 0;
 }
 

@@ -32,6 +32,7 @@ ObjectScore scoreOf(const std::vector<ViewEvaluation>& rows, const std::string& 
     s.iou += std::max(0.0, r.segmentation_iou);
     s.top1 += r.success_top1 ? 1 : 0;
     s.topk += r.success_topk ? 1 : 0;
+    s.input_errors += r.status == "input_error" ? 1 : 0;
   }
   if (s.views > 0) s.iou /= s.views, s.top1 /= s.views, s.topk /= s.views;
   return s;
@@ -107,7 +108,11 @@ LeaveOneObjectOutResult chooseLeaveOneObjectOut(const std::vector<std::vector<Vi
                                                 ChoiceCriterion criterion) {
   LeaveOneObjectOutResult r;
   r.points = point_texts;
-  for (const auto& rows : per_point) r.point_scores.push_back(scoreOf(rows, "", true));
+  for (const auto& rows : per_point) {
+    r.point_scores.push_back(scoreOf(rows, "", true));
+    for (const ViewEvaluation& v : rows)
+      if (v.status == "input_error" && r.first_input_error.empty()) r.first_input_error = v.message;
+  }
   if (per_point.empty()) return r;
   std::vector<std::string> objects;
   for (const ViewEvaluation& v : per_point.front())

@@ -48,6 +48,7 @@ struct ObjectScore {
   double iou = 0;   ///< mean segmentation IoU of the object's views
   double top1 = 0;  ///< fraction of its views with a top-1 success
   double topk = 0;
+  int input_errors = 0;  ///< views that could not be evaluated (status input_error), scored 0
 };
 
 struct LeaveOneObjectOutRow {
@@ -61,7 +62,8 @@ struct LeaveOneObjectOutResult {
   std::vector<std::string> points;        ///< gridPointText() of each grid point
   std::vector<ObjectScore> point_scores;  ///< each grid point over every view (the sweep)
   std::vector<LeaveOneObjectOutRow> rows;
-  ObjectScore held_out, all_in;  ///< over every view (mean IoU over views, success rates)
+  ObjectScore held_out, all_in;   ///< over every view (mean IoU over views, success rates)
+  std::string first_input_error;  ///< the message of the first view that could not be evaluated
 };
 
 /// The choice from the evaluated grid: `per_point[g]` holds the rows of every view (the same

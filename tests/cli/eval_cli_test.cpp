@@ -70,9 +70,32 @@ TEST(EvalCli, ViewWithoutMaskHasNoSegmentationFigureAndSaysWhyMaskInputFails) {
   EXPECT_EQ(r.out.find("segmentation IoU"), std::string::npos) << r.out;
   EXPECT_NE(slurp(dir + "/e.csv").find(",,"), std::string::npos);  // empty segmentation_iou field
   const CliRun m = cli(dir, "eval '" + data + "' --format jacquard --input mask");
-  ASSERT_EQ(m.code, 0) << m.err;
+  EXPECT_EQ(m.code, 2) << m.err;  // the only view cannot be evaluated: nothing was measured
   EXPECT_NE(m.out.find("input_error: "), std::string::npos) << m.out;
   EXPECT_NE(m.out.find("0_bar_RGB.png"), std::string::npos) << m.out;
+  EXPECT_NE(m.err.find(data + ": no view could be evaluated (1 of 1)"), std::string::npos) << m.err;
+}
+
+TEST(EvalCli, ViewsThatCannotBeEvaluatedAreSaidAndAllOfThemIsAnError) {
+  const std::string dir = gw::test::tempDir(), data = dir + "/data";
+  std::filesystem::create_directories(data);
+  writeView(data, 0);
+  writeView(data, 1);
+  std::filesystem::remove(data + "/1_bar_mask.png");
+  const CliRun some = cli(dir, "eval '" + data + "' --format jacquard --input mask --quiet");
+  EXPECT_EQ(some.code, 0) << some.err;
+  EXPECT_NE(some.err.find("1 of 2 view evaluations could not be made (scored 0); the first: " + data +
+                          "/1_bar_RGB.png"),
+            std::string::npos)
+      << some.err;
+  // Leave one object out over a two-point grid: both views of the one object at each point.
+  std::filesystem::remove(data + "/0_bar_mask.png");
+  const CliRun all = cli(dir, "eval '" + data +
+                                  "' --format jacquard --input mask --quiet --leave-one-object-out "
+                                  "--grid 'cut_smoothness=10,30' --json -");
+  EXPECT_EQ(all.code, 2) << all.err;
+  EXPECT_NE(all.err.find(data + ": no view could be evaluated (4 of 4)"), std::string::npos) << all.err;
+  EXPECT_EQ(nlohmann::json::parse(all.out)["grid"][0]["score"]["input_errors"], 2) << all.out;
 }
 
 TEST(EvalCli, BadDatasetIsExit2NamingTheFolder) {
