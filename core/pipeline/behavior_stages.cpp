@@ -222,9 +222,16 @@ void ExternalStage::process(Ports& p) {
       g.state = FollowStatus::Lost;
       g.status = "lost: no object in the right image (" + rp.message + ")";
     } else {
+      const auto calib = p.in(ports::kCalibration);
+      PairingCost pairing;
+      if (calib && *calib && lt.tracking.stereo_consistent_translation)
+        pairing = [&c = **calib, &lg](const cv::Point2d& r1, const cv::Point2d& r2) {
+          const std::array<cv::Point2d, 2> l{lg.p1_px, lg.p2_px};
+          return std::min(stereoPairingCost(c, l, {r1, r2}), stereoPairingCost(c, l, {r2, r1}));
+        };
       const ExternalTrackingResult er =
           trackExternal(*lt.alg52, *obj, *makeTranslator(lt.tracking), lt.grasp, lt.tracking.grasp_tolerance,
-                        lt.tracking.subsample_grasp_points);
+                        lt.tracking.subsample_grasp_points, pairing);
       g.valid = er.has_grasp;
       g.new_grasp = lg.new_grasp;
       g.p1_px = er.grasp.p1_px;

@@ -1,5 +1,7 @@
 #include "tracking/grasp_tracker.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <sstream>
 
@@ -34,6 +36,33 @@ int pickCandidate(const TranslationResult& tr, const ObjectDescription& obj, con
       best = static_cast<int>(i);
       best_d = d;
     }
+  }
+  return best;
+}
+
+/// The candidate with the fewest failed criteria beyond `tolerance`, then the lowest
+/// pairing cost of its points (the crossings, TranslatedGrasp::points), then the best
+/// quality (trackExternal's doc); -1 when every candidate's points coincide.
+int pickPaired(const TranslationResult& tr, const ObjectDescription& obj, const GraspParams& gp,
+               int tolerance, const PairingCost& cost, std::vector<Grasp>& grasps,
+               std::vector<TranslatedGrasp>& all) {
+  pickCandidate(
+      tr, obj, gp, [](const TranslatedGrasp&) { return 0.0; }, grasps, all);
+  int best = -1;
+  double best_cost = 0;
+  int best_excess = 0;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (all[i].points.p1 == all[i].points.p2) continue;
+    const Grasp& g = grasps[i];
+    const int excess = std::max(0, g.eval.failed_count - tolerance);
+    double c = cost(all[i].points.p1_px, all[i].points.p2_px);
+    if (!std::isfinite(c)) c = std::numeric_limits<double>::max();
+    const bool better =
+        best < 0 || excess < best_excess ||
+        (excess == best_excess &&
+         (c < best_cost - 1e-9 || (std::abs(c - best_cost) <= 1e-9 &&
+                                   g.eval.quality < grasps[static_cast<std::size_t>(best)].eval.quality)));
+    if (better) best = static_cast<int>(i), best_cost = c, best_excess = excess;
   }
   return best;
 }
@@ -177,7 +206,7 @@ TrackingResult GraspTracker::update(const ObjectDescription& obj, GraspSearchRes
 
 ExternalTrackingResult trackExternal(const TrackingResult& left, const ObjectDescription& right_obj,
                                      const GraspTranslator& translator, const GraspParams& grasp_params,
-                                     int grasp_tolerance, bool subsample) {
+                                     int grasp_tolerance, bool subsample, const PairingCost& pairing_cost) {
   ExternalTrackingResult r;
   if (!left.has_grasp || !left.object) {
     r.message = "lost: no grasp on the left image";
@@ -194,8 +223,11 @@ ExternalTrackingResult trackExternal(const TrackingResult& left, const ObjectDes
   }
   std::vector<Grasp> grasps;
   std::vector<TranslatedGrasp> all;
-  const int best = pickCandidate(
-      r.translation, right_obj, grasp_params, [](const TranslatedGrasp&) { return 0.0; }, grasps, all);
+  const int best = pairing_cost ? pickPaired(r.translation, right_obj, grasp_params, grasp_tolerance,
+                                             pairing_cost, grasps, all)
+                                : pickCandidate(
+                                      r.translation, right_obj, grasp_params,
+                                      [](const TranslatedGrasp&) { return 0.0; }, grasps, all);
   if (best < 0) {
     r.message = "lost: translated grasp points coincide on the right contour";
     return r;

@@ -141,8 +141,20 @@ struct ExternalTrackingResult {
 /// are the crossings themselves, on the polyline between the samples, so that they
 /// move continuously with the object (a shape moved by 0.3 px along an edge moves
 /// them by 0.3 px, where the nearest sample moves by 0 or by one sample spacing).
+///
+/// The translation has more than one candidate when the shape is ambiguous (the moments'
+/// 180 deg solutions of thesis 5.3.2, the homography's alternatives). Without
+/// `pairing_cost` the candidate kept has the fewest failed criteria, then the best quality.
+/// With it (the stereo pairing cost of the right points p1, p2 against the left ones, px,
+/// target/stereo_pairing.hpp: epipolar rows and equal disparities), the candidates within
+/// `grasp_tolerance` failed criteria are ranked by that cost first: on a near-symmetric
+/// object the two solutions are equally stable and their quality alternates with the image
+/// noise, so the quality would pick the mirrored one on some frames (its points off the
+/// left points' epipolar rows: a vertical disparity no motion removes).
+using PairingCost = std::function<double(const cv::Point2d& p1_px, const cv::Point2d& p2_px)>;
 ExternalTrackingResult trackExternal(const TrackingResult& left, const ObjectDescription& right_obj,
                                      const GraspTranslator& translator, const GraspParams& grasp_params,
-                                     int grasp_tolerance, bool subsample = false);
+                                     int grasp_tolerance, bool subsample = false,
+                                     const PairingCost& pairing_cost = {});
 
 }  // namespace gw

@@ -37,6 +37,9 @@ const ParamTable<TrackingParams>& TrackingParams::table() {
           F::boolean("subsample_grasp_points", &P::subsample_grasp_points,
                      "external tracking: right grasp points where the translated grasp line crosses the "
                      "contour, between its samples (off: the nearest contour sample)"),
+          F::boolean("stereo_consistent_translation", &P::stereo_consistent_translation,
+                     "external tracking: of the translation's candidates within grasp_tolerance, keep the "
+                     "one whose points pair best with the left ones (epipolar rows, equal disparities)"),
       });
   return t;
 }

@@ -2,7 +2,8 @@
 // Parameters of grasp translation and tracking (group "tracking").
 // Names: translation_method, homography_reference, homography_points,
 // homography_ransac, homography_ransac_threshold_px, homography_refine_iterations,
-// homography_max_fit_error_rel, moments_skew_min, bspline_accuracy_px, tracking_window, grasp_tolerance.
+// homography_max_fit_error_rel, moments_skew_min, bspline_accuracy_px, tracking_window, grasp_tolerance,
+// subsample_grasp_points, stereo_consistent_translation.
 #include <memory>
 #include <vector>
 
@@ -46,6 +47,9 @@ struct TrackingParams {
   /// External tracking: the right grasp points are where the translated grasp line crosses the
   /// contour polyline (between its samples), not the nearest sample (trackExternal()).
   bool subsample_grasp_points = true;
+  /// External tracking: of the translation's candidates within grasp_tolerance, the one whose
+  /// right points pair best with the left ones (stereo pairing cost, trackExternal()).
+  bool stereo_consistent_translation = true;
 
   /// The field table (common/param_table.hpp) behind specs(), fromParameters() and toParameters().
   static const ParamTable<TrackingParams>& table();
