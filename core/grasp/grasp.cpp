@@ -113,9 +113,11 @@ GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1,
 
 namespace {
 
-/// Length (px) of the flat run (alpha >= alpha_deg) centred on point i, up to ~2 finger widths.
-double flatFitPx(const std::vector<cv::Point2d>& pts, int i, int k, const GraspParams& prm) {
-  const double spacing = std::max(1e-9, meanPointSpacing(pts));
+/// Length (px) of the flat run (alpha >= alpha_deg) centred on point i, up to ~2 finger widths
+/// (spacing_px: meanPointSpacing of pts).
+double flatFitPx(const std::vector<cv::Point2d>& pts, int i, int k, double spacing_px,
+                 const GraspParams& prm) {
+  const double spacing = std::max(1e-9, spacing_px);
   const int n = static_cast<int>(pts.size());
   const int reach = std::min(n / 2, static_cast<int>(std::ceil(prm.finger_width_px / spacing)));
   auto run = [&](int dir) {
@@ -128,31 +130,48 @@ double flatFitPx(const std::vector<cv::Point2d>& pts, int i, int k, const GraspP
   return (2.0 * std::min(run(1), run(-1)) + 1.0) * spacing;
 }
 
+/// What evaluateGrasp measures at one contour point: curvature angle, outward normal, flat fit.
+struct PointMeasures {
+  double alpha_deg = 180, fit_px = 0;
+  cv::Point2d normal;
+};
+
+/// The measures at location l (the contour's mean spacing taken once for k and the fit).
+PointMeasures measureAt(const ObjectDescription& obj, const LocationCoord& l, const GraspParams& prm) {
+  const Contour& c = obj.contours.at(static_cast<std::size_t>(l.contour));
+  if (l.point < 0 || static_cast<std::size_t>(l.point) >= c.points.size())
+    throw std::out_of_range("grasp point index out of range");
+  const double spacing = meanPointSpacing(c.points);
+  const int k = kFromFingerWidth(prm.finger_width_px, spacing, c.points.size());
+  PointMeasures m;
+  m.alpha_deg = curvatureAt(c.points, l.point, k, prm.curvature_function);
+  m.normal = normalAt(c.points, l.point, k);
+  m.fit_px = flatFitPx(c.points, l.point, k, spacing, prm);
+  return m;
+}
+
+GraspEvaluation evaluateMeasured(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2,
+                                 const PointMeasures& m1, const PointMeasures& m2, const GraspParams& prm,
+                                 const QualityFrame& frame) {
+  return evaluateMeasures(obj.point(p1), obj.point(p2), m1.normal, m2.normal, m1.alpha_deg, m2.alpha_deg,
+                          obj.moments, prm, &frame, m1.fit_px, m2.fit_px);
+}
+
 }  // namespace
 
 GraspEvaluation evaluateGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2,
                               const GraspParams& prm) {
-  double fit[2] = {0, 0};
-  int which = 0;
-  auto measure = [&](const LocationCoord& l, double& alpha, cv::Point2d& n) {
-    const Contour& c = obj.contours.at(static_cast<std::size_t>(l.contour));
-    if (l.point < 0 || static_cast<std::size_t>(l.point) >= c.points.size())
-      throw std::out_of_range("grasp point index out of range");
-    const int k = kFromFingerWidth(prm.finger_width_px, meanPointSpacing(c.points), c.points.size());
-    alpha = curvatureAt(c.points, l.point, k, prm.curvature_function);
-    n = normalAt(c.points, l.point, k);
-    fit[which++] = flatFitPx(c.points, l.point, k, prm);
-  };
-  double a1 = 180, a2 = 180;
-  cv::Point2d n1, n2;
-  measure(p1, a1, n1);
-  measure(p2, a2, n2);
-  const QualityFrame frame = qualityFrame(obj);
-  return evaluateMeasures(obj.point(p1), obj.point(p2), n1, n2, a1, a2, obj.moments, prm, &frame, fit[0],
-                          fit[1]);
+  const PointMeasures m1 = measureAt(obj, p1, prm), m2 = measureAt(obj, p2, prm);
+  return evaluateMeasured(obj, p1, p2, m1, m2, prm, qualityFrame(obj));
 }
 
 Grasp makeGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2, const GraspParams& prm) {
+  return makeGrasp(obj, p1, p2, prm, qualityFrame(obj));
+}
+
+Grasp makeGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2, const GraspParams& prm,
+                const QualityFrame& frame) {
+  const PointMeasures m1 = measureAt(obj, p1, prm), m2 = measureAt(obj, p2, prm);
   Grasp g;
   g.p1_loc = p1;
   g.p2_loc = p2;
@@ -160,14 +179,9 @@ Grasp makeGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2
   g.p2_rrp = obj.toRrp(p2);
   g.p1_px = obj.point(p1);
   g.p2_px = obj.point(p2);
-  auto normal = [&](const LocationCoord& l) {
-    const Contour& c = obj.contours.at(static_cast<std::size_t>(l.contour));
-    return normalAt(c.points, l.point,
-                    kFromFingerWidth(prm.finger_width_px, meanPointSpacing(c.points), c.points.size()));
-  };
-  g.n1 = normal(p1);
-  g.n2 = normal(p2);
-  g.eval = evaluateGrasp(obj, p1, p2, prm);
+  g.n1 = m1.normal;  // normalAt with the contour's k, as evaluateGrasp's
+  g.n2 = m2.normal;
+  g.eval = evaluateMeasured(obj, p1, p2, m1, m2, prm, frame);
   g.type = g.eval.type;
   g.relative = relativeCoords(obj.moments, g.p1_px, g.p2_px);
   return g;

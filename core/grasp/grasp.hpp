@@ -235,6 +235,9 @@ GraspEvaluation evaluateMeasures(cv::Point2d p1, cv::Point2d p2, cv::Point2d n1,
                                  double fit1_px = 0, double fit2_px = 0);
 /// Builds a complete Grasp (all descriptions + evaluation) for two contour points.
 Grasp makeGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2, const GraspParams& params);
+/// The same with `frame` = qualityFrame(obj) computed once for several grasps on obj.
+Grasp makeGrasp(const ObjectDescription& obj, LocationCoord p1, LocationCoord p2, const GraspParams& params,
+                const QualityFrame& frame);
 
 /// A grasp region: consecutive contour points with alpha_i >= alpha (thesis 5.2.7, step 1).
 struct GraspRegion {

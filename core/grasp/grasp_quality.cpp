@@ -110,6 +110,10 @@ double gapFraction(cv::Point2d p1, cv::Point2d p2, const std::vector<Contour>& c
 GapIndex gapIndex(const std::vector<Contour>& contours) {
   GapIndex g;
   g.contours = &contours;
+  std::size_t chunks = 0;
+  for (const Contour& c : contours)
+    chunks += (c.points.size() + GapIndex::kGapChunk - 1) / GapIndex::kGapChunk;
+  g.chunks.reserve(chunks);
   for (std::size_t c = 0; c < contours.size(); ++c) {
     const auto& pts = contours[c].points;
     const int n = static_cast<int>(pts.size());
@@ -117,11 +121,13 @@ GapIndex gapIndex(const std::vector<Contour>& contours) {
     for (int first = 0; first < n; first += GapIndex::kGapChunk) {
       GapIndex::Chunk k{
           static_cast<int>(c), first, std::min(n, first + GapIndex::kGapChunk), 1e300, -1e300, 1e300, -1e300};
-      for (int i = first - 1; i < k.last; ++i) {
-        const cv::Point2d& p = pts[static_cast<std::size_t>(wrapIndex(i, n))];
+      // The chunk's edges (p_{i-1}, p_i), i in [first, last): points first - 1 (wrapped) to last - 1.
+      auto add = [&k](const cv::Point2d& p) {
         k.u_lo = std::min(k.u_lo, p.x), k.u_hi = std::max(k.u_hi, p.x);
         k.v_lo = std::min(k.v_lo, p.y), k.v_hi = std::max(k.v_hi, p.y);
-      }
+      };
+      add(pts[static_cast<std::size_t>(first > 0 ? first - 1 : n - 1)]);
+      for (int i = first; i < k.last; ++i) add(pts[static_cast<std::size_t>(i)]);
       g.chunks.push_back(k);
     }
   }
@@ -154,7 +160,8 @@ double gapFraction(cv::Point2d p1, cv::Point2d p2, const GapIndex& index, bool s
     return std::pair<const cv::Point2d&, const cv::Point2d&>(
         pts[static_cast<std::size_t>(i > 0 ? i - 1 : n - 1)], pts[static_cast<std::size_t>(i)]);
   };
-  std::vector<double> ts{0.0, 1.0};
+  thread_local std::vector<double> ts;  // reused: no allocation per call
+  ts.assign({0.0, 1.0});
   for (const GapIndex::Chunk& k : index.chunks) {
     if (k.u_hi < u_lo || k.u_lo > u_hi || k.v_hi < v_lo || k.v_lo > v_hi || boxOffLine(k, p1, d)) continue;
     for (int i = k.first; i < k.last; ++i) {

@@ -47,11 +47,16 @@ std::vector<ContourData> findRegions(const ObjectDescription& obj, const GraspPa
     contourGeometry(ct.points, d.k, prm.curvature_function, &res.curvature_deg[c], &d.normal,
                     prm.region_accumulation == RegionAccumulation::Bending ? &d.sign : nullptr);
     // The image frame is not an object edge: points on it never enter a grasp region.
-    std::vector<double> region_curv = res.curvature_deg[c];
-    if (ct.on_image_border.size() == region_curv.size())
-      for (std::size_t i = 0; i < region_curv.size(); ++i)
-        if (ct.on_image_border[i]) region_curv[i] = -1;
-    auto regs = regionsFromCurvature(static_cast<int>(c), region_curv, d.normal, d.sign, d.spacing, d.k, prm);
+    const std::vector<double>* region_curv = &res.curvature_deg[c];
+    std::vector<double> masked;  // a copy only when some points lie on the image frame
+    if (ct.on_image_border.size() == region_curv->size()) {
+      masked = *region_curv;
+      for (std::size_t i = 0; i < masked.size(); ++i)
+        if (ct.on_image_border[i]) masked[i] = -1;
+      region_curv = &masked;
+    }
+    auto regs =
+        regionsFromCurvature(static_cast<int>(c), *region_curv, d.normal, d.sign, d.spacing, d.k, prm);
     res.regions.insert(res.regions.end(), regs.begin(), regs.end());
     if (prm.quality_weight_jaw != 0)
       d.fit_px = flatRunFits(res.curvature_deg[c], prm.alpha_deg, d.spacing);
@@ -89,12 +94,39 @@ std::pair<double, double> projection(const ObjectDescription& obj, const GraspRe
   const auto& pts = obj.contours[static_cast<std::size_t>(r.contour)].points;
   const int n = static_cast<int>(pts.size());
   double lo = 1e300, hi = -1e300;
-  for (int o = 0; o < r.count; ++o) {
-    const double v = e.dot(pts[static_cast<std::size_t>(wrapIndex(r.first + o, n))]);
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
+  auto span = [&](int from, int to) {  // contiguous: no index wrap per point
+    for (int i = from; i < to; ++i) {
+      const double v = e.dot(pts[static_cast<std::size_t>(i)]);
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  };
+  const int first = wrapIndex(r.first, n), count = std::min(std::max(0, r.count), n);
+  span(first, std::min(n, first + count));
+  span(0, first + count - n);
   return {lo, hi};
+}
+
+/// Test (b) of compatiblePairs: the gap between the projections of the regions' points on e,
+/// max(lo_a, lo_b) - min(hi_a, hi_b), is at most bridge_px. Decided from the centres first
+/// (a centre is a region point, so lo <= e . centre <= hi: the gap is at most
+/// |e . (centre_a - centre_b)|; and every point is within the radius of its centre, so
+/// lo >= e . centre - radius, hi <= e . centre + radius, |e| = 1 up to rounding, hence the
+/// 1e-6 px slack), the points' projections only when these do not settle it.
+bool confronted(const ObjectDescription& obj, const GraspRegion& ra, const GraspRegion& rb,
+                const RegionGeom& ga, const RegionGeom& gb, cv::Point2d e, double bridge_px) {
+  const auto& pa = obj.contours[static_cast<std::size_t>(ra.contour)].points;
+  const auto& pb = obj.contours[static_cast<std::size_t>(rb.contour)].points;
+  const double ca = e.dot(pa[static_cast<std::size_t>(ra.center)]);
+  const double cb = e.dot(pb[static_cast<std::size_t>(rb.center)]);
+  if (std::max(ca, cb) - std::min(ca, cb) <= bridge_px) return true;
+  constexpr double kSlackPx = 1e-6;
+  const double lo_gap =
+      std::max(ca - ga.radius_px, cb - gb.radius_px) - std::min(ca + ga.radius_px, cb + gb.radius_px);
+  if (lo_gap > bridge_px + kSlackPx) return false;
+  const auto [la, ha] = projection(obj, ra, e);
+  const auto [lb, hb] = projection(obj, rb, e);
+  return !(std::max(la, lb) - std::min(ha, hb) > bridge_px);
 }
 
 /// Step 2: compatible pairs of regions.
@@ -118,12 +150,10 @@ std::vector<CompatiblePair> compatiblePairs(const ObjectDescription& obj, const 
       // (b) confronted: projections on the axis e across the common direction d overlap,
       // within what a grasp line at most beta off a point normal can bridge.
       const cv::Point2d d = unit(ra.normal - rb.normal), e(-d.y, d.x);
-      const auto [la, ha] = projection(obj, ra, e);
-      const auto [lb, hb] = projection(obj, rb, e);
       const double skew_deg = prm.beta_deg + 0.5 * dev_deg + std::min(geom[a].spread_deg, geom[b].spread_deg);
       const double bridge_px =
           std::min(dist + reach, prm.max_opening_px) * std::sin(std::min(90.0, skew_deg) / kRadToDeg);
-      if (std::max(la, lb) - std::min(ha, hb) > bridge_px) continue;
+      if (!confronted(obj, ra, rb, geom[a], geom[b], e, bridge_px)) continue;
       pairs.push_back(
           {static_cast<int>(a), static_cast<int>(b), sa < 0 ? GraspType::Squeezing : GraspType::Expansion});
     }

@@ -14,7 +14,7 @@ constexpr double kSlack = 1e-9;  ///< bounds loosened by this against rounding
 constexpr double kAngleSlack = 1e-4;
 
 /// Signed angle (rad) from a to b by fastAngleDeg (error < 1.7e-5 rad).
-double fastSignedRad(cv::Point2d a, cv::Point2d b) {
+[[gnu::always_inline]] inline double fastSignedRad(cv::Point2d a, cv::Point2d b) {
   const double c = cross(a, b), t = fastAngleDeg(a.dot(b), c) * kDegToRad;
   return c < 0 ? -t : t;
 }

@@ -42,9 +42,14 @@ int buildNode(RegionPoints& t, cv::Point2d ref, int lo, int hi) {
   RangeSummary s;
   s.ref = ref;
   if (hi - lo <= kLeafPoints) {
-    for (int o = lo; o < hi; ++o) {
+    for (int o = lo; o < hi; ++o) {  // RangeSummary::addWithAngle, inlined
       const auto u = static_cast<std::size_t>(o);
-      s.addWithAngle(t.x[u], t.y[u], t.angle[u], t.alpha[u], t.fit[u]);
+      s.x_lo = std::min(s.x_lo, t.x[u]), s.x_hi = std::max(s.x_hi, t.x[u]);
+      s.y_lo = std::min(s.y_lo, t.y[u]), s.y_hi = std::max(s.y_hi, t.y[u]);
+      s.alpha_max_deg = std::max(s.alpha_max_deg, t.alpha[u]);
+      s.fit_max_px = std::max(s.fit_max_px, t.fit[u]);
+      s.normal_lo_rad = std::min(s.normal_lo_rad, t.angle[u]),
+      s.normal_hi_rad = std::max(s.normal_hi_rad, t.angle[u]);
     }
   } else {
     const int mid = lo + (hi - lo) / 2;
@@ -58,9 +63,11 @@ int buildNode(RegionPoints& t, cv::Point2d ref, int lo, int hi) {
   return id;
 }
 
-RegionPoints regionPoints(const std::vector<GraspRegion>& regions,
-                          const std::vector<ContourMeasuresView>& cs) {
-  RegionPoints t;
+/// Fills t (its buffers reused from the last search: no allocation once they are large enough).
+void regionPoints(const std::vector<GraspRegion>& regions, const std::vector<ContourMeasuresView>& cs,
+                  RegionPoints& t) {
+  for (auto* v : {&t.begin, &t.root, &t.contour, &t.centre}) v->clear();
+  t.nodes.clear();
   std::size_t total = 0;
   for (const GraspRegion& r : regions) total += static_cast<std::size_t>(std::max(0, r.count));
   for (auto* v : {&t.x, &t.y, &t.nx, &t.ny, &t.alpha, &t.fit, &t.angle}) v->resize(total);
@@ -88,7 +95,6 @@ RegionPoints regionPoints(const std::vector<GraspRegion>& regions,
     t.root.push_back(r.count > 0 ? buildNode(t, ref, first, first + r.count) : -1);
   }
   t.begin.push_back(static_cast<int>(o));
-  return t;
 }
 
 /// What the refinement of one compatible pair found.
@@ -275,7 +281,9 @@ Grasp pairCandidate(const ObjectDescription& obj, const GraspSearchResult& res, 
 std::vector<Grasp> refinePairs(const ObjectDescription& obj, const GraspSearchResult& res,
                                const std::vector<ContourMeasuresView>& contours, const GraspParams& prm) {
   const QualityFrame frame = qualityFrame(obj);
-  const RegionPoints pts = regionPoints(res.regions, contours);
+  thread_local RegionPoints buffers;
+  regionPoints(res.regions, contours, buffers);
+  const RegionPoints& pts = buffers;
   SearchContext sc{pts, BoundContext{&frame, prm, prm.weights()}, {}, {}, {}};
   sc.bound.prepare();
   sc.leaf = leafConstants(frame, prm, sc.bound.w, true);

@@ -15,7 +15,7 @@ double axisSkewness(const ObjectDescription& obj, cv::Point2d centroid, cv::Poin
     const std::size_t n = ct.points.size();
     if (n < 3) continue;
     for (std::size_t i = 0; i < n; ++i) {
-      const cv::Point2d p = ct.points[i] - centroid, q = ct.points[(i + 1) % n] - centroid;
+      const cv::Point2d p = ct.points[i] - centroid, q = ct.points[i + 1 == n ? 0 : i + 1] - centroid;
       const double x0 = p.dot(axis), x1 = q.dot(axis);
       const double dy = q.dot(perp) - p.dot(perp);
       // integral of x^k dA = closed integral of x^{k+1}/(k+1) dy (Green), exact on segments.
@@ -45,7 +45,7 @@ std::vector<ContourHit> lineContourIntersections(const ObjectDescription& obj, c
     std::vector<double> side(n);
     for (std::size_t i = 0; i < n; ++i) side[i] = cross(d, pts[i] - a);
     for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t j = (i + 1) % n;
+      const std::size_t j = i + 1 == n ? 0 : i + 1;
       const double f0 = side[i], f1 = side[j];
       if ((f0 >= 0) == (f1 >= 0)) continue;
       const double s = f0 / (f0 - f1);  // in [0, 1): the crossing on segment i -> j

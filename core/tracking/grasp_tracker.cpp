@@ -17,8 +17,9 @@ int pickCandidate(const TranslationResult& tr, const ObjectDescription& obj, con
   for (const auto& a : tr.alternatives) all.push_back(a);
   int best = -1;
   double best_d = std::numeric_limits<double>::infinity();
+  const QualityFrame frame = qualityFrame(obj);  // shared by the candidates (same object)
   for (std::size_t i = 0; i < all.size(); ++i) {
-    grasps.push_back(makeGrasp(obj, all[i].points.p1, all[i].points.p2, gp));
+    grasps.push_back(makeGrasp(obj, all[i].points.p1, all[i].points.p2, gp, frame));
     if (all[i].points.p1 == all[i].points.p2) continue;
     const Grasp& g = grasps.back();
     const double d = distance(all[i]);

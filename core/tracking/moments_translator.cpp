@@ -17,6 +17,15 @@ struct Frame {
   cv::Point2d perp() const { return {-e.y, e.x}; }
 };
 
+/// f.skew = skew (the skewness along the cue axis), turned to >= 0 with f.e.
+void orientBySkew(Frame& f, double skew) {
+  f.skew = skew;
+  if (f.skew < 0) {
+    f.e = -f.e;
+    f.skew = -f.skew;
+  }
+}
+
 bool usable(const ObjectDescription& o) { return !o.empty() && o.external().size() >= 3; }
 
 double anisotropy(const ShapeMoments& m) {
@@ -38,11 +47,7 @@ Frame frameOf(const ShapeMoments& m) {
 /// axis, 1 = the perpendicular one; both flip with a 180 deg turn) is >= 0.
 void orientFrame(const ObjectDescription& obj, Frame& f, int cue) {
   const cv::Point2d axis = cue == 0 ? f.e : f.perp();
-  f.skew = axisSkewness(obj, f.c, axis);
-  if (f.skew < 0) {
-    f.e = -f.e;
-    f.skew = -f.skew;
-  }
+  orientBySkew(f, axisSkewness(obj, f.c, axis));
 }
 
 }  // namespace
@@ -75,9 +80,9 @@ TranslationResult MomentsTranslator::translate(const GraspPoints& g, const Objec
   Frame fr = frameOf(mr), ft = frameOf(mt);
   // Cue for the axis direction: the third-order moment along the axis (major
   // or minor) where the reference is more skewed; the same cue on the target.
-  const int cue =
-      std::abs(axisSkewness(ref, fr.c, fr.e)) >= std::abs(axisSkewness(ref, fr.c, fr.perp())) ? 0 : 1;
-  orientFrame(ref, fr, cue);
+  const double ref_major = axisSkewness(ref, fr.c, fr.e), ref_minor = axisSkewness(ref, fr.c, fr.perp());
+  const int cue = std::abs(ref_major) >= std::abs(ref_minor) ? 0 : 1;
+  orientBySkew(fr, cue == 0 ? ref_major : ref_minor);  // the reference's skewness along the cue axis
   orientFrame(tgt, ft, cue);
   d.ref_skew = fr.skew;
   d.target_skew = ft.skew;
