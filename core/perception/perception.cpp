@@ -8,6 +8,7 @@
 #include "common/error.hpp"
 #include "common/param_table.hpp"
 #include "perception/object_mask.hpp"
+#include "perception/segmenter_registry.hpp"
 #include "perception/working_resolution.hpp"
 
 namespace gw {
@@ -20,9 +21,7 @@ std::vector<ParamField<PerceptionParams>> segmentationFields() {
   return {
       F::choice(
           "segmentation_method", [](auto& s) -> auto& { return s.segmentation.method; },
-          kSegmentationMethodTable,
-          "Segmentation: histogram threshold (lab scenes), floor model + shadow model + graph cut (objects "
-          "on a textured floor), or auto (colour image: floor model; gray: threshold unless incoherent)"),
+          kSegmentationMethodTable, segmentationMethodsHelp()),
       F::real(
           "border_fraction", [](auto& s) -> auto& { return s.segmentation.floor.model.border_fraction; },
           0.005, 0.4, "", "Width of the border strip the floor model is fitted on, fraction of min(w, h)"),
