@@ -34,13 +34,16 @@ ImagePanel::ImagePanel(const QString& title, QWidget* parent) : QWidget(parent),
     const QString id = QString::fromLatin1(l.id);
     connect(a, &QAction::toggled, view_, [this, id](bool on) { view_->setLayerVisible(id, on); });
   }
-  bar->addAction(tr("Fit"), view_, &ImageView::fitToWindow);
-  bar->addAction(tr("1:1"), this, [this]() { view_->setView(1.0, QPointF(0, 0)); });
-  bar->addAction(tr("Export PNG..."), this, [this]() {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export image with overlays"), title_ + ".png",
-                                                      tr("PNG image (*.png)"));
-    if (!path.isEmpty()) exportPng(path);
-  });
+  bar->addAction(tr("Fit"), view_, &ImageView::fitToWindow)->setObjectName("imageFit");
+  bar->addAction(tr("1:1"), this, [this]() { view_->setView(1.0, QPointF(0, 0)); })
+      ->setObjectName("imageOneToOne");
+  bar->addAction(tr("Export PNG..."), this,
+                 [this]() {
+                   const QString path = QFileDialog::getSaveFileName(
+                       this, tr("Export image with overlays"), title_ + ".png", tr("PNG image (*.png)"));
+                   if (!path.isEmpty()) exportPng(path);
+                 })
+      ->setObjectName("imageExportPng");
   caption_ = new QLabel(bar);
   caption_->setContentsMargins(8, 0, 4, 0);
   caption_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);  // never widens the window

@@ -1,4 +1,5 @@
 #include "benchmark_dock.hpp"
+#include "dock_ids.hpp"
 
 #include <QComboBox>
 #include <QDir>
@@ -26,7 +27,7 @@ constexpr int kColumns = 8;
 QString yesNo(bool b) { return b ? QObject::tr("yes") : QObject::tr("no"); }
 }  // namespace
 
-BenchmarkDock::BenchmarkDock(QWidget* parent) : SessionDock(tr("Benchmark"), "benchmark", parent) {
+BenchmarkDock::BenchmarkDock(QWidget* parent) : SessionDock(tr("Benchmark"), dock_id::kBenchmark, parent) {
   auto* w = new QWidget(this);
   auto* v = new QVBoxLayout(w);
   v->addWidget(buildForm());
@@ -152,7 +153,8 @@ void BenchmarkDock::setSession(Session* s) {
   connect(r, &BenchmarkRunner::progress, this, [this](int done, int) { progress_->setValue(done); });
   connect(r, &BenchmarkRunner::finished, this, &BenchmarkDock::showResult);
   s->registerPanelState(
-      "benchmark", [this] { return settings(); }, [this](const nlohmann::json& j) { restoreSettings(j); });
+      dock_id::kBenchmark, [this] { return settings(); },
+      [this](const nlohmann::json& j) { restoreSettings(j); });
 }
 
 bool BenchmarkDock::start() {

@@ -1,4 +1,5 @@
 #include "contour_dock.hpp"
+#include "dock_ids.hpp"
 
 #include <qcustomplot.h>
 
@@ -53,7 +54,7 @@ QString splineText(const QString& what, const BSplineFitResult& r, double accura
 }  // namespace
 
 ContourDock::ContourDock(QWidget* parent)
-    : SessionDock(tr("Contour"), "contour", parent),
+    : SessionDock(tr("Contour"), dock_id::kContour, parent),
       method_(new QComboBox),
       coords_(new QComboBox),
       errors_(new QLabel),
@@ -107,7 +108,7 @@ void ContourDock::setSession(Session* s) {
   session_ = s;
   std::vector<ParamSpec> own;
   for (const ParamSpec& p : s->parameters().specs())
-    if (p.group == "contour") own.push_back(p);
+    if (p.group == dock_id::kContour) own.push_back(p);
   panel_->setParameters(ParameterSet(own));
   panel_->setValues(s->parameters());
   connect(panel_, &widgets::ParameterPanel::valueEdited, s,
@@ -127,7 +128,8 @@ void ContourDock::setSession(Session* s) {
     if (c >= 0) s->setHighlightedPoint(c, i);
   });
   s->registerPanelState(
-      "contour", [this] { return saveState(); }, [this](const nlohmann::json& j) { restoreState(j); });
+      dock_id::kContour, [this] { return saveState(); },
+      [this](const nlohmann::json& j) { restoreState(j); });
   refresh();
 }
 

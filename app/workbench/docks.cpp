@@ -1,4 +1,5 @@
 #include "docks.hpp"
+#include "dock_ids.hpp"
 
 #include <QAction>
 #include <QHeaderView>
@@ -46,8 +47,8 @@ void SessionDock::queueRefresh(std::function<void()> fn) {
 // ------------------------------------------------------------------ image
 
 ImageDock::ImageDock(int side, QWidget* parent)
-    : SessionDock(side == 0 ? tr("Left image") : tr("Right image"), side == 0 ? "leftImage" : "rightImage",
-                  parent),
+    : SessionDock(side == 0 ? tr("Left image") : tr("Right image"),
+                  side == 0 ? dock_id::kLeftImage : dock_id::kRightImage, parent),
       side_(side),
       panel_(new widgets::ImagePanel(side == 0 ? tr("left") : tr("right"), this)) {
   setWidget(panel_);
@@ -138,7 +139,7 @@ void ImageDock::refresh() {
 // ------------------------------------------------------------------ plots
 
 CurvatureDock::CurvatureDock(QWidget* parent)
-    : SessionDock(tr("Curvature"), "curvature", parent), plot_(new widgets::CurvaturePlot(this)) {
+    : SessionDock(tr("Curvature"), dock_id::kCurvature, parent), plot_(new widgets::CurvaturePlot(this)) {
   setWidget(plot_);
 }
 
@@ -159,7 +160,7 @@ void CurvatureDock::setSession(Session* s) {
 }
 
 HistogramDock::HistogramDock(QWidget* parent)
-    : SessionDock(tr("Histogram"), "histogram", parent), plot_(new widgets::HistogramPlot(this)) {
+    : SessionDock(tr("Histogram"), dock_id::kHistogram, parent), plot_(new widgets::HistogramPlot(this)) {
   setWidget(plot_);
 }
 
@@ -173,7 +174,8 @@ void HistogramDock::setSession(Session* s) {
 }
 
 GraspTableDock::GraspTableDock(QWidget* parent)
-    : SessionDock(tr("Grasp candidates"), "graspTable", parent), table_(new widgets::GraspTable(this)) {
+    : SessionDock(tr("Grasp candidates"), dock_id::kGraspTable, parent),
+      table_(new widgets::GraspTable(this)) {
   setWidget(table_);
 }
 
@@ -186,7 +188,7 @@ void GraspTableDock::setSession(Session* s) {
 }
 
 VelocityDock::VelocityDock(QWidget* parent)
-    : SessionDock(tr("Velocity screw and error"), "velocity", parent),
+    : SessionDock(tr("Velocity screw and error"), dock_id::kVelocity, parent),
       plot_(new widgets::VelocityPlot(this)) {
   setWidget(plot_);
 }
@@ -210,7 +212,7 @@ void VelocityDock::setSession(Session* s) {
 }
 
 TrajectoryDock::TrajectoryDock(QWidget* parent)
-    : SessionDock(tr("Grasp-point trajectories"), "trajectories", parent),
+    : SessionDock(tr("Grasp-point trajectories"), dock_id::kTrajectories, parent),
       plot_(new widgets::TrajectoryPlot(this)) {
   setWidget(plot_);
 }
@@ -231,7 +233,7 @@ void TrajectoryDock::setSession(Session* s) {
 
 // ------------------------------------------------------------------ tracking
 
-TrackingDock::TrackingDock(QWidget* parent) : SessionDock(tr("Tracking"), "tracking", parent) {
+TrackingDock::TrackingDock(QWidget* parent) : SessionDock(tr("Tracking"), dock_id::kTracking, parent) {
   auto* w = new QWidget(this);
   auto* layout = new QVBoxLayout(w);
   layout->setContentsMargins(2, 2, 2, 2);
@@ -333,7 +335,7 @@ void TrackingDock::refresh() {
 // ------------------------------------------------------------------ parameters / log
 
 ParameterDock::ParameterDock(QWidget* parent)
-    : SessionDock(tr("Parameters"), "parameters", parent), panel_(new widgets::ParameterPanel(this)) {
+    : SessionDock(tr("Parameters"), dock_id::kParameters, parent), panel_(new widgets::ParameterPanel(this)) {
   setWidget(panel_);
 }
 
@@ -348,7 +350,8 @@ void ParameterDock::setSession(Session* s) {
   connect(panel_, &widgets::ParameterPanel::resetAllRequested, s, &Session::resetAllParameters);
 }
 
-LogDock::LogDock(QWidget* parent) : SessionDock(tr("Log"), "log", parent), view_(new widgets::LogView(this)) {
+LogDock::LogDock(QWidget* parent)
+    : SessionDock(tr("Log"), dock_id::kLog, parent), view_(new widgets::LogView(this)) {
   setWidget(view_);
 }
 

@@ -1,4 +1,5 @@
 #include "execution_dock.hpp"
+#include "dock_ids.hpp"
 
 #include <QAction>
 #include <QDoubleSpinBox>
@@ -44,8 +45,7 @@ QRectF sceneBox(const ExecutionObject& obj, const ExecutionGrasp& g) {
 
 }  // namespace
 
-ExecutionDock::ExecutionDock(QWidget* parent) : SessionDock(tr("Execution"), "execution", parent) {
-  toggleViewAction()->setObjectName("actionExecutionView");
+ExecutionDock::ExecutionDock(QWidget* parent) : SessionDock(tr("Execution"), dock_id::kExecution, parent) {
   auto* w = new QWidget(this);
   auto* lay = new QVBoxLayout(w);
   lay->setContentsMargins(2, 2, 2, 2);

@@ -1,4 +1,5 @@
 #include "experiments_dock.hpp"
+#include "dock_ids.hpp"
 
 #include <QComboBox>
 #include <QFileDialog>
@@ -37,7 +38,8 @@ QString cell(double v, int prec) {
 }
 }  // namespace
 
-ExperimentsDock::ExperimentsDock(QWidget* parent) : SessionDock(tr("Experiments"), "experiments", parent) {
+ExperimentsDock::ExperimentsDock(QWidget* parent)
+    : SessionDock(tr("Experiments"), dock_id::kExperiments, parent) {
   auto* split = new QSplitter(Qt::Horizontal, this);
   auto* scroll = new QScrollArea(split);  // the form never widens the window (1366 px screens)
   scroll->setWidget(buildForm());

@@ -15,28 +15,36 @@ namespace gw::app {
 
 void WorkbenchActions::buildExportMenu(QMenu* file) {
   QMenu* exp = file->addMenu(tr("&Export"));
-  for (int side = 0; side < 2; ++side)
-    exp->addAction(
+  exp->setObjectName("fileExportMenu");
+  for (int side = 0; side < 2; ++side) {
+    QAction* a = exp->addAction(
         side == 0 ? tr("Left image with overlays (PNG)...") : tr("Right image with overlays (PNG)..."), this,
         [this, side] {
           const QString p = askSave(tr("Export image"), side == 0 ? "left.png" : "right.png", "PNG (*.png)");
           if (!p.isEmpty() && !window_->imageDock(side)->panel()->exportPng(p))
             session_->log(LogLevel::Error, tr("cannot write %1").arg(p));
         });
-  exp->addAction(tr("Per-frame results (CSV)..."), this, [this] {
-    const QString p = askSave(tr("Export frames"), "frames.csv", "CSV (*.csv)");
-    if (!p.isEmpty()) exportFramesCsv(p);
-  });
-  exp->addAction(tr("Grasp candidates of this frame (CSV)..."), this, [this] {
-    const QString p = askSave(tr("Export grasps"), "grasps.csv", "CSV (*.csv)");
-    if (p.isEmpty()) return;
-    try {
-      writeFileAtomic(p.toStdString(), window_->graspTableDock()->table()->toCsv().toStdString());
-    } catch (const std::exception& e) {
-      session_->log(LogLevel::Error, QString::fromStdString(e.what()));
-    }
-  });
-  exp->addAction(tr("Plots: right-click a plot for PNG / PDF"))->setEnabled(false);
+    withId(a, side == 0 ? "exportLeftImage" : "exportRightImage");
+  }
+  withId(exp->addAction(tr("Per-frame results (CSV)..."), this,
+                        [this] {
+                          const QString p = askSave(tr("Export frames"), "frames.csv", "CSV (*.csv)");
+                          if (!p.isEmpty()) exportFramesCsv(p);
+                        }),
+         "exportFramesCsv");
+  withId(exp->addAction(tr("Grasp candidates of this frame (CSV)..."), this,
+                        [this] {
+                          const QString p = askSave(tr("Export grasps"), "grasps.csv", "CSV (*.csv)");
+                          if (p.isEmpty()) return;
+                          try {
+                            writeFileAtomic(p.toStdString(),
+                                            window_->graspTableDock()->table()->toCsv().toStdString());
+                          } catch (const std::exception& e) {
+                            session_->log(LogLevel::Error, QString::fromStdString(e.what()));
+                          }
+                        }),
+         "exportGraspsCsv");
+  withId(exp->addAction(tr("Plots: right-click a plot for PNG / PDF")), "exportPlotsHint")->setEnabled(false);
 }
 
 void WorkbenchActions::openPath(const QString& path) {

@@ -105,16 +105,8 @@ bool applyParamOptions(gw::app::Session& session, const QStringList& values) {
 
 /// --dock NAME: that dock floating at 1300 x 720 and raised (nullptr when there is none).
 QDockWidget* floatDock(gw::app::MainWindow& w, const QString& name) {
-  QDockWidget* d = w.findChild<QDockWidget*>(name);
-  if (!d) {
-    std::fprintf(stderr, "--dock: no dock named '%s'\n", qPrintable(name));
-    return nullptr;
-  }
-  d->setFloating(true);
-  d->resize(1300, 720);
-  d->move(w.pos() + QPoint(30, 30));
-  d->show();
-  d->raise();
+  QDockWidget* d = w.floatDock(name);
+  if (!d) std::fprintf(stderr, "--dock: no dock named '%s'\n", qPrintable(name));
   return d;
 }
 
@@ -145,13 +137,10 @@ bool applyRobotOptions(const QCommandLineParser& cli, const QCommandLineOption& 
   return true;
 }
 
-/// --raise-docks: shows and raises the docks named (object names, comma-separated).
+/// --raise-docks: shows and raises the docks named (ids, comma-separated).
 void raiseDocks(gw::app::MainWindow& w, const QString& names) {
   for (const QString& n : names.split(',', Qt::SkipEmptyParts))
-    if (auto* d = w.findChild<QDockWidget*>(n.trimmed())) {
-      d->show();
-      d->raise();
-    }
+    if (!w.raiseDock(n.trimmed())) std::fprintf(stderr, "--raise-docks: no dock named '%s'\n", qPrintable(n));
 }
 
 /// --guided-demo STEP: opens the demo at that step once the first frame is there.

@@ -4,19 +4,12 @@
 #include <QDragEnterEvent>
 #include <QMimeData>
 #include <QScreen>
-#include <QScrollArea>
 #include <QSettings>
 #include <QTimer>
 
-#include "benchmark_dock.hpp"
-#include "contour_dock.hpp"
 #include "docks.hpp"
-#include "execution_dock.hpp"
-#include "experiments_dock.hpp"
-#include "objects_dock.hpp"
 #include "playback_bar.hpp"
 #include "status_bar.hpp"
-#include "teaching_docks.hpp"
 #include "workbench_actions.hpp"
 
 // The resources live in a static library: reference them so the linker keeps them.
@@ -78,70 +71,6 @@ void MainWindow::registerLayoutState() {
       });
 }
 
-void MainWindow::buildDocks() {
-  left_ = new ImageDock(0, this);
-  right_ = new ImageDock(1, this);
-  curvature_ = new CurvatureDock(this);
-  histogram_ = new HistogramDock(this);
-  grasps_ = new GraspTableDock(this);
-  objects_ = new ObjectsDock(this);  // every object found, each with its grasp
-  velocity_ = new VelocityDock(this);
-  trajectory_ = new TrajectoryDock(this);
-  tracking_ = new TrackingDock(this);
-  params_ = new ParameterDock(this);
-  log_ = new LogDock(this);
-  experiments_ = new ExperimentsDock(this);
-  benchmark_ = new BenchmarkDock(this);
-  contour_ = new ContourDock(this);  // the contour viewer (thesis 4.3-4.5), tabbed with the curvature
-  teaching_ = new TeachingDock(this);
-  quality_map_ = new QualityMapDock(this);
-  execution_ = new ExecutionDock(this);  // the simulated closing of the selected grasp
-  contour_->setSession(session_);
-  teaching_->setSession(session_);
-  quality_map_->setSession(session_);
-  // The form-like docks scroll rather than widen the window past a 1366 px screen.
-  for (QDockWidget* d :
-       std::initializer_list<QDockWidget*>{contour_, teaching_, execution_, experiments_, benchmark_}) {
-    auto* scroll = new QScrollArea(d);
-    scroll->setFrameShape(QFrame::NoFrame);
-    scroll->setWidgetResizable(true);
-    scroll->setWidget(d->widget());
-    d->setWidget(scroll);
-  }
-  for (SessionDock* d : std::initializer_list<SessionDock*>{left_, right_, curvature_, histogram_, grasps_,
-                                                            velocity_, trajectory_, tracking_, params_, log_,
-                                                            experiments_, benchmark_, execution_, objects_})
-    d->setSession(session_);
-
-  // Default layout: parameters on the left; the two images on top; plots and
-  // tables below, tabbed in three groups. Sizes: applyDefaultSizes().
-  auto* central = new QWidget(this);
-  central->setMaximumSize(0, 0);
-  setCentralWidget(central);
-  addDockWidget(Qt::LeftDockWidgetArea, params_);
-  addDockWidget(Qt::RightDockWidgetArea, left_);
-  splitDockWidget(left_, right_, Qt::Horizontal);
-  splitDockWidget(left_, curvature_, Qt::Vertical);
-  splitDockWidget(right_, grasps_, Qt::Vertical);
-  splitDockWidget(curvature_, histogram_, Qt::Horizontal);
-  tabifyDockWidget(grasps_, objects_);
-  tabifyDockWidget(objects_, velocity_);
-  tabifyDockWidget(velocity_, trajectory_);
-  tabifyDockWidget(histogram_, tracking_);
-  tabifyDockWidget(tracking_, log_);
-  tabifyDockWidget(curvature_, contour_);
-  curvature_->raise();
-  // Teaching mode: behind the right image and the candidate table.
-  tabifyDockWidget(right_, teaching_);
-  tabifyDockWidget(teaching_, execution_);  // beside teaching mode
-  tabifyDockWidget(trajectory_, quality_map_);
-  right_->raise();
-  tabifyDockWidget(quality_map_, experiments_);
-  tabifyDockWidget(experiments_, benchmark_);
-  grasps_->raise();
-  histogram_->raise();
-}
-
 void MainWindow::updateTitle() {
   const QString src = session_->sourceDescription();
   setWindowTitle(src.isEmpty() ? QStringLiteral("Grasp Workbench")
@@ -171,12 +100,14 @@ void MainWindow::showEvent(QShowEvent* e) {
 
 void MainWindow::applyDefaultSizes() {
   const int w = width(), side = std::min(330, w / 4), img = (w - side) / 2;
-  resizeDocks({params_, left_}, {side, w - side}, Qt::Horizontal);
-  resizeDocks({left_, right_}, {img, img}, Qt::Horizontal);
-  resizeDocks({curvature_, grasps_}, {img, img}, Qt::Horizontal);
-  resizeDocks({left_, curvature_}, {height() * 55 / 100, height() * 35 / 100}, Qt::Vertical);
-  resizeDocks({right_, grasps_}, {height() * 55 / 100, height() * 35 / 100}, Qt::Vertical);
-  resizeDocks({curvature_, histogram_}, {img * 6 / 10, img * 4 / 10}, Qt::Horizontal);
+  ImageDock *left = imageDock(0), *right = imageDock(1);
+  QDockWidget *curvature = curvatureDock(), *grasps = graspTableDock(), *histogram = histogramDock();
+  resizeDocks({parameterDock(), left}, {side, w - side}, Qt::Horizontal);
+  resizeDocks({left, right}, {img, img}, Qt::Horizontal);
+  resizeDocks({curvature, grasps}, {img, img}, Qt::Horizontal);
+  resizeDocks({left, curvature}, {height() * 55 / 100, height() * 35 / 100}, Qt::Vertical);
+  resizeDocks({right, grasps}, {height() * 55 / 100, height() * 35 / 100}, Qt::Vertical);
+  resizeDocks({curvature, histogram}, {img * 6 / 10, img * 4 / 10}, Qt::Horizontal);
   default_state_ = saveState();
 }
 

@@ -1,21 +1,20 @@
 #pragma once
-// Assembles the docks, the menus (WorkbenchActions), the playback tool bar and the
-// status bar around a Session; owns no algorithm state. Layout (Qt saveState /
-// saveGeometry) is kept in QSettings and in session files; View > Reset layout
-// restores the default. The window fits the screen it opens on.
+// Assembles the docks of the dock table (dock_registry.hpp), the menus (WorkbenchActions), the playback tool
+// bar and the status bar around a Session; owns no algorithm state. Layout (Qt saveState / saveGeometry) is
+// kept in QSettings and in session files; View > Reset layout restores the default. The window fits the
+// screen it opens on.
 #include <QMainWindow>
+#include <vector>
 
 #include "session.hpp"
 
 namespace gw::app {
 
+class SessionDock;
 class ImageDock;
 class CurvatureDock;
 class HistogramDock;
 class GraspTableDock;
-class VelocityDock;
-class TrajectoryDock;
-class TrackingDock;
 class ParameterDock;
 class LogDock;
 class ContourDock;
@@ -38,19 +37,29 @@ class MainWindow : public QMainWindow {
   WorkbenchActions* actions() const { return actions_; }
   WorkbenchStatusBar* workbenchStatusBar() const { return status_; }
 
-  ImageDock* imageDock(int side) const { return side == 0 ? left_ : right_; }
-  CurvatureDock* curvatureDock() const { return curvature_; }
-  HistogramDock* histogramDock() const { return histogram_; }
-  GraspTableDock* graspTableDock() const { return grasps_; }
-  ParameterDock* parameterDock() const { return params_; }
-  LogDock* logDock() const { return log_; }
-  ContourDock* contourDock() const { return contour_; }
-  TeachingDock* teachingDock() const { return teaching_; }
-  ExecutionDock* executionDock() const { return execution_; }
-  QualityMapDock* qualityMapDock() const { return quality_map_; }
-  ExperimentsDock* experimentsDock() const { return experiments_; }
-  BenchmarkDock* benchmarkDock() const { return benchmark_; }
-  ObjectsDock* objectsDock() const { return objects_; }
+  // Typed accessors: the table's docks (dock_registry.hpp) looked up by id.
+  ImageDock* imageDock(int side) const;
+  CurvatureDock* curvatureDock() const;
+  HistogramDock* histogramDock() const;
+  GraspTableDock* graspTableDock() const;
+  ParameterDock* parameterDock() const;
+  LogDock* logDock() const;
+  ContourDock* contourDock() const;
+  TeachingDock* teachingDock() const;
+  ExecutionDock* executionDock() const;
+  QualityMapDock* qualityMapDock() const;
+  ExperimentsDock* experimentsDock() const;
+  BenchmarkDock* benchmarkDock() const;
+  ObjectsDock* objectsDock() const;
+  /// The dock of the table with this id (object name); nullptr when there is none.
+  SessionDock* dock(const QString& id) const;
+  /// Every dock, in the table's order (the View menu's).
+  const std::vector<SessionDock*>& docks() const { return docks_; }
+  /// Shows and raises the dock `id` (--raise-docks, the guided demo); false when there is none.
+  bool raiseDock(const QString& id);
+  /// grasp-workbench --dock: the dock `id` floating at 1300 x 720 beside the window's corner,
+  /// raised; nullptr (and nothing changed) when there is none.
+  SessionDock* floatDock(const QString& id);
   void resetLayout();
   /// The default dock sizes for the current window size (once, when first shown).
   void applyDefaultSizes();
@@ -63,28 +72,13 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildDocks();
+  void placeDocks();
   void registerLayoutState();
   void fitToScreen();
   void updateTitle();
 
   Session* session_;
-  ImageDock* left_ = nullptr;
-  ImageDock* right_ = nullptr;
-  CurvatureDock* curvature_ = nullptr;
-  HistogramDock* histogram_ = nullptr;
-  GraspTableDock* grasps_ = nullptr;
-  VelocityDock* velocity_ = nullptr;
-  TrajectoryDock* trajectory_ = nullptr;
-  TrackingDock* tracking_ = nullptr;
-  ParameterDock* params_ = nullptr;
-  LogDock* log_ = nullptr;
-  ContourDock* contour_ = nullptr;
-  TeachingDock* teaching_ = nullptr;
-  ExecutionDock* execution_ = nullptr;
-  QualityMapDock* quality_map_ = nullptr;
-  ExperimentsDock* experiments_ = nullptr;
-  BenchmarkDock* benchmark_ = nullptr;
-  ObjectsDock* objects_ = nullptr;
+  std::vector<SessionDock*> docks_;  ///< dockRows() order
   WorkbenchActions* actions_ = nullptr;
   WorkbenchStatusBar* status_ = nullptr;
   QByteArray default_state_;

@@ -1,4 +1,5 @@
 #include "objects_dock.hpp"
+#include "dock_ids.hpp"
 
 #include <QHeaderView>
 #include <QLabel>
@@ -14,7 +15,7 @@ constexpr int kColumns = 11;
 QString point(cv::Point2d p) { return QStringLiteral("(%1, %2)").arg(p.x, 0, 'f', 1).arg(p.y, 0, 'f', 1); }
 }  // namespace
 
-ObjectsDock::ObjectsDock(QWidget* parent) : SessionDock(tr("Objects"), "objects", parent) {
+ObjectsDock::ObjectsDock(QWidget* parent) : SessionDock(tr("Objects"), dock_id::kObjects, parent) {
   auto* w = new QWidget(this);
   auto* v = new QVBoxLayout(w);
   summary_ = new QLabel(tr("no frame"), w);
@@ -33,7 +34,6 @@ ObjectsDock::ObjectsDock(QWidget* parent) : SessionDock(tr("Objects"), "objects"
          "★ = the selected object, \"cut\" = its outline touches the image border"));
   v->addWidget(table_, 1);
   setWidget(w);
-  toggleViewAction()->setObjectName("actionObjectsView");
 }
 
 void ObjectsDock::setSession(Session* s) {

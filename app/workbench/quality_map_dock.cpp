@@ -8,6 +8,7 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include "dock_ids.hpp"
 #include "evaluation/success_map.hpp"
 #include "teaching_docks.hpp"
 #include "teaching_model.hpp"
@@ -20,7 +21,8 @@ constexpr int kQualityMapDebounceMs = 120;
 
 // ------------------------------------------------------------------ quality map
 
-QualityMapDock::QualityMapDock(QWidget* parent) : SessionDock(tr("Quality map"), "qualityMap", parent) {
+QualityMapDock::QualityMapDock(QWidget* parent)
+    : SessionDock(tr("Quality map"), dock_id::kQualityMap, parent) {
   auto* w = new QWidget(this);
   auto* lay = new QVBoxLayout(w);
   lay->setContentsMargins(2, 2, 2, 2);

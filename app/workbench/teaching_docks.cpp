@@ -1,4 +1,5 @@
 #include "teaching_docks.hpp"
+#include "dock_ids.hpp"
 
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -45,7 +46,7 @@ double sliderMax(const char* p, double spec_max) {
 
 }  // namespace
 
-TeachingDock::TeachingDock(QWidget* parent) : SessionDock(tr("Teaching mode"), "teaching", parent) {
+TeachingDock::TeachingDock(QWidget* parent) : SessionDock(tr("Teaching mode"), dock_id::kTeaching, parent) {
   auto* w = new QWidget(this);
   auto* lay = new QVBoxLayout(w);
   lay->setContentsMargins(2, 2, 2, 2);

@@ -4,6 +4,7 @@
 // files: open anything, sessions (save atomically, load refusing a bad file),
 // exports (images with overlays, per-frame CSV, grasp table), recent files.
 // MainWindow creates one and only assembles.
+#include <QAction>
 #include <QObject>
 #include <QString>
 
@@ -19,6 +20,12 @@ namespace gw::app {
 class MainWindow;
 class RobotMenu;
 class GuidedDemoDialog;
+
+/// Gives action `a` its id (object name: --trigger, the shortcut list, the GUI tests); returns it.
+inline QAction* withId(QAction* a, const char* id) {
+  a->setObjectName(QString::fromLatin1(id));
+  return a;
+}
 
 class WorkbenchActions : public QObject {
   Q_OBJECT
