@@ -16,6 +16,13 @@ foreach(_lang C CXX)
     "${CMAKE_${_lang}_FLAGS_RELWITHDEBINFO}")
 endforeach()
 
+# __FILE__ relative to the source (or build) root in every object: OpenCV's CV_Assert and
+# assert() put it in .rodata, and no program may name the folder it was built in
+# (tests/package/install_test.sh). Only the macro, not the debug line tables (which keep
+# absolute paths for gdb and perf in the build tree; cmake --install --strip drops them).
+# The build folder last: it may lie inside the source folder, and the last match wins.
+add_compile_options(-fmacro-prefix-map=${PROJECT_SOURCE_DIR}/= -fmacro-prefix-map=${PROJECT_BINARY_DIR}/=)
+
 option(GW_BUILD_GUI "Build the Qt workbench and widgets" ON)
 option(GW_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GW_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)

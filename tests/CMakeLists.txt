@@ -17,6 +17,12 @@ set_source_files_properties(support/build_paths.cpp PROPERTIES SKIP_PRECOMPILE_H
 target_precompile_headers(gw_test_support PRIVATE
   <vector> <string> <memory> <cmath> <opencv2/core.hpp> <opencv2/imgproc.hpp> <Eigen/Dense>
   <nlohmann/json.hpp> <gtest/gtest.h>)
+if(CMAKE_POSITION_INDEPENDENT_CODE)
+  # The test executables that reuse this precompiled header are compiled -fPIE; a static
+  # library would be -fPIC, and GCC would then ignore the header for every test file. This
+  # library is linked into executables only, so it is compiled -fPIE too (the last flag wins).
+  target_compile_options(gw_test_support PRIVATE -fPIE)
+endif()
 
 gw_test_folder(common LIBS gw::common gw::camera)
 gw_test_folder(security LIBS gw::security)

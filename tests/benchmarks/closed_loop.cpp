@@ -6,21 +6,13 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "bench_paths.hpp"
 #include "control/control_law.hpp"
 #include "pipeline/engine.hpp"
 #include "simulation/simulated_world.hpp"
 
 namespace gw {
 namespace {
-
-std::string scenePath() {
-#ifdef GW_SOURCE_DIR_DEFAULT
-  return std::string(GW_SOURCE_DIR_DEFAULT) + "/samples/scenes/default.json";
-#else
-  const char* d = std::getenv("GW_SOURCE_DIR");
-  return std::string(d ? d : ".") + "/samples/scenes/default.json";
-#endif
-}
 
 /// The control step the two benchmarks below time: a stereo head, a law at `dof` d.o.f. with
 /// stall detection off (the same error every iteration: else the law stops as stalled after
@@ -77,7 +69,7 @@ BENCHMARK(BM_ControlLawReturned)->Arg(4)->Arg(6)->Unit(benchmark::kMicrosecond);
 /// Arg 30: a tracked frame; arg 1: the first frame (includes the grasp search).
 void BM_ClosedLoopFrame(benchmark::State& state) {
   Engine e;
-  e.openScene(scenePath());
+  e.openScene(bench::scenePath("default.json"));
   for (int i = 0; i < state.range(0); ++i) e.step();
   StageTimings sum;
   double n = 0;
@@ -106,7 +98,7 @@ BENCHMARK(BM_ClosedLoopFrame)->Arg(30)->Arg(1)->Unit(benchmark::kMillisecond);
 
 /// Baseline: Otsu threshold + findContours on the same two images.
 void BM_OpenCvThresholdContoursStereo(benchmark::State& state) {
-  SimulatedWorld w(loadScene(scenePath()));
+  SimulatedWorld w(loadScene(bench::scenePath("default.json")));
   const auto f = w.next();
   cv::Mat bin;
   std::vector<std::vector<cv::Point>> contours;

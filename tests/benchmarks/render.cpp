@@ -2,35 +2,18 @@
 // well under 2 ms, so the simulation never limits the loop).
 //   ./build/tests/benchmarks/gw_bench_render --benchmark_repetitions=5
 //   --benchmark_report_aggregates_only=true
-// (run from the source root, or set GW_SOURCE_DIR)
+// (the scenes from GW_SOURCE_DIR, else from the source folder it was built from)
 // BM_RenderStereoPair/<scene>: both images of one frame (the default scene
 // settings: gradient, vignetting, blur 0.7 px, noise 2 gray levels).
 #include <benchmark/benchmark.h>
 
-#include <cstdlib>
-#include <filesystem>
 #include <string>
-#include <vector>
 
+#include "bench_paths.hpp"
 #include "simulation/scene.hpp"
 #include "simulation/simulated_world.hpp"
 
 namespace {
-
-std::string scenePath(const char* name) {
-  // GW_SOURCE_DIR, else this file's folder (<root>/tests/benchmarks/render.cpp; __FILE__
-  // may be relative to the build folder), else the current folder.
-  std::vector<std::string> roots;
-  if (const char* src = std::getenv("GW_SOURCE_DIR")) roots.push_back(src);
-  std::string f = __FILE__;
-  f = f.substr(0, f.rfind("/tests/benchmarks/"));
-  roots.push_back(f);
-  if (const char* exe = std::getenv("PWD")) roots.push_back(exe);
-  roots.push_back(".");
-  for (const auto& r : roots)
-    if (std::filesystem::exists(r + "/samples/scenes/" + name)) return r + "/samples/scenes/" + name;
-  return std::string("samples/scenes/") + name;  // loadScene reports the missing file
-}
 
 void renderPair(benchmark::State& state, gw::Scene scene) {
   gw::SimulatedWorld world(std::move(scene));
@@ -49,29 +32,29 @@ void renderPair(benchmark::State& state, gw::Scene scene) {
 }
 
 void BM_RenderStereoPair_Default(benchmark::State& s) {
-  renderPair(s, gw::loadScene(scenePath("default.json")));
+  renderPair(s, gw::loadScene(gw::bench::scenePath("default.json")));
 }
 void BM_RenderStereoPair_Silhouette(benchmark::State& s) {
-  renderPair(s, gw::loadScene(scenePath("silhouette.json")));
+  renderPair(s, gw::loadScene(gw::bench::scenePath("silhouette.json")));
 }
 void BM_RenderStereoPair_NoNoiseNoBlur(benchmark::State& s) {
-  gw::Scene sc = gw::loadScene(scenePath("default.json"));
+  gw::Scene sc = gw::loadScene(gw::bench::scenePath("default.json"));
   sc.render.noise_sigma_gray = 0;
   sc.render.blur_sigma_px = 0;
   renderPair(s, sc);
 }
 void BM_RenderStereoPair_NoiseOnly(benchmark::State& s) {
-  gw::Scene sc = gw::loadScene(scenePath("default.json"));
+  gw::Scene sc = gw::loadScene(gw::bench::scenePath("default.json"));
   sc.render.blur_sigma_px = 0;
   renderPair(s, sc);
 }
 void BM_RenderStereoPair_BlurOnly(benchmark::State& s) {
-  gw::Scene sc = gw::loadScene(scenePath("default.json"));
+  gw::Scene sc = gw::loadScene(gw::bench::scenePath("default.json"));
   sc.render.noise_sigma_gray = 0;
   renderPair(s, sc);
 }
 void BM_WorldNextFrame_Moving(benchmark::State& state) {
-  gw::SimulatedWorld world(gw::loadScene(scenePath("wrench_moving.json")));
+  gw::SimulatedWorld world(gw::loadScene(gw::bench::scenePath("wrench_moving.json")));
   for (auto _ : state) {
     auto f = world.next();
     benchmark::DoNotOptimize(f->left.data);

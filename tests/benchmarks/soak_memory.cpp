@@ -13,29 +13,18 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "bench_paths.hpp"
 #include "pipeline/engine.hpp"
 #include "simulation/scene.hpp"
 #include "simulation/simulated_world.hpp"
 
 namespace {
-
-std::string scenePath(const std::string& name) {
-  std::vector<std::string> roots;
-  if (const char* src = std::getenv("GW_SOURCE_DIR")) roots.push_back(src);
-  std::string f = __FILE__;
-  roots.push_back(f.substr(0, f.rfind("/tests/benchmarks/")));
-  roots.push_back(".");
-  for (const auto& r : roots)
-    if (std::filesystem::exists(r + "/samples/scenes/" + name)) return r + "/samples/scenes/" + name;
-  return "samples/scenes/" + name;  // loadScene reports the missing file
-}
 
 double residentMiB() {
   std::ifstream statm("/proc/self/statm");
@@ -85,7 +74,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   gw::Engine engine;
-  engine.setSource(std::make_unique<MovingObjectWorld>(gw::loadScene(scenePath(name))));
+  engine.setSource(std::make_unique<MovingObjectWorld>(gw::loadScene(gw::bench::scenePath(name))));
   double rss_warm = 0, rss_max_after_warm = 0;
   long restarts = 0, tracked = 0;
   const auto t0 = std::chrono::steady_clock::now();

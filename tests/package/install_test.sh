@@ -55,10 +55,12 @@ fi
 mapfile -t bins < <(find "$p" -type f \( -perm -u+x -o -name '*.so' \) -exec sh -c 'file -b "$1" | grep -q ^ELF' _ {} \; -print)
 [ ${#bins[@]} -ge 3 ] || fail "found only ${#bins[@]} ELF files under $p"
 for f in "${bins[@]}"; do
-  if strings -a "$f" | grep -qF -e "$build" -e "$src"; then
-    fail "$f names the build or source folder: $(strings -a "$f" | grep -F -e "$build" -e "$src" | head -3)"
-  fi
-  if readelf -d "$f" | grep -qE 'RPATH|RUNPATH'; then fail "$f has an RPATH/RUNPATH: $(readelf -d "$f" | grep -E 'R(UN)?PATH')"; fi
+  # grep reads every line (grep -q would stop at the first match, the writer would die of
+  # SIGPIPE and, under pipefail, a match would count as none); grep's 1 is "no line".
+  hits=$(strings -a "$f" | { grep -F -e "$build" -e "$src" || [ $? -eq 1 ]; }) || fail "strings -a $f"
+  [ -z "$hits" ] || fail "$f names the build or source folder:"$'\n'"$(head -5 <<<"$hits")"
+  rpath=$(readelf -d "$f" | { grep -E 'R(UN)?PATH' || [ $? -eq 1 ]; }) || fail "readelf -d $f"
+  [ -z "$rpath" ] || fail "$f has an RPATH/RUNPATH: $rpath"
   deps=$(ldd "$f")
   if grep -q "not found" <<<"$deps"; then fail "$f: $(grep 'not found' <<<"$deps")"; fi
   if grep -qF -e "$build" -e "$src" <<<"$deps"; then fail "$f links from the build tree"; fi
