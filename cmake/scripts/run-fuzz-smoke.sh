@@ -22,7 +22,14 @@ artifacts="$BUILD_DIR/fuzz-artifacts"
 mkdir -p "$artifacts"
 export TMPDIR="$BUILD_DIR/fuzz-tmp"
 mkdir -p "$TMPDIR"
-for t in "${targets[@]}"; do
+# One target per core at a time (GW_FUZZ_JOBS, default nproc): each still fuzzes for
+# SECONDS_EACH on a core of its own, and the smoke run takes ceil(7 / jobs) x SECONDS_EACH.
+jobs="${GW_FUZZ_JOBS:-$(nproc)}"
+logs="$BUILD_DIR/fuzz-logs"
+rm -rf "$logs"
+mkdir -p "$logs"
+fuzz_one() {
+  local t=$1
   # A fresh copy: the fuzzer adds inputs to its corpus folder.
   rm -rf "${work:?}/$t"
   mkdir -p "$work/$t"
@@ -34,7 +41,6 @@ for t in "${targets[@]}"; do
         cp ../shared/data/tehchin_curves/*.dat "$work/$t"/
       fi ;;
   esac
-  echo "== gw_fuzz_$t: ${SECONDS_EACH} s"
   # The progress lines are filtered out; the fuzzer's own exit status decides.
   # -timeout=30: one input may take ~10 s under ASan + coverage (the grasp search on a
   # jagged 218x30 object, every compatible pair refined); 30 s is a hang.
@@ -42,12 +48,27 @@ for t in "${targets[@]}"; do
   set +e
   "$BUILD_DIR/tests/fuzz/gw_fuzz_$t" "$work/$t" -max_total_time="$SECONDS_EACH" -max_len=4096 \
     -timeout=30 -rss_limit_mb=2048 -malloc_limit_mb=256 -print_final_stats=1 -artifact_prefix="$artifacts/$t-" 2>&1 |
-    grep -vE '^#[0-9]+ +(NEW|REDUCE|pulse)'
-  status=${PIPESTATUS[0]}
-  set -e
-  if [ "$status" -ne 0 ]; then
-    echo "run-fuzz-smoke: gw_fuzz_$t failed (exit $status); input in $artifacts/" >&2
-    exit 1
+    grep -vE '^#[0-9]+ +(NEW|REDUCE|pulse)' >"$logs/$t.log"
+  echo "${PIPESTATUS[0]}" >"$logs/$t.status"
+}
+running=0
+for t in "${targets[@]}"; do
+  if [ "$running" -ge "$jobs" ]; then
+    wait -n
+    running=$((running - 1))
   fi
+  fuzz_one "$t" &
+  running=$((running + 1))
 done
+wait
+failed=()
+for t in "${targets[@]}"; do
+  echo "== gw_fuzz_$t: ${SECONDS_EACH} s"
+  cat "$logs/$t.log"
+  [ "$(cat "$logs/$t.status" 2>/dev/null)" = 0 ] || failed+=("gw_fuzz_$t (exit $(cat "$logs/$t.status" 2>/dev/null || echo none))")
+done
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "run-fuzz-smoke: failed: ${failed[*]}; inputs in $artifacts/" >&2
+  exit 1
+fi
 echo "run-fuzz-smoke: ${#targets[@]} targets, ${SECONDS_EACH} s each, no finding"

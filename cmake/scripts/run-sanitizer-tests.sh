@@ -27,5 +27,18 @@ camera_tests='^(OpenSource\.DispatchesOnTheSpec|OpenCvIo\.VideoIoIsMappedOnlyOnc
 # summed over the jobs.)
 export GW_PROPERTY_RUNS="${GW_PROPERTY_RUNS:-20}"
 yaw_subset='YawSymmetry\..*_yaw(15|30|60|75|105|120|150|165)( |$)'
-ctest --output-on-failure -j "$(nproc)" --timeout 1200 -E "^Style\\.|^CompositeSegmentation\\.|^Package\\.|$yaw_subset|$camera_tests"
+# Two tests were 470 s of the 1410 s of test time (on 2 cores ~4 of the suite's ~12 minutes),
+# repeating on more data what smaller tests run under the sanitizers; the main build runs both whole:
+# - ImageSearch.ThousandsOfCompatiblePairsArePrunedByBoundAndSaidSo (357 s) runs its branch and
+#   bound over the 4720 pairs of its jagged JPEG here, not the brute force it is compared with
+#   (GW_SKIP_LARGE_ORACLES): GraspSearch.ExhaustiveRefinementIsAtLeastAsGood and the image-search
+#   tests on small shapes run the brute force under the sanitizers.
+# - LeaveOneObjectOut.DevViewsHeldOutScoresComeFromTheOtherObjectsChoice (115 s) is left out: the
+#   same leave-one-object-out code on the 25 Jacquard views; the synthetic LeaveOneObjectOut tests
+#   run it here, and the OpenCV table race it once caught has its own test
+#   (FloorModel.ThreadsFittingAtOnceGiveTheSameModelAsOne).
+export GW_SKIP_LARGE_ORACLES=1
+bigger_data='^LeaveOneObjectOut\.DevViewsHeldOutScoresComeFromTheOtherObjectsChoice$'
+ctest --output-on-failure -j "$(nproc)" --timeout 1200 \
+  -E "^Style\\.|^CompositeSegmentation\\.|^Package\\.|$yaw_subset|$camera_tests|$bigger_data"
 LSAN_OPTIONS="$LSAN_OPTIONS:fast_unwind_on_malloc=0" ctest --output-on-failure --timeout 1200 -R "$camera_tests"

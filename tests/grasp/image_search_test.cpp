@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <opencv2/imgproc.hpp>
 
 #include "common/image_file.hpp"
@@ -195,6 +196,10 @@ TEST(ImageSearch, ThousandsOfCompatiblePairsArePrunedByBoundAndSaidSo) {
   ASSERT_EQ(r.status, GraspSearchStatus::Ok) << r.message;
   for (const Grasp& g : r.grasps)
     if (g.eval.stable()) EXPECT_GE(g.eval.quality, r.selectedGrasp()->eval.quality);
+  // The brute force over all 4720 pairs is most of this test's time (minutes under ASan): the
+  // sanitizer suite (cmake/scripts/run-sanitizer-tests.sh) sets GW_SKIP_LARGE_ORACLES and checks
+  // the brute force under the sanitizers on the small shapes of the other search tests.
+  if (std::getenv("GW_SKIP_LARGE_ORACLES")) return;
   GraspParams brute;
   brute.exhaustive_refinement = true;
   const auto ex = searchSelected(per, brute);
