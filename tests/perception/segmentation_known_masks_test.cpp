@@ -1,7 +1,8 @@
 // Known masks of segmentImage() (perception/segmentation.hpp) on the sample images of
 // samples/images, for every segmentation method: the object-class pixel count, a checksum of
-// their positions, and the threshold. The figures were recorded with the segmentation before
-// its methods were put behind one interface; the dispatch must give them bit for bit.
+// their positions, and the threshold, with the graph cut at t = 4, gamma = 30. The figures were
+// recorded with the segmentation before its methods were put behind one interface; the dispatch
+// must give them bit for bit.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -46,6 +47,10 @@ TEST_P(SegmentationKnownMask, DispatchGivesTheRecordedMask) {
   ASSERT_FALSE(img.empty()) << k.image;
   SegmentationParams sp;
   sp.method = k.method;
+  // The graph cut's constants the masks were recorded with (not the defaults, which the dev
+  // views' sweeps move): this test checks the dispatch, docs/segmentation.md the defaults.
+  sp.floor.cut.object_threshold_sigma = 4.0;
+  sp.floor.cut.smoothness = 30.0;
   BinarizationResult bin;
   const SegmentationOutcome out = segmentImage(img, sp, BinarizationParams{}, bin);
   EXPECT_EQ(out.used, k.used) << out.reason;
