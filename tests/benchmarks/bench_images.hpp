@@ -8,20 +8,13 @@
 #include <string>
 
 #include "../support/phone_photo.hpp"
+#include "../support/seeded_noise.hpp"
 #include "common/image_file.hpp"
 
 namespace gw::bench {
 
 /// Adds the benchmarks' seeded noise (normal, sigma 6 grey levels) to `m`.
-inline void addBenchNoise(cv::Mat1b& m) {
-  cv::Mat1s noise(m.size());
-  cv::RNG rng(12345);
-  rng.fill(noise, cv::RNG::NORMAL, 0, 6);
-  cv::Mat1s s;
-  m.convertTo(s, CV_16S);
-  s += noise;
-  s.convertTo(m, CV_8U);
-}
+inline void addBenchNoise(cv::Mat1b& m) { test::addSeededNoise(m, 6, 12345); }
 
 /// 640x480 gray image: a dark tilted ellipse-like blob (perimeter ~1000 px)
 /// with a notch, on a bright background with mild noise (seeded).

@@ -10,6 +10,7 @@
 #include "perception/perception.hpp"
 #include "perception/segmenter_registry.hpp"
 #include "support/floor_scene.hpp"
+#include "support/seeded_noise.hpp"
 
 namespace gw {
 namespace {
@@ -62,13 +63,7 @@ cv::Mat1b labScene() {
   cv::Mat1b img(240, 320, uchar(200));
   cv::circle(img, cv::Point(110, 120), 50, cv::Scalar(40), cv::FILLED);
   cv::rectangle(img, cv::Rect(200, 60, 60, 120), cv::Scalar(60), cv::FILLED);
-  cv::Mat1s noise(img.size());
-  cv::RNG rng(11);
-  rng.fill(noise, cv::RNG::NORMAL, 0, 6);
-  cv::Mat1s sum;
-  img.convertTo(sum, CV_16S);
-  sum += noise;
-  sum.convertTo(img, CV_8U);
+  test::addSeededNoise(img, 6, 11);
   return img;
 }
 

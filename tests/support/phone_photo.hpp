@@ -5,6 +5,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "seeded_noise.hpp"
+
 namespace gw::test {
 
 /// Floor BGR (150, 165, 180) with a lighting gradient of +-8 from top to bottom and noise
@@ -21,13 +23,7 @@ inline cv::Mat3b phonePhoto() {
               cv::LINE_AA);
   cv::ellipse(m, cv::Point(3800, 1500), cv::Size(520, 430), 0, 0, 360, cv::Scalar(70, 55, 45), cv::FILLED,
               cv::LINE_AA);
-  cv::Mat noise(m.size(), CV_16SC3);
-  cv::RNG rng(2026);
-  rng.fill(noise, cv::RNG::NORMAL, 0, 3);
-  cv::Mat s;
-  m.convertTo(s, CV_16SC3);
-  s += noise;
-  s.convertTo(m, CV_8UC3);
+  addSeededNoise(m, 3, 2026);
   return m;
 }
 
