@@ -40,8 +40,34 @@ function(gw_test_folder NAME)
   target_link_libraries(gw_test_${NAME} PRIVATE ${ARG_LIBS} gw_test_support GTest::gtest GTest::gtest_main)
   target_precompile_headers(gw_test_${NAME} REUSE_FROM gw_test_support)
   gw_unity_sources(gw_test_${NAME})
-  gtest_discover_tests(gw_test_${NAME} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;GW_SHARED_DATA=${GW_SHARED_DATA};GW_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  gw_register_gtests(gw_test_${NAME}
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;GW_SHARED_DATA=${GW_SHARED_DATA};GW_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+# gw_register_gtests(TARGET [ENVIRONMENT v1 ...]): the GoogleTest executable TARGET in CTest.
+# GW_TEST_SHARDS = 0: every test of it is a CTest test of its own, in a process of its own
+# (gtest_discover_tests; the README's test command). GW_TEST_SHARDS = N > 0: the executable is
+# N CTest tests TARGET/shard_I, each running every N-th of its tests in one process
+# (GoogleTest's GTEST_TOTAL_SHARDS / GTEST_SHARD_INDEX; which tests: GTEST_FILTER from the
+# caller's environment). The sanitizer suite runs so (cmake/scripts/run-sanitizer-tests.sh): an
+# instrumented process takes ~0.3 s CPU to start, ~1300 starts were a third of its test time.
+set(GW_TEST_SHARDS 0 CACHE STRING "CTest tests per GoogleTest executable (0 = one per test)")
+function(gw_register_gtests TARGET)
+  cmake_parse_arguments(ARG "" "" "ENVIRONMENT" ${ARGN})
+  if(GW_TEST_SHARDS GREATER 0)
+    math(EXPR _last "${GW_TEST_SHARDS} - 1")
+    foreach(_i RANGE ${_last})
+      add_test(NAME ${TARGET}/shard_${_i} COMMAND ${TARGET})
+      set_tests_properties(${TARGET}/shard_${_i} PROPERTIES ENVIRONMENT
+        "${ARG_ENVIRONMENT};GTEST_TOTAL_SHARDS=${GW_TEST_SHARDS};GTEST_SHARD_INDEX=${_i}")
+    endforeach()
+  else()
+    if(ARG_ENVIRONMENT)
+      gtest_discover_tests(${TARGET} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${ARG_ENVIRONMENT}")
+    else()
+      gtest_discover_tests(${TARGET} DISCOVERY_TIMEOUT 60)
+    endif()
+  endif()
 endfunction()
 
 # gw_unity_sources(TARGET): compile TARGET's sources in batches of GW_UNITY_BATCH files

@@ -65,12 +65,12 @@ if(GW_VISP_FOUND)
 else()
   message(STATUS "ViSP not found: ViSP.* differential tests will report skipped")
 endif()
-gtest_discover_tests(gw_test_control_visp DISCOVERY_TIMEOUT 60)
+gw_register_gtests(gw_test_control_visp)
 # A control step allocates nothing: this executable replaces the global operator new with a
 # counting one, so it is kept apart from gw_test_control.
 add_executable(gw_test_control_alloc control/alloc/control_step_allocation_test.cpp)
 target_link_libraries(gw_test_control_alloc PRIVATE gw::control GTest::gtest GTest::gtest_main)
-gtest_discover_tests(gw_test_control_alloc DISCOVERY_TIMEOUT 60)
+gw_register_gtests(gw_test_control_alloc)
 gw_test_folder(evaluation LIBS gw::evaluation gw::execution)
 gw_test_folder(cli LIBS gw::core)
 if(GW_HAVE_DDS)  # remote transmission (core/middleware): loopback only, one DDS domain per test
@@ -99,8 +99,8 @@ if(GW_BUILD_GUI)
     target_precompile_headers(gw_test_${NAME} PRIVATE <QtWidgets> <QtTest> <qcustomplot.h> <gtest/gtest.h>
       <opencv2/core.hpp> <opencv2/imgproc.hpp> <nlohmann/json.hpp>)
     gw_unity_sources(gw_test_${NAME})
-    gtest_discover_tests(gw_test_${NAME} DISCOVERY_TIMEOUT 60
-      PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;GW_SHARED_DATA=${GW_SHARED_DATA};GW_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    gw_register_gtests(gw_test_${NAME}
+      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;GW_SHARED_DATA=${GW_SHARED_DATA};GW_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endfunction()
   gw_gui_test_folder(widgets LIBS gw_widgets)
   gw_gui_test_folder(app LIBS gw_workbench_lib opencv_videoio)  # writes a test video

@@ -21,8 +21,12 @@ if [ ! -f "$BUILD_DIR/build.ninja" ]; then
     echo "build-sanitized: clang++ not found: sanitizer build with g++, no fuzzers" >&2
   fi
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
-    -DGW_SANITIZE=address,undefined -DGW_BUILD_GUI=OFF -DGW_BUILD_BENCHMARKS=OFF -DGW_BUILD_PYTHON=OFF "${extra[@]}"
+    -DGW_SANITIZE=address,undefined -DGW_BUILD_GUI=OFF -DGW_BUILD_BENCHMARKS=OFF -DGW_BUILD_PYTHON=OFF \
+    -DGW_TEST_SHARDS=4 "${extra[@]}"
 fi
+# The sanitizer suite runs each test executable in shards (run-sanitizer-tests.sh): a build
+# folder configured before that is switched over.
+grep -q '^GW_TEST_SHARDS:STRING=4$' "$BUILD_DIR/CMakeCache.txt" || cmake -B "$BUILD_DIR" -DGW_TEST_SHARDS=4 >/dev/null
 if [ $# -gt 0 ]; then
   cmake --build "$BUILD_DIR" -j "$(nproc)" --target "$@"
 else

@@ -15,7 +15,7 @@ export LSAN_OPTIONS="suppressions=$(cd .. && pwd)/tests/sanitizers/lsan.supp${LS
 # Tests that open a camera or a video (the videoio plugin) probe OpenCV's videoio back-ends (libusb, libgphoto2), whose
 # process-lifetime allocations LeakSanitizer only attributes with full unwinding: they run
 # apart with fast_unwind_on_malloc=0 (slow, so not for the whole suite).
-camera_tests='^(OpenSource\.DispatchesOnTheSpec|OpenCvIo\.VideoIoIsMappedOnlyOnceAVideoCaptureIsAskedFor)$'
+camera_tests='OpenSource.DispatchesOnTheSpec:OpenCvIo.VideoIoIsMappedOnlyOnceAVideoCaptureIsAskedFor'
 # The format check is the same in every build: run once, by run-tests.sh. So are the
 # install and package tests (they install and package the main build, whose GUI this one
 # lacks). So is the composite segmentation measure (64 views of 1024 x 1024 px through the whole perception: minutes under
@@ -26,7 +26,7 @@ camera_tests='^(OpenSource\.DispatchesOnTheSpec|OpenCvIo\.VideoIoIsMappedOnlyOnc
 # build runs all of both. (Measured: 171 s and 448 s of the 1200 s of test time
 # summed over the jobs.)
 export GW_PROPERTY_RUNS="${GW_PROPERTY_RUNS:-20}"
-yaw_subset='YawSymmetry\..*_yaw(15|30|60|75|105|120|150|165)( |$)'
+yaw_subset=$(printf '*YawSymmetry.*_yaw%s:' 15 30 60 75 105 120 150 165)
 # Two tests were 470 s of the 1410 s of test time (on 2 cores ~4 of the suite's ~12 minutes),
 # repeating on more data what smaller tests run under the sanitizers; the main build runs both whole:
 # - ImageSearch.ThousandsOfCompatiblePairsArePrunedByBoundAndSaidSo (357 s) runs its branch and
@@ -38,7 +38,11 @@ yaw_subset='YawSymmetry\..*_yaw(15|30|60|75|105|120|150|165)( |$)'
 #   run it here, and the OpenCV table race it once caught has its own test
 #   (FloorModel.ThreadsFittingAtOnceGiveTheSameModelAsOne).
 export GW_SKIP_LARGE_ORACLES=1
-bigger_data='^LeaveOneObjectOut\.DevViewsHeldOutScoresComeFromTheOtherObjectsChoice$'
-ctest --output-on-failure -j "$(nproc)" --timeout 1200 \
-  -E "^Style\\.|^CompositeSegmentation\\.|^Package\\.|$yaw_subset|$camera_tests|$bigger_data"
-LSAN_OPTIONS="$LSAN_OPTIONS:fast_unwind_on_malloc=0" ctest --output-on-failure --timeout 1200 -R "$camera_tests"
+bigger_data='LeaveOneObjectOut.DevViewsHeldOutScoresComeFromTheOtherObjectsChoice'
+# This build registers each GoogleTest executable as GW_TEST_SHARDS CTest tests (one process
+# per shard, not per test: cmake/GwHelpers.cmake), so the tests left out are named in
+# GoogleTest's filter; the format, size, install and package checks are CTest tests of their own.
+export GTEST_FILTER="-CompositeSegmentation.*:${yaw_subset}${camera_tests}:${bigger_data}"
+ctest --output-on-failure -j "$(nproc)" --timeout 1200 -E "^Style\\.|^Package\\."
+LSAN_OPTIONS="$LSAN_OPTIONS:fast_unwind_on_malloc=0" tests/gw_test_sources --gtest_filter="$camera_tests"
+LSAN_OPTIONS="$LSAN_OPTIONS:fast_unwind_on_malloc=0" tests/gw_test_common --gtest_filter="$camera_tests"
