@@ -67,8 +67,9 @@ BENCHMARK(BM_ControlLawReturned)->Arg(4)->Arg(6)->Unit(benchmark::kMicrosecond);
 /// The behavior on a tracked frame: step 30 frames into the loop, then re-run the
 /// current frame (reprocess restores the state, so every iteration is the same frame).
 /// Arg 30: a tracked frame; arg 1: the first frame (includes the grasp search).
-void BM_ClosedLoopFrame(benchmark::State& state) {
+void closedLoopFrame(benchmark::State& state, const char* window_threshold) {
   Engine e;
+  e.parameters().setFromText("window_threshold", window_threshold);
   e.openScene(bench::scenePath("default.json"));
   for (int i = 0; i < state.range(0); ++i) e.step();
   StageTimings sum;
@@ -94,7 +95,13 @@ void BM_ClosedLoopFrame(benchmark::State& state) {
   state.counters["control_%"] = pct(sum.control_ms);
   state.counters["total_ms"] = sum.total_ms / n;
 }
+void BM_ClosedLoopFrame(benchmark::State& state) { closedLoopFrame(state, "image"); }
 BENCHMARK(BM_ClosedLoopFrame)->Arg(30)->Arg(1)->Unit(benchmark::kMillisecond);
+
+/// The same tracked frame with window_threshold = carried (the last full frame's threshold,
+/// histogram of the window only).
+void BM_ClosedLoopFrameCarried(benchmark::State& state) { closedLoopFrame(state, "carried"); }
+BENCHMARK(BM_ClosedLoopFrameCarried)->Arg(30)->Unit(benchmark::kMillisecond);
 
 /// Baseline: Otsu threshold + findContours on the same two images.
 void BM_OpenCvThresholdContoursStereo(benchmark::State& state) {

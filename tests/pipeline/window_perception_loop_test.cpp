@@ -7,6 +7,7 @@
 
 #include <filesystem>
 
+#include "perception/perception.hpp"
 #include "pipeline/engine.hpp"
 #include "simulation/simulated_world.hpp"
 #include "support/test_support.hpp"
@@ -17,9 +18,11 @@ namespace {
 constexpr double kTolPx = 0.1;
 constexpr int kMaxFrames = 400;
 
-std::vector<std::shared_ptr<const FrameResult>> runScene(const std::string& path, bool window) {
+std::vector<std::shared_ptr<const FrameResult>> runScene(const std::string& path, bool window,
+                                                         const char* window_threshold = "image") {
   Engine e;
   e.parameters().set("window_perception", window);
+  e.parameters().setFromText("window_threshold", window_threshold);
   e.setSource(std::make_unique<SimulatedWorld>(loadScene(path)));
   std::vector<std::shared_ptr<const FrameResult>> frames;
   while (static_cast<int>(frames.size()) < kMaxFrames && !e.finished()) {
@@ -73,6 +76,45 @@ TEST(WindowPerceptionLoop, EqualsWholeImagePerceptionOnEveryShippedScene) {
     EXPECT_GT(window_frames, tracked_frames * 8 / 10) << window_frames << " of " << tracked_frames;
     std::cout << path << ": " << with.size() << " frames, " << window_frames << " window images of "
               << tracked_frames << " tracked, worst " << worst_px << " px\n";
+  }
+}
+
+// window_threshold = carried: a window frame is the whole image's perception at the carried
+// threshold and polarity (the same selected object, centroid within 1e-9 px), and the carried
+// threshold is re-estimated only on a whole frame. It is not the per-frame estimate: the valley
+// of the smoothed whole-image histogram is flat, so its minimum moves by tens of gray levels
+// between frames of one scene (printed below), which the loop test above does not allow.
+TEST(WindowPerceptionLoop, CarriedWindowFramesEqualTheWholeImageAtTheCarriedThreshold) {
+  constexpr int kFrames = 120;
+  for (const std::string& path : shippedScenes()) {
+    SCOPED_TRACE(path);
+    const auto frames = runScene(path, true, "carried");
+    int window_images = 0, lo = 255, hi = 0;
+    for (std::size_t k = 0; k < frames.size() && k < kFrames; ++k) {
+      for (int c = 0; c < 2; ++c) {
+        const FrameResult& f = *frames[k];
+        const PerceptionResult& w = c == 0 ? f.left_perception : f.right_perception;
+        if (w.region.region != PerceptionRegion::Window) continue;
+        ++window_images;
+        ASSERT_EQ(w.binarization.method, "carried");
+        PerceptionParams pp = f.paramsOf<PerceptionParams>();
+        const PerceptionResult whole = perceive(c == 0 ? f.left_gray : f.right_gray, pp);
+        lo = std::min(lo, whole.binarization.threshold);
+        hi = std::max(hi, whole.binarization.threshold);
+        pp.binarization.threshold_method = ThresholdMethod::Manual;
+        pp.binarization.manual_threshold = w.binarization.threshold;
+        pp.binarization.polarity = w.binarization.polarity;
+        const PerceptionResult at = perceive(c == 0 ? f.left_gray : f.right_gray, pp);
+        ASSERT_TRUE(w.selectedObject() && at.selectedObject()) << "frame " << k << " camera " << c;
+        EXPECT_LE(distance(w.selectedObject()->moments.centroid_px, at.selectedObject()->moments.centroid_px),
+                  1e-9)
+            << "frame " << k << " camera " << c;
+        EXPECT_EQ(w.selectedObject()->bounding_box, at.selectedObject()->bounding_box) << "frame " << k;
+      }
+    }
+    EXPECT_GT(window_images, 0);
+    std::cout << path << ": " << window_images << " carried window images; the whole image's own threshold "
+              << lo << ".." << hi << "\n";
   }
 }
 
