@@ -90,6 +90,7 @@ TEST(WindowPerceptionLoop, CarriedWindowFramesEqualTheWholeImageAtTheCarriedThre
     SCOPED_TRACE(path);
     const auto frames = runScene(path, true, "carried");
     int window_images = 0, lo = 255, hi = 0;
+    double apart_px = 0;  // centroid at the carried threshold vs at the image's own, same image
     for (std::size_t k = 0; k < frames.size() && k < kFrames; ++k) {
       for (int c = 0; c < 2; ++c) {
         const FrameResult& f = *frames[k];
@@ -110,11 +111,14 @@ TEST(WindowPerceptionLoop, CarriedWindowFramesEqualTheWholeImageAtTheCarriedThre
                   1e-9)
             << "frame " << k << " camera " << c;
         EXPECT_EQ(w.selectedObject()->bounding_box, at.selectedObject()->bounding_box) << "frame " << k;
+        if (whole.selectedObject())
+          apart_px = std::max(apart_px, distance(whole.selectedObject()->moments.centroid_px,
+                                                 at.selectedObject()->moments.centroid_px));
       }
     }
     EXPECT_GT(window_images, 0);
     std::cout << path << ": " << window_images << " carried window images; the whole image's own threshold "
-              << lo << ".." << hi << "\n";
+              << lo << ".." << hi << ", centroid up to " << apart_px << " px from the carried one's\n";
   }
 }
 
