@@ -80,10 +80,10 @@ TEST(WindowPerceptionLoop, EqualsWholeImagePerceptionOnEveryShippedScene) {
 }
 
 // window_threshold = carried: a window frame is the whole image's perception at the carried
-// threshold and polarity (the same selected object, centroid within 1e-9 px), and the carried
-// threshold is re-estimated only on a whole frame. It is not the per-frame estimate: the valley
-// of the smoothed whole-image histogram is flat, so its minimum moves by tens of gray levels
-// between frames of one scene (printed below), which the loop test above does not allow.
+// threshold and polarity (the same selected object: centroid within 1e-9 px, same box). The
+// carried threshold is not the image's own valley threshold, which moves by tens of gray levels
+// between frames of one scene; the spread and how far it moves the centroid are printed, not
+// checked (docs/performance-loop.md, section 3).
 TEST(WindowPerceptionLoop, CarriedWindowFramesEqualTheWholeImageAtTheCarriedThreshold) {
   constexpr int kFrames = 120;
   for (const std::string& path : shippedScenes()) {
