@@ -229,7 +229,7 @@ Runner defineEval(CLI::App& app) {
       "choose the grid's constants on all objects but one by mean segmentation IoU, score the one left "
       "out; one row per object, held out beside all in");
   app.add_option("--grid", o->grid,
-                 "the constants tried: \"name=v1,v2;name2=w1,w2\" (default: shadow_min_ratio x "
+                 "the constants tried: \"name=v1,v2;name2=w1,w2\" (default: object_threshold_sigma x "
                  "cut_smoothness)")
       ->type_name("SPEC");
   app.add_option("--choose-by", o->choose_by,

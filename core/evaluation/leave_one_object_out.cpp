@@ -75,7 +75,7 @@ std::vector<GridAxis> parseGrid(const std::string& text) {
 }
 
 std::vector<GridAxis> defaultGrid() {
-  return {{"shadow_min_ratio", {"0.6", "0.75", "0.85"}}, {"cut_smoothness", {"10", "30", "90"}}};
+  return {{"object_threshold_sigma", {"1.75", "2", "2.5"}}, {"cut_smoothness", {"250", "400", "800"}}};
 }
 
 std::vector<std::vector<std::pair<std::string, std::string>>> gridPoints(const std::vector<GridAxis>& axes) {

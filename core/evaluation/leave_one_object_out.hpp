@@ -32,7 +32,8 @@ struct GridAxis {
 /// Parses "name=v1,v2;name2=w1,w2" (ParameterError naming the bad part; an empty text or an axis
 /// without values is an error).
 std::vector<GridAxis> parseGrid(const std::string& text);
-/// The grid used when none is given: shadow_min_ratio {0.6, 0.75, 0.85} x cut_smoothness {10, 30, 90}.
+/// The grid used when none is given: object_threshold_sigma {1.75, 2, 2.5} x cut_smoothness
+/// {250, 400, 800} (the graph cut's plateau and its edges, docs/segmentation.md).
 std::vector<GridAxis> defaultGrid();
 /// Every combination of the axes, as "name=value" assignments (first axis slowest).
 std::vector<std::vector<std::pair<std::string, std::string>>> gridPoints(const std::vector<GridAxis>& axes);

@@ -19,8 +19,10 @@
 namespace gw {
 
 struct FloorCutParams {
-  double object_threshold_sigma = 4.0;  ///< t: D where object and floor are equally likely, sigmas
-  double smoothness = 30.0;             ///< gamma: cost of a label change along a flat edge (D^2 units)
+  // t and gamma: the centre of the plateau of mean segmentation IoU over the Jacquard dev views
+  // (t 1.5-2, gamma 250-800: 0.89-0.905; docs/segmentation.md, "The graph cut's constants").
+  double object_threshold_sigma = 2.0;  ///< t: D where object and floor are equally likely, sigmas
+  double smoothness = 400.0;            ///< gamma: cost of a label change along a flat edge (D^2 units)
   int margin_px = 12;                   ///< graph region around the candidate pixels, px
 };
 
