@@ -78,6 +78,13 @@ if(GW_HAVE_DDS)  # remote transmission (core/middleware): loopback only, one DDS
   add_dependencies(gw_test_middleware grasp-cli grasp-robot)
   target_compile_definitions(gw_test_middleware PRIVATE GW_CLI_PATH="$<TARGET_FILE:grasp-cli>"
     GW_ROBOT_PATH="$<TARGET_FILE:grasp-robot>")
+  # The openssl tool makes a keystore as SROS2 does, independently of core/security
+  # (sros2_keystore_test.cpp); without it that test fails saying so.
+  find_program(GW_OPENSSL_TOOL openssl)
+  if(NOT GW_OPENSSL_TOOL)
+    set(GW_OPENSSL_TOOL "")
+  endif()
+  target_compile_definitions(gw_test_middleware PRIVATE GW_OPENSSL_TOOL="${GW_OPENSSL_TOOL}")
   find_package(fastcdr QUIET)  # independent CDR encoder for the golden-bytes test
   if(fastcdr_FOUND)
     target_link_libraries(gw_test_middleware PRIVATE fastcdr)

@@ -1,5 +1,7 @@
 #include "track_run.hpp"
 
+#include <iostream>
+
 #include "command.hpp"
 #include "common/error.hpp"
 #include "grasp_json.hpp"
@@ -61,6 +63,8 @@ void applyTrackMethod(ParameterSet& set, const std::string& method) {
 nlohmann::json trackSequence(const std::string& spec, const ParameterSet& set, long max_frames, bool stereo,
                              const std::function<bool(const TrackedFrame&)>& on_frame) {
   auto source = openSource(spec);
+  if (classifySource(spec) == SourceKind::Remote)  // the link and its security, on stderr (--json -)
+    std::cerr << "track: " << source->description() << std::endl;
   if (stereo && !source->isStereo())
     throw InputError(spec, "--stereo needs a stereo source (no right images)");
   const long limit = max_frames > 0 ? max_frames : (source->frameCount() >= 0 ? source->frameCount() : 20);

@@ -9,6 +9,7 @@ PKGS=(cmake ninja-build g++ ccache pkg-config
       libgif-dev xvfb xauth clang-format
       cyclonedds-dev cyclonedds-tools libfastcdr-dev  # core/middleware (DDS), its golden-bytes test
       libssl-dev  # core/security: keys, certificates, S/MIME (DDS Security, libddsc0debian's plugins)
+      libddsc0debian openssl  # the DDS Security plugins; the openssl tool of the SROS2 keystore test
       clang libclang-rt-14-dev  # sanitizer build and libFuzzer targets
       dpkg-dev fakeroot file binutils help2man desktop-file-utils  # cpack -G DEB (dpkg-shlibdeps), man pages
       python3-dev pybind11-dev python3-pybind11 python3-numpy  # the Python module (app/python)

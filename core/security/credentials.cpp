@@ -2,7 +2,9 @@
 
 #include <openssl/pem.h>
 
+#include <ctime>
 #include <filesystem>
+#include <regex>
 
 #include "common/error.hpp"
 #include "common/file_io.hpp"
@@ -39,6 +41,44 @@ void verifyIdentity(X509* cert, const std::string& cert_path, X509* ca, const st
   else if (err == X509_V_ERR_UNABLE_TO_GET_ISSUER_CERT_LOCALLY || err == X509_V_ERR_CERT_SIGNATURE_FAILURE)
     why = "not signed by the identity CA " + ca_path + " (" + why + ")";
   throw InputError(cert_path, "certificate refused: " + why);
+}
+
+/// Seconds since the epoch of an XML Schema dateTime ("2027-12-24T20:40:00", with optional
+/// fraction and "Z" / "+hh:mm" / "-hh:mm"; none means UTC, as Cyclone DDS reads it); -1 if
+/// it is not one.
+long long epochOf(const std::string& t) {
+  static const std::regex re(R"((\d{4})-(\d\d)-(\d\d)T(\d\d):(\d\d):(\d\d)(\.\d+)?(Z|([+-])(\d\d):(\d\d))?)");
+  std::smatch m;
+  if (!std::regex_match(t, m, re)) return -1;
+  std::tm tm{};
+  tm.tm_year = std::stoi(m[1]) - 1900;
+  tm.tm_mon = std::stoi(m[2]) - 1;
+  tm.tm_mday = std::stoi(m[3]);
+  tm.tm_hour = std::stoi(m[4]);
+  tm.tm_min = std::stoi(m[5]);
+  tm.tm_sec = std::stoi(m[6]);
+  long long s = timegm(&tm);
+  if (m[9].matched) s -= (m[9] == "-" ? -1 : 1) * (std::stoll(m[10]) * 3600 + std::stoll(m[11]) * 60);
+  return s;
+}
+
+/// The validity of the grant of `subject` in the permissions text (DDS Security 1.1,
+/// 9.4.1.3.2.2): InputError naming `path` when it ended or has not begun.
+void checkGrantValidity(const std::string& perm, const std::string& subject, const std::string& path) {
+  const std::size_t at = perm.find("<subject_name>" + subject + "</subject_name>");
+  const auto field = [&](const std::string& name) {
+    const std::size_t b = perm.find("<" + name + ">", at), e = perm.find("</" + name + ">", at);
+    if (b == std::string::npos || e == std::string::npos || e < b)
+      throw InputError(path, "the grant of " + subject + " has no <" + name + ">");
+    const std::size_t from = b + name.size() + 2;
+    return perm.substr(from, e - from);
+  };
+  const std::string not_before = field("not_before"), not_after = field("not_after");
+  const long long b = epochOf(not_before), e = epochOf(not_after), now = std::time(nullptr);
+  if (b < 0 || e < 0)
+    throw InputError(path, "validity '" + not_before + "'..'" + not_after + "' is not a date and time");
+  if (now > e) throw InputError(path, "permissions refused: expired on " + not_after);
+  if (now < b) throw InputError(path, "permissions refused: not valid before " + not_before);
 }
 
 }  // namespace
@@ -93,6 +133,7 @@ CheckedEnclave checkEnclave(const std::string& keystore, const std::string& encl
   c.not_after = isoTime(X509_get0_notAfter(cert.get()));
   if (perm.find("<subject_name>" + c.subject + "</subject_name>") == std::string::npos)
     throw InputError(f.permissions, "grants nothing to " + c.subject + " (the subject of " + f.cert + ")");
+  checkGrantValidity(perm, c.subject, f.permissions);
   return c;
 }
 

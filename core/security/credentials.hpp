@@ -7,7 +7,9 @@
 //    validation, RFC 5280 6.1: signature, validity period);
 //  - key.pem is cert.pem's private key;
 //  - governance.p7s and permissions.p7s are signed by permissions_ca.cert.pem;
-//  - permissions.p7s grants something to cert.pem's subject.
+//  - permissions.p7s grants something to cert.pem's subject, and that grant's validity
+//    (DDS Security 1.1, 9.4.1.3: not_before .. not_after, UTC unless an offset is given)
+//    holds now.
 #include <string>
 
 namespace gw::sec {
@@ -26,7 +28,8 @@ struct CheckedEnclave {
 };
 
 /// Throws InputError naming the first file that is missing, unreadable, expired (or not
-/// yet valid), not signed by its CA, or not matching; ParameterError for a bad path.
+/// yet valid: certificate or permissions), not signed by its CA, or not matching;
+/// ParameterError for a bad path.
 CheckedEnclave checkEnclave(const std::string& keystore, const std::string& enclave_path);
 
 /// The content of an S/MIME document signed by `ca_pem_path`'s certificate, its

@@ -9,6 +9,7 @@
 #include <QSpinBox>
 #include <fstream>
 
+#include "middleware/dds_domains.hpp"
 #include "robot_menu.hpp"
 #include "session_file.hpp"
 #include "workbench_fixture.hpp"
@@ -100,14 +101,15 @@ TEST(RobotChoice, StatusTextSaysConnectedWaitingOrStale) {
 TEST(RobotChoice, SessionFileRoundTrip) {
   const std::string dir = gw::test::tempDir();
   const QString path = QString::fromStdString(dir + "/robot.gwsession");
-  const RobotChoice want = ddsAvailable() ? ddsChoice("/cell_3/arm", 0.8, 212) : RobotChoice{};
+  const RobotChoice want =
+      ddsAvailable() ? ddsChoice("/cell_3/arm", 0.8, gw::test::domain::kWorkbenchSessionFile) : RobotChoice{};
   {
     Workbench b;
     b.open(gw::test::sceneDefault());
     RobotChoice in_process;
     in_process.ns = "/cell_3/arm";  // the settings are kept while in-process
     in_process.stale_s = 0.8;
-    in_process.domain = 212;
+    in_process.domain = gw::test::domain::kWorkbenchSessionFile;
     ASSERT_TRUE(b.session.setRobotChoice(ddsAvailable() ? want : in_process));
     ASSERT_TRUE(b.session.engine()->waitIdle(30000));
     ASSERT_TRUE(b.window.actions()->saveSession(path));
@@ -118,9 +120,9 @@ TEST(RobotChoice, SessionFileRoundTrip) {
   EXPECT_EQ(b2.session.robotChoice().dds, want.dds);
   EXPECT_EQ(b2.session.robotChoice().ns, "/cell_3/arm");
   EXPECT_DOUBLE_EQ(b2.session.robotChoice().stale_s, 0.8);
-  EXPECT_EQ(b2.session.robotChoice().domain, 212);
+  EXPECT_EQ(b2.session.robotChoice().domain, gw::test::domain::kWorkbenchSessionFile);
   EXPECT_EQ(b2.window.actions()->robotMenu()->ddsAction()->isChecked(), want.dds);
-  if (want.dds)  // nothing runs on domain 212: the scene waits for its robot
+  if (want.dds)  // nothing runs on its domain: the scene waits for its robot
     EXPECT_EQ(b2.session.robotStatus().state, RobotLinkInfo::State::Waiting)
         << b2.window.workbenchStatusBar()->robotText().toStdString();
 }

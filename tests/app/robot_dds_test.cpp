@@ -1,5 +1,5 @@
 // Robot > DDS in the workbench, offscreen, with the robot in grasp-robot (another
-// process, loopback only, DDS domain 211 of its own): the status bar says connected,
+// process, loopback only, a DDS domain of its own, dds_domains.hpp): the status bar says connected,
 // the loop moves the robot; killing grasp-robot makes the state stale, the controller
 // stops with the reason in the status bar and the log, and the last command on the
 // wire is the zero velocity. Secured (DDS Security, an enclave of a keystore made by
@@ -46,12 +46,12 @@ TEST(RobotDds, WorkbenchDrivesGraspRobotAndStopsWhenItDies) {
 #ifndef GW_HAVE_DDS
   GTEST_SKIP() << "built without Cyclone DDS: Robot > DDS is disabled (RobotChoice.MenuOffersDdsOnly...)";
 #else
-  gw::test::useLoopbackDomain(211);
+  gw::test::useLoopbackDomain(gw::test::domain::kWorkbenchRobot);
   const std::string dir = gw::test::tempDir();
   gw::test::ChildProcess robot({GW_ROBOT_PATH, gw::test::sourceDir() + "/samples/scenes/default.json"},
                                dir + "/robot.txt");
   ASSERT_TRUE(robot.started());
-  auto spy_participant = std::make_shared<dds::Participant>(211);
+  auto spy_participant = std::make_shared<dds::Participant>(gw::test::domain::kWorkbenchRobot);
   dds::Reader commands(*spy_participant, &geometry_msgs_msg_dds__TwistStamped__desc, "rt/robot1/cmd_vel",
                        dds::QosProfile::Commands);
 
@@ -61,7 +61,8 @@ TEST(RobotDds, WorkbenchDrivesGraspRobotAndStopsWhenItDies) {
   c.stale_s = 1.5;  // generous: a loaded test machine must not starve grasp-robot into "stale"
   ASSERT_TRUE(b.session.setRobotChoice(c));
   b.open(gw::test::sceneDefault());
-  EXPECT_TRUE(b.session.sourceDescription().contains("robot /robot1 over DDS (domain 211"))
+  EXPECT_TRUE(b.session.sourceDescription().contains(QString::fromStdString(
+      "robot /robot1 over DDS (domain " + std::to_string(gw::test::domain::kWorkbenchRobot))))
       << b.session.sourceDescription().toStdString();
   auto state = [&] { return b.session.robotStatus().state; };
   for (int i = 0;
@@ -121,7 +122,7 @@ TEST(RobotDds, WorkbenchDrivesASecuredGraspRobotWithItsEnclave) {
 #ifndef GW_HAVE_DDS
   GTEST_SKIP() << "built without Cyclone DDS";
 #else
-  gw::test::useLoopbackDomain(218);
+  gw::test::useLoopbackDomain(gw::test::domain::kWorkbenchSecured);
   const std::string dir = gw::test::tempDir();
   gw::test::ChildProcess robot(
       gw::test::concat({GW_ROBOT_PATH, gw::test::sourceDir() + "/samples/scenes/default.json"},

@@ -119,8 +119,8 @@ TEST(CommandGuard, RefusesNanAndOverLimitAndStopsOnTheWatchdog) {
 
 /// Two tasks in one process, joined by an OutputProxy and an InputProxy.
 TEST(PortProxies, CarryEveryPortTypeFromOneStoreToAnother) {
-  gw::test::useLoopbackDomain(202);
-  Participant pa(202), pb(202);
+  gw::test::useLoopbackDomain(gw::test::domain::kCodecsRoundTrip);
+  Participant pa(gw::test::domain::kCodecsRoundTrip), pb(gw::test::domain::kCodecsRoundTrip);
   const std::vector<gw::PortSpec> specs{gw::PortSpec::of<gw::VelocityScrew>("velocity", ""),
                                         gw::PortSpec::of<cv::Mat>("image", ""),
                                         gw::PortSpec::of<gw::TrackedGrasp>("grasp", "")};
@@ -155,8 +155,8 @@ TEST(PortProxies, CarryEveryPortTypeFromOneStoreToAnother) {
 }
 
 TEST(PortProxies, APortTypeWithoutCodecIsAnErrorNamingThePort) {
-  gw::test::useLoopbackDomain(203);
-  Participant p(203);
+  gw::test::useLoopbackDomain(gw::test::domain::kCodecsImages);
+  Participant p(gw::test::domain::kCodecsImages);
   try {
     OutputProxy out("out", p, {{gw::PortSpec::of<double>("gain", ""), "rt/gain", ""}});
     FAIL() << "no error";

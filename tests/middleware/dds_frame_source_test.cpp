@@ -15,8 +15,8 @@ namespace {
 using namespace gw::dds;
 
 TEST(DdsFrameSource, PairsEqualStampsAndDropsImagesWhosePartnerIsLost) {
-  gw::test::useLoopbackDomain(208);
-  auto p = std::make_shared<Participant>(208);
+  gw::test::useLoopbackDomain(gw::test::domain::kFrameSourcePairs);
+  auto p = std::make_shared<Participant>(gw::test::domain::kFrameSourcePairs);
   DdsFrameSource src(p, "rt/cam/left", "rt/cam/right", 2.0);
   Writer l(*p, &sensor_msgs_msg_dds__Image__desc, "rt/cam/left", QosProfile::Commands);
   Writer r(*p, &sensor_msgs_msg_dds__Image__desc, "rt/cam/right", QosProfile::Commands);
@@ -56,12 +56,14 @@ TEST(DdsFrameSource, PairsEqualStampsAndDropsImagesWhosePartnerIsLost) {
 }
 
 TEST(DdsFrameSource, OpenSourceKnowsTheDdsScheme) {
-  gw::test::useLoopbackDomain(209);
+  gw::test::useLoopbackDomain(gw::test::domain::kFrameSourceScheme);
   registerDdsSource();
   EXPECT_EQ(gw::classifySource("dds:/left/image_raw,/right/image_raw"), gw::SourceKind::Remote);
   auto src = gw::openSource("dds:/left/image_raw,/right/image_raw");
-  EXPECT_EQ(src->description().rfind("DDS images rt/left/image_raw + rt/right/image_raw (domain 209; "
-                                     "UNAUTHENTICATED link (no keystore given)",
+  EXPECT_EQ(src->description().rfind("DDS images rt/left/image_raw + rt/right/image_raw (domain " +
+                                         std::to_string(gw::test::domain::kFrameSourceScheme) +
+                                         "; "
+                                         "UNAUTHENTICATED link (no keystore given)",
                                      0),
             0u)
       << src->description();
@@ -72,7 +74,7 @@ TEST(DdsFrameSource, OpenSourceKnowsTheDdsScheme) {
 }
 
 TEST(DdsFrameSource, GraspCliTracksTheStereoHeadOfGraspRobot) {
-  gw::test::useLoopbackDomain(210);
+  gw::test::useLoopbackDomain(gw::test::domain::kFrameSourceTrack);
   const std::string dir = gw::test::tempDir();
   gw::test::ChildProcess robot({GW_ROBOT_PATH, gw::test::sourceDir() + "/samples/scenes/default.json"},
                                dir + "/robot.txt");

@@ -1,9 +1,11 @@
 #pragma once
 // Shared by the DDS tests: the shipped loopback-only configuration (never any other
-// network traffic) and a DDS domain id per test, so parallel tests do not meet.
+// network traffic) and a DDS domain id per test (dds_domains.hpp), so parallel tests do
+// not meet.
 #include <cstdlib>
 #include <string>
 
+#include "dds_domains.hpp"
 #include "support/test_support.hpp"
 
 namespace gw::test {

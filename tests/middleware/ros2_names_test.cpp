@@ -20,12 +20,12 @@ struct Seen {
 };
 
 TEST(Ros2Compatibility, PublicationsCarryRos2TopicAndTypeNames) {
-  gw::test::useLoopbackDomain(207);
+  gw::test::useLoopbackDomain(gw::test::domain::kRos2Names);
   const std::string dir = gw::test::tempDir(), scene = gw::test::sourceDir() + "/samples/scenes/default.json";
   gw::test::ChildProcess robot({GW_ROBOT_PATH, scene}, dir + "/robot.txt");
   gw::test::ChildProcess cli({GW_CLI_PATH, "servo", scene, "--robot", "dds", "--frames", "20"},
                              dir + "/cli.txt");
-  gw::dds::Participant p(207);
+  gw::dds::Participant p(gw::test::domain::kRos2Names);
   gw::dds::Entity reader(gw::dds::check(
       dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr), "builtin reader"));
   const std::map<std::string, std::string> expected{

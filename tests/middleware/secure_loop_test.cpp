@@ -34,7 +34,7 @@ Summary parse(const std::string& out) {
 // As TwoProcesses.ClosedLoopWithGraspRobotEqualsTheInProcessLoop, secured: the lockstep
 // loop is deterministic, so encryption must not change a single frame.
 TEST(SecureLoop, ASecuredClosedLoopEqualsTheInProcessLoop) {
-  gw::test::useLoopbackDomain(217);
+  gw::test::useLoopbackDomain(gw::test::domain::kSecureLoop);
   const std::string dir = gw::test::tempDir();
   ChildProcess local({GW_CLI_PATH, "servo", kScene}, dir + "/local217.txt");
   ASSERT_EQ(local.wait(120), 0) << local.output();
@@ -59,7 +59,7 @@ TEST(SecureLoop, ASecuredClosedLoopEqualsTheInProcessLoop) {
 // The first controller holds the robot; the second is refused and told who holds it, the
 // robot drops its commands; when the first one ends, the robot stops and is free again.
 TEST(SecureLoop, TwoControllersOnlyTheOwnerMovesTheRobot) {
-  gw::test::useLoopbackDomain(218);
+  gw::test::useLoopbackDomain(gw::test::domain::kSecureTwoControllers);
   const std::string dir = gw::test::tempDir();
   ChildProcess robot(concat({GW_ROBOT_PATH, kScene}, enclaveArgs("/gw/robot")), dir + "/robot218.txt");
   ChildProcess first(concat({GW_CLI_PATH, "servo", kScene, "--robot", "dds", "--frames", "150"},

@@ -50,7 +50,7 @@ struct Rig {
 };
 
 TEST(Staleness, ThePoseAgesFromItsArrivalWhenNothingWasCommanded) {
-  Rig r(212);
+  Rig r(gw::test::domain::kStalenessFresh);
   const double t0_s = wallTimeS();
   ASSERT_TRUE(r.posePolledAt(t0_s));
   EXPECT_FALSE(r.robot.poll(t0_s + 0.4));
@@ -60,7 +60,7 @@ TEST(Staleness, ThePoseAgesFromItsArrivalWhenNothingWasCommanded) {
 }
 
 TEST(Staleness, TheControllersTimeToAnswerIsNotTheRobotsDelay) {
-  Rig r(213);
+  Rig r(gw::test::domain::kStalenessStale);
   const double t0_s = wallTimeS() - 2.0;  // the pose was taken 2 s ago (a slow grasp search)
   ASSERT_TRUE(r.posePolledAt(t0_s));
   r.command();  // the answer, now
@@ -71,7 +71,7 @@ TEST(Staleness, TheControllersTimeToAnswerIsNotTheRobotsDelay) {
 }
 
 TEST(Staleness, ANewPoseRestartsTheClockFromItsArrival) {
-  Rig r(214);
+  Rig r(gw::test::domain::kStalenessRecovers);
   const double t0_s = wallTimeS();
   ASSERT_TRUE(r.posePolledAt(t0_s));
   r.command();
@@ -84,7 +84,7 @@ TEST(Staleness, ANewPoseRestartsTheClockFromItsArrival) {
 // answer restarts it too: a slow first frame (grasp search under load) is not the robot's
 // delay. Failed before (CTest on a loaded machine: "no pose yet ... for 1.377 s").
 TEST(Staleness, BeforeTheFirstPoseTheFirstCommandStartsTheClock) {
-  Rig r(215);
+  Rig r(gw::test::domain::kStalenessNever);
   std::this_thread::sleep_for(std::chrono::milliseconds(700));  // the first frame's work
   r.command();
   const double answered_s = wallTimeS();

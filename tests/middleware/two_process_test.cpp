@@ -40,7 +40,7 @@ Summary parse(const std::string& out) {
 // Tolerance: the lockstep loop is deterministic (same images, same doubles on the wire),
 // so it must take the same number of frames and end within 1e-6 px and 1e-6 m.
 TEST(TwoProcesses, ClosedLoopWithGraspRobotEqualsTheInProcessLoop) {
-  gw::test::useLoopbackDomain(204);
+  gw::test::useLoopbackDomain(gw::test::domain::kTwoProcessLoop);
   const std::string dir = gw::test::tempDir();
   ChildProcess local({GW_CLI_PATH, "servo", kScene}, dir + "/local.txt");
   ASSERT_EQ(local.wait(120), 0) << local.output();
@@ -66,7 +66,7 @@ TEST(TwoProcesses, ClosedLoopWithGraspRobotEqualsTheInProcessLoop) {
 }
 
 TEST(TwoProcesses, KillingGraspRobotStopsTheControllerWithAReason) {
-  gw::test::useLoopbackDomain(205);
+  gw::test::useLoopbackDomain(gw::test::domain::kTwoProcessWatchdog);
   const std::string dir = gw::test::tempDir();
   ChildProcess robot({GW_ROBOT_PATH, kScene}, dir + "/robot.txt");  // real time: ~20 s to converge
   ChildProcess remote({GW_CLI_PATH, "servo", kScene, "--robot", "dds", "--stale", "0.5"},

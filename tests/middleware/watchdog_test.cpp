@@ -15,13 +15,13 @@ namespace {
 using namespace gw::dds;
 
 TEST(TwoProcesses, AStalledControllerStopsTheRobotWithinTheWatchdogTime) {
-  gw::test::useLoopbackDomain(206);
+  gw::test::useLoopbackDomain(gw::test::domain::kWatchdog);
   const std::string dir = gw::test::tempDir();
   const double watchdog_s = 0.3, speed_mps = 0.02, period_s = 0.04;  // default.json: 25 Hz
   gw::test::ChildProcess robot({GW_ROBOT_PATH, gw::test::sourceDir() + "/samples/scenes/default.json",
                                 "--no-camera", "--watchdog", std::to_string(watchdog_s)},
                                dir + "/robot.txt");
-  auto p = std::make_shared<Participant>(206);
+  auto p = std::make_shared<Participant>(gw::test::domain::kWatchdog);
   RemoteRobot link(p, "/robot1", 10.0);
   Writer cmd(*p, &geometry_msgs_msg_dds__TwistStamped__desc, "rt/robot1/cmd_vel", QosProfile::Commands);
   for (int i = 0; i < 500 && (!link.pose() || cmd.matchedReaders() == 0); ++i) {

@@ -22,8 +22,8 @@ using Bytes = std::vector<unsigned char>;
 
 /// Writes `sample` on `topic` of domain 201 and returns what a reader receives.
 Bytes onTheWire(const dds_topic_descriptor_t* type, const std::string& topic, const void* sample) {
-  gw::test::useLoopbackDomain(201);
-  Participant p(201);
+  gw::test::useLoopbackDomain(gw::test::domain::kWireFormat);
+  Participant p(gw::test::domain::kWireFormat);
   Reader reader(p, type, topic, QosProfile::Commands);
   Writer w(p, type, topic, QosProfile::Commands);
   w.write(sample);
