@@ -4,6 +4,7 @@
 
 #include <ctime>
 #include <filesystem>
+#include <optional>
 #include <regex>
 
 #include "common/error.hpp"
@@ -44,12 +45,12 @@ void verifyIdentity(X509* cert, const std::string& cert_path, X509* ca, const st
 }
 
 /// Seconds since the epoch of an XML Schema dateTime ("2027-12-24T20:40:00", with optional
-/// fraction and "Z" / "+hh:mm" / "-hh:mm"; none means UTC, as Cyclone DDS reads it); -1 if
-/// it is not one.
-long long epochOf(const std::string& t) {
+/// fraction and "Z" / "+hh:mm" / "-hh:mm"; none means UTC, as Cyclone DDS reads it);
+/// nullopt when it is not one.
+std::optional<long long> epochSecondsOf(const std::string& t) {
   static const std::regex re(R"((\d{4})-(\d\d)-(\d\d)T(\d\d):(\d\d):(\d\d)(\.\d+)?(Z|([+-])(\d\d):(\d\d))?)");
   std::smatch m;
-  if (!std::regex_match(t, m, re)) return -1;
+  if (!std::regex_match(t, m, re)) return std::nullopt;
   std::tm tm{};
   tm.tm_year = std::stoi(m[1]) - 1900;
   tm.tm_mon = std::stoi(m[2]) - 1;
@@ -57,9 +58,9 @@ long long epochOf(const std::string& t) {
   tm.tm_hour = std::stoi(m[4]);
   tm.tm_min = std::stoi(m[5]);
   tm.tm_sec = std::stoi(m[6]);
-  long long s = timegm(&tm);
-  if (m[9].matched) s -= (m[9] == "-" ? -1 : 1) * (std::stoll(m[10]) * 3600 + std::stoll(m[11]) * 60);
-  return s;
+  long long t_s = timegm(&tm);
+  if (m[9].matched) t_s -= (m[9] == "-" ? -1 : 1) * (std::stoll(m[10]) * 3600 + std::stoll(m[11]) * 60);
+  return t_s;
 }
 
 /// The validity of the grant of `subject` in the permissions text (DDS Security 1.1,
@@ -74,11 +75,12 @@ void checkGrantValidity(const std::string& perm, const std::string& subject, con
     return perm.substr(from, e - from);
   };
   const std::string not_before = field("not_before"), not_after = field("not_after");
-  const long long b = epochOf(not_before), e = epochOf(not_after), now = std::time(nullptr);
-  if (b < 0 || e < 0)
+  const std::optional<long long> begin_s = epochSecondsOf(not_before), end_s = epochSecondsOf(not_after);
+  if (!begin_s || !end_s)
     throw InputError(path, "validity '" + not_before + "'..'" + not_after + "' is not a date and time");
-  if (now > e) throw InputError(path, "permissions refused: expired on " + not_after);
-  if (now < b) throw InputError(path, "permissions refused: not valid before " + not_before);
+  const long long now_s = std::time(nullptr);
+  if (now_s > *end_s) throw InputError(path, "permissions refused: expired on " + not_after);
+  if (now_s < *begin_s) throw InputError(path, "permissions refused: not valid before " + not_before);
 }
 
 }  // namespace
