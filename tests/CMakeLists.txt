@@ -163,23 +163,50 @@ set_tests_properties(Style.SizesCatchesAnInClassFunction PROPERTIES
 
 # Install and package (cmake/GwInstall.cmake): the installed tree runs by itself, the .deb
 # holds the menu entry, icon and MIME type with dependencies from dpkg-shlibdeps.
+# What the build made is what must be installed and packaged (no check skipped because a part
+# is missing): the programs built, and the Python module when GW_BUILD_PYTHON is on.
+set(_gw_programs grasp-cli)
+foreach(_p grasp-workbench grasp-robot)
+  if(TARGET ${_p})
+    string(APPEND _gw_programs ",${_p}")
+  endif()
+endforeach()
+if(GW_BUILD_PYTHON)
+  set(_gw_with_python python)
+else()
+  set(_gw_with_python no-python)
+endif()
 add_test(NAME Package.InstalledTreeRunsWithoutTheBuildTree
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-          ${PROJECT_VERSION} ${Python3_EXECUTABLE})
+          ${PROJECT_VERSION} ${_gw_programs} ${_gw_with_python} ${Python3_EXECUTABLE})
 add_test(NAME Package.DebHoldsTheDesktopEntryIconAndMimeType
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_VERSION})
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_VERSION}
+          ${_gw_programs} ${_gw_with_python})
 set_tests_properties(Package.InstalledTreeRunsWithoutTheBuildTree Package.DebHoldsTheDesktopEntryIconAndMimeType
-  PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+  PROPERTIES TIMEOUT 300)
 
 # The Python bindings (app/python) with pytest, against the build's grasp-cli; the Dask runs
 # (grasp_workbench.distributed, a 2-worker LocalCluster) apart, as Python.Distributed.
+# Under CTest a missing Python package or grasp-cli fails its tests (GW_REQUIRE_TEST_DEPS,
+# tests/python/conftest.py); -rs lists what was skipped (only the shared data, when absent).
+# Python.Samples runs samples/python/*.py as a user does.
 if(GW_BUILD_PYTHON)
+  set(_pytest ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider)
   add_test(NAME Python.Bindings
-    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
-            --ignore=${CMAKE_CURRENT_SOURCE_DIR}/python/test_distributed.py)
-  add_test(NAME Python.Distributed
-    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
-            ${CMAKE_CURRENT_SOURCE_DIR}/python/test_distributed.py)
-  set_tests_properties(Python.Bindings Python.Distributed PROPERTIES TIMEOUT 600
-    ENVIRONMENT "PYTHONPATH=${GW_PYTHON_BUILD_DIR};GW_CLI=$<TARGET_FILE:grasp-cli>;GW_SOURCE_DIR=${PROJECT_SOURCE_DIR};GW_SHARED_DATA=${GW_SHARED_DATA};MPLBACKEND=Agg")
+    COMMAND ${_pytest} ${CMAKE_CURRENT_SOURCE_DIR}/python
+            --ignore=${CMAKE_CURRENT_SOURCE_DIR}/python/test_distributed.py
+            --ignore=${CMAKE_CURRENT_SOURCE_DIR}/python/test_samples.py)
+  add_test(NAME Python.Distributed COMMAND ${_pytest} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_distributed.py)
+  add_test(NAME Python.Samples COMMAND ${_pytest} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_samples.py)
+  # The issue's words: `python3 -c "import grasp_workbench"` from the build tree.
+  add_test(NAME Python.ImportsFromTheBuildTree
+    COMMAND ${Python3_EXECUTABLE} -c "import grasp_workbench as gw, sys\nsys.exit(0 if gw.__file__.startswith(sys.argv[1]) else gw.__file__)"
+            ${GW_PYTHON_BUILD_DIR})
+  set_tests_properties(Python.Bindings Python.Distributed Python.Samples Python.ImportsFromTheBuildTree
+    PROPERTIES TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${GW_PYTHON_BUILD_DIR};GW_CLI=$<TARGET_FILE:grasp-cli>;GW_SOURCE_DIR=${PROJECT_SOURCE_DIR};GW_SHARED_DATA=${GW_SHARED_DATA};MPLBACKEND=Agg;GW_REQUIRE_TEST_DEPS=1")
+elseif(NOT pybind11_FOUND)
+  # Not built because pybind11 is missing: the suite says so instead of silently lacking the tests.
+  add_test(NAME Python.Bindings
+    COMMAND bash -c "echo 'the Python module was not built: pybind11 not found (Debian pybind11-dev, python3-pybind11, python3-dev; cmake/scripts/setup-deps.sh installs them)' >&2; exit 1")
 endif()

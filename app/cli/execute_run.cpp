@@ -74,7 +74,7 @@ ExecuteRun executeOnPerception(const ExecuteRequest& r, const PerceptionResult& 
   const GraspSearchResult search = GraspSearch(gp).search(*obj);
   ExecutedGraspSource src;
   const ExecutionGrasp g = chooseGrasp(r, *obj, search, gp, label, src);
-  ExecuteRun run{executeGrasp(*obj, g, gp, ep), src, ep, {}};
+  ExecuteRun run{executeGrasp(*obj, g, gp, ep, r.cancel), src, ep, {}};
   run.document = executionJson(run.execution, src, gp, ep, r.trace);
   run.document["file"] = image.empty() ? nlohmann::json(nullptr) : nlohmann::json(image);
   if (!r.gripper.empty()) run.document["gripper"]["file"] = r.gripper;

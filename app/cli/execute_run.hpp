@@ -2,6 +2,7 @@
 // What `grasp-cli execute` and the Python module's execute() share: the request (which
 // grasp, the opening, the gripper), its checks with the CLI's messages, and the run from a
 // perceived image to the execution document (execute_report.hpp).
+#include <atomic>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -22,6 +23,9 @@ struct ExecuteRequest {
   std::string gripper;               ///< gripper profile file (samples/grippers/*.json), "" = none
   double px_per_mm = 0;              ///< image scale for a gripper in mm (focal_px / depth_mm)
   bool trace = false;                ///< the document holds every simulation step
+  /// Optional: once true, the robust success draws no further sample (the Python module's
+  /// Ctrl-C; the document is then not used).
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// The parameters of `grasp-cli execute`: perception (4.2), grasp search (5.2), execution.

@@ -37,8 +37,7 @@ cli::ExecuteRequest requestOf(long grasp, const py::object& center, const py::ob
 py::dict executeDict(const py::object& input, const py::object& params, long grasp, const py::object& center,
                      const py::object& angle_deg, const py::object& opening_px, const std::string& gripper,
                      double px_per_mm, bool trace) {
-  const cli::ExecuteRequest request =
-      requestOf(grasp, center, angle_deg, opening_px, gripper, px_per_mm, trace);
+  cli::ExecuteRequest request = requestOf(grasp, center, angle_deg, opening_px, gripper, px_per_mm, trace);
   ParameterSet set = cli::executeParameters();
   std::shared_ptr<const PerceptionResult> per;
   std::string file;
@@ -53,13 +52,13 @@ py::dict executeDict(const py::object& input, const py::object& params, long gra
   }
   applyParams(set, params);
   nlohmann::json doc;
-  {
-    py::gil_scoped_release release;
+  runInterruptible([&](const std::atomic<bool>& cancel) {  // Ctrl-C stops the robust samples
+    request.cancel = &cancel;
     cli::applyExecuteGripper(request, set);
     if (!per)
       per = std::make_shared<const PerceptionResult>(perceive(image, PerceptionParams::fromParameters(set)));
     doc = cli::executeOnPerception(request, *per, set, file).document;
-  }
+  });
   return toPython(doc);
 }
 

@@ -157,8 +157,8 @@ py::dict qualityMapDict(const py::object& input, const py::object& params, int m
   }
   j["file"] = file.empty() ? nlohmann::json(nullptr) : nlohmann::json(file);
   py::dict d = toPython(j);
-  d["quality"] = arrayFromMat(quality);
-  d["map_image"] = arrayFromMat(picture);
+  d["quality"] = arraySharingMat(std::move(quality));  // made for this call: no copy
+  d["map_image"] = arraySharingMat(std::move(picture));
   return d;
 }
 

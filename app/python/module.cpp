@@ -5,6 +5,9 @@
 
 #include <opencv2/core/utils/logger.hpp>
 
+#include <cstdint>
+#include <utility>
+
 #include "common/image_file.hpp"
 #include "common/install_layout.hpp"
 #include "eval_calls.hpp"
@@ -31,10 +34,14 @@ PYBIND11_MODULE(_native, m) {
           py::gil_scoped_release release;
           image = gw::readImageFile(path, gray ? gw::ImageReadMode::Gray8 : gw::ImageReadMode::Unchanged);
         }
-        return gw::python::arrayFromMat(image);
+        return gw::python::arraySharingMat(std::move(image));  // a fresh buffer: no copy
       },
       py::arg("path"), py::arg("gray") = false);
   m.def("data_dir", [] { return gw::dataDir(); });
+  // For the tests of the zero-copy input: where the cv::Mat made from `image` has its pixels.
+  m.def("_mat_data_address", [](const py::array& image) {
+    return reinterpret_cast<std::uintptr_t>(gw::python::matFromArray(image).data);
+  });
   gw::python::bindImageCalls(m);
   gw::python::bindRunCalls(m);
   gw::python::bindEvalCalls(m);

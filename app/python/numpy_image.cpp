@@ -1,6 +1,9 @@
 #include "numpy_image.hpp"
 
+#include <cstdint>
+#include <cstring>
 #include <string>
+#include <vector>
 
 namespace gw::python {
 
@@ -53,6 +56,34 @@ py::array arrayFromMat(const cv::Mat& m) {
     default:
       throw py::type_error("no NumPy form for an OpenCV image of depth " + std::to_string(c.depth()));
   }
+}
+
+py::array arraySharingMat(cv::Mat m) {
+  if (m.empty() || m.u == nullptr) return arrayFromMat(m);
+  py::dtype dt;
+  switch (m.depth()) {
+    case CV_8U:
+      dt = py::dtype::of<std::uint8_t>();
+      break;
+    case CV_32F:
+      dt = py::dtype::of<float>();
+      break;
+    case CV_64F:
+      dt = py::dtype::of<double>();
+      break;
+    default:
+      return arrayFromMat(m);  // its TypeError
+  }
+  std::vector<py::ssize_t> shape{m.rows, m.cols};
+  std::vector<py::ssize_t> strides{static_cast<py::ssize_t>(m.step[0]),
+                                   static_cast<py::ssize_t>(m.elemSize())};
+  if (m.channels() > 1) {
+    shape.push_back(m.channels());
+    strides.push_back(static_cast<py::ssize_t>(m.elemSize1()));
+  }
+  auto* owner = new cv::Mat(std::move(m));
+  const py::capsule keep(owner, [](void* p) { delete static_cast<cv::Mat*>(p); });
+  return py::array(dt, shape, strides, owner->data, keep);
 }
 
 }  // namespace gw::python

@@ -17,4 +17,10 @@ cv::Mat matFromArray(const pybind11::array& image);
 /// float32, CV_64FC1 -> float64. An empty Mat gives an empty (0, 0) uint8 array.
 pybind11::array arrayFromMat(const cv::Mat& m);
 
+/// `m` as a NumPy array without a copy: the array keeps a reference to m's buffer (OpenCV's
+/// reference count) and shares its memory, any row stride. Only for a Mat nothing else writes
+/// to afterwards (an image just read, a result made for the caller). A Mat over memory OpenCV
+/// did not allocate (no reference count) is copied as by arrayFromMat. Same dtypes.
+pybind11::array arraySharingMat(cv::Mat m);
+
 }  // namespace gw::python

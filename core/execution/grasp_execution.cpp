@@ -25,7 +25,8 @@ double preGraspOpening(const ExecutionObject& obj, cv::Point2d center_px, double
 }
 
 GraspExecution executeGrasp(const ObjectDescription& obj, const ExecutionGrasp& g,
-                            const GraspParams& grasp_params, const ExecutionParams& exec) {
+                            const GraspParams& grasp_params, const ExecutionParams& exec,
+                            const std::atomic<bool>* cancel) {
   GraspExecution out;
   out.grasp = g;
   const ExecutionObject o = ExecutionObject::fromDescription(obj);
@@ -33,7 +34,7 @@ GraspExecution executeGrasp(const ObjectDescription& obj, const ExecutionGrasp& 
   ExecutionParams p = exec;
   p.mu = frictionFor(exec, grasp_params.beta_deg);
   out.result = simulateExecution(o, g, gripper, p);
-  if (p.samples > 0) out.robust = robustSuccess(o, g, gripper, p);
+  if (p.samples > 0) out.robust = robustSuccess(o, g, gripper, p, cancel);
   return out;
 }
 

@@ -30,8 +30,9 @@ struct GraspExecution {
 
 /// Runs simulateExecution with the gripper of `grasp_params` (gripperOf) and
 /// mu = frictionFor(exec, grasp_params.beta_deg), then robustSuccess when
-/// exec.samples > 0.
+/// exec.samples > 0 (`cancel`: robustSuccess's, stops its draws).
 GraspExecution executeGrasp(const ObjectDescription& obj, const ExecutionGrasp& g,
-                            const GraspParams& grasp_params, const ExecutionParams& exec);
+                            const GraspParams& grasp_params, const ExecutionParams& exec,
+                            const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace gw

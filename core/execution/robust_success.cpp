@@ -8,7 +8,8 @@
 namespace gw {
 
 RobustSuccess robustSuccess(const ExecutionObject& obj, const ExecutionGrasp& g,
-                            const GripperProfile& gripper, const ExecutionParams& params) {
+                            const GripperProfile& gripper, const ExecutionParams& params,
+                            const std::atomic<bool>* cancel) {
   RobustSuccess r;
   if (params.samples <= 0) return r;
   if (!(params.mu >= 0)) throw ParameterError("robust success: mu must be resolved to >= 0 (frictionFor)");
@@ -19,7 +20,9 @@ RobustSuccess robustSuccess(const ExecutionObject& obj, const ExecutionGrasp& g,
   p.record_trace = false;
   ExecutionObject moved;
   moved.contours.resize(obj.contours.size());
-  for (int s = 0; s < params.samples; ++s) {
+  int drawn = 0;
+  for (; drawn < params.samples; ++drawn) {
+    if (cancel && *cancel) break;
     ExecutionGrasp q = g;
     q.center_px.x += params.sigma_center_px * n01(rng);
     q.center_px.y += params.sigma_center_px * n01(rng);
@@ -39,8 +42,8 @@ RobustSuccess robustSuccess(const ExecutionObject& obj, const ExecutionGrasp& g,
     ++r.by_outcome[static_cast<std::size_t>(e.outcome)];
     if (e.outcome == ExecutionOutcome::Holds) ++r.holds;
   }
-  r.samples = params.samples;
-  r.probability = static_cast<double>(r.holds) / r.samples;
+  r.samples = drawn;
+  r.probability = drawn > 0 ? static_cast<double>(r.holds) / drawn : 0.0;
   return r;
 }
 

@@ -7,6 +7,7 @@
 // N(0, sigma_pose_px^2) per axis. Draws from one std::mt19937_64 seeded with
 // `seed`, in a fixed order: the same seed gives the same answer.
 #include <array>
+#include <atomic>
 #include <cstdint>
 
 #include "execution/execution.hpp"
@@ -21,7 +22,10 @@ struct RobustSuccess {
 };
 
 /// params.samples draws (0: an empty result); params.mu must be resolved (>= 0).
+/// `cancel` (optional): once true, no further sample is drawn; `samples` then counts the
+/// draws made and `probability` is over them (a run stopped before its first draw is empty).
 RobustSuccess robustSuccess(const ExecutionObject& obj, const ExecutionGrasp& g,
-                            const GripperProfile& gripper, const ExecutionParams& params);
+                            const GripperProfile& gripper, const ExecutionParams& params,
+                            const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace gw

@@ -1,6 +1,10 @@
 // Robust success (robust_success.hpp): seeded, reproducible, sensible.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
+#include <thread>
+
 #include "exec_shapes.hpp"
 #include "execution/grasp_execution.hpp"
 #include "execution/robust_success.hpp"
@@ -47,6 +51,34 @@ TEST(RobustSuccess, ZeroSamplesIsEmpty) {
                                test::pxGripper(10), robustParams(0, 1, 0.3));
   EXPECT_EQ(r.samples, 0);
   EXPECT_EQ(r.probability, 0);
+}
+
+TEST(RobustSuccess, ACancelSetBeforehandDrawsNothing) {
+  const std::atomic<bool> cancel{true};
+  const auto r = robustSuccess(ExecutionObject{{test::squarePoly(kC, 100, 8)}}, {kC, 0, 130},
+                               test::pxGripper(10), robustParams(40, 7, 0.15), &cancel);
+  EXPECT_EQ(r.samples, 0);
+  EXPECT_EQ(r.holds, 0);
+  EXPECT_EQ(r.probability, 0);
+}
+
+TEST(RobustSuccess, ACancelledRunKeepsTheFirstDrawsOfTheWholeRun) {
+  const ExecutionObject obj{{test::squarePoly(kC, 100, 8)}};
+  const ExecutionGrasp g{kC, 0, 130};
+  const int requested = 200000;
+  std::atomic<bool> cancel{false};
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    cancel = true;
+  });
+  const auto stopped = robustSuccess(obj, g, test::pxGripper(10), robustParams(requested, 7, 0.15), &cancel);
+  stopper.join();
+  ASSERT_LT(stopped.samples, requested);  // stopped part way
+  // The draws made are the first ones of the uncancelled run with the same seed.
+  const auto first = robustSuccess(obj, g, test::pxGripper(10), robustParams(stopped.samples, 7, 0.15));
+  EXPECT_EQ(stopped.holds, first.holds);
+  EXPECT_EQ(stopped.by_outcome, first.by_outcome);
+  EXPECT_DOUBLE_EQ(stopped.probability, first.probability);
 }
 
 TEST(GraspExecution, DefaultFrictionIsTanBeta) {

@@ -10,10 +10,11 @@ import sys
 import pytest
 
 import grasp_workbench as gw
+from conftest import require_module
 from grasp_workbench import distributed as gwd
 from synthetic_jacquard import make_dataset
 
-distributed = pytest.importorskip("distributed", reason="python3-distributed is not installed")
+distributed = require_module("distributed", "python3-distributed")
 import cloudpickle  # noqa: E402  (a dependency of distributed)
 
 # The fault-injecting tasks below are defined here: ship them to the workers by value.

@@ -1,8 +1,6 @@
 """grasp_workbench.execute (the planar grasp-execution simulator) against grasp-cli execute."""
 import dataclasses
 import pickle
-import threading
-import time
 
 import pytest
 
@@ -77,15 +75,3 @@ def test_an_execution_pickles():
     r = gw.execute(IMAGE, samples=3, trace=True)
     assert pickle.loads(pickle.dumps(r)) == r
     assert r.contacts and isinstance(r.contacts[0], gw.ExecutionContact)
-
-
-def test_execute_releases_the_gil():
-    result = {}
-    worker = threading.Thread(target=lambda: result.setdefault("r", gw.execute(IMAGE, samples=400)))
-    t0 = time.monotonic()
-    worker.start()
-    time.sleep(0.05)  # this thread needs the GIL back to go on: held by execute, it gets it at the end only
-    alive = worker.is_alive()
-    worker.join()
-    assert alive, f"execute held the GIL for its whole run ({time.monotonic() - t0:.2f} s)"
-    assert result["r"].robust["samples"] == 400

@@ -178,3 +178,36 @@ def test_search_of_a_perception_refuses_perception_parameters():
     with pytest.raises(ValueError, match="smoothing_sigma_px is a perception parameter"):
         gw.search(per, {"smoothing_sigma_px": 2.0})
     assert gw.search(per, {"alpha_deg": 170}).parameters["alpha_deg"] == 170
+
+
+def data_address(a):
+    return a.__array_interface__["data"][0]
+
+
+def test_arrays_whose_rows_hold_contiguous_pixels_are_shared_not_copied():
+    image = gw.read_image(next(p for p in SAMPLE_IMAGES if p.suffix == ".jpg"))
+    gray = np.ascontiguousarray(image[..., 1])
+    padded = np.zeros((image.shape[0] + 4, image.shape[1] + 7, 3), np.uint8)
+    shared = {
+        "BGR": image, "gray": gray, "rows of an image": image[10:-10], "columns of an image": padded[2:-2, 3:-4],
+        "columns of a gray image": gray[:, 5:-5],
+    }
+    for name, a in shared.items():
+        assert gw._native._mat_data_address(a) == data_address(a), name
+    copied = {"reversed columns": image[:, ::-1], "every other column": image[:, ::2],
+              "a channel of BGR": image[..., 1], "Fortran order": np.asfortranarray(gray)}
+    for name, a in copied.items():
+        assert gw._native._mat_data_address(a) != data_address(a), name
+
+
+def test_images_come_out_without_a_copy():
+    a = gw.read_image(SAMPLE_IMAGES[0])
+    assert not a.flags.owndata and type(a.base).__name__ == "PyCapsule"  # OpenCV's buffer itself
+    assert a.flags.writeable and a.flags.c_contiguous
+    b = gw.read_image(SAMPLE_IMAGES[0])
+    assert np.array_equal(a, b) and not np.shares_memory(a, b)  # each read its own buffer
+    a[:] = 0  # writing to one changes nothing else
+    assert b.any()
+    q = gw.quality_map(next(p for p in SAMPLE_IMAGES if p.name == "horse.png"), max_samples=40)
+    assert type(q.quality.base).__name__ == "PyCapsule" and q.quality.dtype == np.float32
+    assert type(q.map_image.base).__name__ == "PyCapsule" and q.map_image.shape[2] == 3

@@ -1,0 +1,21 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>grasp_workbench_msgs</name>
+  <version>0.1.0</version>
+  <description>The messages of Grasp Workbench on ROS 2 / DDS: grasp points, target grasp, robot
+    status (the same types as core/middleware/idl/grasp_workbench_msgs.idl).</description>
+  <maintainer email="grasp-workbench@localhost">Grasp Workbench maintainers</maintainer>
+  <license>Unspecified (that of Grasp Workbench)</license>
+
+  <buildtool_depend>ament_cmake</buildtool_depend>
+  <buildtool_depend>rosidl_default_generators</buildtool_depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <exec_depend>rosidl_default_runtime</exec_depend>
+  <member_of_group>rosidl_interface_packages</member_of_group>
+
+  <export>
+    <build_type>ament_cmake</build_type>
+  </export>
+</package>
