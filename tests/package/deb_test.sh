@@ -4,7 +4,8 @@
 # icons and the .gwsession MIME type, every program the build made in /usr/bin with its man
 # page, the plugins, the samples with the ROS 2 message package and the Python scripts, the
 # Python module under /usr/lib/python3/dist-packages (when built); dependencies found by
-# dpkg-shlibdeps (OpenCV and Qt packages); a desktop entry that desktop-file-validate accepts.
+# dpkg-shlibdeps (OpenCV and Qt packages); a desktop entry that desktop-file-validate accepts,
+# whose command starts the packaged workbench (extracted, offscreen).
 # The tools come with cmake/scripts/setup-deps.sh: a missing one fails the test (no skip).
 # Usage: deb_test.sh BUILD_DIR VERSION PROGRAMS python|no-python
 set -euo pipefail
@@ -60,3 +61,13 @@ grep -q 'glob pattern="\*.gwsession"' "$tmp/x/usr/share/mime/packages/grasp-work
 grep -q '^MimeType=application/x-grasp-workbench-session;' "$tmp/x/usr/share/applications/grasp-workbench.desktop" ||
   fail "the desktop entry does not open application/x-grasp-workbench-session"
 echo "ok: desktop entry valid, .gwsession -> application/x-grasp-workbench-session -> grasp-workbench"
+# The menu entry's command, from the package's own files (extracted, not installed: the
+# programs find their files relative to themselves), offscreen: it starts the workbench on the
+# packaged default scene.
+exec_line=$(sed -n 's/^Exec=//p' "$tmp/x/usr/share/applications/grasp-workbench.desktop")
+read -r -a cmd <<<"${exec_line//%f/}"
+(cd "$tmp" && env -u GW_PLUGIN_DIR -u GW_DATA_DIR -u GW_SOURCE_DIR PATH="$tmp/x/usr/bin:$PATH" QT_QPA_PLATFORM=offscreen \
+  "${cmd[@]}" --no-settings --screenshot "$tmp/menu.png" --quit-after-ms 1500 >"$tmp/menu.log" 2>&1) ||
+  { cat "$tmp/menu.log"; fail "the menu entry's command '$exec_line'"; }
+[ "$(head -c 4 "$tmp/menu.png" | od -An -c | tr -d ' ')" = "211PNG" ] || fail "the menu entry's command wrote no screenshot"
+echo "ok: the menu entry's command ($exec_line) started the packaged workbench ($(stat -c %s "$tmp/menu.png") bytes)"
