@@ -8,7 +8,9 @@ shared without a copy when each row's pixels are contiguous. Parameters are a di
 {name: value} with grasp-cli's names (``parameters()`` lists them with their defaults);
 a bad value raises ValueError with the CLI's message, an unreadable file OSError naming
 it. Results are typed dataclasses (grasp_workbench.results) named as the CLI's JSON keys,
-picklable. Every call releases the GIL; long calls (track, evaluate, servo) stop on Ctrl-C.
+picklable. Every call releases the GIL; long calls (track, evaluate, servo, execute and the
+sweep's runs) stop on Ctrl-C with KeyboardInterrupt (tests/python/test_threads.py,
+test_interrupt.py). read_image and quality_map hand OpenCV's buffers to NumPy without a copy.
 """
 from __future__ import annotations
 
