@@ -8,6 +8,9 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/samples/ DESTINATION ${GW_INSTALL_DATA_S
         COMPONENT runtime)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/guided_demo.json DESTINATION ${GW_INSTALL_DATA_SUBDIR}/resources
         COMPONENT runtime)
+# The manual (docs/*.md and its figures): the workbench's user guide links to its pages, found
+# beside the resources (app/workbench/help_windows.cpp).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${GW_INSTALL_DATA_SUBDIR}/docs COMPONENT runtime)
 
 # The menu entry, its icon and the .gwsession file type (shared-mime-info and
 # desktop-file-utils refresh their caches through dpkg triggers: no maintainer scripts).

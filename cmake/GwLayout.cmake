@@ -11,9 +11,9 @@ set(GW_GENERATED_DIR "${PROJECT_BINARY_DIR}/generated")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/templates/gw_version.hpp.in ${GW_GENERATED_DIR}/gw_version.hpp @ONLY)
 
 # The build tree has the installed tree's shape for what the programs read at run time:
-# build/share/grasp-workbench/{samples,resources} link to the source tree (edits show at
+# build/share/grasp-workbench/{samples,resources,docs} link to the source tree (edits show at
 # once), the plugins are written to build/lib/grasp-workbench/plugins (core/common).
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/${GW_INSTALL_DATA_SUBDIR})
-foreach(_d samples resources)
+foreach(_d samples resources docs)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${_d} ${PROJECT_BINARY_DIR}/${GW_INSTALL_DATA_SUBDIR}/${_d} SYMBOLIC)
 endforeach()

@@ -63,8 +63,9 @@ void fitImages(QTextDocument* doc, const QUrl& base, int max_width_px) {
   }
 }
 
-/// Links: bundled pages and anchors in the browser; the web and the repository's other
-/// documents (docs/*.md, not bundled) in the system's browser or editor.
+/// Links: bundled pages and anchors in the browser; the web and the other pages of the manual
+/// (docs/*.md, beside the resources when installed and in the build tree) in the system's
+/// browser or editor.
 void followLink(QTextBrowser* view, const QUrl& link) {
   const QUrl url = view->source().resolved(link);
   if (url.scheme() == "qrc" && QFileInfo::exists(resourcePath(url))) {

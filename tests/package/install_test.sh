@@ -4,7 +4,7 @@
 # project's environment variables set: they must find their plugins and samples relative
 # to themselves. Checks: every program the build made is installed with its man page, and
 # its --version equals project(VERSION); the samples (with the ROS 2 message package and
-# the Python scripts), the resources, the menu entry, its icon and the MIME type are
+# the Python scripts), the resources, the manual (docs/, which the user guide links to), the menu entry, its icon and the MIME type are
 # installed; grasp-cli search on an installed sample image finds a grasp and loads the
 # installed codec plugin; grasp-workbench --screenshot offscreen writes a PNG; the Python
 # module (when built) imports from the prefix and searches, and the installed tour script
@@ -33,6 +33,7 @@ d=$p/share/grasp-workbench
 for f in "$d/samples/ros2/grasp_workbench_msgs/package.xml" "$d/samples/ros2/grasp_workbench_msgs/CMakeLists.txt" \
          "$d/samples/scenes/default.json" "$d/samples/python/tour.py" "$d/samples/python/distributed_sweep.py" \
          "$d/samples/python/distributed_eval.py" "$d/resources/guided_demo.json" \
+         "$d/docs/user-guide.md" "$d/docs/security.md" "$d/docs/images/objects_dock.png" \
          "$p/share/applications/grasp-workbench.desktop" "$p/share/mime/packages/grasp-workbench.xml" \
          "$p/share/icons/hicolor/256x256/apps/grasp-workbench.png" \
          "$p/lib/grasp-workbench/plugins/libgw_imgcodecs_io.so" "$p/lib/grasp-workbench/plugins/libgw_videoio_io.so"; do
@@ -49,7 +50,7 @@ msgs=("$ros"/msg/*.msg)
 for m in "${msgs[@]}"; do
   grep -qF "\"msg/$(basename "$m")\"" "$ros/CMakeLists.txt" || fail "$ros/CMakeLists.txt does not generate msg/$(basename "$m")"
 done
-echo "ok: ${#progs[@]} programs with man pages; samples, ROS 2 messages, resources, menu entry, icon, MIME type, plugins"
+echo "ok: ${#progs[@]} programs with man pages; samples, ROS 2 messages, resources, the manual, menu entry, icon, MIME type, plugins"
 for flag in --version --help; do  # no display: over ssh or in a script
   env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM "$p/bin/grasp-workbench" $flag >"$tmp/flag.out" 2>&1 ||
     { cat "$tmp/flag.out"; fail "grasp-workbench $flag without a display"; }
