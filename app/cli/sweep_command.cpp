@@ -12,6 +12,7 @@
 #include "grasp/grasp.hpp"
 #include "options.hpp"
 #include "perception/perception.hpp"
+#include "pipeline/grasp_readiness.hpp"
 #include "pipeline/robustness_sweep.hpp"
 #include "pipeline/search_robustness.hpp"
 #include "sweep_plot.hpp"
@@ -80,11 +81,13 @@ int runSearch(const SweepOptions& o) {
   return 0;
 }
 
-/// The parameters a sweep's --param can set: perception, grasp search and tracking.
+/// The parameters a sweep's --param can set: perception, grasp search, tracking and whether
+/// convergence waits for a grasp that holds (converge_on_hold).
 ParameterSet sweepParameters() {
   ParameterSet set(PerceptionParams::specs());
   set.add(GraspParams::specs());
   set.add(TrackingParams::specs());
+  set.add(ReadinessParams::specs());
   return set;
 }
 

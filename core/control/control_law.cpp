@@ -280,6 +280,12 @@ void ControlLaw::compute(const ControlInput& in, const std::array<ControlCamera,
   below_ = o.pixel_error_px < P.convergence_threshold_px ? below_ + 1 : 0;
   o.frames_below_threshold = below_;
   o.reason = StopReason::None;
+  if (below_ >= P.convergence_frames && !in.grasp_ready) {
+    o.state = ControlState::Moving;
+    o.awaiting_grasp = true;
+    o.reason_text = in.ready_note;
+    return;
+  }
   if (below_ >= P.convergence_frames) {
     o.state = ControlState::Converged;
     char text[160];  // written in place: after the first, a converged step allocates nothing

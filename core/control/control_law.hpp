@@ -90,6 +90,11 @@ struct ControlInput {
   /// scale), 6 for a homography. Control on more d.o.f. than this is warned about.
   int translation_dof = 4;
   std::string translation_name = "moments";  ///< named in the warning
+  /// Convergence also needs this (pipeline/grasp_readiness.hpp: the grasp's simulated closing
+  /// at the target holds). false: below the threshold the law keeps moving, state Moving,
+  /// ControlOutput::awaiting_grasp set and `ready_note` in reason_text.
+  bool grasp_ready = true;
+  std::string ready_note;
 };
 
 enum class ControlState { Moving, Converged, Stopped };
@@ -121,6 +126,8 @@ struct ControlOutput {
   double error_norm = 0;      ///< ||s - s*|| (normalized units)
   double pixel_error_px = 0;  ///< max over the 4 image points of |p - p*|
   int frames_below_threshold = 0;
+  /// Below the threshold for convergence_frames frames, but ControlInput::grasp_ready false.
+  bool awaiting_grasp = false;
 };
 
 /// Stateful control law (keeps s(t-1) and the convergence counter).
@@ -138,6 +145,9 @@ class ControlLaw {
   /// once `out` has been through one step of each (test ControlStepAllocation).
   void compute(const ControlInput& in, const std::array<ControlCamera, 2>& cams, ControlOutput& out);
   void reset();
+  /// Consecutive frames below the convergence threshold so far (the next compute() can
+  /// converge when this is at least convergence_frames - 1).
+  int framesBelowThreshold() const { return below_; }
   /// How many times the pseudo-inverse of the interaction matrix was computed (once per
   /// target change at the desired features, every step at the current or mean features).
   long inversions() const { return inverse_.inversions(); }

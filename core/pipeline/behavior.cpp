@@ -111,9 +111,10 @@ std::unique_ptr<CompositeFilter> makeBehavior(BehaviorState& state, StageTimings
 
 std::vector<ParamSpec> behaviorParameterSpecs() {
   std::vector<ParamSpec> s;
-  for (const auto& v : {PerceptionParams::specs(), WindowParams::specs(), GraspParams::specs(),
-                        TrackingParams::specs(), BehaviorParams::specs(), TargetParams::specs(),
-                        ControlParams::specs(), ContourRepresentationParams::specs()})
+  for (const auto& v :
+       {PerceptionParams::specs(), WindowParams::specs(), GraspParams::specs(), TrackingParams::specs(),
+        BehaviorParams::specs(), TargetParams::specs(), ControlParams::specs(), ReadinessParams::specs(),
+        ContourRepresentationParams::specs()})
     s.insert(s.end(), v.begin(), v.end());
   return s;
 }

@@ -1,6 +1,7 @@
 #include "pipeline/behavior_stages.hpp"
 
 #include <chrono>
+#include <utility>
 
 #include "grasp/pair_inspection.hpp"
 #include "target/stereo_pairing.hpp"
@@ -174,6 +175,14 @@ void TrackingStage::process(Ports& p) {
     ranker = [gp = lt.grasp, rp = RobustRankingParams{}](GraspSearchResult& r, const ObjectDescription& o) {
       rankByRobustSuccess(r, o, gp, ExecutionParams{}, rp);
     };
+  if (std::exchange(s_.reselect_grasp, false)) {  // the control stage found the grasp unfit
+    s_.tracker.reselectNext();
+    ranker = [base = ranker, gp = lt.grasp, ep = s_.reselect_execution](GraspSearchResult& r,
+                                                                        const ObjectDescription& o) {
+      if (base) base(r, o);
+      selectHoldingGrasp(r, o, gp, ep);
+    };
+  }
   s_.tracker.setRanker(ranker);
   s_.follower.setRanker(ranker);
   TrackedGrasp g;
@@ -304,6 +313,28 @@ void TargetStage::process(Ports& p) {
 ControlStage::ControlStage(BehaviorState& s, StageTimings& t)
     : Filter(std::string(stage::kControl)), s_(s), t_(t) {
   params_.add(ControlParams::specs());
+  params_.add(ReadinessParams::specs());
+  params_.add(ExecutionParams::specs());
+}
+
+void ControlStage::checkReadiness(ControlInput& in, const ControlParams& cp, const LeftTracking& lt,
+                                  const PerceptionResult& lp, const TargetResult& tg) {
+  const ObjectDescription* obj = lp.selectedObject();
+  const ReadinessParams& rp = readiness_.get(params_);
+  if (!rp.converge_on_hold || s_.reselections >= rp.max_reselections || !obj || !in.grasp_valid ||
+      !lt.alg52 || s_.control.framesBelowThreshold() + 1 < cp.convergence_frames)
+    return;
+  const ExecutionParams& ep = execution_.get(params_);
+  const GraspEvaluation& eval = lt.alg52->grasp.eval;
+  if (!eval.stable()) {
+    in.ready_note = "at the target, not converged: the tracked grasp fails " + eval.reasons();
+  } else {
+    const ExecutionResult x = closingAtTarget(*obj, tg, lt.grasp, ep);
+    if (x.outcome == ExecutionOutcome::Holds) return;
+    in.ready_note = notReadyNote(x);
+  }
+  in.grasp_ready = false;
+  s_.reselect_execution = ep;
 }
 
 std::vector<PortSpec> ControlStage::inputs() const {
@@ -351,9 +382,12 @@ void ControlStage::process(Ports& p) {
     in.target_px = tg->target_px;
     for (int c = 0; c < 2; ++c)
       for (int i = 0; i < 2; ++i) in.target_Z_m[c][i] = tg->target_P_m[c][i].z();
-    fillRestrictions(in, *p.requireIn(ports::kLeftPerception), *p.requireIn(ports::kRightPerception),
-                     *p.requireIn(ports::kLeftTracking));
+    const LeftTracking& lt = *p.requireIn(ports::kLeftTracking);
+    fillRestrictions(in, *p.requireIn(ports::kLeftPerception), *p.requireIn(ports::kRightPerception), lt);
+    checkReadiness(in, s_.control.params(), lt, *p.requireIn(ports::kLeftPerception), *tg);
     s_.control.compute(in, controlCameras(**calib), o);
+    s_.reselect_grasp = o.awaiting_grasp;
+    s_.reselections += o.awaiting_grasp;
   }
   p.out(ports::kControl, o);
   p.out(ports::kVelocityPort, toScrew(o.velocity));

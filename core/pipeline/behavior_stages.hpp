@@ -24,6 +24,7 @@
 #include "pipeline/behavior_ports.hpp"
 #include "pipeline/frame_result.hpp"
 #include "pipeline/grasp_following.hpp"
+#include "pipeline/grasp_readiness.hpp"
 #include "simulation/robot.hpp"
 #include "target/target_generator.hpp"
 #include "tracking/grasp_tracker.hpp"
@@ -63,6 +64,11 @@ struct BehaviorState {
   /// perception: the tracking window of each image (0 = left, 1 = right), window_perception.hpp
   std::array<WindowReference, 2> window;
   bool right_tracked = false;  ///< external: a grasp was tracked in the right image on the last frame
+  /// control -> tracking, next frame: at the target the grasp's simulated closing did not hold
+  /// (grasp_readiness.hpp); select anew with the simulator settings it was judged with.
+  bool reselect_grasp = false;
+  ExecutionParams reselect_execution;
+  int reselections = 0;  ///< control: re-selections requested so far (hold_reselections)
 };
 
 /// Primary perception of both images: in the tracking window once a grasp is tracked in that
@@ -135,9 +141,16 @@ class ControlStage : public Filter {
   void process(Ports& p) override;
 
  private:
+  /// ControlInput::grasp_ready and ready_note: the simulated closing at the target, checked
+  /// only on a frame that could converge, with converge_on_hold set and the tracker of
+  /// algorithm 5.2 (which can select anew: GraspTracker::reselectNext).
+  void checkReadiness(ControlInput& in, const ControlParams& cp, const LeftTracking& lt,
+                      const PerceptionResult& lp, const TargetResult& tg);
   BehaviorState& s_;
   StageTimings& t_;
   ParamCache<ControlParams> params_cache_;
+  ParamCache<ReadinessParams> readiness_;
+  ParamCache<ExecutionParams> execution_;
 };
 
 /// Converts the control output to the robot's screw type.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 namespace gw {
 namespace {
@@ -85,6 +86,7 @@ void GraspTracker::reset() {
   window_.clear();
   frame_ = -1;
   next_id_ = 0;
+  reselect_ = false;
 }
 
 GraspTracker::Candidate GraspTracker::apply(const WindowEntry& e, const ObjectDescription& obj) const {
@@ -139,10 +141,12 @@ TrackingResult GraspTracker::update(const ObjectDescription& obj, GraspSearchRes
   const int tol = params_.grasp_tolerance;
   Candidate last;
   const int n = static_cast<int>(window_.size());
+  const bool reselect = std::exchange(reselect_, false);
   for (int i = n - 1; i >= 0; --i) {
     ++r.attempts;
     Candidate c = apply(window_[static_cast<std::size_t>(i)], obj);
     if (i == n - 1) last = c;
+    if (reselect) break;  // only the fallback is needed
     if (!c.ok || c.grasp.eval.failed_count > tol) continue;
     WindowEntry e = window_[static_cast<std::size_t>(i)];
     window_.erase(window_.begin() + i);
@@ -175,16 +179,18 @@ TrackingResult GraspTracker::update(const ObjectDescription& obj, GraspSearchRes
     e.origin_obj = e.last_obj = cur;
     e.origin_points = e.last_points = pointsOf(*g);
     e.last_failed = g->eval.failed_count;
+    if (reselect && n > 0) window_.pop_back();  // the unfit grasp leaves the window
     window_.push_back(e);
     while (static_cast<int>(window_.size()) > std::max(1, params_.tracking_window)) window_.pop_front();
     r.status = TrackingStatus::NewGrasp;
     r.has_grasp = true;
     r.grasp = *g;
     r.window_entry_id = e.id;
-    r.message = n == 0 ? "new grasp from the first search"
-                       : "no window grasp applies (last: " +
-                             (last.ok ? last.grasp.eval.reasons() : last.translation.message) +
-                             "): new grasp from a search";
+    r.message = n == 0     ? "new grasp from the first search"
+                : reselect ? "new grasp from a search: the tracked grasp was found unfit"
+                           : "no window grasp applies (last: " +
+                                 (last.ok ? last.grasp.eval.reasons() : last.translation.message) +
+                                 "): new grasp from a search";
   } else if (n > 0 && last.ok) {
     r.status = TrackingStatus::Unstable;
     r.has_grasp = true;

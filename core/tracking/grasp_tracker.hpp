@@ -89,6 +89,11 @@ class GraspTracker {
   /// search ran and `search_out` is given, the full search result is stored there.
   TrackingResult update(const ObjectDescription& obj, GraspSearchResult* search_out = nullptr);
   void reset();
+  /// The next update() applies no window entry (the last one is still translated, as the
+  /// Unstable fallback): it searches anew, and a stable selection replaces the last entry
+  /// (the grasp applied last, found unfit: the tracker does not fall back to it). For a
+  /// caller that found the tracked grasp unfit (pipeline/grasp_readiness.hpp).
+  void reselectNext() { reselect_ = true; }
   const std::deque<WindowEntry>& window() const { return window_; }
   /// Reorders a search result before its grasp is taken (`selected` after the call):
   /// the mechanics preset's re-ranking by simulated success
@@ -114,6 +119,7 @@ class GraspTracker {
   int frame_ = -1;
   int next_id_ = 0;
   SearchRanker ranker_;
+  bool reselect_ = false;
 };
 
 /// The contact points of a grasp, as the translators take them.

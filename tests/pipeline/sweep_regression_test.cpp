@@ -1,5 +1,6 @@
 // Runs of the closed-loop property sweep (pipeline/closed_loop_sweep.hpp) that used to fail,
-// replayed from their seeds (docs/execution.md, "Why the remaining runs failed").
+// replayed from their seeds (docs/execution.md, "Why the remaining runs failed" and
+// "Convergence on a grasp that holds").
 #include <gtest/gtest.h>
 
 #include "pipeline/closed_loop_sweep.hpp"
@@ -27,6 +28,34 @@ TEST(SweepRegression, LandmarkMirroredSolutionNoLongerStallsTheLoop) {
   const SweepRun off = replay(608, {{"stereo_consistent_translation", ParamValue(false)}});
   EXPECT_EQ(off.outcome, SweepOutcome::Stopped) << "the replay no longer shows the stall: " << off.reason();
   EXPECT_EQ(off.stop_reason, StopReason::Stalled);
+}
+
+// Seed 453: a random polygon, 6 d.o.f. The loop converges on a grasp that fails beta by a few
+// degrees (grasp_tolerance 1 lets it be tracked), and the closed grasp slips. Waiting for a
+// stable grasp that holds at the target (converge_on_hold) re-selects, and it holds.
+TEST(SweepRegression, ConvergingOnAGraspThatFailsBetaNoLongerSlips) {
+  const SweepRun on = replay(453, {{"converge_on_hold", ParamValue(true)}});
+  ASSERT_EQ(on.c.kind, "random_polygon");
+  ASSERT_EQ(on.c.dof, 6);
+  EXPECT_EQ(on.outcome, SweepOutcome::Converged) << on.reason();
+  EXPECT_TRUE(on.holds()) << on.execution << ": " << on.execution_reason;
+  const SweepRun off = replay(453);
+  EXPECT_EQ(off.outcome, SweepOutcome::Converged) << off.reason();
+  EXPECT_FALSE(off.holds()) << "the replay no longer shows the slip: " << off.execution;
+}
+
+// Seed 244: a silhouette, 4 d.o.f. At the target a jaw's pre-grasp position lies on another
+// part of the shape (blocked); with converge_on_hold the closing simulated on the perceived
+// shape sees it, and the loop converges on another grasp that holds.
+TEST(SweepRegression, ConvergingOnABlockedGraspNoLongerHappens) {
+  const SweepRun on = replay(244, {{"converge_on_hold", ParamValue(true)}});
+  ASSERT_EQ(on.c.kind, "silhouette");
+  ASSERT_EQ(on.c.dof, 4);
+  EXPECT_EQ(on.outcome, SweepOutcome::Converged) << on.reason();
+  EXPECT_TRUE(on.holds()) << on.execution << ": " << on.execution_reason;
+  const SweepRun off = replay(244);
+  EXPECT_EQ(off.outcome, SweepOutcome::Converged) << off.reason();
+  EXPECT_EQ(off.execution, "blocked") << "the replay no longer shows the blocked jaw";
 }
 
 }  // namespace
