@@ -127,6 +127,29 @@ std::vector<WindowSummary> GraspTracker::summary() const {
   return s;
 }
 
+void GraspTracker::keepWindowGrasp(int i, const Candidate& c,
+                                   const std::shared_ptr<const ObjectDescription>& obj, TrackingResult& r) {
+  const bool newest = i == static_cast<int>(window_.size()) - 1;
+  WindowEntry e = window_[static_cast<std::size_t>(i)];
+  window_.erase(window_.begin() + i);
+  e.last_obj = obj;
+  e.last_points = c.points.points;
+  e.last_frame = r.frame;
+  e.last_failed = c.grasp.eval.failed_count;
+  window_.push_back(e);
+  r.status = newest ? TrackingStatus::Tracked : TrackingStatus::FromWindow;
+  r.has_grasp = true;
+  r.grasp = c.grasp;
+  r.window_entry_id = e.id;
+  r.window_position = i;
+  r.translation = c.translation;
+  std::ostringstream s;
+  s << name(r.status) << " (window entry " << e.id << ", " << c.grasp.eval.failed_count << " failed"
+    << (c.grasp.eval.failed_count ? ": " + c.grasp.eval.reasons() : std::string()) << ")";
+  r.message = s.str();
+  r.window = summary();
+}
+
 TrackingResult GraspTracker::update(const ObjectDescription& obj, GraspSearchResult* search_out) {
   TrackingResult r;
   r.frame = ++frame_;
@@ -148,24 +171,7 @@ TrackingResult GraspTracker::update(const ObjectDescription& obj, GraspSearchRes
     if (i == n - 1) last = c;
     if (reselect) break;  // only the fallback is needed
     if (!c.ok || c.grasp.eval.failed_count > tol) continue;
-    WindowEntry e = window_[static_cast<std::size_t>(i)];
-    window_.erase(window_.begin() + i);
-    e.last_obj = cur;
-    e.last_points = c.points.points;
-    e.last_frame = r.frame;
-    e.last_failed = c.grasp.eval.failed_count;
-    window_.push_back(e);
-    r.status = i == n - 1 ? TrackingStatus::Tracked : TrackingStatus::FromWindow;
-    r.has_grasp = true;
-    r.grasp = c.grasp;
-    r.window_entry_id = e.id;
-    r.window_position = i;
-    r.translation = c.translation;
-    std::ostringstream s;
-    s << name(r.status) << " (window entry " << e.id << ", " << c.grasp.eval.failed_count << " failed"
-      << (c.grasp.eval.failed_count ? ": " + c.grasp.eval.reasons() : std::string()) << ")";
-    r.message = s.str();
-    r.window = summary();
+    keepWindowGrasp(i, c, cur, r);
     return r;
   }
 

@@ -110,6 +110,10 @@ class GraspTracker {
     TranslationResult translation;
   };
   Candidate apply(const WindowEntry& e, const ObjectDescription& obj) const;
+  /// Takes window entry i's grasp, translated to this frame as `c`, into `r` (Tracked when it is
+  /// the newest entry, else FromWindow) and moves the entry to the window's end.
+  void keepWindowGrasp(int i, const Candidate& c, const std::shared_ptr<const ObjectDescription>& obj,
+                       TrackingResult& r);
   std::vector<WindowSummary> summary() const;
 
   TrackingParams params_;
