@@ -20,7 +20,7 @@ namespace gw {
 
 struct FloorCutParams {
   // t and gamma: on the plateau of mean segmentation IoU over the Jacquard dev views (t 1.5-2.5,
-  // gamma 150-800: 0.888-0.905), at its point that keeps a 25 px disc on a speckled floor and the
+  // gamma 150-800: 0.881-0.905), at its point that keeps a 25 px disc on a speckled floor and the
   // ladder's walls (docs/segmentation.md, "The graph cut's constants, swept").
   double object_threshold_sigma = 2.5;  ///< t: D where object and floor are equally likely, sigmas
   double smoothness = 400.0;            ///< gamma: cost of a label change along a flat edge (D^2 units)
