@@ -13,6 +13,8 @@ export CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file
 export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
 export CCACHE_BASEDIR="$(pwd)"
 BUILD_DIR="${GW_ASAN_BUILD_DIR:-build-asan}"
+# The sanitizer suite runs each test executable in this many shards (run-sanitizer-tests.sh).
+SHARDS=4
 if [ ! -f "$BUILD_DIR/build.ninja" ]; then
   extra=()
   if command -v clang++ >/dev/null; then
@@ -22,11 +24,10 @@ if [ ! -f "$BUILD_DIR/build.ninja" ]; then
   fi
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
     -DGW_SANITIZE=address,undefined -DGW_BUILD_GUI=OFF -DGW_BUILD_BENCHMARKS=OFF -DGW_BUILD_PYTHON=OFF \
-    -DGW_TEST_SHARDS=4 "${extra[@]}"
+    -DGW_TEST_SHARDS=$SHARDS "${extra[@]}"
 fi
-# The sanitizer suite runs each test executable in shards (run-sanitizer-tests.sh): a build
-# folder configured before that is switched over.
-grep -q '^GW_TEST_SHARDS:STRING=4$' "$BUILD_DIR/CMakeCache.txt" || cmake -B "$BUILD_DIR" -DGW_TEST_SHARDS=4 >/dev/null
+# A build folder configured with another shard count (or before shards) is switched over.
+grep -q "^GW_TEST_SHARDS:STRING=$SHARDS\$" "$BUILD_DIR/CMakeCache.txt" || cmake -B "$BUILD_DIR" -DGW_TEST_SHARDS=$SHARDS >/dev/null
 if [ $# -gt 0 ]; then
   cmake --build "$BUILD_DIR" -j "$(nproc)" --target "$@"
 else

@@ -1,6 +1,6 @@
 // The walls step on the real views it was made for (../shared/data/jacquard_dev; skipped when
 // absent): the ladder's walls have the floor's grey, so without the step the floor model's mask
-// holds the top face only (IoU 0.60-0.61); with it, every view's IoU is at least 0.88 (0.89-0.92).
+// holds the top face only (IoU below 0.65); with it, every view's IoU is at least 0.88.
 #include <gtest/gtest.h>
 
 #include <filesystem>
