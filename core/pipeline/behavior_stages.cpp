@@ -175,8 +175,8 @@ void TrackingStage::process(Ports& p) {
     ranker = [gp = lt.grasp, rp = RobustRankingParams{}](GraspSearchResult& r, const ObjectDescription& o) {
       rankByRobustSuccess(r, o, gp, ExecutionParams{}, rp);
     };
-  if (std::exchange(s_.reselect_grasp, false)) {  // the control stage found the grasp unfit
-    s_.tracker.reselectNext();
+  if (std::exchange(s_.reselect_grasp, false)) s_.tracker.reselectNext();  // found unfit at the target
+  if (s_.reselections > 0) {  // waiting for a grasp that holds: every search prefers one
     ranker = [base = ranker, gp = lt.grasp, ep = s_.reselect_execution](GraspSearchResult& r,
                                                                         const ObjectDescription& o) {
       if (base) base(r, o);

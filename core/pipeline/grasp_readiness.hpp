@@ -13,8 +13,9 @@
 // after convergence). Otherwise the control law keeps moving (ControlInput::grasp_ready) and
 // the next frame's tracking selects anew (GraspTracker::reselectNext): the first stable
 // candidate of a new search whose own simulated closing holds (selectHoldingGrasp), the
-// search's selection when none does. A run selects anew at most hold_reselections times;
-// then it converges on the grasp it has.
+// search's selection when none does; the new grasp is the tracking window's only entry, and
+// every later search of the run selects the same way. A run selects anew at most
+// hold_reselections times; then it converges on the grasp it has.
 #include <string>
 
 #include "common/parameters.hpp"

@@ -185,7 +185,7 @@ TrackingResult GraspTracker::update(const ObjectDescription& obj, GraspSearchRes
     e.origin_obj = e.last_obj = cur;
     e.origin_points = e.last_points = pointsOf(*g);
     e.last_failed = g->eval.failed_count;
-    if (reselect && n > 0) window_.pop_back();  // the unfit grasp leaves the window
+    if (reselect) window_.clear();  // the unfit grasp and the grasps left before it leave the window
     window_.push_back(e);
     while (static_cast<int>(window_.size()) > std::max(1, params_.tracking_window)) window_.pop_front();
     r.status = TrackingStatus::NewGrasp;

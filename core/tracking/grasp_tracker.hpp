@@ -90,9 +90,10 @@ class GraspTracker {
   TrackingResult update(const ObjectDescription& obj, GraspSearchResult* search_out = nullptr);
   void reset();
   /// The next update() applies no window entry (the last one is still translated, as the
-  /// Unstable fallback): it searches anew, and a stable selection replaces the last entry
-  /// (the grasp applied last, found unfit: the tracker does not fall back to it). For a
-  /// caller that found the tracked grasp unfit (pipeline/grasp_readiness.hpp).
+  /// Unstable fallback): it searches anew, and a stable selection becomes the window's only
+  /// entry (the grasp applied last was found unfit, and the older entries are grasps the
+  /// loop already left: the tracker falls back to none of them). For a caller that found
+  /// the tracked grasp unfit (pipeline/grasp_readiness.hpp).
   void reselectNext() { reselect_ = true; }
   const std::deque<WindowEntry>& window() const { return window_; }
   /// Reorders a search result before its grasp is taken (`selected` after the call):

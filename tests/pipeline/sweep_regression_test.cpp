@@ -58,5 +58,18 @@ TEST(SweepRegression, ConvergingOnABlockedGraspNoLongerHappens) {
   EXPECT_EQ(off.execution, "blocked") << "the replay no longer shows the blocked jaw";
 }
 
+// Seed 886: a random polygon, 4 d.o.f., whose grasps pass beta by a degree or two. With
+// converge_on_hold the grasp at the target failed beta and was re-selected, and the tracker
+// then fell back, frame after frame, to the window's older grasps 70 px away: the loop
+// switched targets until its budget ended. The re-selected grasp is now the window's only
+// entry and every later search prefers a grasp that holds: the loop converges and holds.
+TEST(SweepRegression, ReselectingNoLongerSwitchesBetweenDistantTargets) {
+  const SweepRun on = replay(886, {{"converge_on_hold", ParamValue(true)}});
+  ASSERT_EQ(on.c.kind, "random_polygon");
+  ASSERT_EQ(on.c.dof, 4);
+  EXPECT_EQ(on.outcome, SweepOutcome::Converged) << on.reason();
+  EXPECT_TRUE(on.holds()) << on.execution << ": " << on.execution_reason;
+}
+
 }  // namespace
 }  // namespace gw

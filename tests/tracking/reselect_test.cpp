@@ -1,5 +1,6 @@
 // GraspTracker::reselectNext: the next update searches anew instead of applying the window,
-// and the grasp applied last (found unfit by the caller) leaves the window.
+// and the grasps of the window (the one applied last, found unfit by the caller, and those
+// left before it) leave it: the new grasp is the only entry.
 #include <gtest/gtest.h>
 
 #include "support/test_support.hpp"
@@ -30,7 +31,7 @@ TEST(Reselect, TheNextUpdateSearchesAnewAndTheUnfitGraspLeavesTheWindow) {
   EXPECT_TRUE(again.searched);
   EXPECT_EQ(again.status, TrackingStatus::NewGrasp) << again.message;
   EXPECT_NE(again.window_entry_id, first.window_entry_id);
-  ASSERT_EQ(tracker.window().size(), 1u);  // replaced, not appended
+  ASSERT_EQ(tracker.window().size(), 1u);  // the window's entry replaced, not appended to
   EXPECT_EQ(tracker.window().back().id, again.window_entry_id);
 
   const TrackingResult after = tracker.update(obj);  // one frame only: tracking resumes
