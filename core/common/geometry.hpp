@@ -40,4 +40,10 @@ inline double fastAngleDeg(double c, double s) {
   return t * kRadToDeg;
 }
 
+/// std::min / std::max of two doubles (the same result: b < a ? b : a, a < b ? b : a) by
+/// value: a running minimum in a loop stays in a register (std::min's reference result
+/// can keep it in memory, a store and a reload per step).
+inline double minOf(double a, double b) { return b < a ? b : a; }
+inline double maxOf(double a, double b) { return a < b ? b : a; }
+
 }  // namespace gw

@@ -51,14 +51,29 @@ struct PrefixSums {
 
 double angleFromDotCross(double c, double s) { return fastAngleDeg(c, s); }
 
+namespace {
+
+/// len[i] = |p[i + 1] - p[i]| for i in [0, n) (p interleaved x, y; n + 1 points): the
+/// square roots vectorized, the same operations as one by one.
+GW_VECTOR_LOOP void stepLengths(int n, const double* __restrict p, double* __restrict len) {
+  for (int i = 0; i < n; ++i) {
+    const double dx = p[2 * i + 2] - p[2 * i], dy = p[2 * i + 3] - p[2 * i + 1];
+    len[i] = __builtin_sqrt(dx * dx + dy * dy);
+  }
+}
+
+}  // namespace
+
 double meanPointSpacing(const std::vector<cv::Point2d>& points) {
   const std::size_t n = points.size();
   if (n < 2) return 0;
+  thread_local std::vector<double> len;
+  len.resize(n);
+  stepLengths(static_cast<int>(n) - 1, &points[0].x, len.data());
+  const cv::Point2d d = points[0] - points[n - 1];  // the closing step
+  len[n - 1] = std::sqrt(d.x * d.x + d.y * d.y);
   double sum = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const cv::Point2d d = points[i + 1 == n ? 0 : i + 1] - points[i];
-    sum += std::sqrt(d.x * d.x + d.y * d.y);
-  }
+  for (std::size_t i = 0; i < n; ++i) sum += len[i];  // in order: the same sum
   return sum / static_cast<double>(n);
 }
 

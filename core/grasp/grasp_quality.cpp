@@ -34,8 +34,8 @@ QualityFrame qualityFrame(const ObjectDescription& obj) {
   double lo = 1e300, hi = -1e300;
   for (const cv::Point2d& p : obj.external().points) {
     const double s = (p - f.centroid_px).dot(f.major_axis);
-    lo = std::min(lo, s);
-    hi = std::max(hi, s);
+    lo = minOf(lo, s);
+    hi = maxOf(hi, s);
   }
   if (hi > lo) f.major_lo_px = lo, f.major_hi_px = hi;
   return f;
@@ -107,6 +107,25 @@ double gapFraction(cv::Point2d p1, cv::Point2d p2, const std::vector<Contour>& c
   });
 }
 
+namespace {
+
+/// The box of point `before` and points [first, last) (a chunk's edge ends), the running
+/// extremes in registers (not inlined: in the caller, live across its calls, they spill).
+[[gnu::noinline]] GapIndex::Chunk chunkBox(const cv::Point2d* pts, int before, int first, int last) {
+  const cv::Point2d p0 = pts[before];
+  double u_lo = p0.x, u_hi = p0.x, v_lo = p0.y, v_hi = p0.y;
+  for (int i = first; i < last; ++i) {
+    const double x = pts[i].x, y = pts[i].y;
+    u_lo = minOf(u_lo, x), u_hi = maxOf(u_hi, x);
+    v_lo = minOf(v_lo, y), v_hi = maxOf(v_hi, y);
+  }
+  GapIndex::Chunk k;
+  k.u_lo = u_lo, k.u_hi = u_hi, k.v_lo = v_lo, k.v_hi = v_hi;
+  return k;
+}
+
+}  // namespace
+
 GapIndex gapIndex(const std::vector<Contour>& contours) {
   GapIndex g;
   g.contours = &contours;
@@ -119,15 +138,11 @@ GapIndex gapIndex(const std::vector<Contour>& contours) {
     const int n = static_cast<int>(pts.size());
     if (n < 2) continue;
     for (int first = 0; first < n; first += GapIndex::kGapChunk) {
-      GapIndex::Chunk k{
-          static_cast<int>(c), first, std::min(n, first + GapIndex::kGapChunk), 1e300, -1e300, 1e300, -1e300};
-      // The chunk's edges (p_{i-1}, p_i), i in [first, last): points first - 1 (wrapped) to last - 1.
-      auto add = [&k](const cv::Point2d& p) {
-        k.u_lo = std::min(k.u_lo, p.x), k.u_hi = std::max(k.u_hi, p.x);
-        k.v_lo = std::min(k.v_lo, p.y), k.v_hi = std::max(k.v_hi, p.y);
-      };
-      add(pts[static_cast<std::size_t>(first > 0 ? first - 1 : n - 1)]);
-      for (int i = first; i < k.last; ++i) add(pts[static_cast<std::size_t>(i)]);
+      const int last = std::min(n, first + GapIndex::kGapChunk);
+      // The chunk's edges (p_{i-1}, p_i), i in [first, last): points first - 1 (wrapped) to
+      // last - 1. The box in locals (registers), stored once.
+      GapIndex::Chunk k = chunkBox(pts.data(), first > 0 ? first - 1 : n - 1, first, last);
+      k.contour = static_cast<int>(c), k.first = first, k.last = last;
       g.chunks.push_back(k);
     }
   }
@@ -220,6 +235,32 @@ std::vector<double> flatRunFits(const std::vector<double>& curv, double alpha_de
   }
   for (std::size_t i = 0; i < curv.size(); ++i) fit[i] = (2.0 * std::min(left[i], right[i]) + 1.0) * spacing;
   return fit;
+}
+
+int flatPointsBeside(const std::vector<double>& curv, double alpha_deg, int i, int step) {
+  const int n = static_cast<int>(curv.size());
+  int count = 0;
+  for (int j = wrapIndex(i + step, n); count < n && curv[static_cast<std::size_t>(j)] >= alpha_deg; ++count)
+    j = step > 0 ? (j + 1 == n ? 0 : j + 1) : (j == 0 ? n - 1 : j - 1);
+  return count;
+}
+
+void flatRunFitsFromCounts(int n, int before, int after, int count, double spacing, double* out) {
+  if (before >= n) {  // every point flat: flatRunFits' value
+    for (int o = 0; o < count; ++o) out[o] = (2.0 * n + 1.0) * spacing;
+    return;
+  }
+  for (int o = 0; o < count; ++o)
+    out[o] = (2.0 * std::min(before + o, after + count - 1 - o) + 1.0) * spacing;
+}
+
+void flatRunFitsOfRun(const std::vector<double>& curv, double alpha_deg, double spacing, int first, int count,
+                      double* out) {
+  const int n = static_cast<int>(curv.size());
+  if (count <= 0 || n == 0) return;
+  const int before = flatPointsBeside(curv, alpha_deg, first, -1);
+  const int after = before >= n ? 0 : flatPointsBeside(curv, alpha_deg, first + count - 1, +1);
+  flatRunFitsFromCounts(n, before, after, count, spacing, out);
 }
 
 }  // namespace gw

@@ -121,4 +121,17 @@ double gapFraction(cv::Point2d p1, cv::Point2d p2, const GapIndex& index, bool s
 std::vector<double> flatRunFits(const std::vector<double>& curvature_deg, double alpha_deg,
                                 double spacing_px);
 
+/// flatRunFits' values at the `count` consecutive points from index `first` (wrapping),
+/// every one of them flat (alpha >= alpha_deg), into out[0, count): the run's ends are
+/// found by walking out from the two ends, so the cost is the run's length, not the
+/// contour's (the search needs the fits of its grasp regions' points only).
+void flatRunFitsOfRun(const std::vector<double>& curvature_deg, double alpha_deg, double spacing_px,
+                      int first, int count, double* out);
+/// The number of consecutive flat points just before index i (step -1) or after it (+1),
+/// wrapping; n (the contour's size) when every point is flat.
+int flatPointsBeside(const std::vector<double>& curvature_deg, double alpha_deg, int i, int step);
+/// flatRunFitsOfRun from the flat points `before` the stretch's first and `after` its last
+/// point (flatPointsBeside), for a contour of n points.
+void flatRunFitsFromCounts(int n, int before, int after, int count, double spacing_px, double* out);
+
 }  // namespace gw

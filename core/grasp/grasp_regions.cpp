@@ -9,6 +9,41 @@
 
 namespace gw {
 
+namespace {
+
+/// Where accumulateRun stopped.
+struct RunStep {
+  int s = 0, count = 0, last = -1;  ///< next step, the region's points, its last index (-1: none added)
+  double acc = 0;                   ///< the accumulated (signed) curvature
+  bool limit_hit = false;
+};
+
+/// regionsFromCurvature's inner loop: adds the flat points from step s (index start + s,
+/// wrapped) to the open region until a point that is not flat or the limit. Not inlined:
+/// its running values stay in registers (in the caller, live across its calls, they spill).
+[[gnu::noinline]] RunStep accumulateRun(const double* curv, const int* sign, int n, int start, int s,
+                                        int count, double acc, double alpha_deg, double inv_gain,
+                                        double limit, double spacing, double min_length_px) {
+  RunStep r;
+  for (; s < n; ++s) {
+    const int i = start + s >= n ? start + s - n : start + s;  // wrapIndex(start + s, n)
+    const double a = curv[i];
+    if (a < alpha_deg) break;
+    r.last = i;
+    ++count;
+    acc += sign ? sign[i] * (180.0 - a) * inv_gain : a - alpha_deg;
+    if (std::abs(acc) >= limit && count >= 1 && count * spacing >= min_length_px) {
+      r.limit_hit = true;
+      ++s;
+      break;
+    }
+  }
+  r.s = s, r.count = count, r.acc = acc;
+  return r;
+}
+
+}  // namespace
+
 std::vector<GraspRegion> regionsFromCurvature(int contour_index, const std::vector<double>& curv,
                                               const std::vector<cv::Point2d>& nrm,
                                               const std::vector<int>& sign, double spacing, int k,
@@ -57,12 +92,12 @@ std::vector<GraspRegion> regionsFromCurvature(int contour_index, const std::vect
     finish(cur);
     out.push_back(cur);
   };
-  for (int s = 0; s < n; ++s) {
-    const int i = wrapIndex(start + s, n);
-    const double a = curv[static_cast<std::size_t>(i)];
-    if (a < prm.alpha_deg) {
+  for (int s = 0; s < n;) {
+    const int i = start + s >= n ? start + s - n : start + s;  // wrapIndex(start + s, n)
+    if (curv[static_cast<std::size_t>(i)] < prm.alpha_deg) {
       close();
       continues = false;
+      ++s;
       continue;
     }
     if (!open) {
@@ -72,11 +107,12 @@ std::vector<GraspRegion> regionsFromCurvature(int contour_index, const std::vect
       cur.first = i;
       open = true;
     }
-    cur.last = i;
-    ++cur.count;
-    acc += bending ? sign[static_cast<std::size_t>(i)] * (180.0 - a) * inv_gain : a - prm.alpha_deg;
-    cur.accumulated_curvature = std::abs(acc);
-    if (cur.accumulated_curvature >= limit && longEnough(cur)) {
+    const RunStep st = accumulateRun(curv.data(), bending ? sign.data() : nullptr, n, start, s, cur.count,
+                                     acc, prm.alpha_deg, inv_gain, limit, spacing, prm.min_region_length_px);
+    s = st.s, acc = st.acc;
+    cur.count = st.count, cur.accumulated_curvature = std::abs(st.acc);
+    if (st.last >= 0) cur.last = st.last;
+    if (st.limit_hit) {
       close();
       continues = true;
     }

@@ -21,7 +21,6 @@ struct ContourData {
   double spacing = 1;
   std::vector<cv::Point2d> normal;
   std::vector<int> sign;
-  std::vector<double> fit_px;  ///< length of the flat run (alpha >= alpha_deg) centred on each point
 };
 
 /// Geometry of a region kept for the pair tests.
@@ -58,10 +57,6 @@ std::vector<ContourData> findRegions(const ObjectDescription& obj, const GraspPa
     auto regs =
         regionsFromCurvature(static_cast<int>(c), *region_curv, d.normal, d.sign, d.spacing, d.k, prm);
     res.regions.insert(res.regions.end(), regs.begin(), regs.end());
-    if (prm.quality_weight_jaw != 0)
-      d.fit_px = flatRunFits(res.curvature_deg[c], prm.alpha_deg, d.spacing);
-    else
-      d.fit_px.assign(ct.points.size(), 0.0);
   }
   return cd;
 }
@@ -215,7 +210,8 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
   std::vector<detail::ContourMeasuresView> views(nc);
   for (std::size_t c = 0; c < nc; ++c)
     if (cd[c].contour)
-      views[c] = {&cd[c].contour->points, &cd[c].normal, &res.curvature_deg[c], &cd[c].fit_px};
+      views[c] = {&cd[c].contour->points, &cd[c].normal, &res.curvature_deg[c],
+                  cd[c].spacing,          prm.alpha_deg, prm.quality_weight_jaw != 0};
   res.grasps = detail::refinePairs(obj, res, views, prm);
   sortAndSelect(res);
   const auto pruned =

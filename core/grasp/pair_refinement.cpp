@@ -5,6 +5,8 @@
 #include <numeric>
 
 #include "common/cyclic_index.hpp"
+#include "common/geometry.hpp"
+#include "grasp/grasp_quality.hpp"
 #include "grasp/pair_bound.hpp"
 #include "grasp/pair_kernels.hpp"
 #include "grasp/pair_score.hpp"
@@ -36,31 +38,81 @@ struct RegionPoints {
   const RangeNode& node(int id) const { return nodes[static_cast<std::size_t>(id)]; }
 };
 
+/// RangeSummary::addWithAngle over the points [lo, hi), inlined, into d (its box, alpha,
+/// fit and angle fields): the running extremes in registers (not inlined: in the recursive
+/// caller they spill to memory, a store and a reload per point), stored once.
+[[gnu::noinline]] void leafSummary(const RegionPoints& t, int lo, int hi, RangeSummary& d) {
+  const RangeSummary e;  // the empty summary's extremes
+  double x_lo = e.x_lo, x_hi = e.x_hi, y_lo = e.y_lo, y_hi = e.y_hi, a_hi = e.alpha_max_deg,
+         f_hi = e.fit_max_px, n_lo = e.normal_lo_rad, n_hi = e.normal_hi_rad;
+  for (int o = lo; o < hi; ++o) {
+    const auto u = static_cast<std::size_t>(o);
+    x_lo = minOf(x_lo, t.x[u]), x_hi = maxOf(x_hi, t.x[u]);
+    y_lo = minOf(y_lo, t.y[u]), y_hi = maxOf(y_hi, t.y[u]);
+    a_hi = maxOf(a_hi, t.alpha[u]), f_hi = maxOf(f_hi, t.fit[u]);
+    n_lo = minOf(n_lo, t.angle[u]), n_hi = maxOf(n_hi, t.angle[u]);
+  }
+  d.x_lo = x_lo, d.x_hi = x_hi, d.y_lo = y_lo, d.y_hi = y_hi, d.alpha_max_deg = a_hi, d.fit_max_px = f_hi;
+  d.normal_lo_rad = n_lo, d.normal_hi_rad = n_hi;
+}
+
 int buildNode(RegionPoints& t, cv::Point2d ref, int lo, int hi) {
   const int id = static_cast<int>(t.nodes.size());
   t.nodes.push_back({lo, hi, -1, -1, {}});
-  RangeSummary s;
-  s.ref = ref;
   if (hi - lo <= kLeafPoints) {
-    for (int o = lo; o < hi; ++o) {  // RangeSummary::addWithAngle, inlined
-      const auto u = static_cast<std::size_t>(o);
-      s.x_lo = std::min(s.x_lo, t.x[u]), s.x_hi = std::max(s.x_hi, t.x[u]);
-      s.y_lo = std::min(s.y_lo, t.y[u]), s.y_hi = std::max(s.y_hi, t.y[u]);
-      s.alpha_max_deg = std::max(s.alpha_max_deg, t.alpha[u]);
-      s.fit_max_px = std::max(s.fit_max_px, t.fit[u]);
-      s.normal_lo_rad = std::min(s.normal_lo_rad, t.angle[u]),
-      s.normal_hi_rad = std::max(s.normal_hi_rad, t.angle[u]);
-    }
-  } else {
-    const int mid = lo + (hi - lo) / 2;
-    const int c0 = buildNode(t, ref, lo, mid), c1 = buildNode(t, ref, mid, hi);
-    s = t.node(c0).s;
-    s.merge(t.node(c1).s);
-    t.nodes[static_cast<std::size_t>(id)].child0 = c0;
-    t.nodes[static_cast<std::size_t>(id)].child1 = c1;
+    RangeSummary& d = t.nodes[static_cast<std::size_t>(id)].s;
+    d.ref = ref;
+    leafSummary(t, lo, hi, d);
+    return id;
   }
-  t.nodes[static_cast<std::size_t>(id)].s = s;
+  const int mid = lo + (hi - lo) / 2;
+  const int c0 = buildNode(t, ref, lo, mid), c1 = buildNode(t, ref, mid, hi);
+  RangeNode& nd = t.nodes[static_cast<std::size_t>(id)];  // taken after the children's push_back
+  nd.s = t.node(c0).s;
+  nd.s.merge(t.node(c1).s);
+  nd.child0 = c0;
+  nd.child1 = c1;
   return id;
+}
+
+/// Q_jaw's flat-run fits of the regions' points (flatRunFits' values: a region's points are
+/// flat). Consecutive regions of one flat run share its walk: the flat points before a
+/// region that starts where the last one ended are the last one's plus its points.
+void regionFits(const std::vector<GraspRegion>& regions, const std::vector<ContourMeasuresView>& cs,
+                RegionPoints& t) {
+  const std::size_t nr = regions.size();
+  thread_local std::vector<int> before, after;
+  before.assign(nr, 0), after.assign(nr, 0);
+  auto size = [&](std::size_t r) {
+    return static_cast<int>(cs[static_cast<std::size_t>(regions[r].contour)].points->size());
+  };
+  auto follows = [&](std::size_t a, std::size_t b) {  // region b starts right after region a
+    return regions[a].contour == regions[b].contour && regions[a].count > 0 &&
+           wrapIndex(regions[a].first + regions[a].count, size(a)) == regions[b].first;
+  };
+  for (std::size_t r = 0; r < nr; ++r) {
+    const ContourMeasuresView& c = cs[static_cast<std::size_t>(regions[r].contour)];
+    if (!c.fits || regions[r].count <= 0) continue;
+    before[r] = r > 0 && follows(r - 1, r)
+                    ? before[r - 1] + regions[r - 1].count
+                    : flatPointsBeside(*c.curvature_deg, c.alpha_deg, regions[r].first, -1);
+  }
+  for (std::size_t r = nr; r-- > 0;) {
+    const ContourMeasuresView& c = cs[static_cast<std::size_t>(regions[r].contour)];
+    if (!c.fits || regions[r].count <= 0) continue;
+    const int n = size(r);
+    if (before[r] >= n) continue;  // every point flat
+    after[r] =
+        r + 1 < nr && follows(r, r + 1)
+            ? after[r + 1] + regions[r + 1].count
+            : flatPointsBeside(*c.curvature_deg, c.alpha_deg, regions[r].first + regions[r].count - 1, +1);
+  }
+  for (std::size_t r = 0; r < nr; ++r) {
+    const ContourMeasuresView& c = cs[static_cast<std::size_t>(regions[r].contour)];
+    if (c.fits && regions[r].count > 0)
+      flatRunFitsFromCounts(size(r), before[r], after[r], regions[r].count, c.spacing_px,
+                            t.fit.data() + static_cast<std::size_t>(t.begin[r]));
+  }
 }
 
 /// Fills t (its buffers reused from the last search: no allocation once they are large enough).
@@ -86,15 +138,21 @@ void regionPoints(const std::vector<GraspRegion>& regions, const std::vector<Con
       t.x[o] = (*c.points)[i].x, t.y[o] = (*c.points)[i].y;
       t.nx[o] = (*c.normals)[i].x, t.ny[o] = (*c.normals)[i].y;
       t.alpha[o] = (*c.curvature_deg)[i];
-      t.fit[o] = (*c.fit_px)[i];
     }
+    const auto f = static_cast<std::size_t>(first);
+    std::fill_n(t.fit.data() + f, r.count, 0.0);
     // The region's mean normal, unit: the summaries' reference direction.
     const cv::Point2d ref = r.normal * (1.0 / std::max(1e-12, std::sqrt(r.normal.dot(r.normal))));
-    const auto f = static_cast<std::size_t>(first);
     normalAnglesRad(ref.x, ref.y, t.nx.data() + f, t.ny.data() + f, r.count, t.angle.data() + f);
-    t.root.push_back(r.count > 0 ? buildNode(t, ref, first, first + r.count) : -1);
   }
   t.begin.push_back(static_cast<int>(o));
+  regionFits(regions, cs, t);
+  for (std::size_t r = 0; r < regions.size(); ++r) {
+    const cv::Point2d nr = regions[r].normal;
+    const cv::Point2d ref = nr * (1.0 / std::max(1e-12, std::sqrt(nr.dot(nr))));
+    t.root.push_back(regions[r].count > 0 ? buildNode(t, ref, t.begin[r], t.begin[r] + regions[r].count)
+                                          : -1);
+  }
 }
 
 /// What the refinement of one compatible pair found.

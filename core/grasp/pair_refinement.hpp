@@ -32,7 +32,9 @@ struct ContourMeasuresView {
   const std::vector<cv::Point2d>* points = nullptr;
   const std::vector<cv::Point2d>* normals = nullptr;
   const std::vector<double>* curvature_deg = nullptr;
-  const std::vector<double>* fit_px = nullptr;  ///< flat-run lengths (Q_jaw)
+  double spacing_px = 1;  ///< mean point spacing: the flat runs' lengths (Q_jaw)
+  double alpha_deg = 0;   ///< curvature threshold of a flat point
+  bool fits = false;      ///< Q_jaw's flat-run fits taken (flatRunFits), 0 when not
 };
 
 /// One candidate per compatible pair of res.pairs (same order), figures by evaluateMeasures.

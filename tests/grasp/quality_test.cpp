@@ -130,6 +130,32 @@ TEST(GripperTerms, FlatRunFitsEqualCountingOnRandomContours) {
   }
 }
 
+TEST(GripperTerms, FlatRunFitsOfARunEqualTheContoursFits) {
+  std::mt19937_64 rng(11);
+  int runs = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 1 + static_cast<int>(rng() % 40);
+    std::bernoulli_distribution flat(trial % 10 == 0 ? 1.0 : 0.7);
+    std::vector<double> curv(static_cast<std::size_t>(n));
+    for (double& a : curv) a = flat(rng) ? 170.0 : 120.0;
+    const std::vector<double> fit = flatRunFits(curv, 160, 1.5);
+    // Every stretch of flat points (a part of a maximal run, possibly across index 0).
+    const int first = static_cast<int>(rng() % static_cast<unsigned>(n));
+    int count = 0;
+    while (count < n && curv[static_cast<std::size_t>((first + count) % n)] >= 160) ++count;
+    if (count == 0) continue;
+    const int skip = static_cast<int>(rng() % static_cast<unsigned>(count));  // start inside the run
+    const int len = 1 + static_cast<int>(rng() % static_cast<unsigned>(count - skip));
+    std::vector<double> out(static_cast<std::size_t>(len));
+    flatRunFitsOfRun(curv, 160, 1.5, first + skip, len, out.data());
+    for (int o = 0; o < len; ++o)
+      ASSERT_EQ(out[static_cast<std::size_t>(o)], fit[static_cast<std::size_t>((first + skip + o) % n)])
+          << "n " << n << " first " << first + skip << " o " << o;
+    ++runs;
+  }
+  EXPECT_GT(runs, 100);
+}
+
 }  // namespace
 }  // namespace gw
 
