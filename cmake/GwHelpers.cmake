@@ -26,6 +26,7 @@ function(gw_core_module NAME)
   if(NOT NAME STREQUAL "common")
     target_precompile_headers(gw_${NAME} REUSE_FROM gw_common)
   endif()
+  gw_unity_sources(gw_${NAME})
 endfunction()
 
 # gw_test_folder(NAME LIBS lib1 ...): every .cpp in tests/NAME/ becomes part of
@@ -71,10 +72,11 @@ function(gw_register_gtests TARGET)
 endfunction()
 
 # gw_unity_sources(TARGET): compile TARGET's sources in batches of GW_UNITY_BATCH files
-# (one translation unit each; 0 = off): the test executables, where parsing GoogleTest and
-# the project's headers is most of each file's compile time (clean build 761 -> 666 s, README).
-# Helpers in a test file's anonymous namespace must then have names unique in its folder.
-set(GW_UNITY_BATCH 6 CACHE STRING "Test sources per unity translation unit (0 = no unity build)")
+# (one translation unit each; 0 = off): every library and executable of the project. Parsing
+# the shared headers (OpenCV, Eigen, JSON, GoogleTest, Qt) is most of each file's compile time
+# (docs/performance.md, "CI time"). Names in a file's anonymous namespace must then be unique
+# in its folder (a clash is a compile error).
+set(GW_UNITY_BATCH 6 CACHE STRING "Sources per unity translation unit (0 = no unity build)")
 function(gw_unity_sources TARGET)
   if(GW_UNITY_BATCH GREATER 0)
     set_target_properties(${TARGET} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${GW_UNITY_BATCH})

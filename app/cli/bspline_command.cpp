@@ -94,7 +94,8 @@ Runner defineBSpline(CLI::App& app) {
   return [o] { return runBSpline(*o); };
 }
 
-const Registration reg{"bspline", "automatic B-spline setup of a contour (thesis 4.4)", &defineBSpline};
+const Registration bsplineCommand{"bspline", "automatic B-spline setup of a contour (thesis 4.4)",
+                                  &defineBSpline};
 
 }  // namespace
 }  // namespace gw::cli

@@ -7,7 +7,7 @@
 //     app.add_option("--frames", o->frames, "frames to run")->check(integerText());
 //     return [o] { return runServo(*o); };
 //   }
-//   const Registration reg{"servo", "one-line help", &defineServo};
+//   const Registration servoCommand{"servo", "one-line help", &defineServo};  // a name unique in app/cli
 //
 // The runner is called after parsing and returns the process exit status: 0 input
 // processed (whatever the outcome), 2 unusable input or bad option (it throws

@@ -93,10 +93,10 @@ Runner defineComposite(CLI::App& app) {
   return [o] { return runComposite(*o); };
 }
 
-const Registration reg{"composite",
-                       "write a Jacquard-format dataset of silhouettes painted onto real floors "
-                       "(for grasp-cli eval)",
-                       &defineComposite};
+const Registration compositeCommand{"composite",
+                                    "write a Jacquard-format dataset of silhouettes painted onto real floors "
+                                    "(for grasp-cli eval)",
+                                    &defineComposite};
 
 }  // namespace
 }  // namespace gw::cli

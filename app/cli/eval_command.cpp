@@ -240,7 +240,7 @@ Runner defineEval(CLI::App& app) {
   return [o] { return runEval(*o); };
 }
 
-const Registration reg{
+const Registration evalCommand{
     "eval", "grasp benchmark on a dataset: success top-1/top-k (rectangle metric), IoU, segmentation",
     &defineEval};
 

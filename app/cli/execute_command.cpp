@@ -97,10 +97,11 @@ Runner defineExecute(CLI::App& app) {
   return [o] { return runExecute(*o); };
 }
 
-const Registration reg{"execute",
-                       "perception + grasp search, then close the gripper on a grasp: the planar execution "
-                       "simulator's trace and verdict (holds, slips, blocked, misses)",
-                       &defineExecute};
+const Registration executeCommand{
+    "execute",
+    "perception + grasp search, then close the gripper on a grasp: the planar execution "
+    "simulator's trace and verdict (holds, slips, blocked, misses)",
+    &defineExecute};
 
 }  // namespace
 }  // namespace gw::cli

@@ -9,14 +9,14 @@
 namespace gw::cli {
 namespace {
 
-double num(double v) { return std::isfinite(v) ? std::round(v * 1e6) / 1e6 : 0.0; }
+double round6(double v) { return std::isfinite(v) ? std::round(v * 1e6) / 1e6 : 0.0; }
 
 nlohmann::json contactsJson(const std::vector<ExecutionContact>& ks) {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& k : ks)
     a.push_back({{"jaw", k.jaw + 1},
                  {"point", pointJson(k.point_px)},
-                 {"normal", {num(k.normal.x), num(k.normal.y)}},
+                 {"normal", {round6(k.normal.x), round6(k.normal.y)}},
                  {"on_pad_face", k.on_pad_face}});
   return a;
 }
@@ -25,8 +25,8 @@ nlohmann::json traceJson(const std::vector<ExecutionStep>& steps) {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& s : steps)
     a.push_back({{"phase", s.phase},
-                 {"half_opening_px", {num(s.half_opening1_px), num(s.half_opening2_px)}},
-                 {"rotation_deg", num(s.pose.rotation_deg)},
+                 {"half_opening_px", {round6(s.half_opening1_px), round6(s.half_opening2_px)}},
+                 {"rotation_deg", round6(s.pose.rotation_deg)},
                  {"translation_px", pointJson(s.pose.translation_px)},
                  {"contacts", contactsJson(s.contacts)}});
   return a;
@@ -40,34 +40,34 @@ nlohmann::json executionJson(const GraspExecution& ex, const ExecutedGraspSource
   nlohmann::json j;
   j["grasp"] = {{"source", src.kind},
                 {"center", pointJson(ex.grasp.center_px)},
-                {"angle_deg", num(ex.grasp.angle_deg)},
-                {"opening_px", num(ex.grasp.opening_px)}};
+                {"angle_deg", round6(ex.grasp.angle_deg)},
+                {"opening_px", round6(ex.grasp.opening_px)}};
   if (src.index >= 0) j["grasp"]["index"] = src.index;
-  j["gripper"] = {{"min_opening_px", num(gp.min_opening_px)},
-                  {"max_opening_px", num(gp.max_opening_px)},
-                  {"jaw_width_px", num(gp.finger_width_px)},
-                  {"clearance_px", num(gp.clearance_px)}};
-  j["mu"] = num(r.mu);
+  j["gripper"] = {{"min_opening_px", round6(gp.min_opening_px)},
+                  {"max_opening_px", round6(gp.max_opening_px)},
+                  {"jaw_width_px", round6(gp.finger_width_px)},
+                  {"clearance_px", round6(gp.clearance_px)}};
+  j["mu"] = round6(r.mu);
   j["outcome"] = name(r.outcome);
   j["message"] = r.message;
   if (r.outcome == ExecutionOutcome::Blocked) j["blocked_by"] = r.blocked_by;
-  j["rotation_deg"] = num(r.pose.rotation_deg);
+  j["rotation_deg"] = round6(r.pose.rotation_deg);
   j["translation_px"] = pointJson(r.pose.translation_px);
   j["contacts"] = contactsJson(r.contacts);
   nlohmann::json touches = nlohmann::json::array();
   for (int k = 0; k < 2; ++k) {
     const FirstTouch& t = r.first_touch[static_cast<std::size_t>(k)];
     nlohmann::json e = {{"jaw", k + 1}, {"touched", t.touched}};
-    if (t.touched) e["point"] = pointJson(t.point_px), e["half_opening_px"] = num(t.half_opening_px);
+    if (t.touched) e["point"] = pointJson(t.point_px), e["half_opening_px"] = round6(t.half_opening_px);
     touches.push_back(e);
   }
   j["first_touch"] = touches;
-  j["final_opening_px"] = num(r.final_opening_px);
-  j["epsilon"] = num(r.epsilon);
+  j["final_opening_px"] = round6(r.final_opening_px);
+  j["epsilon"] = round6(r.epsilon);
   j["steps"] = r.trace.size();
   if (ex.robust) {
     const RobustSuccess& rs = *ex.robust;
-    j["success_probability"] = num(rs.probability);
+    j["success_probability"] = round6(rs.probability);
     nlohmann::json by;
     for (std::size_t i = 0; i < rs.by_outcome.size(); ++i)
       by[name(static_cast<ExecutionOutcome>(i))] = rs.by_outcome[i];

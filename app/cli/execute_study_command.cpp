@@ -93,7 +93,7 @@ Runner defineStudy(CLI::App& app) {
   return [o] { return runStudy(*o); };
 }
 
-const Registration reg{
+const Registration executeStudyCommand{
     "execute-study",
     "criteria (alpha, beta, gamma, opening) against the simulated outcome of every candidate", &defineStudy};
 

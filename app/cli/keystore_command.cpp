@@ -96,8 +96,8 @@ Runner defineKeystore(CLI::App& app) {
   return [o] { return runKeystore(*o); };
 }
 
-const Registration reg{"keystore", "DDS Security keystore (SROS2 layout): create, add-enclave",
-                       &defineKeystore};
+const Registration keystoreCommand{"keystore", "DDS Security keystore (SROS2 layout): create, add-enclave",
+                                   &defineKeystore};
 
 }  // namespace
 }  // namespace gw::cli

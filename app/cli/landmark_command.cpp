@@ -94,9 +94,9 @@ Runner defineLandmark(CLI::App& app) {
   return [o] { return runLandmark(*o); };
 }
 
-const Registration reg{"landmark",
-                       "learn the landmark segment (alg. 6.1) from a stereo pair of the rectangular template",
-                       &defineLandmark};
+const Registration landmarkCommand{
+    "landmark", "learn the landmark segment (alg. 6.1) from a stereo pair of the rectangular template",
+    &defineLandmark};
 
 }  // namespace
 }  // namespace gw::cli

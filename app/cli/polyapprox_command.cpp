@@ -59,9 +59,9 @@ Runner definePolyapprox(CLI::App& app) {
   };
 }
 
-const Registration reg{"polyapprox",
-                       "polygonal approximation of a contour: GA (thesis 4.3), optimal, Douglas-Peucker",
-                       &definePolyapprox};
+const Registration polyapproxCommand{
+    "polyapprox", "polygonal approximation of a contour: GA (thesis 4.3), optimal, Douglas-Peucker",
+    &definePolyapprox};
 
 }  // namespace
 }  // namespace gw::cli

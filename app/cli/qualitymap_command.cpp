@@ -113,9 +113,9 @@ Runner defineQualityMap(CLI::App& app) {
   return [o] { return runQualityMap(*o); };
 }
 
-const Registration reg{"qualitymap",
-                       "quality of every pair of contour points, exhaustive optimum vs the grasp search",
-                       &defineQualityMap};
+const Registration qualitymapCommand{
+    "qualitymap", "quality of every pair of contour points, exhaustive optimum vs the grasp search",
+    &defineQualityMap};
 
 }  // namespace
 }  // namespace gw::cli

@@ -115,7 +115,7 @@ Runner defineRender(CLI::App& app) {
   return [o] { return runRender(*o); };
 }
 
-const Registration reg{
+const Registration renderCommand{
     "render",
     "render a simulated stereo sequence (left/, right/, poses.csv) that the sequence source "
     "reads back",

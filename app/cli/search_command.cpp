@@ -219,10 +219,11 @@ Runner defineSearch(CLI::App& app) {
   };
 }
 
-const Registration reg{"search",
-                       "perception + grasp search (thesis 4.2, 5.2) on one image, or on several images / "
-                       "folders (JSON lines)",
-                       &defineSearch};
+const Registration searchCommand{
+    "search",
+    "perception + grasp search (thesis 4.2, 5.2) on one image, or on several images / "
+    "folders (JSON lines)",
+    &defineSearch};
 
 }  // namespace
 }  // namespace gw::cli

@@ -194,11 +194,12 @@ Runner defineServo(CLI::App& app) {
   return [o] { return runServo(*o); };
 }
 
-const Registration reg{"servo",
-                       "closed-loop visual servoing on a simulated scene (robot in-process, or over DDS with "
-                       "--robot dds); prints a "
-                       "summary, CSV one row per frame",
-                       &defineServo};
+const Registration servoCommand{
+    "servo",
+    "closed-loop visual servoing on a simulated scene (robot in-process, or over DDS with "
+    "--robot dds); prints a "
+    "summary, CSV one row per frame",
+    &defineServo};
 
 }  // namespace
 }  // namespace gw::cli

@@ -170,10 +170,11 @@ Runner defineSweep(CLI::App& app) {
   return [o] { return runSweepCommand(*o); };
 }
 
-const Registration reg{"sweep",
-                       "robustness experiments: seeded closed loops per noise level and gain over random "
-                       "start poses, or (--search) the grasp search against noise and blur",
-                       &defineSweep};
+const Registration sweepCommand{
+    "sweep",
+    "robustness experiments: seeded closed loops per noise level and gain over random "
+    "start poses, or (--search) the grasp search against noise and blur",
+    &defineSweep};
 
 }  // namespace
 }  // namespace gw::cli

@@ -16,7 +16,7 @@ namespace {
 const cv::Scalar kInk(40, 40, 40), kGrid(225, 225, 225);
 const cv::Scalar kColours[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44}, {40, 39, 214}, {189, 103, 148}};
 
-std::string fmt(double v) {
+std::string tickLabel(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", std::abs(v) < 1e-12 ? 0.0 : v);
   return buf;
@@ -38,8 +38,8 @@ struct Panel {
       const double x = x0 + (x1 - x0) * i / 4, y = y0 + (y1 - y0) * i / 4;
       cv::line(img, at(x, y0), at(x, y1), kGrid);
       cv::line(img, at(x0, y), at(x1, y), kGrid);
-      cv::putText(img, fmt(x), at(x, y0) + cv::Point(-10, 18), cv::FONT_HERSHEY_SIMPLEX, 0.4, kInk);
-      cv::putText(img, fmt(y), at(x0, y) + cv::Point(-42, 4), cv::FONT_HERSHEY_SIMPLEX, 0.4, kInk);
+      cv::putText(img, tickLabel(x), at(x, y0) + cv::Point(-10, 18), cv::FONT_HERSHEY_SIMPLEX, 0.4, kInk);
+      cv::putText(img, tickLabel(y), at(x0, y) + cv::Point(-42, 4), cv::FONT_HERSHEY_SIMPLEX, 0.4, kInk);
     }
     cv::rectangle(img, r, kInk);
     cv::putText(img, title, {r.x, r.y - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.55, kInk, 1, cv::LINE_AA);
@@ -80,7 +80,7 @@ void ratePanel(const Panel& p, const std::vector<Row>& rows, const std::vector<d
       cv::circle(p.img, q, 4, c, cv::FILLED, cv::LINE_AA);
       prev = q;
     }
-    p.legend(static_cast<int>(g), group_name + " " + fmt(groups[g]), c);
+    p.legend(static_cast<int>(g), group_name + " " + tickLabel(groups[g]), c);
   }
 }
 

@@ -125,7 +125,7 @@ Runner defineTrack(CLI::App& app) {
   };
 }
 
-const Registration reg{
+const Registration trackCommand{
     "track",
     "grasp tracking along a sequence (thesis 5.4, alg. 5.2), --stereo: external tracking to the right",
     &defineTrack};

@@ -7,6 +7,7 @@ pybind11_add_module(_native MODULE NO_EXTRAS module.cpp image_calls.cpp run_call
   sweep_calls.cpp execute_call.cpp numpy_image.cpp py_json.cpp py_support.cpp)
 target_link_libraries(_native PRIVATE gw_cli_shared gw::core)
 target_compile_options(_native PRIVATE -Wall -Wextra)
+gw_unity_sources(_native)
 set(_pkg_dir ${CMAKE_CURRENT_BINARY_DIR}/grasp_workbench)
 set_target_properties(_native PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_pkg_dir})
 file(GLOB _py_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/grasp_workbench/*.py)

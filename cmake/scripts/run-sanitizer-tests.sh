@@ -26,6 +26,10 @@ camera_tests='OpenSource.DispatchesOnTheSpec:OpenCvIo.VideoIoIsMappedOnlyOnceAVi
 # build runs all of both. (Measured: 171 s and 448 s of the 1200 s of test time
 # summed over the jobs.)
 export GW_PROPERTY_RUNS="${GW_PROPERTY_RUNS:-20}"
+# The window-perception equality runs every shipped scene twice, 400 frames each in the main build;
+# here the first 100 (window frames from the second on): a quarter of its time (70 s of
+# test time in a CI run's sanitizer suite).
+export GW_WINDOW_LOOP_FRAMES="${GW_WINDOW_LOOP_FRAMES:-100}"
 yaw_subset=$(printf '*YawSymmetry.*_yaw%s:' 15 30 60 75 105 120 150 165)
 # Two tests were 470 s of the 1410 s of test time (on 2 cores ~4 of the suite's ~12 minutes),
 # repeating on more data what smaller tests run under the sanitizers; the main build runs both whole:

@@ -5,14 +5,10 @@
 
 #include "bspline/bspline_fit.hpp"
 #include "common/cyclic_index.hpp"
+#include "common/geometry.hpp"
 
 namespace gw {
 namespace {
-
-cv::Point2d unit(cv::Point2d v) {
-  const double l = std::hypot(v.x, v.y);
-  return l > 1e-12 ? v * (1.0 / l) : cv::Point2d(0, 0);
-}
 
 /// Distance from p to the open polyline `pl`; `vertex` = the polyline vertex nearest to the foot.
 double polylineDistance(cv::Point2d p, const std::vector<cv::Point2d>& pl, int* vertex = nullptr) {

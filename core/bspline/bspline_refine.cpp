@@ -8,14 +8,10 @@
 
 #include "bspline/bspline_fit.hpp"
 #include "common/cyclic_index.hpp"
+#include "common/geometry.hpp"
 
 namespace gw {
 namespace {
-
-cv::Point2d unit(cv::Point2d v) {
-  const double l = std::hypot(v.x, v.y);
-  return l > 1e-12 ? v * (1.0 / l) : cv::Point2d(0, 0);
-}
 
 /// Q', Q'' replacing Q_j when span j is split at the contour point b.
 std::pair<cv::Point2d, cv::Point2d> splitControls(const QuadraticBSpline& s, int j, cv::Point2d b,

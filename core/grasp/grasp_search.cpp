@@ -12,8 +12,6 @@
 namespace gw {
 namespace {
 
-constexpr int kMinContourPoints = 8;
-
 /// Per-contour data prepared once per search.
 struct ContourData {
   const Contour* contour = nullptr;
@@ -38,7 +36,7 @@ std::vector<ContourData> findRegions(const ObjectDescription& obj, const GraspPa
   std::vector<ContourData> cd(nc);
   for (std::size_t c = 0; c < nc; ++c) {
     const Contour& ct = obj.contours[c];
-    if ((c > 0 && !prm.use_holes) || ct.points.size() < static_cast<std::size_t>(kMinContourPoints)) continue;
+    if ((c > 0 && !prm.use_holes) || ct.points.size() < kMinSearchContourPoints) continue;
     ContourData& d = cd[c];
     d.contour = &ct;
     d.spacing = std::max(1e-9, meanPointSpacing(ct.points));
@@ -193,10 +191,10 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
   const std::size_t nc = obj.contours.size();
   res.curvature_deg.resize(nc);
   res.k_points.assign(nc, 0);
-  if (obj.external().points.size() < static_cast<std::size_t>(kMinContourPoints)) {
+  if (obj.external().points.size() < kMinSearchContourPoints) {
     res.status = GraspSearchStatus::ContourTooSmall;
     res.message = "external contour has " + std::to_string(obj.external().points.size()) + " points (needs " +
-                  std::to_string(kMinContourPoints) + ")";
+                  std::to_string(kMinSearchContourPoints) + ")";
     return res;
   }
   const std::vector<ContourData> cd = findRegions(obj, prm, res);

@@ -48,6 +48,10 @@
 
 namespace gw {
 
+/// Contours with fewer points are not searched (too few for the curvature's k-vectors and the
+/// regions of algorithm 5.1); the quality map skips them the same way.
+inline constexpr std::size_t kMinSearchContourPoints = 8;
+
 class GraspSearch {
  public:
   explicit GraspSearch(GraspParams params = {}) : params_(params) {}

@@ -11,8 +11,6 @@
 namespace gw {
 namespace {
 
-constexpr std::size_t kMinContourPoints = 8;  // as grasp_search.cpp
-
 /// CPU time of the calling thread, ms (a loaded machine does not inflate it).
 double threadCpuMs() {
   timespec ts{};
@@ -44,7 +42,7 @@ PairEvaluator::PairEvaluator(const ObjectDescription& obj, const GraspParams& pa
     : obj_(&obj), prm_(params), frame_(qualityFrame(obj)), measures_(obj.contours.size()) {
   for (std::size_t c = 0; c < obj.contours.size(); ++c) {
     const Contour& ct = obj.contours[c];
-    if ((c > 0 && !prm_.use_holes) || ct.points.size() < kMinContourPoints) continue;
+    if ((c > 0 && !prm_.use_holes) || ct.points.size() < kMinSearchContourPoints) continue;
     const double spacing = std::max(1e-9, meanPointSpacing(ct.points));
     const int k = kFromFingerWidth(prm_.finger_width_px, spacing, ct.points.size());
     contourGeometry(ct.points, k, prm_.curvature_function, &measures_[c].curvature_deg, &measures_[c].normals,

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <utility>
 
+#include "common/elapsed.hpp"
 #include "grasp/pair_inspection.hpp"
 #include "target/stereo_pairing.hpp"
 
@@ -11,10 +12,6 @@ namespace gw {
 namespace {
 using Clock = std::chrono::steady_clock;
 using ports::OptCalib;
-
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 /// The full grasp of `g` again after its points were swapped or moved along the contour
 /// (makeGrasp at the contour points nearest to p1_px, p2_px, in that order; the points

@@ -1,5 +1,6 @@
 #include "pipeline/engine.hpp"
 
+#include "common/elapsed.hpp"
 #include "common/param_table.hpp"
 
 #include <algorithm>
@@ -19,9 +20,6 @@ namespace gw {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 }  // namespace
 

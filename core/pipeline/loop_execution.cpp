@@ -11,7 +11,7 @@
 namespace gw {
 
 namespace {
-const ParamTable<LoopExecutionParams>& table() {
+const ParamTable<LoopExecutionParams>& loopExecutionTable() {
   using F = ParamFields<LoopExecutionParams>;
   static const ParamTable<LoopExecutionParams> t(
       "execution", {F::boolean("servo_execute", &LoopExecutionParams::execute,
@@ -52,11 +52,11 @@ std::size_t graspedIndex(const SimulatedWorld& world, cv::Point2d center_px) {
 }
 }  // namespace
 
-std::vector<ParamSpec> LoopExecutionParams::specs() { return table().specs(); }
+std::vector<ParamSpec> LoopExecutionParams::specs() { return loopExecutionTable().specs(); }
 LoopExecutionParams LoopExecutionParams::fromParameters(const ParameterSet& p) {
-  return table().fromParameters(p);
+  return loopExecutionTable().fromParameters(p);
 }
-void LoopExecutionParams::toParameters(ParameterSet& p) const { table().toParameters(*this, p); }
+void LoopExecutionParams::toParameters(ParameterSet& p) const { loopExecutionTable().toParameters(*this, p); }
 
 LoopExecution executeInWorld(SimulatedWorld& world, const FrameResult& converged,
                              const ParameterSet& params) {

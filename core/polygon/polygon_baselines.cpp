@@ -1,4 +1,5 @@
 #include "polygon/polygon_baselines.hpp"
+#include "common/elapsed.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -10,10 +11,6 @@
 
 namespace gw {
 namespace {
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 /// Best closed polygon with m vertices starting at vertex s; returns E2 and fills `v`.
 double bestFromStart(const ChordCost& cost, int s, int m, std::vector<int>& v) {

@@ -2,9 +2,11 @@
 // scene (samples/scenes/*.json) runs twice from its own start pose to the end of its run,
 // window_perception on and off; frame by frame the tracked grasp points of both images and
 // the selected objects' centroids agree within 0.1 px, and the window is what the tracked
-// frames used.
+// frames used. GW_WINDOW_LOOP_FRAMES caps each run (default 400 frames); the sanitizer
+// suite compares the first 100 frames of each scene.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "perception/perception.hpp"
@@ -16,7 +18,11 @@ namespace gw {
 namespace {
 
 constexpr double kTolPx = 0.1;
-constexpr int kMaxFrames = 400;
+
+int maxFrames() {
+  const char* env = std::getenv("GW_WINDOW_LOOP_FRAMES");
+  return env ? std::atoi(env) : 400;
+}
 
 std::vector<std::shared_ptr<const FrameResult>> runScene(const std::string& path, bool window,
                                                          const char* window_threshold = "image") {
@@ -25,7 +31,7 @@ std::vector<std::shared_ptr<const FrameResult>> runScene(const std::string& path
   e.parameters().setFromText("window_threshold", window_threshold);
   e.setSource(std::make_unique<SimulatedWorld>(loadScene(path)));
   std::vector<std::shared_ptr<const FrameResult>> frames;
-  while (static_cast<int>(frames.size()) < kMaxFrames && !e.finished()) {
+  while (static_cast<int>(frames.size()) < maxFrames() && !e.finished()) {
     auto r = e.step();
     if (!r) break;
     frames.push_back(r);
