@@ -28,10 +28,10 @@ inline void terms(double x, double y, double* t) {
 /// Border samples (at most ~20000, evenly spread): normalised position and the 3 features + T.
 struct Samples {
   std::vector<cv::Point2d> pos;
-  std::vector<cv::Vec4f> val;
+  std::vector<cv::Vec6f> val;
 };
 
-Samples borderSamples(const cv::Mat3f& lab, const cv::Mat1f& texture, int w) {
+Samples borderSamples(const cv::Mat3f& lab, const cv::Mat1f& texture, const cv::Mat2f& chroma, int w) {
   Samples s;
   const cv::Size sz = lab.size();
   const long strip = 2L * w * (sz.width + sz.height);
@@ -41,8 +41,9 @@ Samples borderSamples(const cv::Mat3f& lab, const cv::Mat1f& texture, int w) {
     for (int u = 0; u < sz.width; u += step)
       if (inStrip(u, v, sz, w)) {
         const cv::Vec3f p = lab(v, u);
+        const cv::Vec2f c = chroma(v, u);
         s.pos.emplace_back(u * sx - 1.0, v * sy - 1.0);
-        s.val.emplace_back(p[0], p[1], p[2], texture(v, u));
+        s.val.emplace_back(p[0], p[1], p[2], texture(v, u), c[0], c[1]);
       }
   return s;
 }
@@ -82,6 +83,16 @@ std::pair<double, double> medianAndSigma(std::vector<double> x) {
   return {med, 1.4826 * *mid};
 }
 
+/// The sigma of a Gaussian with the same 99th percentile of |x| as `x` (reordered): the floor's
+/// window chroma has blotches, a heavy tail its MAD does not see.
+double tailSigma(std::vector<double> x) {
+  if (x.empty()) return 0.0;
+  for (double& e : x) e = std::abs(e);
+  const auto q = x.begin() + static_cast<long>(0.99 * static_cast<double>(x.size() - 1));
+  std::nth_element(x.begin(), q, x.end());
+  return *q / 2.576;
+}
+
 /// Step 2: the three colour surfaces (robust refit once) and the texture statistics.
 std::vector<cv::Mat1d> fitSurfaces(const Samples& s, const FloorModelParams& p, FloorModel& m) {
   std::vector<char> keep(s.pos.size(), 1);
@@ -103,8 +114,18 @@ std::vector<cv::Mat1d> fitSurfaces(const Samples& s, const FloorModelParams& p, 
     }
   }
   std::vector<double> tex;
+  std::vector<std::vector<double>> mean_res(2);
   for (std::size_t i = 0; i < s.pos.size(); ++i)
-    if (keep[i]) tex.push_back(s.val[i][3]);
+    if (keep[i]) {
+      tex.push_back(s.val[i][3]);
+      for (int c = 1; c < 3; ++c)
+        mean_res[static_cast<std::size_t>(c - 1)].push_back(
+            s.val[i][c + 3] - evalAt(coef[static_cast<std::size_t>(c)], s.pos[i]));
+    }
+  // The window mean's quantisation floor shrinks with the window's side (sqrt of its pixel count).
+  const double window_floor = p.min_sigma / (2.0 * std::max(0, p.chroma_radius_px) + 1.0);
+  for (int c = 0; c < 2; ++c)
+    m.chroma_sigma[c] = std::max(window_floor, tailSigma(mean_res[static_cast<std::size_t>(c)]));
   const auto [t_med, t_sigma] = medianAndSigma(tex);
   m.texture_median = t_med;
   m.texture_sigma = std::max(0.05, t_sigma);
@@ -124,7 +145,8 @@ void labTablesReady() {
   (void)ready;
 }
 
-void features(const cv::Mat& image, const FloorModelParams& p, FloorModel& m, cv::Mat1f& texture) {
+void features(const cv::Mat& image, const FloorModelParams& p, FloorModel& m, cv::Mat1f& texture,
+              cv::Mat2f& chroma) {
   cv::Mat src = image;
   if (src.channels() == 4) {
     cv::cvtColor(src, src, cv::COLOR_BGRA2BGR);
@@ -151,6 +173,14 @@ void features(const cv::Mat& image, const FloorModelParams& p, FloorModel& m, cv
   cv::boxFilter(l_raw, mean, CV_32F, cv::Size(k, k));
   cv::boxFilter(l_raw.mul(l_raw), mean_sq, CV_32F, cv::Size(k, k));
   cv::sqrt(cv::max(mean_sq - mean.mul(mean), 0.0f), texture);
+  cv::Mat2f ab(lab.size());
+  cv::mixChannels(std::vector<cv::Mat>{lab}, std::vector<cv::Mat>{ab}, std::vector<int>{1, 0, 2, 1});
+  if (p.chroma_radius_px > 0) {
+    const int kc = 2 * p.chroma_radius_px + 1;
+    cv::boxFilter(ab, chroma, CV_32F, cv::Size(kc, kc));
+  } else {
+    chroma = ab;
+  }
   if (p.smoothing_sigma_px > 0)
     cv::GaussianBlur(lab, m.lab, cv::Size(), p.smoothing_sigma_px);
   else
@@ -158,8 +188,8 @@ void features(const cv::Mat& image, const FloorModelParams& p, FloorModel& m, cv
 }
 
 /// Steps 3-4 on every pixel.
-void layers(const std::vector<cv::Mat1d>& coef, const cv::Mat1f& texture, const FloorModelParams& p,
-            double t_obj, FloorModel& m) {
+void layers(const std::vector<cv::Mat1d>& coef, const cv::Mat1f& texture, const cv::Mat2f& chroma,
+            const FloorModelParams& p, double t_obj, FloorModel& m) {
   const cv::Size sz = m.lab.size();
   m.floor_lab.create(sz);
   m.distance.create(sz);
@@ -167,6 +197,7 @@ void layers(const std::vector<cv::Mat1d>& coef, const cv::Mat1f& texture, const 
   const double sx = 2.0 / std::max(1, sz.width - 1), sy = 2.0 / std::max(1, sz.height - 1);
   const double il = 1.0 / m.sigma[0], ia = 1.0 / m.sigma[1], ib = 1.0 / m.sigma[2];
   const double it = p.texture_weight / m.texture_sigma;
+  const double iwa = 1.0 / m.chroma_sigma[0], iwb = 1.0 / m.chroma_sigma[1];
   for (int v = 0; v < sz.height; ++v) {
     const double y = v * sy - 1.0;
     for (int u = 0; u < sz.width; ++u) {
@@ -177,7 +208,10 @@ void layers(const std::vector<cv::Mat1d>& coef, const cv::Mat1f& texture, const 
       const cv::Vec3f x = m.lab(v, u);
       const double dark_limit = p.shadow_min_ratio * f[0];
       const double zl = x[0] > f[0] ? (x[0] - f[0]) * il : x[0] < dark_limit ? (dark_limit - x[0]) * il : 0.0;
-      const double dc = m.colour ? std::hypot((x[1] - f[1]) * ia, (x[2] - f[2]) * ib) : 0.0;
+      const cv::Vec2f c = chroma(v, u);
+      const double dc = m.colour ? std::max(std::hypot((x[1] - f[1]) * ia, (x[2] - f[2]) * ib),
+                                            std::hypot((c[0] - f[1]) * iwa, (c[1] - f[2]) * iwb))
+                                 : 0.0;
       const double zt = std::max(
           0.0, std::abs(texture(v, u) - m.texture_median) * it - p.texture_tolerance * p.texture_weight);
       m.distance(v, u) = static_cast<float>(std::sqrt(zl * zl + dc * dc + zt * zt));
@@ -193,11 +227,12 @@ FloorModel fitFloorModel(const cv::Mat& image, const FloorModelParams& p, double
   FloorModel m;
   if (image.empty()) return m;
   cv::Mat1f texture;
-  features(image, p, m, texture);
+  cv::Mat2f chroma;
+  features(image, p, m, texture, chroma);
   m.strip_px = stripWidth(m.lab.size(), p.border_fraction);
-  const Samples s = borderSamples(m.lab, texture, m.strip_px);
+  const Samples s = borderSamples(m.lab, texture, chroma, m.strip_px);
   const std::vector<cv::Mat1d> coef = fitSurfaces(s, p, m);
-  layers(coef, texture, p, t_obj, m);
+  layers(coef, texture, chroma, p, t_obj, m);
   char buf[200];
   std::snprintf(buf, sizeof buf, "floor L* %.1f +- %.2f, texture %.2f +- %.2f, shadows >= %.2f of the floor",
                 coef[0](0), m.sigma[0], m.texture_median, m.texture_sigma, p.shadow_min_ratio);

@@ -38,6 +38,9 @@ std::vector<ParamField<PerceptionParams>> segmentationFields() {
       F::real(
           "texture_tolerance", [](auto& s) -> auto& { return s.segmentation.floor.model.texture_tolerance; },
           0.0, 20.0, "sigma", "Floor model: texture within this many floor sigmas counts as floor"),
+      F::integer(
+          "chroma_radius_px", [](auto& s) -> auto& { return s.segmentation.floor.model.chroma_radius_px; }, 0,
+          20, "px", "Floor model: half side of the chroma window (local mean of a*, b*; 0 = per pixel only)"),
       F::real(
           "shadow_min_ratio", [](auto& s) -> auto& { return s.segmentation.floor.model.shadow_min_ratio; },
           0.0, 1.0, "", "Shadow model: darkest shadow, L* / floor L* (darker: an object's dark part)"),

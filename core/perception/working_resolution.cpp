@@ -24,6 +24,7 @@ PerceptionParams workingParams(const PerceptionParams& full, double s) {
   floor.model.smoothing_sigma_px *= s;
   floor.model.texture_radius_px =
       std::max(1, static_cast<int>(std::lround(floor.model.texture_radius_px * s)));
+  floor.model.chroma_radius_px = static_cast<int>(std::lround(floor.model.chroma_radius_px * s));
   floor.cut.margin_px = std::max(1, static_cast<int>(std::lround(floor.cut.margin_px * s)));
   p.walls.max_offset_px = std::max(6.0, p.walls.max_offset_px * s);
   if (p.reference_px.x >= 0) p.reference_px.x = workingFromFull({p.reference_px.x, 0}, s).x;

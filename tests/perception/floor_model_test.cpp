@@ -170,5 +170,55 @@ TEST(SegmentationAuto, IncoherentGrayThresholdFallsBackToTheFloorModel) {
   EXPECT_NEAR(r.selectedObject()->moments.centroid_px.x, 160, 2);
 }
 
+// The chroma at a window's scale (floor_model.hpp, step 2).
+
+/// A floor whose pixels alternate, as a checkerboard, between a warm and a cool one-level tint
+/// of gray 180 (BGR 179 180 181 / 181 180 179), and a 60 x 60 square of the cool one: pixel by
+/// pixel the square is one of the floor's own colours; over a 3 x 3 window the floor's mean is
+/// neutral and the square's is cool.
+cv::Mat3b tintedFloorScene(cv::Mat1b& truth) {
+  cv::Mat3b image(200, 200);
+  truth = cv::Mat1b::zeros(image.size());
+  for (int v = 0; v < image.rows; ++v)
+    for (int u = 0; u < image.cols; ++u) {
+      const bool inside = u >= 70 && u < 130 && v >= 70 && v < 130;
+      const cv::Vec3b warm(179, 180, 181), cool(181, 180, 179);
+      truth(v, u) = inside ? 255 : 0;
+      image(v, u) = inside || (u + v) % 2 == 0 ? cool : warm;
+    }
+  return image;
+}
+
+FloorModel modelWithRadius(const cv::Mat& image, int radius_px) {
+  FloorModelParams p;
+  p.chroma_radius_px = radius_px;
+  return fitFloorModel(image, p, FloorCutParams{}.object_threshold_sigma);
+}
+
+TEST(FloorChroma, AWindowSeesATintThatEachPixelHides) {
+  cv::Mat1b truth;
+  const cv::Mat3b image = tintedFloorScene(truth);
+  const double t = FloorCutParams{}.object_threshold_sigma;
+  const FloorModel per_pixel = modelWithRadius(image, 0);
+  EXPECT_NEAR(cv::mean(per_pixel.distance, truth)[0], cv::mean(per_pixel.distance, ~truth)[0], 0.1);
+  EXPECT_LT(cv::mean(per_pixel.distance, truth)[0], t);
+  for (int r : {1, 2, 3}) {
+    const FloorModel windowed = modelWithRadius(image, r);
+    EXPECT_GT(cv::mean(windowed.distance, truth)[0], t) << "r = " << r;
+    EXPECT_LT(cv::mean(windowed.distance, ~truth)[0], 0.5 * t) << "r = " << r;
+    EXPECT_NEAR(windowed.chroma_sigma[1], 0.5 / (2 * r + 1), 1e-6) << "the quantisation floor, r = " << r;
+  }
+}
+
+TEST(FloorChroma, GrayImagesAreUnaffected) {
+  cv::Mat1b truth;
+  cv::Mat1b gray;
+  cv::cvtColor(tintedFloorScene(truth), gray, cv::COLOR_BGR2GRAY);
+  gray.setTo(150, truth);
+  const FloorModel off = modelWithRadius(gray, 0), on = modelWithRadius(gray, 3);
+  EXPECT_EQ(cv::norm(off.distance, on.distance, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(off.shadow, on.shadow, cv::NORM_INF), 0.0);
+}
+
 }  // namespace
 }  // namespace gw
