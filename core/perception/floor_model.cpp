@@ -41,7 +41,7 @@ Samples borderSamples(const cv::Mat3f& lab, const cv::Mat1f& texture, const cv::
     for (int u = 0; u < sz.width; u += step)
       if (inStrip(u, v, sz, w)) {
         const cv::Vec3f p = lab(v, u);
-        const cv::Vec2f c = chroma(v, u);
+        const cv::Vec2f c = chroma.empty() ? cv::Vec2f(0, 0) : chroma(v, u);
         s.pos.emplace_back(u * sx - 1.0, v * sy - 1.0);
         s.val.emplace_back(p[0], p[1], p[2], texture(v, u), c[0], c[1]);
       }
@@ -118,14 +118,16 @@ std::vector<cv::Mat1d> fitSurfaces(const Samples& s, const FloorModelParams& p, 
   for (std::size_t i = 0; i < s.pos.size(); ++i)
     if (keep[i]) {
       tex.push_back(s.val[i][3]);
-      for (int c = 1; c < 3; ++c)
+      for (int c = 1; c < 3 && p.chroma_radius_px > 0; ++c)
         mean_res[static_cast<std::size_t>(c - 1)].push_back(
             s.val[i][c + 3] - evalAt(coef[static_cast<std::size_t>(c)], s.pos[i]));
     }
-  // The window mean's quantisation floor shrinks with the window's side (sqrt of its pixel count).
-  const double window_floor = p.min_sigma / (2.0 * std::max(0, p.chroma_radius_px) + 1.0);
-  for (int c = 0; c < 2; ++c)
-    m.chroma_sigma[c] = std::max(window_floor, tailSigma(mean_res[static_cast<std::size_t>(c)]));
+  if (p.chroma_radius_px > 0) {
+    // The window mean's quantisation floor shrinks with the window's side (sqrt of its pixel count).
+    const double window_floor = p.min_sigma / (2.0 * p.chroma_radius_px + 1.0);
+    for (int c = 0; c < 2; ++c)
+      m.chroma_sigma[c] = std::max(window_floor, tailSigma(mean_res[static_cast<std::size_t>(c)]));
+  }
   const auto [t_med, t_sigma] = medianAndSigma(tex);
   m.texture_median = t_med;
   m.texture_sigma = std::max(0.05, t_sigma);
@@ -173,13 +175,11 @@ void features(const cv::Mat& image, const FloorModelParams& p, FloorModel& m, cv
   cv::boxFilter(l_raw, mean, CV_32F, cv::Size(k, k));
   cv::boxFilter(l_raw.mul(l_raw), mean_sq, CV_32F, cv::Size(k, k));
   cv::sqrt(cv::max(mean_sq - mean.mul(mean), 0.0f), texture);
-  cv::Mat2f ab(lab.size());
-  cv::mixChannels(std::vector<cv::Mat>{lab}, std::vector<cv::Mat>{ab}, std::vector<int>{1, 0, 2, 1});
-  if (p.chroma_radius_px > 0) {
+  if (p.chroma_radius_px > 0) {  // else `chroma` stays empty: no window term
+    cv::Mat2f ab(lab.size());
+    cv::mixChannels(std::vector<cv::Mat>{lab}, std::vector<cv::Mat>{ab}, std::vector<int>{1, 0, 2, 1});
     const int kc = 2 * p.chroma_radius_px + 1;
     cv::boxFilter(ab, chroma, CV_32F, cv::Size(kc, kc));
-  } else {
-    chroma = ab;
   }
   if (p.smoothing_sigma_px > 0)
     cv::GaussianBlur(lab, m.lab, cv::Size(), p.smoothing_sigma_px);
@@ -197,7 +197,8 @@ void layers(const std::vector<cv::Mat1d>& coef, const cv::Mat1f& texture, const 
   const double sx = 2.0 / std::max(1, sz.width - 1), sy = 2.0 / std::max(1, sz.height - 1);
   const double il = 1.0 / m.sigma[0], ia = 1.0 / m.sigma[1], ib = 1.0 / m.sigma[2];
   const double it = p.texture_weight / m.texture_sigma;
-  const double iwa = 1.0 / m.chroma_sigma[0], iwb = 1.0 / m.chroma_sigma[1];
+  const bool window = !chroma.empty();
+  const double iwa = window ? 1.0 / m.chroma_sigma[0] : 0.0, iwb = window ? 1.0 / m.chroma_sigma[1] : 0.0;
   for (int v = 0; v < sz.height; ++v) {
     const double y = v * sy - 1.0;
     for (int u = 0; u < sz.width; ++u) {
@@ -208,10 +209,11 @@ void layers(const std::vector<cv::Mat1d>& coef, const cv::Mat1f& texture, const 
       const cv::Vec3f x = m.lab(v, u);
       const double dark_limit = p.shadow_min_ratio * f[0];
       const double zl = x[0] > f[0] ? (x[0] - f[0]) * il : x[0] < dark_limit ? (dark_limit - x[0]) * il : 0.0;
-      const cv::Vec2f c = chroma(v, u);
-      const double dc = m.colour ? std::max(std::hypot((x[1] - f[1]) * ia, (x[2] - f[2]) * ib),
-                                            std::hypot((c[0] - f[1]) * iwa, (c[1] - f[2]) * iwb))
-                                 : 0.0;
+      double dc = m.colour ? std::hypot((x[1] - f[1]) * ia, (x[2] - f[2]) * ib) : 0.0;
+      if (m.colour && window) {
+        const cv::Vec2f c = chroma(v, u);
+        dc = std::max(dc, std::hypot((c[0] - f[1]) * iwa, (c[1] - f[2]) * iwb));
+      }
       const double zt = std::max(
           0.0, std::abs(texture(v, u) - m.texture_median) * it - p.texture_tolerance * p.texture_weight);
       m.distance(v, u) = static_cast<float>(std::sqrt(zl * zl + dc * dc + zt * zt));

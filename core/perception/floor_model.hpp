@@ -52,7 +52,7 @@ struct FloorModel {
   cv::Mat3f floor_lab;                           ///< f_c(x, y) per channel, L*a*b*
   cv::Vec3d sigma{0, 0, 0};                      ///< sigma_L, sigma_a, sigma_b
   double texture_median = 0, texture_sigma = 0;  ///< T_f, sigma_T (L* units)
-  cv::Vec2d chroma_sigma{0, 0};                  ///< spread of the window mean of a*, b* on the border
+  cv::Vec2d chroma_sigma{0, 0};                  ///< window-mean a*, b* spread (0: off)
   cv::Mat1f distance;                            ///< D, sigmas
   cv::Mat1b shadow;     ///< 255 = the shadow test holds (rho in range, floor chromaticity, below the floor)
   cv::Mat3f lab;        ///< the smoothed features (L*a*b*; segmentByFloorModel() releases them)
