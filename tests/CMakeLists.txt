@@ -102,9 +102,15 @@ if(GW_BUILD_GUI)
     add_executable(gw_test_${NAME} ${_srcs})
     target_link_libraries(gw_test_${NAME} PRIVATE ${ARG_LIBS} gw_test_support Qt6::Test GTest::gtest)
     set_target_properties(gw_test_${NAME} PROPERTIES AUTOMOC ON)
-    # Parsing Qt, QCustomPlot and GoogleTest is most of a GUI test's compile time.
-    target_precompile_headers(gw_test_${NAME} PRIVATE <QtWidgets> <QtTest> <qcustomplot.h> <gtest/gtest.h>
-      <opencv2/core.hpp> <opencv2/imgproc.hpp> <nlohmann/json.hpp>)
+    # Parsing Qt, QCustomPlot and GoogleTest is most of a GUI test's compile time: the first
+    # GUI test executable precompiles them, the others reuse its header (the same flags).
+    if(NOT DEFINED _gw_gui_pch_target)
+      target_precompile_headers(gw_test_${NAME} PRIVATE <QtWidgets> <QtTest> <qcustomplot.h> <gtest/gtest.h>
+        <opencv2/core.hpp> <opencv2/imgproc.hpp> <nlohmann/json.hpp>)
+      set(_gw_gui_pch_target gw_test_${NAME} PARENT_SCOPE)
+    else()
+      target_precompile_headers(gw_test_${NAME} REUSE_FROM ${_gw_gui_pch_target})
+    endif()
     gw_unity_sources(gw_test_${NAME})
     gw_register_gtests(gw_test_${NAME}
       ENVIRONMENT "QT_QPA_PLATFORM=offscreen;GW_SHARED_DATA=${GW_SHARED_DATA};GW_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

@@ -5,7 +5,8 @@ add_library(gw_workbench_lib STATIC ${_a_srcs} ${PROJECT_SOURCE_DIR}/resources/r
 set_target_properties(gw_workbench_lib PROPERTIES AUTORCC ON AUTOMOC ON)
 target_include_directories(gw_workbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gw_workbench_lib PUBLIC gw_widgets)  # images through core/common/image_file.hpp
-target_precompile_headers(gw_workbench_lib PRIVATE <QtWidgets>)
+# gw_widgets' precompiled header (Qt Widgets, OpenCV; the same flags): one Qt header parse less.
+target_precompile_headers(gw_workbench_lib REUSE_FROM gw_widgets)
 gw_unity_sources(gw_workbench_lib)
 target_compile_options(gw_workbench_lib PRIVATE -Wall -Wextra)
 add_executable(grasp-workbench main.cpp)

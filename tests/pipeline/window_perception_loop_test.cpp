@@ -25,13 +25,14 @@ int maxFrames() {
 }
 
 std::vector<std::shared_ptr<const FrameResult>> runScene(const std::string& path, bool window,
-                                                         const char* window_threshold = "image") {
+                                                         const char* window_threshold = "image",
+                                                         int frame_cap = maxFrames()) {
   Engine e;
   e.parameters().set("window_perception", window);
   e.parameters().setFromText("window_threshold", window_threshold);
   e.setSource(std::make_unique<SimulatedWorld>(loadScene(path)));
   std::vector<std::shared_ptr<const FrameResult>> frames;
-  while (static_cast<int>(frames.size()) < maxFrames() && !e.finished()) {
+  while (static_cast<int>(frames.size()) < frame_cap && !e.finished()) {
     auto r = e.step();
     if (!r) break;
     frames.push_back(r);
@@ -94,7 +95,8 @@ TEST(WindowPerceptionLoop, CarriedWindowFramesEqualTheWholeImageAtTheCarriedThre
   constexpr int kFrames = 120;
   for (const std::string& path : shippedScenes()) {
     SCOPED_TRACE(path);
-    const auto frames = runScene(path, true, "carried");
+    // Only the frames compared are run.
+    const auto frames = runScene(path, true, "carried", std::min(kFrames, maxFrames()));
     int window_images = 0, lo = 255, hi = 0;
     double apart_px = 0;  // centroid at the carried threshold vs at the image's own, same image
     for (std::size_t k = 0; k < frames.size() && k < kFrames; ++k) {
