@@ -24,11 +24,11 @@ struct Box {
   bool holdsOrigin() const { return x_lo <= 0 && x_hi >= 0 && y_lo <= 0 && y_hi >= 0; }
   cv::Point2d corner(int k) const { return {k & 1 ? x_hi : x_lo, k & 2 ? y_hi : y_lo}; }
   double minNorm() const {
-    const double dx = std::max({0.0, x_lo, -x_hi}), dy = std::max({0.0, y_lo, -y_hi});
+    const double dx = maxOf(0.0, maxOf(x_lo, -x_hi)), dy = maxOf(0.0, maxOf(y_lo, -y_hi));
     return std::sqrt(dx * dx + dy * dy);
   }
   double maxNorm() const {
-    const double dx = std::max(std::abs(x_lo), std::abs(x_hi)), dy = std::max(std::abs(y_lo), std::abs(y_hi));
+    const double dx = maxOf(std::abs(x_lo), std::abs(x_hi)), dy = maxOf(std::abs(y_lo), std::abs(y_hi));
     return std::sqrt(dx * dx + dy * dy);
   }
   Box shifted(cv::Point2d o) const { return {x_lo - o.x, x_hi - o.x, y_lo - o.y, y_hi - o.y}; }
@@ -41,64 +41,64 @@ struct Arc {
   double centre = 0, half = CV_PI;
 };
 
-/// a wrapped to [-pi, pi] (|a| < 5 pi here).
+/// a wrapped to [-pi, pi] (|a| < 9 pi here).
 double wrapPi(double a) {
   while (a > CV_PI) a -= 2.0 * CV_PI;
   while (a < -CV_PI) a += 2.0 * CV_PI;
   return a;
 }
 
-/// Directions of the vectors of a box that does not hold the origin (its angular span is
-/// that of its corners, < pi), as angles relative to the box centre's direction `c`
-/// (returned): [lo, hi] widened by kAngleSlack; every direction (half pi) otherwise.
+/// The directions of the vectors of a box that does not hold the origin (their span is
+/// that of the box's corners, < pi): the arc between its extreme corners lo and hi (the
+/// corners most clockwise and most counter-clockwise of the others, by cross products),
+/// as absolute angles by fastAngleDeg (error < 1.7e-5 rad each: the half width widened
+/// by 2 kAngleSlack), and the unit bisector u0 with the chord |u - u0| of the arc's ends
+/// (>= |u - u0| for every u of the arc: u0 lies inside it, and it spans < pi).
 struct BoxDirections {
-  cv::Point2d c;  ///< the box centre (a direction, not unit)
-  double lo = -CV_PI, hi = CV_PI;
+  Arc arc;               ///< every direction (half pi) when the box holds the origin
+  cv::Point2d u0{1, 0};  ///< unit bisector of the corners' directions
+  double chord = 2;      ///< max |u - u0| over the arc
   bool all = true;
 };
 BoxDirections directions(const Box& d) {
   BoxDirections r;
   if (d.holdsOrigin()) return r;
-  r.c = {0.5 * (d.x_lo + d.x_hi), 0.5 * (d.y_lo + d.y_hi)};
-  // The box spans less than pi seen from the origin: its extreme directions are the
-  // corners most clockwise and most counter-clockwise of the others (cross products).
   cv::Point2d lo = d.corner(0), hi = lo;
   for (int k = 1; k < 4; ++k) {
     const cv::Point2d q = d.corner(k);
     if (cross(lo, q) < 0) lo = q;
     if (cross(hi, q) > 0) hi = q;
   }
-  r.lo = std::min(0.0, fastSignedRad(r.c, lo)) - kAngleSlack;
-  r.hi = std::max(0.0, fastSignedRad(r.c, hi)) + kAngleSlack;
+  const double t_lo = fastSignedRad({1, 0}, lo), t_hi = fastSignedRad({1, 0}, hi);
+  double width = t_hi - t_lo;
+  if (width < 0) width += 2.0 * CV_PI;
+  r.arc = {t_lo + 0.5 * width, 0.5 * width + 2.0 * kAngleSlack};
+  const cv::Point2d ulo = lo * (1.0 / std::sqrt(lo.dot(lo))), uhi = hi * (1.0 / std::sqrt(hi.dot(hi)));
+  const cv::Point2d sum = ulo + uhi;
+  r.u0 = sum * (1.0 / std::sqrt(sum.dot(sum)));
+  const cv::Point2d e = ulo - r.u0;
+  r.chord = std::sqrt(e.dot(e)) + kSlack;
   r.all = false;
   return r;
-}
-
-/// The arc of directions of `dir` turned by `turn` (0 or pi), in the frame of reference
-/// direction ref (unit): its centre's angle relative to ref.
-Arc arcInFrame(const BoxDirections& dir, bool turn, cv::Point2d ref) {
-  if (dir.all) return {};
-  const double rel = fastSignedRad(ref, turn ? -dir.c : dir.c);
-  return {rel + 0.5 * (dir.lo + dir.hi), 0.5 * (dir.hi - dir.lo) + kAngleSlack};
 }
 
 /// Smallest angle (deg) between a direction of arc x and one of arc y.
 double arcGapDeg(const Arc& x, const Arc& y) {
   if (x.half >= CV_PI || y.half >= CV_PI) return 0.0;
-  return std::max(0.0, std::abs(wrapPi(x.centre - y.centre)) - x.half - y.half) * kRadToDeg;
+  return maxOf(0.0, std::abs(wrapPi(x.centre - y.centre)) - x.half - y.half) * kRadToDeg;
 }
 
-/// Lower bound of |u x (c - p)| over p in box b (centroid c) and u in the arc (u0, half).
-double lineDistanceBound(const Box& b, cv::Point2d c, cv::Point2d u0, double half) {
-  double mn = 1e300, mx = -1e300, r2max = 0;
-  for (int k = 0; k < 4; ++k) {
-    const cv::Point2d v = c - b.corner(k);
-    const double x = cross(u0, v);
-    mn = std::min(mn, x), mx = std::max(mx, x);
-    r2max = std::max(r2max, v.dot(v));
-  }
-  const double near = mn <= 0 && mx >= 0 ? 0.0 : std::min(std::abs(mn), std::abs(mx));
-  return near - std::sqrt(r2max) * std::min(half, 2.0);  // 2 sin(h / 2) <= min(h, 2)
+/// Lower bound of |u x (c - p)| over p in box b (centroid c) and unit u within `chord` of
+/// the unit u0: |u x v| >= |u0 x v| - |v| |u - u0|. Over the box, u0 x (c - p) is linear in
+/// p: its extremes are its value at the box centre -+ |u0.x| h_y + |u0.y| h_x (h: the
+/// half widths), and |c - p| is largest at the farthest corner.
+double lineDistanceBound(const Box& b, cv::Point2d c, cv::Point2d u0, double chord) {
+  const double hx = 0.5 * (b.x_hi - b.x_lo), hy = 0.5 * (b.y_hi - b.y_lo);
+  const double vx = c.x - 0.5 * (b.x_lo + b.x_hi), vy = c.y - 0.5 * (b.y_lo + b.y_hi);
+  const double x0 = u0.x * vy - u0.y * vx, spread = std::abs(u0.x) * hy + std::abs(u0.y) * hx;
+  const double near = maxOf(0.0, std::abs(x0) - spread);
+  const double fx = std::abs(vx) + hx, fy = std::abs(vy) + hy;
+  return near - std::sqrt(fx * fx + fy * fy) * chord;
 }
 
 /// Q_ends (grasp_quality.hpp) at major-axis coordinate s.
@@ -108,6 +108,11 @@ double endsAt(double s, const QualityFrame& f) {
 }
 
 }  // namespace
+
+void RangeSummary::setReference(cv::Point2d unit_ref) {
+  ref = unit_ref;
+  ref_rad = std::atan2(unit_ref.y, unit_ref.x);
+}
 
 void RangeSummary::add(cv::Point2d p, cv::Point2d n, double alpha_deg, double fit_px) {
   addWithAngle(p.x, p.y, fastSignedRad(ref, n), alpha_deg, fit_px);
@@ -172,33 +177,33 @@ Score lowerBound(const RangeSummary& a, const RangeSummary& b, bool squeezing, c
     t.jaw = 0.5 *
             (std::max(0.0, 1.0 - a.fit_max_px * ctx.inv_fw) + std::max(0.0, 1.0 - b.fit_max_px * ctx.inv_fw));
     t.range = (std::max(0.0, len_lo) + 2.0 * prm.clearance_px) * ctx.inv_usable;
-    double s_lo = 1e300, s_hi = -1e300;
-    for (int k = 0; k < 4; ++k) {
-      const double sk = arm.corner(k).dot(f.major_axis);
-      s_lo = std::min(s_lo, sk), s_hi = std::max(s_hi, sk);
-    }
+    // arm . major over the box: its centre's value -+ |major.x| h_x + |major.y| h_y.
+    const double s_mid =
+        0.5 * ((arm.x_lo + arm.x_hi) * f.major_axis.x + (arm.y_lo + arm.y_hi) * f.major_axis.y);
+    const double s_half = 0.5 * (std::abs(f.major_axis.x) * (arm.x_hi - arm.x_lo) +
+                                 std::abs(f.major_axis.y) * (arm.y_hi - arm.y_lo)) +
+                          kSlack;
+    const double s_lo = s_mid - s_half, s_hi = s_mid + s_half;
     t.ends = endsAt(std::clamp(0.5 * (f.major_lo_px + f.major_hi_px), s_lo, s_hi), f);
   }
   s.quality = t.total(w) - kSlack;
   if (cutoff && !s.better(*cutoff)) return s;
   const BoxDirections dir = directions(d);
   // Ideal outward normals: at p1 along p1 - p2 (squeezing) or p2 - p1 (expansion), at p2
-  // opposite; each compared with the range's normals in the range's own frame.
-  const Arc ideal1 = arcInFrame(dir, !squeezing, a.ref), ideal2 = arcInFrame(dir, squeezing, b.ref);
-  const Arc na{0.5 * (a.normal_lo_rad + a.normal_hi_rad),
+  // opposite; each compared with the range's normals (angles relative to its reference
+  // direction, whose own angle is ref_rad).
+  const Arc ideal1{dir.arc.centre + (squeezing ? 0.0 : CV_PI), dir.arc.half};
+  const Arc ideal2{dir.arc.centre + (squeezing ? CV_PI : 0.0), dir.arc.half};
+  const Arc na{a.ref_rad + 0.5 * (a.normal_lo_rad + a.normal_hi_rad),
                0.5 * (a.normal_hi_rad - a.normal_lo_rad) + kAngleSlack};
-  const Arc nb{0.5 * (b.normal_lo_rad + b.normal_hi_rad),
+  const Arc nb{b.ref_rad + 0.5 * (b.normal_lo_rad + b.normal_hi_rad),
                0.5 * (b.normal_hi_rad - b.normal_lo_rad) + kAngleSlack};
   const double b1 = arcGapDeg(na, ideal1) - kSlack, b2 = arcGapDeg(nb, ideal2) - kSlack;
   double gamma = 0;
-  if (!dir.all) {
-    const double cn = std::sqrt(dir.c.dot(dir.c));
-    const cv::Point2d u0 = dir.c * (1.0 / cn);
-    const double half = std::max(-dir.lo, dir.hi);
-    gamma = std::max({0.0, lineDistanceBound(boxOf(a), f.centroid_px, u0, half),
-                      lineDistanceBound(boxOf(b), f.centroid_px, u0, half)}) -
+  if (!dir.all)
+    gamma = maxOf(0.0, maxOf(lineDistanceBound(boxOf(a), f.centroid_px, dir.u0, dir.chord),
+                             lineDistanceBound(boxOf(b), f.centroid_px, dir.u0, dir.chord))) -
             kSlack;
-  }
   s.failed += (b1 > prm.beta_deg) + (b2 > prm.beta_deg) + (gamma > prm.gamma_px);
   t.beta = (std::max(0.0, b1) + std::max(0.0, b2)) * ctx.inv_beta;
   t.gamma = std::max(0.0, gamma) * ctx.inv_gamma;

@@ -3,14 +3,17 @@
 // (the branch-and-bound refinement of algorithm 5.1 step 3, thesis 5.2.7; used by
 // pair_refinement.cpp). A range is summarised by the bounding box of its points, its
 // largest curvature angle, its largest flat-run length and the arc of its normals'
-// directions (by fastAngleDeg, every arc widened by 1e-4 rad for its error). For p1 in range A and p2 in
+// directions (by fastAngleDeg relative to the range's reference direction, whose angle
+// ref_rad is kept; the directions of D by fastAngleDeg of its two extreme corners; every
+// arc widened by 1e-4 rad per fastAngleDeg error). For p1 in range A and p2 in
 // range B, with D = box(A) - box(B) the box of p1 - p2 (Minkowski difference) and M = (box(A) + box(B)) / 2
 // the box of the grasp centre:
 //   Q_alpha >= ((180 - max alpha_A) + (180 - max alpha_B)) / (2 (180 - alpha_deg));
 //   beta_i  >= the angle between the arc of range i's normals and the arc of the ideal
 //              normals (the directions of D, or of -D: grasp.hpp), 0 when D holds 0;
-//   gamma   >= max over i of min_{p in box(i)} |u0 x (c - p)| - max_{p in box(i)} |c - p| 2 sin(h / 2)
-//              (u0 the centre direction of D's arc, h its half width; |u x v| >= |u0 x v| - |v| |u - u0|);
+//   gamma   >= max over i of min_{p in box(i)} |u0 x (c - p)| - max_{p in box(i)} |c - p| |u_lo - u0|
+//              (u_lo, u_hi the unit directions of D's extreme corners, u0 their bisector:
+//              |u x v| >= |u0 x v| - |v| |u - u0|, and |u - u0| <= |u_lo - u0| on the arc);
 //   opening in [min |D|, max |D|] (Q_open, Q_range and the opening criteria from it);
 //   Q_torque >= min_{m in M} |m - c| / r_g;  Q_ends >= its value at the point of M's
 //   projection on the major axis nearest the object's middle;
@@ -36,6 +39,10 @@ struct RangeSummary {
   double fit_max_px = -1e300;                                       ///< largest flat-run length (Q_jaw)
   double normal_lo_rad = 1e300, normal_hi_rad = -1e300;             ///< normals' angles relative to `ref`
   cv::Point2d ref{1, 0};  ///< reference direction of the normals (unit: the region's mean normal)
+  double ref_rad = 0;     ///< its angle (atan2), rad
+
+  /// Sets ref (unit) and ref_rad.
+  void setReference(cv::Point2d unit_ref);
 
   /// Adds a point with outward unit normal n (angle taken relative to ref).
   void add(cv::Point2d p, cv::Point2d n, double alpha_deg, double fit_px);

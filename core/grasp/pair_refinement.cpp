@@ -56,12 +56,12 @@ struct RegionPoints {
   d.normal_lo_rad = n_lo, d.normal_hi_rad = n_hi;
 }
 
-int buildNode(RegionPoints& t, cv::Point2d ref, int lo, int hi) {
+int buildNode(RegionPoints& t, const RangeSummary& ref, int lo, int hi) {
   const int id = static_cast<int>(t.nodes.size());
   t.nodes.push_back({lo, hi, -1, -1, {}});
   if (hi - lo <= kLeafPoints) {
     RangeSummary& d = t.nodes[static_cast<std::size_t>(id)].s;
-    d.ref = ref;
+    d.ref = ref.ref, d.ref_rad = ref.ref_rad;
     leafSummary(t, lo, hi, d);
     return id;
   }
@@ -149,7 +149,8 @@ void regionPoints(const std::vector<GraspRegion>& regions, const std::vector<Con
   regionFits(regions, cs, t);
   for (std::size_t r = 0; r < regions.size(); ++r) {
     const cv::Point2d nr = regions[r].normal;
-    const cv::Point2d ref = nr * (1.0 / std::max(1e-12, std::sqrt(nr.dot(nr))));
+    RangeSummary ref;
+    ref.setReference(nr * (1.0 / std::max(1e-12, std::sqrt(nr.dot(nr)))));
     t.root.push_back(regions[r].count > 0 ? buildNode(t, ref, t.begin[r], t.begin[r] + regions[r].count)
                                           : -1);
   }

@@ -1,13 +1,16 @@
 #include "perception/border_following.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <utility>
 
-#include "common/vector_loop.hpp"
 #include "perception/chain_code.hpp"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
+#if defined(__x86_64__)
+#include <immintrin.h>
 #endif
 
 namespace gw {
@@ -25,8 +28,61 @@ int nextMark(int mark) {
   return mark == 0 ? 3 : mark;
 }
 
-GW_VECTOR_LOOP void toZeroOne(const uchar* src, schar* dst, int n) {
-  for (int i = 0; i < n; ++i) dst[i] = static_cast<schar>(src[i] != 0);
+/// The row's foreground span from the non-zero bytes' bit mask `set` of pixels [i, i + 32).
+inline void widenSpan(unsigned set, int i, int& first, int& last) {
+  if (set == 0) return;
+  if (last < 0) first = i + __builtin_ctz(set);
+  last = i + 31 - __builtin_clz(set);
+}
+
+/// toZeroOne's tail (and its whole row without x86 vectors), pixel by pixel.
+void toZeroOneTail(const uchar* src, schar* dst, int i, int n, int& first, int& last) {
+  for (; i < n; ++i) {
+    dst[i] = static_cast<schar>(src[i] != 0);
+    if (src[i] != 0) {
+      if (last < 0) first = i;
+      last = i;
+    }
+  }
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define GW_ZERO_ONE_AVX2 1
+/// toZeroOne with AVX2: 32 pixels a step.
+[[gnu::target("avx2")]] void toZeroOneAvx2(const uchar* src, schar* dst, int n, int& first, int& last) {
+  const __m256i zero = _mm256_setzero_si256(), one = _mm256_set1_epi8(1);
+  int i = 0;
+  for (; i + 32 <= n; i += 32) {
+    const __m256i z = _mm256_cmpeq_epi8(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(src + i)), zero);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst + i), _mm256_andnot_si256(z, one));
+    widenSpan(~static_cast<unsigned>(_mm256_movemask_epi8(z)), i, first, last);
+  }
+  toZeroOneTail(src, dst, i, n, first, last);
+}
+#endif
+
+/// dst[i] = src[i] != 0 for i in [0, n); returns the first and last i with src[i] != 0
+/// ({n, -1} when none): the row's foreground span, found in the same pass.
+std::pair<int, int> toZeroOne(const uchar* src, schar* dst, int n) {
+  int first = n, last = -1;
+#if GW_ZERO_ONE_AVX2
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) {
+    toZeroOneAvx2(src, dst, n, first, last);
+    return {first, last};
+  }
+#endif
+  int i = 0;
+#if defined(__SSE2__)
+  const __m128i zero = _mm_setzero_si128(), one = _mm_set1_epi8(1);
+  for (; i + 16 <= n; i += 16) {
+    const __m128i z = _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(src + i)), zero);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + i), _mm_andnot_si128(z, one));
+    widenSpan(static_cast<unsigned>(_mm_movemask_epi8(z) ^ 0xFFFF) & 0xFFFFu, i, first, last);
+  }
+#endif
+  toZeroOneTail(src, dst, i, n, first, last);
+  return {first, last};
 }
 
 /// First index in [u, end) whose value differs from `value` (end if none).
@@ -64,6 +120,11 @@ struct WorkImage {
   int step = 0;
   std::vector<schar> pixels;
   std::vector<int> owner;  ///< read only where `pixels` holds a mark
+  /// Per image row v: the padded columns [span_lo[v], span_hi[v]] hold every foreground
+  /// pixel of the row (span_lo > span_hi: none). Following a border rewrites foreground
+  /// pixels only (with marks, never 0), so the pixels outside stay 0 and the raster scan
+  /// needs to look at the span and the pixel after it only.
+  std::vector<int> span_lo, span_hi;
 
   void load(const cv::Mat1b& mask) {
     step = mask.cols + 2;
@@ -72,11 +133,15 @@ struct WorkImage {
     owner.resize(n);
     std::memset(pixels.data(), 0, static_cast<std::size_t>(step));
     std::memset(pixels.data() + n - static_cast<std::size_t>(step), 0, static_cast<std::size_t>(step));
+    span_lo.resize(static_cast<std::size_t>(mask.rows));
+    span_hi.resize(static_cast<std::size_t>(mask.rows));
     for (int v = 0; v < mask.rows; ++v) {
       schar* row = pixels.data() + static_cast<std::ptrdiff_t>(v + 1) * step;
       row[0] = 0;
       row[step - 1] = 0;
-      toZeroOne(mask.ptr<uchar>(v), row + 1, mask.cols);
+      const auto [first, last] = toZeroOne(mask.ptr<uchar>(v), row + 1, mask.cols);
+      span_lo[static_cast<std::size_t>(v)] = first + 1;  // padded columns
+      span_hi[static_cast<std::size_t>(v)] = last + 1;
     }
   }
 };
@@ -182,9 +247,13 @@ void followBorders(const cv::Mat1b& mask, std::vector<std::vector<cv::Point>>& c
     schar* row = w.pixels.data() + static_cast<std::ptrdiff_t>(v) * w.step;
     schar prev = 0;
     int last_border_u = 0;  // last marked pixel met on this row (0: the frame)
-    for (int u = 1; u < end; ++u) {
-      u = skipEqual(row, u, end, prev);
-      if (u >= end) break;
+    // Outside the row's foreground span every pixel is 0 (WorkImage::span_lo): the scan
+    // from column 1 would skip them with prev = 0 and stop after the span's next pixel.
+    const int span_lo = w.span_lo[static_cast<std::size_t>(v - 1)];
+    const int span_end = std::min(end, w.span_hi[static_cast<std::size_t>(v - 1)] + 2);
+    for (int u = span_lo; u < span_end; ++u) {
+      u = skipEqual(row, u, span_end, prev);
+      if (u >= span_end) break;
       const schar p = row[u];
       const bool outer_start = prev == 0 && p == 1;
       const bool hole_start = !outer_start && p == 0 && prev >= 1;

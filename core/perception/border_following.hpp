@@ -6,8 +6,9 @@
 // Why not cv::findContours itself: on the lab path (a 640x480 mask) it spends most
 // of its time before following any border: a padded copy of the mask, a 0/1
 // threshold that wakes OpenCV's thread pool, and a byte-by-byte raster scan.
-// Here the 0/1 padded copy is one vectorized pass into a per-thread buffer, and the
-// raster scan skips runs of equal pixels 64 at a time
+// Here the 0/1 padded copy is one vectorized pass into a per-thread buffer that also
+// finds each row's foreground span (the scan looks only there: outside it the pixels
+// stay 0), and the raster scan skips runs of equal pixels 64 at a time
 // (tests/benchmarks/perception_stages.cpp: BM_FollowBorders vs BM_FindContoursOnly).
 #include <opencv2/core.hpp>
 #include <vector>

@@ -59,7 +59,7 @@ RandomRange randomRange(std::mt19937_64& rng, int count, double size, double spr
   const cv::Point2d o(place(rng), place(rng));
   const double d = dir(rng);
   const double ref = d + off(rng);
-  r.s.ref = {std::cos(ref), std::sin(ref)};
+  r.s.setReference({std::cos(ref), std::sin(ref)});
   for (int k = 0; k < count; ++k) {
     const double a = d + off(rng);
     r.p.push_back(o + cv::Point2d(in(rng), in(rng)));
