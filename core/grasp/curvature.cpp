@@ -211,9 +211,15 @@ void contourGeometry(const std::vector<cv::Point2d>& p, int k, CurvatureFunction
                      std::vector<cv::Point2d>* nrm, std::vector<int>* sgn) {
   const int n = static_cast<int>(p.size());
   const auto un = static_cast<std::size_t>(n);
-  if (curv) curv->assign(un, 180.0);
-  if (nrm) nrm->assign(un, cv::Point2d(0, 0));
-  if (sgn) sgn->assign(un, 0);
+  if (n < 3) {
+    if (curv) curv->assign(un, 180.0);
+    if (nrm) nrm->assign(un, cv::Point2d(0, 0));
+    if (sgn) sgn->assign(un, 0);
+  } else {  // every value written below (curvatureFunction or the kernel): sized, not filled
+    if (curv) curv->resize(un);
+    if (nrm) nrm->resize(un);
+    if (sgn) sgn->resize(un);
+  }
   if (n < 2) return;
   k = std::clamp(k, 1, std::max(1, (n - 1) / 2));
   if (curv && (f != CurvatureFunction::KTorsion || n < 3)) {

@@ -250,8 +250,11 @@ void flatRunFitsFromCounts(int n, int before, int after, int count, double spaci
     for (int o = 0; o < count; ++o) out[o] = (2.0 * n + 1.0) * spacing;
     return;
   }
-  for (int o = 0; o < count; ++o)
-    out[o] = (2.0 * std::min(before + o, after + count - 1 - o) + 1.0) * spacing;
+  // min(before + o, after + count - 1 - o) is before + o up to o = (after + count - 1 - before) / 2:
+  // two plain loops (they vectorize), the same values.
+  const int d = after + count - 1 - before, split = d < 0 ? 0 : std::min(count, d / 2 + 1);
+  for (int o = 0; o < split; ++o) out[o] = (2.0 * (before + o) + 1.0) * spacing;
+  for (int o = split; o < count; ++o) out[o] = (2.0 * (after + count - 1 - o) + 1.0) * spacing;
 }
 
 void flatRunFitsOfRun(const std::vector<double>& curv, double alpha_deg, double spacing, int first, int count,

@@ -29,10 +29,12 @@ struct RegionGeom {
 };
 
 /// Step 1: curvature, normals and grasp regions on every contour (into res).
-std::vector<ContourData> findRegions(const ObjectDescription& obj, const GraspParams& prm,
-                                     GraspSearchResult& res) {
+/// cd's vectors are reused from the last search (sized again, not reallocated).
+void findRegions(const ObjectDescription& obj, const GraspParams& prm, GraspSearchResult& res,
+                 std::vector<ContourData>& cd) {
   const std::size_t nc = obj.contours.size();
-  std::vector<ContourData> cd(nc);
+  cd.resize(nc);
+  for (ContourData& d : cd) d.contour = nullptr;
   for (std::size_t c = 0; c < nc; ++c) {
     const Contour& ct = obj.contours[c];
     if ((c > 0 && !prm.use_holes) || ct.points.size() < kMinSearchContourPoints) continue;
@@ -56,7 +58,6 @@ std::vector<ContourData> findRegions(const ObjectDescription& obj, const GraspPa
         regionsFromCurvature(static_cast<int>(c), *region_curv, d.normal, d.sign, d.spacing, d.k, prm);
     res.regions.insert(res.regions.end(), regs.begin(), regs.end());
   }
-  return cd;
 }
 
 /// Centre and radius of each region, for the pair tests.
@@ -192,7 +193,8 @@ GraspSearchResult GraspSearch::search(const ObjectDescription& obj) const {
                   std::to_string(kMinSearchContourPoints) + ")";
     return res;
   }
-  const std::vector<ContourData> cd = findRegions(obj, prm, res);
+  thread_local std::vector<ContourData> cd;  // its normals' buffers reused
+  findRegions(obj, prm, res, cd);
   if (res.regions.empty()) {
     res.status = GraspSearchStatus::NoRegions;
     res.message =

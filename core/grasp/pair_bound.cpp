@@ -52,32 +52,34 @@ double wrapPi(double a) {
 /// that of the box's corners, < pi): the arc between its extreme corners lo and hi (the
 /// corners most clockwise and most counter-clockwise of the others, by cross products),
 /// as absolute angles by fastAngleDeg (error < 1.7e-5 rad each: the half width widened
-/// by 2 kAngleSlack), and the unit bisector u0 with the chord |u - u0| of the arc's ends
-/// (>= |u - u0| for every u of the arc: u0 lies inside it, and it spans < pi).
+/// by 2 kAngleSlack); u0, the unit direction of the box centre (inside the arc), and a
+/// bound of |u - u0| over the arc: 2 sin(h / 2) <= min(h, 2), h the largest angle from
+/// u0 to an end of the arc (widened by kAngleSlack: two angles' errors).
 struct BoxDirections {
   Arc arc;               ///< every direction (half pi) when the box holds the origin
-  cv::Point2d u0{1, 0};  ///< unit bisector of the corners' directions
-  double chord = 2;      ///< max |u - u0| over the arc
+  cv::Point2d u0{1, 0};  ///< unit direction of the box centre
+  double chord = 2;      ///< >= max |u - u0| over the arc
   bool all = true;
 };
 BoxDirections directions(const Box& d) {
   BoxDirections r;
   if (d.holdsOrigin()) return r;
+  const cv::Point2d c{0.5 * (d.x_lo + d.x_hi), 0.5 * (d.y_lo + d.y_hi)};
   cv::Point2d lo = d.corner(0), hi = lo;
   for (int k = 1; k < 4; ++k) {
     const cv::Point2d q = d.corner(k);
     if (cross(lo, q) < 0) lo = q;
     if (cross(hi, q) > 0) hi = q;
   }
-  const double t_lo = fastSignedRad({1, 0}, lo), t_hi = fastSignedRad({1, 0}, hi);
+  const cv::Point2d x_axis{1, 0};
+  const double t_lo = fastSignedRad(x_axis, lo), t_hi = fastSignedRad(x_axis, hi),
+               t_c = fastSignedRad(x_axis, c);
   double width = t_hi - t_lo;
   if (width < 0) width += 2.0 * CV_PI;
   r.arc = {t_lo + 0.5 * width, 0.5 * width + 2.0 * kAngleSlack};
-  const cv::Point2d ulo = lo * (1.0 / std::sqrt(lo.dot(lo))), uhi = hi * (1.0 / std::sqrt(hi.dot(hi)));
-  const cv::Point2d sum = ulo + uhi;
-  r.u0 = sum * (1.0 / std::sqrt(sum.dot(sum)));
-  const cv::Point2d e = ulo - r.u0;
-  r.chord = std::sqrt(e.dot(e)) + kSlack;
+  r.u0 = c * (1.0 / std::sqrt(c.dot(c)));
+  const double h = maxOf(wrapPi(t_c - t_lo), wrapPi(t_hi - t_c)) + kAngleSlack;
+  r.chord = minOf(maxOf(0.0, h), 2.0);
   r.all = false;
   return r;
 }

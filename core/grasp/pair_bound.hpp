@@ -11,9 +11,9 @@
 //   Q_alpha >= ((180 - max alpha_A) + (180 - max alpha_B)) / (2 (180 - alpha_deg));
 //   beta_i  >= the angle between the arc of range i's normals and the arc of the ideal
 //              normals (the directions of D, or of -D: grasp.hpp), 0 when D holds 0;
-//   gamma   >= max over i of min_{p in box(i)} |u0 x (c - p)| - max_{p in box(i)} |c - p| |u_lo - u0|
-//              (u_lo, u_hi the unit directions of D's extreme corners, u0 their bisector:
-//              |u x v| >= |u0 x v| - |v| |u - u0|, and |u - u0| <= |u_lo - u0| on the arc);
+//   gamma   >= max over i of min_{p in box(i)} |u0 x (c - p)| - max_{p in box(i)} |c - p| 2 sin(h / 2)
+//              (u0 the direction of D's centre, h the largest angle from it to D's extreme
+//              corners; |u x v| >= |u0 x v| - |v| |u - u0|);
 //   opening in [min |D|, max |D|] (Q_open, Q_range and the opening criteria from it);
 //   Q_torque >= min_{m in M} |m - c| / r_g;  Q_ends >= its value at the point of M's
 //   projection on the major axis nearest the object's middle;

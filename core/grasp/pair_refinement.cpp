@@ -132,13 +132,22 @@ void regionPoints(const std::vector<GraspRegion>& regions, const std::vector<Con
     t.begin.push_back(first);
     t.contour.push_back(r.contour);
     t.centre.push_back(first + wrapIndex(r.center - r.first, n));
-    for (int k = 0; k < r.count; ++k, ++o) {
-      const auto i = static_cast<std::size_t>(wrapIndex(r.first + k, n));
-      t.index[o] = static_cast<int>(i);
-      t.x[o] = (*c.points)[i].x, t.y[o] = (*c.points)[i].y;
-      t.nx[o] = (*c.normals)[i].x, t.ny[o] = (*c.normals)[i].y;
-      t.alpha[o] = (*c.curvature_deg)[i];
-    }
+    // The region's points in contour order: at most two contiguous spans (no index wrap).
+    const int from = wrapIndex(r.first, n), count = std::min(std::max(0, r.count), n);
+    const cv::Point2d* pts = c.points->data();
+    const cv::Point2d* nrm = c.normals->data();
+    const double* curv = c.curvature_deg->data();
+    auto span = [&](int lo, int hi) {
+      for (int i = lo; i < hi; ++i, ++o) {
+        const auto ui = static_cast<std::size_t>(i);
+        t.index[o] = i;
+        t.x[o] = pts[ui].x, t.y[o] = pts[ui].y;
+        t.nx[o] = nrm[ui].x, t.ny[o] = nrm[ui].y;
+        t.alpha[o] = curv[ui];
+      }
+    };
+    span(from, std::min(n, from + count));
+    span(0, from + count - n);
     const auto f = static_cast<std::size_t>(first);
     std::fill_n(t.fit.data() + f, r.count, 0.0);
     // The region's mean normal, unit: the summaries' reference direction.
