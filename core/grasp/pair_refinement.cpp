@@ -56,12 +56,12 @@ struct RegionPoints {
   d.normal_lo_rad = n_lo, d.normal_hi_rad = n_hi;
 }
 
-int buildNode(RegionPoints& t, cv::Point2d ref, int lo, int hi) {
+int buildNode(RegionPoints& t, const RangeSummary& ref, int lo, int hi) {
   const int id = static_cast<int>(t.nodes.size());
   t.nodes.push_back({lo, hi, -1, -1, {}});
   if (hi - lo <= kLeafPoints) {
     RangeSummary& d = t.nodes[static_cast<std::size_t>(id)].s;
-    d.ref = ref;
+    d.ref = ref.ref, d.ref_rad = ref.ref_rad;
     leafSummary(t, lo, hi, d);
     return id;
   }
@@ -132,13 +132,22 @@ void regionPoints(const std::vector<GraspRegion>& regions, const std::vector<Con
     t.begin.push_back(first);
     t.contour.push_back(r.contour);
     t.centre.push_back(first + wrapIndex(r.center - r.first, n));
-    for (int k = 0; k < r.count; ++k, ++o) {
-      const auto i = static_cast<std::size_t>(wrapIndex(r.first + k, n));
-      t.index[o] = static_cast<int>(i);
-      t.x[o] = (*c.points)[i].x, t.y[o] = (*c.points)[i].y;
-      t.nx[o] = (*c.normals)[i].x, t.ny[o] = (*c.normals)[i].y;
-      t.alpha[o] = (*c.curvature_deg)[i];
-    }
+    // The region's points in contour order: at most two contiguous spans (no index wrap).
+    const int from = wrapIndex(r.first, n), count = std::min(std::max(0, r.count), n);
+    const cv::Point2d* pts = c.points->data();
+    const cv::Point2d* nrm = c.normals->data();
+    const double* curv = c.curvature_deg->data();
+    auto span = [&](int lo, int hi) {
+      for (int i = lo; i < hi; ++i, ++o) {
+        const auto ui = static_cast<std::size_t>(i);
+        t.index[o] = i;
+        t.x[o] = pts[ui].x, t.y[o] = pts[ui].y;
+        t.nx[o] = nrm[ui].x, t.ny[o] = nrm[ui].y;
+        t.alpha[o] = curv[ui];
+      }
+    };
+    span(from, std::min(n, from + count));
+    span(0, from + count - n);
     const auto f = static_cast<std::size_t>(first);
     std::fill_n(t.fit.data() + f, r.count, 0.0);
     // The region's mean normal, unit: the summaries' reference direction.
@@ -149,7 +158,8 @@ void regionPoints(const std::vector<GraspRegion>& regions, const std::vector<Con
   regionFits(regions, cs, t);
   for (std::size_t r = 0; r < regions.size(); ++r) {
     const cv::Point2d nr = regions[r].normal;
-    const cv::Point2d ref = nr * (1.0 / std::max(1e-12, std::sqrt(nr.dot(nr))));
+    RangeSummary ref;
+    ref.setReference(nr * (1.0 / std::max(1e-12, std::sqrt(nr.dot(nr)))));
     t.root.push_back(regions[r].count > 0 ? buildNode(t, ref, t.begin[r], t.begin[r] + regions[r].count)
                                           : -1);
   }
