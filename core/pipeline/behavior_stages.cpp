@@ -174,10 +174,10 @@ void TrackingStage::process(Ports& p) {
     };
   if (std::exchange(s_.reselect_grasp, false)) s_.tracker.reselectNext();  // found unfit at the target
   if (s_.reselections > 0) {  // waiting for a grasp that holds: every search prefers one
-    ranker = [base = ranker, gp = lt.grasp, ep = s_.reselect_execution](GraspSearchResult& r,
-                                                                        const ObjectDescription& o) {
+    ranker = [base = ranker, gp = lt.grasp, ep = s_.reselect_execution, tol = s_.reselect_tolerance_px](
+                 GraspSearchResult& r, const ObjectDescription& o) {
       if (base) base(r, o);
-      selectHoldingGrasp(r, o, gp, ep);
+      selectHoldingGrasp(r, o, gp, ep, tol);
     };
   }
   s_.tracker.setRanker(ranker);
@@ -326,12 +326,13 @@ void ControlStage::checkReadiness(ControlInput& in, const ControlParams& cp, con
   if (!eval.stable()) {
     in.ready_note = "at the target, not converged: the tracked grasp fails " + eval.reasons();
   } else {
-    const ExecutionResult x = closingAtTarget(*obj, tg, lt.grasp, ep);
+    const ExecutionResult x = closingAtTarget(*obj, tg, lt.grasp, ep, rp.polygon_tolerance_px);
     if (x.outcome == ExecutionOutcome::Holds) return;
     in.ready_note = notReadyNote(x);
   }
   in.grasp_ready = false;
   s_.reselect_execution = ep;
+  s_.reselect_tolerance_px = rp.polygon_tolerance_px;
 }
 
 std::vector<PortSpec> ControlStage::inputs() const {

@@ -68,7 +68,8 @@ struct BehaviorState {
   /// (grasp_readiness.hpp); select anew with the simulator settings it was judged with.
   bool reselect_grasp = false;
   ExecutionParams reselect_execution;
-  int reselections = 0;  ///< control: re-selections requested so far (hold_reselections)
+  double reselect_tolerance_px = 0;  ///< hold_polygon_tolerance_px it was judged with
+  int reselections = 0;              ///< control: re-selections requested so far (hold_reselections)
 };
 
 /// Primary perception of both images: in the tracking window once a grasp is tracked in that

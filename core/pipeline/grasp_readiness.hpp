@@ -16,6 +16,15 @@
 // search's selection when none does; the new grasp is the tracking window's only entry, and
 // every later search of the run selects the same way. A run selects anew at most
 // hold_reselections times; then it converges on the grasp it has.
+//
+// The perceived contour is traced on the pixel grid and smoothed along itself (sigma 1 px):
+// a straight edge inclined to the grid becomes a staircase of 1 px steps whose local normals
+// scatter by up to ~20 deg about the edge's, so a pad landing on it finds stretches parallel
+// to itself that the true edge does not have (an edge 10 deg off the closing direction holds
+// on the staircase under a 10 deg cone, and slips on the true polygon). The readiness
+// closings are simulated on the Douglas-Peucker polygon (Ramer 1972) of the perceived
+// contours with tolerance hold_polygon_tolerance_px (0.5 px: the grid's quantisation, half a
+// pixel), whose edges follow the straight edges; 0 simulates on the contour as sampled.
 #include <string>
 
 #include "common/parameters.hpp"
@@ -31,6 +40,9 @@ struct ReadinessParams {
   /// "hold_reselections": grasps a run may select anew waiting for one that holds; once
   /// spent, the loop converges on the grasp it has (as without converge_on_hold).
   int max_reselections = 3;
+  /// "hold_polygon_tolerance_px": Douglas-Peucker tolerance of the perceived contours the
+  /// readiness closings are simulated on (0: the contours as sampled).
+  double polygon_tolerance_px = 0.5;
 
   static std::vector<ParamSpec> specs();
   static ReadinessParams fromParameters(const ParameterSet& p);
@@ -40,13 +52,19 @@ struct ReadinessParams {
 /// gripper of `gp` (gripperOf) and mu = frictionFor(exec, gp.beta_deg); no trace.
 /// `misses` with a message when the target has no points.
 ExecutionResult closingAtTarget(const ObjectDescription& left_obj, const TargetResult& target,
-                                const GraspParams& gp, const ExecutionParams& exec);
+                                const GraspParams& gp, const ExecutionParams& exec,
+                                double polygon_tolerance_px = 0);
+
+/// The object the readiness closings run on: `obj`'s contours, each replaced by its
+/// Douglas-Peucker polygon of tolerance `tolerance_px` when > 0 (a contour that would keep
+/// fewer than 3 vertices stays as sampled).
+ExecutionObject readinessObject(const ObjectDescription& obj, double tolerance_px);
 
 /// Makes the first stable candidate of `r` (search order) whose simulated closing on `obj`
 /// (executionGraspOf, as closingAtTarget) holds the selected one. Returns its index, or -1
 /// when none holds (`r` unchanged).
 int selectHoldingGrasp(GraspSearchResult& r, const ObjectDescription& obj, const GraspParams& gp,
-                       const ExecutionParams& exec);
+                       const ExecutionParams& exec, double polygon_tolerance_px = 0);
 
 /// "at the target, not converged: the simulated closing there ends <outcome> (<why>)".
 std::string notReadyNote(const ExecutionResult& x);

@@ -3,7 +3,11 @@
 // "Convergence on a grasp that holds").
 #include <gtest/gtest.h>
 
+#include "execution/grasp_execution.hpp"
 #include "pipeline/closed_loop_sweep.hpp"
+#include "pipeline/engine.hpp"
+#include "pipeline/grasp_readiness.hpp"
+#include "simulation/simulated_world.hpp"
 #include "support/test_support.hpp"
 
 namespace gw {
@@ -69,6 +73,34 @@ TEST(SweepRegression, ReselectingNoLongerSwitchesBetweenDistantTargets) {
   ASSERT_EQ(on.c.dof, 4);
   EXPECT_EQ(on.outcome, SweepOutcome::Converged) << on.reason();
   EXPECT_TRUE(on.holds()) << on.execution << ": " << on.execution_reason;
+}
+
+// Seed 782: a random polygon, 4 d.o.f. The loop converges with a pad on the polygon's edge
+// 13.7 deg off the closing direction (beta's cone is 10 deg) and the true grasp slips. On the
+// perceived contour as sampled, the staircase of the traced edge holds; on its Douglas-Peucker
+// polygon of tolerance 0.5 px (hold_polygon_tolerance_px) the closing slips as the true one.
+TEST(SweepRegression, ThePerceivedPolygonPredictsTheSlipOfTheConvergedGrasp) {
+  const SweepCase c = sweepCase(782);
+  ASSERT_EQ(c.kind, "random_polygon");
+  Engine e;
+  e.parameters().set("control_dof", std::to_string(c.dof));
+  e.parameters().set("lambda_per_s", c.lambda_per_s);
+  e.parameters().set("convergence_threshold_px", 1.5);
+  e.parameters().set("servo_execute", true);
+  e.setSource(std::make_unique<SimulatedWorld>(sweepScene(c, test::sourceDir() + "/samples/scenes")));
+  std::shared_ptr<const FrameResult> converged, closed;
+  for (int f = 0; f <= c.frame_budget && !closed; ++f) {
+    auto r = e.step();
+    ASSERT_TRUE(r);
+    (r->execution ? closed : converged) = r;
+  }
+  ASSERT_TRUE(closed) << "the replay no longer converges";
+  EXPECT_EQ(closed->execution->result.outcome, ExecutionOutcome::Slips) << "the replay no longer slips";
+  const GraspParams gp = GraspParams::fromParameters(e.parameters());
+  const ObjectDescription* obj = converged->left_perception.selectedObject();
+  ASSERT_NE(obj, nullptr);
+  EXPECT_EQ(closingAtTarget(*obj, converged->target, gp, {}, 0).outcome, ExecutionOutcome::Holds);
+  EXPECT_EQ(closingAtTarget(*obj, converged->target, gp, {}, 0.5).outcome, ExecutionOutcome::Slips);
 }
 
 }  // namespace
