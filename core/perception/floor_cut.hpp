@@ -25,10 +25,18 @@ struct FloorCutParams {
   double object_threshold_sigma = 2.5;  ///< t: D where object and floor are equally likely, sigmas
   double smoothness = 400.0;            ///< gamma: cost of a label change along a flat edge (D^2 units)
   int margin_px = 12;                   ///< graph region around the candidate pixels, px
+  /// Size of the coarse level of the coarse-to-fine cut (floor_cut_coarse.hpp), megapixels
+  /// (0 = one cut at full resolution).
+  double coarse_resolution_mp = 0.25;
 };
 
 /// The object mask (255 = object) of the energy above for the distance D and the features
 /// `lab` (CV_32FC3, same size). Deterministic.
+/// With coarse_resolution_mp > 0 and an image of at least 2.25 times that, solved coarse to fine
+/// (floor_cut_coarse.hpp); else in one level (cutObjectsOneLevel).
 cv::Mat1b cutObjects(const cv::Mat1f& distance, const cv::Mat3f& lab, const FloorCutParams& params);
+
+/// The energy above solved at full resolution in one graph per region.
+cv::Mat1b cutObjectsOneLevel(const cv::Mat1f& distance, const cv::Mat3f& lab, const FloorCutParams& params);
 
 }  // namespace gw

@@ -164,7 +164,8 @@ void features(const cv::Mat& image, const FloorModelParams& p, FloorModel& m, cv
   cv::Mat3f lab;
   if (m.colour) {
     labTablesReady();
-    cv::cvtColor(f, lab, cv::COLOR_BGR2Lab);
+    cv::cvtColor(f, f, cv::COLOR_BGR2Lab);  // in place: one full-size float image fewer
+    lab = f;
   } else {
     cv::Mat z = cv::Mat::zeros(f.size(), CV_32F), l = f * 100.0;
     cv::merge(std::vector<cv::Mat>{l, z, z}, lab);
@@ -173,8 +174,13 @@ void features(const cv::Mat& image, const FloorModelParams& p, FloorModel& m, cv
   cv::extractChannel(lab, l_raw, 0);
   const int k = 2 * std::max(1, p.texture_radius_px) + 1;
   cv::boxFilter(l_raw, mean, CV_32F, cv::Size(k, k));
-  cv::boxFilter(l_raw.mul(l_raw), mean_sq, CV_32F, cv::Size(k, k));
-  cv::sqrt(cv::max(mean_sq - mean.mul(mean), 0.0f), texture);
+  cv::sqrBoxFilter(l_raw, mean_sq, CV_32F, cv::Size(k, k));
+  texture.create(lab.size());  // T = sqrt(max(<L^2> - <L>^2, 0)), one pass, no temporaries
+  for (int v = 0; v < lab.rows; ++v) {
+    const float *mu = mean[v], *m2 = mean_sq[v];
+    float* t = texture[v];
+    for (int u = 0; u < lab.cols; ++u) t[u] = std::sqrt(std::max(m2[u] - mu[u] * mu[u], 0.0f));
+  }
   if (p.chroma_radius_px > 0) {  // else `chroma` stays empty: no window term
     cv::Mat2f ab(lab.size());
     cv::mixChannels(std::vector<cv::Mat>{lab}, std::vector<cv::Mat>{ab}, std::vector<int>{1, 0, 2, 1});
@@ -201,24 +207,39 @@ void layers(const std::vector<cv::Mat1d>& coef, const cv::Mat1f& texture, const 
   const double iwa = window ? 1.0 / m.chroma_sigma[0] : 0.0, iwb = window ? 1.0 / m.chroma_sigma[1] : 0.0;
   for (int v = 0; v < sz.height; ++v) {
     const double y = v * sy - 1.0;
+    // f_c(x, y) = a_c + x (b_c + c3 x) along the row (the quadratic of step 2 at this y).
+    double a[3], b[3], c[3];
+    for (int k = 0; k < 3; ++k) {
+      const cv::Mat1d& q = coef[static_cast<std::size_t>(k)];
+      a[k] = q(0) + q(2) * y + q(5) * y * y, b[k] = q(1) + q(4) * y, c[k] = q(3);
+    }
+    cv::Vec3f* floor_row = m.floor_lab[v];
+    const cv::Vec3f* lab_row = m.lab[v];
+    const float* tex_row = texture[v];
+    float* d_row = m.distance[v];
+    unsigned char* s_row = m.shadow[v];
     for (int u = 0; u < sz.width; ++u) {
-      const cv::Point2d q(u * sx - 1.0, y);
-      const cv::Vec3f f(static_cast<float>(evalAt(coef[0], q)), static_cast<float>(evalAt(coef[1], q)),
-                        static_cast<float>(evalAt(coef[2], q)));
-      m.floor_lab(v, u) = f;
-      const cv::Vec3f x = m.lab(v, u);
+      const double x = u * sx - 1.0;
+      const cv::Vec3f f(static_cast<float>(a[0] + x * (b[0] + c[0] * x)),
+                        static_cast<float>(a[1] + x * (b[1] + c[1] * x)),
+                        static_cast<float>(a[2] + x * (b[2] + c[2] * x)));
+      floor_row[u] = f;
+      const cv::Vec3f xl = lab_row[u];
       const double dark_limit = p.shadow_min_ratio * f[0];
-      const double zl = x[0] > f[0] ? (x[0] - f[0]) * il : x[0] < dark_limit ? (dark_limit - x[0]) * il : 0.0;
-      double dc = m.colour ? std::hypot((x[1] - f[1]) * ia, (x[2] - f[2]) * ib) : 0.0;
+      const double zl = xl[0] > f[0]         ? (xl[0] - f[0]) * il
+                        : xl[0] < dark_limit ? (dark_limit - xl[0]) * il
+                                             : 0.0;
+      const double za = (xl[1] - f[1]) * ia, zb = (xl[2] - f[2]) * ib;
+      double dc = m.colour ? std::sqrt(za * za + zb * zb) : 0.0;
       if (m.colour && window) {
-        const cv::Vec2f c = chroma(v, u);
-        dc = std::max(dc, std::hypot((c[0] - f[1]) * iwa, (c[1] - f[2]) * iwb));
+        const cv::Vec2f cw = chroma(v, u);
+        dc = std::max(dc, std::hypot((cw[0] - f[1]) * iwa, (cw[1] - f[2]) * iwb));
       }
       const double zt = std::max(
-          0.0, std::abs(texture(v, u) - m.texture_median) * it - p.texture_tolerance * p.texture_weight);
-      m.distance(v, u) = static_cast<float>(std::sqrt(zl * zl + dc * dc + zt * zt));
-      const bool shadow = x[0] < f[0] - 3.0 * m.sigma[0] && x[0] >= dark_limit && dc < t_obj;
-      m.shadow(v, u) = shadow ? 255 : 0;
+          0.0, std::abs(tex_row[u] - m.texture_median) * it - p.texture_tolerance * p.texture_weight);
+      d_row[u] = static_cast<float>(std::sqrt(zl * zl + dc * dc + zt * zt));
+      const bool shadow = xl[0] < f[0] - 3.0 * m.sigma[0] && xl[0] >= dark_limit && dc < t_obj;
+      s_row[u] = shadow ? 255 : 0;
     }
   }
 }

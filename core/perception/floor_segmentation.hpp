@@ -20,7 +20,7 @@ struct FloorSegmentationParams {
   FloorCutParams cut;
   // Parameters (group "perception"): border_fraction, floor_smoothing_sigma_px,
   // texture_radius_px, texture_weight, texture_tolerance, shadow_min_ratio,
-  // object_threshold_sigma, cut_smoothness, cut_margin_px.
+  // object_threshold_sigma, cut_smoothness, cut_margin_px, cut_coarse_resolution_mp.
 };
 
 struct FloorSegmentationResult {

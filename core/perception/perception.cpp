@@ -54,6 +54,11 @@ std::vector<ParamField<PerceptionParams>> segmentationFields() {
       F::integer(
           "cut_margin_px", [](auto& s) -> auto& { return s.segmentation.floor.cut.margin_px; }, 1, 200, "px",
           "Graph cut: region around the candidate pixels (D > t / 2) the graph covers"),
+      F::real(
+          "cut_coarse_resolution_mp",
+          [](auto& s) -> auto& { return s.segmentation.floor.cut.coarse_resolution_mp; }, 0.0, 100.0, "MP",
+          "Graph cut: solved first on blocks of pixels (about this many megapixels), then at full resolution "
+          "in a band around the blocks' outline (0 = one cut at full resolution)"),
       F::choice(
           "object_walls", [](auto& s) -> auto& { return s.walls.mode; }, kObjectWallsModeTable,
           "Walls of a thick object (a wall of the floor's colour): found from the edge of their base and "
@@ -240,7 +245,7 @@ namespace {
 /// perceiveInto on the image reduced by s (working_resolution.hpp), mapped back.
 void perceiveReduced(const cv::Mat& image, const PerceptionParams& params, double s, PerceptionResult& r) {
   cv::Mat reduced;  // fresh: an 8-bit gray result keeps it as its gray image
-  cv::resize(image, reduced, cv::Size(), s, s, cv::INTER_AREA);
+  reduceByBlocks(image, static_cast<int>(std::lround(1.0 / s)), reduced);
   PerceptionParams wp = workingParams(params, s);
   wp.working_resolution_mp = 0;
   perceiveInto(reduced, wp, r);

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "perception/perception.hpp"
 
@@ -30,6 +33,32 @@ PerceptionParams workingParams(const PerceptionParams& full, double s) {
   if (p.reference_px.x >= 0) p.reference_px.x = workingFromFull({p.reference_px.x, 0}, s).x;
   if (p.reference_px.y >= 0) p.reference_px.y = workingFromFull({0, p.reference_px.y}, s).y;
   return p;
+}
+
+void reduceByBlocks(const cv::Mat& image, int n, cv::Mat& out) {
+  if (n < 3 || image.depth() != CV_8U || image.cols % n != 0 || image.rows % n != 0 || n > 16) {
+    cv::resize(image, out, cv::Size(), 1.0 / n, 1.0 / n, cv::INTER_AREA);
+    return;
+  }
+  const int ch = image.channels(), w = image.cols / n, h = image.rows / n, row_len = image.cols * ch;
+  out.create(h, w, image.type());
+  std::vector<std::uint16_t> sums(static_cast<std::size_t>(row_len));  // <= 255 * 16 * 16
+  const float scale = 1.0f / static_cast<float>(n * n);
+  for (int v = 0; v < h; ++v) {
+    std::fill(sums.begin(), sums.end(), std::uint16_t{0});
+    for (int k = 0; k < n; ++k) {  // the block rows, summed column by column
+      const std::uint8_t* in = image.ptr<std::uint8_t>(v * n + k);
+      for (int i = 0; i < row_len; ++i) sums[static_cast<std::size_t>(i)] += in[i];
+    }
+    std::uint8_t* o = out.ptr<std::uint8_t>(v);
+    for (int u = 0; u < w; ++u)
+      for (int c = 0; c < ch; ++c) {
+        unsigned sum = 0;
+        const std::uint16_t* s = sums.data() + static_cast<std::ptrdiff_t>(u) * n * ch + c;
+        for (int k = 0; k < n; ++k) sum += s[k * ch];
+        o[u * ch + c] = cv::saturate_cast<std::uint8_t>(static_cast<float>(sum) * scale);
+      }
+  }
 }
 
 void mapToFullResolution(ObjectDescription& obj, double s, cv::Size full_image) {

@@ -28,6 +28,12 @@ double workingScale(cv::Size image, double working_mp);
 /// The parameters to perceive the reduced image with (see above).
 PerceptionParams workingParams(const PerceptionParams& full, double s);
 
+/// The image reduced by the integer factor n (n >= 2): each n x n block of pixels averaged,
+/// out = round(sum / n^2) per channel, equal to cv::resize with cv::INTER_AREA; 8-bit images
+/// whose sides are multiples of n (3 <= n <= 16) in one pass over the rows (the block's rows
+/// summed column by column), others by cv::resize (n = 2 takes its vectorised 2 x 2 path).
+void reduceByBlocks(const cv::Mat& image, int n, cv::Mat& out);
+
 /// Maps an object perceived at scale s to full-resolution pixels (formula above).
 void mapToFullResolution(ObjectDescription& obj, double s, cv::Size full_image);
 
