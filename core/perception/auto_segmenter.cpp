@@ -14,9 +14,20 @@ namespace {
 /// A colour image: 3 or 4 channels that are not all equal (a gray picture saved as BGR is gray).
 bool isColourImage(const cv::Mat& image) {
   if (image.channels() != 3 && image.channels() != 4) return false;
-  std::vector<cv::Mat> ch;
-  cv::split(image, ch);
-  return cv::norm(ch[0], ch[1], cv::NORM_INF) > 0 || cv::norm(ch[1], ch[2], cv::NORM_INF) > 0;
+  if (image.depth() != CV_8U) {
+    std::vector<cv::Mat> ch;
+    cv::split(image, ch);
+    return cv::norm(ch[0], ch[1], cv::NORM_INF) > 0 || cv::norm(ch[1], ch[2], cv::NORM_INF) > 0;
+  }
+  // 8-bit: scanned in place up to the first pixel whose channels differ (no copies; a photo's
+  // first pixels already differ).
+  const int ch = image.channels();
+  for (int v = 0; v < image.rows; ++v) {
+    const unsigned char* p = image.ptr<unsigned char>(v);
+    for (int u = 0; u < image.cols; ++u, p += ch)
+      if (p[0] != p[1] || p[1] != p[2]) return true;
+  }
+  return false;
 }
 
 class AutoSegmenter final : public Segmenter {

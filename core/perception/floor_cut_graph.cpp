@@ -79,43 +79,57 @@ void solveFreeLabels(const CutCosts& costs, const cv::Mat3f& lab, double beta, d
                      cv::Mat1b labels) {
   const int w = labels.cols, h = labels.rows;
   cv::Mat1i index(labels.size(), -1);
-  int free_count = 0;
-  for (int v = 0; v < h; ++v)
+  std::vector<cv::Point> free_px;  // row-major: the vertex order
+  for (int v = 0; v < h; ++v) {
+    const unsigned char* l = labels[v];
+    int* idx = index[v];
     for (int u = 0; u < w; ++u)
-      if (labels(v, u) == kLabelFree) index(v, u) = free_count++;
-  if (free_count == 0) return;
-  const DataTerms data(costs);
-  std::vector<std::pair<float, float>> term(static_cast<std::size_t>(free_count));
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u)
-      if (const int i = index(v, u); i >= 0) term[static_cast<std::size_t>(i)] = data.at(v, u);
-  cv::detail::GCGraph<float> g(static_cast<unsigned>(free_count), static_cast<unsigned>(8 * free_count));
-  const double diag = 1.0 / std::sqrt(2.0);
-  for (int i = 0; i < free_count; ++i) g.addVtx();
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u)
-      for (int k = 0; k < 4; ++k) {
-        const int uu = u + kDu[k], vv = v + kDv[k];
-        if (uu < 0 || uu >= w || vv >= h) continue;
-        const int i = index(v, u), j = index(vv, uu);
-        if (i < 0 && j < 0) continue;
-        const double len = kDu[k] != 0 && kDv[k] != 0 ? diag : 1.0;
-        const auto wt = static_cast<float>(gamma_scaled * len * std::exp(-beta * sq(lab(v, u), lab(vv, uu))));
-        if (i >= 0 && j >= 0) {
-          g.addEdges(i, j, wt, wt);
-        } else {  // one side fixed: the free one pays the edge for the other label
-          const int f = i >= 0 ? i : j;
-          const bool fixed_object = (i >= 0 ? labels(vv, uu) : labels(v, u)) == kLabelObject;
-          (fixed_object ? term[static_cast<std::size_t>(f)].first
-                        : term[static_cast<std::size_t>(f)].second) += wt;
-        }
+      if (l[u] == kLabelFree) {
+        idx[u] = static_cast<int>(free_px.size());
+        free_px.emplace_back(u, v);
       }
-  for (int i = 0; i < free_count; ++i)
+  }
+  if (free_px.empty()) return;
+  const DataTerms data(costs);
+  const auto n = static_cast<int>(free_px.size());
+  std::vector<std::pair<float, float>> term(free_px.size());
+  cv::detail::GCGraph<float> g(static_cast<unsigned>(n), static_cast<unsigned>(8 * n));
+  const double diag = 1.0 / std::sqrt(2.0);
+  for (int i = 0; i < n; ++i) {
+    g.addVtx();
+    term[static_cast<std::size_t>(i)] =
+        data.at(free_px[static_cast<std::size_t>(i)].y, free_px[static_cast<std::size_t>(i)].x);
+  }
+  auto weight = [&](int u, int v, int uu, int vv, int k) {
+    const double len = kDu[k] != 0 && kDv[k] != 0 ? diag : 1.0;
+    return static_cast<float>(gamma_scaled * len * std::exp(-beta * sq(lab(v, u), lab(vv, uu))));
+  };
+  for (int i = 0; i < n; ++i) {
+    const cv::Point p = free_px[static_cast<std::size_t>(i)];
+    auto& t = term[static_cast<std::size_t>(i)];
+    for (int k = 0; k < 4; ++k)
+      for (int dir = 1; dir >= -1; dir -= 2) {  // the forward neighbour, then the backward one
+        const int uu = p.x + dir * kDu[k], vv = p.y + dir * kDv[k];
+        if (uu < 0 || uu >= w || vv < 0 || vv >= h) continue;
+        const int j = index(vv, uu);
+        if (j >= 0) {  // free-free: added once, from the pixel first in row-major order
+          if (dir == 1) {
+            const float wt = weight(p.x, p.y, uu, vv, k);
+            g.addEdges(i, j, wt, wt);
+          }
+          continue;
+        }
+        // One side fixed: the free one pays the edge for the other label.
+        (labels(vv, uu) == kLabelObject ? t.first : t.second) += weight(p.x, p.y, uu, vv, k);
+      }
+  }
+  for (int i = 0; i < n; ++i)
     g.addTermWeights(i, term[static_cast<std::size_t>(i)].first, term[static_cast<std::size_t>(i)].second);
   g.maxFlow();
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u)
-      if (const int i = index(v, u); i >= 0) labels(v, u) = g.inSourceSegment(i) ? kLabelObject : kLabelFloor;
+  for (int i = 0; i < n; ++i) {
+    const cv::Point p = free_px[static_cast<std::size_t>(i)];
+    labels(p.y, p.x) = g.inSourceSegment(i) ? kLabelObject : kLabelFloor;
+  }
 }
 
 }  // namespace gw
