@@ -12,20 +12,23 @@
 
 #include "perception/floor_cut.hpp"
 #include "perception/floor_model.hpp"
+#include "perception/floor_pieces.hpp"
 
 namespace gw {
 
 struct FloorSegmentationParams {
   FloorModelParams model;
   FloorCutParams cut;
+  FloorPiecesParams pieces;  ///< the object assembly after the cut (floor_pieces.hpp)
   // Parameters (group "perception"): border_fraction, floor_smoothing_sigma_px,
   // texture_radius_px, texture_weight, texture_tolerance, shadow_min_ratio,
-  // object_threshold_sigma, cut_smoothness, cut_margin_px.
+  // object_threshold_sigma, cut_smoothness, cut_margin_px, join_gap_px.
 };
 
 struct FloorSegmentationResult {
   FloorModel model;            ///< the floor surface, D, the shadow layer
-  cv::Mat1b mask;              ///< 255 = object (the graph cut's labels)
+  cv::Mat1b mask;              ///< 255 = object (the graph cut's labels, nearby pieces joined)
+  int bridges = 0;             ///< pieces joined into their object (floor_pieces.hpp)
   double threshold_sigma = 0;  ///< t used
   std::string message;         ///< the model's figures
 };

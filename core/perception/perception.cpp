@@ -54,6 +54,9 @@ std::vector<ParamField<PerceptionParams>> segmentationFields() {
       F::integer(
           "cut_margin_px", [](auto& s) -> auto& { return s.segmentation.floor.cut.margin_px; }, 1, 200, "px",
           "Graph cut: region around the candidate pixels (D > t / 2) the graph covers"),
+      F::integer(
+          "join_gap_px", [](auto& s) -> auto& { return s.segmentation.floor.pieces.join_gap_px; }, 0, 200,
+          "px", "Object assembly: pieces of the cut's mask at most this far apart are one object (0 = off)"),
       F::choice(
           "object_walls", [](auto& s) -> auto& { return s.walls.mode; }, kObjectWallsModeTable,
           "Walls of a thick object (a wall of the floor's colour): found from the edge of their base and "

@@ -26,6 +26,8 @@ PerceptionParams workingParams(const PerceptionParams& full, double s) {
       std::max(1, static_cast<int>(std::lround(floor.model.texture_radius_px * s)));
   floor.model.chroma_radius_px = static_cast<int>(std::lround(floor.model.chroma_radius_px * s));
   floor.cut.margin_px = std::max(1, static_cast<int>(std::lround(floor.cut.margin_px * s)));
+  floor.pieces.join_gap_px = static_cast<int>(std::lround(floor.pieces.join_gap_px * s));
+  floor.pieces.min_piece_area_px2 *= s2;
   p.walls.max_offset_px = std::max(6.0, p.walls.max_offset_px * s);
   if (p.reference_px.x >= 0) p.reference_px.x = workingFromFull({p.reference_px.x, 0}, s).x;
   if (p.reference_px.y >= 0) p.reference_px.y = workingFromFull({0, p.reference_px.y}, s).y;

@@ -51,6 +51,7 @@ TEST_P(SegmentationKnownMask, DispatchGivesTheRecordedMask) {
   // views' sweeps move): this test checks the dispatch, docs/segmentation.md the defaults.
   sp.floor.cut.object_threshold_sigma = 4.0;
   sp.floor.cut.smoothness = 30.0;
+  sp.floor.pieces.join_gap_px = 0;  // the cut's mask itself (the assembly: floor_pieces_test.cpp)
   BinarizationResult bin;
   const SegmentationOutcome out = segmentImage(img, sp, BinarizationParams{}, bin);
   EXPECT_EQ(out.used, k.used) << out.reason;
