@@ -59,6 +59,9 @@ std::vector<ParamField<PerceptionParams>> segmentationFields() {
           [](auto& s) -> auto& { return s.segmentation.floor.cut.coarse_resolution_mp; }, 0.0, 100.0, "MP",
           "Graph cut: solved first on blocks of pixels (about this many megapixels), then at full resolution "
           "in a band around the blocks' outline (0 = one cut at full resolution)"),
+      F::integer(
+          "join_gap_px", [](auto& s) -> auto& { return s.segmentation.floor.pieces.join_gap_px; }, 0, 200,
+          "px", "Object assembly: pieces of the cut's mask at most this far apart are one object (0 = off)"),
       F::choice(
           "object_walls", [](auto& s) -> auto& { return s.walls.mode; }, kObjectWallsModeTable,
           "Walls of a thick object (a wall of the floor's colour): found from the edge of their base and "
