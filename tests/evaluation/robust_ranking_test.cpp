@@ -68,14 +68,45 @@ TEST(RobustRanking, IsDeterministicForASeedOnASearchedShape) {
   gp.setWeights(presetWeights(QualityPreset::Mechanics));
   GraspSearchResult a = GraspSearch(gp).search(obj), b = a;
   ASSERT_FALSE(a.grasps.empty());
-  const RobustRanking ra = rankByRobustSuccess(a, obj, gp, ExecutionParams{}, RobustRankingParams{});
-  const RobustRanking rb = rankByRobustSuccess(b, obj, gp, ExecutionParams{}, RobustRankingParams{});
+  RobustRankingParams strict;
+  strict.tie_z = 0;  // order by the estimated probability alone
+  const RobustRanking ra = rankByRobustSuccess(a, obj, gp, ExecutionParams{}, strict);
+  const RobustRanking rb = rankByRobustSuccess(b, obj, gp, ExecutionParams{}, strict);
   ASSERT_EQ(ra.probability, rb.probability);
   for (std::size_t i = 0; i < a.grasps.size(); ++i) EXPECT_EQ(a.grasps[i].p1_px, b.grasps[i].p1_px);
   // Within the stable ones of the first K, the probabilities do not increase.
   for (std::size_t i = 1; i < a.grasps.size(); ++i)
     if (ra.probability[i] >= 0 && a.grasps[i].eval.stable() && a.grasps[i - 1].eval.stable())
       EXPECT_LE(ra.probability[i], ra.probability[i - 1]);
+}
+
+// Two-proportion test with N = 32: 31/32 against 32/32 is within 2 standard errors (a tie),
+// 16/32 against 32/32 is not; z = 0 ties only equal estimates; never simulated is last.
+TEST(RobustRanking, TiesAreEstimatesWithinZStandardErrorsOfTheBest) {
+  EXPECT_EQ(robustTier(31.0 / 32, 1.0, 32, 2), 0);
+  EXPECT_EQ(robustTier(16.0 / 32, 1.0, 32, 2), 1);
+  EXPECT_EQ(robustTier(31.0 / 32, 1.0, 32, 0), 1);
+  EXPECT_EQ(robustTier(1.0, 1.0, 32, 0), 0);
+  EXPECT_EQ(robustTier(-1, 1.0, 32, 2), 2);
+  // z sqrt(2 pbar (1 - pbar) / N) by hand: p* = 0.75, p = 0.5, pbar = 0.625, N = 32: se = 0.121
+  EXPECT_EQ(robustTier(0.5, 0.75, 32, 2.0), 1);  // 0.25 > 2 se = 0.242
+  EXPECT_EQ(robustTier(0.5, 0.75, 32, 2.1), 0);  // 0.25 <= 2.1 se = 0.254
+}
+
+// With the default z a clearly more robust grasp is still moved ahead of a miss, and two
+// holds keep the cheap order between them.
+TEST(RobustRanking, TiedCandidatesKeepTheCheapOrderAClearlyBetterOneMovesAhead) {
+  const ObjectDescription obj = rrRectangle();
+  GraspSearchResult r;
+  r.grasps = {rrGraspAt({400, 100}, {400, 160}), rrGraspAt({200, 100}, {200, 160}),
+              rrGraspAt({180, 100}, {180, 160})};
+  GraspParams gp;
+  gp.quality_preset = QualityPreset::Mechanics;
+  const RobustRanking rk = rankByRobustSuccess(r, obj, gp, ExecutionParams{}, RobustRankingParams{});
+  EXPECT_NEAR(r.grasps[0].p1_px.x, 200, 1e-9);  // the miss falls behind both holds
+  EXPECT_NEAR(r.grasps[1].p1_px.x, 180, 1e-9);  // the two holds keep their order
+  EXPECT_NEAR(r.grasps[2].p1_px.x, 400, 1e-9);
+  EXPECT_EQ(rk.probability[2], 0);
 }
 
 TEST(ExecutionStudy, FailurePatternGroupsTheCriteria) {
