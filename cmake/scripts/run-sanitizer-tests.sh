@@ -20,17 +20,23 @@ camera_tests='OpenSource.DispatchesOnTheSpec:OpenCvIo.VideoIoIsMappedOnlyOnceAVi
 # install and package tests (they install and package the main build, whose GUI this one
 # lacks). So is the composite segmentation measure (64 views of 1024 x 1024 px through the whole perception: minutes under
 # ASan; the same code runs under ASan in the perception tests' small scenes).
-# Two sweeps repeat the same code paths with other numbers: under the sanitizers the closed-loop
-# property sweep makes 20 seeded runs (60 in the main build) and the yaw-symmetry convergence
-# takes 5 of its 13 yaw offsets (0, 45, 90, 135, 180 deg) for every scene and d.o.f.; the main
-# build runs all of both. (Measured: 171 s and 448 s of the 1200 s of test time
-# summed over the jobs.)
+# Three sweeps repeat the same code paths with other numbers: under the sanitizers the closed-loop
+# property sweep makes 20 seeded runs (60 in the main build), the yaw-symmetry convergence
+# takes 2 of its 13 yaw offsets (45 deg, a generic one, and 180 deg, the half turn that swaps
+# the fingers) for every scene and d.o.f., and the rendered closed loop (Scenes/ClosedLoop)
+# runs 3 of its 10 cases: 4 d.o.f. with image noise, 6 d.o.f. with image noise, and the
+# moments follower in 6 d.o.f.; the main build runs all of them. (Measured: 171 s and 448 s
+# of the 1200 s of test time summed over the jobs, before the yaw sweep went from 5 offsets
+# to 2 and the rendered loop from 10 cases to 3: docs/performance.md, section 5.)
 export GW_PROPERTY_RUNS="${GW_PROPERTY_RUNS:-20}"
 # The window-perception equality runs every shipped scene twice, 400 frames each in the main build;
-# here the first 100 (window frames from the second on): a quarter of its time (70 s of
-# test time in a CI run's sanitizer suite).
-export GW_WINDOW_LOOP_FRAMES="${GW_WINDOW_LOOP_FRAMES:-100}"
-yaw_subset=$(printf '*YawSymmetry.*_yaw%s:' 15 30 60 75 105 120 150 165)
+# here the first 50 (window frames from the second on; the carried-threshold test compares its
+# first 120 in the main build, 50 here): an eighth of its time (70 s of test time in a CI
+# run's sanitizer suite at 400 frames).
+export GW_WINDOW_LOOP_FRAMES="${GW_WINDOW_LOOP_FRAMES:-50}"
+yaw_subset=$(printf '*YawSymmetry.*_yaw%s:' 0 15 30 60 75 90 105 120 135 150 165)
+loop_subset=$(printf 'Scenes/ClosedLoop.Converges/%s:' default_4dof_0 default_4dof_1 default_6dof_3 \
+  plate_with_hole_4dof_4 connector_4dof_5 default_4dof_7 plate_with_hole_4dof_8)
 # Two tests were 470 s of the 1410 s of test time (on 2 cores ~4 of the suite's ~12 minutes),
 # repeating on more data what smaller tests run under the sanitizers; the main build runs both whole:
 # - ImageSearch.ThousandsOfCompatiblePairsArePrunedByBoundAndSaidSo (357 s) runs its branch and
@@ -46,7 +52,7 @@ bigger_data='LeaveOneObjectOut.DevViewsHeldOutScoresComeFromTheOtherObjectsChoic
 # This build registers each GoogleTest executable as GW_TEST_SHARDS CTest tests (one process
 # per shard, not per test: cmake/GwHelpers.cmake), so the tests left out are named in
 # GoogleTest's filter; the format, size, install and package checks are CTest tests of their own.
-export GTEST_FILTER="-CompositeSegmentation.*:${yaw_subset}${camera_tests}:${bigger_data}"
+export GTEST_FILTER="-CompositeSegmentation.*:${yaw_subset}${loop_subset}${camera_tests}:${bigger_data}"
 ctest --output-on-failure -j "$(nproc)" --timeout 1200 -E "^Style\\.|^Package\\."
 LSAN_OPTIONS="$LSAN_OPTIONS:fast_unwind_on_malloc=0" tests/gw_test_sources --gtest_filter="$camera_tests"
 LSAN_OPTIONS="$LSAN_OPTIONS:fast_unwind_on_malloc=0" tests/gw_test_common --gtest_filter="$camera_tests"

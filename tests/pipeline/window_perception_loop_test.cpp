@@ -3,7 +3,7 @@
 // window_perception on and off; frame by frame the tracked grasp points of both images and
 // the selected objects' centroids agree within 0.1 px, and the window is what the tracked
 // frames used. GW_WINDOW_LOOP_FRAMES caps each run (default 400 frames); the sanitizer
-// suite compares the first 100 frames of each scene.
+// suite compares the first 50 frames of each scene.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
