@@ -45,10 +45,7 @@ Scene floorScene(int object_gray, bool shadow, int seed) {
   rng.fill(n, cv::RNG::NORMAL, 0, 1);
   obj += n;
   obj.copyTo(f, sc.truth);
-  cv::Mat1b g;
-  f.convertTo(g, CV_8U);
-  cv::cvtColor(g, sc.image, cv::COLOR_GRAY2BGR);
-  sc.image += cv::Scalar(0, 0, 3);  // a warm tint: a colour photograph, not a gray one saved as BGR
+  sc.image = test::tintedPhoto(f, cv::Scalar(0, 0, 3));  // a warm tint
   return sc;
 }
 

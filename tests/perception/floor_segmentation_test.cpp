@@ -9,6 +9,7 @@
 
 #include "perception/floor_segmentation.hpp"
 #include "perception/perception.hpp"
+#include "support/floor_scene.hpp"
 
 namespace gw {
 namespace {
@@ -49,10 +50,7 @@ Scene makeScene() {
   left(cv::Rect(200, 0, 200, 400)).setTo(0);
   gray.setTo(245.0f, left);
   gray.setTo(30.0f, s.two_colour & ~left);
-  cv::Mat1b g8;
-  gray.convertTo(g8, CV_8U);
-  cv::cvtColor(g8, s.image, cv::COLOR_GRAY2BGR);
-  s.image += cv::Scalar(0, 0, 3);  // a warm tint: a colour photograph, not a gray one saved as BGR
+  s.image = test::tintedPhoto(gray, cv::Scalar(0, 0, 3));  // a warm tint
   return s;
 }
 

@@ -71,12 +71,7 @@ cv::Mat1b labScene() {
 cv::Mat3b colourScene() {
   cv::Mat1f floor = test::floorImage(cv::Size(320, 240), 4);
   cv::circle(floor, cv::Point(160, 120), 45, cv::Scalar(60), cv::FILLED);
-  cv::Mat1b g8;
-  floor.convertTo(g8, CV_8U);
-  cv::Mat3b img;
-  cv::cvtColor(g8, img, cv::COLOR_GRAY2BGR);
-  img += cv::Scalar(0, 4, 10);
-  return img;
+  return test::tintedPhoto(floor, cv::Scalar(0, 4, 10));
 }
 
 int differingPixels(const cv::Mat1b& a, const cv::Mat1b& b) {

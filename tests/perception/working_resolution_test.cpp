@@ -24,12 +24,7 @@ cv::Mat3b scene() {
   cv::ellipse(gray, cv::Point(300, 280), cv::Size(150, 80), 25, 0, 360, cv::Scalar(60), cv::FILLED);
   cv::rectangle(gray, cv::Rect(520, 100, 3, 380), cv::Scalar(250), cv::FILLED);
   cv::circle(gray, cv::Point(650, 480), 9, cv::Scalar(245), cv::FILLED);
-  cv::Mat1b g8;
-  gray.convertTo(g8, CV_8U);
-  cv::Mat3b bgr;
-  cv::cvtColor(g8, bgr, cv::COLOR_GRAY2BGR);
-  bgr += cv::Scalar(0, 2, 5);
-  return bgr;
+  return test::tintedPhoto(gray, cv::Scalar(0, 2, 5));
 }
 
 struct Cut {

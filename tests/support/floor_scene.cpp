@@ -17,4 +17,13 @@ cv::Mat1f floorImage(cv::Size size, int seed) {
   return 170.0f + blotch + noise;
 }
 
+cv::Mat3b tintedPhoto(const cv::Mat1f& gray, const cv::Scalar& tint_bgr) {
+  cv::Mat1b g8;
+  gray.convertTo(g8, CV_8U);
+  cv::Mat3b bgr;
+  cv::cvtColor(g8, bgr, cv::COLOR_GRAY2BGR);
+  bgr += tint_bgr;
+  return bgr;
+}
+
 }  // namespace gw::test
